@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(uavsim LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UAVSIM_WERROR "Treat warnings as errors" OFF)
+option(UAVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(UAVSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# No -march=native: it changes Eigen's alignment against the packaged libfcl.
+add_compile_options(-Wall -Wextra)
+if(UAVSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(UAVSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double precision
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ccd REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(assimp 5 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Shared data that tests read in place (never copied into the project).
+set(UAVSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+
+add_subdirectory(control)
+add_subdirectory(planning)
+add_subdirectory(sim)
+add_subdirectory(apps)
+
+if(UAVSIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UAVSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
