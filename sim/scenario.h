@@ -1,0 +1,191 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/cascade_gains.h"
+#include "sim/vehicle_params.h"
+#include "sim/world.h"
+#include "sim/yaml_reader.h"
+
+namespace uavsim::sim {
+
+// Plain, validated description of one flight: what SCENARIO_FORMAT.md's scenario file
+// says, with units in the names and every default filled in. Built by loadScenario().
+
+enum class MissionType { kGoto, kInspectLine, kLand };
+
+struct Mission {
+  MissionType type = MissionType::kGoto;
+  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal_W = Eigen::Vector3d::Zero();  // goto
+  std::string line;                                  // inspect_line: a power line of the world
+  double standoff_m = 5.0;                           // inspect_line
+  double height_offset_m = 2.0;                      // inspect_line
+  std::string pad;                                   // land: a landing pad of the world
+};
+
+enum class PlannerType { kAstar, kApfAco, kStraight, kApf, kAco };
+enum class Heuristic { kOctile, kEuclidean };
+enum class FieldHeuristic { kIntent, kLiteral };
+
+struct AstarParams {
+  int connectivity = 26;
+  Heuristic heuristic = Heuristic::kOctile;
+};
+
+// Defaults from Table 1 of the landing study.
+struct ApfAcoParams {
+  int ants = 30;
+  int iterations = 60;
+  int stall_iterations = 15;  // stop when the best has not improved for this many
+  double alpha = 1.0;
+  double beta = 3.0;
+  double gamma = 2.0;
+  double rho = 0.4;
+  double q = 100.0;
+  double omega = 1.0;
+  double repulsion_radius_m = 1.5;
+  FieldHeuristic field_heuristic = FieldHeuristic::kIntent;
+};
+
+struct PlannerParams {
+  PlannerType type = PlannerType::kStraight;
+  double resolution_m = 1.0;
+  double safety_radius_m = 1.0;
+  AstarParams astar;
+  ApfAcoParams apf_aco;
+};
+
+enum class Smoothing { kBspline, kNone };
+
+struct TrajectoryParams {
+  Smoothing smoothing = Smoothing::kBspline;
+  double max_speed_mps = 3.0;
+  double max_accel_mps2 = 2.0;
+  double max_jerk_mps3 = 5.0;
+};
+
+enum class ControllerPreset { kCascade, kPaperPid };
+enum class Estimator { kTruth, kEkf };
+
+struct ControllerParams {
+  ControllerPreset preset = ControllerPreset::kCascade;
+  Estimator estimator = Estimator::kTruth;
+  bool reactive = true;
+  control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
+};
+
+struct Gust {
+  double start_s = 0.0;
+  double duration_s = 1.0;
+  Eigen::Vector3d amplitude_mps = Eigen::Vector3d::Zero();
+};
+
+enum class Turbulence { kNone, kLight, kModerate, kSevere };
+
+struct WindParams {
+  Eigen::Vector3d mean_mps = Eigen::Vector3d::Zero();  // at the reference height
+  Turbulence turbulence = Turbulence::kNone;
+  std::vector<Gust> gusts;
+};
+
+struct GpsParams {
+  double sigma_m = 0.0;
+  double rate_hz = 10.0;
+  double latency_s = 0.0;
+  double bias_walk_m_per_sqrt_s = 0.0;
+};
+
+struct ImuParams {
+  double rate_hz = 500.0;
+  double gyro_noise_radps = 0.0;
+  double accel_noise_mps2 = 0.0;
+  double gyro_bias_walk = 0.0;
+  double accel_bias_walk = 0.0;
+};
+
+struct SensorParams {
+  GpsParams gps;
+  ImuParams imu;
+};
+
+enum class DynamicObstacleShape { kSphere, kBox };
+
+// A bird (sphere) or ground vehicle (box) moving along waypoints at a speed.
+struct DynamicObstacle {
+  std::string name;
+  DynamicObstacleShape shape = DynamicObstacleShape::kSphere;
+  double radius_m = 0.3;                             // sphere
+  Eigen::Vector3d size_m = Eigen::Vector3d::Ones();  // box
+  std::vector<Eigen::Vector3d> waypoints_W;
+  double speed_mps = 1.0;
+  double start_s = 0.0;
+  bool loop = false;
+};
+
+struct Disturbances {
+  WindParams wind;
+  SensorParams sensors;
+  std::vector<DynamicObstacle> dynamic_obstacles;
+};
+
+struct SimParams {
+  int physics_hz = 1000;
+  int control_hz = 500;
+  int log_hz = 100;
+  int clearance_hz = 100;
+  double max_time_s = 120.0;
+  std::uint64_t seed = 1;
+};
+
+struct SuccessCriteria {
+  double goal_tolerance_m = 0.5;
+  double min_clearance_m = 0.5;
+  double max_touchdown_speed_mps = 0.5;
+  double settle_time_s = 1.0;  // the vehicle must stay within goal_tolerance this long
+};
+
+// A Monte Carlo variation of one scalar of the scenario, by its dotted path.
+struct Variation {
+  enum class Kind { kUniform, kNormal, kChoice };
+  std::string path;
+  Kind kind = Kind::kUniform;
+  double a = 0.0;                                     // uniform: lo; normal: mean
+  double b = 0.0;                                     // uniform: hi; normal: sigma
+  std::optional<std::pair<double, double>> truncate;  // normal only
+  std::vector<std::string> choices;                   // choice
+};
+
+struct MonteCarloParams {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::vector<Variation> variations;
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;
+  World world;
+  VehicleParams vehicle;
+  Mission mission;
+  PlannerParams planner;
+  TrajectoryParams trajectory;
+  ControllerParams controller;
+  Disturbances disturbances;
+  SimParams sim;
+  SuccessCriteria success;
+  MonteCarloParams monte_carlo;
+};
+
+// Loads and validates a scenario file and its world, with `overrides` (--set) applied
+// first. Throws LoadError (located message) for anything the contract does not accept.
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// Loads and validates a world file. Throws LoadError.
+World loadWorld(const std::string& path);
+
+}  // namespace uavsim::sim
