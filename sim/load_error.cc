@@ -1,15 +1,19 @@
 #include "sim/load_error.h"
 
+#include <sstream>
+
 namespace uavsim::sim {
 namespace {
 
 std::string locate(const std::string& file, int line, int column, const std::string& message) {
-  std::string out = file;
+  std::ostringstream out;  // not operator+: GCC 12 -O3 warns falsely (-Wrestrict)
+  out << file;
   if (line > 0) {
-    out += ":" + std::to_string(line);
-    if (column > 0) out += ":" + std::to_string(column);
+    out << ':' << line;
+    if (column > 0) out << ':' << column;
   }
-  return out + ": error: " + message;
+  out << ": error: " << message;
+  return out.str();
 }
 
 }  // namespace

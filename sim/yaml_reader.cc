@@ -157,6 +157,7 @@ bool Bound::contains(double value) const {
 }
 
 void failAt(const YamlSource& source, const YamlValue& at, const std::string& message) {
+  if (!at.node.IsDefined()) throw LoadError(source.file, 0, 0, at.path + ": " + message);
   const YAML::Mark mark = at.node.Mark();
   if (mark.line >= 0) {
     throw LoadError(source.file, mark.line + 1, mark.column + 1, at.path + ": " + message);
@@ -223,11 +224,11 @@ Eigen::Vector3d readVec3(const YamlSource& source, const YamlValue& v, const Bou
 
 MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource& source,
                      std::initializer_list<std::string_view> allowed)
-    : node_(node), path_(std::move(path)), source_(source) {
-  if (!node_.IsDefined() || node_.IsNull()) {
-    node_ = YAML::Node(YAML::NodeType::Map);
-    return;
-  }
+    // An absent or empty section reads as an empty map. (An absent key is an invalid
+    // yaml-cpp node, which cannot be assigned to: choose before constructing.)
+    : node_(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map)),
+      path_(std::move(path)),
+      source_(source) {
   if (!node_.IsMap()) fail({node_, path_}, "expected a map of keys, got " + describe(node_));
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {

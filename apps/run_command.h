@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace uavsim::apps {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir;            // empty: out/<scenario name>/
+  std::vector<std::string> sets;  // KEY=VALUE
+  bool has_seed = false;
+  unsigned long long seed = 0;
+  bool quiet = false;
+};
+
+// `uavsim run`: one flight, writing summary.json, trajectory.csv and report.html.
+// Returns the exit code; throws sim::LoadError for bad input.
+int runCommand(const RunOptions& options);
+
+// `uavsim validate`: loads each scenario or world file. Returns 0 when all are valid,
+// 2 otherwise (each error printed on stderr).
+int validateCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets,
+                    bool quiet);
+
+}  // namespace uavsim::apps

@@ -1,0 +1,235 @@
+#include "sim/flight.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include "control/cascade_controller.h"
+#include "planning/trajectory.h"
+#include "sim/flight_metrics.h"
+#include "sim/load_error.h"
+#include "sim/motor_model.h"
+#include "sim/physics_world.h"
+#include "sim/wind_field.h"
+
+namespace uavsim::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Beyond these the state is not a flight any more but a numerical blow-up.
+constexpr double kDivergedSpeed_mps = 100.0;
+constexpr double kDivergedRate_radps = 200.0;
+constexpr double kDivergedDistance_m = 1.0e4;
+
+void requireSimulated(const Scenario& s) {
+  const auto unsupported = [&](const std::string& what) {
+    throw LoadError(s.file, 0, 0, what + " is not simulated by this build yet");
+  };
+  if (s.planner.type != PlannerType::kStraight) {
+    unsupported("planner.type other than 'straight'");
+  }
+  if (s.controller.estimator != Estimator::kTruth) unsupported("controller.estimator 'ekf'");
+  if (s.disturbances.wind.turbulence != Turbulence::kNone) {
+    unsupported("disturbances.wind.turbulence");
+  }
+  if (!s.disturbances.dynamic_obstacles.empty()) unsupported("disturbances.dynamic_obstacles");
+}
+
+control::VehicleConfig controlConfig(const VehicleParams& v) {
+  control::VehicleConfig c;
+  c.mass_kg = v.mass_kg;
+  c.inertia_diag_kgm2 = v.inertia_diag_kgm2;
+  c.gravity_mps2 = 9.80665;
+  c.arm_length_m = v.arm_length_m;
+  c.km_over_kf_m = v.kmOverKf_m();
+  c.min_rotor_thrust_N = v.min_rotor_thrust_N;
+  c.max_rotor_thrust_N = v.max_rotor_thrust_N;
+  return c;
+}
+
+// Roll, pitch, yaw (z-y-x) of R_WB.
+Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q_WB) {
+  const Eigen::Matrix3d R = q_WB.toRotationMatrix();
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+          std::atan2(R(1, 0), R(0, 0))};
+}
+
+double wrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+std::string divergence(const RigidState& x) {
+  if (!x.p_W.allFinite() || !x.v_W.allFinite() || !x.omega_B.allFinite() ||
+      !x.q_WB.coeffs().allFinite()) {
+    return "the state is no longer finite";
+  }
+  if (x.v_W.norm() > kDivergedSpeed_mps) return "speed above 100 m/s";
+  if (x.omega_B.norm() > kDivergedRate_radps) return "body rate above 200 rad/s";
+  if (x.p_W.norm() > kDivergedDistance_m) return "more than 10 km from the origin";
+  return "";
+}
+
+// Clearance to the ground plane: the vehicle sphere's distance to it.
+struct GroundMonitor {
+  std::optional<double> height_m;
+  double radius_m;
+  std::optional<double> clearance(const Eigen::Vector3d& p_W) const {
+    if (!height_m) return std::nullopt;
+    return p_W.z() - *height_m - radius_m;
+  }
+};
+
+}  // namespace
+
+FlightResult fly(const Scenario& s) {
+  requireSimulated(s);
+  FlightResult r;
+  r.scenario = s.name;
+  r.seed = s.sim.seed;
+
+  // Plan. The straight planner is the segment start -> goal.
+  const auto plan_start = Clock::now();
+  r.planning.planner = "straight";
+  r.planning.path_W = {s.mission.start_W, s.mission.goal_W};
+  const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
+                                     s.trajectory.max_jerk_mps3};
+  const planning::PolylineTrajectory reference(r.planning.path_W, limits, 0.0);
+  r.planning.path_length_m = reference.length_m();
+  r.planning.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - plan_start).count();
+
+  // Model: the vehicle starts at rest at the start, rotors at hover speed.
+  const double dt_s = 1.0 / s.sim.physics_hz;
+  const int control_every = s.sim.physics_hz / s.sim.control_hz;
+  const double control_dt_s = dt_s * control_every;
+  RigidState x0;
+  x0.p_W = s.mission.start_W;
+  x0.v_W.setZero();
+  x0.q_WB.setIdentity();
+  x0.omega_B.setZero();
+  PhysicsWorld physics(s.vehicle, s.world.ground_height_m, x0, dt_s);
+  MotorModel motors(s.vehicle, dt_s);
+  motors.reset(motors.hoverSpeed_radps());
+  control::CascadeController controller(s.controller.gains, controlConfig(s.vehicle));
+  const WindField wind(s.disturbances.wind);
+  const GroundMonitor ground{s.world.ground_height_m, s.vehicle.collision_radius_m};
+  if (ground.height_m) r.clearance_per_object.push_back({"ground", "ground", 1e300, 0.0, x0.p_W});
+
+  ErrorStats tracking;
+  ErrorStats yaw_error;
+  ErrorStats control_us;
+  const double log_period_s = 1.0 / s.sim.log_hz;
+  const double clearance_period_s = 1.0 / s.sim.clearance_hz;
+  JerkEstimator jerk(log_period_s);
+  double energy_J = 0.0;
+  double settled_s = 0.0;
+  double next_log_s = 0.0;
+  double next_clearance_s = 0.0;
+  std::optional<double> last_clearance_m;
+  Eigen::Vector4d thrust_cmd_N = motors.thrust_N();
+  planning::TrajectorySample ref = reference.sample(0.0);
+  bool settled = false;
+  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s));
+  const auto loop_start = Clock::now();
+
+  std::int64_t n = 0;
+  RigidState x = physics.state();
+  for (; n <= max_steps; ++n) {
+    const double t_s = static_cast<double>(n) * dt_s;
+
+    // Log and clearance sample the state at t, before this step moves it.
+    if (t_s + 1e-12 >= next_clearance_s) {
+      next_clearance_s += clearance_period_s;
+      last_clearance_m = ground.clearance(x.p_W);
+      if (last_clearance_m && *last_clearance_m < r.clearance_per_object[0].min_m) {
+        r.clearance_per_object[0].min_m = *last_clearance_m;
+        r.clearance_per_object[0].time_s = t_s;
+        r.clearance_per_object[0].p_W = x.p_W;
+      }
+    }
+    if (t_s + 1e-12 >= next_log_s) {
+      next_log_s += log_period_s;
+      LogRow row;
+      row.t_s = t_s;
+      row.p_W = x.p_W;
+      row.v_W = x.v_W;
+      row.rpy_rad = rollPitchYaw(x.q_WB);
+      row.p_ref_W = ref.p_W;
+      row.yaw_ref_rad = ref.yaw_rad;
+      row.thrust_N = motors.thrust_N();
+      row.wind_W = wind.velocity_W(t_s, x.p_W);
+      row.clearance_m = last_clearance_m;
+      r.log.push_back(row);
+      jerk.addVelocity(x.v_W);
+    }
+    if (settled || n == max_steps) break;
+
+    if (n % control_every == 0) {
+      ref = reference.sample(t_s);
+      control::VehicleState estimate{x.p_W, x.v_W, x.q_WB, x.omega_B};
+      const control::ReferencePoint target{ref.p_W, ref.v_W, ref.a_W, ref.yaw_rad,
+                                           ref.yaw_rate_radps};
+      const auto c0 = Clock::now();
+      const control::ControlOutput u = controller.update(estimate, target, control_dt_s);
+      control_us.add(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
+      thrust_cmd_N = u.rotor_thrust_N;
+      tracking.add((x.p_W - ref.p_W).norm());
+      const double e_yaw = wrapAngle(rollPitchYaw(x.q_WB).z() - ref.yaw_rad);
+      yaw_error.add(std::abs(e_yaw));
+    }
+
+    motors.step(thrust_cmd_N);
+    physics.step(motors.speed_radps(), wind.velocity_W(t_s, x.p_W));
+    energy_J += (motors.mechanicalPower_W() + s.vehicle.avionics_power_W) * dt_s;
+    x = physics.state();
+    const double t_next_s = t_s + dt_s;
+
+    if (!physics.contacts().empty()) {
+      const Contact& c = physics.contacts().front();
+      r.collisions.push_back({std::string(c.object), t_next_s, c.p_W, std::max(0.0, c.depth_m)});
+      r.failure = Failure::kCollision;
+      r.failure_detail = "touched " + std::string(c.object);
+      ++n;
+      break;
+    }
+    if (const std::string why = divergence(x); !why.empty()) {
+      r.failure = Failure::kDiverged;
+      r.failure_detail = why;
+      ++n;
+      break;
+    }
+    // Settled: the reference has ended and the vehicle stayed within tolerance.
+    const bool at_goal = t_next_s >= reference.duration_s() &&
+                         (x.p_W - s.mission.goal_W).norm() <= s.success.goal_tolerance_m;
+    settled_s = at_goal ? settled_s + dt_s : 0.0;
+    settled = at_goal && settled_s + 1e-12 >= s.success.settle_time_s;
+  }
+  r.wall_time_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  r.sim_time_s = static_cast<double>(std::min(n, max_steps)) * dt_s;
+  r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
+
+  r.energy_wh = energy_J / 3600.0;
+  r.max_jerk_mps3 = jerk.max_mps3();
+  r.mean_jerk_mps3 = jerk.mean_mps3();
+  r.tracking_mean_m = tracking.mean();
+  r.tracking_rmse_m = tracking.rms();
+  r.tracking_max_m = tracking.max();
+  r.yaw_rmse_rad = yaw_error.rms();
+  r.control_step_us_mean = control_us.mean();
+  r.control_step_us_max = control_us.max();
+
+  if (r.failure == Failure::kNone) {
+    const ObjectClearance* closest = r.minClearance();
+    if (closest && closest->min_m < s.success.min_clearance_m) {
+      r.failure = Failure::kClearance;
+      r.failure_detail = "came within " + std::to_string(closest->min_m) + " m of " + closest->name;
+    } else if (!settled) {
+      r.failure = Failure::kTimeout;
+      r.failure_detail = "did not settle at the goal within sim.max_time";
+    }
+  }
+  r.success = r.failure == Failure::kNone;
+  return r;
+}
+
+}  // namespace uavsim::sim

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavsim::sim {
+
+enum class Failure { kNone, kCollision, kTimeout, kDiverged, kClearance, kNoPath };
+
+// The contract's spelling ("collision", ...); null for kNone is the caller's business.
+const char* failureName(Failure failure);
+
+struct ObjectClearance {
+  std::string name;
+  std::string object_class;
+  double min_m = 0.0;
+  double time_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // vehicle position at the minimum
+};
+
+struct CollisionEvent {
+  std::string object;
+  double time_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // contact point
+  double depth_m = 0.0;
+};
+
+// One row of trajectory.csv.
+struct LogRow {
+  double t_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_ref_W = Eigen::Vector3d::Zero();
+  double yaw_ref_rad = 0.0;
+  Eigen::Vector4d thrust_N = Eigen::Vector4d::Zero();
+  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
+  std::optional<double> clearance_m;  // none when the world has nothing to be near
+};
+
+struct PlanningSummary {
+  std::string planner;
+  double time_ms = 0.0;
+  std::optional<std::int64_t> nodes_expanded;
+  double path_length_m = 0.0;
+  std::optional<int> iterations;
+  std::vector<Eigen::Vector3d> path_W;  // the path the reference follows
+};
+
+// Everything one flight produced: the numbers of summary.json and the logged rows.
+struct FlightResult {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  bool success = false;
+  Failure failure = Failure::kNone;
+  std::string failure_detail;  // a sentence for people (e.g. what diverged)
+
+  PlanningSummary planning;
+
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  double energy_wh = 0.0;
+  double max_jerk_mps3 = 0.0;
+  double mean_jerk_mps3 = 0.0;
+
+  double tracking_mean_m = 0.0;
+  double tracking_rmse_m = 0.0;
+  double tracking_max_m = 0.0;
+  double yaw_rmse_rad = 0.0;
+  std::optional<double> final_horizontal_rmse_m;
+  std::optional<double> final_vertical_rmse_m;
+
+  std::vector<ObjectClearance> clearance_per_object;  // every object, line and the ground
+  std::vector<CollisionEvent> collisions;
+
+  double control_step_us_mean = 0.0;
+  double control_step_us_max = 0.0;
+
+  std::vector<LogRow> log;
+
+  // The smallest clearance over all objects; none when there is no object.
+  const ObjectClearance* minClearance() const;
+};
+
+}  // namespace uavsim::sim

@@ -1,0 +1,470 @@
+// Strict loading of scenario and world files (SCENARIO_FORMAT.md).
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "control/cascade_gains.h"
+#include "sim/load_error.h"
+#include "sim/scenario.h"
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kGravity_mps2 = 9.80665;
+
+std::string resolveRelative(const std::string& file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+std::string fmt(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+// The top-level map must hold exactly `section`.
+YAML::Node topSection(const YAML::Node& root, const YamlSource& source,
+                      const std::string& section) {
+  if (!root.IsMap() || !root[section].IsDefined()) {
+    const YAML::Mark mark = root.Mark();
+    throw LoadError(source.file, mark.line >= 0 ? mark.line + 1 : 0,
+                    mark.line >= 0 ? mark.column + 1 : 0,
+                    "expected a map with the top-level key '" + section + ":'");
+  }
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.Scalar() != section) {
+      failAt(source, {it->first, it->first.Scalar()},
+             "unknown top-level key; a " + section + " file holds only '" + section + ":'");
+    }
+  }
+  return root[section];
+}
+
+void readLoop(const MapReader& parent, std::string_view key, control::LoopGains& gains) {
+  const MapReader r =
+      parent.map(key, {"kp", "ki", "kd", "integral_limit", "output_limit", "derivative_cutoff_hz"});
+  gains.kp = r.vec3("kp", gains.kp, Bound::nonNegative());
+  gains.ki = r.vec3("ki", gains.ki, Bound::nonNegative());
+  gains.kd = r.vec3("kd", gains.kd, Bound::nonNegative());
+  gains.integral_limit = r.vec3("integral_limit", gains.integral_limit, Bound::positive());
+  gains.output_limit = r.vec3("output_limit", gains.output_limit, Bound::positive());
+  gains.derivative_cutoff_hz =
+      r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz, Bound::positive());
+}
+
+VehicleParams readVehicle(const MapReader& s) {
+  const MapReader r = s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km",
+                                        "motor_tau", "max_rotor_thrust", "min_rotor_thrust", "drag",
+                                        "collision_radius", "avionics_power"});
+  const std::string preset = r.string("preset", "f450");
+  VehicleParams v;
+  try {
+    v = vehiclePreset(preset);
+  } catch (const std::invalid_argument& e) {
+    r.fail(r.value("preset"), e.what());
+  }
+  v.mass_kg = r.number("mass", v.mass_kg, Bound::positive());
+  v.arm_length_m = r.number("arm_length", v.arm_length_m, Bound::positive());
+  v.inertia_diag_kgm2 = r.vec3("inertia", v.inertia_diag_kgm2, Bound::positive());
+  const Eigen::Vector3d& J = v.inertia_diag_kgm2;
+  if (J.x() + J.y() < J.z() || J.y() + J.z() < J.x() || J.x() + J.z() < J.y()) {
+    r.fail(r.value("inertia"),
+           "principal moments of inertia must satisfy the triangle inequality "
+           "(each at most the sum of the other two), got " +
+               fmt(J));
+  }
+  v.kf_N_per_radps2 = r.number("kf", v.kf_N_per_radps2, Bound::positive());
+  v.km_Nm_per_radps2 = r.number("km", v.km_Nm_per_radps2, Bound::positive());
+  if (r.has("motor_tau")) {
+    const YamlValue tau = r.value("motor_tau");
+    if (tau.node.IsSequence()) {
+      const std::vector<double> t = readNumbers(s.source(), tau, 2, Bound::positive());
+      v.motor_tau_up_s = t[0];
+      v.motor_tau_down_s = t[1];
+    } else {
+      v.motor_tau_up_s = v.motor_tau_down_s = readNumber(
+          s.source(), tau,
+          {0.0, 1e300, true, false, "a positive time constant (s) or [spin_up, spin_down]"});
+    }
+  }
+  v.max_rotor_thrust_N = r.number("max_rotor_thrust", v.max_rotor_thrust_N, Bound::positive());
+  v.min_rotor_thrust_N = r.number("min_rotor_thrust", v.min_rotor_thrust_N, Bound::nonNegative());
+  if (v.min_rotor_thrust_N >= v.max_rotor_thrust_N) {
+    r.fail(r.has("min_rotor_thrust") ? r.value("min_rotor_thrust") : r.value("max_rotor_thrust"),
+           "min_rotor_thrust must be below max_rotor_thrust");
+  }
+  const double weight_N = v.mass_kg * kGravity_mps2;
+  if (4.0 * v.max_rotor_thrust_N <= weight_N) {
+    std::ostringstream m;
+    m << "the vehicle cannot hover: 4 x max_rotor_thrust = " << 4.0 * v.max_rotor_thrust_N
+      << " N is not above its weight " << weight_N << " N";
+    r.fail(r.has("max_rotor_thrust") ? r.value("max_rotor_thrust") : r.value("mass"), m.str());
+  }
+  if (4.0 * v.min_rotor_thrust_N >= weight_N) {
+    r.fail(r.value("min_rotor_thrust"), "idle thrust of the four rotors exceeds the weight");
+  }
+  v.drag_N_per_mps2 = r.vec3("drag", v.drag_N_per_mps2, Bound::nonNegative());
+  v.collision_radius_m = r.number("collision_radius", v.collision_radius_m, Bound::positive());
+  v.avionics_power_W = r.number("avionics_power", v.avionics_power_W, Bound::nonNegative());
+  v.preset = preset;
+  return v;
+}
+
+void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3d& p_W,
+                  const World& world, const VehicleParams& vehicle) {
+  static const char* kAxis[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    std::ostringstream m;
+    if (p_W[i] < world.bounds.min_W[i]) {
+      m << fmt(p_W) << " is outside the world bounds: " << kAxis[i] << " = " << p_W[i]
+        << " is below bounds.min " << kAxis[i] << " = " << world.bounds.min_W[i] << " ("
+        << world.file << ")";
+    } else if (p_W[i] > world.bounds.max_W[i]) {
+      m << fmt(p_W) << " is outside the world bounds: " << kAxis[i] << " = " << p_W[i]
+        << " is above bounds.max " << kAxis[i] << " = " << world.bounds.max_W[i] << " ("
+        << world.file << ")";
+    }
+    if (!m.str().empty()) r.fail(r.value(key), m.str());
+  }
+  if (world.ground_height_m && p_W.z() - *world.ground_height_m < vehicle.collision_radius_m) {
+    std::ostringstream m;
+    m << fmt(p_W) << " is " << p_W.z() - *world.ground_height_m
+      << " m above the ground; the vehicle's collision sphere (radius "
+      << vehicle.collision_radius_m << " m) would touch it";
+    r.fail(r.value(key), m.str());
+  }
+}
+
+Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
+  const MapReader r =
+      s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad"});
+  s.required("mission");
+  Mission m;
+  if (!r.has("type")) r.fail(s.value("mission"), "missing required key 'type'");
+  m.type = r.choice<MissionType>("type", MissionType::kGoto,
+                                 {{"goto", MissionType::kGoto},
+                                  {"inspect_line", MissionType::kInspectLine},
+                                  {"land", MissionType::kLand}});
+  m.start_W = r.requiredVec3("start");
+  checkInWorld(r, "start", m.start_W, world, vehicle);
+  const auto onlyFor = [&](std::string_view key, MissionType type, const char* type_name) {
+    if (r.has(key) && m.type != type) {
+      r.fail(r.value(key), "only read for mission type " + std::string(type_name));
+    }
+  };
+  onlyFor("goal", MissionType::kGoto, "goto");
+  onlyFor("line", MissionType::kInspectLine, "inspect_line");
+  onlyFor("standoff", MissionType::kInspectLine, "inspect_line");
+  onlyFor("height_offset", MissionType::kInspectLine, "inspect_line");
+  onlyFor("pad", MissionType::kLand, "land");
+  switch (m.type) {
+    case MissionType::kGoto:
+      m.goal_W = r.requiredVec3("goal");
+      checkInWorld(r, "goal", m.goal_W, world, vehicle);
+      break;
+    case MissionType::kInspectLine:
+      m.line = r.requiredString("line");
+      m.standoff_m = r.number("standoff", m.standoff_m, Bound::positive());
+      m.height_offset_m = r.number("height_offset", m.height_offset_m);
+      // The world schema of this build declares no power lines yet.
+      r.fail(r.value("line"), "world '" + world.name + "' (" + world.file +
+                                  ") has no power line named '" + m.line + "'");
+    case MissionType::kLand:
+      m.pad = r.requiredString("pad");
+      r.fail(r.value("pad"), "world '" + world.name + "' (" + world.file +
+                                 ") has no landing pad named '" + m.pad + "'");
+  }
+  return m;
+}
+
+PlannerParams readPlanner(const MapReader& s) {
+  const MapReader r = s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco"});
+  PlannerParams p;
+  p.type = r.choice<PlannerType>("type", p.type,
+                                 {{"astar", PlannerType::kAstar},
+                                  {"apf_aco", PlannerType::kApfAco},
+                                  {"straight", PlannerType::kStraight},
+                                  {"apf", PlannerType::kApf},
+                                  {"aco", PlannerType::kAco}});
+  p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
+  p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
+  const MapReader a = r.map("astar", {"connectivity", "heuristic"});
+  p.astar.connectivity = static_cast<int>(a.integer("connectivity", 26, 6, 26));
+  if (p.astar.connectivity != 6 && p.astar.connectivity != 18 && p.astar.connectivity != 26) {
+    a.fail(a.value("connectivity"), "expected 6, 18 or 26");
+  }
+  p.astar.heuristic =
+      a.choice<Heuristic>("heuristic", p.astar.heuristic,
+                          {{"octile", Heuristic::kOctile}, {"euclidean", Heuristic::kEuclidean}});
+  const MapReader c =
+      r.map("apf_aco", {"ants", "iterations", "stall_iterations", "alpha", "beta", "gamma", "rho",
+                        "q", "omega", "repulsion_radius", "field_heuristic"});
+  ApfAcoParams& aco = p.apf_aco;
+  aco.ants = static_cast<int>(c.integer("ants", aco.ants, 1, 100000));
+  aco.iterations = static_cast<int>(c.integer("iterations", aco.iterations, 1, 1000000));
+  aco.stall_iterations =
+      static_cast<int>(c.integer("stall_iterations", aco.stall_iterations, 1, 1000000));
+  aco.alpha = c.number("alpha", aco.alpha, Bound::nonNegative());
+  aco.beta = c.number("beta", aco.beta, Bound::nonNegative());
+  aco.gamma = c.number("gamma", aco.gamma, Bound::nonNegative());
+  aco.rho = c.number("rho", aco.rho, {0.0, 1.0, true, false, "a number in (0, 1]"});
+  aco.q = c.number("q", aco.q, Bound::positive());
+  aco.omega = c.number("omega", aco.omega, Bound::nonNegative());
+  aco.repulsion_radius_m = c.number("repulsion_radius", aco.repulsion_radius_m, Bound::positive());
+  aco.field_heuristic = c.choice<FieldHeuristic>(
+      "field_heuristic", aco.field_heuristic,
+      {{"intent", FieldHeuristic::kIntent}, {"literal", FieldHeuristic::kLiteral}});
+  return p;
+}
+
+TrajectoryParams readTrajectory(const MapReader& s) {
+  const MapReader r = s.map("trajectory", {"smoothing", "max_speed", "max_accel", "max_jerk"});
+  TrajectoryParams t;
+  t.smoothing = r.choice<Smoothing>("smoothing", t.smoothing,
+                                    {{"bspline", Smoothing::kBspline}, {"none", Smoothing::kNone}});
+  t.max_speed_mps = r.number("max_speed", t.max_speed_mps, Bound::positive());
+  t.max_accel_mps2 = r.number("max_accel", t.max_accel_mps2, Bound::positive());
+  t.max_jerk_mps3 = r.number("max_jerk", t.max_jerk_mps3, Bound::positive());
+  return t;
+}
+
+ControllerParams readController(const MapReader& s) {
+  const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "position",
+                                           "attitude", "rate", "max_tilt_deg"});
+  ControllerParams c;
+  c.preset = r.choice<ControllerPreset>(
+      "preset", c.preset,
+      {{"cascade", ControllerPreset::kCascade}, {"paper_pid", ControllerPreset::kPaperPid}});
+  c.estimator = r.choice<Estimator>("estimator", c.estimator,
+                                    {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
+  c.reactive = r.boolean("reactive", c.reactive);
+  c.gains =
+      c.preset == ControllerPreset::kCascade ? control::cascadePreset() : control::paperPidPreset();
+  readLoop(r, "position", c.gains.position);
+  readLoop(r, "attitude", c.gains.attitude);
+  readLoop(r, "rate", c.gains.rate);
+  c.gains.max_tilt_rad = r.number("max_tilt_deg", c.gains.max_tilt_rad / kDegToRad,
+                                  {0.0, 80.0, true, false, "an angle in (0, 80] degrees"}) *
+                         kDegToRad;
+  return c;
+}
+
+Disturbances readDisturbances(const MapReader& s, const World& world) {
+  const MapReader r = s.map("disturbances", {"wind", "sensors", "dynamic_obstacles"});
+  Disturbances d;
+  const MapReader w = r.map("wind", {"mean", "turbulence", "gusts"});
+  d.wind.mean_mps = w.vec3("mean", d.wind.mean_mps);
+  d.wind.turbulence = w.choice<Turbulence>("turbulence", d.wind.turbulence,
+                                           {{"none", Turbulence::kNone},
+                                            {"light", Turbulence::kLight},
+                                            {"moderate", Turbulence::kModerate},
+                                            {"severe", Turbulence::kSevere}});
+  for (const YamlValue& g : w.sequence("gusts")) {
+    const MapReader gr(g.node, g.path, s.source(), {"start", "duration", "amplitude"});
+    Gust gust;
+    gust.start_s = gr.requiredNumber("start", Bound::nonNegative());
+    gust.duration_s = gr.requiredNumber("duration", Bound::positive());
+    gust.amplitude_mps = gr.requiredVec3("amplitude");
+    d.wind.gusts.push_back(gust);
+  }
+  const MapReader sensors = r.map("sensors", {"gps", "imu"});
+  const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
+  GpsParams& g = d.sensors.gps;
+  g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
+  g.rate_hz = gps.number("rate_hz", g.rate_hz, Bound::positive());
+  g.latency_s = gps.number("latency", g.latency_s, Bound::nonNegative());
+  g.bias_walk_m_per_sqrt_s =
+      gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
+  const MapReader imu = sensors.map(
+      "imu", {"rate_hz", "gyro_noise", "accel_noise", "gyro_bias_walk", "accel_bias_walk"});
+  ImuParams& i = d.sensors.imu;
+  i.rate_hz = imu.number("rate_hz", i.rate_hz, Bound::positive());
+  i.gyro_noise_radps = imu.number("gyro_noise", i.gyro_noise_radps, Bound::nonNegative());
+  i.accel_noise_mps2 = imu.number("accel_noise", i.accel_noise_mps2, Bound::nonNegative());
+  i.gyro_bias_walk = imu.number("gyro_bias_walk", i.gyro_bias_walk, Bound::nonNegative());
+  i.accel_bias_walk = imu.number("accel_bias_walk", i.accel_bias_walk, Bound::nonNegative());
+
+  std::set<std::string> names;
+  for (const YamlValue& o : r.sequence("dynamic_obstacles")) {
+    const MapReader orr(o.node, o.path, s.source(),
+                        {"name", "sphere", "box", "waypoints", "speed", "start", "loop"});
+    DynamicObstacle ob;
+    ob.name = orr.requiredString("name");
+    if (!names.insert(ob.name).second) {
+      orr.fail(orr.value("name"), "duplicate dynamic obstacle name '" + ob.name + "'");
+    }
+    if (orr.has("sphere") == orr.has("box")) {
+      orr.fail(o, "expected exactly one shape: 'sphere: {radius}' or 'box: {size}'");
+    }
+    if (orr.has("sphere")) {
+      ob.shape = DynamicObstacleShape::kSphere;
+      ob.radius_m = orr.map("sphere", {"radius"}).requiredNumber("radius", Bound::positive());
+    } else {
+      ob.shape = DynamicObstacleShape::kBox;
+      ob.size_m = orr.map("box", {"size"}).requiredVec3("size", Bound::positive());
+    }
+    const std::vector<YamlValue> wps = orr.sequence("waypoints");
+    if (wps.empty()) orr.fail(orr.required("waypoints"), "expected at least one waypoint");
+    for (const YamlValue& wp : wps) {
+      const Eigen::Vector3d p_W = readVec3(s.source(), wp, Bound::any());
+      if (!world.bounds.contains(p_W)) {
+        failAt(s.source(), wp, fmt(p_W) + " is outside the world bounds (" + world.file + ")");
+      }
+      ob.waypoints_W.push_back(p_W);
+    }
+    ob.speed_mps = orr.number("speed", ob.speed_mps, Bound::positive());
+    ob.start_s = orr.number("start", ob.start_s, Bound::nonNegative());
+    ob.loop = orr.boolean("loop", ob.loop);
+    d.dynamic_obstacles.push_back(ob);
+  }
+  return d;
+}
+
+SimParams readSim(const MapReader& s) {
+  const MapReader r =
+      s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz", "max_time", "seed"});
+  SimParams p;
+  p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
+  p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
+  if (p.physics_hz % p.control_hz != 0) {
+    r.fail(r.value("control_hz"), "must divide physics_hz (" + std::to_string(p.physics_hz) +
+                                      ") so that control runs every n-th physics step");
+  }
+  p.log_hz = static_cast<int>(r.integer("log_hz", p.log_hz, 1, p.physics_hz));
+  p.clearance_hz =
+      static_cast<int>(r.integer("clearance_hz", std::min(p.clearance_hz, p.physics_hz),
+                                 std::min(50, p.physics_hz), p.physics_hz));
+  p.max_time_s =
+      r.number("max_time", p.max_time_s, {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
+  p.seed = r.unsignedInteger("seed", p.seed);
+  return p;
+}
+
+SuccessCriteria readSuccess(const MapReader& s) {
+  const MapReader r =
+      s.map("success", {"goal_tolerance", "min_clearance", "max_touchdown_speed", "settle_time"});
+  SuccessCriteria c;
+  c.goal_tolerance_m = r.number("goal_tolerance", c.goal_tolerance_m, Bound::positive());
+  c.min_clearance_m = r.number("min_clearance", c.min_clearance_m, Bound::nonNegative());
+  c.max_touchdown_speed_mps =
+      r.number("max_touchdown_speed", c.max_touchdown_speed_mps, Bound::positive());
+  c.settle_time_s = r.number("settle_time", c.settle_time_s, Bound::nonNegative());
+  return c;
+}
+
+MonteCarloParams readMonteCarlo(const MapReader& s) {
+  const MapReader r = s.map("monte_carlo", {"runs", "seed", "variations"});
+  MonteCarloParams mc;
+  mc.runs = static_cast<int>(r.integer("runs", mc.runs, 1, 10000000));
+  mc.seed = r.unsignedInteger("seed", mc.seed);
+  for (const YamlValue& v : r.sequence("variations")) {
+    const MapReader vr(v.node, v.path, s.source(),
+                       {"path", "uniform", "normal", "truncate", "choice"});
+    Variation var;
+    var.path = vr.requiredString("path");
+    const int kinds = vr.has("uniform") + vr.has("normal") + vr.has("choice");
+    if (kinds != 1) {
+      vr.fail(v,
+              "expected exactly one of 'uniform: [lo, hi]', 'normal: [mean, "
+              "sigma]', "
+              "'choice: [...]'");
+    }
+    if (vr.has("truncate") && !vr.has("normal")) {
+      vr.fail(vr.value("truncate"), "only read with 'normal'");
+    }
+    if (vr.has("uniform")) {
+      var.kind = Variation::Kind::kUniform;
+      const std::vector<double> u = readNumbers(s.source(), vr.value("uniform"), 2, Bound::any());
+      if (u[0] > u[1]) vr.fail(vr.value("uniform"), "expected [lo, hi] with lo <= hi");
+      var.a = u[0];
+      var.b = u[1];
+    } else if (vr.has("normal")) {
+      var.kind = Variation::Kind::kNormal;
+      const std::vector<double> n = readNumbers(s.source(), vr.value("normal"), 2, Bound::any());
+      if (n[1] < 0) vr.fail(vr.value("normal"), "expected [mean, sigma] with sigma >= 0");
+      var.a = n[0];
+      var.b = n[1];
+      if (vr.has("truncate")) {
+        const std::vector<double> t =
+            readNumbers(s.source(), vr.value("truncate"), 2, Bound::any());
+        if (t[0] >= t[1]) vr.fail(vr.value("truncate"), "expected [lo, hi] with lo < hi");
+        var.truncate = std::make_pair(t[0], t[1]);
+      }
+    } else {
+      var.kind = Variation::Kind::kChoice;
+      for (const YamlValue& c : vr.sequence("choice")) {
+        var.choices.push_back(readString(s.source(), c));
+      }
+      if (var.choices.empty()) vr.fail(vr.value("choice"), "expected at least one choice");
+    }
+    mc.variations.push_back(var);
+  }
+  return mc;
+}
+
+}  // namespace
+
+World loadWorld(const std::string& path) {
+  const YamlSource source{path, {}};
+  const YAML::Node root = loadYamlFile(path);
+  const MapReader r(topSection(root, source, "world"), "world", source,
+                    {"name", "bounds", "ground", "objects", "power_lines", "landing_pads"});
+  for (const char* later : {"objects", "power_lines", "landing_pads"}) {
+    if (r.has(later)) {
+      r.fail(r.value(later),
+             "not supported by this build yet: worlds hold name, bounds and "
+             "ground until the world-geometry release");
+    }
+  }
+  World w;
+  w.file = path;
+  w.name = r.requiredString("name");
+  const MapReader b = r.map("bounds", {"min", "max"});
+  r.required("bounds");
+  w.bounds.min_W = b.requiredVec3("min");
+  w.bounds.max_W = b.requiredVec3("max");
+  if ((w.bounds.max_W.array() <= w.bounds.min_W.array()).any()) {
+    b.fail(b.value("max"), "expected max > min on every axis, got min " + fmt(w.bounds.min_W) +
+                               " and max " + fmt(w.bounds.max_W));
+  }
+  if (r.has("ground")) {
+    const MapReader g = r.map("ground", {"height"});
+    w.ground_height_m = g.number("height", 0.0);
+  }
+  return w;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
+  const YamlSource source{path, overrides};
+  YAML::Node root = loadYamlFile(path);
+  applyOverrides(root, "scenario", source);
+  const MapReader s(topSection(root, source, "scenario"), "scenario", source,
+                    {"name", "world", "vehicle", "mission", "planner", "trajectory", "controller",
+                     "disturbances", "sim", "success", "monte_carlo"});
+  Scenario sc;
+  sc.file = path;
+  sc.name = s.requiredString("name");
+  const YamlValue world_value = s.required("world");
+  const std::string world_path = resolveRelative(path, readString(source, world_value));
+  if (!std::filesystem::is_regular_file(world_path)) {
+    failAt(source, world_value, "world file '" + world_path + "' not found");
+  }
+  sc.world = loadWorld(world_path);  // its errors name the world file
+  sc.vehicle = readVehicle(s);
+  sc.mission = readMission(s, sc.world, sc.vehicle);
+  sc.planner = readPlanner(s);
+  sc.trajectory = readTrajectory(s);
+  sc.controller = readController(s);
+  sc.disturbances = readDisturbances(s, sc.world);
+  sc.sim = readSim(s);
+  sc.success = readSuccess(s);
+  sc.monte_carlo = readMonteCarlo(s);
+  return sc;
+}
+
+}  // namespace uavsim::sim
