@@ -84,19 +84,25 @@ struct GroundMonitor {
 
 FlightResult fly(const Scenario& s) {
   requireSimulated(s);
+  // Plan. The straight planner is the segment start -> goal.
+  const auto plan_start = Clock::now();
+  PlanningSummary plan;
+  plan.planner = "straight";
+  plan.path_W = {s.mission.start_W, s.mission.goal_W};
+  const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
+                                     s.trajectory.max_jerk_mps3};
+  const planning::PolylineTrajectory reference(plan.path_W, limits, 0.0);
+  plan.path_length_m = reference.length_m();
+  plan.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - plan_start).count();
+  return flyReference(s, reference, std::move(plan));
+}
+
+FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
+                          PlanningSummary plan) {
   FlightResult r;
   r.scenario = s.name;
   r.seed = s.sim.seed;
-
-  // Plan. The straight planner is the segment start -> goal.
-  const auto plan_start = Clock::now();
-  r.planning.planner = "straight";
-  r.planning.path_W = {s.mission.start_W, s.mission.goal_W};
-  const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
-                                     s.trajectory.max_jerk_mps3};
-  const planning::PolylineTrajectory reference(r.planning.path_W, limits, 0.0);
-  r.planning.path_length_m = reference.length_m();
-  r.planning.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - plan_start).count();
+  r.planning = std::move(plan);
 
   // Model: the vehicle starts at rest at the start, rotors at hover speed.
   const double dt_s = 1.0 / s.sim.physics_hz;

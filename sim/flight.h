@@ -1,5 +1,6 @@
 #pragma once
 
+#include "planning/trajectory.h"
 #include "sim/flight_result.h"
 #include "sim/scenario.h"
 
@@ -11,5 +12,10 @@ namespace uavsim::sim {
 // function of the scenario (which holds the seed).
 // Throws LoadError when the scenario asks for something this build does not simulate.
 FlightResult fly(const Scenario& scenario);
+
+// The flight alone, along a given reference (for tests and planners of the caller's
+// own): `plan` is reported as is. Success is judged at scenario.mission.goal_W.
+FlightResult flyReference(const Scenario& scenario, const planning::Trajectory& reference,
+                          PlanningSummary plan);
 
 }  // namespace uavsim::sim

@@ -21,6 +21,4 @@ std::string locate(const std::string& file, int line, int column, const std::str
 LoadError::LoadError(const std::string& file, int line, int column, const std::string& message)
     : std::runtime_error(locate(file, line, column, message)) {}
 
-LoadError::LoadError(const std::string& message) : std::runtime_error("error: " + message) {}
-
 }  // namespace uavsim::sim

@@ -10,10 +10,9 @@ namespace uavsim::sim {
 // exits with code 2.
 class LoadError : public std::runtime_error {
  public:
-  // line and column are 1-based; 0 leaves them out of the message.
+  // line and column are 1-based; 0 leaves them out of the message. `file` may also
+  // name a command-line argument (`--set sim.seed=x`) when that is where the error is.
   LoadError(const std::string& file, int line, int column, const std::string& message);
-  // A message that is not about a position in a file (e.g. a bad --set argument).
-  explicit LoadError(const std::string& message);
 };
 
 }  // namespace uavsim::sim

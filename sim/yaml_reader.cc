@@ -80,7 +80,7 @@ std::string formatNumber(double v) {
 Override parseOverride(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw LoadError("--set " + text + ": expected KEY=VALUE, e.g. --set sim.seed=3");
+    throw LoadError("--set " + text, 0, 0, "expected KEY=VALUE, e.g. --set sim.seed=3");
   }
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
@@ -106,7 +106,7 @@ void applyOverrides(YAML::Node root, const std::string& section, const YamlSourc
     const std::string full = fullOverridePath(section, o.key);
     const std::vector<std::string> parts = splitPath(full);
     const auto usage = [&](const std::string& why) {
-      return LoadError("--set " + o.key + "=" + o.value + ": " + why);
+      return LoadError("--set " + o.key + "=" + o.value, 0, 0, why);
     };
     if (std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
       throw usage("the key has an empty component");
@@ -167,8 +167,8 @@ void failAt(const YamlSource& source, const YamlValue& at, const std::string& me
   for (const Override& o : source.overrides) {
     const std::string full = fullOverridePath(section, o.key);
     if (full == at.path || full.rfind(at.path + ".", 0) == 0 || at.path.rfind(full + ".", 0) == 0) {
-      throw LoadError("--set " + o.key + "=" + o.value + " (" + source.file + "): " + at.path +
-                      ": " + message);
+      throw LoadError("--set " + o.key + "=" + o.value, 0, 0,
+                      at.path + ": " + message + " (applied to " + source.file + ")");
     }
   }
   throw LoadError(source.file, 0, 0, at.path + ": " + message);

@@ -1,0 +1,157 @@
+// The uavsim binary as a user runs it: exit codes, outputs, messages, --set.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/sim/temp_files.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Outcome {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  Outcome run(const std::string& args) {
+    const std::string out = (dir_.path() / "stdout.txt").string();
+    const std::string err = (dir_.path() / "stderr.txt").string();
+    const std::string cmd = "cd '" + dir_.path().string() + "' && '" UAVSIM_BINARY "' " + args +
+                            " > '" + out + "' 2> '" + err + "'";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+  static std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::string scenario(const std::string& name, const std::string& extra = "") {
+    dir_.write("world.yaml",
+               "world: {name: w, bounds: {min: [0, 0, 0], max: [50, 50, 30]}, ground: {height: "
+               "0}}\n");
+    return dir_.write(name,
+                      "scenario:\n  name: cli\n  world: world.yaml\n  mission: {type: "
+                      "goto, start: [10, 10, 5], goal: [14, 12, 6]}\n  planner: {type: "
+                      "straight}\n  sim: {max_time: 30}\n" +
+                          extra);
+  }
+  uavsim::testing::TempDir dir_;
+};
+
+TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
+  scenario("s.yaml");
+  const Outcome o = run("run s.yaml --out result");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* f : {"summary.json", "trajectory.csv", "report.html"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_.path() / "result" / f)) << f;
+    EXPECT_THAT(o.out, HasSubstr(std::string("result/") + f));
+  }
+  const auto summary = nlohmann::json::parse(slurp(dir_.path() / "result" / "summary.json"));
+  EXPECT_EQ(summary["scenario"], "cli");
+  EXPECT_EQ(summary["success"], true);
+  EXPECT_TRUE(summary["failure"].is_null());
+  for (const char* key :
+       {"planning", "flight", "tracking", "clearance", "collisions", "landing", "control"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  const std::string csv = slurp(dir_.path() / "result" / "trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,x,y,z,vx,vy,vz,roll,pitch,yaw,x_ref,y_ref,z_ref,yaw_ref,thrust_1,thrust_2,"
+            "thrust_3,thrust_4,wind_x,wind_y,wind_z,clearance");
+  // No temporary file is left beside the outputs.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir_.path() / "result")) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 3);
+}
+
+TEST_F(CliTest, DefaultOutputFolderIsOutSlashScenarioName) {
+  scenario("s.yaml");
+  ASSERT_EQ(run("run s.yaml --quiet").exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir_.path() / "out" / "cli" / "summary.json"));
+}
+
+TEST_F(CliTest, SeedAndSetOverrideTheScenario) {
+  scenario("s.yaml");
+  ASSERT_EQ(run("run s.yaml --out a --seed 42 --set trajectory.max_speed=1.0").exit_code, 0);
+  const auto a = nlohmann::json::parse(slurp(dir_.path() / "a" / "summary.json"));
+  EXPECT_EQ(a["seed"], 42);
+  ASSERT_EQ(run("run s.yaml --out b --set sim.seed=9").exit_code, 0);
+  const auto b = nlohmann::json::parse(slurp(dir_.path() / "b" / "summary.json"));
+  EXPECT_EQ(b["seed"], 9);
+  // A slower reference over the same path takes longer.
+  EXPECT_GT(a["flight"]["sim_time_s"].get<double>(), b["flight"]["sim_time_s"].get<double>());
+}
+
+TEST_F(CliTest, BadScenarioExitsTwoWithALocatedMessageAndWritesNothing) {
+  scenario("bad.yaml", "  vehicle: {mass: -2}\n");
+  const Outcome o = run("run bad.yaml --out result");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("bad.yaml:7:19: error: scenario.vehicle.mass: expected a positive"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "result"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "out"));
+}
+
+TEST_F(CliTest, BadSetValueExitsTwo) {
+  scenario("s.yaml");
+  const Outcome o = run("run s.yaml --out r --set sim.max_time=-1");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--set sim.max_time=-1: error: scenario.sim.max_time"));
+  EXPECT_EQ(run("run s.yaml --out r --set nonsense").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "r"));
+}
+
+TEST_F(CliTest, MissingFileAndUsageErrorsExitTwo) {
+  Outcome o = run("run nowhere.yaml");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("nowhere.yaml: error: file not found"));
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("fly s.yaml").exit_code, 2);
+  EXPECT_EQ(run("run").exit_code, 2);
+  EXPECT_EQ(run("run s.yaml --seed notanumber").exit_code, 2);
+  EXPECT_EQ(run("--help").exit_code, 0);
+}
+
+TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
+  scenario("good.yaml");
+  scenario("bad.yaml", "  trajectory: {max_accel: 0}\n");
+  Outcome o = run("validate good.yaml world.yaml");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("good.yaml: ok"));
+  EXPECT_THAT(o.out, HasSubstr("world.yaml: ok"));
+  o = run("validate good.yaml bad.yaml");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("bad.yaml:7:27: error: scenario.trajectory.max_accel"));
+  EXPECT_EQ(run("validate good.yaml --set planner.type=dijkstra").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "out"));
+}
+
+TEST_F(CliTest, FeaturesThisBuildDoesNotSimulateAreRefusedNotIgnored) {
+  scenario("s.yaml");
+  const Outcome o = run("run s.yaml --set disturbances.wind.turbulence=severe");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("disturbances.wind.turbulence is not simulated by this build"));
+}
+
+TEST_F(CliTest, ShippedScenariosValidate) {
+  for (const auto& e : std::filesystem::directory_iterator(UAVSIM_SOURCE_DIR "/scenarios")) {
+    const Outcome o = run("validate '" + e.path().string() + "'");
+    EXPECT_EQ(o.exit_code, 0) << e.path() << ": " << o.err;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,238 @@
+#include "sim/flight.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/cascade_gains.h"
+#include "sim/motor_model.h"
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kG = 9.80665;
+
+Scenario openField(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W) {
+  Scenario s;
+  s.name = "test";
+  s.world.name = "open";
+  s.world.bounds = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(100, 100, 100)};
+  s.world.ground_height_m = 0.0;
+  s.mission.start_W = start_W;
+  s.mission.goal_W = goal_W;
+  s.controller.gains = control::cascadePreset();
+  s.sim.max_time_s = 40.0;
+  return s;
+}
+
+// A reference that jumps to `p_W` at t = 0 and stays there: a step input.
+class StepReference final : public planning::Trajectory {
+ public:
+  explicit StepReference(const Eigen::Vector3d& p_W) { sample_.p_W = p_W; }
+  planning::TrajectorySample sample(double) const override { return sample_; }
+  double duration_s() const override { return 0.0; }
+  double length_m() const override { return 0.0; }
+
+ private:
+  planning::TrajectorySample sample_;
+};
+
+double hoverSpeed(const VehicleParams& v) {
+  return std::sqrt(v.mass_kg * kG / 4.0 / v.kf_N_per_radps2);
+}
+
+TEST(Flight, HoverHoldsPositionWithEachRotorCarryingAQuarterOfTheWeight) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  s.success.goal_tolerance_m = 0.02;
+  s.success.settle_time_s = 20.0;
+  const FlightResult r = fly(s);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  EXPECT_NEAR(r.sim_time_s, 20.0, 1e-9);
+  const double quarter_weight_N = s.vehicle.mass_kg * kG / 4.0;
+  for (const LogRow& row : r.log) {
+    ASSERT_LT((row.p_W - s.mission.start_W).norm(), 0.02) << "t = " << row.t_s;
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_NEAR(row.thrust_N[k], quarter_weight_N, 1e-3 * quarter_weight_N) << "t = " << row.t_s;
+    }
+  }
+}
+
+TEST(Flight, HoverRecoversFromAnOffsetAndSettlesOnTheHoverThrust) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  s.success.goal_tolerance_m = 0.02;
+  s.success.settle_time_s = 20.0;
+  s.sim.max_time_s = 60.0;
+  const FlightResult r = flyReference(s, StepReference({50.5, 49.5, 10.5}), {});
+  // The reference is 0.87 m away, so the run only succeeds if it converges there.
+  s.mission.goal_W = {50.5, 49.5, 10.5};
+  const FlightResult held = flyReference(s, StepReference(s.mission.goal_W), {});
+  ASSERT_TRUE(held.success) << held.failure_detail;
+  const LogRow& last = held.log.back();
+  const double quarter_weight_N = s.vehicle.mass_kg * kG / 4.0;
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(last.thrust_N[k], quarter_weight_N, 1e-3 * quarter_weight_N);
+  EXPECT_FALSE(r.success);  // judged at the old goal, which it left
+}
+
+TEST(Flight, HoverInSteadyWindHoldsPosition) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  s.disturbances.wind.mean_mps = {3.0, -2.0, 0.0};
+  s.sim.max_time_s = 30.0;
+  s.success.settle_time_s = 100.0;  // fly the whole time
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kTimeout);
+  for (const LogRow& row : r.log) {
+    const double error_m = (row.p_W - s.mission.start_W).norm();
+    ASSERT_LT(error_m, 0.15) << "t = " << row.t_s;
+    // The position integrators take up the drag; after that the point is held.
+    if (row.t_s >= 20.0) {
+      ASSERT_LT(error_m, 0.02) << "t = " << row.t_s;
+    }
+  }
+}
+
+// Overshoot of a 10 m step along `axis`, as a fraction of the step.
+double stepOvershoot(int axis, FlightResult* out = nullptr) {
+  const Eigen::Vector3d start(40, 40, 10);
+  Eigen::Vector3d goal = start;
+  goal[axis] += 10.0;
+  Scenario s = openField(start, goal);
+  s.success.goal_tolerance_m = 0.05;
+  s.success.settle_time_s = 3.0;
+  const FlightResult r = flyReference(s, StepReference(goal), {});
+  EXPECT_TRUE(r.success) << "axis " << axis << ": " << r.failure_detail;
+  double peak = -1e9;
+  for (const LogRow& row : r.log) peak = std::max(peak, row.p_W[axis] - start[axis]);
+  if (out) *out = r;
+  return (peak - 10.0) / 10.0;
+}
+
+TEST(Flight, TenMetreStepInXSettlesWithUnderTenPercentOvershoot) {
+  FlightResult r;
+  const double overshoot = stepOvershoot(0, &r);
+  EXPECT_LT(overshoot, 0.10);
+  EXPECT_LT(r.sim_time_s, 25.0);
+}
+
+TEST(Flight, TenMetreStepInZSettlesWithUnderTenPercentOvershoot) {
+  EXPECT_LT(stepOvershoot(2), 0.10);
+}
+
+TEST(Flight, StraightGotoTracksTheReferenceAndSettles) {
+  Scenario s = openField({10, 10, 10}, {40, 30, 15});
+  const FlightResult r = fly(s);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  EXPECT_NEAR(r.planning.path_length_m, (s.mission.goal_W - s.mission.start_W).norm(), 1e-9);
+  EXPECT_LT(r.tracking_max_m, 0.10);
+  EXPECT_LT(r.tracking_rmse_m, 0.05);
+  EXPECT_GT(r.tracking_rmse_m, 0.0);
+  EXPECT_LE(r.tracking_mean_m, r.tracking_rmse_m);
+  EXPECT_LE(r.tracking_rmse_m, r.tracking_max_m);
+  // Every logged speed is within the reference's limit plus the tracking slack.
+  for (const LogRow& row : r.log) ASSERT_LT(row.v_W.norm(), s.trajectory.max_speed_mps + 0.2);
+  EXPECT_LT((r.log.back().p_W - s.mission.goal_W).norm(), s.success.goal_tolerance_m);
+}
+
+TEST(Flight, HoverEnergyIsRotorPowerPlusAvionicsOverTime) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  s.success.settle_time_s = 20.0;
+  const FlightResult r = fly(s);
+  ASSERT_TRUE(r.success);
+  const double w = hoverSpeed(s.vehicle);
+  const double power_W = 4.0 * s.vehicle.km_Nm_per_radps2 * w * w * w + s.vehicle.avionics_power_W;
+  EXPECT_NEAR(r.energy_wh, power_W * r.sim_time_s / 3600.0, 1e-3 * r.energy_wh);
+}
+
+TEST(Flight, JerkOfAHoverIsZeroAndOfAFlightIsBoundedByTheReference) {
+  Scenario hover = openField({50, 50, 10}, {50, 50, 10});
+  hover.success.settle_time_s = 5.0;
+  const FlightResult h = fly(hover);
+  EXPECT_LT(h.max_jerk_mps3, 1e-6);
+  const FlightResult f = fly(openField({10, 10, 10}, {40, 30, 15}));
+  EXPECT_GT(f.mean_jerk_mps3, 0.0);
+  EXPECT_LT(f.max_jerk_mps3, 20.0);
+}
+
+TEST(Flight, SameScenarioSameNumbers) {
+  Scenario s = openField({10, 10, 10}, {40, 30, 15});
+  s.disturbances.wind.gusts = {{3.0, 2.0, {4, 0, 0}}};
+  const FlightResult a = fly(s);
+  const FlightResult b = fly(s);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    ASSERT_EQ(a.log[i].p_W, b.log[i].p_W);
+    ASSERT_EQ(a.log[i].thrust_N, b.log[i].thrust_N);
+  }
+  EXPECT_EQ(a.energy_wh, b.energy_wh);
+}
+
+TEST(Flight, GustIsInTheLogWithItsOneMinusCosineShape) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  s.disturbances.wind.gusts = {{2.0, 2.0, {4, 0, 0}}};
+  s.success.settle_time_s = 6.0;
+  const FlightResult r = fly(s);
+  for (const LogRow& row : r.log) {
+    const double tau = row.t_s - 2.0;
+    const double expected = tau < 0 || tau > 2.0 ? 0.0 : 2.0 * (1.0 - std::cos(M_PI * tau));
+    ASSERT_NEAR(row.wind_W.x(), expected, 1e-9) << row.t_s;
+  }
+}
+
+TEST(Flight, DownwardGustDrivesItIntoTheGroundAndEndsTheRunAsACollision) {
+  Scenario s = openField({50, 50, 3}, {50, 50, 3});
+  s.disturbances.wind.gusts = {{1.0, 3.0, {0, 0, -40}}};
+  s.success.settle_time_s = 100.0;
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kCollision);
+  ASSERT_EQ(r.collisions.size(), 1u);
+  EXPECT_EQ(r.collisions[0].object, "ground");
+  EXPECT_GE(r.collisions[0].depth_m, 0.0);
+  EXPECT_NEAR(r.collisions[0].p_W.z(), 0.0, 1e-3);
+  EXPECT_GT(r.collisions[0].time_s, 1.0);
+}
+
+TEST(Flight, OverwhelmingGustEndsAsDivergedOrCollisionNeverAsACrash) {
+  Scenario s = openField({50, 50, 50}, {50, 50, 50});
+  s.disturbances.wind.gusts = {{1.0, 1.0, {400, 0, 0}}};
+  s.success.settle_time_s = 100.0;
+  const FlightResult r = fly(s);
+  EXPECT_TRUE(r.failure == Failure::kDiverged || r.failure == Failure::kCollision)
+      << failureName(r.failure);
+  EXPECT_LT(r.sim_time_s, s.sim.max_time_s);
+}
+
+TEST(Flight, TooShortMaxTimeIsATimeout) {
+  Scenario s = openField({10, 10, 10}, {40, 30, 15});
+  s.sim.max_time_s = 5.0;
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kTimeout);
+  EXPECT_NEAR(r.sim_time_s, 5.0, 1e-9);
+}
+
+TEST(Flight, GroundClearanceIsHeightLessTheCollisionRadius) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  s.success.settle_time_s = 2.0;
+  s.success.min_clearance_m = 9.7;  // above what the hover gives: a clearance failure
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kClearance);
+  const ObjectClearance* c = r.minClearance();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->name, "ground");
+  EXPECT_NEAR(c->min_m, 10.0 - s.vehicle.collision_radius_m, 1e-6);
+  for (const LogRow& row : r.log) {
+    ASSERT_TRUE(row.clearance_m.has_value());
+    EXPECT_NEAR(*row.clearance_m, row.p_W.z() - s.vehicle.collision_radius_m, 1e-9);
+  }
+}
+
+TEST(Flight, PaperPidPresetFliesTheSameMission) {
+  Scenario s = openField({10, 10, 10}, {40, 30, 15});
+  s.controller.gains = control::paperPidPreset();
+  s.sim.max_time_s = 90.0;
+  const FlightResult r = fly(s);
+  EXPECT_TRUE(r.success) << failureName(r.failure) << ": " << r.failure_detail;
+}
+
+}  // namespace
+}  // namespace uavsim::sim
