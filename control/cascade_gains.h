@@ -1,6 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+
+#include "control/pid.h"
 
 namespace uavsim::control {
 
@@ -22,11 +25,35 @@ struct LoopGains {
 // Units: position loop output is an acceleration (m/s^2); attitude loop output is a
 // body rate (rad/s); rate loop output is an angular acceleration (rad/s^2), which the
 // controller multiplies by the inertia to obtain a moment.
+//
+// How each loop takes its derivative (see CascadeController): position and attitude
+// use measured rates (D = kd (v_ref - v), kd (omega_ff - omega)), so their
+// derivative_cutoff_hz is unused; the rate loop differentiates the gyro through the
+// filter.
 struct CascadeGains {
   LoopGains position;
   LoopGains attitude;
   LoopGains rate;
   double max_tilt_rad = 0.6;  // limit on the commanded tilt of the thrust vector
 };
+
+// The scalar PID gains of one axis (0, 1, 2) of a loop.
+PidGains axisGains(const LoopGains& loop, int axis);
+
+// Throws std::invalid_argument naming the offending field (e.g. "attitude.kp[2]")
+// unless every gain and limit is finite and >= 0, every cut-off is > 0 and
+// 0 < max_tilt_rad < pi/2.
+void validate(const CascadeGains& gains);
+
+// Tuned for the f450 at 500 Hz (docs/control.md gives every value and why).
+CascadeGains cascadePreset();
+
+// Table 2 of "Obstacle Avoidance Path Control for UAV Drones in Transmission Line
+// Inspection" as the position loop (x, y: 1.5 / 0.1 / 0.5; z: 2.0 / 0.2 / 0.7) and the
+// yaw angle loop (0.8 / 0.05 / 0.3); everything else as cascadePreset().
+CascadeGains paperPidPreset();
+
+// "cascade" or "paper_pid"; throws std::invalid_argument for any other name.
+CascadeGains gainsPreset(const std::string& name);
 
 }  // namespace uavsim::control

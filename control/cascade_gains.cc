@@ -1,0 +1,107 @@
+#include "control/cascade_gains.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace uavsim::control {
+namespace {
+
+void requireNonNegative(const Eigen::Vector3d& values, const std::string& name) {
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::isfinite(values[i]) && values[i] >= 0.0)) {
+      throw std::invalid_argument("cascade gains " + name + "[" + std::to_string(i) + "] is " +
+                                  std::to_string(values[i]) +
+                                  "; gains and limits must be finite numbers >= 0");
+    }
+  }
+}
+
+void validateLoop(const LoopGains& loop, const std::string& name) {
+  requireNonNegative(loop.kp, name + ".kp");
+  requireNonNegative(loop.ki, name + ".ki");
+  requireNonNegative(loop.kd, name + ".kd");
+  requireNonNegative(loop.integral_limit, name + ".integral_limit");
+  requireNonNegative(loop.output_limit, name + ".output_limit");
+  if (!(loop.derivative_cutoff_hz > 0.0)) {
+    throw std::invalid_argument("cascade gains " + name + ".derivative_cutoff_hz is " +
+                                std::to_string(loop.derivative_cutoff_hz) +
+                                "; it must be > 0 Hz (infinity for no filter)");
+  }
+}
+
+}  // namespace
+
+PidGains axisGains(const LoopGains& loop, int axis) {
+  assert(axis >= 0 && axis < 3);
+  return PidGains{loop.kp[axis],           loop.ki[axis],
+                  loop.kd[axis],           loop.integral_limit[axis],
+                  loop.output_limit[axis], loop.derivative_cutoff_hz};
+}
+
+void validate(const CascadeGains& gains) {
+  validateLoop(gains.position, "position");
+  validateLoop(gains.attitude, "attitude");
+  validateLoop(gains.rate, "rate");
+  if (!(gains.max_tilt_rad > 0.0 && gains.max_tilt_rad < std::numbers::pi / 2.0)) {
+    throw std::invalid_argument("cascade gains max_tilt_rad is " +
+                                std::to_string(gains.max_tilt_rad) +
+                                "; it must lie strictly between 0 and pi/2 (0.6 is 34 degrees)");
+  }
+}
+
+CascadeGains cascadePreset() {
+  // docs/control.md explains every value; the tuning was done on the f450 in
+  // tests/control/quadrotor_model.h (500 Hz control, 1 kHz physics, motor lag).
+  CascadeGains g;
+  // Position: critically damped-ish PD (s^2 + 4.5 s + 4.5) with a small integral for
+  // wind and drag; the integral limit bounds a large step's overshoot to about
+  // integral_limit / kp = 0.22 m.
+  g.position.kp = {4.5, 4.5, 4.5};
+  g.position.ki = {0.5, 0.5, 0.5};
+  g.position.kd = {4.5, 4.5, 4.5};
+  g.position.integral_limit = {1.0, 1.0, 1.0};
+  g.position.output_limit = {6.0, 6.0, 6.0};
+
+  // Attitude: proportional, bandwidth about 10 rad/s roll/pitch, 4 rad/s yaw (yaw
+  // authority is drag torque, a tenth of the roll/pitch one).
+  g.attitude.kp = {10.0, 10.0, 4.0};
+  g.attitude.ki = {0.0, 0.0, 0.0};
+  g.attitude.kd = {0.0, 0.0, 0.0};
+  g.attitude.integral_limit = {0.0, 0.0, 0.0};
+  g.attitude.output_limit = {5.0, 5.0, 2.0};
+
+  // Rate: fast against the 30-50 ms motor lag; the D term on the filtered gyro adds the
+  // damping the lag takes away.
+  g.rate.kp = {60.0, 60.0, 12.0};
+  g.rate.ki = {2.0, 2.0, 1.0};
+  g.rate.kd = {0.8, 0.8, 0.0};
+  g.rate.integral_limit = {10.0, 10.0, 2.0};
+  g.rate.output_limit = {200.0, 200.0, 10.0};
+  g.rate.derivative_cutoff_hz = 30.0;
+
+  g.max_tilt_rad = 0.6;
+  return g;
+}
+
+CascadeGains paperPidPreset() {
+  CascadeGains g = cascadePreset();
+  g.position.kp = {1.5, 1.5, 2.0};
+  g.position.ki = {0.1, 0.1, 0.2};
+  g.position.kd = {0.5, 0.5, 0.7};
+  g.attitude.kp[2] = 0.8;
+  g.attitude.ki[2] = 0.05;
+  g.attitude.kd[2] = 0.3;
+  g.attitude.integral_limit[2] = 0.5;  // the cascade has no attitude integral; give it room
+  return g;
+}
+
+CascadeGains gainsPreset(const std::string& name) {
+  if (name == "cascade") return cascadePreset();
+  if (name == "paper_pid") return paperPidPreset();
+  throw std::invalid_argument("unknown controller preset '" + name +
+                              "' (expected: cascade, paper_pid)");
+}
+
+}  // namespace uavsim::control

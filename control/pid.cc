@@ -1,0 +1,90 @@
+#include "control/pid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace uavsim::control {
+namespace {
+
+void requireNonNegative(double value, const char* name) {
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    throw std::invalid_argument(std::string("PID ") + name + " is " + std::to_string(value) +
+                                "; it must be a finite number >= 0");
+  }
+}
+
+void requireTimeStep(double dt_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
+    throw std::invalid_argument("PID time step dt_s is " + std::to_string(dt_s) +
+                                "; pass the elapsed time since the last update, > 0 seconds");
+  }
+}
+
+}  // namespace
+
+Pid::Pid(const PidGains& gains) : gains_(gains) {
+  requireNonNegative(gains.kp, "kp");
+  requireNonNegative(gains.ki, "ki");
+  requireNonNegative(gains.kd, "kd");
+  requireNonNegative(gains.integral_limit, "integral_limit");
+  requireNonNegative(gains.output_limit, "output_limit");
+  if (!(gains.derivative_cutoff_hz > 0.0)) {
+    throw std::invalid_argument("PID derivative_cutoff_hz is " +
+                                std::to_string(gains.derivative_cutoff_hz) +
+                                "; it must be > 0 Hz (use infinity for no filter)");
+  }
+  tau_s_ = 1.0 / (2.0 * std::numbers::pi * gains.derivative_cutoff_hz);  // 0 for infinity
+}
+
+double Pid::update(double setpoint, double measurement, double dt_s) {
+  requireTimeStep(dt_s);
+  if (has_previous_) {
+    const double raw_rate = (measurement - previous_measurement_) / dt_s;
+    const double alpha = dt_s / (tau_s_ + dt_s);
+    filtered_rate_ += alpha * (raw_rate - filtered_rate_);
+  }
+  previous_measurement_ = measurement;
+  has_previous_ = true;
+  return step(setpoint - measurement, -gains_.kd * filtered_rate_, dt_s);
+}
+
+double Pid::updateWithRate(double setpoint, double measurement, double setpoint_rate,
+                           double measured_rate, double dt_s) {
+  requireTimeStep(dt_s);
+  // Keep the filter's memory current so a later update() does not see a jump.
+  previous_measurement_ = measurement;
+  has_previous_ = true;
+  filtered_rate_ = measured_rate;
+  return step(setpoint - measurement, gains_.kd * (setpoint_rate - measured_rate), dt_s);
+}
+
+double Pid::step(double error, double derivative_term, double dt_s) {
+  p_term_ = gains_.kp * error;
+  d_term_ = derivative_term;
+  const double limit = gains_.output_limit;
+  const double before = p_term_ + i_term_ + d_term_;
+  const double increment = gains_.ki * error * dt_s;
+  // Conditional integration: while the output is clamped, only integrate out of it.
+  const bool deeper = (before >= limit && increment > 0.0) || (before <= -limit && increment < 0.0);
+  if (!deeper) {
+    i_term_ = std::clamp(i_term_ + increment, -gains_.integral_limit, gains_.integral_limit);
+  }
+  const double sum = p_term_ + i_term_ + d_term_;
+  saturated_ = std::abs(sum) > limit;
+  return std::clamp(sum, -limit, limit);
+}
+
+void Pid::reset() {
+  i_term_ = 0.0;
+  p_term_ = 0.0;
+  d_term_ = 0.0;
+  filtered_rate_ = 0.0;
+  previous_measurement_ = 0.0;
+  has_previous_ = false;
+  saturated_ = false;
+}
+
+}  // namespace uavsim::control
