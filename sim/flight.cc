@@ -28,6 +28,7 @@ void requireSimulated(const Scenario& s) {
   const auto unsupported = [&](const std::string& what) {
     throw LoadError(s.file, 0, 0, what + " is not simulated by this build yet");
   };
+  if (s.mission.type != MissionType::kGoto) unsupported("mission.type other than 'goto'");
   if (s.planner.type != PlannerType::kStraight) {
     unsupported("planner.type other than 'straight'");
   }

@@ -171,13 +171,18 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
       m.line = r.requiredString("line");
       m.standoff_m = r.number("standoff", m.standoff_m, Bound::positive());
       m.height_offset_m = r.number("height_offset", m.height_offset_m);
-      // The world schema of this build declares no power lines yet.
-      r.fail(r.value("line"), "world '" + world.name + "' (" + world.file +
-                                  ") has no power line named '" + m.line + "'");
+      if (!world.findLine(m.line)) {
+        r.fail(r.value("line"), "world '" + world.name + "' (" + world.file +
+                                    ") has no power line named '" + m.line + "'");
+      }
+      break;
     case MissionType::kLand:
       m.pad = r.requiredString("pad");
-      r.fail(r.value("pad"), "world '" + world.name + "' (" + world.file +
-                                 ") has no landing pad named '" + m.pad + "'");
+      if (!world.findPad(m.pad)) {
+        r.fail(r.value("pad"), "world '" + world.name + "' (" + world.file +
+                                   ") has no landing pad named '" + m.pad + "'");
+      }
+      break;
   }
   return m;
 }
@@ -408,36 +413,6 @@ MonteCarloParams readMonteCarlo(const MapReader& s) {
 }
 
 }  // namespace
-
-World loadWorld(const std::string& path) {
-  const YamlSource source{path, {}};
-  const YAML::Node root = loadYamlFile(path);
-  const MapReader r(topSection(root, source, "world"), "world", source,
-                    {"name", "bounds", "ground", "objects", "power_lines", "landing_pads"});
-  for (const char* later : {"objects", "power_lines", "landing_pads"}) {
-    if (r.has(later)) {
-      r.fail(r.value(later),
-             "not supported by this build yet: worlds hold name, bounds and "
-             "ground until the world-geometry release");
-    }
-  }
-  World w;
-  w.file = path;
-  w.name = r.requiredString("name");
-  const MapReader b = r.map("bounds", {"min", "max"});
-  r.required("bounds");
-  w.bounds.min_W = b.requiredVec3("min");
-  w.bounds.max_W = b.requiredVec3("max");
-  if ((w.bounds.max_W.array() <= w.bounds.min_W.array()).any()) {
-    b.fail(b.value("max"), "expected max > min on every axis, got min " + fmt(w.bounds.min_W) +
-                               " and max " + fmt(w.bounds.max_W));
-  }
-  if (r.has("ground")) {
-    const MapReader g = r.map("ground", {"height"});
-    w.ground_height_m = g.number("height", 0.0);
-  }
-  return w;
-}
 
 Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
   const YamlSource source{path, overrides};
