@@ -70,11 +70,11 @@ Eigen::Quaterniond checkedOrientation(const RigidState& s) {
 // than cos/sin so that four equal thrusts cancel to zero moment bit for bit.
 constexpr double kRotorSignX[4] = {1.0, -1.0, -1.0, 1.0};
 constexpr double kRotorSignY[4] = {1.0, 1.0, -1.0, -1.0};
+constexpr double kRotorSpin[4] = {1.0, -1.0, 1.0, -1.0};  // +1 counter-clockwise seen from +z_B
+
 // The ground: 200 km wide, 100 m thick, its top face the ground height.
 constexpr double kGroundHalfWidth_m = 1e5;
 constexpr double kGroundHalfThickness_m = 50.0;
-
-constexpr double kRotorSpin[4] = {1.0, -1.0, 1.0, -1.0};  // +1 counter-clockwise seen from +z_B
 
 // btDiscreteDynamicsWorld integrates every body's pose three times per step: to predict it (for
 // a swept bounding box), to decide on predictive CCD contacts, and for real. For this world the
