@@ -179,6 +179,11 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       const auto c0 = Clock::now();
       const control::ControlOutput u = controller.update(estimate, target, control_dt_s);
       control_us.add(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
+      if (u.input_fault) {
+        r.failure = Failure::kDiverged;
+        r.failure_detail = "the controller was given a non-finite state or reference";
+        break;
+      }
       thrust_cmd_N = u.rotor_thrust_N;
       tracking.add((x.p_W - ref.p_W).norm());
       const double e_yaw = wrapAngle(rollPitchYaw(x.q_WB).z() - ref.yaw_rad);
