@@ -1,0 +1,152 @@
+#include "apps/bench_planner_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "planning/astar.h"
+#include "planning/movingai.h"
+#include "sim/output_files.h"
+
+namespace uavsim::apps {
+namespace {
+
+// A cost differing from the published optimum by more than this is a mismatch (the contract).
+constexpr double kCostTolerance = 1e-4;
+
+// Linear interpolation between order statistics (numpy's default); v must not be empty.
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const double rank = p * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(rank));
+  const size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (rank - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+bool plannerOptions(const std::string& name, planning::AStarOptions* options) {
+  if (name == "astar") {
+    *options = {planning::Connectivity::k26, planning::Heuristic::kOctile};
+  } else if (name == "astar_euclidean") {
+    *options = {planning::Connectivity::k26, planning::Heuristic::kEuclidean};
+  } else if (name == "dijkstra") {
+    *options = {planning::Connectivity::k26, planning::Heuristic::kZero};
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int benchPlannerCommand(const BenchPlannerOptions& o) {
+  planning::AStarOptions astar_options;
+  if (!plannerOptions(o.planner, &astar_options)) {
+    std::cerr << "uavsim bench-planner: error: unknown planner '" << o.planner
+              << "' (choose astar, astar_euclidean or dijkstra)\n";
+    return 2;
+  }
+  if (o.limit < 0) {
+    std::cerr << "uavsim bench-planner: error: --limit must be >= 0 (0 runs every problem), got "
+              << o.limit << "\n";
+    return 2;
+  }
+  std::optional<planning::OccupancyGrid> grid;
+  planning::MovingAiScenario scenario;
+  try {
+    grid.emplace(planning::loadMovingAiMap(o.map_path));
+    scenario = planning::loadMovingAiScenario(o.scen_path);
+  } catch (const std::runtime_error& e) {  // MovingAiParseError included
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  size_t count = scenario.problems.size();
+  if (o.limit > 0) count = std::min(count, static_cast<size_t>(o.limit));
+  for (size_t i = 0; i < count; ++i) {
+    const planning::MovingAiProblem& p = scenario.problems[i];
+    for (const Eigen::Vector3i& cell : {p.start, p.goal}) {
+      if (!grid->contains(cell)) {
+        std::cerr << o.scen_path << ":" << p.line
+                  << ": error: " << (cell == p.start ? "start" : "goal") << " " << cell.transpose()
+                  << " is outside the map " << o.map_path << " of " << grid->size().transpose()
+                  << " voxels\n";
+        return 2;
+      }
+    }
+  }
+  const std::string map_name = std::filesystem::path(o.map_path).filename().string();
+  if (!o.quiet && scenario.map_name != map_name) {
+    std::cerr << o.scen_path << ":2: warning: the scenario names map '" << scenario.map_name
+              << "' but runs on '" << map_name << "'\n";
+  }
+  if (!o.quiet) {
+    std::cerr << "uavsim: bench-planner " << o.planner << " on " << map_name << ": " << count
+              << " problems\n";
+  }
+
+  planning::AStar astar(*grid, astar_options);
+  std::vector<double> times_ms, expanded;
+  times_ms.reserve(count);
+  expanded.reserve(count);
+  int64_t solved = 0, mismatches = 0;
+  double max_error = 0;
+  for (size_t i = 0; i < count; ++i) {
+    const planning::MovingAiProblem& p = scenario.problems[i];
+    const planning::AStarResult r = astar.plan(p.start, p.goal);
+    times_ms.push_back(r.time_ms);
+    expanded.push_back(static_cast<double>(r.nodes_expanded));
+    if (r.found()) {
+      ++solved;
+      const double error = std::abs(r.cost_m - p.optimal_cost);
+      max_error = std::max(max_error, error);
+      if (error > kCostTolerance) ++mismatches;
+    } else {
+      ++mismatches;  // a problem with a published optimum that went unsolved
+    }
+    if (!o.quiet && count >= 10 && (i + 1) % (count / 10) == 0 && i + 1 < count) {
+      std::cerr << "  " << (i + 1) << " / " << count << "\n";
+    }
+  }
+
+  nlohmann::json j;
+  j["map"] = map_name;
+  j["planner"] = o.planner;
+  j["problems"] = count;
+  j["solved"] = solved;
+  j["cost_mismatches"] = mismatches;
+  j["max_abs_cost_error"] = solved > 0 ? nlohmann::json(max_error) : nlohmann::json(nullptr);
+  if (count > 0) {
+    j["time_ms"] = {{"mean", mean(times_ms)},
+                    {"p50", percentile(times_ms, 0.5)},
+                    {"p95", percentile(times_ms, 0.95)},
+                    {"max", percentile(times_ms, 1.0)}};
+    j["nodes_expanded"] = {{"mean", mean(expanded)},
+                           {"p50", percentile(expanded, 0.5)},
+                           {"max", percentile(expanded, 1.0)}};
+  } else {
+    j["time_ms"] = {{"mean", nullptr}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}};
+    j["nodes_expanded"] = {{"mean", nullptr}, {"p50", nullptr}, {"max", nullptr}};
+  }
+  const std::filesystem::path dir =
+      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.map_path).stem()
+                        : std::filesystem::path(o.out_dir);
+  sim::writeFilesAtomically(dir, {{"planner_bench.json", j.dump(2) + "\n"}});
+  std::cout << "solved " << solved << " / " << count << ", " << mismatches << " cost mismatches";
+  if (count > 0) std::cout << ", p50 " << percentile(times_ms, 0.5) << " ms";
+  std::cout << "\nwrote " << (dir / "planner_bench.json").string() << "\n";
+  return 0;
+}
+
+}  // namespace uavsim::apps

@@ -1,0 +1,366 @@
+#include "planning/astar.h"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace uavsim::planning {
+namespace {
+
+constexpr int kMoves = 26;
+constexpr int kParentShift = 27;
+constexpr uint32_t kLegalMask = (1u << kMoves) - 1;
+constexpr uint32_t kBlockedBit = 1u << 26;
+constexpr uint32_t kParentMask = 31u << kParentShift;
+constexpr uint32_t kNotInHeap = 0xffffffffu;
+// One cell in fixed point. Step costs are rounded up so that the floor of the Euclidean
+// distance never exceeds a path's cost (exact admissibility and consistency).
+constexpr double kScale = 4294967296.0;  // 2^32
+const int64_t kStepCost[4] = {0, int64_t{1} << 32,
+                              static_cast<int64_t>(std::ceil(std::sqrt(2.0) * kScale)),
+                              static_cast<int64_t>(std::ceil(std::sqrt(3.0) * kScale))};
+
+struct Move {
+  Eigen::Vector3i offset;
+  int order;          // nonzero components: 1 face, 2 edge, 3 corner
+  uint32_t required;  // moves whose target cells must be free (the spanned box), itself included
+};
+
+int moveIndex(int dx, int dy, int dz) {
+  const int code = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);  // 0..26, 13 is no move
+  return code < 13 ? code : code - 1;
+}
+
+const std::array<Move, kMoves>& moves() {
+  static const std::array<Move, kMoves> table = [] {
+    std::array<Move, kMoves> t{};
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          Move& m = t[moveIndex(dx, dy, dz)];
+          m.offset = {dx, dy, dz};
+          m.order = (dx != 0) + (dy != 0) + (dz != 0);
+          // The box spanned by the move holds the cells whose offset keeps a subset of the
+          // move's nonzero components.
+          for (int sub = 1; sub < 8; ++sub) {
+            const int sx = (sub & 1) ? dx : 0, sy = (sub & 2) ? dy : 0, sz = (sub & 4) ? dz : 0;
+            if (sx == 0 && sy == 0 && sz == 0) continue;
+            m.required |= 1u << moveIndex(sx, sy, sz);
+          }
+        }
+      }
+    }
+    return t;
+  }();
+  return table;
+}
+
+uint32_t activeMoves(Connectivity connectivity) {
+  uint32_t mask = 0;
+  for (int d = 0; d < kMoves; ++d) {
+    if (moves()[d].order <= (connectivity == Connectivity::k6    ? 1
+                             : connectivity == Connectivity::k18 ? 2
+                                                                 : 3)) {
+      mask |= 1u << d;
+    }
+  }
+  return mask;
+}
+
+}  // namespace
+
+AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
+    : geometry_(grid.geometry()),
+      options_(options),
+      nodes_(static_cast<size_t>(grid.cellCount())),
+      heap_pos_(static_cast<size_t>(grid.cellCount()), kNotInHeap) {
+  const Eigen::Vector3i n = geometry_.size();
+  const int64_t plane = int64_t{n.x()} * n.y();
+  for (int d = 0; d < kMoves; ++d) {
+    const Eigen::Vector3i& o = moves()[d].offset;
+    step_offset_[d] = o.x() + int64_t{n.x()} * o.y() + plane * o.z();
+  }
+  switch (options.heuristic) {
+    case Heuristic::kZero:
+      heuristic_weight_ = {0, 0, 0};
+      break;
+    case Heuristic::kEuclidean:
+      linear_heuristic_ = false;
+      break;
+    case Heuristic::kOctile:
+      if (options.connectivity == Connectivity::k26) {
+        heuristic_weight_ = {kStepCost[1], kStepCost[2] - kStepCost[1],
+                             kStepCost[3] - kStepCost[2]};
+      } else if (options.connectivity == Connectivity::k6) {
+        heuristic_weight_ = {kStepCost[1], kStepCost[1], kStepCost[1]};
+      } else {
+        linear_heuristic_ = false;
+      }
+      break;
+  }
+
+  // A padded copy (blocked border) lets the 26 neighbour loads skip bounds checks.
+  const Eigen::Vector3i p = n + Eigen::Vector3i::Constant(2);
+  const int64_t pplane = int64_t{p.x()} * p.y();
+  const size_t pcount = static_cast<size_t>(pplane * p.z());
+  std::vector<uint8_t> padded(pcount, 1);
+  for (int k = 0; k < n.z(); ++k) {
+    for (int j = 0; j < n.y(); ++j) {
+      const uint8_t* src = grid.data().data() + geometry_.flatIndex({0, j, k});
+      std::copy(src, src + n.x(), padded.begin() + (1 + p.x() * (j + 1) + pplane * (k + 1)));
+    }
+  }
+  std::array<int64_t, kMoves> padded_offset;
+  for (int d = 0; d < kMoves; ++d) {
+    const Eigen::Vector3i& o = moves()[d].offset;
+    padded_offset[d] = o.x() + int64_t{p.x()} * o.y() + pplane * o.z();
+  }
+  // Blocked cells in each 3x3x3 block, by three separable box sums: most cells have none, and
+  // then every active move is legal without looking at the 26 neighbours one by one.
+  std::vector<uint8_t> sum(pcount, 0), tmp(pcount, 0);
+  for (size_t i = 1; i + 1 < pcount; ++i) tmp[i] = padded[i - 1] + padded[i] + padded[i + 1];
+  for (size_t i = p.x(); i + p.x() < pcount; ++i) sum[i] = tmp[i - p.x()] + tmp[i] + tmp[i + p.x()];
+  for (size_t i = pplane; i + pplane < pcount; ++i)
+    tmp[i] = sum[i - pplane] + sum[i] + sum[i + pplane];
+
+  const uint32_t active = activeMoves(options.connectivity);
+  int64_t index = 0;
+  for (int k = 0; k < n.z(); ++k) {
+    for (int j = 0; j < n.y(); ++j) {
+      int64_t pi = 1 + p.x() * int64_t{j + 1} + pplane * (k + 1);
+      for (int i = 0; i < n.x(); ++i, ++index, ++pi) {
+        uint32_t legal = kBlockedBit;
+        if (!padded[pi]) {
+          legal = active;
+          if (tmp[pi] != 0) {
+            uint32_t free = 0;
+            for (int d = 0; d < kMoves; ++d) {
+              free |= uint32_t{padded[pi + padded_offset[d]] == 0} << d;
+            }
+            legal = 0;
+            for (int d = 0; d < kMoves; ++d) {
+              const uint32_t req = moves()[d].required;
+              legal |= uint32_t{(free & req) == req} << d;
+            }
+            legal &= active;
+          }
+        }
+        nodes_[index] = Node{0, 0, legal};
+      }
+    }
+  }
+}
+
+int64_t AStar::heuristic(const Eigen::Vector3i& cell) const {
+  int a = std::abs(cell.x() - goal_.x());
+  int b = std::abs(cell.y() - goal_.y());
+  int c = std::abs(cell.z() - goal_.z());
+  switch (options_.heuristic) {
+    case Heuristic::kZero:
+      return 0;
+    case Heuristic::kEuclidean: {
+      const double e = std::sqrt(static_cast<double>(a) * a + static_cast<double>(b) * b +
+                                 static_cast<double>(c) * c);
+      return static_cast<int64_t>(e * kScale);  // floor: never above any path's cost
+    }
+    case Heuristic::kOctile:
+      break;
+  }
+  // Sort so that a >= b >= c.
+  if (a < b) std::swap(a, b);
+  if (b < c) std::swap(b, c);
+  if (a < b) std::swap(a, b);
+  switch (options_.connectivity) {
+    case Connectivity::k6:
+      return kStepCost[1] * (int64_t{a} + b + c);
+    case Connectivity::k18: {
+      if (a >= b + c) return kStepCost[2] * (int64_t{b} + c) + kStepCost[1] * (a - b - c);
+      const int64_t s = int64_t{a} + b + c;
+      return kStepCost[2] * (s / 2) + kStepCost[1] * (s % 2);
+    }
+    case Connectivity::k26:
+      break;
+  }
+  return kStepCost[3] * c + kStepCost[2] * (b - c) + kStepCost[1] * (a - b);
+}
+
+namespace {
+// Heap order: smaller f first, then larger g (deeper nodes: fewer expansions on ties), as one
+// branch-free 128-bit comparison. Both are >= 0.
+template <typename E>
+unsigned __int128 key(const E& e) {
+  return (static_cast<unsigned __int128>(e.f) << 64) | ~static_cast<uint64_t>(e.g);
+}
+constexpr size_t kArity = 4;
+}  // namespace
+
+void AStar::siftUp(size_t hole, const Entry& entry) {
+  const auto k = key(entry);
+  while (hole > 0) {
+    const size_t parent = (hole - 1) / kArity;
+    if (!(k < key(heap_[parent]))) break;
+    heap_[hole] = heap_[parent];
+    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole);
+    hole = parent;
+  }
+  heap_[hole] = entry;
+  heap_pos_[entry.index] = static_cast<uint32_t>(hole);
+}
+
+void AStar::push(const Entry& entry) {
+  heap_.push_back(entry);
+  siftUp(heap_.size() - 1, entry);
+}
+
+AStar::Entry AStar::pop() {
+  const Entry top = heap_.front();
+  heap_pos_[top.index] = kNotInHeap;
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  const size_t size = heap_.size();
+  if (size == 0) return top;
+  const auto k = key(last);
+  size_t hole = 0;
+  while (true) {
+    const size_t first = kArity * hole + 1;
+    if (first >= size) break;
+    size_t best = first;
+    auto best_key = key(heap_[first]);
+    const size_t end = std::min(first + kArity, size);
+    for (size_t c = first + 1; c < end; ++c) {
+      const auto ck = key(heap_[c]);
+      if (ck < best_key) {
+        best_key = ck;
+        best = c;
+      }
+    }
+    if (!(best_key < k)) break;
+    heap_[hole] = heap_[best];
+    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole);
+    hole = best;
+  }
+  heap_[hole] = last;
+  heap_pos_[last.index] = static_cast<uint32_t>(hole);
+  return top;
+}
+
+AStarResult AStar::planWorld(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W) {
+  const auto start = geometry_.cellContaining(start_W);
+  const auto goal = geometry_.cellContaining(goal_W);
+  if (!start) {
+    AStarResult result;
+    result.status = PlannerStatus::kStartOutside;
+    return result;
+  }
+  if (!goal) {
+    AStarResult result;
+    result.status = PlannerStatus::kGoalOutside;
+    return result;
+  }
+  return plan(*start, *goal);
+}
+
+AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal) {
+  const auto t0 = std::chrono::steady_clock::now();
+  AStarResult result;
+  const auto finish = [&](PlannerStatus status) -> AStarResult {
+    result.status = status;
+    result.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(result);
+  };
+  if (!geometry_.contains(start)) return finish(PlannerStatus::kStartOutside);
+  if (!geometry_.contains(goal)) return finish(PlannerStatus::kGoalOutside);
+  const int32_t start_index = static_cast<int32_t>(geometry_.flatIndex(start));
+  const int32_t goal_index = static_cast<int32_t>(geometry_.flatIndex(goal));
+  if (nodes_[start_index].bits & kBlockedBit) return finish(PlannerStatus::kStartBlocked);
+  if (nodes_[goal_index].bits & kBlockedBit) return finish(PlannerStatus::kGoalBlocked);
+
+  if (++generation_ == 0) {
+    // After 2^32 queries the stamps could alias: forget them all, once.
+    for (Node& node : nodes_) node.stamp = 0;
+    generation_ = 1;
+  }
+  goal_ = goal;
+  // A previous query may have stopped with nodes still open.
+  for (const Entry& e : heap_) heap_pos_[e.index] = kNotInHeap;
+  heap_.clear();
+  const uint32_t gen = generation_;
+  const Eigen::Vector3i size = geometry_.size();
+  const int32_t plane = size.x() * size.y();  // < 2^31: the grid has fewer cells
+  const auto& table = moves();
+
+  const auto h = [&](const Eigen::Vector3i& c) -> int64_t {
+    if (!linear_heuristic_) return heuristic(c);
+    int a = std::abs(c.x() - goal.x()), b = std::abs(c.y() - goal.y()),
+        e = std::abs(c.z() - goal.z());
+    if (a < b) std::swap(a, b);
+    if (b < e) std::swap(b, e);
+    if (a < b) std::swap(a, b);
+    return heuristic_weight_[0] * a + heuristic_weight_[1] * b + heuristic_weight_[2] * e;
+  };
+
+  Node& s = nodes_[start_index];
+  s.g = 0;
+  s.stamp = gen;
+  push({h(start), 0, start_index});
+  bool reached = false;
+  while (!heap_.empty()) {
+    const Entry top = pop();
+    if (top.index == goal_index) {
+      reached = true;
+      break;
+    }
+    ++result.nodes_expanded;
+    const int k = top.index / plane;
+    const int rest = top.index - k * plane;
+    const int j = rest / size.x();
+    const Eigen::Vector3i cell(rest - j * size.x(), j, k);
+    uint32_t legal = nodes_[top.index].bits & kLegalMask;
+    while (legal != 0) {
+      const int d = std::countr_zero(legal);
+      legal &= legal - 1;
+      const int32_t vi = static_cast<int32_t>(top.index + step_offset_[d]);
+      Node& v = nodes_[vi];
+      const int64_t g = top.g + kStepCost[table[d].order];
+      const bool seen = v.stamp == gen;
+      if (seen && v.g <= g) continue;
+      v.stamp = gen;
+      v.g = g;
+      v.bits = (v.bits & ~kParentMask) | (uint32_t(d) << kParentShift);
+      const Entry entry{g + h(cell + table[d].offset), g, vi};
+      // An open node moves up in place; a new (or, never with these consistent heuristics
+      // but kept for safety, a closed) node is pushed.
+      if (seen && heap_pos_[vi] != kNotInHeap) {
+        siftUp(heap_pos_[vi], entry);
+      } else {
+        push(entry);
+      }
+    }
+  }
+  if (!reached) return finish(PlannerStatus::kNoPath);
+
+  // Walk the parent moves back from the goal.
+  std::array<int64_t, 4> order_count{};
+  Eigen::Vector3i cell = goal;
+  int64_t index = goal_index;
+  result.path.push_back(cell);
+  while (index != start_index) {
+    const int d = static_cast<int>(nodes_[index].bits >> kParentShift);
+    cell -= table[d].offset;
+    index -= step_offset_[d];
+    ++order_count[table[d].order];
+    result.path.push_back(cell);
+  }
+  std::reverse(result.path.begin(), result.path.end());
+  result.cost_m =
+      geometry_.resolution_m() * (double(order_count[1]) + std::sqrt(2.0) * double(order_count[2]) +
+                                  std::sqrt(3.0) * double(order_count[3]));
+  return finish(PlannerStatus::kFound);
+}
+
+}  // namespace uavsim::planning

@@ -1,0 +1,180 @@
+#include "planning/distance_field.h"
+
+#include <algorithm>
+#include <cassert>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace uavsim::planning {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One Felzenszwalb-Huttenlocher pass: out[q] = min_p (q - p)^2 + f[p] over a line of n
+// samples. v, z are scratch of size n and n + 1.
+void lowerEnvelope(const double* f, int n, double* out, int* v, double* z) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] == kInf) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -kInf;
+      z[1] = kInf;
+      continue;
+    }
+    const double fq = f[q] + static_cast<double>(q) * q;
+    double s;
+    while (true) {
+      const int p = v[k];
+      s = (fq - (f[p] + static_cast<double>(p) * p)) / (2.0 * (q - p));
+      if (s > z[k]) break;
+      --k;  // z[0] = -inf stops this at k = 0
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  if (k < 0) {
+    std::fill(out, out + n, kInf);
+    return;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = q - v[k];
+    out[q] = dq * dq + f[v[k]];
+  }
+}
+
+}  // namespace
+
+DistanceField::DistanceField(const OccupancyGrid& grid)
+    : geometry_(grid.geometry()), sq_cells_(static_cast<size_t>(grid.cellCount())) {
+  const int nx = geometry_.size().x(), ny = geometry_.size().y(), nz = geometry_.size().z();
+  const int64_t plane = int64_t{nx} * ny;
+  const int n_max = std::max({nx, ny, nz});
+  std::vector<double> f(n_max), out(n_max), z(n_max + 1);
+  std::vector<int> v(n_max);
+  std::vector<double> sq(static_cast<size_t>(grid.cellCount()));
+  const auto& occ = grid.data();
+
+  // x: the 1D distance to the nearest occupied cell of the row, by two sweeps.
+  for (int64_t row = 0; row < plane / nx * nz; ++row) {
+    const int64_t base = row * nx;
+    double d = kInf;
+    for (int i = 0; i < nx; ++i) {
+      d = occ[base + i] ? 0.0 : d + 1.0;
+      sq[base + i] = d;
+    }
+    d = kInf;
+    for (int i = nx - 1; i >= 0; --i) {
+      d = occ[base + i] ? 0.0 : d + 1.0;
+      sq[base + i] = std::min(sq[base + i], d);
+    }
+    for (int i = 0; i < nx; ++i) {
+      if (sq[base + i] != kInf) {
+        has_obstacles_ = true;
+        sq[base + i] *= sq[base + i];
+      }
+    }
+  }
+  if (!has_obstacles_) {
+    std::fill(sq_cells_.begin(), sq_cells_.end(), std::numeric_limits<float>::infinity());
+    return;
+  }
+  // y and z: envelopes along strided lines.
+  const auto pass = [&](int n, int64_t stride, int64_t lines_outer, int64_t outer_stride,
+                        int64_t lines_inner) {
+    for (int64_t a = 0; a < lines_outer; ++a) {
+      for (int64_t b = 0; b < lines_inner; ++b) {
+        const int64_t base = a * outer_stride + b;
+        for (int q = 0; q < n; ++q) f[q] = sq[base + q * stride];
+        lowerEnvelope(f.data(), n, out.data(), v.data(), z.data());
+        for (int q = 0; q < n; ++q) sq[base + q * stride] = out[q];
+      }
+    }
+  };
+  if (ny > 1) pass(ny, nx, nz, plane, nx);
+  if (nz > 1) pass(nz, plane, 1, 0, plane);
+  for (size_t i = 0; i < sq.size(); ++i) sq_cells_[i] = static_cast<float>(sq[i]);
+}
+
+void DistanceField::lattice(const Eigen::Vector3d& p_W, Eigen::Vector3i* i0, Eigen::Vector3i* i1,
+                            Eigen::Vector3d* t, Eigen::Vector3i* clamped) const {
+  const Eigen::Vector3d u =
+      (p_W - geometry_.origin_W()) / geometry_.resolution_m() - Eigen::Vector3d::Constant(0.5);
+  for (int a = 0; a < 3; ++a) {
+    const int n = geometry_.size()[a];
+    const double hi = n - 1;
+    (*clamped)[a] = !(u[a] > 0 && u[a] < hi);
+    const double c = std::clamp(std::isnan(u[a]) ? 0.0 : u[a], 0.0, hi);
+    const int lo = std::min(static_cast<int>(std::floor(c)), std::max(0, n - 2));
+    (*i0)[a] = lo;
+    (*i1)[a] = std::min(lo + 1, n - 1);
+    (*t)[a] = c - lo;
+  }
+}
+
+double DistanceField::interpolate_m(const Eigen::Vector3d& p_W) const {
+  if (!has_obstacles_) return kInf;
+  Eigen::Vector3i i0, i1, clamped;
+  Eigen::Vector3d t;
+  lattice(p_W, &i0, &i1, &t, &clamped);
+  double value = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3i c(corner & 1 ? i1.x() : i0.x(), corner & 2 ? i1.y() : i0.y(),
+                            corner & 4 ? i1.z() : i0.z());
+    const double w = (corner & 1 ? t.x() : 1 - t.x()) * (corner & 2 ? t.y() : 1 - t.y()) *
+                     (corner & 4 ? t.z() : 1 - t.z());
+    if (w != 0) value += w * distance_m(c);
+  }
+  return value;
+}
+
+Eigen::Vector3d DistanceField::gradient(const Eigen::Vector3d& p_W) const {
+  Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+  if (!has_obstacles_) return grad;
+  Eigen::Vector3i i0, i1, clamped;
+  Eigen::Vector3d t;
+  lattice(p_W, &i0, &i1, &t, &clamped);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3i c(corner & 1 ? i1.x() : i0.x(), corner & 2 ? i1.y() : i0.y(),
+                            corner & 4 ? i1.z() : i0.z());
+    const double d = distance_m(c);
+    for (int a = 0; a < 3; ++a) {
+      double w = (corner & (1 << a)) ? 1.0 : -1.0;  // d/dt of t or 1 - t
+      for (int b = 0; b < 3; ++b) {
+        if (b == a) continue;
+        w *= (corner & (1 << b)) ? t[b] : 1 - t[b];
+      }
+      grad[a] += w * d;
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (clamped[a] || i0[a] == i1[a]) grad[a] = 0;
+  }
+  return grad / geometry_.resolution_m();
+}
+
+OccupancyGrid DistanceField::inflate(double radius_m) const {
+  if (!(std::isfinite(radius_m) && radius_m >= 0)) {
+    std::ostringstream msg;
+    msg << "inflation radius must be a finite number of metres >= 0, got " << radius_m;
+    throw std::invalid_argument(msg.str());
+  }
+  OccupancyGrid blocked(geometry_);
+  const double r_cells = radius_m / geometry_.resolution_m();
+  // Squared distances are integers: the largest blocked one is the largest integer strictly
+  // below r^2, with a relative tolerance so that r = 1.5 m at 0.5 m blocks up to 8, not 9.
+  const double r2 = r_cells * r_cells;
+  const double limit = std::ceil(r2 * (1 - 1e-12)) - 1;
+  for (size_t i = 0; i < sq_cells_.size(); ++i) {
+    if (sq_cells_[i] == 0 || sq_cells_[i] <= limit) blocked.setOccupiedAt(static_cast<int64_t>(i));
+  }
+  return blocked;
+}
+
+}  // namespace uavsim::planning

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/grid_geometry.h"
+#include "planning/occupancy_grid.h"
+
+namespace uavsim::planning {
+
+// Exact Euclidean distance transform of an occupancy grid: for every cell, the distance from its
+// centre to the centre of the nearest occupied cell, in metres (0 on occupied cells, +infinity
+// everywhere when nothing is occupied). Computed by Felzenszwalb and Huttenlocher's separable
+// lower-envelope algorithm ("Distance Transforms of Sampled Functions", 2012) on squared
+// distances in cell units, one pass per axis, O(cells); stored as exact integer squared
+// distances (in float, exact up to 2^24, i.e. 4096 cells) so inflation compares exactly.
+//
+// Clearance it certifies: a point at a cell centre with field distance d is at least
+// d - resolution * sqrt(3) / 2 from any geometry, because geometry that occupies a cell lies
+// within half a cell diagonal of that cell's centre.
+class DistanceField {
+ public:
+  explicit DistanceField(const OccupancyGrid& grid);
+
+  const GridGeometry& geometry() const { return geometry_; }
+  // False when the grid had no occupied cell (every distance is +infinity).
+  bool hasObstacles() const { return has_obstacles_; }
+
+  // Squared distance in cell units (an integer) of a cell inside the grid (asserted).
+  double squaredDistance_cells(const Eigen::Vector3i& cell) const {
+    return sq_cells_[geometry_.flatIndex(cell)];
+  }
+  double distance_m(const Eigen::Vector3i& cell) const {
+    return std::sqrt(squaredDistance_cells(cell)) * geometry_.resolution_m();
+  }
+  double distanceAt_m(int64_t flat_index) const {
+    return std::sqrt(static_cast<double>(sq_cells_[flat_index])) * geometry_.resolution_m();
+  }
+
+  // Trilinear interpolation of the distance between cell centres, in metres. Points beyond the
+  // outermost cell centres take the value at the nearest point of that centre lattice.
+  double interpolate_m(const Eigen::Vector3d& p_W) const;
+  // Gradient of the same trilinear interpolant (dimensionless, metres per metre); zero along an
+  // axis where p_W is clamped, and zero everywhere without obstacles.
+  Eigen::Vector3d gradient(const Eigen::Vector3d& p_W) const;
+
+  // The grid a planner searches: a cell is blocked when it is occupied or its distance is
+  // strictly below radius_m (pass safety_radius + vehicle_radius). So radius 0 keeps exactly
+  // the occupied cells, and radius R blocks every cell whose centre is closer than R to an
+  // occupied cell's centre: R = 1 res blocks nothing more, R = 1.01 res adds the 6 face
+  // neighbours, R = 1.5 res adds the 18 face and edge neighbours, R = 1.8 res all 26.
+  // A path through the centres of unblocked cells then keeps at least
+  // R - resolution * sqrt(3) / 2 from the geometry. Throws std::invalid_argument for a radius
+  // that is negative or not finite.
+  OccupancyGrid inflate(double radius_m) const;
+
+ private:
+  // Corner lookup for interpolation: the lower lattice index and weight per axis.
+  void lattice(const Eigen::Vector3d& p_W, Eigen::Vector3i* i0, Eigen::Vector3i* i1,
+               Eigen::Vector3d* t, Eigen::Vector3i* clamped) const;
+
+  GridGeometry geometry_;
+  std::vector<float> sq_cells_;
+  bool has_obstacles_ = false;
+};
+
+}  // namespace uavsim::planning
