@@ -129,6 +129,7 @@ struct PhysicsWorld::Impl {
     std::vector<btScalar> vertices;
     std::vector<int> indices;
     std::unique_ptr<btTriangleIndexVertexArray> mesh;
+    std::vector<std::unique_ptr<btCollisionShape>> children;  // of a compound shape
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btRigidBody> body;
   };
@@ -388,6 +389,43 @@ int PhysicsWorld::addStaticTriangleMesh(const std::string& name, const std::stri
       num_vertices, entry.vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
   auto shape = std::make_unique<btBvhTriangleMeshShape>(entry.mesh.get(), true);
   return impl_->addStatic({name, object_class}, std::move(shape), toBt(X_WO), &entry);
+}
+
+int PhysicsWorld::addStaticCapsuleChain(const std::string& name, const std::string& object_class,
+                                        double radius_m, const std::vector<Eigen::Vector3d>& a_W,
+                                        const std::vector<Eigen::Vector3d>& b_W) {
+  impl_->requireNewName(name);
+  requirePositive(radius_m, "the radius of capsule chain '" + name + "'");
+  if (a_W.empty() || a_W.size() != b_W.size()) {
+    throw std::invalid_argument("PhysicsWorld: capsule chain '" + name +
+                                "' needs as many start as end points, at least one");
+  }
+  auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(a_W.size()));
+  Impl::StaticEntry& entry = impl_->statics.emplace_back();
+  for (std::size_t k = 0; k < a_W.size(); ++k) {
+    requireFinite(a_W[k], "the points of capsule chain '" + name + "'");
+    requireFinite(b_W[k], "the points of capsule chain '" + name + "'");
+    const Eigen::Vector3d axis = b_W[k] - a_W[k];
+    const double length = axis.norm();
+    // Capsule axis z along the segment, centred between its ends.
+    const Eigen::Quaterniond q =
+        length > 0.0 ? Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis)
+                     : Eigen::Quaterniond::Identity();
+    entry.children.push_back(std::make_unique<btCapsuleShapeZ>(radius_m, length));
+    compound->addChildShape(
+        btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), toBt(0.5 * (a_W[k] + b_W[k]))),
+        entry.children.back().get());
+  }
+  return impl_->addStatic({name, object_class}, std::move(compound), btTransform::getIdentity(),
+                          &entry);
+}
+
+void PhysicsWorld::setSolid(int id, bool solid) {
+  assert(id >= 0 && id < numStaticObjects());
+  btRigidBody& body = *impl_->statics[id].body;
+  const int flags = body.getCollisionFlags();
+  body.setCollisionFlags(solid ? flags & ~btCollisionObject::CF_NO_CONTACT_RESPONSE
+                               : flags | btCollisionObject::CF_NO_CONTACT_RESPONSE);
 }
 
 int PhysicsWorld::numStaticObjects() const { return static_cast<int>(impl_->statics.size()); }

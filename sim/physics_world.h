@@ -90,6 +90,18 @@ class PhysicsWorld {
                             const std::vector<Eigen::Vector3i>& triangles,
                             const Eigen::Isometry3d& X_WO);
 
+  // Capsules of one radius from a_W[k] to b_W[k] (world frame), together one object: the
+  // conductors of a power line. Throws as above, and for no segment or unequal counts.
+  int addStaticCapsuleChain(const std::string& name, const std::string& object_class,
+                            double radius_m, const std::vector<Eigen::Vector3d>& a_W,
+                            const std::vector<Eigen::Vector3d>& b_W);
+
+  // Objects are solid by default: the solver keeps the vehicle out of them. A non-solid
+  // object is still detected and reported in contacts(), but the vehicle passes into it,
+  // so the penetration it reports is the overlap the flight actually reached (a run ends
+  // at its first collision with an obstacle; only the ground and pads need to carry it).
+  void setSolid(int id, bool solid);
+
   int numStaticObjects() const;
   const StaticObjectInfo& staticObject(int id) const;  // asserts 0 <= id < numStaticObjects()
 

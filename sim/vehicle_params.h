@@ -18,12 +18,12 @@ struct VehicleParams {
   double kf_N_per_radps2 = 1.25e-5;                           // thrust T = kf w^2
   double km_Nm_per_radps2 = 2.0e-7;                           // drag torque Q = km w^2
   double motor_tau_up_s = 0.03;      // first-order rotor speed lag, spinning up
-  double motor_tau_down_s = 0.05;    // ... and spinning down (no active braking)
+  double motor_tau_down_s = 0.05;    // ... and spinning down (ESC with active braking)
   double max_rotor_thrust_N = 15.0;  // sets the top rotor speed sqrt(max / kf)
   double min_rotor_thrust_N = 0.0;   // idle; sets the lowest rotor speed
   // Quadratic body drag F_B = -drag .* |v_air_B| .* v_air_B, N/(m/s)^2, body axes.
   Eigen::Vector3d drag_N_per_mps2{0.10, 0.10, 0.15};
-  double collision_radius_m = 0.35;  // sphere enclosing frame and propellers
+  double collision_radius_m = 0.36;  // sphere enclosing frame and propeller tips (0.352 m)
   double avionics_power_W = 15.0;    // constant electrical load in the energy metric
 
   double maxRotorSpeed_radps() const;

@@ -401,3 +401,58 @@ TEST(PhysicsWorldTest, RejectsBadInput) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST(PhysicsWorldTest, CapsuleChainIsOneObjectTouchedAlongItsSegments) {
+  const VehicleParams params = vehiclePreset("f450");
+  const double r = params.collision_radius_m;
+  // A V-shaped chain in the plane y = 0, low point at (5, 0, 8).
+  const std::vector<Eigen::Vector3d> a{{0, 0, 10}, {5, 0, 8}};
+  const std::vector<Eigen::Vector3d> b{{5, 0, 8}, {10, 0, 10}};
+  for (const Eigen::Vector3d& touch : {Eigen::Vector3d(2.5, 0, 9), Eigen::Vector3d(7.5, 0, 9)}) {
+    // 3 cm into the chain, straight above the touched segment's midpoint.
+    const Eigen::Vector3d n =
+        (touch.x() < 5 ? Eigen::Vector3d(2, 0, 5) : Eigen::Vector3d(-2, 0, 5)).normalized();
+    PhysicsWorld world(params, std::nullopt, at(touch + n * (0.02 + r - 0.03)), kDt);
+    // Not solid, so the depth is the overlap itself, not what the solver left of it.
+    world.setSolid(world.addStaticCapsuleChain("line_a", "line", 0.02, a, b), false);
+    world.step(kRotorsOff, kNoWind);
+    ASSERT_EQ(world.contacts().size(), 1u);
+    EXPECT_EQ(world.contacts().front().object, "line_a");
+    EXPECT_NEAR(world.contacts().front().depth_m, 0.03, 1e-4);
+  }
+  PhysicsWorld world(params, std::nullopt, at({5, 0, 9}), kDt);
+  EXPECT_THROW(world.addStaticCapsuleChain("l", "line", 0.02, a, {b[0]}), std::invalid_argument);
+}
+
+TEST(PhysicsWorldTest, NonSolidObjectIsReportedButNotPushedAgainst) {
+  const VehicleParams params = vehiclePreset("f450");
+  const double r = params.collision_radius_m;
+  // Falling onto a box top at z = 5 from just above it, for 20 steps.
+  const auto fall = [&](bool solid) {
+    RigidState s = at({0, 0, 5 + r + 0.001});
+    s.v_W = {0, 0, -2.0};
+    PhysicsWorld world(params, std::nullopt, s, kDt);
+    const int id = world.addStaticBox("block", "building", {4, 4, 4},
+                                      Eigen::Isometry3d(Eigen::Translation3d(0, 0, 3)));
+    world.setSolid(id, solid);
+    double deepest = 0.0;
+    for (int n = 0; n < 20; ++n) {
+      world.step(kRotorsOff, kNoWind);
+      for (const Contact& c : world.contacts()) deepest = std::max(deepest, c.depth_m);
+    }
+    return std::make_pair(world.state().p_W.z(), deepest);
+  };
+  const auto [z_solid, depth_solid] = fall(true);
+  const auto [z_open, depth_open] = fall(false);
+  EXPECT_GT(z_solid, 5 + r - 2e-3);  // held on the top face
+  // Free fall through it: 20 steps at about 2 m/s.
+  EXPECT_NEAR(z_open, 5 + r + 0.001 - 20 * kDt * 2.0 - 0.5 * kG * std::pow(20 * kDt, 2), 2e-3);
+  EXPECT_NEAR(depth_open, 5 + r - z_open, 3e-3);
+  EXPECT_LT(depth_solid, 2e-3);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
