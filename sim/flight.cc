@@ -8,11 +8,13 @@
 
 #include "control/cascade_controller.h"
 #include "planning/trajectory.h"
+#include "sim/clearance_monitor.h"
 #include "sim/flight_metrics.h"
 #include "sim/load_error.h"
 #include "sim/motor_model.h"
 #include "sim/physics_world.h"
 #include "sim/wind_field.h"
+#include "sim/world_physics.h"
 
 namespace uavsim::sim {
 namespace {
@@ -71,16 +73,6 @@ std::string divergence(const RigidState& x) {
   return "";
 }
 
-// Clearance to the ground plane: the vehicle sphere's distance to it.
-struct GroundMonitor {
-  std::optional<double> height_m;
-  double radius_m;
-  std::optional<double> clearance(const Eigen::Vector3d& p_W) const {
-    if (!height_m) return std::nullopt;
-    return p_W.z() - *height_m - radius_m;
-  }
-};
-
 }  // namespace
 
 FlightResult fly(const Scenario& s) {
@@ -119,8 +111,8 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   motors.reset(motors.hoverSpeed_radps());
   control::CascadeController controller(s.controller.gains, controlConfig(s.vehicle));
   const WindField wind(s.disturbances.wind);
-  const GroundMonitor ground{s.world.ground_height_m, s.vehicle.collision_radius_m};
-  if (ground.height_m) r.clearance_per_object.push_back({"ground", "ground", 1e300, 0.0, x0.p_W});
+  addWorldToPhysics(s.world, physics);
+  ClearanceMonitor clearance(s.world, s.vehicle.collision_radius_m);
 
   ErrorStats tracking;
   ErrorStats yaw_error;
@@ -147,12 +139,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     // Log and clearance sample the state at t, before this step moves it.
     if (t_s + 1e-12 >= next_clearance_s) {
       next_clearance_s += clearance_period_s;
-      last_clearance_m = ground.clearance(x.p_W);
-      if (last_clearance_m && *last_clearance_m < r.clearance_per_object[0].min_m) {
-        r.clearance_per_object[0].min_m = *last_clearance_m;
-        r.clearance_per_object[0].time_s = t_s;
-        r.clearance_per_object[0].p_W = x.p_W;
-      }
+      last_clearance_m = clearance.query(x.p_W, t_s).clearance_m;
     }
     if (t_s + 1e-12 >= next_log_s) {
       next_log_s += log_period_s;
@@ -197,10 +184,16 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     const double t_next_s = t_s + dt_s;
 
     if (!physics.contacts().empty()) {
-      const Contact& c = physics.contacts().front();
-      r.collisions.push_back({std::string(c.object), t_next_s, c.p_W, std::max(0.0, c.depth_m)});
+      // Bullet saw the contact; FCL measures it (exact depth) at this very instant.
+      clearance.query(x.p_W, t_next_s);
+      if (clearance.collisions().empty()) {
+        const Contact& c = physics.contacts().front();
+        r.collisions.push_back({std::string(c.object), t_next_s, c.p_W, std::max(0.0, c.depth_m)});
+      } else {
+        r.collisions = clearance.collisions();
+      }
       r.failure = Failure::kCollision;
-      r.failure_detail = "touched " + std::string(c.object);
+      r.failure_detail = "touched " + r.collisions.front().object;
       ++n;
       break;
     }
@@ -217,6 +210,9 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     settled = at_goal && settled_s + 1e-12 >= s.success.settle_time_s;
   }
   r.wall_time_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  for (const ObjectClearance& c : clearance.clearances()) {
+    if (std::isfinite(c.min_m)) r.clearance_per_object.push_back(c);
+  }
   r.sim_time_s = static_cast<double>(std::min(n, max_steps)) * dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
 

@@ -1,0 +1,16 @@
+#pragma once
+
+#include "sim/physics_world.h"
+#include "sim/world.h"
+
+namespace uavsim::sim {
+
+// Adds every object, power line and landing pad of `world` to `physics` as a named
+// static collision object: primitives as Bullet primitives, meshes and voxel surfaces
+// as triangle-mesh BVH shapes, each line's conductors as one capsule chain. Obstacles
+// are non-solid (a run ends at its first contact with one, and the penetration then
+// reported is the real overlap); pads are solid, like the ground, so a vehicle can
+// stand on them.
+void addWorldToPhysics(const World& world, PhysicsWorld& physics);
+
+}  // namespace uavsim::sim
