@@ -11,6 +11,7 @@
 #include "sim/clearance_monitor.h"
 #include "sim/flight_metrics.h"
 #include "sim/load_error.h"
+#include "sim/mission_planner.h"
 #include "sim/motor_model.h"
 #include "sim/physics_world.h"
 #include "sim/wind_field.h"
@@ -31,9 +32,6 @@ void requireSimulated(const Scenario& s) {
     throw LoadError(s.file, 0, 0, what + " is not simulated by this build yet");
   };
   if (s.mission.type != MissionType::kGoto) unsupported("mission.type other than 'goto'");
-  if (s.planner.type != PlannerType::kStraight) {
-    unsupported("planner.type other than 'straight'");
-  }
   if (s.controller.estimator != Estimator::kTruth) unsupported("controller.estimator 'ekf'");
   if (s.disturbances.wind.turbulence != Turbulence::kNone) {
     unsupported("disturbances.wind.turbulence");
@@ -77,17 +75,27 @@ std::string divergence(const RigidState& x) {
 
 FlightResult fly(const Scenario& s) {
   requireSimulated(s);
-  // Plan. The straight planner is the segment start -> goal.
-  const auto plan_start = Clock::now();
-  PlanningSummary plan;
-  plan.planner = "straight";
-  plan.path_W = {s.mission.start_W, s.mission.goal_W};
+  const MissionPlan plan = planMission(s);
+  PlanningSummary summary;
+  summary.planner = plan.planner;
+  summary.time_ms = plan.time_ms;
+  summary.nodes_expanded = plan.nodes_expanded;
+  summary.iterations = plan.iterations;
+  summary.path_length_m = plan.path_length_m;
+  summary.path_W = plan.path_W;
+  if (!plan.found()) {
+    FlightResult r;
+    r.scenario = s.name;
+    r.seed = s.sim.seed;
+    r.planning = std::move(summary);
+    r.failure = Failure::kNoPath;
+    r.failure_detail = "the planner found no path (" + std::string(toString(plan.status)) + ")";
+    return r;
+  }
   const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   const planning::PolylineTrajectory reference(plan.path_W, limits, 0.0);
-  plan.path_length_m = reference.length_m();
-  plan.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - plan_start).count();
-  return flyReference(s, reference, std::move(plan));
+  return flyReference(s, reference, std::move(summary));
 }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,

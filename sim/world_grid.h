@@ -1,0 +1,28 @@
+#pragma once
+
+#include "planning/distance_field.h"
+#include "planning/occupancy_grid.h"
+#include "sim/world.h"
+
+namespace uavsim::sim {
+
+// The world as the planners see it.
+struct WorldGrid {
+  planning::OccupancyGrid occupied;  // cells any geometry intersects
+  planning::DistanceField distance;  // of every cell to the nearest occupied cell
+  planning::OccupancyGrid blocked;   // what a planner may not enter (inflated)
+};
+
+// Voxelises every object, power line and landing pad over the world's bounds at
+// `resolution_m`: a cell is occupied when any geometry intersects it (exact
+// triangle/box overlap for meshes, exact primitive tests otherwise), so a 1.5 cm
+// conductor still blocks every cell it passes through. Voxel objects whose resolution
+// and origin match the grid map onto it cell for cell.
+planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m);
+
+// Adds the distance field and the inflated grid: a cell is blocked when its centre is
+// closer than inflation_m (safety radius plus vehicle radius) to an occupied cell's
+// centre, or than inflation_m above the ground.
+WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m);
+
+}  // namespace uavsim::sim
