@@ -5,6 +5,8 @@
 #include <exception>
 #include <iostream>
 
+#include "apps/bench_planner_command.h"
+#include "apps/plan_command.h"
 #include "apps/run_command.h"
 #include "sim/load_error.h"
 
@@ -29,6 +31,24 @@ int main(int argc, char** argv) {
   bool validate_quiet = false;
   validate_cmd->add_flag("--quiet,-q", validate_quiet, "Print only errors");
 
+  uavsim::apps::PlanOptions plan;
+  CLI::App* plan_cmd = app.add_subcommand("plan", "Plan a scenario's mission, no flight");
+  plan_cmd->add_option("scenario", plan.scenario_path, "Scenario YAML file")->required();
+  plan_cmd->add_option("--out", plan.out_dir, "Output folder (default out/<scenario name>/)");
+  plan_cmd->add_option("--set", plan.sets, "Override a scalar: KEY=VALUE (dotted path)");
+  plan_cmd->add_flag("--quiet,-q", plan.quiet, "No progress messages on stderr");
+
+  uavsim::apps::BenchPlannerOptions bench;
+  CLI::App* bench_cmd =
+      app.add_subcommand("bench-planner", "Solve a Moving AI 3D benchmark (cells 1:1)");
+  bench_cmd->add_option("--map", bench.map_path, "Moving AI .3dmap file")->required();
+  bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file")->required();
+  bench_cmd->add_option("--planner", bench.planner, "Planner (astar)");
+  bench_cmd->add_option("--limit", bench.limit, "Solve only the first N problems (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--out", bench.out_dir, "Output folder");
+  bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -47,6 +67,14 @@ int main(int argc, char** argv) {
       run.has_seed = run_cmd->count("--seed") > 0;
       run.quiet = run.quiet || quiet;
       return uavsim::apps::runCommand(run);
+    }
+    if (plan_cmd->parsed()) {
+      plan.quiet = plan.quiet || quiet;
+      return uavsim::apps::planCommand(plan);
+    }
+    if (bench_cmd->parsed()) {
+      bench.quiet = bench.quiet || quiet;
+      return uavsim::apps::benchPlannerCommand(bench);
     }
     if (validate_cmd->parsed()) {
       return uavsim::apps::validateCommand(validate_files, validate_sets, validate_quiet || quiet);

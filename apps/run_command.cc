@@ -1,5 +1,7 @@
 #include "apps/run_command.h"
 
+#include "apps/command_support.h"
+
 #include <filesystem>
 #include <iostream>
 
@@ -11,36 +13,6 @@
 #include "sim/trajectory_csv.h"
 
 namespace uavsim::apps {
-namespace {
-
-std::vector<sim::Override> parseSets(const std::vector<std::string>& sets) {
-  std::vector<sim::Override> overrides;
-  for (const std::string& s : sets) overrides.push_back(sim::parseOverride(s));
-  return overrides;
-}
-
-// A scenario name as one safe path component.
-std::string folderName(const std::string& name) {
-  std::string out;
-  for (char c : name)
-    out +=
-        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  if (out.empty() || out == "." || out == "..") out = "scenario";
-  return out;
-}
-
-std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_-./=:,+") == std::string::npos) {
-    return s;
-  }
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
-
 int runCommand(const RunOptions& o) {
   std::vector<sim::Override> overrides = parseSets(o.sets);
   if (o.has_seed) overrides.push_back({"sim.seed", std::to_string(o.seed)});
@@ -53,9 +25,7 @@ int runCommand(const RunOptions& o) {
   for (const std::string& s : o.sets) command += " --set " + shellQuote(s);
   command += " --seed " + std::to_string(scenario.sim.seed);
 
-  const std::filesystem::path dir = o.out_dir.empty()
-                                        ? std::filesystem::path("out") / folderName(scenario.name)
-                                        : std::filesystem::path(o.out_dir);
+  const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   sim::writeFilesAtomically(dir, {{"summary.json", sim::summaryJson(result).dump(2) + "\n"},
                                   {"trajectory.csv", sim::trajectoryCsv(result)},
                                   {"report.html", sim::reportHtml(result, scenario, command)}});

@@ -53,7 +53,7 @@ struct ApfAcoParams {
 };
 
 struct PlannerParams {
-  PlannerType type = PlannerType::kStraight;
+  PlannerType type = PlannerType::kAstar;
   double resolution_m = 1.0;
   double safety_radius_m = 1.0;
   AstarParams astar;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "control/cascade_gains.h"
+#include "sim/clearance_monitor.h"
 #include "sim/load_error.h"
 #include "sim/scenario.h"
 
@@ -412,6 +413,37 @@ MonteCarloParams readMonteCarlo(const MapReader& s) {
   return mc;
 }
 
+// Start and goal must lie outside every obstacle inflated by the safety radius plus the
+// vehicle's radius (the ground is checked with the vehicle radius alone, by
+// checkInWorld): the planner could not leave or reach them otherwise.
+void checkClearOfObstacles(const MapReader& s, const Scenario& sc) {
+  if (sc.world.objects.empty() && sc.world.power_lines.empty() && sc.world.landing_pads.empty()) {
+    return;
+  }
+  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  ClearanceMonitor monitor(sc.world, inflation_m);
+  if (sc.world.ground_height_m) monitor.setIgnored("ground");
+  const MapReader m =
+      s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad"});
+  const auto check = [&](std::string_view key, const Eigen::Vector3d& p_W) {
+    const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
+    if (!sample.clearance_m || *sample.clearance_m > 0.0) return;
+    const ObjectClearance& near = monitor.clearances()[sample.nearest];
+    std::ostringstream msg;
+    const double distance_m = *sample.clearance_m + inflation_m;
+    msg << fmt(p_W) << " is inside " << near.object_class << " '" << near.name
+        << "' inflated by safety_radius + vehicle radius = " << inflation_m << " m (";
+    if (distance_m < 0.0) {
+      msg << "it is " << -distance_m << " m inside the object itself)";
+    } else {
+      msg << "it is " << distance_m << " m from it)";
+    }
+    m.fail(m.value(key), msg.str());
+  };
+  check("start", sc.mission.start_W);
+  if (sc.mission.type == MissionType::kGoto) check("goal", sc.mission.goal_W);
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
@@ -434,6 +466,7 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
   sc.trajectory = readTrajectory(s);
+  checkClearOfObstacles(s, sc);
   sc.controller = readController(s);
   sc.disturbances = readDisturbances(s, sc.world);
   sc.sim = readSim(s);

@@ -312,3 +312,41 @@ TEST_F(WorldLoaderTest, Errors) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST(ScenarioObstacles, StartOrGoalInsideAnInflatedObstacleNamesIt) {
+  testing::TempDir dir;
+  dir.write("w.yaml", R"(world:
+  name: w
+  bounds: {min: [0, 0, 0], max: [60, 60, 30]}
+  objects:
+    - {name: wall, class: building, box: {size: [4, 30, 25]}, position: [30, 25, 12.5]}
+)");
+  const auto errorOf = [&](const std::string& start, const std::string& goal) -> std::string {
+    const std::string f = dir.write("s.yaml",
+                                    "scenario:\n  name: s\n  world: w.yaml\n  planner: "
+                                    "{safety_radius: 1.0}\n  mission: {type: goto, "
+                                    "start: " +
+                                        start + ", goal: " + goal + "}\n");
+    try {
+      loadScenario(f);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(errorOf("[5, 10, 8]", "[55, 30, 8]"), "");
+  // 1.2 m from the wall's face (x = 28): inside the 1 + 0.36 m inflation.
+  EXPECT_THAT(errorOf("[5, 10, 8]", "[26.8, 30, 8]"),
+              HasSubstr("scenario.mission.goal: [26.8, 30, 8] is inside building 'wall' inflated "
+                        "by safety_radius + vehicle radius = 1.36 m (it is 1.2 m from it)"));
+  EXPECT_THAT(errorOf("[30, 20, 8]", "[55, 30, 8]"),
+              HasSubstr("scenario.mission.start: [30, 20, 8] is inside building 'wall' inflated "
+                        "by safety_radius + vehicle radius = 1.36 m (it is 2 m inside the object "
+                        "itself)"));
+}
+
+}  // namespace
+}  // namespace uavsim::sim
