@@ -155,3 +155,68 @@ TEST_F(CliTest, ShippedScenariosValidate) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, PlanWritesPlanJsonAndANoPathIsStillExitZero) {
+  dir_.write("walled.yaml", R"(world:
+  name: walled
+  bounds: {min: [0, 0, 0], max: [40, 20, 20]}
+  objects:
+    - {name: wall, class: building, box: {size: [2, 20, 20]}, position: [20, 10, 10]}
+    - {name: post, class: generic, box: {size: [2, 2, 2]}, position: [30, 10, 15]}
+)");
+  dir_.write("p.yaml", R"(scenario:
+  name: plan_cli
+  world: walled.yaml
+  mission: {type: goto, start: [5, 10, 10], goal: [35, 10, 10]}
+  planner: {type: astar, resolution: 1.0, safety_radius: 0.5}
+)");
+  Outcome o = run("plan p.yaml --out p");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  auto plan = nlohmann::json::parse(slurp(dir_.path() / "p" / "plan.json"));
+  // The wall fills the whole cross-section: no path, and that is a result.
+  EXPECT_EQ(plan["found"], false);
+  EXPECT_EQ(plan["status"], "no_path");
+  EXPECT_EQ(plan["planner"], "astar");
+  EXPECT_EQ(plan["grid"]["size"], nlohmann::json({40, 20, 20}));
+  EXPECT_TRUE(plan["path"].empty());
+
+  // A lower wall with room above it: found, from the start cell to the goal cell.
+  dir_.write("walled.yaml", R"(world:
+  name: walled
+  bounds: {min: [0, 0, 0], max: [40, 20, 20]}
+  objects:
+    - {name: wall, class: building, box: {size: [2, 20, 12]}, position: [20, 10, 6]}
+)");
+  o = run("plan p.yaml --out r");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  plan = nlohmann::json::parse(slurp(dir_.path() / "r" / "plan.json"));
+  EXPECT_EQ(plan["found"], true);
+  ASSERT_GE(plan["path"].size(), 2u);
+  EXPECT_EQ(plan["path"].front(), nlohmann::json({5.5, 10.5, 10.5}));
+  EXPECT_EQ(plan["path"].back(), nlohmann::json({35.5, 10.5, 10.5}));
+  // Over the wall top (z = 12) with the inflation of 0.5 + 0.36 m.
+  double top = 0.0;
+  for (const auto& p : plan["path"]) top = std::max(top, p[2].get<double>());
+  EXPECT_GE(top, 12.86);
+  EXPECT_GT(plan["path_length_m"].get<double>(), 30.0);
+  EXPECT_GT(plan["nodes_expanded"].get<int>(), 0);
+}
+
+TEST_F(CliTest, BenchPlannerSolvesMovingAiProblemsOptimally) {
+  const std::string map = UAVSIM_SHARED_DIR "/external/movingai3d/Simple.3dmap";
+  const Outcome o = run("bench-planner --map '" + map + "' --scen '" + map +
+                        ".3dscen' --limit 50 --out b --quiet");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto bench = nlohmann::json::parse(slurp(dir_.path() / "b" / "planner_bench.json"));
+  EXPECT_EQ(bench["problems"], 50);
+  EXPECT_EQ(bench["solved"], 50);
+  EXPECT_EQ(bench["cost_mismatches"], 0);
+  EXPECT_LT(bench["max_abs_cost_error"].get<double>(), 1e-4);
+  for (const char* key : {"mean", "p50", "p95", "max"}) EXPECT_TRUE(bench["time_ms"].contains(key));
+  EXPECT_EQ(run("bench-planner --map nowhere.3dmap --scen x.3dscen").exit_code, 2);
+  EXPECT_EQ(run("bench-planner --map '" + map + "'").exit_code, 2);
+}
+
+}  // namespace
