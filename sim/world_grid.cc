@@ -78,7 +78,7 @@ planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m) {
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m) {
   planning::OccupancyGrid occupied = voxelizeWorld(world, resolution_m);
   planning::DistanceField distance(occupied);
-  planning::OccupancyGrid blocked = distance.inflate(inflation_m);
+  planning::OccupancyGrid blocked = distance.inflate(inflation_m + 0.5 * resolution_m);
   if (world.ground_height_m) {
     const planning::GridGeometry& g = blocked.geometry();
     for (int k = 0; k < g.size().z(); ++k) {

@@ -21,8 +21,11 @@ struct WorldGrid {
 planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m);
 
 // Adds the distance field and the inflated grid: a cell is blocked when its centre is
-// closer than inflation_m (safety radius plus vehicle radius) to an occupied cell's
-// centre, or than inflation_m above the ground.
+// closer than inflation_m + resolution/2 to an occupied cell's centre, or closer than
+// inflation_m to the ground. Distances run between cell centres, while the geometry of
+// an occupied cell may reach its face: the half cell keeps a free cell's centre at
+// least inflation_m (safety radius plus vehicle radius) from geometry across a face,
+// and at least inflation_m - 0.37 resolution across a corner.
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m);
 
 }  // namespace uavsim::sim
