@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "sim/clearance_csv.h"
 #include "sim/flight.h"
 #include "sim/load_error.h"
 #include "sim/output_files.h"
@@ -28,6 +29,7 @@ int runCommand(const RunOptions& o) {
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   sim::writeFilesAtomically(dir, {{"summary.json", sim::summaryJson(result).dump(2) + "\n"},
                                   {"trajectory.csv", sim::trajectoryCsv(result)},
+                                  {"clearance.csv", sim::clearanceCsv(result)},
                                   {"report.html", sim::reportHtml(result, scenario, command)}});
   std::cout << (result.success ? "success"
                                : std::string("failure: ") + sim::failureName(result.failure))
@@ -35,6 +37,7 @@ int runCommand(const RunOptions& o) {
             << static_cast<long long>(result.real_time_factor) << ")\n"
             << "wrote " << (dir / "summary.json").string() << "\n"
             << "wrote " << (dir / "trajectory.csv").string() << "\n"
+            << "wrote " << (dir / "clearance.csv").string() << "\n"
             << "wrote " << (dir / "report.html").string() << "\n";
   return 0;
 }

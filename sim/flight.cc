@@ -192,18 +192,23 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     const double t_next_s = t_s + dt_s;
 
     if (!physics.contacts().empty()) {
-      // Bullet saw the contact; FCL measures it (exact depth) at this very instant.
+      // Bullet saw the contact; FCL measures it (exact depth) at this very instant. A
+      // non-solid obstacle Bullet reports up to its contact tolerance early: the overlap,
+      // and so the collision, begins a step or so later. A solid one (ground, pad) stops
+      // the vehicle at its surface, so touching it is the collision.
       clearance.query(x.p_W, t_next_s);
-      if (clearance.collisions().empty()) {
-        const Contact& c = physics.contacts().front();
-        r.collisions.push_back({std::string(c.object), t_next_s, c.p_W, std::max(0.0, c.depth_m)});
-      } else {
+      const Contact& c = physics.contacts().front();
+      if (!clearance.collisions().empty()) {
         r.collisions = clearance.collisions();
+      } else if (physics.staticObject(c.object_id).solid) {
+        r.collisions.push_back({std::string(c.object), t_next_s, c.p_W, std::max(0.0, c.depth_m)});
       }
-      r.failure = Failure::kCollision;
-      r.failure_detail = "touched " + r.collisions.front().object;
-      ++n;
-      break;
+      if (!r.collisions.empty()) {
+        r.failure = Failure::kCollision;
+        r.failure_detail = "touched " + r.collisions.front().object;
+        ++n;
+        break;
+      }
     }
     if (const std::string why = divergence(x); !why.empty()) {
       r.failure = Failure::kDiverged;

@@ -422,6 +422,7 @@ int PhysicsWorld::addStaticCapsuleChain(const std::string& name, const std::stri
 
 void PhysicsWorld::setSolid(int id, bool solid) {
   assert(id >= 0 && id < numStaticObjects());
+  impl_->statics[id].info.solid = solid;
   btRigidBody& body = *impl_->statics[id].body;
   const int flags = body.getCollisionFlags();
   body.setCollisionFlags(solid ? flags & ~btCollisionObject::CF_NO_CONTACT_RESPONSE

@@ -17,6 +17,7 @@ namespace uavsim::sim {
 struct StaticObjectInfo {
   std::string name;          // unique in the world; "ground" is the ground
   std::string object_class;  // free text for reports (tower, tree, ..., "ground")
+  bool solid = true;         // see PhysicsWorld::setSolid
 };
 
 // The vehicle touching one static object after a step: the deepest point of the contact.

@@ -54,7 +54,7 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
   scenario("s.yaml");
   const Outcome o = run("run s.yaml --out result");
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  for (const char* f : {"summary.json", "trajectory.csv", "report.html"}) {
+  for (const char* f : {"summary.json", "trajectory.csv", "clearance.csv", "report.html"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "result" / f)) << f;
     EXPECT_THAT(o.out, HasSubstr(std::string("result/") + f));
   }
@@ -76,7 +76,12 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
     (void)e;
     ++files;
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 4);
+  // One clearance row per object: here only the ground, at the lowest height flown less
+  // the vehicle's collision radius.
+  const std::string clearance = slurp(dir_.path() / "result" / "clearance.csv");
+  EXPECT_EQ(clearance.substr(0, clearance.find('\n')), "name,class,min_m,time_s,x,y,z");
+  EXPECT_EQ(clearance.rfind("ground,ground,", clearance.find('\n') + 1), clearance.find('\n') + 1);
 }
 
 TEST_F(CliTest, DefaultOutputFolderIsOutSlashScenarioName) {

@@ -236,3 +236,73 @@ TEST(Flight, PaperPidPresetFliesTheSameMission) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+// Distance from a point to an axis-aligned box (0 inside).
+double boxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& centre,
+                   const Eigen::Vector3d& size) {
+  return ((p - centre).cwiseAbs() - size / 2).cwiseMax(0.0).norm();
+}
+
+TEST(FlightInAWorld, LoggedClearanceIsTheAnalyticDistanceLessTheVehicleRadius) {
+  Scenario s = openField({10, 10, 6}, {50, 14, 6});
+  s.planner.type = PlannerType::kStraight;
+  const Eigen::Vector3d c(30, 16, 5), size(6, 4, 10);  // beside the straight path
+  s.world.objects.push_back({"block", ObjectClass::kBuilding, BoxShape{size},
+                             Eigen::Isometry3d(Eigen::Translation3d(c))});
+  const FlightResult r = fly(s);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  const double radius = s.vehicle.collision_radius_m;
+  double min_block = 1e9;
+  Eigen::Vector3d p_min_W = Eigen::Vector3d::Zero();
+  for (const LogRow& row : r.log) {
+    const double to_block = boxDistance(row.p_W, c, size) - radius;
+    const double to_ground = row.p_W.z() - radius;
+    ASSERT_TRUE(row.clearance_m.has_value());
+    ASSERT_NEAR(*row.clearance_m, std::min(to_block, to_ground), 1e-6) << "t = " << row.t_s;
+    if (to_block < min_block) min_block = to_block, p_min_W = row.p_W;
+  }
+  ASSERT_EQ(r.clearance_per_object.size(), 2u);
+  EXPECT_EQ(r.clearance_per_object[0].name, "block");
+  EXPECT_EQ(r.clearance_per_object[0].object_class, "building");
+  // The minimum is taken at the 100 Hz clearance rate, the log at 100 Hz too: the same samples.
+  EXPECT_NEAR(r.clearance_per_object[0].min_m, min_block, 1e-6);
+  EXPECT_NEAR((r.clearance_per_object[0].p_W - p_min_W).norm(), 0.0, 1e-9);
+}
+
+TEST(FlightInAWorld, FlyingIntoABoxIsACollisionWithItsNameAndAPositiveDepth) {
+  Scenario s = openField({10, 10, 6}, {50, 10, 6});
+  s.planner.type = PlannerType::kStraight;  // straight through the wall
+  s.world.objects.push_back({"wall", ObjectClass::kBuilding, BoxShape{{2, 20, 12}},
+                             Eigen::Isometry3d(Eigen::Translation3d(30, 10, 6))});
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kCollision);
+  ASSERT_EQ(r.collisions.size(), 1u);
+  EXPECT_EQ(r.collisions[0].object, "wall");
+  EXPECT_GT(r.collisions[0].depth_m, 0.0);
+  // Detected within a physics step of first touch: no deeper than a step of travel.
+  EXPECT_LT(r.collisions[0].depth_m, s.trajectory.max_speed_mps * 1e-3 + 1e-3);
+  EXPECT_NEAR(r.collisions[0].p_W.x(), 29.0, 3e-3);  // at the wall's face
+  const ObjectClearance* c = r.minClearance();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->name, "wall");
+  EXPECT_LE(c->min_m, 0.0);
+}
+
+TEST(FlightInAWorld, AStarFliesAroundTheWallWithoutTouchingIt) {
+  Scenario s = openField({10, 10, 6}, {50, 10, 6});
+  s.world.bounds.max_W = {60, 40, 20};
+  s.world.objects.push_back({"wall", ObjectClass::kBuilding, BoxShape{{2, 20, 20}},
+                             Eigen::Isometry3d(Eigen::Translation3d(30, 10, 10))});
+  s.sim.max_time_s = 90;
+  const FlightResult r = fly(s);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  EXPECT_EQ(r.planning.planner, "astar");
+  EXPECT_GT(r.planning.path_length_m, 40.0);
+  EXPECT_GT(r.minClearance()->min_m, s.success.min_clearance_m);
+}
+
+}  // namespace
+}  // namespace uavsim::sim

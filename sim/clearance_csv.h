@@ -1,0 +1,13 @@
+#pragma once
+
+#include <string>
+
+#include "sim/flight_result.h"
+
+namespace uavsim::sim {
+
+// clearance.csv of one run: `name,class,min_m,time_s,x,y,z`, one row per object, line,
+// pad and the ground, with the vehicle position at the moment of each minimum.
+std::string clearanceCsv(const FlightResult& result);
+
+}  // namespace uavsim::sim
