@@ -91,13 +91,30 @@ void BM_AStarBuildComplex(benchmark::State& state) {
 }
 BENCHMARK(BM_AStarBuildComplex)->Unit(benchmark::kMillisecond);
 
-// The inspection area of the study at 1 m: 101^3 cells, about 15% of them occupied at random
-// (seeded), with the start and goal cells cleared.
-OccupancyGrid randomInspectionGrid() {
+// The inspection area of the study at 1 m: 101^3 cells, about 15% of them occupied (seeded),
+// start and goal cells cleared. Two kinds of clutter:
+//  - kBoxes: grounded axis-aligned blocks 2-12 m wide and 5-100 m tall (buildings, towers)
+//    added until 15% of the volume is occupied: what a world looks like;
+//  - kCells: each cell occupied with probability 0.15, independently: a stress case in which
+//    the no-corner-cutting rule forbids most diagonals (a corner step needs 7 free cells, which
+//    happens with probability 0.85^7 = 0.32), so the octile bound is loose.
+enum Clutter { kBoxes = 0, kCells = 1 };
+
+OccupancyGrid inspectionGrid(Clutter clutter) {
   OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {101, 101, 101}));
   std::mt19937 rng(15);
-  std::bernoulli_distribution occupied(0.15);
-  for (int64_t i = 0; i < grid.cellCount(); ++i) grid.setOccupiedAt(i, occupied(rng));
+  if (clutter == kCells) {
+    std::bernoulli_distribution occupied(0.15);
+    for (int64_t i = 0; i < grid.cellCount(); ++i) grid.setOccupiedAt(i, occupied(rng));
+  } else {
+    std::uniform_real_distribution<double> xy(0, 101), side(2, 12), height(5, 100);
+    while (grid.occupiedCount() < 0.15 * grid.cellCount()) {
+      const double h = height(rng);
+      Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+      X_WB.translation() = Eigen::Vector3d(xy(rng), xy(rng), 0.5 * h);
+      voxelizeBox(grid, X_WB, {side(rng), side(rng), h});
+    }
+  }
   for (const Eigen::Vector3i& c : {Eigen::Vector3i(0, 0, 0), Eigen::Vector3i(100, 100, 100),
                                    Eigen::Vector3i(0, 0, 10), Eigen::Vector3i(100, 100, 10)}) {
     grid.setOccupied(c, false);
@@ -105,79 +122,125 @@ OccupancyGrid randomInspectionGrid() {
   return grid;
 }
 
-// Args: goal z (the start is (0, 0, z) too): 0 goes corner to opposite corner through the
-// volume, (100,100,100); 10 is the study's (0,0,10) -> (100,100,10).
+const OccupancyGrid& cachedInspectionGrid(Clutter clutter) {
+  static const OccupancyGrid boxes = inspectionGrid(kBoxes);
+  static const OccupancyGrid cells = inspectionGrid(kCells);
+  return clutter == kBoxes ? boxes : cells;
+}
+
+// Args: clutter (0 boxes, 1 cells); query (0: corner (0,0,0) to the opposite corner
+// (100,100,100); 1: the study's (0,0,10) to (100,100,10)).
 void BM_AStarInspection101(benchmark::State& state) {
-  static const OccupancyGrid grid = randomInspectionGrid();
+  const OccupancyGrid& grid = cachedInspectionGrid(static_cast<Clutter>(state.range(0)));
   AStar astar(grid);
-  const int z = static_cast<int>(state.range(0));
-  const Eigen::Vector3i start(0, 0, z);
-  const Eigen::Vector3i goal(100, 100, z == 0 ? 100 : z);
+  const bool study = state.range(1) == 1;
+  const Eigen::Vector3i start(0, 0, study ? 10 : 0);
+  const Eigen::Vector3i goal(100, 100, study ? 10 : 100);
   AStarResult r;
   for (auto _ : state) {
     r = astar.plan(start, goal);
+    benchmark::DoNotOptimize(r.cost_m);
+  }
+  state.counters["occupied"] = static_cast<double>(grid.occupiedCount()) / grid.cellCount();
+  state.counters["found"] = r.found();
+  state.counters["cost_m"] = r.cost_m;
+  state.counters["nodes_expanded"] = static_cast<double>(r.nodes_expanded);
+  state.counters["expansions_per_s"] = benchmark::Counter(
+      static_cast<double>(r.nodes_expanded * state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_AStarInspection101)
+    ->ArgNames({"cells", "study"})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_AStarBuild101(benchmark::State& state) {
+  const OccupancyGrid& grid = cachedInspectionGrid(kBoxes);
+  for (auto _ : state) {
+    AStar astar(grid);
+    benchmark::DoNotOptimize(&astar);
+  }
+}
+BENCHMARK(BM_AStarBuild101)->Unit(benchmark::kMillisecond);
+
+void BM_DistanceTransform101(benchmark::State& state) {
+  const OccupancyGrid& grid = cachedInspectionGrid(static_cast<Clutter>(state.range(0)));
+  for (auto _ : state) {
+    DistanceField field(grid);
+    benchmark::DoNotOptimize(&field);
+  }
+}
+BENCHMARK(BM_DistanceTransform101)->ArgName("cells")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// A transmission-line corridor on the 101^3 grid at 1 m: lattice towers as boxes, trees as
+// cylinders with spherical crowns, a yawed building, and three sagging conductors (1.5 cm) per
+// span as capsule chains. What sim/ does per world.
+OccupancyGrid corridorWorld() {
+  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {101, 101, 101}));
+  std::vector<Eigen::Vector3d> tower_tops;
+  for (int t = 0; t < 4; ++t) {
+    const Eigen::Vector3d base(12.0 + 25.0 * t, 50.0, 0.0);
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.translation() = base + Eigen::Vector3d(0, 0, 15);
+    voxelizeBox(grid, X_WB, {3, 3, 30});
+    tower_tops.push_back(base + Eigen::Vector3d(0, 0, 28));
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (size_t t = 0; t + 1 < tower_tops.size(); ++t) {
+      const Eigen::Vector3d a = tower_tops[t] + Eigen::Vector3d(0, 2.0 * (i - 1), 0);
+      const Eigen::Vector3d b = tower_tops[t + 1] + Eigen::Vector3d(0, 2.0 * (i - 1), 0);
+      Eigen::Vector3d prev = a;
+      for (int s = 1; s <= 20; ++s) {  // a parabola close to the catenary, 3 m sag
+        const double u = s / 20.0;
+        const Eigen::Vector3d p = a + u * (b - a) - Eigen::Vector3d(0, 0, 12.0 * u * (1 - u));
+        voxelizeCapsule(grid, prev, p, 0.015);
+        prev = p;
+      }
+    }
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> xy(5, 95);
+  for (int t = 0; t < 40; ++t) {
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+    const double x = xy(rng), y = xy(rng);
+    X_WC.translation() = Eigen::Vector3d(x, y, 3);
+    voxelizeCylinder(grid, X_WC, 0.3, 6);
+    voxelizeSphere(grid, Eigen::Vector3d(x, y, 7), 2.5);
+  }
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  X_WH.translation() = Eigen::Vector3d(70, 20, 6);
+  voxelizeBox(grid, X_WH, {10, 8, 12});
+  return grid;
+}
+
+// Voxelisation, distance transform and inflation (1 m safety + 0.35 m vehicle radius).
+void BM_CorridorWorldBuild(benchmark::State& state) {
+  for (auto _ : state) {
+    const OccupancyGrid grid = corridorWorld();
+    const DistanceField field(grid);
+    const OccupancyGrid blocked = field.inflate(1.35);
+    benchmark::DoNotOptimize(blocked.data().data());
+  }
+}
+BENCHMARK(BM_CorridorWorldBuild)->Unit(benchmark::kMillisecond);
+
+// On the inflated corridor world, at the conductors' height: (0,0,26) to (100,100,26) has to
+// get past the three conductors (25 - 28 m) between the towers.
+void BM_AStarCorridorWorld(benchmark::State& state) {
+  static const OccupancyGrid blocked = DistanceField(corridorWorld()).inflate(1.35);
+  AStar astar(blocked);
+  AStarResult r;
+  for (auto _ : state) {
+    r = astar.plan(Eigen::Vector3i(0, 0, 26), Eigen::Vector3i(100, 100, 26));
     benchmark::DoNotOptimize(r.cost_m);
   }
   state.counters["found"] = r.found();
   state.counters["cost_m"] = r.cost_m;
   state.counters["nodes_expanded"] = static_cast<double>(r.nodes_expanded);
 }
-BENCHMARK(BM_AStarInspection101)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond);
-
-void BM_DistanceTransform101(benchmark::State& state) {
-  static const OccupancyGrid grid = randomInspectionGrid();
-  for (auto _ : state) {
-    DistanceField field(grid);
-    benchmark::DoNotOptimize(&field);
-  }
-}
-BENCHMARK(BM_DistanceTransform101)->Unit(benchmark::kMillisecond);
-
-// A transmission-line corridor on the 101^3 grid at 1 m: lattice towers as boxes, trees as
-// cylinders with spherical crowns, a building, sagging conductors as capsule chains; then the
-// distance transform and the inflation (1 m safety + 0.35 m vehicle). What sim/ does per world.
-void BM_InspectionWorldBuild(benchmark::State& state) {
-  for (auto _ : state) {
-    OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {101, 101, 101}));
-    std::vector<Eigen::Vector3d> tower_tops;
-    for (int t = 0; t < 4; ++t) {
-      const Eigen::Vector3d base(12.0 + 25.0 * t, 50.0, 0.0);
-      Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-      X_WB.translation() = base + Eigen::Vector3d(0, 0, 15);
-      voxelizeBox(grid, X_WB, {3, 3, 30});
-      tower_tops.push_back(base + Eigen::Vector3d(0, 0, 28));
-    }
-    for (int i = 0; i < 3; ++i) {
-      for (size_t t = 0; t + 1 < tower_tops.size(); ++t) {
-        const Eigen::Vector3d a = tower_tops[t] + Eigen::Vector3d(0, 2.0 * (i - 1), 0);
-        const Eigen::Vector3d b = tower_tops[t + 1] + Eigen::Vector3d(0, 2.0 * (i - 1), 0);
-        Eigen::Vector3d prev = a;
-        for (int s = 1; s <= 20; ++s) {  // a parabola close to the catenary, 3 m sag
-          const double u = s / 20.0;
-          const Eigen::Vector3d p = a + u * (b - a) - Eigen::Vector3d(0, 0, 12.0 * u * (1 - u));
-          voxelizeCapsule(grid, prev, p, 0.015);
-          prev = p;
-        }
-      }
-    }
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> xy(5, 95);
-    for (int t = 0; t < 40; ++t) {
-      Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
-      const double x = xy(rng), y = xy(rng);
-      X_WC.translation() = Eigen::Vector3d(x, y, 3);
-      voxelizeCylinder(grid, X_WC, 0.3, 6);
-      voxelizeSphere(grid, Eigen::Vector3d(x, y, 7), 2.5);
-    }
-    Eigen::Isometry3d X_WH = Eigen::Isometry3d(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
-    X_WH.translation() = Eigen::Vector3d(70, 20, 6);
-    voxelizeBox(grid, X_WH, {10, 8, 12});
-    const DistanceField field(grid);
-    const OccupancyGrid blocked = field.inflate(1.35);
-    benchmark::DoNotOptimize(blocked.data().data());
-  }
-}
-BENCHMARK(BM_InspectionWorldBuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AStarCorridorWorld)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace uavsim::planning

@@ -56,7 +56,8 @@ struct AStarResult {
 // computed once. The open list is a 4-ary heap of (f, g, cell) with decrease-key (a position
 // per cell), so it never holds stale entries; ties prefer larger g, and the search is
 // deterministic. Search memory is reused across queries through generation stamps: a query
-// touches only the cells it reaches and allocates nothing once the heap has grown.
+// touches only the cells it reaches and allocates nothing once the heap has grown. Memory:
+// 20 bytes per cell. plan() mutates that memory: use one AStar per thread.
 class AStar {
  public:
   explicit AStar(const OccupancyGrid& grid, const AStarOptions& options = {});

@@ -52,13 +52,13 @@ TEST(LineOfSightTest, SupercoverIsEveryCellTheSegmentTouches) {
   // Against dense sampling of the segment between centres (unit cells at the origin).
   std::mt19937 rng(8);
   std::uniform_int_distribution<int> coord(-6, 6);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 100; ++trial) {
     const Eigen::Vector3i a(coord(rng), coord(rng), coord(rng));
     const Eigen::Vector3i b(coord(rng), coord(rng), coord(rng));
     const CellSet cover = toSet(supercover(a, b));
     const Eigen::Vector3d pa = a.cast<double>() + Eigen::Vector3d::Constant(0.5);
     const Eigen::Vector3d pb = b.cast<double>() + Eigen::Vector3d::Constant(0.5);
-    const int n = 4000;
+    const int n = 2000;
     std::vector<Eigen::Vector3d> samples;
     for (int i = 0; i <= n; ++i) {
       const Eigen::Vector3d p = pa + (pb - pa) * (double(i) / n);

@@ -35,6 +35,12 @@ int expectMatchesSampling(const OccupancyGrid& grid, const PointTest& inside,
     const Eigen::Vector3i cell = g.cellFromFlat(index);
     const Eigen::Vector3d lo = g.cellBox_W(cell).min();
     bool any_inside = false, any_near = false;
+    // A cell whose centre is farther than its half diagonal plus the slack can have no sample
+    // inside or near the shape: skip the sampling (it only makes the test quicker).
+    if (distance(g.cellCenter_W(cell)) > 0.5 * std::sqrt(3.0) * g.resolution_m() + slack) {
+      EXPECT_FALSE(grid.occupied(cell)) << "spurious far cell " << cell.transpose();
+      continue;
+    }
     for (int a = 0; a < n && !(any_inside && any_near); ++a) {
       for (int b = 0; b < n; ++b) {
         for (int c = 0; c < n; ++c) {
@@ -87,9 +93,10 @@ TEST(VoxelizeTest, SpheresMatchSampling) {
     const double r = radius(rng);
     const int64_t marked = voxelizeSphere(grid, c, r);
     EXPECT_EQ(marked, grid.occupiedCount());
-    expectMatchesSampling(
+    const int inside = expectMatchesSampling(
         grid, [&](const Eigen::Vector3d& p) { return (p - c).norm() < r; },
         [&](const Eigen::Vector3d& p) { return std::max(0.0, (p - c).norm() - r); });
+    EXPECT_GT(inside, 0);
   }
 }
 
@@ -190,6 +197,7 @@ TEST(VoxelizeTest, ThinConductorBlocksEveryCellItPassesThrough) {
 TEST(VoxelizeTest, OrientedBoxesMatchSampling) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> side(0.05, 3.0);
+  int inside = 0;
   for (int trial = 0; trial < 6; ++trial) {
     OccupancyGrid grid = testGrid();
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -200,12 +208,13 @@ TEST(VoxelizeTest, OrientedBoxesMatchSampling) {
     voxelizeBox(grid, X_WB, size);
     const Eigen::Isometry3d X_BW = X_WB.inverse();
     const auto local = [&](const Eigen::Vector3d& p) { return X_BW * p; };
-    expectMatchesSampling(
+    inside += expectMatchesSampling(
         grid, [&](const Eigen::Vector3d& p) { return (local(p).cwiseAbs() - half).maxCoeff() < 0; },
         [&](const Eigen::Vector3d& p) {
           return (local(p).cwiseAbs() - half).cwiseMax(Eigen::Vector3d::Zero()).norm();
         });
   }
+  EXPECT_GT(inside, 30);  // the shapes must overlap the grid for the test to mean anything
 }
 
 TEST(VoxelizeTest, AlignedBoxOccupiesExactlyItsCells) {
@@ -230,6 +239,7 @@ TEST(VoxelizeTest, AlignedBoxOccupiesExactlyItsCells) {
 TEST(VoxelizeTest, CylindersMatchSampling) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> radius(0.05, 1.5), height(0.05, 4.0);
+  int inside = 0;
   for (int trial = 0; trial < 6; ++trial) {
     OccupancyGrid grid = testGrid();
     Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
@@ -239,7 +249,7 @@ TEST(VoxelizeTest, CylindersMatchSampling) {
     voxelizeCylinder(grid, X_WC, r, h);
     const Eigen::Isometry3d X_CW = X_WC.inverse();
     const auto local = [&](const Eigen::Vector3d& p) { return X_CW * p; };
-    expectMatchesSampling(
+    inside += expectMatchesSampling(
         grid,
         [&](const Eigen::Vector3d& p) {
           const Eigen::Vector3d q = local(p);
@@ -251,6 +261,7 @@ TEST(VoxelizeTest, CylindersMatchSampling) {
                             std::max(0.0, std::abs(q.z()) - 0.5 * h));
         });
   }
+  EXPECT_GT(inside, 30);  // the shapes must overlap the grid for the test to mean anything
 }
 
 TEST(VoxelizeTest, VerticalPoleCellCounts) {
