@@ -8,20 +8,9 @@
 
 #include "sim/catenary.h"
 #include "sim/load_error.h"
+#include "sim/mesh_loader.h"
 #include "sim/scenario.h"
 #include "sim/voxel_file.h"
-#if __has_include("sim/mesh_loader.h")  // TEMPORARY until the mesh loader lands
-#include "sim/mesh_loader.h"
-#else
-namespace uavsim::sim {
-struct MeshLoadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-inline std::shared_ptr<const TriangleMesh> loadMesh(const std::string& p) {
-  throw MeshLoadError(p + ": meshes not supported yet");
-}
-}  // namespace uavsim::sim
-#endif
 
 namespace uavsim::sim {
 namespace {

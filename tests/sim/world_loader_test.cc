@@ -174,5 +174,58 @@ TEST_F(WorldObjectsTest, MalformedPowerLines) {
               HasSubstr("world.landing_pads.0.size: expected a sequence of 2 numbers"));
 }
 
+TEST_F(WorldObjectsTest, MeshesLoadOnceScaledAndPosed) {
+  dir_.write("tri.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nv 0 0 3\nf 1 2 3\nf 1 2 4\n");
+  const World w = load(R"(  objects:
+    - {name: a, mesh: tri.obj, position: [10, 10, 0]}
+    - {name: b, mesh: tri.obj, position: [20, 10, 0], rpy_deg: [0, 0, 90]}
+    - {name: c, mesh: ./tri.obj, position: [30, 10, 0], scale: [2, 2, 1]}
+    - {name: d, mesh: tri.obj, position: [40, 10, 0], scale: [2, 2, 1]}
+)");
+  const auto& a = std::get<MeshShape>(w.objects[0].shape);
+  const auto& b = std::get<MeshShape>(w.objects[1].shape);
+  const auto& c = std::get<MeshShape>(w.objects[2].shape);
+  const auto& d = std::get<MeshShape>(w.objects[3].shape);
+  EXPECT_EQ(a.mesh, b.mesh);  // one file, one mesh
+  EXPECT_NE(a.mesh, c.mesh);  // scaled copies are other meshes ...
+  EXPECT_EQ(c.mesh, d.mesh);  // ... shared by objects with the same scale
+  EXPECT_EQ(a.mesh->triangles.size(), 2u);
+  EXPECT_EQ(c.mesh->bounds().max(), Eigen::Vector3d(4, 2, 3));
+}
+
+TEST_F(WorldObjectsTest, BadMeshFilesAreLocatedAtTheMeshKey) {
+  dir_.write("empty.obj", "");
+  dir_.write("junk.stl", "this is not a mesh at all\n");
+  const std::string head = "  objects:\n    - {name: m, position: [1, 1, 1], mesh: ";
+  EXPECT_THAT(errorOf(head + "missing.obj}\n"),
+              AllOf(HasSubstr(":6:44: error: world.objects.0.mesh: mesh file '"),
+                    HasSubstr("missing.obj' does not exist")));
+  EXPECT_THAT(errorOf(head + "empty.obj}\n"), HasSubstr("world.objects.0.mesh: mesh file '"));
+  EXPECT_THAT(errorOf(head + "junk.stl}\n"), HasSubstr("junk.stl'"));
+  EXPECT_THAT(errorOf(head + ".}\n"), HasSubstr("world.objects.0.mesh: mesh file '"));
+}
+
+TEST(ShippedWorlds, LoadWithTheirMeshesLinesAndPads) {
+  const std::string root = UAVSIM_SOURCE_DIR "/worlds/";
+  const World area = loadWorld(root + "inspection_area.yaml");
+  EXPECT_EQ(area.bounds.max_W, Eigen::Vector3d(100, 100, 100));
+  ASSERT_NE(area.findLine("line_a"), nullptr);
+  EXPECT_NEAR((area.findLine("line_a")->to_W - area.findLine("line_a")->from_W).norm(), 50.0,
+              1e-12);
+  EXPECT_DOUBLE_EQ(area.findLine("line_a")->from_W.z(), 10.0);
+  const World corridor = loadWorld(root + "line_corridor.yaml");
+  EXPECT_EQ(corridor.findLine("line_a")->conductor_points_W.size(), 3u);
+  // The three phases hang from the two towers' attachment points (docs/meshes.md).
+  for (int k = 0; k < 3; ++k) {
+    const double y = 50.0 + (k - 1) * 6.0;
+    EXPECT_NEAR(
+        (corridor.findLine("line_a")->conductor_points_W[k].front() - Eigen::Vector3d(25, y, 25.5))
+            .norm(),
+        0.0, 1e-12);
+  }
+  const World site = loadWorld(root + "landing_site.yaml");
+  ASSERT_NE(site.findPad("pad_a"), nullptr);
+}
+
 }  // namespace
 }  // namespace uavsim::sim
