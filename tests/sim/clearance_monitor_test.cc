@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/mesh_loader.h"
+
 namespace uavsim::sim {
 namespace {
 
@@ -592,6 +594,44 @@ TEST(ClearanceMonitor, BoundsNeverChangeTheAnswer) {
   const int parts = 7 + 90 + 1;  // objects, capsules, pad (the ground is not counted)
   EXPECT_EQ(exhaustive.stats().exact, 6000 * parts);
   EXPECT_LT(bounded.stats().exact, exhaustive.stats().exact / 10);
+}
+
+// The monitor's own BVH descent against FCL's sphere-mesh distance on real, untidy
+// meshes (Gazebo models: thin plates, leaves, open shells), posed off the axes: a walk
+// around and through each, in and out of contact.
+TEST(ClearanceMonitor, RealMeshesMatchFclDistance) {
+  for (const char* file : {"radio_tower/radio_tower.dae", "oak_tree/oak_tree.dae"}) {
+    const std::shared_ptr<const TriangleMesh> mesh =
+        loadMesh(std::string(UAVSIM_SHARED_DIR) + "/external/meshes/" + file);
+    World w = worldOf(
+        {object("m", MeshShape{file, {1, 1, 1}, mesh}, pose({3, -2, 1}, {0.7, -0.3, 1.9}))});
+    const ClearanceMonitor::Geometry geometry(w);
+    ClearanceMonitor own(geometry, kRadius);
+    ClearanceMonitor fcl(geometry, kRadius, ClearanceMonitor::Mode::kExhaustive);
+    const Eigen::AlignedBox3d box = mesh->bounds();
+    const Eigen::Vector3d c_W = w.objects[0].X_WO * box.center();
+    const double reach_m = 0.6 * box.sizes().norm();
+    std::mt19937 rng(5);
+    std::normal_distribution<double> turn(0.0, 0.3);
+    Eigen::Vector3d p = c_W, v(1, 0, 0);
+    int contacts = 0;
+    for (int i = 0; i < 2000; ++i) {
+      v = (v + Eigen::Vector3d(turn(rng), turn(rng), turn(rng))).normalized() * 0.2;
+      p += v;
+      if ((p - c_W).norm() > reach_m) {
+        p = c_W + reach_m * (p - c_W).normalized();
+        v = -v;
+      }
+      const ClearanceMonitor::Sample a = own.query(p, 0.01 * i);
+      const ClearanceMonitor::Sample b = fcl.query(p, 0.01 * i);
+      ASSERT_NEAR(*a.clearance_m, *b.clearance_m, 1e-10) << file << " step " << i;
+      ASSERT_EQ(a.in_contact, b.in_contact) << file << " step " << i;
+      contacts += a.in_contact;
+    }
+    EXPECT_GT(contacts, 10) << file;
+    EXPECT_NEAR(own.clearances()[0].min_m, fcl.clearances()[0].min_m, 1e-10);
+    EXPECT_EQ(own.collisions().size(), fcl.collisions().size());
+  }
 }
 
 }  // namespace
