@@ -19,6 +19,7 @@
 #include "sim/catenary.h"
 #include "sim/clearance_monitor.h"
 #include "sim/mesh_loader.h"
+#include "sim/scenario.h"
 #include "sim/vehicle_params.h"
 #include "sim/world.h"
 
@@ -279,6 +280,19 @@ void BM_CorridorFlight(benchmark::State& state) {
   runFlight(state, corridor(), path);
 }
 BENCHMARK(BM_CorridorFlight)->Unit(benchmark::kMillisecond);
+
+// The project's own corridor, worlds/line_corridor.yaml (lattice towers, three phases
+// and two earth wires, trees, a substation, a shed), flown as an inspection pass 5 m
+// beyond the outer phase, 2 m above the attachments, and back below the line at tree
+// height.
+void BM_ShippedCorridorFlight(benchmark::State& state) {
+  static const World world =
+      loadWorld(std::string(UAVSIM_SOURCE_DIR) + "/worlds/line_corridor.yaml");
+  static const std::vector<Eigen::Vector3d> path =
+      sampledPath({{30, 59, 27.5}, {70, 59, 27.5}, {70, 50, 8}, {30, 50, 8}});
+  runFlight(state, world, path);
+}
+BENCHMARK(BM_ShippedCorridorFlight)->Unit(benchmark::kMillisecond);
 
 // One real mesh alone, the vehicle circling it at a fixed gap beyond its footprint: the
 // cost of an exact mesh distance, the monitor's own BVH descent (exhaustive:0) against
