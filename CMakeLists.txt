@@ -16,6 +16,10 @@ option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # No -march=native: it changes Eigen's alignment against the packaged libfcl.
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 reports std::string copies as overlapping memcpy (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
 if(UAVSIM_WERROR)
   add_compile_options(-Werror)
 endif()
