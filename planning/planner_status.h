@@ -13,6 +13,7 @@ enum class PlannerStatus {
   kGoalBlocked,   // the goal cell is occupied (or inflated)
   kStartOutside,  // the start is not in the grid
   kGoalOutside,   // the goal is not in the grid
+  kLocalMinimum,  // a descent (the apf planner) stopped where no neighbour improves the field
 };
 
 // Stable snake_case names for files and logs: "found", "no_path", "start_blocked", ...
@@ -30,6 +31,8 @@ constexpr std::string_view toString(PlannerStatus status) {
       return "start_outside";
     case PlannerStatus::kGoalOutside:
       return "goal_outside";
+    case PlannerStatus::kLocalMinimum:
+      return "local_minimum";
   }
   return "unknown";
 }
