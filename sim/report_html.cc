@@ -1,142 +1,465 @@
 #include "sim/report_html.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdio>
+#include <limits>
 #include <sstream>
+
+#include "sim/svg_decimate.h"
+#include "sim/svg_footprint.h"
+#include "sim/svg_plot.h"
+#include "sim/svg_scale.h"
 
 namespace uavsim::sim {
 namespace {
 
-std::string num(double v, int digits = 4) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPlotWidth_px = 1200;
+// One min-max pair per pixel column of a plot area.
+constexpr std::size_t kTimeBuckets = 1120;
+const char* const kFlown = "#1f77b4";
+const char* const kReference = "#d62728";
+const char* const kPlanned = "#ff7f0e";
+
+std::string classColour(ObjectClass c) {
+  switch (c) {
+    case ObjectClass::kTower:
+      return "#7b3294";
+    case ObjectClass::kTree:
+      return "#2e8b57";
+    case ObjectClass::kBuilding:
+      return "#8c6d46";
+    case ObjectClass::kHill:
+      return "#cdbb8c";
+    case ObjectClass::kLine:
+      return "#444444";
+    case ObjectClass::kPad:
+      return "#3969ac";
+    case ObjectClass::kGeneric:
+      return "#888888";
+  }
+  return "#888888";
 }
 
-// One panel: a quantity against time, flown (solid) and reference (dashed).
-std::string positionPanel(const FlightResult& r, int axis, const char* label) {
-  const double width = 1100, height = 220, left = 70, right = 20, top = 20, bottom = 40;
-  double t_max = 0, lo = 1e300, hi = -1e300;
-  for (const LogRow& row : r.log) {
-    t_max = std::max(t_max, row.t_s);
-    lo = std::min({lo, row.p_W[axis], row.p_ref_W[axis]});
-    hi = std::max({hi, row.p_W[axis], row.p_ref_W[axis]});
+SeriesStyle line(const std::string& colour, double width = 1.5, const std::string& dash = "") {
+  SeriesStyle s;
+  s.stroke = colour;
+  s.width_px = width;
+  s.dash = dash;
+  return s;
+}
+
+SeriesStyle area(const std::string& colour, double opacity, const std::string& stroke = "none") {
+  SeriesStyle s;
+  s.fill = colour;
+  s.opacity = opacity;
+  s.stroke = stroke;
+  s.width_px = stroke == "none" ? 0 : 1;
+  return s;
+}
+
+std::string num(double v, int digits = 4) { return escapeXml(formatNumber(v, digits)); }
+
+// A time series decimated for a plot.
+void addTimeSeries(SvgPlot& plot, const std::string& legend, const std::vector<double>& t,
+                   const std::vector<double>& v, const SeriesStyle& style) {
+  std::vector<double> x, y;
+  for (std::size_t i : decimateMinMax(t, v, kTimeBuckets)) x.push_back(t[i]), y.push_back(v[i]);
+  plot.addLine(legend, x, y, style);
+}
+
+// A path seen from above, simplified to `tolerance_m` (a fraction of a pixel).
+void addPath(SvgPlot& plot, const std::string& legend, const std::vector<Eigen::Vector2d>& p,
+             double tolerance_m, const SeriesStyle& style) {
+  // Drop points closer than the tolerance first: Douglas-Peucker then sees hundreds,
+  // not tens of thousands.
+  std::vector<Eigen::Vector2d> thinned;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (thinned.empty() || i + 1 == p.size() || (p[i] - thinned.back()).norm() > tolerance_m) {
+      thinned.push_back(p[i]);
+    }
   }
-  if (r.log.empty()) lo = 0, hi = 1;
-  if (hi - lo < 1e-6) lo -= 0.5, hi += 0.5;
-  if (t_max <= 0) t_max = 1;
-  const double pad = 0.05 * (hi - lo);
-  lo -= pad, hi += pad;
-  const auto X = [&](double t) { return left + (width - left - right) * t / t_max; };
-  const auto Y = [&](double v) { return top + (height - top - bottom) * (hi - v) / (hi - lo); };
-  // Enough points for the eye; long flights are decimated.
-  const std::size_t stride = std::max<std::size_t>(1, r.log.size() / 1500);
-  std::string flown, ref;
-  for (std::size_t i = 0; i < r.log.size(); i += stride) {
+  std::vector<double> x, y;
+  for (std::size_t i : simplifyPolyline(thinned, tolerance_m)) {
+    x.push_back(thinned[i].x()), y.push_back(thinned[i].y());
+  }
+  plot.addLine(legend, x, y, style);
+}
+
+struct Series {
+  std::vector<double> t, tracking_error, clearance, wind_speed, s_flown;
+  std::array<std::vector<double>, 4> thrust;
+};
+
+Series seriesOf(const FlightResult& r) {
+  Series s;
+  double distance = 0;
+  for (std::size_t i = 0; i < r.log.size(); ++i) {
     const LogRow& row = r.log[i];
-    flown += num(X(row.t_s), 6) + "," + num(Y(row.p_W[axis]), 6) + " ";
-    ref += num(X(row.t_s), 6) + "," + num(Y(row.p_ref_W[axis]), 6) + " ";
+    if (i > 0) distance += (row.p_W - r.log[i - 1].p_W).norm();
+    s.t.push_back(row.t_s);
+    s.tracking_error.push_back((row.p_W - row.p_ref_W).norm());
+    s.clearance.push_back(row.clearance_m ? *row.clearance_m : kNaN);
+    s.wind_speed.push_back(row.wind_W.norm());
+    s.s_flown.push_back(distance);
+    for (int k = 0; k < 4; ++k) s.thrust[k].push_back(row.thrust_N[k]);
   }
-  std::ostringstream s;
-  s << "<svg width='" << width << "' height='" << height << "' viewBox='0 0 " << width << " "
-    << height << "' xmlns='http://www.w3.org/2000/svg' font-family='sans-serif' font-size='12'>"
-    << "<rect x='" << left << "' y='" << top << "' width='" << width - left - right << "' height='"
-    << height - top - bottom << "' fill='#fafafa' stroke='#888'/>";
-  for (int k = 0; k <= 4; ++k) {
-    const double v = lo + (hi - lo) * k / 4.0, t = t_max * k / 4.0;
-    s << "<text x='" << left - 6 << "' y='" << Y(v) + 4 << "' text-anchor='end'>" << num(v)
-      << "</text><text x='" << X(t) << "' y='" << height - bottom + 16 << "' text-anchor='middle'>"
-      << num(t) << "</text>";
+  return s;
+}
+
+std::string topView(const FlightResult& r, const Scenario& sc,
+                    const std::vector<ObjectFootprint>& footprints) {
+  const World& w = sc.world;
+  SvgPlot plot("top-view", "Top view (x-y)", "x, east (m)", "y, north (m)", kPlotWidth_px, 820);
+  plot.setEqualAspect(true);
+  Eigen::AlignedBox2d box;
+  if ((w.bounds.max_W - w.bounds.min_W).head<2>().minCoeff() > 0) {
+    box.extend(w.bounds.min_W.head<2>()), box.extend(w.bounds.max_W.head<2>());
   }
-  s << "<text x='" << (left + width - right) / 2 << "' y='" << height - 4
-    << "' text-anchor='middle'>time (s)</text>"
-    << "<text x='16' y='" << (top + height - bottom) / 2 << "' transform='rotate(-90 16 "
-    << (top + height - bottom) / 2 << ")' text-anchor='middle'>" << label << " (m)</text>"
-    << "<polyline fill='none' stroke='#d62728' stroke-dasharray='6 4' stroke-width='1.5' points='"
-    << ref << "'/><polyline fill='none' stroke='#1f77b4' stroke-width='1.5' points='" << flown
-    << "'/>"
-    << "<text x='" << width - right - 150 << "' y='" << top + 16
-    << "' fill='#1f77b4'>flown</text><text x='" << width - right - 90 << "' y='" << top + 16
-    << "' fill='#d62728'>reference</text></svg>";
-  return s.str();
+  for (const LogRow& row : r.log) box.extend(row.p_W.head<2>()), box.extend(row.p_ref_W.head<2>());
+  for (const Eigen::Vector3d& p : r.planning.path_W) box.extend(p.head<2>());
+  if (!box.isEmpty() && (box.max() - box.min()).minCoeff() > 0) {
+    const Eigen::Vector2d margin = 0.02 * (box.max() - box.min());
+    plot.setXDomain(box.min().x() - margin.x(), box.max().x() + margin.x());
+    plot.setYDomain(box.min().y() - margin.y(), box.max().y() + margin.y());
+  }
+  // Hills first: everything else stands on them.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < w.objects.size(); ++i) {
+      const WorldObject& o = w.objects[i];
+      if ((o.object_class == ObjectClass::kHill) != (pass == 0)) continue;
+      const std::string colour = classColour(o.object_class);
+      const std::string legend = objectClassName(o.object_class);
+      if (!footprints[i].outline_W().empty()) {
+        plot.addPolygon(legend, footprints[i].outline_W(), area(colour, 0.75, colour));
+      } else {
+        plot.addRects(legend, footprints[i].cells(), area(colour, pass == 0 ? 0.55 : 0.8));
+      }
+    }
+  }
+  for (const LandingPad& pad : w.landing_pads) {
+    const Eigen::Vector2d c = pad.position_W.head<2>(), h = 0.5 * pad.size_m;
+    plot.addRects("pad",
+                  {Eigen::Vector4d(c.x() - h.x(), c.y() - h.y(), c.x() + h.x(), c.y() + h.y())},
+                  area(classColour(ObjectClass::kPad), 0.6, classColour(ObjectClass::kPad)));
+  }
+  for (const PowerLine& power_line : w.power_lines) {
+    for (const auto& conductor : power_line.conductor_points_W) {
+      std::vector<double> x, y;
+      for (const Eigen::Vector3d& p : conductor) x.push_back(p.x()), y.push_back(p.y());
+      plot.addLine("power line", x, y, line("#222222", 1.2));
+    }
+  }
+  const double span = box.isEmpty() ? 1.0 : std::max(1e-3, (box.max() - box.min()).maxCoeff());
+  const double tolerance_m = 0.3 * span / 1100;  // 0.3 px
+  const auto xy = [](const std::vector<Eigen::Vector3d>& p) {
+    std::vector<Eigen::Vector2d> out;
+    for (const Eigen::Vector3d& v : p) out.push_back(v.head<2>());
+    return out;
+  };
+  std::vector<Eigen::Vector3d> flown, reference;
+  for (const LogRow& row : r.log) flown.push_back(row.p_W), reference.push_back(row.p_ref_W);
+  if (!r.planning.path_W.empty()) {
+    addPath(plot, "planned path", xy(r.planning.path_W), 0, line(kPlanned, 1.5, "8 4"));
+    std::vector<double> x, y;
+    for (const Eigen::Vector3d& p : r.planning.path_W) x.push_back(p.x()), y.push_back(p.y());
+    plot.addMarkers("", x, y, MarkerShape::kCircle, 4, area(kPlanned, 1.0));
+  }
+  addPath(plot, "reference (smoothed)", xy(reference), tolerance_m, line(kReference, 1.5, "3 3"));
+  addPath(plot, "flown", xy(flown), tolerance_m, line(kFlown, 2));
+  std::vector<double> cx, cy;
+  std::vector<std::string> ct;
+  for (const CollisionEvent& c : r.collisions) {
+    cx.push_back(c.p_W.x()), cy.push_back(c.p_W.y());
+    ct.push_back("collision with " + c.object + " at " + formatNumber(c.time_s) + " s, depth " +
+                 formatNumber(c.depth_m) + " m");
+  }
+  if (!cx.empty())
+    plot.addMarkers("collision", cx, cy, MarkerShape::kCross, 12, line("#e00000", 3), ct);
+  if (const ObjectClearance* m = r.minClearance()) {
+    const std::string text = "min clearance " + formatNumber(m->min_m, 3) + " m to " + m->name;
+    plot.addMarkers("minimum clearance", {m->p_W.x()}, {m->p_W.y()}, MarkerShape::kDiamond, 12,
+                    area("#000000", 1.0, "#ffffff"),
+                    {text + " at " + formatNumber(m->time_s) + " s"});
+    plot.addText(m->p_W.x(), m->p_W.y(), text, "#000000", 9, -9);
+  }
+  if (!r.log.empty()) {
+    plot.addMarkers("start", {r.log.front().p_W.x()}, {r.log.front().p_W.y()}, MarkerShape::kCircle,
+                    9, area("#2ca02c", 1.0, "#ffffff"));
+  }
+  return plot.render();
+}
+
+// Distance from p to the polyline (x-y) and the polyline's height at the nearest point.
+std::pair<double, double> nearestOnPolyline(const std::vector<Eigen::Vector3d>& line,
+                                            const Eigen::Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity(), z = kNaN;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector2d a = line[i].head<2>(), ab = line[i + 1].head<2>() - a;
+    const double s =
+        ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double d = (a + s * ab - p).norm();
+    if (d < best) best = d, z = line[i].z() + s * (line[i + 1].z() - line[i].z());
+  }
+  return {best, z};
+}
+
+std::string sideView(const FlightResult& r, const Scenario& sc, const Series& s,
+                     const std::vector<ObjectFootprint>& footprints) {
+  const double corridor_m = sc.vehicle.collision_radius_m + sc.planner.safety_radius_m;
+  SvgPlot plot("side-view",
+               "Side view: altitude along the flown path, with what lies within " +
+                   formatNumber(corridor_m, 3) + " m of it (x-y)",
+               "distance flown (m)", "altitude z (m)", kPlotWidth_px, 360);
+  const double ground = sc.world.ground_height_m.value_or(0.0);
+  plot.includeY(ground);
+  if (r.log.empty()) return plot.render();
+  // Stations evenly spaced along the path: about two per pixel column.
+  std::vector<std::size_t> stations;
+  const double total = s.s_flown.back();
+  const double spacing = total / 600;
+  for (std::size_t i = 0; i < r.log.size(); ++i) {
+    if (stations.empty() || i + 1 == r.log.size() ||
+        s.s_flown[i] - s.s_flown[stations.back()] >= spacing) {
+      stations.push_back(i);
+    }
+  }
+  for (std::size_t o = 0; o < sc.world.objects.size(); ++o) {
+    const WorldObject& object = sc.world.objects[o];
+    // One filled profile per stretch of the path the object is under.
+    std::vector<Eigen::Vector2d> profile;
+    const auto flush = [&] {
+      if (!profile.empty()) {
+        const Eigen::Vector2d first = profile.front();
+        if (profile.size() == 1) profile.emplace_back(first.x() + 0.5 * spacing, first.y());
+        profile.emplace_back(profile.back().x(), ground);
+        profile.emplace_back(first.x(), ground);
+        const std::string colour = classColour(object.object_class);
+        plot.addPolygon(objectClassName(object.object_class), profile, area(colour, 0.7, colour));
+      }
+      profile.clear();
+    };
+    for (std::size_t i : stations) {
+      const std::optional<double> top = footprints[o].topNear(r.log[i].p_W.head<2>(), corridor_m);
+      if (top) {
+        profile.emplace_back(s.s_flown[i], *top);
+      } else {
+        flush();
+      }
+    }
+    flush();
+  }
+  std::vector<double> lx, lz;
+  for (const PowerLine& power_line : sc.world.power_lines) {
+    for (const auto& conductor : power_line.conductor_points_W) {
+      for (std::size_t i : stations) {
+        const auto [d, z] = nearestOnPolyline(conductor, r.log[i].p_W.head<2>());
+        if (d <= corridor_m) lx.push_back(s.s_flown[i]), lz.push_back(z);
+      }
+    }
+  }
+  if (!lx.empty())
+    plot.addMarkers("power line", lx, lz, MarkerShape::kCircle, 4, area("#222222", 1.0));
+  std::vector<double> x, z, z_ref;
+  for (std::size_t i : stations) {
+    x.push_back(s.s_flown[i]), z.push_back(r.log[i].p_W.z()), z_ref.push_back(r.log[i].p_ref_W.z());
+  }
+  plot.addLine("reference z", x, z_ref, line(kReference, 1.5, "3 3"));
+  plot.addLine("flown z", x, z, line(kFlown, 2));
+  plot.addHLine(ground, "ground", line("#6b4f2a", 1.5));
+  return plot.render();
+}
+
+std::string trackingPlot(const FlightResult& r, const Series& s) {
+  SvgPlot plot("tracking-error", "Tracking error |p - p_ref|", "time (s)", "error (m)",
+               kPlotWidth_px, 300);
+  plot.includeY(0);
+  addTimeSeries(plot, "tracking error", s.t, s.tracking_error, line(kFlown));
+  plot.addHLine(r.tracking_mean_m, "mean " + formatNumber(r.tracking_mean_m, 3) + " m",
+                line("#2ca02c", 1.2, "6 3"));
+  plot.addHLine(r.tracking_max_m, "max " + formatNumber(r.tracking_max_m, 3) + " m",
+                line(kReference, 1.2, "6 3"));
+  if (!s.t.empty()) {
+    const std::size_t k = std::max_element(s.tracking_error.begin(), s.tracking_error.end()) -
+                          s.tracking_error.begin();
+    plot.addMarkers(
+        "largest logged error", {s.t[k]}, {s.tracking_error[k]}, MarkerShape::kDiamond, 11,
+        area(kReference, 1.0, "#ffffff"),
+        {formatNumber(s.tracking_error[k], 3) + " m at " + formatNumber(s.t[k]) + " s"});
+  }
+  return plot.render();
+}
+
+std::string clearancePlot(const FlightResult& r, const Scenario& sc, const Series& s) {
+  SvgPlot plot("clearance", "Clearance to the nearest object", "time (s)", "clearance (m)",
+               kPlotWidth_px, 300);
+  plot.includeY(0);
+  addTimeSeries(plot, "clearance", s.t, s.clearance, line(kFlown));
+  plot.addHLine(sc.success.min_clearance_m,
+                "success.min_clearance " + formatNumber(sc.success.min_clearance_m, 3) + " m",
+                line(kReference, 1.5, "6 3"));
+  if (const ObjectClearance* m = r.minClearance()) {
+    const std::string text = "min " + formatNumber(m->min_m, 3) + " m to " + m->name + " at " +
+                             formatNumber(m->time_s) + " s";
+    plot.addMarkers("minimum", {m->time_s}, {m->min_m}, MarkerShape::kDiamond, 11,
+                    area("#000000", 1.0, "#ffffff"), {text});
+    plot.addText(m->time_s, m->min_m, text, "#000000", 9, -9);
+  }
+  for (const CollisionEvent& c : r.collisions) {
+    plot.addMarkers("collision", {c.time_s}, {0.0}, MarkerShape::kCross, 12, line("#e00000", 3),
+                    {"collision with " + c.object + " at " + formatNumber(c.time_s) + " s"});
+  }
+  return plot.render();
+}
+
+std::string thrustPlot(const Scenario& sc, const Series& s) {
+  SvgPlot plot("thrust", "Rotor thrusts", "time (s)", "thrust (N)", kPlotWidth_px, 300);
+  plot.includeY(0);
+  const char* colours[4] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"};
+  for (int k = 0; k < 4; ++k) {
+    addTimeSeries(plot, "rotor " + std::to_string(k + 1), s.t, s.thrust[k], line(colours[k], 1.2));
+  }
+  plot.addHLine(sc.vehicle.max_rotor_thrust_N,
+                "max rotor thrust " + formatNumber(sc.vehicle.max_rotor_thrust_N) + " N",
+                line("#555555", 1.2, "6 3"));
+  return plot.render();
+}
+
+std::string windPlot(const Series& s) {
+  SvgPlot plot("wind", "Wind speed at the vehicle", "time (s)", "speed (m/s)", kPlotWidth_px, 260);
+  plot.includeY(0);
+  addTimeSeries(plot, "|wind|", s.t, s.wind_speed, line("#17becf", 1.5));
+  return plot.render();
+}
+
+// The last seconds before touchdown (the end of the log): error against the reference.
+std::string landingPlot(const FlightResult& r) {
+  SvgPlot plot("landing", "Landing: the last 5 s before touchdown, error against the reference",
+               "time (s)", "error (m)", kPlotWidth_px, 300);
+  std::vector<double> t, horizontal, vertical;
+  const double end = r.log.empty() ? 0.0 : r.log.back().t_s;
+  for (const LogRow& row : r.log) {
+    if (row.t_s < end - 5.0) continue;
+    const Eigen::Vector3d e = row.p_W - row.p_ref_W;
+    t.push_back(row.t_s), horizontal.push_back(e.head<2>().norm()), vertical.push_back(e.z());
+  }
+  plot.includeY(0);
+  std::string h = "horizontal |e_xy|", v = "vertical e_z";
+  if (r.final_horizontal_rmse_m)
+    h += " (RMSE " + formatNumber(*r.final_horizontal_rmse_m, 3) + " m)";
+  if (r.final_vertical_rmse_m) v += " (RMSE " + formatNumber(*r.final_vertical_rmse_m, 3) + " m)";
+  addTimeSeries(plot, h, t, horizontal, line(kFlown, 2));
+  addTimeSeries(plot, v, t, vertical, line(kPlanned, 2));
+  plot.addHLine(0, "", line("#999999", 1));
+  return plot.render();
+}
+
+std::string vec3(const Eigen::Vector3d& v) {
+  return num(v.x()) + ", " + num(v.y()) + ", " + num(v.z());
 }
 
 }  // namespace
 
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+std::string htmlEscape(const std::string& text) { return escapeXml(text); }
+
+const char* reportCss() {
+  return "body{font-family:sans-serif;margin:16px auto;max-width:1220px;color:#222}"
+         "table{border-collapse:collapse;margin:6px 0 14px}"
+         "th,td{border:1px solid #ccc;padding:3px 8px;text-align:left}"
+         "th{background:#f0f0f0}td.n{text-align:right;font-variant-numeric:tabular-nums}"
+         ".ok{color:#2a7d2a;font-weight:bold}.fail{color:#b22222;font-weight:bold}"
+         "code{background:#f4f4f4;padding:2px 4px;word-break:break-all}"
+         "svg.plot{display:block;margin:8px 0 18px;max-width:100%;height:auto}"
+         "h2{margin:22px 0 6px;border-bottom:1px solid #ddd}"
+         ".below{color:#b22222}";
 }
 
 std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::string& command) {
   std::ostringstream h;
-  const auto row = [&](const std::string& key, const std::string& value) {
-    h << "<tr><th>" << htmlEscape(key) << "</th><td>" << htmlEscape(value) << "</td></tr>";
+  const Series s = seriesOf(r);
+  std::vector<ObjectFootprint> footprints;
+  for (const WorldObject& o : sc.world.objects) footprints.emplace_back(o);
+
+  const std::string outcome =
+      r.success ? "success"
+                : "failure: " + std::string(failureName(r.failure)) +
+                      (r.failure_detail.empty() ? "" : " (" + r.failure_detail + ")");
+  h << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
+    << "<meta name='viewport' content='width=device-width'><title>uavsim run: "
+    << escapeXml(r.scenario) << "</title><style>" << reportCss() << "</style></head><body>"
+    << "<h1>uavsim run: " << escapeXml(r.scenario) << "</h1><table class='header'>"
+    << "<tr><th>scenario</th><td>" << escapeXml(sc.name) << " (" << escapeXml(sc.file)
+    << ")</td></tr><tr><th>world</th><td>" << escapeXml(sc.world.name) << " ("
+    << escapeXml(sc.world.file) << ")</td></tr><tr><th>seed</th><td>" << r.seed
+    << "</td></tr><tr><th>outcome</th><td class='" << (r.success ? "ok" : "fail") << "'>"
+    << escapeXml(outcome) << "</td></tr><tr><th>reproduce</th><td><code>" << escapeXml(command)
+    << "</code></td></tr></table>";
+
+  h << "<h2>Summary</h2><table class='summary'>";
+  const auto row = [&](const std::string& key, const std::string& escaped_value) {
+    h << "<tr><th>" << escapeXml(key) << "</th><td>" << escaped_value << "</td></tr>";
   };
-  h << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>uavsim: " << htmlEscape(r.scenario)
-    << "</title><style>body{font-family:sans-serif;margin:20px;"
-    << "max-width:1160px}table{border-collapse:collapse}th,td{border:1px solid #ccc;"
-    << "padding:3px 8px;text-align:left}th{background:#f0f0f0}.ok{color:#2a7d2a}"
-    << ".fail{color:#b22}</style></head><body><h1>uavsim run: " << htmlEscape(r.scenario)
-    << "</h1><p class='" << (r.success ? "ok'>success" : "fail'>failure: ")
-    << (r.success ? ""
-                  : htmlEscape(std::string(failureName(r.failure)) + " (" + r.failure_detail + ")"))
-    << "</p><p>Reproduce: <code>" << htmlEscape(command) << "</code></p><h2>Summary</h2><table>";
-  row("world", sc.world.name + " (" + sc.world.file + ")");
-  row("seed", std::to_string(r.seed));
-  row("planner", r.planning.planner);
+  row("planner", escapeXml(r.planning.planner) + ", " + num(r.planning.time_ms) + " ms" +
+                     (r.planning.nodes_expanded
+                          ? ", " + std::to_string(*r.planning.nodes_expanded) + " nodes expanded"
+                          : std::string()));
   row("path length (m)", num(r.planning.path_length_m));
-  row("simulated time (s)", num(r.sim_time_s));
-  row("real-time factor", num(r.real_time_factor));
+  row("simulated time (s)",
+      num(r.sim_time_s) + " (real-time factor " + num(r.real_time_factor) + ")");
   row("tracking error mean / RMSE / max (m)",
       num(r.tracking_mean_m) + " / " + num(r.tracking_rmse_m) + " / " + num(r.tracking_max_m));
+  if (r.final_horizontal_rmse_m || r.final_vertical_rmse_m) {
+    row("final 2 s horizontal / vertical RMSE (m)",
+        (r.final_horizontal_rmse_m ? num(*r.final_horizontal_rmse_m) : "-") + " / " +
+            (r.final_vertical_rmse_m ? num(*r.final_vertical_rmse_m) : "-"));
+  }
   row("yaw RMSE (rad)", num(r.yaw_rmse_rad));
   row("jerk mean / max (m/s^3)", num(r.mean_jerk_mps3) + " / " + num(r.max_jerk_mps3));
   row("energy (Wh)", num(r.energy_wh));
   if (const ObjectClearance* c = r.minClearance()) {
-    row("minimum clearance (m)", num(c->min_m) + " to " + c->name + " at " + num(c->time_s) + " s");
+    row("minimum clearance (m)", num(c->min_m) + " to " + escapeXml(c->name) + " at " +
+                                     num(c->time_s) + " s (threshold " +
+                                     num(sc.success.min_clearance_m) + ")");
   }
   row("collisions", std::to_string(r.collisions.size()));
   row("control step mean / max (us)",
       num(r.control_step_us_mean) + " / " + num(r.control_step_us_max));
   h << "</table>";
-  if (!r.collisions.empty()) {
-    h << "<h2>Collisions</h2><table><tr><th>object</th><th>time (s)</th><th>position (m)</th>"
+
+  h << "<h2>Top view</h2>" << topView(r, sc, footprints) << "<h2>Side view</h2>"
+    << sideView(r, sc, s, footprints) << "<h2>Tracking</h2>" << trackingPlot(r, s)
+    << "<h2>Clearance</h2>" << clearancePlot(r, sc, s) << "<h2>Rotor thrusts and wind</h2>"
+    << thrustPlot(sc, s) << windPlot(s);
+  if (sc.mission.type == MissionType::kLand) h << "<h2>Landing</h2>" << landingPlot(r);
+
+  h << "<h2>Clearance per object</h2><table class='clearance'><tr><th>object</th><th>class</th>"
+    << "<th>minimum clearance (m)</th><th>time (s)</th><th>vehicle position (m)</th></tr>";
+  std::vector<const ObjectClearance*> sorted;
+  for (const ObjectClearance& c : r.clearance_per_object) sorted.push_back(&c);
+  std::stable_sort(
+      sorted.begin(), sorted.end(),
+      [](const ObjectClearance* a, const ObjectClearance* b) { return a->min_m < b->min_m; });
+  for (const ObjectClearance* c : sorted) {
+    const bool below = c->min_m < sc.success.min_clearance_m;
+    h << "<tr" << (below ? " class='below'" : "") << "><td>" << escapeXml(c->name) << "</td><td>"
+      << escapeXml(c->object_class) << "</td><td class='n'>" << num(c->min_m)
+      << "</td><td class='n'>" << num(c->time_s) << "</td><td class='n'>" << vec3(c->p_W)
+      << "</td></tr>";
+  }
+  h << "</table><h2>Collisions</h2>";
+  if (r.collisions.empty()) {
+    h << "<p>None.</p>";
+  } else {
+    h << "<table class='collisions'><tr><th>object</th><th>time (s)</th><th>contact point (m)</th>"
       << "<th>depth (m)</th></tr>";
     for (const CollisionEvent& c : r.collisions) {
-      h << "<tr><td>" << htmlEscape(c.object) << "</td><td>" << num(c.time_s) << "</td><td>"
-        << num(c.p_W.x()) << ", " << num(c.p_W.y()) << ", " << num(c.p_W.z()) << "</td><td>"
-        << num(c.depth_m) << "</td></tr>";
+      h << "<tr><td>" << escapeXml(c.object) << "</td><td class='n'>" << num(c.time_s)
+        << "</td><td class='n'>" << vec3(c.p_W) << "</td><td class='n'>" << num(c.depth_m)
+        << "</td></tr>";
     }
     h << "</table>";
   }
-  h << "<h2>Position against reference</h2>";
-  const char* labels[] = {"x", "y", "z"};
-  for (int axis = 0; axis < 3; ++axis)
-    h << "<div>" << positionPanel(r, axis, labels[axis]) << "</div>";
   h << "</body></html>\n";
   return h.str();
 }

@@ -22,3 +22,10 @@ uavsim_test_suite(app_tests apps uavsim_sim)
 if(TARGET app_tests)
   add_dependencies(app_tests uavsim)
 endif()
+
+# Reports in a real browser (headless Chromium); the tests skip when it is not installed.
+find_package(ZLIB REQUIRED)
+uavsim_test_suite(browser_tests browser uavsim_sim ZLIB::ZLIB)
+if(TARGET browser_tests)
+  add_dependencies(browser_tests uavsim)
+endif()

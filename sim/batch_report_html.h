@@ -1,0 +1,53 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavsim::sim {
+
+// What the batch report needs of one run: a plain copy of its summary numbers, so the
+// report does not depend on how a batch stores its runs.
+struct BatchRunMetrics {
+  int run = 0;
+  std::uint64_t seed = 0;
+  bool success = false;
+  std::string failure;  // the contract's reason ("collision", "timeout", ...); empty on success
+  double tracking_rmse_m = 0.0;
+  double tracking_max_m = 0.0;
+  std::optional<double> min_clearance_m;  // none when the world had nothing to be near
+  std::string min_clearance_object;
+  double energy_wh = 0.0;
+  // Landing missions: touchdown point minus pad centre (x, y), metres.
+  std::optional<Eigen::Vector2d> touchdown_error_m;
+  std::string replay_command;  // the command that replays this run alone
+};
+
+struct BatchReportInput {
+  std::string scenario;  // its name
+  std::string scenario_file;
+  std::string world;                       // its name
+  std::string command;                     // the command that reproduces the batch
+  double min_clearance_threshold_m = 0.5;  // success.min_clearance, marked on its histogram
+  std::vector<BatchRunMetrics> runs;
+};
+
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+// The Wilson score interval at 95 % (z = 1.959964) for `successes` out of `n` trials;
+// [0, 1] for n = 0. Throws std::invalid_argument unless 0 <= successes <= n.
+Interval wilsonInterval95(int successes, int n);
+
+// report.html of a batch, self-contained and offline: success rate with its Wilson
+// interval, failures by reason, histograms of tracking RMSE, maximum tracking error,
+// minimum clearance and energy, a scatter of touchdown errors when any run landed, and
+// the worst runs (failures first, then the smallest minimum clearance) with the
+// commands that replay them. Every string is escaped.
+std::string batchReportHtml(const BatchReportInput& input);
+
+}  // namespace uavsim::sim

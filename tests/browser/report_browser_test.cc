@@ -1,0 +1,205 @@
+// Reports in a real browser: Debian's headless Chromium loads a run report and a batch
+// report from file://, and the test checks the console stayed silent and the screenshot
+// shows a page (pixel statistics). Skips when Chromium is not installed; CI installs it
+// (tools/debian-packages.txt).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../sim/temp_files.h"
+#include "png_image.h"
+#include "sim/batch_report_html.h"
+#include "sim/report_html.h"
+
+namespace uavsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string chromium() {
+  const char* env = std::getenv("UAVSIM_CHROMIUM");
+  const std::string path = env ? env : "/usr/bin/chromium";
+  std::error_code ec;
+  return fs::exists(path, ec) ? path : "";
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct BrowserRun {
+  int status = -1;
+  std::string dom;                   // stdout (--dump-dom)
+  std::vector<std::string> console;  // the page's console messages
+};
+
+// One headless Chromium with a fresh profile; `action` is --screenshot=... or --dump-dom.
+BrowserRun runChromium(const testing::TempDir& dir, const fs::path& page,
+                       const std::string& action) {
+  static int counter = 0;
+  const fs::path profile = dir.path() / ("profile" + std::to_string(++counter));
+  const fs::path out = dir.path() / ("chromium" + std::to_string(counter) + ".out");
+  const fs::path err = dir.path() / ("chromium" + std::to_string(counter) + ".err");
+  const std::string command =
+      "timeout 120 '" + chromium() +
+      "' --headless --no-sandbox --disable-gpu --disable-background-networking"
+      " --disable-component-update --no-first-run --hide-scrollbars --user-data-dir='" +
+      profile.string() + "' --enable-logging=stderr --v=0 --window-size=1280,2400 " + action +
+      " 'file://" + page.string() + "' > '" + out.string() + "' 2> '" + err.string() + "'";
+  BrowserRun run;
+  run.status = std::system(command.c_str());
+  run.dom = readFile(out);
+  std::istringstream log(readFile(err));
+  for (std::string line; std::getline(log, line);) {
+    // Chromium logs each console message (console.error, uncaught exceptions, ...) as
+    // "[pid:tid:time:LEVEL:CONSOLE:line] "message", source: URL (line)".
+    if (line.find(":CONSOLE") != std::string::npos) run.console.push_back(line);
+  }
+  return run;
+}
+
+struct PixelStats {
+  double foreground_fraction = 0;  // pixels not of the most common colour
+  int colours = 0;                 // distinct colours at 4 bits a channel
+  int width = 0, height = 0;
+};
+
+PixelStats statsOf(const testing::RgbImage& image) {
+  std::map<int, long> histogram;
+  const long n = static_cast<long>(image.width) * image.height;
+  for (long i = 0; i < n; ++i) {
+    const int key = ((image.rgb[3 * i] >> 4) << 8) | ((image.rgb[3 * i + 1] >> 4) << 4) |
+                    (image.rgb[3 * i + 2] >> 4);
+    ++histogram[key];
+  }
+  long background = 0;
+  for (const auto& [colour, count] : histogram) background = std::max(background, count);
+  PixelStats s;
+  s.foreground_fraction = n > 0 ? 1.0 - static_cast<double>(background) / n : 0.0;
+  for (const auto& [colour, count] : histogram) s.colours += count >= 20 ? 1 : 0;
+  s.width = image.width, s.height = image.height;
+  return s;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += l + "\n";
+  return s;
+}
+
+class ReportInBrowser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (chromium().empty()) GTEST_SKIP() << "Chromium is not installed (apt-get install chromium)";
+  }
+  testing::TempDir dir_;
+};
+
+// The checks themselves must be able to fail: a console error and a blank page are seen.
+TEST_F(ReportInBrowser, TheHarnessSeesConsoleErrorsAndBlankPages) {
+  const fs::path page = dir_.write("control.html",
+                                   "<!DOCTYPE html><html><body><script>console.error('seen');"
+                                   "notDefined();</script></body></html>");
+  const BrowserRun run =
+      runChromium(dir_, page, "--screenshot=" + (dir_.path() / "c.png").string());
+  EXPECT_EQ(run.console.size(), 2u) << joined(run.console);
+  const PixelStats s = statsOf(testing::decodePng((dir_.path() / "c.png").string()));
+  EXPECT_EQ(s.width, 1280);
+  EXPECT_LT(s.foreground_fraction, 1e-4);
+  EXPECT_LE(s.colours, 2);
+}
+
+TEST_F(ReportInBrowser, ARunReportOfARealFlightLoadsCleanAndShowsItsPlots) {
+  const fs::path out = dir_.path() / "run";
+  const std::string fly = std::string("'") + UAVSIM_BINARY + "' run '" + UAVSIM_SOURCE_DIR +
+                          "/scenarios/inspection_astar.yaml' --quiet --out '" + out.string() +
+                          "' > /dev/null";
+  ASSERT_EQ(std::system(fly.c_str()), 0) << fly;
+  const std::string html = readFile(out / "report.html");
+  ASSERT_NE(html.find("id='top-view'"), std::string::npos);
+  const fs::path png = dir_.path() / "run.png";
+  const BrowserRun run = runChromium(dir_, out / "report.html", "--screenshot=" + png.string());
+  EXPECT_EQ(run.status, 0);
+  EXPECT_TRUE(run.console.empty()) << joined(run.console);
+  const PixelStats s = statsOf(testing::decodePng(png.string()));
+  EXPECT_EQ(s.width, 1280);
+  EXPECT_EQ(s.height, 2400);
+  // Plots, text and coloured obstacles, not an empty or single-colour page.
+  EXPECT_GT(s.foreground_fraction, 0.05);
+  EXPECT_GE(s.colours, 20);
+}
+
+TEST_F(ReportInBrowser, ABatchReportLoadsCleanAndShowsItsPlots) {
+  sim::BatchReportInput in;
+  in.scenario = "landing_batch";
+  in.scenario_file = "scenarios/landing_approach.yaml";
+  in.world = "landing_site";
+  in.command = "uavsim batch scenarios/landing_approach.yaml --runs 40";
+  for (int k = 0; k < 40; ++k) {
+    sim::BatchRunMetrics r;
+    r.run = k;
+    r.seed = k + 1;
+    r.success = k % 7 != 3;
+    r.failure = r.success ? "" : "clearance";
+    r.tracking_rmse_m = 0.1 + 0.002 * ((k * 37) % 41);
+    r.tracking_max_m = 0.3 + 0.01 * ((k * 17) % 23);
+    r.min_clearance_m = 0.3 + 0.05 * ((k * 13) % 29);
+    r.min_clearance_object = "tree_3";
+    r.energy_wh = 2.5 + 0.02 * ((k * 7) % 31);
+    r.touchdown_error_m =
+        Eigen::Vector2d(0.01 * ((k * 5) % 11) - 0.05, 0.01 * ((k * 3) % 13) - 0.06);
+    r.replay_command =
+        "uavsim run scenarios/landing_approach.yaml --batch-run " + std::to_string(k);
+    in.runs.push_back(r);
+  }
+  const fs::path page = dir_.write("batch.html", sim::batchReportHtml(in));
+  const fs::path png = dir_.path() / "batch.png";
+  const BrowserRun run = runChromium(dir_, page, "--screenshot=" + png.string());
+  EXPECT_EQ(run.status, 0);
+  EXPECT_TRUE(run.console.empty()) << joined(run.console);
+  const PixelStats s = statsOf(testing::decodePng(png.string()));
+  EXPECT_GT(s.foreground_fraction, 0.03);
+  EXPECT_GE(s.colours, 10);
+}
+
+// A scenario named like markup is shown as its text: no element is made of it.
+TEST_F(ReportInBrowser, AScenarioNamedScriptShowsAsText) {
+  const std::string name = "<script>console.error('pwned');document.title='pwned'</script>";
+  sim::Scenario sc;
+  sc.name = name;
+  sc.world.name = "<b>world</b>";
+  sim::FlightResult r;
+  r.scenario = name;
+  r.success = true;
+  for (int i = 0; i <= 100; ++i) {
+    sim::LogRow row;
+    row.t_s = 0.01 * i;
+    row.p_W = row.p_ref_W = Eigen::Vector3d(0.1 * i, 0, 5);
+    r.log.push_back(row);
+  }
+  r.clearance_per_object.push_back({"<img src=x onerror=console.error(1)>", "tree", 1, 0.5, {}});
+  const fs::path page = dir_.write("named.html", sim::reportHtml(r, sc, "uavsim run x.yaml"));
+  const BrowserRun run = runChromium(dir_, page, "--dump-dom");
+  EXPECT_TRUE(run.console.empty()) << joined(run.console);
+  ASSERT_NE(run.dom.find("</html>"), std::string::npos) << run.dom.substr(0, 500);
+  // The DOM serialises elements as tags and text as escaped text.
+  EXPECT_EQ(run.dom.find("<script"), std::string::npos);
+  EXPECT_EQ(run.dom.find("<img"), std::string::npos);
+  EXPECT_EQ(run.dom.find("<b>"), std::string::npos);
+  EXPECT_NE(run.dom.find("<title>uavsim run: &lt;script&gt;console.error('pwned');"
+                         "document.title='pwned'&lt;/script&gt;</title>"),
+            std::string::npos);
+  EXPECT_NE(run.dom.find("&lt;img src=x onerror=console.error(1)&gt;"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace uavsim
