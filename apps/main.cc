@@ -5,7 +5,9 @@
 #include <exception>
 #include <iostream>
 
+#include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
+#include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
 #include "sim/load_error.h"
@@ -23,6 +25,32 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "Seed of the run (overrides sim.seed)");
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
+  long long batch_run = -1;
+  run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
+      ->check(CLI::NonNegativeNumber);
+
+  uavsim::apps::BatchCommandOptions batch;
+  long long batch_runs = 0;
+  unsigned long long batch_seed = 0;
+  CLI::App* batch_cmd = app.add_subcommand("batch", "Fly a Monte Carlo batch of a scenario");
+  batch_cmd->add_option("scenario", batch.scenario_path, "Scenario YAML file")->required();
+  batch_cmd->add_option("--runs", batch_runs, "Runs of the batch (overrides monte_carlo.runs)")
+      ->check(CLI::PositiveNumber);
+  batch_cmd->add_option("--seed", batch_seed, "Base seed (overrides monte_carlo.seed)");
+  batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: one per core)")
+      ->check(CLI::PositiveNumber);
+  batch_cmd->add_option("--shard", batch.shard, "Run only shard K of M: runs i with i mod M == K");
+  batch_cmd->add_option("--out", batch.out_dir, "Output folder (default out/<scenario name>/)");
+  batch_cmd->add_option("--set", batch.sets, "Override a scalar: KEY=VALUE (dotted path)");
+  batch_cmd->add_flag("--quiet,-q", batch.quiet, "No progress on stderr");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool merge_quiet = false;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "Join the shard folders of one batch");
+  merge_cmd->add_option("dirs", merge_dirs, "Shard output folders")->required();
+  merge_cmd->add_option("--out", merge_out, "Output folder")->required();
+  merge_cmd->add_flag("--quiet,-q", merge_quiet, "No progress on stderr");
 
   std::vector<std::string> validate_files, validate_sets;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Load and check files, nothing else");
@@ -66,7 +94,17 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) {
       run.has_seed = run_cmd->count("--seed") > 0;
       run.quiet = run.quiet || quiet;
+      if (run_cmd->count("--batch-run") > 0) run.batch_run = batch_run;
       return uavsim::apps::runCommand(run);
+    }
+    if (batch_cmd->parsed()) {
+      batch.quiet = batch.quiet || quiet;
+      if (batch_cmd->count("--runs") > 0) batch.runs = batch_runs;
+      if (batch_cmd->count("--seed") > 0) batch.seed = batch_seed;
+      return uavsim::apps::batchCommand(batch);
+    }
+    if (merge_cmd->parsed()) {
+      return uavsim::apps::mergeCommand(merge_dirs, merge_out, merge_quiet || quiet);
     }
     if (plan_cmd->parsed()) {
       plan.quiet = plan.quiet || quiet;

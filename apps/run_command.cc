@@ -8,6 +8,7 @@
 #include "sim/clearance_csv.h"
 #include "sim/flight.h"
 #include "sim/load_error.h"
+#include "sim/monte_carlo.h"
 #include "sim/output_files.h"
 #include "sim/report_html.h"
 #include "sim/summary_json.h"
@@ -16,15 +17,30 @@
 namespace uavsim::apps {
 int runCommand(const RunOptions& o) {
   std::vector<sim::Override> overrides = parseSets(o.sets);
+  if (o.has_seed && o.batch_run) {
+    throw sim::LoadError("--seed", 0, 0,
+                         "--batch-run K flies with the seed of run K; leave out --seed (or set "
+                         "the batch's base seed with --set monte_carlo.seed=N)");
+  }
   if (o.has_seed) overrides.push_back({"sim.seed", std::to_string(o.seed)});
-  const sim::Scenario scenario = sim::loadScenario(o.scenario_path, overrides);
+  sim::Scenario scenario = sim::loadScenario(o.scenario_path, overrides);
+  if (o.batch_run) {
+    if (*o.batch_run < 0 || *o.batch_run >= scenario.monte_carlo.runs) {
+      throw sim::LoadError(
+          "--batch-run " + std::to_string(*o.batch_run), 0, 0,
+          "the batch has runs 0 to " + std::to_string(scenario.monte_carlo.runs - 1) +
+              " (monte_carlo.runs = " + std::to_string(scenario.monte_carlo.runs) + ")");
+    }
+    scenario = sim::makeMonteCarloRun(scenario, o.scenario_path, overrides, *o.batch_run).scenario;
+  }
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 
   const sim::FlightResult result = sim::fly(scenario);
 
   std::string command = "uavsim run " + shellQuote(o.scenario_path);
   for (const std::string& s : o.sets) command += " --set " + shellQuote(s);
-  command += " --seed " + std::to_string(scenario.sim.seed);
+  command += o.batch_run ? " --batch-run " + std::to_string(*o.batch_run)
+                         : " --seed " + std::to_string(scenario.sim.seed);
 
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   sim::writeFilesAtomically(dir, {{"summary.json", sim::summaryJson(result).dump(2) + "\n"},

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ struct RunOptions {
   bool has_seed = false;
   unsigned long long seed = 0;
   bool quiet = false;
+  // --batch-run K: fly run K of the scenario's Monte Carlo batch (its run seed, sampled
+  // values and random obstacles), exactly as `uavsim batch` flew it.
+  std::optional<long long> batch_run;
 };
 
 // `uavsim run`: one flight, writing summary.json, trajectory.csv and report.html.

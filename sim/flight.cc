@@ -73,7 +73,7 @@ std::string divergence(const RigidState& x) {
 
 }  // namespace
 
-FlightResult fly(const Scenario& s) {
+FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
   requireSimulated(s);
   const MissionPlan plan = planMission(s);
   PlanningSummary summary;
@@ -95,11 +95,11 @@ FlightResult fly(const Scenario& s) {
   const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   const planning::PolylineTrajectory reference(plan.path_W, limits, 0.0);
-  return flyReference(s, reference, std::move(summary));
+  return flyReference(s, reference, std::move(summary), shared);
 }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
-                          PlanningSummary plan) {
+                          PlanningSummary plan, const SharedFlightData& shared) {
   FlightResult r;
   r.scenario = s.name;
   r.seed = s.sim.seed;
@@ -120,7 +120,9 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   control::CascadeController controller(s.controller.gains, controlConfig(s.vehicle));
   const WindField wind(s.disturbances.wind);
   addWorldToPhysics(s.world, physics);
-  ClearanceMonitor clearance(s.world, s.vehicle.collision_radius_m);
+  ClearanceMonitor clearance =
+      shared.clearance ? ClearanceMonitor(*shared.clearance, s.vehicle.collision_radius_m)
+                       : ClearanceMonitor(s.world, s.vehicle.collision_radius_m);
 
   ErrorStats tracking;
   ErrorStats yaw_error;
@@ -251,6 +253,13 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   }
   r.success = r.failure == Failure::kNone;
   return r;
+}
+
+FlightResult fly(const Scenario& s) { return fly(s, SharedFlightData{}); }
+
+FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
+                          PlanningSummary plan) {
+  return flyReference(s, reference, std::move(plan), SharedFlightData{});
 }
 
 }  // namespace uavsim::sim

@@ -160,10 +160,27 @@ struct Variation {
   std::vector<std::string> choices;                   // choice
 };
 
+// Obstacles placed at random in every run of a batch (monte_carlo.obstacles): `count`
+// copies of one shape, positions uniform in `region`, yaw uniform in `yaw_deg`, centres
+// at least `min_spacing_m` apart, and every obstacle at least `keep_clear_m` (and at
+// least safety_radius + vehicle radius) from the mission's start and goal, measured
+// from the obstacle's surface (its bounding box for a mesh). They join the run's world
+// as objects named random_1, random_2, ...
+struct RandomObstacles {
+  int count = 0;
+  ObjectClass object_class = ObjectClass::kGeneric;
+  Shape shape;  // box, sphere, cylinder or mesh
+  Bounds region;
+  std::pair<double, double> yaw_deg{0.0, 0.0};
+  double min_spacing_m = 0.0;
+  double keep_clear_m = 0.0;
+};
+
 struct MonteCarloParams {
   int runs = 100;
   std::uint64_t seed = 1;
   std::vector<Variation> variations;
+  std::optional<RandomObstacles> obstacles;
 };
 
 struct Scenario {

@@ -8,6 +8,7 @@
 #include "control/cascade_gains.h"
 #include "sim/clearance_monitor.h"
 #include "sim/load_error.h"
+#include "sim/mesh_loader.h"
 #include "sim/scenario.h"
 
 namespace uavsim::sim {
@@ -363,8 +364,75 @@ SuccessCriteria readSuccess(const MapReader& s) {
   return c;
 }
 
-MonteCarloParams readMonteCarlo(const MapReader& s) {
-  const MapReader r = s.map("monte_carlo", {"runs", "seed", "variations"});
+RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
+  const MapReader r =
+      mc.map("obstacles", {"count", "class", "box", "sphere", "cylinder", "mesh", "scale", "region",
+                           "yaw_deg", "min_spacing", "keep_clear"});
+  RandomObstacles o;
+  o.count = static_cast<int>(r.integer("count", 0, 0, 100000));
+  o.object_class = r.choice<ObjectClass>("class", ObjectClass::kGeneric,
+                                         {{"tower", ObjectClass::kTower},
+                                          {"tree", ObjectClass::kTree},
+                                          {"building", ObjectClass::kBuilding},
+                                          {"hill", ObjectClass::kHill},
+                                          {"generic", ObjectClass::kGeneric}});
+  const int shapes = r.has("box") + r.has("sphere") + r.has("cylinder") + r.has("mesh");
+  if (shapes != 1) {
+    r.fail(mc.value("obstacles"),
+           "expected exactly one shape: 'box: {size}', 'sphere: {radius}', "
+           "'cylinder: {radius, height}' or 'mesh: FILE'");
+  }
+  if (r.has("scale") && !r.has("mesh")) r.fail(r.value("scale"), "only read with 'mesh'");
+  if (r.has("box")) {
+    o.shape = BoxShape{r.map("box", {"size"}).requiredVec3("size", Bound::positive())};
+  } else if (r.has("sphere")) {
+    o.shape = SphereShape{r.map("sphere", {"radius"}).requiredNumber("radius", Bound::positive())};
+  } else if (r.has("cylinder")) {
+    const MapReader c = r.map("cylinder", {"radius", "height"});
+    o.shape = CylinderShape{c.requiredNumber("radius", Bound::positive()),
+                            c.requiredNumber("height", Bound::positive())};
+  } else {
+    const YamlValue mv = r.value("mesh");
+    MeshShape m;
+    m.file = resolveRelative(mc.source().file, readString(mc.source(), mv));
+    m.scale = r.vec3("scale", m.scale, Bound::positive());
+    try {
+      m.mesh = loadMesh(m.file);
+    } catch (const MeshLoadError& e) {
+      r.fail(mv, e.what());
+    }
+    if (m.scale != Eigen::Vector3d::Ones()) {
+      auto scaled = std::make_shared<TriangleMesh>(*m.mesh);
+      for (Eigen::Vector3d& v : scaled->vertices_m) v = v.cwiseProduct(m.scale);
+      m.mesh = std::move(scaled);
+    }
+    o.shape = m;
+  }
+  r.required("region");
+  const MapReader region = r.map("region", {"min", "max"});
+  o.region.min_W = region.requiredVec3("min");
+  o.region.max_W = region.requiredVec3("max");
+  if ((o.region.min_W.array() > o.region.max_W.array()).any()) {
+    region.fail(region.value("max"), "expected max >= min on every axis, got min " +
+                                         fmt(o.region.min_W) + ", max " + fmt(o.region.max_W));
+  }
+  if (!world.bounds.contains(o.region.min_W) || !world.bounds.contains(o.region.max_W)) {
+    region.fail(r.value("region"), "the region must lie inside the world bounds [" +
+                                       fmt(world.bounds.min_W) + ", " + fmt(world.bounds.max_W) +
+                                       "] (" + world.file + ")");
+  }
+  if (r.has("yaw_deg")) {
+    const std::vector<double> y = readNumbers(mc.source(), r.value("yaw_deg"), 2, Bound::any());
+    if (y[0] > y[1]) r.fail(r.value("yaw_deg"), "expected [lo, hi] with lo <= hi");
+    o.yaw_deg = {y[0], y[1]};
+  }
+  o.min_spacing_m = r.number("min_spacing", 0.0, Bound::nonNegative());
+  o.keep_clear_m = r.number("keep_clear", 0.0, Bound::nonNegative());
+  return o;
+}
+
+MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
+  const MapReader r = s.map("monte_carlo", {"runs", "seed", "variations", "obstacles"});
   MonteCarloParams mc;
   mc.runs = static_cast<int>(r.integer("runs", mc.runs, 1, 10000000));
   mc.seed = r.unsignedInteger("seed", mc.seed);
@@ -410,6 +478,7 @@ MonteCarloParams readMonteCarlo(const MapReader& s) {
     }
     mc.variations.push_back(var);
   }
+  if (r.has("obstacles")) mc.obstacles = readRandomObstacles(r, world);
   return mc;
 }
 
@@ -471,7 +540,7 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.disturbances = readDisturbances(s, sc.world);
   sc.sim = readSim(s);
   sc.success = readSuccess(s);
-  sc.monte_carlo = readMonteCarlo(s);
+  sc.monte_carlo = readMonteCarlo(s, sc.world);
   return sc;
 }
 

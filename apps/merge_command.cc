@@ -1,0 +1,21 @@
+#include "apps/merge_command.h"
+
+#include <iostream>
+
+#include "sim/batch_merge.h"
+
+namespace uavsim::apps {
+
+int mergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                 bool quiet) {
+  std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
+  sim::mergeBatches(dirs, out_dir);
+  if (!quiet) std::cerr << "uavsim: merged " << dirs.size() << " shards\n";
+  const std::filesystem::path out(out_dir);
+  for (const char* f : {"runs.csv", "summary.json", "report.html"}) {
+    std::cout << "wrote " << (out / f).string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace uavsim::apps

@@ -1,0 +1,72 @@
+#include "sim/batch_folder.h"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sim/batch_report.h"
+#include "sim/batch_summary.h"
+#include "sim/load_error.h"
+#include "sim/monte_carlo.h"
+#include "sim/output_files.h"
+
+namespace uavsim::sim {
+
+BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout) {
+  namespace fs = std::filesystem;
+  const fs::path manifest_file = dir / "manifest.json";
+  if (!fs::exists(manifest_file)) {
+    throw LoadError(dir.string(), 0, 0, "is not a batch output folder (it has no manifest.json)");
+  }
+  BatchFolder f;
+  f.manifest = BatchManifest::read(manifest_file);
+  const fs::path csv = dir / "runs.csv";
+  if (!fs::exists(csv)) return f;
+  std::ifstream in(csv, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::size_t pos = text.find('\n');
+  if (pos == std::string::npos) {
+    f.clean = text.empty();
+    return f;  // not even a complete header: nothing finished
+  }
+  if (text.substr(0, pos) != f.manifest.columns) {
+    throw LoadError(csv.string(), 1, 1,
+                    "the header is not the one of manifest.json; the folder was edited or "
+                    "written by another build");
+  }
+  std::set<std::int64_t> seen;
+  for (std::size_t start = pos + 1; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {  // the last line, cut short
+      f.clean = false;
+      break;
+    }
+    const std::optional<RunsCsvRow> row = parseRunsCsvRow(layout, text.substr(start, end - start));
+    start = end + 1;
+    if (!row || row->run >= f.manifest.runs || !f.manifest.inShard(row->run) ||
+        row->seed != runSeed(f.manifest.seed, row->run) || !seen.insert(row->run).second) {
+      f.clean = false;
+      continue;
+    }
+    f.rows.push_back(*row);
+  }
+  return f;
+}
+
+void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& manifest,
+                       const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows) {
+  std::sort(rows.begin(), rows.end(),
+            [](const RunsCsvRow& a, const RunsCsvRow& b) { return a.run < b.run; });
+  std::string csv = layout.header() + "\n";
+  for (const RunsCsvRow& r : rows) csv += r.line + "\n";
+  const nlohmann::ordered_json summary = batchSummaryJson(manifest, layout, rows);
+  writeFilesAtomically(dir, {{"manifest.json", manifest.toJson()},
+                             {"runs.csv", csv},
+                             {"summary.json", summary.dump(2) + "\n"},
+                             {"report.html", batchReportHtml(summary)}});
+}
+
+}  // namespace uavsim::sim
