@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include "planning/apf_descent.h"
 #include "planning/astar.h"
 #include "planning/grid_moves.h"
 
@@ -51,30 +50,6 @@ double pathLength(const std::vector<Eigen::Vector3i>& path, double res) {
   double l = 0;
   for (size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).cast<double>().norm() * res;
   return l;
-}
-
-TEST(ApfDescent, IsStuckInTheUShapedObstacle) {
-  const OccupancyGrid grid = uShape();
-  const PotentialField field(grid);
-  const ApfResult r = planApfDescent(field, kStart, kGoal);
-  EXPECT_EQ(r.status, PlannerStatus::kLocalMinimum);
-  EXPECT_EQ(toString(r.status), "local_minimum");
-  // It ends inside the U, short of the base.
-  const Eigen::Vector3i end = r.path.back();
-  EXPECT_GT(end.x(), 8);
-  EXPECT_LT(end.x(), 22);
-  EXPECT_LT(end.y(), 18);
-  EXPECT_GT(end.y(), kStart.y());
-}
-
-TEST(ApfDescent, InTheOpenItFollowsAnOctileShortestPath) {
-  const OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 0.5, {10, 10, 10}));
-  const PotentialField field(grid);
-  const Eigen::Vector3i goal(9, 5, 2);
-  const ApfResult r = planApfDescent(field, {0, 0, 0}, goal);
-  ASSERT_TRUE(r.found());
-  expectValidPath(grid, r.path, {0, 0, 0}, goal);
-  EXPECT_NEAR(r.length_m, 0.5 * octileDistance_cells({0, 0, 0}, goal), 1e-12);
 }
 
 TEST(AntColony, FindsNearOptimalPathsAroundTheUShapedObstacle) {

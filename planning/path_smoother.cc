@@ -1,0 +1,138 @@
+#include "planning/path_smoother.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace uavsim::planning {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Corner {
+  Eigen::Vector3d w;
+  Eigen::Vector3d u_in;
+  Eigen::Vector3d u_out;
+  double max_delta;
+  double delta;
+  int halvings = 0;
+};
+
+std::vector<Eigen::Vector3d> controlPoints(const Eigen::Vector3d& start,
+                                           const Eigen::Vector3d& goal,
+                                           const std::vector<Corner>& corners) {
+  std::vector<Eigen::Vector3d> p{start, start, start};
+  for (const Corner& c : corners) {
+    p.push_back(c.w - c.delta * c.u_in);
+    p.push_back(c.w);
+    p.push_back(c.w + c.delta * c.u_out);
+  }
+  p.insert(p.end(), 3, goal);
+  return p;
+}
+
+double spanClearance(const UniformCubicBspline& curve, int span, const DistanceField& field,
+                     double spacing_m) {
+  // The span's chord bounds its length only loosely; sample by the control polygon's length.
+  const auto& p = curve.controlPoints();
+  const double polygon = (p[span + 1] - p[span]).norm() + (p[span + 2] - p[span + 1]).norm() +
+                         (p[span + 3] - p[span + 2]).norm();
+  const int n = std::max(4, static_cast<int>(std::ceil(polygon / spacing_m)));
+  double c = kInf;
+  for (int i = 0; i <= n; ++i) {
+    c = std::min(c, field.interpolate_m(curve.evaluateSpan(span, static_cast<double>(i) / n)));
+  }
+  return c;
+}
+
+}  // namespace
+
+double polylineClearance_m(const std::vector<Eigen::Vector3d>& polyline_W,
+                           const DistanceField& field, double spacing_m) {
+  if (!field.hasObstacles()) return kInf;
+  double c = kInf;
+  for (size_t i = 0; i < polyline_W.size(); ++i) {
+    c = std::min(c, field.interpolate_m(polyline_W[i]));
+    if (i + 1 == polyline_W.size()) break;
+    const Eigen::Vector3d d = polyline_W[i + 1] - polyline_W[i];
+    const int n = static_cast<int>(std::ceil(d.norm() / spacing_m));
+    for (int k = 1; k < n; ++k)
+      c = std::min(c, field.interpolate_m(polyline_W[i] + d * (double(k) / n)));
+  }
+  return c;
+}
+
+SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const DistanceField& field,
+                        const PathSmootherOptions& o) {
+  if (polyline_W.empty()) throw std::invalid_argument("smoothPath: the polyline has no point");
+  for (const Eigen::Vector3d& p : polyline_W) {
+    if (!p.allFinite()) throw std::invalid_argument("smoothPath: a polyline point is not finite");
+  }
+  if (!(o.corner_distance_m > 0) || !std::isfinite(o.corner_distance_m) ||
+      !(o.clearance_tolerance_cells >= 0) || !std::isfinite(o.clearance_tolerance_cells) ||
+      o.max_halvings < 0) {
+    throw std::invalid_argument(
+        "smoothPath: corner_distance must be > 0, clearance_tolerance >= 0, max_halvings >= 0");
+  }
+  // Distinct points, then the corners (turns of more than 1e-9 rad).
+  std::vector<Eigen::Vector3d> w{polyline_W.front()};
+  for (const Eigen::Vector3d& p : polyline_W) {
+    if ((p - w.back()).norm() > 1e-9) w.push_back(p);
+  }
+  std::vector<Corner> corners;
+  for (size_t i = 1; i + 1 < w.size(); ++i) {
+    const Eigen::Vector3d in = w[i] - w[i - 1], out = w[i + 1] - w[i];
+    const Eigen::Vector3d u_in = in.normalized(), u_out = out.normalized();
+    if (u_in.cross(u_out).norm() < 1e-9 && u_in.dot(u_out) > 0) continue;  // straight on
+    const double max_delta = 0.45 * std::min(in.norm(), out.norm());
+    corners.push_back({w[i], u_in, u_out, max_delta, std::min(o.corner_distance_m, max_delta)});
+  }
+  // Straight-on points are dropped, so segment lengths are between consecutive corners.
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Eigen::Vector3d prev = i == 0 ? w.front() : corners[i - 1].w;
+    const Eigen::Vector3d next = i + 1 == corners.size() ? w.back() : corners[i + 1].w;
+    corners[i].max_delta =
+        0.45 * std::min((corners[i].w - prev).norm(), (next - corners[i].w).norm());
+    corners[i].delta = std::min(o.corner_distance_m, corners[i].max_delta);
+  }
+
+  const double res = field.geometry().resolution_m();
+  const double spacing = 0.25 * res;
+  const double path_clearance = polylineClearance_m(w, field, spacing);
+  const double required = path_clearance - o.clearance_tolerance_cells * res;
+  const Eigen::Vector3d start = w.front(), goal = w.back();
+  UniformCubicBspline curve(controlPoints(start, goal, corners));
+  if (field.hasObstacles()) {
+    // Corner i shapes spans 3i + 2 and 3i + 3; moving its points also moves the curve at its
+    // neighbours' ends, so repeat until no corner changes.
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t i = 0; i < corners.size(); ++i) {
+        Corner& c = corners[i];
+        if (c.delta == 0.0) continue;
+        const int span = 3 * static_cast<int>(i) + 2;
+        const double got = std::min(spanClearance(curve, span, field, spacing),
+                                    spanClearance(curve, span + 1, field, spacing));
+        if (got >= required) continue;
+        c.delta = ++c.halvings > o.max_halvings ? 0.0 : 0.5 * c.delta;
+        curve = UniformCubicBspline(controlPoints(start, goal, corners));
+        changed = true;
+      }
+    }
+  }
+  SmoothedPath out{curve, {}, 0, path_clearance, kInf};
+  for (const Corner& c : corners) {
+    out.corner_distance_m.push_back(c.delta);
+    if (c.delta == 0.0) ++out.kinks;
+  }
+  if (field.hasObstacles()) {
+    for (int k = 0; k < curve.spanCount(); ++k) {
+      out.curve_clearance_m =
+          std::min(out.curve_clearance_m, spanClearance(curve, k, field, spacing));
+    }
+  }
+  return out;
+}
+
+}  // namespace uavsim::planning

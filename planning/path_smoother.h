@@ -1,0 +1,53 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/bspline.h"
+#include "planning/distance_field.h"
+
+namespace uavsim::planning {
+
+struct PathSmootherOptions {
+  // delta: how far before and after each corner the curve may leave the polyline (the
+  // control points beside the corner); never more than 45% of either adjacent segment.
+  double corner_distance_m = 3.0;
+  // The curve may come this many cells closer to obstacles than the polyline does (the
+  // polyline's smallest clearance anywhere) before a corner is tightened.
+  double clearance_tolerance_cells = 0.25;
+  int max_halvings = 10;  // then the corner becomes a kink: the curve follows the polyline
+};
+
+struct SmoothedPath {
+  UniformCubicBspline curve;
+  std::vector<double> corner_distance_m;  // delta of each interior corner; 0 for a kink
+  int kinks = 0;
+  double path_clearance_m = 0.0;   // smallest field distance along the polyline (sampled)
+  double curve_clearance_m = 0.0;  // smallest field distance along the curve (sampled)
+};
+
+// Smooths a polyline (the shortcut grid path, from the exact start to the exact goal) into a
+// clamped uniform cubic B-spline that starts and ends on its ends at rest.
+//
+// Control points: the ends three times each; for every corner W with incoming and outgoing
+// directions u_in, u_out the three points W - delta u_in, W, W + delta u_out. Four consecutive
+// control points on one segment make its middle span straight, so the curve is the polyline
+// except for two spans at each corner, where it rounds the corner inside the triangle of those
+// three points, within delta |u_out - u_in| / 6 of W at the closest.
+//
+// Clearance: the curve is sampled (every quarter cell) against `field` and compared with the
+// polyline sampled the same way. While a corner's spans come closer to obstacles than
+// path_clearance - tolerance, its delta is halved (its control points move toward the corner:
+// denser near obstacles); after max_halvings it becomes a kink (W three times), where the curve
+// is the polyline exactly and the vehicle stops. So the curve's sampled clearance is never below
+// the polyline's less the tolerance. Throws std::invalid_argument for an empty polyline or a
+// non-finite point or option.
+SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const DistanceField& field,
+                        const PathSmootherOptions& options = {});
+
+// Smallest field distance over samples at most `spacing_m` apart along the polyline.
+double polylineClearance_m(const std::vector<Eigen::Vector3d>& polyline_W,
+                           const DistanceField& field, double spacing_m);
+
+}  // namespace uavsim::planning

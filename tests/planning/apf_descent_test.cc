@@ -1,0 +1,65 @@
+#include "planning/apf_descent.h"
+
+#include <gtest/gtest.h>
+
+#include "planning/grid_moves.h"
+
+namespace uavsim::planning {
+namespace {
+
+// The U of ant_colony_test.cc: a one-cell wall, base at y = 18 from x = 8 to 22, arms down to
+// y = 10, open toward the start (15, 12) inside it; the goal (15, 26) behind the base.
+OccupancyGrid uShape() {
+  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {30, 30, 1}));
+  for (int x = 8; x <= 22; ++x) grid.setOccupied({x, 18, 0});
+  for (int y = 10; y <= 18; ++y) {
+    grid.setOccupied({8, y, 0});
+    grid.setOccupied({22, y, 0});
+  }
+  return grid;
+}
+const Eigen::Vector3i kStart(15, 12, 0);
+const Eigen::Vector3i kGoal(15, 26, 0);
+
+TEST(ApfDescent, IsStuckInTheUShapedObstacle) {
+  const OccupancyGrid grid = uShape();
+  const PotentialField field(grid);
+  const ApfResult r = planApfDescent(field, kStart, kGoal);
+  EXPECT_EQ(r.status, PlannerStatus::kLocalMinimum);
+  EXPECT_EQ(toString(r.status), "local_minimum");
+  // It ends inside the U, short of the base.
+  const Eigen::Vector3i end = r.path.back();
+  EXPECT_GT(end.x(), 8);
+  EXPECT_LT(end.x(), 22);
+  EXPECT_LT(end.y(), 18);
+  EXPECT_GT(end.y(), kStart.y());
+}
+
+TEST(ApfDescent, InTheOpenItFollowsAnOctileShortestPath) {
+  const OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 0.5, {10, 10, 10}));
+  const PotentialField field(grid);
+  const Eigen::Vector3i goal(9, 5, 2);
+  const ApfResult r = planApfDescent(field, {0, 0, 0}, goal);
+  ASSERT_TRUE(r.found());
+  for (size_t i = 1; i < r.path.size(); ++i) {
+    ASSERT_EQ((r.path[i] - r.path[i - 1]).cwiseAbs().maxCoeff(), 1) << "not a neighbour move";
+  }
+  EXPECT_EQ(r.path.back(), goal);
+  EXPECT_NEAR(r.length_m, 0.5 * octileDistance_cells({0, 0, 0}, goal), 1e-12);
+}
+
+TEST(ApfDescent, StatusesForBadEnds) {
+  const OccupancyGrid grid = uShape();
+  const PotentialField field(grid);
+  EXPECT_EQ(planApfDescent(field, {-1, 0, 0}, kGoal).status, PlannerStatus::kStartOutside);
+  EXPECT_EQ(planApfDescent(field, kStart, {30, 0, 0}).status, PlannerStatus::kGoalOutside);
+  EXPECT_EQ(planApfDescent(field, {8, 12, 0}, kGoal).status, PlannerStatus::kStartBlocked);
+  EXPECT_EQ(planApfDescent(field, kStart, {8, 11, 0}).status, PlannerStatus::kGoalBlocked);
+  // Outside the U the descent walks straight to a goal in view.
+  const ApfResult open = planApfDescent(field, {2, 2, 0}, {2, 27, 0});
+  ASSERT_TRUE(open.found());
+  EXPECT_DOUBLE_EQ(open.length_m, 25.0);
+}
+
+}  // namespace
+}  // namespace uavsim::planning

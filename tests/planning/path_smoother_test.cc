@@ -1,0 +1,119 @@
+#include "planning/path_smoother.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "planning/astar.h"
+#include "planning/line_of_sight.h"
+
+namespace uavsim::planning {
+namespace {
+
+double curveClearance(const UniformCubicBspline& c, const DistanceField& field, int per_span) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= c.spanCount() * per_span; ++i) {
+    m = std::min(m, field.interpolate_m(c.evaluate(static_cast<double>(i) / per_span)));
+  }
+  return m;
+}
+
+double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b) {
+  const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * (b - a))).norm();
+}
+
+TEST(PathSmoother, WithoutObstaclesTheCurveIsThePolylineBetweenRoundedCorners) {
+  const OccupancyGrid empty(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {40, 40, 10}));
+  const DistanceField field(empty);
+  const std::vector<Eigen::Vector3d> poly{{1, 1, 5}, {21, 1, 5}, {21, 31, 5}};
+  const SmoothedPath s = smoothPath(poly, field, {2.0, 0.25, 10});
+  const UniformCubicBspline& c = s.curve;
+  ASSERT_EQ(s.corner_distance_m.size(), 1u);
+  EXPECT_EQ(s.corner_distance_m[0], 2.0);
+  EXPECT_EQ(s.kinks, 0);
+  EXPECT_EQ(c.evaluate(0), poly.front());
+  EXPECT_EQ(c.evaluate(c.spanCount()), poly.back());
+  // Spans 0, 1 and 4, 5 lie on the two segments; 2 and 3 round the corner.
+  for (const double u : {0.5, 1.0, 1.7})
+    EXPECT_LT(segmentDistance(c.evaluate(u), poly[0], poly[1]), 1e-12);
+  for (const double u : {4.2, 5.0, 5.9})
+    EXPECT_LT(segmentDistance(c.evaluate(u), poly[1], poly[2]), 1e-12);
+  // At the corner's knot the curve is (A + 4W + B) / 6, delta |u_out - u_in| / 6 from W.
+  EXPECT_NEAR((c.evaluate(3.0) - poly[1]).norm(), 2.0 * std::sqrt(2.0) / 6.0, 1e-12);
+  // Short segments bound delta to 45% of their length.
+  const SmoothedPath tight = smoothPath({{1, 1, 5}, {3, 1, 5}, {3, 11, 5}}, field, {2.0, 0.25, 10});
+  EXPECT_DOUBLE_EQ(tight.corner_distance_m[0], 0.9);
+}
+
+TEST(PathSmoother, CollinearAndRepeatedPointsAreNotCorners) {
+  const OccupancyGrid empty(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {20, 20, 5}));
+  const DistanceField field(empty);
+  const SmoothedPath s = smoothPath({{1, 1, 1}, {1, 1, 1}, {5, 1, 1}, {9, 1, 1}}, field);
+  EXPECT_TRUE(s.corner_distance_m.empty());
+  EXPECT_EQ(s.curve.controlPoints().size(), 6u);
+  const SmoothedPath point = smoothPath({{2, 2, 2}}, field);
+  EXPECT_EQ(point.curve.evaluate(0.5), Eigen::Vector3d(2, 2, 2));
+  EXPECT_THROW(smoothPath({}, field), std::invalid_argument);
+}
+
+// A 7.5 x 7.5 m block in a 20 x 20 m area at 0.5 m cells; A* on the grid inflated by 1 m goes
+// around its corner, and a 3 m corner distance would cut that corner.
+TEST(PathSmoother, KeepsTheGridPathsClearanceAroundAnObstacle) {
+  const GridGeometry geometry(Eigen::Vector3d::Zero(), 0.5, {40, 40, 3});
+  OccupancyGrid occupied(geometry);
+  for (int z = 0; z < 3; ++z)
+    for (int y = 10; y < 25; ++y)
+      for (int x = 10; x < 25; ++x) occupied.setOccupied({x, y, z});
+  const DistanceField field(occupied);
+  const OccupancyGrid blocked = field.inflate(1.0);
+  AStar astar(blocked);
+  for (const auto& [start, goal] : {std::pair{Eigen::Vector3i(4, 4, 1), Eigen::Vector3i(35, 35, 1)},
+                                    {Eigen::Vector3i(17, 4, 1), Eigen::Vector3i(17, 36, 1)},
+                                    {Eigen::Vector3i(4, 30, 1), Eigen::Vector3i(36, 20, 1)}}) {
+    const AStarResult r = astar.plan(start, goal);
+    ASSERT_TRUE(r.found());
+    double grid_clearance = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3i& c : r.path)
+      grid_clearance = std::min(grid_clearance, field.distance_m(c));
+    const auto poly = cellCenters_W(geometry, shortcutPath(blocked, r.path));
+    const SmoothedPath s = smoothPath(poly, field, {3.0, 0.25, 10});
+    // Dense sampling, independent of the smoother's own.
+    const double curve = curveClearance(s.curve, field, 400);
+    EXPECT_GE(curve, grid_clearance - geometry.resolution_m()) << start.transpose();
+    EXPECT_GE(curve, s.path_clearance_m - 0.25 * geometry.resolution_m() - 1e-3);
+    EXPECT_EQ(s.curve.evaluate(0), poly.front());
+    EXPECT_EQ(s.curve.evaluate(s.curve.spanCount()), poly.back());
+  }
+}
+
+TEST(PathSmoother, TightensACornerThatCutsTooCloseUntilItDoesNot) {
+  // A wall corner right inside the turn: the polyline passes 1.5 m from the corner cell's
+  // centre at the vertex; with delta 3 m the rounded curve would pass well inside that.
+  const GridGeometry geometry(Eigen::Vector3d::Zero(), 0.5, {40, 40, 1});
+  OccupancyGrid occupied(geometry);
+  for (int y = 0; y <= 20; ++y) occupied.setOccupied({20, y, 0});  // wall x = 10 m, y <= 10.5 m
+  const DistanceField field(occupied);
+  const Eigen::Vector3d corner = geometry.cellCenter_W({20, 20, 0});
+  const std::vector<Eigen::Vector3d> poly{
+      {2.25, 10.25, 0.25}, corner + Eigen::Vector3d(0, 1.5, 0), {18.25, 2.25, 0.25}};
+  const SmoothedPath loose =
+      smoothPath(poly, DistanceField(OccupancyGrid(geometry)), {3.0, 0.25, 10});
+  EXPECT_LT(curveClearance(loose.curve, field, 200), loose.path_clearance_m);  // it would cut
+  const SmoothedPath s = smoothPath(poly, field, {3.0, 0.25, 10});
+  ASSERT_EQ(s.corner_distance_m.size(), 1u);
+  EXPECT_LT(s.corner_distance_m[0], 3.0);
+  EXPECT_GE(curveClearance(s.curve, field, 400), s.path_clearance_m - 0.25 * 0.5 - 1e-3);
+  // With no tolerance and no halvings allowed the corner becomes a kink: the polyline itself.
+  const SmoothedPath kink = smoothPath(poly, field, {3.0, 0.0, 0});
+  EXPECT_EQ(kink.kinks, 1);
+  EXPECT_EQ(kink.corner_distance_m[0], 0.0);
+  EXPECT_NEAR(curveClearance(kink.curve, field, 400), polylineClearance_m(poly, field, 0.01), 1e-3);
+}
+
+}  // namespace
+}  // namespace uavsim::planning
