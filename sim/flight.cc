@@ -14,6 +14,7 @@
 #include "sim/mission_planner.h"
 #include "sim/motor_model.h"
 #include "sim/physics_world.h"
+#include "sim/random_streams.h"
 #include "sim/wind_field.h"
 #include "sim/world_physics.h"
 
@@ -33,9 +34,6 @@ void requireSimulated(const Scenario& s) {
   };
   if (s.mission.type != MissionType::kGoto) unsupported("mission.type other than 'goto'");
   if (s.controller.estimator != Estimator::kTruth) unsupported("controller.estimator 'ekf'");
-  if (s.disturbances.wind.turbulence != Turbulence::kNone) {
-    unsupported("disturbances.wind.turbulence");
-  }
   if (!s.disturbances.dynamic_obstacles.empty()) unsupported("disturbances.dynamic_obstacles");
 }
 
@@ -118,7 +116,8 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   MotorModel motors(s.vehicle, dt_s);
   motors.reset(motors.hoverSpeed_radps());
   control::CascadeController controller(s.controller.gains, controlConfig(s.vehicle));
-  const WindField wind(s.disturbances.wind);
+  WindField wind(s.disturbances.wind, s.world.ground_height_m, dt_s,
+                 streamSeed(s.sim.seed, "wind"));
   addWorldToPhysics(s.world, physics);
   ClearanceMonitor clearance =
       shared.clearance ? ClearanceMonitor(*shared.clearance, s.vehicle.collision_radius_m)
@@ -146,7 +145,8 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   for (; n <= max_steps; ++n) {
     const double t_s = static_cast<double>(n) * dt_s;
 
-    // Log and clearance sample the state at t, before this step moves it.
+    // Wind, log and clearance sample the state at t, before this step moves it.
+    const Eigen::Vector3d wind_W = wind.advance(t_s, x.p_W);
     if (t_s + 1e-12 >= next_clearance_s) {
       next_clearance_s += clearance_period_s;
       last_clearance_m = clearance.query(x.p_W, t_s).clearance_m;
@@ -161,7 +161,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       row.p_ref_W = ref.p_W;
       row.yaw_ref_rad = ref.yaw_rad;
       row.thrust_N = motors.thrust_N();
-      row.wind_W = wind.velocity_W(t_s, x.p_W);
+      row.wind_W = wind_W;
       row.clearance_m = last_clearance_m;
       r.log.push_back(row);
       jerk.addVelocity(x.v_W);
@@ -188,7 +188,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     }
 
     motors.step(thrust_cmd_N);
-    physics.step(motors.speed_radps(), wind.velocity_W(t_s, x.p_W));
+    physics.step(motors.speed_radps(), wind_W);
     energy_J += (motors.mechanicalPower_W() + s.vehicle.avionics_power_W) * dt_s;
     x = physics.state();
     const double t_next_s = t_s + dt_s;

@@ -264,13 +264,25 @@ ControllerParams readController(const MapReader& s) {
 Disturbances readDisturbances(const MapReader& s, const World& world) {
   const MapReader r = s.map("disturbances", {"wind", "sensors", "dynamic_obstacles"});
   Disturbances d;
-  const MapReader w = r.map("wind", {"mean", "turbulence", "gusts"});
+  const MapReader w =
+      r.map("wind", {"mean", "reference_height", "shear_exponent", "turbulence", "gusts"});
   d.wind.mean_mps = w.vec3("mean", d.wind.mean_mps);
-  d.wind.turbulence = w.choice<Turbulence>("turbulence", d.wind.turbulence,
-                                           {{"none", Turbulence::kNone},
-                                            {"light", Turbulence::kLight},
-                                            {"moderate", Turbulence::kModerate},
-                                            {"severe", Turbulence::kSevere}});
+  d.wind.reference_height_m =
+      w.number("reference_height", d.wind.reference_height_m, Bound::positive());
+  d.wind.shear_exponent =
+      w.number("shear_exponent", d.wind.shear_exponent, Bound::closed(0.0, 1.0));
+  if (w.has("turbulence") && w.value("turbulence").node.IsMap()) {
+    const MapReader t = w.map("turbulence", {"sigma", "length"});
+    d.wind.turbulence = Turbulence::kExplicit;
+    d.wind.turbulence_sigma_mps = t.requiredVec3("sigma", Bound::positive());
+    d.wind.turbulence_length_m = t.requiredVec3("length", Bound::positive());
+  } else {
+    d.wind.turbulence = w.choice<Turbulence>("turbulence", d.wind.turbulence,
+                                             {{"none", Turbulence::kNone},
+                                              {"light", Turbulence::kLight},
+                                              {"moderate", Turbulence::kModerate},
+                                              {"severe", Turbulence::kSevere}});
+  }
   for (const YamlValue& g : w.sequence("gusts")) {
     const MapReader gr(g.node, g.path, s.source(), {"start", "duration", "amplitude"});
     Gust gust;

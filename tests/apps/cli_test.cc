@@ -147,9 +147,9 @@ TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
 
 TEST_F(CliTest, FeaturesThisBuildDoesNotSimulateAreRefusedNotIgnored) {
   scenario("s.yaml");
-  const Outcome o = run("run s.yaml --set disturbances.wind.turbulence=severe");
+  const Outcome o = run("run s.yaml --set controller.estimator=ekf");
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_THAT(o.err, HasSubstr("disturbances.wind.turbulence is not simulated by this build"));
+  EXPECT_THAT(o.err, HasSubstr("controller.estimator 'ekf' is not simulated by this build"));
 }
 
 TEST_F(CliTest, ShippedScenariosValidate) {
