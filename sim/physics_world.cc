@@ -84,7 +84,42 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
 
+  // With no contact the solver has nothing to solve and only applies each body's external
+  // impulses; see solveConstraints below.
+  bool free_flight_shortcut = true;
+
  protected:
+  // Free flight: no manifold holds a point between two bodies that respond to contact.
+  // Then the islands and the solver, a third of a step, only add the external impulses to
+  // the velocities, and solveConstraints does exactly that, with Bullet's own expressions.
+  void calculateSimulationIslands() override {
+    free_flight_ = free_flight_shortcut && !anyRespondingContact();
+    if (!free_flight_) btDiscreteDynamicsWorld::calculateSimulationIslands();
+  }
+
+  void solveConstraints(btContactSolverInfo& info) override {
+    if (!free_flight_) {
+      btDiscreteDynamicsWorld::solveConstraints(info);
+      return;
+    }
+    // btSequentialImpulseConstraintSolver: initSolverBody and convertBodies compute the
+    // impulses, solveGroupCacheFriendlyFinish writes v + impulse back.
+    const btScalar dt = info.m_timeStep;
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (body->isStaticOrKinematicObject() || body->getInvMass() == 0.0) continue;
+      assert(!(body->getFlags() &
+               (BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD)));
+      const btVector3 force_impulse = body->getTotalForce() * body->getInvMass() * dt;
+      btVector3 torque_impulse = body->getTotalTorque() * body->getInvInertiaTensorWorld() * dt;
+      if (body->getFlags() & BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY) {
+        torque_impulse += body->computeGyroscopicImpulseImplicit_Body(dt);
+      }
+      body->setLinearVelocity(body->getLinearVelocity() + force_impulse);
+      body->setAngularVelocity(body->getAngularVelocity() + torque_impulse);
+    }
+  }
+
   // The base applies damping and stores the predicted pose, read only by updateSingleAabb to
   // sweep the box. The vehicle has no damping and is a sphere, whose box ignores rotation, so
   // translating by v dt gives the same box.
@@ -118,6 +153,21 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
       m_nonStaticRigidBodies[i]->setHitFraction(1.0);
     }
   }
+
+ private:
+  bool anyRespondingContact() {
+    btDispatcher* dispatcher = getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getInternalManifoldPointer()[m];
+      if (manifold->getNumContacts() > 0 && manifold->getBody0()->hasContactResponse() &&
+          manifold->getBody1()->hasContactResponse()) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool free_flight_ = false;
 };
 
 }  // namespace
@@ -427,6 +477,10 @@ void PhysicsWorld::setSolid(int id, bool solid) {
   const int flags = body.getCollisionFlags();
   body.setCollisionFlags(solid ? flags & ~btCollisionObject::CF_NO_CONTACT_RESPONSE
                                : flags | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+}
+
+void PhysicsWorld::setFreeFlightShortcut(bool enabled) {
+  impl_->world.free_flight_shortcut = enabled;
 }
 
 int PhysicsWorld::numStaticObjects() const { return static_cast<int>(impl_->statics.size()); }

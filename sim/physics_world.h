@@ -103,6 +103,12 @@ class PhysicsWorld {
   // at its first collision with an obstacle; only the ground and pads need to carry it).
   void setSolid(int id, bool solid);
 
+  // In free flight (no contact with a solid object) Bullet's islands and solver only add the
+  // external impulses to the velocities; the world then does that directly, with the
+  // solver's own expressions, which gives the same numbers for a third of the cost. Off
+  // runs Bullet's full pipeline every step (for comparison in tests).
+  void setFreeFlightShortcut(bool enabled);
+
   int numStaticObjects() const;
   const StaticObjectInfo& staticObject(int id) const;  // asserts 0 <= id < numStaticObjects()
 

@@ -456,3 +456,40 @@ TEST(PhysicsWorldTest, NonSolidObjectIsReportedButNotPushedAgainst) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST(PhysicsWorldTest, FreeFlightShortcutGivesBulletsNumbersBitForBit) {
+  const VehicleParams params = vehiclePreset("f450");
+  RigidState s0 = at({0, 0, 1.0});
+  s0.v_W = {1.0, -0.5, -0.8};
+  s0.omega_B = {0.3, -0.2, 1.5};
+  s0.q_WB = Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized());
+  PhysicsWorld fast(params, 0.0, s0, kDt), full(params, 0.0, s0, kDt);
+  full.setFreeFlightShortcut(false);
+  for (PhysicsWorld* w : {&fast, &full}) {
+    w->setSolid(w->addStaticBox("block", "building", {1, 1, 1},
+                                Eigen::Isometry3d(Eigen::Translation3d(2, -1, 1))),
+                false);
+  }
+  // Unequal rotors and wind: forces, torques and the gyroscopic term all act; the body
+  // falls onto the ground (solid: the full pipeline takes over there) and flies on.
+  const Eigen::Vector4d w_radps(720, 690, 705, 680);
+  int touched = 0;
+  for (int n = 0; n < 1500; ++n) {
+    fast.step(w_radps, {1.0, 0.5, 0.0});
+    full.step(w_radps, {1.0, 0.5, 0.0});
+    const RigidState a = fast.state(), b = full.state();
+    ASSERT_EQ(a.p_W, b.p_W) << n;
+    ASSERT_EQ(a.v_W, b.v_W) << n;
+    ASSERT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs()) << n;
+    ASSERT_EQ(a.omega_B, b.omega_B) << n;
+    ASSERT_EQ(fast.contacts().size(), full.contacts().size()) << n;
+    touched += !fast.contacts().empty();
+  }
+  EXPECT_GT(touched, 0);  // the comparison covered contact steps too
+}
+
+}  // namespace
+}  // namespace uavsim::sim
