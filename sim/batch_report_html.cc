@@ -124,6 +124,12 @@ std::string batchReportHtml(const BatchReportInput& in) {
     SvgPlot plot("touchdown", "Touchdown error from the pad centre", "x error, east (m)",
                  "y error, north (m)", 700, 560);
     plot.setEqualAspect(true);
+    // Centred on the pad, with room around the farthest touchdown.
+    double reach = 0.01;
+    for (std::size_t i = 0; i < tx.size(); ++i)
+      reach = std::max({reach, std::fabs(tx[i]), std::fabs(ty[i])});
+    plot.setXDomain(-1.15 * reach, 1.15 * reach);
+    plot.setYDomain(-1.15 * reach, 1.15 * reach);
     SeriesStyle dots;
     dots.fill = "#1f77b4";
     dots.opacity = 0.7;

@@ -31,7 +31,7 @@ std::string classColour(ObjectClass c) {
     case ObjectClass::kBuilding:
       return "#8c6d46";
     case ObjectClass::kHill:
-      return "#cdbb8c";
+      return "#c4a46e";
     case ObjectClass::kLine:
       return "#444444";
     case ObjectClass::kPad:
@@ -133,8 +133,15 @@ std::string topView(const FlightResult& r, const Scenario& sc,
       const std::string legend = objectClassName(o.object_class);
       if (!footprints[i].outline_W().empty()) {
         plot.addPolygon(legend, footprints[i].outline_W(), area(colour, 0.75, colour));
+      } else if (o.object_class == ObjectClass::kHill) {
+        // Contour bands: each quarter of the hill's height darkens the one below.
+        const double base = w.ground_height_m.value_or(0.0), top = footprints[i].topZ();
+        for (int band = 0; band < 4; ++band) {
+          plot.addRects(legend, footprints[i].cells(base + (top - base) * (0.05 + 0.25 * band)),
+                        area(colour, 0.35));
+        }
       } else {
-        plot.addRects(legend, footprints[i].cells(), area(colour, pass == 0 ? 0.55 : 0.8));
+        plot.addRects(legend, footprints[i].cells(), area(colour, 0.8));
       }
     }
   }
@@ -166,7 +173,7 @@ std::string topView(const FlightResult& r, const Scenario& sc,
     for (const Eigen::Vector3d& p : r.planning.path_W) x.push_back(p.x()), y.push_back(p.y());
     plot.addMarkers("", x, y, MarkerShape::kCircle, 4, area(kPlanned, 1.0));
   }
-  addPath(plot, "reference (smoothed)", xy(reference), tolerance_m, line(kReference, 1.5, "3 3"));
+  addPath(plot, "reference", xy(reference), tolerance_m, line(kReference, 1.5, "3 3"));
   addPath(plot, "flown", xy(flown), tolerance_m, line(kFlown, 2));
   std::vector<double> cx, cy;
   std::vector<std::string> ct;

@@ -161,18 +161,20 @@ ObjectFootprint::ObjectFootprint(const WorldObject& object, int max_cells) {
   }
 }
 
-std::vector<Eigen::Vector4d> ObjectFootprint::cells() const {
+std::vector<Eigen::Vector4d> ObjectFootprint::cells(double min_top_z_m) const {
+  const auto filled = [&](int i, int j) {
+    const double z = top_z_[static_cast<std::size_t>(j) * nx_ + i];
+    return !std::isnan(z) && z >= min_top_z_m;
+  };
   std::vector<Eigen::Vector4d> rects;
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_;) {
-      if (std::isnan(top_z_[static_cast<std::size_t>(j) * nx_ + i])) {
+      if (!filled(i, j)) {
         ++i;
         continue;
       }
       int end = i;
-      while (end + 1 < nx_ && !std::isnan(top_z_[static_cast<std::size_t>(j) * nx_ + end + 1])) {
-        ++end;
-      }
+      while (end + 1 < nx_ && filled(end + 1, j)) ++end;
       rects.emplace_back(origin_W_.x() + i * cell_m_, origin_W_.y() + j * cell_m_,
                          origin_W_.x() + (end + 1) * cell_m_, origin_W_.y() + (j + 1) * cell_m_);
       i = end + 1;

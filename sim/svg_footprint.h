@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -20,8 +21,10 @@ class ObjectFootprint {
   // Convex outline from above (world x-y, counter-clockwise) for boxes, spheres and
   // cylinders; empty for meshes and voxels, which are drawn as cells().
   const std::vector<Eigen::Vector2d>& outline_W() const { return outline_W_; }
-  // The occupied cells as rectangles (x0, y0, x1, y1), runs along x merged.
-  std::vector<Eigen::Vector4d> cells() const;
+  // The occupied cells whose top is at least `min_top_z_m` as rectangles (x0, y0, x1, y1),
+  // runs along x merged. Successive thresholds draw contour bands (hills).
+  std::vector<Eigen::Vector4d> cells(
+      double min_top_z_m = -std::numeric_limits<double>::infinity()) const;
   // The object's highest point over the disc of `radius_m` around p_W (x-y), or none
   // when the object is not under that disc.
   std::optional<double> topNear(const Eigen::Vector2d& p_W, double radius_m) const;

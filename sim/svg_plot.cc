@@ -35,8 +35,10 @@ struct Extent {
 std::pair<double, double> autoDomain(Extent e, int ticks) {
   if (e.empty()) return {0.0, 1.0};
   if (e.hi - e.lo <= 1e-12 * std::max(1.0, std::fabs(e.lo))) {
+    // Constant data: widen around them, but not below zero when they are not (a speed).
     const double half = std::max(0.5, 0.1 * std::fabs(e.lo));
-    e.lo -= half, e.hi += half;
+    e.lo = e.lo >= 0 ? std::max(0.0, e.lo - half) : e.lo - half;
+    e.hi += half;
   }
   const double step = niceStep(e.lo, e.hi, ticks);
   return {std::floor(e.lo / step + 1e-9) * step, std::ceil(e.hi / step - 1e-9) * step};

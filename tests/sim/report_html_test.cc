@@ -52,7 +52,7 @@ Scenario scenarioWithWorld(const std::string& name) {
 }
 
 // A flight around the box at radius 30, `duration_s` long, logged at 100 Hz, with a
-// tracking-error spike of 2.5 m at half time.
+// tracking-error spike of 3 m at half time.
 FlightResult circleFlight(const std::string& name, double duration_s) {
   FlightResult r;
   r.scenario = name;
@@ -69,7 +69,7 @@ FlightResult circleFlight(const std::string& name, double duration_s) {
     const double a = 2 * kPi * row.t_s / 60;
     row.p_ref_W = Eigen::Vector3d(50 + 30 * std::cos(a), 50 + 30 * std::sin(a), 10);
     row.p_W = row.p_ref_W + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    if (i == rows / 2) row.p_W.x() += 2.5;
+    if (i == rows / 2) row.p_W = row.p_ref_W + Eigen::Vector3d(3, 0, 0);
     row.thrust_N = Eigen::Vector4d::Constant(6.1) + Eigen::Vector4d::Constant(noise(rng));
     row.wind_W = Eigen::Vector3d(2 + noise(rng), 0, 0);
     row.clearance_m = 25.0 - 5 * std::cos(a) + noise(rng);
@@ -78,7 +78,7 @@ FlightResult circleFlight(const std::string& name, double duration_s) {
   r.sim_time_s = duration_s;
   r.tracking_mean_m = 0.08;
   r.tracking_rmse_m = 0.09;
-  r.tracking_max_m = 2.5;
+  r.tracking_max_m = 3.0;
   ObjectClearance near{"pole_1", "tower", 1.25, 33.4, {21, 79, 10}};
   ObjectClearance far{"<img src=x onerror=alert(1)>", "building", 19.5, 12.0, {50, 20, 10}};
   r.clearance_per_object = {far, near};
@@ -114,8 +114,10 @@ TEST(ReportHtml, HasEveryPlotAndTheClearanceTableInOrder) {
   }
   EXPECT_EQ(count(html, "id='landing'"), 0);  // not a landing
   // Offline: nothing is fetched, no link leaves the page.
-  EXPECT_EQ(count(html, "src="), 0);
-  EXPECT_EQ(count(html, "href"), 0);
+  for (const char* fetch : {"<img", "<link", "<iframe", "<object", "<embed", "@import", "href="}) {
+    EXPECT_EQ(count(html, fetch), 0) << fetch;
+  }
+  EXPECT_EQ(count(html, "url("), count(html, "url(#"));  // only the page's own clip paths
   EXPECT_EQ(count(html, "http://"), count(html, "xmlns='http://www.w3.org/2000/svg'"));
   // The minimum is named on the clearance plot and the top view; the threshold is drawn.
   EXPECT_GE(count(html, "min 1.25 m to pole_1 at 33.4 s"), 1);
@@ -124,7 +126,7 @@ TEST(ReportHtml, HasEveryPlotAndTheClearanceTableInOrder) {
   // The largest tracking error of the log is marked.
   EXPECT_NE(html.find("largest logged error"), std::string::npos);
   EXPECT_NE(html.find("mean 0.08 m"), std::string::npos);
-  EXPECT_NE(html.find("max 2.5 m"), std::string::npos);
+  EXPECT_NE(html.find("max 3 m"), std::string::npos);
   // The clearance table lists every object, nearest first, with class, time and place.
   const std::size_t table = html.find("<table class='clearance'>");
   ASSERT_NE(table, std::string::npos);
@@ -160,8 +162,8 @@ TEST(ReportHtml, ATenMinuteFlightStaysUnderFiveMegabytes) {
   ASSERT_EQ(r.log.size(), 60001u);
   const std::string html = reportHtml(r, sc, "uavsim run long.yaml");
   EXPECT_LT(html.size(), 5u * 1000 * 1000);
-  // Decimated, not dropped: the 2.5 m spike at 300 s is still the marked maximum.
-  EXPECT_NE(html.find("2.5 m at 300 s"), std::string::npos);
+  // Decimated, not dropped: the 3 m spike at 300 s is still the marked maximum.
+  EXPECT_NE(html.find("3 m at 300 s"), std::string::npos);
   std::printf("report of a 10-minute flight: %zu bytes\n", html.size());
 }
 

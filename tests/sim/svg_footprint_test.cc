@@ -85,6 +85,9 @@ TEST(ObjectFootprint, AMeshIsRasterisedWithItsHeightAtEachPoint) {
   // Half way to the edge the faces are at 1.5 m; the disc reaches 0.01 m towards the apex.
   EXPECT_NEAR(*f.topNear({5.5, 5}, 0.01), 1.5, 3 * 3 * f.cellSize());
   EXPECT_FALSE(f.topNear({7, 5}, 0.5).has_value());
+  // At least 1.5 m high: the square max(|x|, |y|) <= 0.5, area 1.
+  EXPECT_NEAR(cellsArea(f.cells(1.5)), 1.0, 0.1);
+  EXPECT_TRUE(f.cells(3.1).empty());
 }
 
 }  // namespace

@@ -136,6 +136,17 @@ TEST(SvgPlot, BarsStandOnZero) {
   EXPECT_THROW(plot.addBars("", {0, 1}, {1, 2}, SeriesStyle{}), std::invalid_argument);
 }
 
+TEST(SvgPlot, ConstantDataGetARangeThatDoesNotCrossZeroNeedlessly) {
+  SvgPlot calm("w", "wind", "time (s)", "speed (m/s)", 600, 300);
+  calm.addLine("", {0, 10}, {0, 0}, SeriesStyle{});
+  EXPECT_DOUBLE_EQ(calm.yScale().domainLo(), 0.0);
+  EXPECT_GT(calm.yScale().domainHi(), 0.0);
+  SvgPlot below("b", "t", "x", "y", 600, 300);
+  below.addLine("", {0, 10}, {-2, -2}, SeriesStyle{});
+  EXPECT_LT(below.yScale().domainLo(), -2.0);
+  EXPECT_GT(below.yScale().domainHi(), -2.0);
+}
+
 TEST(SvgPlot, RejectsAnIdThatCannotNameAClipPath) {
   EXPECT_THROW(SvgPlot("two words", "t", "x", "y"), std::invalid_argument);
   EXPECT_THROW(SvgPlot("", "t", "x", "y"), std::invalid_argument);
