@@ -1,11 +1,12 @@
 #include "sim/batch_folder.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "sim/batch_report.h"
+#include "sim/batch_report_html.h"
 #include "sim/batch_summary.h"
 #include "sim/load_error.h"
 #include "sim/monte_carlo.h"
@@ -56,6 +57,47 @@ BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayou
   return f;
 }
 
+namespace {
+
+BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout,
+                             const std::vector<RunsCsvRow>& rows) {
+  const auto column = [&](const std::string& name) -> int {
+    for (std::size_t i = 0; i < layout.metrics.size(); ++i) {
+      if (layout.metrics[i] == name) return static_cast<int>(4 + i);
+    }
+    return -1;
+  };
+  const auto value = [](const RunsCsvRow& r, int c) -> std::optional<double> {
+    if (c < 0 || r.cells[c].empty()) return std::nullopt;
+    return std::strtod(r.cells[c].c_str(), nullptr);
+  };
+  const int rmse = column("tracking.rmse_m"), max = column("tracking.max_m"),
+            clearance = column("clearance.min_m"), energy = column("flight.energy_wh");
+  BatchReportInput in;
+  in.scenario = m.scenario;
+  in.scenario_file = m.scenario_file;
+  in.world = m.world;
+  in.command = batchCommandLine(m);
+  in.min_clearance_threshold_m = m.min_clearance_m;
+  for (const RunsCsvRow& r : rows) {
+    BatchRunMetrics b;
+    b.run = static_cast<int>(r.run);
+    b.seed = r.seed;
+    b.success = r.cells[2] == "true";
+    b.failure = r.cells[3];
+    b.tracking_rmse_m = value(r, rmse).value_or(0.0);
+    b.tracking_max_m = value(r, max).value_or(0.0);
+    b.min_clearance_m = value(r, clearance);
+    b.min_clearance_object = r.cells[r.cells.size() - 2];
+    b.energy_wh = value(r, energy).value_or(0.0);
+    b.replay_command = replayCommand(m, r.run);
+    in.runs.push_back(std::move(b));
+  }
+  return in;
+}
+
+}  // namespace
+
 void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& manifest,
                        const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows) {
   std::sort(rows.begin(), rows.end(),
@@ -63,10 +105,11 @@ void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& ma
   std::string csv = layout.header() + "\n";
   for (const RunsCsvRow& r : rows) csv += r.line + "\n";
   const nlohmann::ordered_json summary = batchSummaryJson(manifest, layout, rows);
-  writeFilesAtomically(dir, {{"manifest.json", manifest.toJson()},
-                             {"runs.csv", csv},
-                             {"summary.json", summary.dump(2) + "\n"},
-                             {"report.html", batchReportHtml(summary)}});
+  writeFilesAtomically(dir,
+                       {{"manifest.json", manifest.toJson()},
+                        {"runs.csv", csv},
+                        {"summary.json", summary.dump(2) + "\n"},
+                        {"report.html", batchReportHtml(reportInput(manifest, layout, rows))}});
 }
 
 }  // namespace uavsim::sim

@@ -38,6 +38,8 @@ std::string BatchManifest::toJson() const {
   j["format"] = kFormat;
   j["scenario"] = scenario;
   j["scenario_file"] = scenario_file;
+  j["world"] = world;
+  j["min_clearance_m"] = min_clearance_m;
   j["sets"] = sets;
   j["content_hash"] = content_hash;
   j["seed"] = seed;
@@ -58,6 +60,8 @@ BatchManifest BatchManifest::fromJson(const std::string& text, const std::string
     }
     m.scenario = j.at("scenario").get<std::string>();
     m.scenario_file = j.at("scenario_file").get<std::string>();
+    m.world = j.at("world").get<std::string>();
+    m.min_clearance_m = j.at("min_clearance_m").get<double>();
     m.sets = j.at("sets").get<std::vector<std::string>>();
     m.content_hash = j.at("content_hash").get<std::string>();
     m.seed = j.at("seed").get<std::uint64_t>();
@@ -123,6 +127,15 @@ void requireSameBatch(const BatchManifest& e, const BatchManifest& w, const std:
            " here: the scenario file, its world file or the --set values differ");
   }
   if (e.columns != w.columns) refuse("its runs.csv was written by a build with other columns");
+}
+
+std::string batchCommandLine(const BatchManifest& m) {
+  std::string command = "uavsim batch " + quote(m.scenario_file);
+  for (const std::string& s : m.sets) command += " --set " + quote(s);
+  if (m.shard_count > 1) {
+    command += " --shard " + std::to_string(m.shard_index) + "/" + std::to_string(m.shard_count);
+  }
+  return command;
 }
 
 std::string replayCommand(const BatchManifest& m, std::int64_t run) {

@@ -14,6 +14,8 @@ namespace uavsim::sim {
 // re-run resumes only the same batch and merge joins only shards of one batch.
 struct BatchManifest {
   std::string scenario;           // its name
+  std::string world;              // its world\'s name (for the report)
+  double min_clearance_m = 0.5;   // success.min_clearance (for the report)
   std::string scenario_file;      // as given on the command line (for replay commands)
   std::vector<std::string> sets;  // the --set arguments, KEY=VALUE, in order
   std::string content_hash;       // batchContentHash()
@@ -43,6 +45,9 @@ std::string batchContentHash(const Scenario& base, const std::vector<Override>& 
 // `existing` is not the batch `wanted`; `same_shard` also compares the shard.
 void requireSameBatch(const BatchManifest& existing, const BatchManifest& wanted,
                       const std::string& where, bool same_shard);
+
+// `uavsim batch FILE --set ... [--shard K/M]`: the command that reproduces the batch.
+std::string batchCommandLine(const BatchManifest& manifest);
 
 // `uavsim run FILE --set ... --batch-run K`, quoted for a POSIX shell.
 std::string replayCommand(const BatchManifest& manifest, std::int64_t run);

@@ -78,6 +78,8 @@ BatchOutcome runBatch(const BatchOptions& o,
   BatchManifest wanted;
   wanted.scenario = base.name;
   wanted.scenario_file = o.scenario_path;
+  wanted.world = base.world.name;
+  wanted.min_clearance_m = base.success.min_clearance_m;
   for (const Override& s : o.sets) wanted.sets.push_back(s.key + "=" + s.value);
   wanted.content_hash = batchContentHash(base, o.sets);
   wanted.seed = base.monte_carlo.seed;

@@ -64,7 +64,7 @@ std::string RunsCsvLayout::header() const {
   std::string h = "run,seed,success,failure";
   for (const std::string& m : metrics) h += "," + m;
   for (const std::string& s : samples) h += "," + csvField("sample:" + s);
-  return h + ",detail";
+  return h + ",clearance.min_object,detail";
 }
 
 RunsCsvLayout runsCsvLayout(const MonteCarloParams& mc) {
@@ -82,12 +82,13 @@ RunsCsvLayout runsCsvLayout(const MonteCarloParams& mc) {
 
 RunsCsvLayout runsCsvLayoutFromHeader(const std::string& header) {
   const std::vector<std::string> cells = splitCsvLine(header);
-  if (cells.size() < 5 || cells[0] != "run" || cells[1] != "seed" || cells[2] != "success" ||
-      cells[3] != "failure" || cells.back() != "detail") {
+  if (cells.size() < 6 || cells[0] != "run" || cells[1] != "seed" || cells[2] != "success" ||
+      cells[3] != "failure" || cells[cells.size() - 2] != "clearance.min_object" ||
+      cells.back() != "detail") {
     throw std::invalid_argument("not a runs.csv header: " + header);
   }
   RunsCsvLayout layout;
-  for (std::size_t i = 4; i + 1 < cells.size(); ++i) {
+  for (std::size_t i = 4; i + 2 < cells.size(); ++i) {
     if (cells[i].rfind("sample:", 0) == 0) {
       layout.samples.push_back(cells[i].substr(7));
     } else {
@@ -126,14 +127,16 @@ std::string runsCsvRow(const RunsCsvLayout& layout, std::int64_t run, std::uint6
     }
     row += "," + cell;
   }
-  return row + samplesText(layout, sampled) + "," + csvField(result.failure_detail);
+  const ObjectClearance* nearest = result.minClearance();
+  return row + samplesText(layout, sampled) + "," + csvField(nearest ? nearest->name : "") + "," +
+         csvField(result.failure_detail);
 }
 
 std::string runsCsvErrorRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
                             const std::vector<Override>& sampled, const std::string& reason) {
   std::string row = std::to_string(run) + "," + std::to_string(seed) + ",false,error";
   for (std::size_t i = 0; i < layout.metrics.size(); ++i) row += ",";
-  return row + samplesText(layout, sampled) + "," + csvField(reason);
+  return row + samplesText(layout, sampled) + ",," + csvField(reason);
 }
 
 std::vector<std::string> splitCsvLine(const std::string& line) {

@@ -19,6 +19,7 @@ namespace uavsim::sim {
 //                                        (planning.time_ms, tracking.rmse_m, ...) plus
 //                                        collisions.count; empty where null
 //   sample:<path>...,                    the value each variation drew, in variation order
+//   clearance.min_object,                the name of the nearest object (empty: none)
 //   detail                               the failure in words (empty on success)
 // Numbers carry 17 significant digits, so a reader gets the very doubles of the run.
 struct RunsCsvLayout {
@@ -26,7 +27,7 @@ struct RunsCsvLayout {
   std::vector<std::string> samples;  // variation paths
 
   std::string header() const;
-  std::size_t columnCount() const { return 4 + metrics.size() + samples.size() + 1; }
+  std::size_t columnCount() const { return 4 + metrics.size() + samples.size() + 2; }
 };
 
 RunsCsvLayout runsCsvLayout(const MonteCarloParams& monte_carlo);
