@@ -90,9 +90,7 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
     r.failure_detail = "the planner found no path (" + std::string(toString(plan.status)) + ")";
     return r;
   }
-  const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
-                                     s.trajectory.max_jerk_mps3};
-  const planning::PolylineTrajectory reference(plan.path_W, limits, 0.0);
+  const planning::Trajectory& reference = plan.trajectory();
   return flyReference(s, reference, std::move(summary), shared);
 }
 

@@ -4,36 +4,53 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "planning/bspline_trajectory.h"
 #include "planning/grid_geometry.h"
+#include "planning/path_smoother.h"
 #include "planning/planner_status.h"
+#include "planning/trajectory.h"
 #include "sim/scenario.h"
 
 namespace uavsim::sim {
 
 // What planning a scenario's mission produced (plan.json and the planning block of
-// summary.json).
+// summary.json), and the reference the flight tracks.
 struct MissionPlan {
-  std::string planner;  // the contract's name: "astar", "straight", ...
+  std::string planner;  // the contract's name: "astar", "apf_aco", "aco", "apf", "straight"
   planning::PlannerStatus status = planning::PlannerStatus::kNoPath;
   std::optional<planning::GridGeometry> grid;  // none for the straight planner
   std::vector<Eigen::Vector3d> grid_path_W;    // the raw path, cell centres
-  std::vector<Eigen::Vector3d> path_W;         // what the vehicle flies: the shortcut path,
-                                               // from the exact start to the exact goal
-  std::vector<Eigen::Vector3d> smoothed_W;     // the smoothed curve sampled; empty without
-  double time_ms = 0.0;                        // the search
-  double grid_ms = 0.0;                        // voxelising, distance field, inflation
-  std::optional<std::int64_t> nodes_expanded;
-  std::optional<int> iterations;
-  double path_length_m = 0.0;  // of the path flown
+  std::vector<Eigen::Vector3d> path_W;         // the shortcut path, from the exact start to the
+                                               // exact goal (straight segments)
+  std::vector<Eigen::Vector3d> smoothed_W;     // the B-spline sampled; empty without smoothing
+  double time_ms = 0.0;  // the search (A* query, the colony's iterations, the descent)
+  double grid_ms = 0.0;  // everything before it: voxelising, distance field, inflation, and the
+                         // planner's own set-up (A*'s move masks, the potential field's
+                         // distance transform)
+  std::optional<std::int64_t> nodes_expanded;  // A*: expansions; ant colony: cells entered by
+                                               // all ants; apf: cells of the descent
+  std::optional<int> iterations;  // ant colony: the 1-based iteration that found the final best
+  std::optional<std::uint64_t> planner_seed;  // ant colony: its stream seed
+  // Ant colony: the best cost L + omega / C (metres) after each iteration.
+  std::vector<double> best_cost_per_iteration;
+  double path_length_m = 0.0;  // of what is flown: the curve when smoothing, else path_W
+  std::optional<planning::SmoothedPath> smoothing;  // bspline smoothing on a grid planner
+  // The reference for found plans: a BsplineTrajectory (smoothing: bspline) or the straight
+  // segments of path_W, each flown rest to rest (smoothing: none).
+  std::variant<std::monostate, planning::PolylineTrajectory, planning::BsplineTrajectory> reference;
 
   bool found() const { return status == planning::PlannerStatus::kFound; }
+  // The reference; throws std::logic_error when the plan found no path.
+  const planning::Trajectory& trajectory() const;
 };
 
-// Plans the mission of `scenario` with its planner. A planner that finds no path
-// returns a plan with that status (not an exception).
-// Throws LoadError for a planner this build does not provide.
+// Plans the mission of `scenario` with its planner and builds the reference. A planner that
+// finds no path returns a plan with that status (not an exception). The ant colony draws from
+// streamSeed(scenario.sim.seed, "planner"). The vehicle starts at yaw 0: a B-spline reference
+// first turns in place to the path's heading.
 MissionPlan planMission(const Scenario& scenario);
 
 // The point the planner plans to: the goal of a goto mission.
