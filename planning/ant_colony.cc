@@ -149,21 +149,31 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
   const bool use_field = o.gamma > 0.0;
   const bool intent = o.field.heuristic == FieldHeuristic::kIntent;
 
-  // Per-cell terms that do not depend on the current cell, computed on first use.
-  std::vector<double> fixed_term(static_cast<size_t>(g.cellCount()), -1.0);
-  std::vector<double> repulsion_term(use_field ? static_cast<size_t>(g.cellCount()) : 0, 0.0);
-  const auto fixedTerm = [&](int64_t index, const Eigen::Vector3i& cell) {
-    double& f = fixed_term[index];
-    if (f < 0.0) {
+  // What the walk needs per cell, side by side in memory; the terms that do not depend on the
+  // current cell are computed on first use.
+  constexpr uint32_t kUnknown = 1u << 31;    // legal moves not computed yet
+  constexpr uint32_t kDeposited = 1u << 30;  // some edge out of the cell holds a deposit
+  constexpr uint32_t kLegalMask = (1u << kMoveCount) - 1;
+  struct CellState {
+    double fixed = -1.0;        // eta^beta, times (eps + R)^-gamma for the intent heuristic
+    double repulsion = 1.0;     // R (1 when the field is off)
+    uint32_t visited = 0;       // id of the last ant that entered the cell
+    uint32_t flags = kUnknown;  // legal moves (bits 0-25), kUnknown, kDeposited
+  };
+  std::vector<CellState> state(static_cast<size_t>(g.cellCount()));
+  const auto fixedTerm = [&](CellState& c, const Eigen::Vector3i& cell) {
+    if (c.fixed < 0.0) {
       const double eta = 1.0 / (cell - goal).cast<double>().norm();
-      f = std::pow(eta, o.beta);
+      c.fixed = std::pow(eta, o.beta);
       if (use_field) {
-        const double r = field_.repulsion(cell);
-        repulsion_term[index] = r;
-        if (intent) f *= std::isfinite(r) ? std::pow(o.field.epsilon + r, -o.gamma) : 0.0;
+        c.repulsion = field_.repulsion(cell);
+        if (intent) {
+          c.fixed *=
+              std::isfinite(c.repulsion) ? std::pow(o.field.epsilon + c.repulsion, -o.gamma) : 0.0;
+        }
       }
     }
-    return f;
+    return c.fixed;
   };
   // A^gamma = (MD_b + min MD)^-gamma, tabulated over the integers it can take.
   const int md_max = 2 * (g.size().x() + g.size().y() + g.size().z()) + 8;
@@ -179,21 +189,17 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
   double scale = 1.0;  // true pheromone = scale * (tau0 + stored)
   EdgePheromone stored;
   UniformStream random(seed);
-  std::vector<uint32_t> visited(static_cast<size_t>(g.cellCount()), 0);
   uint32_t ant_id = 0;
-  // Legal moves per cell, computed on first use (bit 31 marks "not yet").
-  constexpr uint32_t kUnknown = 1u << 31;
-  std::vector<uint32_t> legal_cache(static_cast<size_t>(g.cellCount()), kUnknown);
   const auto legalAt = [&](int64_t index, const Eigen::Vector3i& cell) {
-    uint32_t& m = legal_cache[index];
-    if (m == kUnknown) m = legalMoves(grid_, cell);
-    return m;
+    uint32_t& m = state[index].flags;
+    if (m & kUnknown) m = (m & kDeposited) | legalMoves(grid_, cell);
+    return m & kLegalMask;
   };
 
   struct Tour {
     std::vector<int64_t> cells;
     std::vector<Eigen::Vector3i> coords;  // of cells
-    std::vector<int> moves;               // moves[i] enters cells[i + 1]
+    std::vector<int> moves;               // moves[i] enters state[i + 1]
     double length_m = 0.0;
     double clearance_m = 0.0;
     double cost = 0.0;
@@ -210,7 +216,7 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
     tour.coords.assign(1, start);
     tour.moves.clear();
     ++ant_id;
-    visited[start_index] = ant_id;
+    state[start_index].visited = ant_id;
     for (int steps = 0; steps < max_steps; ++steps) {
       const int64_t a = tour.cells.back();
       const Eigen::Vector3i a_cell = tour.coords.back();
@@ -221,17 +227,18 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
       for (; legal != 0; legal &= legal - 1) {
         const int d = std::countr_zero(legal);
         const int64_t b = a + step[d];
-        if (visited[b] == ant_id) continue;
+        CellState& cb = state[b];
+        if (cb.visited == ant_id) continue;
         if (b == goal_index) {
           goal_move = d;
           break;
         }
         const Eigen::Vector3i b_cell = a_cell + moves[d].offset;
-        const double f = fixedTerm(b, b_cell);
-        if (use_field && !std::isfinite(repulsion_term[b])) continue;  // prohibited
+        const double f = fixedTerm(cb, b_cell);
+        if (use_field && !std::isfinite(cb.repulsion)) continue;  // prohibited
         const int md = PotentialField::manhattan(b_cell, goal);
         best_md = std::min(best_md, md);
-        candidates.push_back({d, b, md, f, use_field ? repulsion_term[b] : 1.0});
+        candidates.push_back({d, b, md, f, cb.repulsion});
       }
       if (goal_move >= 0) {
         tour.cells.push_back(goal_index);
@@ -248,9 +255,10 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
         continue;
       }
       double total = 0.0;
+      const bool deposited = (state[a].flags & kDeposited) != 0;
       for (size_t c = 0; c < candidates.size(); ++c) {
         const Candidate& k = candidates[c];
-        double tau = tau0 + stored.get(EdgePheromone::key(a, k.move));
+        double tau = tau0 + (deposited ? stored.get(EdgePheromone::key(a, k.move)) : 0.0);
         if (o.alpha != 1.0) tau = std::pow(tau, o.alpha);
         double w = tau * k.fixed;
         if (use_field) {
@@ -281,7 +289,7 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
                      static_cast<size_t>(random.next() * static_cast<double>(candidates.size())));
       }
       const Candidate& chosen = candidates[pick];
-      visited[chosen.cell] = ant_id;
+      state[chosen.cell].visited = ant_id;
       tour.cells.push_back(chosen.cell);
       tour.coords.push_back(tour.coords.back() + moves[chosen.move].offset);
       tour.moves.push_back(chosen.move);
@@ -293,6 +301,7 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
     const double v = amount / scale;
     for (size_t i = 0; i < tour.moves.size(); ++i) {
       stored.add(EdgePheromone::key(tour.cells[i], tour.moves[i]), v);
+      state[tour.cells[i]].flags |= kDeposited;
     }
   };
 

@@ -19,14 +19,29 @@ struct Corner {
   int halvings = 0;
 };
 
+// Per corner X, A, W, B, Y: A and B at delta from the corner W, X and Y at 2 delta (or halfway
+// into the room left on the segment, if that is less), so that the spans before X and after Y
+// are straight and only the two spans between X and Y bend.
 std::vector<Eigen::Vector3d> controlPoints(const Eigen::Vector3d& start,
                                            const Eigen::Vector3d& goal,
                                            const std::vector<Corner>& corners) {
   std::vector<Eigen::Vector3d> p{start, start, start};
-  for (const Corner& c : corners) {
+  const auto room = [&](size_t i, bool before) {  // free length on the segment, beyond deltas
+    const Eigen::Vector3d other = before ? (i == 0 ? start : corners[i - 1].w)
+                                         : (i + 1 == corners.size() ? goal : corners[i + 1].w);
+    const double other_delta = before ? (i == 0 ? 0.0 : corners[i - 1].delta)
+                                      : (i + 1 == corners.size() ? 0.0 : corners[i + 1].delta);
+    return (corners[i].w - other).norm() - corners[i].delta - other_delta;
+  };
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Corner& c = corners[i];
+    const double outer_in = c.delta + std::min(c.delta, 0.5 * room(i, true));
+    const double outer_out = c.delta + std::min(c.delta, 0.5 * room(i, false));
+    p.push_back(c.w - outer_in * c.u_in);
     p.push_back(c.w - c.delta * c.u_in);
     p.push_back(c.w);
     p.push_back(c.w + c.delta * c.u_out);
+    p.push_back(c.w + outer_out * c.u_out);
   }
   p.insert(p.end(), 3, goal);
   return p;
@@ -104,14 +119,14 @@ SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const Di
   const Eigen::Vector3d start = w.front(), goal = w.back();
   UniformCubicBspline curve(controlPoints(start, goal, corners));
   if (field.hasObstacles()) {
-    // Corner i shapes spans 3i + 2 and 3i + 3; moving its points also moves the curve at its
+    // Corner i bends spans 5i + 3 and 5i + 4; moving its points also moves the curve at its
     // neighbours' ends, so repeat until no corner changes.
     for (bool changed = true; changed;) {
       changed = false;
       for (size_t i = 0; i < corners.size(); ++i) {
         Corner& c = corners[i];
         if (c.delta == 0.0) continue;
-        const int span = 3 * static_cast<int>(i) + 2;
+        const int span = 5 * static_cast<int>(i) + 3;
         const double got = std::min(spanClearance(curve, span, field, spacing),
                                     spanClearance(curve, span + 1, field, spacing));
         if (got >= required) continue;

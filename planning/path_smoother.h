@@ -31,10 +31,11 @@ struct SmoothedPath {
 // clamped uniform cubic B-spline that starts and ends on its ends at rest.
 //
 // Control points: the ends three times each; for every corner W with incoming and outgoing
-// directions u_in, u_out the three points W - delta u_in, W, W + delta u_out. Four consecutive
-// control points on one segment make its middle span straight, so the curve is the polyline
-// except for two spans at each corner, where it rounds the corner inside the triangle of those
-// three points, within delta |u_out - u_in| / 6 of W at the closest.
+// directions u_in, u_out the five points W - 2 delta u_in, W - delta u_in, W, W + delta u_out,
+// W + 2 delta u_out (the outer ones pulled in to share a short segment's room). Four consecutive
+// control points on one segment make that span straight, so the curve is the polyline except for
+// the two spans at each corner, which round it between W - delta u_in and W + delta u_out inside
+// the triangle of the middle three points, passing delta |u_out - u_in| / 6 from W.
 //
 // Clearance: the curve is sampled (every quarter cell) against `field` and compared with the
 // polyline sampled the same way. While a corner's spans come closer to obstacles than

@@ -38,13 +38,20 @@ TEST(PathSmoother, WithoutObstaclesTheCurveIsThePolylineBetweenRoundedCorners) {
   EXPECT_EQ(s.kinks, 0);
   EXPECT_EQ(c.evaluate(0), poly.front());
   EXPECT_EQ(c.evaluate(c.spanCount()), poly.back());
-  // Spans 0, 1 and 4, 5 lie on the two segments; 2 and 3 round the corner.
-  for (const double u : {0.5, 1.0, 1.7})
-    EXPECT_LT(segmentDistance(c.evaluate(u), poly[0], poly[1]), 1e-12);
-  for (const double u : {4.2, 5.0, 5.9})
-    EXPECT_LT(segmentDistance(c.evaluate(u), poly[1], poly[2]), 1e-12);
+  // Spans 0 to 2 and 5 to 7 lie on the two segments; 3 and 4 round the corner, from delta
+  // before it to delta after it.
+  ASSERT_EQ(c.spanCount(), 8);
+  for (const double u : {0.5, 1.0, 2.0, 2.9, 3.0}) {
+    EXPECT_LT(segmentDistance(c.evaluate(u), poly[0], poly[1]), 1e-12) << u;
+  }
+  for (const double u : {5.0, 5.2, 6.0, 7.9}) {
+    EXPECT_LT(segmentDistance(c.evaluate(u), poly[1], poly[2]), 1e-12) << u;
+  }
+  EXPECT_NEAR((c.evaluate(3.0) - (poly[1] - Eigen::Vector3d(2, 0, 0))).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((c.evaluate(5.0) - (poly[1] + Eigen::Vector3d(0, 2, 0))).norm(), 0.0, 1e-12);
+  EXPECT_GT(segmentDistance(c.evaluate(3.5), poly[0], poly[1]), 1e-3);
   // At the corner's knot the curve is (A + 4W + B) / 6, delta |u_out - u_in| / 6 from W.
-  EXPECT_NEAR((c.evaluate(3.0) - poly[1]).norm(), 2.0 * std::sqrt(2.0) / 6.0, 1e-12);
+  EXPECT_NEAR((c.evaluate(4.0) - poly[1]).norm(), 2.0 * std::sqrt(2.0) / 6.0, 1e-12);
   // Short segments bound delta to 45% of their length.
   const SmoothedPath tight = smoothPath({{1, 1, 5}, {3, 1, 5}, {3, 11, 5}}, field, {2.0, 0.25, 10});
   EXPECT_DOUBLE_EQ(tight.corner_distance_m[0], 0.9);
@@ -55,7 +62,7 @@ TEST(PathSmoother, CollinearAndRepeatedPointsAreNotCorners) {
   const DistanceField field(empty);
   const SmoothedPath s = smoothPath({{1, 1, 1}, {1, 1, 1}, {5, 1, 1}, {9, 1, 1}}, field);
   EXPECT_TRUE(s.corner_distance_m.empty());
-  EXPECT_EQ(s.curve.controlPoints().size(), 6u);
+  EXPECT_EQ(s.curve.controlPoints().size(), 6u);  // the ends only
   const SmoothedPath point = smoothPath({{2, 2, 2}}, field);
   EXPECT_EQ(point.curve.evaluate(0.5), Eigen::Vector3d(2, 2, 2));
   EXPECT_THROW(smoothPath({}, field), std::invalid_argument);
