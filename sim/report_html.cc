@@ -97,7 +97,9 @@ Series seriesOf(const FlightResult& r) {
   double distance = 0;
   for (std::size_t i = 0; i < r.log.size(); ++i) {
     const LogRow& row = r.log[i];
-    if (i > 0) distance += (row.p_W - r.log[i - 1].p_W).norm();
+    if (i > 0 && (row.p_W - r.log[i - 1].p_W).allFinite()) {
+      distance += (row.p_W - r.log[i - 1].p_W).norm();
+    }
     s.t.push_back(row.t_s);
     s.tracking_error.push_back((row.p_W - row.p_ref_W).norm());
     s.clearance.push_back(row.clearance_m ? *row.clearance_m : kNaN);
@@ -117,8 +119,12 @@ std::string topView(const FlightResult& r, const Scenario& sc,
   if ((w.bounds.max_W - w.bounds.min_W).head<2>().minCoeff() > 0) {
     box.extend(w.bounds.min_W.head<2>()), box.extend(w.bounds.max_W.head<2>());
   }
-  for (const LogRow& row : r.log) box.extend(row.p_W.head<2>()), box.extend(row.p_ref_W.head<2>());
-  for (const Eigen::Vector3d& p : r.planning.path_W) box.extend(p.head<2>());
+  // Only finite points: a diverged flight ends in NaN or far away.
+  const auto extend = [&](const Eigen::Vector3d& p) {
+    if (p.allFinite()) box.extend(p.head<2>());
+  };
+  for (const LogRow& row : r.log) extend(row.p_W), extend(row.p_ref_W);
+  for (const Eigen::Vector3d& p : r.planning.path_W) extend(p);
   if (!box.isEmpty() && (box.max() - box.min()).minCoeff() > 0) {
     const Eigen::Vector2d margin = 0.02 * (box.max() - box.min());
     plot.setXDomain(box.min().x() - margin.x(), box.max().x() + margin.x());
@@ -162,7 +168,9 @@ std::string topView(const FlightResult& r, const Scenario& sc,
   const double tolerance_m = 0.3 * span / 1100;  // 0.3 px
   const auto xy = [](const std::vector<Eigen::Vector3d>& p) {
     std::vector<Eigen::Vector2d> out;
-    for (const Eigen::Vector3d& v : p) out.push_back(v.head<2>());
+    for (const Eigen::Vector3d& v : p) {
+      if (v.allFinite()) out.push_back(v.head<2>());
+    }
     return out;
   };
   std::vector<Eigen::Vector3d> flown, reference;
@@ -225,7 +233,7 @@ std::string sideView(const FlightResult& r, const Scenario& sc, const Series& s,
   // Stations evenly spaced along the path: about two per pixel column.
   std::vector<std::size_t> stations;
   const double total = s.s_flown.back();
-  const double spacing = total / 600;
+  const double spacing = std::max(total / 600, 1e-9);  // a hover has hardly any distance
   for (std::size_t i = 0; i < r.log.size(); ++i) {
     if (stations.empty() || i + 1 == r.log.size() ||
         s.s_flown[i] - s.s_flown[stations.back()] >= spacing) {

@@ -184,16 +184,15 @@ std::vector<Eigen::Vector4d> ObjectFootprint::cells(double min_top_z_m) const {
 }
 
 std::optional<double> ObjectFootprint::topNear(const Eigen::Vector2d& p_W, double radius_m) const {
-  if (nx_ == 0) return std::nullopt;
-  const double reach = radius_m + 0.5 * cell_m_;  // a cell counts when it touches the disc
-  const int i0 =
-      std::max(0, static_cast<int>(std::floor((p_W.x() - reach - origin_W_.x()) / cell_m_)));
-  const int i1 =
-      std::min(nx_ - 1, static_cast<int>(std::floor((p_W.x() + reach - origin_W_.x()) / cell_m_)));
-  const int j0 =
-      std::max(0, static_cast<int>(std::floor((p_W.y() - reach - origin_W_.y()) / cell_m_)));
-  const int j1 =
-      std::min(ny_ - 1, static_cast<int>(std::floor((p_W.y() + reach - origin_W_.y()) / cell_m_)));
+  if (nx_ == 0 || !p_W.allFinite() || !std::isfinite(radius_m)) return std::nullopt;
+  // Cell index range of the disc, clamped as doubles first (a far point must not overflow).
+  const auto index = [&](double v, double origin, int n) {
+    return static_cast<int>(std::clamp(std::floor((v - origin) / cell_m_), -1.0, double(n)));
+  };
+  const int i0 = std::max(0, index(p_W.x() - radius_m, origin_W_.x(), nx_));
+  const int i1 = std::min(nx_ - 1, index(p_W.x() + radius_m, origin_W_.x(), nx_));
+  const int j0 = std::max(0, index(p_W.y() - radius_m, origin_W_.y(), ny_));
+  const int j1 = std::min(ny_ - 1, index(p_W.y() + radius_m, origin_W_.y(), ny_));
   std::optional<double> top;
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {

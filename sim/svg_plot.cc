@@ -133,13 +133,21 @@ void SvgPlot::addLine(const std::string& legend, const std::vector<double>& x,
 
 void SvgPlot::addPolygon(const std::string& legend, const std::vector<Eigen::Vector2d>& points,
                          const SeriesStyle& style) {
+  // Non-finite data (a diverged flight) are left out, never written as "nan".
+  for (const Eigen::Vector2d& p : points) {
+    if (!p.allFinite()) return;
+  }
   elements_.push_back({Polygon{points}, style});
   addLegend(legend, style, Swatch::kArea);
 }
 
 void SvgPlot::addRects(const std::string& legend, const std::vector<Eigen::Vector4d>& rects,
                        const SeriesStyle& style) {
-  elements_.push_back({Rects{rects}, style});
+  std::vector<Eigen::Vector4d> finite;
+  for (const Eigen::Vector4d& r : rects) {
+    if (r.allFinite()) finite.push_back(r);
+  }
+  elements_.push_back({Rects{finite}, style});
   addLegend(legend, style, Swatch::kArea);
 }
 
@@ -154,11 +162,13 @@ void SvgPlot::addMarkers(const std::string& legend, const std::vector<double>& x
 }
 
 void SvgPlot::addHLine(double y, const std::string& label, const SeriesStyle& style) {
+  if (!std::isfinite(y)) return;
   elements_.push_back({HLine{y, label}, style});
 }
 
 void SvgPlot::addText(double x, double y, const std::string& text, const std::string& colour,
                       double dx_px, double dy_px) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;
   SeriesStyle style;
   style.fill = colour;
   elements_.push_back({Text{x, y, text, dx_px, dy_px}, style});

@@ -26,7 +26,8 @@ enum class MarkerShape { kCircle, kCross, kDiamond };
 // both axes, axis labels (which carry the units), a title and a legend above the plot
 // area. Data are given in data units; the domains are the data's extent, widened to
 // whole tick steps, unless set. Every text (title, labels, legend, annotations) is
-// escaped, so names from a scenario or a world are safe to pass.
+// escaped, so names from a scenario or a world are safe to pass. Non-finite data are
+// left out: a line gets a gap, a polygon, line or text with such a coordinate is skipped.
 class SvgPlot {
  public:
   // `id` must be unique in the page and made of letters, digits, '-' and '_' (it names

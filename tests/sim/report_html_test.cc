@@ -156,6 +156,27 @@ TEST(ReportHtml, ALandingGetsItsLastSeconds) {
   EXPECT_NE(html.find("vertical e_z (RMSE 0.042 m)"), std::string::npos);
 }
 
+TEST(ReportHtml, ADivergedFlightAndAnEmptyRunStillGiveAReport) {
+  const Scenario sc = scenarioWithWorld("diverged");
+  FlightResult r = circleFlight("diverged", 10);
+  for (std::size_t i = r.log.size() - 50; i < r.log.size(); ++i) {
+    r.log[i].p_W = Eigen::Vector3d::Constant(i % 2 ? NAN : INFINITY);
+  }
+  r.success = false;
+  r.failure = Failure::kDiverged;
+  r.tracking_max_m = NAN;
+  const std::string html = reportHtml(r, sc, "uavsim run diverged.yaml");
+  EXPECT_EQ(count(html, "id='top-view'"), 1);
+  EXPECT_EQ(count(html, "nan"), 0);  // non-finite values are left out of the plots
+  EXPECT_EQ(count(html, "inf"), 0);
+
+  const std::string empty = reportHtml(FlightResult{}, Scenario{}, "");
+  for (const char* id : {"id='top-view'", "id='side-view'", "id='tracking-error'", "id='clearance'",
+                         "id='thrust'", "id='wind'"}) {
+    EXPECT_EQ(count(empty, id), 1) << id;
+  }
+}
+
 TEST(ReportHtml, ATenMinuteFlightStaysUnderFiveMegabytes) {
   const Scenario sc = scenarioWithWorld("long");
   const FlightResult r = circleFlight("long", 600);
