@@ -1,6 +1,6 @@
 // The potential-field ant colony, its baselines and the reference built from their paths:
 //   build/<dir>/bench/aco_bench [--benchmark_filter=...]
-// Grids: the U of the tests (30 x 30 x 1), and a 100 x 100 x 30 block city at 1 m (random
+// Grids: the U of the tests (22 x 22 x 1), and a 100 x 100 x 30 block city at 1 m (random
 // boxes, fixed seed), from one corner to the other.
 #include <cstdint>
 #include <random>
@@ -18,11 +18,11 @@ namespace uavsim::planning {
 namespace {
 
 OccupancyGrid uShape() {
-  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {30, 30, 1}));
-  for (int x = 8; x <= 22; ++x) grid.setOccupied({x, 18, 0});
-  for (int y = 10; y <= 18; ++y) {
-    grid.setOccupied({8, y, 0});
-    grid.setOccupied({22, y, 0});
+  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {22, 22, 1}));
+  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 13, 0});
+  for (int y = 8; y <= 13; ++y) {
+    grid.setOccupied({5, y, 0});
+    grid.setOccupied({16, y, 0});
   }
   return grid;
 }
@@ -71,8 +71,8 @@ void colony(benchmark::State& state, const OccupancyGrid& grid, const Eigen::Vec
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_ApfAcoU(benchmark::State& s) { colony(s, uShape(), {15, 12, 0}, {15, 26, 0}, 2.0); }
-void BM_AcoU(benchmark::State& s) { colony(s, uShape(), {15, 12, 0}, {15, 26, 0}, 0.0); }
+void BM_ApfAcoU(benchmark::State& s) { colony(s, uShape(), {10, 10, 0}, {10, 19, 0}, 2.0); }
+void BM_AcoU(benchmark::State& s) { colony(s, uShape(), {10, 10, 0}, {10, 19, 0}, 0.0); }
 void BM_ApfAcoCity(benchmark::State& s) { colony(s, city(), {1, 1, 10}, {98, 98, 10}, 2.0); }
 void BM_AcoCity(benchmark::State& s) { colony(s, city(), {1, 1, 10}, {98, 98, 10}, 0.0); }
 BENCHMARK(BM_ApfAcoU)->Unit(benchmark::kMillisecond);

@@ -14,20 +14,20 @@
 namespace uavsim::planning {
 namespace {
 
-// A U-shaped wall, one cell thick, in a one-layer 30 x 30 grid: the base at y = 18 from
-// x = 8 to 22, arms down to y = 10, open toward the start (15, 12) inside the U; the goal
-// (15, 26) lies behind the base. The straight line and every greedy descent run into the base.
+// A U-shaped wall, one cell thick, in a one-layer 22 x 22 grid: the base at y = 13 from
+// x = 5 to 16, arms down to y = 8, open toward the start (10, 10) inside the U; the goal
+// (10, 19) lies behind the base. The straight line and every greedy descent run into the base.
 OccupancyGrid uShape() {
-  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {30, 30, 1}));
-  for (int x = 8; x <= 22; ++x) grid.setOccupied({x, 18, 0});
-  for (int y = 10; y <= 18; ++y) {
-    grid.setOccupied({8, y, 0});
-    grid.setOccupied({22, y, 0});
+  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {22, 22, 1}));
+  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 13, 0});
+  for (int y = 8; y <= 13; ++y) {
+    grid.setOccupied({5, y, 0});
+    grid.setOccupied({16, y, 0});
   }
   return grid;
 }
-const Eigen::Vector3i kStart(15, 12, 0);
-const Eigen::Vector3i kGoal(15, 26, 0);
+const Eigen::Vector3i kStart(10, 10, 0);
+const Eigen::Vector3i kGoal(10, 19, 0);
 
 // Each step is a legal move of the graph and no cell repeats.
 void expectValidPath(const OccupancyGrid& grid, const std::vector<Eigen::Vector3i>& path,
@@ -122,15 +122,15 @@ TEST(AntColony, StatusesForBadEndsAndUnreachableGoals) {
   OccupancyGrid grid = uShape();
   const AntColony colony(grid);
   EXPECT_EQ(colony.plan({-1, 0, 0}, kGoal, 1).status, PlannerStatus::kStartOutside);
-  EXPECT_EQ(colony.plan(kStart, {0, 30, 0}, 1).status, PlannerStatus::kGoalOutside);
-  EXPECT_EQ(colony.plan({8, 12, 0}, kGoal, 1).status, PlannerStatus::kStartBlocked);
-  EXPECT_EQ(colony.plan(kStart, {15, 18, 0}, 1).status, PlannerStatus::kGoalBlocked);
+  EXPECT_EQ(colony.plan(kStart, {0, 22, 0}, 1).status, PlannerStatus::kGoalOutside);
+  EXPECT_EQ(colony.plan({5, 10, 0}, kGoal, 1).status, PlannerStatus::kStartBlocked);
+  EXPECT_EQ(colony.plan(kStart, {10, 13, 0}, 1).status, PlannerStatus::kGoalBlocked);
   const AntColonyResult same = colony.plan(kStart, kStart, 1);
   ASSERT_TRUE(same.found());
   EXPECT_EQ(same.path.size(), 1u);
   EXPECT_EQ(same.length_m, 0.0);
   // Close the U: no ant can leave, every ant dead-ends back to the start.
-  for (int x = 8; x <= 22; ++x) grid.setOccupied({x, 10, 0});
+  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 8, 0});
   AntColonyOptions o;
   o.iterations = 3;
   const AntColonyResult none = AntColony(grid, o).plan(kStart, kGoal, 1);

@@ -7,19 +7,19 @@
 namespace uavsim::planning {
 namespace {
 
-// The U of ant_colony_test.cc: a one-cell wall, base at y = 18 from x = 8 to 22, arms down to
-// y = 10, open toward the start (15, 12) inside it; the goal (15, 26) behind the base.
+// The U of ant_colony_test.cc: a one-cell wall, base at y = 13 from x = 5 to 16, arms down to
+// y = 8, open toward the start (10, 10) inside it; the goal (10, 19) behind the base.
 OccupancyGrid uShape() {
-  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {30, 30, 1}));
-  for (int x = 8; x <= 22; ++x) grid.setOccupied({x, 18, 0});
-  for (int y = 10; y <= 18; ++y) {
-    grid.setOccupied({8, y, 0});
-    grid.setOccupied({22, y, 0});
+  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {22, 22, 1}));
+  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 13, 0});
+  for (int y = 8; y <= 13; ++y) {
+    grid.setOccupied({5, y, 0});
+    grid.setOccupied({16, y, 0});
   }
   return grid;
 }
-const Eigen::Vector3i kStart(15, 12, 0);
-const Eigen::Vector3i kGoal(15, 26, 0);
+const Eigen::Vector3i kStart(10, 10, 0);
+const Eigen::Vector3i kGoal(10, 19, 0);
 
 TEST(ApfDescent, IsStuckInTheUShapedObstacle) {
   const OccupancyGrid grid = uShape();
@@ -29,9 +29,9 @@ TEST(ApfDescent, IsStuckInTheUShapedObstacle) {
   EXPECT_EQ(toString(r.status), "local_minimum");
   // It ends inside the U, short of the base.
   const Eigen::Vector3i end = r.path.back();
-  EXPECT_GT(end.x(), 8);
-  EXPECT_LT(end.x(), 22);
-  EXPECT_LT(end.y(), 18);
+  EXPECT_GT(end.x(), 5);
+  EXPECT_LT(end.x(), 16);
+  EXPECT_LT(end.y(), 13);
   EXPECT_GT(end.y(), kStart.y());
 }
 
@@ -52,13 +52,13 @@ TEST(ApfDescent, StatusesForBadEnds) {
   const OccupancyGrid grid = uShape();
   const PotentialField field(grid);
   EXPECT_EQ(planApfDescent(field, {-1, 0, 0}, kGoal).status, PlannerStatus::kStartOutside);
-  EXPECT_EQ(planApfDescent(field, kStart, {30, 0, 0}).status, PlannerStatus::kGoalOutside);
-  EXPECT_EQ(planApfDescent(field, {8, 12, 0}, kGoal).status, PlannerStatus::kStartBlocked);
-  EXPECT_EQ(planApfDescent(field, kStart, {8, 11, 0}).status, PlannerStatus::kGoalBlocked);
+  EXPECT_EQ(planApfDescent(field, kStart, {22, 0, 0}).status, PlannerStatus::kGoalOutside);
+  EXPECT_EQ(planApfDescent(field, {5, 10, 0}, kGoal).status, PlannerStatus::kStartBlocked);
+  EXPECT_EQ(planApfDescent(field, kStart, {16, 11, 0}).status, PlannerStatus::kGoalBlocked);
   // Outside the U the descent walks straight to a goal in view.
-  const ApfResult open = planApfDescent(field, {2, 2, 0}, {2, 27, 0});
+  const ApfResult open = planApfDescent(field, {2, 2, 0}, {2, 20, 0});
   ASSERT_TRUE(open.found());
-  EXPECT_DOUBLE_EQ(open.length_m, 25.0);
+  EXPECT_DOUBLE_EQ(open.length_m, 18.0);
 }
 
 }  // namespace
