@@ -8,15 +8,17 @@ says. A* and APF are deterministic: one run each. The ant colonies run once per 
 (sim.seed = 1..N, each giving the planner its own stream).
 
 The paper's claim (the field heuristic reaches a good path in fewer iterations than the plain
-colony) is measured per seed as the first iteration whose best-so-far ant path is within 5% of
-the final best's length (the raw grid path, "path" in plan.json, which is what the colony
-optimises). plan.json reports only the iteration at which the final best was found, so the
-script walks back through the improvements: a run capped at K iterations
+colony) is measured per seed as the first iteration from which the best-so-far ant path stays
+within 5% of the final best's length (the raw grid path, "path" in plan.json, which is what
+the colony optimises). plan.json reports only the iteration at which the final best was found,
+so the script walks back through the improvements: a run capped at K iterations
 (--set planner.apf_aco.iterations=K) is, by determinism, exactly the first K iterations of the
-uncapped run, so capping at (iteration of the best) - 1 gives the previous best, and so on.
+uncapped run, so capping at (iteration of the best) - 1 gives the previous best, and so on,
+until a best is more than 5% longer.
 
 Usage: tools/planner_table.py [--uavsim build/release/apps/uavsim] [--seeds 30]
                               [--out docs/planner_comparison.md] [--scenario NAME ...]
+                              [--cache runs.jsonl]
 """
 
 import argparse
@@ -76,12 +78,36 @@ def shipped_scenarios(only):
 
 
 class Runner:
-    def __init__(self, binary, work):
+    def __init__(self, binary, work, cache_path=None):
         self.binary = binary
         self.work = work
         self.count = 0
+        self.requests = 0
+        # Plans are deterministic for a build and its inputs: a cache (one JSON line per run)
+        # lets an interrupted table resume. Delete it after changing the code or the data.
+        self.cache_path = cache_path
+        self.cache = None
+        if cache_path:
+            self.cache = {}
+            if os.path.exists(cache_path):
+                with open(cache_path) as f:
+                    for line in f:
+                        key, plan = json.loads(line)
+                        self.cache[key] = plan
 
     def plan(self, scenario, sets):
+        self.requests += 1
+        key = json.dumps([os.path.relpath(scenario, ROOT), sorted(sets.items())])
+        if self.cache is not None and key in self.cache:
+            return self.cache[key]
+        plan = self._plan(scenario, sets)
+        if self.cache is not None:
+            self.cache[key] = plan
+            with open(self.cache_path, "a") as f:
+                f.write(json.dumps([key, plan]) + "\n")
+        return plan
+
+    def _plan(self, scenario, sets):
         self.count += 1
         out = os.path.join(self.work, "run%d" % self.count)
         cmd = [self.binary, "plan", scenario, "--out", out, "--quiet"]
@@ -91,6 +117,8 @@ class Runner:
         with open(os.path.join(out, "plan.json")) as f:
             plan = json.load(f)
         plan["grid_length_m"] = polyline_length(plan["path"]) if plan["found"] else None
+        for bulky in ("path", "shortcut", "smoothed"):
+            plan.pop(bulky, None)
         return plan
 
 
@@ -104,16 +132,17 @@ def median(values):
 
 
 def iterations_to_within(runner, scenario, sets, final, tolerance=0.05):
-    """First iteration whose best-so-far grid path is within `tolerance` of the final best."""
+    """First iteration from which the best-so-far grid path stays within `tolerance` of the
+    final best: walks back through the improvements while they are within it."""
     target = (1.0 + tolerance) * final["grid_length_m"]
-    chain = [(final["iterations"], final["grid_length_m"])]
-    while chain[-1][0] > 1:
-        capped = runner.plan(scenario, dict(sets, **{"planner.apf_aco.iterations": chain[-1][0] - 1}))
-        if not capped["found"]:
+    since = final["iterations"]
+    while since > 1:
+        capped = runner.plan(scenario, dict(sets, **{"planner.apf_aco.iterations": since - 1}))
+        if not capped["found"] or capped["grid_length_m"] > target:
             break
-        assert capped["iterations"] < chain[-1][0]
-        chain.append((capped["iterations"], capped["grid_length_m"]))
-    return min(it for it, length in chain if length <= target)
+        assert capped["iterations"] < since
+        since = capped["iterations"]
+    return since
 
 
 def fmt(value, digits=1):
@@ -138,6 +167,7 @@ def main():
     parser.add_argument("--seeds", type=int, default=30)
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "planner_comparison.md"))
     parser.add_argument("--scenario", action="append", default=[])
+    parser.add_argument("--cache", help="JSON-lines file of finished runs, to resume")
     args = parser.parse_args()
     binary = find_binary(args.uavsim)
     scenarios = shipped_scenarios(args.scenario)
@@ -145,7 +175,7 @@ def main():
 
     rows, claims = [], []
     with tempfile.TemporaryDirectory(prefix="planner_table_") as work:
-        runner = Runner(binary, work)
+        runner = Runner(binary, work, args.cache)
         for sc in scenarios:
             print("planner_table: %s" % sc["name"], file=sys.stderr)
             results = {}
@@ -173,7 +203,7 @@ def main():
                 claim[key] = (median(per_seed), len(per_seed),
                               min(per_seed) if per_seed else None, max(per_seed) if per_seed else None)
             claims.append(claim)
-        total_runs = runner.count
+        total_runs = runner.requests
 
     lines = [
         "# Planner comparison",
@@ -212,9 +242,9 @@ def main():
         "",
         "Section 3.2 of the landing study: \"The incorporation of the field-based heuristic in"
         " the ACO significantly reduced the number of iterations needed to find a high-quality"
-        " path compared to standard ACO.\" Measured per seed as the first iteration whose"
-        " best-so-far grid path is within 5% of that run's final best (recovered exactly by"
-        " re-running the seed capped at fewer iterations); median (min-max) over the seeds"
+        " path compared to standard ACO.\" Measured per seed as the first iteration from which"
+        " the best-so-far grid path stays within 5% of that run's final best (recovered exactly"
+        " by re-running the seed capped at fewer iterations); median (min-max) over the seeds"
         " that found a path.",
         "",
         "| world | scenario | APF-ACO (intent) | ACO | fewer with the field? |",
