@@ -1,5 +1,7 @@
 #include "sim/batch_report_html.h"
 
+#include "sim/monte_carlo_stats.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -51,10 +53,8 @@ Interval wilsonInterval95(int successes, int n) {
                                 std::to_string(successes) + " of " + std::to_string(n));
   }
   if (n == 0) return {0.0, 1.0};
-  const double z = 1.959963984540054, p = static_cast<double>(successes) / n, z2n = z * z / n;
-  const double centre = (p + 0.5 * z2n) / (1 + z2n);
-  const double half = z / (1 + z2n) * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  const auto [lo, hi] = wilsonInterval(successes, n);
+  return {lo, hi};
 }
 
 std::string batchReportHtml(const BatchReportInput& in) {
