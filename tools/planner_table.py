@@ -145,6 +145,24 @@ def iterations_to_within(runner, scenario, sets, final, tolerance=0.05):
     return since
 
 
+def mann_whitney_p(a, b):
+    """Two-sided p-value of the Mann-Whitney U test (normal approximation, tie-corrected)."""
+    n1, n2 = len(a), len(b)
+    if n1 == 0 or n2 == 0:
+        return None
+    u = sum((x < y) + 0.5 * (x == y) for x in a for y in b)
+    n = n1 + n2
+    ties = {}
+    for v in a + b:
+        ties[v] = ties.get(v, 0) + 1
+    correction = sum(t ** 3 - t for t in ties.values()) / (n * (n - 1))
+    sd = math.sqrt(n1 * n2 / 12.0 * ((n + 1) - correction))
+    if sd == 0:
+        return 1.0
+    z = (abs(u - n1 * n2 / 2.0) - 0.5) / sd
+    return min(1.0, math.erfc(max(z, 0.0) / math.sqrt(2.0)))
+
+
 def fmt(value, digits=1):
     if value is None:
         return "-"
@@ -202,6 +220,7 @@ def main():
                             for r in runs if r["found"]]
                 claim[key] = (median(per_seed), len(per_seed),
                               min(per_seed) if per_seed else None, max(per_seed) if per_seed else None)
+                claim[key + "_all"] = per_seed
             claims.append(claim)
         total_runs = runner.requests
 
@@ -235,7 +254,8 @@ def main():
         success = r["success"] + (" (%s)" % r["failure"] if r["failure"] else "")
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["world"], r["scenario"], r["planner"], success, fmt(r["length"]),
-            fmt(r["grid_length"]), fmt(r["time"]), fmt(r["iterations"], 0), fmt(r["nodes"], 0)))
+            fmt(r["grid_length"]), fmt(r["time"], 1 if r["time"] >= 10 else 2),
+            fmt(r["iterations"], 0), fmt(r["nodes"], 0)))
     lines += [
         "",
         "## The paper's claim: fewer iterations with the field heuristic",
@@ -247,25 +267,37 @@ def main():
         " by re-running the seed capped at fewer iterations); median (min-max) over the seeds"
         " that found a path.",
         "",
-        "| world | scenario | APF-ACO (intent) | ACO | fewer with the field? |",
-        "|---|---|---|---|---|",
+        "| world | scenario | APF-ACO (intent) | ACO | p | fewer with the field? |",
+        "|---|---|---|---|---|---|",
     ]
-    holds = 0
+    fewer = more = 0
     for c in claims:
         a, b = c["apf_aco"], c["aco"]
+        p = mann_whitney_p(c["apf_aco_all"], c["aco_all"])
         verdict = "-"
-        if a[0] is not None and b[0] is not None:
-            verdict = "yes" if a[0] < b[0] else ("equal" if a[0] == b[0] else "no")
-            holds += verdict == "yes"
-        lines.append("| %s | %s | %s (%s-%s, n=%d) | %s (%s-%s, n=%d) | %s |" % (
+        if p is not None:
+            if p >= 0.05:
+                verdict = "no difference"
+            elif a[0] < b[0]:
+                verdict, fewer = "yes", fewer + 1
+            else:
+                verdict, more = "no: more", more + 1
+        lines.append("| %s | %s | %s (%s-%s, n=%d) | %s (%s-%s, n=%d) | %s | %s |" % (
             c["world"], c["scenario"], fmt(a[0]), fmt(a[2], 0), fmt(a[3], 0), a[1],
-            fmt(b[0]), fmt(b[2], 0), fmt(b[3], 0), b[1], verdict))
+            fmt(b[0]), fmt(b[2], 0), fmt(b[3], 0), b[1], fmt(p, 2), verdict))
     lines += [
         "",
-        "The claim holds (a lower median with the field heuristic) on %d of %d scenarios."
-        % (holds, len(claims)),
+        "*p*: two-sided Mann-Whitney U test of the two sets of per-seed iterations (normal"
+        " approximation with ties); a difference counts at p < 0.05.",
         "",
+        "The field heuristic needed significantly fewer iterations on %d of %d scenarios and"
+        " significantly more on %d." % (fewer, len(claims), more),
     ]
+    if fewer * 2 <= len(claims):
+        lines.append(
+            "The paper's claim does not hold on these worlds; planning.md explains why"
+            " ([the note](planning.md#the-claim-and-why-it-does-not-hold-here)).")
+    lines.append("")
     with open(args.out, "w") as f:
         f.write("\n".join(lines))
     print("planner_table: wrote %s (%d runs)" % (args.out, total_runs), file=sys.stderr)
