@@ -17,12 +17,6 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kGravity_mps2 = 9.80665;
 
-std::string resolveRelative(const std::string& file, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
-}
-
 std::string fmt(const Eigen::Vector3d& v) {
   std::ostringstream out;
   out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";

@@ -18,12 +18,6 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kMaxCapsuleLength_m = 1.0;
 
-std::string resolveRelative(const std::string& file, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
-}
-
 Eigen::Isometry3d poseFrom(const Eigen::Vector3d& p_W, const Eigen::Vector3d& rpy_rad) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *

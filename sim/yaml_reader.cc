@@ -85,6 +85,12 @@ Override parseOverride(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
+std::string resolveRelative(const std::string& file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
 YAML::Node loadYamlFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw LoadError(path, 0, 0, "file not found");

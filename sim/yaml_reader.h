@@ -30,6 +30,9 @@ struct YamlSource {
   std::vector<Override> overrides;
 };
 
+// A path written in `file`, resolved against that file's folder (absolute paths stay).
+std::string resolveRelative(const std::string& file, const std::string& relative);
+
 // Loads a YAML file; throws LoadError for a missing, unreadable or malformed file.
 YAML::Node loadYamlFile(const std::string& path);
 
