@@ -25,6 +25,11 @@ if(UAVSIM_WERROR)
 endif()
 if(UAVSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC documents -Wmaybe-uninitialized as unreliable under the sanitizers (false positives
+  # inside libstdc++'s <regex>); the Release build keeps it as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
