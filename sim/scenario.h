@@ -26,6 +26,8 @@ struct Mission {
   double standoff_m = 5.0;                           // inspect_line
   double height_offset_m = 2.0;                      // inspect_line
   std::string pad;                                   // land: a landing pad of the world
+  double approach_height_m = 3.0;  // land: of the approach point above the pad's top
+  double descent_speed_mps = 0.25;  // land: the final descent's vertical speed
 };
 
 enum class PlannerType { kAstar, kApfAco, kStraight, kApf, kAco };
@@ -76,6 +78,15 @@ struct ControllerParams {
   ControllerPreset preset = ControllerPreset::kCascade;
   Estimator estimator = Estimator::kTruth;
   bool reactive = true;
+  // The reactive layer (controller.avoidance): a sensed dynamic obstacle predicted to come
+  // within safety_radius_m (surface to surface) inside horizon_s pushes the reference away.
+  struct Avoidance {
+    double safety_radius_m = 2.0;
+    double horizon_s = 2.0;
+    double max_offset_m = 4.0;
+    double max_speed_mps = 4.0;   // of the offset
+    double max_accel_mps2 = 6.0;  // of the offset
+  } avoidance;
   control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
 };
 
@@ -114,9 +125,19 @@ struct ImuParams {
   double accel_bias_walk = 0.0;
 };
 
+// A range-limited obstacle sensor (a stand-in for radar or a depth camera's tracker): each
+// dynamic obstacle within range_m of the vehicle is reported at rate_hz, its position
+// relative to the vehicle with noise sigma_m on each axis.
+struct ObstacleSensorParams {
+  double range_m = 15.0;
+  double sigma_m = 0.05;
+  double rate_hz = 20.0;
+};
+
 struct SensorParams {
   GpsParams gps;
   ImuParams imu;
+  ObstacleSensorParams obstacles;
 };
 
 enum class DynamicObstacleShape { kSphere, kBox };
@@ -127,10 +148,14 @@ struct DynamicObstacle {
   DynamicObstacleShape shape = DynamicObstacleShape::kSphere;
   double radius_m = 0.3;                             // sphere
   Eigen::Vector3d size_m = Eigen::Vector3d::Ones();  // box
+  enum class Motion { kWaypoints, kRandomWalk };
+  Motion motion = Motion::kWaypoints;
+  // kWaypoints: the path; kRandomWalk: only the first is used, the starting point.
   std::vector<Eigen::Vector3d> waypoints_W;
+  Bounds walk_region;  // kRandomWalk: each leg ends at a point drawn uniformly in this box
   double speed_mps = 1.0;
-  double start_s = 0.0;
-  bool loop = false;
+  double start_s = 0.0;  // waits at the first waypoint until then
+  bool loop = false;     // kWaypoints: after the last waypoint, back to the first and on
 };
 
 struct Disturbances {
