@@ -2,14 +2,17 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <numbers>
 
 #include "control/cascade_controller.h"
+#include "planning/descent_trajectory.h"
 #include "planning/trajectory.h"
 #include "sim/clearance_monitor.h"
 #include "sim/flight_metrics.h"
+#include "sim/ground_effect.h"
 #include "sim/load_error.h"
 #include "sim/mission_planner.h"
 #include "sim/motor_model.h"
@@ -28,11 +31,20 @@ constexpr double kDivergedSpeed_mps = 100.0;
 constexpr double kDivergedRate_radps = 200.0;
 constexpr double kDivergedDistance_m = 1.0e4;
 
+// Landing: the vehicle hovers this long at the approach point before the descent, the
+// descent's reference ends this far below the touchdown height (so that the vehicle meets the
+// pad at the descent speed), and the flight goes on this long after touchdown, motors off, to
+// show that the vehicle rests on the pad.
+constexpr double kApproachHold_s = 1.0;
+constexpr double kDescentOvershoot_m = 0.3;
+constexpr double kAfterTouchdown_s = 1.0;
+constexpr double kFinalWindow_s = 2.0;  // of final_horizontal/vertical_rmse_m
+
 void requireSimulated(const Scenario& s) {
   const auto unsupported = [&](const std::string& what) {
     throw LoadError(s.file, 0, 0, what + " is not simulated by this build yet");
   };
-  if (s.mission.type != MissionType::kGoto) unsupported("mission.type other than 'goto'");
+  if (s.mission.type == MissionType::kInspectLine) unsupported("mission.type 'inspect_line'");
   if (s.controller.estimator != Estimator::kTruth) unsupported("controller.estimator 'ekf'");
   if (!s.disturbances.dynamic_obstacles.empty()) unsupported("disturbances.dynamic_obstacles");
 }
@@ -69,6 +81,17 @@ std::string divergence(const RigidState& x) {
   return "";
 }
 
+// During the final descent: the contact that is the touchdown, the pad's or the ground's
+// (then off the pad), if any. Another object's contact is left to the collision check.
+const Contact* landingContact(const PhysicsWorld& physics, const LandingPad& pad) {
+  const Contact* found = nullptr;
+  for (const Contact& c : physics.contacts()) {
+    if (c.object == pad.name) return &c;
+    if (c.object == "ground") found = &c;
+  }
+  return found;
+}
+
 }  // namespace
 
 FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
@@ -100,6 +123,27 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   r.scenario = s.name;
   r.seed = s.sim.seed;
   r.planning = std::move(plan);
+  if (s.mission.type == MissionType::kInspectLine) requireSimulated(s);
+
+  // A landing appends the final descent from where the given reference ends.
+  const bool landing = s.mission.type == MissionType::kLand;
+  const LandingPad* pad = landing ? s.world.findPad(s.mission.pad) : nullptr;
+  std::optional<planning::DescentTrajectory> descent;
+  std::optional<planning::ChainedTrajectory> chained;
+  double descent_start_s = std::numeric_limits<double>::infinity();
+  if (landing) {
+    if (pad == nullptr) throw LoadError(s.file, 0, 0, "no landing pad '" + s.mission.pad + "'");
+    const planning::TrajectorySample top = reference.sample(reference.duration_s());
+    const double touchdown_z_m = pad->position_W.z() + s.vehicle.collision_radius_m;
+    descent.emplace(top.p_W, std::min(top.p_W.z(), touchdown_z_m - kDescentOvershoot_m),
+                    kApproachHold_s, top.yaw_rad, s.mission.descent_speed_mps,
+                    std::min(s.trajectory.max_accel_mps2, 1.0), s.trajectory.max_jerk_mps3);
+    chained.emplace(reference, *descent);
+    descent_start_s = reference.duration_s() + descent->descentStart_s();
+    r.landing = LandingSummary{pad->name, {}, {}, {}, false};
+  }
+  const planning::Trajectory& track =
+      landing ? static_cast<const planning::Trajectory&>(*chained) : reference;
 
   // Model: the vehicle starts at rest at the start, rotors at hover speed.
   const double dt_s = 1.0 / s.sim.physics_hz;
@@ -117,6 +161,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   WindField wind(s.disturbances.wind, s.world.ground_height_m, dt_s,
                  streamSeed(s.sim.seed, "wind"));
   addWorldToPhysics(s.world, physics);
+  const GroundEffect ground_effect(s.vehicle, s.world);
   ClearanceMonitor clearance =
       shared.clearance ? ClearanceMonitor(*shared.clearance, s.vehicle.collision_radius_m)
                        : ClearanceMonitor(s.world, s.vehicle.collision_radius_m);
@@ -133,8 +178,12 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   double next_clearance_s = 0.0;
   std::optional<double> last_clearance_m;
   Eigen::Vector4d thrust_cmd_N = motors.thrust_N();
-  planning::TrajectorySample ref = reference.sample(0.0);
+  planning::TrajectorySample ref = track.sample(0.0);
   bool settled = false;
+  bool descending = false;
+  std::optional<double> touchdown_s;
+  // (time, horizontal error^2, vertical error^2) of the control steps in the final window.
+  std::deque<Eigen::Vector3d> final_errors;
   const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s));
   const auto loop_start = Clock::now();
 
@@ -162,12 +211,21 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       row.wind_W = wind_W;
       row.clearance_m = last_clearance_m;
       r.log.push_back(row);
-      jerk.addVelocity(x.v_W);
+      if (!touchdown_s) jerk.addVelocity(x.v_W);  // the touchdown's impact is not a manoeuvre
     }
     if (settled || n == max_steps) break;
+    if (touchdown_s && t_s + 1e-12 >= *touchdown_s + kAfterTouchdown_s) break;
+    if (landing && !descending && t_s + 1e-12 >= descent_start_s) {
+      // From here the pad and the ground are the goal, not hazards (the contract).
+      descending = true;
+      clearance.setIgnored(pad->name);
+      if (s.world.ground_height_m) clearance.setIgnored("ground");
+    }
 
-    if (n % control_every == 0) {
-      ref = reference.sample(t_s);
+    if (touchdown_s) {
+      thrust_cmd_N.setZero();  // motors off
+    } else if (n % control_every == 0) {
+      ref = track.sample(t_s);
       control::VehicleState estimate{x.p_W, x.v_W, x.q_WB, x.omega_B};
       const control::ReferencePoint target{ref.p_W, ref.v_W, ref.a_W, ref.yaw_rad,
                                            ref.yaw_rate_radps};
@@ -180,18 +238,43 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
         break;
       }
       thrust_cmd_N = u.rotor_thrust_N;
-      tracking.add((x.p_W - ref.p_W).norm());
+      const Eigen::Vector3d e_W = x.p_W - ref.p_W;
+      tracking.add(e_W.norm());
+      if (landing) {
+        final_errors.emplace_back(t_s, e_W.head<2>().squaredNorm(), e_W.z() * e_W.z());
+        while (final_errors.front().x() < t_s - kFinalWindow_s - 1e-9) final_errors.pop_front();
+      }
       const double e_yaw = wrapAngle(rollPitchYaw(x.q_WB).z() - ref.yaw_rad);
       yaw_error.add(std::abs(e_yaw));
     }
 
     motors.step(thrust_cmd_N);
+    physics.setRotorThrustFactors(ground_effect.factors(x.p_W, x.q_WB));
+    const Eigen::Vector3d v_before_W = x.v_W;
     physics.step(motors.speed_radps(), wind_W);
     energy_J += (motors.mechanicalPower_W() + s.vehicle.avionics_power_W) * dt_s;
     x = physics.state();
     const double t_next_s = t_s + dt_s;
 
-    if (!physics.contacts().empty()) {
+    if (touchdown_s) {
+      // Resting on the pad, motors off: only a blow-up still counts.
+    } else if (descending && !physics.contacts().empty() && landingContact(physics, *pad)) {
+      const Contact& c = *landingContact(physics, *pad);
+      touchdown_s = t_next_s;
+      LandingSummary& l = *r.landing;
+      l.touchdown_time_s = t_next_s;
+      l.touchdown_speed_mps = v_before_W.norm();
+      l.position_error_m = (x.p_W.head<2>() - pad->position_W.head<2>()).norm();
+      const Eigen::Vector2d offset = (x.p_W.head<2>() - pad->position_W.head<2>()).cwiseAbs();
+      l.on_pad = c.object == pad->name && (offset.array() <= 0.5 * pad->size_m.array()).all();
+      if (!final_errors.empty()) {
+        double h2 = 0.0, v2 = 0.0;
+        for (const Eigen::Vector3d& e : final_errors) h2 += e.y(), v2 += e.z();
+        const double count = static_cast<double>(final_errors.size());
+        r.final_horizontal_rmse_m = std::sqrt(h2 / count);
+        r.final_vertical_rmse_m = std::sqrt(v2 / count);
+      }
+    } else if (!physics.contacts().empty()) {
       // Bullet saw the contact; FCL measures it (exact depth) at this very instant. A
       // non-solid obstacle Bullet reports up to its contact tolerance early: the overlap,
       // and so the collision, begins a step or so later. A solid one (ground, pad) stops
@@ -216,6 +299,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       ++n;
       break;
     }
+    if (landing) continue;
     // Settled: the reference has ended and the vehicle stayed within tolerance.
     const bool at_goal = t_next_s >= reference.duration_s() &&
                          (x.p_W - s.mission.goal_W).norm() <= s.success.goal_tolerance_m;
@@ -244,6 +328,19 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     if (closest && closest->min_m < s.success.min_clearance_m) {
       r.failure = Failure::kClearance;
       r.failure_detail = "came within " + std::to_string(closest->min_m) + " m of " + closest->name;
+    } else if (landing) {
+      const LandingSummary& l = *r.landing;
+      if (!l.touchdown_time_s) {
+        r.failure = Failure::kTimeout;
+        r.failure_detail = "did not touch down within sim.max_time";
+      } else if (!l.on_pad) {
+        r.failure = Failure::kLanding;
+        r.failure_detail = "touched down off pad '" + l.pad + "'";
+      } else if (*l.touchdown_speed_mps > s.success.max_touchdown_speed_mps) {
+        r.failure = Failure::kLanding;
+        r.failure_detail = "touched down at " + std::to_string(*l.touchdown_speed_mps) +
+                           " m/s, above success.max_touchdown_speed";
+      }
     } else if (!settled) {
       r.failure = Failure::kTimeout;
       r.failure_detail = "did not settle at the goal within sim.max_time";

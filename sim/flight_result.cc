@@ -16,6 +16,8 @@ const char* failureName(Failure failure) {
       return "clearance";
     case Failure::kNoPath:
       return "no_path";
+    case Failure::kLanding:
+      return "landing";
   }
   return "unknown";
 }

@@ -8,7 +8,8 @@
 
 namespace uavsim::sim {
 
-enum class Failure { kNone, kCollision, kTimeout, kDiverged, kClearance, kNoPath };
+// kLanding: a land mission touched down off its pad or faster than max_touchdown_speed.
+enum class Failure { kNone, kCollision, kTimeout, kDiverged, kClearance, kNoPath, kLanding };
 
 // The contract's spelling ("collision", ...); null for kNone is the caller's business.
 const char* failureName(Failure failure);
@@ -39,6 +40,16 @@ struct LogRow {
   Eigen::Vector4d thrust_N = Eigen::Vector4d::Zero();
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
   std::optional<double> clearance_m;  // none when the world has nothing to be near
+};
+
+// The landing block of summary.json (land missions). The touchdown fields are none when the
+// vehicle never touched down.
+struct LandingSummary {
+  std::string pad;
+  std::optional<double> touchdown_time_s;
+  std::optional<double> touchdown_speed_mps;  // |v| over the last step before the contact
+  std::optional<double> position_error_m;     // horizontal, vehicle centre to pad centre
+  bool on_pad = false;                        // the first contact was the pad's, within it
 };
 
 struct PlanningSummary {
@@ -76,6 +87,7 @@ struct FlightResult {
 
   std::vector<ObjectClearance> clearance_per_object;  // every object, line and the ground
   std::vector<CollisionEvent> collisions;
+  std::optional<LandingSummary> landing;  // land missions only
 
   double control_step_us_mean = 0.0;
   double control_step_us_max = 0.0;

@@ -140,7 +140,9 @@ const planning::Trajectory& MissionPlan::trajectory() const {
   throw std::logic_error("MissionPlan::trajectory: the plan has no reference (no path found)");
 }
 
-Eigen::Vector3d missionGoal(const Scenario& s) { return s.mission.goal_W; }
+Eigen::Vector3d missionGoal(const Scenario& s) {
+  return s.mission.type == MissionType::kLand ? s.mission.approach_W : s.mission.goal_W;
+}
 
 MissionPlan planMission(const Scenario& s) {
   MissionPlan plan;

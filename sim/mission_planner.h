@@ -53,7 +53,7 @@ struct MissionPlan {
 // first turns in place to the path's heading.
 MissionPlan planMission(const Scenario& scenario);
 
-// The point the planner plans to: the goal of a goto mission.
+// The point the planner plans to: the goal of a goto mission, the approach point of a landing.
 Eigen::Vector3d missionGoal(const Scenario& scenario);
 
 }  // namespace uavsim::sim

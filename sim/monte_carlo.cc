@@ -1,5 +1,6 @@
 #include "sim/monte_carlo.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -108,6 +109,17 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
   StreamRandom random(streamSeed(run_seed, "obstacles"));
   std::vector<Eigen::Vector3d> keep_clear_W = {s.mission.start_W};
   if (s.mission.type == MissionType::kGoto) keep_clear_W.push_back(s.mission.goal_W);
+  if (const LandingPad* pad = s.world.findPad(s.mission.pad);
+      s.mission.type == MissionType::kLand && pad != nullptr) {
+    // The landing column, from the vehicle resting on the pad up to the approach point.
+    const double bottom_z_m = pad->position_W.z() + s.vehicle.collision_radius_m;
+    const double top_z_m = std::max(bottom_z_m, s.mission.approach_W.z());
+    const int points = 1 + static_cast<int>(std::ceil((top_z_m - bottom_z_m) / 0.25));
+    for (int k = 0; k <= points; ++k) {
+      const double z_m = bottom_z_m + (top_z_m - bottom_z_m) * k / points;
+      keep_clear_W.emplace_back(pad->position_W.x(), pad->position_W.y(), z_m);
+    }
+  }
   // Closer than the inflated radius the planner could not leave the start.
   const double keep_clear_m =
       std::max(p.keep_clear_m, s.planner.safety_radius_m + s.vehicle.collision_radius_m);

@@ -283,6 +283,7 @@ struct PhysicsWorld::Impl {
   double rotor_offset_m;  // arm length projected on x_B and on y_B
   Eigen::Vector3d drag;
   double radius_m;
+  Eigen::Vector4d thrust_factor = Eigen::Vector4d::Ones();
 
   // Construction order matters: the world refers to all four.
   btDefaultCollisionConfiguration collision_config;
@@ -479,6 +480,26 @@ void PhysicsWorld::setSolid(int id, bool solid) {
                                : flags | btCollisionObject::CF_NO_CONTACT_RESPONSE);
 }
 
+void PhysicsWorld::setPose(int id, const Eigen::Isometry3d& X_WO) {
+  assert(id >= 0 && id < numStaticObjects());
+  requireRigidTransform(X_WO, impl_->statics[id].info.name);
+  btRigidBody& body = *impl_->statics[id].body;
+  if (!body.isKinematicObject()) {
+    body.setCollisionFlags(body.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body.setActivationState(DISABLE_DEACTIVATION);
+  }
+  body.setWorldTransform(toBt(X_WO));
+  body.setInterpolationWorldTransform(toBt(X_WO));
+  impl_->world.updateSingleAabb(&body);
+}
+
+void PhysicsWorld::setRotorThrustFactors(const Eigen::Vector4d& factors) {
+  if (!factors.allFinite() || (factors.array() <= 0.0).any()) {
+    throw std::invalid_argument("PhysicsWorld: rotor thrust factors must be finite and positive");
+  }
+  impl_->thrust_factor = factors;
+}
+
 void PhysicsWorld::setFreeFlightShortcut(bool enabled) {
   impl_->world.free_flight_shortcut = enabled;
 }
@@ -501,7 +522,7 @@ void PhysicsWorld::step(const Eigen::Vector4d& rotor_speed_radps, const Eigen::V
   Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();
   for (int k = 0; k < 4; ++k) {
     const double w2 = rotor_speed_radps[k] * rotor_speed_radps[k];
-    const Eigen::Vector3d thrust_B(0.0, 0.0, w.kf * w2);
+    const Eigen::Vector3d thrust_B(0.0, 0.0, w.thrust_factor[k] * w.kf * w2);
     const Eigen::Vector3d r_B(kRotorSignX[k] * w.rotor_offset_m, kRotorSignY[k] * w.rotor_offset_m,
                               0.0);
     f_B += thrust_B;

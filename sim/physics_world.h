@@ -103,6 +103,15 @@ class PhysicsWorld {
   // at its first collision with an obstacle; only the ground and pads need to carry it).
   void setSolid(int id, bool solid);
 
+  // Moves object `id` to X_WO (a kinematic body: a bird, a ground vehicle). Bullet sees it
+  // there from the next step on; the vehicle's contact with it is reported, not resolved,
+  // unless the object is solid. Throws std::invalid_argument for a non-rigid transform.
+  void setPose(int id, const Eigen::Isometry3d& X_WO);
+
+  // Multiplies each rotor's thrust kf w^2 (the ground effect); all 1 until set. Throws
+  // std::invalid_argument for a factor that is not finite and positive.
+  void setRotorThrustFactors(const Eigen::Vector4d& factors);
+
   // In free flight (no contact with a solid object) Bullet's islands and solver only add the
   // external impulses to the velocities; the world then does that directly, with the
   // solver's own expressions, which gives the same numbers for a third of the cost. Off

@@ -348,14 +348,16 @@ std::string windPlot(const Series& s) {
   return plot.render();
 }
 
-// The last seconds before touchdown (the end of the log): error against the reference.
+// The last seconds before touchdown (or the end of the log): error against the reference.
 std::string landingPlot(const FlightResult& r) {
   SvgPlot plot("landing", "Landing: the last 5 s before touchdown, error against the reference",
                "time (s)", "error (m)", kPlotWidth_px, 300);
   std::vector<double> t, horizontal, vertical;
-  const double end = r.log.empty() ? 0.0 : r.log.back().t_s;
+  const double end = r.landing && r.landing->touchdown_time_s ? *r.landing->touchdown_time_s
+                     : r.log.empty()                          ? 0.0
+                                                              : r.log.back().t_s;
   for (const LogRow& row : r.log) {
-    if (row.t_s < end - 5.0) continue;
+    if (row.t_s < end - 5.0 || row.t_s > end) continue;
     const Eigen::Vector3d e = row.p_W - row.p_ref_W;
     t.push_back(row.t_s), horizontal.push_back(e.head<2>().norm()), vertical.push_back(e.z());
   }

@@ -26,8 +26,12 @@ struct Mission {
   double standoff_m = 5.0;                           // inspect_line
   double height_offset_m = 2.0;                      // inspect_line
   std::string pad;                                   // land: a landing pad of the world
-  double approach_height_m = 3.0;  // land: of the approach point above the pad's top
+  double approach_height_m = 3.0;   // land: of the approach point above the pad's top
   double descent_speed_mps = 0.25;  // land: the final descent's vertical speed
+  // land, computed by the loader: the point above the pad's centre the planner plans to,
+  // approach_height above the pad or, when something overhangs it, the highest point below
+  // the overhang from which the column down to the pad is clear.
+  Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();
 };
 
 enum class PlannerType { kAstar, kApfAco, kStraight, kApf, kAco };

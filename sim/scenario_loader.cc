@@ -56,7 +56,7 @@ void readLoop(const MapReader& parent, std::string_view key, control::LoopGains&
 VehicleParams readVehicle(const MapReader& s) {
   const MapReader r = s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km",
                                         "motor_tau", "max_rotor_thrust", "min_rotor_thrust", "drag",
-                                        "collision_radius", "avionics_power"});
+                                        "collision_radius", "rotor_radius", "avionics_power"});
   const std::string preset = r.string("preset", "f450");
   VehicleParams v;
   try {
@@ -107,6 +107,7 @@ VehicleParams readVehicle(const MapReader& s) {
   v.drag_N_per_mps2 = r.vec3("drag", v.drag_N_per_mps2, Bound::nonNegative());
   v.collision_radius_m = r.number("collision_radius", v.collision_radius_m, Bound::positive());
   v.avionics_power_W = r.number("avionics_power", v.avionics_power_W, Bound::nonNegative());
+  v.rotor_radius_m = r.number("rotor_radius", v.rotor_radius_m, Bound::nonNegative());
   v.preset = preset;
   return v;
 }
@@ -136,9 +137,13 @@ void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3
   }
 }
 
+MapReader missionReader(const MapReader& s) {
+  return s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad",
+                           "approach_height", "descent_speed"});
+}
+
 Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
-  const MapReader r =
-      s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad"});
+  const MapReader r = missionReader(s);
   s.required("mission");
   Mission m;
   if (!r.has("type")) r.fail(s.value("mission"), "missing required key 'type'");
@@ -158,6 +163,8 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
   onlyFor("standoff", MissionType::kInspectLine, "inspect_line");
   onlyFor("height_offset", MissionType::kInspectLine, "inspect_line");
   onlyFor("pad", MissionType::kLand, "land");
+  onlyFor("approach_height", MissionType::kLand, "land");
+  onlyFor("descent_speed", MissionType::kLand, "land");
   switch (m.type) {
     case MissionType::kGoto:
       m.goal_W = r.requiredVec3("goal");
@@ -178,6 +185,10 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
         r.fail(r.value("pad"), "world '" + world.name + "' (" + world.file +
                                    ") has no landing pad named '" + m.pad + "'");
       }
+      m.approach_height_m = r.number("approach_height", m.approach_height_m,
+                                     {0.0, 1000.0, true, false, "a height in (0, 1000] metres"});
+      m.descent_speed_mps = r.number("descent_speed", m.descent_speed_mps,
+                                     {0.0, 5.0, true, false, "a speed in (0, 5] m/s"});
       break;
   }
   return m;
@@ -235,8 +246,8 @@ TrajectoryParams readTrajectory(const MapReader& s) {
 }
 
 ControllerParams readController(const MapReader& s) {
-  const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "position",
-                                           "attitude", "rate", "max_tilt_deg"});
+  const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "avoidance",
+                                           "position", "attitude", "rate", "max_tilt_deg"});
   ControllerParams c;
   c.preset = r.choice<ControllerPreset>(
       "preset", c.preset,
@@ -244,6 +255,14 @@ ControllerParams readController(const MapReader& s) {
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
+  const MapReader a =
+      r.map("avoidance", {"safety_radius", "horizon", "max_offset", "max_speed", "max_accel"});
+  ControllerParams::Avoidance& av = c.avoidance;
+  av.safety_radius_m = a.number("safety_radius", av.safety_radius_m, Bound::positive());
+  av.horizon_s = a.number("horizon", av.horizon_s, Bound::positive());
+  av.max_offset_m = a.number("max_offset", av.max_offset_m, Bound::positive());
+  av.max_speed_mps = a.number("max_speed", av.max_speed_mps, Bound::positive());
+  av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
   c.gains =
       c.preset == ControllerPreset::kCascade ? control::cascadePreset() : control::paperPidPreset();
   readLoop(r, "position", c.gains.position);
@@ -255,7 +274,10 @@ ControllerParams readController(const MapReader& s) {
   return c;
 }
 
-Disturbances readDisturbances(const MapReader& s, const World& world) {
+Disturbances readDisturbances(const MapReader& s, const World& world, int physics_hz) {
+  // A sensor samples on physics steps, so it cannot be faster than them.
+  const Bound sensor_rate{0.0, static_cast<double>(physics_hz), true, false,
+                          "a rate in (0, sim.physics_hz = " + std::to_string(physics_hz) + "] Hz"};
   const MapReader r = s.map("disturbances", {"wind", "sensors", "dynamic_obstacles"});
   Disturbances d;
   const MapReader w =
@@ -285,27 +307,36 @@ Disturbances readDisturbances(const MapReader& s, const World& world) {
     gust.amplitude_mps = gr.requiredVec3("amplitude");
     d.wind.gusts.push_back(gust);
   }
-  const MapReader sensors = r.map("sensors", {"gps", "imu"});
+  const MapReader sensors = r.map("sensors", {"gps", "imu", "obstacles"});
   const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
   GpsParams& g = d.sensors.gps;
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
-  g.rate_hz = gps.number("rate_hz", g.rate_hz, Bound::positive());
+  g.rate_hz =
+      gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
   g.latency_s = gps.number("latency", g.latency_s, Bound::nonNegative());
   g.bias_walk_m_per_sqrt_s =
       gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
   const MapReader imu = sensors.map(
       "imu", {"rate_hz", "gyro_noise", "accel_noise", "gyro_bias_walk", "accel_bias_walk"});
   ImuParams& i = d.sensors.imu;
-  i.rate_hz = imu.number("rate_hz", i.rate_hz, Bound::positive());
+  i.rate_hz =
+      imu.number("rate_hz", std::min(i.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
   i.gyro_noise_radps = imu.number("gyro_noise", i.gyro_noise_radps, Bound::nonNegative());
   i.accel_noise_mps2 = imu.number("accel_noise", i.accel_noise_mps2, Bound::nonNegative());
   i.gyro_bias_walk = imu.number("gyro_bias_walk", i.gyro_bias_walk, Bound::nonNegative());
   i.accel_bias_walk = imu.number("accel_bias_walk", i.accel_bias_walk, Bound::nonNegative());
+  const MapReader obs = sensors.map("obstacles", {"range", "sigma", "rate_hz"});
+  ObstacleSensorParams& os = d.sensors.obstacles;
+  os.range_m = obs.number("range", os.range_m, Bound::positive());
+  os.sigma_m = obs.number("sigma", os.sigma_m, Bound::nonNegative());
+  os.rate_hz =
+      obs.number("rate_hz", std::min(os.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
 
   std::set<std::string> names;
   for (const YamlValue& o : r.sequence("dynamic_obstacles")) {
-    const MapReader orr(o.node, o.path, s.source(),
-                        {"name", "sphere", "box", "waypoints", "speed", "start", "loop"});
+    const MapReader orr(
+        o.node, o.path, s.source(),
+        {"name", "sphere", "box", "waypoints", "random_walk", "speed", "start", "loop"});
     DynamicObstacle ob;
     ob.name = orr.requiredString("name");
     if (!names.insert(ob.name).second) {
@@ -329,6 +360,31 @@ Disturbances readDisturbances(const MapReader& s, const World& world) {
         failAt(s.source(), wp, fmt(p_W) + " is outside the world bounds (" + world.file + ")");
       }
       ob.waypoints_W.push_back(p_W);
+    }
+    if (orr.has("random_walk")) {
+      ob.motion = DynamicObstacle::Motion::kRandomWalk;
+      if (wps.size() != 1) {
+        orr.fail(orr.value("waypoints"),
+                 "a random walk takes exactly one waypoint, its starting point; got " +
+                     std::to_string(wps.size()));
+      }
+      if (orr.has("loop")) orr.fail(orr.value("loop"), "only read for waypoint paths");
+      const MapReader walk = orr.map("random_walk", {"region"});
+      walk.required("region");
+      const MapReader region = walk.map("region", {"min", "max"});
+      ob.walk_region.min_W = region.requiredVec3("min");
+      ob.walk_region.max_W = region.requiredVec3("max");
+      if ((ob.walk_region.min_W.array() > ob.walk_region.max_W.array()).any()) {
+        region.fail(region.value("max"), "expected max >= min on every axis, got min " +
+                                             fmt(ob.walk_region.min_W) + ", max " +
+                                             fmt(ob.walk_region.max_W));
+      }
+      if (!world.bounds.contains(ob.walk_region.min_W) ||
+          !world.bounds.contains(ob.walk_region.max_W)) {
+        region.fail(walk.value("region"), "the region must lie inside the world bounds [" +
+                                              fmt(world.bounds.min_W) + ", " +
+                                              fmt(world.bounds.max_W) + "] (" + world.file + ")");
+      }
     }
     ob.speed_mps = orr.number("speed", ob.speed_mps, Bound::positive());
     ob.start_s = orr.number("start", ob.start_s, Bound::nonNegative());
@@ -498,8 +554,7 @@ void checkClearOfObstacles(const MapReader& s, const Scenario& sc) {
   const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
   ClearanceMonitor monitor(sc.world, inflation_m);
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
-  const MapReader m =
-      s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad"});
+  const MapReader m = missionReader(s);
   const auto check = [&](std::string_view key, const Eigen::Vector3d& p_W) {
     const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
     if (!sample.clearance_m || *sample.clearance_m > 0.0) return;
@@ -517,6 +572,72 @@ void checkClearOfObstacles(const MapReader& s, const Scenario& sc) {
   };
   check("start", sc.mission.start_W);
   if (sc.mission.type == MissionType::kGoto) check("goal", sc.mission.goal_W);
+}
+
+// The landing column: from the touchdown point (the vehicle resting on the pad's centre) up
+// to approach_height, every point must be clear of everything but the pad and the ground by
+// safety_radius. Scans in steps far finer than any inflated obstacle (at least 2 x the vehicle
+// radius thick), so none is stepped over.
+Eigen::Vector3d landingApproach(const MapReader& s, const Scenario& sc) {
+  const LandingPad& pad = *sc.world.findPad(sc.mission.pad);
+  const MapReader m = missionReader(s);
+  const double radius_m = sc.vehicle.collision_radius_m;
+  const Eigen::Vector3d touchdown_W = pad.position_W + Eigen::Vector3d(0.0, 0.0, radius_m);
+  const Eigen::Vector3d wanted_W =
+      pad.position_W + Eigen::Vector3d(0.0, 0.0, sc.mission.approach_height_m);
+  if (wanted_W.z() <= touchdown_W.z() + 0.1) {
+    m.fail(m.value("approach_height"),
+           "the approach point must be at least 0.1 m above the touchdown height: the vehicle "
+           "rests on the pad with its centre collision_radius = " +
+               std::to_string(radius_m) + " m above it");
+  }
+  if (!sc.world.bounds.contains(wanted_W)) {
+    m.fail(m.has("approach_height") ? m.value("approach_height") : m.value("pad"),
+           "the approach point " + fmt(wanted_W) + " above pad '" + pad.name +
+               "' is outside the world bounds");
+  }
+  const double inflation_m = sc.planner.safety_radius_m + radius_m;
+  ClearanceMonitor monitor(sc.world, inflation_m);
+  monitor.setIgnored(pad.name);
+  if (sc.world.ground_height_m) monitor.setIgnored("ground");
+  // The approach point is a planner's goal: the grid cell holding it must be free, and a grid
+  // blocks a cell up to resolution / 2 beyond the inflation, measured from cell centres up to
+  // sqrt(3) / 2 resolution off the geometry and the point.
+  const double cell_m = sc.planner.type == PlannerType::kStraight ? 0.0 : sc.planner.resolution_m;
+  const double goal_margin_m = cell_m * (0.5 + std::sqrt(3.0));
+  const double step_m = 0.02;
+  const int steps = static_cast<int>(std::ceil((wanted_W.z() - touchdown_W.z()) / step_m));
+  // Reachable: clear of everything but the ground (the pad too: the planner avoids it) by
+  // the margin, and of the ground by the grid's own rule plus the goal cell's offset.
+  ClearanceMonitor reach(sc.world, inflation_m);
+  if (sc.world.ground_height_m) reach.setIgnored("ground");
+  const auto reachable = [&](const Eigen::Vector3d& p_W) {
+    const ClearanceMonitor::Sample sample = reach.query(p_W, 0.0);
+    const bool above_ground = !sc.world.ground_height_m ||
+                              p_W.z() - *sc.world.ground_height_m >= inflation_m + 0.5 * cell_m;
+    return above_ground && (!sample.clearance_m || *sample.clearance_m >= goal_margin_m);
+  };
+  std::optional<Eigen::Vector3d> approach_W;  // the highest reachable point of the column
+  Eigen::Vector3d last_free_W = touchdown_W;
+  for (int k = 0; k <= steps; ++k) {
+    Eigen::Vector3d p_W = touchdown_W;
+    p_W.z() = std::min(wanted_W.z(), touchdown_W.z() + k * step_m);
+    const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
+    if (sample.clearance_m && *sample.clearance_m <= 0.0) {
+      if (k == 0) {
+        const ObjectClearance& near = monitor.clearances()[sample.nearest];
+        m.fail(m.value("pad"), "pad '" + pad.name + "' cannot be landed on: resting on it, the " +
+                                   "vehicle would be within safety_radius (" +
+                                   std::to_string(sc.planner.safety_radius_m) + " m) of " +
+                                   near.object_class + " '" + near.name + "'");
+      }
+      break;
+    }
+    last_free_W = p_W;
+    if (reachable(p_W)) approach_W = p_W;
+  }
+  // Without a reachable point the planner reports the blocked goal itself.
+  return approach_W.value_or(last_free_W);
 }
 
 }  // namespace
@@ -542,9 +663,10 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.planner = readPlanner(s);
   sc.trajectory = readTrajectory(s);
   checkClearOfObstacles(s, sc);
+  if (sc.mission.type == MissionType::kLand) sc.mission.approach_W = landingApproach(s, sc);
   sc.controller = readController(s);
-  sc.disturbances = readDisturbances(s, sc.world);
   sc.sim = readSim(s);
+  sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   return sc;

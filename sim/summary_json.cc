@@ -54,7 +54,14 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                           {"depth_m", c.depth_m}});
   }
   j["collisions"] = collisions;
-  j["landing"] = nullptr;  // land missions come with the landing issue
+  if (r.landing) {
+    j["landing"] = {{"pad", r.landing->pad},
+                    {"touchdown_time_s", orNull(r.landing->touchdown_time_s)},
+                    {"touchdown_speed_mps", orNull(r.landing->touchdown_speed_mps)},
+                    {"position_error_m", orNull(r.landing->position_error_m)}};
+  } else {
+    j["landing"] = nullptr;
+  }
   j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
                   {"step_time_us_max", r.control_step_us_max}};
   return j;

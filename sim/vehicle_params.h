@@ -25,6 +25,7 @@ struct VehicleParams {
   Eigen::Vector3d drag_N_per_mps2{0.10, 0.10, 0.15};
   double collision_radius_m = 0.36;  // sphere enclosing frame and propeller tips (0.352 m)
   double avionics_power_W = 15.0;    // constant electrical load in the energy metric
+  double rotor_radius_m = 0.127;     // 10-inch propellers; sets the ground effect (0: none)
 
   double maxRotorSpeed_radps() const;
   double minRotorSpeed_radps() const;

@@ -1,0 +1,20 @@
+# The landing study's mission: from outside the landing site, into the U of walls and
+# down onto pad_a, planned by the potential-field ant colony. Mocap-grade sensing (5 mm
+# at 100 Hz, fused with the IMU by the EKF) and light wind with light turbulence.
+scenario:
+  name: landing_apf_aco
+  world: ../worlds/landing_site.yaml
+  mission: {type: land, start: [36, 20, 5], pad: pad_a, approach_height: 3.0, descent_speed: 0.25}
+  planner: {type: apf_aco, resolution: 0.5, safety_radius: 0.5}
+  trajectory: {max_speed: 2.0, max_accel: 1.5}
+  # A precision-landing tuning of the cascade (docs/control.md): a stiffer position loop,
+  # stiffest along z, where thrust acts without the attitude loop in between.
+  controller:
+    preset: cascade
+    estimator: truth
+    position: {kp: [16, 16, 30], kd: [8, 8, 12], ki: [6, 6, 20], integral_limit: [1, 1, 2]}
+    attitude: {kp: [14, 14, 4]}
+  disturbances:
+    wind: {mean: [1.0, 0.5, 0], reference_height: 10, turbulence: light}
+  sim: {max_time: 120, seed: 1}
+  success: {min_clearance: 0.3, max_touchdown_speed: 0.5}
