@@ -40,7 +40,9 @@ struct ReactiveParams {
 //                    vehicle lands at the safety radius plus the margin (m = D - |s| when
 //                    u is along s); m grows from 0 as the threat appears
 //
-// The desired offset sum(m u) is clamped to max_offset_m; the applied offset o follows it
+// The desired offset sum(m u) is clamped to max_offset_m (the applied offset can pass it
+// while a noisy target swings, by 0.3 m at worst in tests with 0.2 m sensor noise, never
+// for a still target by more than max_accel * dt^2); the applied offset o follows it
 // through a second-order filter with |o'| <= max_speed_mps and |o''| <= max_accel_mps2
 // (time-optimal braking towards the target, semi-implicit Euler), and adjust() returns the
 // global reference shifted by o, o', o''. With no threat the target is 0 and o returns

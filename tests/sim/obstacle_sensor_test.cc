@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -58,7 +61,7 @@ TEST(ObstacleSensor, MeasurementNoiseHasStdSigmaPerAxis) {
 }
 
 TEST(ObstacleSensor, SteadyStatePositionNoiseIsTheAlphaBetaValue) {
-  // Kalata: Var(p) / sigma^2 = (2 a^2 + b (2 - 3 a)) / (a (4 - 2 a - b)) = 0.412 (0.64^2).
+  // Kalata: Var(p) / sigma^2 = (2 a^2 + b (2 - 3 a)) / (a (4 - 2 a - b)) = 0.196 (0.44^2).
   const double a = ObstacleSensor::kAlpha, b = ObstacleSensor::kBeta;
   const double ratio = (2 * a * a + b * (2 - 3 * a)) / (a * (4 - 2 * a - b));
   const double vratio = 2 * b * b / (a * (4 - 2 * a - b));  // Var(v) T^2 / sigma^2
@@ -93,7 +96,7 @@ TEST(ObstacleSensor, VelocityOfAConstantVelocityObstacleConverges) {
       const Eigen::Vector3d p_true = v_veh * t, p_obs = Eigen::Vector3d(5, 0, 0) + v_obs * t;
       sensor.update(t, p_true, p_true + bias, {{p_obs, 0.3}});
       const control::SensedObstacle& track = sensor.tracks().at(0);
-      if (sigma == 0.0 && t >= 3.0) {
+      if (sigma == 0.0 && t >= 8.0) {
         ASSERT_NEAR((track.v_W - v_obs).norm(), 0.0, 1e-6) << t;
         // Extrapolated between measurements: on the truth at every step.
         ASSERT_NEAR((track.p_W - (p_obs + bias)).norm(), 0.0, 1e-6) << t;
@@ -103,9 +106,9 @@ TEST(ObstacleSensor, VelocityOfAConstantVelocityObstacleConverges) {
         ++n;
       }
     }
-    // Noise 0.2 sigma rate = 0.2 m/s per sample, correlated over ~4 samples: the mean of
-    // 600 samples is good to about 0.02 m/s.
-    EXPECT_NEAR((v_sum / n - v_obs).norm(), 0.0, sigma == 0.0 ? 1e-9 : 0.05) << sigma;
+    // Noise 0.054 sigma rate = 0.054 m/s per sample, correlated over ~8 samples: the mean
+    // of 600 samples is good to about 0.01 m/s.
+    EXPECT_NEAR((v_sum / n - v_obs).norm(), 0.0, sigma == 0.0 ? 1e-9 : 0.03) << sigma;
   }
 }
 
@@ -135,13 +138,46 @@ TEST(ObstacleSensor, ObstacleBackInRangeStartsAFreshTrack) {
     sensor.update(k * 0.001, zero, zero, {{{k * 0.01, 0, 0}, 0.3}});
   }
   ASSERT_EQ(sensor.tracks().size(), 1u);
-  EXPECT_GT(sensor.tracks()[0].v_W.x(), 9.0);
+  EXPECT_GT(sensor.tracks()[0].v_W.x(), 5.0);
   sensor.update(1.05, zero, zero, {{{16, 0, 0}, 0.3}});
   EXPECT_TRUE(sensor.tracks().empty());
   sensor.update(1.10, zero, zero, {{{4, 0, 0}, 0.3}});
   ASSERT_EQ(sensor.tracks().size(), 1u);
   EXPECT_EQ(sensor.tracks()[0].p_W, Eigen::Vector3d(4, 0, 0));
   EXPECT_EQ(sensor.tracks()[0].v_W, zero);
+}
+
+TEST(ObstacleSensor, NoisyTracksStillLetTheReactiveLayerDodge) {
+  // The closed loop of the flight without its dynamics: a vehicle that follows the adjusted
+  // reference exactly (2 m/s along x) and a 0.5 m sphere crossing at 3 m/s along y timed to
+  // hit it, seen only through the sensor. The velocity noise, extrapolated 2 s ahead, is
+  // what threatens the dodge (the target is 2.5 m, safety plus margin): with alpha = 0.5
+  // the worst of these seeds at sigma 0.2 comes within 0.65 m.
+  const control::ReactiveParams reactive;
+  for (double sigma : {0.05, 0.2}) {
+    double worst_m = std::numeric_limits<double>::infinity();
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      ObstacleSensor sensor(params(15.0, sigma, 20.0), seed);
+      control::ReactiveAvoidance layer(reactive);
+      control::ReferencePoint ref;
+      const Eigen::Vector3d p0_obs(20, -30, 10), v_obs(0, 3, 0);
+      std::vector<TrackedTruth> truth = {{p0_obs, 0.5}};
+      for (int k = 0; k <= 8000; ++k) {  // 500 Hz control, 1 kHz physics
+        const double t = k * 0.002;
+        for (double tp : {t, t + 0.001}) {
+          truth[0].p_W = p0_obs + v_obs * tp;
+          sensor.update(tp, ref.p_W, ref.p_W, truth);
+        }
+        control::ReferencePoint global;
+        global.p_W = {2 * t, 0, 10};
+        global.v_W = {2, 0, 0};
+        ref = layer.adjust(global, ref.p_W, ref.v_W, sensor.tracks(), 0.002);
+        worst_m = std::min(
+            worst_m, (ref.p_W - (p0_obs + v_obs * t)).norm() - 0.5 - reactive.vehicle_radius_m);
+      }
+    }
+    EXPECT_GT(worst_m, 0.75 * reactive.safety_radius_m) << sigma;
+  }
 }
 
 TEST(ObstacleSensor, RejectsInvalidParameters) {
