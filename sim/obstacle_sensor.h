@@ -40,7 +40,7 @@ class ObstacleSensor {
   // plus transient error for a constant-velocity target. alpha = 0.25 because the reactive
   // layer extrapolates the velocity up to its horizon (2 s), which magnifies velocity noise:
   // at steady state the position noise is 0.44 sigma and the velocity noise 0.054 sigma *
-  // rate_hz (2.7 mm/s per mm at 20 Hz; alpha = 0.5 would give 0.20). The price is lag:
+  // rate_hz (1.1 mm/s per mm of sigma at 20 Hz; alpha = 0.5 gives 4). The price is lag:
   // errors decay by sqrt(1 - alpha) = 0.87 per measurement, to 1 % in 1.6 s at 20 Hz.
   static constexpr double kAlpha = 0.25;
   static constexpr double kBeta = kAlpha * kAlpha / (2.0 - kAlpha);
