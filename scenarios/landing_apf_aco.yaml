@@ -11,10 +11,14 @@ scenario:
   # stiffest along z, where thrust acts without the attitude loop in between.
   controller:
     preset: cascade
-    estimator: truth
+    estimator: ekf
     position: {kp: [16, 16, 30], kd: [8, 8, 12], ki: [6, 6, 20], integral_limit: [1, 1, 2]}
     attitude: {kp: [14, 14, 4]}
   disturbances:
     wind: {mean: [1.0, 0.5, 0], reference_height: 10, turbulence: light}
+    sensors:
+      gps: {sigma: 0.005, rate_hz: 100}  # motion capture
+      imu: {rate_hz: 500, gyro_noise: 0.003, accel_noise: 0.05, gyro_bias_walk: 0.0001,
+            accel_bias_walk: 0.001}
   sim: {max_time: 120, seed: 1}
   success: {min_clearance: 0.3, max_touchdown_speed: 0.5}

@@ -8,14 +8,21 @@
 #include <numbers>
 
 #include "control/cascade_controller.h"
+#include "control/ekf_estimator.h"
+#include "control/reactive_avoidance.h"
 #include "planning/descent_trajectory.h"
 #include "planning/trajectory.h"
 #include "sim/clearance_monitor.h"
+#include "sim/dynamic_clearance.h"
 #include "sim/flight_metrics.h"
+#include "sim/gps_sensor.h"
 #include "sim/ground_effect.h"
+#include "sim/imu_sensor.h"
 #include "sim/load_error.h"
 #include "sim/mission_planner.h"
 #include "sim/motor_model.h"
+#include "sim/obstacle_motion.h"
+#include "sim/obstacle_sensor.h"
 #include "sim/physics_world.h"
 #include "sim/random_streams.h"
 #include "sim/wind_field.h"
@@ -45,8 +52,6 @@ void requireSimulated(const Scenario& s) {
     throw LoadError(s.file, 0, 0, what + " is not simulated by this build yet");
   };
   if (s.mission.type == MissionType::kInspectLine) unsupported("mission.type 'inspect_line'");
-  if (s.controller.estimator != Estimator::kTruth) unsupported("controller.estimator 'ekf'");
-  if (!s.disturbances.dynamic_obstacles.empty()) unsupported("disturbances.dynamic_obstacles");
 }
 
 control::VehicleConfig controlConfig(const VehicleParams& v) {
@@ -79,6 +84,71 @@ std::string divergence(const RigidState& x) {
   if (x.omega_B.norm() > kDivergedRate_radps) return "body rate above 200 rad/s";
   if (x.p_W.norm() > kDivergedDistance_m) return "more than 10 km from the origin";
   return "";
+}
+
+control::EkfParams ekfParams(const SensorParams& sensors) {
+  control::EkfParams p;
+  p.gyro_noise_radps = sensors.imu.gyro_noise_radps;
+  p.accel_noise_mps2 = sensors.imu.accel_noise_mps2;
+  p.gyro_bias_walk = sensors.imu.gyro_bias_walk;
+  p.accel_bias_walk = sensors.imu.accel_bias_walk;
+  // The vehicle starts at a surveyed point, at rest: its initial state is well known.
+  p.initial_position_sigma_m = std::max(0.01, sensors.gps.sigma_m);
+  p.initial_velocity_sigma_mps = 0.05;
+  p.initial_gyro_bias_sigma_radps = 0.003;  // the gyros are calibrated at rest before take-off
+  return p;
+}
+
+// The dynamic obstacles of a flight: their motions, their kinematic bodies in Bullet and
+// their exact clearance.
+struct MovingObstacles {
+  std::vector<ObstacleMotion> motions;
+  std::vector<int> body_ids;  // in the PhysicsWorld
+  std::vector<Eigen::Isometry3d> poses_W;
+  std::vector<TrackedTruth> truths;  // for the obstacle sensor
+  DynamicClearance clearance;
+
+  MovingObstacles(const Scenario& s, PhysicsWorld& physics)
+      : clearance(s.disturbances.dynamic_obstacles, s.vehicle.collision_radius_m) {
+    const auto& list = s.disturbances.dynamic_obstacles;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const DynamicObstacle& o = list[i];
+      motions.emplace_back(o, s.sim.max_time_s, streamSeed(s.sim.seed, "obstacle:" + o.name));
+      const Eigen::Vector3d p0_W = motions.back().p_W(0.0);
+      const int id = o.shape == DynamicObstacleShape::kSphere
+                         ? physics.addStaticSphere(o.name, "bird", o.radius_m, p0_W)
+                         : physics.addStaticBox(o.name, "ground_vehicle", o.size_m,
+                                                Eigen::Isometry3d(Eigen::Translation3d(p0_W)));
+      physics.setSolid(id, false);  // a collision ends the run; only its depth matters
+      body_ids.push_back(id);
+      poses_W.push_back(Eigen::Isometry3d::Identity());
+      truths.push_back({p0_W, clearance.boundingRadius_m(static_cast<int>(i))});
+    }
+  }
+
+  bool empty() const { return motions.empty(); }
+
+  // Every obstacle to its pose at t, in Bullet too.
+  void moveTo(double t_s, PhysicsWorld& physics) {
+    for (std::size_t i = 0; i < motions.size(); ++i) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = motions[i].p_W(t_s);
+      X.linear() = Eigen::AngleAxisd(motions[i].yaw_rad(t_s), Eigen::Vector3d::UnitZ()).matrix();
+      poses_W[i] = X;
+      truths[i].p_W = X.translation();
+      physics.setPose(body_ids[i], X);
+    }
+  }
+
+  bool isBody(int physics_id) const {
+    return std::find(body_ids.begin(), body_ids.end(), physics_id) != body_ids.end();
+  }
+};
+
+std::optional<double> smaller(std::optional<double> a, std::optional<double> b) {
+  if (!a) return b;
+  if (!b) return a;
+  return std::min(*a, *b);
 }
 
 // During the final descent: the contact that is the touchdown, the pad's or the ground's
@@ -162,6 +232,29 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
                  streamSeed(s.sim.seed, "wind"));
   addWorldToPhysics(s.world, physics);
   const GroundEffect ground_effect(s.vehicle, s.world);
+  MovingObstacles moving(s, physics);
+
+  // Sensing: the controller sees the truth or the EKF's fusion of IMU and GPS; the reactive
+  // layer sees the obstacles through the obstacle sensor, placed on that same estimate.
+  const bool use_ekf = s.controller.estimator == Estimator::kEkf;
+  ImuSensor imu(s.disturbances.sensors.imu, streamSeed(s.sim.seed, "imu"));
+  GpsSensor gps(s.disturbances.sensors.gps, streamSeed(s.sim.seed, "gps"));
+  control::EkfEstimator ekf(ekfParams(s.disturbances.sensors),
+                            {x0.p_W, x0.v_W, x0.q_WB, x0.omega_B});
+  // A fix with no noise at all still needs a variance for the filter.
+  const double gps_sigma_m = std::max(s.disturbances.sensors.gps.sigma_m, 1e-4);
+  ErrorStats estimate_error;
+  const bool reactive = s.controller.reactive && !moving.empty();
+  ObstacleSensor obstacle_sensor(s.disturbances.sensors.obstacles,
+                                 streamSeed(s.sim.seed, "obstacle_sensor"));
+  control::ReactiveParams reactive_params;
+  reactive_params.safety_radius_m = s.controller.avoidance.safety_radius_m;
+  reactive_params.horizon_s = s.controller.avoidance.horizon_s;
+  reactive_params.max_offset_m = s.controller.avoidance.max_offset_m;
+  reactive_params.max_speed_mps = s.controller.avoidance.max_speed_mps;
+  reactive_params.max_accel_mps2 = s.controller.avoidance.max_accel_mps2;
+  reactive_params.vehicle_radius_m = s.vehicle.collision_radius_m;
+  control::ReactiveAvoidance avoidance(reactive_params);
   ClearanceMonitor clearance =
       shared.clearance ? ClearanceMonitor(*shared.clearance, s.vehicle.collision_radius_m)
                        : ClearanceMonitor(s.world, s.vehicle.collision_radius_m);
@@ -189,14 +282,33 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
 
   std::int64_t n = 0;
   RigidState x = physics.state();
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();  // over the last step, for the IMU
   for (; n <= max_steps; ++n) {
     const double t_s = static_cast<double>(n) * dt_s;
+    if (!moving.empty()) moving.moveTo(t_s, physics);
+
+    // Sensors sample the true state at t.
+    if (use_ekf) {
+      if (const std::optional<ImuSample> m = imu.update(t_s, x.q_WB, x.omega_B, a_W)) {
+        ekf.predict(m->omega_B, m->f_B, m->dt_s);
+      }
+      if (const std::optional<GpsFix> fix = gps.update(t_s, x.p_W)) {
+        ekf.correctPosition(fix->p_W, gps_sigma_m, fix->t_measured_s);
+      }
+    }
+    const control::VehicleState estimate =
+        use_ekf ? ekf.estimate() : control::VehicleState{x.p_W, x.v_W, x.q_WB, x.omega_B};
+    if (reactive) obstacle_sensor.update(t_s, x.p_W, estimate.p_W, moving.truths);
 
     // Wind, log and clearance sample the state at t, before this step moves it.
     const Eigen::Vector3d wind_W = wind.advance(t_s, x.p_W);
     if (t_s + 1e-12 >= next_clearance_s) {
       next_clearance_s += clearance_period_s;
       last_clearance_m = clearance.query(x.p_W, t_s).clearance_m;
+      if (!moving.empty()) {
+        last_clearance_m =
+            smaller(last_clearance_m, moving.clearance.query(x.p_W, moving.poses_W, t_s));
+      }
     }
     if (t_s + 1e-12 >= next_log_s) {
       next_log_s += log_period_s;
@@ -226,9 +338,12 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       thrust_cmd_N.setZero();  // motors off
     } else if (n % control_every == 0) {
       ref = track.sample(t_s);
-      control::VehicleState estimate{x.p_W, x.v_W, x.q_WB, x.omega_B};
-      const control::ReferencePoint target{ref.p_W, ref.v_W, ref.a_W, ref.yaw_rad,
-                                           ref.yaw_rate_radps};
+      control::ReferencePoint target{ref.p_W, ref.v_W, ref.a_W, ref.yaw_rad, ref.yaw_rate_radps};
+      if (reactive) {
+        target = avoidance.adjust(target, estimate.p_W, estimate.v_W, obstacle_sensor.tracks(),
+                                  control_dt_s);
+      }
+      if (use_ekf) estimate_error.add((estimate.p_W - x.p_W).norm());
       const auto c0 = Clock::now();
       const control::ControlOutput u = controller.update(estimate, target, control_dt_s);
       control_us.add(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
@@ -255,6 +370,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     energy_J += (motors.mechanicalPower_W() + s.vehicle.avionics_power_W) * dt_s;
     x = physics.state();
     const double t_next_s = t_s + dt_s;
+    a_W = (x.v_W - v_before_W) / dt_s;
 
     if (touchdown_s) {
       // Resting on the pad, motors off: only a blow-up still counts.
@@ -281,8 +397,13 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       // the vehicle at its surface, so touching it is the collision.
       clearance.query(x.p_W, t_next_s);
       const Contact& c = physics.contacts().front();
-      if (!clearance.collisions().empty()) {
+      if (!moving.empty() && moving.isBody(c.object_id)) {
+        moving.moveTo(t_next_s, physics);
+        moving.clearance.query(x.p_W, moving.poses_W, t_next_s);
+      }
+      if (!clearance.collisions().empty() || !moving.clearance.collisions().empty()) {
         r.collisions = clearance.collisions();
+        for (const CollisionEvent& e : moving.clearance.collisions()) r.collisions.push_back(e);
       } else if (physics.staticObject(c.object_id).solid) {
         r.collisions.push_back({std::string(c.object), t_next_s, c.p_W, std::max(0.0, c.depth_m)});
       }
@@ -310,6 +431,10 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   for (const ObjectClearance& c : clearance.clearances()) {
     if (std::isfinite(c.min_m)) r.clearance_per_object.push_back(c);
   }
+  for (const ObjectClearance& c : moving.clearance.clearances()) {
+    if (std::isfinite(c.min_m)) r.clearance_per_object.push_back(c);
+  }
+  if (use_ekf) r.estimate_rmse_m = estimate_error.rms();
   r.sim_time_s = static_cast<double>(std::min(n, max_steps)) * dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
 

@@ -84,6 +84,8 @@ struct FlightResult {
   double yaw_rmse_rad = 0.0;
   std::optional<double> final_horizontal_rmse_m;
   std::optional<double> final_vertical_rmse_m;
+  // RMSE of the estimate's position against the truth, at the control steps (ekf only).
+  std::optional<double> estimate_rmse_m;
 
   std::vector<ObjectClearance> clearance_per_object;  // every object, line and the ground
   std::vector<CollisionEvent> collisions;

@@ -1,4 +1,5 @@
 // Strict loading of scenario and world files (SCENARIO_FORMAT.md).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -341,6 +342,14 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     ob.name = orr.requiredString("name");
     if (!names.insert(ob.name).second) {
       orr.fail(orr.value("name"), "duplicate dynamic obstacle name '" + ob.name + "'");
+    }
+    // Reports name every object once, moving or not.
+    const bool taken = ob.name == "ground" || world.findLine(ob.name) || world.findPad(ob.name) ||
+                       std::any_of(world.objects.begin(), world.objects.end(),
+                                   [&](const WorldObject& w) { return w.name == ob.name; });
+    if (taken) {
+      orr.fail(orr.value("name"), "'" + ob.name + "' already names something in world '" +
+                                      world.name + "' (" + world.file + ")");
     }
     if (orr.has("sphere") == orr.has("box")) {
       orr.fail(o, "expected exactly one shape: 'sphere: {radius}' or 'box: {size}'");

@@ -35,7 +35,9 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                    {"max_m", r.tracking_max_m},
                    {"final_horizontal_rmse_m", orNull(r.final_horizontal_rmse_m)},
                    {"final_vertical_rmse_m", orNull(r.final_vertical_rmse_m)},
-                   {"yaw_rmse_rad", r.yaw_rmse_rad}};
+                   {"yaw_rmse_rad", r.yaw_rmse_rad},
+                   // beyond the contract: how far the controller's estimate was from the truth
+                   {"estimate_rmse_m", orNull(r.estimate_rmse_m)}};
   json per_object = json::array();
   for (const ObjectClearance& c : r.clearance_per_object) {
     per_object.push_back(

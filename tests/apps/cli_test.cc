@@ -146,10 +146,21 @@ TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
 }
 
 TEST_F(CliTest, FeaturesThisBuildDoesNotSimulateAreRefusedNotIgnored) {
-  scenario("s.yaml");
-  const Outcome o = run("run s.yaml --set controller.estimator=ekf");
+  dir_.write("lined.yaml", R"(world:
+  name: lined
+  bounds: {min: [0, 0, 0], max: [50, 50, 30]}
+  power_lines:
+    - {name: line_a, from: [10, 25, 15], to: [40, 25, 15], sag: 1.0, radius: 0.015}
+)");
+  dir_.write("s.yaml", R"(scenario:
+  name: cli
+  world: lined.yaml
+  mission: {type: inspect_line, start: [5, 5, 5], line: line_a}
+)");
+  const Outcome o = run("run s.yaml --out result");
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_THAT(o.err, HasSubstr("controller.estimator 'ekf' is not simulated by this build"));
+  EXPECT_THAT(o.err, HasSubstr("mission.type 'inspect_line' is not simulated by this build"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "result"));
 }
 
 TEST_F(CliTest, ShippedScenariosValidate) {
