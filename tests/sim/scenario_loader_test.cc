@@ -241,6 +241,105 @@ TEST_F(ScenarioLoaderTest, NestedSectionsAreValidatedToo) {
               HasSubstr("expected exactly one shape"));
 }
 
+TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreRead) {
+  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  vehicle: {rotor_radius: 0.1}
+  controller:
+    estimator: ekf
+    reactive: false
+    avoidance: {safety_radius: 3, horizon: 1.5, max_offset: 5, max_speed: 2, max_accel: 3}
+  disturbances:
+    sensors:
+      gps: {sigma: 0.2, rate_hz: 5, latency: 0.1, bias_walk: 0.01}
+      imu: {rate_hz: 250, gyro_noise: 0.002, accel_noise: 0.04, gyro_bias_walk: 1e-4,
+            accel_bias_walk: 1e-3}
+      obstacles: {range: 20, sigma: 0.1, rate_hz: 10}
+    dynamic_obstacles:
+      - {name: hawk, sphere: {radius: 0.4}, waypoints: [[5, 5, 5]], speed: 4, start: 2,
+         random_walk: {region: {min: [1, 1, 1], max: [30, 30, 20]}}}
+      - {name: truck, box: {size: [4, 2, 2]}, waypoints: [[1, 1, 1], [9, 1, 1]], loop: true}
+)")));
+  EXPECT_DOUBLE_EQ(s.vehicle.rotor_radius_m, 0.1);
+  EXPECT_EQ(s.controller.estimator, Estimator::kEkf);
+  EXPECT_FALSE(s.controller.reactive);
+  EXPECT_DOUBLE_EQ(s.controller.avoidance.safety_radius_m, 3.0);
+  EXPECT_DOUBLE_EQ(s.controller.avoidance.horizon_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.controller.avoidance.max_accel_mps2, 3.0);
+  const SensorParams& sn = s.disturbances.sensors;
+  EXPECT_DOUBLE_EQ(sn.gps.latency_s, 0.1);
+  EXPECT_DOUBLE_EQ(sn.imu.rate_hz, 250.0);
+  EXPECT_DOUBLE_EQ(sn.imu.accel_bias_walk, 1e-3);
+  EXPECT_DOUBLE_EQ(sn.obstacles.range_m, 20.0);
+  EXPECT_DOUBLE_EQ(sn.obstacles.rate_hz, 10.0);
+  ASSERT_EQ(s.disturbances.dynamic_obstacles.size(), 2u);
+  const DynamicObstacle& hawk = s.disturbances.dynamic_obstacles[0];
+  EXPECT_EQ(hawk.motion, DynamicObstacle::Motion::kRandomWalk);
+  EXPECT_EQ(hawk.walk_region.max_W, Eigen::Vector3d(30, 30, 20));
+  EXPECT_DOUBLE_EQ(hawk.start_s, 2.0);
+  const DynamicObstacle& truck = s.disturbances.dynamic_obstacles[1];
+  EXPECT_EQ(truck.shape, DynamicObstacleShape::kBox);
+  EXPECT_EQ(truck.motion, DynamicObstacle::Motion::kWaypoints);
+  EXPECT_TRUE(truck.loop);
+}
+
+TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {gps: {rate_hz: 2000}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.gps.rate_hz: expected a rate in (0, "
+                        "sim.physics_hz = 1000] Hz, got 2000"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {imu: {gyro_noise: -1}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.imu.gyro_noise: expected a number >= 0"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {obstacles: {range: 0}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.obstacles.range: expected a positive"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {horizon: 0}}\n")),
+              HasSubstr("scenario.controller.avoidance.horizon: expected a positive number"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {safety: 1}}\n")),
+              HasSubstr("unknown key 'safety'; expected one of: safety_radius, horizon"));
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {rotor_radius: -0.1}\n")),
+              HasSubstr("scenario.vehicle.rotor_radius: expected a number >= 0"));
+  // A random walk: one starting point, no loop, a region inside the world.
+  const std::string walk = "  disturbances: {dynamic_obstacles: [{name: b, sphere: {radius: 0.2}, ";
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1], [2, 2, 2]], random_walk: "
+                                         "{region: {min: [0, 0, 0], max: [5, 5, 5]}}}]}\n")),
+              HasSubstr("a random walk takes exactly one waypoint, its starting point; got 2"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], loop: true, random_walk: "
+                                         "{region: {min: [0, 0, 0], max: [5, 5, 5]}}}]}\n")),
+              HasSubstr("dynamic_obstacles.0.loop: only read for waypoint paths"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], random_walk: "
+                                         "{region: {min: [0, 0, 0], max: [500, 5, 5]}}}]}\n")),
+              HasSubstr("the region must lie inside the world bounds"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], random_walk: "
+                                         "{region: {min: [3, 0, 0], max: [1, 5, 5]}}}]}\n")),
+              HasSubstr("expected max >= min on every axis"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], random_walk: {}}]}\n")),
+              HasSubstr("missing required key 'region'"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {dynamic_obstacles: [{name: ground, sphere: "
+                                  "{radius: 0.2}, waypoints: [[1, 1, 1]]}]}\n")),
+              HasSubstr("'ground' already names something in world 'field'"));
+}
+
+TEST_F(ScenarioLoaderTest, LandingApproachIsCheckedAgainstTheWorld) {
+  dir_.write("padded.yaml", R"(world:
+  name: padded
+  bounds: {min: [0, 0, 0], max: [40, 40, 10]}
+  ground: {height: 0.0}
+  landing_pads:
+    - {name: pad_a, position: [20, 20, 0.0], size: [1.2, 1.2]}
+)");
+  const auto with = [](const std::string& extra) {
+    return "scenario:\n  name: x\n  world: padded.yaml\n  mission: {type: land, start: [5, 5, 5], "
+           "pad: pad_a" +
+           extra + "}\n";
+  };
+  const Scenario s = loadScenario(dir_.write("ok.yaml", with(", approach_height: 4")));
+  EXPECT_EQ(s.mission.approach_W, Eigen::Vector3d(20, 20, 4));
+  EXPECT_THAT(errorOf(with(", approach_height: 0.3")),
+              HasSubstr("the approach point must be at least 0.1 m above the touchdown height"));
+  EXPECT_THAT(errorOf(with(", approach_height: 12")), HasSubstr("is outside the world bounds"));
+  EXPECT_THAT(errorOf(with(", descent_speed: 0")),
+              HasSubstr("scenario.mission.descent_speed: expected a speed in (0, 5] m/s, got 0"));
+  EXPECT_THAT(errorOf(with(", approach_height: 2, goal: [1, 1, 1]")),
+              HasSubstr("only read for mission type goto"));
+}
+
 TEST_F(ScenarioLoaderTest, SetOverridesScalarsByDottedPath) {
   const std::string f =
       dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [1, 2, 3]}}\n"));
