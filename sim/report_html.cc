@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "sim/obstacle_motion.h"
+#include "sim/random_streams.h"
 #include "sim/svg_decimate.h"
 #include "sim/svg_footprint.h"
 #include "sim/svg_plot.h"
@@ -173,6 +175,22 @@ std::string topView(const FlightResult& r, const Scenario& sc,
     }
     return out;
   };
+  // Moving obstacles: where they went during the flight (their motion is a pure function of
+  // time, so it is replayed here), and where each was at the end.
+  for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) {
+    const ObstacleMotion motion(o, sc.sim.max_time_s,
+                                streamSeed(sc.sim.seed, "obstacle:" + o.name));
+    std::vector<Eigen::Vector3d> path;
+    for (const LogRow& row : r.log) path.push_back(motion.p_W(row.t_s));
+    const bool bird = o.shape == DynamicObstacleShape::kSphere;
+    const std::string colour = bird ? "#8c564b" : "#7f7f7f";
+    addPath(plot, bird ? "bird" : "ground vehicle", xy(path), tolerance_m,
+            line(colour, 1.2, "2 2"));
+    if (!path.empty()) {
+      plot.addMarkers("", {path.back().x()}, {path.back().y()}, MarkerShape::kCircle, 6,
+                      area(colour, 1.0), {o.name + " at the end of the flight"});
+    }
+  }
   std::vector<Eigen::Vector3d> flown, reference;
   for (const LogRow& row : r.log) flown.push_back(row.p_W), reference.push_back(row.p_ref_W);
   if (!r.planning.path_W.empty()) {
@@ -431,6 +449,17 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
         (r.final_horizontal_rmse_m ? num(*r.final_horizontal_rmse_m) : "-") + " / " +
             (r.final_vertical_rmse_m ? num(*r.final_vertical_rmse_m) : "-"));
   }
+  if (r.landing) {
+    const LandingSummary& l = *r.landing;
+    row("touchdown on " + l.pad, l.touchdown_time_s
+                                     ? "at " + num(*l.touchdown_time_s) + " s, " +
+                                           num(*l.touchdown_speed_mps) + " m/s (limit " +
+                                           num(sc.success.max_touchdown_speed_mps) + "), " +
+                                           num(*l.position_error_m) + " m from the centre" +
+                                           (l.on_pad ? "" : ", off the pad")
+                                     : std::string("none"));
+  }
+  if (r.estimate_rmse_m) row("EKF position error RMSE (m)", num(*r.estimate_rmse_m));
   row("yaw RMSE (rad)", num(r.yaw_rmse_rad));
   row("jerk mean / max (m/s^3)", num(r.mean_jerk_mps3) + " / " + num(r.max_jerk_mps3));
   row("energy (Wh)", num(r.energy_wh));
