@@ -1,7 +1,11 @@
 #include "control/reactive_avoidance.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +14,7 @@ namespace {
 
 // Below this the separation has no usable direction (metres).
 constexpr double kDegenerate_m = 1e-6;
+constexpr double kSideChosen_m = 0.05;  // an offset this large has taken its side
 // An offset and rate this small count as back on the global path.
 constexpr double kRestEpsilon = 1e-9;
 
@@ -29,10 +34,10 @@ void requirePositive(double value, const char* name) {
 
 // A dodge direction when the predicted separation has none: across the relative motion,
 // staying level if possible (climbing or diving costs more and nears the ground).
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& w_W) {
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& w_W, bool vertical_dodge) {
   const double horizontal = std::hypot(w_W.x(), w_W.y());
   if (horizontal > 1e-9) return Eigen::Vector3d(-w_W.y(), w_W.x(), 0.0) / horizontal;
-  if (w_W.norm() > 1e-9) return Eigen::Vector3d::UnitX();
+  if (w_W.norm() > 1e-9 || !vertical_dodge) return Eigen::Vector3d::UnitX();
   return Eigen::Vector3d::UnitZ();
 }
 
@@ -71,12 +76,46 @@ Eigen::Vector3d ReactiveAvoidance::desiredOffset(
     const double s2 = s_W.squaredNorm();
     if (!(s2 < target_m * target_m)) continue;
     // Keep the side the present offset has taken, so noise cannot flip a head-on dodge.
-    const Eigen::Vector3d side_W = s_W + offset_W_;
+    Eigen::Vector3d side_W = s_W + offset_W_;
+    if (!params_.vertical_dodge) side_W.z() = 0.0;
     const double side_m = side_W.norm();
-    const Eigen::Vector3d u_W =
-        side_m > kDegenerate_m ? Eigen::Vector3d(side_W / side_m) : perpendicular(w_W);
-    const double su = s_W.dot(u_W);
-    sum_W += (-su + std::sqrt(su * su - s2 + target_m * target_m)) * u_W;
+    Eigen::Vector3d u_W = side_m > kDegenerate_m ? Eigen::Vector3d(side_W / side_m)
+                                                 : perpendicular(w_W, params_.vertical_dodge);
+    // |s - (s.u) u| <= |s| < target: a solution exists along any unit u.
+    const auto magnitude = [&](const Eigen::Vector3d& u) {
+      const double su = s_W.dot(u);
+      return -su + std::sqrt(su * su - s2 + target_m * target_m);
+    };
+    if (offset_W_.norm() < kSideChosen_m) {
+      // A new dodge. Near a collision course the sides cost about the same offset and noise
+      // picks one, possibly ahead of the obstacle: a race the vehicle loses to anything
+      // faster. So pass behind it (against its motion), and, knowing the static world, take
+      // the side across the relative motion that stays clearest of it.
+      const Eigen::Vector3d across_W = w_W.cross(u_W);
+      const std::array<Eigen::Vector3d, 4> candidates = {
+          u_W, -u_W, across_W.norm() > kDegenerate_m ? Eigen::Vector3d(across_W.normalized()) : u_W,
+          across_W.norm() > kDegenerate_m ? Eigen::Vector3d(-across_W.normalized()) : -u_W};
+      const int count = params_.vertical_dodge ? 4 : 2;
+      const double obstacle_speed = obstacle.v_W.norm();
+      const bool collision_course = s2 < 0.25 * target_m * target_m;
+      const Eigen::Vector3d at_closest_W = p_n_W + t_s * v_n_W;
+      double best = -std::numeric_limits<double>::infinity();
+      Eigen::Vector3d chosen_W = u_W;
+      for (int c = 0; c < count; ++c) {
+        const Eigen::Vector3d& u = candidates[c];
+        const bool ahead = obstacle_speed > 0.1 && u.dot(obstacle.v_W) > 0.3 * obstacle_speed;
+        if (c > 0 && !collision_course && !params_.static_clearance) break;
+        double score = 0.0;
+        if (params_.static_clearance) {
+          score = std::min(params_.static_clearance(at_closest_W + magnitude(u) * u), 1e6);
+        }
+        if (collision_course && ahead) score -= 1e7;
+        if (!collision_course && c > 0) score -= 1e-3;  // the natural side, all else equal
+        if (score > best) best = score, chosen_W = u;
+      }
+      u_W = chosen_W;
+    }
+    sum_W += magnitude(u_W) * u_W;
   }
   const double n = sum_W.norm();
   if (n > params_.max_offset_m) sum_W *= params_.max_offset_m / n;

@@ -233,6 +233,10 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   addWorldToPhysics(s.world, physics);
   const GroundEffect ground_effect(s.vehicle, s.world);
   MovingObstacles moving(s, physics);
+  std::unique_ptr<ClearanceMonitor::Geometry> own_geometry;
+  if (!shared.clearance) own_geometry = std::make_unique<ClearanceMonitor::Geometry>(s.world);
+  const ClearanceMonitor::Geometry& geometry = shared.clearance ? *shared.clearance : *own_geometry;
+  ClearanceMonitor clearance(geometry, s.vehicle.collision_radius_m);
 
   // Sensing: the controller sees the truth or the EKF's fusion of IMU and GPS; the reactive
   // layer sees the obstacles through the obstacle sensor, placed on that same estimate.
@@ -254,10 +258,15 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   reactive_params.max_speed_mps = s.controller.avoidance.max_speed_mps;
   reactive_params.max_accel_mps2 = s.controller.avoidance.max_accel_mps2;
   reactive_params.vehicle_radius_m = s.vehicle.collision_radius_m;
+  reactive_params.vertical_dodge = s.controller.avoidance.vertical;
+  // The reactive layer's view of the static world: its own monitor, whose minima nobody reads.
+  ClearanceMonitor probe(geometry, s.vehicle.collision_radius_m);
+  if (reactive) {
+    reactive_params.static_clearance = [&probe](const Eigen::Vector3d& p_W) {
+      return probe.query(p_W, 0.0).clearance_m.value_or(std::numeric_limits<double>::infinity());
+    };
+  }
   control::ReactiveAvoidance avoidance(reactive_params);
-  ClearanceMonitor clearance =
-      shared.clearance ? ClearanceMonitor(*shared.clearance, s.vehicle.collision_radius_m)
-                       : ClearanceMonitor(s.world, s.vehicle.collision_radius_m);
 
   ErrorStats tracking;
   ErrorStats yaw_error;

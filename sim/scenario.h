@@ -90,6 +90,7 @@ struct ControllerParams {
     double max_offset_m = 4.0;
     double max_speed_mps = 4.0;   // of the offset
     double max_accel_mps2 = 6.0;  // of the offset
+    bool vertical = true;         // dodge up and down too, not only sideways
   } avoidance;
   control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
 };

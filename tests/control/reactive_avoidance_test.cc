@@ -188,3 +188,45 @@ TEST(ReactiveAvoidance, RejectsInvalidParametersAndTimeSteps) {
 
 }  // namespace
 }  // namespace uavsim::control
+
+namespace uavsim::control {
+namespace {
+
+// The crossing of CrossingObstacleTimedToHitIsAvoided: a 0.5 m sphere along +y at 3 m/s,
+// over (10, 0, 10) when the vehicle is (t = 5 s). Exactly on a collision course.
+SensedObstacle crossing() { return {0, {10, -15, 10}, {0, 3, 0}, 0.5}; }
+
+TEST(ReactiveAvoidance, AHorizontalOnlyDodgeStaysLevelAndPassesBehindTheObstacle) {
+  ReactiveParams params;
+  params.vertical_dodge = false;
+  const Flight run = fly(params, crossing(), true, 10.0);
+  EXPECT_EQ(run.peak_offset_W.z(), 0.0);
+  // Behind: against the obstacle's motion (-y), never into its way.
+  EXPECT_LT(run.peak_offset_W.y(), -0.5);
+  EXPECT_GT(run.min_surface_m, 0.5 * params.safety_radius_m);
+}
+
+TEST(ReactiveAvoidance, KnowingTheStaticWorldANewDodgeTakesTheClearestSide) {
+  // A ceiling 2 m above the path: the clearance of a vehicle centre at z to it. Without the
+  // callback this collision course is dodged level (see the test above).
+  ReactiveParams params;
+  const double ceiling_z = 12.0;
+  params.static_clearance = [&](const Eigen::Vector3d& p_W) {
+    return ceiling_z - p_W.z() - params.vehicle_radius_m;
+  };
+  // Level or down both cost the same offset; down gains clearance from the ceiling.
+  const Flight up_blocked = fly(params, crossing(), true, 10.0);
+  EXPECT_LT(up_blocked.peak_offset_W.z(), -0.5);
+  EXPECT_GT(up_blocked.min_surface_m, 0.5 * params.safety_radius_m);
+  // A floor 2 m below instead: up.
+  const double floor_z = 8.0;
+  params.static_clearance = [&](const Eigen::Vector3d& p_W) {
+    return p_W.z() - floor_z - params.vehicle_radius_m;
+  };
+  const Flight down_blocked = fly(params, crossing(), true, 10.0);
+  EXPECT_GT(down_blocked.peak_offset_W.z(), 0.5);
+  EXPECT_GT(down_blocked.min_surface_m, 0.5 * params.safety_radius_m);
+}
+
+}  // namespace
+}  // namespace uavsim::control
