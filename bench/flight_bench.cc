@@ -1,9 +1,12 @@
 // The flight loop: simulated seconds per wall second (real-time factor) of a
-// straight goto in an empty world, and of a hover.
+// straight goto in an empty world, and of a hover; what the EKF, light turbulence and a
+// reactive layer tracking three moving obstacles cost; and the shipped scenarios that use
+// them (loaded from scenarios/, so the numbers are the users').
 #include <benchmark/benchmark.h>
 
 #include "control/cascade_gains.h"
 #include "sim/flight.h"
+#include "sim/scenario.h"
 
 namespace {
 
@@ -53,5 +56,33 @@ void BM_Hover20s(benchmark::State& state) {
   run(state, s);
 }
 BENCHMARK(BM_Hover20s)->Unit(benchmark::kMillisecond);
+
+void BM_GotoWithEkf(benchmark::State& state) {
+  Scenario s = emptyWorld({10, 10, 10}, {40, 30, 15}, true);
+  s.controller.estimator = uavsim::sim::Estimator::kEkf;
+  s.disturbances.sensors.gps = {0.02, 10.0, 0.05, 0.0};
+  s.disturbances.sensors.imu = {500.0, 0.003, 0.05, 0.0, 0.0};
+  run(state, s);
+}
+BENCHMARK(BM_GotoWithEkf)->Unit(benchmark::kMillisecond);
+
+void BM_GotoInLightTurbulence(benchmark::State& state) {
+  Scenario s = emptyWorld({10, 10, 10}, {40, 30, 15}, true);
+  s.disturbances.wind.mean_mps = {2, 0, 0};
+  s.disturbances.wind.turbulence = uavsim::sim::Turbulence::kLight;
+  s.success.goal_tolerance_m = 1.0;
+  run(state, s);
+}
+BENCHMARK(BM_GotoInLightTurbulence)->Unit(benchmark::kMillisecond);
+
+void BM_ShippedScenario(benchmark::State& state, const char* file) {
+  run(state, uavsim::sim::loadScenario(std::string(UAVSIM_SOURCE_DIR "/scenarios/") + file));
+}
+BENCHMARK_CAPTURE(BM_ShippedScenario, landing_apf_aco, "landing_apf_aco.yaml")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_birds, "corridor_birds.yaml")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_goto, "corridor_goto.yaml")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

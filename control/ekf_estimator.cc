@@ -115,14 +115,21 @@ void EkfEstimator::predict(const Vector3& omega_meas_B, const Vector3& f_meas_B,
   p_W_ += v_W_ * dt_s + 0.5 * a_W * dt_s * dt_s;
   v_W_ += a_W * dt_s;
 
-  // First-order transition of the error state.
-  const Matrix3 I = Matrix3::Identity();
-  Covariance F = Covariance::Identity();
-  F.block<3, 3>(kPosition, kVelocity) = I * dt_s;
-  F.block<3, 3>(kVelocity, kAttitude) = -R_WB * skew(a_B) * dt_s;
-  F.block<3, 3>(kVelocity, kAccelBias) = -R_WB * dt_s;
-  F.block<3, 3>(kAttitude, kAttitude) = expQuaternion(dtheta_B).toRotationMatrix().transpose();
-  F.block<3, 3>(kAttitude, kGyroBias) = -I * dt_s;
+  // First-order transition of the error state: the identity but for
+  //   F_pv = I dt,  F_vt = -R_WB [a_B]x dt,  F_va = -R_WB dt,  F_tt = Exp(dtheta)^T,
+  //   F_tg = -I dt,
+  // applied by blocks (P <- F P F^T as two passes of the same row operation) rather than as
+  // a dense 15 x 15 product: a fifth of the arithmetic at the IMU rate.
+  const Matrix3 F_vt = -R_WB * skew(a_B) * dt_s;
+  const Matrix3 F_va = -R_WB * dt_s;
+  const Matrix3 F_tt = expQuaternion(dtheta_B).toRotationMatrix().transpose();
+  const auto applyF = [&](Covariance& M) {  // M <- F M, row blocks updated in place
+    M.middleRows<3>(kPosition) += dt_s * M.middleRows<3>(kVelocity);
+    M.middleRows<3>(kVelocity) +=
+        F_vt * M.middleRows<3>(kAttitude) + F_va * M.middleRows<3>(kAccelBias);
+    M.middleRows<3>(kAttitude) =
+        (F_tt * M.middleRows<3>(kAttitude) - dt_s * M.middleRows<3>(kGyroBias)).eval();
+  };
 
   // Isotropic white noise, so R_WB n_a has the same covariance as n_a.
   const double dt2 = dt_s * dt_s;
@@ -130,7 +137,9 @@ void EkfEstimator::predict(const Vector3& omega_meas_B, const Vector3& f_meas_B,
                                params_.gyro_noise_radps * params_.gyro_noise_radps * dt2,
                                params_.gyro_bias_walk * params_.gyro_bias_walk * dt_s,
                                params_.accel_bias_walk * params_.accel_bias_walk * dt_s};
-  P_ = F * P_ * F.transpose();
+  applyF(P_);             // F P
+  P_.transposeInPlace();  // (F P)^T = P F^T
+  applyF(P_);             // F P F^T
   for (int block = 0; block < 5; ++block) {
     P_.diagonal().segment<3>(3 * block).array() += floored(variances[block]);
   }
