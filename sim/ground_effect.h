@@ -15,7 +15,7 @@ namespace uavsim::sim {
 // The surfaces are the ground plane and the tops of the landing pads (the ones a vehicle lands
 // on); roofs and other obstacles are not modelled. Two choices keep it usable in a loop: the
 // effect is shifted down so that it vanishes, continuously, at z = 5R (where the formula gives
-// +0.25 %), and z is clamped at R / 2 (T / T_inf = 4 / 3), the lower end of the formula's
+// +0.25 %), and z is clamped at R / 2 (4 / 3 before the shift), the lower end of the formula's
 // validity. The rotor hubs lie in the body's x-y plane through the centre of mass.
 class GroundEffect {
  public:

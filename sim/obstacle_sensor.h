@@ -31,7 +31,7 @@ struct TrackedTruth {
 //   back in range starts a new track;
 // - tracks() are extrapolated at constant velocity to the t_s of the last update(), so
 //   between measurements the reactive layer sees no stale positions.
-// Each measurement draws three deviates (x, y, z) from the "obstacles" stream for every
+// Each measurement draws three deviates (x, y, z) from the "obstacle_sensor" stream for every
 // obstacle of the list in its order, seen or not, so one obstacle's range does not shift
 // another's noise.
 class ObstacleSensor {
@@ -45,7 +45,7 @@ class ObstacleSensor {
   static constexpr double kAlpha = 0.25;
   static constexpr double kBeta = kAlpha * kAlpha / (2.0 - kAlpha);
 
-  // seed: the run's "obstacles" stream (sim/random_streams.h). Throws
+  // seed: the run's "obstacle_sensor" stream (sim/random_streams.h). Throws
   // std::invalid_argument unless rate_hz > 0 and range_m, sigma_m >= 0, all finite.
   ObstacleSensor(const ObstacleSensorParams& params, std::uint64_t seed);
 
