@@ -271,13 +271,16 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   ErrorStats tracking;
   ErrorStats yaw_error;
   ErrorStats control_us;
-  const double log_period_s = 1.0 / s.sim.log_hz;
-  const double clearance_period_s = 1.0 / s.sim.clearance_hz;
-  JerkEstimator jerk(log_period_s);
+  // Sample k of a rate falls on step ceil(k physics_hz / rate), in integers: summing a
+  // floating period drifts and, now and then, skips a step (an 11 ms gap at 100 Hz).
+  const auto stepOfSample = [&](std::int64_t k, int rate_hz) {
+    return (k * s.sim.physics_hz + rate_hz - 1) / rate_hz;
+  };
+  std::int64_t log_samples = 0;
+  std::int64_t clearance_samples = 0;
+  JerkEstimator jerk(1.0 / s.sim.log_hz);
   double energy_J = 0.0;
   double settled_s = 0.0;
-  double next_log_s = 0.0;
-  double next_clearance_s = 0.0;
   std::optional<double> last_clearance_m;
   Eigen::Vector4d thrust_cmd_N = motors.thrust_N();
   planning::TrajectorySample ref = track.sample(0.0);
@@ -311,16 +314,16 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
 
     // Wind, log and clearance sample the state at t, before this step moves it.
     const Eigen::Vector3d wind_W = wind.advance(t_s, x.p_W);
-    if (t_s + 1e-12 >= next_clearance_s) {
-      next_clearance_s += clearance_period_s;
+    if (n >= stepOfSample(clearance_samples, s.sim.clearance_hz)) {
+      ++clearance_samples;
       last_clearance_m = clearance.query(x.p_W, t_s).clearance_m;
       if (!moving.empty()) {
         last_clearance_m =
             smaller(last_clearance_m, moving.clearance.query(x.p_W, moving.poses_W, t_s));
       }
     }
-    if (t_s + 1e-12 >= next_log_s) {
-      next_log_s += log_period_s;
+    if (n >= stepOfSample(log_samples, s.sim.log_hz)) {
+      ++log_samples;
       LogRow row;
       row.t_s = t_s;
       row.p_W = x.p_W;

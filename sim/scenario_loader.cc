@@ -276,6 +276,25 @@ ControllerParams readController(const MapReader& s) {
   return c;
 }
 
+// The required `region: {min, max}` of `parent`: a box inside the world's bounds.
+Bounds readRegion(const MapReader& parent, const World& world) {
+  parent.required("region");
+  const MapReader region = parent.map("region", {"min", "max"});
+  Bounds b;
+  b.min_W = region.requiredVec3("min");
+  b.max_W = region.requiredVec3("max");
+  if ((b.min_W.array() > b.max_W.array()).any()) {
+    region.fail(region.value("max"), "expected max >= min on every axis, got min " + fmt(b.min_W) +
+                                         ", max " + fmt(b.max_W));
+  }
+  if (!world.bounds.contains(b.min_W) || !world.bounds.contains(b.max_W)) {
+    region.fail(parent.value("region"), "the region must lie inside the world bounds [" +
+                                            fmt(world.bounds.min_W) + ", " +
+                                            fmt(world.bounds.max_W) + "] (" + world.file + ")");
+  }
+  return b;
+}
+
 Disturbances readDisturbances(const MapReader& s, const World& world, int physics_hz) {
   // A sensor samples on physics steps, so it cannot be faster than them.
   const Bound sensor_rate{0.0, static_cast<double>(physics_hz), true, false,
@@ -379,22 +398,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
                      std::to_string(wps.size()));
       }
       if (orr.has("loop")) orr.fail(orr.value("loop"), "only read for waypoint paths");
-      const MapReader walk = orr.map("random_walk", {"region"});
-      walk.required("region");
-      const MapReader region = walk.map("region", {"min", "max"});
-      ob.walk_region.min_W = region.requiredVec3("min");
-      ob.walk_region.max_W = region.requiredVec3("max");
-      if ((ob.walk_region.min_W.array() > ob.walk_region.max_W.array()).any()) {
-        region.fail(region.value("max"), "expected max >= min on every axis, got min " +
-                                             fmt(ob.walk_region.min_W) + ", max " +
-                                             fmt(ob.walk_region.max_W));
-      }
-      if (!world.bounds.contains(ob.walk_region.min_W) ||
-          !world.bounds.contains(ob.walk_region.max_W)) {
-        region.fail(walk.value("region"), "the region must lie inside the world bounds [" +
-                                              fmt(world.bounds.min_W) + ", " +
-                                              fmt(world.bounds.max_W) + "] (" + world.file + ")");
-      }
+      ob.walk_region = readRegion(orr.map("random_walk", {"region"}), world);
     }
     ob.speed_mps = orr.number("speed", ob.speed_mps, Bound::positive());
     ob.start_s = orr.number("start", ob.start_s, Bound::nonNegative());
@@ -480,19 +484,7 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
     }
     o.shape = m;
   }
-  r.required("region");
-  const MapReader region = r.map("region", {"min", "max"});
-  o.region.min_W = region.requiredVec3("min");
-  o.region.max_W = region.requiredVec3("max");
-  if ((o.region.min_W.array() > o.region.max_W.array()).any()) {
-    region.fail(region.value("max"), "expected max >= min on every axis, got min " +
-                                         fmt(o.region.min_W) + ", max " + fmt(o.region.max_W));
-  }
-  if (!world.bounds.contains(o.region.min_W) || !world.bounds.contains(o.region.max_W)) {
-    region.fail(r.value("region"), "the region must lie inside the world bounds [" +
-                                       fmt(world.bounds.min_W) + ", " + fmt(world.bounds.max_W) +
-                                       "] (" + world.file + ")");
-  }
+  o.region = readRegion(r, world);
   if (r.has("yaw_deg")) {
     const std::vector<double> y = readNumbers(mc.source(), r.value("yaw_deg"), 2, Bound::any());
     if (y[0] > y[1]) r.fail(r.value("yaw_deg"), "expected [lo, hi] with lo <= hi");

@@ -306,3 +306,33 @@ TEST(FlightInAWorld, AStarFliesAroundTheWallWithoutTouchingIt) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST(Flight, LogRowsFallOnEveryTenthPhysicsStepWithoutDrift) {
+  Scenario s;
+  s.name = "cadence";
+  s.world.bounds = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(100, 100, 100)};
+  s.mission.start_W = {10, 10, 10};
+  s.mission.goal_W = {40, 30, 15};
+  s.controller.gains = control::cascadePreset();
+  s.sim.max_time_s = 60.0;
+  const FlightResult r = fly(s);
+  ASSERT_GT(r.log.size(), 1000u);
+  for (std::size_t i = 1; i < r.log.size(); ++i) {
+    // Row k at step 10 k exactly: t = 10 k * 1 ms, whatever the length of the flight.
+    ASSERT_NEAR(r.log[i].t_s, 0.01 * static_cast<double>(i), 1e-9) << i;
+  }
+  // A rate that does not divide physics_hz: rows at steps ceil(1000 k / 300), 3 or 4 apart.
+  s.sim.log_hz = 300;
+  const FlightResult odd = fly(s);
+  for (std::size_t i = 1; i < odd.log.size(); ++i) {
+    const double gap_ms = 1000.0 * (odd.log[i].t_s - odd.log[i - 1].t_s);
+    ASSERT_TRUE(std::abs(gap_ms - 3.0) < 1e-6 || std::abs(gap_ms - 4.0) < 1e-6) << i;
+  }
+  EXPECT_NEAR(static_cast<double>(odd.log.size()), 300.0 * odd.sim_time_s, 1.0);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
