@@ -47,13 +47,6 @@ constexpr double kDescentOvershoot_m = 0.3;
 constexpr double kAfterTouchdown_s = 1.0;
 constexpr double kFinalWindow_s = 2.0;  // of final_horizontal/vertical_rmse_m
 
-void requireSimulated(const Scenario& s) {
-  const auto unsupported = [&](const std::string& what) {
-    throw LoadError(s.file, 0, 0, what + " is not simulated by this build yet");
-  };
-  if (s.mission.type == MissionType::kInspectLine) unsupported("mission.type 'inspect_line'");
-}
-
 control::VehicleConfig controlConfig(const VehicleParams& v) {
   control::VehicleConfig c;
   c.mass_kg = v.mass_kg;
@@ -165,7 +158,6 @@ const Contact* landingContact(const PhysicsWorld& physics, const LandingPad& pad
 }  // namespace
 
 FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
-  requireSimulated(s);
   const MissionPlan plan = planMission(s);
   PlanningSummary summary;
   summary.planner = plan.planner;
@@ -193,7 +185,6 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   r.scenario = s.name;
   r.seed = s.sim.seed;
   r.planning = std::move(plan);
-  if (s.mission.type == MissionType::kInspectLine) requireSimulated(s);
 
   // A landing appends the final descent from where the given reference ends.
   const bool landing = s.mission.type == MissionType::kLand;

@@ -19,7 +19,6 @@ struct SharedFlightData {
 // control at control_hz, clearance at clearance_hz and the log at log_hz until the
 // vehicle has settled at the goal, collided, diverged or run out of time. A pure
 // function of the scenario (which holds the seed).
-// Throws LoadError when the scenario asks for something this build does not simulate.
 FlightResult fly(const Scenario& scenario);
 // The same flight, bit for bit, using what `shared` holds instead of building it.
 FlightResult fly(const Scenario& scenario, const SharedFlightData& shared);

@@ -141,8 +141,26 @@ const planning::Trajectory& MissionPlan::trajectory() const {
 }
 
 Eigen::Vector3d missionGoal(const Scenario& s) {
-  return s.mission.type == MissionType::kLand ? s.mission.approach_W : s.mission.goal_W;
+  switch (s.mission.type) {
+    case MissionType::kLand:
+      return s.mission.approach_W;
+    case MissionType::kInspectLine:
+      return s.mission.track_W.empty() ? s.mission.goal_W : s.mission.track_W.front();
+    case MissionType::kGoto:
+      break;
+  }
+  return s.mission.goal_W;
 }
+
+namespace {
+
+// An inspection flies on from the planner's goal along the pass.
+void appendInspectionPass(const Scenario& s, MissionPlan& plan) {
+  if (s.mission.type != MissionType::kInspectLine || s.mission.track_W.size() < 2) return;
+  plan.path_W.insert(plan.path_W.end(), s.mission.track_W.begin() + 1, s.mission.track_W.end());
+}
+
+}  // namespace
 
 MissionPlan planMission(const Scenario& s) {
   MissionPlan plan;
@@ -154,6 +172,7 @@ MissionPlan planMission(const Scenario& s) {
     plan.status = planning::PlannerStatus::kFound;
     plan.path_W = {start_W, goal_W};
     plan.time_ms = millisecondsSince(t0);
+    appendInspectionPass(s, plan);
     buildReference(s, nullptr, plan);
     return plan;
   }
@@ -220,6 +239,7 @@ MissionPlan planMission(const Scenario& s) {
   plan.path_W.front() = start_W;
   plan.path_W.back() = goal_W;
   if (plan.path_W.size() == 1) plan.path_W.push_back(goal_W);
+  appendInspectionPass(s, plan);
   buildReference(s, &grid.distance, plan);
   return plan;
 }

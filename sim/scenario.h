@@ -32,6 +32,11 @@ struct Mission {
   // approach_height above the pad or, when something overhangs it, the highest point below
   // the overhang from which the column down to the pad is clear.
   Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();
+  // inspect_line, computed by the loader: the inspection pass, standoff beside the line's
+  // outermost conductor on the start's side and height_offset above it, about every metre
+  // along the line from the end nearer the start; trimmed at both ends to where it is clear of
+  // every object by safety_radius. goal_W is its last point.
+  std::vector<Eigen::Vector3d> track_W;
 };
 
 enum class PlannerType { kAstar, kApfAco, kStraight, kApf, kAco };

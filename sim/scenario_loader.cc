@@ -576,6 +576,101 @@ void checkClearOfObstacles(const MapReader& s, const Scenario& sc) {
   if (sc.mission.type == MissionType::kGoto) check("goal", sc.mission.goal_W);
 }
 
+// The inspection pass beside a power line (Mission::track_W). The conductors' polylines are
+// resampled about every metre; at each station the pass point is standoff beyond the
+// outermost conductor on the start's side, horizontally across the line, and height_offset
+// above it. Points closer than safety_radius to anything are dropped from both ends; one
+// blocked in between is an error (the pass would run through it), as is a pass with fewer
+// than two points.
+std::vector<Eigen::Vector3d> inspectionTrack(const MapReader& s, const Scenario& sc) {
+  const PowerLine& line = *sc.world.findLine(sc.mission.line);
+  const MapReader m = missionReader(s);
+  Eigen::Vector3d along_W = line.to_W - line.from_W;
+  along_W.z() = 0.0;
+  if (along_W.norm() < 1e-6) {
+    m.fail(m.value("line"), "line '" + line.name + "' is vertical: no side to inspect it from");
+  }
+  along_W.normalize();
+  Eigen::Vector3d across_W = Eigen::Vector3d::UnitZ().cross(along_W);
+  if ((sc.mission.start_W - line.from_W).dot(across_W) < 0.0) across_W = -across_W;
+
+  // Stations: fractions of each conductor's polyline, so conductors of any sampling align.
+  const double span_m = (line.to_W - line.from_W).norm();
+  const int stations = std::max(2, static_cast<int>(std::ceil(span_m)) + 1);
+  const auto pointAt = [](const std::vector<Eigen::Vector3d>& poly, double f) {
+    const double x = f * static_cast<double>(poly.size() - 1);
+    const std::size_t i = std::min(poly.size() - 2, static_cast<std::size_t>(x));
+    return Eigen::Vector3d(poly[i] + (x - static_cast<double>(i)) * (poly[i + 1] - poly[i]));
+  };
+  std::vector<Eigen::Vector3d> track_W;
+  for (int k = 0; k < stations; ++k) {
+    const double f = static_cast<double>(k) / (stations - 1);
+    std::optional<Eigen::Vector3d> outer_W;
+    for (const std::vector<Eigen::Vector3d>& conductor : line.conductor_points_W) {
+      if (conductor.size() < 2) continue;
+      const Eigen::Vector3d p_W = pointAt(conductor, f);
+      if (!outer_W || p_W.dot(across_W) > outer_W->dot(across_W)) outer_W = p_W;
+    }
+    if (!outer_W) break;
+    track_W.push_back(*outer_W + sc.mission.standoff_m * across_W +
+                      sc.mission.height_offset_m * Eigen::Vector3d::UnitZ());
+  }
+  // From the end nearer the start.
+  if (track_W.size() >= 2 && (track_W.back() - sc.mission.start_W).norm() <
+                                 (track_W.front() - sc.mission.start_W).norm()) {
+    std::reverse(track_W.begin(), track_W.end());
+  }
+
+  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  ClearanceMonitor monitor(sc.world, inflation_m);
+  const auto blocker = [&](const Eigen::Vector3d& p_W) -> const ObjectClearance* {
+    const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
+    if (sample.clearance_m && *sample.clearance_m <= 0.0) {
+      return &monitor.clearances()[sample.nearest];
+    }
+    return nullptr;
+  };
+  const auto outside = [&](const Eigen::Vector3d& p_W) { return !sc.world.bounds.contains(p_W); };
+  std::size_t first = 0, last = track_W.size();
+  while (first < last && (blocker(track_W[first]) || outside(track_W[first]))) ++first;
+  while (last > first && (blocker(track_W[last - 1]) || outside(track_W[last - 1]))) --last;
+  if (last - first < 2) {
+    std::ostringstream msg;
+    msg << "no clear inspection pass beside line '" << line.name << "' at standoff "
+        << sc.mission.standoff_m << " m and height_offset " << sc.mission.height_offset_m
+        << " m: every point is outside the world bounds or within safety_radius + vehicle "
+           "radius = "
+        << inflation_m << " m of an object";
+    m.fail(m.value("line"), msg.str());
+  }
+  // The first point is a grid planner's goal: its cell must be free (see landingApproach).
+  const double goal_margin_m = sc.planner.type == PlannerType::kStraight
+                                   ? 0.0
+                                   : sc.planner.resolution_m * (0.5 + std::sqrt(3.0));
+  const auto reachable = [&](const Eigen::Vector3d& p_W) {
+    const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
+    const bool above_ground =
+        !sc.world.ground_height_m ||
+        p_W.z() - *sc.world.ground_height_m >= inflation_m + 0.5 * sc.planner.resolution_m;
+    return above_ground && (!sample.clearance_m || *sample.clearance_m >= goal_margin_m);
+  };
+  while (last - first > 2 && !reachable(track_W[first])) ++first;
+  for (std::size_t k = first; k < last; ++k) {
+    if (outside(track_W[k])) {
+      m.fail(m.value("line"), "the inspection pass beside line '" + line.name + "' leaves the " +
+                                  "world bounds at " + fmt(track_W[k]));
+    }
+    if (const ObjectClearance* near = blocker(track_W[k])) {
+      m.fail(m.value("line"), "the inspection pass beside line '" + line.name + "' runs within " +
+                                  "safety_radius of " + near->object_class + " '" + near->name +
+                                  "' at " + fmt(track_W[k]) + "; change standoff or " +
+                                  "height_offset");
+    }
+  }
+  return {track_W.begin() + static_cast<std::ptrdiff_t>(first),
+          track_W.begin() + static_cast<std::ptrdiff_t>(last)};
+}
+
 // The landing column: from the touchdown point (the vehicle resting on the pad's centre) up
 // to approach_height, every point must be clear of everything but the pad and the ground by
 // safety_radius. Scans in steps far finer than any inflated obstacle (at least 2 x the vehicle
@@ -666,6 +761,10 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.trajectory = readTrajectory(s);
   checkClearOfObstacles(s, sc);
   if (sc.mission.type == MissionType::kLand) sc.mission.approach_W = landingApproach(s, sc);
+  if (sc.mission.type == MissionType::kInspectLine) {
+    sc.mission.track_W = inspectionTrack(s, sc);
+    sc.mission.goal_W = sc.mission.track_W.back();
+  }
   sc.controller = readController(s);
   sc.sim = readSim(s);
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);

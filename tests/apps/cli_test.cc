@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -145,7 +146,7 @@ TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "out"));
 }
 
-TEST_F(CliTest, FeaturesThisBuildDoesNotSimulateAreRefusedNotIgnored) {
+TEST_F(CliTest, AnInspectLineMissionFliesAlongTheLine) {
   dir_.write("lined.yaml", R"(world:
   name: lined
   bounds: {min: [0, 0, 0], max: [50, 50, 30]}
@@ -155,12 +156,18 @@ TEST_F(CliTest, FeaturesThisBuildDoesNotSimulateAreRefusedNotIgnored) {
   dir_.write("s.yaml", R"(scenario:
   name: cli
   world: lined.yaml
-  mission: {type: inspect_line, start: [5, 5, 5], line: line_a}
+  mission: {type: inspect_line, start: [5, 5, 5], line: line_a, standoff: 4, height_offset: 1}
+  planner: {type: straight}
 )");
   const Outcome o = run("run s.yaml --out result");
-  EXPECT_EQ(o.exit_code, 2);
-  EXPECT_THAT(o.err, HasSubstr("mission.type 'inspect_line' is not simulated by this build"));
-  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "result"));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto summary = nlohmann::json::parse(slurp(dir_.path() / "result" / "summary.json"));
+  EXPECT_EQ(summary["success"], true) << summary.dump();
+  // The pass runs 4 m beside and 1 m above the conductor: sqrt(17) m from its axis.
+  const auto& per_object = summary["clearance"]["per_object"];
+  ASSERT_EQ(per_object.size(), 1u);
+  EXPECT_EQ(per_object[0]["name"], "line_a");
+  EXPECT_NEAR(per_object[0]["min_m"].get<double>(), std::sqrt(17.0) - 0.36 - 0.015, 0.1);
 }
 
 TEST_F(CliTest, ShippedScenariosValidate) {
