@@ -1,6 +1,6 @@
 # The approach to the landing site: into the U of walls to 2 m above the pad, the
-# concave obstacle between start and goal. (The touchdown itself, mission type
-# land, comes with the landing mission.)
+# concave obstacle between start and goal, as a goto (the whole landing, mission type
+# land, is scenarios/landing_apf_aco.yaml).
 scenario:
   name: landing_approach
   world: ../worlds/landing_site.yaml
