@@ -72,7 +72,8 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
     return std::strtod(r.cells[c].c_str(), nullptr);
   };
   const int rmse = column("tracking.rmse_m"), max = column("tracking.max_m"),
-            clearance = column("clearance.min_m"), energy = column("flight.energy_wh");
+            clearance = column("clearance.min_m"), energy = column("flight.energy_wh"),
+            offset_x = column("landing.offset_x_m"), offset_y = column("landing.offset_y_m");
   BatchReportInput in;
   in.scenario = m.scenario;
   in.scenario_file = m.scenario_file;
@@ -90,6 +91,9 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
     b.min_clearance_m = value(r, clearance);
     b.min_clearance_object = r.cells[r.cells.size() - 2];
     b.energy_wh = value(r, energy).value_or(0.0);
+    if (value(r, offset_x) && value(r, offset_y)) {
+      b.touchdown_error_m = Eigen::Vector2d(*value(r, offset_x), *value(r, offset_y));
+    }
     b.replay_command = replayCommand(m, r.run);
     in.runs.push_back(std::move(b));
   }

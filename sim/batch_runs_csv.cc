@@ -73,6 +73,8 @@ RunsCsvLayout runsCsvLayout(const MonteCarloParams& mc) {
   // metric, a distance is).
   FlightResult typical;
   typical.clearance_per_object.push_back({"object", "generic", 1.0, 0.0, {}});
+  // And a landing block, so that every batch has the same columns, land missions or not.
+  typical.landing = LandingSummary{"pad", 0.0, 0.0, 0.0, Eigen::Vector2d::Zero(), true};
   for (const auto& [name, value] : flattenSummaryMetrics(typical)) {
     layout.metrics.push_back(name);
   }

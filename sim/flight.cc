@@ -201,7 +201,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
                     std::min(s.trajectory.max_accel_mps2, 1.0), s.trajectory.max_jerk_mps3);
     chained.emplace(reference, *descent);
     descent_start_s = reference.duration_s() + descent->descentStart_s();
-    r.landing = LandingSummary{pad->name, {}, {}, {}, false};
+    r.landing = LandingSummary{pad->name, {}, {}, {}, {}, false};
   }
   const planning::Trajectory& track =
       landing ? static_cast<const planning::Trajectory&>(*chained) : reference;
@@ -383,7 +383,8 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       LandingSummary& l = *r.landing;
       l.touchdown_time_s = t_next_s;
       l.touchdown_speed_mps = v_before_W.norm();
-      l.position_error_m = (x.p_W.head<2>() - pad->position_W.head<2>()).norm();
+      l.offset_m = x.p_W.head<2>() - pad->position_W.head<2>();
+      l.position_error_m = l.offset_m->norm();
       const Eigen::Vector2d offset = (x.p_W.head<2>() - pad->position_W.head<2>()).cwiseAbs();
       l.on_pad = c.object == pad->name && (offset.array() <= 0.5 * pad->size_m.array()).all();
       if (!final_errors.empty()) {

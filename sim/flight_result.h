@@ -49,6 +49,7 @@ struct LandingSummary {
   std::optional<double> touchdown_time_s;
   std::optional<double> touchdown_speed_mps;  // |v| over the last step before the contact
   std::optional<double> position_error_m;     // horizontal, vehicle centre to pad centre
+  std::optional<Eigen::Vector2d> offset_m;    // the same as x, y: vehicle minus pad centre
   bool on_pad = false;                        // the first contact was the pad's, within it
 };
 

@@ -60,7 +60,10 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
     j["landing"] = {{"pad", r.landing->pad},
                     {"touchdown_time_s", orNull(r.landing->touchdown_time_s)},
                     {"touchdown_speed_mps", orNull(r.landing->touchdown_speed_mps)},
-                    {"position_error_m", orNull(r.landing->position_error_m)}};
+                    {"position_error_m", orNull(r.landing->position_error_m)},
+                    // beyond the contract: the error's x and y (the batch report plots them)
+                    {"offset_x_m", r.landing->offset_m ? json(r.landing->offset_m->x()) : json()},
+                    {"offset_y_m", r.landing->offset_m ? json(r.landing->offset_m->y()) : json()}};
   } else {
     j["landing"] = nullptr;
   }
