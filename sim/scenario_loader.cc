@@ -549,12 +549,13 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
 // Start and goal must lie outside every obstacle inflated by the safety radius plus the
 // vehicle's radius (the ground is checked with the vehicle radius alone, by
 // checkInWorld): the planner could not leave or reach them otherwise.
-void checkClearOfObstacles(const MapReader& s, const Scenario& sc) {
+void checkClearOfObstacles(const MapReader& s, const Scenario& sc,
+                           const ClearanceMonitor::Geometry& geometry) {
   if (sc.world.objects.empty() && sc.world.power_lines.empty() && sc.world.landing_pads.empty()) {
     return;
   }
   const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
-  ClearanceMonitor monitor(sc.world, inflation_m);
+  ClearanceMonitor monitor(geometry, inflation_m);
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
   const MapReader m = missionReader(s);
   const auto check = [&](std::string_view key, const Eigen::Vector3d& p_W) {
@@ -582,7 +583,8 @@ void checkClearOfObstacles(const MapReader& s, const Scenario& sc) {
 // above it. Points closer than safety_radius to anything are dropped from both ends; one
 // blocked in between is an error (the pass would run through it), as is a pass with fewer
 // than two points.
-std::vector<Eigen::Vector3d> inspectionTrack(const MapReader& s, const Scenario& sc) {
+std::vector<Eigen::Vector3d> inspectionTrack(const MapReader& s, const Scenario& sc,
+                                             const ClearanceMonitor::Geometry& geometry) {
   const PowerLine& line = *sc.world.findLine(sc.mission.line);
   const MapReader m = missionReader(s);
   Eigen::Vector3d along_W = line.to_W - line.from_W;
@@ -622,7 +624,7 @@ std::vector<Eigen::Vector3d> inspectionTrack(const MapReader& s, const Scenario&
   }
 
   const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
-  ClearanceMonitor monitor(sc.world, inflation_m);
+  ClearanceMonitor monitor(geometry, inflation_m);
   const auto blocker = [&](const Eigen::Vector3d& p_W) -> const ObjectClearance* {
     const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
     if (sample.clearance_m && *sample.clearance_m <= 0.0) {
@@ -675,7 +677,8 @@ std::vector<Eigen::Vector3d> inspectionTrack(const MapReader& s, const Scenario&
 // to approach_height, every point must be clear of everything but the pad and the ground by
 // safety_radius. Scans in steps far finer than any inflated obstacle (at least 2 x the vehicle
 // radius thick), so none is stepped over.
-Eigen::Vector3d landingApproach(const MapReader& s, const Scenario& sc) {
+Eigen::Vector3d landingApproach(const MapReader& s, const Scenario& sc,
+                                const ClearanceMonitor::Geometry& geometry) {
   const LandingPad& pad = *sc.world.findPad(sc.mission.pad);
   const MapReader m = missionReader(s);
   const double radius_m = sc.vehicle.collision_radius_m;
@@ -694,7 +697,7 @@ Eigen::Vector3d landingApproach(const MapReader& s, const Scenario& sc) {
                "' is outside the world bounds");
   }
   const double inflation_m = sc.planner.safety_radius_m + radius_m;
-  ClearanceMonitor monitor(sc.world, inflation_m);
+  ClearanceMonitor monitor(geometry, inflation_m);
   monitor.setIgnored(pad.name);
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
   // The approach point is a planner's goal: the grid cell holding it must be free, and a grid
@@ -706,7 +709,7 @@ Eigen::Vector3d landingApproach(const MapReader& s, const Scenario& sc) {
   const int steps = static_cast<int>(std::ceil((wanted_W.z() - touchdown_W.z()) / step_m));
   // Reachable: clear of everything but the ground (the pad too: the planner avoids it) by
   // the margin, and of the ground by the grid's own rule plus the goal cell's offset.
-  ClearanceMonitor reach(sc.world, inflation_m);
+  ClearanceMonitor reach(geometry, inflation_m);
   if (sc.world.ground_height_m) reach.setIgnored("ground");
   const auto reachable = [&](const Eigen::Vector3d& p_W) {
     const ClearanceMonitor::Sample sample = reach.query(p_W, 0.0);
@@ -759,10 +762,14 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
   sc.trajectory = readTrajectory(s);
-  checkClearOfObstacles(s, sc);
-  if (sc.mission.type == MissionType::kLand) sc.mission.approach_W = landingApproach(s, sc);
+  // The world's clearance geometry (its FCL BVHs), built once for every check below.
+  const ClearanceMonitor::Geometry geometry(sc.world);
+  checkClearOfObstacles(s, sc, geometry);
+  if (sc.mission.type == MissionType::kLand) {
+    sc.mission.approach_W = landingApproach(s, sc, geometry);
+  }
   if (sc.mission.type == MissionType::kInspectLine) {
-    sc.mission.track_W = inspectionTrack(s, sc);
+    sc.mission.track_W = inspectionTrack(s, sc, geometry);
     sc.mission.goal_W = sc.mission.track_W.back();
   }
   sc.controller = readController(s);
