@@ -106,8 +106,9 @@ Eigen::Vector3d ReactiveAvoidance::desiredOffset(
         const bool ahead = obstacle_speed > 0.1 && u.dot(obstacle.v_W) > 0.3 * obstacle_speed;
         if (c > 0 && !collision_course && !params_.static_clearance) break;
         double score = 0.0;
-        if (params_.static_clearance) {
-          score = std::min(params_.static_clearance(at_closest_W + magnitude(u) * u), 1e6);
+        const Eigen::Vector3d displaced_W = at_closest_W + magnitude(u) * u;
+        if (params_.static_clearance && displaced_W.allFinite()) {
+          score = std::min(params_.static_clearance(displaced_W), 1e6);
         }
         if (collision_course && ahead) score -= 1e7;
         if (!collision_course && c > 0) score -= 1e-3;  // the natural side, all else equal
@@ -115,9 +116,12 @@ Eigen::Vector3d ReactiveAvoidance::desiredOffset(
       }
       u_W = chosen_W;
     }
-    sum_W += magnitude(u_W) * u_W;
+    // An absurd obstacle (a radius beyond any world) still asks for no more than the clamp.
+    const double m = magnitude(u_W);
+    sum_W += (std::isfinite(m) ? m : params_.max_offset_m) * u_W;
   }
   const double n = sum_W.norm();
+  if (!std::isfinite(n)) return Eigen::Vector3d::Zero();  // inputs past any use; stay finite
   if (n > params_.max_offset_m) sum_W *= params_.max_offset_m / n;
   return sum_W;
 }

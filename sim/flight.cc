@@ -374,6 +374,13 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     x = physics.state();
     const double t_next_s = t_s + dt_s;
     a_W = (x.v_W - v_before_W) / dt_s;
+    // First: nothing below may be asked of a state that is no longer a flight.
+    if (const std::string why = divergence(x); !why.empty()) {
+      r.failure = Failure::kDiverged;
+      r.failure_detail = why;
+      ++n;
+      break;
+    }
 
     if (touchdown_s) {
       // Resting on the pad, motors off: only a blow-up still counts.
@@ -417,12 +424,6 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
         ++n;
         break;
       }
-    }
-    if (const std::string why = divergence(x); !why.empty()) {
-      r.failure = Failure::kDiverged;
-      r.failure_detail = why;
-      ++n;
-      break;
     }
     if (landing) continue;
     // Settled: the reference has ended and the vehicle stayed within tolerance.

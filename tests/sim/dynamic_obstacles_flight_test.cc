@@ -102,6 +102,20 @@ TEST(DynamicObstacles, AGroundVehicleIsABoxWhoseClearanceIsReportedUnderItsName)
   EXPECT_NEAR(c->min_m, corner_m - s.vehicle.collision_radius_m, 0.1);
 }
 
+TEST(DynamicObstacles, AnAbsurdlyLargeObstacleEndsTheRunAsAResultNotACrash) {
+  // Valid input (a positive radius), past any use: the reactive layer's offsets and the
+  // physics must stay finite and the run end with a reason.
+  for (const double radius_m : {1e10, 1e300}) {
+    Scenario s = corridor();
+    DynamicObstacle blob = crossingBird(5.0);
+    blob.radius_m = radius_m;
+    s.disturbances.dynamic_obstacles = {blob};
+    const FlightResult r = fly(s);
+    EXPECT_FALSE(r.success) << radius_m;
+    EXPECT_EQ(r.failure, Failure::kCollision) << radius_m << ": " << r.failure_detail;
+  }
+}
+
 TEST(Estimation, TheEkfsPositionErrorIsWellBelowTheRawGpsNoise) {
   Scenario s = corridor();
   s.controller.estimator = Estimator::kEkf;
