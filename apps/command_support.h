@@ -14,7 +14,4 @@ std::vector<sim::Override> parseSets(const std::vector<std::string>& sets);
 // `--out`, or out/<scenario name>/ with the name made a safe folder name.
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name);
 
-// A word for a shell command line, quoted when it needs to be.
-std::string shellQuote(const std::string& word);
-
 }  // namespace uavsim::apps

@@ -11,6 +11,7 @@
 #include "sim/monte_carlo.h"
 #include "sim/output_files.h"
 #include "sim/report_html.h"
+#include "sim/shell_quote.h"
 #include "sim/summary_json.h"
 #include "sim/trajectory_csv.h"
 
@@ -37,8 +38,8 @@ int runCommand(const RunOptions& o) {
 
   const sim::FlightResult result = sim::fly(scenario);
 
-  std::string command = "uavsim run " + shellQuote(o.scenario_path);
-  for (const std::string& s : o.sets) command += " --set " + shellQuote(s);
+  std::string command = "uavsim run " + sim::shellQuote(o.scenario_path);
+  for (const std::string& s : o.sets) command += " --set " + sim::shellQuote(s);
   command += o.batch_run ? " --batch-run " + std::to_string(*o.batch_run)
                          : " --seed " + std::to_string(scenario.sim.seed);
 

@@ -13,19 +13,12 @@
 #include "planning/bspline_trajectory.h"
 #include "planning/line_of_sight.h"
 #include "planning/path_smoother.h"
+#include "tests/planning/u_obstacle.h"
 
 namespace uavsim::planning {
 namespace {
 
-OccupancyGrid uShape() {
-  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {22, 22, 1}));
-  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 13, 0});
-  for (int y = 8; y <= 13; ++y) {
-    grid.setOccupied({5, y, 0});
-    grid.setOccupied({16, y, 0});
-  }
-  return grid;
-}
+using testing::uShape;  // the U of the planner tests
 
 const OccupancyGrid& city() {
   static const OccupancyGrid grid = [] {
@@ -71,8 +64,10 @@ void colony(benchmark::State& state, const OccupancyGrid& grid, const Eigen::Vec
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_ApfAcoU(benchmark::State& s) { colony(s, uShape(), {10, 10, 0}, {10, 19, 0}, 2.0); }
-void BM_AcoU(benchmark::State& s) { colony(s, uShape(), {10, 10, 0}, {10, 19, 0}, 0.0); }
+void BM_ApfAcoU(benchmark::State& s) {
+  colony(s, uShape(), testing::kUStart, testing::kUGoal, 2.0);
+}
+void BM_AcoU(benchmark::State& s) { colony(s, uShape(), testing::kUStart, testing::kUGoal, 0.0); }
 void BM_ApfAcoCity(benchmark::State& s) { colony(s, city(), {1, 1, 10}, {98, 98, 10}, 2.0); }
 void BM_AcoCity(benchmark::State& s) { colony(s, city(), {1, 1, 10}, {98, 98, 10}, 0.0); }
 BENCHMARK(BM_ApfAcoU)->Unit(benchmark::kMillisecond);

@@ -7,6 +7,7 @@
 
 #include "sim/load_error.h"
 #include "sim/random_streams.h"
+#include "sim/shell_quote.h"
 
 namespace uavsim::sim {
 namespace {
@@ -19,16 +20,6 @@ std::string fileBytes(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string quote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_-./=:,+") == std::string::npos) {
-    return s;
-  }
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 }  // namespace
@@ -130,8 +121,8 @@ void requireSameBatch(const BatchManifest& e, const BatchManifest& w, const std:
 }
 
 std::string batchCommandLine(const BatchManifest& m) {
-  std::string command = "uavsim batch " + quote(m.scenario_file);
-  for (const std::string& s : m.sets) command += " --set " + quote(s);
+  std::string command = "uavsim batch " + shellQuote(m.scenario_file);
+  for (const std::string& s : m.sets) command += " --set " + shellQuote(s);
   if (m.shard_count > 1) {
     command += " --shard " + std::to_string(m.shard_index) + "/" + std::to_string(m.shard_count);
   }
@@ -139,8 +130,8 @@ std::string batchCommandLine(const BatchManifest& m) {
 }
 
 std::string replayCommand(const BatchManifest& m, std::int64_t run) {
-  std::string command = "uavsim run " + quote(m.scenario_file);
-  for (const std::string& s : m.sets) command += " --set " + quote(s);
+  std::string command = "uavsim run " + shellQuote(m.scenario_file);
+  for (const std::string& s : m.sets) command += " --set " + shellQuote(s);
   return command + " --batch-run " + std::to_string(run);
 }
 

@@ -27,6 +27,8 @@ GroundEffect::GroundEffect(const VehicleParams& vehicle, const World& world)
     pads_.push_back(
         {pad.position_W.head<2>() - half, pad.position_W.head<2>() + half, pad.position_W.z()});
   }
+  highest_surface_m_ = ground_height_m_.value_or(-std::numeric_limits<double>::infinity());
+  for (const Surface& pad : pads_) highest_surface_m_ = std::max(highest_surface_m_, pad.z_m);
 }
 
 double GroundEffect::factor(double rotor_radius_m, double height_m) {
@@ -42,9 +44,7 @@ Eigen::Vector4d GroundEffect::factors(const Eigen::Vector3d& p_W,
   if (!(rotor_radius_m_ > 0.0)) return out;
   // Cheap rejection: every rotor is within the arm length of the centre.
   const double reach_m = kCutoffRadii * rotor_radius_m_ + std::sqrt(2.0) * rotor_offset_m_;
-  double top_m = ground_height_m_.value_or(-std::numeric_limits<double>::infinity());
-  for (const Surface& pad : pads_) top_m = std::max(top_m, pad.z_m);
-  if (p_W.z() - top_m > reach_m) return out;
+  if (p_W.z() - highest_surface_m_ > reach_m) return out;
 
   const Eigen::Matrix3d R_WB = q_WB.toRotationMatrix();
   for (int k = 0; k < 4; ++k) {

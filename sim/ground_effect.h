@@ -38,6 +38,7 @@ class GroundEffect {
   double rotor_offset_m_;  // arm length projected on x_B and y_B
   std::optional<double> ground_height_m_;
   std::vector<Surface> pads_;
+  double highest_surface_m_;  // of the ground and every pad: above it by 5 R plus the arm, none
 };
 
 }  // namespace uavsim::sim

@@ -17,24 +17,15 @@
 #include <thread>
 
 #include "sim/batch_runs_csv.h"
+#include "tests/apps/cli_harness.h"
 #include "tests/sim/temp_files.h"
 
 namespace {
 
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using uavsim::testing::Outcome;
+using uavsim::testing::slurp;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -80,14 +71,7 @@ class BatchCommandTest : public ::testing::Test {
                    "[-2, 2]}]\n" +
                    extra);
   }
-  Outcome run(const std::string& args) {
-    const std::string out = (dir_.path() / "stdout.txt").string();
-    const std::string err = (dir_.path() / "stderr.txt").string();
-    const std::string cmd = "cd '" + dir_.path().string() + "' && '" UAVSIM_BINARY "' " + args +
-                            " > '" + out + "' 2> '" + err + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
+  Outcome run(const std::string& args) { return uavsim::testing::runUavsim(dir_.path(), args); }
   std::string csv(const std::string& out) { return slurp(dir_.path() / out / "runs.csv"); }
   uavsim::testing::TempDir dir_;
 };

@@ -10,34 +10,19 @@
 #include <sstream>
 #include <string>
 
+#include "tests/apps/cli_harness.h"
 #include "tests/sim/temp_files.h"
 
 namespace {
 
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using uavsim::testing::Outcome;
+using uavsim::testing::slurp;
 
 class CliTest : public ::testing::Test {
  protected:
-  Outcome run(const std::string& args) {
-    const std::string out = (dir_.path() / "stdout.txt").string();
-    const std::string err = (dir_.path() / "stderr.txt").string();
-    const std::string cmd = "cd '" + dir_.path().string() + "' && '" UAVSIM_BINARY "' " + args +
-                            " > '" + out + "' 2> '" + err + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-  static std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  Outcome run(const std::string& args) { return uavsim::testing::runUavsim(dir_.path(), args); }
   std::string scenario(const std::string& name, const std::string& extra = "") {
     dir_.write("world.yaml",
                "world: {name: w, bounds: {min: [0, 0, 0], max: [50, 50, 30]}, ground: {height: "

@@ -10,24 +10,14 @@
 
 #include "planning/astar.h"
 #include "planning/grid_moves.h"
+#include "tests/planning/u_obstacle.h"
 
 namespace uavsim::planning {
 namespace {
 
-// A U-shaped wall, one cell thick, in a one-layer 22 x 22 grid: the base at y = 13 from
-// x = 5 to 16, arms down to y = 8, open toward the start (10, 10) inside the U; the goal
-// (10, 19) lies behind the base. The straight line and every greedy descent run into the base.
-OccupancyGrid uShape() {
-  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {22, 22, 1}));
-  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 13, 0});
-  for (int y = 8; y <= 13; ++y) {
-    grid.setOccupied({5, y, 0});
-    grid.setOccupied({16, y, 0});
-  }
-  return grid;
-}
-const Eigen::Vector3i kStart(10, 10, 0);
-const Eigen::Vector3i kGoal(10, 19, 0);
+using testing::uShape;
+const Eigen::Vector3i kStart = testing::kUStart;
+const Eigen::Vector3i kGoal = testing::kUGoal;
 
 // Each step is a legal move of the graph and no cell repeats.
 void expectValidPath(const OccupancyGrid& grid, const std::vector<Eigen::Vector3i>& path,

@@ -3,23 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "planning/grid_moves.h"
+#include "tests/planning/u_obstacle.h"
 
 namespace uavsim::planning {
 namespace {
 
-// The U of ant_colony_test.cc: a one-cell wall, base at y = 13 from x = 5 to 16, arms down to
-// y = 8, open toward the start (10, 10) inside it; the goal (10, 19) behind the base.
-OccupancyGrid uShape() {
-  OccupancyGrid grid(GridGeometry(Eigen::Vector3d::Zero(), 1.0, {22, 22, 1}));
-  for (int x = 5; x <= 16; ++x) grid.setOccupied({x, 13, 0});
-  for (int y = 8; y <= 13; ++y) {
-    grid.setOccupied({5, y, 0});
-    grid.setOccupied({16, y, 0});
-  }
-  return grid;
-}
-const Eigen::Vector3i kStart(10, 10, 0);
-const Eigen::Vector3i kGoal(10, 19, 0);
+using testing::uShape;
+const Eigen::Vector3i kStart = testing::kUStart;
+const Eigen::Vector3i kGoal = testing::kUGoal;
 
 TEST(ApfDescent, IsStuckInTheUShapedObstacle) {
   const OccupancyGrid grid = uShape();
