@@ -45,7 +45,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Shared data that tests read in place (never copied into the project).
-set(UAVSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+set(UAVSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
 
 add_subdirectory(control)
 add_subdirectory(planning)

@@ -11,9 +11,10 @@
 #include <sstream>
 
 #include "apps/command_support.h"
-#include "sim/batch_runner.h"
-#include "sim/load_error.h"
-#include "sim/scenario.h"
+#include "sim/batch/batch_runner.h"
+#include "sim/mission_geometry.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::apps {
 namespace {
@@ -99,7 +100,7 @@ int batchCommand(const BatchCommandOptions& o) {
   b.jobs = o.jobs;
   std::tie(b.shard_index, b.shard_count) = parseShard(o.shard);
   // The default folder needs the scenario's name; loading twice costs a millisecond.
-  b.out_dir = o.out_dir.empty() ? outputDir("", sim::loadScenario(o.scenario_path, b.sets).name)
+  b.out_dir = o.out_dir.empty() ? outputDir("", sim::loadMission(o.scenario_path, b.sets).name)
                                 : std::filesystem::path(o.out_dir);
   ProgressDisplay display(::isatty(STDERR_FILENO) == 1);
   const sim::BatchOutcome outcome = sim::runBatch(b, [&](const sim::BatchProgress& p) {

@@ -13,7 +13,7 @@
 
 #include "planning/astar.h"
 #include "planning/movingai.h"
-#include "sim/output_files.h"
+#include "sim/report/output_files.h"
 
 namespace uavsim::apps {
 namespace {

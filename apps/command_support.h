@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/yaml_reader.h"
+#include "sim/scenario/override.h"
 
 namespace uavsim::apps {
 

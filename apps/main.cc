@@ -10,7 +10,7 @@
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
-#include "sim/load_error.h"
+#include "sim/scenario/load_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"uavsim: a simulation testbed for UAV obstacle avoidance"};

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "sim/batch_merge.h"
+#include "sim/batch/batch_merge.h"
 
 namespace uavsim::apps {
 

@@ -4,8 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command_support.h"
+#include "sim/mission_geometry.h"
 #include "sim/mission_planner.h"
-#include "sim/output_files.h"
+#include "sim/report/output_files.h"
 
 namespace uavsim::apps {
 namespace {
@@ -19,7 +20,7 @@ nlohmann::ordered_json points(const std::vector<Eigen::Vector3d>& ps) {
 }  // namespace
 
 int planCommand(const PlanOptions& o) {
-  const sim::Scenario scenario = sim::loadScenario(o.scenario_path, parseSets(o.sets));
+  const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets));
   const sim::MissionPlan plan = sim::planMission(scenario);
   nlohmann::ordered_json j;
   j["planner"] = plan.planner;

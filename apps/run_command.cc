@@ -5,15 +5,16 @@
 #include <filesystem>
 #include <iostream>
 
-#include "sim/clearance_csv.h"
+#include "sim/batch/monte_carlo.h"
 #include "sim/flight.h"
-#include "sim/load_error.h"
-#include "sim/monte_carlo.h"
-#include "sim/output_files.h"
-#include "sim/report_html.h"
-#include "sim/shell_quote.h"
-#include "sim/summary_json.h"
-#include "sim/trajectory_csv.h"
+#include "sim/mission_geometry.h"
+#include "sim/report/clearance_csv.h"
+#include "sim/report/output_files.h"
+#include "sim/report/report_html.h"
+#include "sim/report/shell_quote.h"
+#include "sim/report/summary_json.h"
+#include "sim/report/trajectory_csv.h"
+#include "sim/scenario/load_error.h"
 
 namespace uavsim::apps {
 int runCommand(const RunOptions& o) {
@@ -24,7 +25,7 @@ int runCommand(const RunOptions& o) {
                          "the batch's base seed with --set monte_carlo.seed=N)");
   }
   if (o.has_seed) overrides.push_back({"sim.seed", std::to_string(o.seed)});
-  sim::Scenario scenario = sim::loadScenario(o.scenario_path, overrides);
+  sim::Scenario scenario = sim::loadMission(o.scenario_path, overrides);
   if (o.batch_run) {
     if (*o.batch_run < 0 || *o.batch_run >= scenario.monte_carlo.runs) {
       throw sim::LoadError(
@@ -65,11 +66,10 @@ int validateCommand(const std::vector<std::string>& files, const std::vector<std
   int exit_code = 0;
   for (const std::string& file : files) {
     try {
-      const YAML::Node root = sim::loadYamlFile(file);
-      if (root.IsMap() && root["world"].IsDefined() && !root["scenario"].IsDefined()) {
+      if (sim::isWorldFile(file)) {
         sim::loadWorld(file);
       } else {
-        sim::loadScenario(file, overrides);
+        sim::loadMission(file, overrides);
       }
       if (!quiet) std::cout << file << ": ok\n";
     } catch (const sim::LoadError& e) {

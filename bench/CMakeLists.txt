@@ -3,7 +3,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE uavsim_sim benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE uavsim_batch benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE
-    UAVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" UAVSIM_SHARED_DIR="${UAVSIM_SHARED_DIR}")
+    UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" UAVSIM_SHARED_DIR="${UAVSIM_SHARED_DIR}")
 endforeach()

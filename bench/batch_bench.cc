@@ -9,10 +9,11 @@
 #include <filesystem>
 #include <random>
 
-#include "sim/batch_runner.h"
-#include "sim/clearance_monitor.h"
+#include "sim/batch/batch_runner.h"
+#include "sim/batch/monte_carlo.h"
+#include "sim/clearance/clearance_monitor.h"
 #include "sim/flight.h"
-#include "sim/monte_carlo.h"
+#include "sim/mission_geometry.h"
 
 namespace {
 
@@ -89,7 +90,7 @@ BENCHMARK(BM_InspectionBatchSharing)
 
 // What sharing saves per run: building the clearance geometry of the inspection world.
 void BM_InspectionClearanceGeometry(benchmark::State& state) {
-  const uavsim::sim::Scenario s = uavsim::sim::loadScenario(kInspection);
+  const uavsim::sim::Scenario s = uavsim::sim::loadMission(kInspection);
   for (auto _ : state) {
     uavsim::sim::ClearanceMonitor::Geometry g(s.world);
     benchmark::DoNotOptimize(g.entryCount());
@@ -100,7 +101,7 @@ BENCHMARK(BM_InspectionClearanceGeometry)->Unit(benchmark::kMillisecond);
 // The per-run costs a batch adds before flying: building run K (reloading the scenario
 // with the sampled values, planting the trees) ...
 void BM_ForestMakeRun(benchmark::State& state) {
-  const uavsim::sim::Scenario base = uavsim::sim::loadScenario(kForest);
+  const uavsim::sim::Scenario base = uavsim::sim::loadMission(kForest);
   std::int64_t k = 0;
   for (auto _ : state) {
     const uavsim::sim::MonteCarloRun run = uavsim::sim::makeMonteCarloRun(base, kForest, {}, k++);
@@ -111,7 +112,7 @@ BENCHMARK(BM_ForestMakeRun)->Unit(benchmark::kMillisecond);
 
 // ... and, for comparison, one forest flight (plan, grid, flight loop).
 void BM_ForestFlight(benchmark::State& state) {
-  const uavsim::sim::Scenario base = uavsim::sim::loadScenario(kForest);
+  const uavsim::sim::Scenario base = uavsim::sim::loadMission(kForest);
   std::int64_t k = 0;
   double sim_s = 0.0;
   for (auto _ : state) {

@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "sim/catenary.h"
-#include "sim/clearance_monitor.h"
-#include "sim/mesh_loader.h"
-#include "sim/scenario.h"
-#include "sim/vehicle_params.h"
-#include "sim/world.h"
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/physics/vehicle_params.h"
+#include "sim/scenario/catenary.h"
+#include "sim/scenario/mesh_loader.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 namespace {

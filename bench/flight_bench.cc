@@ -6,7 +6,8 @@
 
 #include "control/cascade_gains.h"
 #include "sim/flight.h"
-#include "sim/scenario.h"
+#include "sim/mission_geometry.h"
+#include "sim/scenario/scenario.h"
 
 namespace {
 
@@ -76,7 +77,7 @@ void BM_GotoInLightTurbulence(benchmark::State& state) {
 BENCHMARK(BM_GotoInLightTurbulence)->Unit(benchmark::kMillisecond);
 
 void BM_ShippedScenario(benchmark::State& state, const char* file) {
-  run(state, uavsim::sim::loadScenario(std::string(UAVSIM_SOURCE_DIR "/scenarios/") + file));
+  run(state, uavsim::sim::loadMission(std::string(UAVSIM_SOURCE_DIR "/scenarios/") + file));
 }
 BENCHMARK_CAPTURE(BM_ShippedScenario, landing_apf_aco, "landing_apf_aco.yaml")
     ->Unit(benchmark::kMillisecond);

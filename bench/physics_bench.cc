@@ -5,10 +5,10 @@
 #include <cmath>
 #include <optional>
 
-#include "sim/motor_model.h"
-#include "sim/physics_world.h"
-#include "sim/rigid_state.h"
-#include "sim/vehicle_params.h"
+#include "sim/physics/motor_model.h"
+#include "sim/physics/physics_world.h"
+#include "sim/physics/rigid_state.h"
+#include "sim/physics/vehicle_params.h"
 
 namespace uavsim::sim {
 namespace {

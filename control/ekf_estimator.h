@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <deque>
 
+#include "control/gravity.h"
 #include "control/vehicle_state.h"
 
 namespace uavsim::control {
@@ -17,7 +18,7 @@ struct EkfParams {
   double accel_noise_mps2 = 0.0;
   double gyro_bias_walk = 0.0;
   double accel_bias_walk = 0.0;
-  double gravity_mps2 = 9.80665;  // > 0
+  double gravity_mps2 = kStandardGravity_mps2;  // > 0
   double initial_position_sigma_m = 0.1;
   double initial_velocity_sigma_mps = 0.1;
   double initial_attitude_sigma_rad = 0.02;

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "control/gravity.h"
+
 namespace uavsim::control {
 
 // What the controller needs to know of the vehicle, so control does not depend on
@@ -10,7 +12,7 @@ namespace uavsim::control {
 struct VehicleConfig {
   double mass_kg = 2.5;
   Eigen::Vector3d inertia_diag_kgm2{0.0152, 0.0152, 0.0270};  // body axes FLU
-  double gravity_mps2 = 9.80665;
+  double gravity_mps2 = kStandardGravity_mps2;
   double arm_length_m = 0.225;
   double km_over_kf_m = 2.0e-7 / 1.25e-5;  // rotor drag torque per newton of thrust
   double min_rotor_thrust_N = 0.0;

@@ -1,7 +1,22 @@
 # The simulator: adapts the outside world (YAML, meshes, Bullet, FCL) to planning and control.
-file(GLOB UAVSIM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(uavsim_sim STATIC ${UAVSIM_SIM_SOURCES})
-target_include_directories(uavsim_sim PUBLIC ${CMAKE_SOURCE_DIR})
+# Rooms, each its own library; a room includes only rooms listed before it:
+#   sensors < physics < scenario < clearance < flight (this folder) < report < batch.
+function(uavsim_room target)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+add_subdirectory(sensors)
+add_subdirectory(physics)
+add_subdirectory(scenario)
+add_subdirectory(clearance)
+
+# The flight: the loop and its stages, metrics, the result, the mission planner, the world grid.
+uavsim_room(uavsim_sim)
 target_link_libraries(uavsim_sim
-  PUBLIC uavsim_planning uavsim_control Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::BULLET fcl ccd assimp::assimp Threads::Threads)
+  PUBLIC uavsim_clearance uavsim_scenario uavsim_physics uavsim_sensors uavsim_planning
+         uavsim_control Eigen3::Eigen)
+
+add_subdirectory(report)
+add_subdirectory(batch)

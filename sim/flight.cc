@@ -12,20 +12,20 @@
 #include "control/reactive_avoidance.h"
 #include "planning/descent_trajectory.h"
 #include "planning/trajectory.h"
-#include "sim/clearance_monitor.h"
-#include "sim/dynamic_clearance.h"
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/clearance/dynamic_clearance.h"
+#include "sim/clearance/obstacle_motion.h"
 #include "sim/flight_metrics.h"
-#include "sim/gps_sensor.h"
-#include "sim/ground_effect.h"
-#include "sim/imu_sensor.h"
-#include "sim/load_error.h"
 #include "sim/mission_planner.h"
-#include "sim/motor_model.h"
-#include "sim/obstacle_motion.h"
-#include "sim/obstacle_sensor.h"
-#include "sim/physics_world.h"
-#include "sim/random_streams.h"
-#include "sim/wind_field.h"
+#include "sim/physics/ground_effect.h"
+#include "sim/physics/motor_model.h"
+#include "sim/physics/physics_world.h"
+#include "sim/physics/wind_field.h"
+#include "sim/scenario/load_error.h"
+#include "sim/sensors/gps_sensor.h"
+#include "sim/sensors/imu_sensor.h"
+#include "sim/sensors/obstacle_sensor.h"
+#include "sim/sensors/random_streams.h"
 #include "sim/world_physics.h"
 
 namespace uavsim::sim {
@@ -51,7 +51,7 @@ control::VehicleConfig controlConfig(const VehicleParams& v) {
   control::VehicleConfig c;
   c.mass_kg = v.mass_kg;
   c.inertia_diag_kgm2 = v.inertia_diag_kgm2;
-  c.gravity_mps2 = 9.80665;
+  c.gravity_mps2 = control::kStandardGravity_mps2;
   c.arm_length_m = v.arm_length_m;
   c.km_over_kf_m = v.kmOverKf_m();
   c.min_rotor_thrust_N = v.min_rotor_thrust_N;
@@ -222,7 +222,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   WindField wind(s.disturbances.wind, s.world.ground_height_m, dt_s,
                  streamSeed(s.sim.seed, "wind"));
   addWorldToPhysics(s.world, physics);
-  const GroundEffect ground_effect(s.vehicle, s.world);
+  const GroundEffect ground_effect = groundEffectOf(s.vehicle, s.world);
   MovingObstacles moving(s, physics);
   std::unique_ptr<ClearanceMonitor::Geometry> own_geometry;
   if (!shared.clearance) own_geometry = std::make_unique<ClearanceMonitor::Geometry>(s.world);

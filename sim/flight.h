@@ -1,9 +1,9 @@
 #pragma once
 
 #include "planning/trajectory.h"
-#include "sim/clearance_monitor.h"
+#include "sim/clearance/clearance_monitor.h"
 #include "sim/flight_result.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/clearance/clearance_events.h"
+
 namespace uavsim::sim {
 
 // kLanding: a land mission touched down off its pad or faster than max_touchdown_speed.
@@ -13,21 +15,6 @@ enum class Failure { kNone, kCollision, kTimeout, kDiverged, kClearance, kNoPath
 
 // The contract's spelling ("collision", ...); null for kNone is the caller's business.
 const char* failureName(Failure failure);
-
-struct ObjectClearance {
-  std::string name;
-  std::string object_class;
-  double min_m = 0.0;
-  double time_s = 0.0;
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // vehicle position at the minimum
-};
-
-struct CollisionEvent {
-  std::string object;
-  double time_s = 0.0;
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // contact point
-  double depth_m = 0.0;
-};
 
 // One row of trajectory.csv.
 struct LogRow {

@@ -7,8 +7,8 @@
 #include "planning/apf_descent.h"
 #include "planning/astar.h"
 #include "planning/line_of_sight.h"
-#include "sim/load_error.h"
-#include "sim/random_streams.h"
+#include "sim/scenario/load_error.h"
+#include "sim/sensors/random_streams.h"
 #include "sim/world_grid.h"
 
 namespace uavsim::sim {

@@ -12,7 +12,7 @@
 #include "planning/path_smoother.h"
 #include "planning/planner_status.h"
 #include "planning/trajectory.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
 

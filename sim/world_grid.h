@@ -2,7 +2,7 @@
 
 #include "planning/distance_field.h"
 #include "planning/occupancy_grid.h"
-#include "sim/world.h"
+#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 

@@ -1,5 +1,8 @@
 #include "sim/world_physics.h"
 
+#include <utility>
+#include <vector>
+
 namespace uavsim::sim {
 namespace {
 
@@ -46,6 +49,16 @@ void addWorldToPhysics(const World& world, PhysicsWorld& physics) {
     physics.addStaticBox(pad.name, "pad",
                          {pad.size_m.x(), pad.size_m.y(), LandingPad::kThickness_m}, X_WO);
   }
+}
+
+GroundEffect groundEffectOf(const VehicleParams& vehicle, const World& world) {
+  std::vector<GroundEffect::Surface> pads;
+  for (const LandingPad& pad : world.landing_pads) {
+    const Eigen::Vector2d half = 0.5 * pad.size_m;
+    pads.push_back(
+        {pad.position_W.head<2>() - half, pad.position_W.head<2>() + half, pad.position_W.z()});
+  }
+  return GroundEffect(vehicle, world.ground_height_m, std::move(pads));
 }
 
 }  // namespace uavsim::sim

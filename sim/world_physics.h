@@ -1,7 +1,8 @@
 #pragma once
 
-#include "sim/physics_world.h"
-#include "sim/world.h"
+#include "sim/physics/ground_effect.h"
+#include "sim/physics/physics_world.h"
+#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 
@@ -12,5 +13,9 @@ namespace uavsim::sim {
 // reported is the real overlap); pads are solid, like the ground, so a vehicle can
 // stand on them.
 void addWorldToPhysics(const World& world, PhysicsWorld& physics);
+
+// The ground effect of `world`'s surfaces under the rotors: its ground plane and the tops of
+// its landing pads.
+GroundEffect groundEffectOf(const VehicleParams& vehicle, const World& world);
 
 }  // namespace uavsim::sim

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One test executable per module folder; every *_test.cc in it is part of it.
-function(uavsim_test_suite name folder)
+function(uavsim_test_suite name folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT sources)
     return()
@@ -9,23 +9,38 @@ function(uavsim_test_suite name folder)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    UAVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UAVSIM_SHARED_DIR="${UAVSIM_SHARED_DIR}"
     UAVSIM_BINARY="$<TARGET_FILE:uavsim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
-uavsim_test_suite(control_tests control uavsim_control)
-uavsim_test_suite(planning_tests planning uavsim_planning)
-uavsim_test_suite(sim_tests sim uavsim_sim)
-uavsim_test_suite(app_tests apps uavsim_sim)
+uavsim_test_suite(control_tests control control uavsim_control)
+uavsim_test_suite(planning_tests planning planning uavsim_planning)
+# sim/ mirrored: one suite per room, all labelled sim.
+uavsim_test_suite(sim_sensors_tests sim/sensors sim uavsim_sensors)
+uavsim_test_suite(sim_physics_tests sim/physics sim uavsim_physics)
+uavsim_test_suite(sim_scenario_tests sim/scenario sim uavsim_scenario)
+uavsim_test_suite(sim_clearance_tests sim/clearance sim uavsim_clearance)
+uavsim_test_suite(sim_tests sim sim uavsim_sim)
+uavsim_test_suite(sim_report_tests sim/report sim uavsim_report)
+uavsim_test_suite(sim_batch_tests sim/batch sim uavsim_batch)
+uavsim_test_suite(app_tests apps apps uavsim_batch)
 if(TARGET app_tests)
   add_dependencies(app_tests uavsim)
 endif()
 
 # Reports in a real browser (headless Chromium); the tests skip when it is not installed.
 find_package(ZLIB REQUIRED)
-uavsim_test_suite(browser_tests browser uavsim_sim ZLIB::ZLIB)
+uavsim_test_suite(browser_tests browser browser uavsim_report ZLIB::ZLIB)
 if(TARGET browser_tests)
   add_dependencies(browser_tests uavsim)
+endif()
+
+# sim/'s rooms include only the rooms below them (tools/check_rooms.py says which order).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME SimRooms.NoRoomIncludesARoomAboveIt
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_rooms.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SimRooms.NoRoomIncludesARoomAboveIt PROPERTIES LABELS sim)
 endif()

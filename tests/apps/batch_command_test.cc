@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "sim/batch_runs_csv.h"
+#include "sim/batch/batch_runs_csv.h"
 #include "tests/apps/cli_harness.h"
 #include "tests/sim/temp_files.h"
 

@@ -14,8 +14,8 @@
 
 #include "../sim/temp_files.h"
 #include "png_image.h"
-#include "sim/batch_report_html.h"
-#include "sim/report_html.h"
+#include "sim/report/batch_report_html.h"
+#include "sim/report/report_html.h"
 
 namespace uavsim {
 namespace {

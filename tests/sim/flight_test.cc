@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "control/cascade_gains.h"
-#include "sim/motor_model.h"
+#include "sim/physics/motor_model.h"
 
 namespace uavsim::sim {
 namespace {

@@ -6,10 +6,11 @@
 #include <string>
 
 #include "sim/flight.h"
-#include "sim/load_error.h"
+#include "sim/mission_geometry.h"
 #include "sim/mission_planner.h"
-#include "sim/scenario.h"
-#include "temp_files.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
+#include "tests/sim/temp_files.h"
 
 namespace uavsim::sim {
 namespace {
@@ -33,12 +34,12 @@ class InspectLine : public ::testing::Test {
  protected:
   Scenario load(const std::string& mission) {
     dir_.write("w.yaml", kWorld);
-    return loadScenario(dir_.write("s.yaml",
-                                   "scenario:\n  name: inspect\n  world: w.yaml\n"
-                                   "  mission: {type: inspect_line, line: line_a, " +
-                                       mission +
-                                       "}\n  planner: {type: astar, resolution: 0.5, "
-                                       "safety_radius: 0.5}\n  sim: {max_time: 90}\n"));
+    return loadMission(dir_.write("s.yaml",
+                                  "scenario:\n  name: inspect\n  world: w.yaml\n"
+                                  "  mission: {type: inspect_line, line: line_a, " +
+                                      mission +
+                                      "}\n  planner: {type: astar, resolution: 0.5, "
+                                      "safety_radius: 0.5}\n  sim: {max_time: 90}\n"));
   }
   std::string errorOf(const std::string& mission) {
     try {

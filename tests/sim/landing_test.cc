@@ -8,46 +8,14 @@
 #include <string>
 
 #include "planning/trajectory.h"
-#include "sim/batch_runner.h"
 #include "sim/flight.h"
-#include "sim/load_error.h"
 #include "sim/mission_planner.h"
-#include "sim/scenario.h"
-#include "temp_files.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
+#include "tests/sim/landing_fixture.h"
 
 namespace uavsim::sim {
 namespace {
-
-// A pad 1 m up (a platform), a roof whose height the test sets over it, a pad on the ground.
-constexpr const char* kWorld = R"(world:
-  name: pad_field
-  bounds: {min: [0, 0, 0], max: [30, 30, 15]}
-  ground: {height: 0.0}
-  objects:
-    - {name: roof, class: building, box: {size: [6, 6, 0.2]}, position: [15, 15, ROOF_Z]}
-  landing_pads:
-    - {name: pad_a, position: [15, 15, 1.0], size: [1.2, 1.2]}
-    - {name: pad_g, position: [25, 25, 0.0], size: [1.2, 1.2]}
-)";
-
-class Landing : public ::testing::Test {
- protected:
-  Scenario load(const std::string& mission_extra, const std::string& extra = "",
-                double roof_z = 12.0, const std::string& pad = "pad_a") {
-    std::string world = kWorld;
-    world.replace(world.find("ROOF_Z"), 6, std::to_string(roof_z));
-    dir_.write("w.yaml", world);
-    return loadScenario(dir_.write("s.yaml",
-                                   "scenario:\n  name: land_test\n  world: w.yaml\n"
-                                   "  mission: {type: land, start: [5, 15, 3], "
-                                   "pad: " +
-                                       pad + mission_extra + "}\n" +
-                                       "  planner: {type: astar, resolution: 0.5, "
-                                       "safety_radius: 0.5}\n" +
-                                       "  sim: {max_time: 60}\n" + extra));
-  }
-  testing::TempDir dir_;
-};
 
 TEST_F(Landing, TouchesDownOnThePadAtTheDescentSpeedAndRestsThere) {
   const Scenario s = load(", approach_height: 3.0, descent_speed: 0.25");
@@ -148,45 +116,6 @@ TEST_F(Landing, NeverTouchingDownIsATimeout) {
   EXPECT_EQ(r.failure, Failure::kTimeout);
   ASSERT_TRUE(r.landing);
   EXPECT_FALSE(r.landing->touchdown_time_s);
-}
-
-}  // namespace
-}  // namespace uavsim::sim
-
-namespace uavsim::sim {
-namespace {
-
-TEST_F(Landing, ABatchOfLandingsCarriesTheLandingColumnsAndTheTouchdownPlot) {
-  load(", descent_speed: 0.3", "  monte_carlo: {runs: 2}\n");
-  BatchOptions o;
-  o.scenario_path = (dir_.path() / "s.yaml").string();
-  o.jobs = 1;
-  o.out_dir = dir_.path() / "batch";
-  runBatch(o);
-  std::ifstream csv(o.out_dir / "runs.csv");
-  std::string header, row;
-  std::getline(csv, header);
-  std::getline(csv, row);
-  std::vector<std::string> names, cells;
-  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {
-  }
-  for (std::stringstream r(row); std::getline(r, cells.emplace_back(), ',');) {
-  }
-  const auto cell = [&](const std::string& name) {
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == name) return cells.at(i);
-    }
-    ADD_FAILURE() << "no column " << name;
-    return std::string();
-  };
-  EXPECT_EQ(cell("success"), "true");
-  EXPECT_NEAR(std::stod(cell("landing.touchdown_speed_mps")), 0.3, 0.04);
-  const double x = std::stod(cell("landing.offset_x_m")), y = std::stod(cell("landing.offset_y_m"));
-  EXPECT_NEAR(std::hypot(x, y), std::stod(cell("landing.position_error_m")), 1e-12);
-  EXPECT_FALSE(cell("tracking.final_vertical_rmse_m").empty());
-  std::stringstream report;
-  report << std::ifstream(o.out_dir / "report.html").rdbuf();
-  EXPECT_NE(report.str().find("Touchdown error from the pad centre"), std::string::npos);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "planning/astar.h"
-#include "sim/random_streams.h"
+#include "sim/sensors/random_streams.h"
 #include "sim/world_grid.h"
 
 namespace uavsim::sim {

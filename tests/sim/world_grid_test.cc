@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "planning/astar.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
 namespace {

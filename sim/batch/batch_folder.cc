@@ -1,0 +1,119 @@
+#include "sim/batch/batch_folder.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sim/batch/batch_summary.h"
+#include "sim/batch/monte_carlo.h"
+#include "sim/report/batch_report_html.h"
+#include "sim/report/output_files.h"
+#include "sim/scenario/load_error.h"
+
+namespace uavsim::sim {
+
+BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout) {
+  namespace fs = std::filesystem;
+  const fs::path manifest_file = dir / "manifest.json";
+  if (!fs::exists(manifest_file)) {
+    throw LoadError(dir.string(), 0, 0, "is not a batch output folder (it has no manifest.json)");
+  }
+  BatchFolder f;
+  f.manifest = BatchManifest::read(manifest_file);
+  const fs::path csv = dir / "runs.csv";
+  if (!fs::exists(csv)) return f;
+  std::ifstream in(csv, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::size_t pos = text.find('\n');
+  if (pos == std::string::npos) {
+    f.clean = text.empty();
+    return f;  // not even a complete header: nothing finished
+  }
+  if (text.substr(0, pos) != f.manifest.columns) {
+    throw LoadError(csv.string(), 1, 1,
+                    "the header is not the one of manifest.json; the folder was edited or "
+                    "written by another build");
+  }
+  std::set<std::int64_t> seen;
+  for (std::size_t start = pos + 1; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {  // the last line, cut short
+      f.clean = false;
+      break;
+    }
+    const std::optional<RunsCsvRow> row = parseRunsCsvRow(layout, text.substr(start, end - start));
+    start = end + 1;
+    if (!row || row->run >= f.manifest.runs || !f.manifest.inShard(row->run) ||
+        row->seed != runSeed(f.manifest.seed, row->run) || !seen.insert(row->run).second) {
+      f.clean = false;
+      continue;
+    }
+    f.rows.push_back(*row);
+  }
+  return f;
+}
+
+namespace {
+
+BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout,
+                             const std::vector<RunsCsvRow>& rows) {
+  const auto column = [&](const std::string& name) -> int {
+    for (std::size_t i = 0; i < layout.metrics.size(); ++i) {
+      if (layout.metrics[i] == name) return static_cast<int>(4 + i);
+    }
+    return -1;
+  };
+  const auto value = [](const RunsCsvRow& r, int c) -> std::optional<double> {
+    if (c < 0 || r.cells[c].empty()) return std::nullopt;
+    return std::strtod(r.cells[c].c_str(), nullptr);
+  };
+  const int rmse = column("tracking.rmse_m"), max = column("tracking.max_m"),
+            clearance = column("clearance.min_m"), energy = column("flight.energy_wh"),
+            offset_x = column("landing.offset_x_m"), offset_y = column("landing.offset_y_m");
+  BatchReportInput in;
+  in.scenario = m.scenario;
+  in.scenario_file = m.scenario_file;
+  in.world = m.world;
+  in.command = batchCommandLine(m);
+  in.min_clearance_threshold_m = m.min_clearance_m;
+  for (const RunsCsvRow& r : rows) {
+    BatchRunMetrics b;
+    b.run = static_cast<int>(r.run);
+    b.seed = r.seed;
+    b.success = r.cells[2] == "true";
+    b.failure = r.cells[3];
+    b.tracking_rmse_m = value(r, rmse).value_or(0.0);
+    b.tracking_max_m = value(r, max).value_or(0.0);
+    b.min_clearance_m = value(r, clearance);
+    b.min_clearance_object = r.cells[r.cells.size() - 2];
+    b.energy_wh = value(r, energy).value_or(0.0);
+    if (value(r, offset_x) && value(r, offset_y)) {
+      b.touchdown_error_m = Eigen::Vector2d(*value(r, offset_x), *value(r, offset_y));
+    }
+    b.replay_command = replayCommand(m, r.run);
+    in.runs.push_back(std::move(b));
+  }
+  return in;
+}
+
+}  // namespace
+
+void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& manifest,
+                       const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows) {
+  std::sort(rows.begin(), rows.end(),
+            [](const RunsCsvRow& a, const RunsCsvRow& b) { return a.run < b.run; });
+  std::string csv = layout.header() + "\n";
+  for (const RunsCsvRow& r : rows) csv += r.line + "\n";
+  const nlohmann::ordered_json summary = batchSummaryJson(manifest, layout, rows);
+  writeFilesAtomically(dir,
+                       {{"manifest.json", manifest.toJson()},
+                        {"runs.csv", csv},
+                        {"summary.json", summary.dump(2) + "\n"},
+                        {"report.html", batchReportHtml(reportInput(manifest, layout, rows))}});
+}
+
+}  // namespace uavsim::sim

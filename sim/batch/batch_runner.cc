@@ -1,0 +1,184 @@
+#include "sim/batch/batch_runner.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "sim/batch/batch_folder.h"
+#include "sim/batch/batch_manifest.h"
+#include "sim/batch/monte_carlo.h"
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/flight.h"
+#include "sim/mission_geometry.h"
+#include "sim/report/output_files.h"
+#include "sim/scenario/load_error.h"
+
+namespace uavsim::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Appends whole lines to a file, each durable before the call returns.
+class DurableAppender {
+ public:
+  explicit DurableAppender(const std::filesystem::path& file)
+      : fd_(::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC)) {
+    if (fd_ < 0) {
+      throw std::runtime_error("cannot open '" + file.string() + "': " + std::strerror(errno));
+    }
+  }
+  ~DurableAppender() { ::close(fd_); }
+  DurableAppender(const DurableAppender&) = delete;
+  DurableAppender& operator=(const DurableAppender&) = delete;
+
+  void append(const std::string& line) {
+    std::size_t written = 0;
+    while (written < line.size()) {
+      const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0)
+        throw std::runtime_error(std::string("cannot append to runs.csv: ") + std::strerror(errno));
+      written += static_cast<std::size_t>(n);
+    }
+    ::fdatasync(fd_);
+  }
+
+ private:
+  int fd_;
+};
+
+bool worldVaries(const Scenario& base) {
+  if (base.monte_carlo.obstacles && base.monte_carlo.obstacles->count > 0) return true;
+  for (const Variation& v : base.monte_carlo.variations) {
+    if (v.path == "world" || v.path == "scenario.world") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+BatchOutcome runBatch(const BatchOptions& o,
+                      const std::function<void(const BatchProgress&)>& progress) {
+  namespace fs = std::filesystem;
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
+    throw LoadError("--shard", 0, 0, "expected K/M with 0 <= K < M, e.g. --shard 0/4");
+  }
+  if (o.jobs < 0) throw LoadError("--jobs", 0, 0, "expected a number of threads >= 1");
+  const Scenario base = loadMission(o.scenario_path, o.sets);
+  const RunsCsvLayout layout = runsCsvLayout(base.monte_carlo);
+
+  BatchManifest wanted;
+  wanted.scenario = base.name;
+  wanted.scenario_file = o.scenario_path;
+  wanted.world = base.world.name;
+  wanted.min_clearance_m = base.success.min_clearance_m;
+  for (const Override& s : o.sets) wanted.sets.push_back(s.key + "=" + s.value);
+  wanted.content_hash = batchContentHash(base, o.sets);
+  wanted.seed = base.monte_carlo.seed;
+  wanted.runs = base.monte_carlo.runs;
+  wanted.shard_index = o.shard_index;
+  wanted.shard_count = o.shard_count;
+  wanted.columns = layout.header();
+
+  // Resume what the folder holds, or start it.
+  std::vector<RunsCsvRow> rows;
+  if (fs::exists(o.out_dir / "manifest.json")) {
+    BatchFolder folder = readBatchFolder(o.out_dir, layout);
+    requireSameBatch(folder.manifest, wanted, o.out_dir.string(), true);
+    rows = std::move(folder.rows);
+  } else if (fs::exists(o.out_dir / "runs.csv")) {
+    throw LoadError(o.out_dir.string(), 0, 0,
+                    "holds a runs.csv but no manifest.json: give another --out");
+  }
+  // The runs found, and nothing else (no cut-short line), before appending.
+  std::string csv = layout.header() + "\n";
+  for (const RunsCsvRow& r : rows) csv += r.line + "\n";
+  writeFilesAtomically(o.out_dir, {{"manifest.json", wanted.toJson()}, {"runs.csv", csv}});
+
+  std::set<std::int64_t> finished;
+  for (const RunsCsvRow& r : rows) finished.insert(r.run);
+  std::vector<std::int64_t> pending;
+  for (std::int64_t i = o.shard_index; i < wanted.runs; i += o.shard_count) {
+    if (!finished.count(i)) pending.push_back(i);
+  }
+
+  BatchOutcome outcome;
+  BatchProgress& p = outcome.progress;
+  p.total = wanted.shardRuns();
+  p.resumed = p.done = static_cast<std::int64_t>(rows.size());
+  for (const RunsCsvRow& r : rows) p.failures += r.cells[2] != "true";
+
+  // Built once: the clearance BVHs of the scenario's world, when every run flies in it.
+  std::unique_ptr<ClearanceMonitor::Geometry> geometry;
+  SharedFlightData shared;
+  if (o.share_world_data && !worldVaries(base) && !pending.empty()) {
+    geometry = std::make_unique<ClearanceMonitor::Geometry>(base.world);
+    shared.clearance = geometry.get();
+  }
+  outcome.shared_world_data = shared.clearance != nullptr;
+
+  DurableAppender appender(o.out_dir / "runs.csv");
+  std::mutex mutex;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr write_error;
+  const auto t0 = Clock::now();
+  const auto worker = [&] {
+    for (std::size_t k = next++; k < pending.size(); k = next++) {
+      const std::int64_t i = pending[k];
+      std::string line;
+      bool success = false;
+      try {
+        const MonteCarloRun run = makeMonteCarloRun(base, o.scenario_path, o.sets, i);
+        const FlightResult result = fly(run.scenario, shared);
+        success = result.success;
+        line = runsCsvRow(layout, i, run.seed, result, run.sampled);
+      } catch (const std::exception& e) {
+        std::vector<Override> sampled;
+        try {
+          sampled = sampleVariations(base.monte_carlo, runSeed(wanted.seed, i));
+        } catch (const std::exception&) {
+        }
+        line = runsCsvErrorRow(layout, i, runSeed(wanted.seed, i), sampled, e.what());
+      }
+      const std::optional<RunsCsvRow> row = parseRunsCsvRow(layout, line);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (write_error) return;
+      try {
+        if (!row) throw std::logic_error("runs.csv row does not read back: " + line);
+        appender.append(line + "\n");
+      } catch (...) {
+        write_error = std::current_exception();
+        return;
+      }
+      rows.push_back(*row);
+      ++p.done;
+      p.failures += !success;
+      p.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (progress) progress(p);
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs =
+      std::min<std::size_t>(o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : cores,
+                            std::max<std::size_t>(1, pending.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (write_error) std::rethrow_exception(write_error);
+  outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  writeBatchOutputs(o.out_dir, wanted, layout, std::move(rows));
+  return outcome;
+}
+
+}  // namespace uavsim::sim

@@ -1,0 +1,188 @@
+#include "sim/batch/batch_runs_csv.h"
+
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+
+#include "sim/report/summary_json.h"
+
+namespace uavsim::sim {
+namespace {
+
+std::string numberText(const nlohmann::ordered_json& v) {
+  if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v.get<double>());
+  return buffer;
+}
+
+std::string csvField(const std::string& text) {
+  std::string flat = text;
+  for (char& c : flat) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  if (flat.find_first_of(",\"") == std::string::npos) return flat;
+  std::string quoted = "\"";
+  for (char c : flat) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+// Top-level keys that are not metrics (or are columns of their own).
+const std::set<std::string> kNotMetrics = {"scenario", "seed", "success", "failure"};
+
+void flatten(const nlohmann::ordered_json& summary,
+             std::vector<std::pair<std::string, std::optional<double>>>& out,
+             std::vector<std::string>* text) {
+  for (const auto& [key, value] : summary.items()) {
+    if (kNotMetrics.count(key)) continue;
+    if (value.is_array()) {
+      out.emplace_back(key + ".count", static_cast<double>(value.size()));
+      if (text) text->push_back(std::to_string(value.size()));
+      continue;
+    }
+    if (!value.is_object()) continue;  // a section that does not apply (null)
+    for (const auto& [child, v] : value.items()) {
+      if (!v.is_number() && !v.is_null()) continue;
+      out.emplace_back(key + "." + child,
+                       v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+      if (text) text->push_back(v.is_null() ? "" : numberText(v));
+    }
+  }
+}
+
+std::string samplesText(const RunsCsvLayout& layout, const std::vector<Override>& sampled) {
+  std::string row;
+  for (std::size_t i = 0; i < layout.samples.size(); ++i) {
+    row += "," + csvField(i < sampled.size() ? sampled[i].value : "");
+  }
+  return row;
+}
+
+}  // namespace
+
+std::string RunsCsvLayout::header() const {
+  std::string h = "run,seed,success,failure";
+  for (const std::string& m : metrics) h += "," + m;
+  for (const std::string& s : samples) h += "," + csvField("sample:" + s);
+  return h + ",clearance.min_object,detail";
+}
+
+RunsCsvLayout runsCsvLayout(const MonteCarloParams& mc) {
+  RunsCsvLayout layout;
+  // A result with an object, so that the clearance keys show their types (a name is no
+  // metric, a distance is).
+  FlightResult typical;
+  typical.clearance_per_object.push_back({"object", "generic", 1.0, 0.0, {}});
+  // And a landing block, so that every batch has the same columns, land missions or not.
+  typical.landing = LandingSummary{"pad", 0.0, 0.0, 0.0, Eigen::Vector2d::Zero(), true};
+  for (const auto& [name, value] : flattenSummaryMetrics(typical)) {
+    layout.metrics.push_back(name);
+  }
+  for (const Variation& v : mc.variations) layout.samples.push_back(v.path);
+  return layout;
+}
+
+RunsCsvLayout runsCsvLayoutFromHeader(const std::string& header) {
+  const std::vector<std::string> cells = splitCsvLine(header);
+  if (cells.size() < 6 || cells[0] != "run" || cells[1] != "seed" || cells[2] != "success" ||
+      cells[3] != "failure" || cells[cells.size() - 2] != "clearance.min_object" ||
+      cells.back() != "detail") {
+    throw std::invalid_argument("not a runs.csv header: " + header);
+  }
+  RunsCsvLayout layout;
+  for (std::size_t i = 4; i + 2 < cells.size(); ++i) {
+    if (cells[i].rfind("sample:", 0) == 0) {
+      layout.samples.push_back(cells[i].substr(7));
+    } else {
+      layout.metrics.push_back(cells[i]);
+    }
+  }
+  if (layout.header() != header) throw std::invalid_argument("not a runs.csv header: " + header);
+  return layout;
+}
+
+bool isTimingColumn(const std::string& column) {
+  return column == "planning.time_ms" || column == "flight.wall_time_s" ||
+         column == "flight.real_time_factor" || column == "control.step_time_us_mean" ||
+         column == "control.step_time_us_max";
+}
+
+std::vector<std::pair<std::string, std::optional<double>>> flattenSummaryMetrics(
+    const FlightResult& result) {
+  std::vector<std::pair<std::string, std::optional<double>>> out;
+  flatten(summaryJson(result), out, nullptr);
+  return out;
+}
+
+std::string runsCsvRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
+                       const FlightResult& result, const std::vector<Override>& sampled) {
+  std::vector<std::pair<std::string, std::optional<double>>> values;
+  std::vector<std::string> text;
+  flatten(summaryJson(result), values, &text);
+  std::string row = std::to_string(run) + "," + std::to_string(seed) + "," +
+                    (result.success ? "true" : "false") + "," +
+                    (result.failure == Failure::kNone ? "" : failureName(result.failure));
+  for (const std::string& m : layout.metrics) {
+    std::string cell;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (values[i].first == m) cell = text[i];
+    }
+    row += "," + cell;
+  }
+  const ObjectClearance* nearest = result.minClearance();
+  return row + samplesText(layout, sampled) + "," + csvField(nearest ? nearest->name : "") + "," +
+         csvField(result.failure_detail);
+}
+
+std::string runsCsvErrorRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
+                            const std::vector<Override>& sampled, const std::string& reason) {
+  std::string row = std::to_string(run) + "," + std::to_string(seed) + ",false,error";
+  for (std::size_t i = 0; i < layout.metrics.size(); ++i) row += ",";
+  return row + samplesText(layout, sampled) + ",," + csvField(reason);
+}
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  if (quoted) throw std::invalid_argument("unterminated quote in CSV line");
+  return cells;
+}
+
+std::optional<RunsCsvRow> parseRunsCsvRow(const RunsCsvLayout& layout, const std::string& line) {
+  RunsCsvRow row;
+  try {
+    row.cells = splitCsvLine(line);
+    if (row.cells.size() != layout.columnCount()) return std::nullopt;
+    std::size_t used = 0;
+    row.run = std::stoll(row.cells[0], &used);
+    if (used != row.cells[0].size() || row.run < 0) return std::nullopt;
+    row.seed = std::stoull(row.cells[1], &used);
+    if (used != row.cells[1].size()) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (row.cells[2] != "true" && row.cells[2] != "false") return std::nullopt;
+  row.line = line;
+  return row;
+}
+
+}  // namespace uavsim::sim

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/override.h"
+#include "sim/scenario/scenario.h"
+
+namespace uavsim::sim {
+
+// Run seeds. Run `index` (0-based) of a batch with base seed `base_seed` flies with
+//   sim.seed = splitmix64(base_seed + 0x9e3779b97f4a7c15 * (index + 1))   (mod 2^64),
+// splitmix64 the finaliser of random_streams.h: neighbouring indices and neighbouring
+// base seeds give unrelated seeds, and the seed depends on nothing but the two numbers
+// (not on --jobs, shards or order). Every random source of the run then draws from its
+// own stream of that seed (random_streams.h), and so does the sampling below.
+std::uint64_t runSeed(std::uint64_t base_seed, std::int64_t index);
+
+// A deterministic generator of doubles in [0, 1) from one stream seed: splitmix64 in
+// counter mode, 53 bits per draw. Its own code, not <random>'s distributions, so the
+// same seed gives the same numbers on every standard library.
+class StreamRandom {
+ public:
+  explicit StreamRandom(std::uint64_t seed) : state_(seed) {}
+  double uniform01();
+  double uniform(double lo, double hi);
+  double normal(double mean, double sigma);  // Box-Muller
+  std::uint64_t below(std::uint64_t n);      // uniform integer in [0, n), n > 0
+
+ private:
+  std::uint64_t state_;
+};
+
+// One sampled value as the `--set` override that applies it.
+// Variation `path` draws from stream streamSeed(run_seed, "variation:" + path), so
+// adding or removing a variation never changes another's values. Numbers are written
+// with 17 significant digits, so they read back as the very double drawn. A truncated
+// normal redraws until the value lies in [lo, hi] (at most 10000 draws).
+// Throws std::runtime_error when a truncated normal finds no value in its interval.
+Override sampleVariation(const Variation& variation, std::uint64_t run_seed);
+std::vector<Override> sampleVariations(const MonteCarloParams& mc, std::uint64_t run_seed);
+
+// The random obstacles of a run, from stream streamSeed(run_seed, "obstacles"), placed
+// by rejection sampling (RandomObstacles in scenario.h says where they may go).
+// `scenario` gives the start, the goal and the radii to keep clear. Throws
+// std::runtime_error naming the parameters to relax when an obstacle cannot be placed
+// in 1000 attempts.
+std::vector<WorldObject> generateObstacles(const RandomObstacles& params, const Scenario& scenario,
+                                           std::uint64_t run_seed);
+
+// Everything that defines run `index` of a batch.
+struct MonteCarloRun {
+  std::int64_t index = 0;
+  std::uint64_t seed = 0;
+  std::vector<Override> sampled;  // the variations' values, in variation order
+  Scenario scenario;              // validated, with its random obstacles in its world
+};
+
+// Builds run `index` of the batch of `base` (the scenario loaded from `path` with
+// `sets`): samples the variations, loads the scenario again with sets + sampled values
+// + sim.seed as overrides (so each sampled value is validated like a value in the file;
+// without variations `base` is copied instead) and adds the random obstacles.
+// `uavsim run --batch-run K` and `uavsim batch` both build their runs here.
+// Throws LoadError for a sampled value the scenario does not accept and
+// std::runtime_error as the samplers do.
+MonteCarloRun makeMonteCarloRun(const Scenario& base, const std::string& path,
+                                const std::vector<Override>& sets, std::int64_t index);
+
+}  // namespace uavsim::sim

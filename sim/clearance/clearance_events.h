@@ -1,0 +1,24 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace uavsim::sim {
+
+// The closest the vehicle came to one object, line, pad or the ground.
+struct ObjectClearance {
+  std::string name;
+  std::string object_class;
+  double min_m = 0.0;
+  double time_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // vehicle position at the minimum
+};
+
+struct CollisionEvent {
+  std::string object;
+  double time_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // contact point
+  double depth_m = 0.0;
+};
+
+}  // namespace uavsim::sim

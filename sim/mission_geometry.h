@@ -1,0 +1,20 @@
+#pragma once
+
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/scenario/scenario.h"
+
+namespace uavsim::sim {
+
+// The mission's geometry against its world, after loading: start and goal must be clear of
+// every obstacle inflated by safety_radius plus the vehicle radius; a land mission gets its
+// approach point (Mission::approach_W), an inspect_line mission its pass (Mission::track_W,
+// and goal_W its last point). Throws LoadError at the mission's keys, like the loader.
+// `geometry` must be the clearance geometry of scenario.world.
+void resolveMissionGeometry(Scenario& scenario, const ClearanceMonitor::Geometry& geometry);
+// The same, building the world's clearance geometry for the checks.
+void resolveMissionGeometry(Scenario& scenario);
+
+// loadScenario() and resolveMissionGeometry(): a scenario ready to fly.
+Scenario loadMission(const std::string& path, const std::vector<Override>& overrides = {});
+
+}  // namespace uavsim::sim

@@ -1,0 +1,3 @@
+# The vehicle and its air: Bullet rigid body, motors, ground effect, wind and Dryden turbulence.
+uavsim_room(uavsim_physics)
+target_link_libraries(uavsim_physics PUBLIC uavsim_sensors Eigen3::Eigen PRIVATE PkgConfig::BULLET)

@@ -1,0 +1,567 @@
+#include "sim/physics/physics_world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cassert>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace uavsim::sim {
+namespace {
+
+btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btTransform toBt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  const btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                          R(2, 2));
+  return btTransform(basis, toBt(X.translation()));
+}
+
+Eigen::Matrix3d toEigen(const btMatrix3x3& R) {
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out(i, j) = R[i][j];
+  }
+  return out;
+}
+
+std::string str(double x) { return std::to_string(x); }
+
+void requirePositive(double value, const std::string& what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument("PhysicsWorld: " + what + " must be positive and finite (got " +
+                                str(value) + ")");
+  }
+}
+
+void requireFinite(const Eigen::Vector3d& v, const std::string& what) {
+  if (!v.allFinite()) throw std::invalid_argument("PhysicsWorld: " + what + " must be finite");
+}
+
+void requireRigidTransform(const Eigen::Isometry3d& X, const std::string& name) {
+  if (!X.matrix().allFinite() ||
+      !(X.linear().transpose() * X.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-9) ||
+      X.linear().determinant() < 0.0) {
+    throw std::invalid_argument("PhysicsWorld: the pose of '" + name +
+                                "' must be a finite rotation and translation (no scale: scale "
+                                "the dimensions or the vertices instead)");
+  }
+}
+
+// Unit quaternion from a state, or a message saying why not.
+Eigen::Quaterniond checkedOrientation(const RigidState& s) {
+  requireFinite(s.p_W, "state p_W");
+  requireFinite(s.v_W, "state v_W");
+  requireFinite(s.omega_B, "state omega_B");
+  const double norm = s.q_WB.norm();
+  if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6) {
+    throw std::invalid_argument("PhysicsWorld: state q_WB must be a unit quaternion (norm " +
+                                str(norm) + "); normalise it first");
+  }
+  return s.q_WB.normalized();
+}
+
+// Rotor k of the X layout sits at azimuth 45 + 90 k degrees. Written with exact signs rather
+// than cos/sin so that four equal thrusts cancel to zero moment bit for bit.
+constexpr double kRotorSignX[4] = {1.0, -1.0, -1.0, 1.0};
+constexpr double kRotorSignY[4] = {1.0, 1.0, -1.0, -1.0};
+constexpr double kRotorSpin[4] = {1.0, -1.0, 1.0, -1.0};  // +1 counter-clockwise seen from +z_B
+
+// The ground: 200 km wide, 100 m thick, its top face the ground height.
+constexpr double kGroundHalfWidth_m = 1e5;
+constexpr double kGroundHalfThickness_m = 50.0;
+
+// btDiscreteDynamicsWorld integrates every body's pose three times per step: to predict it (for
+// a swept bounding box), to decide on predictive CCD contacts, and for real. For this world the
+// first two reduce to cheap exact equivalents, which saves a quarter of the step; the pipeline
+// (collision detection, solver, the real integration) is Bullet's own.
+class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+  // With no contact the solver has nothing to solve and only applies each body's external
+  // impulses; see solveConstraints below.
+  bool free_flight_shortcut = true;
+
+ protected:
+  // Free flight: no manifold holds a point between two bodies that respond to contact.
+  // Then the islands and the solver, a third of a step, only add the external impulses to
+  // the velocities, and solveConstraints does exactly that, with Bullet's own expressions.
+  void calculateSimulationIslands() override {
+    free_flight_ = free_flight_shortcut && !anyRespondingContact();
+    if (!free_flight_) btDiscreteDynamicsWorld::calculateSimulationIslands();
+  }
+
+  void solveConstraints(btContactSolverInfo& info) override {
+    if (!free_flight_) {
+      btDiscreteDynamicsWorld::solveConstraints(info);
+      return;
+    }
+    // btSequentialImpulseConstraintSolver: initSolverBody and convertBodies compute the
+    // impulses, solveGroupCacheFriendlyFinish writes v + impulse back.
+    const btScalar dt = info.m_timeStep;
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (body->isStaticOrKinematicObject() || body->getInvMass() == 0.0) continue;
+      assert(!(body->getFlags() &
+               (BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD)));
+      const btVector3 force_impulse = body->getTotalForce() * body->getInvMass() * dt;
+      btVector3 torque_impulse = body->getTotalTorque() * body->getInvInertiaTensorWorld() * dt;
+      if (body->getFlags() & BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY) {
+        torque_impulse += body->computeGyroscopicImpulseImplicit_Body(dt);
+      }
+      body->setLinearVelocity(body->getLinearVelocity() + force_impulse);
+      body->setAngularVelocity(body->getAngularVelocity() + torque_impulse);
+    }
+  }
+
+  // The base applies damping and stores the predicted pose, read only by updateSingleAabb to
+  // sweep the box. The vehicle has no damping and is a sphere, whose box ignores rotation, so
+  // translating by v dt gives the same box.
+  void predictUnconstraintMotion(btScalar dt) override {
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (body->isStaticOrKinematicObject()) continue;
+      assert(body->getLinearDamping() == 0.0 && body->getAngularDamping() == 0.0);
+      assert(body->getCollisionShape()->getShapeType() == SPHERE_SHAPE_PROXYTYPE);
+      btTransform predicted = body->getWorldTransform();
+      predicted.setOrigin(predicted.getOrigin() + body->getLinearVelocity() * dt);
+      body->setInterpolationWorldTransform(predicted);
+    }
+  }
+
+  // The base predicts each pose only to compare the squared motion, exactly |v dt|^2, with the
+  // CCD threshold; it builds predictive contacts only past it.
+  void createPredictiveContacts(btScalar dt) override {
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      const btRigidBody* body = m_nonStaticRigidBodies[i];
+      const btScalar threshold2 = body->getCcdSquareMotionThreshold();
+      if (body->isActive() && !body->isStaticOrKinematicObject() &&
+          getDispatchInfo().m_useContinuous && threshold2 != 0.0 &&
+          threshold2 < (body->getLinearVelocity() * dt).length2()) {
+        btDiscreteDynamicsWorld::createPredictiveContacts(dt);
+        return;
+      }
+    }
+    releasePredictiveContacts();
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); ++i) {
+      m_nonStaticRigidBodies[i]->setHitFraction(1.0);
+    }
+  }
+
+ private:
+  bool anyRespondingContact() {
+    btDispatcher* dispatcher = getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getInternalManifoldPointer()[m];
+      if (manifold->getNumContacts() > 0 && manifold->getBody0()->hasContactResponse() &&
+          manifold->getBody1()->hasContactResponse()) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool free_flight_ = false;
+};
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  struct StaticEntry {
+    StaticObjectInfo info;
+    // Mesh storage first: the shape refers to it and is destroyed before it.
+    std::vector<btScalar> vertices;
+    std::vector<int> indices;
+    std::unique_ptr<btTriangleIndexVertexArray> mesh;
+    std::vector<std::unique_ptr<btCollisionShape>> children;  // of a compound shape
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btRigidBody> body;
+  };
+
+  Impl(const VehicleParams& params, double dt_s)
+      : dt_s(dt_s),
+        kf(params.kf_N_per_radps2),
+        km(params.km_Nm_per_radps2),
+        rotor_offset_m(params.arm_length_m / std::sqrt(2.0)),
+        drag(params.drag_N_per_mps2),
+        radius_m(params.collision_radius_m),
+        dispatcher(&collision_config),
+        world(&dispatcher, &broadphase, &solver, &collision_config),
+        vehicle_shape(params.collision_radius_m) {}
+
+  ~Impl() {
+    // btCollisionWorld's destructor touches every object still registered; remove them first.
+    world.removeRigidBody(vehicle.get());
+    for (StaticEntry& entry : statics) world.removeRigidBody(entry.body.get());
+  }
+
+  int addStatic(StaticObjectInfo info, std::unique_ptr<btCollisionShape> shape,
+                const btTransform& X_WO, StaticEntry* prepared = nullptr) {
+    StaticEntry& entry = prepared ? *prepared : statics.emplace_back();
+    const int id = static_cast<int>(statics.size()) - 1;
+    entry.info = std::move(info);
+    entry.shape = std::move(shape);
+    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, entry.shape.get());
+    ci.m_startWorldTransform = X_WO;
+    entry.body = std::make_unique<btRigidBody>(ci);
+    entry.body->setUserIndex(id);
+    world.addRigidBody(entry.body.get());
+    return id;
+  }
+
+  void requireNewName(const std::string& name) const {
+    if (name.empty()) throw std::invalid_argument("PhysicsWorld: an object needs a non-empty name");
+    for (const StaticEntry& entry : statics) {
+      if (entry.info.name == name) {
+        throw std::invalid_argument("PhysicsWorld: object name '" + name +
+                                    "' is already used; names must be unique");
+      }
+    }
+  }
+
+  void setState(const RigidState& s) {
+    const Eigen::Quaterniond q = checkedOrientation(s);
+    btTransform X_WB(btQuaternion(q.x(), q.y(), q.z(), q.w()), toBt(s.p_W));
+    vehicle->setCenterOfMassTransform(X_WB);  // also refreshes the world inertia tensor
+    vehicle->setInterpolationWorldTransform(X_WB);
+    vehicle->setLinearVelocity(toBt(s.v_W));
+    vehicle->setAngularVelocity(toBt(q * s.omega_B));
+    vehicle->setInterpolationLinearVelocity(toBt(s.v_W));
+    vehicle->setInterpolationAngularVelocity(toBt(q * s.omega_B));
+  }
+
+  // The manifolds come from this step's collision detection, done at the pose before the step.
+  // The vehicle is a sphere, so its deepest point towards a stored contact (object point p,
+  // normal n) at the new pose is c - r n: re-evaluate the overlap there, read-only.
+  void collectContacts() {
+    contacts.clear();
+    const btVector3 c_W = vehicle->getCenterOfMassPosition();
+    const int num_manifolds = dispatcher.getNumManifolds();
+    for (int m = 0; m < num_manifolds; ++m) {
+      const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+      const bool vehicle_is_a = manifold->getBody0() == vehicle.get();
+      const bool vehicle_is_b = manifold->getBody1() == vehicle.get();
+      if (!vehicle_is_a && !vehicle_is_b) continue;
+      const btCollisionObject* other = vehicle_is_a ? manifold->getBody1() : manifold->getBody0();
+      const int id = other->getUserIndex();
+      assert(id >= 0 && id < static_cast<int>(statics.size()));
+      for (int i = 0; i < manifold->getNumContacts(); ++i) {
+        const btManifoldPoint& point = manifold->getContactPoint(i);
+        // m_normalWorldOnB points from B towards A.
+        const btVector3 n_W = vehicle_is_a ? point.m_normalWorldOnB : -point.m_normalWorldOnB;
+        const btVector3& p_W = vehicle_is_a ? point.m_positionWorldOnB : point.m_positionWorldOnA;
+        const double depth_m = radius_m - (c_W - p_W).dot(n_W);
+        if (depth_m <= -kContactTolerance_m) continue;
+        Contact* existing = nullptr;
+        for (Contact& contact : contacts) {
+          if (contact.object_id == id) existing = &contact;
+        }
+        if (existing == nullptr) {
+          existing = &contacts.emplace_back();
+          existing->object_id = id;
+          existing->object = statics[id].info.name;
+        } else if (existing->depth_m >= depth_m) {
+          continue;
+        }
+        existing->p_W = toEigen(p_W);
+        existing->n_W = toEigen(n_W);
+        existing->depth_m = depth_m;
+      }
+    }
+  }
+
+  double dt_s;
+  long long steps = 0;
+  double kf;
+  double km;
+  double rotor_offset_m;  // arm length projected on x_B and on y_B
+  Eigen::Vector3d drag;
+  double radius_m;
+  Eigen::Vector4d thrust_factor = Eigen::Vector4d::Ones();
+
+  // Construction order matters: the world refers to all four.
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher;
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  LeanDynamicsWorld world;
+  btSphereShape vehicle_shape;
+  std::unique_ptr<btRigidBody> vehicle;
+  std::deque<StaticEntry> statics;  // a deque keeps names (and Contact::object) in place
+  std::vector<Contact> contacts;
+};
+
+PhysicsWorld::PhysicsWorld(const VehicleParams& params, std::optional<double> ground_height_m,
+                           const RigidState& initial, double dt_s) {
+  requirePositive(dt_s, "the time step dt_s");
+  requirePositive(params.mass_kg, "vehicle mass_kg");
+  for (int i = 0; i < 3; ++i) {
+    requirePositive(params.inertia_diag_kgm2[i],
+                    "vehicle inertia_diag_kgm2[" + std::to_string(i) + "]");
+  }
+  requirePositive(params.kf_N_per_radps2, "vehicle kf");
+  requirePositive(params.arm_length_m, "vehicle arm_length_m");
+  requirePositive(params.collision_radius_m, "vehicle collision_radius_m");
+  if (!(params.km_Nm_per_radps2 >= 0.0) || !std::isfinite(params.km_Nm_per_radps2)) {
+    throw std::invalid_argument("PhysicsWorld: vehicle km must be >= 0 and finite");
+  }
+  if (!(params.drag_N_per_mps2.array() >= 0.0).all() || !params.drag_N_per_mps2.allFinite()) {
+    throw std::invalid_argument("PhysicsWorld: vehicle drag coefficients must be >= 0 and finite");
+  }
+  if (ground_height_m && !std::isfinite(*ground_height_m)) {
+    throw std::invalid_argument("PhysicsWorld: the ground height must be finite");
+  }
+  checkedOrientation(initial);
+
+  impl_ = std::make_unique<Impl>(params, dt_s);
+  Impl& w = *impl_;
+  w.world.setGravity(btVector3(0.0, 0.0, -kStandardGravity_mps2));
+  // Static objects never move: only the vehicle's bounding box needs updating each step.
+  w.world.setForceUpdateAllAabbs(false);
+  // Resolve every penetration by split impulse (position only). Bullet's default handles those
+  // shallower than 4 cm by Baumgarte feedback, which turns a crash into a bounce.
+  w.world.getSolverInfo().m_splitImpulsePenetrationThreshold = 0.0;
+
+  btRigidBody::btRigidBodyConstructionInfo ci(params.mass_kg, nullptr, &w.vehicle_shape,
+                                              toBt(params.inertia_diag_kgm2));
+  ci.m_linearDamping = 0.0;
+  ci.m_angularDamping = 0.0;
+  ci.m_restitution = 0.0;  // a landing or a crash does not bounce
+  w.vehicle = std::make_unique<btRigidBody>(ci);
+  w.vehicle->setUserIndex(-1);
+  w.vehicle->setActivationState(DISABLE_DEACTIVATION);
+  // Euler's equations need omega x I omega; this is Bullet's default since 2.83, set explicitly.
+  w.vehicle->setFlags(BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  // Continuous collision only when one step moves the body more than its radius (a low
+  // physics rate at high speed), where a thin object could otherwise be stepped over. The swept
+  // sphere is half the body so that a surface the body already rests on does not stop it.
+  w.vehicle->setCcdMotionThreshold(params.collision_radius_m);
+  w.vehicle->setCcdSweptSphereRadius(0.5 * params.collision_radius_m);
+  w.world.addRigidBody(w.vehicle.get());
+  w.setState(initial);
+  w.contacts.reserve(8);
+
+  if (ground_height_m) {
+    // A slab rather than btStaticPlaneShape: a plane's bounding box is unbounded, so the broad
+    // phase would pair it with the vehicle every step and run the narrow phase (a fifth of the
+    // step) even at altitude. The slab's box only meets the vehicle's near the ground, and it is
+    // thick enough that a sphere pushed into it always finds its top face nearest.
+    const btVector3 half_extents(kGroundHalfWidth_m, kGroundHalfWidth_m, kGroundHalfThickness_m);
+    w.addStatic({"ground", "ground"}, std::make_unique<btBoxShape>(half_extents),
+                btTransform(btQuaternion::getIdentity(),
+                            btVector3(0.0, 0.0, *ground_height_m - kGroundHalfThickness_m)));
+  }
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+PhysicsWorld::PhysicsWorld(PhysicsWorld&&) noexcept = default;
+PhysicsWorld& PhysicsWorld::operator=(PhysicsWorld&&) noexcept = default;
+
+int PhysicsWorld::addStaticBox(const std::string& name, const std::string& object_class,
+                               const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WO) {
+  impl_->requireNewName(name);
+  for (int i = 0; i < 3; ++i) requirePositive(size_m[i], "the size of box '" + name + "'");
+  requireRigidTransform(X_WO, name);
+  return impl_->addStatic({name, object_class}, std::make_unique<btBoxShape>(toBt(0.5 * size_m)),
+                          toBt(X_WO));
+}
+
+int PhysicsWorld::addStaticSphere(const std::string& name, const std::string& object_class,
+                                  double radius_m, const Eigen::Vector3d& p_WO) {
+  impl_->requireNewName(name);
+  requirePositive(radius_m, "the radius of sphere '" + name + "'");
+  requireFinite(p_WO, "the position of sphere '" + name + "'");
+  return impl_->addStatic({name, object_class}, std::make_unique<btSphereShape>(radius_m),
+                          btTransform(btQuaternion::getIdentity(), toBt(p_WO)));
+}
+
+int PhysicsWorld::addStaticCylinder(const std::string& name, const std::string& object_class,
+                                    double radius_m, double height_m,
+                                    const Eigen::Isometry3d& X_WO) {
+  impl_->requireNewName(name);
+  requirePositive(radius_m, "the radius of cylinder '" + name + "'");
+  requirePositive(height_m, "the height of cylinder '" + name + "'");
+  requireRigidTransform(X_WO, name);
+  return impl_->addStatic(
+      {name, object_class},
+      std::make_unique<btCylinderShapeZ>(btVector3(radius_m, radius_m, 0.5 * height_m)),
+      toBt(X_WO));
+}
+
+int PhysicsWorld::addStaticCapsule(const std::string& name, const std::string& object_class,
+                                   double radius_m, double length_m,
+                                   const Eigen::Isometry3d& X_WO) {
+  impl_->requireNewName(name);
+  requirePositive(radius_m, "the radius of capsule '" + name + "'");
+  if (!(length_m >= 0.0) || !std::isfinite(length_m)) {
+    throw std::invalid_argument("PhysicsWorld: the length of capsule '" + name +
+                                "' must be >= 0 and finite (got " + str(length_m) + ")");
+  }
+  requireRigidTransform(X_WO, name);
+  return impl_->addStatic({name, object_class},
+                          std::make_unique<btCapsuleShapeZ>(radius_m, length_m), toBt(X_WO));
+}
+
+int PhysicsWorld::addStaticTriangleMesh(const std::string& name, const std::string& object_class,
+                                        const std::vector<Eigen::Vector3d>& vertices_O,
+                                        const std::vector<Eigen::Vector3i>& triangles,
+                                        const Eigen::Isometry3d& X_WO) {
+  impl_->requireNewName(name);
+  requireRigidTransform(X_WO, name);
+  if (vertices_O.empty() || triangles.empty()) {
+    throw std::invalid_argument("PhysicsWorld: mesh '" + name + "' has no triangles");
+  }
+  const int num_vertices = static_cast<int>(vertices_O.size());
+  for (const Eigen::Vector3d& v : vertices_O)
+    requireFinite(v, "every vertex of mesh '" + name + "'");
+  for (const Eigen::Vector3i& t : triangles) {
+    if ((t.array() < 0).any() || (t.array() >= num_vertices).any()) {
+      throw std::invalid_argument("PhysicsWorld: mesh '" + name +
+                                  "' has a triangle index outside [0, " +
+                                  std::to_string(num_vertices) + ")");
+    }
+  }
+  // Prepare the storage in place first: the Bullet mesh refers to these arrays.
+  Impl::StaticEntry& entry = impl_->statics.emplace_back();
+  entry.vertices.reserve(3 * vertices_O.size());
+  for (const Eigen::Vector3d& v : vertices_O)
+    entry.vertices.insert(entry.vertices.end(), {v.x(), v.y(), v.z()});
+  entry.indices.reserve(3 * triangles.size());
+  for (const Eigen::Vector3i& t : triangles)
+    entry.indices.insert(entry.indices.end(), {t.x(), t.y(), t.z()});
+  entry.mesh = std::make_unique<btTriangleIndexVertexArray>(
+      static_cast<int>(triangles.size()), entry.indices.data(), 3 * static_cast<int>(sizeof(int)),
+      num_vertices, entry.vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(entry.mesh.get(), true);
+  return impl_->addStatic({name, object_class}, std::move(shape), toBt(X_WO), &entry);
+}
+
+int PhysicsWorld::addStaticCapsuleChain(const std::string& name, const std::string& object_class,
+                                        double radius_m, const std::vector<Eigen::Vector3d>& a_W,
+                                        const std::vector<Eigen::Vector3d>& b_W) {
+  impl_->requireNewName(name);
+  requirePositive(radius_m, "the radius of capsule chain '" + name + "'");
+  if (a_W.empty() || a_W.size() != b_W.size()) {
+    throw std::invalid_argument("PhysicsWorld: capsule chain '" + name +
+                                "' needs as many start as end points, at least one");
+  }
+  auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(a_W.size()));
+  Impl::StaticEntry& entry = impl_->statics.emplace_back();
+  for (std::size_t k = 0; k < a_W.size(); ++k) {
+    requireFinite(a_W[k], "the points of capsule chain '" + name + "'");
+    requireFinite(b_W[k], "the points of capsule chain '" + name + "'");
+    const Eigen::Vector3d axis = b_W[k] - a_W[k];
+    const double length = axis.norm();
+    // Capsule axis z along the segment, centred between its ends.
+    const Eigen::Quaterniond q =
+        length > 0.0 ? Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis)
+                     : Eigen::Quaterniond::Identity();
+    entry.children.push_back(std::make_unique<btCapsuleShapeZ>(radius_m, length));
+    compound->addChildShape(
+        btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), toBt(0.5 * (a_W[k] + b_W[k]))),
+        entry.children.back().get());
+  }
+  return impl_->addStatic({name, object_class}, std::move(compound), btTransform::getIdentity(),
+                          &entry);
+}
+
+void PhysicsWorld::setSolid(int id, bool solid) {
+  assert(id >= 0 && id < numStaticObjects());
+  impl_->statics[id].info.solid = solid;
+  btRigidBody& body = *impl_->statics[id].body;
+  const int flags = body.getCollisionFlags();
+  body.setCollisionFlags(solid ? flags & ~btCollisionObject::CF_NO_CONTACT_RESPONSE
+                               : flags | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+}
+
+void PhysicsWorld::setPose(int id, const Eigen::Isometry3d& X_WO) {
+  assert(id >= 0 && id < numStaticObjects());
+  requireRigidTransform(X_WO, impl_->statics[id].info.name);
+  btRigidBody& body = *impl_->statics[id].body;
+  if (!body.isKinematicObject()) {
+    body.setCollisionFlags(body.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body.setActivationState(DISABLE_DEACTIVATION);
+  }
+  body.setWorldTransform(toBt(X_WO));
+  body.setInterpolationWorldTransform(toBt(X_WO));
+  impl_->world.updateSingleAabb(&body);
+}
+
+void PhysicsWorld::setRotorThrustFactors(const Eigen::Vector4d& factors) {
+  if (!factors.allFinite() || (factors.array() <= 0.0).any()) {
+    throw std::invalid_argument("PhysicsWorld: rotor thrust factors must be finite and positive");
+  }
+  impl_->thrust_factor = factors;
+}
+
+void PhysicsWorld::setFreeFlightShortcut(bool enabled) {
+  impl_->world.free_flight_shortcut = enabled;
+}
+
+int PhysicsWorld::numStaticObjects() const { return static_cast<int>(impl_->statics.size()); }
+
+const StaticObjectInfo& PhysicsWorld::staticObject(int id) const {
+  assert(id >= 0 && id < numStaticObjects());
+  return impl_->statics[id].info;
+}
+
+void PhysicsWorld::step(const Eigen::Vector4d& rotor_speed_radps, const Eigen::Vector3d& wind_W) {
+  Impl& w = *impl_;
+  btRigidBody& body = *w.vehicle;
+  const Eigen::Matrix3d R_WB = toEigen(body.getCenterOfMassTransform().getBasis());
+
+  // Rotors: thrust along z_B at each rotor's position (force at a point: r x F gives the roll
+  // and pitch moments of differential thrust) and the reaction to each rotor's drag torque.
+  Eigen::Vector3d f_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 4; ++k) {
+    const double w2 = rotor_speed_radps[k] * rotor_speed_radps[k];
+    const Eigen::Vector3d thrust_B(0.0, 0.0, w.thrust_factor[k] * w.kf * w2);
+    const Eigen::Vector3d r_B(kRotorSignX[k] * w.rotor_offset_m, kRotorSignY[k] * w.rotor_offset_m,
+                              0.0);
+    f_B += thrust_B;
+    tau_B += r_B.cross(thrust_B);
+    tau_B.z() -= kRotorSpin[k] * w.km * w2;
+  }
+
+  // Quadratic body drag against the air, in body axes, at the centre of mass.
+  const Eigen::Vector3d v_air_B = R_WB.transpose() * (toEigen(body.getLinearVelocity()) - wind_W);
+  f_B -= w.drag.cwiseProduct(v_air_B) * v_air_B.norm();
+
+  body.applyCentralForce(toBt(R_WB * f_B));
+  body.applyTorque(toBt(R_WB * tau_B));
+  // maxSubSteps = 0: one step of exactly dt, no interpolation (gravity is added inside, and the
+  // applied forces are cleared after).
+  w.world.stepSimulation(w.dt_s, 0);
+  ++w.steps;
+  w.collectContacts();
+}
+
+RigidState PhysicsWorld::state() const {
+  const btRigidBody& body = *impl_->vehicle;
+  const btTransform& X_WB = body.getCenterOfMassTransform();
+  const btQuaternion q = X_WB.getRotation();
+  RigidState s;
+  s.p_W = toEigen(X_WB.getOrigin());
+  s.v_W = toEigen(body.getLinearVelocity());
+  s.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  // Bullet keeps the angular velocity in world axes.
+  s.omega_B = toEigen(X_WB.getBasis()).transpose() * toEigen(body.getAngularVelocity());
+  return s;
+}
+
+void PhysicsWorld::setState(const RigidState& state) { impl_->setState(state); }
+
+const std::vector<Contact>& PhysicsWorld::contacts() const { return impl_->contacts; }
+
+double PhysicsWorld::dt_s() const { return impl_->dt_s; }
+
+double PhysicsWorld::time_s() const { return static_cast<double>(impl_->steps) * impl_->dt_s; }
+
+}  // namespace uavsim::sim

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "sim/physics/dryden_turbulence.h"
+
+namespace uavsim::sim {
+
+struct Gust {
+  double start_s = 0.0;
+  double duration_s = 1.0;
+  Eigen::Vector3d amplitude_mps = Eigen::Vector3d::Zero();
+};
+
+// MIL-HDBK-1797 low-altitude intensities, or explicit sigmas and scale lengths.
+enum class Turbulence { kNone, kLight, kModerate, kSevere, kExplicit };
+
+struct WindParams {
+  Eigen::Vector3d mean_mps = Eigen::Vector3d::Zero();  // at the reference height
+  double reference_height_m = 10.0;
+  // Power-law shear: mean(z) = mean * ((z - ground) / reference_height)^exponent; 0 is none.
+  double shear_exponent = 1.0 / 7.0;
+  Turbulence turbulence = Turbulence::kNone;
+  Eigen::Vector3d turbulence_sigma_mps = Eigen::Vector3d::Zero();  // kExplicit: u, v, w
+  Eigen::Vector3d turbulence_length_m = Eigen::Vector3d::Zero();   // kExplicit: L_u, L_v, L_w
+  std::vector<Gust> gusts;
+};
+
+// Air velocity in the world frame at the vehicle, the sum of:
+// - the mean wind with a power-law shear, mean * (h / reference_height)^exponent, h the
+//   height above the ground (or above z = 0 without one), clamped to at least 0.1 m;
+// - Dryden turbulence (DrydenTurbulence) in wind axes: u along the mean wind's horizontal
+//   direction (x when it is calm), v to its left, w up; its intensity and scale lengths
+//   follow the height (MIL-HDBK-1797 low altitude) unless given explicitly;
+// - discrete 1-cosine gusts (MIL-F-8785C): v = A (1 - cos(2 pi (t - start) / duration)) / 2
+//   while a gust lasts.
+// The turbulence is a filter with state: advance() steps it once per physics step.
+class WindField {
+ public:
+  // seed: the run's "wind" stream (sim/random_streams.h).
+  WindField(const WindParams& params, std::optional<double> ground_height_m, double dt_s,
+            std::uint64_t seed);
+
+  // The mean wind (with shear) and the gusts at t, p_W; no turbulence.
+  Eigen::Vector3d steady_W(double t_s, const Eigen::Vector3d& p_W) const;
+
+  // Steps the turbulence to t and returns the full air velocity there.
+  const Eigen::Vector3d& advance(double t_s, const Eigen::Vector3d& p_W);
+  // The last value advance() returned.
+  const Eigen::Vector3d& velocity_W() const { return velocity_W_; }
+
+ private:
+  double height_m(const Eigen::Vector3d& p_W) const;
+
+  WindParams params_;
+  double ground_m_;
+  double dt_s_;
+  Eigen::Matrix3d R_WT_ = Eigen::Matrix3d::Identity();  // wind axes (u, v, w) to world
+  std::optional<DrydenTurbulence> turbulence_;
+  double w20_mps_ = 0.0;
+  std::uint64_t seed_;
+  Eigen::Vector3d velocity_W_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace uavsim::sim

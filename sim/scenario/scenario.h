@@ -1,0 +1,229 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/cascade_gains.h"
+#include "sim/physics/vehicle_params.h"
+#include "sim/physics/wind_field.h"
+#include "sim/scenario/key_location.h"
+#include "sim/scenario/override.h"
+#include "sim/scenario/world.h"
+#include "sim/sensors/gps_sensor.h"
+#include "sim/sensors/imu_sensor.h"
+#include "sim/sensors/obstacle_sensor.h"
+
+namespace uavsim::sim {
+
+// Plain, validated description of one flight: what SCENARIO_FORMAT.md's scenario file
+// says, with units in the names and every default filled in. Built by loadScenario().
+
+enum class MissionType { kGoto, kInspectLine, kLand };
+
+// Where the mission's keys were written, for the checks of its geometry against the world
+// (sim/mission_geometry.h), which come after loading.
+struct MissionKeys {
+  KeyLocation start;
+  KeyLocation goal;
+  KeyLocation line;
+  KeyLocation pad;
+  KeyLocation approach_height;
+  bool approach_height_given = false;
+};
+
+struct Mission {
+  MissionType type = MissionType::kGoto;
+  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal_W = Eigen::Vector3d::Zero();  // goto
+  std::string line;                                  // inspect_line: a power line of the world
+  double standoff_m = 5.0;                           // inspect_line
+  double height_offset_m = 2.0;                      // inspect_line
+  std::string pad;                                   // land: a landing pad of the world
+  double approach_height_m = 3.0;   // land: of the approach point above the pad's top
+  double descent_speed_mps = 0.25;  // land: the final descent's vertical speed
+  // land, computed by resolveMissionGeometry(): the point above the pad's centre the planner plans
+  // to, approach_height above the pad or, when something overhangs it, the highest point below the
+  // overhang from which the column down to the pad is clear.
+  Eigen::Vector3d approach_W = Eigen::Vector3d::Zero();
+  // inspect_line, computed by resolveMissionGeometry(): the inspection pass, standoff beside the
+  // line's outermost conductor on the start's side and height_offset above it, about every metre
+  // along the line from the end nearer the start; trimmed at both ends to where it is clear of
+  // every object by safety_radius. goal_W is its last point.
+  std::vector<Eigen::Vector3d> track_W;
+  MissionKeys keys;
+};
+
+enum class PlannerType { kAstar, kApfAco, kStraight, kApf, kAco };
+enum class Heuristic { kOctile, kEuclidean };
+enum class FieldHeuristic { kIntent, kLiteral };
+
+struct AstarParams {
+  int connectivity = 26;
+  Heuristic heuristic = Heuristic::kOctile;
+};
+
+// Defaults from Table 1 of the landing study.
+struct ApfAcoParams {
+  int ants = 30;
+  int iterations = 60;
+  int stall_iterations = 15;  // stop when the best has not improved for this many
+  double alpha = 1.0;
+  double beta = 3.0;
+  double gamma = 2.0;
+  double rho = 0.4;
+  double q = 100.0;
+  double omega = 1.0;
+  double repulsion_radius_m = 1.5;
+  FieldHeuristic field_heuristic = FieldHeuristic::kIntent;
+};
+
+struct PlannerParams {
+  PlannerType type = PlannerType::kAstar;
+  double resolution_m = 1.0;
+  double safety_radius_m = 1.0;
+  AstarParams astar;
+  ApfAcoParams apf_aco;
+};
+
+enum class Smoothing { kBspline, kNone };
+
+struct TrajectoryParams {
+  Smoothing smoothing = Smoothing::kBspline;
+  double max_speed_mps = 3.0;
+  double max_accel_mps2 = 2.0;
+  double max_jerk_mps3 = 5.0;
+};
+
+enum class ControllerPreset { kCascade, kPaperPid };
+enum class Estimator { kTruth, kEkf };
+
+struct ControllerParams {
+  ControllerPreset preset = ControllerPreset::kCascade;
+  Estimator estimator = Estimator::kTruth;
+  bool reactive = true;
+  // The reactive layer (controller.avoidance): a sensed dynamic obstacle predicted to come
+  // within safety_radius_m (surface to surface) inside horizon_s pushes the reference away.
+  struct Avoidance {
+    double safety_radius_m = 2.0;
+    double horizon_s = 2.0;
+    double max_offset_m = 4.0;
+    double max_speed_mps = 4.0;   // of the offset
+    double max_accel_mps2 = 6.0;  // of the offset
+    bool vertical = true;         // dodge up and down too, not only sideways
+  } avoidance;
+  control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
+};
+
+struct SensorParams {
+  GpsParams gps;
+  ImuParams imu;
+  ObstacleSensorParams obstacles;
+};
+
+enum class DynamicObstacleShape { kSphere, kBox };
+
+// A bird (sphere) or ground vehicle (box) moving along waypoints at a speed.
+struct DynamicObstacle {
+  std::string name;
+  DynamicObstacleShape shape = DynamicObstacleShape::kSphere;
+  double radius_m = 0.3;                             // sphere
+  Eigen::Vector3d size_m = Eigen::Vector3d::Ones();  // box
+  enum class Motion { kWaypoints, kRandomWalk };
+  Motion motion = Motion::kWaypoints;
+  // kWaypoints: the path; kRandomWalk: only the first is used, the starting point.
+  std::vector<Eigen::Vector3d> waypoints_W;
+  Bounds walk_region;  // kRandomWalk: each leg ends at a point drawn uniformly in this box
+  double speed_mps = 1.0;
+  double start_s = 0.0;  // waits at the first waypoint until then
+  bool loop = false;     // kWaypoints: after the last waypoint, back to the first and on
+};
+
+struct Disturbances {
+  WindParams wind;
+  SensorParams sensors;
+  std::vector<DynamicObstacle> dynamic_obstacles;
+};
+
+struct SimParams {
+  int physics_hz = 1000;
+  int control_hz = 500;
+  int log_hz = 100;
+  int clearance_hz = 100;
+  double max_time_s = 120.0;
+  std::uint64_t seed = 1;
+};
+
+struct SuccessCriteria {
+  double goal_tolerance_m = 0.5;
+  double min_clearance_m = 0.5;
+  double max_touchdown_speed_mps = 0.5;
+  double settle_time_s = 1.0;  // the vehicle must stay within goal_tolerance this long
+};
+
+// A Monte Carlo variation of one scalar of the scenario, by its dotted path.
+struct Variation {
+  enum class Kind { kUniform, kNormal, kChoice };
+  std::string path;
+  Kind kind = Kind::kUniform;
+  double a = 0.0;                                     // uniform: lo; normal: mean
+  double b = 0.0;                                     // uniform: hi; normal: sigma
+  std::optional<std::pair<double, double>> truncate;  // normal only
+  std::vector<std::string> choices;                   // choice
+};
+
+// Obstacles placed at random in every run of a batch (monte_carlo.obstacles): `count`
+// copies of one shape, positions uniform in `region`, yaw uniform in `yaw_deg`, centres
+// at least `min_spacing_m` apart, and every obstacle at least `keep_clear_m` (and at
+// least safety_radius + vehicle radius) from the mission's start and goal, measured
+// from the obstacle's surface (its bounding box for a mesh). They join the run's world
+// as objects named random_1, random_2, ...
+struct RandomObstacles {
+  int count = 0;
+  ObjectClass object_class = ObjectClass::kGeneric;
+  Shape shape;  // box, sphere, cylinder or mesh
+  Bounds region;
+  std::pair<double, double> yaw_deg{0.0, 0.0};
+  double min_spacing_m = 0.0;
+  double keep_clear_m = 0.0;
+};
+
+struct MonteCarloParams {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::vector<Variation> variations;
+  std::optional<RandomObstacles> obstacles;
+};
+
+struct Scenario {
+  std::string name;
+  std::string file;
+  World world;
+  VehicleParams vehicle;
+  Mission mission;
+  PlannerParams planner;
+  TrajectoryParams trajectory;
+  ControllerParams controller;
+  Disturbances disturbances;
+  SimParams sim;
+  SuccessCriteria success;
+  MonteCarloParams monte_carlo;
+};
+
+// Loads and validates a scenario file and its world, with `overrides` (--set) applied
+// first. Throws LoadError (located message) for anything the contract does not accept.
+// The mission's geometry against the world (start and goal clear of obstacles, the landing
+// approach, the inspection pass) is left to resolveMissionGeometry() (sim/mission_geometry.h);
+// loadMission() there does both.
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// Whether `path` holds a world (a top-level `world:` and no `scenario:`) or a scenario.
+// Throws LoadError for a file that cannot be read or parsed.
+bool isWorldFile(const std::string& path);
+
+// Loads and validates a world file. Throws LoadError.
+World loadWorld(const std::string& path);
+
+}  // namespace uavsim::sim

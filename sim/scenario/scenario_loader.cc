@@ -1,0 +1,586 @@
+// Strict loading of scenario and world files (SCENARIO_FORMAT.md).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "control/cascade_gains.h"
+#include "control/gravity.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/mesh_loader.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/yaml_reader.h"
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::string fmt(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+// The top-level map must hold exactly `section`.
+YAML::Node topSection(const YAML::Node& root, const YamlSource& source,
+                      const std::string& section) {
+  if (!root.IsMap() || !root[section].IsDefined()) {
+    const YAML::Mark mark = root.Mark();
+    throw LoadError(source.file, mark.line >= 0 ? mark.line + 1 : 0,
+                    mark.line >= 0 ? mark.column + 1 : 0,
+                    "expected a map with the top-level key '" + section + ":'");
+  }
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.Scalar() != section) {
+      failAt(source, {it->first, it->first.Scalar()},
+             "unknown top-level key; a " + section + " file holds only '" + section + ":'");
+    }
+  }
+  return root[section];
+}
+
+void readLoop(const MapReader& parent, std::string_view key, control::LoopGains& gains) {
+  const MapReader r =
+      parent.map(key, {"kp", "ki", "kd", "integral_limit", "output_limit", "derivative_cutoff_hz"});
+  gains.kp = r.vec3("kp", gains.kp, Bound::nonNegative());
+  gains.ki = r.vec3("ki", gains.ki, Bound::nonNegative());
+  gains.kd = r.vec3("kd", gains.kd, Bound::nonNegative());
+  gains.integral_limit = r.vec3("integral_limit", gains.integral_limit, Bound::positive());
+  gains.output_limit = r.vec3("output_limit", gains.output_limit, Bound::positive());
+  gains.derivative_cutoff_hz =
+      r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz, Bound::positive());
+}
+
+VehicleParams readVehicle(const MapReader& s) {
+  const MapReader r = s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km",
+                                        "motor_tau", "max_rotor_thrust", "min_rotor_thrust", "drag",
+                                        "collision_radius", "rotor_radius", "avionics_power"});
+  const std::string preset = r.string("preset", "f450");
+  VehicleParams v;
+  try {
+    v = vehiclePreset(preset);
+  } catch (const std::invalid_argument& e) {
+    r.fail(r.value("preset"), e.what());
+  }
+  v.mass_kg = r.number("mass", v.mass_kg, Bound::positive());
+  v.arm_length_m = r.number("arm_length", v.arm_length_m, Bound::positive());
+  v.inertia_diag_kgm2 = r.vec3("inertia", v.inertia_diag_kgm2, Bound::positive());
+  const Eigen::Vector3d& J = v.inertia_diag_kgm2;
+  if (J.x() + J.y() < J.z() || J.y() + J.z() < J.x() || J.x() + J.z() < J.y()) {
+    r.fail(r.value("inertia"),
+           "principal moments of inertia must satisfy the triangle inequality "
+           "(each at most the sum of the other two), got " +
+               fmt(J));
+  }
+  v.kf_N_per_radps2 = r.number("kf", v.kf_N_per_radps2, Bound::positive());
+  v.km_Nm_per_radps2 = r.number("km", v.km_Nm_per_radps2, Bound::positive());
+  if (r.has("motor_tau")) {
+    const YamlValue tau = r.value("motor_tau");
+    if (tau.node.IsSequence()) {
+      const std::vector<double> t = readNumbers(s.source(), tau, 2, Bound::positive());
+      v.motor_tau_up_s = t[0];
+      v.motor_tau_down_s = t[1];
+    } else {
+      v.motor_tau_up_s = v.motor_tau_down_s = readNumber(
+          s.source(), tau,
+          {0.0, 1e300, true, false, "a positive time constant (s) or [spin_up, spin_down]"});
+    }
+  }
+  v.max_rotor_thrust_N = r.number("max_rotor_thrust", v.max_rotor_thrust_N, Bound::positive());
+  v.min_rotor_thrust_N = r.number("min_rotor_thrust", v.min_rotor_thrust_N, Bound::nonNegative());
+  if (v.min_rotor_thrust_N >= v.max_rotor_thrust_N) {
+    r.fail(r.has("min_rotor_thrust") ? r.value("min_rotor_thrust") : r.value("max_rotor_thrust"),
+           "min_rotor_thrust must be below max_rotor_thrust");
+  }
+  const double weight_N = v.mass_kg * control::kStandardGravity_mps2;
+  if (4.0 * v.max_rotor_thrust_N <= weight_N) {
+    std::ostringstream m;
+    m << "the vehicle cannot hover: 4 x max_rotor_thrust = " << 4.0 * v.max_rotor_thrust_N
+      << " N is not above its weight " << weight_N << " N";
+    r.fail(r.has("max_rotor_thrust") ? r.value("max_rotor_thrust") : r.value("mass"), m.str());
+  }
+  if (4.0 * v.min_rotor_thrust_N >= weight_N) {
+    r.fail(r.value("min_rotor_thrust"), "idle thrust of the four rotors exceeds the weight");
+  }
+  v.drag_N_per_mps2 = r.vec3("drag", v.drag_N_per_mps2, Bound::nonNegative());
+  v.collision_radius_m = r.number("collision_radius", v.collision_radius_m, Bound::positive());
+  v.avionics_power_W = r.number("avionics_power", v.avionics_power_W, Bound::nonNegative());
+  v.rotor_radius_m = r.number("rotor_radius", v.rotor_radius_m, Bound::nonNegative());
+  v.preset = preset;
+  return v;
+}
+
+void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3d& p_W,
+                  const World& world, const VehicleParams& vehicle) {
+  static const char* kAxis[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    std::ostringstream m;
+    if (p_W[i] < world.bounds.min_W[i]) {
+      m << fmt(p_W) << " is outside the world bounds: " << kAxis[i] << " = " << p_W[i]
+        << " is below bounds.min " << kAxis[i] << " = " << world.bounds.min_W[i] << " ("
+        << world.file << ")";
+    } else if (p_W[i] > world.bounds.max_W[i]) {
+      m << fmt(p_W) << " is outside the world bounds: " << kAxis[i] << " = " << p_W[i]
+        << " is above bounds.max " << kAxis[i] << " = " << world.bounds.max_W[i] << " ("
+        << world.file << ")";
+    }
+    if (!m.str().empty()) r.fail(r.value(key), m.str());
+  }
+  if (world.ground_height_m && p_W.z() - *world.ground_height_m < vehicle.collision_radius_m) {
+    std::ostringstream m;
+    m << fmt(p_W) << " is " << p_W.z() - *world.ground_height_m
+      << " m above the ground; the vehicle's collision sphere (radius "
+      << vehicle.collision_radius_m << " m) would touch it";
+    r.fail(r.value(key), m.str());
+  }
+}
+
+MapReader missionReader(const MapReader& s) {
+  return s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad",
+                           "approach_height", "descent_speed"});
+}
+
+Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
+  const MapReader r = missionReader(s);
+  s.required("mission");
+  Mission m;
+  if (!r.has("type")) r.fail(s.value("mission"), "missing required key 'type'");
+  m.type = r.choice<MissionType>("type", MissionType::kGoto,
+                                 {{"goto", MissionType::kGoto},
+                                  {"inspect_line", MissionType::kInspectLine},
+                                  {"land", MissionType::kLand}});
+  m.start_W = r.requiredVec3("start");
+  checkInWorld(r, "start", m.start_W, world, vehicle);
+  const auto onlyFor = [&](std::string_view key, MissionType type, const char* type_name) {
+    if (r.has(key) && m.type != type) {
+      r.fail(r.value(key), "only read for mission type " + std::string(type_name));
+    }
+  };
+  onlyFor("goal", MissionType::kGoto, "goto");
+  onlyFor("line", MissionType::kInspectLine, "inspect_line");
+  onlyFor("standoff", MissionType::kInspectLine, "inspect_line");
+  onlyFor("height_offset", MissionType::kInspectLine, "inspect_line");
+  onlyFor("pad", MissionType::kLand, "land");
+  onlyFor("approach_height", MissionType::kLand, "land");
+  onlyFor("descent_speed", MissionType::kLand, "land");
+  switch (m.type) {
+    case MissionType::kGoto:
+      m.goal_W = r.requiredVec3("goal");
+      checkInWorld(r, "goal", m.goal_W, world, vehicle);
+      break;
+    case MissionType::kInspectLine:
+      m.line = r.requiredString("line");
+      m.standoff_m = r.number("standoff", m.standoff_m, Bound::positive());
+      m.height_offset_m = r.number("height_offset", m.height_offset_m);
+      if (!world.findLine(m.line)) {
+        r.fail(r.value("line"), "world '" + world.name + "' (" + world.file +
+                                    ") has no power line named '" + m.line + "'");
+      }
+      break;
+    case MissionType::kLand:
+      m.pad = r.requiredString("pad");
+      if (!world.findPad(m.pad)) {
+        r.fail(r.value("pad"), "world '" + world.name + "' (" + world.file +
+                                   ") has no landing pad named '" + m.pad + "'");
+      }
+      m.approach_height_m = r.number("approach_height", m.approach_height_m,
+                                     {0.0, 1000.0, true, false, "a height in (0, 1000] metres"});
+      m.descent_speed_mps = r.number("descent_speed", m.descent_speed_mps,
+                                     {0.0, 5.0, true, false, "a speed in (0, 5] m/s"});
+      break;
+  }
+  m.keys = {r.where("start"),           r.where("goal"),         r.where("line"), r.where("pad"),
+            r.where("approach_height"), r.has("approach_height")};
+  return m;
+}
+
+PlannerParams readPlanner(const MapReader& s) {
+  const MapReader r = s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco"});
+  PlannerParams p;
+  p.type = r.choice<PlannerType>("type", p.type,
+                                 {{"astar", PlannerType::kAstar},
+                                  {"apf_aco", PlannerType::kApfAco},
+                                  {"straight", PlannerType::kStraight},
+                                  {"apf", PlannerType::kApf},
+                                  {"aco", PlannerType::kAco}});
+  p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
+  p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
+  const MapReader a = r.map("astar", {"connectivity", "heuristic"});
+  p.astar.connectivity = static_cast<int>(a.integer("connectivity", 26, 6, 26));
+  if (p.astar.connectivity != 6 && p.astar.connectivity != 18 && p.astar.connectivity != 26) {
+    a.fail(a.value("connectivity"), "expected 6, 18 or 26");
+  }
+  p.astar.heuristic =
+      a.choice<Heuristic>("heuristic", p.astar.heuristic,
+                          {{"octile", Heuristic::kOctile}, {"euclidean", Heuristic::kEuclidean}});
+  const MapReader c =
+      r.map("apf_aco", {"ants", "iterations", "stall_iterations", "alpha", "beta", "gamma", "rho",
+                        "q", "omega", "repulsion_radius", "field_heuristic"});
+  ApfAcoParams& aco = p.apf_aco;
+  aco.ants = static_cast<int>(c.integer("ants", aco.ants, 1, 100000));
+  aco.iterations = static_cast<int>(c.integer("iterations", aco.iterations, 1, 1000000));
+  aco.stall_iterations =
+      static_cast<int>(c.integer("stall_iterations", aco.stall_iterations, 1, 1000000));
+  aco.alpha = c.number("alpha", aco.alpha, Bound::nonNegative());
+  aco.beta = c.number("beta", aco.beta, Bound::nonNegative());
+  aco.gamma = c.number("gamma", aco.gamma, Bound::nonNegative());
+  aco.rho = c.number("rho", aco.rho, {0.0, 1.0, true, false, "a number in (0, 1]"});
+  aco.q = c.number("q", aco.q, Bound::positive());
+  aco.omega = c.number("omega", aco.omega, Bound::nonNegative());
+  aco.repulsion_radius_m = c.number("repulsion_radius", aco.repulsion_radius_m, Bound::positive());
+  aco.field_heuristic = c.choice<FieldHeuristic>(
+      "field_heuristic", aco.field_heuristic,
+      {{"intent", FieldHeuristic::kIntent}, {"literal", FieldHeuristic::kLiteral}});
+  return p;
+}
+
+TrajectoryParams readTrajectory(const MapReader& s) {
+  const MapReader r = s.map("trajectory", {"smoothing", "max_speed", "max_accel", "max_jerk"});
+  TrajectoryParams t;
+  t.smoothing = r.choice<Smoothing>("smoothing", t.smoothing,
+                                    {{"bspline", Smoothing::kBspline}, {"none", Smoothing::kNone}});
+  t.max_speed_mps = r.number("max_speed", t.max_speed_mps, Bound::positive());
+  t.max_accel_mps2 = r.number("max_accel", t.max_accel_mps2, Bound::positive());
+  t.max_jerk_mps3 = r.number("max_jerk", t.max_jerk_mps3, Bound::positive());
+  return t;
+}
+
+ControllerParams readController(const MapReader& s) {
+  const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "avoidance",
+                                           "position", "attitude", "rate", "max_tilt_deg"});
+  ControllerParams c;
+  c.preset = r.choice<ControllerPreset>(
+      "preset", c.preset,
+      {{"cascade", ControllerPreset::kCascade}, {"paper_pid", ControllerPreset::kPaperPid}});
+  c.estimator = r.choice<Estimator>("estimator", c.estimator,
+                                    {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
+  c.reactive = r.boolean("reactive", c.reactive);
+  const MapReader a = r.map("avoidance", {"safety_radius", "horizon", "max_offset", "max_speed",
+                                          "max_accel", "vertical"});
+  ControllerParams::Avoidance& av = c.avoidance;
+  av.safety_radius_m = a.number("safety_radius", av.safety_radius_m, Bound::positive());
+  av.horizon_s = a.number("horizon", av.horizon_s, Bound::positive());
+  av.max_offset_m = a.number("max_offset", av.max_offset_m, Bound::positive());
+  av.max_speed_mps = a.number("max_speed", av.max_speed_mps, Bound::positive());
+  av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
+  av.vertical = a.boolean("vertical", av.vertical);
+  c.gains =
+      c.preset == ControllerPreset::kCascade ? control::cascadePreset() : control::paperPidPreset();
+  readLoop(r, "position", c.gains.position);
+  readLoop(r, "attitude", c.gains.attitude);
+  readLoop(r, "rate", c.gains.rate);
+  c.gains.max_tilt_rad = r.number("max_tilt_deg", c.gains.max_tilt_rad / kDegToRad,
+                                  {0.0, 80.0, true, false, "an angle in (0, 80] degrees"}) *
+                         kDegToRad;
+  return c;
+}
+
+// The required `region: {min, max}` of `parent`: a box inside the world's bounds.
+Bounds readRegion(const MapReader& parent, const World& world) {
+  parent.required("region");
+  const MapReader region = parent.map("region", {"min", "max"});
+  Bounds b;
+  b.min_W = region.requiredVec3("min");
+  b.max_W = region.requiredVec3("max");
+  if ((b.min_W.array() > b.max_W.array()).any()) {
+    region.fail(region.value("max"), "expected max >= min on every axis, got min " + fmt(b.min_W) +
+                                         ", max " + fmt(b.max_W));
+  }
+  if (!world.bounds.contains(b.min_W) || !world.bounds.contains(b.max_W)) {
+    region.fail(parent.value("region"), "the region must lie inside the world bounds [" +
+                                            fmt(world.bounds.min_W) + ", " +
+                                            fmt(world.bounds.max_W) + "] (" + world.file + ")");
+  }
+  return b;
+}
+
+Disturbances readDisturbances(const MapReader& s, const World& world, int physics_hz) {
+  // A sensor samples on physics steps, so it cannot be faster than them.
+  const Bound sensor_rate{0.0, static_cast<double>(physics_hz), true, false,
+                          "a rate in (0, sim.physics_hz = " + std::to_string(physics_hz) + "] Hz"};
+  const MapReader r = s.map("disturbances", {"wind", "sensors", "dynamic_obstacles"});
+  Disturbances d;
+  const MapReader w =
+      r.map("wind", {"mean", "reference_height", "shear_exponent", "turbulence", "gusts"});
+  d.wind.mean_mps = w.vec3("mean", d.wind.mean_mps);
+  d.wind.reference_height_m =
+      w.number("reference_height", d.wind.reference_height_m, Bound::positive());
+  d.wind.shear_exponent =
+      w.number("shear_exponent", d.wind.shear_exponent, Bound::closed(0.0, 1.0));
+  if (w.has("turbulence") && w.value("turbulence").node.IsMap()) {
+    const MapReader t = w.map("turbulence", {"sigma", "length"});
+    d.wind.turbulence = Turbulence::kExplicit;
+    d.wind.turbulence_sigma_mps = t.requiredVec3("sigma", Bound::positive());
+    d.wind.turbulence_length_m = t.requiredVec3("length", Bound::positive());
+  } else {
+    d.wind.turbulence = w.choice<Turbulence>("turbulence", d.wind.turbulence,
+                                             {{"none", Turbulence::kNone},
+                                              {"light", Turbulence::kLight},
+                                              {"moderate", Turbulence::kModerate},
+                                              {"severe", Turbulence::kSevere}});
+  }
+  for (const YamlValue& g : w.sequence("gusts")) {
+    const MapReader gr(g.node, g.path, s.source(), {"start", "duration", "amplitude"});
+    Gust gust;
+    gust.start_s = gr.requiredNumber("start", Bound::nonNegative());
+    gust.duration_s = gr.requiredNumber("duration", Bound::positive());
+    gust.amplitude_mps = gr.requiredVec3("amplitude");
+    d.wind.gusts.push_back(gust);
+  }
+  const MapReader sensors = r.map("sensors", {"gps", "imu", "obstacles"});
+  const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
+  GpsParams& g = d.sensors.gps;
+  g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
+  g.rate_hz =
+      gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+  g.latency_s = gps.number("latency", g.latency_s, Bound::nonNegative());
+  g.bias_walk_m_per_sqrt_s =
+      gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
+  const MapReader imu = sensors.map(
+      "imu", {"rate_hz", "gyro_noise", "accel_noise", "gyro_bias_walk", "accel_bias_walk"});
+  ImuParams& i = d.sensors.imu;
+  i.rate_hz =
+      imu.number("rate_hz", std::min(i.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+  i.gyro_noise_radps = imu.number("gyro_noise", i.gyro_noise_radps, Bound::nonNegative());
+  i.accel_noise_mps2 = imu.number("accel_noise", i.accel_noise_mps2, Bound::nonNegative());
+  i.gyro_bias_walk = imu.number("gyro_bias_walk", i.gyro_bias_walk, Bound::nonNegative());
+  i.accel_bias_walk = imu.number("accel_bias_walk", i.accel_bias_walk, Bound::nonNegative());
+  const MapReader obs = sensors.map("obstacles", {"range", "sigma", "rate_hz"});
+  ObstacleSensorParams& os = d.sensors.obstacles;
+  os.range_m = obs.number("range", os.range_m, Bound::positive());
+  os.sigma_m = obs.number("sigma", os.sigma_m, Bound::nonNegative());
+  os.rate_hz =
+      obs.number("rate_hz", std::min(os.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+
+  std::set<std::string> names;
+  for (const YamlValue& o : r.sequence("dynamic_obstacles")) {
+    const MapReader orr(
+        o.node, o.path, s.source(),
+        {"name", "sphere", "box", "waypoints", "random_walk", "speed", "start", "loop"});
+    DynamicObstacle ob;
+    ob.name = orr.requiredString("name");
+    if (!names.insert(ob.name).second) {
+      orr.fail(orr.value("name"), "duplicate dynamic obstacle name '" + ob.name + "'");
+    }
+    // Reports name every object once, moving or not.
+    const bool taken = ob.name == "ground" || world.findLine(ob.name) || world.findPad(ob.name) ||
+                       std::any_of(world.objects.begin(), world.objects.end(),
+                                   [&](const WorldObject& w) { return w.name == ob.name; });
+    if (taken) {
+      orr.fail(orr.value("name"), "'" + ob.name + "' already names something in world '" +
+                                      world.name + "' (" + world.file + ")");
+    }
+    if (orr.has("sphere") == orr.has("box")) {
+      orr.fail(o, "expected exactly one shape: 'sphere: {radius}' or 'box: {size}'");
+    }
+    if (orr.has("sphere")) {
+      ob.shape = DynamicObstacleShape::kSphere;
+      ob.radius_m = orr.map("sphere", {"radius"}).requiredNumber("radius", Bound::positive());
+    } else {
+      ob.shape = DynamicObstacleShape::kBox;
+      ob.size_m = orr.map("box", {"size"}).requiredVec3("size", Bound::positive());
+    }
+    const std::vector<YamlValue> wps = orr.sequence("waypoints");
+    if (wps.empty()) orr.fail(orr.required("waypoints"), "expected at least one waypoint");
+    for (const YamlValue& wp : wps) {
+      const Eigen::Vector3d p_W = readVec3(s.source(), wp, Bound::any());
+      if (!world.bounds.contains(p_W)) {
+        failAt(s.source(), wp, fmt(p_W) + " is outside the world bounds (" + world.file + ")");
+      }
+      ob.waypoints_W.push_back(p_W);
+    }
+    if (orr.has("random_walk")) {
+      ob.motion = DynamicObstacle::Motion::kRandomWalk;
+      if (wps.size() != 1) {
+        orr.fail(orr.value("waypoints"),
+                 "a random walk takes exactly one waypoint, its starting point; got " +
+                     std::to_string(wps.size()));
+      }
+      if (orr.has("loop")) orr.fail(orr.value("loop"), "only read for waypoint paths");
+      ob.walk_region = readRegion(orr.map("random_walk", {"region"}), world);
+    }
+    ob.speed_mps = orr.number("speed", ob.speed_mps, Bound::positive());
+    ob.start_s = orr.number("start", ob.start_s, Bound::nonNegative());
+    ob.loop = orr.boolean("loop", ob.loop);
+    d.dynamic_obstacles.push_back(ob);
+  }
+  return d;
+}
+
+SimParams readSim(const MapReader& s) {
+  const MapReader r =
+      s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz", "max_time", "seed"});
+  SimParams p;
+  p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
+  p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
+  if (p.physics_hz % p.control_hz != 0) {
+    r.fail(r.value("control_hz"), "must divide physics_hz (" + std::to_string(p.physics_hz) +
+                                      ") so that control runs every n-th physics step");
+  }
+  p.log_hz = static_cast<int>(r.integer("log_hz", p.log_hz, 1, p.physics_hz));
+  p.clearance_hz =
+      static_cast<int>(r.integer("clearance_hz", std::min(p.clearance_hz, p.physics_hz),
+                                 std::min(50, p.physics_hz), p.physics_hz));
+  p.max_time_s =
+      r.number("max_time", p.max_time_s, {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
+  p.seed = r.unsignedInteger("seed", p.seed);
+  return p;
+}
+
+SuccessCriteria readSuccess(const MapReader& s) {
+  const MapReader r =
+      s.map("success", {"goal_tolerance", "min_clearance", "max_touchdown_speed", "settle_time"});
+  SuccessCriteria c;
+  c.goal_tolerance_m = r.number("goal_tolerance", c.goal_tolerance_m, Bound::positive());
+  c.min_clearance_m = r.number("min_clearance", c.min_clearance_m, Bound::nonNegative());
+  c.max_touchdown_speed_mps =
+      r.number("max_touchdown_speed", c.max_touchdown_speed_mps, Bound::positive());
+  c.settle_time_s = r.number("settle_time", c.settle_time_s, Bound::nonNegative());
+  return c;
+}
+
+RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
+  const MapReader r =
+      mc.map("obstacles", {"count", "class", "box", "sphere", "cylinder", "mesh", "scale", "region",
+                           "yaw_deg", "min_spacing", "keep_clear"});
+  RandomObstacles o;
+  o.count = static_cast<int>(r.integer("count", 0, 0, 100000));
+  o.object_class = r.choice<ObjectClass>("class", ObjectClass::kGeneric,
+                                         {{"tower", ObjectClass::kTower},
+                                          {"tree", ObjectClass::kTree},
+                                          {"building", ObjectClass::kBuilding},
+                                          {"hill", ObjectClass::kHill},
+                                          {"generic", ObjectClass::kGeneric}});
+  const int shapes = r.has("box") + r.has("sphere") + r.has("cylinder") + r.has("mesh");
+  if (shapes != 1) {
+    r.fail(mc.value("obstacles"),
+           "expected exactly one shape: 'box: {size}', 'sphere: {radius}', "
+           "'cylinder: {radius, height}' or 'mesh: FILE'");
+  }
+  if (r.has("scale") && !r.has("mesh")) r.fail(r.value("scale"), "only read with 'mesh'");
+  if (r.has("box")) {
+    o.shape = BoxShape{r.map("box", {"size"}).requiredVec3("size", Bound::positive())};
+  } else if (r.has("sphere")) {
+    o.shape = SphereShape{r.map("sphere", {"radius"}).requiredNumber("radius", Bound::positive())};
+  } else if (r.has("cylinder")) {
+    const MapReader c = r.map("cylinder", {"radius", "height"});
+    o.shape = CylinderShape{c.requiredNumber("radius", Bound::positive()),
+                            c.requiredNumber("height", Bound::positive())};
+  } else {
+    const YamlValue mv = r.value("mesh");
+    MeshShape m;
+    m.file = resolveRelative(mc.source().file, readString(mc.source(), mv));
+    m.scale = r.vec3("scale", m.scale, Bound::positive());
+    try {
+      m.mesh = loadMesh(m.file);
+    } catch (const MeshLoadError& e) {
+      r.fail(mv, e.what());
+    }
+    if (m.scale != Eigen::Vector3d::Ones()) {
+      auto scaled = std::make_shared<TriangleMesh>(*m.mesh);
+      for (Eigen::Vector3d& v : scaled->vertices_m) v = v.cwiseProduct(m.scale);
+      m.mesh = std::move(scaled);
+    }
+    o.shape = m;
+  }
+  o.region = readRegion(r, world);
+  if (r.has("yaw_deg")) {
+    const std::vector<double> y = readNumbers(mc.source(), r.value("yaw_deg"), 2, Bound::any());
+    if (y[0] > y[1]) r.fail(r.value("yaw_deg"), "expected [lo, hi] with lo <= hi");
+    o.yaw_deg = {y[0], y[1]};
+  }
+  o.min_spacing_m = r.number("min_spacing", 0.0, Bound::nonNegative());
+  o.keep_clear_m = r.number("keep_clear", 0.0, Bound::nonNegative());
+  return o;
+}
+
+MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
+  const MapReader r = s.map("monte_carlo", {"runs", "seed", "variations", "obstacles"});
+  MonteCarloParams mc;
+  mc.runs = static_cast<int>(r.integer("runs", mc.runs, 1, 10000000));
+  mc.seed = r.unsignedInteger("seed", mc.seed);
+  for (const YamlValue& v : r.sequence("variations")) {
+    const MapReader vr(v.node, v.path, s.source(),
+                       {"path", "uniform", "normal", "truncate", "choice"});
+    Variation var;
+    var.path = vr.requiredString("path");
+    const int kinds = vr.has("uniform") + vr.has("normal") + vr.has("choice");
+    if (kinds != 1) {
+      vr.fail(v,
+              "expected exactly one of 'uniform: [lo, hi]', 'normal: [mean, "
+              "sigma]', "
+              "'choice: [...]'");
+    }
+    if (vr.has("truncate") && !vr.has("normal")) {
+      vr.fail(vr.value("truncate"), "only read with 'normal'");
+    }
+    if (vr.has("uniform")) {
+      var.kind = Variation::Kind::kUniform;
+      const std::vector<double> u = readNumbers(s.source(), vr.value("uniform"), 2, Bound::any());
+      if (u[0] > u[1]) vr.fail(vr.value("uniform"), "expected [lo, hi] with lo <= hi");
+      var.a = u[0];
+      var.b = u[1];
+    } else if (vr.has("normal")) {
+      var.kind = Variation::Kind::kNormal;
+      const std::vector<double> n = readNumbers(s.source(), vr.value("normal"), 2, Bound::any());
+      if (n[1] < 0) vr.fail(vr.value("normal"), "expected [mean, sigma] with sigma >= 0");
+      var.a = n[0];
+      var.b = n[1];
+      if (vr.has("truncate")) {
+        const std::vector<double> t =
+            readNumbers(s.source(), vr.value("truncate"), 2, Bound::any());
+        if (t[0] >= t[1]) vr.fail(vr.value("truncate"), "expected [lo, hi] with lo < hi");
+        var.truncate = std::make_pair(t[0], t[1]);
+      }
+    } else {
+      var.kind = Variation::Kind::kChoice;
+      for (const YamlValue& c : vr.sequence("choice")) {
+        var.choices.push_back(readString(s.source(), c));
+      }
+      if (var.choices.empty()) vr.fail(vr.value("choice"), "expected at least one choice");
+    }
+    mc.variations.push_back(var);
+  }
+  if (r.has("obstacles")) mc.obstacles = readRandomObstacles(r, world);
+  return mc;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
+  const YamlSource source{path, overrides};
+  YAML::Node root = loadYamlFile(path);
+  applyOverrides(root, "scenario", source);
+  const MapReader s(topSection(root, source, "scenario"), "scenario", source,
+                    {"name", "world", "vehicle", "mission", "planner", "trajectory", "controller",
+                     "disturbances", "sim", "success", "monte_carlo"});
+  Scenario sc;
+  sc.file = path;
+  sc.name = s.requiredString("name");
+  const YamlValue world_value = s.required("world");
+  const std::string world_path = resolveRelative(path, readString(source, world_value));
+  if (!std::filesystem::is_regular_file(world_path)) {
+    failAt(source, world_value, "world file '" + world_path + "' not found");
+  }
+  sc.world = loadWorld(world_path);  // its errors name the world file
+  sc.vehicle = readVehicle(s);
+  sc.mission = readMission(s, sc.world, sc.vehicle);
+  sc.planner = readPlanner(s);
+  sc.trajectory = readTrajectory(s);
+  sc.controller = readController(s);
+  sc.sim = readSim(s);
+  sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
+  sc.success = readSuccess(s);
+  sc.monte_carlo = readMonteCarlo(s, sc.world);
+  return sc;
+}
+
+bool isWorldFile(const std::string& path) {
+  const YAML::Node root = loadYamlFile(path);
+  return root.IsMap() && root["world"].IsDefined() && !root["scenario"].IsDefined();
+}
+
+}  // namespace uavsim::sim

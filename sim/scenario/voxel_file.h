@@ -1,0 +1,22 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "sim/scenario/world.h"
+
+namespace uavsim::sim {
+
+// A malformed voxel file; what() is `FILE:LINE: error: ...`.
+class VoxelFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads a voxel file (SCENARIO_FORMAT.md, "Voxel file"): `voxel W H D`, optional
+// `resolution R` and `origin X Y Z` lines, then one occupied cell `i j k` per line.
+// Lines starting with '#' and blank lines are skipped; repeated cells count once.
+// Also builds the boundary surface of the occupied cells. Throws VoxelFileError.
+VoxelShape readVoxelFile(const std::string& path);
+
+}  // namespace uavsim::sim

@@ -1,0 +1,254 @@
+// Strict loading of world files (SCENARIO_FORMAT.md, "World file").
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "sim/scenario/catenary.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/mesh_loader.h"
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/voxel_file.h"
+#include "sim/scenario/yaml_reader.h"
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kMaxCapsuleLength_m = 1.0;
+
+Eigen::Isometry3d poseFrom(const Eigen::Vector3d& p_W, const Eigen::Vector3d& rpy_rad) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = p_W;
+  return X;
+}
+
+// Meshes scaled per object, shared by objects with the same file and scale.
+class ScaledMeshes {
+ public:
+  std::shared_ptr<const TriangleMesh> get(const std::string& path, const Eigen::Vector3d& scale) {
+    std::shared_ptr<const TriangleMesh> raw = loadMesh(path);
+    if (scale == Eigen::Vector3d::Ones()) return raw;
+    auto& slot = scaled_[{path, {scale.x(), scale.y(), scale.z()}}];
+    if (!slot) {
+      auto mesh = std::make_shared<TriangleMesh>(*raw);
+      for (Eigen::Vector3d& v : mesh->vertices_m) v = v.cwiseProduct(scale);
+      slot = std::move(mesh);
+    }
+    return slot;
+  }
+
+ private:
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>>
+      scaled_;
+};
+
+class WorldReader {
+ public:
+  WorldReader(const YamlSource& source, World& world) : source_(source), world_(world) {}
+
+  void claimName(const MapReader& r, const std::string& name) {
+    if (name == "ground") r.fail(r.value("name"), "'ground' is reserved for the ground plane");
+    if (!names_.insert(name).second) {
+      r.fail(r.value("name"),
+             "duplicate name '" + name + "': objects, power lines and pads need unique names");
+    }
+  }
+
+  void readObject(const YamlValue& v) {
+    const MapReader r(v.node, v.path, source_,
+                      {"name", "class", "mesh", "box", "sphere", "cylinder", "voxels", "scale",
+                       "position", "rpy_deg"});
+    WorldObject o;
+    o.name = r.requiredString("name");
+    claimName(r, o.name);
+    o.object_class = r.choice<ObjectClass>("class", ObjectClass::kGeneric,
+                                           {{"tower", ObjectClass::kTower},
+                                            {"tree", ObjectClass::kTree},
+                                            {"building", ObjectClass::kBuilding},
+                                            {"hill", ObjectClass::kHill},
+                                            {"line", ObjectClass::kLine},
+                                            {"pad", ObjectClass::kPad},
+                                            {"generic", ObjectClass::kGeneric}});
+    std::vector<std::string> kinds;
+    for (const char* k : {"mesh", "box", "sphere", "cylinder", "voxels"}) {
+      if (r.has(k)) kinds.push_back(k);
+    }
+    if (kinds.size() != 1) {
+      std::string got;
+      for (const std::string& k : kinds) got += (got.empty() ? "" : " and ") + k;
+      r.fail(kinds.size() > 1 ? r.value(kinds[1]) : v,
+             "expected exactly one shape of mesh, box, sphere, cylinder, voxels" +
+                 (got.empty() ? std::string(", got none") : ", got " + got));
+    }
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+    if (r.has("scale")) {
+      const YamlValue sv = r.value("scale");
+      scale =
+          sv.node.IsSequence()
+              ? readVec3(source_, sv, Bound::positive())
+              : Eigen::Vector3d::Constant(readNumber(
+                    source_, sv, {0.0, 1e300, true, false, "a positive number or [sx, sy, sz]"}));
+    }
+    const bool uniform = scale.x() == scale.y() && scale.y() == scale.z();
+    const std::string& kind = kinds.front();
+    if (kind == "mesh") {
+      const YamlValue mv = r.value("mesh");
+      MeshShape m;
+      m.file = resolveRelative(source_.file, readString(source_, mv));
+      m.scale = scale;
+      try {
+        m.mesh = meshes_.get(m.file, scale);
+      } catch (const MeshLoadError& e) {
+        r.fail(mv, e.what());
+      }
+      o.shape = m;
+    } else if (kind == "box") {
+      const MapReader b = r.map("box", {"size"});
+      o.shape = BoxShape{b.requiredVec3("size", Bound::positive()).cwiseProduct(scale)};
+    } else if (kind == "sphere") {
+      if (!uniform) r.fail(r.value("scale"), "a sphere takes a uniform scale");
+      const MapReader s = r.map("sphere", {"radius"});
+      o.shape = SphereShape{s.requiredNumber("radius", Bound::positive()) * scale.x()};
+    } else if (kind == "cylinder") {
+      if (scale.x() != scale.y()) {
+        r.fail(r.value("scale"), "a cylinder takes the same scale along x and y");
+      }
+      const MapReader c = r.map("cylinder", {"radius", "height"});
+      o.shape = CylinderShape{c.requiredNumber("radius", Bound::positive()) * scale.x(),
+                              c.requiredNumber("height", Bound::positive()) * scale.z()};
+    } else {
+      if (!uniform) r.fail(r.value("scale"), "voxels take a uniform scale");
+      const MapReader vr = r.map("voxels", {"file"});
+      const YamlValue fv = vr.required("file");
+      const std::string file = resolveRelative(source_.file, readString(source_, fv));
+      try {
+        VoxelShape vox = readVoxelFile(file);
+        if (scale.x() != 1.0) {
+          vox.resolution_m *= scale.x();
+          vox.origin_m *= scale.x();
+          vox = rescaledSurface(std::move(vox), scale.x());
+        }
+        o.shape = std::move(vox);
+      } catch (const VoxelFileError& e) {
+        vr.fail(fv, e.what());
+      }
+    }
+    o.X_WO = poseFrom(r.requiredVec3("position"),
+                      r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
+    world_.objects.push_back(std::move(o));
+  }
+
+  static VoxelShape rescaledSurface(VoxelShape v, double s) {
+    auto mesh = std::make_shared<TriangleMesh>(*v.surface);
+    for (Eigen::Vector3d& p : mesh->vertices_m) p *= s;
+    v.surface = std::move(mesh);
+    return v;
+  }
+
+  void readLine(const YamlValue& v) {
+    const MapReader r(v.node, v.path, source_,
+                      {"name", "from", "to", "sag", "radius", "conductors", "spacing"});
+    PowerLine l;
+    l.name = r.requiredString("name");
+    claimName(r, l.name);
+    l.from_W = r.requiredVec3("from");
+    l.to_W = r.requiredVec3("to");
+    if ((l.to_W - l.from_W).norm() <= 0.0) r.fail(r.value("to"), "must differ from 'from'");
+    l.sag_m = r.number("sag", 0.0, Bound::nonNegative());
+    l.radius_m = r.number("radius", l.radius_m, Bound::positive());
+    l.conductors = static_cast<int>(r.integer("conductors", 1, 1, 64));
+    l.spacing_m = r.number("spacing", 0.0, Bound::nonNegative());
+    if (l.conductors > 1 && l.spacing_m <= 2.0 * l.radius_m) {
+      r.fail(r.has("spacing") ? r.value("spacing") : r.value("conductors"),
+             "parallel conductors need a spacing larger than their diameter");
+    }
+    if (l.sag_m > 0.0 && (l.to_W - l.from_W).head<2>().norm() <= 0.0) {
+      r.fail(r.value("sag"), "a vertical span cannot sag; use sag: 0");
+    }
+    // Conductors side by side, horizontally perpendicular to the span.
+    Eigen::Vector3d across(-(l.to_W - l.from_W).y(), (l.to_W - l.from_W).x(), 0.0);
+    across = across.norm() > 0.0 ? Eigen::Vector3d(across.normalized()) : Eigen::Vector3d::UnitX();
+    for (int k = 0; k < l.conductors; ++k) {
+      const Eigen::Vector3d offset = (k - 0.5 * (l.conductors - 1)) * l.spacing_m * across;
+      const Catenary cat(l.from_W + offset, l.to_W + offset, l.sag_m);
+      std::vector<Eigen::Vector3d> pts = cat.polyline(kMaxCapsuleLength_m);
+      for (std::size_t i = 1; i < pts.size(); ++i)
+        l.capsules.push_back({pts[i - 1], pts[i], l.radius_m});
+      if (world_.ground_height_m) {
+        for (const Eigen::Vector3d& p : pts) {
+          if (p.z() - l.radius_m < *world_.ground_height_m) {
+            r.fail(r.value("sag"), "the conductor sags below the ground (lowest point z = " +
+                                       std::to_string(p.z()) + " m)");
+          }
+        }
+      }
+      l.conductor_points_W.push_back(std::move(pts));
+    }
+    world_.power_lines.push_back(std::move(l));
+  }
+
+  void readPad(const YamlValue& v) {
+    const MapReader r(v.node, v.path, source_, {"name", "position", "size"});
+    LandingPad p;
+    p.name = r.requiredString("name");
+    claimName(r, p.name);
+    p.position_W = r.requiredVec3("position");
+    const std::vector<double> size = readNumbers(source_, r.required("size"), 2, Bound::positive());
+    p.size_m = {size[0], size[1]};
+    world_.landing_pads.push_back(p);
+  }
+
+ private:
+  const YamlSource& source_;
+  World& world_;
+  std::set<std::string> names_;
+  ScaledMeshes meshes_;
+};
+
+}  // namespace
+
+World loadWorld(const std::string& path) {
+  const YamlSource source{path, {}};
+  const YAML::Node root = loadYamlFile(path);
+  if (!root.IsMap() || !root["world"].IsDefined()) {
+    const YAML::Mark mark = root.Mark();
+    throw LoadError(path, mark.line >= 0 ? mark.line + 1 : 0, mark.line >= 0 ? mark.column + 1 : 0,
+                    "expected a map with the top-level key 'world:'");
+  }
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.Scalar() != "world") {
+      failAt(source, {it->first, it->first.Scalar()},
+             "unknown top-level key; a world file holds only 'world:'");
+    }
+  }
+  const MapReader r(root["world"], "world", source,
+                    {"name", "bounds", "ground", "objects", "power_lines", "landing_pads"});
+  World w;
+  w.file = path;
+  w.name = r.requiredString("name");
+  const MapReader b = r.map("bounds", {"min", "max"});
+  r.required("bounds");
+  w.bounds.min_W = b.requiredVec3("min");
+  w.bounds.max_W = b.requiredVec3("max");
+  if ((w.bounds.max_W.array() <= w.bounds.min_W.array()).any()) {
+    std::ostringstream m;
+    m << "expected max > min on every axis, got min [" << w.bounds.min_W.transpose()
+      << "] and max [" << w.bounds.max_W.transpose() << "]";
+    b.fail(b.value("max"), m.str());
+  }
+  if (r.has("ground")) w.ground_height_m = r.map("ground", {"height"}).number("height", 0.0);
+  WorldReader reader(source, w);
+  for (const YamlValue& o : r.sequence("objects")) reader.readObject(o);
+  for (const YamlValue& l : r.sequence("power_lines")) reader.readLine(l);
+  for (const YamlValue& p : r.sequence("landing_pads")) reader.readPad(p);
+  return w;
+}
+
+}  // namespace uavsim::sim

@@ -1,0 +1,357 @@
+#include "sim/scenario/yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "sim/scenario/load_error.h"
+
+namespace uavsim::sim {
+namespace {
+
+std::vector<std::string> splitPath(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string fullOverridePath(const std::string& section, const std::string& key) {
+  return key.rfind(section + ".", 0) == 0 ? key : section + "." + key;
+}
+
+bool isQuoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
+  if (node.IsNull()) return "an empty value";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a sequence";
+  return "'" + node.Scalar() + "'";
+}
+
+// Strict decimal number: no NaN/inf spellings, no trailing text.
+std::optional<double> parseDouble(std::string text) {
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+template <class Int>
+std::optional<Int> parseInt(std::string text) {
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  Int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
+  return value;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+Override parseOverride(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw LoadError("--set " + text, 0, 0, "expected KEY=VALUE, e.g. --set sim.seed=3");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+std::string resolveRelative(const std::string& file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+YAML::Node loadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw LoadError(path, 0, 0, "file not found");
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw LoadError(path, 0, 0, "not a regular file");
+  }
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw LoadError(path, 0, 0, "cannot be read");
+  } catch (const YAML::Exception& e) {
+    throw LoadError(path, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
+  }
+}
+
+void applyOverrides(YAML::Node root, const std::string& section, const YamlSource& source) {
+  if (source.overrides.empty() || !root.IsMap() || !root[section].IsMap()) return;
+  for (const Override& o : source.overrides) {
+    const std::string full = fullOverridePath(section, o.key);
+    const std::vector<std::string> parts = splitPath(full);
+    const auto usage = [&](const std::string& why) {
+      return LoadError("--set " + o.key + "=" + o.value, 0, 0, why);
+    };
+    if (std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
+      throw usage("the key has an empty component");
+    }
+    YAML::Node cur = root[section];
+    std::string walked = section;
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+      const std::string& part = parts[i];
+      const bool last = i + 1 == parts.size();
+      if (cur.IsSequence()) {
+        const auto index = parseInt<std::size_t>(part);
+        if (!index || *index >= cur.size()) {
+          throw usage("'" + walked + "' has " + std::to_string(cur.size()) + " elements; '" + part +
+                      "' is not an index into it");
+        }
+        if (last) {
+          cur[*index] = YAML::Node(o.value);
+        } else {
+          YAML::Node next = cur[*index];
+          cur.reset(next);
+        }
+      } else if (cur.IsMap()) {
+        if (last) {
+          cur[part] = YAML::Node(o.value);
+        } else {
+          if (!cur[part].IsDefined() || cur[part].IsNull()) {
+            cur[part] = YAML::Node(YAML::NodeType::Map);
+          }
+          YAML::Node next = cur[part];
+          cur.reset(next);
+        }
+      } else {
+        throw usage("'" + walked + "' is a value, not a section with keys");
+      }
+      walked += "." + part;
+    }
+  }
+}
+
+Bound Bound::closed(double lo, double hi) {
+  return {lo, hi, false, false, "a number in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]"};
+}
+
+bool Bound::contains(double value) const {
+  if (lo_open ? !(value > lo) : !(value >= lo)) return false;
+  if (hi_open ? !(value < hi) : !(value <= hi)) return false;
+  return true;
+}
+
+KeyLocation locate(const YamlSource& source, const YamlValue& at) {
+  if (!at.node.IsDefined()) return {source.file, 0, 0, at.path, ""};
+  const YAML::Mark mark = at.node.Mark();
+  if (mark.line >= 0) return {source.file, mark.line + 1, mark.column + 1, at.path, ""};
+  // A node without a position was written by --set: name that instead.
+  const std::string section = at.path.substr(0, at.path.find('.'));
+  for (const Override& o : source.overrides) {
+    const std::string full = fullOverridePath(section, o.key);
+    if (full == at.path || full.rfind(at.path + ".", 0) == 0 || at.path.rfind(full + ".", 0) == 0) {
+      return {"--set " + o.key + "=" + o.value, 0, 0, at.path, " (applied to " + source.file + ")"};
+    }
+  }
+  return {source.file, 0, 0, at.path, ""};
+}
+
+void failAt(const YamlSource& source, const YamlValue& at, const std::string& message) {
+  locate(source, at).fail(message);
+}
+
+void KeyLocation::fail(const std::string& message) const {
+  throw LoadError(file, line, column, path + ": " + message + suffix);
+}
+
+double readNumber(const YamlSource& source, const YamlValue& v, const Bound& bound) {
+  std::optional<double> value;
+  if (v.node.IsScalar() && !isQuoted(v.node)) value = parseDouble(v.node.Scalar());
+  if (!value) failAt(source, v, "expected " + bound.words + ", got " + describe(v.node));
+  if (!bound.contains(*value)) {
+    failAt(source, v, "expected " + bound.words + ", got " + formatNumber(*value));
+  }
+  return *value;
+}
+
+std::int64_t readInteger(const YamlSource& source, const YamlValue& v, std::int64_t lo,
+                         std::int64_t hi) {
+  std::optional<std::int64_t> value;
+  if (v.node.IsScalar() && !isQuoted(v.node)) value = parseInt<std::int64_t>(v.node.Scalar());
+  const std::string words =
+      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!value || *value < lo || *value > hi) {
+    failAt(source, v, "expected " + words + ", got " + describe(v.node));
+  }
+  return *value;
+}
+
+std::string readString(const YamlSource& source, const YamlValue& v) {
+  if (!v.node.IsScalar()) failAt(source, v, "expected a string, got " + describe(v.node));
+  return v.node.Scalar();
+}
+
+std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, std::size_t length,
+                                const Bound& bound) {
+  if (!v.node.IsSequence() || (length > 0 && v.node.size() != length)) {
+    const std::string shape = length > 0 ? "a sequence of " + std::to_string(length) + " numbers"
+                                         : "a sequence of numbers";
+    std::string got = describe(v.node);
+    if (v.node.IsSequence()) got = "a sequence of " + std::to_string(v.node.size());
+    failAt(source, v, "expected " + shape + ", got " + got);
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.node.size(); ++i) {
+    out.push_back(readNumber(source, {v.node[i], v.path + "." + std::to_string(i)}, bound));
+  }
+  return out;
+}
+
+Eigen::Vector3d readVec3(const YamlSource& source, const YamlValue& v, const Bound& bound) {
+  const std::vector<double> xs = readNumbers(source, v, 3, bound);
+  return {xs[0], xs[1], xs[2]};
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource& source,
+                     std::initializer_list<std::string_view> allowed)
+    // An absent or empty section reads as an empty map. (An absent key is an invalid
+    // yaml-cpp node, which cannot be assigned to: choose before constructing.)
+    : node_(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map)),
+      path_(std::move(path)),
+      source_(source) {
+  if (!node_.IsMap()) fail({node_, path_}, "expected a map of keys, got " + describe(node_));
+  std::set<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YamlValue key{it->first, path_};
+    if (!it->first.IsScalar()) fail(key, "a key must be a plain name");
+    const std::string name = it->first.Scalar();
+    if (!seen.insert(name).second) fail(key, "duplicate key '" + name + "'");
+    if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+    std::string list;
+    std::string_view closest;
+    std::size_t best = 3;  // suggest only close misspellings
+    for (std::string_view a : allowed) {
+      list += (list.empty() ? "" : ", ") + std::string(a);
+      const std::size_t d = editDistance(name, a);
+      if (d < best) best = d, closest = a;
+    }
+    std::string message = "unknown key '" + name + "'";
+    if (!closest.empty()) message += " (did you mean '" + std::string(closest) + "'?)";
+    message += list.empty() ? "; this section takes no keys" : "; expected one of: " + list;
+    fail({it->first, path_ + "." + name}, message);
+  }
+}
+
+bool MapReader::has(std::string_view key) const {
+  const YAML::Node child = node_[std::string(key)];
+  return child.IsDefined();
+}
+
+YamlValue MapReader::value(std::string_view key) const {
+  return {node_[std::string(key)], path_ + "." + std::string(key)};
+}
+
+KeyLocation MapReader::where(std::string_view key) const { return locate(source_, value(key)); }
+
+YamlValue MapReader::required(std::string_view key) const {
+  YamlValue v = value(key);
+  if (!v.node.IsDefined()) fail({node_, path_}, "missing required key '" + std::string(key) + "'");
+  return v;
+}
+
+void MapReader::fail(const YamlValue& at, const std::string& message) const {
+  failAt(source_, at, message);
+}
+
+double MapReader::number(std::string_view key, double fallback, const Bound& bound) const {
+  return has(key) ? readNumber(source_, value(key), bound) : fallback;
+}
+
+double MapReader::requiredNumber(std::string_view key, const Bound& bound) const {
+  return readNumber(source_, required(key), bound);
+}
+
+std::int64_t MapReader::integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
+                                std::int64_t hi) const {
+  return has(key) ? readInteger(source_, value(key), lo, hi) : fallback;
+}
+
+std::uint64_t MapReader::unsignedInteger(std::string_view key, std::uint64_t fallback) const {
+  if (!has(key)) return fallback;
+  const YamlValue v = value(key);
+  std::optional<std::uint64_t> parsed;
+  if (v.node.IsScalar() && !isQuoted(v.node)) parsed = parseInt<std::uint64_t>(v.node.Scalar());
+  if (!parsed) fail(v, "expected an integer in [0, 2^64 - 1], got " + describe(v.node));
+  return *parsed;
+}
+
+bool MapReader::boolean(std::string_view key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const YamlValue v = value(key);
+  if (v.node.IsScalar() && !isQuoted(v.node)) {
+    const std::string s = v.node.Scalar();
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+  }
+  fail(v, "expected true or false, got " + describe(v.node));
+}
+
+std::string MapReader::string(std::string_view key, const std::string& fallback) const {
+  return has(key) ? readString(source_, value(key)) : fallback;
+}
+
+std::string MapReader::requiredString(std::string_view key) const {
+  const YamlValue v = required(key);
+  std::string s = readString(source_, v);
+  if (s.empty()) fail(v, "expected a non-empty string");
+  return s;
+}
+
+Eigen::Vector3d MapReader::vec3(std::string_view key, const Eigen::Vector3d& fallback,
+                                const Bound& bound) const {
+  return has(key) ? readVec3(source_, value(key), bound) : fallback;
+}
+
+Eigen::Vector3d MapReader::requiredVec3(std::string_view key, const Bound& bound) const {
+  return readVec3(source_, required(key), bound);
+}
+
+MapReader MapReader::map(std::string_view key,
+                         std::initializer_list<std::string_view> allowed) const {
+  const YamlValue v = value(key);
+  return MapReader(v.node, v.path, source_, allowed);
+}
+
+std::vector<YamlValue> MapReader::sequence(std::string_view key) const {
+  const YamlValue v = value(key);
+  std::vector<YamlValue> out;
+  if (!v.node.IsDefined() || v.node.IsNull()) return out;
+  if (!v.node.IsSequence()) fail(v, "expected a sequence, got " + describe(v.node));
+  for (std::size_t i = 0; i < v.node.size(); ++i) {
+    out.push_back({v.node[i], v.path + "." + std::to_string(i)});
+  }
+  return out;
+}
+
+}  // namespace uavsim::sim

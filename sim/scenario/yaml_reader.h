@@ -1,0 +1,130 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "sim/scenario/key_location.h"
+#include "sim/scenario/override.h"
+
+namespace uavsim::sim {
+
+// Where the nodes of one document come from, so that an error can name the file,
+// line and column, or the --set that produced the node.
+struct YamlSource {
+  std::string file;
+  std::vector<Override> overrides;
+};
+
+// A path written in `file`, resolved against that file's folder (absolute paths stay).
+std::string resolveRelative(const std::string& file, const std::string& relative);
+
+// Loads a YAML file; throws LoadError for a missing, unreadable or malformed file.
+YAML::Node loadYamlFile(const std::string& path);
+
+// Writes each override into the tree below `root[section]`, creating maps on the way
+// (a key that the schema does not know is then reported by the strict reader). Values
+// stay plain scalars, so they are converted and validated exactly like file values.
+void applyOverrides(YAML::Node root, const std::string& section, const YamlSource& source);
+
+// A closed or open interval a number must lie in, with the words an error uses.
+struct Bound {
+  double lo = -1e300;
+  double hi = 1e300;
+  bool lo_open = false;
+  bool hi_open = false;
+  std::string words = "a finite number";
+
+  static Bound any() { return {}; }
+  static Bound positive() { return {0.0, 1e300, true, false, "a positive number"}; }
+  static Bound nonNegative() { return {0.0, 1e300, false, false, "a number >= 0"}; }
+  static Bound closed(double lo, double hi);
+  bool contains(double value) const;
+};
+
+// A node with the dotted path that names it in messages.
+struct YamlValue {
+  YAML::Node node;
+  std::string path;
+};
+
+// Strict, located reading of one YAML map: every key must be one of `allowed`
+// (otherwise the error names the closest allowed key), keys appear once, and each
+// value is checked for type, length, finiteness and range as it is read.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const YamlSource& source,
+            std::initializer_list<std::string_view> allowed);
+
+  bool has(std::string_view key) const;
+  // The child value; its node is undefined (!IsDefined()) when the key is absent.
+  YamlValue value(std::string_view key) const;
+  // Where the child value was written (line 0 when the key is absent).
+  KeyLocation where(std::string_view key) const;
+  // The child value of a required key; LoadError when absent.
+  YamlValue required(std::string_view key) const;
+
+  double number(std::string_view key, double fallback, const Bound& bound = Bound::any()) const;
+  double requiredNumber(std::string_view key, const Bound& bound = Bound::any()) const;
+  std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
+                       std::int64_t hi) const;
+  std::uint64_t unsignedInteger(std::string_view key, std::uint64_t fallback) const;
+  bool boolean(std::string_view key, bool fallback) const;
+  std::string string(std::string_view key, const std::string& fallback) const;
+  std::string requiredString(std::string_view key) const;
+  Eigen::Vector3d vec3(std::string_view key, const Eigen::Vector3d& fallback,
+                       const Bound& bound = Bound::any()) const;
+  Eigen::Vector3d requiredVec3(std::string_view key, const Bound& bound = Bound::any()) const;
+
+  // One of `options` by name; the error lists them.
+  template <class E>
+  E choice(std::string_view key, E fallback,
+           std::initializer_list<std::pair<std::string_view, E>> options) const {
+    if (!has(key)) return fallback;
+    const std::string name = string(key, "");
+    std::string list;
+    for (const auto& [option, e] : options) {
+      if (name == option) return e;
+      list += (list.empty() ? "" : ", ") + std::string(option);
+    }
+    fail(value(key), "expected one of " + list + ", got '" + name + "'");
+  }
+
+  // A nested map (absent: an empty map with the same checks).
+  MapReader map(std::string_view key, std::initializer_list<std::string_view> allowed) const;
+  // The elements of a sequence (absent: none).
+  std::vector<YamlValue> sequence(std::string_view key) const;
+
+  const YamlSource& source() const { return source_; }
+  const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+
+  [[noreturn]] void fail(const YamlValue& at, const std::string& message) const;
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const YamlSource& source_;
+};
+
+// Where `at` was written (file, line and column, or the --set that wrote it).
+KeyLocation locate(const YamlSource& source, const YamlValue& at);
+
+// Located checks on single values, for sequence elements and custom shapes.
+[[noreturn]] void failAt(const YamlSource& source, const YamlValue& at, const std::string& message);
+double readNumber(const YamlSource& source, const YamlValue& v, const Bound& bound);
+std::int64_t readInteger(const YamlSource& source, const YamlValue& v, std::int64_t lo,
+                         std::int64_t hi);
+std::string readString(const YamlSource& source, const YamlValue& v);
+std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, std::size_t length,
+                                const Bound& bound);
+Eigen::Vector3d readVec3(const YamlSource& source, const YamlValue& v, const Bound& bound);
+
+}  // namespace uavsim::sim

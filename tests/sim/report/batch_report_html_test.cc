@@ -1,0 +1,96 @@
+#include "sim/report/batch_report_html.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace uavsim::sim {
+namespace {
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(WilsonInterval95, MatchesNewcombesWorkedExamples) {
+  // Newcombe (1998), Statistics in Medicine 17:857, Table I, method 3 (Wilson score).
+  const struct {
+    int r, n;
+    double lo, hi;
+  } cases[] = {{81, 263, 0.2553, 0.3662},
+               {15, 148, 0.0624, 0.1605},
+               {0, 20, 0.0, 0.1611},
+               {1, 29, 0.0061, 0.1718}};
+  for (const auto& c : cases) {
+    const Interval i = wilsonInterval95(c.r, c.n);
+    EXPECT_NEAR(i.lo, c.lo, 5e-5) << c.r << "/" << c.n;
+    EXPECT_NEAR(i.hi, c.hi, 5e-5) << c.r << "/" << c.n;
+  }
+  const Interval none = wilsonInterval95(0, 0);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_EQ(none.hi, 1.0);
+  EXPECT_THROW(wilsonInterval95(3, 2), std::invalid_argument);
+}
+
+BatchReportInput batch(bool landing) {
+  BatchReportInput in;
+  in.scenario = "<script>x</script>";
+  in.scenario_file = "scenarios/s.yaml";
+  in.world = "w";
+  in.command = "uavsim batch scenarios/s.yaml --runs 20";
+  for (int k = 0; k < 20; ++k) {
+    BatchRunMetrics r;
+    r.run = k;
+    r.seed = 100 + k;
+    r.success = k % 5 != 0;  // 16 of 20
+    r.failure = r.success ? "" : (k == 0 ? "collision" : "timeout");
+    r.tracking_rmse_m = 0.1 + 0.01 * k;
+    r.tracking_max_m = 0.3 + 0.02 * k;
+    r.min_clearance_m = 2.0 - 0.05 * k;
+    r.min_clearance_object = k == 19 ? "<tree>" : "pole";
+    r.energy_wh = 3.0 + 0.1 * k;
+    if (landing) r.touchdown_error_m = Eigen::Vector2d(0.01 * k, -0.005 * k);
+    r.replay_command = "uavsim run scenarios/s.yaml --batch-run " + std::to_string(k);
+    in.runs.push_back(r);
+  }
+  return in;
+}
+
+TEST(BatchReportHtml, ShowsTheRateItsIntervalFailuresAndWorstRuns) {
+  const std::string html = batchReportHtml(batch(false));
+  // 16 of 20: Wilson 95 % interval 58.40 % to 91.93 % (p = 0.8, n = 20, z = 1.96).
+  EXPECT_NE(html.find("16 of 20 = 80 % (95 % Wilson interval 58.4 to 91.93 %)"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>timeout</td><td class='n'>3</td><td class='n'>15 %</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td>collision</td><td class='n'>1</td><td class='n'>5 %</td></tr>"),
+            std::string::npos);
+  for (const char* id :
+       {"id='hist-rmse'", "id='hist-max'", "id='hist-clearance'", "id='hist-energy'"}) {
+    EXPECT_EQ(count(html, id), 1) << id;
+  }
+  EXPECT_EQ(count(html, "id='touchdown'"), 0);
+  // Worst runs: the four failures first (lowest clearance first: 15, 10, 5, 0), then run 19.
+  const std::size_t worst = html.find("<table class='worst'>");
+  ASSERT_NE(worst, std::string::npos);
+  std::size_t at = worst;
+  for (int run : {15, 10, 5, 0, 19, 18}) {
+    const std::size_t next = html.find("--batch-run " + std::to_string(run) + "<", at);
+    ASSERT_NE(next, std::string::npos) << run;
+    at = next;
+  }
+  EXPECT_EQ(count(html.substr(worst), "--batch-run"), 10);
+  EXPECT_EQ(count(html, "<script"), 0);
+  EXPECT_EQ(count(html, "<tree>"), 0);
+  EXPECT_NE(html.find("&lt;tree&gt;"), std::string::npos);
+}
+
+TEST(BatchReportHtml, LandingsGetATouchdownScatter) {
+  const std::string html = batchReportHtml(batch(true));
+  EXPECT_EQ(count(html, "id='touchdown'"), 1);
+  EXPECT_EQ(count(html, "<title>run "), 20);  // one tooltip per touchdown
+}
+
+}  // namespace
+}  // namespace uavsim::sim

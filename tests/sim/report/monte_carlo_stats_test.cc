@@ -1,0 +1,87 @@
+// Wilson interval and percentiles against published and hand-computed values.
+#include "sim/report/monte_carlo_stats.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace uavsim::sim {
+namespace {
+
+// Newcombe, "Two-sided confidence intervals for the single proportion: comparison of
+// seven methods", Statistics in Medicine 17 (1998), Table I, method 3 (score), 4 d.p.
+TEST(WilsonIntervalTest, MatchesNewcombesTable) {
+  struct Case {
+    long long x, n;
+    double lo, hi;
+  };
+  for (const Case& c : {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605},
+                        Case{0, 20, 0.0, 0.1611}, Case{1, 29, 0.0061, 0.1718}}) {
+    const auto [lo, hi] = wilsonInterval(c.x, c.n);
+    EXPECT_NEAR(lo, c.lo, 5e-5) << c.x << "/" << c.n;
+    EXPECT_NEAR(hi, c.hi, 5e-5) << c.x << "/" << c.n;
+  }
+}
+
+TEST(WilsonIntervalTest, HandComputedEightOfTen) {
+  // p = 0.8, z^2 = 3.841459, 1 + z^2/n = 1.384146: centre 0.716740, half 0.226578.
+  const auto [lo, hi] = wilsonInterval(8, 10);
+  EXPECT_NEAR(lo, 0.490162, 1e-5);
+  EXPECT_NEAR(hi, 0.943318, 1e-5);
+}
+
+TEST(WilsonIntervalTest, AllSuccessesReachesOneAndIsSymmetricToNone) {
+  const auto [lo_all, hi_all] = wilsonInterval(20, 20);
+  const auto [lo_none, hi_none] = wilsonInterval(0, 20);
+  EXPECT_EQ(hi_all, 1.0);
+  EXPECT_EQ(lo_none, 0.0);
+  EXPECT_NEAR(lo_all, 1.0 - hi_none, 1e-15);
+}
+
+TEST(WilsonIntervalTest, RefusesImpossibleCounts) {
+  EXPECT_THROW(wilsonInterval(1, 0), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(3, 2), std::invalid_argument);
+  EXPECT_THROW(wilsonInterval(-1, 2), std::invalid_argument);
+}
+
+// numpy.percentile(..., method="linear") by hand: h = (n - 1) q.
+TEST(PercentileTest, LinearInterpolationBetweenOrderStatistics) {
+  const std::vector<double> x = {15, 20, 35, 40, 50};
+  EXPECT_DOUBLE_EQ(percentile(x, 0.0), 15.0);
+  EXPECT_DOUBLE_EQ(percentile(x, 0.4), 29.0);   // h = 1.6: 20 + 0.6 * 15
+  EXPECT_DOUBLE_EQ(percentile(x, 0.5), 35.0);   // h = 2
+  EXPECT_DOUBLE_EQ(percentile(x, 0.95), 48.0);  // h = 3.8: 40 + 0.8 * 10
+  EXPECT_DOUBLE_EQ(percentile(x, 1.0), 50.0);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 0.95), 3.85);  // h = 2.85
+  EXPECT_DOUBLE_EQ(percentile({7}, 0.95), 7.0);
+}
+
+TEST(PercentileTest, RefusesEmptySampleAndQOutsideUnitInterval) {
+  EXPECT_THROW(percentile({}, 0.5), std::invalid_argument);
+  EXPECT_THROW(percentile({1, 2}, 1.5), std::invalid_argument);
+  EXPECT_THROW(percentile({1, 2}, std::nan("")), std::invalid_argument);
+}
+
+TEST(MetricStatsTest, TextbookSample) {
+  // Sum 40, mean 5, squared deviations 32: sample std sqrt(32/7).
+  const MetricStats s = metricStats({9, 2, 5, 4, 7, 4, 5, 4});
+  EXPECT_EQ(s.count, 8);
+  EXPECT_DOUBLE_EQ(s.mean, 5.0);
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(32.0 / 7.0));
+  EXPECT_DOUBLE_EQ(s.min, 2.0);
+  EXPECT_DOUBLE_EQ(s.max, 9.0);
+  EXPECT_DOUBLE_EQ(s.p50, 4.5);  // h = 3.5 between 4 and 5
+  EXPECT_DOUBLE_EQ(s.p95, 8.3);  // h = 6.65 between 7 and 9
+}
+
+TEST(MetricStatsTest, OneValueHasNoSpread) {
+  const MetricStats s = metricStats({3.25});
+  EXPECT_EQ(s.std, 0.0);
+  EXPECT_EQ(s.p95, 3.25);
+  EXPECT_THROW(metricStats({}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uavsim::sim

@@ -1,0 +1,192 @@
+#include "sim/report/report_html.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+Scenario scenarioWithWorld(const std::string& name) {
+  Scenario sc;
+  sc.name = name;
+  sc.file = "scenarios/" + name + ".yaml";
+  sc.world.name = "world <w>";
+  sc.world.file = "worlds/w.yaml";
+  sc.world.bounds.min_W = {0, 0, 0};
+  sc.world.bounds.max_W = {100, 100, 50};
+  sc.world.ground_height_m = 0.0;
+  WorldObject box;
+  box.name = "<img src=x onerror=alert(1)>";
+  box.object_class = ObjectClass::kBuilding;
+  BoxShape shape;
+  shape.size_m = {10, 10, 12};
+  box.shape = shape;
+  box.X_WO.translation() = Eigen::Vector3d(50, 50, 6);
+  sc.world.objects.push_back(box);
+  WorldObject pole;
+  pole.name = "pole_1";
+  pole.object_class = ObjectClass::kTower;
+  CylinderShape cylinder;
+  cylinder.radius_m = 0.3;
+  cylinder.height_m = 12;
+  pole.shape = cylinder;
+  pole.X_WO.translation() = Eigen::Vector3d(20, 80, 6);
+  sc.world.objects.push_back(pole);
+  PowerLine line;
+  line.name = "line_a";
+  line.conductor_points_W = {{{20, 80, 11}, {80, 80, 11}}};
+  sc.world.power_lines.push_back(line);
+  sc.success.min_clearance_m = 0.5;
+  return sc;
+}
+
+// A flight around the box at radius 30, `duration_s` long, logged at 100 Hz, with a
+// tracking-error spike of 3 m at half time.
+FlightResult circleFlight(const std::string& name, double duration_s) {
+  FlightResult r;
+  r.scenario = name;
+  r.seed = 7;
+  r.success = true;
+  r.planning.planner = "astar";
+  r.planning.path_W = {{20, 50, 10}, {50, 20, 10}, {80, 50, 10}};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  const int rows = static_cast<int>(duration_s * 100) + 1;
+  for (int i = 0; i < rows; ++i) {
+    LogRow row;
+    row.t_s = 0.01 * i;
+    const double a = 2 * kPi * row.t_s / 60;
+    row.p_ref_W = Eigen::Vector3d(50 + 30 * std::cos(a), 50 + 30 * std::sin(a), 10);
+    row.p_W = row.p_ref_W + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    if (i == rows / 2) row.p_W = row.p_ref_W + Eigen::Vector3d(3, 0, 0);
+    row.thrust_N = Eigen::Vector4d::Constant(6.1) + Eigen::Vector4d::Constant(noise(rng));
+    row.wind_W = Eigen::Vector3d(2 + noise(rng), 0, 0);
+    row.clearance_m = 25.0 - 5 * std::cos(a) + noise(rng);
+    r.log.push_back(row);
+  }
+  r.sim_time_s = duration_s;
+  r.tracking_mean_m = 0.08;
+  r.tracking_rmse_m = 0.09;
+  r.tracking_max_m = 3.0;
+  ObjectClearance near{"pole_1", "tower", 1.25, 33.4, {21, 79, 10}};
+  ObjectClearance far{"<img src=x onerror=alert(1)>", "building", 19.5, 12.0, {50, 20, 10}};
+  r.clearance_per_object = {far, near};
+  return r;
+}
+
+TEST(ReportHtml, EscapesEveryStringFromTheScenarioAndWorld) {
+  const std::string name = "<script>alert(\"x\")</script>";
+  Scenario sc = scenarioWithWorld(name);
+  FlightResult r = circleFlight(name, 20);
+  r.success = false;
+  r.failure = Failure::kCollision;
+  r.failure_detail = "hit <b>it</b>";
+  r.collisions.push_back({"<img src=x onerror=alert(1)>", 12.0, {45, 50, 10}, 0.05});
+  const std::string html = reportHtml(r, sc, "uavsim run '<x>.yaml'");
+  EXPECT_EQ(count(html, "<script"), 0);  // the report has no script of its own either
+  EXPECT_EQ(count(html, "<img"), 0);
+  EXPECT_EQ(count(html, "<b>"), 0);
+  EXPECT_EQ(count(html, "<w>"), 0);
+  EXPECT_GE(count(html, "&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;"), 2);  // title, h1
+  EXPECT_GE(count(html, "&lt;img src=x onerror=alert(1)&gt;"), 2);  // tables, plot tooltips
+  EXPECT_NE(html.find("uavsim run &#39;&lt;x&gt;.yaml&#39;"), std::string::npos);
+  EXPECT_NE(html.find("failure: collision (hit &lt;b&gt;it&lt;/b&gt;)"), std::string::npos);
+}
+
+TEST(ReportHtml, HasEveryPlotAndTheClearanceTableInOrder) {
+  const Scenario sc = scenarioWithWorld("plain");
+  const FlightResult r = circleFlight("plain", 30);
+  const std::string html = reportHtml(r, sc, "uavsim run plain.yaml --seed 7");
+  for (const char* id : {"id='top-view'", "id='side-view'", "id='tracking-error'", "id='clearance'",
+                         "id='thrust'", "id='wind'"}) {
+    EXPECT_EQ(count(html, id), 1) << id;
+  }
+  EXPECT_EQ(count(html, "id='landing'"), 0);  // not a landing
+  // Offline: nothing is fetched, no link leaves the page.
+  for (const char* fetch : {"<img", "<link", "<iframe", "<object", "<embed", "@import", "href="}) {
+    EXPECT_EQ(count(html, fetch), 0) << fetch;
+  }
+  EXPECT_EQ(count(html, "url("), count(html, "url(#"));  // only the page's own clip paths
+  EXPECT_EQ(count(html, "http://"), count(html, "xmlns='http://www.w3.org/2000/svg'"));
+  // The minimum is named on the clearance plot and the top view; the threshold is drawn.
+  EXPECT_GE(count(html, "min 1.25 m to pole_1 at 33.4 s"), 1);
+  EXPECT_GE(count(html, "min clearance 1.25 m to pole_1"), 1);
+  EXPECT_EQ(count(html, "success.min_clearance 0.5 m"), 1);
+  // The largest tracking error of the log is marked.
+  EXPECT_NE(html.find("largest logged error"), std::string::npos);
+  EXPECT_NE(html.find("mean 0.08 m"), std::string::npos);
+  EXPECT_NE(html.find("max 3 m"), std::string::npos);
+  // The clearance table lists every object, nearest first, with class, time and place.
+  const std::size_t table = html.find("<table class='clearance'>");
+  ASSERT_NE(table, std::string::npos);
+  const std::size_t pole = html.find(
+      "<td>pole_1</td><td>tower</td><td class='n'>1.25</td>"
+      "<td class='n'>33.4</td><td class='n'>21, 79, 10</td>",
+      table);
+  const std::size_t box = html.find(
+      "<td>&lt;img src=x onerror=alert(1)&gt;</td><td>building</td>"
+      "<td class='n'>19.5</td>",
+      table);
+  EXPECT_NE(pole, std::string::npos);
+  EXPECT_NE(box, std::string::npos);
+  EXPECT_LT(pole, box);
+  EXPECT_NE(html.find("<p>None.</p>"), std::string::npos);  // no collisions
+}
+
+TEST(ReportHtml, ALandingGetsItsLastSeconds) {
+  Scenario sc = scenarioWithWorld("land");
+  sc.mission.type = MissionType::kLand;
+  FlightResult r = circleFlight("land", 12);
+  r.final_horizontal_rmse_m = 0.031;
+  r.final_vertical_rmse_m = 0.042;
+  const std::string html = reportHtml(r, sc, "uavsim run land.yaml");
+  EXPECT_EQ(count(html, "id='landing'"), 1);
+  EXPECT_NE(html.find("horizontal |e_xy| (RMSE 0.031 m)"), std::string::npos);
+  EXPECT_NE(html.find("vertical e_z (RMSE 0.042 m)"), std::string::npos);
+}
+
+TEST(ReportHtml, ADivergedFlightAndAnEmptyRunStillGiveAReport) {
+  const Scenario sc = scenarioWithWorld("diverged");
+  FlightResult r = circleFlight("diverged", 10);
+  for (std::size_t i = r.log.size() - 50; i < r.log.size(); ++i) {
+    r.log[i].p_W = Eigen::Vector3d::Constant(i % 2 ? NAN : INFINITY);
+  }
+  r.success = false;
+  r.failure = Failure::kDiverged;
+  r.tracking_max_m = NAN;
+  const std::string html = reportHtml(r, sc, "uavsim run diverged.yaml");
+  EXPECT_EQ(count(html, "id='top-view'"), 1);
+  EXPECT_EQ(count(html, "nan"), 0);  // non-finite values are left out of the plots
+  EXPECT_EQ(count(html, "inf"), 0);
+
+  const std::string empty = reportHtml(FlightResult{}, Scenario{}, "");
+  for (const char* id : {"id='top-view'", "id='side-view'", "id='tracking-error'", "id='clearance'",
+                         "id='thrust'", "id='wind'"}) {
+    EXPECT_EQ(count(empty, id), 1) << id;
+  }
+}
+
+TEST(ReportHtml, ATenMinuteFlightStaysUnderFiveMegabytes) {
+  const Scenario sc = scenarioWithWorld("long");
+  const FlightResult r = circleFlight("long", 600);
+  ASSERT_EQ(r.log.size(), 60001u);
+  const std::string html = reportHtml(r, sc, "uavsim run long.yaml");
+  EXPECT_LT(html.size(), 5u * 1000 * 1000);
+  // Decimated, not dropped: the 3 m spike at 300 s is still the marked maximum.
+  EXPECT_NE(html.find("3 m at 300 s"), std::string::npos);
+  std::printf("report of a 10-minute flight: %zu bytes\n", html.size());
+}
+
+}  // namespace
+}  // namespace uavsim::sim

@@ -1,0 +1,389 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
+#include "tests/sim/temp_files.h"
+
+namespace uavsim::sim {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+constexpr const char* kWorld = R"(world:
+  name: field
+  bounds: {min: [0, 0, 0], max: [100, 100, 50]}
+  ground: {height: 0.0}
+)";
+
+constexpr const char* kMinimal = R"(scenario:
+  name: minimal
+  world: world.yaml
+  mission:
+    type: goto
+    start: [10, 10, 10]
+    goal: [20, 10, 10]
+)";
+
+class ScenarioLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_.write("world.yaml", kWorld); }
+
+  // The message of the LoadError that loading `yaml` as a scenario throws.
+  std::string errorOf(const std::string& yaml, const std::vector<Override>& sets = {}) {
+    const std::string file = dir_.write("scenario.yaml", yaml);
+    try {
+      loadScenario(file, sets);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no LoadError for:\n" << yaml;
+    return "";
+  }
+
+  std::string file(const std::string& name) const { return (dir_.path() / name).string(); }
+
+  // kMinimal with `extra` appended inside the scenario map.
+  static std::string minimalWith(const std::string& extra) { return kMinimal + extra; }
+
+  testing::TempDir dir_;
+};
+
+TEST_F(ScenarioLoaderTest, MinimalScenarioGetsDocumentedDefaults) {
+  const Scenario s = loadScenario(dir_.write("s.yaml", kMinimal));
+  EXPECT_EQ(s.name, "minimal");
+  EXPECT_EQ(s.world.name, "field");
+  EXPECT_EQ(s.sim.physics_hz, 1000);
+  EXPECT_EQ(s.sim.control_hz, 500);
+  EXPECT_EQ(s.sim.seed, 1u);
+  EXPECT_EQ(s.vehicle.preset, "f450");
+  EXPECT_DOUBLE_EQ(s.vehicle.mass_kg, 2.5);
+  EXPECT_DOUBLE_EQ(4 * s.vehicle.max_rotor_thrust_N, 60.0);
+  EXPECT_EQ(s.mission.goal_W, Eigen::Vector3d(20, 10, 10));
+  EXPECT_DOUBLE_EQ(s.planner.apf_aco.rho, 0.4);
+  EXPECT_EQ(s.planner.apf_aco.ants, 30);
+}
+
+TEST_F(ScenarioLoaderTest, UnknownKeyIsLocatedAndSuggestsTheClosestKey) {
+  const std::string msg = errorOf(minimalWith("  sim: {physcs_hz: 1000}\n"));
+  EXPECT_THAT(msg, StartsWith(file("scenario.yaml") + ":8:9: error: "));
+  EXPECT_THAT(msg, HasSubstr("unknown key 'physcs_hz'"));
+  EXPECT_THAT(msg, HasSubstr("did you mean 'physics_hz'?"));
+}
+
+TEST_F(ScenarioLoaderTest, WrongTypeNamesKeyAndExpectation) {
+  const std::string msg = errorOf(minimalWith("  vehicle: {mass: heavy}\n"));
+  EXPECT_THAT(msg, StartsWith(file("scenario.yaml") + ":8:19: error: scenario.vehicle.mass: "));
+  EXPECT_THAT(msg, HasSubstr("expected a positive number, got 'heavy'"));
+}
+
+TEST_F(ScenarioLoaderTest, QuotedNumberIsAString) {
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {mass: \"2.5\"}\n")),
+              HasSubstr("expected a positive number"));
+}
+
+TEST_F(ScenarioLoaderTest, WrongVectorLength) {
+  const std::string msg = errorOf(R"(scenario:
+  name: x
+  world: world.yaml
+  mission: {type: goto, start: [1, 2], goal: [3, 4, 5]}
+)");
+  EXPECT_THAT(msg, HasSubstr(":4:32: error: scenario.mission.start: expected a sequence of 3 "
+                             "numbers, got a sequence of 2"));
+}
+
+TEST_F(ScenarioLoaderTest, NanAndInfinityAreRejected) {
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {mass: .nan}\n")),
+              HasSubstr("scenario.vehicle.mass: expected a positive number, got '.nan'"));
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {kf: .inf}\n")),
+              HasSubstr("scenario.vehicle.kf: expected a positive number, got '.inf'"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {wind: {mean: [1, -.inf, 0]}}\n")),
+              HasSubstr("scenario.disturbances.wind.mean.1: expected a finite number"));
+}
+
+TEST_F(ScenarioLoaderTest, ZeroOrNegativeWherePositiveIsNeeded) {
+  EXPECT_THAT(errorOf(minimalWith("  trajectory: {max_speed: 0}\n")),
+              HasSubstr("scenario.trajectory.max_speed: expected a positive number, got 0"));
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {mass: -1}\n")),
+              HasSubstr("scenario.vehicle.mass: expected a positive number, got -1"));
+  EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: -5}\n")),
+              HasSubstr("scenario.sim.physics_hz: expected an integer in [1, 1000000]"));
+  EXPECT_THAT(errorOf(minimalWith("  planner: {safety_radius: -0.1}\n")),
+              HasSubstr("scenario.planner.safety_radius: expected a number >= 0"));
+}
+
+TEST_F(ScenarioLoaderTest, IntegerKeysRejectFractions) {
+  EXPECT_THAT(errorOf(minimalWith("  planner: {apf_aco: {ants: 2.5}}\n")),
+              HasSubstr("scenario.planner.apf_aco.ants: expected an integer"));
+}
+
+TEST_F(ScenarioLoaderTest, MissingWorldFileIsLocatedAtTheWorldKey) {
+  const std::string msg = errorOf(R"(scenario:
+  name: x
+  world: nowhere.yaml
+  mission: {type: goto, start: [1, 2, 3], goal: [3, 4, 5]}
+)");
+  EXPECT_THAT(msg, HasSubstr(":3:10: error: scenario.world: world file '"));
+  EXPECT_THAT(msg, HasSubstr("nowhere.yaml' not found"));
+}
+
+TEST_F(ScenarioLoaderTest, MissingRequiredKeys) {
+  EXPECT_THAT(errorOf("scenario:\n  name: x\n  world: world.yaml\n"),
+              HasSubstr("missing required key 'mission'"));
+  EXPECT_THAT(errorOf("scenario:\n  world: world.yaml\n"),
+              HasSubstr("missing required key 'name'"));
+  EXPECT_THAT(errorOf(R"(scenario:
+  name: x
+  world: world.yaml
+  mission: {type: goto, start: [1, 2, 3]}
+)"),
+              HasSubstr("missing required key 'goal'"));
+}
+
+TEST_F(ScenarioLoaderTest, UnknownEnumValueListsTheChoices) {
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: rrt}\n")),
+              HasSubstr("scenario.planner.type: expected one of astar, apf_aco, straight, apf, "
+                        "aco, got 'rrt'"));
+}
+
+TEST_F(ScenarioLoaderTest, StartOutsideBoundsNamesTheBound) {
+  const std::string msg = errorOf(R"(scenario:
+  name: x
+  world: world.yaml
+  mission: {type: goto, start: [10, 10, 60], goal: [3, 4, 5]}
+)");
+  EXPECT_THAT(msg, HasSubstr("scenario.mission.start: [10, 10, 60] is outside the world bounds: "
+                             "z = 60 is above bounds.max z = 50"));
+}
+
+TEST_F(ScenarioLoaderTest, GoalTouchingTheGroundIsRejected) {
+  EXPECT_THAT(errorOf(R"(scenario:
+  name: x
+  world: world.yaml
+  mission: {type: goto, start: [10, 10, 5], goal: [3, 4, 0.1]}
+)"),
+              HasSubstr("scenario.mission.goal: [3, 4, 0.1] is 0.1 m above the ground"));
+}
+
+TEST_F(ScenarioLoaderTest, DuplicateKey) {
+  EXPECT_THAT(errorOf(minimalWith("  sim: {seed: 1, seed: 2}\n")),
+              HasSubstr("duplicate key 'seed'"));
+}
+
+TEST_F(ScenarioLoaderTest, MalformedYamlIsLocated) {
+  const std::string msg = errorOf("scenario:\n  name: [unclosed\n");
+  EXPECT_THAT(msg, StartsWith(file("scenario.yaml") + ":"));
+  EXPECT_THAT(msg, HasSubstr("invalid YAML"));
+}
+
+TEST_F(ScenarioLoaderTest, EmptyFileAndWrongTopLevel) {
+  EXPECT_THAT(errorOf(""), HasSubstr("expected a map with the top-level key 'scenario:'"));
+  EXPECT_THAT(errorOf("- 1\n- 2\n"), HasSubstr("top-level key 'scenario:'"));
+  EXPECT_THAT(errorOf(std::string(kMinimal) + "extra: 1\n"), HasSubstr("unknown top-level key"));
+}
+
+TEST_F(ScenarioLoaderTest, ControlRateMustDividePhysicsRate) {
+  EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: 1000, control_hz: 300}\n")),
+              HasSubstr("scenario.sim.control_hz: must divide physics_hz (1000)"));
+}
+
+TEST_F(ScenarioLoaderTest, VehicleThatCannotHoverIsRejected) {
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {mass: 7}\n")),
+              HasSubstr("the vehicle cannot hover"));
+}
+
+TEST_F(ScenarioLoaderTest, MotorTauTakesOneOrTwoTimeConstants) {
+  Scenario s = loadScenario(dir_.write("a.yaml", minimalWith("  vehicle: {motor_tau: 0.02}\n")));
+  EXPECT_DOUBLE_EQ(s.vehicle.motor_tau_up_s, 0.02);
+  EXPECT_DOUBLE_EQ(s.vehicle.motor_tau_down_s, 0.02);
+  s = loadScenario(dir_.write("b.yaml", minimalWith("  vehicle: {motor_tau: [0.02, 0.04]}\n")));
+  EXPECT_DOUBLE_EQ(s.vehicle.motor_tau_up_s, 0.02);
+  EXPECT_DOUBLE_EQ(s.vehicle.motor_tau_down_s, 0.04);
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {motor_tau: [0.02, 0.04, 1]}\n")),
+              HasSubstr("expected a sequence of 2 numbers"));
+}
+
+TEST_F(ScenarioLoaderTest, KeysOfAnotherMissionTypeAreRejected) {
+  EXPECT_THAT(errorOf(R"(scenario:
+  name: x
+  world: world.yaml
+  mission: {type: goto, start: [1, 2, 3], goal: [3, 4, 5], pad: pad_a}
+)"),
+              HasSubstr("scenario.mission.pad: only read for mission type land"));
+}
+
+TEST_F(ScenarioLoaderTest, LandOnAPadTheWorldDoesNotHave) {
+  EXPECT_THAT(errorOf(R"(scenario:
+  name: x
+  world: world.yaml
+  mission: {type: land, start: [1, 2, 3], pad: pad_a}
+)"),
+              HasSubstr("has no landing pad named 'pad_a'"));
+}
+
+TEST_F(ScenarioLoaderTest, NestedSectionsAreValidatedToo) {
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {wind: {gusts: [{start: 1, duration: 0, "
+                                  "amplitude: [1, 0, 0]}]}}\n")),
+              HasSubstr("scenario.disturbances.wind.gusts.0.duration: expected a positive number"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {position: {kp: [1, 1]}}\n")),
+              HasSubstr("scenario.controller.position.kp: expected a sequence of 3 numbers"));
+  EXPECT_THAT(errorOf(minimalWith("  monte_carlo: {runs: 10, variations: [{path: sim.seed}]}\n")),
+              HasSubstr("expected exactly one of 'uniform: [lo, hi]'"));
+  EXPECT_THAT(errorOf(minimalWith("  planner: {apf_aco: {rho: 1.5}}\n")),
+              HasSubstr("scenario.planner.apf_aco.rho: expected a number in (0, 1], got 1.5"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {dynamic_obstacles: [{name: b, sphere: "
+                                  "{radius: 0.2}, box: {size: [1, 1, 1]}, waypoints: [[1, 1, "
+                                  "1]]}]}\n")),
+              HasSubstr("expected exactly one shape"));
+}
+
+TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreRead) {
+  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  vehicle: {rotor_radius: 0.1}
+  controller:
+    estimator: ekf
+    reactive: false
+    avoidance: {safety_radius: 3, horizon: 1.5, max_offset: 5, max_speed: 2, max_accel: 3}
+  disturbances:
+    sensors:
+      gps: {sigma: 0.2, rate_hz: 5, latency: 0.1, bias_walk: 0.01}
+      imu: {rate_hz: 250, gyro_noise: 0.002, accel_noise: 0.04, gyro_bias_walk: 1e-4,
+            accel_bias_walk: 1e-3}
+      obstacles: {range: 20, sigma: 0.1, rate_hz: 10}
+    dynamic_obstacles:
+      - {name: hawk, sphere: {radius: 0.4}, waypoints: [[5, 5, 5]], speed: 4, start: 2,
+         random_walk: {region: {min: [1, 1, 1], max: [30, 30, 20]}}}
+      - {name: truck, box: {size: [4, 2, 2]}, waypoints: [[1, 1, 1], [9, 1, 1]], loop: true}
+)")));
+  EXPECT_DOUBLE_EQ(s.vehicle.rotor_radius_m, 0.1);
+  EXPECT_EQ(s.controller.estimator, Estimator::kEkf);
+  EXPECT_FALSE(s.controller.reactive);
+  EXPECT_DOUBLE_EQ(s.controller.avoidance.safety_radius_m, 3.0);
+  EXPECT_DOUBLE_EQ(s.controller.avoidance.horizon_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.controller.avoidance.max_accel_mps2, 3.0);
+  const SensorParams& sn = s.disturbances.sensors;
+  EXPECT_DOUBLE_EQ(sn.gps.latency_s, 0.1);
+  EXPECT_DOUBLE_EQ(sn.imu.rate_hz, 250.0);
+  EXPECT_DOUBLE_EQ(sn.imu.accel_bias_walk, 1e-3);
+  EXPECT_DOUBLE_EQ(sn.obstacles.range_m, 20.0);
+  EXPECT_DOUBLE_EQ(sn.obstacles.rate_hz, 10.0);
+  ASSERT_EQ(s.disturbances.dynamic_obstacles.size(), 2u);
+  const DynamicObstacle& hawk = s.disturbances.dynamic_obstacles[0];
+  EXPECT_EQ(hawk.motion, DynamicObstacle::Motion::kRandomWalk);
+  EXPECT_EQ(hawk.walk_region.max_W, Eigen::Vector3d(30, 30, 20));
+  EXPECT_DOUBLE_EQ(hawk.start_s, 2.0);
+  const DynamicObstacle& truck = s.disturbances.dynamic_obstacles[1];
+  EXPECT_EQ(truck.shape, DynamicObstacleShape::kBox);
+  EXPECT_EQ(truck.motion, DynamicObstacle::Motion::kWaypoints);
+  EXPECT_TRUE(truck.loop);
+}
+
+TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {gps: {rate_hz: 2000}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.gps.rate_hz: expected a rate in (0, "
+                        "sim.physics_hz = 1000] Hz, got 2000"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {imu: {gyro_noise: -1}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.imu.gyro_noise: expected a number >= 0"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {obstacles: {range: 0}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.obstacles.range: expected a positive"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {horizon: 0}}\n")),
+              HasSubstr("scenario.controller.avoidance.horizon: expected a positive number"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {safety: 1}}\n")),
+              HasSubstr("unknown key 'safety'; expected one of: safety_radius, horizon"));
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {rotor_radius: -0.1}\n")),
+              HasSubstr("scenario.vehicle.rotor_radius: expected a number >= 0"));
+  // A random walk: one starting point, no loop, a region inside the world.
+  const std::string walk = "  disturbances: {dynamic_obstacles: [{name: b, sphere: {radius: 0.2}, ";
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1], [2, 2, 2]], random_walk: "
+                                         "{region: {min: [0, 0, 0], max: [5, 5, 5]}}}]}\n")),
+              HasSubstr("a random walk takes exactly one waypoint, its starting point; got 2"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], loop: true, random_walk: "
+                                         "{region: {min: [0, 0, 0], max: [5, 5, 5]}}}]}\n")),
+              HasSubstr("dynamic_obstacles.0.loop: only read for waypoint paths"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], random_walk: "
+                                         "{region: {min: [0, 0, 0], max: [500, 5, 5]}}}]}\n")),
+              HasSubstr("the region must lie inside the world bounds"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], random_walk: "
+                                         "{region: {min: [3, 0, 0], max: [1, 5, 5]}}}]}\n")),
+              HasSubstr("expected max >= min on every axis"));
+  EXPECT_THAT(errorOf(minimalWith(walk + "waypoints: [[1, 1, 1]], random_walk: {}}]}\n")),
+              HasSubstr("missing required key 'region'"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {dynamic_obstacles: [{name: ground, sphere: "
+                                  "{radius: 0.2}, waypoints: [[1, 1, 1]]}]}\n")),
+              HasSubstr("'ground' already names something in world 'field'"));
+}
+
+TEST_F(ScenarioLoaderTest, SetOverridesScalarsByDottedPath) {
+  const std::string f =
+      dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [1, 2, 3]}}\n"));
+  const Scenario s = loadScenario(f, {{"sim.seed", "7"},
+                                      {"disturbances.wind.mean.0", "4"},
+                                      {"planner.type", "astar"},
+                                      {"scenario.controller.reactive", "false"},
+                                      {"trajectory.max_speed", "5.5"}});
+  EXPECT_EQ(s.sim.seed, 7u);
+  EXPECT_EQ(s.disturbances.wind.mean_mps, Eigen::Vector3d(4, 2, 3));
+  EXPECT_EQ(s.planner.type, PlannerType::kAstar);
+  EXPECT_FALSE(s.controller.reactive);
+  EXPECT_DOUBLE_EQ(s.trajectory.max_speed_mps, 5.5);
+}
+
+TEST_F(ScenarioLoaderTest, SetValuesAreValidatedAndNamedInTheError) {
+  EXPECT_THAT(errorOf(kMinimal, {{"sim.physics_hz", "abc"}}),
+              AllOf(StartsWith("--set sim.physics_hz=abc: error: scenario.sim.physics_hz: "
+                               "expected an integer"),
+                    HasSubstr("(applied to " + file("scenario.yaml") + ")")));
+  EXPECT_THAT(errorOf(kMinimal, {{"sim.sed", "3"}}),
+              AllOf(StartsWith("--set sim.sed=3: error: "), HasSubstr("did you mean 'seed'?")));
+  EXPECT_THAT(errorOf(kMinimal, {{"mission.start.5", "3"}}),
+              HasSubstr("'scenario.mission.start' has 3 elements"));
+  EXPECT_THAT(errorOf(kMinimal, {{"mission.type.x", "3"}}), HasSubstr("is a value, not a section"));
+}
+
+TEST(ParseOverride, NeedsKeyAndEquals) {
+  EXPECT_EQ(parseOverride("a.b=c=d").value, "c=d");
+  EXPECT_THROW(parseOverride("novalue"), LoadError);
+  EXPECT_THROW(parseOverride("=3"), LoadError);
+}
+
+class WorldLoaderTest : public ::testing::Test {
+ protected:
+  std::string errorOf(const std::string& yaml) {
+    const std::string file = dir_.write("w.yaml", yaml);
+    try {
+      loadWorld(file);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no LoadError for:\n" << yaml;
+    return "";
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(WorldLoaderTest, LoadsBoundsAndGround) {
+  const World w = loadWorld(dir_.write("w.yaml", kWorld));
+  EXPECT_EQ(w.bounds.max_W, Eigen::Vector3d(100, 100, 50));
+  ASSERT_TRUE(w.ground_height_m.has_value());
+  EXPECT_DOUBLE_EQ(*w.ground_height_m, 0.0);
+  const World no_ground =
+      loadWorld(dir_.write("n.yaml", "world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}}"));
+  EXPECT_FALSE(no_ground.ground_height_m.has_value());
+}
+
+TEST_F(WorldLoaderTest, Errors) {
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,0,1]}}"),
+              HasSubstr("world.bounds.max: expected max > min on every axis"));
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}, grond: {}}"),
+              HasSubstr("unknown key 'grond' (did you mean 'ground'?)"));
+  EXPECT_THAT(errorOf("world: {name: a}"), HasSubstr("missing required key 'bounds'"));
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}, ground: {height: "
+                      "x}}"),
+              HasSubstr("world.ground.height: expected a finite number, got 'x'"));
+}
+
+}  // namespace
+}  // namespace uavsim::sim

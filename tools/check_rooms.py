@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Checks the layering of sim/'s rooms: a room includes headers of the rooms below it only.
+
+Order, lowest first: sensors < physics < scenario < clearance < flight (sim/ itself) < report
+< batch. planning/ and control/ include nothing of sim/ (nor of each other's simulator).
+Also: yaml-cpp and assimp are included only in sim/scenario/, Bullet only in sim/physics/,
+FCL only in sim/clearance/. Prints every violation; exits 1 if there is one.
+Usage: tools/check_rooms.py [ROOT]
+"""
+import pathlib
+import re
+import sys
+
+ORDER = ["sensors", "physics", "scenario", "clearance", "flight", "report", "batch"]
+PRIVATE = {"yaml-cpp/": "scenario", "assimp/": "scenario", "btBulletDynamicsCommon": "physics",
+           "Bullet": "physics", "fcl/": "clearance"}
+INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')
+
+
+def room_of(rel):
+    parts = rel.parts
+    if parts[0] in ("planning", "control"):
+        return parts[0]
+    if parts[0] != "sim":
+        return None
+    return parts[1] if len(parts) > 2 else "flight"
+
+
+def main():
+    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent.parent)
+    problems = []
+    for path in sorted(list(root.glob("sim/**/*.[hc]*")) + list(root.glob("planning/**/*.[hc]*"))
+                       + list(root.glob("control/**/*.[hc]*"))):
+        if path.suffix not in (".h", ".cc"):
+            continue
+        rel = path.relative_to(root)
+        room = room_of(rel)
+        for n, line in enumerate(path.read_text().splitlines(), 1):
+            m = INCLUDE.match(line.strip())
+            if not m:
+                continue
+            inc = m.group(1)
+            where = f"{rel}:{n}: includes {inc}"
+            for prefix, owner in PRIVATE.items():
+                if inc.startswith(prefix) and room != owner:
+                    problems.append(f"{where}: only sim/{owner}/ may use it")
+            if not inc.startswith("sim/"):
+                continue
+            if room in ("planning", "control"):
+                problems.append(f"{where}: {room}/ must not depend on the simulator")
+                continue
+            target = room_of(pathlib.Path(inc))
+            if ORDER.index(target) > ORDER.index(room):
+                problems.append(f"{where}: room '{target}' is above room '{room}'")
+    for p in problems:
+        print(p)
+    print(f"{len(problems)} layering violations")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
