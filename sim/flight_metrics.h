@@ -2,6 +2,9 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <deque>
+#include <optional>
+#include <utility>
 
 namespace uavsim::sim {
 
@@ -45,6 +48,40 @@ class JerkEstimator {
   Eigen::Vector3d v_prev1_ = Eigen::Vector3d::Zero();
   std::size_t samples_ = 0;
   ErrorStats stats_;
+};
+
+// The metrics of one flight, accumulated as it goes: tracking and yaw errors at every control
+// step, jerk from the logged velocities, energy at every physics step, and (land missions) the
+// errors of the last kFinalWindow_s before touchdown.
+class FlightMetrics {
+ public:
+  static constexpr double kFinalWindow_s = 2.0;  // of final_horizontal/vertical_rmse_m
+
+  // log_dt_s: the period of the logged velocities; final_window: keep the last errors.
+  FlightMetrics(double log_dt_s, bool final_window) : jerk_(log_dt_s), final_(final_window) {}
+
+  // At a control step at t: the tracking error e_W (true minus reference position) and the
+  // yaw error (wrapped).
+  void addControlStep(double t_s, const Eigen::Vector3d& e_W, double e_yaw_rad);
+  void addLoggedVelocity(const Eigen::Vector3d& v_W) { jerk_.addVelocity(v_W); }
+  void addEnergy(double power_W, double dt_s) { energy_J_ += power_W * dt_s; }
+
+  // RMSE of the horizontal and vertical errors over the final window; none when empty.
+  std::optional<std::pair<double, double>> finalRmse_m() const;
+
+  const ErrorStats& tracking() const { return tracking_; }
+  const ErrorStats& yaw() const { return yaw_; }
+  const JerkEstimator& jerk() const { return jerk_; }
+  double energy_J() const { return energy_J_; }
+
+ private:
+  ErrorStats tracking_;
+  ErrorStats yaw_;
+  JerkEstimator jerk_;
+  double energy_J_ = 0.0;
+  bool final_;
+  // (time, horizontal error^2, vertical error^2) of the control steps in the final window.
+  std::deque<Eigen::Vector3d> final_errors_;
 };
 
 }  // namespace uavsim::sim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/cascade_gains.h"
+#include "control/reactive_avoidance.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/physics/wind_field.h"
 #include "sim/scenario/key_location.h"
@@ -106,14 +107,8 @@ struct ControllerParams {
   bool reactive = true;
   // The reactive layer (controller.avoidance): a sensed dynamic obstacle predicted to come
   // within safety_radius_m (surface to surface) inside horizon_s pushes the reference away.
-  struct Avoidance {
-    double safety_radius_m = 2.0;
-    double horizon_s = 2.0;
-    double max_offset_m = 4.0;
-    double max_speed_mps = 4.0;   // of the offset
-    double max_accel_mps2 = 6.0;  // of the offset
-    bool vertical = true;         // dodge up and down too, not only sideways
-  } avoidance;
+  // The flight sets vehicle_radius_m (the vehicle's collision radius) and static_clearance.
+  control::ReactiveParams avoidance;
   control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
 };
 

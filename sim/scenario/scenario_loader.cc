@@ -260,13 +260,13 @@ ControllerParams readController(const MapReader& s) {
   c.reactive = r.boolean("reactive", c.reactive);
   const MapReader a = r.map("avoidance", {"safety_radius", "horizon", "max_offset", "max_speed",
                                           "max_accel", "vertical"});
-  ControllerParams::Avoidance& av = c.avoidance;
+  control::ReactiveParams& av = c.avoidance;
   av.safety_radius_m = a.number("safety_radius", av.safety_radius_m, Bound::positive());
   av.horizon_s = a.number("horizon", av.horizon_s, Bound::positive());
   av.max_offset_m = a.number("max_offset", av.max_offset_m, Bound::positive());
   av.max_speed_mps = a.number("max_speed", av.max_speed_mps, Bound::positive());
   av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
-  av.vertical = a.boolean("vertical", av.vertical);
+  av.vertical_dodge = a.boolean("vertical", av.vertical_dodge);
   c.gains =
       c.preset == ControllerPreset::kCascade ? control::cascadePreset() : control::paperPidPreset();
   readLoop(r, "position", c.gains.position);

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "sim/flight_data.h"
+#include "sim/physics/ground_effect.h"
+#include "sim/physics/motor_model.h"
+#include "sim/physics/physics_world.h"
+#include "sim/scenario/scenario.h"
+
+namespace uavsim::sim {
+
+// Stage "actuate": the motors follow the held thrust command (spin-up and spin-down lags,
+// saturation) and the ground effect scales each rotor's thrust at the current pose. Reads
+// d.thrust_cmd_N and d.x; sets the rotor thrust factors in `physics`, whose step then takes
+// the rotor speeds.
+class ActuationStage {
+ public:
+  ActuationStage(const Scenario& scenario, double dt_s);
+
+  void update(const FlightData& d, PhysicsWorld& physics);
+
+  const MotorModel& motors() const { return motors_; }
+
+ private:
+  MotorModel motors_;
+  GroundEffect ground_effect_;
+};
+
+}  // namespace uavsim::sim
