@@ -25,15 +25,18 @@ int runCommand(const RunOptions& o) {
                          "the batch's base seed with --set monte_carlo.seed=N)");
   }
   if (o.has_seed) overrides.push_back({"sim.seed", std::to_string(o.seed)});
-  sim::Scenario scenario = sim::loadMission(o.scenario_path, overrides);
+  sim::Scenario scenario;
   if (o.batch_run) {
-    if (*o.batch_run < 0 || *o.batch_run >= scenario.monte_carlo.runs) {
-      throw sim::LoadError(
-          "--batch-run " + std::to_string(*o.batch_run), 0, 0,
-          "the batch has runs 0 to " + std::to_string(scenario.monte_carlo.runs - 1) +
-              " (monte_carlo.runs = " + std::to_string(scenario.monte_carlo.runs) + ")");
+    const sim::MonteCarloSource source(o.scenario_path, overrides);
+    const int runs = source.base().monte_carlo.runs;
+    if (*o.batch_run < 0 || *o.batch_run >= runs) {
+      throw sim::LoadError("--batch-run " + std::to_string(*o.batch_run), 0, 0,
+                           "the batch has runs 0 to " + std::to_string(runs - 1) +
+                               " (monte_carlo.runs = " + std::to_string(runs) + ")");
     }
-    scenario = sim::makeMonteCarloRun(scenario, o.scenario_path, overrides, *o.batch_run).scenario;
+    scenario = source.run(*o.batch_run).scenario;
+  } else {
+    scenario = sim::loadMission(o.scenario_path, overrides);
   }
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 

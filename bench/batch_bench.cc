@@ -98,13 +98,13 @@ void BM_InspectionClearanceGeometry(benchmark::State& state) {
 }
 BENCHMARK(BM_InspectionClearanceGeometry)->Unit(benchmark::kMillisecond);
 
-// The per-run costs a batch adds before flying: building run K (reloading the scenario
-// with the sampled values, planting the trees) ...
+// The per-run costs a batch adds before flying: building run K (the scenario with the
+// sampled values, its mission geometry, planting the trees) ...
 void BM_ForestMakeRun(benchmark::State& state) {
-  const uavsim::sim::Scenario base = uavsim::sim::loadMission(kForest);
+  const uavsim::sim::MonteCarloSource source(kForest, {});
   std::int64_t k = 0;
   for (auto _ : state) {
-    const uavsim::sim::MonteCarloRun run = uavsim::sim::makeMonteCarloRun(base, kForest, {}, k++);
+    const uavsim::sim::MonteCarloRun run = source.run(k++);
     benchmark::DoNotOptimize(run.scenario.world.objects.size());
   }
 }
@@ -112,12 +112,12 @@ BENCHMARK(BM_ForestMakeRun)->Unit(benchmark::kMillisecond);
 
 // ... and, for comparison, one forest flight (plan, grid, flight loop).
 void BM_ForestFlight(benchmark::State& state) {
-  const uavsim::sim::Scenario base = uavsim::sim::loadMission(kForest);
+  const uavsim::sim::MonteCarloSource source(kForest, {});
   std::int64_t k = 0;
   double sim_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    const uavsim::sim::MonteCarloRun run = uavsim::sim::makeMonteCarloRun(base, kForest, {}, k++);
+    const uavsim::sim::MonteCarloRun run = source.run(k++);
     state.ResumeTiming();
     sim_s += uavsim::sim::fly(run.scenario).sim_time_s;
   }

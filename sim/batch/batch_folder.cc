@@ -61,19 +61,6 @@ namespace {
 
 BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout,
                              const std::vector<RunsCsvRow>& rows) {
-  const auto column = [&](const std::string& name) -> int {
-    for (std::size_t i = 0; i < layout.metrics.size(); ++i) {
-      if (layout.metrics[i] == name) return static_cast<int>(4 + i);
-    }
-    return -1;
-  };
-  const auto value = [](const RunsCsvRow& r, int c) -> std::optional<double> {
-    if (c < 0 || r.cells[c].empty()) return std::nullopt;
-    return std::strtod(r.cells[c].c_str(), nullptr);
-  };
-  const int rmse = column("tracking.rmse_m"), max = column("tracking.max_m"),
-            clearance = column("clearance.min_m"), energy = column("flight.energy_wh"),
-            offset_x = column("landing.offset_x_m"), offset_y = column("landing.offset_y_m");
   BatchReportInput in;
   in.scenario = m.scenario;
   in.scenario_file = m.scenario_file;
@@ -84,16 +71,16 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
     BatchRunMetrics b;
     b.run = static_cast<int>(r.run);
     b.seed = r.seed;
-    b.success = r.cells[2] == "true";
-    b.failure = r.cells[3];
-    b.tracking_rmse_m = value(r, rmse).value_or(0.0);
-    b.tracking_max_m = value(r, max).value_or(0.0);
-    b.min_clearance_m = value(r, clearance);
-    b.min_clearance_object = r.cells[r.cells.size() - 2];
-    b.energy_wh = value(r, energy).value_or(0.0);
-    if (value(r, offset_x) && value(r, offset_y)) {
-      b.touchdown_error_m = Eigen::Vector2d(*value(r, offset_x), *value(r, offset_y));
-    }
+    b.success = r.success;
+    b.failure = r.failure;
+    b.tracking_rmse_m = r.metric(layout, "tracking.rmse_m").value_or(0.0);
+    b.tracking_max_m = r.metric(layout, "tracking.max_m").value_or(0.0);
+    b.min_clearance_m = r.metric(layout, "clearance.min_m");
+    b.min_clearance_object = r.min_clearance_object;
+    b.energy_wh = r.metric(layout, "flight.energy_wh").value_or(0.0);
+    const std::optional<double> x = r.metric(layout, "landing.offset_x_m");
+    const std::optional<double> y = r.metric(layout, "landing.offset_y_m");
+    if (x && y) b.touchdown_error_m = Eigen::Vector2d(*x, *y);
     b.replay_command = replayCommand(m, r.run);
     in.runs.push_back(std::move(b));
   }
@@ -107,7 +94,7 @@ void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& ma
   std::sort(rows.begin(), rows.end(),
             [](const RunsCsvRow& a, const RunsCsvRow& b) { return a.run < b.run; });
   std::string csv = layout.header() + "\n";
-  for (const RunsCsvRow& r : rows) csv += r.line + "\n";
+  for (const RunsCsvRow& r : rows) csv += runsCsvLine(r) + "\n";
   const nlohmann::ordered_json summary = batchSummaryJson(manifest, layout, rows);
   writeFilesAtomically(dir,
                        {{"manifest.json", manifest.toJson()},

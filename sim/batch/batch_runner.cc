@@ -73,7 +73,8 @@ BatchOutcome runBatch(const BatchOptions& o,
     throw LoadError("--shard", 0, 0, "expected K/M with 0 <= K < M, e.g. --shard 0/4");
   }
   if (o.jobs < 0) throw LoadError("--jobs", 0, 0, "expected a number of threads >= 1");
-  const Scenario base = loadMission(o.scenario_path, o.sets);
+  const MonteCarloSource source(o.scenario_path, o.sets);
+  const Scenario& base = source.base();
   const RunsCsvLayout layout = runsCsvLayout(base.monte_carlo);
 
   BatchManifest wanted;
@@ -101,7 +102,7 @@ BatchOutcome runBatch(const BatchOptions& o,
   }
   // The runs found, and nothing else (no cut-short line), before appending.
   std::string csv = layout.header() + "\n";
-  for (const RunsCsvRow& r : rows) csv += r.line + "\n";
+  for (const RunsCsvRow& r : rows) csv += runsCsvLine(r) + "\n";
   writeFilesAtomically(o.out_dir, {{"manifest.json", wanted.toJson()}, {"runs.csv", csv}});
 
   std::set<std::int64_t> finished;
@@ -115,14 +116,12 @@ BatchOutcome runBatch(const BatchOptions& o,
   BatchProgress& p = outcome.progress;
   p.total = wanted.shardRuns();
   p.resumed = p.done = static_cast<std::int64_t>(rows.size());
-  for (const RunsCsvRow& r : rows) p.failures += r.cells[2] != "true";
+  for (const RunsCsvRow& r : rows) p.failures += !r.success;
 
-  // Built once: the clearance BVHs of the scenario's world, when every run flies in it.
-  std::unique_ptr<ClearanceMonitor::Geometry> geometry;
+  // The clearance BVHs of the scenario's world, shared when every run flies in it.
   SharedFlightData shared;
   if (o.share_world_data && !worldVaries(base) && !pending.empty()) {
-    geometry = std::make_unique<ClearanceMonitor::Geometry>(base.world);
-    shared.clearance = geometry.get();
+    shared.clearance = &source.worldGeometry();
   }
   outcome.shared_world_data = shared.clearance != nullptr;
 
@@ -134,32 +133,34 @@ BatchOutcome runBatch(const BatchOptions& o,
   const auto worker = [&] {
     for (std::size_t k = next++; k < pending.size(); k = next++) {
       const std::int64_t i = pending[k];
-      std::string line;
-      bool success = false;
+      RunsCsvRow row;
       try {
-        const MonteCarloRun run = makeMonteCarloRun(base, o.scenario_path, o.sets, i);
+        const MonteCarloRun run = source.run(i);
         const FlightResult result = fly(run.scenario, shared);
-        success = result.success;
-        line = runsCsvRow(layout, i, run.seed, result, run.sampled);
+        row = runsCsvRow(layout, i, run.seed, result, run.sampled);
       } catch (const std::exception& e) {
         std::vector<Override> sampled;
         try {
           sampled = sampleVariations(base.monte_carlo, runSeed(wanted.seed, i));
         } catch (const std::exception&) {
         }
-        line = runsCsvErrorRow(layout, i, runSeed(wanted.seed, i), sampled, e.what());
+        row = runsCsvErrorRow(layout, i, runSeed(wanted.seed, i), sampled, e.what());
       }
-      const std::optional<RunsCsvRow> row = parseRunsCsvRow(layout, line);
+      const std::string line = runsCsvLine(row);
       std::lock_guard<std::mutex> lock(mutex);
       if (write_error) return;
       try {
-        if (!row) throw std::logic_error("runs.csv row does not read back: " + line);
+        // What a resume reads must be what was flown.
+        if (!parseRunsCsvRow(layout, line)) {
+          throw std::logic_error("runs.csv row does not read back: " + line);
+        }
         appender.append(line + "\n");
       } catch (...) {
         write_error = std::current_exception();
         return;
       }
-      rows.push_back(*row);
+      const bool success = row.success;
+      rows.push_back(std::move(row));
       ++p.done;
       p.failures += !success;
       p.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -1,6 +1,7 @@
 #include "sim/batch/batch_runs_csv.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <stdexcept>
 
@@ -9,10 +10,10 @@
 namespace uavsim::sim {
 namespace {
 
-std::string numberText(const nlohmann::ordered_json& v) {
-  if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
+// 17 significant digits: the text reads back as the very double (and an integer as itself).
+std::string numberText(double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v.get<double>());
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
   return buffer;
 }
 
@@ -31,13 +32,11 @@ std::string csvField(const std::string& text) {
 const std::set<std::string> kNotMetrics = {"scenario", "seed", "success", "failure"};
 
 void flatten(const nlohmann::ordered_json& summary,
-             std::vector<std::pair<std::string, std::optional<double>>>& out,
-             std::vector<std::string>* text) {
+             std::vector<std::pair<std::string, std::optional<double>>>& out) {
   for (const auto& [key, value] : summary.items()) {
     if (kNotMetrics.count(key)) continue;
     if (value.is_array()) {
       out.emplace_back(key + ".count", static_cast<double>(value.size()));
-      if (text) text->push_back(std::to_string(value.size()));
       continue;
     }
     if (!value.is_object()) continue;  // a section that does not apply (null)
@@ -45,17 +44,28 @@ void flatten(const nlohmann::ordered_json& summary,
       if (!v.is_number() && !v.is_null()) continue;
       out.emplace_back(key + "." + child,
                        v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
-      if (text) text->push_back(v.is_null() ? "" : numberText(v));
     }
   }
 }
 
-std::string samplesText(const RunsCsvLayout& layout, const std::vector<Override>& sampled) {
-  std::string row;
+std::vector<std::string> sampledValues(const RunsCsvLayout& layout,
+                                       const std::vector<Override>& sampled) {
+  std::vector<std::string> values;
   for (std::size_t i = 0; i < layout.samples.size(); ++i) {
-    row += "," + csvField(i < sampled.size() ? sampled[i].value : "");
+    values.push_back(i < sampled.size() ? sampled[i].value : "");
   }
-  return row;
+  return values;
+}
+
+// Reads a number written by numberText(); none for an empty cell.
+bool readCell(const std::string& cell, std::optional<double>& value) {
+  if (cell.empty()) {
+    value.reset();
+    return true;
+  }
+  char* end = nullptr;
+  value = std::strtod(cell.c_str(), &end);  // no throw: a subnormal reads as itself
+  return end == cell.c_str() + cell.size();
 }
 
 }  // namespace
@@ -110,35 +120,59 @@ bool isTimingColumn(const std::string& column) {
 std::vector<std::pair<std::string, std::optional<double>>> flattenSummaryMetrics(
     const FlightResult& result) {
   std::vector<std::pair<std::string, std::optional<double>>> out;
-  flatten(summaryJson(result), out, nullptr);
+  flatten(summaryJson(result), out);
   return out;
 }
 
-std::string runsCsvRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
-                       const FlightResult& result, const std::vector<Override>& sampled) {
-  std::vector<std::pair<std::string, std::optional<double>>> values;
-  std::vector<std::string> text;
-  flatten(summaryJson(result), values, &text);
-  std::string row = std::to_string(run) + "," + std::to_string(seed) + "," +
-                    (result.success ? "true" : "false") + "," +
-                    (result.failure == Failure::kNone ? "" : failureName(result.failure));
-  for (const std::string& m : layout.metrics) {
-    std::string cell;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (values[i].first == m) cell = text[i];
-    }
-    row += "," + cell;
+std::optional<double> RunsCsvRow::metric(const RunsCsvLayout& layout,
+                                         const std::string& name) const {
+  for (std::size_t i = 0; i < layout.metrics.size() && i < metrics.size(); ++i) {
+    if (layout.metrics[i] == name) return metrics[i];
   }
-  const ObjectClearance* nearest = result.minClearance();
-  return row + samplesText(layout, sampled) + "," + csvField(nearest ? nearest->name : "") + "," +
-         csvField(result.failure_detail);
+  return std::nullopt;
 }
 
-std::string runsCsvErrorRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
-                            const std::vector<Override>& sampled, const std::string& reason) {
-  std::string row = std::to_string(run) + "," + std::to_string(seed) + ",false,error";
-  for (std::size_t i = 0; i < layout.metrics.size(); ++i) row += ",";
-  return row + samplesText(layout, sampled) + ",," + csvField(reason);
+RunsCsvRow runsCsvRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
+                      const FlightResult& result, const std::vector<Override>& sampled) {
+  const std::vector<std::pair<std::string, std::optional<double>>> values =
+      flattenSummaryMetrics(result);
+  RunsCsvRow row;
+  row.run = run;
+  row.seed = seed;
+  row.success = result.success;
+  row.failure = result.failure == Failure::kNone ? "" : failureName(result.failure);
+  for (const std::string& m : layout.metrics) {
+    std::optional<double> cell;
+    for (const auto& [name, value] : values) {
+      if (name == m) cell = value;
+    }
+    row.metrics.push_back(cell);
+  }
+  row.samples = sampledValues(layout, sampled);
+  const ObjectClearance* nearest = result.minClearance();
+  row.min_clearance_object = nearest ? nearest->name : "";
+  row.detail = result.failure_detail;
+  return row;
+}
+
+RunsCsvRow runsCsvErrorRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
+                           const std::vector<Override>& sampled, const std::string& reason) {
+  RunsCsvRow row;
+  row.run = run;
+  row.seed = seed;
+  row.failure = "error";
+  row.metrics.resize(layout.metrics.size());
+  row.samples = sampledValues(layout, sampled);
+  row.detail = reason;
+  return row;
+}
+
+std::string runsCsvLine(const RunsCsvRow& row) {
+  std::string line = std::to_string(row.run) + "," + std::to_string(row.seed) + "," +
+                     (row.success ? "true" : "false") + "," + row.failure;
+  for (const std::optional<double>& m : row.metrics) line += "," + (m ? numberText(*m) : "");
+  for (const std::string& s : row.samples) line += "," + csvField(s);
+  return line + "," + csvField(row.min_clearance_object) + "," + csvField(row.detail);
 }
 
 std::vector<std::string> splitCsvLine(const std::string& line) {
@@ -169,19 +203,29 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 
 std::optional<RunsCsvRow> parseRunsCsvRow(const RunsCsvLayout& layout, const std::string& line) {
   RunsCsvRow row;
+  std::vector<std::string> cells;
   try {
-    row.cells = splitCsvLine(line);
-    if (row.cells.size() != layout.columnCount()) return std::nullopt;
+    cells = splitCsvLine(line);
+    if (cells.size() != layout.columnCount()) return std::nullopt;
     std::size_t used = 0;
-    row.run = std::stoll(row.cells[0], &used);
-    if (used != row.cells[0].size() || row.run < 0) return std::nullopt;
-    row.seed = std::stoull(row.cells[1], &used);
-    if (used != row.cells[1].size()) return std::nullopt;
+    row.run = std::stoll(cells[0], &used);
+    if (used != cells[0].size() || row.run < 0) return std::nullopt;
+    row.seed = std::stoull(cells[1], &used);
+    if (used != cells[1].size()) return std::nullopt;
   } catch (const std::exception&) {
     return std::nullopt;
   }
-  if (row.cells[2] != "true" && row.cells[2] != "false") return std::nullopt;
-  row.line = line;
+  if (cells[2] != "true" && cells[2] != "false") return std::nullopt;
+  row.success = cells[2] == "true";
+  row.failure = cells[3];
+  std::size_t c = 4;
+  row.metrics.resize(layout.metrics.size());
+  for (std::optional<double>& m : row.metrics) {
+    if (!readCell(cells[c++], m)) return std::nullopt;
+  }
+  for (std::size_t i = 0; i < layout.samples.size(); ++i) row.samples.push_back(cells[c++]);
+  row.min_clearance_object = cells[c++];
+  row.detail = cells[c];
   return row;
 }
 

@@ -43,23 +43,33 @@ bool isTimingColumn(const std::string& column);
 std::vector<std::pair<std::string, std::optional<double>>> flattenSummaryMetrics(
     const FlightResult& result);
 
-// One row (no line end) for a flown run, and for a run that threw before it had a result.
-std::string runsCsvRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
-                       const FlightResult& result, const std::vector<Override>& sampled);
-std::string runsCsvErrorRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
-                            const std::vector<Override>& sampled, const std::string& reason);
+// One run of a batch: a row of runs.csv, typed.
+struct RunsCsvRow {
+  std::int64_t run = 0;
+  std::uint64_t seed = 0;
+  bool success = false;
+  std::string failure;  // the contract's reason; empty on success, "error" when the run threw
+  std::vector<std::optional<double>> metrics;  // in RunsCsvLayout::metrics order; none: null
+  std::vector<std::string> samples;            // the sampled values, in layout.samples order
+  std::string min_clearance_object;            // empty when there was nothing to be near
+  std::string detail;                          // the failure in words; empty on success
+
+  // The value of metric `name` of `layout` (the row's layout); none when null or unknown.
+  std::optional<double> metric(const RunsCsvLayout& layout, const std::string& name) const;
+};
+
+// The row of a flown run, and of a run that threw before it had a result.
+RunsCsvRow runsCsvRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
+                      const FlightResult& result, const std::vector<Override>& sampled);
+RunsCsvRow runsCsvErrorRow(const RunsCsvLayout& layout, std::int64_t run, std::uint64_t seed,
+                           const std::vector<Override>& sampled, const std::string& reason);
+
+// The row as a line of runs.csv (no line end); parseRunsCsvRow() reads it back exactly.
+std::string runsCsvLine(const RunsCsvRow& row);
 
 // Splits one CSV line (RFC 4180 quoting). Throws std::invalid_argument for an
 // unterminated quote.
 std::vector<std::string> splitCsvLine(const std::string& line);
-
-// A row of runs.csv as read back: its text and its cells.
-struct RunsCsvRow {
-  std::int64_t run = 0;
-  std::uint64_t seed = 0;
-  std::string line;
-  std::vector<std::string> cells;
-};
 
 // Parses a row; none when the line is not a complete row of `layout` (a row cut short
 // by a kill, garbage).

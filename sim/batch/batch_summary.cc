@@ -23,16 +23,16 @@ nlohmann::ordered_json batchSummaryJson(const BatchManifest& m, const RunsCsvLay
   }
   json failed = json::array();
   for (const RunsCsvRow& r : rows) {
-    if (r.cells[2] == "true") {
+    if (r.success) {
       ++successes;
       continue;
     }
-    const std::string& reason = r.cells[3];
+    const std::string& reason = r.failure;
     failures[reason] = failures.value(reason, 0) + 1;
     failed.push_back({{"run", r.run},
                       {"seed", r.seed},
                       {"failure", reason},
-                      {"detail", r.cells.back()},
+                      {"detail", r.detail},
                       {"replay", replayCommand(m, r.run)}});
   }
   j["successes"] = successes;
@@ -50,8 +50,7 @@ nlohmann::ordered_json batchSummaryJson(const BatchManifest& m, const RunsCsvLay
   for (std::size_t c = 0; c < layout.metrics.size(); ++c) {
     std::vector<double> values;
     for (const RunsCsvRow& r : rows) {
-      const std::string& cell = r.cells[4 + c];
-      if (!cell.empty()) values.push_back(std::strtod(cell.c_str(), nullptr));
+      if (r.metrics[c]) values.push_back(*r.metrics[c]);
     }
     if (values.empty()) {
       metrics[layout.metrics[c]] = nullptr;

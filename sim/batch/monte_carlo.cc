@@ -158,23 +158,31 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
   return objects;
 }
 
-MonteCarloRun makeMonteCarloRun(const Scenario& base, const std::string& path,
-                                const std::vector<Override>& sets, std::int64_t index) {
+MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets)
+    : document_(path, sets), base_(document_.base()), geometry_(base_.world) {
+  resolveMissionGeometry(base_, geometry_);
+}
+
+MonteCarloRun MonteCarloSource::run(std::int64_t index) const {
   MonteCarloRun run;
   run.index = index;
-  run.seed = runSeed(base.monte_carlo.seed, index);
-  run.sampled = sampleVariations(base.monte_carlo, run.seed);
+  run.seed = runSeed(base_.monte_carlo.seed, index);
+  run.sampled = sampleVariations(base_.monte_carlo, run.seed);
   if (run.sampled.empty()) {
-    run.scenario = base;
+    run.scenario = base_;
     run.scenario.sim.seed = run.seed;
   } else {
-    std::vector<Override> overrides = sets;
-    overrides.insert(overrides.end(), run.sampled.begin(), run.sampled.end());
+    std::vector<Override> overrides = run.sampled;
     overrides.push_back({"sim.seed", std::to_string(run.seed)});
-    run.scenario = loadMission(path, overrides);
+    run.scenario = document_.instantiate(overrides);
+    if (run.scenario.world.file == base_.world.file) {
+      resolveMissionGeometry(run.scenario, geometry_);
+    } else {
+      resolveMissionGeometry(run.scenario);  // a variation chose another world
+    }
   }
-  if (base.monte_carlo.obstacles) {
-    for (WorldObject& o : generateObstacles(*base.monte_carlo.obstacles, run.scenario, run.seed)) {
+  if (base_.monte_carlo.obstacles) {
+    for (WorldObject& o : generateObstacles(*base_.monte_carlo.obstacles, run.scenario, run.seed)) {
       run.scenario.world.objects.push_back(std::move(o));
     }
   }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/clearance/clearance_monitor.h"
 #include "sim/scenario/override.h"
 #include "sim/scenario/scenario.h"
 
@@ -57,14 +58,30 @@ struct MonteCarloRun {
   Scenario scenario;              // validated, with its random obstacles in its world
 };
 
-// Builds run `index` of the batch of `base` (the scenario loaded from `path` with
-// `sets`): samples the variations, loads the scenario again with sets + sampled values
-// + sim.seed as overrides (so each sampled value is validated like a value in the file;
-// without variations `base` is copied instead) and adds the random obstacles.
-// `uavsim run --batch-run K` and `uavsim batch` both build their runs here.
-// Throws LoadError for a sampled value the scenario does not accept and
-// std::runtime_error as the samplers do.
-MonteCarloRun makeMonteCarloRun(const Scenario& base, const std::string& path,
-                                const std::vector<Override>& sets, std::int64_t index);
+// What every run of a batch is built from, once per batch: the scenario file read once with
+// its --set values (ScenarioDocument), the base scenario with its mission geometry, and the
+// clearance geometry (FCL BVHs) of its world, which the runs' mission checks and flights
+// share. `uavsim run --batch-run K` and `uavsim batch` both build their runs here.
+class MonteCarloSource {
+ public:
+  // Throws LoadError as loadMission() does.
+  MonteCarloSource(const std::string& path, const std::vector<Override>& sets);
+
+  const Scenario& base() const { return base_; }
+  // The clearance geometry of base().world.
+  const ClearanceMonitor::Geometry& worldGeometry() const { return geometry_; }
+
+  // Run `index`: samples the variations, builds the scenario with the sampled values and
+  // sim.seed as more --set values (so each is validated like a value in the file; without
+  // variations the base is copied instead), resolves its mission geometry and adds the
+  // random obstacles. Safe to call from several threads at once. Throws LoadError for a
+  // sampled value the scenario does not accept and std::runtime_error as the samplers do.
+  MonteCarloRun run(std::int64_t index) const;
+
+ private:
+  ScenarioDocument document_;
+  Scenario base_;
+  ClearanceMonitor::Geometry geometry_;
+};
 
 }  // namespace uavsim::sim

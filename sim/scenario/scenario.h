@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -213,6 +214,28 @@ struct Scenario {
 // approach, the inspection pass) is left to resolveMissionGeometry() (sim/mission_geometry.h);
 // loadMission() there does both.
 Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// A scenario file read once, with its --set values applied: the runs of a batch are built
+// from it with their sampled values (validated like values in the file) without reading any
+// file again, and share its loaded world (meshes, voxels, catenaries). Throws LoadError as
+// loadScenario() does.
+class ScenarioDocument {
+ public:
+  ScenarioDocument(const std::string& path, const std::vector<Override>& overrides = {});
+  ~ScenarioDocument();
+  ScenarioDocument(const ScenarioDocument&) = delete;
+  ScenarioDocument& operator=(const ScenarioDocument&) = delete;
+
+  // The scenario as the file and its --set values say.
+  const Scenario& base() const;
+  // The scenario with `extra` applied after the --set values, as if they were more of them;
+  // safe to call from several threads at once.
+  Scenario instantiate(const std::vector<Override>& extra) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Whether `path` holds a world (a top-level `world:` and no `scenario:`) or a scenario.
 // Throws LoadError for a file that cannot be read or parsed.

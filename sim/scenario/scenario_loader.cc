@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -548,12 +549,10 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
   return mc;
 }
 
-}  // namespace
-
-Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
-  const YamlSource source{path, overrides};
-  YAML::Node root = loadYamlFile(path);
-  applyOverrides(root, "scenario", source);
+// The scenario of `root` (overrides applied) read from `source`; `known`, when given, is a
+// world already loaded, used instead of loading its file again when the scenario names it.
+Scenario readScenario(const YAML::Node& root, const YamlSource& source, const World* known) {
+  const std::string& path = source.file;
   const MapReader s(topSection(root, source, "scenario"), "scenario", source,
                     {"name", "world", "vehicle", "mission", "planner", "trajectory", "controller",
                      "disturbances", "sim", "success", "monte_carlo"});
@@ -562,10 +561,14 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.name = s.requiredString("name");
   const YamlValue world_value = s.required("world");
   const std::string world_path = resolveRelative(path, readString(source, world_value));
-  if (!std::filesystem::is_regular_file(world_path)) {
-    failAt(source, world_value, "world file '" + world_path + "' not found");
+  if (known && known->file == world_path) {
+    sc.world = *known;
+  } else {
+    if (!std::filesystem::is_regular_file(world_path)) {
+      failAt(source, world_value, "world file '" + world_path + "' not found");
+    }
+    sc.world = loadWorld(world_path);  // its errors name the world file
   }
-  sc.world = loadWorld(world_path);  // its errors name the world file
   sc.vehicle = readVehicle(s);
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
@@ -576,6 +579,42 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   return sc;
+}
+
+}  // namespace
+
+// yaml-cpp's Clone() drops every node's position, and errors must still name the line, so
+// a run parses the file's text kept here (about 0.1 ms for a shipped scenario): no file is
+// read twice, and a file edited while a batch runs cannot change its runs.
+struct ScenarioDocument::Impl {
+  YamlSource source;
+  std::string text;  // the file as read
+  Scenario base;
+};
+
+ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Override>& overrides)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->source = {path, overrides};
+  impl_->text = readYamlText(path);
+  YAML::Node root = parseYaml(path, impl_->text);
+  applyOverrides(root, "scenario", impl_->source);
+  impl_->base = readScenario(root, impl_->source, nullptr);
+}
+
+ScenarioDocument::~ScenarioDocument() = default;
+
+const Scenario& ScenarioDocument::base() const { return impl_->base; }
+
+Scenario ScenarioDocument::instantiate(const std::vector<Override>& extra) const {
+  YamlSource source = impl_->source;
+  source.overrides.insert(source.overrides.end(), extra.begin(), extra.end());
+  YAML::Node root = parseYaml(source.file, impl_->text);
+  applyOverrides(root, "scenario", source);
+  return readScenario(root, source, &impl_->base.world);
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
+  return ScenarioDocument(path, overrides).base();
 }
 
 bool isWorldFile(const std::string& path) {

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -91,20 +93,28 @@ std::string resolveRelative(const std::string& file, const std::string& relative
   return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
-YAML::Node loadYamlFile(const std::string& path) {
+std::string readYamlText(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw LoadError(path, 0, 0, "file not found");
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw LoadError(path, 0, 0, "not a regular file");
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path, 0, 0, "cannot be read");
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw LoadError(path, 0, 0, "cannot be read");
+  return text;
+}
+
+YAML::Node parseYaml(const std::string& path, const std::string& text) {
   try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw LoadError(path, 0, 0, "cannot be read");
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw LoadError(path, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   }
 }
+
+YAML::Node loadYamlFile(const std::string& path) { return parseYaml(path, readYamlText(path)); }
 
 void applyOverrides(YAML::Node root, const std::string& section, const YamlSource& source) {
   if (source.overrides.empty() || !root.IsMap() || !root[section].IsMap()) return;

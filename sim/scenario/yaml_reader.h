@@ -28,6 +28,9 @@ std::string resolveRelative(const std::string& file, const std::string& relative
 
 // Loads a YAML file; throws LoadError for a missing, unreadable or malformed file.
 YAML::Node loadYamlFile(const std::string& path);
+// The same in two steps: the file's text, then the text parsed (errors name `path`).
+std::string readYamlText(const std::string& path);
+YAML::Node parseYaml(const std::string& path, const std::string& text);
 
 // Writes each override into the tree below `root[section]`, creating maps on the way
 // (a key that the schema does not know is then reported by the strict reader). Values

@@ -139,7 +139,7 @@ TEST_F(BatchRunnerTest, RowsAreTheFlightsOfTheirRunsAndTheSummaryTheirStatistics
     std::getline(in, line);
     const std::vector<std::string> cells = splitCsvLine(line);
     // Re-fly run i alone: the row holds its numbers.
-    const FlightResult alone = fly(makeMonteCarloRun(base, file_, {}, i).scenario);
+    const FlightResult alone = fly(MonteCarloSource(file_, {}).run(i).scenario);
     EXPECT_EQ(std::stod(cells[col("tracking.rmse_m")]), alone.tracking_rmse_m) << i;
     EXPECT_EQ(std::stod(cells[col("flight.energy_wh")]), alone.energy_wh) << i;
     EXPECT_EQ(cells[col("success")], alone.success ? "true" : "false");

@@ -132,6 +132,8 @@ class MonteCarloRunTest : public ::testing::Test {
     file_ = dir_.write("s.yaml", scenarioYaml(monte_carlo));
     return loadMission(file_);
   }
+  // Run i of the batch of the scenario last loaded.
+  MonteCarloRun runOf(std::int64_t i) const { return MonteCarloSource(file_, {}).run(i); }
   std::string loadError(const std::string& monte_carlo) {
     try {
       load(monte_carlo);
@@ -148,21 +150,21 @@ TEST_F(MonteCarloRunTest, SampledValuesLandInTheScenarioAndTheRunSeedInSim) {
   const Scenario base = load(
       "    runs: 10\n    seed: 9\n"
       "    variations: [{path: disturbances.wind.mean.0, uniform: [-3, 3]}]\n");
-  const MonteCarloRun run = makeMonteCarloRun(base, file_, {}, 4);
+  const MonteCarloRun run = runOf(4);
   EXPECT_EQ(run.seed, runSeed(9, 4));
   EXPECT_EQ(run.scenario.sim.seed, runSeed(9, 4));
   ASSERT_EQ(run.sampled.size(), 1u);
   EXPECT_EQ(run.scenario.disturbances.wind.mean_mps.x(), std::stod(run.sampled[0].value));
   EXPECT_EQ(run.scenario.disturbances.wind.mean_mps.y(), 0.0);
   // The same run twice is the same run.
-  EXPECT_EQ(makeMonteCarloRun(base, file_, {}, 4).sampled[0].value, run.sampled[0].value);
+  EXPECT_EQ(runOf(4).sampled[0].value, run.sampled[0].value);
 }
 
 TEST_F(MonteCarloRunTest, SampledValuesAreValidatedLikeFileValues) {
   // max_time must be positive: the sampled value is refused with the key it came from.
   const Scenario base = load("    variations: [{path: sim.max_time, uniform: [-5, -1]}]\n");
   try {
-    makeMonteCarloRun(base, file_, {}, 0);
+    runOf(0);
     FAIL() << "a negative max_time was accepted";
   } catch (const LoadError& e) {
     EXPECT_THAT(e.what(), HasSubstr("--set sim.max_time="));
@@ -182,7 +184,7 @@ TEST_F(MonteCarloRunTest, RandomObstaclesKeepTheirRegionSpacingAndClearance) {
       "                min_spacing: 4, keep_clear: 3}\n");
   ASSERT_TRUE(base.monte_carlo.obstacles);
   for (std::int64_t i = 0; i < 20; ++i) {
-    const MonteCarloRun run = makeMonteCarloRun(base, file_, {}, i);
+    const MonteCarloRun run = runOf(i);
     const std::vector<WorldObject>& objects = run.scenario.world.objects;
     ASSERT_EQ(objects.size(), 12u);
     for (std::size_t a = 0; a < objects.size(); ++a) {
@@ -200,7 +202,7 @@ TEST_F(MonteCarloRunTest, RandomObstaclesKeepTheirRegionSpacingAndClearance) {
   }
   // Different runs, different forests; the same run, the same forest.
   const auto first = [&](std::int64_t i) -> Eigen::Vector3d {
-    return makeMonteCarloRun(base, file_, {}, i).scenario.world.objects[0].X_WO.translation();
+    return runOf(i).scenario.world.objects[0].X_WO.translation();
   };
   EXPECT_NE(first(0), first(1));
   EXPECT_EQ(first(3), first(3));
@@ -211,7 +213,7 @@ TEST_F(MonteCarloRunTest, ObstaclesThatCannotFitAreAnErrorSayingWhatToRelax) {
       "    obstacles: {count: 50, sphere: {radius: 1}, region: {min: [10, 10, 5], max: [12, 12, "
       "5]}, min_spacing: 3}\n");
   try {
-    makeMonteCarloRun(base, file_, {}, 0);
+    runOf(0);
     FAIL() << "50 obstacles 3 m apart fit in a 2 m square";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("min_spacing"));

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "sim/scenario/load_error.h"
@@ -329,6 +330,35 @@ TEST_F(ScenarioLoaderTest, SetOverridesScalarsByDottedPath) {
   EXPECT_EQ(s.planner.type, PlannerType::kAstar);
   EXPECT_FALSE(s.controller.reactive);
   EXPECT_DOUBLE_EQ(s.trajectory.max_speed_mps, 5.5);
+}
+
+TEST_F(ScenarioLoaderTest, ADocumentBuildsRunsWithoutReadingAnyFileAgain) {
+  const std::string f =
+      dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [1, 2, 3]}}\n"));
+  const ScenarioDocument document(f, {{"sim.seed", "7"}});
+  const Scenario direct = loadScenario(f, {{"sim.seed", "7"}, {"disturbances.wind.mean.0", "4"}});
+  // The scenario and its world change on disk (the world disappears): runs do not.
+  dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [9, 9, 9]}}\n"));
+  std::filesystem::remove(dir_.path() / "world.yaml");
+  const Scenario run = document.instantiate({{"disturbances.wind.mean.0", "4"}});
+  EXPECT_EQ(run.disturbances.wind.mean_mps, Eigen::Vector3d(4, 2, 3));
+  EXPECT_EQ(run.disturbances.wind.mean_mps, direct.disturbances.wind.mean_mps);
+  EXPECT_EQ(run.sim.seed, 7u);
+  EXPECT_EQ(run.world.name, direct.world.name);
+  EXPECT_EQ(document.base().disturbances.wind.mean_mps, Eigen::Vector3d(1, 2, 3));
+  // A value the scenario refuses names the value given, and the file at its line.
+  try {
+    document.instantiate({{"sim.max_time", "-1"}});
+    FAIL() << "a negative max_time was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_THAT(e.what(), StartsWith("--set sim.max_time=-1: error: scenario.sim.max_time"));
+  }
+  try {
+    document.instantiate({{"mission.type", "fly"}});
+    FAIL() << "an unknown mission type was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--set mission.type=fly"));
+  }
 }
 
 TEST_F(ScenarioLoaderTest, SetValuesAreValidatedAndNamedInTheError) {
