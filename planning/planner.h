@@ -1,0 +1,103 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/occupancy_grid.h"
+#include "planning/planner_status.h"
+
+namespace uavsim::planning {
+
+// One planning query, built once and handed to any planner (OMPL's ProblemDefinition): where
+// from, where to, on which grid, with which random stream.
+class PlanningProblem {
+ public:
+  // A query on `blocked`, the grid a planner may not enter (the occupancy inflated by the safety
+  // radius and the vehicle's), between the cells containing start_W and goal_W
+  // (GridGeometry::cellContaining). An end outside the grid gets the cell (-1, -1, -1), which the
+  // grid planners report as kStartOutside or kGoalOutside. Keeps a reference to `blocked`: it
+  // must outlive the problem.
+  PlanningProblem(const OccupancyGrid& blocked, const Eigen::Vector3d& start_W,
+                  const Eigen::Vector3d& goal_W, std::uint64_t seed = 0);
+  // A query between two cells of `blocked` (either may lie outside it); the world ends are their
+  // centres.
+  static PlanningProblem betweenCells(const OccupancyGrid& blocked, const Eigen::Vector3i& start,
+                                      const Eigen::Vector3i& goal, std::uint64_t seed = 0);
+  // A query without a grid, which only a planner that ignores obstacles (straight) solves.
+  static PlanningProblem withoutGrid(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W,
+                                     std::uint64_t seed = 0);
+
+  // Null for a problem without a grid.
+  const OccupancyGrid* blocked() const { return blocked_; }
+  const Eigen::Vector3d& start_W() const { return start_W_; }
+  const Eigen::Vector3d& goal_W() const { return goal_W_; }
+  // The ends' cells; meaningful only with a grid.
+  const Eigen::Vector3i& start() const { return start_; }
+  const Eigen::Vector3i& goal() const { return goal_; }
+  // For randomised planners (the ant colony): the seed of their one stream.
+  std::uint64_t seed() const { return seed_; }
+
+ private:
+  PlanningProblem() = default;
+
+  const OccupancyGrid* blocked_ = nullptr;
+  Eigen::Vector3d start_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3i start_ = Eigen::Vector3i::Constant(-1);
+  Eigen::Vector3i goal_ = Eigen::Vector3i::Constant(-1);
+  std::uint64_t seed_ = 0;
+};
+
+// What every planner returns (OMPL's PlannerStatus plus the solution and its statistics).
+// Counters a planner does not have stay empty.
+struct PlannerResult {
+  PlannerStatus status = PlannerStatus::kNoPath;
+  // Grid planners: the cells from the start's to the goal's, both included, each step a legal
+  // move of the grid. Empty unless found, and always for a planner without a grid.
+  std::vector<Eigen::Vector3i> path;
+  // The path in the world frame: the centres of `path`'s cells, or for a planner without a grid
+  // its own points from start_W to goal_W. Empty unless found.
+  std::vector<Eigen::Vector3d> path_W;
+  double length_m = std::numeric_limits<double>::infinity();  // of path_W; +infinity unless found
+  // What the planner ranks paths by, in metres: the length for A*, L + omega / C for the ant
+  // colony; the length for apf and straight, which rank nothing. +infinity unless found.
+  double cost_m = std::numeric_limits<double>::infinity();
+  // A*: nodes expanded; ant colony: cells entered by all ants; apf: cells of the descent (also
+  // when it is stuck).
+  std::optional<std::int64_t> nodes_expanded;
+  std::optional<int> iterations;      // ant colony: iterations run
+  std::optional<int> best_iteration;  // ant colony: the 1-based iteration of the final best; 0
+                                      // if none
+  // Ant colony: after each iteration, the best cost found so far (+infinity until an ant
+  // arrives).
+  std::vector<double> best_cost_per_iteration;
+  std::optional<std::uint64_t> seed;  // randomised planners: the seed they drew from
+  double setup_ms = 0.0;              // the planner's own set-up on the grid (A*'s move masks, the
+                                      // potential field's distance transform)
+  double time_ms = 0.0;               // the search
+
+  bool found() const { return status == PlannerStatus::kFound; }
+};
+
+// The one calling shape of every planner (OMPL's Planner::solve). A planner holds only its
+// options, so solve() is const and one planner may serve several threads.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  // The contract's name: "astar", "apf_aco", "aco", "apf" or "straight".
+  virtual std::string_view name() const = 0;
+  // False for a planner that ignores obstacles: it solves problems without a grid too.
+  virtual bool needsGrid() const { return true; }
+  // Never throws for an outcome: ends outside or blocked, no path and a stuck descent are
+  // statuses. Throws std::invalid_argument for options out of range, and for a problem without a
+  // grid given to a planner that needs one.
+  virtual PlannerResult solve(const PlanningProblem& problem) const = 0;
+};
+
+}  // namespace uavsim::planning
