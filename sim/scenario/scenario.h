@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "control/cascade_gains.h"
+#include "planning/ant_colony.h"
+#include "planning/astar.h"
+#include "planning/planner_factory.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/physics/wind_field.h"
 #include "sim/scenario/key_location.h"
@@ -56,36 +59,18 @@ struct Mission {
   MissionKeys keys;
 };
 
-enum class PlannerType { kAstar, kApfAco, kStraight, kApf, kAco };
-enum class Heuristic { kOctile, kEuclidean };
-enum class FieldHeuristic { kIntent, kLiteral };
-
-struct AstarParams {
-  int connectivity = 26;
-  Heuristic heuristic = Heuristic::kOctile;
-};
-
-// Defaults from Table 1 of the landing study.
-struct ApfAcoParams {
-  int ants = 30;
-  int iterations = 60;
-  int stall_iterations = 15;  // stop when the best has not improved for this many
-  double alpha = 1.0;
-  double beta = 3.0;
-  double gamma = 2.0;
-  double rho = 0.4;
-  double q = 100.0;
-  double omega = 1.0;
-  double repulsion_radius_m = 1.5;
-  FieldHeuristic field_heuristic = FieldHeuristic::kIntent;
-};
+// The planner's own types, so that each parameter lives in one struct: the YAML keys of
+// planner.astar and planner.apf_aco fill planning's options directly.
+using PlannerType = planning::PlannerType;
 
 struct PlannerParams {
   PlannerType type = PlannerType::kAstar;
   double resolution_m = 1.0;
   double safety_radius_m = 1.0;
-  AstarParams astar;
-  ApfAcoParams apf_aco;
+  planning::AStarOptions astar;
+  // Also read by the apf and aco baselines (see planning::makePlanner). Defaults from Table 1 of
+  // the landing study.
+  planning::AntColonyOptions apf_aco;
 };
 
 enum class Smoothing { kBspline, kNone };

@@ -209,17 +209,19 @@ PlannerParams readPlanner(const MapReader& s) {
   p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
   p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
   const MapReader a = r.map("astar", {"connectivity", "heuristic"});
-  p.astar.connectivity = static_cast<int>(a.integer("connectivity", 26, 6, 26));
-  if (p.astar.connectivity != 6 && p.astar.connectivity != 18 && p.astar.connectivity != 26) {
+  const int connectivity =
+      static_cast<int>(a.integer("connectivity", static_cast<int>(p.astar.connectivity), 6, 26));
+  if (connectivity != 6 && connectivity != 18 && connectivity != 26) {
     a.fail(a.value("connectivity"), "expected 6, 18 or 26");
   }
-  p.astar.heuristic =
-      a.choice<Heuristic>("heuristic", p.astar.heuristic,
-                          {{"octile", Heuristic::kOctile}, {"euclidean", Heuristic::kEuclidean}});
+  p.astar.connectivity = static_cast<planning::Connectivity>(connectivity);
+  p.astar.heuristic = a.choice<planning::Heuristic>(
+      "heuristic", p.astar.heuristic,
+      {{"octile", planning::Heuristic::kOctile}, {"euclidean", planning::Heuristic::kEuclidean}});
   const MapReader c =
       r.map("apf_aco", {"ants", "iterations", "stall_iterations", "alpha", "beta", "gamma", "rho",
                         "q", "omega", "repulsion_radius", "field_heuristic"});
-  ApfAcoParams& aco = p.apf_aco;
+  planning::AntColonyOptions& aco = p.apf_aco;
   aco.ants = static_cast<int>(c.integer("ants", aco.ants, 1, 100000));
   aco.iterations = static_cast<int>(c.integer("iterations", aco.iterations, 1, 1000000));
   aco.stall_iterations =
@@ -230,10 +232,12 @@ PlannerParams readPlanner(const MapReader& s) {
   aco.rho = c.number("rho", aco.rho, {0.0, 1.0, true, false, "a number in (0, 1]"});
   aco.q = c.number("q", aco.q, Bound::positive());
   aco.omega = c.number("omega", aco.omega, Bound::nonNegative());
-  aco.repulsion_radius_m = c.number("repulsion_radius", aco.repulsion_radius_m, Bound::positive());
-  aco.field_heuristic = c.choice<FieldHeuristic>(
-      "field_heuristic", aco.field_heuristic,
-      {{"intent", FieldHeuristic::kIntent}, {"literal", FieldHeuristic::kLiteral}});
+  aco.field.repulsion_radius_m =
+      c.number("repulsion_radius", aco.field.repulsion_radius_m, Bound::positive());
+  aco.field.heuristic =
+      c.choice<planning::FieldHeuristic>("field_heuristic", aco.field.heuristic,
+                                         {{"intent", planning::FieldHeuristic::kIntent},
+                                          {"literal", planning::FieldHeuristic::kLiteral}});
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planning/astar.h"
+#include "planning/planner_factory.h"
 #include "sim/sensors/random_streams.h"
 #include "sim/world_grid.h"
 
@@ -130,6 +131,40 @@ TEST(MissionPlanner, StraightPlannerWithSmoothingIsTheMinimumTimeLine) {
   // Facing north (+y) means a quarter turn from the initial yaw 0 first.
   EXPECT_EQ(t.sample(0).yaw_rad, 0.0);
   EXPECT_NEAR(t.sample(t.duration_s()).yaw_rad, M_PI / 2, 1e-9);
+}
+
+// The mission planner reports what the scenario's planner, built by the factory from the
+// scenario's own options, returns on the world grid's problem.
+TEST(MissionPlanner, ReportsWhatThePlannerInterfaceReturns) {
+  for (const PlannerType type : planning::kPlannerTypes) {
+    Scenario s = uWorld(type);
+    s.planner.apf_aco.ants = 8;
+    const MissionPlan plan = planMission(s);
+    const auto planner = planning::makePlanner(type, s.planner.astar, s.planner.apf_aco);
+    SCOPED_TRACE(plan.planner);
+    EXPECT_EQ(plan.planner, planner->name());
+    planning::PlannerResult r;
+    if (planner->needsGrid()) {
+      const WorldGrid grid =
+          buildWorldGrid(s.world, s.planner.resolution_m,
+                         s.planner.safety_radius_m + s.vehicle.collision_radius_m);
+      ASSERT_TRUE(plan.grid.has_value());
+      EXPECT_EQ(*plan.grid, grid.blocked.geometry());
+      r = planner->solve(planning::PlanningProblem(
+          grid.blocked, s.mission.start_W, s.mission.goal_W, streamSeed(s.sim.seed, "planner")));
+      EXPECT_EQ(plan.grid_path_W, r.path_W);
+    } else {
+      EXPECT_FALSE(plan.grid.has_value());
+      r = planner->solve(
+          planning::PlanningProblem::withoutGrid(s.mission.start_W, s.mission.goal_W));
+      EXPECT_EQ(plan.path_W, r.path_W);
+    }
+    EXPECT_EQ(plan.status, r.status);
+    EXPECT_EQ(plan.nodes_expanded, r.nodes_expanded);
+    EXPECT_EQ(plan.iterations, r.best_iteration);
+    EXPECT_EQ(plan.planner_seed, r.seed);
+    EXPECT_EQ(plan.best_cost_per_iteration, r.best_cost_per_iteration);
+  }
 }
 
 TEST(MissionPlanner, EndsOutsideTheGridAreStatuses) {

@@ -68,6 +68,39 @@ TEST_F(ScenarioLoaderTest, MinimalScenarioGetsDocumentedDefaults) {
   EXPECT_EQ(s.planner.apf_aco.ants, 30);
 }
 
+// The planner keys fill planning's own option structs; what is not written keeps their defaults.
+TEST_F(ScenarioLoaderTest, PlannerKeysFillThePlannersOptions) {
+  const Scenario s = loadScenario(dir_.write(
+      "s.yaml", minimalWith("  planner: {type: aco, astar: {connectivity: 18, heuristic: "
+                            "euclidean}, apf_aco: {ants: 7, iterations: 9, stall_iterations: 4, "
+                            "alpha: 1.5, beta: 2.5, gamma: 0.5, rho: 0.3, q: 50, omega: 2, "
+                            "repulsion_radius: 2.5, field_heuristic: literal}}\n")));
+  EXPECT_EQ(s.planner.type, PlannerType::kAco);
+  EXPECT_EQ(s.planner.astar.connectivity, planning::Connectivity::k18);
+  EXPECT_EQ(s.planner.astar.heuristic, planning::Heuristic::kEuclidean);
+  const planning::AntColonyOptions& c = s.planner.apf_aco;
+  EXPECT_EQ(c.ants, 7);
+  EXPECT_EQ(c.iterations, 9);
+  EXPECT_EQ(c.stall_iterations, 4);
+  EXPECT_EQ(c.alpha, 1.5);
+  EXPECT_EQ(c.beta, 2.5);
+  EXPECT_EQ(c.gamma, 0.5);
+  EXPECT_EQ(c.rho, 0.3);
+  EXPECT_EQ(c.q, 50.0);
+  EXPECT_EQ(c.omega, 2.0);
+  EXPECT_EQ(c.field.repulsion_radius_m, 2.5);
+  EXPECT_EQ(c.field.heuristic, planning::FieldHeuristic::kLiteral);
+  const planning::AntColonyOptions defaults;
+  EXPECT_EQ(c.elitist_weight, defaults.elitist_weight);
+  EXPECT_EQ(c.max_steps, defaults.max_steps);
+  EXPECT_EQ(c.field.epsilon, defaults.field.epsilon);
+  const Scenario d = loadScenario(dir_.write("d.yaml", kMinimal));
+  EXPECT_EQ(d.planner.astar.connectivity, planning::Connectivity::k26);
+  EXPECT_EQ(d.planner.astar.heuristic, planning::Heuristic::kOctile);
+  EXPECT_EQ(d.planner.apf_aco.field.heuristic, planning::FieldHeuristic::kIntent);
+  EXPECT_EQ(d.planner.apf_aco.field.repulsion_radius_m, 1.5);
+}
+
 TEST_F(ScenarioLoaderTest, UnknownKeyIsLocatedAndSuggestsTheClosestKey) {
   const std::string msg = errorOf(minimalWith("  sim: {physcs_hz: 1000}\n"));
   EXPECT_THAT(msg, StartsWith(file("scenario.yaml") + ":8:9: error: "));
