@@ -44,3 +44,12 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_rooms.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(SimRooms.NoRoomIncludesARoomAboveIt PROPERTIES LABELS sim)
 endif()
+
+# A sharded batch on a real single-node Slurm cluster (Debian's slurm-wlm and munge,
+# started in a temporary folder): tools/slurm/ as its README says. Skips (77) when not
+# root or the packages are missing; under CI=true it fails instead.
+add_test(NAME Slurm.ShardedBatchCancelResumeMerge
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_batch_test.sh
+                 $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.ShardedBatchCancelResumeMerge PROPERTIES
+  LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -1,21 +1,13 @@
 #!/bin/bash
-# One shard of a uavsim batch per array task. Submit through submit.sh, which sets
-# the array size and the environment below; see README.md.
-#SBATCH --job-name=uavsim-shard
-#SBATCH --cpus-per-task=8
-#SBATCH --time=04:00:00
+# One shard of a uavsim batch per array task: `sbatch --array=... shard.sbatch OUT`, as
+# submit.sh and resume.sh do; what to fly is in OUT/slurm/submit.env (written by
+# submit.sh). A requeued or re-submitted task resumes its shard: finished runs are kept.
 #SBATCH --requeue
-#SBATCH --output=uavsim-shard-%A_%a.log
 set -euo pipefail
-: "${UAVSIM:=uavsim}"
-: "${SCENARIO:?export SCENARIO=path/to/scenario.yaml}"
-: "${OUT:?export OUT=folder for the shard folders}"
-: "${SHARDS:?export SHARDS=number of shards (the array size)}"
+OUT="${1:?usage: sbatch --array=K,... shard.sbatch OUT (submit.sh and resume.sh do it)}"
+# shellcheck source=/dev/null
+source "$OUT/slurm/submit.env" # UAVSIM, SCENARIO, SHARDS, BATCH_ARGS (quoting kept)
 K="${SLURM_ARRAY_TASK_ID:?run as an array job: sbatch --array=0-$((SHARDS - 1))}"
-
-# A requeued or re-submitted task resumes its shard: finished runs are kept.
-# UAVSIM_BATCH_ARGS may hold --runs N, --seed N, --set KEY=VALUE ... (the same for
-# every shard, or merge refuses them).
-# shellcheck disable=SC2086
+# As many runs at a time as the CPUs Slurm gave the task.
 exec "$UAVSIM" batch "$SCENARIO" --shard "$K/$SHARDS" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
-  --out "$OUT/shard_$K" ${UAVSIM_BATCH_ARGS:-}
+  --out "$OUT/shard_$K" "${BATCH_ARGS[@]}"
