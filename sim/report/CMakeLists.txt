@@ -1,3 +1,6 @@
 # What a run or a batch writes: summary.json, CSV files, HTML reports and their SVG plots.
 uavsim_room(uavsim_report)
-target_link_libraries(uavsim_report PUBLIC uavsim_sim nlohmann_json::nlohmann_json)
+# Boost.Math (header-only, Debian's libboost-dev): the normal distribution of the rank tests.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(uavsim_report PUBLIC uavsim_sim nlohmann_json::nlohmann_json
+  PRIVATE Boost::headers)

@@ -16,8 +16,23 @@ std::pair<double, double> wilsonInterval(long long successes, long long trials, 
   const double denominator = 1.0 + z2 / n;
   const double centre = (p + z2 / (2.0 * n)) / denominator;
   const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  // At p = 0 or 1 the bound is exactly 0 or 1; rounding must not push it past.
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At p = 0 (p = 1) the lower (upper) bound is exactly 0 (1): centre -+ half cancel
+  // there, and rounding must neither leave 0.9999999999999998 nor push past.
+  const double lo = successes == 0 ? 0.0 : std::max(0.0, centre - half);
+  const double hi = successes == trials ? 1.0 : std::min(1.0, centre + half);
+  return {lo, hi};
+}
+
+std::pair<double, double> newcombeDifferenceInterval(long long successes_1, long long trials_1,
+                                                     long long successes_2, long long trials_2,
+                                                     double z) {
+  const auto [l1, u1] = wilsonInterval(successes_1, trials_1, z);
+  const auto [l2, u2] = wilsonInterval(successes_2, trials_2, z);
+  const double p1 = static_cast<double>(successes_1) / static_cast<double>(trials_1);
+  const double p2 = static_cast<double>(successes_2) / static_cast<double>(trials_2);
+  const double below = std::sqrt((p1 - l1) * (p1 - l1) + (u2 - p2) * (u2 - p2));
+  const double above = std::sqrt((u1 - p1) * (u1 - p1) + (p2 - l2) * (p2 - l2));
+  return {std::max(-1.0, p1 - p2 - below), std::min(1.0, p1 - p2 + above)};
 }
 
 double percentile(const std::vector<double>& sorted, double q) {

@@ -11,8 +11,20 @@ namespace uavsim::sim {
 //   half   = z / (1 + z^2/n) * sqrt(p(1-p)/n + z^2/4n^2),   p = successes / n.
 // Unlike p +- z sqrt(p(1-p)/n) it stays inside [0, 1] and is not empty at p = 0 or 1.
 // Throws std::invalid_argument unless 0 <= successes <= trials and trials > 0.
+// At successes == trials the upper bound is exactly 1, at 0 the lower exactly 0.
 std::pair<double, double> wilsonInterval(long long successes, long long trials,
                                          double z = 1.959963984540054);
+
+// The interval of the difference of two independent proportions p1 - p2 (p_i =
+// successes_i / trials_i) by Newcombe's hybrid score method (method 10 of Newcombe,
+// "Interval estimation for the difference between independent proportions: comparison
+// of eleven methods", Statistics in Medicine 17 (1998) 873-890), from the Wilson
+// intervals (l_i, u_i) of each:
+//   [p1 - p2 - sqrt((p1 - l1)^2 + (u2 - p2)^2),  p1 - p2 + sqrt((u1 - p1)^2 + (p2 - l2)^2)].
+// Inside [-1, 1], not empty at 0 or 1. Throws std::invalid_argument as wilsonInterval.
+std::pair<double, double> newcombeDifferenceInterval(long long successes_1, long long trials_1,
+                                                     long long successes_2, long long trials_2,
+                                                     double z = 1.959963984540054);
 
 // The q-quantile (q in [0, 1]) of `sorted` (ascending, not empty) by linear
 // interpolation between order statistics, numpy's default ("linear", Hyndman and Fan

@@ -39,6 +39,39 @@ TEST(WilsonIntervalTest, AllSuccessesReachesOneAndIsSymmetricToNone) {
   EXPECT_NEAR(lo_all, 1.0 - hi_none, 1e-15);
 }
 
+// At p = 1 the bounds' formula gives centre + half = 1 exactly (and 0.9999999999999998
+// in floating point before the fix); at p = 0 the lower bound is 0.
+TEST(WilsonIntervalTest, UpperBoundIsExactlyOneAtNOfN) {
+  for (long long n : {1LL, 7LL, 40LL, 60LL, 200LL, 1000LL, 123457LL}) {
+    EXPECT_EQ(wilsonInterval(n, n).second, 1.0) << n;
+    EXPECT_EQ(wilsonInterval(0, n).first, 0.0) << n;
+  }
+  // 60/60: lower bound 60 / (60 + z^2) = 0.939828...
+  EXPECT_NEAR(wilsonInterval(60, 60).first, 60.0 / (60.0 + 1.959963984540054 * 1.959963984540054),
+              1e-15);
+}
+
+// Newcombe (1998), "Interval estimation for the difference between independent
+// proportions", Table II, method 10 (score, no continuity correction), 4 d.p.
+TEST(NewcombeDifferenceTest, MatchesNewcombesTableMethod10) {
+  struct Case {
+    long long x1, n1, x2, n2;
+    double lo, hi;
+  };
+  for (const Case& c : {Case{56, 70, 48, 80, 0.0524, 0.3339}, Case{9, 10, 3, 10, 0.1705, 0.8090},
+                        Case{6, 7, 2, 7, 0.0582, 0.8062}, Case{5, 56, 0, 29, -0.0381, 0.1926},
+                        Case{0, 10, 0, 20, -0.1611, 0.2775}, Case{0, 10, 0, 10, -0.2775, 0.2775},
+                        Case{10, 10, 0, 20, 0.6791, 1.0000}, Case{10, 10, 0, 10, 0.6075, 1.0000}}) {
+    const auto [lo, hi] = newcombeDifferenceInterval(c.x1, c.n1, c.x2, c.n2);
+    EXPECT_NEAR(lo, c.lo, 5e-5) << c.x1 << "/" << c.n1 << " - " << c.x2 << "/" << c.n2;
+    EXPECT_NEAR(hi, c.hi, 5e-5) << c.x1 << "/" << c.n1 << " - " << c.x2 << "/" << c.n2;
+  }
+  // Swapping the samples mirrors the interval.
+  const auto [lo, hi] = newcombeDifferenceInterval(48, 80, 56, 70);
+  EXPECT_NEAR(lo, -0.3339, 5e-5);
+  EXPECT_NEAR(hi, -0.0524, 5e-5);
+}
+
 TEST(WilsonIntervalTest, RefusesImpossibleCounts) {
   EXPECT_THROW(wilsonInterval(1, 0), std::invalid_argument);
   EXPECT_THROW(wilsonInterval(3, 2), std::invalid_argument);
