@@ -7,6 +7,7 @@
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
+#include "apps/compare_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
@@ -51,6 +52,17 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("dirs", merge_dirs, "Shard output folders")->required();
   merge_cmd->add_option("--out", merge_out, "Output folder")->required();
   merge_cmd->add_flag("--quiet,-q", merge_quiet, "No progress on stderr");
+
+  uavsim::apps::CompareCommandOptions compare;
+  CLI::App* compare_cmd =
+      app.add_subcommand("compare", "Compare two batches of one scenario family (B against A)");
+  compare_cmd->add_option("a", compare.a_dir, "Batch output folder A")->required();
+  compare_cmd->add_option("b", compare.b_dir, "Batch output folder B")->required();
+  compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
+  compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
+      ->check(CLI::PositiveNumber);
+  compare_cmd->add_option("--seed", compare.bootstrap_seed, "Seed of the bootstrap (default 1)");
+  compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
 
   std::vector<std::string> validate_files, validate_sets;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Load and check files, nothing else");
@@ -105,6 +117,10 @@ int main(int argc, char** argv) {
     }
     if (merge_cmd->parsed()) {
       return uavsim::apps::mergeCommand(merge_dirs, merge_out, merge_quiet || quiet);
+    }
+    if (compare_cmd->parsed()) {
+      compare.quiet = compare.quiet || quiet;
+      return uavsim::apps::compareCommand(compare);
     }
     if (plan_cmd->parsed()) {
       plan.quiet = plan.quiet || quiet;

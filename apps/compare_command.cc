@@ -1,0 +1,48 @@
+#include "apps/compare_command.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "sim/batch/batch_compare.h"
+#include "sim/report/svg_scale.h"
+
+namespace uavsim::apps {
+namespace {
+
+std::string pct(double rate) { return sim::formatNumber(100.0 * rate, 4); }
+
+}  // namespace
+
+int compareCommand(const CompareCommandOptions& o) {
+  sim::CompareOptions options;
+  options.resamples = o.resamples;
+  options.bootstrap_seed = o.bootstrap_seed;
+  const sim::BatchComparison c = sim::compareBatchFolders(o.a_dir, o.b_dir, options);
+  const std::filesystem::path out = o.out_dir.empty() ? "out/compare" : o.out_dir;
+  sim::writeComparison(out, c);
+  if (!o.quiet) {
+    std::cerr << "uavsim: compared " << c.b.runs.size() << " runs of " << o.b_dir << " against "
+              << c.a.runs.size() << " of " << o.a_dir
+              << (c.paired ? ", paired run by run" : ", as independent samples") << "\n";
+  }
+  const double rate_a = static_cast<double>(c.successes_a) / static_cast<double>(c.a.runs.size());
+  const double rate_b = static_cast<double>(c.successes_b) / static_cast<double>(c.b.runs.size());
+  std::cout << "success: A " << pct(rate_a) << " %, B " << pct(rate_b) << " %, B - A "
+            << pct(c.success_difference) << " points (95 % " << pct(c.success_difference_ci95.first)
+            << " to " << pct(c.success_difference_ci95.second) << ")\n";
+  for (const sim::MetricComparison& m : c.metrics) {
+    if (!m.test || m.test->p_value >= 0.05 || m.column.timing) continue;
+    std::cout << m.column.name << ": median A " << sim::formatNumber(*m.median_a, 4) << ", B "
+              << sim::formatNumber(*m.median_b, 4) << ", B - A "
+              << sim::formatNumber(*m.median_difference, 4) << " (95 % "
+              << sim::formatNumber(m.median_difference_ci95->lo, 4) << " to "
+              << sim::formatNumber(m.median_difference_ci95->hi, 4) << "), p "
+              << sim::formatNumber(m.test->p_value, 3) << "\n";
+  }
+  for (const char* f : {"compare.json", "compare.html"}) {
+    std::cout << "wrote " << (out / f).string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace uavsim::apps

@@ -1,0 +1,232 @@
+#include "sim/batch/batch_compare.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "sim/batch/batch_folder.h"
+#include "sim/batch/monte_carlo.h"
+#include "sim/report/compare_html.h"
+#include "sim/report/output_files.h"
+#include "sim/report/svg_scale.h"
+#include "sim/scenario/load_error.h"
+
+namespace uavsim::sim {
+namespace {
+
+struct LoadedBatch {
+  std::filesystem::path dir;
+  BatchFolder folder;
+  RunsCsvLayout layout;
+  Scenario scenario;
+};
+
+LoadedBatch load(const std::filesystem::path& dir) {
+  LoadedBatch b;
+  b.dir = dir;
+  const BatchManifest m = [&] {
+    if (!std::filesystem::exists(dir / "manifest.json")) {
+      throw LoadError(dir.string(), 0, 0,
+                      "is not a batch output folder (it has no manifest.json); give the --out "
+                      "folder of a uavsim batch or merge");
+    }
+    return BatchManifest::read(dir / "manifest.json");
+  }();
+  try {
+    b.layout = runsCsvLayoutFromHeader(m.columns);
+  } catch (const std::invalid_argument& e) {
+    throw LoadError((dir / "manifest.json").string(), 0, 0, e.what());
+  }
+  b.folder = readBatchFolder(dir, b.layout);
+  if (static_cast<std::int64_t>(b.folder.rows.size()) != m.shardRuns()) {
+    throw LoadError(dir.string(), 0, 0,
+                    "holds an unfinished batch (" + std::to_string(b.folder.rows.size()) + " of " +
+                        std::to_string(m.shardRuns()) +
+                        " runs); re-run its uavsim batch command to finish it, then compare");
+  }
+  std::sort(b.folder.rows.begin(), b.folder.rows.end(),
+            [](const RunsCsvRow& x, const RunsCsvRow& y) { return x.run < y.run; });
+  std::vector<Override> sets;
+  for (const std::string& s : m.sets) sets.push_back(parseOverride(s));
+  try {
+    b.scenario = loadScenario(m.scenario_file, sets);
+  } catch (const LoadError& e) {
+    throw LoadError(dir.string(), 0, 0,
+                    "its scenario file " + m.scenario_file +
+                        " (manifest.json) does not load from here, so its mission cannot be "
+                        "compared; run compare from the folder the batch ran in (" +
+                        e.what() + ")");
+  }
+  return b;
+}
+
+std::string vec(const Eigen::Vector3d& v) {
+  return "(" + formatNumber(v.x(), 6) + ", " + formatNumber(v.y(), 6) + ", " +
+         formatNumber(v.z(), 6) + ")";
+}
+
+// The task in words; equal words, equal task.
+std::string missionText(const Mission& m) {
+  switch (m.type) {
+    case MissionType::kGoto:
+      return "goto from " + vec(m.start_W) + " to " + vec(m.goal_W);
+    case MissionType::kInspectLine:
+      return "inspect_line " + m.line + " from " + vec(m.start_W) + ", standoff " +
+             formatNumber(m.standoff_m, 6) + " m, height offset " +
+             formatNumber(m.height_offset_m, 6) + " m";
+    case MissionType::kLand:
+      return "land on " + m.pad + " from " + vec(m.start_W);
+  }
+  return "unknown mission";
+}
+
+bool sameShape(const Shape& a, const Shape& b) {
+  if (a.index() != b.index()) return false;
+  if (const auto* x = std::get_if<BoxShape>(&a)) return x->size_m == std::get<BoxShape>(b).size_m;
+  if (const auto* x = std::get_if<SphereShape>(&a)) {
+    return x->radius_m == std::get<SphereShape>(b).radius_m;
+  }
+  if (const auto* x = std::get_if<CylinderShape>(&a)) {
+    const auto& y = std::get<CylinderShape>(b);
+    return x->radius_m == y.radius_m && x->height_m == y.height_m;
+  }
+  if (const auto* x = std::get_if<MeshShape>(&a)) {
+    const auto& y = std::get<MeshShape>(b);
+    return x->file == y.file && x->scale == y.scale;
+  }
+  return std::get<VoxelShape>(a).file == std::get<VoxelShape>(b).file;
+}
+
+// Run `index`'s random obstacles, or the reason they could not be placed.
+std::pair<std::vector<WorldObject>, std::string> obstaclesOf(const Scenario& s,
+                                                             std::uint64_t seed) {
+  if (!s.monte_carlo.obstacles) return {};
+  try {
+    return {generateObstacles(*s.monte_carlo.obstacles, s, seed), ""};
+  } catch (const std::exception& e) {
+    return {{}, e.what()};
+  }
+}
+
+bool sameObjects(const std::vector<WorldObject>& a, const std::vector<WorldObject>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].name != b[i].name || a[i].object_class != b[i].object_class ||
+        !sameShape(a[i].shape, b[i].shape) || a[i].X_WO.matrix() != b[i].X_WO.matrix()) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Empty when run i of A and of B flew the same conditions; otherwise why not.
+std::string whyNotPaired(const LoadedBatch& a, const LoadedBatch& b) {
+  const BatchManifest &ma = a.folder.manifest, &mb = b.folder.manifest;
+  if (ma.seed != mb.seed) {
+    return "the base seeds differ (" + std::to_string(ma.seed) + " and " + std::to_string(mb.seed) +
+           ")";
+  }
+  if (ma.runs != mb.runs || ma.shard_index != mb.shard_index || ma.shard_count != mb.shard_count) {
+    return "the batches hold other runs (" + std::to_string(a.folder.rows.size()) + " and " +
+           std::to_string(b.folder.rows.size()) + ", or other shards)";
+  }
+  if (a.layout.samples != b.layout.samples) return "the batches vary other parameters";
+  const std::size_t first_sample = 4 + a.layout.metrics.size();
+  for (std::size_t r = 0; r < a.folder.rows.size(); ++r) {
+    for (std::size_t s = 0; s < a.layout.samples.size(); ++s) {
+      if (a.folder.rows[r].cells[first_sample + s] != b.folder.rows[r].cells[first_sample + s]) {
+        return "run " + std::to_string(a.folder.rows[r].run) + " drew another " +
+               a.layout.samples[s] + " in each batch";
+      }
+    }
+  }
+  if (a.scenario.monte_carlo.obstacles.has_value() !=
+      b.scenario.monte_carlo.obstacles.has_value()) {
+    return "only one batch plants random obstacles";
+  }
+  for (const RunsCsvRow& row : a.folder.rows) {
+    const auto oa = obstaclesOf(a.scenario, row.seed);
+    const auto ob = obstaclesOf(b.scenario, row.seed);
+    if (oa.second != ob.second || !sameObjects(oa.first, ob.first)) {
+      return "run " + std::to_string(row.run) + " plants other random obstacles in each batch";
+    }
+  }
+  return "";
+}
+
+std::optional<double> cellNumber(const std::string& cell) {
+  if (cell.empty()) return std::nullopt;
+  return std::strtod(cell.c_str(), nullptr);
+}
+
+ComparedBatch compared(const LoadedBatch& b, const std::vector<MetricColumn>& metrics) {
+  ComparedBatch c;
+  c.folder = b.dir.string();
+  c.scenario = b.folder.manifest.scenario;
+  c.scenario_file = b.folder.manifest.scenario_file;
+  c.seed = b.folder.manifest.seed;
+  c.values.resize(metrics.size());
+  std::vector<int> column(metrics.size(), -1);
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    for (std::size_t i = 0; i < b.layout.metrics.size(); ++i) {
+      if (b.layout.metrics[i] == metrics[m].name) column[m] = static_cast<int>(4 + i);
+    }
+  }
+  for (const RunsCsvRow& r : b.folder.rows) {
+    c.runs.push_back(r.run);
+    c.success.push_back(r.cells[2] == "true");
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      c.values[m].push_back(column[m] < 0 ? std::nullopt : cellNumber(r.cells[column[m]]));
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+BatchComparison compareBatchFolders(const std::filesystem::path& dir_a,
+                                    const std::filesystem::path& dir_b,
+                                    const CompareOptions& options) {
+  if (options.resamples < 1) throw LoadError("compare", 0, 0, "--bootstrap must be at least 1");
+  const LoadedBatch a = load(dir_a), b = load(dir_b);
+  if (a.folder.manifest.world != b.folder.manifest.world) {
+    throw LoadError(dir_b.string(), 0, 0,
+                    "is not of the same scenario family as " + dir_a.string() + ": world '" +
+                        b.folder.manifest.world + "' here, '" + a.folder.manifest.world +
+                        "' there; compare batches of one world and mission");
+  }
+  const std::string mission_a = missionText(a.scenario.mission);
+  const std::string mission_b = missionText(b.scenario.mission);
+  if (mission_a != mission_b) {
+    throw LoadError(dir_b.string(), 0, 0,
+                    "is not of the same scenario family as " + dir_a.string() + ": mission " +
+                        mission_b + " here, " + mission_a +
+                        " there; compare batches of one world and mission");
+  }
+  // The metrics of A's columns that B has too (the same build writes the same ones).
+  std::vector<MetricColumn> metrics;
+  for (const std::string& name : a.layout.metrics) {
+    if (std::find(b.layout.metrics.begin(), b.layout.metrics.end(), name) !=
+        b.layout.metrics.end()) {
+      metrics.push_back({name, isTimingColumn(name)});
+    }
+  }
+  const std::string why_not = whyNotPaired(a, b);
+  const bool paired = why_not.empty();
+  const std::string pairing =
+      paired ? "the same base seed, runs, sampled values and random obstacles: run i of A and run "
+               "i of B flew the same conditions"
+             : why_not;
+  BatchComparison c = compareBatches(compared(a, metrics), compared(b, metrics), metrics, paired,
+                                     pairing, options.resamples, options.bootstrap_seed);
+  c.world = a.folder.manifest.world;
+  c.mission = mission_a;
+  return c;
+}
+
+void writeComparison(const std::filesystem::path& out_dir, const BatchComparison& c) {
+  writeFilesAtomically(out_dir, {{"compare.json", comparisonJson(c).dump(2) + "\n"},
+                                 {"compare.html", compareHtml(c)}});
+}
+
+}  // namespace uavsim::sim
