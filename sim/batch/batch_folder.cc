@@ -80,6 +80,8 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
   in.world = m.world;
   in.command = batchCommandLine(m);
   in.min_clearance_threshold_m = m.min_clearance_m;
+  in.sample_paths = layout.samples;
+  const std::size_t first_sample = 4 + layout.metrics.size();
   for (const RunsCsvRow& r : rows) {
     BatchRunMetrics b;
     b.run = static_cast<int>(r.run);
@@ -95,6 +97,9 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
       b.touchdown_error_m = Eigen::Vector2d(*value(r, offset_x), *value(r, offset_y));
     }
     b.replay_command = replayCommand(m, r.run);
+    for (std::size_t s = 0; s < layout.samples.size(); ++s) {
+      b.samples.push_back(r.cells[first_sample + s]);
+    }
     in.runs.push_back(std::move(b));
   }
   return in;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
@@ -43,6 +44,113 @@ std::string histogramPlot(const std::string& id, const std::string& title,
     plot.addLine(threshold_label, {*threshold, *threshold}, {0.0, top}, t);
   }
   return plot.render();
+}
+
+constexpr int kSensitivityBins = 8;
+
+std::optional<double> numberIn(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// Outcome against the value of one varied parameter, or, for a choice, a table of the
+// success rate per value.
+std::string sensitivity(const BatchReportInput& in, std::size_t s) {
+  const std::string& path = in.sample_paths[s];
+  std::vector<double> x_ok, y_ok, x_fail, y_fail, all;
+  std::vector<std::string> t_ok, t_fail;
+  std::map<std::string, std::pair<int, int>> by_choice;  // value: successes, runs
+  bool numeric = true;
+  for (const BatchRunMetrics& r : in.runs) {
+    if (s >= r.samples.size() || r.samples[s].empty()) continue;
+    auto& [wins, runs] = by_choice[r.samples[s]];
+    ++runs;
+    wins += r.success ? 1 : 0;
+    const std::optional<double> v = numberIn(r.samples[s]);
+    if (!v) {
+      numeric = false;
+      continue;
+    }
+    // A fixed jitter by run index spreads the points of one outcome over a band.
+    const double jitter = 0.06 * (std::fmod(0.6180339887498949 * r.run, 1.0) - 0.5);
+    const std::string title = "run " + std::to_string(r.run) + ": " + path + " = " +
+                              formatNumber(*v, 6) + ", " + (r.success ? "success" : r.failure);
+    (r.success ? x_ok : x_fail).push_back(*v);
+    (r.success ? y_ok : y_fail).push_back((r.success ? 1.0 : 0.0) + jitter);
+    (r.success ? t_ok : t_fail).push_back(title);
+    all.push_back(*v);
+  }
+  std::ostringstream h;
+  h << "<h3>" << escapeXml(path) << "</h3>";
+  if (!numeric || all.empty()) {
+    h << "<table class='choices'><tr><th>" << escapeXml(path)
+      << "</th><th>runs</th><th>successes</th><th>success rate (95 % Wilson interval)</th></tr>";
+    for (const auto& [value, counts] : by_choice) {
+      const Interval ci = wilsonInterval95(counts.first, counts.second);
+      h << "<tr><td>" << escapeXml(value) << "</td><td class='n'>" << counts.second
+        << "</td><td class='n'>" << counts.first << "</td><td class='n'>"
+        << num(100.0 * counts.first / counts.second, 4) << " % (" << num(100 * ci.lo, 4) << " to "
+        << num(100 * ci.hi, 4) << " %)</td></tr>";
+    }
+    return h.str() + "</table>";
+  }
+  SvgPlot plot("sens-" + std::to_string(s), "Outcome against " + path, path + " (sampled)",
+               "success (1), failure (0); success rate", 1200, 300);
+  plot.setYDomain(-0.1, 1.1);
+  SeriesStyle ok;
+  ok.fill = "#2a7d2a";
+  ok.opacity = 0.5;
+  ok.stroke = "none";
+  SeriesStyle bad = ok;
+  bad.fill = "#b22222";
+  bad.opacity = 0.8;
+  plot.addMarkers("success", x_ok, y_ok, MarkerShape::kCircle, 5, ok, t_ok);
+  plot.addMarkers("failure", x_fail, y_fail, MarkerShape::kCircle, 6, bad, t_fail);
+  const Histogram bins = histogram(all, kSensitivityBins);
+  if (bins.edges.size() >= 2) {
+    std::vector<int> wins(bins.counts.size(), 0), runs(bins.counts.size(), 0);
+    const auto binOf = [&](double v) {
+      auto b = std::upper_bound(bins.edges.begin(), bins.edges.end(), v) - bins.edges.begin() - 1;
+      return static_cast<std::size_t>(
+          std::clamp<std::ptrdiff_t>(b, 0, static_cast<std::ptrdiff_t>(runs.size()) - 1));
+    };
+    for (double v : x_ok) ++wins[binOf(v)], ++runs[binOf(v)];
+    for (double v : x_fail) ++runs[binOf(v)];
+    std::vector<double> centre, rate;
+    SeriesStyle interval;
+    interval.stroke = "#1f77b4";
+    interval.width_px = 2;
+    for (std::size_t b = 0; b < runs.size(); ++b) {
+      if (runs[b] == 0) continue;
+      const double c = 0.5 * (bins.edges[b] + bins.edges[b + 1]);
+      const Interval ci = wilsonInterval95(wins[b], runs[b]);
+      plot.addLine(centre.empty() ? "95 % Wilson interval per bin" : "", {c, c}, {ci.lo, ci.hi},
+                   interval);
+      centre.push_back(c);
+      rate.push_back(static_cast<double>(wins[b]) / runs[b]);
+    }
+    SeriesStyle line;
+    line.stroke = "#1f77b4";
+    line.width_px = 1.5;
+    line.dash = "5 3";
+    plot.addLine("", centre, rate, line);
+    SeriesStyle dots;
+    dots.fill = "#1f77b4";
+    dots.stroke = "#ffffff";
+    dots.width_px = 1;
+    std::vector<std::string> titles;
+    for (std::size_t b = 0; b < runs.size(); ++b) {
+      if (runs[b] == 0) continue;
+      titles.push_back(formatNumber(bins.edges[b], 4) + " to " +
+                       formatNumber(bins.edges[b + 1], 4) + ": " + std::to_string(wins[b]) +
+                       " of " + std::to_string(runs[b]));
+    }
+    plot.addMarkers("binned success rate", centre, rate, MarkerShape::kDiamond, 10, dots, titles);
+  }
+  return h.str() + plot.render();
 }
 
 }  // namespace
@@ -143,6 +251,14 @@ std::string batchReportHtml(const BatchReportInput& in) {
     h << "<h2>Landing</h2>" << plot.render();
   }
 
+  if (!in.sample_paths.empty()) {
+    h << "<h2>Sensitivity to the varied parameters</h2><p>Each run is a point at the value it "
+      << "drew: up for a success, down for a failure (spread a little so they do not hide each "
+      << "other); the diamonds are the success rate of the runs in each bin of the value, with "
+      << "its 95 % Wilson interval.</p>";
+    for (std::size_t s = 0; s < in.sample_paths.size(); ++s) h << sensitivity(in, s);
+  }
+
   // Failures first, then the closest passes: the runs worth replaying.
   std::vector<const BatchRunMetrics*> worst;
   for (const BatchRunMetrics& r : in.runs) worst.push_back(&r);
@@ -156,7 +272,14 @@ std::string batchReportHtml(const BatchReportInput& in) {
   if (worst.size() > kWorstRuns) worst.resize(kWorstRuns);
   h << "<h2>Worst runs</h2><table class='worst'><tr><th>run</th><th>seed</th><th>outcome</th>"
     << "<th>tracking RMSE (m)</th><th>max error (m)</th><th>min clearance (m)</th>"
-    << "<th>energy (Wh)</th><th>replay</th></tr>";
+    << "<th>energy (Wh)</th>";
+  // Long dotted paths may break after a dot, so the value columns stay narrow.
+  for (const std::string& p : in.sample_paths) {
+    std::string header;
+    for (char c : escapeXml(p)) header += c == '.' ? std::string(".<wbr>") : std::string(1, c);
+    h << "<th>" << header << "</th>";
+  }
+  h << "<th>replay</th></tr>";
   for (const BatchRunMetrics* r : worst) {
     h << "<tr><td class='n'>" << r->run << "</td><td class='n'>" << r->seed << "</td><td class='"
       << (r->success ? "ok'>success" : "fail'>" + escapeXml(r->failure)) << "</td><td class='n'>"
@@ -165,8 +288,13 @@ std::string batchReportHtml(const BatchReportInput& in) {
       << (r->min_clearance_m
               ? num(*r->min_clearance_m) + " (" + escapeXml(r->min_clearance_object) + ")"
               : std::string("-"))
-      << "</td><td class='n'>" << num(r->energy_wh) << "</td><td><code>"
-      << escapeXml(r->replay_command) << "</code></td></tr>";
+      << "</td><td class='n'>" << num(r->energy_wh) << "</td>";
+    for (std::size_t s = 0; s < in.sample_paths.size(); ++s) {
+      const std::string value = s < r->samples.size() ? r->samples[s] : std::string();
+      const std::optional<double> v = numberIn(value);
+      h << "<td class='n'>" << (v ? num(*v, 4) : escapeXml(value.empty() ? "-" : value)) << "</td>";
+    }
+    h << "<td><code>" << escapeXml(r->replay_command) << "</code></td></tr>";
   }
   h << "</table></body></html>\n";
   return h.str();

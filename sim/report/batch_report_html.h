@@ -23,6 +23,9 @@ struct BatchRunMetrics {
   // Landing missions: touchdown point minus pad centre (x, y), metres.
   std::optional<Eigen::Vector2d> touchdown_error_m;
   std::string replay_command;  // the command that replays this run alone
+  // The value each varied parameter drew (BatchReportInput::sample_paths), as runs.csv
+  // has it: a number, or a choice's text; empty when the run threw before sampling.
+  std::vector<std::string> samples;
 };
 
 struct BatchReportInput {
@@ -31,6 +34,7 @@ struct BatchReportInput {
   std::string world;                       // its name
   std::string command;                     // the command that reproduces the batch
   double min_clearance_threshold_m = 0.5;  // success.min_clearance, marked on its histogram
+  std::vector<std::string> sample_paths;   // the varied parameters (runs.csv's sample:<path>)
   std::vector<BatchRunMetrics> runs;
 };
 
@@ -45,8 +49,11 @@ Interval wilsonInterval95(int successes, int n);
 
 // report.html of a batch, self-contained and offline: success rate with its Wilson
 // interval, failures by reason, histograms of tracking RMSE, maximum tracking error,
-// minimum clearance and energy, a scatter of touchdown errors when any run landed, and
-// the worst runs (failures first, then the smallest minimum clearance) with the
+// minimum clearance and energy, a scatter of touchdown errors when any run landed, the
+// sensitivity to every varied parameter (outcome against the sampled value: each run a
+// point, success up, failure down, and the success rate in bins of the value with its
+// Wilson interval; a table per choice for text values), and the worst runs (failures
+// first, then the smallest minimum clearance) with their sampled values and the
 // commands that replay them. Every string is escaped.
 std::string batchReportHtml(const BatchReportInput& input);
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <stdexcept>
 #include <string>
 
@@ -90,6 +91,56 @@ TEST(BatchReportHtml, LandingsGetATouchdownScatter) {
   const std::string html = batchReportHtml(batch(true));
   EXPECT_EQ(count(html, "id='touchdown'"), 1);
   EXPECT_EQ(count(html, "<title>run "), 20);  // one tooltip per touchdown
+}
+
+// Two varied parameters: a number (run k drew 2 + k/16, dyadic so the bins are exact)
+// and a choice; failures are the runs k = 0, 5, 10, 15.
+BatchReportInput withSamples() {
+  BatchReportInput in = batch(false);
+  in.sample_paths = {"vehicle.mass", "planner.type"};
+  for (BatchRunMetrics& r : in.runs) {
+    r.samples = {std::to_string(2.0 + r.run / 16.0), r.run % 2 == 0 ? "astar" : "<straight>"};
+  }
+  return in;
+}
+
+TEST(BatchReportHtml, SensitivityPlotsOutcomeAgainstEachNumberAndTabulatesChoices) {
+  const std::string html = batchReportHtml(withSamples());
+  EXPECT_EQ(count(html, "id='sens-0'"), 1);  // the number: a plot
+  EXPECT_EQ(count(html, "id='sens-1'"), 0);  // the choice: a table
+  // One tooltip per run: 16 successes and 4 failures at their sampled values.
+  EXPECT_EQ(count(html, "<title>run "), 20);
+  EXPECT_EQ(count(html, ", success</title>"), 16);
+  EXPECT_NE(html.find("<title>run 5: vehicle.mass = 2.3125, timeout</title>"), std::string::npos);
+  // The bins cover every run once, and hold the successes.
+  const std::regex bin("<title>[-0-9.e]+ to [-0-9.e]+: ([0-9]+) of ([0-9]+)</title>");
+  int wins = 0, runs = 0, bins = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), bin); it != std::sregex_iterator();
+       ++it, ++bins) {
+    wins += std::stoi((*it)[1]);
+    runs += std::stoi((*it)[2]);
+  }
+  EXPECT_GE(bins, 4);
+  EXPECT_EQ(wins, 16);
+  EXPECT_EQ(runs, 20);
+  // Values 2 to 3.1875 in bins of 0.2 (nice steps): [2, 2.2) holds runs 0 to 3, run 0 failed.
+  EXPECT_NE(html.find("<title>2 to 2.2: 3 of 4</title>"), std::string::npos);
+  // The choice: 8 of 10 each (Wilson 95 %: 49.02 % to 94.33 %), its text escaped.
+  EXPECT_NE(html.find("<tr><td>astar</td><td class='n'>10</td><td class='n'>8</td><td "
+                      "class='n'>80 % (49.02 to 94.33 %)</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td>&lt;straight&gt;</td><td class='n'>10</td>"), std::string::npos);
+  // The worst runs show what they drew: run 15 first, mass 2.9375.
+  const std::size_t worst = html.find("<table class='worst'>");
+  ASSERT_NE(worst, std::string::npos);
+  EXPECT_NE(html.find("vehicle.<wbr>mass</th><th>planner.<wbr>type</th>", worst),
+            std::string::npos);
+  EXPECT_NE(html.find("<td class='n'>2.938</td><td class='n'>&lt;straight&gt;</td>", worst),
+            std::string::npos);
+}
+
+TEST(BatchReportHtml, NoVariationsNoSensitivitySection) {
+  EXPECT_EQ(count(batchReportHtml(batch(false)), "Sensitivity"), 0);
 }
 
 }  // namespace
