@@ -62,6 +62,11 @@ stop_cluster() {
   rm -rf "$tmp"
 }
 trap stop_cluster EXIT
+trap 'exit 1' INT TERM # through the EXIT trap: the daemons are stopped
+
+# Every wait ends by this deadline, well inside CTest's TIMEOUT (300 s), so the test
+# stops its daemons itself rather than being killed with them running.
+deadline=$((SECONDS + 240))
 
 fail() {
   echo "FAIL: $*" >&2
@@ -71,7 +76,7 @@ fail() {
 wait_for() {
   local seconds="$1" what="$2"
   shift 2
-  local end=$((SECONDS + seconds))
+  local end=$((SECONDS + seconds < deadline ? SECONDS + seconds : deadline))
   until "$@"; do
     ((SECONDS < end)) || fail "timed out after ${seconds} s waiting for $what"
     sleep 0.1

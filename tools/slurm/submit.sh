@@ -95,7 +95,9 @@ while [[ $# -gt 0 ]]; do
   shift "$shift_by"
 done
 
-UAVSIM="${UAVSIM:-$(command -v uavsim || true)}"
+UAVSIM="${UAVSIM:-uavsim}"
+# A bare name is looked up on PATH, here at submission: the nodes get the full path.
+[[ "$UAVSIM" == */* ]] || UAVSIM="$(command -v "$UAVSIM" || true)"
 [[ -n "$UAVSIM" ]] ||
   fail "no uavsim binary: set UAVSIM=/path/to/uavsim (e.g. build/release/apps/uavsim) or put uavsim on PATH"
 [[ -f "$UAVSIM" && -x "$UAVSIM" ]] || fail "UAVSIM=$UAVSIM is not an executable file"
