@@ -142,7 +142,7 @@ slurmctld -i -f "$SLURM_CONF"
 slurmd -f "$SLURM_CONF" -N localhost
 node_idle() { [[ "$(sinfo --noheader --format=%T 2>/dev/null)" == idle ]]; }
 wait_for 30 "the node to come up idle (sinfo)" node_idle
-echo "cluster up: slurmctld on 127.0.0.1:$port, $(nproc) CPUs"
+echo "cluster up in $SECONDS s: slurmctld on 127.0.0.1:$port, $(nproc) CPUs"
 
 job_state() { scontrol show job --oneliner "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p'; }
 rows() { [[ -f "$1" ]] && echo $(($(wc -l <"$1") - 1)) || echo 0; }
@@ -194,6 +194,12 @@ merge_cancelled() { [[ "$(job_state "$merge")" == CANCELLED ]]; }
 wait_for 30 "the merge job to be cancelled (its dependency can no longer be met)" merge_cancelled
 [[ ! -e "$out/merged" ]] || fail "merged although a shard was cancelled"
 
+# A shard that is not one of the batch's is refused, nothing submitted.
+set +e
+msg="$(tools/slurm/resume.sh "$out" 4 2>&1)"
+code=$?
+set -e
+[[ $code == 2 && "$msg" == *"shard '4' is not one of 0..3"* ]] || fail "resume.sh 4: exit $code, '$msg'"
 # The command submit.sh printed.
 resumed="$(eval "$resume_command")"
 echo "$resumed"
@@ -213,8 +219,10 @@ echo "on Slurm: $((SECONDS - started)) s from submission to merged"
 grep -q '"scenario.name=my forest"' "$out/merged/manifest.json" || fail "the --set lost its quoting"
 
 # ---- the same batch on this machine
+local_start=$SECONDS
 "$UAVSIM_BIN" batch scenarios/batch_forest.yaml --runs $RUNS --set "scenario.name=my forest" \
   --jobs 2 --out "$tmp/local" --quiet >/dev/null
+echo "the local batch: $((SECONDS - local_start)) s"
 # Timing columns (docs/batch.md) blanked; no timing column lies after a quoted cell.
 without_timing() {
   awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i)
