@@ -112,14 +112,12 @@ mkdir -p "$OUT/slurm/logs" || fail "cannot create $OUT/slurm/logs"
 
 env_file="$OUT/slurm/submit.env"
 new_env="$(declare -p UAVSIM SCENARIO SHARDS BATCH_ARGS)"
-if [[ -f "$env_file" && "$(cat "$env_file")" != "$new_env" ]]; then
+# Only a batch that was submitted binds OUT (a submission refused by a check did not).
+if [[ -f "$OUT/slurm/jobs" && -f "$env_file" && "$(cat "$env_file")" != "$new_env" ]]; then
   fail "$OUT holds another submission ($env_file differs); give another OUT, or resume that one with $here/resume.sh $OUT"
 fi
 active="$(active_jobs "$OUT")"
 [[ -z "$active" ]] || fail "$OUT has jobs queued or running (squeue -j $(awk '{print $1}' <<<"$active" | sort -u | paste -sd, -)); wait for them, or scancel them, or resume with $here/resume.sh $OUT"
-printf '%s\n' "$new_env" >"$env_file"
-# What resume.sh submits with.
-printf '%s\n' "$(declare -p slurm_opts extra_opts cpus)" >"$OUT/slurm/sbatch.env"
 
 if ((node_check)); then
   # The nodes must see the same files: run the binary there on the scenario.
@@ -127,6 +125,10 @@ if ((node_check)); then
     "${slurm_opts[@]}" "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" ||
     fail "on a node, $UAVSIM cannot run or cannot read $SCENARIO (srun said why above); put both on a file system every node mounts, or give --no-node-check to skip this check"
 fi
+
+printf '%s\n' "$new_env" >"$env_file"
+# What resume.sh submits with.
+printf '%s\n' "$(declare -p slurm_opts extra_opts cpus)" >"$OUT/slurm/sbatch.env"
 
 array=$(sbatch --parsable --array="0-$((SHARDS - 1))" --job-name=uavsim-shard \
   --cpus-per-task="$cpus" --output="$OUT/slurm/logs/shard-%A_%a.log" "${slurm_opts[@]}" "${extra_opts[@]}" \
