@@ -174,6 +174,14 @@ resume_command="$(tail -n 1 <<<"$submitted")"
 [[ -n "$array" && -n "$merge" ]] || fail "submit.sh printed no job ids"
 [[ "$resume_command" == *"tools/slurm/resume.sh $out" ]] || fail "no resume command: '$resume_command'"
 
+# What resume.sh sees as active: the merge job waits for its dependency right now.
+# shellcheck source=/dev/null
+source tools/slurm/jobs.sh
+active="$(active_jobs "$out")"
+echo "active: $(paste -sd';' <<<"$active")"
+grep -qx "$merge N/A uavsim-merge" <<<"$active" || fail "active_jobs does not list the merge job"
+grep -q "^$array [0-3] uavsim-shard$" <<<"$active" || fail "active_jobs lists no shard task"
+
 # Cancel shard 0 once it has flown a few of its runs.
 shard0="$out/shard_0/runs.csv"
 started_flying() { (($(rows "$shard0") >= 3)); }
