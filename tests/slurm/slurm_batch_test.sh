@@ -208,11 +208,14 @@ msg="$(tools/slurm/resume.sh "$out" 4 2>&1)"
 code=$?
 set -e
 [[ $code == 2 && "$msg" == *"shard '4' is not one of 0..3"* ]] || fail "resume.sh 4: exit $code, '$msg'"
-# The command submit.sh printed.
-resumed="$(eval "$resume_command")"
+# The command submit.sh printed, with a time limit of its own (as after a timeout).
+resumed="$(eval "$resume_command --time=7")"
 echo "$resumed"
 merge2="$(sed -n 's/^merge: job \([0-9]*\).*/\1/p' <<<"$resumed")"
-grep -q '^shards: job [0-9]* (array 0)$' <<<"$resumed" || fail "resume.sh did not resubmit shard 0 alone"
+array2="$(sed -n 's/^shards: job \([0-9]*\) (array 0)$/\1/p' <<<"$resumed")"
+[[ -n "$array2" ]] || fail "resume.sh did not resubmit shard 0 alone"
+scontrol show job --oneliner "$array2" | grep -q 'TimeLimit=00:07:00 ' ||
+  fail "resume.sh --time=7 did not reach sbatch: $(scontrol show job --oneliner "$array2" | grep -o 'TimeLimit=[^ ]*')"
 merge_finished() { [[ "$(job_state "$merge2")" =~ ^(COMPLETED|FAILED|CANCELLED|TIMEOUT)$ ]]; }
 wait_for 120 "the merge job" merge_finished
 [[ "$(job_state "$merge2")" == COMPLETED ]] || fail "merge job: $(job_state "$merge2")"

@@ -2,7 +2,10 @@
 # Resumes a batch submitted by submit.sh: re-submits its unfinished shards (or the ones
 # given), which keep their finished runs and fly only the missing ones, and a merge job
 # that runs once they and any shard still queued have finished. See README.md.
-#   tools/slurm/resume.sh OUT [K...]
+#   tools/slurm/resume.sh OUT [K...] [--time T] [--mem M] [--cpus-per-task N]
+#                         [--partition P] [--account A] [--qos Q]
+# The options replace the submission's for these jobs (a shard that timed out wants a
+# longer --time).
 # shellcheck disable=SC2153,SC2154 # SHARDS, cpus, slurm_opts, extra_opts: from the env files
 set -euo pipefail
 fail() {
@@ -10,7 +13,8 @@ fail() {
   exit 2
 }
 [[ $# -ge 1 ]] || {
-  echo "usage: tools/slurm/resume.sh OUT [K...]   (default: every unfinished shard)" >&2
+  echo "usage: tools/slurm/resume.sh OUT [K...] [--time T] [--mem M] [--cpus-per-task N] [--partition P] [--account A] [--qos Q]" >&2
+  echo "  (default: every unfinished shard, with the options of the submission)" >&2
   exit 2
 }
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -37,9 +41,34 @@ while read -r id task _; do
   queued+=("$id")
 done <<<"$active"
 
+named=() # the shards given
+while [[ $# -gt 0 ]]; do
+  opt="${1%%=*}"
+  if [[ "$1" == --*=* ]]; then
+    value="${1#*=}"
+    shift
+  elif [[ "$1" == --* ]]; then
+    [[ $# -ge 2 ]] || fail "$1 needs a value"
+    value="$2"
+    shift 2
+  else
+    named+=("$1")
+    shift
+    continue
+  fi
+  case "$opt" in
+    --time | --mem | --partition | --account | --qos) slurm_opts+=("$opt=$value") ;; # the last one counts
+    --cpus-per-task)
+      [[ "$value" =~ ^[1-9][0-9]*$ ]] || fail "--cpus-per-task must be a positive whole number"
+      cpus="$value"
+      ;;
+    *) fail "unknown option '$opt' (see the usage: tools/slurm/resume.sh)" ;;
+  esac
+done
+
 shards=()
-if [[ $# -gt 0 ]]; then
-  for k in "$@"; do
+if ((${#named[@]})); then
+  for k in "${named[@]}"; do
     [[ "$k" =~ ^[0-9]+$ && "$k" -lt "$SHARDS" ]] || fail "shard '$k' is not one of 0..$((SHARDS - 1))"
     [[ -z "${busy[$k]:-}" ]] || fail "shard $k is still queued or running (job ${busy[$k]}_$k); wait for it or scancel it first"
     shards+=("$k")
