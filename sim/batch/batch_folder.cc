@@ -67,6 +67,7 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
   in.world = m.world;
   in.command = batchCommandLine(m);
   in.min_clearance_threshold_m = m.min_clearance_m;
+  in.sample_paths = layout.samples;
   for (const RunsCsvRow& r : rows) {
     BatchRunMetrics b;
     b.run = static_cast<int>(r.run);
@@ -82,6 +83,7 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
     const std::optional<double> y = r.metric(layout, "landing.offset_y_m");
     if (x && y) b.touchdown_error_m = Eigen::Vector2d(*x, *y);
     b.replay_command = replayCommand(m, r.run);
+    b.samples = r.samples;
     in.runs.push_back(std::move(b));
   }
   return in;
