@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(uavsim LANGUAGES CXX)
+project(uavsim VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,10 +47,21 @@ find_package(Threads REQUIRED)
 # Shared data that tests read in place (never copied into the project).
 set(UAVSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
 
+include(GNUInstallDirs)
+
+# The version and git commit, written at every build (the commit moves without a re-configure).
+set(UAVSIM_VERSION_SOURCE "${PROJECT_BINARY_DIR}/generated/uavsim_version.cc")
+add_custom_target(uavsim_version_source
+  BYPRODUCTS "${UAVSIM_VERSION_SOURCE}"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${UAVSIM_VERSION_SOURCE}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  COMMENT "uavsim version and git commit" VERBATIM)
+
 add_subdirectory(control)
 add_subdirectory(planning)
 add_subdirectory(sim)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
 if(UAVSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)

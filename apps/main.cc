@@ -4,6 +4,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
@@ -11,11 +12,14 @@
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
+#include "sim/report/version.h"
 #include "sim/scenario/load_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"uavsim: a simulation testbed for UAV obstacle avoidance"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("uavsim ") + uavsim::version() + " (git " +
+                                        uavsim::gitCommit() + ")");
   bool quiet = false;
   app.add_flag("--quiet,-q", quiet, "No progress messages on stderr");
 
@@ -88,6 +92,24 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
+
+  // The first word that is not an option names the command.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == word;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "uavsim: unknown command '" << word << "' (commands: " << names
+                << "; uavsim --help)\n";
+      return 2;
+    }
+    break;
+  }
 
   try {
     app.parse(argc, argv);

@@ -53,3 +53,10 @@ add_test(NAME Slurm.ShardedBatchCancelResumeMerge
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ShardedBatchCancelResumeMerge PROPERTIES
   LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# A user's project against the installed package (find_package, pkg-config) and against the
+# source tree (add_subdirectory). It builds uavsim's libraries once more from source: slow.
+add_test(NAME Install.AConsumerProjectBuildsAndRuns
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/consumer/consumer_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.AConsumerProjectBuildsAndRuns PROPERTIES LABELS install TIMEOUT 900)

@@ -26,7 +26,7 @@ TIMING_KEYS = {
     "planning.time_ms", "flight.wall_time_s", "flight.real_time_factor",
     "control.step_time_us_mean", "control.step_time_us_max",
     "replanning.time_ms_mean", "replanning.time_ms_max", "replanning.time_ms",
-    "uavsim_version", "git_commit", "version.uavsim", "version.git_commit",
+    "uavsim", "uavsim_version", "git_commit",
     "control.solve_time_us_mean", "control.solve_time_us_max",
 }
 

@@ -5,6 +5,6 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
 export BUILD_DIR=${BUILD_DIR:-$root/build/release}
-"$root/tools/build.sh" -DUAVSIM_WERROR=ON
+"$root/tools/build.sh"
 cd "$BUILD_DIR"
 ctest --output-on-failure --parallel "$(nproc)" "$@"

@@ -1,5 +1,7 @@
 #include "sim/batch/batch_manifest.h"
 
+#include "sim/report/version.h"
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -37,6 +39,8 @@ std::string BatchManifest::toJson() const {
   j["runs"] = runs;
   j["shard"] = {shard_index, shard_count};
   j["columns"] = columns;
+  j["uavsim_version"] = version();  // the build that last wrote the folder
+  j["git_commit"] = gitCommit();
   return j.dump(2) + "\n";
 }
 

@@ -29,7 +29,7 @@ std::string csvField(const std::string& text) {
 }
 
 // Top-level keys that are not metrics (or are columns of their own).
-const std::set<std::string> kNotMetrics = {"scenario", "seed", "success", "failure"};
+const std::set<std::string> kNotMetrics = {"scenario", "seed", "success", "failure", "uavsim"};
 
 void flatten(const nlohmann::ordered_json& summary,
              std::vector<std::pair<std::string, std::optional<double>>>& out) {

@@ -15,6 +15,7 @@
 #include "sim/report/svg_histogram.h"
 #include "sim/report/svg_plot.h"
 #include "sim/report/svg_scale.h"
+#include "sim/report/version.h"
 
 namespace uavsim::sim {
 namespace {
@@ -201,7 +202,9 @@ std::string batchReportHtml(const BatchReportInput& in) {
     << successes << " of " << n << " = "
     << (n > 0 ? num(100.0 * successes / n, 4) : std::string("-")) << " % (95 % Wilson interval "
     << num(100 * ci.lo, 4) << " to " << num(100 * ci.hi, 4) << " %)</td></tr>"
-    << "<tr><th>reproduce</th><td><code>" << escapeXml(in.command) << "</code></td></tr></table>";
+    << "<tr><th>reproduce</th><td><code>" << escapeXml(in.command) << "</code></td></tr>"
+    << "<tr><th>uavsim</th><td>" << escapeXml(version()) << " (" << escapeXml(gitCommit())
+    << ")</td></tr></table>";
 
   h << "<h2>Failures by reason</h2>";
   if (failures.empty()) {

@@ -11,6 +11,7 @@
 #include "sim/report/svg_footprint.h"
 #include "sim/report/svg_plot.h"
 #include "sim/report/svg_scale.h"
+#include "sim/report/version.h"
 #include "sim/sensors/random_streams.h"
 
 namespace uavsim::sim {
@@ -429,7 +430,8 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
     << escapeXml(sc.world.file) << ")</td></tr><tr><th>seed</th><td>" << r.seed
     << "</td></tr><tr><th>outcome</th><td class='" << (r.success ? "ok" : "fail") << "'>"
     << escapeXml(outcome) << "</td></tr><tr><th>reproduce</th><td><code>" << escapeXml(command)
-    << "</code></td></tr></table>";
+    << "</code></td></tr><tr><th>uavsim</th><td>" << escapeXml(version()) << " ("
+    << escapeXml(gitCommit()) << ")</td></tr></table>";
 
   h << "<h2>Summary</h2><table class='summary'>";
   const auto row = [&](const std::string& key, const std::string& escaped_value) {

@@ -1,5 +1,7 @@
 #include "sim/report/summary_json.h"
 
+#include "sim/report/version.h"
+
 namespace uavsim::sim {
 namespace {
 
@@ -69,6 +71,10 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   }
   j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
                   {"step_time_us_max", r.control_step_us_max}};
+  // Beyond the contract: the build that made the result and the layout of this file.
+  j["uavsim"] = {{"version", version()},
+                 {"git_commit", gitCommit()},
+                 {"schema_version", kSummarySchemaVersion}};
   return j;
 }
 

@@ -16,6 +16,8 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::StartsWith;
 
 using uavsim::testing::Outcome;
 using uavsim::testing::slurp;
@@ -68,6 +70,35 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
   const std::string clearance = slurp(dir_.path() / "result" / "clearance.csv");
   EXPECT_EQ(clearance.substr(0, clearance.find('\n')), "name,class,min_m,time_s,x,y,z");
   EXPECT_EQ(clearance.rfind("ground,ground,", clearance.find('\n') + 1), clearance.find('\n') + 1);
+}
+
+TEST_F(CliTest, VersionAndBuildAreRecordedEverywhere) {
+  const Outcome v = run("--version");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_THAT(v.out, StartsWith("uavsim 0."));
+  EXPECT_THAT(v.out, HasSubstr("(git "));
+  scenario("s.yaml");
+  ASSERT_EQ(run("run s.yaml --out result --quiet").exit_code, 0);
+  const auto summary = nlohmann::json::parse(slurp(dir_.path() / "result" / "summary.json"));
+  const std::string version = summary["uavsim"]["version"];
+  const std::string commit = summary["uavsim"]["git_commit"];
+  EXPECT_THAT(v.out, HasSubstr(version));
+  EXPECT_THAT(v.out, HasSubstr(commit));
+  EXPECT_EQ(summary["uavsim"]["schema_version"], 1);
+  EXPECT_THAT(slurp(dir_.path() / "result" / "report.html"), HasSubstr(commit));
+  ASSERT_EQ(run("batch s.yaml --runs 2 --jobs 1 --out batch --quiet").exit_code, 0);
+  const auto manifest = nlohmann::json::parse(slurp(dir_.path() / "batch" / "manifest.json"));
+  EXPECT_EQ(manifest["uavsim_version"], version);
+  EXPECT_EQ(manifest["git_commit"], commit);
+  // runs.csv has no column for them: a resume across builds keeps its header.
+  EXPECT_THAT(slurp(dir_.path() / "batch" / "runs.csv"), Not(HasSubstr("uavsim")));
+}
+
+TEST_F(CliTest, AnUnknownCommandIsNamed) {
+  const Outcome o = run("frobnicate s.yaml");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("unknown command 'frobnicate'"));
+  EXPECT_THAT(o.err, HasSubstr("run, batch"));
 }
 
 TEST_F(CliTest, DefaultOutputFolderIsOutSlashScenarioName) {
