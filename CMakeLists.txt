@@ -13,6 +13,11 @@ option(UAVSIM_WERROR "Treat warnings as errors" OFF)
 option(UAVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UAVSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(UAVSIM_BUILD_PYTHON "Build the Python module (needs pybind11-dev and python3-dev)" ON)
+if(UAVSIM_BUILD_PYTHON)
+  # The libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # No -march=native: it changes Eigen's alignment against the packaged libfcl.
 add_compile_options(-Wall -Wextra)

@@ -90,7 +90,30 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
         omega_ff_B[i];
   }
 
-  // Rate loop: angular acceleration, then the moment that produces it.
+  rateLoop(estimate, dt_s, out);
+  return out;
+}
+
+ControlOutput CascadeController::updateRates(const VehicleState& estimate, double collective_N,
+                                             const Eigen::Vector3d& omega_B_des, double dt_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
+    throw std::invalid_argument("CascadeController::updateRates dt_s is " + std::to_string(dt_s) +
+                                "; pass a time step > 0 seconds");
+  }
+  ControlOutput out;
+  if (!estimate.omega_B.allFinite() || !std::isfinite(collective_N) || !omega_B_des.allFinite()) {
+    out.input_fault = true;
+    out.rotor_thrust_N.setConstant(vehicle_.min_rotor_thrust_N);
+    return out;
+  }
+  out.collective_N = std::clamp(collective_N, 0.0, 4.0 * vehicle_.max_rotor_thrust_N);
+  out.omega_B_des = omega_B_des;
+  rateLoop(estimate, dt_s, out);
+  return out;
+}
+
+void CascadeController::rateLoop(const VehicleState& estimate, double dt_s, ControlOutput& out) {
+  // Angular acceleration from the rate error, then the moment that produces it.
   for (int i = 0; i < 3; ++i) {
     out.alpha_B_des[i] = rate_pid_[i].update(out.omega_B_des[i], estimate.omega_B[i], dt_s);
   }
@@ -102,7 +125,6 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
   out.rotor_thrust_N = mixed.rotor_thrust_N;
   out.mixer_saturated = mixed.saturated;
   out.saturated = out.tilt_limited || out.mixer_saturated;
-  return out;
 }
 
 void CascadeController::reset() {

@@ -51,6 +51,12 @@ class CascadeController {
   // std::invalid_argument otherwise).
   ControlOutput update(const VehicleState& estimate, const ReferencePoint& ref, double dt_s);
 
+  // The inner loops alone, for a controller of the caller's that commands a collective thrust
+  // (N, along z_B) and body rates: rate PID, moment, mixer. The outer loops keep their state.
+  // A non-finite input gives input_fault, as update() does.
+  ControlOutput updateRates(const VehicleState& estimate, double collective_N,
+                            const Eigen::Vector3d& omega_B_des, double dt_s);
+
   // Forgets every integral and filter, as before the first update.
   void reset();
 
@@ -59,6 +65,8 @@ class CascadeController {
   const Mixer& mixer() const { return mixer_; }
 
  private:
+  void rateLoop(const VehicleState& estimate, double dt_s, ControlOutput& out);
+
   CascadeGains gains_;
   VehicleConfig vehicle_;
   Mixer mixer_;

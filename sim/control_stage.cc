@@ -33,4 +33,13 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target) 
   return true;
 }
 
+bool ControlStage::updateRates(FlightData& d, double collective_N,
+                               const Eigen::Vector3d& omega_B_radps) {
+  const control::ControlOutput u =
+      controller_.updateRates(d.estimate, collective_N, omega_B_radps, dt_s_);
+  if (u.input_fault) return false;
+  d.thrust_cmd_N = u.rotor_thrust_N;
+  return true;
+}
+
 }  // namespace uavsim::sim

@@ -28,6 +28,9 @@ class ControlStage {
   // One controller update towards `target`; false when the controller refused its input (a
   // non-finite state or reference), and d.thrust_cmd_N is then left as it was.
   bool update(FlightData& d, const control::ReferencePoint& target);
+  // The same through the rate loop and mixer alone, for a caller's collective thrust (N) and
+  // body rates (rad/s).
+  bool updateRates(FlightData& d, double collective_N, const Eigen::Vector3d& omega_B_radps);
 
   // Wall time of one controller update, microseconds.
   const ErrorStats& stepTime_us() const { return step_time_us_; }

@@ -97,7 +97,237 @@ void judge(const Scenario& s, bool settled, FlightResult& r) {
   }
 }
 
+std::unique_ptr<ClearanceMonitor::Geometry> ownGeometry(const Scenario& s,
+                                                        const SharedFlightData& shared) {
+  if (shared.clearance) return nullptr;
+  return std::make_unique<ClearanceMonitor::Geometry>(s.world);
+}
+
+RigidState startState(const Scenario& s) {
+  RigidState x;  // at rest at the start, level
+  x.p_W = s.mission.start_W;
+  x.v_W.setZero();
+  x.q_WB.setIdentity();
+  x.omega_B.setZero();
+  return x;
+}
+
 }  // namespace
+
+// Every stage of one flight, in the order they are built (the physics world's objects get
+// their ids in this order: the world's, then the moving obstacles').
+struct Flight::Impl {
+  Impl(const Scenario& s, const planning::Trajectory& reference, PlanningSummary plan,
+       const SharedFlightData& shared)
+      : s(s),
+        reference(reference),
+        dt_s(1.0 / s.sim.physics_hz),
+        physics(s.vehicle, s.world.ground_height_m, startState(s), dt_s),
+        actuation(s, dt_s),
+        control(s),
+        wind(s.disturbances.wind, s.world.ground_height_m, dt_s, streamSeed(s.sim.seed, "wind")),
+        // The world's static objects enter Bullet before the moving obstacles.
+        moving((addWorldToPhysics(s.world, physics), s), physics),
+        own_geometry(ownGeometry(s, shared)),
+        geometry(shared.clearance ? *shared.clearance : *own_geometry),
+        clearance(s, geometry),
+        estimation(s, startState(s)),
+        reactive(s, geometry, !moving.empty()),
+        landing(s, reference),
+        settle(s, reference.duration_s(), dt_s),
+        log(s.sim.physics_hz, s.sim.log_hz),
+        metrics(1.0 / s.sim.log_hz, landing.landing()),
+        max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
+    r.scenario = s.name;
+    r.seed = s.sim.seed;
+    r.planning = std::move(plan);
+    d.thrust_cmd_N = actuation.motors().thrust_N();
+    d.ref = landing.track().sample(0.0);
+    d.x = physics.state();
+  }
+
+  bool step();
+  void end(std::int64_t steps_flown);
+  void controlStep();
+
+  const Scenario& s;
+  const planning::Trajectory& reference;
+  const double dt_s;
+  PhysicsWorld physics;
+  ActuationStage actuation;
+  ControlStage control;
+  WindField wind;
+  MovingObstacles moving;
+  std::unique_ptr<ClearanceMonitor::Geometry> own_geometry;
+  const ClearanceMonitor::Geometry& geometry;
+  ClearanceStage clearance;
+  EstimationStage estimation;
+  ReactiveStage reactive;
+  LandingPhase landing;  // a landing appends the final descent to the reference
+  GoalSettle settle;
+  FlightLog log;
+  FlightMetrics metrics;
+  const std::int64_t max_steps;
+  ExternalCommand command;
+  FlightData d;
+  FlightResult r;
+  Clock::time_point loop_start;
+  std::int64_t steps_flown = 0;  // at the end
+  bool started = false;
+  bool ended = false;
+};
+
+// The control step: the reference at t, the reactive layer, the controller (or the caller's
+// command), the metrics. Sets r.failure when the controller refused its input.
+void Flight::Impl::controlStep() {
+  d.ref = landing.track().sample(d.t_s);
+  const control::ReferencePoint global{d.ref.p_W, d.ref.v_W, d.ref.a_W, d.ref.yaw_rad,
+                                       d.ref.yaw_rate_radps};
+  const control::ReferencePoint target = command.kind == ExternalCommand::Kind::kPosition
+                                             ? command.target
+                                             : reactive.adjust(global, d, control.dt_s());
+  estimation.recordError(d);
+  bool accepted = true;
+  switch (command.kind) {
+    case ExternalCommand::Kind::kNone:
+    case ExternalCommand::Kind::kPosition:
+      accepted = control.update(d, target);
+      break;
+    case ExternalCommand::Kind::kRates:
+      accepted = control.updateRates(d, command.collective_N, command.omega_B_radps);
+      break;
+    case ExternalCommand::Kind::kRotorThrusts:
+      accepted = command.rotor_thrust_N.allFinite();
+      if (accepted) d.thrust_cmd_N = command.rotor_thrust_N;
+      break;
+  }
+  if (!accepted) {
+    r.failure = Failure::kDiverged;
+    r.failure_detail = "the controller was given a non-finite state or reference";
+    return;
+  }
+  metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W,
+                         wrapAngle(rollPitchYaw(d.x.q_WB).z() - d.ref.yaw_rad));
+}
+
+bool Flight::Impl::step() {
+  if (ended) return false;
+  if (!started) {
+    started = true;
+    loop_start = Clock::now();
+  }
+  if (d.n > max_steps) {
+    end(d.n);
+    return false;
+  }
+  d.t_s = static_cast<double>(d.n) * dt_s;
+  if (!moving.empty()) moving.moveTo(d.t_s, physics);
+  estimation.update(d);
+  reactive.sense(d, moving.truths());
+  // Wind, clearance and log sample the state at t, before this step moves it.
+  d.wind_W = wind.advance(d.t_s, d.x.p_W);
+  clearance.sample(d, moving);
+  if (log.sample(d, actuation.motors().thrust_N(), r.log) && !landing.touchedDown()) {
+    metrics.addLoggedVelocity(d.x.v_W);  // the touchdown's impact is not a manoeuvre
+  }
+  if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) {
+    end(d.n);
+    return false;
+  }
+  landing.advance(d.t_s, clearance, s);
+
+  if (landing.touchedDown()) {
+    d.thrust_cmd_N.setZero();  // motors off
+  } else if (control.due(d.n)) {
+    controlStep();
+    if (r.failure != Failure::kNone) {
+      end(d.n);
+      return false;
+    }
+  }
+
+  actuation.update(d, physics);
+  const Eigen::Vector3d v_before_W = d.x.v_W;
+  physics.step(actuation.motors().speed_radps(), d.wind_W);
+  metrics.addEnergy(actuation.motors().mechanicalPower_W() + s.vehicle.avionics_power_W, dt_s);
+  d.x = physics.state();
+  const double t_next_s = d.t_s + dt_s;
+  d.a_W = (d.x.v_W - v_before_W) / dt_s;
+  // First: nothing below may be asked of a state that is no longer a flight.
+  if (const std::string why = divergence(d.x); !why.empty()) {
+    r.failure = Failure::kDiverged;
+    r.failure_detail = why;
+    end(d.n + 1);
+    return false;
+  }
+
+  if (landing.touchedDown()) {
+    // Resting on the pad, motors off: only a blow-up still counts.
+  } else if (!physics.contacts().empty() && landing.touchdown(physics, d.x, v_before_W, t_next_s)) {
+    if (const auto final_rmse = metrics.finalRmse_m()) {
+      r.final_horizontal_rmse_m = final_rmse->first;
+      r.final_vertical_rmse_m = final_rmse->second;
+    }
+  } else if (!physics.contacts().empty()) {
+    r.collisions = clearance.collisions(d.x.p_W, t_next_s, physics, moving);
+    if (!r.collisions.empty()) {
+      r.failure = Failure::kCollision;
+      r.failure_detail = "touched " + r.collisions.front().object;
+      end(d.n + 1);
+      return false;
+    }
+  }
+  if (!landing.landing()) settle.update(t_next_s, d.x.p_W);
+  ++d.n;
+  return true;
+}
+
+void Flight::Impl::end(std::int64_t steps) {
+  ended = true;
+  steps_flown = steps;
+  r.wall_time_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+}
+
+Flight::Flight(const Scenario& s, const planning::Trajectory& reference, PlanningSummary plan,
+               const SharedFlightData& shared)
+    : impl_(std::make_unique<Impl>(s, reference, std::move(plan), shared)) {}
+
+Flight::~Flight() = default;
+
+bool Flight::step() { return impl_->step(); }
+bool Flight::ended() const { return impl_->ended; }
+bool Flight::controlStepNext() const {
+  return !impl_->ended && !impl_->landing.touchedDown() && impl_->control.due(impl_->d.n);
+}
+void Flight::command(const ExternalCommand& command) { impl_->command = command; }
+const FlightData& Flight::data() const { return impl_->d; }
+const planning::Trajectory& Flight::track() const { return impl_->landing.track(); }
+
+FlightResult Flight::result() const {
+  const Impl& f = *impl_;
+  FlightResult r = f.r;
+  const std::int64_t steps = f.ended ? f.steps_flown : f.d.n;
+  if (!f.ended && f.started) {
+    r.wall_time_s = std::chrono::duration<double>(Clock::now() - f.loop_start).count();
+  }
+  r.clearance_per_object = f.clearance.minima(f.moving);
+  r.landing = f.landing.summary();
+  r.estimate_rmse_m = f.estimation.rmse_m();
+  r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
+  r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  r.energy_wh = f.metrics.energy_J() / 3600.0;
+  r.max_jerk_mps3 = f.metrics.jerk().max_mps3();
+  r.mean_jerk_mps3 = f.metrics.jerk().mean_mps3();
+  r.tracking_mean_m = f.metrics.tracking().mean();
+  r.tracking_rmse_m = f.metrics.tracking().rms();
+  r.tracking_max_m = f.metrics.tracking().max();
+  r.yaw_rmse_rad = f.metrics.yaw().rms();
+  r.control_step_us_mean = f.control.stepTime_us().mean();
+  r.control_step_us_max = f.control.stepTime_us().max();
+  if (f.ended && r.failure == Failure::kNone) judge(f.s, f.settle.settled(), r);
+  r.success = f.ended && r.failure == Failure::kNone;
+  return r;
+}
 
 FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
   const MissionPlan plan = planMission(s);
@@ -123,126 +353,10 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
                           PlanningSummary plan, const SharedFlightData& shared) {
-  FlightResult r;
-  r.scenario = s.name;
-  r.seed = s.sim.seed;
-  r.planning = std::move(plan);
-
-  // The model: the vehicle starts at rest at the start, rotors at hover speed.
-  const double dt_s = 1.0 / s.sim.physics_hz;
-  FlightData d;
-  d.x.p_W = s.mission.start_W;
-  d.x.v_W.setZero();
-  d.x.q_WB.setIdentity();
-  d.x.omega_B.setZero();
-  PhysicsWorld physics(s.vehicle, s.world.ground_height_m, d.x, dt_s);
-  ActuationStage actuation(s, dt_s);
-  ControlStage control(s);
-  WindField wind(s.disturbances.wind, s.world.ground_height_m, dt_s,
-                 streamSeed(s.sim.seed, "wind"));
-  addWorldToPhysics(s.world, physics);
-  MovingObstacles moving(s, physics);
-  std::unique_ptr<ClearanceMonitor::Geometry> own_geometry;
-  if (!shared.clearance) own_geometry = std::make_unique<ClearanceMonitor::Geometry>(s.world);
-  const ClearanceMonitor::Geometry& geometry = shared.clearance ? *shared.clearance : *own_geometry;
-  ClearanceStage clearance(s, geometry);
-  EstimationStage estimation(s, d.x);
-  ReactiveStage reactive(s, geometry, !moving.empty());
-  LandingPhase landing(s, reference);  // a landing appends the final descent to the reference
-  const planning::Trajectory& track = landing.track();
-  GoalSettle settle(s, reference.duration_s(), dt_s);
-  FlightLog log(s.sim.physics_hz, s.sim.log_hz);
-  FlightMetrics metrics(1.0 / s.sim.log_hz, landing.landing());
-  d.thrust_cmd_N = actuation.motors().thrust_N();
-  d.ref = track.sample(0.0);
-
-  const std::int64_t max_steps = static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s));
-  const auto loop_start = Clock::now();
-  d.x = physics.state();
-  for (d.n = 0; d.n <= max_steps; ++d.n) {
-    d.t_s = static_cast<double>(d.n) * dt_s;
-    if (!moving.empty()) moving.moveTo(d.t_s, physics);
-    estimation.update(d);
-    reactive.sense(d, moving.truths());
-    // Wind, clearance and log sample the state at t, before this step moves it.
-    d.wind_W = wind.advance(d.t_s, d.x.p_W);
-    clearance.sample(d, moving);
-    if (log.sample(d, actuation.motors().thrust_N(), r.log) && !landing.touchedDown()) {
-      metrics.addLoggedVelocity(d.x.v_W);  // the touchdown's impact is not a manoeuvre
-    }
-    if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) break;
-    landing.advance(d.t_s, clearance, s);
-
-    if (landing.touchedDown()) {
-      d.thrust_cmd_N.setZero();  // motors off
-    } else if (control.due(d.n)) {
-      d.ref = track.sample(d.t_s);
-      const control::ReferencePoint target =
-          reactive.adjust({d.ref.p_W, d.ref.v_W, d.ref.a_W, d.ref.yaw_rad, d.ref.yaw_rate_radps}, d,
-                          control.dt_s());
-      estimation.recordError(d);
-      if (!control.update(d, target)) {
-        r.failure = Failure::kDiverged;
-        r.failure_detail = "the controller was given a non-finite state or reference";
-        break;
-      }
-      metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W,
-                             wrapAngle(rollPitchYaw(d.x.q_WB).z() - d.ref.yaw_rad));
-    }
-
-    actuation.update(d, physics);
-    const Eigen::Vector3d v_before_W = d.x.v_W;
-    physics.step(actuation.motors().speed_radps(), d.wind_W);
-    metrics.addEnergy(actuation.motors().mechanicalPower_W() + s.vehicle.avionics_power_W, dt_s);
-    d.x = physics.state();
-    const double t_next_s = d.t_s + dt_s;
-    d.a_W = (d.x.v_W - v_before_W) / dt_s;
-    // First: nothing below may be asked of a state that is no longer a flight.
-    if (const std::string why = divergence(d.x); !why.empty()) {
-      r.failure = Failure::kDiverged;
-      r.failure_detail = why;
-      ++d.n;
-      break;
-    }
-
-    if (landing.touchedDown()) {
-      // Resting on the pad, motors off: only a blow-up still counts.
-    } else if (!physics.contacts().empty() &&
-               landing.touchdown(physics, d.x, v_before_W, t_next_s)) {
-      if (const auto final_rmse = metrics.finalRmse_m()) {
-        r.final_horizontal_rmse_m = final_rmse->first;
-        r.final_vertical_rmse_m = final_rmse->second;
-      }
-    } else if (!physics.contacts().empty()) {
-      r.collisions = clearance.collisions(d.x.p_W, t_next_s, physics, moving);
-      if (!r.collisions.empty()) {
-        r.failure = Failure::kCollision;
-        r.failure_detail = "touched " + r.collisions.front().object;
-        ++d.n;
-        break;
-      }
-    }
-    if (!landing.landing()) settle.update(t_next_s, d.x.p_W);
+  Flight flight(s, reference, std::move(plan), shared);
+  while (flight.step()) {
   }
-  r.wall_time_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
-
-  r.clearance_per_object = clearance.minima(moving);
-  r.landing = landing.summary();
-  r.estimate_rmse_m = estimation.rmse_m();
-  r.sim_time_s = static_cast<double>(std::min(d.n, max_steps)) * dt_s;
-  r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
-  r.energy_wh = metrics.energy_J() / 3600.0;
-  r.max_jerk_mps3 = metrics.jerk().max_mps3();
-  r.mean_jerk_mps3 = metrics.jerk().mean_mps3();
-  r.tracking_mean_m = metrics.tracking().mean();
-  r.tracking_rmse_m = metrics.tracking().rms();
-  r.tracking_max_m = metrics.tracking().max();
-  r.yaw_rmse_rad = metrics.yaw().rms();
-  r.control_step_us_mean = control.stepTime_us().mean();
-  r.control_step_us_max = control.stepTime_us().max();
-  if (r.failure == Failure::kNone) judge(s, settle.settled(), r);
-  r.success = r.failure == Failure::kNone;
-  return r;
+  return flight.result();
 }
 
 FlightResult fly(const Scenario& s) { return fly(s, SharedFlightData{}); }

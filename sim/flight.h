@@ -1,7 +1,12 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <memory>
+
+#include "control/reference_point.h"
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/flight_data.h"
 #include "sim/flight_result.h"
 #include "sim/scenario/scenario.h"
 
@@ -50,10 +55,60 @@ FlightResult fly(const Scenario& scenario);
 FlightResult fly(const Scenario& scenario, const SharedFlightData& shared);
 
 // The flight alone, along a given reference (for tests and planners of the caller's
-// own): `plan` is reported as is. Success is judged at scenario.mission.goal_W.
+// own): `plan` is reported as is. Success is judged at scenario.mission.goal_W. It steps a
+// Flight (below) to its end.
 FlightResult flyReference(const Scenario& scenario, const planning::Trajectory& reference,
                           PlanningSummary plan);
 FlightResult flyReference(const Scenario& scenario, const planning::Trajectory& reference,
                           PlanningSummary plan, const SharedFlightData& shared);
+
+// What a controller of the caller's commands at the control steps, in place of the built-in
+// reference and cascade (the Python module's Env actions). It holds until replaced.
+struct ExternalCommand {
+  enum class Kind {
+    kNone,         // the planned reference, the reactive layer and the cascade (uavsim run)
+    kPosition,     // the cascade tracks `target` instead of the reference
+    kRates,        // collective thrust and body rates, through the cascade's rate loop and mixer
+    kRotorThrusts  // each rotor's thrust command, straight to the motors
+  };
+  Kind kind = Kind::kNone;
+  control::ReferencePoint target;                            // kPosition
+  double collective_N = 0.0;                                 // kRates
+  Eigen::Vector3d omega_B_radps = Eigen::Vector3d::Zero();   // kRates
+  Eigen::Vector4d rotor_thrust_N = Eigen::Vector4d::Zero();  // kRotorThrusts
+};
+
+// One flight, a physics step at a time: the loop above as an object. flyReference() is
+//   Flight flight(scenario, reference, plan, shared); while (flight.step()) {}
+//   return flight.result();
+// `scenario`, `reference` and what `shared` points to must outlive the Flight.
+class Flight {
+ public:
+  // Throws LoadError for a land mission whose pad the world lacks.
+  Flight(const Scenario& scenario, const planning::Trajectory& reference, PlanningSummary plan,
+         const SharedFlightData& shared = {});
+  ~Flight();
+  Flight(const Flight&) = delete;
+  Flight& operator=(const Flight&) = delete;
+
+  // One physics step; false once the flight has ended (then it does nothing).
+  bool step();
+  bool ended() const;
+  // Whether the next step() runs the controller (the control steps, every physics_hz /
+  // control_hz steps).
+  bool controlStepNext() const;
+  void command(const ExternalCommand& command);
+
+  // The state the stages share: the true state, the estimate, the reference, wind, clearance.
+  const FlightData& data() const;
+  const planning::Trajectory& track() const;  // the reference, and a landing's descent
+  // The result: final once ended(), the flight so far before. Its wall time runs from the
+  // first step() to the end (with a caller stepping, the caller's time in between counts).
+  FlightResult result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace uavsim::sim

@@ -1,0 +1,11 @@
+# The Python module `uavsim` (pybind11 from Debian: pybind11-dev, python3-pybind11), built
+# into build/<dir>/python/ (importable with PYTHONPATH there) and installed into the
+# interpreter's site-packages path under the prefix.
+pybind11_add_module(uavsim_python uavsim_module.cc)
+set_target_properties(uavsim_python PROPERTIES OUTPUT_NAME uavsim
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(uavsim_python PRIVATE uavsim_batch uavsim_report nlohmann_json::nlohmann_json)
+# Debian's layout: lib/python3/dist-packages.
+set(UAVSIM_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+    "Where the Python module is installed, relative to the prefix")
+install(TARGETS uavsim_python LIBRARY DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR})
