@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "Seed of the run (overrides sim.seed)");
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
+  run_cmd->add_flag("--no-scene", run.no_scene, "Write no scene.glb and no 3D view in report.html");
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
       ->check(CLI::NonNegativeNumber);

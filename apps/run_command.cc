@@ -11,6 +11,7 @@
 #include "sim/report/clearance_csv.h"
 #include "sim/report/output_files.h"
 #include "sim/report/report_html.h"
+#include "sim/report/scene_glb.h"
 #include "sim/report/shell_quote.h"
 #include "sim/report/summary_json.h"
 #include "sim/report/trajectory_csv.h"
@@ -48,18 +49,19 @@ int runCommand(const RunOptions& o) {
                          : " --seed " + std::to_string(scenario.sim.seed);
 
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
-  sim::writeFilesAtomically(dir, {{"summary.json", sim::summaryJson(result).dump(2) + "\n"},
-                                  {"trajectory.csv", sim::trajectoryCsv(result)},
-                                  {"clearance.csv", sim::clearanceCsv(result)},
-                                  {"report.html", sim::reportHtml(result, scenario, command)}});
+  const std::string scene = o.no_scene ? std::string() : sim::flightSceneGlb(result, scenario);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"summary.json", sim::summaryJson(result).dump(2) + "\n"},
+      {"trajectory.csv", sim::trajectoryCsv(result)},
+      {"clearance.csv", sim::clearanceCsv(result)}};
+  if (!o.no_scene) files.emplace_back("scene.glb", scene);
+  files.emplace_back("report.html", sim::reportHtml(result, scenario, command, scene));
+  sim::writeFilesAtomically(dir, files);
   std::cout << (result.success ? "success"
                                : std::string("failure: ") + sim::failureName(result.failure))
             << " after " << result.sim_time_s << " s simulated (real-time factor "
-            << static_cast<long long>(result.real_time_factor) << ")\n"
-            << "wrote " << (dir / "summary.json").string() << "\n"
-            << "wrote " << (dir / "trajectory.csv").string() << "\n"
-            << "wrote " << (dir / "clearance.csv").string() << "\n"
-            << "wrote " << (dir / "report.html").string() << "\n";
+            << static_cast<long long>(result.real_time_factor) << ")\n";
+  for (const auto& [name, contents] : files) std::cout << "wrote " << (dir / name).string() << "\n";
   return 0;
 }
 

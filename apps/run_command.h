@@ -13,12 +13,14 @@ struct RunOptions {
   bool has_seed = false;
   unsigned long long seed = 0;
   bool quiet = false;
+  bool no_scene = false;  // --no-scene: no scene.glb and no 3D view in report.html
   // --batch-run K: fly run K of the scenario's Monte Carlo batch (its run seed, sampled
   // values and random obstacles), exactly as `uavsim batch` flew it.
   std::optional<long long> batch_run;
 };
 
-// `uavsim run`: one flight, writing summary.json, trajectory.csv and report.html.
+// `uavsim run`: one flight, writing summary.json, trajectory.csv, clearance.csv, scene.glb
+// (unless no_scene) and report.html.
 // Returns the exit code; throws sim::LoadError for bad input.
 int runCommand(const RunOptions& options);
 

@@ -3,8 +3,9 @@
 
 Order, lowest first: sensors < physics < scenario < clearance < flight (sim/ itself) < report
 < batch. planning/ and control/ include nothing of sim/ (nor of each other's simulator).
-Also: yaml-cpp and assimp are included only in sim/scenario/, Bullet only in sim/physics/,
-FCL only in sim/clearance/. Prints every violation; exits 1 if there is one.
+Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the mesh
+importer) and sim/report/ (the glTF exporter of scene.glb), Bullet only in sim/physics/, FCL
+only in sim/clearance/. Prints every violation; exits 1 if there is one.
 Usage: tools/check_rooms.py [ROOT]
 """
 import pathlib
@@ -12,8 +13,8 @@ import re
 import sys
 
 ORDER = ["sensors", "physics", "scenario", "clearance", "flight", "report", "batch"]
-PRIVATE = {"yaml-cpp/": "scenario", "assimp/": "scenario", "btBulletDynamicsCommon": "physics",
-           "Bullet": "physics", "fcl/": "clearance"}
+PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
+           "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",), "fcl/": ("clearance",)}
 INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')
 
 
@@ -41,9 +42,10 @@ def main():
                 continue
             inc = m.group(1)
             where = f"{rel}:{n}: includes {inc}"
-            for prefix, owner in PRIVATE.items():
-                if inc.startswith(prefix) and room != owner:
-                    problems.append(f"{where}: only sim/{owner}/ may use it")
+            for prefix, owners in PRIVATE.items():
+                if inc.startswith(prefix) and room not in owners:
+                    allowed = " and ".join(f"sim/{o}/" for o in owners)
+                    problems.append(f"{where}: only {allowed} may use it")
             if not inc.startswith("sim/"):
                 continue
             if room in ("planning", "control"):

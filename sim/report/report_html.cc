@@ -11,6 +11,7 @@
 #include "sim/report/svg_footprint.h"
 #include "sim/report/svg_plot.h"
 #include "sim/report/svg_scale.h"
+#include "sim/report/viewer_html.h"
 #include "sim/sensors/random_streams.h"
 
 namespace uavsim::sim {
@@ -410,7 +411,8 @@ const char* reportCss() {
          ".below{color:#b22222}";
 }
 
-std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::string& command) {
+std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::string& command,
+                       const std::string& scene_glb) {
   std::ostringstream h;
   const Series s = seriesOf(r);
   std::vector<ObjectFootprint> footprints;
@@ -472,6 +474,7 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
   row("control step mean / max (us)",
       num(r.control_step_us_mean) + " / " + num(r.control_step_us_max));
   h << "</table>";
+  if (!scene_glb.empty()) h << viewerSection("3D view", scene_glb, true);
 
   h << "<h2>Top view</h2>" << topView(r, sc, footprints) << "<h2>Side view</h2>"
     << sideView(r, sc, s, footprints) << "<h2>Tracking</h2>" << trackingPlot(r, s)
