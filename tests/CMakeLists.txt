@@ -23,7 +23,7 @@ uavsim_test_suite(sim_physics_tests sim/physics sim uavsim_physics)
 uavsim_test_suite(sim_scenario_tests sim/scenario sim uavsim_scenario)
 uavsim_test_suite(sim_clearance_tests sim/clearance sim uavsim_clearance)
 uavsim_test_suite(sim_tests sim sim uavsim_sim)
-uavsim_test_suite(sim_report_tests sim/report sim uavsim_report)
+uavsim_test_suite(sim_report_tests sim/report sim uavsim_report assimp::assimp)
 uavsim_test_suite(sim_batch_tests sim/batch sim uavsim_batch)
 uavsim_test_suite(app_tests apps apps uavsim_batch)
 if(TARGET app_tests)
@@ -44,3 +44,9 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_rooms.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(SimRooms.NoRoomIncludesARoomAboveIt PROPERTIES LABELS sim)
 endif()
+
+# scene.glb through the Khronos glTF validator (node and tools/viewer's npm packages).
+add_test(NAME SceneGlb.KhronosValidatorFindsNoErrors
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/gltf/validate_scene.sh $<TARGET_FILE:uavsim>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gltf_validation)
+set_tests_properties(SceneGlb.KhronosValidatorFindsNoErrors PROPERTIES LABELS gltf SKIP_RETURN_CODE 77)

@@ -16,6 +16,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 using uavsim::testing::Outcome;
 using uavsim::testing::slurp;
@@ -40,7 +41,8 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
   scenario("s.yaml");
   const Outcome o = run("run s.yaml --out result");
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  for (const char* f : {"summary.json", "trajectory.csv", "clearance.csv", "report.html"}) {
+  for (const char* f :
+       {"summary.json", "trajectory.csv", "clearance.csv", "scene.glb", "report.html"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "result" / f)) << f;
     EXPECT_THAT(o.out, HasSubstr(std::string("result/") + f));
   }
@@ -62,12 +64,24 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
     (void)e;
     ++files;
   }
-  EXPECT_EQ(files, 4);
+  EXPECT_EQ(files, 5);
   // One clearance row per object: here only the ground, at the lowest height flown less
   // the vehicle's collision radius.
   const std::string clearance = slurp(dir_.path() / "result" / "clearance.csv");
   EXPECT_EQ(clearance.substr(0, clearance.find('\n')), "name,class,min_m,time_s,x,y,z");
   EXPECT_EQ(clearance.rfind("ground,ground,", clearance.find('\n') + 1), clearance.find('\n') + 1);
+}
+
+TEST_F(CliTest, NoSceneWritesNoGlbAndNoThreeDView) {
+  scenario("s.yaml");
+  const Outcome o = run("run s.yaml --out result --no-scene");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "result" / "scene.glb"));
+  EXPECT_THAT(o.out, Not(HasSubstr("scene.glb")));
+  const std::string html = slurp(dir_.path() / "result" / "report.html");
+  EXPECT_EQ(html.find("id='view3d'"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_NE(html.find("id='top-view'"), std::string::npos);
 }
 
 TEST_F(CliTest, DefaultOutputFolderIsOutSlashScenarioName) {

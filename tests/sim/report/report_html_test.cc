@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/report/scene_glb.h"
+
 #include <cmath>
 #include <random>
 #include <string>
@@ -104,6 +106,26 @@ TEST(ReportHtml, EscapesEveryStringFromTheScenarioAndWorld) {
   EXPECT_NE(html.find("failure: collision (hit &lt;b&gt;it&lt;/b&gt;)"), std::string::npos);
 }
 
+// With the 3D view: its two script elements (the scene as base64, the viewer) are the
+// page's only ones, and the names reach the scene inside base64, which has no markup.
+TEST(ReportHtml, TheThreeDViewCarriesNoNameAsMarkup) {
+  const std::string name = "<script>alert(\"x\")</script>";
+  Scenario sc = scenarioWithWorld(name);
+  FlightResult r = circleFlight(name, 20);
+  r.collisions.push_back({"</script><img src=x onerror=alert(1)>", 12.0, {45, 50, 10}, 0.05});
+  const std::string html = reportHtml(r, sc, "uavsim run '<x>.yaml'", flightSceneGlb(r, sc));
+  EXPECT_EQ(count(html, "<script"), 2);
+  EXPECT_EQ(count(html, "</script"), 2);
+  EXPECT_EQ(count(html, "<script type='application/octet-stream' id='view3d-scene'>"), 1);
+  EXPECT_EQ(count(html, "<script id='view3d-bundle'>"), 1);
+  EXPECT_EQ(count(html, "<img"), 0);
+  EXPECT_GE(count(html, "&lt;/script&gt;&lt;img src=x onerror=alert(1)&gt;"), 1);  // as text
+  EXPECT_EQ(count(html, "<w>"), 0);
+  // Where scripts are off, the view stays hidden and says why.
+  EXPECT_EQ(count(html, "<section id='view3d' class='view3d' hidden>"), 1);
+  EXPECT_EQ(count(html, "<noscript>"), 1);
+}
+
 TEST(ReportHtml, HasEveryPlotAndTheClearanceTableInOrder) {
   const Scenario sc = scenarioWithWorld("plain");
   const FlightResult r = circleFlight("plain", 30);
@@ -186,6 +208,19 @@ TEST(ReportHtml, ATenMinuteFlightStaysUnderFiveMegabytes) {
   // Decimated, not dropped: the 3 m spike at 300 s is still the marked maximum.
   EXPECT_NE(html.find("3 m at 300 s"), std::string::npos);
   std::printf("report of a 10-minute flight: %zu bytes\n", html.size());
+}
+
+// The same flight in the shipped inspection world (its hill and tower meshes), with the 3D
+// view: under 3 MB.
+TEST(ReportHtml, ATenMinuteFlightWithTheThreeDViewStaysUnderThreeMegabytes) {
+  Scenario sc = scenarioWithWorld("long");
+  sc.world = loadWorld(std::string(UAVSIM_SOURCE_DIR) + "/worlds/inspection_area.yaml");
+  const FlightResult r = circleFlight("long", 600);
+  const std::string glb = flightSceneGlb(r, sc);
+  const std::string html = reportHtml(r, sc, "uavsim run long.yaml", glb);
+  EXPECT_LT(html.size(), 3u * 1000 * 1000);
+  std::printf("report of a 10-minute flight with the 3D view: %zu bytes (scene.glb %zu bytes)\n",
+              html.size(), glb.size());
 }
 
 }  // namespace

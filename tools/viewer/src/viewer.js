@@ -5,7 +5,8 @@
 // path, marker). Text from the scenario reaches the page only through textContent.
 // Page state for tests and scripts: #view3d gets data-state="ready" (or "no-webgl",
 // "error") and data-bbox-w (the world's bounding box, ENU metres, JSON [min, max]) and
-// data-vehicle-px (the vehicle's position in page pixels, JSON [x, y]). The URL fragment
+// data-vehicle-px (the vehicle's position in page pixels, JSON [x, y]) and data-canvas-px
+// (the canvas in page pixels, JSON [left, top, width, height]). The URL fragment
 // #t=SECONDS (or #t=end) sets the slider's start.
 import {
   AmbientLight,
@@ -94,17 +95,18 @@ function start() {
     for (const group of top.children) {
       if (!NOT_WORLD.has(nameOf(group))) worldBox.expandByObject(group);
     }
-    // Framed on what stands in the world (not on the bounds' empty sky).
+    // Framed on what stands in the world and the flight (not on the bounds' empty sky).
     const frameBox = new Box3();
     for (const group of top.children) {
-      if (!NOT_WORLD.has(nameOf(group)) && nameOf(group) !== 'bounds') frameBox.expandByObject(group);
+      if (nameOf(group) !== 'bounds') frameBox.expandByObject(group);
     }
     const box = !frameBox.isEmpty() ? frameBox : !worldBox.isEmpty() ? worldBox : new Box3().setFromObject(gltf.scene);
     const centre = box.getCenter(new Vector3());
     const size = Math.max(1, box.getSize(new Vector3()).length());
     camera.near = size / 1000;
     camera.far = size * 20;
-    camera.position.set(centre.x - 0.35 * size, centre.y + 0.45 * size, centre.z + 0.5 * size);
+    // Far enough that the whole box fits the 45° view from above one corner.
+    camera.position.set(centre.x - 0.5 * size, centre.y + 0.7 * size, centre.z + 0.75 * size);
     camera.updateProjectionMatrix();
     controls.target.copy(centre);
     controls.update();
@@ -177,6 +179,8 @@ function start() {
       if (vehicle) {
         const p = vehicle.getWorldPosition(new Vector3()).project(camera);
         const rect = canvas.getBoundingClientRect();
+        root.dataset.canvasPx = JSON.stringify([Math.round(rect.left + window.scrollX),
+          Math.round(rect.top + window.scrollY), Math.round(rect.width), Math.round(rect.height)]);
         root.dataset.vehiclePx = JSON.stringify([
           Math.round(rect.left + window.scrollX + (p.x + 1) / 2 * rect.width),
           Math.round(rect.top + window.scrollY + (1 - p.y) / 2 * rect.height)]);

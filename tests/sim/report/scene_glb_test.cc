@@ -1,0 +1,237 @@
+#include "sim/report/scene_glb.h"
+
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
+
+#include <cmath>
+#include <functional>
+#include <set>
+#include <string>
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Scenario scenario() {
+  Scenario sc;
+  sc.name = "scene";
+  sc.world.bounds.min_W = {-10, 0, 0};
+  sc.world.bounds.max_W = {90, 60, 40};
+  sc.world.ground_height_m = 0.0;
+  WorldObject building;
+  building.name = "depot";
+  building.object_class = ObjectClass::kBuilding;
+  building.shape = BoxShape{{10, 8, 12}};
+  building.X_WO.translation() = Eigen::Vector3d(50, 30, 6);
+  sc.world.objects.push_back(building);
+  WorldObject tree;
+  tree.name = "tree_1";
+  tree.object_class = ObjectClass::kTree;
+  tree.shape = SphereShape{2.0};
+  tree.X_WO.translation() = Eigen::Vector3d(20, 10, 5);
+  sc.world.objects.push_back(tree);
+  WorldObject pole;
+  pole.name = "pole_1";
+  pole.object_class = ObjectClass::kTower;
+  pole.shape = CylinderShape{0.3, 12};
+  pole.X_WO.translation() = Eigen::Vector3d(10, 50, 6);
+  sc.world.objects.push_back(pole);
+  PowerLine line;
+  line.name = "line_a";
+  line.radius_m = 0.015;
+  line.conductor_points_W = {{{10, 50, 11}, {40, 50, 10}, {70, 50, 11}}};
+  sc.world.power_lines.push_back(line);
+  LandingPad pad;
+  pad.name = "pad_1";
+  pad.position_W = {5, 5, 0.1};
+  pad.size_m = {2, 2};
+  sc.world.landing_pads.push_back(pad);
+  DynamicObstacle bird;
+  bird.name = "crow";
+  bird.waypoints_W = {{0, 20, 10}, {80, 20, 10}};
+  bird.speed_mps = 4;
+  sc.disturbances.dynamic_obstacles.push_back(bird);
+  sc.sim.max_time_s = 60;
+  return sc;
+}
+
+// 30 s at 100 Hz along a straight line, clearance falling to 0.2 m, one collision.
+FlightResult flight() {
+  FlightResult r;
+  r.planning.path_W = {{0, 5, 10}, {80, 5, 10}};
+  for (int i = 0; i <= 3000; ++i) {
+    LogRow row;
+    row.t_s = 0.01 * i;
+    row.p_ref_W = Eigen::Vector3d(2.5 * row.t_s, 5, 10);
+    row.p_W = row.p_ref_W + Eigen::Vector3d(0, 0.1 * std::sin(row.t_s), 0);
+    row.rpy_rad = Eigen::Vector3d(0, 0, 0.1 * row.t_s);
+    row.clearance_m = 0.2 + std::fabs(15 - row.t_s);
+    r.log.push_back(row);
+  }
+  r.sim_time_s = 30.0;
+  r.clearance_per_object = {{"depot", "building", 0.2, 15.0, {37.5, 5, 10}},
+                            {"ground", "ground", 9.8, 1.0, {2.5, 5, 10}}};
+  r.collisions = {{"tree_1", 8.0, {20, 5, 10}, 0.01}};
+  return r;
+}
+
+const aiScene* read(Assimp::Importer& importer, const std::string& glb) {
+  const aiScene* s = importer.ReadFileFromMemory(glb.data(), glb.size(), 0, "glb");
+  EXPECT_NE(s, nullptr) << importer.GetErrorString();
+  return s;
+}
+
+const aiNode* child(const aiNode* n, const std::string& name) {
+  for (unsigned i = 0; i < n->mNumChildren; ++i) {
+    if (std::string(n->mChildren[i]->mName.C_Str()) == name) return n->mChildren[i];
+  }
+  return nullptr;
+}
+
+// The box of the vertices under `n`, in the frame of n's parent.
+void extend(const aiScene* s, const aiNode* n, const aiMatrix4x4& X_parent,
+            Eigen::AlignedBox3d& box) {
+  const aiMatrix4x4 X = X_parent * n->mTransformation;
+  for (unsigned m = 0; m < n->mNumMeshes; ++m) {
+    const aiMesh* mesh = s->mMeshes[n->mMeshes[m]];
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D p = X * mesh->mVertices[v];
+      box.extend(Eigen::Vector3d(p.x, p.y, p.z));
+    }
+  }
+  for (unsigned i = 0; i < n->mNumChildren; ++i) extend(s, n->mChildren[i], X, box);
+}
+
+TEST(SceneGlb, ReadsBackWithItsGroupsMeshesAndTheWorldsBounds) {
+  const Scenario sc = scenario();
+  const FlightResult r = flight();
+  const std::string glb = flightSceneGlb(r, sc);
+  ASSERT_GT(glb.size(), 12u);
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  Assimp::Importer importer;
+  const aiScene* s = read(importer, glb);
+  ASSERT_NE(s, nullptr);
+  const aiNode* root = s->mRootNode;
+  if (std::string(root->mName.C_Str()) != kSceneRootNode) root = child(root, kSceneRootNode);
+  ASSERT_NE(root, nullptr);
+  std::set<std::string> groups;
+  for (unsigned i = 0; i < root->mNumChildren; ++i)
+    groups.insert(root->mChildren[i]->mName.C_Str());
+  EXPECT_EQ(groups,
+            (std::set<std::string>{"vehicle", "moving obstacles", "building", "tree", "tower",
+                                   "power line", "pad", "ground", "bounds", "planned path",
+                                   "reference", "flown path", "minimum clearance", "collisions"}));
+  EXPECT_NE(child(child(root, "building"), "depot"), nullptr);
+  EXPECT_NE(child(child(root, "vehicle"), "uav"), nullptr);
+  EXPECT_NE(child(child(root, "moving obstacles"), "obstacle crow"), nullptr);
+  EXPECT_EQ(child(root, "minimum clearance")->mNumChildren, 2u);
+  // Meshes: vehicle, crow, 3 objects, line tube and axis, pad, ground, bounds, 3 paths,
+  // 2 minima, 1 collision.
+  EXPECT_EQ(s->mNumMeshes, 16u);
+  unsigned lines = 0;
+  for (unsigned i = 0; i < s->mNumMeshes; ++i)
+    lines += s->mMeshes[i]->mPrimitiveTypes == aiPrimitiveType_LINE;
+  EXPECT_EQ(lines, 5u);  // line axis, bounds, planned, reference, flown
+  // The world groups (not the paths or the vehicle) span exactly the world's bounds, in the
+  // world frame below the root's turn to y up.
+  Eigen::AlignedBox3d box;
+  for (const char* g : {"building", "tree", "tower", "power line", "pad", "ground", "bounds"}) {
+    extend(s, child(root, g), aiMatrix4x4(), box);
+  }
+  EXPECT_LT((box.min() - sc.world.bounds.min_W).norm(), 1e-4) << box.min().transpose();
+  EXPECT_LT((box.max() - sc.world.bounds.max_W).norm(), 1e-4) << box.max().transpose();
+  // The root turns z up into y up: the world's top (z = 40) is at y = 40.
+  Eigen::AlignedBox3d turned;
+  extend(s, root, aiMatrix4x4(), turned);
+  EXPECT_NEAR(turned.max().y(), 40, 1e-4);
+  EXPECT_NEAR(turned.min().z(), -60, 1e-4);
+}
+
+TEST(SceneGlb, AnimatesTheVehicleAndObstaclesOverTheFlightsSimTime) {
+  const Scenario sc = scenario();
+  const FlightResult r = flight();
+  Assimp::Importer importer;
+  const aiScene* s = read(importer, flightSceneGlb(r, sc));
+  ASSERT_NE(s, nullptr);
+  ASSERT_EQ(s->mNumAnimations, 1u);
+  const aiAnimation* a = s->mAnimations[0];
+  ASSERT_EQ(a->mNumChannels, 2u);
+  std::set<std::string> targets;
+  for (unsigned c = 0; c < a->mNumChannels; ++c) {
+    const aiNodeAnim* ch = a->mChannels[c];
+    targets.insert(ch->mNodeName.C_Str());
+    // 10 keys a second and the last row: 301, from 0 s to the end of the flight.
+    ASSERT_EQ(ch->mNumPositionKeys, 301u);
+    const double ticks = a->mTicksPerSecond > 0 ? a->mTicksPerSecond : 1.0;
+    EXPECT_NEAR(ch->mPositionKeys[0].mTime / ticks, 0.0, 1e-6);
+    EXPECT_NEAR(ch->mPositionKeys[ch->mNumPositionKeys - 1].mTime / ticks, r.sim_time_s, 1e-3);
+    EXPECT_NEAR(a->mDuration / ticks, r.sim_time_s, 1e-3);
+  }
+  EXPECT_EQ(targets, (std::set<std::string>{"uav", "obstacle crow"}));
+  const aiNodeAnim* uav =
+      std::string(a->mChannels[0]->mNodeName.C_Str()) == "uav" ? a->mChannels[0] : a->mChannels[1];
+  const aiVector3D end = uav->mPositionKeys[uav->mNumPositionKeys - 1].mValue;
+  EXPECT_NEAR(end.x, r.log.back().p_W.x(), 1e-4);
+  EXPECT_NEAR(end.z, r.log.back().p_W.z(), 1e-4);
+  // Yaw 3 rad at the end: the quaternion turns about z.
+  const aiQuaternion q = uav->mRotationKeys[uav->mNumRotationKeys - 1].mValue;
+  EXPECT_NEAR(2 * std::atan2(q.z, q.w), 3.0, 1e-4);
+}
+
+TEST(SceneGlb, TheFlownPathKeepsItsColourChangesAndThinsTheRest) {
+  const Scenario sc = scenario();
+  const FlightResult r = flight();
+  Assimp::Importer importer;
+  const aiScene* s = read(importer, flightSceneGlb(r, sc));
+  ASSERT_NE(s, nullptr);
+  const aiMesh* flown = nullptr;
+  for (unsigned i = 0; i < s->mNumMeshes; ++i) {
+    if (std::string(s->mMeshes[i]->mName.C_Str()) == "flown path") flown = s->mMeshes[i];
+  }
+  ASSERT_NE(flown, nullptr);
+  ASSERT_NE(flown->mColors[0], nullptr);
+  // 75 m at 0.5 m spacing and a few band changes, not 3001 rows.
+  EXPECT_GT(flown->mNumVertices, 150u);
+  EXPECT_LT(flown->mNumVertices, 170u);
+  // The closest pass (0.2 m, below the 0.5 m threshold) is red.
+  bool red = false;
+  for (unsigned v = 0; v < flown->mNumVertices; ++v)
+    red |= flown->mColors[0][v].r > 0.8f && flown->mColors[0][v].g < 0.1f;
+  EXPECT_TRUE(red);
+}
+
+TEST(SceneGlb, ABatchOverlayHasEveryPathFailuresInRed) {
+  const Scenario sc = scenario();
+  std::vector<BatchScenePath> paths;
+  for (int k = 0; k < 5; ++k) {
+    BatchScenePath p;
+    p.run = k;
+    p.success = k != 3;
+    p.p_W = decimatePath({{0, 5.0 + k, 10}, {40, 5.0 + k, 10}, {80, 5.0 + k, 10}}, 0.5);
+    paths.push_back(p);
+  }
+  Assimp::Importer importer;
+  const aiScene* s = read(importer, batchSceneGlb(sc.world, paths));
+  ASSERT_NE(s, nullptr);
+  const aiNode* root = s->mRootNode;
+  if (std::string(root->mName.C_Str()) != kSceneRootNode) root = child(root, kSceneRootNode);
+  const aiNode* flown = child(root, "flown paths");
+  ASSERT_NE(flown, nullptr);
+  ASSERT_EQ(flown->mNumChildren, 5u);
+  EXPECT_STREQ(flown->mChildren[4]->mName.C_Str(), "run 3");  // drawn last
+  aiString material;
+  const aiMesh* failed = s->mMeshes[flown->mChildren[4]->mMeshes[0]];
+  s->mMaterials[failed->mMaterialIndex]->Get(AI_MATKEY_NAME, material);
+  EXPECT_STREQ(material.C_Str(), "failure");
+  EXPECT_EQ(s->mNumAnimations, 0u);
+}
+
+TEST(SceneGlb, AnEmptyRunStillGivesAFile) {
+  Assimp::Importer importer;
+  EXPECT_NE(read(importer, flightSceneGlb(FlightResult{}, Scenario{})), nullptr);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
