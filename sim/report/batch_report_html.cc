@@ -14,6 +14,7 @@
 #include "sim/report/svg_histogram.h"
 #include "sim/report/svg_plot.h"
 #include "sim/report/svg_scale.h"
+#include "sim/report/viewer_html.h"
 
 namespace uavsim::sim {
 namespace {
@@ -119,6 +120,9 @@ std::string batchReportHtml(const BatchReportInput& in) {
            in.min_clearance_threshold_m,
            "success.min_clearance " + formatNumber(in.min_clearance_threshold_m, 3) + " m")
     << histogramPlot("hist-energy", "Energy", "energy (Wh)", energy, std::nullopt, "") << "</div>";
+  if (!in.overlay_glb.empty()) {
+    h << viewerSection("Flown paths in 3D (failures in red)", in.overlay_glb, false);
+  }
 
   if (!tx.empty()) {
     SvgPlot plot("touchdown", "Touchdown error from the pad centre", "x error, east (m)",

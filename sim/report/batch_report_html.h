@@ -32,6 +32,7 @@ struct BatchReportInput {
   std::string command;                     // the command that reproduces the batch
   double min_clearance_threshold_m = 0.5;  // success.min_clearance, marked on its histogram
   std::vector<BatchRunMetrics> runs;
+  std::string overlay_glb;  // batchSceneGlb() of the flown paths; empty: no 3D overlay
 };
 
 struct Interval {
@@ -47,7 +48,8 @@ Interval wilsonInterval95(int successes, int n);
 // interval, failures by reason, histograms of tracking RMSE, maximum tracking error,
 // minimum clearance and energy, a scatter of touchdown errors when any run landed, and
 // the worst runs (failures first, then the smallest minimum clearance) with the
-// commands that replay them. Every string is escaped.
+// commands that replay them, and with `overlay_glb` a 3D view of the flown paths
+// (viewer_html.h). Every string is escaped.
 std::string batchReportHtml(const BatchReportInput& input);
 
 }  // namespace uavsim::sim

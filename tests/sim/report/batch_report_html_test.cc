@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/report/scene_glb.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -90,6 +92,23 @@ TEST(BatchReportHtml, LandingsGetATouchdownScatter) {
   const std::string html = batchReportHtml(batch(true));
   EXPECT_EQ(count(html, "id='touchdown'"), 1);
   EXPECT_EQ(count(html, "<title>run "), 20);  // one tooltip per touchdown
+}
+
+// With an overlay: the 3D section, without a time slider (nothing moves in it); without
+// one, no script at all.
+TEST(BatchReportHtml, TheOverlayIsA3DViewWithoutTimeSlider) {
+  BatchReportInput in = batch(false);
+  EXPECT_EQ(count(batchReportHtml(in), "<script"), 0);
+  World world;
+  world.bounds.max_W = {50, 50, 20};
+  in.overlay_glb = batchSceneGlb(
+      world, {{0, true, {{0, 0, 5}, {50, 50, 5}}}, {1, false, {{0, 50, 5}, {50, 0, 5}}}});
+  const std::string html = batchReportHtml(in);
+  EXPECT_EQ(count(html, "<section id='view3d'"), 1);
+  EXPECT_EQ(count(html, "Flown paths in 3D (failures in red)"), 1);
+  EXPECT_EQ(count(html, "<input type='range' class='view3d-time' hidden disabled>"), 1);
+  EXPECT_EQ(count(html, "<script"), 2);
+  EXPECT_EQ(count(html, "<script>x</script>"), 0);
 }
 
 }  // namespace
