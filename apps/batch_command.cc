@@ -98,6 +98,7 @@ int batchCommand(const BatchCommandOptions& o) {
   if (o.runs) b.sets.push_back({"monte_carlo.runs", std::to_string(*o.runs)});
   if (o.seed) b.sets.push_back({"monte_carlo.seed", std::to_string(*o.seed)});
   b.jobs = o.jobs;
+  b.overlay = !o.no_scene;
   std::tie(b.shard_index, b.shard_count) = parseShard(o.shard);
   // The default folder needs the scenario's name; loading twice costs a millisecond.
   b.out_dir = o.out_dir.empty() ? outputDir("", sim::loadMission(o.scenario_path, b.sets).name)

@@ -15,6 +15,7 @@ struct BatchCommandOptions {
   std::string out_dir;                     // empty: out/<scenario name>/
   std::vector<std::string> sets;           // KEY=VALUE
   bool quiet = false;
+  bool no_scene = false;  // --no-scene: no 3D overlay in report.html
 };
 
 // `uavsim batch`: a Monte Carlo batch into --out (runs.csv, summary.json, report.html,

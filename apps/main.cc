@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--out", batch.out_dir, "Output folder (default out/<scenario name>/)");
   batch_cmd->add_option("--set", batch.sets, "Override a scalar: KEY=VALUE (dotted path)");
   batch_cmd->add_flag("--quiet,-q", batch.quiet, "No progress on stderr");
+  batch_cmd->add_flag("--no-scene", batch.no_scene,
+                      "No 3D overlay of the flown paths in report.html");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;

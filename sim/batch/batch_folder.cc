@@ -90,17 +90,19 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
 }  // namespace
 
 void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& manifest,
-                       const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows) {
+                       const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows,
+                       const std::string& overlay_glb) {
   std::sort(rows.begin(), rows.end(),
             [](const RunsCsvRow& a, const RunsCsvRow& b) { return a.run < b.run; });
   std::string csv = layout.header() + "\n";
   for (const RunsCsvRow& r : rows) csv += runsCsvLine(r) + "\n";
   const nlohmann::ordered_json summary = batchSummaryJson(manifest, layout, rows);
-  writeFilesAtomically(dir,
-                       {{"manifest.json", manifest.toJson()},
-                        {"runs.csv", csv},
-                        {"summary.json", summary.dump(2) + "\n"},
-                        {"report.html", batchReportHtml(reportInput(manifest, layout, rows))}});
+  BatchReportInput report = reportInput(manifest, layout, rows);
+  report.overlay_glb = overlay_glb;
+  writeFilesAtomically(dir, {{"manifest.json", manifest.toJson()},
+                             {"runs.csv", csv},
+                             {"summary.json", summary.dump(2) + "\n"},
+                             {"report.html", batchReportHtml(report)}});
 }
 
 }  // namespace uavsim::sim

@@ -22,8 +22,10 @@ struct BatchFolder {
 BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout);
 
 // The final files of a batch, written atomically into `dir`: runs.csv (header, rows
-// sorted by run), summary.json and report.html. Rows must be distinct runs.
+// sorted by run), summary.json and report.html (with the 3D overlay `overlay_glb`, when
+// given). Rows must be distinct runs.
 void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& manifest,
-                       const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows);
+                       const RunsCsvLayout& layout, std::vector<RunsCsvRow> rows,
+                       const std::string& overlay_glb = "");
 
 }  // namespace uavsim::sim

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -20,6 +21,7 @@
 #include "sim/flight.h"
 #include "sim/mission_geometry.h"
 #include "sim/report/output_files.h"
+#include "sim/report/scene_glb.h"
 #include "sim/scenario/load_error.h"
 
 namespace uavsim::sim {
@@ -62,6 +64,25 @@ bool worldVaries(const Scenario& base) {
     if (v.path == "world" || v.path == "scenario.world") return true;
   }
   return false;
+}
+
+// The report's 3D overlay: each path thinned to a point every 2 m, at most 1000 of them
+// (failures first, then by run), so 10,000 runs of a kilometre stay a few megabytes.
+constexpr double kOverlaySpacing_m = 2.0;
+constexpr std::size_t kOverlayMaxPaths = 1000;
+
+std::vector<Eigen::Vector3d> overlayPath(const FlightResult& result) {
+  std::vector<Eigen::Vector3d> p_W;
+  for (const LogRow& row : result.log) p_W.push_back(row.p_W);
+  return decimatePath(p_W, kOverlaySpacing_m);
+}
+
+std::string overlayGlb(const World& world, std::vector<BatchScenePath> paths) {
+  std::sort(paths.begin(), paths.end(), [](const BatchScenePath& a, const BatchScenePath& b) {
+    return a.success != b.success ? !a.success : a.run < b.run;
+  });
+  if (paths.size() > kOverlayMaxPaths) paths.resize(kOverlayMaxPaths);
+  return batchSceneGlb(world, paths);
 }
 
 }  // namespace
@@ -127,6 +148,7 @@ BatchOutcome runBatch(const BatchOptions& o,
 
   DurableAppender appender(o.out_dir / "runs.csv");
   std::mutex mutex;
+  std::vector<BatchScenePath> paths;  // for the report's 3D overlay
   std::atomic<std::size_t> next{0};
   std::exception_ptr write_error;
   const auto t0 = Clock::now();
@@ -138,6 +160,11 @@ BatchOutcome runBatch(const BatchOptions& o,
         const MonteCarloRun run = source.run(i);
         const FlightResult result = fly(run.scenario, shared);
         row = runsCsvRow(layout, i, run.seed, result, run.sampled);
+        if (o.overlay) {
+          BatchScenePath path{static_cast<int>(i), result.success, overlayPath(result)};
+          std::lock_guard<std::mutex> lock(mutex);
+          paths.push_back(std::move(path));
+        }
       } catch (const std::exception& e) {
         std::vector<Override> sampled;
         try {
@@ -178,7 +205,8 @@ BatchOutcome runBatch(const BatchOptions& o,
   if (write_error) std::rethrow_exception(write_error);
   outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  writeBatchOutputs(o.out_dir, wanted, layout, std::move(rows));
+  writeBatchOutputs(o.out_dir, wanted, layout, std::move(rows),
+                    o.overlay ? overlayGlb(base.world, std::move(paths)) : std::string());
   return outcome;
 }
 

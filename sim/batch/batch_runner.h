@@ -20,6 +20,8 @@ struct BatchOptions {
   // Build what every run uses (clearance BVHs) once per batch when the runs' worlds are
   // all the scenario's world. Off only to measure what it saves.
   bool share_world_data = true;
+  // The report's 3D overlay of the paths flown by this call (--no-scene: none).
+  bool overlay = true;
 };
 
 // Where a batch is, for a progress display.

@@ -173,11 +173,21 @@ TEST_F(ReportInBrowser, ABatchReportLoadsCleanAndShowsItsPlots) {
         "uavsim run scenarios/landing_approach.yaml --batch-run " + std::to_string(k);
     in.runs.push_back(r);
   }
+  // The 3D overlay of 40 paths over the landing site.
+  const sim::World world =
+      sim::loadMission(std::string(UAVSIM_SOURCE_DIR) + "/scenarios/landing_approach.yaml").world;
+  std::vector<sim::BatchScenePath> paths;
+  for (const sim::BatchRunMetrics& r : in.runs) {
+    const Eigen::Vector3d a = world.bounds.min_W + Eigen::Vector3d(1, 1 + 0.1 * r.run, 5);
+    paths.push_back({r.run, r.success, {a, 0.5 * (world.bounds.min_W + world.bounds.max_W)}});
+  }
+  in.overlay_glb = sim::batchSceneGlb(world, paths);
   const fs::path page = dir_.write("batch.html", sim::batchReportHtml(in));
   const fs::path png = dir_.path() / "batch.png";
-  const BrowserRun run = runChromium(dir_, page, "--screenshot=" + png.string());
+  const BrowserRun run = runChromium(dir_, page, "--dump-dom --screenshot=" + png.string());
   EXPECT_EQ(run.status, 0);
   EXPECT_TRUE(run.console.empty()) << joined(run.console);
+  EXPECT_NE(run.dom.find("data-state=\"ready\""), std::string::npos);
   const PixelStats s = statsOf(testing::decodePng(png.string()));
   EXPECT_GT(s.foreground_fraction, 0.03);
   EXPECT_GE(s.colours, 10);
