@@ -20,7 +20,8 @@ std::string sectionMarkup(const std::string& title, bool with_time_slider,
        "<canvas id='view3d-canvas' width='1200' height='640'></canvas>"
        "<div class='view3d-controls'>";
   if (with_time_slider) {
-    h += "<input type='range' class='view3d-time' min='0' max='1000' value='0' "
+    h += "<button type='button' class='view3d-play'>play</button>"
+         "<input type='range' class='view3d-time' min='0' max='1000' value='0' "
          "aria-label='time'><span class='view3d-time-label'></span>";
   } else {
     h += "<input type='range' class='view3d-time' hidden disabled><span "

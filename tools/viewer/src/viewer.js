@@ -192,6 +192,35 @@ function start() {
       render();
     }
     slider.addEventListener('input', () => setTime(duration * slider.value / slider.max));
+    // Play: simulated time at the wall clock's pace, from the slider's place.
+    const play = root.querySelector('.view3d-play');
+    let playing = false;
+    if (play && mixer) {
+      play.addEventListener('click', () => {
+        playing = !playing;
+        play.textContent = playing ? 'pause' : 'play';
+        if (!playing) return;
+        let t = duration * slider.value / slider.max;
+        if (t >= duration) t = 0;
+        let last = performance.now();
+        const step = (now) => {
+          if (!playing) return;
+          t = Math.min(duration, t + (now - last) / 1000);
+          last = now;
+          slider.value = Math.round(slider.max * t / duration);
+          setTime(t);
+          if (t < duration) {
+            requestAnimationFrame(step);
+          } else {
+            playing = false;
+            play.textContent = 'play';
+          }
+        };
+        requestAnimationFrame(step);
+      });
+    } else if (play) {
+      play.hidden = true;
+    }
     controls.addEventListener('change', render);
 
     const hash = /[#&]t=([0-9.]+|end)/.exec(window.location.hash);
