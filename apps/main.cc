@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "Seed of the run (overrides sim.seed)");
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
+  run_cmd->add_flag("--no-scene", run.no_scene, "Write no scene.glb and no 3D view in report.html");
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
       ->check(CLI::NonNegativeNumber);
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--out", batch.out_dir, "Output folder (default out/<scenario name>/)");
   batch_cmd->add_option("--set", batch.sets, "Override a scalar: KEY=VALUE (dotted path)");
   batch_cmd->add_flag("--quiet,-q", batch.quiet, "No progress on stderr");
+  batch_cmd->add_flag("--no-scene", batch.no_scene,
+                      "No 3D overlay of the flown paths in report.html");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;

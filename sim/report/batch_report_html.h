@@ -36,6 +36,7 @@ struct BatchReportInput {
   double min_clearance_threshold_m = 0.5;  // success.min_clearance, marked on its histogram
   std::vector<std::string> sample_paths;   // the varied parameters (runs.csv's sample:<path>)
   std::vector<BatchRunMetrics> runs;
+  std::string overlay_glb;  // batchSceneGlb() of the flown paths; empty: no 3D overlay
 };
 
 struct Interval {
@@ -52,9 +53,10 @@ Interval wilsonInterval95(int successes, int n);
 // minimum clearance and energy, a scatter of touchdown errors when any run landed, the
 // sensitivity to every varied parameter (outcome against the sampled value: each run a
 // point, success up, failure down, and the success rate in bins of the value with its
-// Wilson interval; a table per choice for text values), and the worst runs (failures
-// first, then the smallest minimum clearance) with their sampled values and the
-// commands that replay them. Every string is escaped.
+// Wilson interval; a table per choice for text values), the worst runs (failures first,
+// then the smallest minimum clearance) with their sampled values and the commands that
+// replay them, and with `overlay_glb` a 3D view of the flown paths (viewer_html.h). Every
+// string is escaped.
 std::string batchReportHtml(const BatchReportInput& input);
 
 }  // namespace uavsim::sim
