@@ -42,6 +42,10 @@ find_package(assimp 5 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ompl 1.5 REQUIRED)  # OMPL_INCLUDE_DIR (no imported target)
+# Debian's OMPL_LIBRARIES also names Boost's development links, which libompl-dev does not
+# install; libompl.so alone carries its own dependencies.
+find_library(OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 find_package(Threads REQUIRED)
 
 # Shared data that tests read in place (never copied into the project).

@@ -76,6 +76,16 @@ struct PlannerResult {
   // Ant colony: after each iteration, the best cost found so far (+infinity until an ant
   // arrives).
   std::vector<double> best_cost_per_iteration;
+  // Planners that improve a solution over time (the sampling planners): each improvement, when
+  // it happened (ms into the search), at which iteration, and the best cost from then on.
+  struct CostImprovement {
+    double time_ms = 0.0;
+    std::int64_t iteration = 0;
+    double cost_m = 0.0;
+  };
+  std::vector<CostImprovement> cost_progress;
+  // When the first solution was found, ms into the search; empty unless found.
+  std::optional<double> first_solution_ms;
   std::optional<std::uint64_t> seed;  // randomised planners: the seed they drew from
   double setup_ms = 0.0;              // the planner's own set-up on the grid (A*'s move masks, the
                                       // potential field's distance transform)

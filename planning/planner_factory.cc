@@ -158,6 +158,14 @@ std::unique_ptr<Planner> makePlanner(PlannerType type, const AStarOptions& astar
       return std::make_unique<ApfPlanner>(colony.field);
     case PlannerType::kStraight:
       return std::make_unique<StraightPlanner>();
+    case PlannerType::kRrtStar:
+    case PlannerType::kInformedRrtStar:
+    case PlannerType::kBitStar:
+    case PlannerType::kPrmStar:
+    case PlannerType::kRrtConnect:
+      throw std::invalid_argument(
+          "makePlanner: the sampling planners need the world's geometry; build them with "
+          "sim::makeSamplingPlanner");
   }
   throw std::invalid_argument("makePlanner: unknown planner type " +
                               std::to_string(static_cast<int>(type)));

@@ -15,7 +15,21 @@ enum class PlannerType {
   kStraight,  // the segment from start to goal, ignoring obstacles; needs no grid
   kApf,       // the pure potential-field descent (planApfDescent), a baseline
   kAco,       // the same ant colony without the fields (gamma = 0), a baseline
+  // Sampling-based comparators in continuous space (OMPL). planning/ has no world geometry, so
+  // makePlanner does not build them: sim/sampling/ does (makeSamplingPlanner).
+  kRrtStar,          // RRT*
+  kInformedRrtStar,  // Informed RRT*
+  kBitStar,          // BIT*
+  kPrmStar,          // PRM*
+  kRrtConnect,       // RRT-Connect, a fast feasible baseline (no optimisation)
 };
+
+// True for the OMPL planner types, which plan against the world's geometry, not a grid.
+constexpr bool isSamplingPlanner(PlannerType type) {
+  return type == PlannerType::kRrtStar || type == PlannerType::kInformedRrtStar ||
+         type == PlannerType::kBitStar || type == PlannerType::kPrmStar ||
+         type == PlannerType::kRrtConnect;
+}
 
 // Every planner type, in the order above: what the planner harness runs.
 inline constexpr PlannerType kPlannerTypes[] = {PlannerType::kAstar, PlannerType::kApfAco,
@@ -25,7 +39,8 @@ inline constexpr PlannerType kPlannerTypes[] = {PlannerType::kAstar, PlannerType
 // The planner of `type` behind the one interface. A* reads `astar`; the two colonies read
 // `colony` (aco with its gamma set to 0); apf reads the colony's field options (repulsion
 // radius and which Phi), so one set of keys drives the colony and both of its baselines.
-// Options are checked when solve() builds the algorithm on the problem's grid.
+// Options are checked when solve() builds the algorithm on the problem's grid. Throws
+// std::invalid_argument for a sampling planner type (isSamplingPlanner).
 std::unique_ptr<Planner> makePlanner(PlannerType type, const AStarOptions& astar = {},
                                      const AntColonyOptions& colony = {});
 

@@ -8,6 +8,9 @@
 
 #include "planning/line_of_sight.h"
 #include "planning/planner_factory.h"
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/sampling/exact_motion.h"
+#include "sim/sampling/sampling_planner.h"
 #include "sim/scenario/load_error.h"
 #include "sim/sensors/random_streams.h"
 #include "sim/world_grid.h"
@@ -96,19 +99,26 @@ void appendInspectionPass(const Scenario& s, MissionPlan& plan) {
 }  // namespace
 
 MissionPlan planMission(const Scenario& s) {
+  const bool sampling = planning::isSamplingPlanner(s.planner.type);
+  const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+  const auto t_grid = Clock::now();
+  // The sampling planners check the world's exact geometry, not the grid.
+  std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
+  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(s.world);
   const std::unique_ptr<planning::Planner> planner =
-      planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco);
+      sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *geometry, s.world.bounds,
+                                     inflation_m)
+               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco);
   MissionPlan plan;
   plan.planner = planner->name();
   const Eigen::Vector3d start_W = s.mission.start_W;
   const Eigen::Vector3d goal_W = missionGoal(s);
   const std::uint64_t seed = streamSeed(s.sim.seed, "planner");
-  // The grid is built once, for the planner; one that ignores obstacles needs none.
-  const auto t_grid = Clock::now();
+  // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
+  // planner's path is smoothed against the grid's distance field like a grid planner's.
   std::optional<WorldGrid> grid;
-  if (planner->needsGrid()) {
-    grid.emplace(buildWorldGrid(s.world, s.planner.resolution_m,
-                                s.planner.safety_radius_m + s.vehicle.collision_radius_m));
+  if (planner->needsGrid() || sampling) {
+    grid.emplace(buildWorldGrid(s.world, s.planner.resolution_m, inflation_m));
     plan.grid = grid->blocked.geometry();
   }
   const double grid_ms = millisecondsSince(t_grid);
@@ -120,11 +130,19 @@ MissionPlan planMission(const Scenario& s) {
   if (grid) plan.grid_ms = grid_ms + r.setup_ms;
   plan.time_ms = r.time_ms;
   plan.nodes_expanded = r.nodes_expanded;
-  plan.iterations = r.best_iteration;
+  plan.iterations = sampling ? r.iterations : r.best_iteration;
   plan.planner_seed = r.seed;
   plan.best_cost_per_iteration = std::move(r.best_cost_per_iteration);
+  plan.cost_progress = std::move(r.cost_progress);
+  plan.first_solution_ms = r.first_solution_ms;
   if (!plan.found()) return plan;
-  if (grid) {
+  if (sampling) {
+    // The same line-of-sight shortcut as the grid planners', against the exact geometry.
+    plan.grid_path_W = r.path_W;
+    const ExactMotionChecker checker(*geometry, inflation_m, s.world.bounds,
+                                     s.planner.ompl.motion_resolution_m);
+    plan.path_W = shortcutPath(checker, r.path_W);
+  } else if (grid) {
     plan.grid_path_W = std::move(r.path_W);
     const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(grid->blocked, r.path);
     // Fly from the exact start to the exact goal through the shortcut's interior corners.

@@ -10,6 +10,7 @@
 #include "planning/bspline_trajectory.h"
 #include "planning/grid_geometry.h"
 #include "planning/path_smoother.h"
+#include "planning/planner.h"
 #include "planning/planner_status.h"
 #include "planning/trajectory.h"
 #include "sim/scenario/scenario.h"
@@ -19,10 +20,12 @@ namespace uavsim::sim {
 // What planning a scenario's mission produced (plan.json and the planning block of
 // summary.json), and the reference the flight tracks.
 struct MissionPlan {
-  std::string planner;  // the contract's name: "astar", "apf_aco", "aco", "apf", "straight"
+  std::string planner;  // the contract's name: "astar", "apf_aco", "aco", "apf", "straight",
+                        // "rrt_star", "informed_rrt_star", "bit_star", "prm_star", "rrt_connect"
   planning::PlannerStatus status = planning::PlannerStatus::kNoPath;
   std::optional<planning::GridGeometry> grid;  // none for the straight planner
-  std::vector<Eigen::Vector3d> grid_path_W;    // the raw path, cell centres
+  std::vector<Eigen::Vector3d> grid_path_W;    // the raw path: cell centres, or a sampling
+                                               // planner's states
   std::vector<Eigen::Vector3d> path_W;         // the shortcut path, from the exact start to the
                                                // exact goal (straight segments)
   std::vector<Eigen::Vector3d> smoothed_W;     // the B-spline sampled; empty without smoothing
@@ -32,10 +35,15 @@ struct MissionPlan {
                          // distance transform)
   std::optional<std::int64_t> nodes_expanded;  // A*: expansions; ant colony: cells entered by
                                                // all ants; apf: cells of the descent
-  std::optional<int> iterations;  // ant colony: the 1-based iteration that found the final best
+  std::optional<int> iterations;  // ant colony: the 1-based iteration that found the final best;
+                                  // sampling planners: the iterations run
   std::optional<std::uint64_t> planner_seed;  // ant colony: its stream seed
   // Ant colony: the best cost L + omega / C (metres) after each iteration.
   std::vector<double> best_cost_per_iteration;
+  // Sampling planners: each improvement of the best cost (time into the search, iteration,
+  // cost), and when the first path was found.
+  std::vector<planning::PlannerResult::CostImprovement> cost_progress;
+  std::optional<double> first_solution_ms;
   double path_length_m = 0.0;  // of what is flown: the curve when smoothing, else path_W
   std::optional<planning::SmoothedPath> smoothing;  // bspline smoothing on a grid planner
   // The reference for found plans: a BsplineTrajectory (smoothing: bspline) or the straight

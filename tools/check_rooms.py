@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
 """Checks the layering of sim/'s rooms: a room includes headers of the rooms below it only.
 
-Order, lowest first: sensors < physics < scenario < clearance < flight (sim/ itself) < report
+Order, lowest first: sensors < physics < scenario < clearance < sampling < flight (sim/ itself) < report
 < batch. planning/ and control/ include nothing of sim/ (nor of each other's simulator).
 Also: yaml-cpp and assimp are included only in sim/scenario/, Bullet only in sim/physics/,
-FCL only in sim/clearance/. Prints every violation; exits 1 if there is one.
+FCL only in sim/clearance/, OMPL only in sim/sampling/. Prints every violation; exits 1 if there is one.
 Usage: tools/check_rooms.py [ROOT]
 """
 import pathlib
 import re
 import sys
 
-ORDER = ["sensors", "physics", "scenario", "clearance", "flight", "report", "batch"]
+ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "flight", "report", "batch"]
 PRIVATE = {"yaml-cpp/": "scenario", "assimp/": "scenario", "btBulletDynamicsCommon": "physics",
-           "Bullet": "physics", "fcl/": "clearance"}
+           "Bullet": "physics", "fcl/": "clearance", "ompl/": "sampling"}
 INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')
 
 

@@ -65,6 +65,28 @@ struct Mission {
 // planner.astar and planner.apf_aco fill planning's options directly.
 using PlannerType = planning::PlannerType;
 
+// What the sampling planners minimise (planner.ompl.objective).
+enum class SamplingObjective {
+  kLength,           // path length
+  kLengthClearance,  // the integral of 1 + clearance_weight / (1 + clearance) along the path
+};
+
+// planner.ompl: the options of the OMPL planners (rrt_star, informed_rrt_star, bit_star,
+// prm_star, rrt_connect); docs/planning.md.
+struct SamplingOptions {
+  // The search ends after `iterations` iterations (0: no such budget) or after time_limit_s,
+  // whichever comes first. The iteration budget makes a plan a function of the seed; a time limit
+  // that ends the search first makes it depend on the machine's speed.
+  double time_limit_s = 10.0;
+  std::int64_t iterations = 3000;
+  double range_m = 0.0;     // the longest tree edge of RRT*, Informed RRT*, RRT-Connect; 0: OMPL's
+  double goal_bias = 0.05;  // RRT* and Informed RRT*: the share of samples drawn at the goal
+  SamplingObjective objective = SamplingObjective::kLength;
+  double clearance_weight = 1.0;  // of length_clearance, metres
+  // Motion checks advance by the exact clearance; where it is below this, by this step.
+  double motion_resolution_m = 0.05;
+};
+
 struct PlannerParams {
   PlannerType type = PlannerType::kAstar;
   double resolution_m = 1.0;
@@ -73,6 +95,7 @@ struct PlannerParams {
   // Also read by the apf and aco baselines (see planning::makePlanner). Defaults from Table 1 of
   // the landing study.
   planning::AntColonyOptions apf_aco;
+  SamplingOptions ompl;
 };
 
 enum class Smoothing { kBspline, kNone };

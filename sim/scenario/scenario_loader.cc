@@ -199,14 +199,20 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
 }
 
 PlannerParams readPlanner(const MapReader& s) {
-  const MapReader r = s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco"});
+  const MapReader r =
+      s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco", "ompl"});
   PlannerParams p;
   p.type = r.choice<PlannerType>("type", p.type,
                                  {{"astar", PlannerType::kAstar},
                                   {"apf_aco", PlannerType::kApfAco},
                                   {"straight", PlannerType::kStraight},
                                   {"apf", PlannerType::kApf},
-                                  {"aco", PlannerType::kAco}});
+                                  {"aco", PlannerType::kAco},
+                                  {"rrt_star", PlannerType::kRrtStar},
+                                  {"informed_rrt_star", PlannerType::kInformedRrtStar},
+                                  {"bit_star", PlannerType::kBitStar},
+                                  {"prm_star", PlannerType::kPrmStar},
+                                  {"rrt_connect", PlannerType::kRrtConnect}});
   p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
   p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
   const MapReader a = r.map("astar", {"connectivity", "heuristic"});
@@ -239,6 +245,20 @@ PlannerParams readPlanner(const MapReader& s) {
       c.choice<planning::FieldHeuristic>("field_heuristic", aco.field.heuristic,
                                          {{"intent", planning::FieldHeuristic::kIntent},
                                           {"literal", planning::FieldHeuristic::kLiteral}});
+  const MapReader o = r.map("ompl", {"time_limit", "iterations", "range", "goal_bias", "objective",
+                                     "clearance_weight", "motion_resolution"});
+  SamplingOptions& so = p.ompl;
+  so.time_limit_s = o.number("time_limit", so.time_limit_s, Bound::positive());
+  so.iterations = o.integer("iterations", so.iterations, 0, 1000000000);
+  so.range_m = o.number("range", so.range_m, Bound::nonNegative());
+  so.goal_bias =
+      o.number("goal_bias", so.goal_bias, {0.0, 1.0, false, false, "a number in [0, 1]"});
+  so.objective =
+      o.choice<SamplingObjective>("objective", so.objective,
+                                  {{"length", SamplingObjective::kLength},
+                                   {"length_clearance", SamplingObjective::kLengthClearance}});
+  so.clearance_weight = o.number("clearance_weight", so.clearance_weight, Bound::nonNegative());
+  so.motion_resolution_m = o.number("motion_resolution", so.motion_resolution_m, Bound::positive());
   return p;
 }
 
