@@ -4,9 +4,12 @@
 
 #include <exception>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
+#include "apps/bench_scenario_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
@@ -67,13 +70,26 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--quiet,-q", plan.quiet, "No progress messages on stderr");
 
   uavsim::apps::BenchPlannerOptions bench;
-  CLI::App* bench_cmd =
-      app.add_subcommand("bench-planner", "Solve a Moving AI 3D benchmark (cells 1:1)");
-  bench_cmd->add_option("--map", bench.map_path, "Moving AI .3dmap file")->required();
-  bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file")->required();
+  uavsim::apps::BenchScenarioOptions bench_scenario;
+  std::string bench_planners;
+  double bench_time_limit = 0.0;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench-planner",
+      "Solve a Moving AI 3D benchmark (cells 1:1), or benchmark planners on a scenario");
+  bench_cmd->add_option("--map", bench.map_path, "Moving AI .3dmap file");
+  bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file");
   bench_cmd->add_option("--planner", bench.planner, "Planner (astar)");
   bench_cmd->add_option("--limit", bench.limit, "Solve only the first N problems (0: all)")
       ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--scenario", bench_scenario.scenario_path,
+                        "Scenario YAML: writes an OMPL benchmark log instead");
+  bench_cmd->add_option("--planners", bench_planners,
+                        "With --scenario: comma-separated planner types (astar,rrt_star,...)");
+  bench_cmd->add_option("--runs", bench_scenario.runs, "With --scenario: runs per planner");
+  bench_cmd->add_option("--time-limit", bench_time_limit,
+                        "With --scenario: planner.ompl.time_limit, seconds");
+  bench_cmd->add_option("--set", bench_scenario.sets,
+                        "With --scenario: override a scalar: KEY=VALUE (dotted path)");
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
 
@@ -112,6 +128,20 @@ int main(int argc, char** argv) {
     }
     if (bench_cmd->parsed()) {
       bench.quiet = bench.quiet || quiet;
+      if (!bench_scenario.scenario_path.empty()) {
+        std::stringstream names(bench_planners);
+        for (std::string name; std::getline(names, name, ',');) {
+          if (!name.empty()) bench_scenario.planners.push_back(name);
+        }
+        if (bench_cmd->count("--time-limit") > 0) bench_scenario.time_limit_s = bench_time_limit;
+        bench_scenario.out_dir = bench.out_dir;
+        bench_scenario.quiet = bench.quiet;
+        return uavsim::apps::benchScenarioCommand(bench_scenario);
+      }
+      if (bench.map_path.empty() || bench.scen_path.empty()) {
+        std::cerr << "uavsim bench-planner: error: give --map and --scen, or --scenario\n";
+        return 2;
+      }
       return uavsim::apps::benchPlannerCommand(bench);
     }
     if (validate_cmd->parsed()) {

@@ -1,0 +1,157 @@
+#include "sim/sampling/sampling_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <thread>
+
+#include "planning/planner_factory.h"
+#include "sim/sampling/exact_motion.h"
+#include "tests/sim/sampling/u_trap.h"
+
+namespace uavsim::sim {
+namespace {
+
+using planning::PlannerType;
+using testing::UTrap;
+
+constexpr PlannerType kSamplingTypes[] = {PlannerType::kRrtStar, PlannerType::kInformedRrtStar,
+                                          PlannerType::kBitStar, PlannerType::kPrmStar,
+                                          PlannerType::kRrtConnect};
+
+planning::PlannerResult solveU(PlannerType type, std::int64_t iterations, std::uint64_t seed) {
+  static const UTrap u;
+  static const ClearanceMonitor::Geometry geometry(u.world);
+  SamplingOptions options;
+  options.iterations = iterations;
+  options.time_limit_s = 60.0;  // the budget ends every search here
+  const auto planner =
+      makeSamplingPlanner(type, options, geometry, u.world.bounds, UTrap::kInflation_m);
+  return planner->solve(planning::PlanningProblem::withoutGrid(u.start_W, u.goal_W, seed));
+}
+
+// Every point of the path, densely resampled, is clear of the walls by the inflation, checked
+// with a monitor of its own (exhaustive: no bounds of the planner's checker involved).
+double pathClearance_m(const std::vector<Eigen::Vector3d>& path_W) {
+  static const UTrap u;
+  ClearanceMonitor monitor(u.world, UTrap::kInflation_m, ClearanceMonitor::Mode::kExhaustive);
+  double min_m = 1e9;
+  for (std::size_t i = 1; i < path_W.size(); ++i) {
+    const int n = static_cast<int>(std::ceil((path_W[i] - path_W[i - 1]).norm() / 0.01));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector3d p_W = path_W[i - 1] + (path_W[i] - path_W[i - 1]) * k / n;
+      min_m = std::min(min_m, *monitor.query(p_W, 0.0).clearance_m);
+    }
+  }
+  return min_m;
+}
+
+TEST(UTrapGeometry, OptimumIsTheTautStringRoundTheNorthArm) {
+  // Tangents 6.325 and 5.745 m, 1 + 9 m along the arm, 3.826 rad of arcs of 1 m.
+  EXPECT_NEAR(UTrap::optimalLength_m(), 25.895, 0.005);
+}
+
+TEST(SamplingPlanner, EveryPlannerEscapesTheUTrap) {
+  for (const PlannerType type : kSamplingTypes) {
+    const planning::PlannerResult r = solveU(type, 1500, 7);
+    SCOPED_TRACE(std::to_string(static_cast<int>(type)));
+    ASSERT_TRUE(r.found());
+    EXPECT_EQ((r.path_W.front() - UTrap().start_W).norm(), 0.0);
+    EXPECT_EQ((r.path_W.back() - UTrap().goal_W).norm(), 0.0);
+    // No path through the walls: never shorter than the optimum, clear everywhere (to the
+    // advancement's step where it grazes a wall).
+    EXPECT_GE(r.length_m, UTrap::optimalLength_m() - 1e-3);
+    EXPECT_GE(pathClearance_m(r.path_W), -1e-3);
+    EXPECT_GT(*r.nodes_expanded, 1);
+    ASSERT_TRUE(r.first_solution_ms.has_value());
+    EXPECT_LE(*r.first_solution_ms, r.time_ms);
+    ASSERT_FALSE(r.cost_progress.empty());
+    EXPECT_NEAR(r.cost_progress.back().cost_m, r.cost_m, 1e-6 * r.cost_m);
+  }
+}
+
+TEST(SamplingPlanner, RrtStarAndBitStarConvergeToWithinFivePercentOfTheOptimum) {
+  const double optimum_m = UTrap::optimalLength_m();
+  for (const auto& [type, iterations] :
+       {std::pair{PlannerType::kRrtStar, 6000}, std::pair{PlannerType::kBitStar, 40000}}) {
+    const planning::PlannerResult r = solveU(type, iterations, 3);
+    SCOPED_TRACE(std::to_string(static_cast<int>(type)));
+    ASSERT_TRUE(r.found());
+    EXPECT_LE(r.length_m, 1.05 * optimum_m);
+    // The measured figures docs/planning.md quotes.
+    const auto within = std::find_if(r.cost_progress.begin(), r.cost_progress.end(),
+                                     [&](const auto& c) { return c.cost_m <= 1.05 * optimum_m; });
+    std::cout << (type == PlannerType::kRrtStar ? "rrt_star" : "bit_star") << ": " << r.length_m
+              << " m, " << 100.0 * (r.length_m / optimum_m - 1.0) << "% above the optimum "
+              << optimum_m << " m after " << *r.iterations << " iterations, " << r.time_ms
+              << " ms; first path " << *r.first_solution_ms << " ms, within 5% from "
+              << (within == r.cost_progress.end() ? -1.0 : within->time_ms) << " ms\n";
+    // The cost only improves.
+    for (std::size_t i = 1; i < r.cost_progress.size(); ++i) {
+      EXPECT_LE(r.cost_progress[i].cost_m, r.cost_progress[i - 1].cost_m);
+      EXPECT_GE(r.cost_progress[i].time_ms, r.cost_progress[i - 1].time_ms);
+    }
+  }
+}
+
+TEST(SamplingPlanner, SameSeedSamePathAlsoAfterOtherPlansAndOnOtherThreads) {
+  for (const PlannerType type : kSamplingTypes) {
+    SCOPED_TRACE(std::to_string(static_cast<int>(type)));
+    // A BIT* iteration is one edge of its queue, far less than an RRT* sample.
+    const int budget = type == PlannerType::kBitStar ? 4000 : 400;
+    const planning::PlannerResult a = solveU(type, budget, 11);
+    solveU(type, 300, 5);  // advances OMPL's process-wide seed sequence
+    planning::PlannerResult b, c;
+    std::thread t1([&] { b = solveU(type, budget, 11); });
+    std::thread t2([&] { c = solveU(type, budget, 12); });
+    t1.join();
+    t2.join();
+    ASSERT_TRUE(a.found());
+    EXPECT_EQ(a.path_W, b.path_W);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
+    EXPECT_NE(a.path_W, c.path_W);
+  }
+}
+
+TEST(SamplingPlanner, BlockedEndsAreStatusesNotPaths) {
+  const UTrap u;
+  const ClearanceMonitor::Geometry geometry(u.world);
+  const auto planner =
+      makeSamplingPlanner(PlannerType::kRrtStar, {}, geometry, u.world.bounds, UTrap::kInflation_m);
+  const Eigen::Vector3d in_wall_W(10.5, 5, 1);
+  EXPECT_EQ(planner->solve(planning::PlanningProblem::withoutGrid(in_wall_W, u.goal_W)).status,
+            planning::PlannerStatus::kStartBlocked);
+  EXPECT_EQ(planner->solve(planning::PlanningProblem::withoutGrid(u.start_W, in_wall_W)).status,
+            planning::PlannerStatus::kGoalBlocked);
+  EXPECT_THROW(makeSamplingPlanner(PlannerType::kAstar, {}, geometry, u.world.bounds, 1.0),
+               std::invalid_argument);
+  EXPECT_THROW(planning::makePlanner(PlannerType::kRrtStar), std::invalid_argument);
+}
+
+TEST(ExactMotionChecker, StepsByTheClearanceAndNeverThroughAWall) {
+  const UTrap u;
+  const ClearanceMonitor::Geometry geometry(u.world);
+  const ExactMotionChecker checker(geometry, UTrap::kInflation_m, u.world.bounds, 0.05);
+  // Through the east wall: blocked, and the last valid point is where the sphere meets it.
+  double fraction = -1.0;
+  EXPECT_FALSE(checker.isMotionValid(u.start_W, u.goal_W, &fraction));
+  const double x_m = u.start_W.x() + fraction * (u.goal_W.x() - u.start_W.x());
+  EXPECT_LE(x_m, 10.0 - UTrap::kInflation_m + 1e-9);
+  EXPECT_GT(x_m, 10.0 - UTrap::kInflation_m - 0.05);
+  // Along the U's axis out of its mouth: clear; grazing the inflated wall exactly: clear.
+  EXPECT_TRUE(checker.isMotionValid(u.start_W, {-1, 5, 1}));
+  EXPECT_TRUE(checker.isMotionValid({3, 8, 1}, {9, 8, 1}));
+  EXPECT_FALSE(checker.isMotionValid({3, 8.01, 1}, {9, 8.01, 1}));
+  // Out of bounds is invalid.
+  EXPECT_FALSE(checker.isMotionValid(u.start_W, {7, 5, 2.5}));
+  // The shortcut keeps the ends and only removes corners a valid motion skips.
+  const std::vector<Eigen::Vector3d> detour = {u.start_W, {4, 5, 1}, {-1, 5, 1}, {-1, 12, 1}};
+  const std::vector<Eigen::Vector3d> shortcut = shortcutPath(checker, detour);
+  ASSERT_EQ(shortcut.size(), 3u);
+  EXPECT_EQ(shortcut[1], detour[2]);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
