@@ -22,7 +22,7 @@ uavsim_test_suite(sim_sensors_tests sim/sensors sim uavsim_sensors)
 uavsim_test_suite(sim_physics_tests sim/physics sim uavsim_physics)
 uavsim_test_suite(sim_scenario_tests sim/scenario sim uavsim_scenario)
 uavsim_test_suite(sim_clearance_tests sim/clearance sim uavsim_clearance)
-uavsim_test_suite(sim_sampling_tests sim/sampling sim uavsim_sim)
+uavsim_test_suite(sim_sampling_tests sim/sampling sim uavsim_sim nlohmann_json::nlohmann_json)
 if(TARGET sim_sampling_tests)
   add_dependencies(sim_sampling_tests uavsim)  # the benchmark log test runs the program
 endif()
