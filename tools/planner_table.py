@@ -16,9 +16,15 @@ so the script walks back through the improvements: a run capped at K iterations
 uncapped run, so capping at (iteration of the best) - 1 gives the previous best, and so on,
 until a best is more than 5% longer.
 
+The sampling planners (OMPL's RRT*, Informed RRT*, BIT*, PRM*, RRT-Connect) are compared with
+A* on the same scenarios through `uavsim bench-planner --scenario` (--ompl-runs seeds each, the
+OMPL benchmark log read back here): success within the time limit, flown length relative to
+A*'s, time to the first solution and to within 5% of the best cost any of them reached, and the
+smallest clearance of the flown reference.
+
 Usage: tools/planner_table.py [--uavsim build/release/apps/uavsim] [--seeds 30]
                               [--out docs/planner_comparison.md] [--scenario NAME ...]
-                              [--cache runs.jsonl]
+                              [--cache runs.jsonl] [--ompl-runs 5] [--time-limit 10]
 """
 
 import argparse
@@ -45,6 +51,9 @@ PLANNERS = [
     ("APF", "apf", {"planner.type": "apf"}),
 ]
 STOCHASTIC = {"apf_aco", "apf_aco_literal", "aco"}
+OMPL_HEADING = "## The sampling planners (OMPL) against A*"
+SAMPLING = [("RRT*", "rrt_star"), ("Informed RRT*", "informed_rrt_star"), ("BIT*", "bit_star"),
+            ("PRM*", "prm_star"), ("RRT-Connect", "rrt_connect")]
 CLAIM = [("apf_aco", "APF-ACO (intent)"), ("aco", "ACO")]
 
 
@@ -122,6 +131,83 @@ class Runner:
         return plan
 
 
+def read_ompl_log(path):
+    """The planners of an OMPL benchmark log: {name: {"runs": [{property: value}],
+    "progress": [[{property: value}]]}}, property names without their type."""
+    with open(path) as f:
+        lines = [line.rstrip("\n") for line in f]
+    i = lines.index("1 enum type") + 2
+    count = int(lines[i].split()[0])
+    i += 1
+    planners = {}
+    for _ in range(count):
+        name = lines[i]
+        i += 1
+        i += int(lines[i].split()[0]) + 1
+        n = int(lines[i].split()[0])
+        props = [p.rsplit(" ", 1)[0] for p in lines[i + 1:i + 1 + n]]
+        i += n + 1
+        runs_count = int(lines[i].split()[0])
+        runs = []
+        for line in lines[i + 1:i + 1 + runs_count]:
+            values = line.split("; ")[:-1]
+            runs.append({p: (float(v) if v not in ("",) else None) for p, v in zip(props, values)})
+        i += runs_count + 1
+        progress = []
+        if lines[i] != ".":
+            n = int(lines[i].split()[0])
+            pprops = [p.rsplit(" ", 1)[0] for p in lines[i + 1:i + 1 + n]]
+            i += n + 1
+            runs_count = int(lines[i].split()[0])
+            for line in lines[i + 1:i + 1 + runs_count]:
+                points = [pt.split(",")[:-1] for pt in line.split(";")[:-1]]
+                progress.append([{p: float(v) for p, v in zip(pprops, pt)} for pt in points])
+            i += runs_count + 1
+        assert lines[i] == ".", (path, i, lines[i])
+        i += 1
+        planners[name] = {"runs": runs, "progress": progress}
+    return planners
+
+
+def ompl_rows(binary, work, sc, runs, time_limit):
+    """One bench-planner --scenario of A* and the sampling planners; rows of the OMPL table."""
+    out = os.path.join(work, "ompl_" + sc["name"])
+    names = ["astar"] + [key for _, key in SAMPLING]
+    subprocess.run([binary, "bench-planner", "--scenario", sc["path"], "--planners", ",".join(names),
+                    "--runs", str(runs), "--time-limit", str(time_limit), "--out", out, "--quiet"],
+                   check=True, stdout=subprocess.DEVNULL)
+    log = read_ompl_log(os.path.join(out, "planner_bench.log"))
+    astar = [r for r in log["astar"]["runs"] if r["solved"]]
+    astar_length = astar[0]["solution length"] if astar else None
+    # The best cost any sampling planner reached on this scenario: the "best" of "within 5%".
+    finals = [prog[-1]["best cost"] for _, key in SAMPLING for prog in log[key]["progress"] if prog]
+    best = min(finals) if finals else None
+    rows = []
+    for label, key in [("A*", "astar")] + SAMPLING:
+        entry = log[key]
+        ok = [r for r in entry["runs"] if r["solved"] and r["time"] <= time_limit]
+        within = []
+        for run, prog in zip(entry["runs"], entry["progress"] or [[]] * len(entry["runs"])):
+            hit = [p["time"] for p in prog if best is not None and p["best cost"] <= 1.05 * best]
+            if hit:
+                within.append(hit[0])
+        length = median([r["solution length"] for r in ok])
+        rows.append({
+            "world": sc["world"], "scenario": sc["name"], "planner": label,
+            "success": "%d/%d" % (len(ok), len(entry["runs"])),
+            "length": length,
+            "relative": (100.0 * (length / astar_length - 1.0)
+                         if length is not None and astar_length else None),
+            "first": median([r["time to first solution"] for r in ok]),
+            "within": median(within) if key != "astar" else None,
+            "within_n": len(within),
+            "time": median([r["time"] for r in entry["runs"]]),
+            "clearance": min([r["solution clearance"] for r in ok]) if ok else None,
+            "states": median([r["graph states"] for r in entry["runs"]]),
+        })
+    return rows, best
+
+
 def polyline_length(points):
     return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
 
@@ -186,6 +272,12 @@ def main():
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "planner_comparison.md"))
     parser.add_argument("--scenario", action="append", default=[])
     parser.add_argument("--cache", help="JSON-lines file of finished runs, to resume")
+    parser.add_argument("--ompl-runs", type=int, default=5, help="seeds per sampling planner")
+    parser.add_argument("--ompl-only", action="store_true",
+                        help="rerun only the sampling planners' section (a few minutes) and keep"
+                             " the grid planners' tables of --out as they are (35 minutes)")
+    parser.add_argument("--time-limit", type=float, default=10.0,
+                        help="planner.ompl.time_limit of the sampling planners, s")
     args = parser.parse_args()
     binary = find_binary(args.uavsim)
     scenarios = shipped_scenarios(args.scenario)
@@ -194,7 +286,7 @@ def main():
     rows, claims = [], []
     with tempfile.TemporaryDirectory(prefix="planner_table_") as work:
         runner = Runner(binary, work, args.cache)
-        for sc in scenarios:
+        for sc in ([] if args.ompl_only else scenarios):
             print("planner_table: %s" % sc["name"], file=sys.stderr)
             results = {}
             for label, key, sets in PLANNERS:
@@ -223,6 +315,10 @@ def main():
                 claim[key + "_all"] = per_seed
             claims.append(claim)
         total_runs = runner.requests
+        ompl = []
+        for sc in scenarios:
+            print("planner_table: %s (sampling planners)" % sc["name"], file=sys.stderr)
+            ompl.append(ompl_rows(binary, work, sc, args.ompl_runs, args.time_limit))
 
     lines = [
         "# Planner comparison",
@@ -297,10 +393,57 @@ def main():
         lines.append(
             "The paper's claim does not hold on these worlds; planning.md explains why"
             " ([the note](planning.md#the-claim-and-why-it-does-not-hold-here)).")
+    if args.ompl_only:
+        with open(args.out) as f:
+            kept = f.read().split(OMPL_HEADING)[0].rstrip("\n")
+        lines = kept.split("\n")
+    lines += [
+        "",
+        OMPL_HEADING,
+        "",
+        "`uavsim bench-planner --scenario S --planners astar,rrt_star,informed_rrt_star,bit_star,"
+        "prm_star,rrt_connect --runs %d --time-limit %g` on every scenario above (the OMPL"
+        " benchmark log it writes, read back); `sim.seed` = the scenario's seed + 0..%d. Same start"
+        " and goal, the same inflation (`safety_radius` + the vehicle's collision radius: a sphere"
+        " against the exact geometry for OMPL's planners; A*'s grid adds half a cell to it), the"
+        " same shortcut, smoothing and time parameterisation. The sampling planners ran with the"
+        " default `planner.ompl` (3000 iterations, length objective). `inspection_astar` is the"
+        " inspection study's area with its seed 1. Measured at commit %s; this section alone is"
+        " rerun by `tools/planner_table.py --ompl-only` (a few minutes), the tables above only by"
+        " a full run (about 35 minutes)."
+        % (args.ompl_runs, args.time_limit, args.ompl_runs - 1, git_commit()),
+        "",
+        "- *success*: solved within the time limit.",
+        "- *length*: of what is flown (shortcut and smoothed), m, median; *vs A\\**: relative to"
+        " A*'s flown length, the optimum of its grid at the same inflation.",
+        "- *first*: time to the first solution, ms; *within 5%*: time until the planner's best cost"
+        " (its raw path) came within 5% of the best cost any sampling planner reached on the"
+        " scenario (in brackets: runs that did; PRM* and RRT-Connect report one cost at the end).",
+        "- *time*: the whole search, ms (the sampling planners search until their budget is spent;"
+        " RRT-Connect stops at its first path).",
+        "- *clearance*: the smallest over the runs of the flown reference's exact clearance (100 Hz,"
+        " the vehicle's collision sphere), m.",
+        "",
+        "| world | scenario | planner | success | length m | vs A* | first ms | within 5% ms |"
+        " time ms | clearance m | states |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for rows, _best in ompl:
+        for r in rows:
+            within = ("-" if r["within"] is None and r["planner"] == "A*" else
+                      "%s (%d)" % (fmt(None if r["within"] is None else 1000.0 * r["within"],
+                                       1), r["within_n"]))
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                r["world"], r["scenario"], r["planner"], r["success"], fmt(r["length"]),
+                "-" if r["relative"] is None else "%+.1f%%" % r["relative"],
+                fmt(None if r["first"] is None else 1000.0 * r["first"], 2),
+                within, fmt(1000.0 * r["time"], 1), fmt(r["clearance"], 2),
+                fmt(r["states"], 0)))
     lines.append("")
     with open(args.out, "w") as f:
         f.write("\n".join(lines))
-    print("planner_table: wrote %s (%d runs)" % (args.out, total_runs), file=sys.stderr)
+    print("planner_table: wrote %s (%d runs, and the sampling planners)" % (args.out, total_runs),
+          file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -163,8 +163,7 @@ const char* plannerName(planning::PlannerType type) {
 }
 
 // The cheapest start-goal path in a planner's graph (Dijkstra), by the objective's motion
-// costs: PRM*'s answer. PRM* itself returns what a polling thread last found, which depends on
-// timing; the graph, grown on the iteration budget, does not.
+// costs: PRM*'s answer (the path its own solve() would look for in the same roadmap).
 std::vector<Eigen::Vector3d> cheapestGraphPath(const ob::PlannerData& data,
                                                const ob::OptimizationObjective& objective) {
   if (data.numStartVertices() == 0 || data.numGoalVertices() == 0) return {};
@@ -308,7 +307,15 @@ class SamplingPlanner final : public planning::Planner {
     planner->setup();
     result.setup_ms = millisecondsSince(t_setup);
     t0 = Clock::now();
-    planner->solve(ptc);
+    if (type_ == planning::PlannerType::kPrmStar) {
+      // PRM*'s solve() alternates growing and expanding its roadmap on a wall clock and answers
+      // from a polling thread: a solve that ends at once only adds the start and the goal, and
+      // growing on the budget alone keeps the roadmap a function of the seed.
+      planner->solve(ob::PlannerTerminationCondition([] { return true; }));
+      static_cast<og::PRM&>(*planner).growRoadmap(ptc);
+    } else {
+      planner->solve(ptc);
+    }
     result.time_ms = millisecondsSince(t0);
     result.iterations = static_cast<int>(done.load());
 

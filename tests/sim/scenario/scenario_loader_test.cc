@@ -181,7 +181,8 @@ TEST_F(ScenarioLoaderTest, MissingRequiredKeys) {
 TEST_F(ScenarioLoaderTest, UnknownEnumValueListsTheChoices) {
   EXPECT_THAT(errorOf(minimalWith("  planner: {type: rrt}\n")),
               HasSubstr("scenario.planner.type: expected one of astar, apf_aco, straight, apf, "
-                        "aco, got 'rrt'"));
+                        "aco, rrt_star, informed_rrt_star, bit_star, prm_star, rrt_connect, got "
+                        "'rrt'"));
 }
 
 TEST_F(ScenarioLoaderTest, StartOutsideBoundsNamesTheBound) {
