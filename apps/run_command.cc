@@ -9,6 +9,7 @@
 #include "sim/flight.h"
 #include "sim/mission_geometry.h"
 #include "sim/report/clearance_csv.h"
+#include "sim/report/detail_csv.h"
 #include "sim/report/output_files.h"
 #include "sim/report/report_html.h"
 #include "sim/report/shell_quote.h"
@@ -48,10 +49,13 @@ int runCommand(const RunOptions& o) {
                          : " --seed " + std::to_string(scenario.sim.seed);
 
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
-  sim::writeFilesAtomically(dir, {{"summary.json", sim::summaryJson(result).dump(2) + "\n"},
-                                  {"trajectory.csv", sim::trajectoryCsv(result)},
-                                  {"clearance.csv", sim::clearanceCsv(result)},
-                                  {"report.html", sim::reportHtml(result, scenario, command)}});
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"summary.json", sim::summaryJson(result).dump(2) + "\n"},
+      {"trajectory.csv", sim::trajectoryCsv(result)},
+      {"clearance.csv", sim::clearanceCsv(result)},
+      {"report.html", sim::reportHtml(result, scenario, command)}};
+  if (scenario.sim.detail_log) files.emplace_back("detail.csv", sim::detailCsv(result));
+  sim::writeFilesAtomically(dir, files);
   std::cout << (result.success ? "success"
                                : std::string("failure: ") + sim::failureName(result.failure))
             << " after " << result.sim_time_s << " s simulated (real-time factor "

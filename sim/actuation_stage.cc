@@ -11,7 +11,8 @@ ActuationStage::ActuationStage(const Scenario& s, double dt_s)
 
 void ActuationStage::update(const FlightData& d, PhysicsWorld& physics) {
   motors_.step(d.thrust_cmd_N);
-  physics.setRotorThrustFactors(ground_effect_.factors(d.x.p_W, d.x.q_WB));
+  thrust_factors_ = ground_effect_.factors(d.x.p_W, d.x.q_WB);
+  physics.setRotorThrustFactors(thrust_factors_);
 }
 
 }  // namespace uavsim::sim

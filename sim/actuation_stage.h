@@ -18,11 +18,16 @@ class ActuationStage {
 
   void update(const FlightData& d, PhysicsWorld& physics);
 
+  // The top rotor speed the supply allows from now on (BatteryStage).
+  void setMaxRotorSpeed_radps(double speed_radps) { motors_.setMaxSpeed_radps(speed_radps); }
+
   const MotorModel& motors() const { return motors_; }
+  const Eigen::Vector4d& thrustFactors() const { return thrust_factors_; }
 
  private:
   MotorModel motors_;
   GroundEffect ground_effect_;
+  Eigen::Vector4d thrust_factors_ = Eigen::Vector4d::Ones();
 };
 
 }  // namespace uavsim::sim

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/actuation_stage.h"
+#include "sim/battery_stage.h"
 #include "sim/clearance_stage.h"
 #include "sim/control_stage.h"
 #include "sim/estimation_stage.h"
@@ -137,6 +138,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
   d.x.omega_B.setZero();
   PhysicsWorld physics(s.vehicle, s.world.ground_height_m, d.x, dt_s);
   ActuationStage actuation(s, dt_s);
+  BatteryStage battery(s);
   ControlStage control(s);
   WindField wind(s.disturbances.wind, s.world.ground_height_m, dt_s,
                  streamSeed(s.sim.seed, "wind"));
@@ -190,10 +192,20 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
                              wrapAngle(rollPitchYaw(d.x.q_WB).z() - d.ref.yaw_rad));
     }
 
+    battery.limit(actuation);
     actuation.update(d, physics);
+    if (s.sim.detail_log) {
+      r.detail.push_back({d.t_s, d.x.p_W, d.x.v_W,
+                          Eigen::Vector4d(d.x.q_WB.w(), d.x.q_WB.x(), d.x.q_WB.y(), d.x.q_WB.z()),
+                          d.x.omega_B, actuation.motors().speed_radps(),
+                          actuation.motors().acceleration_radps2(), actuation.thrustFactors(),
+                          d.wind_W});
+    }
     const Eigen::Vector3d v_before_W = d.x.v_W;
-    physics.step(actuation.motors().speed_radps(), d.wind_W);
+    physics.step(actuation.motors().speed_radps(), actuation.motors().acceleration_radps2(),
+                 d.wind_W);
     metrics.addEnergy(actuation.motors().mechanicalPower_W() + s.vehicle.avionics_power_W, dt_s);
+    const bool supplied = battery.draw(actuation.motors(), dt_s);
     d.x = physics.state();
     const double t_next_s = d.t_s + dt_s;
     d.a_W = (d.x.v_W - v_before_W) / dt_s;
@@ -201,6 +213,12 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
     if (const std::string why = divergence(d.x); !why.empty()) {
       r.failure = Failure::kDiverged;
       r.failure_detail = why;
+      ++d.n;
+      break;
+    }
+    if (!supplied) {
+      r.failure = Failure::kBattery;
+      r.failure_detail = "the battery reached its cut-off voltage";
       ++d.n;
       break;
     }
@@ -228,6 +246,7 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
 
   r.clearance_per_object = clearance.minima(moving);
   r.landing = landing.summary();
+  r.battery = battery.summary();
   r.estimate_rmse_m = estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(d.n, max_steps)) * dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;

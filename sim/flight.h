@@ -38,9 +38,12 @@ struct SharedFlightData {
 //       target = reactive.adjust()   moved aside from predicted encounters
 //       control.update(d, target)    the cascade: position, attitude, rate, mixer
 //       metrics.addControlStep()     tracking and yaw errors (FlightMetrics)
+//     battery.limit(actuation)       top rotor speed from the voltage (BatteryStage)
 //     actuation.update(d)            motors, ground effect
 //     physics.step()                 Bullet, exactly one step of 1 / physics_hz
+//     battery.draw(motors)           the step's electrical energy from the pack
 //     stop if diverged               the state is not a flight any more
+//     stop if the battery cut off    failure "battery"
 //     verdict: touchdown (landing) or collision (ClearanceStage::collisions)
 //     settle: at the goal within tolerance for settle_time after the reference ends
 //

@@ -18,6 +18,8 @@ const char* failureName(Failure failure) {
       return "no_path";
     case Failure::kLanding:
       return "landing";
+    case Failure::kBattery:
+      return "battery";
   }
   return "unknown";
 }

@@ -11,7 +11,17 @@
 namespace uavsim::sim {
 
 // kLanding: a land mission touched down off its pad or faster than max_touchdown_speed.
-enum class Failure { kNone, kCollision, kTimeout, kDiverged, kClearance, kNoPath, kLanding };
+// kBattery: the battery's voltage under load fell to its cut-off.
+enum class Failure {
+  kNone,
+  kCollision,
+  kTimeout,
+  kDiverged,
+  kClearance,
+  kNoPath,
+  kLanding,
+  kBattery
+};
 
 // The contract's spelling ("collision", ...); null for kNone is the caller's business.
 const char* failureName(Failure failure);
@@ -38,6 +48,28 @@ struct LandingSummary {
   std::optional<double> position_error_m;     // horizontal, vehicle centre to pad centre
   std::optional<Eigen::Vector2d> offset_m;    // the same as x, y: vehicle minus pad centre
   bool on_pad = false;                        // the first contact was the pad's, within it
+};
+
+// The battery block of summary.json (a vehicle with a battery).
+struct BatterySummary {
+  double consumed_mah = 0.0;
+  double end_voltage_v = 0.0;  // under the last load
+  double min_voltage_v = 0.0;
+  double remaining_pct = 100.0;  // state of charge, of the rated capacity
+};
+
+// One row of detail.csv (sim.detail_log): everything an exact replay of a physics step needs,
+// taken just before the step from t_s to t_s + dt.
+struct DetailRow {
+  double t_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector4d q_WB = Eigen::Vector4d::Zero();  // w, x, y, z
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();
+  Eigen::Vector4d rotor_speed_radps = Eigen::Vector4d::Zero();  // held over the step
+  Eigen::Vector4d rotor_accel_radps2 = Eigen::Vector4d::Zero();
+  Eigen::Vector4d thrust_factor = Eigen::Vector4d::Ones();  // ground effect
+  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
 };
 
 struct PlanningSummary {
@@ -82,7 +114,10 @@ struct FlightResult {
   double control_step_us_mean = 0.0;
   double control_step_us_max = 0.0;
 
+  std::optional<BatterySummary> battery;  // none: vehicle.battery none
+
   std::vector<LogRow> log;
+  std::vector<DetailRow> detail;  // sim.detail_log only
 
   // The smallest clearance over all objects; none when there is no object.
   const ObjectClearance* minClearance() const;

@@ -53,3 +53,19 @@ add_test(NAME Slurm.ShardedBatchCancelResumeMerge
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ShardedBatchCancelResumeMerge PROPERTIES
   LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The peer cross-check: uavsim's flights replayed through RotorPy's Multirotor (shared/external/
+# rotorpy, unmodified) with the same coefficients, rotor aerodynamics on, in wind. Needs
+# Debian's python3-numpy and python3-scipy (tools/debian-packages.txt), hence Debian's python3;
+# skips (77) without them.
+find_program(UAVSIM_PEER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT UAVSIM_PEER_PYTHON)
+  set(UAVSIM_PEER_PYTHON ${Python3_EXECUTABLE})
+endif()
+if(UAVSIM_PEER_PYTHON)
+  add_test(NAME Peer.RotorPyReplayAgrees
+           COMMAND ${UAVSIM_PEER_PYTHON} ${PROJECT_SOURCE_DIR}/tests/peer/rotorpy_peer_test.py
+                   $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ${UAVSIM_SHARED_DIR}/external/rotorpy)
+  set_tests_properties(Peer.RotorPyReplayAgrees PROPERTIES
+    LABELS peer TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
 """Checks that two builds of uavsim give the same results on every shipped scenario.
 
-Usage: tools/same_outputs.py BEFORE_BINARY AFTER_BINARY [--runs N] [--work DIR]
+Usage: tools/same_outputs.py BEFORE_BINARY AFTER_BINARY [--runs N] [--work DIR] [--set K=V]...
 
 Flies every scenarios/*.yaml with both binaries and compares, bit for bit,
 summary.json (timing and version fields aside), trajectory.csv and clearance.csv;
 then flies a batch of scenarios/batch_forest.yaml (N runs, default 40) with both and
 compares runs.csv (timing columns aside). Exits 0 when everything agrees, 1 otherwise,
 printing the first differences. A refactoring that must not change behaviour is
-checked with it against the build before the change.
+checked with it against the build before the change. `--set K=V` (repeatable) is passed to
+the AFTER binary only: a change that adds behaviour behind a switch is checked with the
+switch off (e.g. --set vehicle.aero.model=body_drag_only --set vehicle.battery=none). A
+summary key that only AFTER has and whose value is null (a block not applicable to the run)
+is not a difference.
 """
 import argparse
 import csv
@@ -51,6 +55,8 @@ def differences(a, b, prefix=""):
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b)):
             p = f"{prefix}.{k}" if prefix else k
+            if k not in a and b[k] is None:
+                continue  # a newer block, not applicable to this run
             if k not in a or k not in b:
                 yield f"{p}: only in {'after' if k not in a else 'before'}"
             else:
@@ -100,7 +106,10 @@ def main():
     parser.add_argument("after")
     parser.add_argument("--runs", type=int, default=40)
     parser.add_argument("--work", help="folder for the outputs (default: a temporary one)")
+    parser.add_argument("--set", action="append", default=[], metavar="K=V",
+                        help="passed to the AFTER binary only (repeatable)")
     args = parser.parse_args()
+    after_sets = [x for kv in args.set for x in ("--set", kv)]
     work = pathlib.Path(args.work or tempfile.mkdtemp(prefix="same_outputs_"))
     problems = []
     scenarios = sorted((ROOT / "scenarios").glob("*.yaml"))
@@ -109,7 +118,8 @@ def main():
         for side, binary in (("before", args.before), ("after", args.after)):
             out = work / side / scenario.stem
             shutil.rmtree(out, ignore_errors=True)
-            run(binary, ["run", str(scenario), "--out", str(out)])
+            extra = after_sets if side == "after" else []
+            run(binary, ["run", str(scenario), "--out", str(out), *extra])
             outs.append(out)
         a = strip(json.loads((outs[0] / "summary.json").read_text()))
         b = strip(json.loads((outs[1] / "summary.json").read_text()))
@@ -123,8 +133,9 @@ def main():
     for side, binary in (("before", args.before), ("after", args.after)):
         out = work / side / "batch"
         shutil.rmtree(out, ignore_errors=True)
+        extra = after_sets if side == "after" else []
         run(binary, ["batch", str(batch), "--runs", str(args.runs), "--jobs", "2",
-                     "--out", str(out)])
+                     "--out", str(out), *extra])
         outs.append(out)
     found = compare_runs_csv(outs[0] / "runs.csv", outs[1] / "runs.csv")
     print(f"batch_forest --runs {args.runs}: {'same' if not found else 'DIFFERENT'}")

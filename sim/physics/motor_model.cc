@@ -40,6 +40,7 @@ MotorModel::MotorModel(const VehicleParams& params, double dt_s)
   }
   min_speed_radps_ = params.minRotorSpeed_radps();
   max_speed_radps_ = params.maxRotorSpeed_radps();
+  rated_max_speed_radps_ = max_speed_radps_;
   hover_speed_radps_ = std::sqrt(params.mass_kg * kStandardGravity_mps2 / 4.0 / kf_);
   alpha_up_ = -std::expm1(-dt_s / params.motor_tau_up_s);
   alpha_down_ = -std::expm1(-dt_s / params.motor_tau_down_s);
@@ -60,8 +61,24 @@ void MotorModel::step(const Eigen::Vector4d& thrust_cmd_N) {
   const Eigen::Vector4d w_cmd = commandedSpeed_radps(thrust_cmd_N);
   for (int k = 0; k < 4; ++k) {
     const double alpha = w_cmd[k] > speed_radps_[k] ? alpha_up_ : alpha_down_;
-    speed_radps_[k] += (w_cmd[k] - speed_radps_[k]) * alpha;
+    const double dw = (w_cmd[k] - speed_radps_[k]) * alpha;
+    speed_radps_[k] += dw;
+    accel_radps2_[k] = dw / dt_s_;
   }
+}
+
+void MotorModel::setMaxSpeed_radps(double speed_radps) {
+  max_speed_radps_ = std::min(rated_max_speed_radps_, std::max(min_speed_radps_, speed_radps));
+}
+
+Eigen::Vector3d rotorInertiaTorque_B(double inertia_kgm2, const Eigen::Vector4d& spin,
+                                     const Eigen::Vector4d& speed_radps,
+                                     const Eigen::Vector4d& accel_radps2,
+                                     const Eigen::Vector3d& omega_B) {
+  const double h_z = inertia_kgm2 * spin.dot(speed_radps);  // the rotors' angular momentum
+  const double hdot_z = inertia_kgm2 * spin.dot(accel_radps2);
+  // -omega x (0, 0, h_z) = (-omega_y h_z, omega_x h_z, 0)
+  return Eigen::Vector3d(-omega_B.y() * h_z, omega_B.x() * h_z, -hdot_z);
 }
 
 void MotorModel::reset(const Eigen::Vector4d& speed_radps) {
@@ -74,6 +91,7 @@ void MotorModel::reset(const Eigen::Vector4d& speed_radps) {
     }
   }
   speed_radps_ = speed_radps;
+  accel_radps2_.setZero();
 }
 
 }  // namespace uavsim::sim

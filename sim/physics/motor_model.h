@@ -31,7 +31,14 @@ class MotorModel {
   // The speed a thrust command asks for, after clamping.
   Eigen::Vector4d commandedSpeed_radps(const Eigen::Vector4d& thrust_cmd_N) const;
 
+  // Lowers the top speed below the rated one (a sagging battery voltage): w_max = min(rated,
+  // max(w_min, speed)). The speeds above it are not touched until the next step.
+  void setMaxSpeed_radps(double speed_radps);
+
   const Eigen::Vector4d& speed_radps() const { return speed_radps_; }
+  // Each rotor's mean angular acceleration over the last step, (w_n+1 - w_n) / dt; 0 before it
+  // and after reset.
+  const Eigen::Vector4d& acceleration_radps2() const { return accel_radps2_; }
   Eigen::Vector4d thrust_N() const { return kf_ * speed_radps_.array().square(); }
   // Aerodynamic drag torque magnitude of each rotor, km w^2 (N m), opposing its spin.
   Eigen::Vector4d dragTorque_Nm() const { return km_ * speed_radps_.array().square(); }
@@ -42,6 +49,7 @@ class MotorModel {
   double hoverSpeed_radps() const { return hover_speed_radps_; }
   double minSpeed_radps() const { return min_speed_radps_; }
   double maxSpeed_radps() const { return max_speed_radps_; }
+  double ratedMaxSpeed_radps() const { return rated_max_speed_radps_; }
   double dt_s() const { return dt_s_; }
 
  private:
@@ -50,10 +58,21 @@ class MotorModel {
   double dt_s_;
   double min_speed_radps_;
   double max_speed_radps_;
+  double rated_max_speed_radps_;
   double hover_speed_radps_;
   double alpha_up_;    // 1 - exp(-dt / tau_up), precomputed: exp is the costliest part of a step
   double alpha_down_;  // 1 - exp(-dt / tau_down)
   Eigen::Vector4d speed_radps_;
+  Eigen::Vector4d accel_radps2_ = Eigen::Vector4d::Zero();
 };
+
+// The torque on the body of four rotors of inertia J about z_B (spin_k = +1 counter-clockwise
+// seen from +z_B): the rotor's angular momentum is h_k = spin_k J w_k e_z, so the motors'
+// reaction to its change and the gyroscopic moment of the spinning rotors are
+//   tau_B = -sum_k spin_k J wdot_k e_z - omega_B x (sum_k spin_k J w_k) e_z.
+Eigen::Vector3d rotorInertiaTorque_B(double inertia_kgm2, const Eigen::Vector4d& spin,
+                                     const Eigen::Vector4d& speed_radps,
+                                     const Eigen::Vector4d& accel_radps2,
+                                     const Eigen::Vector3d& omega_B);
 
 }  // namespace uavsim::sim

@@ -9,6 +9,9 @@
 #include <string>
 #include <utility>
 
+#include "sim/physics/motor_model.h"
+#include "sim/physics/rotor_aero.h"
+
 namespace uavsim::sim {
 namespace {
 
@@ -190,6 +193,8 @@ struct PhysicsWorld::Impl {
         km(params.km_Nm_per_radps2),
         rotor_offset_m(params.arm_length_m / std::sqrt(2.0)),
         drag(params.drag_N_per_mps2),
+        aero(params.aero),
+        rotor_inertia_kgm2(params.rotor_inertia_kgm2),
         radius_m(params.collision_radius_m),
         dispatcher(&collision_config),
         world(&dispatcher, &broadphase, &solver, &collision_config),
@@ -282,6 +287,8 @@ struct PhysicsWorld::Impl {
   double km;
   double rotor_offset_m;  // arm length projected on x_B and on y_B
   Eigen::Vector3d drag;
+  RotorAeroParams aero;
+  double rotor_inertia_kgm2;
   double radius_m;
   Eigen::Vector4d thrust_factor = Eigen::Vector4d::Ones();
 
@@ -512,12 +519,24 @@ const StaticObjectInfo& PhysicsWorld::staticObject(int id) const {
 }
 
 void PhysicsWorld::step(const Eigen::Vector4d& rotor_speed_radps, const Eigen::Vector3d& wind_W) {
+  step(rotor_speed_radps, Eigen::Vector4d::Zero(), wind_W);
+}
+
+void PhysicsWorld::step(const Eigen::Vector4d& rotor_speed_radps,
+                        const Eigen::Vector4d& rotor_accel_radps2, const Eigen::Vector3d& wind_W) {
   Impl& w = *impl_;
   btRigidBody& body = *w.vehicle;
   const Eigen::Matrix3d R_WB = toEigen(body.getCenterOfMassTransform().getBasis());
+  const Eigen::Vector3d v_air_B = R_WB.transpose() * (toEigen(body.getLinearVelocity()) - wind_W);
+  const bool full = w.aero.model == AeroModel::kFull;
+  const Eigen::Vector3d omega_B =
+      full ? Eigen::Vector3d(R_WB.transpose() * toEigen(body.getAngularVelocity()))
+           : Eigen::Vector3d::Zero();
 
   // Rotors: thrust along z_B at each rotor's position (force at a point: r x F gives the roll
   // and pitch moments of differential thrust) and the reaction to each rotor's drag torque.
+  // With the full model each hub also feels its own air velocity (rotor drag, induced
+  // inflow, translational lift, flapping).
   Eigen::Vector3d f_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();
   for (int k = 0; k < 4; ++k) {
@@ -528,10 +547,20 @@ void PhysicsWorld::step(const Eigen::Vector4d& rotor_speed_radps, const Eigen::V
     f_B += thrust_B;
     tau_B += r_B.cross(thrust_B);
     tau_B.z() -= kRotorSpin[k] * w.km * w2;
+    if (full) {
+      const RotorAeroWrench a =
+          rotorAeroWrench(w.aero, rotor_speed_radps[k], hubAirVelocity_B(v_air_B, omega_B, r_B));
+      f_B += a.force_B;
+      tau_B += r_B.cross(a.force_B) + a.moment_B;
+    }
+  }
+  if (full && w.rotor_inertia_kgm2 > 0.0) {
+    static const Eigen::Vector4d spin(kRotorSpin[0], kRotorSpin[1], kRotorSpin[2], kRotorSpin[3]);
+    tau_B += rotorInertiaTorque_B(w.rotor_inertia_kgm2, spin, rotor_speed_radps, rotor_accel_radps2,
+                                  omega_B);
   }
 
   // Quadratic body drag against the air, in body axes, at the centre of mass.
-  const Eigen::Vector3d v_air_B = R_WB.transpose() * (toEigen(body.getLinearVelocity()) - wind_W);
   f_B -= w.drag.cwiseProduct(v_air_B) * v_air_B.norm();
 
   body.applyCentralForce(toBt(R_WB * f_B));

@@ -126,6 +126,13 @@ class PhysicsWorld {
   // -spin_k km w_k^2 about z_B (spin_k = +1 for rotors 0 and 2, -1 for 1 and 3). Body drag is
   // F_B = -drag .* |v_air| v_air_B with v_air_B = R_BW (v_W - wind_W), applied at the centre of
   // mass. Then exactly one Bullet step of dt_s. No allocation in the steady state.
+  // With vehicle aero model kFull (docs/vehicle.md) each rotor also adds rotorAeroWrench at its
+  // hub from the hub's own air velocity (v_air_B + omega_B x r_k), and the rotors' inertia adds
+  // rotorInertiaTorque_B from their speeds and their accelerations rotor_accel_radps2 over the
+  // step; kBodyDragOnly computes exactly the forces above and nothing else.
+  void step(const Eigen::Vector4d& rotor_speed_radps, const Eigen::Vector4d& rotor_accel_radps2,
+            const Eigen::Vector3d& wind_W);
+  // The same with the rotor accelerations 0.
   void step(const Eigen::Vector4d& rotor_speed_radps, const Eigen::Vector3d& wind_W);
 
   RigidState state() const;

@@ -67,6 +67,14 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   } else {
     j["landing"] = nullptr;
   }
+  if (r.battery) {
+    j["battery"] = {{"consumed_mah", r.battery->consumed_mah},
+                    {"end_voltage_v", r.battery->end_voltage_v},
+                    {"min_voltage_v", r.battery->min_voltage_v},
+                    {"remaining_pct", r.battery->remaining_pct}};
+  } else {
+    j["battery"] = nullptr;
+  }
   j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
                   {"step_time_us_max", r.control_step_us_max}};
   return j;

@@ -133,6 +133,7 @@ struct SimParams {
   int control_hz = 500;
   int log_hz = 100;
   int clearance_hz = 100;
+  bool detail_log = false;  // detail.csv: the state and rotor speeds at every physics step
   double max_time_s = 120.0;
   std::uint64_t seed = 1;
 };

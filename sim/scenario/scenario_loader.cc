@@ -9,6 +9,7 @@
 
 #include "control/cascade_gains.h"
 #include "control/gravity.h"
+#include "sim/physics/battery.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
 #include "sim/scenario/scenario.h"
@@ -55,10 +56,66 @@ void readLoop(const MapReader& parent, std::string_view key, control::LoopGains&
       r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz, Bound::positive());
 }
 
+// vehicle.aero: the model and the rotor-aerodynamic coefficients (docs/vehicle.md).
+RotorAeroParams readAero(const MapReader& vehicle, RotorAeroParams a) {
+  const MapReader r = vehicle.map(
+      "aero", {"model", "rotor_drag", "induced_inflow", "translational_lift", "flapping"});
+  a.model = r.choice("model", a.model,
+                     {{"full", AeroModel::kFull}, {"body_drag_only", AeroModel::kBodyDragOnly}});
+  a.rotor_drag_kg_per_rad = r.number("rotor_drag", a.rotor_drag_kg_per_rad, Bound::nonNegative());
+  a.induced_inflow_kg_per_rad =
+      r.number("induced_inflow", a.induced_inflow_kg_per_rad, Bound::nonNegative());
+  a.translational_lift_kg_per_m =
+      r.number("translational_lift", a.translational_lift_kg_per_m, Bound::nonNegative());
+  a.flapping_kgm_per_rad = r.number("flapping", a.flapping_kgm_per_rad, Bound::nonNegative());
+  return a;
+}
+
+// vehicle.battery: none, or the pack's fields over the preset's (docs/vehicle.md).
+std::optional<BatteryParams> readBattery(const MapReader& vehicle,
+                                         std::optional<BatteryParams> preset) {
+  if (vehicle.has("battery") && vehicle.value("battery").node.IsScalar()) {
+    if (vehicle.string("battery", "") != "none") {
+      vehicle.fail(vehicle.value("battery"), "expected none or a map of battery fields");
+    }
+    return std::nullopt;
+  }
+  if (!vehicle.has("battery") && !preset) return std::nullopt;
+  const MapReader r = vehicle.map(
+      "battery", {"cells", "capacity_mah", "internal_resistance", "cutoff_cell_voltage",
+                  "full_cell_voltage", "exp_cell_voltage", "exp_capacity_fraction",
+                  "nominal_cell_voltage", "nominal_capacity_fraction", "rated_current",
+                  "motor_efficiency", "esc_efficiency"});
+  BatteryParams b = preset.value_or(BatteryParams{});
+  const Bound fraction{0.0, 1.0, true, true, "a fraction in (0, 1)"};
+  const Bound efficiency{0.0, 1.0, true, false, "an efficiency in (0, 1]"};
+  b.cells = static_cast<int>(r.integer("cells", b.cells, 1, 100));
+  b.capacity_Ah = r.number("capacity_mah", 1000.0 * b.capacity_Ah, Bound::positive()) / 1000.0;
+  b.internal_resistance_ohm =
+      r.number("internal_resistance", b.internal_resistance_ohm, Bound::nonNegative());
+  b.cutoff_cell_V = r.number("cutoff_cell_voltage", b.cutoff_cell_V, Bound::positive());
+  b.full_cell_V = r.number("full_cell_voltage", b.full_cell_V, Bound::positive());
+  b.exp_cell_V = r.number("exp_cell_voltage", b.exp_cell_V, Bound::positive());
+  b.exp_capacity_fraction = r.number("exp_capacity_fraction", b.exp_capacity_fraction, fraction);
+  b.nominal_cell_V = r.number("nominal_cell_voltage", b.nominal_cell_V, Bound::positive());
+  b.nominal_capacity_fraction =
+      r.number("nominal_capacity_fraction", b.nominal_capacity_fraction, fraction);
+  b.rated_current_A = r.number("rated_current", b.rated_current_A, Bound::positive());
+  b.motor_efficiency = r.number("motor_efficiency", b.motor_efficiency, efficiency);
+  b.esc_efficiency = r.number("esc_efficiency", b.esc_efficiency, efficiency);
+  try {
+    Battery check(b);
+  } catch (const std::invalid_argument& e) {
+    r.fail(vehicle.value("battery"), e.what());
+  }
+  return b;
+}
+
 VehicleParams readVehicle(const MapReader& s) {
   const MapReader r = s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km",
                                         "motor_tau", "max_rotor_thrust", "min_rotor_thrust", "drag",
-                                        "collision_radius", "rotor_radius", "avionics_power"});
+                                        "collision_radius", "rotor_radius", "avionics_power",
+                                        "rotor_inertia", "aero", "battery"});
   const std::string preset = r.string("preset", "f450");
   VehicleParams v;
   try {
@@ -110,6 +167,9 @@ VehicleParams readVehicle(const MapReader& s) {
   v.collision_radius_m = r.number("collision_radius", v.collision_radius_m, Bound::positive());
   v.avionics_power_W = r.number("avionics_power", v.avionics_power_W, Bound::nonNegative());
   v.rotor_radius_m = r.number("rotor_radius", v.rotor_radius_m, Bound::nonNegative());
+  v.rotor_inertia_kgm2 = r.number("rotor_inertia", v.rotor_inertia_kgm2, Bound::nonNegative());
+  v.aero = readAero(r, v.aero);
+  v.battery = readBattery(r, v.battery);
   v.preset = preset;
   return v;
 }
@@ -417,7 +477,8 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
 
 SimParams readSim(const MapReader& s) {
   const MapReader r =
-      s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz", "max_time", "seed"});
+      s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz", "max_time", "seed",
+                    "detail_log"});
   SimParams p;
   p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
   p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
@@ -432,6 +493,7 @@ SimParams readSim(const MapReader& s) {
   p.max_time_s =
       r.number("max_time", p.max_time_s, {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
   p.seed = r.unsignedInteger("seed", p.seed);
+  p.detail_log = r.boolean("detail_log", p.detail_log);
   return p;
 }
 

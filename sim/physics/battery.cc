@@ -1,0 +1,85 @@
+#include "sim/physics/battery.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace uavsim::sim {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("Battery: " + what);
+}
+
+}  // namespace
+
+Battery::Battery(const BatteryParams& p) : params_(p) {
+  require(p.cells >= 1, "cells must be at least 1");
+  require(p.capacity_Ah > 0.0 && std::isfinite(p.capacity_Ah), "capacity must be positive");
+  require(p.full_cell_V > p.exp_cell_V && p.exp_cell_V > p.nominal_cell_V &&
+              p.nominal_cell_V > p.cutoff_cell_V && p.cutoff_cell_V > 0.0,
+          "cell voltages must fall: full > exp > nominal > cutoff > 0");
+  require(p.exp_capacity_fraction > 0.0 && p.exp_capacity_fraction < p.nominal_capacity_fraction &&
+              p.nominal_capacity_fraction < 1.0,
+          "capacity fractions need 0 < exp < nominal < 1");
+  require(p.rated_current_A > 0.0, "rated current must be positive");
+  require(p.internal_resistance_ohm >= 0.0, "internal resistance must be >= 0");
+  require(p.motor_efficiency > 0.0 && p.motor_efficiency <= 1.0 && p.esc_efficiency > 0.0 &&
+              p.esc_efficiency <= 1.0,
+          "efficiencies must be in (0, 1]");
+  const double n = p.cells;
+  const double Q = p.capacity_Ah;
+  const double Q_exp = p.exp_capacity_fraction * Q;
+  const double Q_nom = p.nominal_capacity_fraction * Q;
+  const double i_r = p.rated_current_A;
+  const double E_full = n * p.full_cell_V;
+  const double E_nom = n * p.nominal_cell_V;
+  A_V_ = E_full - n * p.exp_cell_V;
+  B_per_Ah_ = 3.0 / Q_exp;
+  K_V_per_Ah_ = (E_full - E_nom - A_V_ * (1.0 - std::exp(-B_per_Ah_ * Q_nom))) /
+                (Q * (Q_nom + i_r) / (Q - Q_nom) - i_r);
+  require(K_V_per_Ah_ > 0.0, "the three points give no polarisation constant K > 0");
+  E0_V_ = E_full + (p.internal_resistance_ohm + K_V_per_Ah_) * i_r - A_V_;
+  last_V_ = min_V_ = openCircuitVoltage_V();
+}
+
+double Battery::voltage_V(double current_A) const {
+  const double Q = params_.capacity_Ah;
+  const double q = drawn_Ah_;
+  const double pol = K_V_per_Ah_ * Q / (Q - q);
+  return E0_V_ - params_.internal_resistance_ohm * current_A - pol * (q + current_A) +
+         A_V_ * std::exp(-B_per_Ah_ * q);
+}
+
+void Battery::record(double current_A, double dt_s) {
+  last_V_ = voltage_V(current_A);
+  last_A_ = current_A;
+  drawn_Ah_ += current_A * dt_s / 3600.0;
+  min_V_ = std::min(min_V_, last_V_);
+  if (last_V_ < cutoffVoltage_V() || drawn_Ah_ >= params_.capacity_Ah) cut_off_ = true;
+}
+
+bool Battery::drawCurrent(double current_A, double dt_s) {
+  if (!cut_off_) record(current_A, dt_s);
+  return !cut_off_;
+}
+
+bool Battery::drawPower(double power_W, double dt_s) {
+  if (cut_off_) return false;
+  const double Q = params_.capacity_Ah;
+  const double R_eff = params_.internal_resistance_ohm + K_V_per_Ah_ * Q / (Q - drawn_Ah_);
+  const double V0 = openCircuitVoltage_V();
+  const double disc = V0 * V0 - 4.0 * R_eff * power_W;
+  if (!(disc >= 0.0)) {
+    // The pack cannot deliver this power at any current: it collapses to half its voltage.
+    last_V_ = 0.5 * V0;
+    min_V_ = std::min(min_V_, last_V_);
+    cut_off_ = true;
+    return false;
+  }
+  record(2.0 * power_W / (V0 + std::sqrt(disc)), dt_s);  // the root (V0 - sqrt) / (2 R_eff)
+  return !cut_off_;
+}
+
+}  // namespace uavsim::sim
