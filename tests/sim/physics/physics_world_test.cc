@@ -148,6 +148,9 @@ TEST(PhysicsWorldTest, HoverThrustHoldsTheBodyAtRest) {
 TEST(PhysicsWorldTest, QuadraticDragInBodyAxes) {
   VehicleParams params = vehiclePreset("f450");
   params.drag_N_per_mps2 = {0.1, 0.2, 0.3};  // distinct, so that an axis mix-up shows
+  // The body's own drag alone (translational lift, k_h |v_perp|^2, acts even with the rotors
+  // stopped); the rotor terms are checked in rotor_aero_test.cc.
+  params.aero.model = AeroModel::kBodyDragOnly;
   const double m = params.mass_kg;
 
   // Level body, v = (1, 2, 2) m/s, |v| = 3: F = -(0.1 * 1, 0.2 * 2, 0.3 * 2) * 3 =
