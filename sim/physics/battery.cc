@@ -37,18 +37,17 @@ Battery::Battery(const BatteryParams& p) : params_(p) {
   const double E_nom = n * p.nominal_cell_V;
   A_V_ = E_full - n * p.exp_cell_V;
   B_per_Ah_ = 3.0 / Q_exp;
-  K_V_per_Ah_ = (E_full - E_nom - A_V_ * (1.0 - std::exp(-B_per_Ah_ * Q_nom))) /
-                (Q * (Q_nom + i_r) / (Q - Q_nom) - i_r);
+  K_V_per_Ah_ =
+      (E_full - E_nom - A_V_ * (1.0 - std::exp(-B_per_Ah_ * Q_nom))) * (Q - Q_nom) / (Q * Q_nom);
   require(K_V_per_Ah_ > 0.0, "the three points give no polarisation constant K > 0");
-  E0_V_ = E_full + (p.internal_resistance_ohm + K_V_per_Ah_) * i_r - A_V_;
+  E0_V_ = E_full + p.internal_resistance_ohm * i_r - A_V_;
   last_V_ = min_V_ = openCircuitVoltage_V();
 }
 
 double Battery::voltage_V(double current_A) const {
   const double Q = params_.capacity_Ah;
   const double q = drawn_Ah_;
-  const double pol = K_V_per_Ah_ * Q / (Q - q);
-  return E0_V_ - params_.internal_resistance_ohm * current_A - pol * (q + current_A) +
+  return E0_V_ - params_.internal_resistance_ohm * current_A - K_V_per_Ah_ * Q * q / (Q - q) +
          A_V_ * std::exp(-B_per_Ah_ * q);
 }
 
@@ -67,8 +66,7 @@ bool Battery::drawCurrent(double current_A, double dt_s) {
 
 bool Battery::drawPower(double power_W, double dt_s) {
   if (cut_off_) return false;
-  const double Q = params_.capacity_Ah;
-  const double R_eff = params_.internal_resistance_ohm + K_V_per_Ah_ * Q / (Q - drawn_Ah_);
+  const double R_eff = params_.internal_resistance_ohm;
   const double V0 = openCircuitVoltage_V();
   const double disc = V0 * V0 - 4.0 * R_eff * power_W;
   if (!(disc >= 0.0)) {

@@ -5,18 +5,18 @@
 namespace uavsim::sim {
 
 // A battery pack after Tremblay and Dessaint (2009), "Experimental validation of a battery
-// dynamic model for EV applications", with the filtered current i* taken equal to the current
-// i (no polarisation lag). With q the charge drawn (Ah) and i the current (A), the terminal
-// voltage is
-//   V = E0 - R i - K Q / (Q - q) (q + i) + A exp(-B q)
-//     = V0(q) - R_eff(q) i,   V0 = E0 - K Q q / (Q - q) + A exp(-B q),  R_eff = R + K Q / (Q - q).
+// dynamic model for EV applications", without its polarisation-resistance term (the
+// filtered current i* taken as 0: at the 5 C of a hover that term, K Q / (Q - q) i, would
+// collapse the voltage at 60 % of the charge, which LiPo packs do not do). With q the charge
+// drawn (Ah) and i the current (A), the terminal voltage is
+//   V = E0 - R i - K Q q / (Q - q) + A exp(-B q) = V0(q) - R i.
 // E0, K, A and B come from three points of the discharge curve at the rated current i_r
 // (BatteryParams, whole pack = cells x per-cell voltages):
 //   A = E_full - E_exp,  B = 3 / Q_exp,
-//   K = (E_full - E_nom - A (1 - exp(-B Q_nom))) / (Q (Q_nom + i_r) / (Q - Q_nom) - i_r),
-//   E0 = E_full + (R + K) i_r - A.
+//   K = (E_full - E_nom - A (1 - exp(-B Q_nom))) (Q - Q_nom) / (Q Q_nom),
+//   E0 = E_full + R i_r - A.
 // A load of electrical power P draws the current that solves P = V i on the upper branch,
-//   i = (V0 - sqrt(V0^2 - 4 R_eff P)) / (2 R_eff).
+//   i = (V0 - sqrt(V0^2 - 4 R P)) / (2 R).
 class Battery {
  public:
   // Full. Throws std::invalid_argument for parameters out of range (the message names them).

@@ -15,7 +15,7 @@ namespace {
 double tremblay_V(const Battery& b, double q_Ah, double i_A) {
   const double Q = b.params().capacity_Ah;
   return b.E0_V() - b.params().internal_resistance_ohm * i_A -
-         b.K_V_per_Ah() * Q / (Q - q_Ah) * (q_Ah + i_A) + b.A_V() * std::exp(-b.B_per_Ah() * q_Ah);
+         b.K_V_per_Ah() * Q / (Q - q_Ah) * q_Ah + b.A_V() * std::exp(-b.B_per_Ah() * q_Ah);
 }
 
 TEST(BatteryTest, TheFitPassesThroughTheFullAndNominalPointsAtTheRatedCurrent) {
@@ -36,7 +36,7 @@ TEST(BatteryTest, VoltageUnderAConstantCurrentFollowsTheModelsEquation) {
   const double i = 20.0;  // 4 C
   const double dt = 0.01;
   double q = 0.0;
-  for (int n = 0; n < 60000 && !b.cutOff(); ++n) {
+  for (int n = 0; n < 200000 && !b.cutOff(); ++n) {
     b.drawCurrent(i, dt);
     // The voltage of a step is the one at the charge drawn before it.
     ASSERT_NEAR(b.lastVoltage_V(), tremblay_V(b, q, i), 1e-9) << n;
@@ -47,7 +47,7 @@ TEST(BatteryTest, VoltageUnderAConstantCurrentFollowsTheModelsEquation) {
   EXPECT_TRUE(b.cutOff());
   EXPECT_LT(b.lastVoltage_V(), b.cutoffVoltage_V());
   EXPECT_GT(b.remainingFraction(), 0.0);
-  EXPECT_LT(b.remainingFraction(), 0.2);
+  EXPECT_LT(b.remainingFraction(), 0.15);
 }
 
 TEST(BatteryTest, ConstantPowerDrawsTheCurrentThatSolvesPEqualsVI) {
@@ -79,7 +79,7 @@ TEST(BatteryTest, HoverEnduranceAgainstTheEnergyInThePack) {
   while (b.drawPower(electric_W, dt)) t += dt;
   const double rated_Wh = v.battery->capacity_Ah * b.nominalVoltage_V();
   const double delivered_Wh = electric_W * t / 3600.0;
-  EXPECT_GT(delivered_Wh, 0.80 * rated_Wh);
+  EXPECT_GT(delivered_Wh, 0.85 * rated_Wh);
   EXPECT_LT(delivered_Wh, rated_Wh);
   // About 10 minutes.
   EXPECT_GT(t, 9.0 * 60.0);

@@ -198,7 +198,10 @@ TEST(PhysicsWorldTest, TorqueFreeSpinPrecessesAsEulerSaysWithinTheImplicitStepEr
   // Axisymmetric body (Ixx = Iyy): omega_z is constant and (omega_x, omega_y) turns at
   // lambda = (Izz - Ixx) / Ixx omega_z. Without the gyroscopic term Bullet would keep omega_W
   // constant, hence omega_B constant, and this would fail by a phase of lambda t = 3.9 rad.
-  const VehicleParams params = vehiclePreset("f450");
+  VehicleParams params = vehiclePreset("f450");
+  // The rigid body alone: with the rotor aerodynamics the spinning arms would move the hubs
+  // through the air.
+  params.aero.model = AeroModel::kBodyDragOnly;
   const double ixx = params.inertia_diag_kgm2.x();
   ASSERT_EQ(params.inertia_diag_kgm2.y(), ixx);
   const double wz = 10.0;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
 #include <cmath>
 #include <numbers>
 
@@ -76,7 +79,7 @@ Trim solveTrim(const VehicleParams& p, double u) {
         (bodyForce_B(p, theta, w + 1e-4, u) - bodyForce_B(p, theta, w, u)) / 1e-4;
     Eigen::Matrix2d J;
     J << d_theta.x(), d_w.x(), d_theta.z(), d_w.z();
-    const Eigen::Vector2d step = J.solve(Eigen::Vector2d(r.x(), r.z()));
+    const Eigen::Vector2d step = J.inverse() * Eigen::Vector2d(r.x(), r.z());
     theta -= step[0];
     w -= step[1];
   }
