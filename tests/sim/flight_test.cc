@@ -82,12 +82,32 @@ TEST(Flight, HoverInSteadyWindHoldsPosition) {
   s.success.settle_time_s = 100.0;  // fly the whole time
   const FlightResult r = fly(s);
   EXPECT_EQ(r.failure, Failure::kTimeout);
+  // The wind's force on the vehicle at rest: body drag c u^2 plus the four rotors' drag
+  // 4 k_d w_h u. Until the integrators take it up, the P term alone holds it, displaced by at
+  // most F / (m kp).
+  const double u = s.disturbances.wind.mean_mps.norm();
+  const double force_N = s.vehicle.drag_N_per_mps2.x() * u * u +
+                         4.0 * s.vehicle.aero.rotor_drag_kg_per_rad * hoverSpeed(s.vehicle) * u;
+  const double bound_m = force_N / (s.vehicle.mass_kg * s.controller.gains.position.kp.x());
+  Eigen::Vector3d steady_axes_m = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double w_i = s.disturbances.wind.mean_mps[i];
+    const double a_i =
+        (s.vehicle.drag_N_per_mps2[i] * u * std::abs(w_i) +
+         4.0 * s.vehicle.aero.rotor_drag_kg_per_rad * hoverSpeed(s.vehicle) * std::abs(w_i)) /
+        s.vehicle.mass_kg;
+    steady_axes_m[i] = std::max(0.0, a_i - s.controller.gains.position.integral_limit[i]) /
+                       s.controller.gains.position.kp[i];
+  }
+  const double steady_m = steady_axes_m.norm();
   for (const LogRow& row : r.log) {
     const double error_m = (row.p_W - s.mission.start_W).norm();
-    ASSERT_LT(error_m, 0.15) << "t = " << row.t_s;
-    // The position integrators take up the drag; after that the point is held.
+    ASSERT_LT(error_m, bound_m) << "t = " << row.t_s;
+    // The position integrators take up the drag, each up to its integral_limit (an
+    // acceleration); what exceeds it the P term holds, at a steady offset (a - limit) / kp per
+    // axis. With the rotor drag, 3 m/s along x needs 1.25 m/s^2, above the preset's 1.
     if (row.t_s >= 20.0) {
-      ASSERT_LT(error_m, 0.02) << "t = " << row.t_s;
+      ASSERT_LT(error_m, steady_m + 0.02) << "t = " << row.t_s;
     }
   }
 }
@@ -124,8 +144,14 @@ TEST(Flight, StraightGotoTracksTheReferenceAndSettles) {
   const FlightResult r = fly(s);
   ASSERT_TRUE(r.success) << r.failure_detail;
   EXPECT_NEAR(r.planning.path_length_m, (s.mission.goal_W - s.mission.start_W).norm(), 1e-9);
-  EXPECT_LT(r.tracking_max_m, 0.10);
-  EXPECT_LT(r.tracking_rmse_m, 0.05);
+  // The cascade has no drag feed-forward: at the top speed the P term carries the body and
+  // rotor drag, c v^2 + 4 k_d w_h v, lagging by F / (m kp) (0.26 m), and the rotor drag alone
+  // bounds the rms lag of a flight spent mostly at cruise.
+  const double v = s.trajectory.max_speed_mps;
+  const double rotor_N = 4.0 * s.vehicle.aero.rotor_drag_kg_per_rad * hoverSpeed(s.vehicle) * v;
+  const double m_kp = s.vehicle.mass_kg * s.controller.gains.position.kp.x();
+  EXPECT_LT(r.tracking_max_m, (s.vehicle.drag_N_per_mps2.x() * v * v + rotor_N) / m_kp);
+  EXPECT_LT(r.tracking_rmse_m, rotor_N / m_kp);
   EXPECT_GT(r.tracking_rmse_m, 0.0);
   EXPECT_LE(r.tracking_mean_m, r.tracking_rmse_m);
   EXPECT_LE(r.tracking_rmse_m, r.tracking_max_m);
