@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "control/cascade_gains.h"
+#include "sim/physics/battery.h"
 #include "sim/physics/motor_model.h"
 
 namespace uavsim::sim {
@@ -358,6 +359,47 @@ TEST(Flight, LogRowsFallOnEveryTenthPhysicsStepWithoutDrift) {
     ASSERT_TRUE(std::abs(gap_ms - 3.0) < 1e-6 || std::abs(gap_ms - 4.0) < 1e-6) << i;
   }
   EXPECT_NEAR(static_cast<double>(odd.log.size()), 300.0 * odd.sim_time_s, 1.0);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+// A hover on a small pack ends with failure "battery" once the voltage under load reaches
+// the cut-off; the charge drawn is the hover current over the flight, and the study's energy
+// metric (shaft power plus avionics) is still reported beside it.
+TEST(Flight, AHoverOnASmallBatteryEndsAtItsCutOff) {
+  Scenario s = openField({50, 50, 10}, {50, 50, 10});
+  ASSERT_TRUE(s.vehicle.battery);
+  s.vehicle.battery->capacity_Ah = 0.05;
+  s.success.settle_time_s = 100.0;
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kBattery) << r.failure_detail;
+  ASSERT_TRUE(r.battery);
+  const Battery pack(*s.vehicle.battery);
+  EXPECT_LT(r.battery->end_voltage_v, pack.cutoffVoltage_V());
+  EXPECT_NEAR(r.battery->min_voltage_v, r.battery->end_voltage_v, 1e-12);
+  // Hover: 4 km w_h^3 of shaft power through the efficiencies plus the avionics, drawn at
+  // about the pack's voltage: between 85 and 95 % of the charge before the cut-off.
+  EXPECT_GT(r.battery->remaining_pct, 5.0);
+  EXPECT_LT(r.battery->remaining_pct, 15.0);
+  const double shaft_W = 4.0 * s.vehicle.km_Nm_per_radps2 * std::pow(hoverSpeed(s.vehicle), 3);
+  const double electric_W = pack.electricalPower_W(shaft_W) + s.vehicle.avionics_power_W;
+  EXPECT_NEAR(r.battery->consumed_mah, (100.0 - r.battery->remaining_pct) / 100.0 * 50.0, 1e-9);
+  // The pack's energy: the charge at a voltage between the cut-off and the full one.
+  const double pack_Wh = r.battery->consumed_mah / 1000.0;
+  EXPECT_GT(electric_W * r.sim_time_s / 3600.0, pack_Wh * pack.cutoffVoltage_V());
+  EXPECT_LT(electric_W * r.sim_time_s / 3600.0, pack_Wh * 16.8);
+  EXPECT_NEAR(r.energy_wh * 3600.0 / r.sim_time_s, shaft_W + s.vehicle.avionics_power_W,
+              0.01 * shaft_W);
+  // Without a battery the same flight runs to its end.
+  s.vehicle.battery.reset();
+  s.sim.max_time_s = 10.0;
+  const FlightResult unlimited = fly(s);
+  EXPECT_EQ(unlimited.failure, Failure::kTimeout);
+  EXPECT_FALSE(unlimited.battery);
 }
 
 }  // namespace
