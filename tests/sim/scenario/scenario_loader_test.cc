@@ -450,3 +450,34 @@ TEST_F(WorldLoaderTest, Errors) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST_F(ScenarioLoaderTest, VehicleAeroAndBatteryKeys) {
+  const Scenario d = loadScenario(dir_.write("d.yaml", kMinimal));
+  EXPECT_EQ(d.vehicle.aero.model, AeroModel::kFull);  // the f450's default
+  ASSERT_TRUE(d.vehicle.battery);
+  EXPECT_EQ(d.vehicle.battery->cells, 4);
+  EXPECT_DOUBLE_EQ(d.vehicle.battery->capacity_Ah, 5.0);
+  const Scenario s = loadScenario(
+      dir_.write("s.yaml", minimalWith("  vehicle: {aero: {model: body_drag_only, flapping: 0},"
+                                       " battery: {capacity_mah: 4000, cells: 6},"
+                                       " rotor_inertia: 0}\n")));
+  EXPECT_EQ(s.vehicle.aero.model, AeroModel::kBodyDragOnly);
+  EXPECT_EQ(s.vehicle.aero.flapping_kgm_per_rad, 0.0);
+  EXPECT_DOUBLE_EQ(s.vehicle.battery->capacity_Ah, 4.0);
+  EXPECT_EQ(s.vehicle.battery->cells, 6);
+  EXPECT_EQ(s.vehicle.rotor_inertia_kgm2, 0.0);
+  const Scenario none = loadScenario(dir_.write("n.yaml", kMinimal), {{"vehicle.battery", "none"}});
+  EXPECT_FALSE(none.vehicle.battery);
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {aero: {model: rotor}}\n")),
+              HasSubstr("expected one of full, body_drag_only, got 'rotor'"));
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {battery: empty}\n")),
+              HasSubstr("expected none or a map of battery fields"));
+  EXPECT_THAT(errorOf(minimalWith("  vehicle: {battery: {motor_efficiency: 1.5}}\n")),
+              HasSubstr("scenario.vehicle.battery.motor_efficiency"));
+}
+
+}  // namespace
+}  // namespace uavsim::sim
