@@ -81,11 +81,11 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
     return std::nullopt;
   }
   if (!vehicle.has("battery") && !preset) return std::nullopt;
-  const MapReader r = vehicle.map(
-      "battery", {"cells", "capacity_mah", "internal_resistance", "cutoff_cell_voltage",
-                  "full_cell_voltage", "exp_cell_voltage", "exp_capacity_fraction",
-                  "nominal_cell_voltage", "nominal_capacity_fraction", "rated_current",
-                  "motor_efficiency", "esc_efficiency"});
+  const MapReader r =
+      vehicle.map("battery", {"cells", "capacity_mah", "internal_resistance", "cutoff_cell_voltage",
+                              "full_cell_voltage", "exp_cell_voltage", "exp_capacity_fraction",
+                              "nominal_cell_voltage", "nominal_capacity_fraction", "rated_current",
+                              "motor_efficiency", "esc_efficiency"});
   BatteryParams b = preset.value_or(BatteryParams{});
   const Bound fraction{0.0, 1.0, true, true, "a fraction in (0, 1)"};
   const Bound efficiency{0.0, 1.0, true, false, "an efficiency in (0, 1]"};
@@ -112,10 +112,10 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
 }
 
 VehicleParams readVehicle(const MapReader& s) {
-  const MapReader r = s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km",
-                                        "motor_tau", "max_rotor_thrust", "min_rotor_thrust", "drag",
-                                        "collision_radius", "rotor_radius", "avionics_power",
-                                        "rotor_inertia", "aero", "battery"});
+  const MapReader r =
+      s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km", "motor_tau",
+                        "max_rotor_thrust", "min_rotor_thrust", "drag", "collision_radius",
+                        "rotor_radius", "avionics_power", "rotor_inertia", "aero", "battery"});
   const std::string preset = r.string("preset", "f450");
   VehicleParams v;
   try {
@@ -476,9 +476,8 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
 }
 
 SimParams readSim(const MapReader& s) {
-  const MapReader r =
-      s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz", "max_time", "seed",
-                    "detail_log"});
+  const MapReader r = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
+                                    "max_time", "seed", "detail_log"});
   SimParams p;
   p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
   p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
