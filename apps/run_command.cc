@@ -9,6 +9,7 @@
 #include "sim/flight.h"
 #include "sim/mission_geometry.h"
 #include "sim/report/clearance_csv.h"
+#include "sim/report/detail_csv.h"
 #include "sim/report/output_files.h"
 #include "sim/report/report_html.h"
 #include "sim/report/scene_glb.h"
@@ -56,6 +57,7 @@ int runCommand(const RunOptions& o) {
       {"clearance.csv", sim::clearanceCsv(result)}};
   if (!o.no_scene) files.emplace_back("scene.glb", scene);
   files.emplace_back("report.html", sim::reportHtml(result, scenario, command, scene));
+  if (scenario.sim.detail_log) files.emplace_back("detail.csv", sim::detailCsv(result));
   sim::writeFilesAtomically(dir, files);
   std::cout << (result.success ? "success"
                                : std::string("failure: ") + sim::failureName(result.failure))

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/actuation_stage.h"
+#include "sim/battery_stage.h"
 #include "sim/clearance_stage.h"
 #include "sim/control_stage.h"
 #include "sim/estimation_stage.h"
@@ -124,6 +125,7 @@ struct Flight::Impl {
         dt_s(1.0 / s.sim.physics_hz),
         physics(s.vehicle, s.world.ground_height_m, startState(s), dt_s),
         actuation(s, dt_s),
+        battery(s),
         control(s),
         wind(s.disturbances.wind, s.world.ground_height_m, dt_s, streamSeed(s.sim.seed, "wind")),
         // The world's static objects enter Bullet before the moving obstacles.
@@ -155,6 +157,7 @@ struct Flight::Impl {
   const double dt_s;
   PhysicsWorld physics;
   ActuationStage actuation;
+  BatteryStage battery;
   ControlStage control;
   WindField wind;
   MovingObstacles moving;
@@ -246,10 +249,20 @@ bool Flight::Impl::step() {
     }
   }
 
+  battery.limit(actuation);
   actuation.update(d, physics);
+  if (s.sim.detail_log) {
+    r.detail.push_back({d.t_s, d.x.p_W, d.x.v_W,
+                        Eigen::Vector4d(d.x.q_WB.w(), d.x.q_WB.x(), d.x.q_WB.y(), d.x.q_WB.z()),
+                        d.x.omega_B, actuation.motors().speed_radps(),
+                        actuation.motors().acceleration_radps2(), actuation.thrustFactors(),
+                        d.wind_W});
+  }
   const Eigen::Vector3d v_before_W = d.x.v_W;
-  physics.step(actuation.motors().speed_radps(), d.wind_W);
+  physics.step(actuation.motors().speed_radps(), actuation.motors().acceleration_radps2(),
+               d.wind_W);
   metrics.addEnergy(actuation.motors().mechanicalPower_W() + s.vehicle.avionics_power_W, dt_s);
+  const bool supplied = battery.draw(actuation.motors(), dt_s);
   d.x = physics.state();
   const double t_next_s = d.t_s + dt_s;
   d.a_W = (d.x.v_W - v_before_W) / dt_s;
@@ -257,6 +270,12 @@ bool Flight::Impl::step() {
   if (const std::string why = divergence(d.x); !why.empty()) {
     r.failure = Failure::kDiverged;
     r.failure_detail = why;
+    end(d.n + 1);
+    return false;
+  }
+  if (!supplied) {
+    r.failure = Failure::kBattery;
+    r.failure_detail = "the battery reached its cut-off voltage";
     end(d.n + 1);
     return false;
   }
@@ -312,6 +331,7 @@ FlightResult Flight::result() const {
   }
   r.clearance_per_object = f.clearance.minima(f.moving);
   r.landing = f.landing.summary();
+  r.battery = f.battery.summary();
   r.estimate_rmse_m = f.estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;

@@ -78,3 +78,19 @@ add_test(NAME SceneGlb.KhronosValidatorFindsNoErrors
          COMMAND ${PROJECT_SOURCE_DIR}/tests/gltf/validate_scene.sh $<TARGET_FILE:uavsim>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gltf_validation)
 set_tests_properties(SceneGlb.KhronosValidatorFindsNoErrors PROPERTIES LABELS gltf SKIP_RETURN_CODE 77)
+
+# The peer cross-check: uavsim's flights replayed through RotorPy's Multirotor (shared/external/
+# rotorpy, unmodified) with the same coefficients, rotor aerodynamics on, in wind. Needs
+# Debian's python3-numpy and python3-scipy (tools/debian-packages.txt), hence Debian's python3;
+# skips (77) without them.
+find_program(UAVSIM_PEER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT UAVSIM_PEER_PYTHON)
+  set(UAVSIM_PEER_PYTHON ${Python3_EXECUTABLE})
+endif()
+if(UAVSIM_PEER_PYTHON)
+  add_test(NAME Peer.RotorPyReplayAgrees
+           COMMAND ${UAVSIM_PEER_PYTHON} ${PROJECT_SOURCE_DIR}/tests/peer/rotorpy_peer_test.py
+                   $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR} ${UAVSIM_SHARED_DIR}/external/rotorpy)
+  set_tests_properties(Peer.RotorPyReplayAgrees PROPERTIES
+    LABELS peer TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -27,6 +27,7 @@
 #include "sim/report/output_files.h"
 #include "sim/report/plan_json.h"
 #include "sim/report/report_html.h"
+#include "sim/report/scene_glb.h"
 #include "sim/report/shell_quote.h"
 #include "sim/report/summary_json.h"
 #include "sim/report/trajectory_csv.h"
@@ -170,11 +171,13 @@ class PyResult {
   // The files `uavsim run` writes, into out_dir.
   void write(const std::filesystem::path& out_dir) const {
     py::gil_scoped_release release;
+    const std::string scene = sim::flightSceneGlb(result_, scenario_);
     sim::writeFilesAtomically(out_dir,
                               {{"summary.json", sim::summaryJson(result_).dump(2) + "\n"},
                                {"trajectory.csv", sim::trajectoryCsv(result_)},
                                {"clearance.csv", sim::clearanceCsv(result_)},
-                               {"report.html", sim::reportHtml(result_, scenario_, command_)}});
+                               {"scene.glb", scene},
+                               {"report.html", sim::reportHtml(result_, scenario_, command_, scene)}});
   }
 
   const sim::FlightResult& result() const { return result_; }

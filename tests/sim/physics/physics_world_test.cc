@@ -148,6 +148,9 @@ TEST(PhysicsWorldTest, HoverThrustHoldsTheBodyAtRest) {
 TEST(PhysicsWorldTest, QuadraticDragInBodyAxes) {
   VehicleParams params = vehiclePreset("f450");
   params.drag_N_per_mps2 = {0.1, 0.2, 0.3};  // distinct, so that an axis mix-up shows
+  // The body's own drag alone (translational lift, k_h |v_perp|^2, acts even with the rotors
+  // stopped); the rotor terms are checked in rotor_aero_test.cc.
+  params.aero.model = AeroModel::kBodyDragOnly;
   const double m = params.mass_kg;
 
   // Level body, v = (1, 2, 2) m/s, |v| = 3: F = -(0.1 * 1, 0.2 * 2, 0.3 * 2) * 3 =
@@ -195,7 +198,10 @@ TEST(PhysicsWorldTest, TorqueFreeSpinPrecessesAsEulerSaysWithinTheImplicitStepEr
   // Axisymmetric body (Ixx = Iyy): omega_z is constant and (omega_x, omega_y) turns at
   // lambda = (Izz - Ixx) / Ixx omega_z. Without the gyroscopic term Bullet would keep omega_W
   // constant, hence omega_B constant, and this would fail by a phase of lambda t = 3.9 rad.
-  const VehicleParams params = vehiclePreset("f450");
+  VehicleParams params = vehiclePreset("f450");
+  // The rigid body alone: with the rotor aerodynamics the spinning arms would move the hubs
+  // through the air.
+  params.aero.model = AeroModel::kBodyDragOnly;
   const double ixx = params.inertia_diag_kgm2.x();
   ASSERT_EQ(params.inertia_diag_kgm2.y(), ixx);
   const double wz = 10.0;
