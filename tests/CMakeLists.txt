@@ -68,7 +68,7 @@ set_tests_properties(Install.AConsumerProjectBuildsAndRuns PROPERTIES LABELS ins
 # The Python module (pytest from Debian's python3-pytest, with numpy and pandas).
 if(TARGET uavsim_python)
   add_test(NAME Python.ModuleTests
-           COMMAND ${Python_EXECUTABLE} -m pytest -q ${PROJECT_SOURCE_DIR}/tests/python)
+           COMMAND ${UAVSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(Python.ModuleTests PROPERTIES LABELS python TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;UAVSIM_BINARY=$<TARGET_FILE:uavsim>;UAVSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -1,7 +1,8 @@
 # The Python module `uavsim` (pybind11 from Debian: pybind11-dev, python3-pybind11), built
 # into build/<dir>/python/ (importable with PYTHONPATH there) and installed into the
 # interpreter's site-packages path under the prefix.
-pybind11_add_module(uavsim_python uavsim_module.cc)
+# NO_EXTRAS: no LTO (its serial link is slow and warns) and no stripping.
+pybind11_add_module(uavsim_python NO_EXTRAS uavsim_module.cc)
 set_target_properties(uavsim_python PROPERTIES OUTPUT_NAME uavsim
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(uavsim_python PRIVATE uavsim_batch uavsim_report nlohmann_json::nlohmann_json)

@@ -18,7 +18,8 @@ nlohmann::ordered_json batchSummaryJson(const BatchManifest& m, const RunsCsvLay
   long long successes = 0;
   json failures = json::object();
   for (const char* reason :
-       {"collision", "timeout", "diverged", "clearance", "no_path", "landing", "error"}) {
+       {"collision", "timeout", "diverged", "clearance", "no_path", "landing", "battery",
+        "error"}) {
     failures[reason] = 0;
   }
   json failed = json::array();

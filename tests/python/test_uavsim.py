@@ -133,13 +133,14 @@ def test_env_flying_the_cascade_is_uavsim_run_bit_for_bit(tmp_path):
 
 
 def test_env_position_rates_and_rotor_actions_fly():
-    s = uavsim.load_scenario(HOVER, set={"sim.max_time": 3})
+    s = uavsim.load_scenario(HOVER, set={"sim.max_time": 6})
     env = uavsim.Env(s, action="position")
     obs, _ = env.reset(seed=5)
     start = obs[:3].copy()
-    for _ in range(500):  # 1 s of a setpoint 1 m above the start
+    for _ in range(1500):  # 3 s of a setpoint 1 m above the start: a step the cascade settles
         obs, *_ = env.step([start[0], start[1], start[2] + 1.0, 0.0])
-    assert abs(obs[2] - (start[2] + 1.0)) < 0.3
+    assert abs(obs[2] - (start[2] + 1.0)) < 0.15
+    assert np.linalg.norm(obs[:2] - start[:2]) < 0.05
     # Rotor thrusts: each a quarter of the weight holds the vehicle (about) in place.
     env = uavsim.Env(s, action="rotor_thrusts")
     obs, _ = env.reset()
