@@ -1,6 +1,9 @@
 #include "apps/batch_command.h"
 
+#include <signal.h>
+
 #include <unistd.h>
+#include <atomic>
 
 #include <chrono>
 #include <cstdio>
@@ -91,6 +94,25 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {k, m};
 }
 
+namespace {
+
+// The signal that asked the batch to stop; the runner starts no run after it.
+std::atomic<int> g_stop_signal{0};
+
+extern "C" void onStopSignal(int signal) { g_stop_signal.store(signal); }
+
+// SIGINT and SIGTERM stop the batch between runs; a second one kills as usual.
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace
+
 int batchCommand(const BatchCommandOptions& o) {
   sim::BatchOptions b;
   b.scenario_path = o.scenario_path;
@@ -102,11 +124,19 @@ int batchCommand(const BatchCommandOptions& o) {
   // The default folder needs the scenario's name; loading twice costs a millisecond.
   b.out_dir = o.out_dir.empty() ? outputDir("", sim::loadMission(o.scenario_path, b.sets).name)
                                 : std::filesystem::path(o.out_dir);
+  checkOutputFolder(b.out_dir, "--out");
+  b.stop = &g_stop_signal;
+  installStopHandlers();
   ProgressDisplay display(::isatty(STDERR_FILENO) == 1);
   const sim::BatchOutcome outcome = sim::runBatch(b, [&](const sim::BatchProgress& p) {
     if (!o.quiet) display.update(p);
   });
   const sim::BatchProgress& p = outcome.progress;
+  if (outcome.stopped_by != 0) {
+    std::cerr << "\nuavsim: stopped: " << p.done << " of " << p.total
+              << " runs done; the same command resumes\n";
+    return 128 + outcome.stopped_by;
+  }
   if (!o.quiet) {
     std::cerr << "uavsim: " << p.done - p.resumed << " runs flown";
     if (p.resumed > 0) std::cerr << ", " << p.resumed << " found finished";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -14,6 +15,8 @@
 #include "planning/astar.h"
 #include "planning/movingai.h"
 #include "sim/report/output_files.h"
+#include "sim/scenario/input_limits.h"
+#include "sim/scenario/load_error.h"
 
 namespace uavsim::apps {
 namespace {
@@ -51,6 +54,35 @@ bool plannerOptions(const std::string& name, planning::AStarOptions* options) {
 
 }  // namespace
 
+namespace {
+
+// A FIFO or a device (/dev/zero) would hang or grow without end; a header asking for
+// more cells than the limit is refused before its grid is allocated.
+void checkBenchFile(const std::string& path, const std::string& flag, bool map) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw sim::LoadError(
+        path, 0, 0,
+        flag + ": " +
+            (std::filesystem::exists(path, ec) ? "not a regular file" : "file not found"));
+  }
+  if (!map || sim::largeInputsAllowed()) return;
+  std::ifstream in(path);
+  std::string word;
+  double x = 0, y = 0, z = 0;
+  if (in >> word >> x >> y >> z && word == "voxel") {
+    const double cells = x * y * z;
+    if (cells > static_cast<double>(sim::InputLimits::kMaxGridCells)) {
+      throw sim::LoadError(path, 1, 1,
+                           flag + ": the map's grid of " + sim::formatCount(cells) + " cells (" +
+                               sim::formatBytes(cells * sim::InputLimits::kGridBytesPerCell) +
+                               ") is above the limit of 2^25 cells (--allow-large lifts this)");
+    }
+  }
+}
+
+}  // namespace
+
 int benchPlannerCommand(const BenchPlannerOptions& o) {
   planning::AStarOptions astar_options;
   if (!plannerOptions(o.planner, &astar_options)) {
@@ -63,6 +95,8 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
               << o.limit << "\n";
     return 2;
   }
+  checkBenchFile(o.map_path, "--map", true);
+  checkBenchFile(o.scen_path, "--scen", false);
   std::optional<planning::OccupancyGrid> grid;
   planning::MovingAiScenario scenario;
   try {

@@ -1,6 +1,9 @@
 #include "apps/command_support.h"
 
 #include <cctype>
+#include <charconv>
+
+#include "sim/scenario/load_error.h"
 
 namespace uavsim::apps {
 
@@ -8,6 +11,28 @@ std::vector<sim::Override> parseSets(const std::vector<std::string>& sets) {
   std::vector<sim::Override> overrides;
   for (const std::string& s : sets) overrides.push_back(sim::parseOverride(s));
   return overrides;
+}
+
+std::uint64_t parseUnsigned(const std::string& flag, const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  const bool digits = !text.empty() && std::isdigit(static_cast<unsigned char>(text[0]));
+  if (!digits || ec != std::errc() || ptr != end) {
+    throw sim::LoadError(flag + " " + text, 0, 0,
+                         "expected an integer in [0, 2^64 - 1], got '" + text + "'");
+  }
+  return value;
+}
+
+void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag) {
+  if (dir.empty()) throw sim::LoadError(flag, 0, 0, "expected a folder, got an empty string");
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(dir, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_directory(status)) {
+    throw sim::LoadError(flag + " " + dir.string(), 0, 0,
+                         "names an existing file that is not a folder; name a folder");
+  }
 }
 
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -10,6 +11,14 @@ namespace uavsim::apps {
 
 // The overrides of `--set KEY=VALUE` arguments; throws sim::LoadError.
 std::vector<sim::Override> parseSets(const std::vector<std::string>& sets);
+
+// A flag's unsigned integer, strictly: digits only, no sign, at most 2^64 - 1 (CLI11 wraps
+// -1 to 2^64 - 1). Throws sim::LoadError naming the flag.
+std::uint64_t parseUnsigned(const std::string& flag, const std::string& text);
+
+// A folder a command will write into: refused (sim::LoadError) when it names something
+// that is not a folder, before anything is computed.
+void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag);
 
 // `--out`, or out/<scenario name>/ with the name made a safe folder name.
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name);

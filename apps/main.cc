@@ -4,13 +4,16 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
+#include "apps/command_support.h"
 #include "apps/compare_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 
 int main(int argc, char** argv) {
@@ -23,7 +26,8 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "Fly one scenario");
   run_cmd->add_option("scenario", run.scenario_path, "Scenario YAML file")->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>/)");
-  run_cmd->add_option("--seed", run.seed, "Seed of the run (overrides sim.seed)");
+  std::string run_seed, batch_seed_text, compare_seed;
+  run_cmd->add_option("--seed", run_seed, "Seed of the run (overrides sim.seed)");
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
   long long batch_run = -1;
@@ -32,12 +36,11 @@ int main(int argc, char** argv) {
 
   uavsim::apps::BatchCommandOptions batch;
   long long batch_runs = 0;
-  unsigned long long batch_seed = 0;
   CLI::App* batch_cmd = app.add_subcommand("batch", "Fly a Monte Carlo batch of a scenario");
   batch_cmd->add_option("scenario", batch.scenario_path, "Scenario YAML file")->required();
   batch_cmd->add_option("--runs", batch_runs, "Runs of the batch (overrides monte_carlo.runs)")
       ->check(CLI::PositiveNumber);
-  batch_cmd->add_option("--seed", batch_seed, "Base seed (overrides monte_carlo.seed)");
+  batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)");
   batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: one per core)")
       ->check(CLI::PositiveNumber);
   batch_cmd->add_option("--shard", batch.shard, "Run only shard K of M: runs i with i mod M == K");
@@ -61,7 +64,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
   compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
       ->check(CLI::PositiveNumber);
-  compare_cmd->add_option("--seed", compare.bootstrap_seed, "Seed of the bootstrap (default 1)");
+  compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)");
   compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
 
   std::vector<std::string> validate_files, validate_sets;
@@ -89,6 +92,12 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
 
+  bool allow_large = false;
+  for (CLI::App* c : {run_cmd, batch_cmd, validate_cmd, plan_cmd, bench_cmd}) {
+    c->add_flag("--allow-large", allow_large,
+                "Lift the input limits (grid cells, triangles, voxels, ...; README, \"Limits\")");
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -102,9 +111,22 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // What the command was doing when memory ran out, for the message.
+  std::string doing = "starting";
   try {
+    uavsim::sim::allowLargeInputs(allow_large);
+    // `--out ""` would write into the current folder.
+    for (CLI::App* c : {run_cmd, batch_cmd, merge_cmd, compare_cmd, plan_cmd, bench_cmd}) {
+      if (c->parsed() && c->count("--out") > 0 &&
+          c->get_option("--out")->as<std::string>().empty()) {
+        throw uavsim::sim::LoadError("--out", 0, 0, "expected a folder, got an empty string");
+      }
+    }
+    doing = "running the command";
+    for (CLI::App* c : app.get_subcommands()) doing = "running '" + c->get_name() + "'";
     if (run_cmd->parsed()) {
       run.has_seed = run_cmd->count("--seed") > 0;
+      if (run.has_seed) run.seed = uavsim::apps::parseUnsigned("--seed", run_seed);
       run.quiet = run.quiet || quiet;
       if (run_cmd->count("--batch-run") > 0) run.batch_run = batch_run;
       return uavsim::apps::runCommand(run);
@@ -112,7 +134,9 @@ int main(int argc, char** argv) {
     if (batch_cmd->parsed()) {
       batch.quiet = batch.quiet || quiet;
       if (batch_cmd->count("--runs") > 0) batch.runs = batch_runs;
-      if (batch_cmd->count("--seed") > 0) batch.seed = batch_seed;
+      if (batch_cmd->count("--seed") > 0) {
+        batch.seed = uavsim::apps::parseUnsigned("--seed", batch_seed_text);
+      }
       return uavsim::apps::batchCommand(batch);
     }
     if (merge_cmd->parsed()) {
@@ -120,6 +144,9 @@ int main(int argc, char** argv) {
     }
     if (compare_cmd->parsed()) {
       compare.quiet = compare.quiet || quiet;
+      if (compare_cmd->count("--seed") > 0) {
+        compare.bootstrap_seed = uavsim::apps::parseUnsigned("--seed", compare_seed);
+      }
       return uavsim::apps::compareCommand(compare);
     }
     if (plan_cmd->parsed()) {
@@ -136,6 +163,11 @@ int main(int argc, char** argv) {
   } catch (const uavsim::sim::LoadError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Never a signal: the input limits should prevent this; --allow-large may not.
+    std::cerr << "uavsim: internal error: out of memory (std::bad_alloc) while " << doing
+              << "; the inputs need more memory than this process may use\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "uavsim: internal error: " << e.what() << "\n";
     return 1;

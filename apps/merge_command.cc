@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "apps/command_support.h"
 #include "sim/batch/batch_merge.h"
 
 namespace uavsim::apps {
@@ -9,6 +10,7 @@ namespace uavsim::apps {
 int mergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                  bool quiet) {
   std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
+  checkOutputFolder(out_dir, "--out");
   sim::mergeBatches(dirs, out_dir);
   if (!quiet) std::cerr << "uavsim: merged " << dirs.size() << " shards\n";
   const std::filesystem::path out(out_dir);

@@ -21,6 +21,7 @@ nlohmann::ordered_json points(const std::vector<Eigen::Vector3d>& ps) {
 
 int planCommand(const PlanOptions& o) {
   const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets));
+  checkOutputFolder(outputDir(o.out_dir, scenario.name), "--out");
   const sim::MissionPlan plan = sim::planMission(scenario);
   nlohmann::ordered_json j;
   j["planner"] = plan.planner;

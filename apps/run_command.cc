@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
 #include "sim/flight.h"
 #include "sim/mission_geometry.h"
@@ -38,6 +39,10 @@ int runCommand(const RunOptions& o) {
   } else {
     scenario = sim::loadMission(o.scenario_path, overrides);
   }
+  // The folder is checked before the flight, so that a wrong --out costs nothing.
+  const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
+  checkOutputFolder(dir, "--out");
+  sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 
   const sim::FlightResult result = sim::fly(scenario);
@@ -47,7 +52,6 @@ int runCommand(const RunOptions& o) {
   command += o.batch_run ? " --batch-run " + std::to_string(*o.batch_run)
                          : " --seed " + std::to_string(scenario.sim.seed);
 
-  const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   sim::writeFilesAtomically(dir, {{"summary.json", sim::summaryJson(result).dump(2) + "\n"},
                                   {"trajectory.csv", sim::trajectoryCsv(result)},
                                   {"clearance.csv", sim::clearanceCsv(result)},

@@ -14,6 +14,65 @@
 
 namespace uavsim::sim {
 
+FolderKind folderKind(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return FolderKind::kEmpty;
+  if (fs::exists(dir / "manifest.json", ec)) {
+    try {
+      return BatchManifest::read(dir / "manifest.json").shard_count > 1 ? FolderKind::kShard
+                                                                        : FolderKind::kBatch;
+    } catch (const std::exception&) {
+      return FolderKind::kOther;
+    }
+  }
+  if (fs::exists(dir / "runs.csv", ec)) return FolderKind::kOther;
+  if (fs::exists(dir / "trajectory.csv", ec)) return FolderKind::kRun;
+  return FolderKind::kEmpty;
+}
+
+const char* folderKindName(FolderKind kind) {
+  switch (kind) {
+    case FolderKind::kEmpty:
+      return "an empty folder";
+    case FolderKind::kRun:
+      return "the output of one run (trajectory.csv)";
+    case FolderKind::kBatch:
+      return "a batch (manifest.json)";
+    case FolderKind::kShard:
+      return "a shard of a batch (manifest.json with shard_count > 1)";
+    case FolderKind::kOther:
+      return "a runs.csv without a readable manifest.json";
+  }
+  return "";
+}
+
+void requireFolderFor(const std::filesystem::path& dir, FolderKind wanted,
+                      const std::string& flag) {
+  const FolderKind kind = folderKind(dir);
+  if (kind == FolderKind::kEmpty || kind == wanted) return;
+  // A batch writes into its own shard folder (batch --shard); only merge refuses shards.
+  if (wanted == FolderKind::kShard && kind == FolderKind::kBatch) return;
+  const char* what = wanted == FolderKind::kRun ? "a run" : "a batch";
+  throw LoadError(flag + " " + dir.string(), 0, 0,
+                  std::string("holds ") + folderKindName(kind) + "; writing " + what +
+                      " there would overwrite it: give another --out");
+}
+
+int removeStaleTemporaries(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos &&
+        e.is_regular_file(ec)) {
+      removed += fs::remove(e.path(), ec) ? 1 : 0;
+    }
+  }
+  return removed;
+}
+
 BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout) {
   namespace fs = std::filesystem;
   const fs::path manifest_file = dir / "manifest.json";

@@ -21,6 +21,21 @@ struct BatchFolder {
 // Throws LoadError for a folder without a manifest or with another header.
 BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout);
 
+// What an output folder holds, told by its files: a batch or a shard of one
+// (manifest.json; a shard has shard_count > 1), a run (trajectory.csv), or nothing known.
+enum class FolderKind { kEmpty, kRun, kBatch, kShard, kOther };
+FolderKind folderKind(const std::filesystem::path& dir);
+const char* folderKindName(FolderKind kind);
+
+// Refuses (LoadError) to write a result of `wanted` kind (kRun or kBatch) into a folder
+// holding another kind, so one never overwrites the other: a run into a batch folder, a
+// merge into a shard. A batch folder may be written again by the same batch (resume).
+void requireFolderFor(const std::filesystem::path& dir, FolderKind wanted, const std::string& flag);
+
+// Removes the temporary files a killed writer left (".NAME.tmp.PID"), once the folder
+// is locked so that no live writer owns them. Returns how many.
+int removeStaleTemporaries(const std::filesystem::path& dir);
+
 // The final files of a batch, written atomically into `dir`: runs.csv (header, rows
 // sorted by run), summary.json and report.html. Rows must be distinct runs.
 void writeBatchOutputs(const std::filesystem::path& dir, const BatchManifest& manifest,

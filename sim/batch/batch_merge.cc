@@ -21,6 +21,8 @@ RunsCsvLayout layoutOf(const BatchManifest& m, const std::filesystem::path& dir)
 void mergeBatches(const std::vector<std::filesystem::path>& dirs,
                   const std::filesystem::path& out_dir) {
   if (dirs.empty()) throw LoadError("merge", 0, 0, "give the shard folders to merge");
+  // A merge writes a whole batch: never over a shard (one of its inputs) or a run.
+  requireFolderFor(out_dir, FolderKind::kBatch, "--out");
   std::vector<BatchFolder> shards;
   // Each folder is read with the columns of its own manifest.
   for (const std::filesystem::path& dir : dirs) {

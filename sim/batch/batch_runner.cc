@@ -1,6 +1,7 @@
 #include "sim/batch/batch_runner.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -56,6 +57,35 @@ class DurableAppender {
   int fd_;
 };
 
+// An advisory lock on OUT/.lock for as long as the batch writes the folder, so that two
+// batches on one --out do not fly the same runs. The kernel drops it when the process dies.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& dir) {
+    const std::filesystem::path file = dir / ".lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw std::runtime_error("cannot open '" + file.string() + "': " + std::strerror(errno));
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      ::close(fd_);
+      if (error == EWOULDBLOCK) {
+        throw LoadError("--out " + dir.string(), 0, 0,
+                        "another uavsim batch is writing this folder (it holds the lock on " +
+                            file.string() + "); wait for it, or give another --out");
+      }
+      throw std::runtime_error("cannot lock '" + file.string() + "': " + std::strerror(error));
+    }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 bool worldVaries(const Scenario& base) {
   if (base.monte_carlo.obstacles && base.monte_carlo.obstacles->count > 0) return true;
   for (const Variation& v : base.monte_carlo.variations) {
@@ -89,6 +119,18 @@ BatchOutcome runBatch(const BatchOptions& o,
   wanted.shard_index = o.shard_index;
   wanted.shard_count = o.shard_count;
   wanted.columns = layout.header();
+
+  // One kind of result per folder, one batch at a time, nothing left by a killed writer.
+  requireFolderFor(o.out_dir, FolderKind::kShard, "--out");
+  {
+    std::error_code ec;
+    fs::create_directories(o.out_dir, ec);
+    if (!fs::is_directory(o.out_dir, ec)) {
+      throw std::runtime_error("cannot create output folder '" + o.out_dir.string() + "'");
+    }
+  }
+  const FolderLock lock(o.out_dir);
+  removeStaleTemporaries(o.out_dir);
 
   // Resume what the folder holds, or start it.
   std::vector<RunsCsvRow> rows;
@@ -132,6 +174,7 @@ BatchOutcome runBatch(const BatchOptions& o,
   const auto t0 = Clock::now();
   const auto worker = [&] {
     for (std::size_t k = next++; k < pending.size(); k = next++) {
+      if (o.stop && o.stop->load() != 0) return;
       const std::int64_t i = pending[k];
       RunsCsvRow row;
       try {
@@ -177,6 +220,11 @@ BatchOutcome runBatch(const BatchOptions& o,
   for (std::thread& t : threads) t.join();
   if (write_error) std::rethrow_exception(write_error);
   outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  // Stopped: the rows are in runs.csv, and the same command resumes from them.
+  if (o.stop && o.stop->load() != 0 && p.done < p.total) {
+    outcome.stopped_by = o.stop->load();
+    return outcome;
+  }
 
   writeBatchOutputs(o.out_dir, wanted, layout, std::move(rows));
   return outcome;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -20,6 +21,9 @@ struct BatchOptions {
   // Build what every run uses (clearance BVHs) once per batch when the runs' worlds are
   // all the scenario's world. Off only to measure what it saves.
   bool share_world_data = true;
+  // When it becomes non-zero (a signal number, set by a handler), no new run starts: the
+  // runs in flight finish and write their rows, and runBatch returns with `stopped_by`.
+  const std::atomic<int>* stop = nullptr;
 };
 
 // Where a batch is, for a progress display.
@@ -35,6 +39,7 @@ struct BatchOutcome {
   BatchProgress progress;
   bool shared_world_data = false;  // whether runs shared the clearance BVHs
   double wall_time_s = 0.0;
+  int stopped_by = 0;  // the signal that stopped the batch early; 0 when it finished
 };
 
 // `uavsim batch`: flies every run of the shard not yet in `out_dir/runs.csv` on `jobs`
@@ -43,7 +48,9 @@ struct BatchOutcome {
 // and report.html (batch_folder.h). A run that throws is a row with failure "error".
 // `progress` is called after each run (from the worker that finished it, one at a time).
 // Throws LoadError for a bad scenario, shard or jobs, and for an out_dir that holds
-// another batch (manifest.json); std::runtime_error when files cannot be written.
+// another batch (manifest.json), another kind of result, or a folder another batch has
+// locked (an advisory flock on OUT/.lock, held while it runs); std::runtime_error when files cannot
+// be written.
 BatchOutcome runBatch(const BatchOptions& options,
                       const std::function<void(const BatchProgress&)>& progress = {});
 

@@ -57,7 +57,7 @@ Eigen::Vector3d Catenary::point(double s) const {
   return p_W;
 }
 
-std::vector<Eigen::Vector3d> Catenary::polyline(double max_chord_m) const {
+double Catenary::segmentCount(double max_chord_m) const {
   // The steepest slope is at an end; chords of horizontal step du are at most
   // du * sqrt(1 + slope^2) long.
   double slope = 0.0;
@@ -67,7 +67,18 @@ std::vector<Eigen::Vector3d> Catenary::polyline(double max_chord_m) const {
   }
   const double length_bound =
       std::max(span_m_ * std::sqrt(1.0 + slope * slope), (b_W_ - a_W_).norm());
-  const int segments = std::max(1, static_cast<int>(std::ceil(length_bound / max_chord_m)));
+  return std::max(1.0, std::ceil(length_bound / max_chord_m));
+}
+
+double Catenary::lowestZ_m() const {
+  double z = std::min(a_W_.z(), b_W_.z());
+  if (std::isfinite(c_m_) && u0_m_ > 0.0 && u0_m_ < span_m_)
+    z = std::min(z, point(u0_m_ / span_m_).z());
+  return z;
+}
+
+std::vector<Eigen::Vector3d> Catenary::polyline(double max_chord_m) const {
+  const int segments = static_cast<int>(segmentCount(max_chord_m));
   std::vector<Eigen::Vector3d> points;
   points.reserve(static_cast<std::size_t>(segments) + 1);
   for (int k = 0; k <= segments; ++k) points.push_back(point(static_cast<double>(k) / segments));

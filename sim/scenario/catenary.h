@@ -21,6 +21,11 @@ class Catenary {
   // Points along the span, consecutive ones at most max_chord_m apart; the first and
   // last are the attachment points exactly.
   std::vector<Eigen::Vector3d> polyline(double max_chord_m) const;
+  // How many chords polyline(max_chord_m) makes, computed without making them (in
+  // double: a very long span gives a large number, not an overflow).
+  double segmentCount(double max_chord_m) const;
+  // Height of the lowest point of the curve between the attachment points.
+  double lowestZ_m() const;
   // Vertical distance from the chord to the curve at mid-span.
   double midSpanSag_m() const;
   double parameter_m() const { return c_m_; }  // infinite for a straight span

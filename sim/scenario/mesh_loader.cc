@@ -1,5 +1,7 @@
 #include "sim/scenario/mesh_loader.h"
 
+#include "sim/scenario/input_limits.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -98,6 +100,14 @@ class MeshBuilder {
     // A mirroring transform turns the winding inside out; swap two corners to keep the
     // outward normals outward.
     const bool mirrored = X.linear().determinant() < 0.0;
+    // Counted before anything is built: a node tree can instance one mesh many times.
+    faces_ += mesh.mNumFaces;
+    if (!largeInputsAllowed() && faces_ > InputLimits::kMaxTrianglesPerMesh) {
+      throw MeshLoadError(path_, "has " + formatCount(static_cast<double>(faces_)) +
+                                     " or more faces (with its instances); at most " +
+                                     formatCount(InputLimits::kMaxTrianglesPerMesh) +
+                                     " triangles per mesh (--allow-large lifts this)");
+    }
     std::vector<int> index_of(mesh.mNumVertices, -1);
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -117,6 +127,8 @@ class MeshBuilder {
       addTriangle(tri);
     }
   }
+
+  std::int64_t faces_ = 0;
 
   TriangleMesh finish() && {
     if (mesh_.triangles.empty()) {
@@ -317,6 +329,13 @@ void checkReadable(const std::string& path) {
   }
   if (fs::is_directory(status)) throw MeshLoadError(path, "is a directory, not a mesh file");
   if (!fs::is_regular_file(status)) throw MeshLoadError(path, "is not a regular file");
+  std::error_code size_ec;
+  const std::uintmax_t bytes = fs::file_size(path, size_ec);
+  if (!largeInputsAllowed() && !size_ec && bytes > InputLimits::kMaxMeshFileBytes) {
+    throw MeshLoadError(path, "is " + formatBytes(static_cast<double>(bytes)) + "; at most " +
+                                  formatBytes(InputLimits::kMaxMeshFileBytes) +
+                                  " per mesh file (--allow-large lifts this)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw MeshLoadError(path, std::string("cannot be opened for reading: ") + std::strerror(errno));

@@ -9,6 +9,7 @@
 
 #include "control/cascade_gains.h"
 #include "control/gravity.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
 #include "sim/scenario/scenario.h"
@@ -34,11 +35,14 @@ YAML::Node topSection(const YAML::Node& root, const YamlSource& source,
                     mark.line >= 0 ? mark.column + 1 : 0,
                     "expected a map with the top-level key '" + section + ":'");
   }
+  bool seen = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (it->first.Scalar() != section) {
       failAt(source, {it->first, it->first.Scalar()},
              "unknown top-level key; a " + section + " file holds only '" + section + ":'");
     }
+    if (seen) failAt(source, {it->first, section}, "duplicate top-level key '" + section + "'");
+    seen = true;
   }
   return root[section];
 }
@@ -240,6 +244,47 @@ PlannerParams readPlanner(const MapReader& s) {
                                          {{"intent", planning::FieldHeuristic::kIntent},
                                           {"literal", planning::FieldHeuristic::kLiteral}});
   return p;
+}
+
+// The planner's cost, known from the world's bounds before any grid is allocated.
+void checkPlannerCost(const MapReader& s, const Scenario& sc) {
+  if (largeInputsAllowed()) return;
+  // The keys' nodes, without a second list of the planner's keys (readPlanner checks them).
+  const YamlValue planner = s.value("planner");
+  const auto child = [&](const YamlValue& parent, const std::string& key) -> YamlValue {
+    const YAML::Node& n = parent.node;
+    if (n.IsMap() && n[key].IsDefined()) {
+      return {n[key], parent.path + "." + key};
+    }
+    return parent;
+  };
+  if (sc.planner.type != PlannerType::kStraight) {
+    const Eigen::Vector3d extent_m = sc.world.bounds.max_W - sc.world.bounds.min_W;
+    double cells = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      cells *= std::max(1.0, std::ceil(extent_m[a] / sc.planner.resolution_m - 1e-9));
+    }
+    if (!(cells <= static_cast<double>(InputLimits::kMaxGridCells))) {
+      std::ostringstream m;
+      m << sc.planner.resolution_m << " m over the world bounds " << fmt(extent_m)
+        << " m needs a grid of " << formatCount(cells) << " cells ("
+        << formatBytes(cells * InputLimits::kGridBytesPerCell)
+        << "); at most 2^25 = " << formatCount(InputLimits::kMaxGridCells)
+        << " cells: use a coarser resolution (--allow-large lifts this)";
+      failAt(s.source(), child(planner, "resolution"), m.str());
+    }
+  }
+  const bool colony =
+      sc.planner.type == PlannerType::kApfAco || sc.planner.type == PlannerType::kAco;
+  const double walks = static_cast<double>(sc.planner.apf_aco.ants) * sc.planner.apf_aco.iterations;
+  if (colony && walks > static_cast<double>(InputLimits::kMaxAntWalks)) {
+    const YamlValue c = child(planner, "apf_aco");
+    const YamlValue iterations = child(c, "iterations");
+    const YamlValue at = iterations.path != c.path ? iterations : child(c, "ants");
+    failAt(s.source(), at,
+           "ants x iterations = " + formatCount(walks) + " ant walks; at most " +
+               formatCount(InputLimits::kMaxAntWalks) + " (--allow-large lifts this)");
+  }
 }
 
 TrajectoryParams readTrajectory(const MapReader& s) {
@@ -576,6 +621,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.vehicle = readVehicle(s);
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
+  checkPlannerCost(s, sc);
   sc.trajectory = readTrajectory(s);
   sc.controller = readController(s);
   sc.sim = readSim(s);

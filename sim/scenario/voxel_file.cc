@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unordered_set>
+
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::sim {
 namespace {
@@ -54,6 +57,12 @@ std::shared_ptr<const TriangleMesh> surfaceOf(const VoxelShape& v,
 }  // namespace
 
 VoxelShape readVoxelFile(const std::string& path) {
+  // A FIFO or a device would block or never end.
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw VoxelFileError(path + ": error: file not found");
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw VoxelFileError(path + ": error: not a regular file");
+  }
   std::ifstream in(path);
   if (!in) throw VoxelFileError(path + ": error: cannot be read");
   VoxelShape v;
@@ -82,6 +91,10 @@ VoxelShape readVoxelFile(const std::string& path) {
       }
       if (w <= 0 || h <= 0 || d <= 0) fail("cell counts must be positive integers");
       noTrailing();
+      const double cells = static_cast<double>(w) * h * d;
+      if (cells > static_cast<double>(InputLimits::kMaxVoxelGridCells)) {
+        fail("a grid of " + formatCount(cells) + " cells; at most 2^40 (cell keys are 64-bit)");
+      }
       v.size_cells = {w, h, d};
       have_header = true;
       continue;
@@ -117,10 +130,36 @@ VoxelShape readVoxelFile(const std::string& path) {
     }
     const Eigen::Vector3i c(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k));
     if (occupied.insert(key(c, v.size_cells)).second) v.cells.push_back(c);
+    if (!largeInputsAllowed() &&
+        static_cast<std::int64_t>(v.cells.size()) > InputLimits::kMaxVoxelsPerFile) {
+      fail("more than " + formatCount(InputLimits::kMaxVoxelsPerFile) +
+           " occupied cells; at most that many per voxel file (--allow-large lifts this)");
+    }
   }
   if (!have_header) {
     line_no = std::max(line_no, 1);
     fail("empty voxel file: expected the header 'voxel W H D'");
+  }
+  if (v.cells.empty()) {
+    line_no = std::max(line_no, 1);
+    fail("no occupied cells: a voxel object needs at least one 'i j k' line");
+  }
+  // Every exposed face is two triangles: at most 12 per cell, known before building.
+  std::int64_t faces = 0;
+  for (const Eigen::Vector3i& c : v.cells) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int side = 0; side < 2; ++side) {
+        Eigen::Vector3i n = c;
+        n[axis] += side ? 1 : -1;
+        const bool inside = (n.array() >= 0).all() && (n.array() < v.size_cells.array()).all();
+        if (!inside || occupied.count(key(n, v.size_cells)) == 0) ++faces;
+      }
+    }
+  }
+  if (!largeInputsAllowed() && 2 * faces > InputLimits::kMaxTrianglesPerMesh) {
+    fail("the surface of the occupied cells is " + formatCount(2.0 * faces) +
+         " triangles; at most " + formatCount(InputLimits::kMaxTrianglesPerMesh) +
+         " per mesh (--allow-large lifts this)");
   }
   v.surface = surfaceOf(v, occupied);
   return v;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sim/scenario/catenary.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
 #include "sim/scenario/scenario.h"
@@ -49,9 +50,57 @@ class ScaledMeshes {
       scaled_;
 };
 
+// Radius of a sphere about the object's origin that holds its whole shape.
+double boundingRadius_m(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> double {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, BoxShape>) {
+          return 0.5 * s.size_m.norm();
+        } else if constexpr (std::is_same_v<T, SphereShape>) {
+          return s.radius_m;
+        } else if constexpr (std::is_same_v<T, CylinderShape>) {
+          return std::hypot(s.radius_m, 0.5 * s.height_m);
+        } else if constexpr (std::is_same_v<T, MeshShape>) {
+          double r = 0.0;
+          for (const Eigen::Vector3d& v : s.mesh->vertices_m) r = std::max(r, v.norm());
+          return r;
+        } else {
+          const Eigen::Vector3d far =
+              s.origin_m + s.resolution_m * s.size_cells.template cast<double>();
+          return std::max(s.origin_m.cwiseAbs().norm(), far.cwiseAbs().norm()) +
+                 s.resolution_m * std::sqrt(3.0);
+        }
+      },
+      shape);
+}
+
 class WorldReader {
  public:
-  WorldReader(const YamlSource& source, World& world) : source_(source), world_(world) {}
+  WorldReader(const YamlSource& source, World& world)
+      : source_(source),
+        world_(world),
+        margin_m_(boundsMargin_m(world.bounds.min_W, world.bounds.max_W)) {}
+
+  // Geometry far outside the bounds costs without being flown near (a line 1e7 m long
+  // is 1e7 capsules): refuse what reaches beyond the bounds by more than the margin.
+  void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::Vector3d& p_W,
+                       double radius_m, const std::string& what) const {
+    if (largeInputsAllowed()) return;
+    const Eigen::Vector3d lo = world_.bounds.min_W.array() - margin_m_;
+    const Eigen::Vector3d hi = world_.bounds.max_W.array() + margin_m_;
+    const bool inside = std::isfinite(radius_m) && p_W.allFinite() &&
+                        ((p_W.array() - radius_m) >= lo.array()).all() &&
+                        ((p_W.array() + radius_m) <= hi.array()).all();
+    if (inside) return;
+    std::ostringstream m;
+    m << what << " reaches beyond the world bounds [" << world_.bounds.min_W.transpose() << "] .. ["
+      << world_.bounds.max_W.transpose() << "] by more than the margin of " << margin_m_
+      << " m (geometry may reach at most max(" << InputLimits::kBoundsMarginMin_m << " m, "
+      << InputLimits::kBoundsMarginFraction
+      << " x the largest extent of the bounds) beyond them; --allow-large lifts this)";
+    r.fail(at, m.str());
+  }
 
   void claimName(const MapReader& r, const std::string& name) {
     if (name == "ground") r.fail(r.value("name"), "'ground' is reserved for the ground plane");
@@ -142,6 +191,11 @@ class WorldReader {
     }
     o.X_WO = poseFrom(r.requiredVec3("position"),
                       r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
+    const double radius_m = boundingRadius_m(o.shape);
+    std::ostringstream what;
+    what << "the object (position [" << o.X_WO.translation().transpose() << "], bounding radius "
+         << radius_m << " m)";
+    checkNearBounds(r, r.value("position"), o.X_WO.translation(), radius_m, what.str());
     world_.objects.push_back(std::move(o));
   }
 
@@ -159,7 +213,9 @@ class WorldReader {
     l.name = r.requiredString("name");
     claimName(r, l.name);
     l.from_W = r.requiredVec3("from");
+    checkNearBounds(r, r.value("from"), l.from_W, 0.0, "the attachment point");
     l.to_W = r.requiredVec3("to");
+    checkNearBounds(r, r.value("to"), l.to_W, 0.0, "the attachment point");
     if ((l.to_W - l.from_W).norm() <= 0.0) r.fail(r.value("to"), "must differ from 'from'");
     l.sag_m = r.number("sag", 0.0, Bound::nonNegative());
     l.radius_m = r.number("radius", l.radius_m, Bound::positive());
@@ -178,6 +234,23 @@ class WorldReader {
     for (int k = 0; k < l.conductors; ++k) {
       const Eigen::Vector3d offset = (k - 0.5 * (l.conductors - 1)) * l.spacing_m * across;
       const Catenary cat(l.from_W + offset, l.to_W + offset, l.sag_m);
+      checkNearBounds(r, r.value("sag"),
+                      Eigen::Vector3d(l.from_W.x(), l.from_W.y(), cat.lowestZ_m()), 0.0,
+                      "the lowest point of the conductor");
+      const double segments = cat.segmentCount(kMaxCapsuleLength_m);
+      capsules_ += segments;
+      if (!largeInputsAllowed() && !(segments <= InputLimits::kMaxCapsulesPerLine &&
+                                     capsules_ <= InputLimits::kMaxCapsulesPerWorld)) {
+        const bool line = !(segments <= InputLimits::kMaxCapsulesPerLine);
+        r.fail(r.value(l.sag_m > 0.0 ? "sag" : "to"),
+               "the conductor needs " + formatCount(segments) + " capsules of " +
+                   std::to_string(kMaxCapsuleLength_m).substr(0, 3) + " m" +
+                   (line ? "" : " (" + formatCount(capsules_) + " in the world so far)") +
+                   "; at most " +
+                   formatCount(static_cast<double>(line ? InputLimits::kMaxCapsulesPerLine
+                                                        : InputLimits::kMaxCapsulesPerWorld)) +
+                   (line ? " per line" : " per world") + " (--allow-large lifts this)");
+      }
       std::vector<Eigen::Vector3d> pts = cat.polyline(kMaxCapsuleLength_m);
       for (std::size_t i = 1; i < pts.size(); ++i)
         l.capsules.push_back({pts[i - 1], pts[i], l.radius_m});
@@ -200,6 +273,7 @@ class WorldReader {
     p.name = r.requiredString("name");
     claimName(r, p.name);
     p.position_W = r.requiredVec3("position");
+    checkNearBounds(r, r.value("position"), p.position_W, 0.0, "the pad");
     const std::vector<double> size = readNumbers(source_, r.required("size"), 2, Bound::positive());
     p.size_m = {size[0], size[1]};
     world_.landing_pads.push_back(p);
@@ -208,6 +282,8 @@ class WorldReader {
  private:
   const YamlSource& source_;
   World& world_;
+  double margin_m_;
+  double capsules_ = 0.0;
   std::set<std::string> names_;
   ScaledMeshes meshes_;
 };

@@ -9,16 +9,21 @@
 #include <set>
 #include <sstream>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 
 namespace uavsim::sim {
 namespace {
 
 std::vector<std::string> splitPath(const std::string& key) {
+  // Every component, empty ones included ("a.b." has an empty last one).
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(key);
-  while (std::getline(in, part, '.')) parts.push_back(part);
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
+    parts.push_back(key.substr(start, dot - start));
+    start = dot + 1;
+  }
+  parts.push_back(key.substr(start));
   return parts;
 }
 
@@ -71,6 +76,43 @@ std::optional<Int> parseInt(std::string text) {
   return value;
 }
 
+// Paths may be long, but not longer than a file system takes (PATH_MAX).
+constexpr std::size_t kMaxStringBytes = 4096;
+
+// The offset of the first byte that breaks UTF-8 (or is a control character), or npos.
+std::size_t invalidUtf8At(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      if (c < 0x20 || c == 0x7f) return i;
+      ++i;
+      continue;
+    }
+    int more = 0;
+    std::uint32_t cp = 0;
+    if ((c & 0xe0) == 0xc0)
+      more = 1, cp = c & 0x1f;
+    else if ((c & 0xf0) == 0xe0)
+      more = 2, cp = c & 0x0f;
+    else if ((c & 0xf8) == 0xf0)
+      more = 3, cp = c & 0x07;
+    else
+      return i;
+    if (i + more >= s.size()) return i;
+    for (int k = 1; k <= more; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xc0) != 0x80) return i;
+      cp = (cp << 6) | (d & 0x3f);
+    }
+    // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8.
+    static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[more] || (cp >= 0xd800 && cp <= 0xdfff) || cp > 0x10ffff) return i;
+    i += static_cast<std::size_t>(more) + 1;
+  }
+  return std::string::npos;
+}
+
 std::string formatNumber(double v) {
   std::ostringstream out;
   out << v;
@@ -108,7 +150,15 @@ std::string readYamlText(const std::string& path) {
 
 YAML::Node parseYaml(const std::string& path, const std::string& text) {
   try {
-    return YAML::Load(text);
+    // A second document would otherwise be dropped without a word.
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      throw LoadError(
+          path, mark.line >= 0 ? mark.line + 1 : 0, mark.line >= 0 ? mark.column + 1 : 0,
+          "a second YAML document; a file holds one (remove the '---' or what follows)");
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     throw LoadError(path, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   }
@@ -219,7 +269,19 @@ std::int64_t readInteger(const YamlSource& source, const YamlValue& v, std::int6
 
 std::string readString(const YamlSource& source, const YamlValue& v) {
   if (!v.node.IsScalar()) failAt(source, v, "expected a string, got " + describe(v.node));
-  return v.node.Scalar();
+  const std::string& s = v.node.Scalar();
+  // Names and paths reach JSON and file names: valid UTF-8, no control characters.
+  if (const std::size_t bad = invalidUtf8At(s); bad != std::string::npos) {
+    failAt(source, v,
+           "expected text in UTF-8 without control characters; byte " + std::to_string(bad) +
+               " is not");
+  }
+  if (s.size() > kMaxStringBytes) {
+    failAt(source, v,
+           "expected at most " + std::to_string(kMaxStringBytes) + " bytes, got " +
+               std::to_string(s.size()));
+  }
+  return s;
 }
 
 std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, std::size_t length,
@@ -248,6 +310,7 @@ MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource&
     // An absent or empty section reads as an empty map. (An absent key is an invalid
     // yaml-cpp node, which cannot be assigned to: choose before constructing.)
     : node_(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map)),
+      written_(node.IsDefined() ? node : YAML::Node()),
       path_(std::move(path)),
       source_(source) {
   if (!node_.IsMap()) fail({node_, path_}, "expected a map of keys, got " + describe(node_));
@@ -286,7 +349,10 @@ KeyLocation MapReader::where(std::string_view key) const { return locate(source_
 
 YamlValue MapReader::required(std::string_view key) const {
   YamlValue v = value(key);
-  if (!v.node.IsDefined()) fail({node_, path_}, "missing required key '" + std::string(key) + "'");
+  if (!v.node.IsDefined()) {
+    fail({written_.Mark().line >= 0 ? written_ : node_, path_},
+         "missing required key '" + std::string(key) + "'");
+  }
   return v;
 }
 
@@ -335,6 +401,11 @@ std::string MapReader::requiredString(std::string_view key) const {
   const YamlValue v = required(key);
   std::string s = readString(source_, v);
   if (s.empty()) fail(v, "expected a non-empty string");
+  // Required strings are names: they name folders and fill report tables.
+  if (s.size() > InputLimits::kMaxNameBytes) {
+    fail(v, "expected a name of at most " + std::to_string(InputLimits::kMaxNameBytes) +
+                " bytes, got " + std::to_string(s.size()));
+  }
   return s;
 }
 
@@ -350,7 +421,10 @@ Eigen::Vector3d MapReader::requiredVec3(std::string_view key, const Bound& bound
 MapReader MapReader::map(std::string_view key,
                          std::initializer_list<std::string_view> allowed) const {
   const YamlValue v = value(key);
-  return MapReader(v.node, v.path, source_, allowed);
+  MapReader child(v.node, v.path, source_, allowed);
+  // An absent section is located where its parent was written.
+  if (!v.node.IsDefined()) child.written_.reset(written_.Mark().line >= 0 ? written_ : node_);
+  return child;
 }
 
 std::vector<YamlValue> MapReader::sequence(std::string_view key) const {

@@ -113,6 +113,9 @@ class MapReader {
 
  private:
   YAML::Node node_;
+  // The node as written (null for `key:` with nothing under it), whose position errors
+  // about the map name; node_ may be an empty map made in its place.
+  YAML::Node written_;
   std::string path_;
   const YamlSource& source_;
 };

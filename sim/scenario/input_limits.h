@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace uavsim::sim {
+
+// The cost model of the loaders: every input whose memory or time grows with a number
+// in it is checked against these limits before anything is allocated, and refused with
+// a located error that gives the estimate (README, "Limits"). `--allow-large` lifts
+// them all; it is for a machine known to have the memory.
+struct InputLimits {
+  // Planner grid: bounds / planner.resolution cells; each costs about kGridBytesPerCell
+  // (occupancy, inflation, distance field, A* node and heap slot).
+  static constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 25;
+  static constexpr double kGridBytesPerCell = 24.0;
+  // Capsules of one power line (1 m chords: a conductor of 10 km) and of a whole world.
+  static constexpr std::int64_t kMaxCapsulesPerLine = 10000;
+  static constexpr std::int64_t kMaxCapsulesPerWorld = 100000;
+  // Triangles of one mesh file, or of the surface of one voxel file.
+  static constexpr std::int64_t kMaxTrianglesPerMesh = 500000;
+  static constexpr double kMaxMeshFileBytes = 256e6;
+  // Occupied cells of one voxel file, and its grid (cell keys are 64-bit).
+  static constexpr std::int64_t kMaxVoxelsPerFile = 200000;
+  static constexpr std::int64_t kMaxVoxelGridCells = std::int64_t{1} << 40;
+  // Ants x iterations of the ant-colony planners.
+  static constexpr std::int64_t kMaxAntWalks = 1000000;
+  // Runs of a batch.
+  static constexpr std::int64_t kMaxRuns = 10000000;
+  // Names in files (objects, lines, pads, scenarios): bytes of UTF-8.
+  static constexpr std::size_t kMaxNameBytes = 128;
+  // Geometry may reach this far beyond the world's bounds: the larger of the constant
+  // and the fraction of the bounds' largest extent.
+  static constexpr double kBoundsMarginMin_m = 10.0;
+  static constexpr double kBoundsMarginFraction = 0.5;
+};
+
+// Whether --allow-large was given (set once at start-up, before any thread).
+bool largeInputsAllowed();
+void allowLargeInputs(bool allowed);
+
+// The margin beyond the bounds [min_W, max_W] that geometry may reach.
+double boundsMargin_m(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W);
+
+// "1.0e9" style, for estimates in messages.
+std::string formatCount(double count);
+// "about 5 GB" style.
+std::string formatBytes(double bytes);
+
+}  // namespace uavsim::sim
