@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "sim/actuation_stage.h"
@@ -42,6 +43,17 @@ std::string divergence(const RigidState& x) {
   if (x.omega_B.norm() > kDivergedRate_radps) return "body rate above 200 rad/s";
   if (x.p_W.norm() > kDivergedDistance_m) return "more than 10 km from the origin";
   return "";
+}
+
+// Where the vehicle is outside the world's bounds by more than the margin, or "".
+std::string outOfBounds(const Bounds& bounds, const Eigen::Vector3d& p_W) {
+  const bool inside = ((p_W.array() >= bounds.min_W.array() - kOutOfBoundsMargin_m) &&
+                       (p_W.array() <= bounds.max_W.array() + kOutOfBoundsMargin_m))
+                          .all();
+  if (inside) return "";
+  std::ostringstream m;
+  m << "left the world bounds at [" << p_W.transpose() << "]";
+  return m.str();
 }
 
 // A goto or inspect_line mission is done once the reference has ended and the vehicle has
@@ -202,6 +214,10 @@ FlightResult flyReference(const Scenario& s, const planning::Trajectory& referen
       r.failure = Failure::kDiverged;
       r.failure_detail = why;
       ++d.n;
+      break;
+    }
+    if (const std::string why = outOfBounds(s.world.bounds, d.x.p_W); !why.empty()) {
+      r.failure = Failure::kOutOfBounds, r.failure_detail = why, ++d.n;
       break;
     }
 

@@ -18,6 +18,8 @@ const char* failureName(Failure failure) {
       return "no_path";
     case Failure::kLanding:
       return "landing";
+    case Failure::kOutOfBounds:
+      return "out_of_bounds";
   }
   return "unknown";
 }

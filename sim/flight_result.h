@@ -11,7 +11,19 @@
 namespace uavsim::sim {
 
 // kLanding: a land mission touched down off its pad or faster than max_touchdown_speed.
-enum class Failure { kNone, kCollision, kTimeout, kDiverged, kClearance, kNoPath, kLanding };
+enum class Failure {
+  kNone,
+  kCollision,
+  kTimeout,
+  kDiverged,
+  kClearance,
+  kNoPath,
+  kLanding,
+  kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
+};
+
+// How far beyond the world's bounds the vehicle's centre may go before the flight fails.
+inline constexpr double kOutOfBoundsMargin_m = 1.0;
 
 // The contract's spelling ("collision", ...); null for kNone is the caller's business.
 const char* failureName(Failure failure);

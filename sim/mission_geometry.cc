@@ -1,5 +1,7 @@
 #include "sim/mission_geometry.h"
 
+#include "sim/scenario/mesh_inside.h"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -28,6 +30,14 @@ void checkClearOfObstacles(const Scenario& sc, const ClearanceMonitor::Geometry&
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
   const MissionKeys& keys = sc.mission.keys;
   const auto check = [&](const KeyLocation& key, const Eigen::Vector3d& p_W) {
+    // The clearance of a point deep inside a mesh is the distance to its surface: a
+    // closed mesh (or voxel solid) needs the inside test.
+    for (const WorldObject& o : sc.world.objects) {
+      if (insideSolid(o, p_W)) {
+        key.fail(fmt(p_W) + " is inside " + std::string(objectClassName(o.object_class)) + " '" +
+                 o.name + "' (inside its closed surface)");
+      }
+    }
     const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
     if (!sample.clearance_m || *sample.clearance_m > 0.0) return;
     const ObjectClearance& near = monitor.clearances()[sample.nearest];

@@ -53,3 +53,10 @@ add_test(NAME Slurm.ShardedBatchCancelResumeMerge
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ShardedBatchCancelResumeMerge PROPERTIES
   LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# Hostile inputs through the built program, each under `ulimit -v 3000000` and a timeout:
+# exit 2 with a located message, or, for valid heavy inputs, a finished run.
+add_test(NAME hostile_inputs
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/hostile/hostile_inputs.sh
+                 $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 180)

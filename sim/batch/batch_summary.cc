@@ -17,8 +17,8 @@ nlohmann::ordered_json batchSummaryJson(const BatchManifest& m, const RunsCsvLay
   j["runs"] = rows.size();
   long long successes = 0;
   json failures = json::object();
-  for (const char* reason :
-       {"collision", "timeout", "diverged", "clearance", "no_path", "landing", "error"}) {
+  for (const char* reason : {"collision", "timeout", "diverged", "clearance", "no_path", "landing",
+                             "out_of_bounds", "error"}) {
     failures[reason] = 0;
   }
   json failed = json::array();

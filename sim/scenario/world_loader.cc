@@ -50,27 +50,25 @@ class ScaledMeshes {
       scaled_;
 };
 
-// Radius of a sphere about the object's origin that holds its whole shape.
-double boundingRadius_m(const Shape& shape) {
+// The shape's box in its own frame (a mesh's vertices, a voxel file's grid).
+Eigen::AlignedBox3d localBox(const Shape& shape) {
   return std::visit(
-      [](const auto& s) -> double {
+      [](const auto& s) -> Eigen::AlignedBox3d {
         using T = std::decay_t<decltype(s)>;
+        Eigen::Vector3d half;
         if constexpr (std::is_same_v<T, BoxShape>) {
-          return 0.5 * s.size_m.norm();
+          half = 0.5 * s.size_m;
         } else if constexpr (std::is_same_v<T, SphereShape>) {
-          return s.radius_m;
+          half.setConstant(s.radius_m);
         } else if constexpr (std::is_same_v<T, CylinderShape>) {
-          return std::hypot(s.radius_m, 0.5 * s.height_m);
+          half = Eigen::Vector3d(s.radius_m, s.radius_m, 0.5 * s.height_m);
         } else if constexpr (std::is_same_v<T, MeshShape>) {
-          double r = 0.0;
-          for (const Eigen::Vector3d& v : s.mesh->vertices_m) r = std::max(r, v.norm());
-          return r;
+          return s.mesh->bounds();
         } else {
-          const Eigen::Vector3d far =
-              s.origin_m + s.resolution_m * s.size_cells.template cast<double>();
-          return std::max(s.origin_m.cwiseAbs().norm(), far.cwiseAbs().norm()) +
-                 s.resolution_m * std::sqrt(3.0);
+          return Eigen::AlignedBox3d(
+              s.origin_m, s.origin_m + s.resolution_m * s.size_cells.template cast<double>());
         }
+        return Eigen::AlignedBox3d(-half, half);
       },
       shape);
 }
@@ -84,14 +82,14 @@ class WorldReader {
 
   // Geometry far outside the bounds costs without being flown near (a line 1e7 m long
   // is 1e7 capsules): refuse what reaches beyond the bounds by more than the margin.
-  void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::Vector3d& p_W,
-                       double radius_m, const std::string& what) const {
+  void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::AlignedBox3d& box_W,
+                       const std::string& what) const {
     if (largeInputsAllowed()) return;
     const Eigen::Vector3d lo = world_.bounds.min_W.array() - margin_m_;
     const Eigen::Vector3d hi = world_.bounds.max_W.array() + margin_m_;
-    const bool inside = std::isfinite(radius_m) && p_W.allFinite() &&
-                        ((p_W.array() - radius_m) >= lo.array()).all() &&
-                        ((p_W.array() + radius_m) <= hi.array()).all();
+    const bool inside = box_W.min().allFinite() && box_W.max().allFinite() &&
+                        (box_W.min().array() >= lo.array()).all() &&
+                        (box_W.max().array() <= hi.array()).all();
     if (inside) return;
     std::ostringstream m;
     m << what << " reaches beyond the world bounds [" << world_.bounds.min_W.transpose() << "] .. ["
@@ -100,6 +98,10 @@ class WorldReader {
       << InputLimits::kBoundsMarginFraction
       << " x the largest extent of the bounds) beyond them; --allow-large lifts this)";
     r.fail(at, m.str());
+  }
+  void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::Vector3d& p_W,
+                       const std::string& what) const {
+    checkNearBounds(r, at, Eigen::AlignedBox3d(p_W, p_W), what);
   }
 
   void claimName(const MapReader& r, const std::string& name) {
@@ -191,11 +193,16 @@ class WorldReader {
     }
     o.X_WO = poseFrom(r.requiredVec3("position"),
                       r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
-    const double radius_m = boundingRadius_m(o.shape);
+    // The world box of the shape's box: its eight corners moved by the pose.
+    const Eigen::AlignedBox3d local = localBox(o.shape);
+    Eigen::AlignedBox3d box_W;
+    for (int corner = 0; corner < 8; ++corner) {
+      box_W.extend(o.X_WO * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+    }
     std::ostringstream what;
-    what << "the object (position [" << o.X_WO.translation().transpose() << "], bounding radius "
-         << radius_m << " m)";
-    checkNearBounds(r, r.value("position"), o.X_WO.translation(), radius_m, what.str());
+    what << "the object (from [" << box_W.min().transpose() << "] to [" << box_W.max().transpose()
+         << "])";
+    checkNearBounds(r, r.value("position"), box_W, what.str());
     world_.objects.push_back(std::move(o));
   }
 
@@ -213,9 +220,9 @@ class WorldReader {
     l.name = r.requiredString("name");
     claimName(r, l.name);
     l.from_W = r.requiredVec3("from");
-    checkNearBounds(r, r.value("from"), l.from_W, 0.0, "the attachment point");
+    checkNearBounds(r, r.value("from"), l.from_W, "the attachment point");
     l.to_W = r.requiredVec3("to");
-    checkNearBounds(r, r.value("to"), l.to_W, 0.0, "the attachment point");
+    checkNearBounds(r, r.value("to"), l.to_W, "the attachment point");
     if ((l.to_W - l.from_W).norm() <= 0.0) r.fail(r.value("to"), "must differ from 'from'");
     l.sag_m = r.number("sag", 0.0, Bound::nonNegative());
     l.radius_m = r.number("radius", l.radius_m, Bound::positive());
@@ -235,7 +242,7 @@ class WorldReader {
       const Eigen::Vector3d offset = (k - 0.5 * (l.conductors - 1)) * l.spacing_m * across;
       const Catenary cat(l.from_W + offset, l.to_W + offset, l.sag_m);
       checkNearBounds(r, r.value("sag"),
-                      Eigen::Vector3d(l.from_W.x(), l.from_W.y(), cat.lowestZ_m()), 0.0,
+                      Eigen::Vector3d(l.from_W.x(), l.from_W.y(), cat.lowestZ_m()),
                       "the lowest point of the conductor");
       const double segments = cat.segmentCount(kMaxCapsuleLength_m);
       capsules_ += segments;
@@ -273,7 +280,7 @@ class WorldReader {
     p.name = r.requiredString("name");
     claimName(r, p.name);
     p.position_W = r.requiredVec3("position");
-    checkNearBounds(r, r.value("position"), p.position_W, 0.0, "the pad");
+    checkNearBounds(r, r.value("position"), p.position_W, "the pad");
     const std::vector<double> size = readNumbers(source_, r.required("size"), 2, Bound::positive());
     p.size_m = {size[0], size[1]};
     world_.landing_pads.push_back(p);
