@@ -13,6 +13,7 @@ option(UAVSIM_WERROR "Treat warnings as errors" OFF)
 option(UAVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UAVSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UAVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(UAVSIM_FUZZ "Build only the libFuzzer harnesses of the loaders (clang; tools/fuzz.sh)" OFF)
 
 # No -march=native: it changes Eigen's alignment against the packaged libfcl.
 add_compile_options(-Wall -Wextra)
@@ -46,6 +47,11 @@ find_package(Threads REQUIRED)
 
 # Shared data that tests read in place (never copied into the project).
 set(UAVSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+
+if(UAVSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(control)
 add_subdirectory(planning)

@@ -1,0 +1,27 @@
+# libFuzzer harnesses (clang, -DUAVSIM_FUZZ=ON): only the libraries the loaders need.
+# tools/fuzz.sh builds and runs them.
+add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g)
+add_link_options(-fsanitize=address)
+
+function(uavsim_room target)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+add_subdirectory(${PROJECT_SOURCE_DIR}/control ${CMAKE_BINARY_DIR}/control)
+add_subdirectory(${PROJECT_SOURCE_DIR}/planning ${CMAKE_BINARY_DIR}/planning)
+add_subdirectory(${PROJECT_SOURCE_DIR}/sim/sensors ${CMAKE_BINARY_DIR}/sim/sensors)
+add_subdirectory(${PROJECT_SOURCE_DIR}/sim/physics ${CMAKE_BINARY_DIR}/sim/physics)
+add_subdirectory(${PROJECT_SOURCE_DIR}/sim/scenario ${CMAKE_BINARY_DIR}/sim/scenario)
+
+foreach(harness scenario world mesh voxel movingai)
+  add_executable(${harness}_fuzz ${harness}_fuzz.cc)
+  if(harness STREQUAL "movingai")
+    target_link_libraries(${harness}_fuzz PRIVATE uavsim_planning)
+  else()
+    target_link_libraries(${harness}_fuzz PRIVATE uavsim_scenario)
+  endif()
+  target_compile_definitions(${harness}_fuzz PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(${harness}_fuzz PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,4 @@
+scenario:
+  name: a
+scenario:
+  name: b

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Fuzzes the loaders with libFuzzer (clang 14, AddressSanitizer): builds the harnesses of
+# tests/fuzz into build/fuzz, replays every saved crash (tests/fuzz/regressions/HARNESS/),
+# then runs each harness for FUZZ_SECONDS (default 12) on a corpus seeded from
+# tests/fuzz/corpus/HARNESS/ and the shipped scenarios, worlds and meshes.
+# Exit 0 when nothing crashed; a crash is saved in build/fuzz/artifacts/ (copy it into
+# tests/fuzz/regressions/HARNESS/ once fixed, so it is replayed for ever).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=$root/build/fuzz
+seconds=${FUZZ_SECONDS:-12}
+harnesses=(scenario world mesh voxel movingai)
+
+cmake -S "$root" -B "$build" -G Ninja -DUAVSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
+cmake --build "$build" --parallel "$(nproc)" --target "${harnesses[@]/%/_fuzz}"
+
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+mkdir -p "$build/artifacts"
+for h in "${harnesses[@]}"; do
+  corpus=$build/corpus/$h
+  mkdir -p "$corpus"
+  cp -n "$root"/tests/fuzz/corpus/"$h"/* "$corpus"/ 2>/dev/null || true
+  case $h in
+    scenario) cp -n "$root"/scenarios/*.yaml "$corpus"/ ;;
+    world) cp -n "$root"/worlds/*.yaml "$corpus"/ ;;
+    mesh) for m in "$root"/meshes/*.obj; do
+            [[ $(stat -c %s "$m") -lt 20000 ]] && { printf '\0'; cat "$m"; } >"$corpus/$(basename "$m")"
+          done ;;
+  esac
+  regressions=$root/tests/fuzz/regressions/$h
+  if compgen -G "$regressions/*" >/dev/null; then
+    echo "== $h: replaying $(ls "$regressions" | wc -l) saved crashes"
+    "$build/tests/fuzz/${h}_fuzz" -rss_limit_mb=2048 -timeout=10 "$regressions"/*
+  fi
+  echo "== $h: fuzzing for $seconds s"
+  "$build/tests/fuzz/${h}_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/${h}-" "$corpus" \
+    2>"$build/$h.log" || { tail -n 40 "$build/$h.log"; exit 1; }
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$h.log" | tr '\n' ' '
+  echo
+done
+echo "fuzz: no crash in ${#harnesses[@]} harnesses x $seconds s"
