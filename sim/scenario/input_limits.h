@@ -12,10 +12,11 @@ namespace uavsim::sim {
 // a located error that gives the estimate (README, "Limits"). `--allow-large` lifts
 // them all; it is for a machine known to have the memory.
 struct InputLimits {
-  // Planner grid: bounds / planner.resolution cells; each costs about kGridBytesPerCell
-  // (occupancy, inflation, distance field, A* node and heap slot).
+  // Planner grid: bounds / planner.resolution cells; each costs about kGridBytesPerCell (measured:
+  // 493 MB peak for 1.67e7 cells, planning A* at 0.3 m over 100 x 100 x 45 m) (occupancy,
+  // inflation, distance field, A* node and heap slot).
   static constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 25;
-  static constexpr double kGridBytesPerCell = 24.0;
+  static constexpr double kGridBytesPerCell = 30.0;
   // Capsules of one power line (1 m chords: a conductor of 10 km) and of a whole world.
   static constexpr std::int64_t kMaxCapsulesPerLine = 10000;
   static constexpr std::int64_t kMaxCapsulesPerWorld = 100000;

@@ -59,7 +59,8 @@ std::shared_ptr<const TriangleMesh> surfaceOf(const VoxelShape& v,
 VoxelShape readVoxelFile(const std::string& path) {
   // A FIFO or a device would block or never end.
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw VoxelFileError(path + ": error: file not found");
+  if (!std::filesystem::exists(path, ec))
+    throw VoxelFileError(path + ": error: cannot be read (file not found)");
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw VoxelFileError(path + ": error: not a regular file");
   }
