@@ -148,7 +148,45 @@ std::string readYamlText(const std::string& path) {
   return text;
 }
 
+namespace {
+
+// yaml-cpp 0.7 loops for ever, allocating, on a document whose first token is ','
+// (found by tests/fuzz/world_fuzz). Before the parser sees the text: the first token of
+// the first document must not be ',', and a second document ("---" at the start of a line
+// after the first document began) is refused here, so the parser never meets one.
+void refuseWhatHangsTheParser(const std::string& path, const std::string& text) {
+  bool began = false;  // whether the first document's content has begun
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++line) {
+    std::size_t end = text.find('\n', i);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view l(text.data() + i, end - i);
+    i = end + 1;
+    const bool marker = l.substr(0, 3) == "---";
+    if (began) {
+      if (marker) {
+        throw LoadError(path, line, 1,
+                        "a second YAML document; a file holds one (remove the '---' or what "
+                        "follows)");
+      }
+      continue;
+    }
+    std::size_t k = line == 1 && l.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // byte-order mark
+    if (marker) k = 3;
+    while (k < l.size() && (l[k] == ' ' || l[k] == '\t' || l[k] == '\r')) ++k;
+    if (k >= l.size() || l[k] == '#' || (!marker && l[k] == '%')) continue;
+    if (l[k] == ',') {
+      throw LoadError(path, line, static_cast<int>(k) + 1,
+                      "invalid YAML: a document cannot begin with ','");
+    }
+    began = true;
+  }
+}
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& path, const std::string& text) {
+  refuseWhatHangsTheParser(path, text);
   try {
     // A second document would otherwise be dropped without a word.
     std::vector<YAML::Node> documents = YAML::LoadAll(text);

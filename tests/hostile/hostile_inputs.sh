@@ -150,6 +150,13 @@ expect 2 "^huge.3dmap:1:1: error: --map: the map's grid of 6.4e10 cells" -- \
 world fifomesh.yaml "  objects:" "    - {name: m, mesh: fifo.yaml, position: [50, 50, 0]}"
 expect 2 "${located}.*is not a regular file" -- "$uavsim" validate fifomesh.yaml
 
+# A document beginning with ',' made yaml-cpp 0.7 loop, allocating (found by the fuzzer).
+printf '# a comment\n, ground: {height: 0.0}\n' >comma.yaml
+expect 2 "^comma.yaml:2:1: error: invalid YAML: a document cannot begin with ','" -- \
+  "$uavsim" validate comma.yaml
+expect 2 "${located}invalid YAML: a document cannot begin" -- \
+  "$uavsim" validate "$src/tests/fuzz/regressions/world/leading_comma_hang.yaml"
+
 # 8. Empty mappings are located.
 printf 'scenario:\n' >empty.yaml
 expect 2 "^empty.yaml:2:1: error: scenario: missing required key 'name'" -- "$uavsim" validate empty.yaml
