@@ -150,12 +150,14 @@ std::string readYamlText(const std::string& path) {
 
 namespace {
 
-// yaml-cpp 0.7 loops for ever, allocating, on a document whose first token is ','
-// (found by tests/fuzz/world_fuzz). Before the parser sees the text: the first token of
-// the first document must not be ',', and a second document ("---" at the start of a line
-// after the first document began) is refused here, so the parser never meets one.
+// yaml-cpp 0.7 loops for ever, allocating, on a ',' that begins a line outside a flow
+// collection (`[...]`, `{...}`), at the start of a document or in a block (both found by
+// tests/fuzz). Before the parser sees the text: such a line is refused, and so is a second
+// document ("---" at the start of a line after the first document began).
 void refuseWhatHangsTheParser(const std::string& path, const std::string& text) {
   bool began = false;  // whether the first document's content has begun
+  int depth = 0;       // open flow collections, outside quotes and comments
+  char quote = 0;      // the quote a scalar spanning lines is in
   int line = 1;
   for (std::size_t i = 0; i < text.size(); ++line) {
     std::size_t end = text.find('\n', i);
@@ -163,23 +165,36 @@ void refuseWhatHangsTheParser(const std::string& path, const std::string& text) 
     const std::string_view l(text.data() + i, end - i);
     i = end + 1;
     const bool marker = l.substr(0, 3) == "---";
-    if (began) {
-      if (marker) {
-        throw LoadError(path, line, 1,
-                        "a second YAML document; a file holds one (remove the '---' or what "
-                        "follows)");
-      }
-      continue;
+    if (began && marker) {
+      throw LoadError(path, line, 1,
+                      "a second YAML document; a file holds one (remove the '---' or what "
+                      "follows)");
     }
     std::size_t k = line == 1 && l.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // byte-order mark
     if (marker) k = 3;
     while (k < l.size() && (l[k] == ' ' || l[k] == '\t' || l[k] == '\r')) ++k;
-    if (k >= l.size() || l[k] == '#' || (!marker && l[k] == '%')) continue;
-    if (l[k] == ',') {
+    if (k >= l.size() || (quote == 0 && (l[k] == '#' || (!began && !marker && l[k] == '%')))) {
+      continue;
+    }
+    if (quote == 0 && depth == 0 && l[k] == ',') {
       throw LoadError(path, line, static_cast<int>(k) + 1,
-                      "invalid YAML: a document cannot begin with ','");
+                      "invalid YAML: a line cannot begin with ',' outside [...] or {...}");
     }
     began = true;
+    for (std::size_t c = k; c < l.size(); ++c) {
+      const char ch = l[c];
+      if (quote != 0) {
+        if (ch == quote) quote = 0;
+      } else if (ch == '"' || ch == '\'') {
+        quote = ch;
+      } else if (ch == '#' && (c == 0 || l[c - 1] == ' ' || l[c - 1] == '\t')) {
+        break;
+      } else if (ch == '[' || ch == '{') {
+        ++depth;
+      } else if ((ch == ']' || ch == '}') && depth > 0) {
+        --depth;
+      }
+    }
   }
 }
 

@@ -152,10 +152,12 @@ expect 2 "${located}.*is not a regular file" -- "$uavsim" validate fifomesh.yaml
 
 # A document beginning with ',' made yaml-cpp 0.7 loop, allocating (found by the fuzzer).
 printf '# a comment\n, ground: {height: 0.0}\n' >comma.yaml
-expect 2 "^comma.yaml:2:1: error: invalid YAML: a document cannot begin with ','" -- \
+expect 2 "^comma.yaml:2:1: error: invalid YAML: a line cannot begin with ','" -- \
   "$uavsim" validate comma.yaml
-expect 2 "${located}invalid YAML: a document cannot begin" -- \
+expect 2 "${located}invalid YAML: a line cannot begin with ','" -- \
   "$uavsim" validate "$src/tests/fuzz/regressions/world/leading_comma_hang.yaml"
+expect 2 "${located}invalid YAML: a line cannot begin with ','" -- \
+  "$uavsim" validate "$src/tests/fuzz/regressions/scenario/indented_comma_hang.yaml"
 
 # 8. Empty mappings are located.
 printf 'scenario:\n' >empty.yaml
