@@ -185,8 +185,9 @@ void refuseWhatHangsTheParser(const std::string& path, const std::string& text) 
       const char ch = l[c];
       if (quote != 0) {
         if (ch == quote) quote = 0;
-      } else if (ch == '"' || ch == '\'') {
-        quote = ch;
+      } else if ((ch == '"' || ch == '\'') &&
+                 (c == k || std::string_view(" \t[{,:").find(l[c - 1]) != std::string_view::npos)) {
+        quote = ch;  // a quote opens a scalar only where a scalar begins (not "it's")
       } else if (ch == '#' && (c == 0 || l[c - 1] == ' ' || l[c - 1] == '\t')) {
         break;
       } else if (ch == '[' || ch == '{') {

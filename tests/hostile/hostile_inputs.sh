@@ -158,6 +158,8 @@ expect 2 "${located}invalid YAML: a line cannot begin with ','" -- \
   "$uavsim" validate "$src/tests/fuzz/regressions/world/leading_comma_hang.yaml"
 expect 2 "${located}invalid YAML: a line cannot begin with ','" -- \
   "$uavsim" validate "$src/tests/fuzz/regressions/scenario/indented_comma_hang.yaml"
+expect 2 "${located}invalid YAML: a line cannot begin with ','" -- \
+  "$uavsim" validate "$src/tests/fuzz/regressions/scenario/comma_after_apostrophe_hang.yaml"
 
 # 8. Empty mappings are located.
 printf 'scenario:\n' >empty.yaml
