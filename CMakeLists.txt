@@ -18,6 +18,7 @@ if(UAVSIM_BUILD_PYTHON)
   # The libraries are linked into the module, a shared object.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
+option(UAVSIM_FUZZ "Build only the libFuzzer harnesses of the loaders (clang; tools/fuzz.sh)" OFF)
 
 # No -march=native: it changes Eigen's alignment against the packaged libfcl.
 add_compile_options(-Wall -Wextra)
@@ -65,6 +66,10 @@ add_custom_target(uavsim_version_source
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${UAVSIM_VERSION_SOURCE}
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   COMMENT "uavsim version and git commit" VERBATIM)
+if(UAVSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(control)
 add_subdirectory(planning)

@@ -20,6 +20,8 @@ const char* failureName(Failure failure) {
       return "landing";
     case Failure::kBattery:
       return "battery";
+    case Failure::kOutOfBounds:
+      return "out_of_bounds";
   }
   return "unknown";
 }

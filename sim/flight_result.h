@@ -11,7 +11,6 @@
 namespace uavsim::sim {
 
 // kLanding: a land mission touched down off its pad or faster than max_touchdown_speed.
-// kBattery: the battery's voltage under load fell to its cut-off.
 enum class Failure {
   kNone,
   kCollision,
@@ -20,8 +19,12 @@ enum class Failure {
   kClearance,
   kNoPath,
   kLanding,
-  kBattery
+  kBattery,     // the battery's voltage under load fell to its cut-off
+  kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
 };
+
+// How far beyond the world's bounds the vehicle's centre may go before the flight fails.
+inline constexpr double kOutOfBoundsMargin_m = 1.0;
 
 // The contract's spelling ("collision", ...); null for kNone is the caller's business.
 const char* failureName(Failure failure);

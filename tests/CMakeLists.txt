@@ -94,3 +94,10 @@ if(UAVSIM_PEER_PYTHON)
   set_tests_properties(Peer.RotorPyReplayAgrees PROPERTIES
     LABELS peer TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# Hostile inputs through the built program, each under `ulimit -v 3000000` and a timeout:
+# exit 2 with a located message, or, for valid heavy inputs, a finished run.
+add_test(NAME hostile_inputs
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/hostile/hostile_inputs.sh
+                 $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 180)

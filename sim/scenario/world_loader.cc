@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sim/scenario/catenary.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
 #include "sim/scenario/scenario.h"
@@ -49,9 +50,59 @@ class ScaledMeshes {
       scaled_;
 };
 
+// The shape's box in its own frame (a mesh's vertices, a voxel file's grid).
+Eigen::AlignedBox3d localBox(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> Eigen::AlignedBox3d {
+        using T = std::decay_t<decltype(s)>;
+        Eigen::Vector3d half;
+        if constexpr (std::is_same_v<T, BoxShape>) {
+          half = 0.5 * s.size_m;
+        } else if constexpr (std::is_same_v<T, SphereShape>) {
+          half.setConstant(s.radius_m);
+        } else if constexpr (std::is_same_v<T, CylinderShape>) {
+          half = Eigen::Vector3d(s.radius_m, s.radius_m, 0.5 * s.height_m);
+        } else if constexpr (std::is_same_v<T, MeshShape>) {
+          return s.mesh->bounds();
+        } else {
+          return Eigen::AlignedBox3d(
+              s.origin_m, s.origin_m + s.resolution_m * s.size_cells.template cast<double>());
+        }
+        return Eigen::AlignedBox3d(-half, half);
+      },
+      shape);
+}
+
 class WorldReader {
  public:
-  WorldReader(const YamlSource& source, World& world) : source_(source), world_(world) {}
+  WorldReader(const YamlSource& source, World& world)
+      : source_(source),
+        world_(world),
+        margin_m_(boundsMargin_m(world.bounds.min_W, world.bounds.max_W)) {}
+
+  // Geometry far outside the bounds costs without being flown near (a line 1e7 m long
+  // is 1e7 capsules): refuse what reaches beyond the bounds by more than the margin.
+  void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::AlignedBox3d& box_W,
+                       const std::string& what) const {
+    if (largeInputsAllowed()) return;
+    const Eigen::Vector3d lo = world_.bounds.min_W.array() - margin_m_;
+    const Eigen::Vector3d hi = world_.bounds.max_W.array() + margin_m_;
+    const bool inside = box_W.min().allFinite() && box_W.max().allFinite() &&
+                        (box_W.min().array() >= lo.array()).all() &&
+                        (box_W.max().array() <= hi.array()).all();
+    if (inside) return;
+    std::ostringstream m;
+    m << what << " reaches beyond the world bounds [" << world_.bounds.min_W.transpose() << "] .. ["
+      << world_.bounds.max_W.transpose() << "] by more than the margin of " << margin_m_
+      << " m (geometry may reach at most max(" << InputLimits::kBoundsMarginMin_m << " m, "
+      << InputLimits::kBoundsMarginFraction
+      << " x the largest extent of the bounds) beyond them; --allow-large lifts this)";
+    r.fail(at, m.str());
+  }
+  void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::Vector3d& p_W,
+                       const std::string& what) const {
+    checkNearBounds(r, at, Eigen::AlignedBox3d(p_W, p_W), what);
+  }
 
   void claimName(const MapReader& r, const std::string& name) {
     if (name == "ground") r.fail(r.value("name"), "'ground' is reserved for the ground plane");
@@ -142,6 +193,16 @@ class WorldReader {
     }
     o.X_WO = poseFrom(r.requiredVec3("position"),
                       r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
+    // The world box of the shape's box: its eight corners moved by the pose.
+    const Eigen::AlignedBox3d local = localBox(o.shape);
+    Eigen::AlignedBox3d box_W;
+    for (int corner = 0; corner < 8; ++corner) {
+      box_W.extend(o.X_WO * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+    }
+    std::ostringstream what;
+    what << "the object (from [" << box_W.min().transpose() << "] to [" << box_W.max().transpose()
+         << "])";
+    checkNearBounds(r, r.value("position"), box_W, what.str());
     world_.objects.push_back(std::move(o));
   }
 
@@ -159,7 +220,9 @@ class WorldReader {
     l.name = r.requiredString("name");
     claimName(r, l.name);
     l.from_W = r.requiredVec3("from");
+    checkNearBounds(r, r.value("from"), l.from_W, "the attachment point");
     l.to_W = r.requiredVec3("to");
+    checkNearBounds(r, r.value("to"), l.to_W, "the attachment point");
     if ((l.to_W - l.from_W).norm() <= 0.0) r.fail(r.value("to"), "must differ from 'from'");
     l.sag_m = r.number("sag", 0.0, Bound::nonNegative());
     l.radius_m = r.number("radius", l.radius_m, Bound::positive());
@@ -178,6 +241,23 @@ class WorldReader {
     for (int k = 0; k < l.conductors; ++k) {
       const Eigen::Vector3d offset = (k - 0.5 * (l.conductors - 1)) * l.spacing_m * across;
       const Catenary cat(l.from_W + offset, l.to_W + offset, l.sag_m);
+      checkNearBounds(r, r.value("sag"),
+                      Eigen::Vector3d(l.from_W.x(), l.from_W.y(), cat.lowestZ_m()),
+                      "the lowest point of the conductor");
+      const double segments = cat.segmentCount(kMaxCapsuleLength_m);
+      capsules_ += segments;
+      if (!largeInputsAllowed() && !(segments <= InputLimits::kMaxCapsulesPerLine &&
+                                     capsules_ <= InputLimits::kMaxCapsulesPerWorld)) {
+        const bool line = !(segments <= InputLimits::kMaxCapsulesPerLine);
+        r.fail(r.value(l.sag_m > 0.0 ? "sag" : "to"),
+               "the conductor needs " + formatCount(segments) + " capsules of " +
+                   std::to_string(kMaxCapsuleLength_m).substr(0, 3) + " m" +
+                   (line ? "" : " (" + formatCount(capsules_) + " in the world so far)") +
+                   "; at most " +
+                   formatCount(static_cast<double>(line ? InputLimits::kMaxCapsulesPerLine
+                                                        : InputLimits::kMaxCapsulesPerWorld)) +
+                   (line ? " per line" : " per world") + " (--allow-large lifts this)");
+      }
       std::vector<Eigen::Vector3d> pts = cat.polyline(kMaxCapsuleLength_m);
       for (std::size_t i = 1; i < pts.size(); ++i)
         l.capsules.push_back({pts[i - 1], pts[i], l.radius_m});
@@ -200,6 +280,7 @@ class WorldReader {
     p.name = r.requiredString("name");
     claimName(r, p.name);
     p.position_W = r.requiredVec3("position");
+    checkNearBounds(r, r.value("position"), p.position_W, "the pad");
     const std::vector<double> size = readNumbers(source_, r.required("size"), 2, Bound::positive());
     p.size_m = {size[0], size[1]};
     world_.landing_pads.push_back(p);
@@ -208,6 +289,8 @@ class WorldReader {
  private:
   const YamlSource& source_;
   World& world_;
+  double margin_m_;
+  double capsules_ = 0.0;
   std::set<std::string> names_;
   ScaledMeshes meshes_;
 };

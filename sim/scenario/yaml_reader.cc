@@ -9,16 +9,21 @@
 #include <set>
 #include <sstream>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 
 namespace uavsim::sim {
 namespace {
 
 std::vector<std::string> splitPath(const std::string& key) {
+  // Every component, empty ones included ("a.b." has an empty last one).
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(key);
-  while (std::getline(in, part, '.')) parts.push_back(part);
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
+    parts.push_back(key.substr(start, dot - start));
+    start = dot + 1;
+  }
+  parts.push_back(key.substr(start));
   return parts;
 }
 
@@ -71,6 +76,43 @@ std::optional<Int> parseInt(std::string text) {
   return value;
 }
 
+// Paths may be long, but not longer than a file system takes (PATH_MAX).
+constexpr std::size_t kMaxStringBytes = 4096;
+
+// The offset of the first byte that breaks UTF-8 (or is a control character), or npos.
+std::size_t invalidUtf8At(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      if (c < 0x20 || c == 0x7f) return i;
+      ++i;
+      continue;
+    }
+    int more = 0;
+    std::uint32_t cp = 0;
+    if ((c & 0xe0) == 0xc0)
+      more = 1, cp = c & 0x1f;
+    else if ((c & 0xf0) == 0xe0)
+      more = 2, cp = c & 0x0f;
+    else if ((c & 0xf8) == 0xf0)
+      more = 3, cp = c & 0x07;
+    else
+      return i;
+    if (i + more >= s.size()) return i;
+    for (int k = 1; k <= more; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xc0) != 0x80) return i;
+      cp = (cp << 6) | (d & 0x3f);
+    }
+    // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8.
+    static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[more] || (cp >= 0xd800 && cp <= 0xdfff) || cp > 0x10ffff) return i;
+    i += static_cast<std::size_t>(more) + 1;
+  }
+  return std::string::npos;
+}
+
 std::string formatNumber(double v) {
   std::ostringstream out;
   out << v;
@@ -106,9 +148,71 @@ std::string readYamlText(const std::string& path) {
   return text;
 }
 
+namespace {
+
+// yaml-cpp 0.7 loops for ever, allocating, on a ',' that begins a line outside a flow
+// collection (`[...]`, `{...}`), at the start of a document or in a block (both found by
+// tests/fuzz). Before the parser sees the text: such a line is refused, and so is a second
+// document ("---" at the start of a line after the first document began).
+void refuseWhatHangsTheParser(const std::string& path, const std::string& text) {
+  bool began = false;  // whether the first document's content has begun
+  int depth = 0;       // open flow collections, outside quotes and comments
+  char quote = 0;      // the quote a scalar spanning lines is in
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++line) {
+    std::size_t end = text.find('\n', i);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view l(text.data() + i, end - i);
+    i = end + 1;
+    const bool marker = l.substr(0, 3) == "---";
+    if (began && marker) {
+      throw LoadError(path, line, 1,
+                      "a second YAML document; a file holds one (remove the '---' or what "
+                      "follows)");
+    }
+    std::size_t k = line == 1 && l.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // byte-order mark
+    if (marker) k = 3;
+    while (k < l.size() && (l[k] == ' ' || l[k] == '\t' || l[k] == '\r')) ++k;
+    if (k >= l.size() || (quote == 0 && (l[k] == '#' || (!began && !marker && l[k] == '%')))) {
+      continue;
+    }
+    if (quote == 0 && depth == 0 && l[k] == ',') {
+      throw LoadError(path, line, static_cast<int>(k) + 1,
+                      "invalid YAML: a line cannot begin with ',' outside [...] or {...}");
+    }
+    began = true;
+    for (std::size_t c = k; c < l.size(); ++c) {
+      const char ch = l[c];
+      if (quote != 0) {
+        if (ch == quote) quote = 0;
+      } else if ((ch == '"' || ch == '\'') &&
+                 (c == k || std::string_view(" \t[{,:").find(l[c - 1]) != std::string_view::npos)) {
+        quote = ch;  // a quote opens a scalar only where a scalar begins (not "it's")
+      } else if (ch == '#' && (c == 0 || l[c - 1] == ' ' || l[c - 1] == '\t')) {
+        break;
+      } else if (ch == '[' || ch == '{') {
+        ++depth;
+      } else if ((ch == ']' || ch == '}') && depth > 0) {
+        --depth;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& path, const std::string& text) {
+  refuseWhatHangsTheParser(path, text);
   try {
-    return YAML::Load(text);
+    // A second document would otherwise be dropped without a word.
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      throw LoadError(
+          path, mark.line >= 0 ? mark.line + 1 : 0, mark.line >= 0 ? mark.column + 1 : 0,
+          "a second YAML document; a file holds one (remove the '---' or what follows)");
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     throw LoadError(path, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   }
@@ -219,7 +323,19 @@ std::int64_t readInteger(const YamlSource& source, const YamlValue& v, std::int6
 
 std::string readString(const YamlSource& source, const YamlValue& v) {
   if (!v.node.IsScalar()) failAt(source, v, "expected a string, got " + describe(v.node));
-  return v.node.Scalar();
+  const std::string& s = v.node.Scalar();
+  // Names and paths reach JSON and file names: valid UTF-8, no control characters.
+  if (const std::size_t bad = invalidUtf8At(s); bad != std::string::npos) {
+    failAt(source, v,
+           "expected text in UTF-8 without control characters; byte " + std::to_string(bad) +
+               " is not");
+  }
+  if (s.size() > kMaxStringBytes) {
+    failAt(source, v,
+           "expected at most " + std::to_string(kMaxStringBytes) + " bytes, got " +
+               std::to_string(s.size()));
+  }
+  return s;
 }
 
 std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, std::size_t length,
@@ -248,6 +364,7 @@ MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource&
     // An absent or empty section reads as an empty map. (An absent key is an invalid
     // yaml-cpp node, which cannot be assigned to: choose before constructing.)
     : node_(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map)),
+      written_(node.IsDefined() ? node : YAML::Node()),
       path_(std::move(path)),
       source_(source) {
   if (!node_.IsMap()) fail({node_, path_}, "expected a map of keys, got " + describe(node_));
@@ -286,7 +403,10 @@ KeyLocation MapReader::where(std::string_view key) const { return locate(source_
 
 YamlValue MapReader::required(std::string_view key) const {
   YamlValue v = value(key);
-  if (!v.node.IsDefined()) fail({node_, path_}, "missing required key '" + std::string(key) + "'");
+  if (!v.node.IsDefined()) {
+    fail({written_.Mark().line >= 0 ? written_ : node_, path_},
+         "missing required key '" + std::string(key) + "'");
+  }
   return v;
 }
 
@@ -335,6 +455,11 @@ std::string MapReader::requiredString(std::string_view key) const {
   const YamlValue v = required(key);
   std::string s = readString(source_, v);
   if (s.empty()) fail(v, "expected a non-empty string");
+  // Required strings are names: they name folders and fill report tables.
+  if (s.size() > InputLimits::kMaxNameBytes) {
+    fail(v, "expected a name of at most " + std::to_string(InputLimits::kMaxNameBytes) +
+                " bytes, got " + std::to_string(s.size()));
+  }
   return s;
 }
 
@@ -350,7 +475,10 @@ Eigen::Vector3d MapReader::requiredVec3(std::string_view key, const Bound& bound
 MapReader MapReader::map(std::string_view key,
                          std::initializer_list<std::string_view> allowed) const {
   const YamlValue v = value(key);
-  return MapReader(v.node, v.path, source_, allowed);
+  MapReader child(v.node, v.path, source_, allowed);
+  // An absent section is located where its parent was written.
+  if (!v.node.IsDefined()) child.written_.reset(written_.Mark().line >= 0 ? written_ : node_);
+  return child;
 }
 
 std::vector<YamlValue> MapReader::sequence(std::string_view key) const {
