@@ -4,15 +4,15 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
-#include <new>
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
+#include "apps/bench_scenario_command.h"
 #include "apps/command_support.h"
 #include "apps/compare_command.h"
-#include "apps/bench_scenario_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"

@@ -19,7 +19,7 @@ enum class Failure {
   kClearance,
   kNoPath,
   kLanding,
-  kBattery,     // the battery's voltage under load fell to its cut-off
+  kBattery,      // the battery's voltage under load fell to its cut-off
   kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
 };
 

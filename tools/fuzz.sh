@@ -9,6 +9,11 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build/fuzz
 seconds=${FUZZ_SECONDS:-12}
+# A fixed seed and a fixed number of inputs per harness make a run repeatable (the same inputs
+# on every machine), so CI fails on a regression, not on luck; FUZZ_RUNS=-1 fuzzes for the
+# time alone, with a random seed, to look for new crashes.
+runs=${FUZZ_RUNS:-4000}
+seed=${FUZZ_SEED:-1}
 harnesses=(scenario world mesh voxel movingai)
 
 cmake -S "$root" -B "$build" -G Ninja -DUAVSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -34,7 +39,8 @@ for h in "${harnesses[@]}"; do
     "$build/tests/fuzz/${h}_fuzz" -rss_limit_mb=2048 -timeout=10 "$regressions"/*
   fi
   echo "== $h: fuzzing for $seconds s"
-  "$build/tests/fuzz/${h}_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+  if [ "$runs" = -1 ]; then bound=(-max_total_time="$seconds"); else bound=(-runs="$runs" -seed="$seed" -max_total_time="$((seconds * 5))"); fi
+  "$build/tests/fuzz/${h}_fuzz" "${bound[@]}" -rss_limit_mb=2048 -timeout=10 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/${h}-" "$corpus" \
     2>"$build/$h.log" || { tail -n 40 "$build/$h.log"; exit 1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$h.log" | tr '\n' ' '

@@ -172,12 +172,12 @@ class PyResult {
   void write(const std::filesystem::path& out_dir) const {
     py::gil_scoped_release release;
     const std::string scene = sim::flightSceneGlb(result_, scenario_);
-    sim::writeFilesAtomically(out_dir,
-                              {{"summary.json", sim::summaryJson(result_).dump(2) + "\n"},
-                               {"trajectory.csv", sim::trajectoryCsv(result_)},
-                               {"clearance.csv", sim::clearanceCsv(result_)},
-                               {"scene.glb", scene},
-                               {"report.html", sim::reportHtml(result_, scenario_, command_, scene)}});
+    sim::writeFilesAtomically(
+        out_dir, {{"summary.json", sim::summaryJson(result_).dump(2) + "\n"},
+                  {"trajectory.csv", sim::trajectoryCsv(result_)},
+                  {"clearance.csv", sim::clearanceCsv(result_)},
+                  {"scene.glb", scene},
+                  {"report.html", sim::reportHtml(result_, scenario_, command_, scene)}});
   }
 
   const sim::FlightResult& result() const { return result_; }
