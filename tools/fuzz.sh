@@ -39,7 +39,14 @@ for h in "${harnesses[@]}"; do
     "$build/tests/fuzz/${h}_fuzz" -rss_limit_mb=2048 -timeout=10 "$regressions"/*
   fi
   echo "== $h: fuzzing for $seconds s"
-  if [ "$runs" = -1 ]; then bound=(-max_total_time="$seconds"); else bound=(-runs="$runs" -seed="$seed" -max_total_time="$((seconds * 5))"); fi
+  # The mesh harness (assimp) is about 5 times slower per input than the others.
+  harness_runs=$runs
+  [ "$h" = mesh ] && harness_runs=$((runs / 5))
+  if [ "$runs" = -1 ]; then
+    bound=(-max_total_time="$seconds")
+  else
+    bound=(-runs="$harness_runs" -seed="$seed" -max_total_time="$((seconds * 5))")
+  fi
   "$build/tests/fuzz/${h}_fuzz" "${bound[@]}" -rss_limit_mb=2048 -timeout=10 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/${h}-" "$corpus" \
     2>"$build/$h.log" || { tail -n 40 "$build/$h.log"; exit 1; }
