@@ -38,7 +38,6 @@ for h in "${harnesses[@]}"; do
     echo "== $h: replaying $(ls "$regressions" | wc -l) saved crashes"
     "$build/tests/fuzz/${h}_fuzz" -rss_limit_mb=2048 -timeout=10 "$regressions"/*
   fi
-  echo "== $h: fuzzing for $seconds s"
   # The mesh harness (assimp) is about 5 times slower per input than the others.
   harness_runs=$runs
   [ "$h" = mesh ] && harness_runs=$((runs / 5))
@@ -47,10 +46,11 @@ for h in "${harnesses[@]}"; do
   else
     bound=(-runs="$harness_runs" -seed="$seed" -max_total_time="$((seconds * 5))")
   fi
+  echo "== $h: fuzzing (${bound[*]})"
   "$build/tests/fuzz/${h}_fuzz" "${bound[@]}" -rss_limit_mb=2048 -timeout=10 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/${h}-" "$corpus" \
     2>"$build/$h.log" || { tail -n 40 "$build/$h.log"; exit 1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$h.log" | tr '\n' ' '
   echo
 done
-echo "fuzz: no crash in ${#harnesses[@]} harnesses x $seconds s"
+echo "fuzz: no crash in ${#harnesses[@]} harnesses"
