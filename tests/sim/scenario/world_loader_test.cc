@@ -227,5 +227,43 @@ TEST(ShippedWorlds, LoadWithTheirMeshesLinesAndPads) {
   ASSERT_NE(site.findPad("pad_a"), nullptr);
 }
 
+class WorldLoaderTest : public ::testing::Test {
+ protected:
+  std::string errorOf(const std::string& yaml) {
+    const std::string file = dir_.write("w.yaml", yaml);
+    try {
+      loadWorld(file);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no LoadError for:\n" << yaml;
+    return "";
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(WorldLoaderTest, LoadsBoundsAndGround) {
+  const World w = loadWorld(dir_.write("w.yaml",
+                                       "world: {name: field, bounds: {min: [0, 0, 0], "
+                                       "max: [100, 100, 50]}, ground: {height: 0}}"));
+  EXPECT_EQ(w.bounds.max_W, Eigen::Vector3d(100, 100, 50));
+  ASSERT_TRUE(w.ground_height_m.has_value());
+  EXPECT_DOUBLE_EQ(*w.ground_height_m, 0.0);
+  const World no_ground =
+      loadWorld(dir_.write("n.yaml", "world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}}"));
+  EXPECT_FALSE(no_ground.ground_height_m.has_value());
+}
+
+TEST_F(WorldLoaderTest, Errors) {
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,0,1]}}"),
+              HasSubstr("world.bounds.max: expected max > min on every axis"));
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}, grond: {}}"),
+              HasSubstr("unknown key 'grond' (did you mean 'ground'?)"));
+  EXPECT_THAT(errorOf("world: {name: a}"), HasSubstr("missing required key 'bounds'"));
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}, ground: {height: "
+                      "x}}"),
+              HasSubstr("world.ground.height: expected a finite number, got 'x'"));
+}
+
 }  // namespace
 }  // namespace uavsim::sim
