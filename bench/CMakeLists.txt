@@ -5,5 +5,8 @@ foreach(source ${bench_sources})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE uavsim_batch benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE
-    UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" UAVSIM_SHARED_DIR="${UAVSIM_SHARED_DIR}")
+    UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" UAVSIM_SHARED_DIR="${UAVSIM_SHARED_DIR}"
+    UAVSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()
+# The memory benchmark runs the command line.
+add_dependencies(memory_bench uavsim)

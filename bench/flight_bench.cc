@@ -1,8 +1,14 @@
 // The flight loop: simulated seconds per wall second (real-time factor) of a
 // straight goto in an empty world, and of a hover; what the EKF, light turbulence and a
 // reactive layer tracking three moving obstacles cost; and the shipped scenarios that use
-// them (loaded from scenarios/, so the numbers are the users').
+// them (loaded from scenarios/, so the numbers are the users'). real_time_factor counts the
+// flight loop alone; whole_run_rtf counts the whole fly() (planning, set-up and the loop) against
+// the benchmark's CPU time, and BM_MeshRun also the loading of the world's Collada meshes.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "control/cascade_gains.h"
 #include "sim/flight.h"
@@ -39,6 +45,11 @@ void run(benchmark::State& state, const Scenario& s) {
   state.counters["real_time_factor"] = sim_s / wall_s;
   state.counters["sim_s_per_flight"] = sim_s / static_cast<double>(flights);
   state.counters["control_step_us"] = control_us / static_cast<double>(flights);
+  // Simulated seconds per CPU second of the whole iteration (plan, set-up, loop).
+  state.counters["whole_run_rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
 void BM_GotoEmptyWorld(benchmark::State& state) {
@@ -85,5 +96,64 @@ BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_birds, "corridor_birds.yaml")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_goto, "corridor_goto.yaml")
     ->Unit(benchmark::kMillisecond);
+
+// A goto among the real Collada meshes of ../shared/external/meshes (two lattice towers, oaks,
+// pines, an office block, a house) past a sagging three-phase line, clearance at 100 Hz. The
+// scenario is written to a temporary folder because the shipped ones may not reference shared/.
+std::string meshScenarioPath() {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "uavsim_mesh_bench";
+  std::filesystem::create_directories(dir);
+  const std::string m = std::string(UAVSIM_SHARED_DIR) + "/external/meshes/";
+  std::ofstream(dir / "world.yaml")
+      << "world:\n  name: collada_corridor\n"
+      << "  bounds: {min: [0, 0, 0], max: [100, 100, 45]}\n  ground: {height: 0.0}\n"
+      << "  objects:\n"
+      << "    - {name: tower_a, class: tower, mesh: " << m
+      << "radio_tower/radio_tower.dae, position: [25, 50, 0]}\n"
+      << "    - {name: tower_b, class: tower, mesh: " << m
+      << "radio_tower/radio_tower.dae, position: [75, 50, 0]}\n"
+      << "    - {name: oak_1, class: tree, mesh: " << m
+      << "oak_tree/oak_tree.dae, position: [35, 40, 0]}\n"
+      << "    - {name: pine_1, class: tree, mesh: " << m
+      << "pine_tree/pine_tree.dae, position: [45, 60, 0]}\n"
+      << "    - {name: oak_2, class: tree, mesh: " << m
+      << "oak_tree/oak_tree.dae, position: [58, 42, 0]}\n"
+      << "    - {name: pine_2, class: tree, mesh: " << m
+      << "pine_tree/pine_tree.dae, position: [66, 60, 0]}\n"
+      << "    - {name: office, class: building, mesh: " << m
+      << "office_building/office_building.dae, position: [50, 85, 0]}\n"
+      << "    - {name: house, class: building, mesh: " << m
+      << "house_1/house_1.dae, position: [20, 20, 0]}\n"
+      << "  power_lines:\n"
+      << "    - {name: line_a, from: [25, 50, 25.5], to: [75, 50, 25.5], sag: 1.5, radius: 0.015,\n"
+      << "       conductors: 3, spacing: 6.0}\n";
+  std::ofstream(dir / "goto.yaml")
+      << "scenario:\n  name: collada_goto\n  world: world.yaml\n  vehicle: {preset: f450}\n"
+      << "  mission: {type: goto, start: [10, 45, 8], goal: [90, 55, 12]}\n"
+      << "  planner: {type: astar, resolution: 1.0, safety_radius: 1.0}\n"
+      << "  trajectory: {smoothing: bspline, max_speed: 4.0, max_accel: 2.0}\n"
+      << "  controller: {preset: cascade, estimator: truth}\n"
+      << "  sim: {physics_hz: 1000, control_hz: 500, clearance_hz: 100, max_time: 120, seed: 1}\n";
+  return (dir / "goto.yaml").string();
+}
+
+// The loaded scenario flown (planning and the loop).
+void BM_MeshGoto(benchmark::State& state) {
+  run(state, uavsim::sim::loadMission(meshScenarioPath()));
+}
+BENCHMARK(BM_MeshGoto)->Unit(benchmark::kMillisecond);
+
+// What `uavsim run` does before writing its outputs: load (meshes, mission checks), plan, fly.
+void BM_MeshRun(benchmark::State& state) {
+  const std::string path = meshScenarioPath();
+  double sim_s = 0.0;
+  for (auto _ : state) {
+    const uavsim::sim::FlightResult r = uavsim::sim::fly(uavsim::sim::loadMission(path));
+    benchmark::DoNotOptimize(r.energy_wh);
+    sim_s += r.sim_time_s;
+  }
+  state.counters["whole_run_rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MeshRun)->Unit(benchmark::kMillisecond);
 
 }  // namespace
