@@ -5,6 +5,8 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <utility>
 
 namespace uavsim::planning {
@@ -13,9 +15,9 @@ namespace {
 constexpr int kMoves = 26;
 constexpr int kParentShift = 27;
 constexpr uint32_t kLegalMask = (1u << kMoves) - 1;
-constexpr uint32_t kBlockedBit = 1u << 26;
+constexpr uint32_t kKnownBit = 1u << 26;
 constexpr uint32_t kParentMask = 31u << kParentShift;
-constexpr uint32_t kNotInHeap = 0xffffffffu;
+constexpr uint32_t kNotInHeap = 0;
 // One cell in fixed point. Step costs are rounded up so that the floor of the Euclidean
 // distance never exceeds a path's cost (exact admissibility and consistency).
 constexpr double kScale = 4294967296.0;  // 2^32
@@ -73,11 +75,26 @@ uint32_t activeMoves(Connectivity connectivity) {
 
 }  // namespace
 
+void AStar::FreeDeleter::operator()(void* p) const { std::free(p); }
+
+namespace {
+// Zeroed memory for n elements: large blocks come as untouched zero pages, so only the pages a
+// search writes cost time and memory.
+template <typename T>
+T* zeroed(size_t n) {
+  void* p = std::calloc(std::max<size_t>(n, 1), sizeof(T));
+  if (p == nullptr) throw std::bad_alloc();
+  return static_cast<T*>(p);
+}
+}  // namespace
+
 AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
     : geometry_(grid.geometry()),
       options_(options),
-      nodes_(static_cast<size_t>(grid.cellCount())),
-      heap_pos_(static_cast<size_t>(grid.cellCount()), kNotInHeap) {
+      blocked_(grid.data()),
+      active_moves_(activeMoves(options.connectivity)),
+      nodes_(zeroed<Node>(static_cast<size_t>(grid.cellCount()))),
+      heap_pos_(zeroed<uint32_t>(static_cast<size_t>(grid.cellCount()))) {
   const Eigen::Vector3i n = geometry_.size();
   const int64_t plane = int64_t{n.x()} * n.y();
   for (int d = 0; d < kMoves; ++d) {
@@ -102,57 +119,30 @@ AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
       }
       break;
   }
+}
 
-  // A padded copy (blocked border) lets the 26 neighbour loads skip bounds checks.
-  const Eigen::Vector3i p = n + Eigen::Vector3i::Constant(2);
-  const int64_t pplane = int64_t{p.x()} * p.y();
-  const size_t pcount = static_cast<size_t>(pplane * p.z());
-  std::vector<uint8_t> padded(pcount, 1);
-  for (int k = 0; k < n.z(); ++k) {
-    for (int j = 0; j < n.y(); ++j) {
-      const uint8_t* src = grid.data().data() + geometry_.flatIndex({0, j, k});
-      std::copy(src, src + n.x(), padded.begin() + (1 + p.x() * (j + 1) + pplane * (k + 1)));
+uint32_t AStar::legalMoves(const Eigen::Vector3i& cell, int64_t index) const {
+  const Eigen::Vector3i& n = geometry_.size();
+  const auto& table = moves();
+  uint32_t free = 0;
+  if ((cell.array() > 0).all() && (cell.array() < n.array() - 1).all()) {
+    for (int d = 0; d < kMoves; ++d) {
+      free |= uint32_t{blocked_[static_cast<size_t>(index + step_offset_[d])] == 0} << d;
     }
-  }
-  std::array<int64_t, kMoves> padded_offset;
-  for (int d = 0; d < kMoves; ++d) {
-    const Eigen::Vector3i& o = moves()[d].offset;
-    padded_offset[d] = o.x() + int64_t{p.x()} * o.y() + pplane * o.z();
-  }
-  // Blocked cells in each 3x3x3 block, by three separable box sums: most cells have none, and
-  // then every active move is legal without looking at the 26 neighbours one by one.
-  std::vector<uint8_t> sum(pcount, 0), tmp(pcount, 0);
-  for (size_t i = 1; i + 1 < pcount; ++i) tmp[i] = padded[i - 1] + padded[i] + padded[i + 1];
-  for (size_t i = p.x(); i + p.x() < pcount; ++i) sum[i] = tmp[i - p.x()] + tmp[i] + tmp[i + p.x()];
-  for (size_t i = pplane; i + pplane < pcount; ++i)
-    tmp[i] = sum[i - pplane] + sum[i] + sum[i + pplane];
-
-  const uint32_t active = activeMoves(options.connectivity);
-  int64_t index = 0;
-  for (int k = 0; k < n.z(); ++k) {
-    for (int j = 0; j < n.y(); ++j) {
-      int64_t pi = 1 + p.x() * int64_t{j + 1} + pplane * (k + 1);
-      for (int i = 0; i < n.x(); ++i, ++index, ++pi) {
-        uint32_t legal = kBlockedBit;
-        if (!padded[pi]) {
-          legal = active;
-          if (tmp[pi] != 0) {
-            uint32_t free = 0;
-            for (int d = 0; d < kMoves; ++d) {
-              free |= uint32_t{padded[pi + padded_offset[d]] == 0} << d;
-            }
-            legal = 0;
-            for (int d = 0; d < kMoves; ++d) {
-              const uint32_t req = moves()[d].required;
-              legal |= uint32_t{(free & req) == req} << d;
-            }
-            legal &= active;
-          }
-        }
-        nodes_[index] = Node{0, 0, legal};
+  } else {  // outside the grid counts as blocked
+    for (int d = 0; d < kMoves; ++d) {
+      if (geometry_.contains(cell + table[d].offset)) {
+        free |= uint32_t{blocked_[static_cast<size_t>(index + step_offset_[d])] == 0} << d;
       }
     }
   }
+  if (free == kLegalMask) return active_moves_;
+  uint32_t legal = 0;
+  for (int d = 0; d < kMoves; ++d) {
+    const uint32_t req = table[d].required;
+    legal |= uint32_t{(free & req) == req} << d;
+  }
+  return legal & active_moves_;
 }
 
 int64_t AStar::heuristic(const Eigen::Vector3i& cell) const {
@@ -204,11 +194,11 @@ void AStar::siftUp(size_t hole, const Entry& entry) {
     const size_t parent = (hole - 1) / kArity;
     if (!(k < key(heap_[parent]))) break;
     heap_[hole] = heap_[parent];
-    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole);
+    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole + 1);
     hole = parent;
   }
   heap_[hole] = entry;
-  heap_pos_[entry.index] = static_cast<uint32_t>(hole);
+  heap_pos_[entry.index] = static_cast<uint32_t>(hole + 1);
 }
 
 void AStar::push(const Entry& entry) {
@@ -240,11 +230,11 @@ AStar::Entry AStar::pop() {
     }
     if (!(best_key < k)) break;
     heap_[hole] = heap_[best];
-    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole);
+    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole + 1);
     hole = best;
   }
   heap_[hole] = last;
-  heap_pos_[last.index] = static_cast<uint32_t>(hole);
+  heap_pos_[last.index] = static_cast<uint32_t>(hole + 1);
   return top;
 }
 
@@ -277,12 +267,12 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
   if (!geometry_.contains(goal)) return finish(PlannerStatus::kGoalOutside);
   const int32_t start_index = static_cast<int32_t>(geometry_.flatIndex(start));
   const int32_t goal_index = static_cast<int32_t>(geometry_.flatIndex(goal));
-  if (nodes_[start_index].bits & kBlockedBit) return finish(PlannerStatus::kStartBlocked);
-  if (nodes_[goal_index].bits & kBlockedBit) return finish(PlannerStatus::kGoalBlocked);
+  if (blocked_[start_index]) return finish(PlannerStatus::kStartBlocked);
+  if (blocked_[goal_index]) return finish(PlannerStatus::kGoalBlocked);
 
   if (++generation_ == 0) {
     // After 2^32 queries the stamps could alias: forget them all, once.
-    for (Node& node : nodes_) node.stamp = 0;
+    for (size_t i = 0; i < blocked_.size(); ++i) nodes_[i].stamp = 0;
     generation_ = 1;
   }
   goal_ = goal;
@@ -320,7 +310,12 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
     const int rest = top.index - k * plane;
     const int j = rest / size.x();
     const Eigen::Vector3i cell(rest - j * size.x(), j, k);
-    uint32_t legal = nodes_[top.index].bits & kLegalMask;
+    uint32_t bits = nodes_[top.index].bits;
+    if (!(bits & kKnownBit)) {
+      bits = (bits & kParentMask) | kKnownBit | legalMoves(cell, top.index);
+      nodes_[top.index].bits = bits;
+    }
+    uint32_t legal = bits & kLegalMask;
     while (legal != 0) {
       const int d = std::countr_zero(legal);
       legal &= legal - 1;
@@ -336,7 +331,7 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
       // An open node moves up in place; a new (or, never with these consistent heuristics
       // but kept for safety, a closed) node is pushed.
       if (seen && heap_pos_[vi] != kNotInHeap) {
-        siftUp(heap_pos_[vi], entry);
+        siftUp(heap_pos_[vi] - 1, entry);
       } else {
         push(entry);
       }

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,11 +54,14 @@ struct AStarResult {
 // Internals, all for speed and exactness: costs are fixed point (2^-32 cell units, step costs
 // rounded up), so equal costs tie exactly and the heuristics are exactly consistent; a returned
 // path is optimal to within 2.4e-10 cell per step. Each cell's legal moves are a bit mask
-// computed once. The open list is a 4-ary heap of (f, g, cell) with decrease-key (a position
-// per cell), so it never holds stale entries; ties prefer larger g, and the search is
-// deterministic. Search memory is reused across queries through generation stamps: a query
-// touches only the cells it reaches and allocates nothing once the heap has grown. Memory:
-// 20 bytes per cell. plan() mutates that memory: use one AStar per thread.
+// computed the first time the cell is expanded and kept. The open list is a 4-ary heap of
+// (f, g, cell) with decrease-key (a position per cell), so it never holds stale entries; ties
+// prefer larger g, and the search is deterministic. The per-cell arrays are zero pages from
+// the allocator (calloc), so construction costs a copy of the grid's bytes and no more, and a
+// query touches (and the process maps) only the cells it reaches; search memory is reused
+// across queries through generation stamps and nothing is allocated once the heap has grown.
+// Memory: 1 byte per cell plus 20 per cell reached. plan() mutates that memory: use one AStar
+// per thread.
 class AStar {
  public:
   explicit AStar(const OccupancyGrid& grid, const AStarOptions& options = {});
@@ -74,7 +78,11 @@ class AStar {
   struct Node {
     int64_t g;       // fixed-point cost from the start; valid when stamp == generation_
     uint32_t stamp;  // generation of the query that last touched this node
-    uint32_t bits;   // bits 0-25: legal moves, 26: blocked (both fixed); 27-31: parent move
+    uint32_t bits;   // bits 0-25: legal moves, 26: they are known (both fixed once known);
+                     // 27-31: parent move
+  };
+  struct FreeDeleter {
+    void operator()(void* p) const;
   };
   struct Entry {
     int64_t f;
@@ -83,15 +91,20 @@ class AStar {
   };
 
   int64_t heuristic(const Eigen::Vector3i& cell) const;
+  // The legal moves of a free cell: those whose spanned box is free and inside the grid.
+  uint32_t legalMoves(const Eigen::Vector3i& cell, int64_t index) const;
   void push(const Entry& entry);
   void siftUp(size_t hole, const Entry& entry);
   Entry pop();
 
   GridGeometry geometry_;
   AStarOptions options_;
-  std::vector<Node> nodes_;
-  std::vector<Entry> heap_;         // 4-ary min-heap on (f, -g)
-  std::vector<uint32_t> heap_pos_;  // slot in heap_ of an open node, for decrease-key
+  std::vector<uint8_t> blocked_;                // the grid's cells at construction, 1 blocked
+  uint32_t active_moves_ = 0;                   // of the connectivity
+  std::unique_ptr<Node[], FreeDeleter> nodes_;  // zero: never reached, moves not known
+  std::vector<Entry> heap_;                     // 4-ary min-heap on (f, -g)
+  // 1 + slot in heap_ of an open node, for decrease-key; 0 when not in the heap.
+  std::unique_ptr<uint32_t[], FreeDeleter> heap_pos_;
   uint32_t generation_ = 0;
   Eigen::Vector3i goal_{0, 0, 0};
   // For the heuristics that are linear in the sorted |offset| (octile 26, Manhattan, zero):

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace uavsim::planning {
 namespace {
@@ -51,55 +52,84 @@ void lowerEnvelope(const double* f, int n, double* out, int* v, double* z) {
 
 }  // namespace
 
-DistanceField::DistanceField(const OccupancyGrid& grid)
-    : geometry_(grid.geometry()), sq_cells_(static_cast<size_t>(grid.cellCount())) {
+namespace {
+
+// The y and z passes: lowerEnvelope along every line of n samples `stride` apart, the lines
+// starting at a * outer_stride + b. Lines with consecutive b are processed kBatch at a time so
+// that the strided loads and stores read and write contiguous runs (the same arithmetic, in a
+// cache-friendly order). T is the storage: float when every value is an integer below 2^24
+// (then exact), double otherwise.
+template <typename T>
+void envelopePass(T* sq, int n, int64_t stride, int64_t lines_outer, int64_t outer_stride,
+                  int64_t lines_inner) {
+  constexpr int64_t kBatch = 64;
+  std::vector<double> f(static_cast<size_t>(n) * kBatch), out(n), z(n + 1);
+  std::vector<int> v(n);
+  std::vector<uint8_t> finite(kBatch);
+  for (int64_t a = 0; a < lines_outer; ++a) {
+    for (int64_t b0 = 0; b0 < lines_inner; b0 += kBatch) {
+      const int64_t width = std::min(kBatch, lines_inner - b0);
+      const int64_t base = a * outer_stride + b0;
+      std::fill(finite.begin(), finite.end(), 0);
+      for (int q = 0; q < n; ++q) {
+        const T* row = sq + base + q * stride;
+        for (int64_t w = 0; w < width; ++w) {
+          const double value = static_cast<double>(row[w]);
+          f[static_cast<size_t>(w) * n + q] = value;
+          finite[w] |= value != kInf;
+        }
+      }
+      for (int64_t w = 0; w < width; ++w) {
+        if (!finite[w]) continue;  // a line without obstacles stays infinite
+        lowerEnvelope(f.data() + w * n, n, out.data(), v.data(), z.data());
+        for (int q = 0; q < n; ++q) sq[base + q * stride + w] = static_cast<T>(out[q]);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+DistanceField::DistanceField(const OccupancyGrid& grid) : geometry_(grid.geometry()) {
   const int nx = geometry_.size().x(), ny = geometry_.size().y(), nz = geometry_.size().z();
   const int64_t plane = int64_t{nx} * ny;
-  const int n_max = std::max({nx, ny, nz});
-  std::vector<double> f(n_max), out(n_max), z(n_max + 1);
-  std::vector<int> v(n_max);
-  std::vector<double> sq(static_cast<size_t>(grid.cellCount()));
   const auto& occ = grid.data();
+  has_obstacles_ = std::find(occ.begin(), occ.end(), uint8_t{1}) != occ.end();
+  // Without obstacles every distance is +infinity: nothing is stored (see squaredDistance_cells).
+  if (!has_obstacles_) return;
 
-  // x: the 1D distance to the nearest occupied cell of the row, by two sweeps.
-  for (int64_t row = 0; row < plane / nx * nz; ++row) {
-    const int64_t base = row * nx;
-    double d = kInf;
-    for (int i = 0; i < nx; ++i) {
-      d = occ[base + i] ? 0.0 : d + 1.0;
-      sq[base + i] = d;
-    }
-    d = kInf;
-    for (int i = nx - 1; i >= 0; --i) {
-      d = occ[base + i] ? 0.0 : d + 1.0;
-      sq[base + i] = std::min(sq[base + i], d);
-    }
-    for (int i = 0; i < nx; ++i) {
-      if (sq[base + i] != kInf) {
-        has_obstacles_ = true;
-        sq[base + i] *= sq[base + i];
+  const auto compute = [&](auto* sq) {
+    using T = std::remove_pointer_t<decltype(sq)>;
+    // x: the 1D distance to the nearest occupied cell of the row, by two sweeps.
+    std::vector<double> line(nx);
+    for (int64_t row = 0; row < plane / nx * nz; ++row) {
+      const int64_t base = row * nx;
+      double d = kInf;
+      for (int i = 0; i < nx; ++i) {
+        d = occ[base + i] ? 0.0 : d + 1.0;
+        line[i] = d;
+      }
+      d = kInf;
+      for (int i = nx - 1; i >= 0; --i) {
+        d = occ[base + i] ? 0.0 : d + 1.0;
+        const double m = std::min(line[i], d);
+        sq[base + i] = static_cast<T>(m == kInf ? kInf : m * m);
       }
     }
-  }
-  if (!has_obstacles_) {
-    std::fill(sq_cells_.begin(), sq_cells_.end(), std::numeric_limits<float>::infinity());
-    return;
-  }
-  // y and z: envelopes along strided lines.
-  const auto pass = [&](int n, int64_t stride, int64_t lines_outer, int64_t outer_stride,
-                        int64_t lines_inner) {
-    for (int64_t a = 0; a < lines_outer; ++a) {
-      for (int64_t b = 0; b < lines_inner; ++b) {
-        const int64_t base = a * outer_stride + b;
-        for (int q = 0; q < n; ++q) f[q] = sq[base + q * stride];
-        lowerEnvelope(f.data(), n, out.data(), v.data(), z.data());
-        for (int q = 0; q < n; ++q) sq[base + q * stride] = out[q];
-      }
-    }
+    // y and z: envelopes along strided lines.
+    if (ny > 1) envelopePass(sq, ny, nx, nz, plane, nx);
+    if (nz > 1) envelopePass(sq, nz, plane, 1, 0, plane);
   };
-  if (ny > 1) pass(ny, nx, nz, plane, nx);
-  if (nz > 1) pass(nz, plane, 1, 0, plane);
-  for (size_t i = 0; i < sq.size(); ++i) sq_cells_[i] = static_cast<float>(sq[i]);
+  sq_cells_.resize(static_cast<size_t>(grid.cellCount()));
+  // Every value is a sum of at most three squared extents: exact in float below 2^24.
+  const double largest = double(nx) * nx + double(ny) * ny + double(nz) * nz;
+  if (largest < 16777216.0) {
+    compute(sq_cells_.data());
+  } else {
+    std::vector<double> sq(static_cast<size_t>(grid.cellCount()));
+    compute(sq.data());
+    for (size_t i = 0; i < sq.size(); ++i) sq_cells_[i] = static_cast<float>(sq[i]);
+  }
 }
 
 void DistanceField::lattice(const Eigen::Vector3d& p_W, Eigen::Vector3i* i0, Eigen::Vector3i* i1,

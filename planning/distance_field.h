@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,10 +14,10 @@ namespace uavsim::planning {
 
 // Exact Euclidean distance transform of an occupancy grid: for every cell, the distance from its
 // centre to the centre of the nearest occupied cell, in metres (0 on occupied cells, +infinity
-// everywhere when nothing is occupied). Computed by Felzenszwalb and Huttenlocher's separable
-// lower-envelope algorithm ("Distance Transforms of Sampled Functions", 2012) on squared
-// distances in cell units, one pass per axis, O(cells); stored as exact integer squared
-// distances (in float, exact up to 2^24, i.e. 4096 cells) so inflation compares exactly.
+// everywhere when nothing is occupied, and then nothing is stored). Computed by Felzenszwalb and
+// Huttenlocher's separable lower-envelope algorithm ("Distance Transforms of Sampled Functions",
+// 2012) on squared distances in cell units, one pass per axis, O(cells); stored as exact integer
+// squared distances (in float, exact up to 2^24, i.e. 4096 cells) so inflation compares exactly.
 //
 // Clearance it certifies: a point at a cell centre with field distance d is at least
 // d - resolution * sqrt(3) / 2 from any geometry, because geometry that occupies a cell lies
@@ -31,12 +32,13 @@ class DistanceField {
 
   // Squared distance in cell units (an integer) of a cell inside the grid (asserted).
   double squaredDistance_cells(const Eigen::Vector3i& cell) const {
-    return sq_cells_[geometry_.flatIndex(cell)];
+    return has_obstacles_ ? sq_cells_[geometry_.flatIndex(cell)] : kInfinity;
   }
   double distance_m(const Eigen::Vector3i& cell) const {
     return std::sqrt(squaredDistance_cells(cell)) * geometry_.resolution_m();
   }
   double distanceAt_m(int64_t flat_index) const {
+    if (!has_obstacles_) return kInfinity;
     return std::sqrt(static_cast<double>(sq_cells_[flat_index])) * geometry_.resolution_m();
   }
 
@@ -62,8 +64,10 @@ class DistanceField {
   void lattice(const Eigen::Vector3d& p_W, Eigen::Vector3i* i0, Eigen::Vector3i* i1,
                Eigen::Vector3d* t, Eigen::Vector3i* clamped) const;
 
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
   GridGeometry geometry_;
-  std::vector<float> sq_cells_;
+  std::vector<float> sq_cells_;  // empty without obstacles
   bool has_obstacles_ = false;
 };
 

@@ -1,5 +1,6 @@
 #include "sim/flight.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -158,6 +159,10 @@ struct Flight::Impl {
     d.thrust_cmd_N = actuation.motors().thrust_N();
     d.ref = landing.track().sample(0.0);
     d.x = physics.state();
+    // Every row the flight can log, so the loop itself never allocates (the untouched pages of
+    // a long max_time cost no memory); capped for hostile inputs.
+    const std::int64_t rows = max_steps * s.sim.log_hz / s.sim.physics_hz + 2;
+    r.log.reserve(static_cast<std::size_t>(std::min<std::int64_t>(rows, std::int64_t{1} << 18)));
   }
 
   bool step();

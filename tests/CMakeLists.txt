@@ -27,6 +27,8 @@ if(TARGET sim_sampling_tests)
   add_dependencies(sim_sampling_tests uavsim)  # the benchmark log test runs the program
 endif()
 uavsim_test_suite(sim_tests sim sim uavsim_sim)
+# Its own executable: it replaces the global operator new to count allocations.
+uavsim_test_suite(sim_flight_alloc_tests sim/flight_alloc sim uavsim_sim)
 uavsim_test_suite(sim_report_tests sim/report sim uavsim_report assimp::assimp)
 uavsim_test_suite(sim_batch_tests sim/batch sim uavsim_batch)
 uavsim_test_suite(app_tests apps apps uavsim_batch)

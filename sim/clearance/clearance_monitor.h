@@ -28,8 +28,10 @@ namespace uavsim::sim {
 class ClearanceMonitor {
  public:
   // The immutable part: FCL shapes and one BVH (OBBRSS) per distinct mesh of a world.
-  // Building it costs the BVHs (about 50 ms per 20k triangles); one Geometry may serve
-  // any number of monitors, also from several threads.
+  // Building it costs the BVHs (about 50 ms per 20k triangles), each built once per
+  // distinct mesh and process and kept while the mesh lives (later Geometries of the same
+  // meshes reuse them); one Geometry may serve any number of monitors, also from several
+  // threads.
   class Geometry {
    public:
     // Throws std::invalid_argument for a shape no query can use (a mesh without
