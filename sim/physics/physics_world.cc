@@ -187,6 +187,16 @@ struct PhysicsWorld::Impl {
     std::unique_ptr<btRigidBody> body;
   };
 
+  // Bullet's default pools hold 4096 contact manifolds and collision algorithms, several MB
+  // cleared for every flight; one vehicle touches a handful of objects at a time, and past the
+  // pool Bullet allocates from the heap (the same arithmetic either way).
+  static btDefaultCollisionConstructionInfo poolSizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 64;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+    return info;
+  }
+
   Impl(const VehicleParams& params, double dt_s)
       : dt_s(dt_s),
         kf(params.kf_N_per_radps2),
@@ -196,6 +206,7 @@ struct PhysicsWorld::Impl {
         aero(params.aero),
         rotor_inertia_kgm2(params.rotor_inertia_kgm2),
         radius_m(params.collision_radius_m),
+        collision_config(poolSizes()),
         dispatcher(&collision_config),
         world(&dispatcher, &broadphase, &solver, &collision_config),
         vehicle_shape(params.collision_radius_m) {}
