@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
   run_cmd->add_flag("--no-scene", run.no_scene, "Write no scene.glb and no 3D view in report.html");
+  run_cmd->add_option("--save-map", run.save_map,
+                      "Write the final online map (OctoMap .bt) to PATH (needs a range sensor)");
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
       ->check(CLI::NonNegativeNumber);

@@ -3,7 +3,9 @@
 #include "apps/command_support.h"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
@@ -41,6 +43,14 @@ int runCommand(const RunOptions& o) {
   } else {
     scenario = sim::loadMission(o.scenario_path, overrides);
   }
+  if (!o.save_map.empty()) {
+    if (!scenario.disturbances.sensors.range) {
+      throw sim::LoadError("--save-map", 0, 0,
+                           "the map is built from a range sensor: the scenario needs "
+                           "disturbances.sensors.range");
+    }
+    scenario.sim.save_map = true;
+  }
   // The folder is checked before the flight, so that a wrong --out costs nothing.
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   checkOutputFolder(dir, "--out");
@@ -62,7 +72,17 @@ int runCommand(const RunOptions& o) {
   if (!o.no_scene) files.emplace_back("scene.glb", scene);
   files.emplace_back("report.html", sim::reportHtml(result, scenario, command, scene));
   if (scenario.sim.detail_log) files.emplace_back("detail.csv", sim::detailCsv(result));
+  // sim.save_map: map.bt beside the other outputs; --save-map PATH: there instead.
+  if (scenario.sim.save_map && o.save_map.empty()) files.emplace_back("map.bt", result.map_bt);
   sim::writeFilesAtomically(dir, files);
+  if (!o.save_map.empty()) {
+    const std::filesystem::path map_path(o.save_map);
+    if (map_path.has_parent_path()) std::filesystem::create_directories(map_path.parent_path());
+    std::ofstream out(map_path, std::ios::binary);
+    out << result.map_bt;
+    if (!out) throw std::runtime_error("cannot write --save-map " + o.save_map);
+    std::cout << "wrote " << o.save_map << "\n";
+  }
   std::cout << (result.success ? "success"
                                : std::string("failure: ") + sim::failureName(result.failure))
             << " after " << result.sim_time_s << " s simulated (real-time factor "

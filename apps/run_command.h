@@ -17,6 +17,8 @@ struct RunOptions {
   // --batch-run K: fly run K of the scenario's Monte Carlo batch (its run seed, sampled
   // values and random obstacles), exactly as `uavsim batch` flew it.
   std::optional<long long> batch_run;
+  // --save-map PATH: write the final online map (OctoMap .bt) there; needs a range sensor.
+  std::string save_map;
 };
 
 // `uavsim run`: one flight, writing summary.json, trajectory.csv, clearance.csv, scene.glb

@@ -1,6 +1,7 @@
 # The simulator: adapts the outside world (YAML, meshes, Bullet, FCL) to planning and control.
 # Rooms, each its own library; a room includes only rooms listed before it:
-#   sensors < physics < scenario < clearance < sampling < flight (this folder) < report < batch.
+#   sensors < physics < scenario < clearance < sampling < mapping < flight (this folder) < report
+#   < batch.
 function(uavsim_room target)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   add_library(${target} STATIC ${sources})
@@ -13,11 +14,12 @@ add_subdirectory(physics)
 add_subdirectory(scenario)
 add_subdirectory(clearance)
 add_subdirectory(sampling)
+add_subdirectory(mapping)
 
 # The flight: the loop and its stages, metrics, the result, the mission planner, the world grid.
 uavsim_room(uavsim_sim)
 target_link_libraries(uavsim_sim
-  PUBLIC uavsim_sampling uavsim_clearance uavsim_scenario uavsim_physics uavsim_sensors uavsim_planning
+  PUBLIC uavsim_mapping uavsim_sampling uavsim_clearance uavsim_scenario uavsim_physics uavsim_sensors uavsim_planning
          uavsim_control Eigen3::Eigen)
 
 add_subdirectory(report)

@@ -16,6 +16,7 @@
 #include "sim/flight_log.h"
 #include "sim/flight_metrics.h"
 #include "sim/landing_phase.h"
+#include "sim/mapping_stage.h"
 #include "sim/mission_planner.h"
 #include "sim/moving_obstacles.h"
 #include "sim/physics/euler_angles.h"
@@ -147,6 +148,7 @@ struct Flight::Impl {
         clearance(s, geometry),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
+        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(s) : nullptr),
         landing(s, reference),
         settle(s, reference.duration_s(), dt_s),
         log(s.sim.physics_hz, s.sim.log_hz),
@@ -178,7 +180,8 @@ struct Flight::Impl {
   ClearanceStage clearance;
   EstimationStage estimation;
   ReactiveStage reactive;
-  LandingPhase landing;  // a landing appends the final descent to the reference
+  std::unique_ptr<MappingStage> mapping;  // none without a range sensor
+  LandingPhase landing;                   // a landing appends the final descent to the reference
   GoalSettle settle;
   FlightLog log;
   FlightMetrics metrics;
@@ -239,6 +242,7 @@ bool Flight::Impl::step() {
   if (!moving.empty()) moving.moveTo(d.t_s, physics);
   estimation.update(d);
   reactive.sense(d, moving.truths());
+  if (mapping) mapping->sense(d, moving);
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
   clearance.sample(d, moving);
@@ -339,6 +343,9 @@ bool Flight::controlStepNext() const {
 void Flight::command(const ExternalCommand& command) { impl_->command = command; }
 const FlightData& Flight::data() const { return impl_->d; }
 const planning::Trajectory& Flight::track() const { return impl_->landing.track(); }
+const planning::MapView* Flight::map() const {
+  return impl_->mapping ? &impl_->mapping->map() : nullptr;
+}
 
 FlightResult Flight::result() const {
   const Impl& f = *impl_;
@@ -350,6 +357,10 @@ FlightResult Flight::result() const {
   r.clearance_per_object = f.clearance.minima(f.moving);
   r.landing = f.landing.summary();
   r.battery = f.battery.summary();
+  if (f.mapping) {
+    r.mapping = f.mapping->summary();
+    if (f.s.sim.save_map) r.map_bt = f.mapping->map().binary();
+  }
   r.estimate_rmse_m = f.estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "control/reference_point.h"
+#include "planning/map_view.h"
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/flight_data.h"
@@ -32,6 +33,7 @@ struct SharedFlightData {
 //     obstacles.moveTo(t)            moving obstacles to their poses at t (MovingObstacles)
 //     estimation.update(d)           sense and estimate: IMU, GPS, EKF or the truth
 //     reactive.sense(d)              the obstacle sensor's tracks, from the estimate
+//     mapping.sense(d)               a range scan into the online map, at its rate (MappingStage)
 //     d.wind = wind.advance(t, p)    mean, shear, turbulence, gusts at the vehicle
 //     clearance.sample(d)            exact clearance at clearance_hz (ClearanceStage)
 //     log.sample(d)                  a trajectory.csv row at log_hz (FlightLog)
@@ -105,6 +107,8 @@ class Flight {
   // The state the stages share: the true state, the estimate, the reference, wind, clearance.
   const FlightData& data() const;
   const planning::Trajectory& track() const;  // the reference, and a landing's descent
+  // The online map (disturbances.sensors.range); null without a range sensor.
+  const planning::MapView* map() const;
   // The result: final once ended(), the flight so far before. Its wall time runs from the
   // first step() to the end (with a caller stepping, the caller's time in between counts).
   FlightResult result() const;

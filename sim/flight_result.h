@@ -75,6 +75,36 @@ struct DetailRow {
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
 };
 
+// When the range sensor first returned a beam from an unknown object (summary.json `mapping`).
+struct DetectionSummary {
+  std::string object;
+  std::optional<double> time_s;   // none: never seen
+  std::optional<double> range_m;  // the beam's measured range then
+};
+
+// The online map's quality at the end of the flight (docs/sensing.md, "metrics"), against the
+// true world voxelised on the planning grid. Cells are the grid's; the ground is not counted.
+struct MappingSummary {
+  std::int64_t scans = 0;
+  std::int64_t rays = 0;
+  std::vector<DetectionSummary> unknown_objects;  // in world order
+  // True occupied cells with a free face (what a sensor can see) within max range of a sensor
+  // position of the flight, and the fraction of them the map holds; the same for the cells of
+  // unknown objects alone (not in the prior).
+  std::int64_t surface_cells_in_reach = 0;
+  std::optional<double> held_fraction;
+  std::int64_t unknown_surface_cells_in_reach = 0;
+  std::optional<double> unknown_held_fraction;
+  // Occupied cells of the map, those the true world does not occupy (count, share of the map's
+  // occupied cells), and those of them farther than one cell from any truly occupied cell.
+  std::int64_t occupied_cells = 0;
+  std::int64_t false_occupied_cells = 0;
+  std::optional<double> false_occupied_fraction;
+  std::int64_t false_occupied_beyond_one_cell = 0;
+  std::uint64_t revision = 0;      // the map's MapView::revision() at the end
+  double scan_time_us_mean = 0.0;  // cast and insertion of one scan (machine-dependent)
+};
+
 struct PlanningSummary {
   std::string planner;
   double time_ms = 0.0;
@@ -118,6 +148,8 @@ struct FlightResult {
   double control_step_us_max = 0.0;
 
   std::optional<BatterySummary> battery;  // none: vehicle.battery none
+  std::optional<MappingSummary> mapping;  // none: no range sensor
+  std::string map_bt;  // the final online map as an OctoMap .bt file (sim.save_map only)
 
   std::vector<LogRow> log;
   std::vector<DetailRow> detail;  // sim.detail_log only

@@ -102,9 +102,13 @@ MissionPlan planMission(const Scenario& s) {
   const bool sampling = planning::isSamplingPlanner(s.planner.type);
   const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
   const auto t_grid = Clock::now();
+  // The planner sees the known objects only (the others it can learn of by sensing them).
+  std::optional<World> known_world;
+  if (s.world.hasUnknownObjects()) known_world = knownPart(s.world);
+  const World& prior = known_world ? *known_world : s.world;
   // The sampling planners check the world's exact geometry, not the grid.
   std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
-  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(s.world);
+  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
   const std::unique_ptr<planning::Planner> planner =
       sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *geometry, s.world.bounds,
                                      inflation_m)
@@ -118,7 +122,7 @@ MissionPlan planMission(const Scenario& s) {
   // planner's path is smoothed against the grid's distance field like a grid planner's.
   std::optional<WorldGrid> grid;
   if (planner->needsGrid() || sampling) {
-    grid.emplace(buildWorldGrid(s.world, s.planner.resolution_m, inflation_m));
+    grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
     plan.grid = grid->blocked.geometry();
   }
   const double grid_ms = millisecondsSince(t_grid);

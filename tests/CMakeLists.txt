@@ -26,6 +26,7 @@ uavsim_test_suite(sim_sampling_tests sim/sampling sim uavsim_sim nlohmann_json::
 if(TARGET sim_sampling_tests)
   add_dependencies(sim_sampling_tests uavsim)  # the benchmark log test runs the program
 endif()
+uavsim_test_suite(sim_mapping_tests sim/mapping sim uavsim_mapping octomap octomath)
 uavsim_test_suite(sim_tests sim sim uavsim_sim)
 uavsim_test_suite(sim_report_tests sim/report sim uavsim_report assimp::assimp)
 uavsim_test_suite(sim_batch_tests sim/batch sim uavsim_batch)

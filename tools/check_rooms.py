@@ -1,22 +1,23 @@
 #!/usr/bin/env python3
 """Checks the layering of sim/'s rooms: a room includes headers of the rooms below it only.
 
-Order, lowest first: sensors < physics < scenario < clearance < sampling < flight (sim/ itself) < report
-< batch. planning/ and control/ include nothing of sim/ (nor of each other's simulator).
-Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the mesh
-importer) and sim/report/ (the glTF exporter of scene.glb), Bullet only in sim/physics/, FCL
-only in sim/clearance/, OMPL only in sim/sampling/. Prints every violation; exits 1 if there is
-one.
+Order, lowest first: sensors < physics < scenario < clearance < sampling < mapping < flight (sim/
+itself) < report < batch. planning/ and control/ include nothing of sim/ (nor of each other's
+simulator). Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the
+mesh importer) and sim/report/ (the glTF exporter of scene.glb), Bullet only in sim/physics/, FCL
+only in sim/clearance/, OMPL only in sim/sampling/, OctoMap only in sim/mapping/. Prints every
+violation; exits 1 if there is one.
 Usage: tools/check_rooms.py [ROOT]
 """
 import pathlib
 import re
 import sys
 
-ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "flight", "report", "batch"]
+ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "mapping", "flight", "report",
+         "batch"]
 PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
            "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",), "fcl/": ("clearance",),
-           "ompl/": ("sampling",)}
+           "ompl/": ("sampling",), "octomap/": ("mapping",)}
 INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')
 
 

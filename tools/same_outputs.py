@@ -32,6 +32,7 @@ TIMING_KEYS = {
     "replanning.time_ms_mean", "replanning.time_ms_max", "replanning.time_ms",
     "uavsim", "uavsim_version", "git_commit",
     "control.solve_time_us_mean", "control.solve_time_us_max",
+    "mapping.scan_time_us_mean",
 }
 
 

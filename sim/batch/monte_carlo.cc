@@ -130,6 +130,7 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
     o.name = "random_" + std::to_string(i + 1);
     o.object_class = p.object_class;
     o.shape = p.shape;
+    o.known = p.known;
     bool placed = false;
     for (int attempt = 0; attempt < kMaxPlacementAttempts && !placed; ++attempt) {
       Eigen::Vector3d p_W;

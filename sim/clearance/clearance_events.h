@@ -12,6 +12,7 @@ struct ObjectClearance {
   double min_m = 0.0;
   double time_s = 0.0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // vehicle position at the minimum
+  bool known = true;                              // in the planner's prior map (WorldObject::known)
 };
 
 struct CollisionEvent {

@@ -48,6 +48,7 @@ struct EntryInfo {
   std::string object_class;
   int first_part = 0;
   int part_count = 0;
+  bool known = true;
 };
 
 std::string describe(const std::string& what, const std::string& name) {
@@ -154,12 +155,12 @@ class GeometryBuilder {
  public:
   explicit GeometryBuilder(GeometryData& g) : g_(g) {}
 
-  void beginEntry(const std::string& name, const std::string& object_class) {
+  void beginEntry(const std::string& name, const std::string& object_class, bool known = true) {
     if (!g_.entry_by_name.emplace(name, static_cast<int>(g_.entries.size())).second) {
       throw std::invalid_argument("two world entries are named '" + name +
                                   "': give every object, line and pad its own name");
     }
-    g_.entries.push_back({name, object_class, static_cast<int>(g_.parts.size()), 0});
+    g_.entries.push_back({name, object_class, static_cast<int>(g_.parts.size()), 0, known});
   }
 
   void addPart(PartKind kind, std::shared_ptr<const fcl::CollisionGeometryd> shape,
@@ -189,7 +190,7 @@ class GeometryBuilder {
 
   void addObject(const WorldObject& o) {
     const std::string owner = describe("object", o.name);
-    beginEntry(o.name, objectClassName(o.object_class));
+    beginEntry(o.name, objectClassName(o.object_class), o.known);
     const fcl::Transform3d X_WO = toFcl(o.X_WO);
     if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
       addBox(box->size_m, X_WO, owner);
@@ -364,7 +365,7 @@ ClearanceMonitor::ClearanceMonitor(const Geometry& geometry, double vehicle_radi
   state_->entries.resize(g.entries.size());
   clearances_.reserve(g.entries.size());
   for (const EntryInfo& e : g.entries) {
-    clearances_.push_back({e.name, e.object_class, kInf, 0.0, Eigen::Vector3d::Zero()});
+    clearances_.push_back({e.name, e.object_class, kInf, 0.0, Eigen::Vector3d::Zero(), e.known});
   }
 }
 

@@ -494,9 +494,9 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
   for (const ObjectClearance* c : sorted) {
     const bool below = c->min_m < sc.success.min_clearance_m;
     h << "<tr" << (below ? " class='below'" : "") << "><td>" << escapeXml(c->name) << "</td><td>"
-      << escapeXml(c->object_class) << "</td><td class='n'>" << num(c->min_m)
-      << "</td><td class='n'>" << num(c->time_s) << "</td><td class='n'>" << vec3(c->p_W)
-      << "</td></tr>";
+      << escapeXml(c->object_class) << (c->known ? "" : " (unknown to the planner)")
+      << "</td><td class='n'>" << num(c->min_m) << "</td><td class='n'>" << num(c->time_s)
+      << "</td><td class='n'>" << vec3(c->p_W) << "</td></tr>";
   }
   h << "</table><h2>Collisions</h2>";
   if (r.collisions.empty()) {

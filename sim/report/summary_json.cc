@@ -42,8 +42,12 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                    {"estimate_rmse_m", orNull(r.estimate_rmse_m)}};
   json per_object = json::array();
   for (const ObjectClearance& c : r.clearance_per_object) {
-    per_object.push_back(
-        {{"name", c.name}, {"class", c.object_class}, {"min_m", c.min_m}, {"time_s", c.time_s}});
+    json entry = {
+        {"name", c.name}, {"class", c.object_class}, {"min_m", c.min_m}, {"time_s", c.time_s}};
+    // Only unknown objects carry the key, so that summaries of worlds without any stay as they
+    // were.
+    if (!c.known) entry["known"] = false;
+    per_object.push_back(std::move(entry));
   }
   const ObjectClearance* closest = r.minClearance();
   j["clearance"] = {{"min_m", closest ? json(closest->min_m) : json(nullptr)},
@@ -76,6 +80,30 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                     {"remaining_pct", r.battery->remaining_pct}};
   } else {
     j["battery"] = nullptr;
+  }
+  if (r.mapping) {
+    const MappingSummary& m = *r.mapping;
+    json detections = json::array();
+    for (const DetectionSummary& d : m.unknown_objects) {
+      detections.push_back({{"name", d.object},
+                            {"first_detected_s", orNull(d.time_s)},
+                            {"range_m", orNull(d.range_m)}});
+    }
+    j["mapping"] = {{"scans", m.scans},
+                    {"rays", m.rays},
+                    {"unknown_objects", detections},
+                    {"surface_cells_in_reach", m.surface_cells_in_reach},
+                    {"held_fraction", orNull(m.held_fraction)},
+                    {"unknown_surface_cells_in_reach", m.unknown_surface_cells_in_reach},
+                    {"unknown_held_fraction", orNull(m.unknown_held_fraction)},
+                    {"occupied_cells", m.occupied_cells},
+                    {"false_occupied_cells", m.false_occupied_cells},
+                    {"false_occupied_fraction", orNull(m.false_occupied_fraction)},
+                    {"false_occupied_beyond_one_cell", m.false_occupied_beyond_one_cell},
+                    {"revision", m.revision},
+                    {"scan_time_us_mean", m.scan_time_us_mean}};
+  } else {
+    j["mapping"] = nullptr;
   }
   j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
                   {"step_time_us_max", r.control_step_us_max}};

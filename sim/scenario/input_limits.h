@@ -28,6 +28,8 @@ struct InputLimits {
   static constexpr std::int64_t kMaxVoxelGridCells = std::int64_t{1} << 40;
   // Ants x iterations of the ant-colony planners.
   static constexpr std::int64_t kMaxAntWalks = 1000000;
+  // Beams of one range sensor scan (horizontal x vertical): each is cast at every scan.
+  static constexpr std::int64_t kMaxRangeBeamsPerScan = 1000000;
   // Runs of a batch.
   static constexpr std::int64_t kMaxRuns = 10000000;
   // Names in files (objects, lines, pads, scenarios): bytes of UTF-8.

@@ -20,6 +20,7 @@
 #include "sim/sensors/gps_sensor.h"
 #include "sim/sensors/imu_sensor.h"
 #include "sim/sensors/obstacle_sensor.h"
+#include "sim/sensors/range_sensor.h"
 
 namespace uavsim::sim {
 
@@ -125,6 +126,7 @@ struct SensorParams {
   GpsParams gps;
   ImuParams imu;
   ObstacleSensorParams obstacles;
+  std::optional<RangeSensorParams> range;  // none: no range sensor, no online map
 };
 
 enum class DynamicObstacleShape { kSphere, kBox };
@@ -157,6 +159,7 @@ struct SimParams {
   int log_hz = 100;
   int clearance_hz = 100;
   bool detail_log = false;  // detail.csv: the state and rotor speeds at every physics step
+  bool save_map = false;    // map.bt: the online map at the end (needs a range sensor)
   double max_time_s = 120.0;
   std::uint64_t seed = 1;
 };
@@ -193,6 +196,7 @@ struct RandomObstacles {
   std::pair<double, double> yaw_deg{0.0, 0.0};
   double min_spacing_m = 0.0;
   double keep_clear_m = 0.0;
+  bool known = true;  // see WorldObject::known
 };
 
 struct MonteCarloParams {

@@ -427,6 +427,56 @@ Bounds readRegion(const MapReader& parent, const World& world) {
   return b;
 }
 
+RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_rate,
+                                  int physics_hz) {
+  const MapReader r =
+      sensors.map("range", {"type", "horizontal_fov", "vertical_fov", "horizontal_beams",
+                            "vertical_beams", "min_range", "max_range", "rate_hz", "sigma",
+                            "dropout", "beam_divergence", "min_return_fraction", "mount"});
+  (void)r.required("type");
+  const RangeSensorType type = r.choice<RangeSensorType>(
+      "type", RangeSensorType::kLidar,
+      {{"lidar", RangeSensorType::kLidar}, {"depth", RangeSensorType::kDepth}});
+  RangeSensorParams p = rangeSensorDefaults(type);
+  const bool lidar = type == RangeSensorType::kLidar;
+  p.horizontal_fov_deg =
+      r.number("horizontal_fov", p.horizontal_fov_deg,
+               lidar ? Bound{0.0, 360.0, true, false, "an angle in (0, 360] deg"}
+                     : Bound{0.0, 180.0, true, true, "an angle in (0, 180) deg"});
+  p.vertical_fov_deg = r.number("vertical_fov", p.vertical_fov_deg,
+                                lidar ? Bound{0.0, 180.0, true, false, "an angle in (0, 180] deg"}
+                                      : Bound{0.0, 180.0, true, true, "an angle in (0, 180) deg"});
+  p.horizontal_beams = static_cast<int>(
+      r.integer("horizontal_beams", p.horizontal_beams, 1, InputLimits::kMaxRangeBeamsPerScan));
+  p.vertical_beams = static_cast<int>(
+      r.integer("vertical_beams", p.vertical_beams, 1, InputLimits::kMaxRangeBeamsPerScan));
+  if (p.beamCount() > InputLimits::kMaxRangeBeamsPerScan) {
+    r.fail(r.has("vertical_beams") ? r.value("vertical_beams") : r.value("horizontal_beams"),
+           "a scan of horizontal_beams x vertical_beams = " + std::to_string(p.beamCount()) +
+               " beams; at most " + std::to_string(InputLimits::kMaxRangeBeamsPerScan));
+  }
+  p.min_range_m = r.number("min_range", p.min_range_m, Bound::nonNegative());
+  p.max_range_m =
+      r.number("max_range", p.max_range_m, {0.0, 1e4, true, false, "a range in (0, 10000] m"});
+  if (p.max_range_m <= p.min_range_m) {
+    r.fail(r.has("max_range") ? r.value("max_range") : r.value("min_range"),
+           "max_range (" + std::to_string(p.max_range_m) + " m) must exceed min_range (" +
+               std::to_string(p.min_range_m) + " m)");
+  }
+  p.rate_hz =
+      r.number("rate_hz", std::min(p.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+  p.sigma_m = r.number("sigma", p.sigma_m, Bound::nonNegative());
+  p.dropout = r.number("dropout", p.dropout, {0.0, 1.0, false, true, "a probability in [0, 1)"});
+  p.beam_divergence_rad = r.number("beam_divergence", p.beam_divergence_rad,
+                                   {0.0, 0.5, false, false, "an angle in [0, 0.5] rad"});
+  p.min_return_fraction = r.number("min_return_fraction", p.min_return_fraction,
+                                   {0.0, 1.0, true, false, "a fraction in (0, 1]"});
+  const MapReader mount = r.map("mount", {"xyz", "rpy_deg"});
+  p.mount_xyz_m = mount.vec3("xyz", p.mount_xyz_m);
+  p.mount_rpy_deg = mount.vec3("rpy_deg", p.mount_rpy_deg);
+  return p;
+}
+
 Disturbances readDisturbances(const MapReader& s, const World& world, int physics_hz) {
   // A sensor samples on physics steps, so it cannot be faster than them.
   const Bound sensor_rate{0.0, static_cast<double>(physics_hz), true, false,
@@ -460,7 +510,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     gust.amplitude_mps = gr.requiredVec3("amplitude");
     d.wind.gusts.push_back(gust);
   }
-  const MapReader sensors = r.map("sensors", {"gps", "imu", "obstacles"});
+  const MapReader sensors = r.map("sensors", {"gps", "imu", "obstacles", "range"});
   const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
   GpsParams& g = d.sensors.gps;
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
@@ -484,6 +534,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   os.sigma_m = obs.number("sigma", os.sigma_m, Bound::nonNegative());
   os.rate_hz =
       obs.number("rate_hz", std::min(os.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+  if (sensors.has("range")) d.sensors.range = readRangeSensor(sensors, sensor_rate, physics_hz);
 
   std::set<std::string> names;
   for (const YamlValue& o : r.sequence("dynamic_obstacles")) {
@@ -542,7 +593,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
 
 SimParams readSim(const MapReader& s) {
   const MapReader r = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
-                                    "max_time", "seed", "detail_log"});
+                                    "max_time", "seed", "detail_log", "save_map"});
   SimParams p;
   p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
   p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
@@ -558,6 +609,7 @@ SimParams readSim(const MapReader& s) {
       r.number("max_time", p.max_time_s, {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
   p.seed = r.unsignedInteger("seed", p.seed);
   p.detail_log = r.boolean("detail_log", p.detail_log);
+  p.save_map = r.boolean("save_map", p.save_map);
   return p;
 }
 
@@ -576,7 +628,7 @@ SuccessCriteria readSuccess(const MapReader& s) {
 RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
   const MapReader r =
       mc.map("obstacles", {"count", "class", "box", "sphere", "cylinder", "mesh", "scale", "region",
-                           "yaw_deg", "min_spacing", "keep_clear"});
+                           "yaw_deg", "min_spacing", "keep_clear", "known"});
   RandomObstacles o;
   o.count = static_cast<int>(r.integer("count", 0, 0, 100000));
   o.object_class = r.choice<ObjectClass>("class", ObjectClass::kGeneric,
@@ -625,6 +677,7 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
   }
   o.min_spacing_m = r.number("min_spacing", 0.0, Bound::nonNegative());
   o.keep_clear_m = r.number("keep_clear", 0.0, Bound::nonNegative());
+  o.known = r.boolean("known", o.known);
   return o;
 }
 
@@ -707,6 +760,13 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.controller = readController(s);
   sc.sim = readSim(s);
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
+  if (sc.sim.save_map && !sc.disturbances.sensors.range) {
+    const MapReader sim = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
+                                        "max_time", "seed", "detail_log", "save_map"});
+    sim.fail(sim.value("save_map"),
+             "the map is built from a range sensor: add disturbances.sensors.range, or set "
+             "save_map: false");
+  }
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   return sc;

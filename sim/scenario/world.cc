@@ -22,6 +22,19 @@ const char* objectClassName(ObjectClass c) {
   return "generic";
 }
 
+bool World::hasUnknownObjects() const {
+  for (const WorldObject& o : objects) {
+    if (!o.known) return true;
+  }
+  return false;
+}
+
+World knownPart(const World& world) {
+  World known = world;
+  std::erase_if(known.objects, [](const WorldObject& o) { return !o.known; });
+  return known;
+}
+
 const PowerLine* World::findLine(const std::string& line_name) const {
   for (const PowerLine& l : power_lines) {
     if (l.name == line_name) return &l;

@@ -65,6 +65,9 @@ struct WorldObject {
   ObjectClass object_class = ObjectClass::kGeneric;
   Shape shape;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // position, rpy (z-y-x)
+  // In the planner's prior map (`known: true`, the default). An unknown object is in physics,
+  // clearance and collisions like any other, but the planner learns of it only by sensing it.
+  bool known = true;
 };
 
 // A straight piece of conductor: a capsule from a_W to b_W.
@@ -108,7 +111,11 @@ struct World {
   std::vector<LandingPad> landing_pads;
 
   const PowerLine* findLine(const std::string& name) const;
+  bool hasUnknownObjects() const;
   const LandingPad* findPad(const std::string& name) const;
 };
+
+// What the planner knows of `world` before the flight: the world without its unknown objects.
+World knownPart(const World& world);
 
 }  // namespace uavsim::sim

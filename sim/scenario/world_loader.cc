@@ -115,7 +115,7 @@ class WorldReader {
   void readObject(const YamlValue& v) {
     const MapReader r(v.node, v.path, source_,
                       {"name", "class", "mesh", "box", "sphere", "cylinder", "voxels", "scale",
-                       "position", "rpy_deg"});
+                       "position", "rpy_deg", "known"});
     WorldObject o;
     o.name = r.requiredString("name");
     claimName(r, o.name);
@@ -193,6 +193,7 @@ class WorldReader {
     }
     o.X_WO = poseFrom(r.requiredVec3("position"),
                       r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
+    o.known = r.boolean("known", o.known);
     // The world box of the shape's box: its eight corners moved by the pose.
     const Eigen::AlignedBox3d local = localBox(o.shape);
     Eigen::AlignedBox3d box_W;

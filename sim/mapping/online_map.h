@@ -1,0 +1,68 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "planning/map_view.h"
+#include "planning/occupancy_grid.h"
+
+namespace uavsim::sim {
+
+// The map a vehicle builds while it flies: an OctoMap octree at the planning grid's resolution,
+// seeded with the prior map (the known objects), into which every scan inserts its hits
+// (occupied) and the space its rays crossed (free), with OctoMap's log-odds sensor model.
+//
+// occupancy() is the planning grid (geometry of `prior`): a cell is occupied when the prior holds
+// it or the octree's leaf at that cell is occupied. The prior is never erased by sensing (what
+// the planner knew stays known); sensed cells come and go with the evidence. It is kept in sync
+// cell by cell as scans are inserted, so a scan costs what its rays touch, never the grid.
+//
+// The octree's voxels coincide with the grid's cells: the octree's frame M is the world frame
+// shifted by the part of the grid's origin that is not a whole number of cells (zero for bounds
+// on multiples of the resolution, as in every shipped world); mapOffset_W() says by how much, and
+// the saved .bt is in frame M.
+class OnlineMap : public planning::MapView {
+ public:
+  explicit OnlineMap(const planning::OccupancyGrid& prior);
+  ~OnlineMap() override;
+  OnlineMap(const OnlineMap&) = delete;
+  OnlineMap& operator=(const OnlineMap&) = delete;
+
+  const planning::OccupancyGrid& occupancy() const override { return grid_; }
+  // Bumped once for every cell of occupancy() that changes state.
+  std::uint64_t revision() const override { return static_cast<std::uint64_t>(changes_.size()); }
+  // The flat indices (GridGeometry) of the cells that changed after `revision` (one entry per
+  // change, oldest first; a cell may appear more than once).
+  std::span<const std::int64_t> changedSince(std::uint64_t revision) const;
+
+  // One scan from origin_W: ray i ends at end_W[i]; hit[i] says whether a surface is there
+  // (occupied) or the ray only tells that the space up to end_W[i] is free (a beam that saw
+  // nothing within max range). Space outside the grid's bounds is not mapped.
+  void insertScan(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector3d>& end_W,
+                  const std::vector<std::uint8_t>& hit);
+
+  // Occupied cells held by sensing (the octree) inside the grid, prior cells included.
+  std::int64_t sensedOccupiedCount() const;
+  const planning::OccupancyGrid& prior() const { return prior_; }
+  Eigen::Vector3d mapOffset_W() const { return offset_W_; }
+  // Writes the octree as an OctoMap binary file (.bt: octovis, octomap's own tools); false when
+  // the file cannot be written.
+  bool writeBinary(const std::string& path) const;
+  // The same file's bytes.
+  std::string binary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  planning::OccupancyGrid prior_;
+  planning::OccupancyGrid grid_;
+  std::vector<std::uint8_t> sensed_;  // the octree's state per grid cell
+  std::vector<std::int64_t> changes_;
+  Eigen::Vector3d offset_W_;
+};
+
+}  // namespace uavsim::sim

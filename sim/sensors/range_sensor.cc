@@ -1,0 +1,121 @@
+#include "sim/sensors/range_sensor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("range sensor: " + what);
+}
+
+}  // namespace
+
+Eigen::Isometry3d RangeSensorParams::X_BS() const {
+  const Eigen::Vector3d rpy = mount_rpy_deg * kDegToRad;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = mount_xyz_m;
+  return X;
+}
+
+double RangeSensorParams::wireDetectionRange_m(double wire_radius_m) const {
+  // 2 r_wire >= f * 2 r_footprint(d) = f * divergence * d.
+  if (beam_divergence_rad <= 0.0 || min_return_fraction <= 0.0) return max_range_m;
+  return std::min(max_range_m, 2.0 * wire_radius_m / (min_return_fraction * beam_divergence_rad));
+}
+
+RangeSensorParams rangeSensorDefaults(RangeSensorType type) {
+  RangeSensorParams p;
+  p.type = type;
+  if (type == RangeSensorType::kDepth) {
+    p.horizontal_fov_deg = 87.0;
+    p.vertical_fov_deg = 58.0;
+    p.horizontal_beams = 64;
+    p.vertical_beams = 48;
+    p.min_range_m = 0.3;
+    p.max_range_m = 10.0;
+    p.rate_hz = 30.0;
+    p.sigma_m = 0.02;
+    p.beam_divergence_rad = 87.0 * kDegToRad / 64.0;
+  }
+  return p;
+}
+
+RangeSensor::RangeSensor(const RangeSensorParams& params, std::uint64_t seed)
+    : params_(params), X_BS_(params.X_BS()), noise_(seed) {
+  const RangeSensorParams& p = params_;
+  require(p.horizontal_beams >= 1 && p.vertical_beams >= 1, "beam counts must be >= 1");
+  require(p.horizontal_fov_deg > 0.0 && p.horizontal_fov_deg <= 360.0,
+          "horizontal field of view must be in (0, 360] deg");
+  require(p.vertical_fov_deg > 0.0 && p.vertical_fov_deg <= 180.0,
+          "vertical field of view must be in (0, 180] deg");
+  require(p.type == RangeSensorType::kLidar || p.horizontal_fov_deg < 180.0,
+          "a depth camera's horizontal field of view must be below 180 deg");
+  require(p.type == RangeSensorType::kLidar || p.vertical_fov_deg < 180.0,
+          "a depth camera's vertical field of view must be below 180 deg");
+  require(p.min_range_m >= 0.0 && p.max_range_m > p.min_range_m, "need 0 <= min range < max range");
+  require(p.rate_hz > 0.0 && p.sigma_m >= 0.0 && p.dropout >= 0.0 && p.dropout <= 1.0 &&
+              p.beam_divergence_rad >= 0.0 && p.min_return_fraction > 0.0,
+          "rate > 0, sigma >= 0, dropout in [0, 1], divergence >= 0, return fraction > 0");
+  const int nh = p.horizontal_beams;
+  const int nv = p.vertical_beams;
+  const double h_rad = p.horizontal_fov_deg * kDegToRad;
+  const double v_rad = p.vertical_fov_deg * kDegToRad;
+  beams_S_.reserve(static_cast<std::size_t>(nh) * nv);
+  if (p.type == RangeSensorType::kLidar) {
+    // A full turn has no repeated end column; a partial one spans its field end to end.
+    const bool full_turn = p.horizontal_fov_deg >= 360.0;
+    const double az_step = nh == 1 ? 0.0 : h_rad / (full_turn ? nh : nh - 1);
+    const double el_step = nv == 1 ? 0.0 : v_rad / (nv - 1);
+    for (int r = 0; r < nv; ++r) {
+      const double el = nv == 1 ? 0.0 : -0.5 * v_rad + r * el_step;
+      for (int c = 0; c < nh; ++c) {
+        const double az = (full_turn ? -std::numbers::pi : -0.5 * h_rad) + c * az_step;
+        beams_S_.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el));
+      }
+    }
+  } else {
+    // Pixel centres of a pinhole image: rows top to bottom, columns left to right.
+    const double tx = std::tan(0.5 * h_rad);
+    const double ty = std::tan(0.5 * v_rad);
+    for (int r = 0; r < nv; ++r) {
+      const double z = ty * (1.0 - 2.0 * (r + 0.5) / nv);
+      for (int c = 0; c < nh; ++c) {
+        const double y = tx * (1.0 - 2.0 * (c + 0.5) / nh);
+        beams_S_.push_back(Eigen::Vector3d(1.0, y, z).normalized());
+      }
+    }
+  }
+}
+
+void RangeSensor::measure(const std::vector<double>& true_range_m, std::vector<RangeReturn>& out) {
+  const RangeSensorParams& p = params_;
+  out.resize(true_range_m.size());
+  for (std::size_t i = 0; i < true_range_m.size(); ++i) {
+    const double u = noise_.uniform();
+    const double n = noise_.next();
+    const double d = true_range_m[i];
+    RangeReturn& r = out[i];
+    if (u < p.dropout || d < p.min_range_m) {
+      r = {RangeReturn::Kind::kDropout, 0.0};
+    } else if (!(d <= p.max_range_m)) {
+      r = {RangeReturn::Kind::kNoHit, p.max_range_m};
+    } else {
+      r = {RangeReturn::Kind::kHit, std::max(0.0, d + p.sigma_m * n)};
+    }
+  }
+}
+
+}  // namespace uavsim::sim
