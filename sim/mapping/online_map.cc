@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,8 +20,7 @@ struct OnlineMap::Impl {
   explicit Impl(double resolution_m) : tree(resolution_m) {}
   octomap::OcTree tree;
   octomap::KeyRay ray;
-  octomap::KeySet free_keys;
-  octomap::KeySet hit_keys;
+  std::vector<octomap::point3d> ends;
   // Key of grid cell (0, 0, 0).
   octomap::OcTreeKey origin_key;
 };
@@ -29,7 +29,9 @@ OnlineMap::OnlineMap(const planning::OccupancyGrid& prior)
     : impl_(std::make_unique<Impl>(prior.resolution_m())),
       prior_(prior),
       grid_(prior),
-      sensed_(static_cast<std::size_t>(prior.cellCount()), 0) {
+      sensed_(static_cast<std::size_t>(prior.cellCount()), 0),
+      log_odds_(static_cast<std::size_t>(prior.cellCount()), 0.0f),
+      visit_(static_cast<std::size_t>(prior.cellCount()), 0) {
   const planning::GridGeometry& g = prior.geometry();
   const double res = g.resolution_m();
   // The shift that puts the grid's origin on a multiple of the resolution.
@@ -53,8 +55,9 @@ OnlineMap::OnlineMap(const planning::OccupancyGrid& prior)
     octomap::OcTreeKey key(static_cast<octomap::key_type>(impl_->origin_key[0] + c.x()),
                            static_cast<octomap::key_type>(impl_->origin_key[1] + c.y()),
                            static_cast<octomap::key_type>(impl_->origin_key[2] + c.z()));
-    tree.updateNode(key, tree.getClampingThresMaxLog(), true);
+    tree.setNodeValue(key, tree.getClampingThresMaxLog(), true);
     sensed_[static_cast<std::size_t>(i)] = 1;
+    log_odds_[static_cast<std::size_t>(i)] = tree.getClampingThresMaxLog();
   }
   tree.updateInnerOccupancy();
 }
@@ -70,44 +73,59 @@ void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
                            const std::vector<Eigen::Vector3d>& end_W,
                            const std::vector<std::uint8_t>& hit) {
   octomap::OcTree& tree = impl_->tree;
-  octomap::KeySet& free_keys = impl_->free_keys;
-  octomap::KeySet& hit_keys = impl_->hit_keys;
-  free_keys.clear();
-  hit_keys.clear();
-  const octomap::point3d origin = toOcto(origin_W - offset_W_);
-  // What OctoMap's computeUpdate does, with each ray's own end kind: the keys a ray crosses are
-  // free, its end cell occupied when it is a hit; a cell both hit and crossed is occupied.
-  for (std::size_t i = 0; i < end_W.size(); ++i) {
-    const octomap::point3d end = toOcto(end_W[i] - offset_W_);
-    if (tree.computeRayKeys(origin, end, impl_->ray)) {
-      for (const octomap::OcTreeKey& k : impl_->ray) {
-        if (tree.inBBX(k)) free_keys.insert(k);
-      }
-    }
-    octomap::OcTreeKey k;
-    if (hit[i] && tree.coordToKeyChecked(end, k) && tree.inBBX(k)) hit_keys.insert(k);
-  }
   const planning::GridGeometry& g = grid_.geometry();
-  const auto sync = [&](const octomap::OcTreeKey& k, octomap::OcTreeNode* node) {
-    const Eigen::Vector3i c(k[0] - impl_->origin_key[0], k[1] - impl_->origin_key[1],
-                            k[2] - impl_->origin_key[2]);
-    if (!g.contains(c)) return;
-    const std::int64_t flat = g.flatIndex(c);
-    const std::uint8_t now = tree.isNodeOccupied(node) ? 1 : 0;
-    std::uint8_t& was = sensed_[static_cast<std::size_t>(flat)];
-    if (now == was) return;
-    was = now;
-    const bool occupied = now || prior_.occupiedAt(flat);
-    if (occupied != grid_.occupiedAt(flat)) {
-      grid_.setOccupiedAt(flat, occupied);
+  const octomap::OcTreeKey& k0 = impl_->origin_key;
+  if (++scan_ == 0) {  // wrapped: forget the visits of 2^32 scans ago
+    std::fill(visit_.begin(), visit_.end(), 0);
+    scan_ = 1;
+  }
+  const float hit_log = tree.getProbHitLog();
+  const float miss_log = tree.getProbMissLog();
+  const float lo = tree.getClampingThresMinLog();
+  const float hi = tree.getClampingThresMaxLog();
+  const float threshold = tree.getOccupancyThresLog();
+  const auto flatOf = [&](const octomap::OcTreeKey& k) -> std::int64_t {
+    const Eigen::Vector3i c(k[0] - k0[0], k[1] - k0[1], k[2] - k0[2]);
+    return g.contains(c) ? g.flatIndex(c) : -1;
+  };
+  const auto update = [&](const octomap::OcTreeKey& k, std::int64_t flat, bool occupied) {
+    const std::size_t i = static_cast<std::size_t>(flat);
+    const float was = log_odds_[i];
+    const float now = std::clamp(was + (occupied ? hit_log : miss_log), lo, hi);
+    if (now == was) return;  // clamped: OctoMap would not change the node either
+    log_odds_[i] = now;
+    tree.setNodeValue(k, now, true);
+    const std::uint8_t state = now > threshold ? 1 : 0;
+    if (state == sensed_[i]) return;
+    sensed_[i] = state;
+    const bool cell = state || prior_.occupiedAt(flat);
+    if (cell != grid_.occupiedAt(flat)) {
+      grid_.setOccupiedAt(flat, cell);
       changes_.push_back(flat);
     }
   };
-  for (const octomap::OcTreeKey& k : free_keys) {
-    if (hit_keys.count(k)) continue;
-    sync(k, tree.updateNode(k, false, true));
+  const octomap::point3d origin = toOcto(origin_W - offset_W_);
+  // The hits first, so that a cell both hit and crossed in this scan counts as hit.
+  std::vector<octomap::point3d>& ends = impl_->ends;
+  ends.clear();
+  for (std::size_t r = 0; r < end_W.size(); ++r) {
+    ends.push_back(toOcto(end_W[r] - offset_W_));
+    octomap::OcTreeKey k;
+    if (!hit[r] || !tree.coordToKeyChecked(ends.back(), k)) continue;
+    const std::int64_t flat = flatOf(k);
+    if (flat < 0 || visit_[static_cast<std::size_t>(flat)] == scan_) continue;
+    visit_[static_cast<std::size_t>(flat)] = scan_;
+    update(k, flat, true);
   }
-  for (const octomap::OcTreeKey& k : hit_keys) sync(k, tree.updateNode(k, true, true));
+  for (std::size_t r = 0; r < end_W.size(); ++r) {
+    if (!tree.computeRayKeys(origin, ends[r], impl_->ray)) continue;
+    for (const octomap::OcTreeKey& k : impl_->ray) {
+      const std::int64_t flat = flatOf(k);
+      if (flat < 0 || visit_[static_cast<std::size_t>(flat)] == scan_) continue;
+      visit_[static_cast<std::size_t>(flat)] = scan_;
+      update(k, flat, false);
+    }
+  }
   tree.updateInnerOccupancy();
 }
 

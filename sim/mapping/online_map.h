@@ -19,7 +19,10 @@ namespace uavsim::sim {
 // occupancy() is the planning grid (geometry of `prior`): a cell is occupied when the prior holds
 // it or the octree's leaf at that cell is occupied. The prior is never erased by sensing (what
 // the planner knew stays known); sensed cells come and go with the evidence. It is kept in sync
-// cell by cell as scans are inserted, so a scan costs what its rays touch, never the grid.
+// cell by cell as scans are inserted, so a scan costs what its rays touch, never the grid. Each
+// scan updates every cell its rays touch once: occupied when a ray ends in it on a hit, else free
+// (OctoMap's computeUpdate and insertPointCloud semantics, with its default sensor model: hit
+// +0.85, miss -0.41 log-odds, clamped to [-2, 3.5], occupied above 0).
 //
 // The octree's voxels coincide with the grid's cells: the octree's frame M is the world frame
 // shifted by the part of the grid's origin that is not a whole number of cells (zero for bounds
@@ -61,6 +64,13 @@ class OnlineMap : public planning::MapView {
   planning::OccupancyGrid prior_;
   planning::OccupancyGrid grid_;
   std::vector<std::uint8_t> sensed_;  // the octree's state per grid cell
+  // The octree's log-odds per grid cell (0: never observed), so that a ray through a cell
+  // already clamped (most free space after a few scans) costs no octree descent, and the scan
+  // that last visited each cell, so that a scan updates a cell once (OctoMap's computeUpdate
+  // does this with hash sets of keys; an array is several times faster here).
+  std::vector<float> log_odds_;
+  std::vector<std::uint32_t> visit_;
+  std::uint32_t scan_ = 0;
   std::vector<std::int64_t> changes_;
   Eigen::Vector3d offset_W_;
 };
