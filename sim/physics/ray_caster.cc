@@ -138,8 +138,12 @@ struct RayCaster::Impl {
   // The nearest return of wire w along the ray, or +inf.
   double wireRange(const Wire& w, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                    double L) const {
+    // However the beam meets the wire, it must cover enough of the footprint to return.
+    const auto covers = [&](double t) {
+      return w.radius_m >= min_return_fraction * 0.5 * divergence_rad * t;
+    };
     const double axis = rayCapsuleEntry(o, d, w.a_W, w.b_W, w.radius_m);
-    if (axis <= L) return axis;
+    if (axis <= L) return covers(axis) ? axis : kInf;
     if (divergence_rad <= 0.0) return kInf;
     double t = 0.0;
     double s = 0.0;
@@ -147,7 +151,7 @@ struct RayCaster::Impl {
     const double footprint_m = 0.5 * divergence_rad * t;
     const double miss_m = (o + t * d - (w.a_W + s * (w.b_W - w.a_W))).norm();
     // Crosses the footprint and covers enough of it to return the pulse.
-    if (miss_m <= w.radius_m + footprint_m && w.radius_m >= min_return_fraction * footprint_m) {
+    if (miss_m <= w.radius_m + footprint_m && covers(t)) {
       return t;
     }
     return kInf;

@@ -38,9 +38,9 @@ class RayCaster {
   int addTriangleMesh(const std::vector<Eigen::Vector3d>& vertices_O,
                       const std::vector<Eigen::Vector3i>& triangles, const Eigen::Isometry3d& X_WO,
                       int tag);
-  // A straight piece of conductor, a capsule from a_W to b_W: hit by a ray whose axis enters
-  // it, and also by a beam whose footprint it crosses, when its diameter is at least
-  // min_return_fraction of the footprint's diameter (divergence_rad * range) there.
+  // A straight piece of conductor, a capsule from a_W to b_W: hit by a beam whose axis enters it
+  // or whose footprint it crosses, when its diameter is at least min_return_fraction of the
+  // footprint's diameter (divergence_rad * range) there.
   void addWire(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double radius_m, int tag);
   // Set before addWire: the beam's full divergence angle and the fraction (defaults 0 and 1:
   // the axis alone).

@@ -140,9 +140,13 @@ std::string topView(const FlightResult& r, const Scenario& sc,
       const WorldObject& o = w.objects[i];
       if ((o.object_class == ObjectClass::kHill) != (pass == 0)) continue;
       const std::string colour = classColour(o.object_class);
-      const std::string legend = objectClassName(o.object_class);
+      // Unknown objects (not in the planner's prior map) are drawn faint, in a legend entry
+      // of their own.
+      const std::string legend =
+          std::string(objectClassName(o.object_class)) + (o.known ? "" : " (unknown)");
       if (!footprints[i].outline_W().empty()) {
-        plot.addPolygon(legend, footprints[i].outline_W(), area(colour, 0.75, colour));
+        plot.addPolygon(legend, footprints[i].outline_W(),
+                        area(colour, o.known ? 0.75 : 0.3, colour));
       } else if (o.object_class == ObjectClass::kHill) {
         // Contour bands: each quarter of the hill's height darkens the one below.
         const double base = w.ground_height_m.value_or(0.0), top = footprints[i].topZ();
@@ -151,7 +155,7 @@ std::string topView(const FlightResult& r, const Scenario& sc,
                         area(colour, 0.35));
         }
       } else {
-        plot.addRects(legend, footprints[i].cells(), area(colour, 0.8));
+        plot.addRects(legend, footprints[i].cells(), area(colour, o.known ? 0.8 : 0.3));
       }
     }
   }

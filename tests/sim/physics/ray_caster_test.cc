@@ -111,11 +111,10 @@ TEST(RayCaster, A15mmConductorReturnsABeamOf3mradUpTo50m) {
     beside.addWire({range, out, -10.0}, {range, out, 10.0}, r, -3);
     EXPECT_EQ(beside.cast(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 100.0).range_m, kInf);
   }
-  // At 51 m the wire covers too little of the footprint: 1 cm aside (more than its radius, so
-  // the axis misses it) gives nothing.
+  // At 51 m the wire covers too little of the footprint, even with the beam's axis on it.
   RayCaster far;
   far.setWireModel(3e-3, 0.1);
-  far.addWire({51.0, 0.01, -10.0}, {51.0, 0.01, 10.0}, r, -3);
+  far.addWire({51.0, 0.0, -10.0}, {51.0, 0.0, 10.0}, r, -3);
   EXPECT_EQ(far.cast(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 100.0).range_m, kInf);
 }
 

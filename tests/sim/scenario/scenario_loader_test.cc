@@ -115,6 +115,35 @@ TEST_F(ScenarioLoaderTest, WrongTypeNamesKeyAndExpectation) {
   EXPECT_THAT(msg, HasSubstr("expected a positive number, got 'heavy'"));
 }
 
+TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
+  const Scenario s = loadScenario(dir_.write(
+      "scenario.yaml", minimalWith("  disturbances: {sensors: {range: {type: depth, sigma: 0.05, "
+                                   "mount: {xyz: [0.1, 0, -0.05], rpy_deg: [0, 20, 0]}}}}\n")));
+  ASSERT_TRUE(s.disturbances.sensors.range);
+  const RangeSensorParams& r = *s.disturbances.sensors.range;
+  EXPECT_EQ(r.type, RangeSensorType::kDepth);
+  EXPECT_EQ(r.horizontal_beams, 64);
+  EXPECT_EQ(r.max_range_m, 10.0);
+  EXPECT_EQ(r.sigma_m, 0.05);
+  EXPECT_EQ(r.mount_rpy_deg, Eigen::Vector3d(0, 20, 0));
+  EXPECT_FALSE(loadScenario(dir_.write("scenario.yaml", kMinimal)).disturbances.sensors.range);
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {sigma: 0.1}}}\n")),
+              HasSubstr("type"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: radar}}}\n")),
+              HasSubstr("expected one of lidar, depth, got 'radar'"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, min_range: 5, "
+                                  "max_range: 2}}}\n")),
+              HasSubstr("max_range (2.000000 m) must exceed min_range"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "horizontal_beams: 2000, vertical_beams: 1000}}}\n")),
+              HasSubstr("at most 1000000"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: depth, "
+                                  "horizontal_fov: 180}}}\n")),
+              HasSubstr("an angle in (0, 180) deg"));
+  EXPECT_THAT(errorOf(minimalWith("  sim: {save_map: true}\n")),
+              HasSubstr("save_map: the map is built from a range sensor"));
+}
+
 TEST_F(ScenarioLoaderTest, QuotedNumberIsAString) {
   EXPECT_THAT(errorOf(minimalWith("  vehicle: {mass: \"2.5\"}\n")),
               HasSubstr("expected a positive number"));

@@ -57,6 +57,22 @@ TEST_F(WorldObjectsTest, PrimitivesWithPoseAndScale) {
       0.0, 1e-12);
 }
 
+TEST_F(WorldObjectsTest, ObjectsAreKnownUnlessSaidOtherwise) {
+  const World w = load(R"(  objects:
+    - {name: seen, box: {size: [1, 1, 1]}, position: [10, 10, 1]}
+    - {name: crane, box: {size: [1, 1, 1]}, position: [20, 10, 1], known: false}
+)");
+  EXPECT_TRUE(w.objects[0].known);
+  EXPECT_FALSE(w.objects[1].known);
+  EXPECT_TRUE(w.hasUnknownObjects());
+  const World prior = knownPart(w);
+  ASSERT_EQ(prior.objects.size(), 1u);
+  EXPECT_EQ(prior.objects[0].name, "seen");
+  EXPECT_THAT(errorOf("  objects:\n    - {name: a, box: {size: [1, 1, 1]}, position: [1, 1, 1], "
+                      "known: maybe}\n"),
+              HasSubstr("known: expected true or false, got 'maybe'"));
+}
+
 TEST_F(WorldObjectsTest, RollPitchYawAreAppliedZYX) {
   const World w = load(R"(  objects:
     - {name: b, box: {size: [1, 1, 1]}, position: [5, 5, 5], rpy_deg: [30, 20, 10]}
