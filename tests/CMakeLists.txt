@@ -26,6 +26,7 @@ uavsim_test_suite(sim_sampling_tests sim/sampling sim uavsim_sim nlohmann_json::
 if(TARGET sim_sampling_tests)
   add_dependencies(sim_sampling_tests uavsim)  # the benchmark log test runs the program
 endif()
+uavsim_test_suite(sim_mapping_tests sim/mapping sim uavsim_mapping octomap octomath)
 uavsim_test_suite(sim_tests sim sim uavsim_sim)
 # Its own executable: it replaces the global operator new to count allocations.
 uavsim_test_suite(sim_flight_alloc_tests sim/flight_alloc sim uavsim_sim)
