@@ -22,6 +22,7 @@
 #include "sim/physics/physics_world.h"
 #include "sim/physics/wind_field.h"
 #include "sim/reactive_stage.h"
+#include "sim/replanning_stage.h"
 #include "sim/sensors/random_streams.h"
 #include "sim/world_physics.h"
 
@@ -61,15 +62,16 @@ std::string outOfBounds(const Bounds& bounds, const Eigen::Vector3d& p_W) {
 // stayed within goal_tolerance of the goal for settle_time.
 class GoalSettle {
  public:
-  GoalSettle(const Scenario& s, double reference_duration_s, double dt_s)
+  // Keeps a reference to `reference`, whose end may move (re-planning).
+  GoalSettle(const Scenario& s, const planning::Trajectory& reference, double dt_s)
       : goal_W_(s.mission.goal_W),
         tolerance_m_(s.success.goal_tolerance_m),
         settle_time_s_(s.success.settle_time_s),
-        reference_duration_s_(reference_duration_s),
+        reference_(reference),
         dt_s_(dt_s) {}
 
   void update(double t_s, const Eigen::Vector3d& p_W) {
-    const bool at_goal = t_s >= reference_duration_s_ && (p_W - goal_W_).norm() <= tolerance_m_;
+    const bool at_goal = t_s >= reference_.duration_s() && (p_W - goal_W_).norm() <= tolerance_m_;
     settled_s_ = at_goal ? settled_s_ + dt_s_ : 0.0;
     settled_ = at_goal && settled_s_ + 1e-12 >= settle_time_s_;
   }
@@ -79,7 +81,7 @@ class GoalSettle {
   Eigen::Vector3d goal_W_;
   double tolerance_m_;
   double settle_time_s_;
-  double reference_duration_s_;
+  const planning::Trajectory& reference_;
   double dt_s_;
   double settled_s_ = 0.0;
   bool settled_ = false;
@@ -147,8 +149,9 @@ struct Flight::Impl {
         clearance(s, geometry),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
-        landing(s, reference),
-        settle(s, reference.duration_s(), dt_s),
+        replanning(s, reference, plan.path_length_m),
+        landing(s, replanning.track()),
+        settle(s, landing.track(), dt_s),
         log(s.sim.physics_hz, s.sim.log_hz),
         metrics(1.0 / s.sim.log_hz, landing.landing()),
         max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
@@ -178,7 +181,8 @@ struct Flight::Impl {
   ClearanceStage clearance;
   EstimationStage estimation;
   ReactiveStage reactive;
-  LandingPhase landing;  // a landing appends the final descent to the reference
+  ReplanningStage replanning;  // rewrites the reference the landing phase tracks
+  LandingPhase landing;        // a landing appends the final descent to the reference
   GoalSettle settle;
   FlightLog log;
   FlightMetrics metrics;
@@ -195,6 +199,12 @@ struct Flight::Impl {
 // The control step: the reference at t, the reactive layer, the controller (or the caller's
 // command), the metrics. Sets r.failure when the controller refused its input.
 void Flight::Impl::controlStep() {
+  replanning.update(d);
+  if (replanning.blocked()) {
+    r.failure = Failure::kBlocked;
+    r.failure_detail = "no path for replanning.blocked_timeout_s; hovering short of the obstacle";
+    return;
+  }
   d.ref = landing.track().sample(d.t_s);
   const control::ReferencePoint global{d.ref.p_W, d.ref.v_W, d.ref.a_W, d.ref.yaw_rad,
                                        d.ref.yaw_rate_radps};
@@ -337,6 +347,7 @@ bool Flight::controlStepNext() const {
   return !impl_->ended && !impl_->landing.touchedDown() && impl_->control.due(impl_->d.n);
 }
 void Flight::command(const ExternalCommand& command) { impl_->command = command; }
+void Flight::replanOn(const planning::MapView& map) { impl_->replanning.watch(map); }
 const FlightData& Flight::data() const { return impl_->d; }
 const planning::Trajectory& Flight::track() const { return impl_->landing.track(); }
 
@@ -350,6 +361,7 @@ FlightResult Flight::result() const {
   r.clearance_per_object = f.clearance.minima(f.moving);
   r.landing = f.landing.summary();
   r.battery = f.battery.summary();
+  r.replanning = f.replanning.summary();
   r.estimate_rmse_m = f.estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "control/reference_point.h"
+#include "planning/map_view.h"
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/flight_data.h"
@@ -39,7 +40,8 @@ struct SharedFlightData {
 //     landing.advance(t)             the final descent begins (LandingPhase)
 //     if landed: motors off
 //     else if a control step:
-//       d.ref = reference(t)         the planned reference (and the descent)
+//       replanning.update(d)         at rate_hz: the reference against the map (ReplanningStage)
+//       d.ref = reference(t)         the planned (or re-planned) reference, and the descent
 //       target = reactive.adjust()   moved aside from predicted encounters
 //       control.update(d, target)    the cascade: position, attitude, rate, mixer
 //       metrics.addControlStep()     tracking and yaw errors (FlightMetrics)
@@ -101,6 +103,9 @@ class Flight {
   // control_hz steps).
   bool controlStepNext() const;
   void command(const ExternalCommand& command);
+  // The map re-planning watches (replanning.enabled), instead of the flight's own; call before
+  // the first step(). It must outlive the Flight and cover the mission's planning grid.
+  void replanOn(const planning::MapView& map);
 
   // The state the stages share: the true state, the estimate, the reference, wind, clearance.
   const FlightData& data() const;

@@ -22,6 +22,8 @@ const char* failureName(Failure failure) {
       return "battery";
     case Failure::kOutOfBounds:
       return "out_of_bounds";
+    case Failure::kBlocked:
+      return "blocked";
   }
   return "unknown";
 }

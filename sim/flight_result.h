@@ -21,6 +21,7 @@ enum class Failure {
   kLanding,
   kBattery,      // the battery's voltage under load fell to its cut-off
   kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
+  kBlocked,      // re-planning found no path for replanning.blocked_timeout_s
 };
 
 // How far beyond the world's bounds the vehicle's centre may go before the flight fails.
@@ -75,6 +76,31 @@ struct DetailRow {
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
 };
 
+// One re-plan (the replanning block of summary.json).
+struct Replan {
+  double t_s = 0.0;         // the check that found the conflict
+  double handover_s = 0.0;  // when the braking takes over (t_s + the allowance)
+  double brake_s = 0.0;     // how long it brakes; the new plan's reference starts after it
+  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();  // where the new plan starts
+  double plan_time_ms = 0.0;  // measured: planning on the map, smoothing, the reference
+  bool late = false;          // plan_time_ms exceeded the allowance
+  std::string reason;         // what the reference came near ("map" changes) or "retry"
+  bool found = false;         // false: no path, the vehicle brakes and hovers
+  // The reference abandoned at the hand-over, from there to its end (sampled).
+  std::vector<Eigen::Vector3d> abandoned_W;
+};
+
+// The replanning block of summary.json (replanning.enabled).
+struct ReplanningSummary {
+  std::vector<Replan> replans;  // every attempt, found or not
+  int count = 0;                // re-plans that found a path
+  double plan_time_ms_mean = 0.0;
+  double plan_time_ms_max = 0.0;
+  double flown_m = 0.0;           // the true path's length
+  double extra_distance_m = 0.0;  // flown_m less the original plan's length
+  int map_revisions = 0;          // map changes seen
+};
+
 struct PlanningSummary {
   std::string planner;
   double time_ms = 0.0;
@@ -117,7 +143,8 @@ struct FlightResult {
   double control_step_us_mean = 0.0;
   double control_step_us_max = 0.0;
 
-  std::optional<BatterySummary> battery;  // none: vehicle.battery none
+  std::optional<BatterySummary> battery;        // none: vehicle.battery none
+  std::optional<ReplanningSummary> replanning;  // none: replanning off
 
   std::vector<LogRow> log;
   std::vector<DetailRow> detail;  // sim.detail_log only

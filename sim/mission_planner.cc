@@ -40,20 +40,20 @@ std::vector<Eigen::Vector3d> sampleCurve(const planning::UniformCubicBspline& c)
   return out;
 }
 
-planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s) {
+planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double initial_yaw_rad) {
   planning::BsplineTrajectoryOptions o;
   o.limits = {s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2, s.trajectory.max_jerk_mps3};
-  o.initial_yaw_rad = 0.0;  // the flight starts at identity attitude
+  o.initial_yaw_rad = initial_yaw_rad;
   return o;
 }
 
 // The reference of a found plan, and the length it flies.
 void buildReference(const Scenario& s, const planning::DistanceField* clearance,
-                    MissionPlan& plan) {
+                    double initial_yaw_rad, MissionPlan& plan) {
   const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   if (s.trajectory.smoothing == Smoothing::kNone) {
-    plan.reference.emplace<planning::PolylineTrajectory>(plan.path_W, limits, 0.0);
+    plan.reference.emplace<planning::PolylineTrajectory>(plan.path_W, limits, initial_yaw_rad);
     plan.path_length_m = polylineLength(plan.path_W);
     return;
   }
@@ -63,8 +63,8 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
     curve = plan.smoothing->curve;
   }
   plan.smoothed_W = sampleCurve(curve);
-  const auto& reference =
-      plan.reference.emplace<planning::BsplineTrajectory>(std::move(curve), referenceOptions(s));
+  const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
+      std::move(curve), referenceOptions(s, initial_yaw_rad));
   plan.path_length_m = reference.length_m();
 }
 
@@ -105,29 +105,51 @@ MissionPlan planMission(const Scenario& s) {
   // The sampling planners check the world's exact geometry, not the grid.
   std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
   if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(s.world);
+  // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
+  // planner's path is smoothed against the grid's distance field like a grid planner's.
+  std::optional<WorldGrid> grid;
+  if (sampling || planning::makePlanner(s.planner.type)->needsGrid()) {
+    grid.emplace(buildWorldGrid(s.world, s.planner.resolution_m, inflation_m));
+  }
+  PlanningMap map;
+  if (grid) {
+    map.blocked = &grid->blocked;
+    map.distance = &grid->distance;
+  }
+  map.geometry = geometry.get();
+  map.prepare_ms = millisecondsSince(t_grid);
+  PlanStart start;
+  start.p_W = s.mission.start_W;
+  start.yaw_rad = 0.0;  // the flight starts at identity attitude
+  return planOnMap(s, map, start);
+}
+
+MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart& start) {
+  const bool sampling = planning::isSamplingPlanner(s.planner.type);
+  const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+  if (sampling && map.geometry == nullptr) {
+    throw std::logic_error("planOnMap: a sampling planner needs the map's exact geometry");
+  }
   const std::unique_ptr<planning::Planner> planner =
-      sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *geometry, s.world.bounds,
+      sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
                                      inflation_m)
                : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco);
   MissionPlan plan;
   plan.planner = planner->name();
-  const Eigen::Vector3d start_W = s.mission.start_W;
-  const Eigen::Vector3d goal_W = missionGoal(s);
-  const std::uint64_t seed = streamSeed(s.sim.seed, "planner");
-  // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
-  // planner's path is smoothed against the grid's distance field like a grid planner's.
-  std::optional<WorldGrid> grid;
-  if (planner->needsGrid() || sampling) {
-    grid.emplace(buildWorldGrid(s.world, s.planner.resolution_m, inflation_m));
-    plan.grid = grid->blocked.geometry();
+  const Eigen::Vector3d start_W = start.p_W;
+  const Eigen::Vector3d goal_W = start.goal_W.value_or(missionGoal(s));
+  const std::uint64_t seed = streamSeed(s.sim.seed, start.stream);
+  const bool gridded = map.blocked != nullptr && (planner->needsGrid() || sampling);
+  if (gridded) plan.grid = map.blocked->geometry();
+  if ((planner->needsGrid() || sampling) && !gridded) {
+    throw std::logic_error("planOnMap: the planner needs the map's grid");
   }
-  const double grid_ms = millisecondsSince(t_grid);
   const planning::PlanningProblem problem =
-      grid ? planning::PlanningProblem(grid->blocked, start_W, goal_W, seed)
-           : planning::PlanningProblem::withoutGrid(start_W, goal_W, seed);
+      gridded ? planning::PlanningProblem(*map.blocked, start_W, goal_W, seed)
+              : planning::PlanningProblem::withoutGrid(start_W, goal_W, seed);
   planning::PlannerResult r = planner->solve(problem);
   plan.status = r.status;
-  if (grid) plan.grid_ms = grid_ms + r.setup_ms;
+  if (gridded) plan.grid_ms = map.prepare_ms + r.setup_ms;
   plan.time_ms = r.time_ms;
   plan.nodes_expanded = r.nodes_expanded;
   plan.iterations = sampling ? r.iterations : r.best_iteration;
@@ -139,12 +161,12 @@ MissionPlan planMission(const Scenario& s) {
   if (sampling) {
     // The same line-of-sight shortcut as the grid planners', against the exact geometry.
     plan.grid_path_W = r.path_W;
-    const ExactMotionChecker checker(*geometry, inflation_m, s.world.bounds,
+    const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
                                      s.planner.ompl.motion_resolution_m);
     plan.path_W = shortcutPath(checker, r.path_W);
-  } else if (grid) {
+  } else if (gridded) {
     plan.grid_path_W = std::move(r.path_W);
-    const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(grid->blocked, r.path);
+    const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(*map.blocked, r.path);
     // Fly from the exact start to the exact goal through the shortcut's interior corners.
     plan.path_W = planning::cellCenters_W(*plan.grid, shortcut);
     plan.path_W.front() = start_W;
@@ -153,8 +175,8 @@ MissionPlan planMission(const Scenario& s) {
   } else {
     plan.path_W = std::move(r.path_W);
   }
-  appendInspectionPass(s, plan);
-  buildReference(s, grid ? &grid->distance : nullptr, plan);
+  if (start.inspection_pass) appendInspectionPass(s, plan);
+  buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, plan);
   return plan;
 }
 

@@ -8,11 +8,14 @@
 #include <vector>
 
 #include "planning/bspline_trajectory.h"
+#include "planning/distance_field.h"
 #include "planning/grid_geometry.h"
+#include "planning/occupancy_grid.h"
 #include "planning/path_smoother.h"
 #include "planning/planner.h"
 #include "planning/planner_status.h"
 #include "planning/trajectory.h"
+#include "sim/clearance/clearance_monitor.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -60,6 +63,31 @@ struct MissionPlan {
 // streamSeed(scenario.sim.seed, "planner"). The vehicle starts at yaw 0: a B-spline reference
 // first turns in place to the path's heading.
 MissionPlan planMission(const Scenario& scenario);
+
+// What a plan is made on: the grid a grid planner searches (occupancy inflated by the safety
+// radius and the vehicle's) with the distance field the smoother keeps clear of, and for the
+// sampling planners the exact geometry. Re-planning passes the online map's.
+struct PlanningMap {
+  const planning::OccupancyGrid* blocked = nullptr;
+  const planning::DistanceField* distance = nullptr;
+  const ClearanceMonitor::Geometry* geometry = nullptr;
+  double prepare_ms = 0.0;  // what building them took (MissionPlan::grid_ms)
+};
+
+// Where a plan starts: at rest at p_W, facing yaw_rad (a B-spline reference first turns in
+// place to the path's heading; a polyline keeps the yaw).
+struct PlanStart {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+  const char* stream = "planner";         // the randomised planners' stream (streamSeed)
+  bool inspection_pass = true;            // inspect_line: fly the pass after the planner's goal
+  std::optional<Eigen::Vector3d> goal_W;  // instead of missionGoal(scenario)
+};
+
+// The planning of planMission() on a given map from a given start to missionGoal(scenario)
+// (or start.goal_W).
+// Throws std::logic_error when the planner needs what `map` lacks.
+MissionPlan planOnMap(const Scenario& scenario, const PlanningMap& map, const PlanStart& start);
 
 // The point the planner plans to: the goal of a goto mission, the approach point of a landing.
 Eigen::Vector3d missionGoal(const Scenario& scenario);

@@ -75,6 +75,19 @@ planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m) {
   return grid;
 }
 
+planning::OccupancyGrid groundBand(const planning::GridGeometry& g,
+                                   std::optional<double> ground_height_m, double inflation_m) {
+  planning::OccupancyGrid band(g);
+  if (!ground_height_m) return band;
+  for (int k = 0; k < g.size().z(); ++k) {
+    if (g.cellCenter_W({0, 0, k}).z() - *ground_height_m >= inflation_m) break;
+    for (int j = 0; j < g.size().y(); ++j) {
+      for (int i = 0; i < g.size().x(); ++i) band.setOccupied({i, j, k});
+    }
+  }
+  return band;
+}
+
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m) {
   planning::OccupancyGrid occupied = voxelizeWorld(world, resolution_m);
   planning::DistanceField distance(occupied);

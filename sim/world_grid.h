@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "planning/distance_field.h"
 #include "planning/occupancy_grid.h"
 #include "sim/scenario/world.h"
@@ -27,5 +29,10 @@ planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m);
 // least inflation_m (safety radius plus vehicle radius) from geometry across a face,
 // and at least inflation_m - 0.37 resolution across a corner.
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m);
+
+// The cells of `geometry` whose centres are closer than inflation_m to the ground (none without
+// a ground): blocked whatever the occupancy.
+planning::OccupancyGrid groundBand(const planning::GridGeometry& geometry,
+                                   std::optional<double> ground_height_m, double inflation_m);
 
 }  // namespace uavsim::sim

@@ -30,6 +30,7 @@ TIMING_KEYS = {
     "planning.time_ms", "flight.wall_time_s", "flight.real_time_factor",
     "control.step_time_us_mean", "control.step_time_us_max",
     "replanning.time_ms_mean", "replanning.time_ms_max", "replanning.time_ms",
+    "replanning.plan_time_ms_mean", "replanning.plan_time_ms_max",
     "uavsim", "uavsim_version", "git_commit",
     "control.solve_time_us_mean", "control.solve_time_us_max",
 }

@@ -201,6 +201,25 @@ std::string topView(const FlightResult& r, const Scenario& sc,
     for (const Eigen::Vector3d& p : r.planning.path_W) x.push_back(p.x()), y.push_back(p.y());
     plot.addMarkers("", x, y, MarkerShape::kCircle, 4, area(kPlanned, 1.0));
   }
+  // Re-planning: each abandoned reference faintly, from its hand-over on, and where each
+  // re-plan started (the braking's stop, from which the new plan flies).
+  if (r.replanning) {
+    std::vector<double> rx, ry;
+    std::vector<std::string> rt;
+    for (const Replan& p : r.replanning->replans) {
+      if (!p.abandoned_W.empty()) {
+        addPath(plot, "abandoned reference", xy(p.abandoned_W), tolerance_m,
+                line("#c7c7c7", 1.2, "4 3"));
+      }
+      rx.push_back(p.start_W.x()), ry.push_back(p.start_W.y());
+      rt.push_back(std::string(p.found ? "re-plan" : "no path") + " at " + formatNumber(p.t_s) +
+                   " s, planned in " + formatNumber(p.plan_time_ms, 3) + " ms");
+    }
+    if (!rx.empty()) {
+      plot.addMarkers("re-plan start", rx, ry, MarkerShape::kDiamond, 9,
+                      area("#ff7f0e", 1.0, "#ffffff"), rt);
+    }
+  }
   addPath(plot, "reference", xy(reference), tolerance_m, line(kReference, 1.5, "3 3"));
   addPath(plot, "flown", xy(flown), tolerance_m, line(kFlown, 2));
   std::vector<double> cx, cy;

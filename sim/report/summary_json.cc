@@ -77,6 +77,30 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   } else {
     j["battery"] = nullptr;
   }
+  if (r.replanning) {
+    const ReplanningSummary& rp = *r.replanning;
+    json replans = json::array();
+    for (const Replan& p : rp.replans) {
+      replans.push_back({{"t_s", p.t_s},
+                         {"handover_s", p.handover_s},
+                         {"brake_s", p.brake_s},
+                         {"start", vec(p.start_W)},
+                         {"plan_time_ms", p.plan_time_ms},
+                         {"late", p.late},
+                         {"found", p.found},
+                         {"reason", p.reason}});
+    }
+    j["replanning"] = {{"count", rp.count},
+                       {"attempts", static_cast<int>(rp.replans.size())},
+                       {"plan_time_ms_mean", rp.plan_time_ms_mean},
+                       {"plan_time_ms_max", rp.plan_time_ms_max},
+                       {"flown_m", rp.flown_m},
+                       {"extra_distance_m", rp.extra_distance_m},
+                       {"map_revisions", rp.map_revisions},
+                       {"replans", replans}};
+  } else {
+    j["replanning"] = nullptr;
+  }
   j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
                   {"step_time_us_max", r.control_step_us_max}};
   // Beyond the contract: the build that made the result and the layout of this file.

@@ -202,6 +202,18 @@ struct MonteCarloParams {
   std::optional<RandomObstacles> obstacles;
 };
 
+// Re-planning in flight (the scenario's replanning block, docs/replanning.md): at rate_hz the
+// remaining reference over the next horizon_s is checked against the online map; where it comes
+// within the planner's inflation of occupied space the current plan did not know, the planner
+// plans again from the state at the hand-over, planning_allowance_s after the check.
+struct ReplanningParams {
+  bool enabled = false;
+  double rate_hz = 5.0;
+  double horizon_s = 4.0;
+  double planning_allowance_s = 0.2;  // the planning time the loop grants a re-plan
+  double blocked_timeout_s = 5.0;     // hovering without a path this long fails "blocked"
+};
+
 struct Scenario {
   std::string name;
   std::string file;
@@ -215,6 +227,7 @@ struct Scenario {
   SimParams sim;
   SuccessCriteria success;
   MonteCarloParams monte_carlo;
+  ReplanningParams replanning;
 };
 
 // Loads and validates a scenario file and its world, with `overrides` (--set) applied

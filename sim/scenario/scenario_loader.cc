@@ -573,6 +573,26 @@ SuccessCriteria readSuccess(const MapReader& s) {
   return c;
 }
 
+ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const Mission& mission) {
+  const MapReader r = s.map("replanning", {"enabled", "rate_hz", "horizon_s",
+                                           "planning_allowance_s", "blocked_timeout_s"});
+  ReplanningParams p;
+  p.enabled = r.boolean("enabled", p.enabled);
+  if (p.enabled && mission.type == MissionType::kLand) {
+    r.fail(r.value("enabled"), "re-planning flies goto and inspect_line missions, not land");
+  }
+  // At most one check per control step: the check runs on the control steps.
+  p.rate_hz = r.number(
+      "rate_hz", p.rate_hz,
+      {0.0, static_cast<double>(sim.control_hz), true, false, "a rate in (0, sim.control_hz] Hz"});
+  p.horizon_s = r.number("horizon_s", p.horizon_s, {0.0, 1e4, true, false, "a time in (0, 1e4] s"});
+  p.planning_allowance_s = r.number("planning_allowance_s", p.planning_allowance_s,
+                                    {0.0, 60.0, false, false, "a time in [0, 60] s"});
+  p.blocked_timeout_s = r.number("blocked_timeout_s", p.blocked_timeout_s,
+                                 {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
+  return p;
+}
+
 RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
   const MapReader r =
       mc.map("obstacles", {"count", "class", "box", "sphere", "cylinder", "mesh", "scale", "region",
@@ -685,7 +705,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   const std::string& path = source.file;
   const MapReader s(topSection(root, source, "scenario"), "scenario", source,
                     {"name", "world", "vehicle", "mission", "planner", "trajectory", "controller",
-                     "disturbances", "sim", "success", "monte_carlo"});
+                     "disturbances", "sim", "success", "monte_carlo", "replanning"});
   Scenario sc;
   sc.file = path;
   sc.name = s.requiredString("name");
@@ -709,6 +729,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
+  sc.replanning = readReplanning(s, sc.sim, sc.mission);
   return sc;
 }
 

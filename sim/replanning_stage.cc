@@ -1,0 +1,240 @@
+#include "sim/replanning_stage.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <variant>
+
+#include "planning/braking_trajectory.h"
+#include "planning/distance_field.h"
+#include "planning/planner_factory.h"
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/mission_planner.h"
+#include "sim/world_grid.h"
+
+namespace uavsim::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A map that never changes: the world's objects on the planning grid.
+class StaticMap final : public planning::MapView {
+ public:
+  explicit StaticMap(planning::OccupancyGrid occupancy) : occupancy_(std::move(occupancy)) {}
+  const planning::OccupancyGrid& occupancy() const override { return occupancy_; }
+  std::uint64_t revision() const override { return 0; }
+
+ private:
+  planning::OccupancyGrid occupancy_;
+};
+
+double inflationOf(const Scenario& s) {
+  return s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+}
+
+bool blockedIn(const planning::OccupancyGrid& g, const Eigen::Vector3i& c) {
+  return g.contains(c) && g.occupied(c);
+}
+
+// The reference from t0_s to its end, every 0.25 s (for the report's abandoned references).
+std::vector<Eigen::Vector3d> sampleFrom(const planning::Trajectory& t, double t0_s) {
+  std::vector<Eigen::Vector3d> out;
+  const double end_s = std::max(t0_s, t.duration_s());
+  for (double s = t0_s; s < end_s; s += 0.25) out.push_back(t.sample(s).p_W);
+  out.push_back(t.sample(end_s).p_W);
+  return out;
+}
+
+// The world the sampling planners check on a re-plan: the world's objects and lines with every
+// cell the map has sensed since the start as a box.
+World sensedWorld(const World& world, const planning::OccupancyGrid& now,
+                  const planning::OccupancyGrid& prior) {
+  World w = world;
+  const planning::GridGeometry& g = now.geometry();
+  for (std::int64_t i = 0; i < now.cellCount(); ++i) {
+    if (!now.occupiedAt(i) || prior.occupiedAt(i)) continue;
+    WorldObject o;
+    o.name = "sensed_" + std::to_string(i);
+    o.object_class = ObjectClass::kGeneric;
+    o.shape = BoxShape{Eigen::Vector3d::Constant(g.resolution_m())};
+    o.X_WO = Eigen::Isometry3d(Eigen::Translation3d(g.cellCenter_W(g.cellFromFlat(i))));
+    w.objects.push_back(std::move(o));
+  }
+  return w;
+}
+
+// The plan's reference, owned.
+std::unique_ptr<const planning::Trajectory> takeReference(MissionPlan& plan) {
+  if (auto* b = std::get_if<planning::BsplineTrajectory>(&plan.reference)) {
+    return std::make_unique<planning::BsplineTrajectory>(std::move(*b));
+  }
+  if (auto* p = std::get_if<planning::PolylineTrajectory>(&plan.reference)) {
+    return std::make_unique<planning::PolylineTrajectory>(std::move(*p));
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+ReplanningStage::ReplanningStage(const Scenario& s, const planning::Trajectory& reference,
+                                 double original_length_m)
+    : s_(s),
+      enabled_(s.replanning.enabled),
+      reference_(reference),
+      switched_(reference),
+      original_length_m_(original_length_m),
+      check_step_s_(0.5 * s.planner.resolution_m / s.trajectory.max_speed_mps) {}
+
+ReplanningStage::~ReplanningStage() = default;
+
+void ReplanningStage::watch(const planning::MapView& map) { map_ = &map; }
+
+const planning::MapView& ReplanningStage::map() const { return *map_; }
+
+const planning::Trajectory& ReplanningStage::track() const {
+  return enabled_ ? static_cast<const planning::Trajectory&>(switched_) : reference_;
+}
+
+std::optional<ReplanningStage::Conflict> ReplanningStage::check(double t_s) const {
+  const planning::OccupancyGrid& blocked = inflated_->blocked();
+  const planning::GridGeometry& g = blocked.geometry();
+  const double end_s = std::min(t_s + s_.replanning.horizon_s, switched_.duration_s());
+  for (double t = t_s;; t += check_step_s_) {
+    const double tc = std::min(t, end_s);
+    const Eigen::Vector3d p = switched_.sample(tc).p_W;
+    const Eigen::Vector3i c = g.cellOf(p);
+    if (blockedIn(blocked, c) && !blockedIn(*known_, c)) return Conflict{tc, p};
+    if (tc >= end_s) break;
+  }
+  return std::nullopt;
+}
+
+void ReplanningStage::update(const FlightData& d) {
+  if (!enabled_ || blocked_) return;
+  if (last_p_W_) summary_.flown_m += (d.x.p_W - *last_p_W_).norm();
+  last_p_W_ = d.x.p_W;
+  if (s_.mission.type == MissionType::kInspectLine &&
+      (d.x.p_W - missionGoal(s_)).norm() <= s_.success.goal_tolerance_m) {
+    pass_started_ = true;
+  }
+  if (d.t_s + 1e-9 < static_cast<double>(checks_) / s_.replanning.rate_hz) return;
+  ++checks_;
+  if (!inflated_) {
+    // The first check: the map as the flight starts is what the first plan knew.
+    if (map_ == nullptr) {
+      own_map_ = std::make_unique<StaticMap>(voxelizeWorld(s_.world, s_.planner.resolution_m));
+      map_ = own_map_.get();
+    }
+    const planning::OccupancyGrid& occupancy = map().occupancy();
+    inflated_ = std::make_unique<planning::InflatedMap>(
+        occupancy, inflationOf(s_) + 0.5 * occupancy.resolution_m(),
+        groundBand(occupancy.geometry(), s_.world.ground_height_m, inflationOf(s_)));
+    known_ = std::make_unique<planning::OccupancyGrid>(inflated_->blocked());
+    prior_ = std::make_unique<planning::OccupancyGrid>(occupancy);
+    revision_ = map().revision();
+  } else if (map().revision() != revision_) {
+    revision_ = map().revision();
+    ++summary_.map_revisions;
+    inflated_->update(map().occupancy());
+  }
+  if (holding_) {
+    if (d.t_s - holding_since_s_ >= s_.replanning.blocked_timeout_s) {
+      blocked_ = true;
+      return;
+    }
+    replan(d, "retry", std::nullopt);
+    return;
+  }
+  if (const auto conflict = check(d.t_s)) replan(d, "sensed", conflict);
+}
+
+void ReplanningStage::replan(const FlightData& d, const char* reason,
+                             const std::optional<Conflict>& conflict) {
+  const auto t0 = Clock::now();
+  const double handover_s = d.t_s + s_.replanning.planning_allowance_s;
+  const auto [piece, local_s] = switched_.pieceAt(handover_s);
+  const planning::SpeedLimits limits{s_.trajectory.max_speed_mps, s_.trajectory.max_accel_mps2,
+                                     s_.trajectory.max_jerk_mps3};
+  const double brake_s = planning::BrakingTrajectory::brakeDuration_s(*piece, local_s, limits);
+  auto brake = std::make_unique<planning::BrakingTrajectory>(*piece, local_s, brake_s);
+
+  // Plan on the current map from where the braking stops.
+  const planning::OccupancyGrid& occupancy = inflated_->occupancy();
+  const bool sampling = planning::isSamplingPlanner(s_.planner.type);
+  std::optional<planning::DistanceField> distance;
+  std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
+  if (s_.trajectory.smoothing == Smoothing::kBspline) distance.emplace(occupancy);
+  if (sampling) {
+    geometry = std::make_unique<const ClearanceMonitor::Geometry>(
+        sensedWorld(s_.world, occupancy, *prior_));
+  }
+  PlanningMap map;
+  map.blocked = &inflated_->blocked();
+  map.distance = distance ? &*distance : nullptr;
+  map.geometry = geometry.get();
+  PlanStart start;
+  start.p_W = brake->stop_W();
+  start.yaw_rad = brake->sample(brake_s).yaw_rad;
+  start.stream = "replanner";
+  start.inspection_pass = !pass_started_;
+  if (pass_started_) start.goal_W = s_.mission.track_W.back();
+  MissionPlan plan = planOnMap(s_, map, start);
+  bool found = plan.found();
+  // A planner that ignores obstacles (straight) must not be sent into what was sensed.
+  if (found && !planning::makePlanner(s_.planner.type)->needsGrid() && !sampling) {
+    const planning::Trajectory& t = plan.trajectory();
+    for (double s = 0.0; s <= t.duration_s() && found; s += check_step_s_) {
+      const Eigen::Vector3i c = occupancy.geometry().cellOf(t.sample(s).p_W);
+      found = !(blockedIn(inflated_->blocked(), c) && !blockedIn(*known_, c));
+    }
+  }
+  Replan r;
+  r.t_s = d.t_s;
+  r.handover_s = handover_s;
+  r.brake_s = brake_s;
+  r.start_W = start.p_W;
+  r.found = found;
+  std::ostringstream why;
+  if (conflict) {
+    why << "the reference at t = " << conflict->t_s << " s enters space sensed since the plan";
+  } else {
+    why << reason;
+  }
+  r.reason = why.str();
+  const bool first_failure = !found && !holding_;
+  if (found || first_failure) {
+    r.abandoned_W = sampleFrom(switched_, handover_s);
+    const planning::Trajectory& braking = switched_.switchAt(handover_s, std::move(brake));
+    (void)braking;
+  }
+  if (found) {
+    switched_.switchAt(handover_s + brake_s, takeReference(plan));
+    known_ = std::make_unique<planning::OccupancyGrid>(inflated_->blocked());
+    holding_ = false;
+    ++summary_.count;
+  } else if (first_failure) {
+    holding_ = true;
+    holding_since_s_ = d.t_s;
+  }
+  r.plan_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  r.late = r.plan_time_ms > 1e3 * s_.replanning.planning_allowance_s;
+  summary_.replans.push_back(std::move(r));
+}
+
+std::optional<ReplanningSummary> ReplanningStage::summary() const {
+  if (!enabled_) return std::nullopt;
+  ReplanningSummary out = summary_;
+  double sum = 0.0;
+  for (const Replan& r : out.replans) {
+    sum += r.plan_time_ms;
+    out.plan_time_ms_max = std::max(out.plan_time_ms_max, r.plan_time_ms);
+  }
+  out.plan_time_ms_mean = out.replans.empty() ? 0.0 : sum / out.replans.size();
+  out.extra_distance_m = out.flown_m - original_length_m_;
+  return out;
+}
+
+}  // namespace uavsim::sim

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "planning/inflated_map.h"
+#include "planning/map_view.h"
+#include "planning/switched_trajectory.h"
+#include "planning/trajectory.h"
+#include "sim/flight_data.h"
+#include "sim/flight_result.h"
+#include "sim/scenario/scenario.h"
+
+namespace uavsim::sim {
+
+// Re-planning in flight (the scenario's replanning block; docs/replanning.md). At rate_hz, on
+// a control step, the remaining reference over the next horizon_s is sampled (every half cell
+// at the top speed) against the map's occupancy inflated as the mission planner inflates it
+// (safety radius plus vehicle radius, plus half a cell, and the band above the ground). A
+// sample in a cell blocked now that was not blocked on the map the current plan was made on
+// is a conflict: the current reference is braked along its own curve from the hand-over
+// (the check's time plus planning_allowance_s; BrakingTrajectory, so position, velocity and
+// acceleration are continuous), and the scenario's planner plans on the current map from where
+// that braking stops to the mission's goal; the new reference takes over there at rest. Without
+// a path the vehicle stays braked, hovering, the planner is tried again at every check, and
+// after blocked_timeout_s the flight fails "blocked".
+//
+// The planning time is measured (wall clock) and reported per re-plan; the loop grants it the
+// fixed allowance, so a run stays a pure function of its scenario. A plan that took longer than
+// the allowance is marked late.
+//
+// Reads FlightData's t_s and x (the true position, for the distance flown); writes nothing of
+// it: the control step samples track().
+class ReplanningStage {
+ public:
+  // `reference`: the planned reference, which must outlive the stage; `original_length_m` its
+  // length (the plan's).
+  ReplanningStage(const Scenario& scenario, const planning::Trajectory& reference,
+                  double original_length_m);
+  ~ReplanningStage();
+  ReplanningStage(const ReplanningStage&) = delete;
+  ReplanningStage& operator=(const ReplanningStage&) = delete;
+
+  bool enabled() const { return enabled_; }
+  // The map re-planning watches; it must outlive the stage and describe the mission's planning
+  // grid. Without one the stage watches a map of the world's objects that never changes.
+  void watch(const planning::MapView& map);
+
+  // What the vehicle tracks: the reference as re-planned so far.
+  const planning::Trajectory& track() const;
+
+  // At each control step, before the reference is sampled.
+  void update(const FlightData& d);
+  // Whether the flight must end with failure "blocked" (no path for blocked_timeout_s).
+  bool blocked() const { return blocked_; }
+  std::optional<ReplanningSummary> summary() const;
+
+ private:
+  struct Conflict {
+    double t_s;
+    Eigen::Vector3d p_W;
+  };
+  std::optional<Conflict> check(double t_s) const;
+  void replan(const FlightData& d, const char* reason, const std::optional<Conflict>& conflict);
+  const planning::MapView& map() const;
+
+  const Scenario& s_;
+  const bool enabled_;
+  const planning::Trajectory& reference_;
+  planning::SwitchedTrajectory switched_;
+  double original_length_m_;
+  std::unique_ptr<planning::MapView> own_map_;
+  const planning::MapView* map_ = nullptr;
+  std::unique_ptr<planning::InflatedMap> inflated_;
+  std::unique_ptr<planning::OccupancyGrid> known_;  // blocked when the current plan was made
+  std::unique_ptr<planning::OccupancyGrid> prior_;  // the map's occupancy at the start
+  std::uint64_t revision_ = 0;
+  std::int64_t checks_ = 0;
+  double check_step_s_;
+  bool holding_ = false;  // braked without a path
+  double holding_since_s_ = 0.0;
+  bool blocked_ = false;
+  bool pass_started_ = false;  // inspect_line: the vehicle reached the pass
+  std::optional<Eigen::Vector3d> last_p_W_;
+  ReplanningSummary summary_;
+};
+
+}  // namespace uavsim::sim

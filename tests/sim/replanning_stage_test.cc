@@ -1,0 +1,195 @@
+#include "sim/replanning_stage.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "control/cascade_gains.h"
+#include "planning/map_view.h"
+#include "sim/flight.h"
+#include "sim/mission_planner.h"
+#include "sim/world_grid.h"
+
+namespace uavsim::sim {
+namespace {
+
+// A map the test edits: what a range sensor would have sensed, cell by cell.
+class EditableMap final : public planning::MapView {
+ public:
+  explicit EditableMap(planning::OccupancyGrid occupancy) : occupancy_(std::move(occupancy)) {}
+  const planning::OccupancyGrid& occupancy() const override { return occupancy_; }
+  std::uint64_t revision() const override { return revision_; }
+  // Marks every cell whose centre lies in the box.
+  void addBox(const Eigen::Vector3d& lo_W, const Eigen::Vector3d& hi_W) {
+    const planning::GridGeometry& g = occupancy_.geometry();
+    for (std::int64_t i = 0; i < occupancy_.cellCount(); ++i) {
+      const Eigen::Vector3d c = g.cellCenter_W(g.cellFromFlat(i));
+      if ((c.array() >= lo_W.array()).all() && (c.array() <= hi_W.array()).all()) {
+        occupancy_.setOccupiedAt(i);
+      }
+    }
+    ++revision_;
+  }
+
+ private:
+  planning::OccupancyGrid occupancy_;
+  std::uint64_t revision_ = 0;
+};
+
+// A corridor 60 m long, 24 m wide, 20 m high over the ground; the flight goes along its axis.
+Scenario corridor() {
+  Scenario s;
+  s.name = "replan_test";
+  s.world.name = "corridor";
+  s.world.bounds = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(60, 24, 20)};
+  s.world.ground_height_m = 0.0;
+  s.mission.start_W = {5, 12, 5};
+  s.mission.goal_W = {55, 12, 5};
+  s.planner.resolution_m = 1.0;
+  s.planner.safety_radius_m = 1.0;
+  s.controller.gains = control::cascadePreset();
+  s.controller.reactive = false;
+  s.sim.max_time_s = 60.0;
+  s.replanning.enabled = true;
+  return s;
+}
+
+// A wall across the corridor at x = 30, 1 m thick, `y_lo` to `y_hi`, from the ground to z_hi.
+struct Wall {
+  double y_lo, y_hi, z_hi;
+};
+
+WorldObject wallObject(const Wall& w) {
+  WorldObject o;
+  o.name = "wall";
+  o.object_class = ObjectClass::kBuilding;
+  o.shape = BoxShape{Eigen::Vector3d(1.0, w.y_hi - w.y_lo, w.z_hi)};
+  o.X_WO = Eigen::Isometry3d(Eigen::Translation3d(30.0, 0.5 * (w.y_lo + w.y_hi), 0.5 * w.z_hi));
+  return o;
+}
+
+struct Outcome {
+  FlightResult result;
+  std::vector<std::pair<double, planning::TrajectorySample>> refs;  // at every control step
+  // The flown track just before and just after each hand-over.
+  std::vector<std::pair<planning::TrajectorySample, planning::TrajectorySample>> handovers;
+};
+
+// Flies `s` with the wall in its world (physics and clearance see it) along the plan made
+// without it; the map learns the wall at `sensed_at_s` (never when negative).
+Outcome flyPastWall(Scenario s, const Wall& wall, double sensed_at_s) {
+  const MissionPlan plan = planMission(s);  // the wall is not known to the first plan
+  EXPECT_TRUE(plan.found());
+  s.world.objects.push_back(wallObject(wall));
+  PlanningSummary summary;
+  summary.planner = plan.planner;
+  summary.path_length_m = plan.path_length_m;
+  summary.path_W = plan.path_W;
+  EditableMap map(planning::OccupancyGrid::fromBounds(s.world.bounds.min_W, s.world.bounds.max_W,
+                                                      s.planner.resolution_m));
+  Flight flight(s, plan.trajectory(), summary);
+  flight.replanOn(map);
+  Outcome out;
+  bool sensed = false;
+  while (!flight.ended()) {
+    if (!sensed && sensed_at_s >= 0.0 && flight.data().t_s >= sensed_at_s) {
+      map.addBox({29.5, wall.y_lo, 0.0}, {30.5, wall.y_hi, wall.z_hi});
+      sensed = true;
+    }
+    const bool control = flight.controlStepNext();
+    flight.step();
+    if (control) out.refs.emplace_back(flight.data().t_s, flight.data().ref);
+  }
+  out.result = flight.result();
+  if (out.result.replanning) {
+    for (const Replan& p : out.result.replanning->replans) {
+      if (!p.found) continue;
+      for (const double t : {p.handover_s, p.handover_s + p.brake_s}) {
+        out.handovers.emplace_back(flight.track().sample(t - 1e-9),
+                                   flight.track().sample(t + 1e-9));
+      }
+    }
+  }
+  return out;
+}
+
+constexpr Wall kPartialWall{4.0, 20.0, 14.0};  // the corridor stays open at both sides
+
+TEST(Replanning, AnUnknownWallSensedInTimeIsFlownAroundWithoutCollision) {
+  const Outcome o = flyPastWall(corridor(), kPartialWall, 3.0);
+  const FlightResult& r = o.result;
+  ASSERT_TRUE(r.replanning.has_value());
+  EXPECT_TRUE(r.success) << failureName(r.failure) << ": " << r.failure_detail;
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_GE(r.replanning->count, 1);
+  EXPECT_GE(r.replanning->map_revisions, 1);
+  const Replan& first = r.replanning->replans.front();
+  EXPECT_TRUE(first.found);
+  EXPECT_GE(first.t_s, 3.0);
+  // The detour is longer than the straight line it replaced.
+  EXPECT_GT(r.replanning->extra_distance_m, 1.0);
+  // The new plan starts short of the wall (at least the inflation before its face).
+  EXPECT_LT(first.start_W.x(), 29.5 - 1.0);
+}
+
+TEST(Replanning, TheReferenceIsContinuousInPositionVelocityAndAccelerationThroughTheHandOver) {
+  const Scenario s = corridor();
+  const Outcome o = flyPastWall(s, kPartialWall, 3.0);
+  ASSERT_TRUE(o.result.replanning && o.result.replanning->count >= 1);
+  // Between consecutive control steps (dt) a continuous reference moves by at most its
+  // bounds times dt: speed, acceleration and jerk limits, with a factor 2 for the braking's
+  // and the curves' margins.
+  const double dt = 1.0 / s.sim.control_hz;
+  for (size_t i = 1; i < o.refs.size(); ++i) {
+    const auto& [t0, a] = o.refs[i - 1];
+    const auto& [t1, b] = o.refs[i];
+    ASSERT_LE((b.p_W - a.p_W).norm(), 2.0 * s.trajectory.max_speed_mps * dt) << "t = " << t1;
+    ASSERT_LE((b.v_W - a.v_W).norm(), 2.0 * s.trajectory.max_accel_mps2 * dt) << "t = " << t1;
+    ASSERT_LE((b.a_W - a.a_W).norm(), 2.0 * s.trajectory.max_jerk_mps3 * dt + 1e-9) << "t = " << t1;
+  }
+  // And at the hand-over instants themselves (the braking's start, the new plan's start),
+  // 2e-9 s apart: no step.
+  ASSERT_FALSE(o.handovers.empty());
+  for (const auto& [before, after] : o.handovers) {
+    EXPECT_LT((after.p_W - before.p_W).norm(), 1e-6);
+    EXPECT_LT((after.v_W - before.v_W).norm(), 1e-6);
+    EXPECT_LT((after.a_W - before.a_W).norm(), 1e-6);
+  }
+}
+
+TEST(Replanning, WithoutTheWallOnTheMapTheSameFlightCollides) {
+  const Outcome o = flyPastWall(corridor(), kPartialWall, -1.0);  // the sensor sees nothing
+  EXPECT_EQ(o.result.failure, Failure::kCollision);
+  EXPECT_EQ(o.result.replanning->count, 0);
+}
+
+TEST(Replanning, WithReplanningOffTheSameFlightCollides) {
+  Scenario s = corridor();
+  s.replanning.enabled = false;
+  const Outcome o = flyPastWall(s, kPartialWall, 3.0);
+  EXPECT_EQ(o.result.failure, Failure::kCollision);
+  EXPECT_FALSE(o.result.replanning.has_value());
+}
+
+TEST(Replanning, ABlockedCorridorEndsBlockedWithTheVehicleStoppedShortOfTheWall) {
+  Scenario s = corridor();
+  s.replanning.blocked_timeout_s = 3.0;
+  const Outcome o = flyPastWall(s, {0.0, 24.0, 20.0}, 3.0);  // wall to wall, ground to top
+  const FlightResult& r = o.result;
+  EXPECT_EQ(r.failure, Failure::kBlocked) << r.failure_detail;
+  EXPECT_TRUE(r.collisions.empty());
+  ASSERT_FALSE(r.log.empty());
+  const LogRow& last = r.log.back();
+  EXPECT_LT(last.p_W.x(), 29.5 - 1.0);  // short of the wall's face by the inflation
+  EXPECT_LT(last.v_W.norm(), 0.1);      // hovering
+  ASSERT_TRUE(r.replanning);
+  EXPECT_EQ(r.replanning->count, 0);
+  // Tried again at the check rate until the timeout.
+  EXPECT_GE(static_cast<int>(r.replanning->replans.size()),
+            static_cast<int>(s.replanning.blocked_timeout_s * s.replanning.rate_hz) - 1);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
