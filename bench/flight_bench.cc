@@ -1,7 +1,7 @@
 // The flight loop: simulated seconds per wall second (real-time factor) of a
 // straight goto in an empty world, and of a hover; what the EKF, light turbulence and a
 // reactive layer tracking three moving obstacles cost; and the shipped scenarios that use
-// them (loaded from scenarios/, so the numbers are the users').
+// them (loaded from scenarios/, so the numbers are the users'), re-planning among them.
 #include <benchmark/benchmark.h>
 
 #include "control/cascade_gains.h"
@@ -84,6 +84,9 @@ BENCHMARK_CAPTURE(BM_ShippedScenario, landing_apf_aco, "landing_apf_aco.yaml")
 BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_birds, "corridor_birds.yaml")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_goto, "corridor_goto.yaml")
+    ->Unit(benchmark::kMillisecond);
+// A 64 x 16 beam lidar at 10 Hz mapping six unknown trees, and re-planning around them.
+BENCHMARK_CAPTURE(BM_ShippedScenario, replan_forest, "replan_forest.yaml")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

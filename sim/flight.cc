@@ -16,6 +16,7 @@
 #include "sim/flight_log.h"
 #include "sim/flight_metrics.h"
 #include "sim/landing_phase.h"
+#include "sim/mapping_stage.h"
 #include "sim/mission_planner.h"
 #include "sim/moving_obstacles.h"
 #include "sim/physics/euler_angles.h"
@@ -149,6 +150,7 @@ struct Flight::Impl {
         clearance(s, geometry),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
+        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(s) : nullptr),
         replanning(s, reference, plan.path_length_m),
         landing(s, replanning.track()),
         settle(s, landing.track(), dt_s),
@@ -161,6 +163,7 @@ struct Flight::Impl {
     d.thrust_cmd_N = actuation.motors().thrust_N();
     d.ref = landing.track().sample(0.0);
     d.x = physics.state();
+    if (mapping) replanning.watch(mapping->map());
   }
 
   bool step();
@@ -181,8 +184,9 @@ struct Flight::Impl {
   ClearanceStage clearance;
   EstimationStage estimation;
   ReactiveStage reactive;
-  ReplanningStage replanning;  // rewrites the reference the landing phase tracks
-  LandingPhase landing;        // a landing appends the final descent to the reference
+  std::unique_ptr<MappingStage> mapping;  // none without a range sensor
+  ReplanningStage replanning;             // rewrites the reference the landing phase tracks
+  LandingPhase landing;                   // a landing appends the final descent to the reference
   GoalSettle settle;
   FlightLog log;
   FlightMetrics metrics;
@@ -249,6 +253,7 @@ bool Flight::Impl::step() {
   if (!moving.empty()) moving.moveTo(d.t_s, physics);
   estimation.update(d);
   reactive.sense(d, moving.truths());
+  if (mapping) mapping->sense(d, moving);
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
   clearance.sample(d, moving);
@@ -350,6 +355,9 @@ void Flight::command(const ExternalCommand& command) { impl_->command = command;
 void Flight::replanOn(const planning::MapView& map) { impl_->replanning.watch(map); }
 const FlightData& Flight::data() const { return impl_->d; }
 const planning::Trajectory& Flight::track() const { return impl_->landing.track(); }
+const planning::MapView* Flight::map() const {
+  return impl_->mapping ? &impl_->mapping->map() : nullptr;
+}
 
 FlightResult Flight::result() const {
   const Impl& f = *impl_;
@@ -361,6 +369,10 @@ FlightResult Flight::result() const {
   r.clearance_per_object = f.clearance.minima(f.moving);
   r.landing = f.landing.summary();
   r.battery = f.battery.summary();
+  if (f.mapping) {
+    r.mapping = f.mapping->summary();
+    if (f.s.sim.save_map) r.map_bt = f.mapping->map().binary();
+  }
   r.replanning = f.replanning.summary();
   r.estimate_rmse_m = f.estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;

@@ -102,14 +102,18 @@ MissionPlan planMission(const Scenario& s) {
   const bool sampling = planning::isSamplingPlanner(s.planner.type);
   const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
   const auto t_grid = Clock::now();
+  // The planner sees the known objects only (the others it can learn of by sensing them).
+  std::optional<World> known_world;
+  if (s.world.hasUnknownObjects()) known_world = knownPart(s.world);
+  const World& prior = known_world ? *known_world : s.world;
   // The sampling planners check the world's exact geometry, not the grid.
   std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
-  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(s.world);
+  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
   // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
   // planner's path is smoothed against the grid's distance field like a grid planner's.
   std::optional<WorldGrid> grid;
   if (sampling || planning::makePlanner(s.planner.type)->needsGrid()) {
-    grid.emplace(buildWorldGrid(s.world, s.planner.resolution_m, inflation_m));
+    grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
   }
   PlanningMap map;
   if (grid) {
@@ -145,7 +149,8 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
     throw std::logic_error("planOnMap: the planner needs the map's grid");
   }
   const planning::PlanningProblem problem =
-      gridded ? planning::PlanningProblem(*map.blocked, start_W, goal_W, seed)
+      gridded ? planning::PlanningProblem(*map.blocked, start.search_from_W.value_or(start_W),
+                                          goal_W, seed)
               : planning::PlanningProblem::withoutGrid(start_W, goal_W, seed);
   planning::PlannerResult r = planner->solve(problem);
   plan.status = r.status;

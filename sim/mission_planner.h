@@ -82,6 +82,9 @@ struct PlanStart {
   const char* stream = "planner";         // the randomised planners' stream (streamSeed)
   bool inspection_pass = true;            // inspect_line: fly the pass after the planner's goal
   std::optional<Eigen::Vector3d> goal_W;  // instead of missionGoal(scenario)
+  // The grid search starts from the cell of this point instead of p_W's (re-planning from a
+  // point inside the inflation: the nearest free cell); the path still starts at p_W.
+  std::optional<Eigen::Vector3d> search_from_W;
 };
 
 // The planning of planMission() on a given map from a given start to missionGoal(scenario)

@@ -20,17 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A map that never changes: the world's objects on the planning grid.
-class StaticMap final : public planning::MapView {
- public:
-  explicit StaticMap(planning::OccupancyGrid occupancy) : occupancy_(std::move(occupancy)) {}
-  const planning::OccupancyGrid& occupancy() const override { return occupancy_; }
-  std::uint64_t revision() const override { return 0; }
-
- private:
-  planning::OccupancyGrid occupancy_;
-};
-
 double inflationOf(const Scenario& s) {
   return s.planner.safety_radius_m + s.vehicle.collision_radius_m;
 }
@@ -52,7 +41,7 @@ std::vector<Eigen::Vector3d> sampleFrom(const planning::Trajectory& t, double t0
 // cell the map has sensed since the start as a box.
 World sensedWorld(const World& world, const planning::OccupancyGrid& now,
                   const planning::OccupancyGrid& prior) {
-  World w = world;
+  World w = knownPart(world);
   const planning::GridGeometry& g = now.geometry();
   for (std::int64_t i = 0; i < now.cellCount(); ++i) {
     if (!now.occupiedAt(i) || prior.occupiedAt(i)) continue;
@@ -64,6 +53,29 @@ World sensedWorld(const World& world, const planning::OccupancyGrid& now,
     w.objects.push_back(std::move(o));
   }
   return w;
+}
+
+// The centre of the nearest free cell within kEscapeCells of p_W's cell, when that cell is
+// blocked (a stop inside the inflation of something sensed late); none otherwise.
+constexpr int kEscapeCells = 3;
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W) {
+  const planning::GridGeometry& g = blocked.geometry();
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
+  std::optional<Eigen::Vector3d> best;
+  double best_d2 = 1e300;
+  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
+    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
+      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
+        if (blockedIn(blocked, n) || !g.contains(n)) continue;
+        const double d2 = (g.cellCenter_W(n) - p_W).squaredNorm();
+        if (d2 < best_d2) best_d2 = d2, best = g.cellCenter_W(n);
+      }
+    }
+  }
+  return best;
 }
 
 // The plan's reference, owned.
@@ -86,13 +98,20 @@ ReplanningStage::ReplanningStage(const Scenario& s, const planning::Trajectory& 
       reference_(reference),
       switched_(reference),
       original_length_m_(original_length_m),
-      check_step_s_(0.5 * s.planner.resolution_m / s.trajectory.max_speed_mps) {}
+      check_step_s_(0.5 * s.planner.resolution_m / s.trajectory.max_speed_mps) {
+  if (!enabled_) return;
+  // What the first plan knew: the world's known objects (planMission's prior).
+  prior_ = std::make_unique<planning::OccupancyGrid>(
+      voxelizeWorld(knownPart(s.world), s.planner.resolution_m));
+  inflated_ = std::make_unique<planning::InflatedMap>(
+      *prior_, inflationOf(s) + 0.5 * s.planner.resolution_m,
+      groundBand(prior_->geometry(), s.world.ground_height_m, inflationOf(s)));
+  known_ = std::make_unique<planning::OccupancyGrid>(inflated_->blocked());
+}
 
 ReplanningStage::~ReplanningStage() = default;
 
 void ReplanningStage::watch(const planning::MapView& map) { map_ = &map; }
-
-const planning::MapView& ReplanningStage::map() const { return *map_; }
 
 const planning::Trajectory& ReplanningStage::track() const {
   return enabled_ ? static_cast<const planning::Trajectory&>(switched_) : reference_;
@@ -122,23 +141,10 @@ void ReplanningStage::update(const FlightData& d) {
   }
   if (d.t_s + 1e-9 < static_cast<double>(checks_) / s_.replanning.rate_hz) return;
   ++checks_;
-  if (!inflated_) {
-    // The first check: the map as the flight starts is what the first plan knew.
-    if (map_ == nullptr) {
-      own_map_ = std::make_unique<StaticMap>(voxelizeWorld(s_.world, s_.planner.resolution_m));
-      map_ = own_map_.get();
-    }
-    const planning::OccupancyGrid& occupancy = map().occupancy();
-    inflated_ = std::make_unique<planning::InflatedMap>(
-        occupancy, inflationOf(s_) + 0.5 * occupancy.resolution_m(),
-        groundBand(occupancy.geometry(), s_.world.ground_height_m, inflationOf(s_)));
-    known_ = std::make_unique<planning::OccupancyGrid>(inflated_->blocked());
-    prior_ = std::make_unique<planning::OccupancyGrid>(occupancy);
-    revision_ = map().revision();
-  } else if (map().revision() != revision_) {
-    revision_ = map().revision();
-    ++summary_.map_revisions;
-    inflated_->update(map().occupancy());
+  // Without a map (no range sensor) nothing is ever sensed: the prior stays all there is.
+  if (map_ != nullptr && (checks_ == 1 || map_->revision() != revision_)) {
+    revision_ = map_->revision();
+    if (!inflated_->update(map_->occupancy()).empty()) ++summary_.map_revisions;
   }
   if (holding_) {
     if (d.t_s - holding_since_s_ >= s_.replanning.blocked_timeout_s) {
@@ -177,6 +183,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   map.geometry = geometry.get();
   PlanStart start;
   start.p_W = brake->stop_W();
+  start.search_from_W = nearestFree(inflated_->blocked(), start.p_W);
   start.yaw_rad = brake->sample(brake_s).yaw_rad;
   start.stream = "replanner";
   start.inspection_pass = !pass_started_;

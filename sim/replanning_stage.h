@@ -44,8 +44,8 @@ class ReplanningStage {
   ReplanningStage& operator=(const ReplanningStage&) = delete;
 
   bool enabled() const { return enabled_; }
-  // The map re-planning watches; it must outlive the stage and describe the mission's planning
-  // grid. Without one the stage watches a map of the world's objects that never changes.
+  // The map re-planning watches (the flight's online map, or a test's); it must outlive the
+  // stage and cover the mission's planning grid. Without one nothing is ever sensed.
   void watch(const planning::MapView& map);
 
   // What the vehicle tracks: the reference as re-planned so far.
@@ -64,18 +64,16 @@ class ReplanningStage {
   };
   std::optional<Conflict> check(double t_s) const;
   void replan(const FlightData& d, const char* reason, const std::optional<Conflict>& conflict);
-  const planning::MapView& map() const;
 
   const Scenario& s_;
   const bool enabled_;
   const planning::Trajectory& reference_;
   planning::SwitchedTrajectory switched_;
   double original_length_m_;
-  std::unique_ptr<planning::MapView> own_map_;
   const planning::MapView* map_ = nullptr;
   std::unique_ptr<planning::InflatedMap> inflated_;
   std::unique_ptr<planning::OccupancyGrid> known_;  // blocked when the current plan was made
-  std::unique_ptr<planning::OccupancyGrid> prior_;  // the map's occupancy at the start
+  std::unique_ptr<planning::OccupancyGrid> prior_;  // the world's known objects
   std::uint64_t revision_ = 0;
   std::int64_t checks_ = 0;
   double check_step_s_;

@@ -33,6 +33,7 @@ TIMING_KEYS = {
     "replanning.plan_time_ms_mean", "replanning.plan_time_ms_max",
     "uavsim", "uavsim_version", "git_commit",
     "control.solve_time_us_mean", "control.solve_time_us_max",
+    "mapping.scan_time_us_mean",
 }
 
 

@@ -64,6 +64,7 @@ struct Wall {
 WorldObject wallObject(const Wall& w) {
   WorldObject o;
   o.name = "wall";
+  o.known = false;  // in physics and clearance, not in the planner's prior
   o.object_class = ObjectClass::kBuilding;
   o.shape = BoxShape{Eigen::Vector3d(1.0, w.y_hi - w.y_lo, w.z_hi)};
   o.X_WO = Eigen::Isometry3d(Eigen::Translation3d(30.0, 0.5 * (w.y_lo + w.y_hi), 0.5 * w.z_hi));
@@ -80,9 +81,9 @@ struct Outcome {
 // Flies `s` with the wall in its world (physics and clearance see it) along the plan made
 // without it; the map learns the wall at `sensed_at_s` (never when negative).
 Outcome flyPastWall(Scenario s, const Wall& wall, double sensed_at_s) {
+  s.world.objects.push_back(wallObject(wall));
   const MissionPlan plan = planMission(s);  // the wall is not known to the first plan
   EXPECT_TRUE(plan.found());
-  s.world.objects.push_back(wallObject(wall));
   PlanningSummary summary;
   summary.planner = plan.planner;
   summary.path_length_m = plan.path_length_m;
