@@ -446,3 +446,36 @@ TEST_F(ScenarioLoaderTest, VehicleAeroAndBatteryKeys) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST_F(ScenarioLoaderTest, ReplanningIsOffByDefaultAndReadsItsKeys) {
+  const Scenario d = loadScenario(dir_.write("d.yaml", kMinimal));
+  EXPECT_FALSE(d.replanning.enabled);
+  EXPECT_EQ(d.replanning.rate_hz, 5.0);
+  EXPECT_EQ(d.replanning.horizon_s, 4.0);
+  const Scenario s = loadScenario(
+      dir_.write("s.yaml", minimalWith("  replanning: {enabled: true, rate_hz: 10, horizon_s: 3, "
+                                       "planning_allowance_s: 0.1, blocked_timeout_s: 2}\n")));
+  EXPECT_TRUE(s.replanning.enabled);
+  EXPECT_EQ(s.replanning.rate_hz, 10.0);
+  EXPECT_EQ(s.replanning.horizon_s, 3.0);
+  EXPECT_EQ(s.replanning.planning_allowance_s, 0.1);
+  EXPECT_EQ(s.replanning.blocked_timeout_s, 2.0);
+  // --set reaches a block the file does not have.
+  EXPECT_TRUE(loadScenario(dir_.write("o.yaml", kMinimal), {{"replanning.enabled", "true"}})
+                  .replanning.enabled);
+}
+
+TEST_F(ScenarioLoaderTest, ReplanningErrorsNameTheKey) {
+  EXPECT_THAT(errorOf(minimalWith("  replanning: {rate_hz: 0}\n")),
+              ::testing::HasSubstr("scenario.replanning.rate_hz"));
+  EXPECT_THAT(errorOf(minimalWith("  replanning: {horizon: 3}\n")),
+              ::testing::HasSubstr("unknown key 'horizon'"));
+  EXPECT_THAT(errorOf(minimalWith("  replanning: {rate_hz: 1000}\n")),
+              ::testing::HasSubstr("sim.control_hz"));
+}
+
+}  // namespace
+}  // namespace uavsim::sim
