@@ -1,7 +1,8 @@
 // The flight loop: simulated seconds per wall second (real-time factor) of a
 // straight goto in an empty world, and of a hover; what the EKF, light turbulence and a
 // reactive layer tracking three moving obstacles cost; and the shipped scenarios that use
-// them (loaded from scenarios/, so the numbers are the users'). real_time_factor counts the
+// them (loaded from scenarios/, so the numbers are the users'), re-planning among them.
+// real_time_factor counts the
 // flight loop alone; whole_run_rtf counts the whole fly() (planning, set-up and the loop) against
 // the benchmark's CPU time, and BM_MeshRun also the loading of the world's Collada meshes.
 #include <benchmark/benchmark.h>
@@ -95,6 +96,9 @@ BENCHMARK_CAPTURE(BM_ShippedScenario, landing_apf_aco, "landing_apf_aco.yaml")
 BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_birds, "corridor_birds.yaml")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_goto, "corridor_goto.yaml")
+    ->Unit(benchmark::kMillisecond);
+// A 64 x 16 beam lidar at 10 Hz mapping six unknown trees, and re-planning around them.
+BENCHMARK_CAPTURE(BM_ShippedScenario, replan_forest, "replan_forest.yaml")
     ->Unit(benchmark::kMillisecond);
 
 // A goto among the real Collada meshes of ../shared/external/meshes (two lattice towers, oaks,
