@@ -57,18 +57,42 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
     out.rotor_thrust_N.setConstant(vehicle_.min_rotor_thrust_N);
     return out;
   }
-  const double m = vehicle_.mass_kg;
-  const double g = vehicle_.gravity_mps2;
-  const Eigen::Quaterniond q_WB = estimate.q_WB.normalized();
-  const Eigen::Matrix3d R_WB = q_WB.toRotationMatrix();
-
   // Position loop: acceleration from the error, damped by the velocity error.
   for (int i = 0; i < 3; ++i) {
     out.a_W_des[i] = position_pid_[i].updateWithRate(ref.p_W[i], estimate.p_W[i], ref.v_W[i],
                                                      estimate.v_W[i], dt_s) +
                      ref.a_W[i];
   }
+  attitudeAndRate(estimate, ref.yaw_rad, ref.yaw_rate_radps, dt_s, out);
+  return out;
+}
 
+ControlOutput CascadeController::updateAcceleration(const VehicleState& estimate,
+                                                    const Eigen::Vector3d& a_W_des,
+                                                    double yaw_rad, double yaw_rate_radps,
+                                                    double dt_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
+    throw std::invalid_argument("CascadeController::updateAcceleration dt_s is " +
+                                std::to_string(dt_s) + "; pass a time step > 0 seconds");
+  }
+  ControlOutput out;
+  const ReferencePoint probe{estimate.p_W, estimate.v_W, a_W_des, yaw_rad, yaw_rate_radps};
+  if (!allFinite(estimate, probe) || estimate.q_WB.norm() < 1e-6) {
+    out.input_fault = true;
+    out.rotor_thrust_N.setConstant(vehicle_.min_rotor_thrust_N);
+    return out;
+  }
+  out.a_W_des = a_W_des;
+  attitudeAndRate(estimate, yaw_rad, yaw_rate_radps, dt_s, out);
+  return out;
+}
+
+void CascadeController::attitudeAndRate(const VehicleState& estimate, double yaw_rad,
+                                        double yaw_rate_radps, double dt_s, ControlOutput& out) {
+  const double m = vehicle_.mass_kg;
+  const double g = vehicle_.gravity_mps2;
+  const Eigen::Quaterniond q_WB = estimate.q_WB.normalized();
+  const Eigen::Matrix3d R_WB = q_WB.toRotationMatrix();
   // Thrust vector, its limits, and the attitude that points the rotors along it.
   const Eigen::Vector3d F_W = m * (out.a_W_des + Eigen::Vector3d(0.0, 0.0, g));
   const LimitedThrust limited =
@@ -76,14 +100,14 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
                   4.0 * vehicle_.max_rotor_thrust_N);
   out.thrust_W_N = limited.thrust_W_N;
   out.tilt_limited = limited.limited;
-  const Eigen::Matrix3d R_WD = attitudeFromThrust(out.thrust_W_N, ref.yaw_rad);
+  const Eigen::Matrix3d R_WD = attitudeFromThrust(out.thrust_W_N, yaw_rad);
   out.q_WB_des = Eigen::Quaterniond(R_WD);
   // Only the part along the present body axis helps; the rest would push sideways.
   out.collective_N = std::max(0.0, out.thrust_W_N.dot(R_WB.col(2)));
 
   // Attitude loop: body rates from the rotation error, plus the yaw-rate feedforward.
   const Eigen::Vector3d error_B = attitudeError_B(q_WB, out.q_WB_des);
-  const Eigen::Vector3d omega_ff_B = R_WB.transpose().col(2) * ref.yaw_rate_radps;
+  const Eigen::Vector3d omega_ff_B = R_WB.transpose().col(2) * yaw_rate_radps;
   for (int i = 0; i < 3; ++i) {
     out.omega_B_des[i] =
         attitude_pid_[i].updateWithRate(error_B[i], 0.0, omega_ff_B[i], estimate.omega_B[i], dt_s) +
@@ -91,7 +115,6 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
   }
 
   rateLoop(estimate, dt_s, out);
-  return out;
 }
 
 ControlOutput CascadeController::updateRates(const VehicleState& estimate, double collective_N,

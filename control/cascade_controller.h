@@ -57,6 +57,13 @@ class CascadeController {
   ControlOutput updateRates(const VehicleState& estimate, double collective_N,
                             const Eigen::Vector3d& omega_B_des, double dt_s);
 
+  // The loops below the position loop, for a controller of the caller's that commands an
+  // acceleration a_W_des (m/s^2, world frame, gravity excluded) and a heading: thrust vector and
+  // its limits, attitude, rate, mixer. The position loop keeps its state. A non-finite input
+  // gives input_fault, as update() does.
+  ControlOutput updateAcceleration(const VehicleState& estimate, const Eigen::Vector3d& a_W_des,
+                                   double yaw_rad, double yaw_rate_radps, double dt_s);
+
   // Forgets every integral and filter, as before the first update.
   void reset();
 
@@ -65,6 +72,8 @@ class CascadeController {
   const Mixer& mixer() const { return mixer_; }
 
  private:
+  void attitudeAndRate(const VehicleState& estimate, double yaw_rad, double yaw_rate_radps,
+                       double dt_s, ControlOutput& out);
   void rateLoop(const VehicleState& estimate, double dt_s, ControlOutput& out);
 
   CascadeGains gains_;

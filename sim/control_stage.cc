@@ -21,7 +21,35 @@ control::VehicleConfig controlConfig(const VehicleParams& v) {
 ControlStage::ControlStage(const Scenario& s)
     : every_(s.sim.physics_hz / s.sim.control_hz),
       dt_s_(1.0 / s.sim.physics_hz * every_),
-      controller_(s.controller.gains, controlConfig(s.vehicle)) {}
+      controller_(s.controller.gains, controlConfig(s.vehicle)) {
+  if (s.controller.preset == ControllerPreset::kMpc) {
+    mpc_ = std::make_unique<control::MpcController>(s.controller.mpc, s.controller.gains,
+                                                    controlConfig(s.vehicle));
+    preview_.resize(static_cast<std::size_t>(s.controller.mpc.horizon_steps) + 1);
+  }
+}
+
+bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
+                          const planning::Trajectory& track) {
+  if (!mpc_) return update(d, target);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const Eigen::Vector3d dp_W = target.p_W - d.ref.p_W;
+  const Eigen::Vector3d dv_W = target.v_W - d.ref.v_W;
+  const Eigen::Vector3d da_W = target.a_W - d.ref.a_W;
+  const double step_s = mpc_->qp().params().step_s;
+  for (std::size_t k = 0; k < preview_.size(); ++k) {
+    const planning::TrajectorySample r = track.sample(d.t_s + static_cast<double>(k) * step_s);
+    preview_[k] = {r.p_W + dp_W, r.v_W + dv_W, r.a_W + da_W, r.yaw_rad, r.yaw_rate_radps};
+  }
+  preview_[0] = target;
+  const control::ControlOutput u = mpc_->update(d.estimate, preview_, dt_s_);
+  step_time_us_.add(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  if (u.input_fault) return false;
+  if (mpc_->solvedLastUpdate()) qp_solve_us_.add(mpc_->lastSolve_us());
+  d.thrust_cmd_N = u.rotor_thrust_N;
+  return true;
+}
 
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target) {
   using Clock = std::chrono::steady_clock;

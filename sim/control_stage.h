@@ -1,12 +1,16 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "control/cascade_controller.h"
+#include "control/mpc_controller.h"
 #include "control/reference_point.h"
 #include "control/vehicle_config.h"
 #include "sim/flight_data.h"
 #include "sim/flight_metrics.h"
+#include "planning/trajectory.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/scenario.h"
 
@@ -16,8 +20,9 @@ namespace uavsim::sim {
 // model mismatch would give it values other than the true vehicle's.
 control::VehicleConfig controlConfig(const VehicleParams& vehicle);
 
-// Stage "control": the cascaded controller at control_hz, with a zero-order hold between
-// its steps. Reads d.estimate and the target; writes d.thrust_cmd_N.
+// Stage "control": the cascaded controller (or, with controller.preset mpc, the MPC over the
+// cascade's inner loops) at control_hz, with a zero-order hold between its steps. Reads
+// d.estimate, d.ref and the target; writes d.thrust_cmd_N.
 class ControlStage {
  public:
   explicit ControlStage(const Scenario& scenario);
@@ -28,18 +33,29 @@ class ControlStage {
   // One controller update towards `target`; false when the controller refused its input (a
   // non-finite state or reference), and d.thrust_cmd_N is then left as it was.
   bool update(FlightData& d, const control::ReferencePoint& target);
+  // The same with the reference ahead: the MPC previews `track` over its horizon, shifted by
+  // the target's offset from d.ref (the reactive layer's dodge); the cascade ignores it.
+  bool update(FlightData& d, const control::ReferencePoint& target,
+              const planning::Trajectory& track);
   // The same through the rate loop and mixer alone, for a caller's collective thrust (N) and
   // body rates (rad/s).
   bool updateRates(FlightData& d, double collective_N, const Eigen::Vector3d& omega_B_radps);
 
   // Wall time of one controller update, microseconds.
   const ErrorStats& stepTime_us() const { return step_time_us_; }
+  // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.
+  bool isMpc() const { return mpc_ != nullptr; }
+  const ErrorStats& qpSolveTime_us() const { return qp_solve_us_; }
+  std::size_t qpFallbacks() const { return mpc_ ? mpc_->fallbacks() : 0; }
 
  private:
   int every_;  // physics steps per control step
   double dt_s_;
   control::CascadeController controller_;
+  std::unique_ptr<control::MpcController> mpc_;  // controller.preset mpc only
+  std::vector<control::ReferencePoint> preview_;
   ErrorStats step_time_us_;
+  ErrorStats qp_solve_us_;
 };
 
 }  // namespace uavsim::sim

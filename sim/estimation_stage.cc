@@ -41,7 +41,7 @@ void EstimationStage::update(FlightData& d) {
     ekf_.predict(m->omega_B, m->f_B, m->dt_s);
   }
   if (const std::optional<GpsFix> fix = gps_.update(d.t_s, x.p_W)) {
-    ekf_.correctPosition(fix->p_W, gps_sigma_m_, fix->t_measured_s);
+    ekf_.correctPosition(fix->p_W, std::max(fix->sigma_m, gps_sigma_m_), fix->t_measured_s);
   }
   d.estimate = ekf_.estimate();
 }

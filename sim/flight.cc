@@ -206,7 +206,7 @@ void Flight::Impl::controlStep() {
   switch (command.kind) {
     case ExternalCommand::Kind::kNone:
     case ExternalCommand::Kind::kPosition:
-      accepted = control.update(d, target);
+      accepted = control.update(d, target, landing.track());
       break;
     case ExternalCommand::Kind::kRates:
       accepted = control.updateRates(d, command.collective_N, command.omega_B_radps);
@@ -362,6 +362,10 @@ FlightResult Flight::result() const {
   r.yaw_rmse_rad = f.metrics.yaw().rms();
   r.control_step_us_mean = f.control.stepTime_us().mean();
   r.control_step_us_max = f.control.stepTime_us().max();
+  if (f.control.isMpc()) {
+    r.qp = QpSummary{f.control.qpSolveTime_us().mean(), f.control.qpSolveTime_us().max(),
+                     f.control.qpFallbacks()};
+  }
   if (f.ended && r.failure == Failure::kNone) judge(f.s, f.settle.settled(), r);
   r.success = f.ended && r.failure == Failure::kNone;
   return r;

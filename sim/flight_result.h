@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -75,6 +76,14 @@ struct DetailRow {
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
 };
 
+// The MPC's QP (controller.preset mpc): Clp's solve time per control step and the steps whose
+// solve was not optimal and fell back (control/mpc_controller.h).
+struct QpSummary {
+  double solve_us_mean = 0.0;
+  double solve_us_max = 0.0;
+  std::size_t fallbacks = 0;
+};
+
 struct PlanningSummary {
   std::string planner;
   double time_ms = 0.0;
@@ -116,6 +125,7 @@ struct FlightResult {
 
   double control_step_us_mean = 0.0;
   double control_step_us_max = 0.0;
+  std::optional<QpSummary> qp;  // controller.preset mpc only
 
   std::optional<BatterySummary> battery;  // none: vehicle.battery none
 

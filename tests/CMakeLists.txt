@@ -49,6 +49,16 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(SimRooms.NoRoomIncludesARoomAboveIt PROPERTIES LABELS sim)
 endif()
 
+# docs/paper_results.md against a fresh flight of the studies' experiments (43 short flights,
+# two at a time): fails when a committed number moved beyond its 95 % interval.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME PaperResults.CommittedTablesAreFresh
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reproduce_papers.py
+                   --uavsim $<TARGET_FILE:uavsim> --jobs 2
+                   --check ${PROJECT_SOURCE_DIR}/docs/paper_results.md)
+  set_tests_properties(PaperResults.CommittedTablesAreFresh PROPERTIES LABELS paper TIMEOUT 600)
+endif()
+
 # A sharded batch on a real single-node Slurm cluster (Debian's slurm-wlm and munge,
 # started in a temporary folder): tools/slurm/ as its README says. Skips (77) when not
 # root or the packages are missing; under CI=true it fails instead.

@@ -5,7 +5,8 @@ Order, lowest first: sensors < physics < scenario < clearance < sampling < fligh
 < batch. planning/ and control/ include nothing of sim/ (nor of each other's simulator).
 Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the mesh
 importer) and sim/report/ (the glTF exporter of scene.glb), Bullet only in sim/physics/, FCL
-only in sim/clearance/, OMPL only in sim/sampling/. Prints every violation; exits 1 if there is
+only in sim/clearance/, OMPL only in sim/sampling/, COIN-OR Clp only in control/ (the MPC's
+QP). Prints every violation; exits 1 if there is
 one.
 Usage: tools/check_rooms.py [ROOT]
 """
@@ -16,7 +17,7 @@ import sys
 ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "flight", "report", "batch"]
 PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
            "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",), "fcl/": ("clearance",),
-           "ompl/": ("sampling",)}
+           "ompl/": ("sampling",), "Clp": ("control",), "Coin": ("control",)}
 INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')
 
 
@@ -46,7 +47,8 @@ def main():
             where = f"{rel}:{n}: includes {inc}"
             for prefix, owners in PRIVATE.items():
                 if inc.startswith(prefix) and room not in owners:
-                    allowed = " and ".join(f"sim/{o}/" for o in owners)
+                    allowed = " and ".join(f"{o}/" if o == "control" else f"sim/{o}/"
+                                           for o in owners)
                     problems.append(f"{where}: only {allowed} may use it")
             if not inc.startswith("sim/"):
                 continue

@@ -79,6 +79,11 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   }
   j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
                   {"step_time_us_max", r.control_step_us_max}};
+  if (r.qp) {
+    j["control"]["qp_solve_us_mean"] = r.qp->solve_us_mean;
+    j["control"]["qp_solve_us_max"] = r.qp->solve_us_max;
+    j["control"]["qp_fallbacks"] = r.qp->fallbacks;
+  }
   // Beyond the contract: the build that made the result and the layout of this file.
   j["uavsim"] = {{"version", version()},
                  {"git_commit", gitCommit()},

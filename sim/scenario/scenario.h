@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/cascade_gains.h"
+#include "control/linear_mpc.h"
 #include "control/reactive_avoidance.h"
 #include "planning/ant_colony.h"
 #include "planning/astar.h"
@@ -107,7 +108,8 @@ struct TrajectoryParams {
   double max_jerk_mps3 = 5.0;
 };
 
-enum class ControllerPreset { kCascade, kPaperPid };
+// kMpc: the linear MPC of control/linear_mpc.h over the cascade's attitude and rate loops.
+enum class ControllerPreset { kCascade, kPaperPid, kMpc };
 enum class Estimator { kTruth, kEkf };
 
 struct ControllerParams {
@@ -119,9 +121,15 @@ struct ControllerParams {
   // The flight sets vehicle_radius_m (the vehicle's collision radius) and static_clearance.
   control::ReactiveParams avoidance;
   control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
+  control::MpcParams mpc;       // kMpc (controller.mpc)
 };
 
+// disturbances.sensors.preset: kGps, the GPS and IMU as given; kVisual, a camera-based
+// position pipeline in place of the GPS (docs/sensing.md "Visual feedback").
+enum class SensingPreset { kGps, kVisual };
+
 struct SensorParams {
+  SensingPreset preset = SensingPreset::kGps;
   GpsParams gps;
   ImuParams imu;
   ObstacleSensorParams obstacles;

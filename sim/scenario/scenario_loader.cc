@@ -380,11 +380,12 @@ TrajectoryParams readTrajectory(const MapReader& s) {
 
 ControllerParams readController(const MapReader& s) {
   const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "avoidance",
-                                           "position", "attitude", "rate", "max_tilt_deg"});
+                                           "position", "attitude", "rate", "max_tilt_deg", "mpc"});
   ControllerParams c;
-  c.preset = r.choice<ControllerPreset>(
-      "preset", c.preset,
-      {{"cascade", ControllerPreset::kCascade}, {"paper_pid", ControllerPreset::kPaperPid}});
+  c.preset = r.choice<ControllerPreset>("preset", c.preset,
+                                        {{"cascade", ControllerPreset::kCascade},
+                                         {"paper_pid", ControllerPreset::kPaperPid},
+                                         {"mpc", ControllerPreset::kMpc}});
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
@@ -397,14 +398,32 @@ ControllerParams readController(const MapReader& s) {
   av.max_speed_mps = a.number("max_speed", av.max_speed_mps, Bound::positive());
   av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
   av.vertical_dodge = a.boolean("vertical", av.vertical_dodge);
-  c.gains =
-      c.preset == ControllerPreset::kCascade ? control::cascadePreset() : control::paperPidPreset();
+  // The MPC replaces the position loop and keeps the cascade's attitude and rate loops.
+  c.gains = c.preset == ControllerPreset::kPaperPid ? control::paperPidPreset()
+                                                    : control::cascadePreset();
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);
   c.gains.max_tilt_rad = r.number("max_tilt_deg", c.gains.max_tilt_rad / kDegToRad,
                                   {0.0, 80.0, true, false, "an angle in (0, 80] degrees"}) *
                          kDegToRad;
+  if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
+    r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
+  }
+  const MapReader m = r.map("mpc", {"horizon_steps", "step", "max_climb_speed",
+                                    "max_descent_speed", "max_vertical_accel"});
+  control::MpcParams& mp = c.mpc;
+  mp.horizon_steps = static_cast<int>(m.integer("horizon_steps", mp.horizon_steps, 1, 100));
+  mp.step_s = m.number("step", mp.step_s, {0.0, 1.0, true, false, "a time in (0, 1] s"});
+  mp.max_climb_speed_mps = m.number("max_climb_speed", mp.max_climb_speed_mps, Bound::positive());
+  mp.max_descent_speed_mps =
+      m.number("max_descent_speed", mp.max_descent_speed_mps, Bound::positive());
+  mp.max_up_accel_mps2 = mp.max_down_accel_mps2 =
+      m.number("max_vertical_accel", mp.max_up_accel_mps2, Bound::positive());
+  // The tilt limit bounds the horizontal acceleration a level thrust of m g can give.
+  mp.max_horizontal_accel_mps2 =
+      std::min(mp.max_horizontal_accel_mps2,
+               control::kStandardGravity_mps2 * std::tan(c.gains.max_tilt_rad));
   return c;
 }
 
@@ -460,15 +479,38 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     gust.amplitude_mps = gr.requiredVec3("amplitude");
     d.wind.gusts.push_back(gust);
   }
-  const MapReader sensors = r.map("sensors", {"gps", "imu", "obstacles"});
-  const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
+  const MapReader sensors = r.map("sensors", {"preset", "gps", "visual", "imu", "obstacles"});
+  d.sensors.preset = sensors.choice<SensingPreset>(
+      "preset", d.sensors.preset, {{"gps", SensingPreset::kGps}, {"visual", SensingPreset::kVisual}});
   GpsParams& g = d.sensors.gps;
+  // The gps block is read under either preset, so that one file flies with both (the
+  // comparison of docs/paper_results.md); under visual the camera's fixes replace it.
+  const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
   g.rate_hz =
       gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
   g.latency_s = gps.number("latency", g.latency_s, Bound::nonNegative());
   g.bias_walk_m_per_sqrt_s =
       gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
+  if (d.sensors.preset == SensingPreset::kGps && sensors.has("visual")) {
+    sensors.fail(sensors.value("visual"),
+                 "the camera's parameters apply only with disturbances.sensors.preset: visual");
+  }
+  if (d.sensors.preset == SensingPreset::kVisual) {
+    // A downward camera's pose pipeline (docs/sensing.md "Visual feedback").
+    const MapReader cam = sensors.map(
+        "visual", {"rate_hz", "latency", "sigma", "sigma_per_m", "dropout", "dropout_mean_frames"});
+    g = visualPositionFix();
+    g.rate_hz =
+        cam.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+    g.latency_s = cam.number("latency", g.latency_s, Bound::nonNegative());
+    g.sigma_m = cam.number("sigma", g.sigma_m, Bound::nonNegative());
+    g.sigma_per_m = cam.number("sigma_per_m", g.sigma_per_m, Bound::nonNegative());
+    g.dropout_probability = cam.number("dropout", g.dropout_probability,
+                                       {0.0, 1.0, false, true, "a probability in [0, 1)"});
+    g.dropout_mean_fixes = cam.number("dropout_mean_frames", g.dropout_mean_fixes,
+                                      {1.0, 1e6, false, false, "a number of frames in [1, 1e6]"});
+  }
   const MapReader imu = sensors.map(
       "imu", {"rate_hz", "gyro_noise", "accel_noise", "gyro_bias_walk", "accel_bias_walk"});
   ImuParams& i = d.sensors.imu;

@@ -1,5 +1,6 @@
 #include "sim/sensors/gps_sensor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,7 +20,8 @@ void requireNonNegative(double value, const char* name) {
 
 }  // namespace
 
-GpsSensor::GpsSensor(const GpsParams& params, std::uint64_t seed) : params_(params), normal_(seed) {
+GpsSensor::GpsSensor(const GpsParams& params, std::uint64_t seed)
+    : params_(params), normal_(seed), dropout_rng_(seed ^ 0x9e3779b97f4a7c15ULL) {
   if (!std::isfinite(params.rate_hz) || params.rate_hz <= 0.0) {
     throw std::invalid_argument("GPS rate_hz is " + std::to_string(params.rate_hz) +
                                 "; it must be finite and > 0");
@@ -27,6 +29,17 @@ GpsSensor::GpsSensor(const GpsParams& params, std::uint64_t seed) : params_(para
   requireNonNegative(params.sigma_m, "sigma_m");
   requireNonNegative(params.latency_s, "latency_s");
   requireNonNegative(params.bias_walk_m_per_sqrt_s, "bias_walk_m_per_sqrt_s");
+  requireNonNegative(params.sigma_per_m, "sigma_per_m");
+  if (!(params.dropout_probability >= 0.0 && params.dropout_probability < 1.0)) {
+    throw std::invalid_argument("GPS dropout_probability is " +
+                                std::to_string(params.dropout_probability) +
+                                "; it must lie in [0, 1)");
+  }
+  if (!(std::isfinite(params.dropout_mean_fixes) && params.dropout_mean_fixes >= 1.0)) {
+    throw std::invalid_argument("GPS dropout_mean_fixes is " +
+                                std::to_string(params.dropout_mean_fixes) +
+                                "; it must be finite and >= 1");
+  }
 }
 
 std::optional<GpsFix> GpsSensor::update(double t_s, const Eigen::Vector3d& p_true_W) {
@@ -35,9 +48,23 @@ std::optional<GpsFix> GpsSensor::update(double t_s, const Eigen::Vector3d& p_tru
     const double dt_s = last_measured_s_ ? std::max(t_s - *last_measured_s_, 0.0) : 0.0;
     const double walk = params_.bias_walk_m_per_sqrt_s * std::sqrt(dt_s);
     for (int i = 0; i < 3; ++i) bias_W_[i] += walk * normal_.next();
+    const double sigma_m = params_.sigma_m + params_.sigma_per_m * std::max(p_true_W.z(), 0.0);
     Eigen::Vector3d noise_W;
-    for (int i = 0; i < 3; ++i) noise_W[i] = params_.sigma_m * normal_.next();
-    in_flight_.push_back({t_s, p_true_W + bias_W_ + noise_W});
+    for (int i = 0; i < 3; ++i) noise_W[i] = sigma_m * normal_.next();
+    bool lost = false;
+    if (params_.dropout_probability > 0.0) {
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      if (outage_left_ == 0 && u(dropout_rng_) < params_.dropout_probability) {
+        // Geometric, at least one fix, mean dropout_mean_fixes.
+        std::geometric_distribution<std::uint64_t> length(1.0 / params_.dropout_mean_fixes);
+        outage_left_ = 1 + length(dropout_rng_);
+      }
+      if (outage_left_ > 0) {
+        --outage_left_;
+        lost = true;
+      }
+    }
+    if (!lost) in_flight_.push_back({t_s, p_true_W + bias_W_ + noise_W, sigma_m});
     last_measured_s_ = t_s;
     // The next fix time after this step; skipped ones are not measured late.
     const double k_after = std::floor((t_s + kTimeTolerance_s) * rate) + 1.0;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <random>
 
 #include "sim/sensors/normal_stream.h"
 
@@ -14,12 +15,37 @@ struct GpsParams {
   double rate_hz = 10.0;
   double latency_s = 0.0;
   double bias_walk_m_per_sqrt_s = 0.0;
+  // Noise growing with range (a camera's depth to the ground): the fix's sigma is
+  // sigma_m + sigma_per_m * max(z, 0).
+  double sigma_per_m = 0.0;
+  // Dropouts: a fix outside an outage starts one with this probability; the outage lasts a
+  // geometric number of fixes with mean dropout_mean_fixes (>= 1), that fix included, none of
+  // them delivered.
+  double dropout_probability = 0.0;
+  double dropout_mean_fixes = 1.0;
 };
+
+// The position fixes of a camera-based pipeline (a downward camera's pose from the ground's
+// features; docs/sensing.md "Visual feedback"): 25 Hz, 80 ms from exposure to estimate,
+// 2 cm + 1 cm per metre of height, and outages (a fix starts one with probability 0.05,
+// 4 frames long on average, itself included: 17 % of the frames are lost). No drift: the
+// features are mapped.
+inline GpsParams visualPositionFix() {
+  GpsParams p;
+  p.rate_hz = 25.0;
+  p.latency_s = 0.08;
+  p.sigma_m = 0.02;
+  p.sigma_per_m = 0.01;
+  p.dropout_probability = 0.05;
+  p.dropout_mean_fixes = 4.0;
+  return p;
+}
 
 // One GPS position fix and the time the receiver took it (not the time it arrived).
 struct GpsFix {
   double t_measured_s = 0.0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double sigma_m = 0.0;  // the noise's standard deviation of this fix, per axis
 };
 
 // A GPS receiver sampled by the physics loop:
@@ -32,12 +58,13 @@ struct GpsFix {
 //   are due at one step (steps coarser than the fix interval), the newest is returned and
 //   the older ones are dropped: a receiver reports its latest solution, not a backlog.
 // Each fix draws six deviates from the "gps" stream, whatever the parameters: n_b x, y, z,
-// then n x, y, z.
+// then n x, y, z. Dropouts draw from a generator of their own (seeded from the same seed), so
+// a fix's noise is the same with and without them; without dropouts nothing draws from it.
 class GpsSensor {
  public:
   // seed: the run's "gps" stream (sim/random_streams.h). Throws std::invalid_argument
-  // unless rate_hz > 0 and sigma_m, latency_s and bias_walk_m_per_sqrt_s are >= 0, all
-  // finite.
+  // unless rate_hz > 0, sigma_m, latency_s, bias_walk_m_per_sqrt_s and sigma_per_m are >= 0,
+  // dropout_probability is in [0, 1) and dropout_mean_fixes >= 1, all finite.
   GpsSensor(const GpsParams& params, std::uint64_t seed);
 
   // Called every physics step with the true position at t_s (t_s non-decreasing).
@@ -55,6 +82,8 @@ class GpsSensor {
   std::uint64_t next_k_ = 0;               // index of the next fix to measure
   std::optional<double> last_measured_s_;  // for the bias walk's dt
   std::deque<GpsFix> in_flight_;           // measured, not yet delivered; oldest first
+  std::mt19937_64 dropout_rng_;
+  std::uint64_t outage_left_ = 0;  // fixes still to be lost
 };
 
 }  // namespace uavsim::sim

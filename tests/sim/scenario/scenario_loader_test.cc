@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include "sim/scenario/load_error.h"
@@ -442,6 +443,78 @@ TEST_F(ScenarioLoaderTest, VehicleAeroAndBatteryKeys) {
               HasSubstr("expected none or a map of battery fields"));
   EXPECT_THAT(errorOf(minimalWith("  vehicle: {battery: {motor_efficiency: 1.5}}\n")),
               HasSubstr("scenario.vehicle.battery.motor_efficiency"));
+}
+
+}  // namespace
+}  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
+  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  controller:
+    preset: mpc
+    max_tilt_deg: 20
+    mpc: {horizon_steps: 12, step: 0.15, max_climb_speed: 2, max_descent_speed: 1,
+          max_vertical_accel: 3}
+)")));
+  EXPECT_EQ(s.controller.preset, ControllerPreset::kMpc);
+  // The MPC keeps the cascade's inner loops.
+  EXPECT_EQ(s.controller.gains.rate.kp, control::cascadePreset().rate.kp);
+  const control::MpcParams& m = s.controller.mpc;
+  EXPECT_EQ(m.horizon_steps, 12);
+  EXPECT_DOUBLE_EQ(m.step_s, 0.15);
+  EXPECT_DOUBLE_EQ(m.max_climb_speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(m.max_descent_speed_mps, 1.0);
+  EXPECT_DOUBLE_EQ(m.max_up_accel_mps2, 3.0);
+  EXPECT_DOUBLE_EQ(m.max_down_accel_mps2, 3.0);
+  // 20 degrees of tilt at hover thrust: g tan(20 deg) = 3.569 m/s^2, below the default 6.
+  EXPECT_NEAR(m.max_horizontal_accel_mps2, 9.80665 * std::tan(20.0 * std::numbers::pi / 180.0),
+              1e-12);
+
+  EXPECT_THAT(errorOf(minimalWith("  controller: {mpc: {horizon_steps: 10}}\n")),
+              HasSubstr("controller.mpc applies only with controller.preset: mpc"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {horizon_steps: 0}}\n")),
+              HasSubstr("scenario.controller.mpc.horizon_steps"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {step: 0}}\n")),
+              HasSubstr("scenario.controller.mpc.step: expected a time in (0, 1] s"));
+}
+
+TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
+  const Scenario d = loadScenario(dir_.write("d.yaml", minimalWith(R"(  disturbances:
+    sensors:
+      preset: visual
+      gps: {sigma: 0.5}
+)")));
+  const GpsParams camera = visualPositionFix();
+  EXPECT_EQ(d.disturbances.sensors.preset, SensingPreset::kVisual);
+  EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.rate_hz, camera.rate_hz);
+  EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.latency_s, camera.latency_s);
+  EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.sigma_m, camera.sigma_m);  // not the gps block's
+  EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.sigma_per_m, camera.sigma_per_m);
+  EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.dropout_probability, camera.dropout_probability);
+
+  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  disturbances:
+    sensors:
+      preset: visual
+      visual: {rate_hz: 30, latency: 0.05, sigma: 0.01, sigma_per_m: 0.02, dropout: 0.1,
+               dropout_mean_frames: 3}
+)")));
+  const GpsParams& g = s.disturbances.sensors.gps;
+  EXPECT_DOUBLE_EQ(g.rate_hz, 30.0);
+  EXPECT_DOUBLE_EQ(g.latency_s, 0.05);
+  EXPECT_DOUBLE_EQ(g.sigma_m, 0.01);
+  EXPECT_DOUBLE_EQ(g.sigma_per_m, 0.02);
+  EXPECT_DOUBLE_EQ(g.dropout_probability, 0.1);
+  EXPECT_DOUBLE_EQ(g.dropout_mean_fixes, 3.0);
+
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {visual: {rate_hz: 30}}}\n")),
+              HasSubstr("apply only with disturbances.sensors.preset: visual"));
+  EXPECT_THAT(errorOf(minimalWith(
+                  "  disturbances: {sensors: {preset: visual, visual: {dropout: 1}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: camera}}\n")),
+              HasSubstr("expected one of gps, visual, got 'camera'"));
 }
 
 }  // namespace
