@@ -68,9 +68,8 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
 }
 
 ControlOutput CascadeController::updateAcceleration(const VehicleState& estimate,
-                                                    const Eigen::Vector3d& a_W_des,
-                                                    double yaw_rad, double yaw_rate_radps,
-                                                    double dt_s) {
+                                                    const Eigen::Vector3d& a_W_des, double yaw_rad,
+                                                    double yaw_rate_radps, double dt_s) {
   if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
     throw std::invalid_argument("CascadeController::updateAcceleration dt_s is " +
                                 std::to_string(dt_s) + "; pass a time step > 0 seconds");

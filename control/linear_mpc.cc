@@ -154,8 +154,7 @@ Eigen::VectorXd LinearMpc::gradient(const Eigen::Vector3d& p_W, const Eigen::Vec
     Eigen::VectorXd dp(N), dv(N), ar(N);
     for (int k = 1; k <= N; ++k) {
       const double kt = k * dt;
-      dp[k - 1] =
-          p_W[axis] + kt * v_W[axis] + 0.5 * kt * kt * d_W[axis] - preview[k].p_W[axis];
+      dp[k - 1] = p_W[axis] + kt * v_W[axis] + 0.5 * kt * kt * d_W[axis] - preview[k].p_W[axis];
       dv[k - 1] = v_W[axis] + kt * d_W[axis] - preview[k].v_W[axis];
       ar[k - 1] = preview[k - 1].a_W[axis];
     }

@@ -23,7 +23,7 @@ namespace uavsim::control {
 // Condensed: the 3N accelerations are the only variables; the Hessian is constant.
 struct MpcParams {
   int horizon_steps = 10;
-  double step_s = 0.15;  // a horizon of 1.5 s
+  double step_s = 0.15;                                  // a horizon of 1.5 s
   Eigen::Vector3d position_weight = {20.0, 20.0, 40.0};  // 1/m^2
   Eigen::Vector3d velocity_weight = {4.0, 4.0, 8.0};     // 1/(m/s)^2
   Eigen::Vector3d accel_weight = {0.5, 0.5, 0.5};        // 1/(m/s^2)^2

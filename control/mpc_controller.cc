@@ -19,8 +19,8 @@ Eigen::Vector3d MpcController::fallback(const VehicleState& estimate,
   const double face = mpc_.horizontalFace_mps2();
   const double horizontal = a_W.head<2>().norm();
   if (horizontal > face) a_W.head<2>() *= face / horizontal;
-  a_W.z() = std::clamp(a_W.z(), -mpc_.params().max_down_accel_mps2,
-                       mpc_.params().max_up_accel_mps2);
+  a_W.z() =
+      std::clamp(a_W.z(), -mpc_.params().max_down_accel_mps2, mpc_.params().max_up_accel_mps2);
   return a_W;
 }
 

@@ -8,9 +8,9 @@
 #include "control/mpc_controller.h"
 #include "control/reference_point.h"
 #include "control/vehicle_config.h"
+#include "planning/trajectory.h"
 #include "sim/flight_data.h"
 #include "sim/flight_metrics.h"
-#include "planning/trajectory.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/scenario.h"
 

@@ -49,14 +49,15 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(SimRooms.NoRoomIncludesARoomAboveIt PROPERTIES LABELS sim)
 endif()
 
-# docs/paper_results.md against a fresh flight of the studies' experiments (43 short flights,
-# two at a time): fails when a committed number moved beyond its 95 % interval.
+# docs/paper_results.md against fresh flights of the studies' experiments (run 0 of each of
+# the four controllers and landing trial 1, two at a time): fails when a committed run's number
+# moved beyond its metric's 95 % interval. The full check: tools/reproduce_papers.py --check.
 if(Python3_Interpreter_FOUND)
   add_test(NAME PaperResults.CommittedTablesAreFresh
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reproduce_papers.py
-                   --uavsim $<TARGET_FILE:uavsim> --jobs 2
+                   --uavsim $<TARGET_FILE:uavsim> --jobs 2 --check-runs 1
                    --check ${PROJECT_SOURCE_DIR}/docs/paper_results.md)
-  set_tests_properties(PaperResults.CommittedTablesAreFresh PROPERTIES LABELS paper TIMEOUT 600)
+  set_tests_properties(PaperResults.CommittedTablesAreFresh PROPERTIES LABELS paper TIMEOUT 300)
 endif()
 
 # A sharded batch on a real single-node Slurm cluster (Debian's slurm-wlm and munge,

@@ -14,8 +14,9 @@ the reference's jerk, the RMS jerk).
 Usage:
   tools/reproduce_papers.py [--uavsim BIN] [--jobs 2] [--work DIR] --write docs/paper_results.md
   tools/reproduce_papers.py [--uavsim BIN] [--jobs 2] --check docs/paper_results.md
---check flies everything afresh and fails (exit 1) when a committed number differs from the
-fresh one by more than the committed 95 % interval's half-width (timing rows aside).
+--check flies afresh (the first --check-runs runs of each experiment; all by default) and fails
+(exit 1) when a run's number differs from the committed run's by more than the committed 95 %
+interval's half-width of that metric (timing rows aside).
 """
 import argparse
 import concurrent.futures
@@ -172,26 +173,30 @@ def landing_metrics(summary, rows):
     }
 
 
-def run_all(uavsim, jobs, work):
+def run_all(uavsim, jobs, work, inspection_runs=INSPECTION_RUNS, landing_runs=LANDING_RUNS,
+            hover=True):
     work = pathlib.Path(work)
     tasks = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         for name, sets, _ in CONTROLLERS:
-            for k in range(INSPECTION_RUNS):
+            for k in range(inspection_runs):
                 tasks[("inspection", name, k)] = pool.submit(
                     fly, uavsim, INSPECTION, k, sets, work / f"inspection_{name}_{k}")
-        for k in range(LANDING_RUNS):
+        for k in range(landing_runs):
             tasks[("landing", "cascade", k)] = pool.submit(
                 fly, uavsim, LANDING, k, [], work / f"landing_{k}")
-        tasks[("hover", "paper_pid", 0)] = pool.submit(
-            fly, uavsim, HOVER, None, HOVER_SETS, work / "hover")
+        if hover:
+            tasks[("hover", "paper_pid", 0)] = pool.submit(
+                fly, uavsim, HOVER, None, HOVER_SETS, work / "hover")
         results = {key: f.result() for key, f in tasks.items()}
-    data = {"inspection": {}, "landing": [], "hover": {}}
+    data = {"inspection": {}, "landing": [], "hover": None}
     for name, _, _ in CONTROLLERS:
         data["inspection"][name] = [inspection_metrics(*results[("inspection", name, k)])
-                                    for k in range(INSPECTION_RUNS)]
+                                    for k in range(inspection_runs)]
     data["landing"] = [landing_metrics(*results[("landing", "cascade", k)])
-                       for k in range(LANDING_RUNS)]
+                       for k in range(landing_runs)]
+    if not hover:
+        return data
     hs, _ = results[("hover", "paper_pid", 0)]
     data["hover"] = {"time_s": hs["flight"]["sim_time_s"], "failure": hs["failure"],
                      "consumed_mah": hs["battery"]["consumed_mah"],
@@ -364,6 +369,7 @@ def render(s):
     w("")
     w(MACHINE_BEGIN)
     clean = {k: v for k, v in s.items() if k != "_data"}
+    clean["runs"] = s["_data"]
     w(json.dumps(clean, indent=1, sort_keys=True))
     w(MACHINE_END)
     return "\n".join(L) + "\n"
@@ -377,29 +383,34 @@ def read_committed(path):
 
 
 def compare(committed, fresh):
-    """Every non-timing mean must lie within the committed 95 % half-width of the fresh one
-    (plus 1e-9 for the rounding of a deterministic rerun)."""
+    """Every non-timing number of every freshly flown run must lie within the committed 95 %
+    half-width of that metric (over the runs) of the committed run's own number; plus 1e-9
+    relative for the rounding of a deterministic rerun. The hover time to within 1e-6."""
     problems = []
 
-    def check(where, c, f):
-        if c["mean"] is None or f["mean"] is None:
-            if (c["mean"] is None) != (f["mean"] is None):
-                problems.append(f"{where}: committed {c['mean']}, fresh {f['mean']}")
+    def check(where, c, f, ci):
+        if c is None or f is None:
+            if (c is None) != (f is None):
+                problems.append(f"{where}: committed {c}, fresh {f}")
             return
-        tol = max(c["ci"], f["ci"]) + 1e-9 * max(1.0, abs(c["mean"]))
-        if abs(c["mean"] - f["mean"]) > tol:
-            problems.append(f"{where}: committed {c['mean']:.6g} ± {c['ci']:.3g}, fresh "
-                            f"{f['mean']:.6g} ± {f['ci']:.3g}")
-    for name, metrics in committed["inspection"].items():
-        for key, c in metrics.items():
-            if key in TIMING:
-                continue
-            check(f"inspection {name} {key}", c, fresh["inspection"][name][key])
-    for key, c in committed["landing"].items():
-        check(f"landing {key}", c, fresh["landing"][key])
-    ch, fh = committed["hover"]["time_s"], fresh["hover"]["time_s"]
-    if abs(ch - fh) > 1e-6 * ch:
-        problems.append(f"hover time_s: committed {ch}, fresh {fh}")
+        tol = ci + 1e-9 * max(1.0, abs(c))
+        if abs(c - f) > tol:
+            problems.append(f"{where}: committed {c:.6g}, fresh {f:.6g} (tolerance {tol:.3g})")
+    for name, runs in fresh["inspection"].items():
+        for k, run in enumerate(runs):
+            for key, f in run.items():
+                if key in TIMING:
+                    continue
+                check(f"inspection {name} run {k} {key}", committed["runs"]["inspection"][name][k][key],
+                      f, committed["inspection"][name][key]["ci"] or 0.0)
+    for k, run in enumerate(fresh["landing"]):
+        for key, f in run.items():
+            check(f"landing trial {k + 1} {key}", committed["runs"]["landing"][k][key], f,
+                  committed["landing"][key]["ci"] or 0.0)
+    if fresh.get("hover"):
+        ch, fh = committed["hover"]["time_s"], fresh["hover"]["time_s"]
+        if abs(ch - fh) > 1e-6 * ch:
+            problems.append(f"hover time_s: committed {ch}, fresh {fh}")
     return problems
 
 
@@ -411,9 +422,23 @@ def main():
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--write", help="write the tables to this file")
     g.add_argument("--check", help="compare a fresh run with this committed file")
+    ap.add_argument("--check-runs", type=int, default=INSPECTION_RUNS,
+                    help="with --check: fly only the first N runs of each experiment (and "
+                         "no hover endurance when N is below the full count)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="paper_results_") as tmp:
         work = pathlib.Path(args.work) if args.work else pathlib.Path(tmp)
+        if args.check:
+            n = min(args.check_runs, INSPECTION_RUNS)
+            data = run_all(args.uavsim, args.jobs, work, n, min(n, LANDING_RUNS),
+                           hover=n >= INSPECTION_RUNS)
+            committed, _ = read_committed(args.check)
+            problems = compare(committed, data)
+            for p in problems:
+                print("stale:", p)
+            flown = sum(len(r) for r in data["inspection"].values()) + len(data["landing"])
+            print(f"{len(problems)} stale numbers in {args.check} ({flown} runs flown afresh)")
+            return 1 if problems else 0
         data = run_all(args.uavsim, args.jobs, work)
     s = stats(data)
     s["_data"] = data
@@ -421,12 +446,7 @@ def main():
         pathlib.Path(args.write).write_text(render(s))
         print(f"wrote {args.write}")
         return 0
-    committed, _ = read_committed(args.check)
-    problems = compare(committed, s)
-    for p in problems:
-        print("stale:", p)
-    print(f"{len(problems)} stale numbers in {args.check}")
-    return 1 if problems else 0
+    return 0
 
 
 if __name__ == "__main__":

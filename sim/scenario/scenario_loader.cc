@@ -410,8 +410,8 @@ ControllerParams readController(const MapReader& s) {
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }
-  const MapReader m = r.map("mpc", {"horizon_steps", "step", "max_climb_speed",
-                                    "max_descent_speed", "max_vertical_accel"});
+  const MapReader m = r.map("mpc", {"horizon_steps", "step", "max_climb_speed", "max_descent_speed",
+                                    "max_vertical_accel"});
   control::MpcParams& mp = c.mpc;
   mp.horizon_steps = static_cast<int>(m.integer("horizon_steps", mp.horizon_steps, 1, 100));
   mp.step_s = m.number("step", mp.step_s, {0.0, 1.0, true, false, "a time in (0, 1] s"});
@@ -481,7 +481,8 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   }
   const MapReader sensors = r.map("sensors", {"preset", "gps", "visual", "imu", "obstacles"});
   d.sensors.preset = sensors.choice<SensingPreset>(
-      "preset", d.sensors.preset, {{"gps", SensingPreset::kGps}, {"visual", SensingPreset::kVisual}});
+      "preset", d.sensors.preset,
+      {{"gps", SensingPreset::kGps}, {"visual", SensingPreset::kVisual}});
   GpsParams& g = d.sensors.gps;
   // The gps block is read under either preset, so that one file flies with both (the
   // comparison of docs/paper_results.md); under visual the camera's fixes replace it.

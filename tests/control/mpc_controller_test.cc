@@ -101,9 +101,8 @@ TEST(LinearMpcTest, LargeStepRespectsEveryBound) {
   LinearMpc mpc(params);
   for (const Eigen::Vector3d& target :
        {Eigen::Vector3d(30, 20, 25), Eigen::Vector3d(-25, 40, -5), Eigen::Vector3d(10, -10, 0)}) {
-    const MpcSolution s =
-        mpc.solve(Eigen::Vector3d(0, 0, 10), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                  holdPreview(params, target));
+    const MpcSolution s = mpc.solve(Eigen::Vector3d(0, 0, 10), Eigen::Vector3d::Zero(),
+                                    Eigen::Vector3d::Zero(), holdPreview(params, target));
     ASSERT_TRUE(s.optimal) << "Clp status " << s.clp_status;
     const double face = mpc.horizontalFace_mps2();
     constexpr double kTol = 1e-7;

@@ -510,9 +510,9 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
 
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {visual: {rate_hz: 30}}}\n")),
               HasSubstr("apply only with disturbances.sensors.preset: visual"));
-  EXPECT_THAT(errorOf(minimalWith(
-                  "  disturbances: {sensors: {preset: visual, visual: {dropout: 1}}}\n")),
-              HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  EXPECT_THAT(
+      errorOf(minimalWith("  disturbances: {sensors: {preset: visual, visual: {dropout: 1}}}\n")),
+      HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: camera}}\n")),
               HasSubstr("expected one of gps, visual, got 'camera'"));
 }
