@@ -17,7 +17,7 @@
 #   (Beaufort 2 at 10 m) and three 1-cosine gusts of 4 to 4.2 m/s peak along, across and
 #   against the track (a gust factor of about 2, typical near the ground), at the same times
 #   in every run. No Dryden turbulence: the study names gusts only, and light turbulence
-#   alone doubles every controller's error (docs/paper_results.md says by how much).
+#   alone triples to quadruples every controller's error (docs/paper_results.md, measured).
 # - Obstacle count: the study gives none; 12 random trees (meshes/tree.obj scaled 1.3: 11 m
 #   tall, above the 10 m flight level) on top of the world's 8 trees, 4 buildings, 2 hills.
 scenario:

@@ -365,6 +365,64 @@ def render(s):
       " m (the descent included). Success: " +
       f"{int(round(sum(lt['success']['trials'])))}/{LANDING_RUNS} on the pad.")
     w("")
+    pid, cas, mpc, vis = (ins[n] for n in ("paper_pid", "cascade", "mpc", "visual"))
+    w("## Where ours disagrees with the studies, and why")
+    w("")
+    w(f"- **The ranking of PID and QP is reversed.** The study has its PID at 0.45 m and the QP "
+      f"method at 0.85 m; here the MPC tracks best ({fmt(mpc['error_mean_m']['mean'])} m mean, "
+      f"{fmt(mpc['error_max_m']['mean'])} m max), then uavsim's cascade "
+      f"({fmt(cas['error_mean_m']['mean'])} / {fmt(cas['error_max_m']['mean'])} m), then "
+      f"Table 2's gains ({fmt(pid['error_mean_m']['mean'])} / "
+      f"{fmt(pid['error_max_m']['mean'])} m). Table 2's position loop, read as acceleration per "
+      "metre of error (docs/control.md, `paper_pid`), is s² + 0.5 s + 1.5: ζ = 0.20 and "
+      "1.2 rad/s, a loop that lags a 3 m/s reference and rings after every gust. The MPC sees "
+      "the planned reference 1.5 s ahead and estimates the wind's push; Clp solved every step "
+      "to optimality ("
+      f"{int(sum(r['qp_fallbacks'] or 0 for r in s['_data']['inspection']['mpc']))} fallbacks in "
+      "all runs), so the study's \"struggled with complex constraints\" did not happen here. "
+      "Both our PIDs beat the study's PID numbers (0.45 / 1.2 m).")
+    w(f"- **Success rates**: every controller reaches the goal in all 10 runs (the study: 90 % "
+      "for QP, 95 % for visual). The planner keeps 1.36 m (safety radius plus the vehicle's "
+      "radius) from every obstacle and every controller's maximum error stays below that, so "
+      "no run comes near a collision.")
+    w(f"- **Visual feedback** trails the same cascade on GPS, as in the study, but by less: {fmt(vis['error_mean_m']['mean'])} m against the cascade's "
+      f"{fmt(cas['error_mean_m']['mean'])} m on GPS, the same controller. The camera's 80 ms, "
+      "25 Hz, 0.12 m at 10 m and 17 % lost frames are bridged by the IMU in the EKF; the "
+      "jerk is what suffers most (each delayed, noisy fix pulls the estimate: "
+      f"{fmt(vis['jerk_true_rms']['mean'])} m/s³ RMS against {fmt(cas['jerk_true_rms']['mean'])}).")
+    w(f"- **Jerk**: the study's 0.8 m/s³ lies between our readings of Table 2's PID "
+      f"({fmt(pid['jerk_true_mean']['mean'])} mean, {fmt(pid['jerk_true_rms']['mean'])} RMS of "
+      "the true motion) and equals the planned reference's own "
+      f"({fmt(pid['jerk_ref_rms']['mean'])} RMS); as in the study, the PID is the smoothest "
+      "controller (Table 2's gains, lowest true-motion jerk), but here visual feedback is "
+      "rougher than the MPC, the reverse of the study's 1.2 against 1.5. The reference's jerk is the same for every controller "
+      "(the same plan), so only the true motion's can rank controllers.")
+    w("- **Computation time**: the study's 15, 25 and 50 ms per step are MATLAB/Simulink "
+      "figures; a cascade update takes microseconds in C++ (bench/control_bench: 0.23 µs of "
+      f"CPU), the MPC's QP {fmt(mpc['qp_us']['mean'])} µs per solve with Clp (this shared "
+      "machine, under load). The ratio QP / PID, not the milliseconds, is comparable.")
+    w(f"- **Energy**: the study's PID uses 15 % less than its QP method \"due to shorter paths "
+      "and smoother control\". Here every controller flies the same A* plan, so the paths "
+      f"are equal, and Table 2's PID draws {fmt(100 * m, 1)} % *more* than the MPC: its "
+      "oscillation after the gusts costs thrust. (The cascade, better damped, draws "
+      f"{fmt(ins['cascade']['consumed_mah']['mean'], 1)} mAh.)")
+    w(f"- **Flight time**: {fmt(h['time_s'] / 60.0, 1)} min of hover, not 25 to 30. A 2.5 kg "
+      "F450 on 10-inch rotors needs about 375 W from the pack at hover (docs/vehicle.md); "
+      "5200 mAh at 14.8 V is 77 Wh, 12 minutes at best. The study's flight time and mass do "
+      "not fit one F450.")
+    w(f"- **Landing clearance**: ours is {fmt(lt['min_clearance_m']['mean'])} m against the "
+      "study's 0.54 m because the APF-ACO planner keeps the safety radius (0.5 m) plus the "
+      "vehicle's radius from every wall, and our clearance is measured from the vehicle's "
+      "collision sphere (0.36 m); from the vehicle's centre it is "
+      f"{fmt(lt['min_clearance_m']['mean'] + 0.36)} m. The final RMSEs are below the study's "
+      "in every trial (motion-capture-grade sensing, a stiff precision-landing tuning).")
+    w("- **Turbulence**, which the study does not mention, dominates the error when present: "
+      "run 1 (`uavsim run scenarios/paper_inspection_astar_pid.yaml --batch-run 1 --set "
+      "disturbances.wind.turbulence=light`) gives Table 2's PID 1.09 / 2.40 m and a "
+      "departure from the world's bounds past the goal (none: 0.338 / 0.883 m), the cascade "
+      "0.338 / 0.795 m (none: 0.081 / 0.246 m). The scenario therefore flies the study's gusts "
+      "without turbulence.")
+    w("")
     w("Machine-readable copy of the numbers above (read by `--check`):")
     w("")
     w(MACHINE_BEGIN)
