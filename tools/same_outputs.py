@@ -116,6 +116,11 @@ def main():
     problems = []
     scenarios = sorted((ROOT / "scenarios").glob("*.yaml"))
     for scenario in scenarios:
+        # A scenario newer than BEFORE (one it cannot validate) has nothing to compare with.
+        check = subprocess.run([str(args.before), "validate", str(scenario)], capture_output=True)
+        if check.returncode == 2:
+            print(f"{scenario.stem}: new (BEFORE cannot load it), skipped")
+            continue
         outs = []
         for side, binary in (("before", args.before), ("after", args.after)):
             out = work / side / scenario.stem
