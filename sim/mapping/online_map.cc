@@ -23,6 +23,7 @@ struct OnlineMap::Impl {
   std::vector<octomap::point3d> ends;
   // Key of grid cell (0, 0, 0).
   octomap::OcTreeKey origin_key;
+  bool inner_stale = false;  // leaves changed since the inner nodes were last updated
 };
 
 OnlineMap::OnlineMap(const planning::OccupancyGrid& prior)
@@ -126,7 +127,9 @@ void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
       update(k, flat, false);
     }
   }
-  tree.updateInnerOccupancy();
+  // The inner nodes are brought up to date only when the tree is written: the planner reads
+  // the grid, and a whole-tree pass per scan was a quarter of a mapped flight's time.
+  impl_->inner_stale = true;
 }
 
 std::int64_t OnlineMap::sensedOccupiedCount() const {
@@ -135,11 +138,19 @@ std::int64_t OnlineMap::sensedOccupiedCount() const {
   return n;
 }
 
+void OnlineMap::updateInnerNodes() const {
+  if (!impl_->inner_stale) return;
+  impl_->tree.updateInnerOccupancy();
+  impl_->inner_stale = false;
+}
+
 bool OnlineMap::writeBinary(const std::string& path) const {
+  updateInnerNodes();
   return impl_->tree.writeBinaryConst(path);
 }
 
 std::string OnlineMap::binary() const {
+  updateInnerNodes();
   std::ostringstream out;
   impl_->tree.writeBinaryConst(out);
   return out.str();

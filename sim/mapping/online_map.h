@@ -59,6 +59,8 @@ class OnlineMap : public planning::MapView {
   std::string binary() const;
 
  private:
+  void updateInnerNodes() const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   planning::OccupancyGrid prior_;
