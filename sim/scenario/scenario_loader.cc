@@ -410,11 +410,14 @@ ControllerParams readController(const MapReader& s) {
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }
-  const MapReader m = r.map("mpc", {"horizon_steps", "step", "max_climb_speed", "max_descent_speed",
-                                    "max_vertical_accel"});
+  const MapReader m = r.map("mpc", {"horizon_steps", "step", "solve_hz", "max_climb_speed",
+                                    "max_descent_speed", "max_vertical_accel"});
   control::MpcParams& mp = c.mpc;
   mp.horizon_steps = static_cast<int>(m.integer("horizon_steps", mp.horizon_steps, 1, 100));
   mp.step_s = m.number("step", mp.step_s, {0.0, 1.0, true, false, "a time in (0, 1] s"});
+  // At most once per control step: a rate above sim.control_hz solves at every step.
+  mp.solve_period_s = 1.0 / m.number("solve_hz", 1.0 / mp.solve_period_s,
+                                     {0.0, 10000.0, true, false, "a rate in (0, 10000] Hz"});
   mp.max_climb_speed_mps = m.number("max_climb_speed", mp.max_climb_speed_mps, Bound::positive());
   mp.max_descent_speed_mps =
       m.number("max_descent_speed", mp.max_descent_speed_mps, Bound::positive());

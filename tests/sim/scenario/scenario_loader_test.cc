@@ -511,7 +511,7 @@ TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
   const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  controller:
     preset: mpc
     max_tilt_deg: 20
-    mpc: {horizon_steps: 12, step: 0.15, max_climb_speed: 2, max_descent_speed: 1,
+    mpc: {horizon_steps: 12, step: 0.15, solve_hz: 500, max_climb_speed: 2, max_descent_speed: 1,
           max_vertical_accel: 3}
 )")));
   EXPECT_EQ(s.controller.preset, ControllerPreset::kMpc);
@@ -520,6 +520,7 @@ TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
   const control::MpcParams& m = s.controller.mpc;
   EXPECT_EQ(m.horizon_steps, 12);
   EXPECT_DOUBLE_EQ(m.step_s, 0.15);
+  EXPECT_DOUBLE_EQ(m.solve_period_s, 1.0 / 500.0);
   EXPECT_DOUBLE_EQ(m.max_climb_speed_mps, 2.0);
   EXPECT_DOUBLE_EQ(m.max_descent_speed_mps, 1.0);
   EXPECT_DOUBLE_EQ(m.max_up_accel_mps2, 3.0);
@@ -532,6 +533,8 @@ TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
               HasSubstr("controller.mpc applies only with controller.preset: mpc"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {horizon_steps: 0}}\n")),
               HasSubstr("scenario.controller.mpc.horizon_steps"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {solve_hz: 0}}\n")),
+              HasSubstr("scenario.controller.mpc.solve_hz: expected a rate in (0, 10000] Hz"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {step: 0}}\n")),
               HasSubstr("scenario.controller.mpc.step: expected a time in (0, 1] s"));
 }
