@@ -14,4 +14,5 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
 elif ! grep -q "^UAVSIM_WERROR:BOOL=${UAVSIM_WERROR:-ON}\$" "$build_dir/CMakeCache.txt" || (($#)); then
   cmake -S "$root" -B "$build_dir" "${options[@]}"
 fi
-cmake --build "$build_dir" --parallel "$(nproc)"
+# One job more than cores: a compile waiting on the disk leaves its core to another.
+cmake --build "$build_dir" --parallel "$(($(nproc) + 1))"

@@ -18,7 +18,7 @@ harnesses=(scenario world mesh voxel movingai)
 
 cmake -S "$root" -B "$build" -G Ninja -DUAVSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
-cmake --build "$build" --parallel "$(nproc)" --target "${harnesses[@]/%/_fuzz}"
+cmake --build "$build" --parallel "$(($(nproc) + 1))" --target "${harnesses[@]/%/_fuzz}"
 
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 mkdir -p "$build/artifacts"
