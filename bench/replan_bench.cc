@@ -99,6 +99,19 @@ void BM_AStarSetupAndSearch(benchmark::State& state) {
 }
 BENCHMARK(BM_AStarSetupAndSearch)->Unit(benchmark::kMillisecond);
 
+// What a re-plan does after the inflation: the distance field, the search, the smoothing.
+void planFrom(const Forest& f, const planning::InflatedMap& map, benchmark::State& state) {
+  const planning::DistanceField distance(map.occupancy());
+  PlanningMap m;
+  m.blocked = &map.blocked();
+  m.distance = &distance;
+  PlanStart start;
+  start.p_W = f.scenario.mission.start_W;
+  const MissionPlan plan = planOnMap(f.scenario, m, start);
+  if (!plan.found()) state.SkipWithError("no path");
+  benchmark::DoNotOptimize(plan.path_length_m);
+}
+
 // The whole re-plan the stage makes with A*: the distance field, planning, shortcut,
 // smoothing and the reference; the inflated grid kept incrementally (its update included).
 void BM_ReplanIncremental(benchmark::State& state) {
@@ -108,15 +121,7 @@ void BM_ReplanIncremental(benchmark::State& state) {
     planning::InflatedMap map(f.before, kInflation_m + 0.5, f.band);
     state.ResumeTiming();
     map.update(f.after);
-    const planning::DistanceField distance(map.occupancy());
-    PlanningMap m;
-    m.blocked = &map.blocked();
-    m.distance = &distance;
-    PlanStart start;
-    start.p_W = f.scenario.mission.start_W;
-    const MissionPlan plan = planOnMap(f.scenario, m, start);
-    if (!plan.found()) state.SkipWithError("no path");
-    benchmark::DoNotOptimize(plan.path_length_m);
+    planFrom(f, map, state);
   }
 }
 BENCHMARK(BM_ReplanIncremental)->Unit(benchmark::kMillisecond);
@@ -126,15 +131,7 @@ void BM_ReplanFresh(benchmark::State& state) {
   const Forest& f = forest();
   for (auto _ : state) {
     const planning::InflatedMap map(f.after, kInflation_m + 0.5, f.band);
-    const planning::DistanceField distance(map.occupancy());
-    PlanningMap m;
-    m.blocked = &map.blocked();
-    m.distance = &distance;
-    PlanStart start;
-    start.p_W = f.scenario.mission.start_W;
-    const MissionPlan plan = planOnMap(f.scenario, m, start);
-    if (!plan.found()) state.SkipWithError("no path");
-    benchmark::DoNotOptimize(plan.path_length_m);
+    planFrom(f, map, state);
   }
 }
 BENCHMARK(BM_ReplanFresh)->Unit(benchmark::kMillisecond);
