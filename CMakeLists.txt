@@ -19,6 +19,11 @@ if(UAVSIM_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 option(UAVSIM_FUZZ "Build only the libFuzzer harnesses of the loaders (clang; tools/fuzz.sh)" OFF)
+# A sanitizer build with clang builds the harnesses too, so CI compiles the libraries once for
+# the unit tests under the sanitizers and for fuzzing.
+if(UAVSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(UAVSIM_FUZZ_HARNESSES ON)
+endif()
 
 # No -march=native: it changes Eigen's alignment against the packaged libfcl.
 add_compile_options(-Wall -Wextra)
@@ -31,6 +36,11 @@ if(UAVSIM_WERROR)
 endif()
 if(UAVSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  if(UAVSIM_FUZZ_HARNESSES)
+    # Edge counters for libFuzzer's coverage; without -fsanitize=fuzzer-no-link's comparison
+    # tracing, which would slow the unit tests' hot loops several times over.
+    add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+  endif()
   # GCC documents -Wmaybe-uninitialized as unreliable under the sanitizers (false positives
   # inside libstdc++'s <regex>); the Release build keeps it as an error.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -83,6 +93,9 @@ if(UAVSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(UAVSIM_FUZZ_HARNESSES)
+  add_subdirectory(tests/fuzz)
 endif()
 if(UAVSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -2,12 +2,13 @@
 # Fuzzes the loaders with libFuzzer (clang 14, AddressSanitizer): builds the harnesses of
 # tests/fuzz into build/fuzz, replays every saved crash (tests/fuzz/regressions/HARNESS/),
 # then runs each harness for FUZZ_SECONDS (default 12) on a corpus seeded from
-# tests/fuzz/corpus/HARNESS/ and the shipped scenarios, worlds and meshes.
-# Exit 0 when nothing crashed; a crash is saved in build/fuzz/artifacts/ (copy it into
+# tests/fuzz/corpus/HARNESS/ and the shipped scenarios, worlds and meshes. FUZZ_BUILD_DIR names
+# a clang sanitizer build (-DUAVSIM_SANITIZE=ON) to take the harnesses from instead, as CI does.
+# Exit 0 when nothing crashed; a crash is saved in the build's artifacts/ (copy it into
 # tests/fuzz/regressions/HARNESS/ once fixed, so it is replayed for ever).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=$root/build/fuzz
+build=${FUZZ_BUILD_DIR:-$root/build/fuzz}
 seconds=${FUZZ_SECONDS:-12}
 # A fixed seed and a fixed number of inputs per harness make a run repeatable (the same inputs
 # on every machine), so CI fails on a regression, not on luck; FUZZ_RUNS=-1 fuzzes for the
@@ -16,8 +17,10 @@ runs=${FUZZ_RUNS:-4000}
 seed=${FUZZ_SEED:-1}
 harnesses=(scenario world mesh voxel movingai)
 
-cmake -S "$root" -B "$build" -G Ninja -DUAVSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
+if [ -z "${FUZZ_BUILD_DIR:-}" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DUAVSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
+fi
 cmake --build "$build" --parallel "$(($(nproc) + 1))" --target "${harnesses[@]/%/_fuzz}"
 
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1

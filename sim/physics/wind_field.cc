@@ -8,7 +8,7 @@ namespace uavsim::sim {
 
 WindField::WindField(const WindParams& params, std::optional<double> ground_height_m, double dt_s,
                      std::uint64_t seed)
-    : params_(params), ground_m_(ground_height_m.value_or(0.0)), dt_s_(dt_s), seed_(seed) {
+    : params_(params), ground_m_(ground_height_m.value_or(0.0)) {
   const Eigen::Vector2d horizontal = params.mean_mps.head<2>();
   if (horizontal.norm() > 0.0) {
     const Eigen::Vector2d u = horizontal.normalized();

@@ -56,11 +56,9 @@ class WindField {
 
   WindParams params_;
   double ground_m_;
-  double dt_s_;
   Eigen::Matrix3d R_WT_ = Eigen::Matrix3d::Identity();  // wind axes (u, v, w) to world
   std::optional<DrydenTurbulence> turbulence_;
   double w20_mps_ = 0.0;
-  std::uint64_t seed_;
   Eigen::Vector3d velocity_W_ = Eigen::Vector3d::Zero();
 };
 

@@ -29,9 +29,11 @@ c++ -O2 "$source_dir/tests/consumer/consumer_planning.cc" -o "$work/pc" \
 "$work/pc"
 
 # add_subdirectory() of the source tree: the planning library only (the whole simulator
-# would be built again from source).
+# would be built again from source), unoptimised: this checks that the tree builds as a
+# subdirectory, and its sources at -O3 were most of this test's time.
 cmake -S "$source_dir/tests/consumer" -B "$work/subdir" "${generator[@]}" \
-  -DCMAKE_BUILD_TYPE=Release -DUAVSIM_SOURCE="$source_dir" > "$work/configure2.log"
+  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DUAVSIM_SOURCE="$source_dir" \
+  > "$work/configure2.log"
 cmake --build "$work/subdir" --target consumer_planning --parallel "$(nproc)" > "$work/build2.log"
 "$work/subdir/consumer_planning"
 echo "consumer: installed, find_package, pkg-config and add_subdirectory all work"

@@ -1,19 +1,22 @@
-# libFuzzer harnesses (clang, -DUAVSIM_FUZZ=ON): only the libraries the loaders need.
-# tools/fuzz.sh builds and runs them.
-add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g)
-add_link_options(-fsanitize=address)
+# libFuzzer harnesses of the loaders (clang; tools/fuzz.sh builds and runs them): in a build of
+# their own (-DUAVSIM_FUZZ=ON: only the libraries the loaders need, instrumented for the fuzzer)
+# or in a clang sanitizer build (-DUAVSIM_SANITIZE=ON), whose libraries carry edge counters.
+if(UAVSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address)
 
-function(uavsim_room target)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-  add_library(${target} STATIC ${sources})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
-endfunction()
+  function(uavsim_room target)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  endfunction()
 
-add_subdirectory(${PROJECT_SOURCE_DIR}/control ${CMAKE_BINARY_DIR}/control)
-add_subdirectory(${PROJECT_SOURCE_DIR}/planning ${CMAKE_BINARY_DIR}/planning)
-add_subdirectory(${PROJECT_SOURCE_DIR}/sim/sensors ${CMAKE_BINARY_DIR}/sim/sensors)
-add_subdirectory(${PROJECT_SOURCE_DIR}/sim/physics ${CMAKE_BINARY_DIR}/sim/physics)
-add_subdirectory(${PROJECT_SOURCE_DIR}/sim/scenario ${CMAKE_BINARY_DIR}/sim/scenario)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/control ${CMAKE_BINARY_DIR}/control)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/planning ${CMAKE_BINARY_DIR}/planning)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/sim/sensors ${CMAKE_BINARY_DIR}/sim/sensors)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/sim/physics ${CMAKE_BINARY_DIR}/sim/physics)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/sim/scenario ${CMAKE_BINARY_DIR}/sim/scenario)
+endif()
 
 foreach(harness scenario world mesh voxel movingai)
   add_executable(${harness}_fuzz ${harness}_fuzz.cc)

@@ -12,8 +12,6 @@
 namespace uavsim::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 Scenario scenario() {
   Scenario sc;
   sc.name = "scene";
