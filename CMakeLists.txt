@@ -78,6 +78,19 @@ add_custom_target(uavsim_version_source
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${UAVSIM_VERSION_SOURCE}
           -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   COMMENT "uavsim version and git commit" VERBATIM)
+# Eigen's and the standard headers parsed once per library or test suite, not once per source
+# (about a third of a source's compile time); worth its own build from four sources on.
+option(UAVSIM_PCH "Precompile the common headers of each library and test suite" ON)
+set(UAVSIM_PCH_HEADERS <Eigen/Core> <Eigen/Geometry> <algorithm> <cmath> <cstdint> <limits>
+    <memory> <optional> <sstream> <stdexcept> <string> <vector>)
+function(uavsim_precompile target)  # ARGN: more headers for this target
+  get_target_property(sources ${target} SOURCES)
+  list(LENGTH sources source_count)
+  if(UAVSIM_PCH AND source_count GREATER_EQUAL 4)
+    target_precompile_headers(${target} PRIVATE ${UAVSIM_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
+
 if(UAVSIM_FUZZ)
   add_subdirectory(tests/fuzz)
   return()

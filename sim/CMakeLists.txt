@@ -7,6 +7,7 @@ function(uavsim_room target)
   add_library(${target} STATIC ${sources})
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/uavsim>)
+  uavsim_precompile(${target})
 endfunction()
 
 add_subdirectory(sensors)

@@ -1,5 +1,12 @@
 include(GoogleTest)
 
+# The suites' own sources hold the checks, not the work (that is the libraries', built as
+# configured), and were half of the Release build's compile time: -O1 builds them in less.
+# (Under the sanitizers they keep the build's -O1: at -O0 the suites ran three times longer.)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O1)
+endif()
+
 # One test executable per module folder; every *_test.cc in it is part of it.
 function(uavsim_test_suite name folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
@@ -8,6 +15,7 @@ function(uavsim_test_suite name folder label)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  uavsim_precompile(${name} <gtest/gtest.h> <filesystem> <fstream>)
   target_compile_definitions(${name} PRIVATE
     UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UAVSIM_SHARED_DIR="${UAVSIM_SHARED_DIR}"
