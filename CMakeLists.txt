@@ -28,8 +28,10 @@ endif()
 # No -march=native: it changes Eigen's alignment against the packaged libfcl.
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  # GCC 12 at -O3 reports std::string copies as overlapping memcpy (GCC bug 105329).
-  add_compile_options(-Wno-restrict)
+  # GCC 12 at -O3 reports std::string copies as overlapping memcpy (GCC bug 105329) and, once
+  # <string> comes from a precompiled header, string concatenations as out-of-bounds or
+  # oversized memcpy; the sanitizer stage checks bounds at run time.
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
 endif()
 if(UAVSIM_WERROR)
   add_compile_options(-Werror)
