@@ -3,12 +3,15 @@
 #include <utility>
 #include <vector>
 
+#include "sim/shared_bullet_mesh.h"
+
 namespace uavsim::sim {
 namespace {
 
-int addMesh(PhysicsWorld& physics, const WorldObject& o, const TriangleMesh& mesh) {
-  return physics.addStaticTriangleMesh(o.name, objectClassName(o.object_class), mesh.vertices_m,
-                                       mesh.triangles, o.X_WO);
+int addMesh(PhysicsWorld& physics, const WorldObject& o,
+            const std::shared_ptr<const TriangleMesh>& mesh) {
+  return physics.addStaticTriangleMesh(o.name, objectClassName(o.object_class),
+                                       sharedBulletMesh(mesh, "object '" + o.name + "'"), o.X_WO);
 }
 
 }  // namespace
@@ -26,9 +29,9 @@ void addWorldToPhysics(const World& world, PhysicsWorld& physics) {
           } else if constexpr (std::is_same_v<T, CylinderShape>) {
             return physics.addStaticCylinder(o.name, cls, shape.radius_m, shape.height_m, o.X_WO);
           } else if constexpr (std::is_same_v<T, MeshShape>) {
-            return addMesh(physics, o, *shape.mesh);
+            return addMesh(physics, o, shape.mesh);
           } else {
-            return addMesh(physics, o, *shape.surface);
+            return addMesh(physics, o, shape.surface);
           }
         },
         o.shape);

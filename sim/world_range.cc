@@ -3,6 +3,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "sim/shared_bullet_mesh.h"
+
 namespace uavsim::sim {
 
 void addWorldToCaster(const World& world, const RangeSensorParams& sensor, RayCaster& caster) {
@@ -10,6 +12,7 @@ void addWorldToCaster(const World& world, const RangeSensorParams& sensor, RayCa
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
     const WorldObject& o = world.objects[i];
     const int tag = static_cast<int>(i);
+    const std::string owner = "object '" + o.name + "'";
     std::visit(
         [&](const auto& shape) {
           using T = std::decay_t<decltype(shape)>;
@@ -20,10 +23,9 @@ void addWorldToCaster(const World& world, const RangeSensorParams& sensor, RayCa
           } else if constexpr (std::is_same_v<T, CylinderShape>) {
             caster.addCylinder(shape.radius_m, shape.height_m, o.X_WO, tag);
           } else if constexpr (std::is_same_v<T, MeshShape>) {
-            caster.addTriangleMesh(shape.mesh->vertices_m, shape.mesh->triangles, o.X_WO, tag);
+            caster.addTriangleMesh(sharedBulletMesh(shape.mesh, owner), o.X_WO, tag);
           } else {
-            caster.addTriangleMesh(shape.surface->vertices_m, shape.surface->triangles, o.X_WO,
-                                   tag);
+            caster.addTriangleMesh(sharedBulletMesh(shape.surface, owner), o.X_WO, tag);
           }
         },
         o.shape);

@@ -20,6 +20,8 @@
 #include <type_traits>
 #include <unordered_map>
 
+#include "sim/scenario/per_mesh_cache.h"
+
 namespace uavsim::sim {
 namespace {
 
@@ -130,40 +132,9 @@ std::shared_ptr<const Bvh> buildBvh(const TriangleMesh& mesh, const std::string&
   return bvh;
 }
 
-// The BVHs of the meshes alive in the process. One scenario's clearance geometry is built by
-// the mission checks of loadMission, by the flight and by a sampling planner, and a batch's
-// runs may share meshes: each distinct mesh gets one BVH (a pure function of the mesh) for as
-// long as the mesh lives.
-class BvhCache {
- public:
-  std::shared_ptr<const Bvh> get(const std::shared_ptr<const TriangleMesh>& mesh,
-                                 const std::string& owner) {
-    std::lock_guard lock(mutex_);
-    for (auto it = entries_.begin(); it != entries_.end();) {
-      it = it->second.mesh.expired() ? entries_.erase(it) : std::next(it);
-    }
-    const auto it = entries_.find(mesh.get());
-    // The same object, not another at a reused address: the same owner and still alive.
-    if (it != entries_.end() && !it->second.mesh.owner_before(mesh) &&
-        !mesh.owner_before(it->second.mesh)) {
-      return it->second.bvh;
-    }
-    std::shared_ptr<const Bvh> bvh = buildBvh(*mesh, owner);
-    entries_[mesh.get()] = {mesh, bvh};
-    return bvh;
-  }
-
- private:
-  struct Entry {
-    std::weak_ptr<const TriangleMesh> mesh;
-    std::shared_ptr<const Bvh> bvh;
-  };
-  std::mutex mutex_;
-  std::unordered_map<const TriangleMesh*, Entry> entries_;
-};
-
-BvhCache& bvhCache() {
-  static BvhCache cache;
+// The BVHs of the meshes alive in the process.
+PerMeshCache<Bvh>& bvhCache() {
+  static PerMeshCache<Bvh> cache;
   return cache;
 }
 
@@ -220,7 +191,7 @@ class GeometryBuilder {
     if (!mesh) throw std::invalid_argument(owner + ": the mesh was not loaded");
     std::shared_ptr<const Bvh>& bvh = bvhs_[mesh.get()];
     if (!bvh) {
-      bvh = bvhCache().get(mesh, owner);
+      bvh = bvhCache().get(mesh, [&](const TriangleMesh& m) { return buildBvh(m, owner); });
       ++g_.bvh_count;
     }
     addPart(PartKind::kMesh, bvh, X_WO, pointsBounds(mesh->vertices_m, X_WO));

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/physics/bullet_mesh.h"
 #include "sim/physics/motor_model.h"
 #include "sim/physics/rotor_aero.h"
 
@@ -178,12 +179,9 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
 struct PhysicsWorld::Impl {
   struct StaticEntry {
     StaticObjectInfo info;
-    // Mesh storage first: the shape refers to it and is destroyed before it.
-    std::vector<btScalar> vertices;
-    std::vector<int> indices;
-    std::unique_ptr<btTriangleIndexVertexArray> mesh;
+    std::shared_ptr<const BulletMesh> mesh;                   // shared: the shape of a mesh object
     std::vector<std::unique_ptr<btCollisionShape>> children;  // of a compound shape
-    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btCollisionShape> shape;                  // owned: any other shape
     std::unique_ptr<btRigidBody> body;
   };
 
@@ -220,10 +218,15 @@ struct PhysicsWorld::Impl {
   int addStatic(StaticObjectInfo info, std::unique_ptr<btCollisionShape> shape,
                 const btTransform& X_WO, StaticEntry* prepared = nullptr) {
     StaticEntry& entry = prepared ? *prepared : statics.emplace_back();
+    entry.shape = std::move(shape);
+    return addBody(std::move(info), entry.shape.get(), X_WO, entry);
+  }
+
+  int addBody(StaticObjectInfo info, btCollisionShape* shape, const btTransform& X_WO,
+              StaticEntry& entry) {
     const int id = static_cast<int>(statics.size()) - 1;
     entry.info = std::move(info);
-    entry.shape = std::move(shape);
-    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, entry.shape.get());
+    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, shape);
     ci.m_startWorldTransform = X_WO;
     entry.body = std::make_unique<btRigidBody>(ci);
     entry.body->setUserIndex(id);
@@ -430,34 +433,24 @@ int PhysicsWorld::addStaticTriangleMesh(const std::string& name, const std::stri
                                         const std::vector<Eigen::Vector3d>& vertices_O,
                                         const std::vector<Eigen::Vector3i>& triangles,
                                         const Eigen::Isometry3d& X_WO) {
+  // The name and pose are checked first, before the mesh is built.
   impl_->requireNewName(name);
   requireRigidTransform(X_WO, name);
-  if (vertices_O.empty() || triangles.empty()) {
-    throw std::invalid_argument("PhysicsWorld: mesh '" + name + "' has no triangles");
-  }
-  const int num_vertices = static_cast<int>(vertices_O.size());
-  for (const Eigen::Vector3d& v : vertices_O)
-    requireFinite(v, "every vertex of mesh '" + name + "'");
-  for (const Eigen::Vector3i& t : triangles) {
-    if ((t.array() < 0).any() || (t.array() >= num_vertices).any()) {
-      throw std::invalid_argument("PhysicsWorld: mesh '" + name +
-                                  "' has a triangle index outside [0, " +
-                                  std::to_string(num_vertices) + ")");
-    }
-  }
-  // Prepare the storage in place first: the Bullet mesh refers to these arrays.
+  return addStaticTriangleMesh(name, object_class,
+                               std::make_shared<const BulletMesh>(
+                                   vertices_O, triangles, "PhysicsWorld: mesh '" + name + "'"),
+                               X_WO);
+}
+
+int PhysicsWorld::addStaticTriangleMesh(const std::string& name, const std::string& object_class,
+                                        std::shared_ptr<const BulletMesh> mesh,
+                                        const Eigen::Isometry3d& X_WO) {
+  impl_->requireNewName(name);
+  requireRigidTransform(X_WO, name);
+  if (!mesh) throw std::invalid_argument("PhysicsWorld: mesh '" + name + "' is null");
   Impl::StaticEntry& entry = impl_->statics.emplace_back();
-  entry.vertices.reserve(3 * vertices_O.size());
-  for (const Eigen::Vector3d& v : vertices_O)
-    entry.vertices.insert(entry.vertices.end(), {v.x(), v.y(), v.z()});
-  entry.indices.reserve(3 * triangles.size());
-  for (const Eigen::Vector3i& t : triangles)
-    entry.indices.insert(entry.indices.end(), {t.x(), t.y(), t.z()});
-  entry.mesh = std::make_unique<btTriangleIndexVertexArray>(
-      static_cast<int>(triangles.size()), entry.indices.data(), 3 * static_cast<int>(sizeof(int)),
-      num_vertices, entry.vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
-  auto shape = std::make_unique<btBvhTriangleMeshShape>(entry.mesh.get(), true);
-  return impl_->addStatic({name, object_class}, std::move(shape), toBt(X_WO), &entry);
+  entry.mesh = std::move(mesh);
+  return impl_->addBody({name, object_class}, entry.mesh->shape(), toBt(X_WO), entry);
 }
 
 int PhysicsWorld::addStaticCapsuleChain(const std::string& name, const std::string& object_class,

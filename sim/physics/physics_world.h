@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/physics/bullet_mesh.h"
 #include "sim/physics/rigid_state.h"
 #include "sim/physics/vehicle_params.h"
 
@@ -90,6 +91,10 @@ class PhysicsWorld {
                             const std::vector<Eigen::Vector3d>& vertices_O,
                             const std::vector<Eigen::Vector3i>& triangles,
                             const Eigen::Isometry3d& X_WO);
+  // The same with a mesh already built for Bullet, which the world shares (worlds of the same
+  // meshes, one per flight of a batch, build each mesh's BVH once).
+  int addStaticTriangleMesh(const std::string& name, const std::string& object_class,
+                            std::shared_ptr<const BulletMesh> mesh, const Eigen::Isometry3d& X_WO);
 
   // Capsules of one radius from a_W[k] to b_W[k] (world frame), together one object: the
   // conductors of a power line. Throws as above, and for no segment or unequal counts.

@@ -107,13 +107,7 @@ struct RayCaster::Impl {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
-  struct MeshData {
-    std::vector<btScalar> vertices;
-    std::vector<int> indices;
-    std::unique_ptr<btTriangleIndexVertexArray> mesh;
-  };
-  // Deques: Bullet holds pointers into these.
-  std::deque<MeshData> meshes;
+  std::vector<std::shared_ptr<const BulletMesh>> meshes;  // shared with other users
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::deque<btCollisionObject> objects;
   std::vector<Wire> wires;
@@ -125,12 +119,17 @@ struct RayCaster::Impl {
   }
 
   int add(std::unique_ptr<btCollisionShape> shape, const btTransform& X, int tag, int wire = -1) {
+    btCollisionShape* raw = shape.get();
+    shapes.push_back(std::move(shape));
+    return add(raw, X, tag, wire);
+  }
+
+  int add(btCollisionShape* shape, const btTransform& X, int tag, int wire = -1) {
     btCollisionObject& o = objects.emplace_back();
-    o.setCollisionShape(shape.get());
+    o.setCollisionShape(shape);
     o.setWorldTransform(X);
     o.setUserIndex(tag);
     o.setUserIndex2(wire);
-    shapes.push_back(std::move(shape));
     world.addCollisionObject(&o);
     return static_cast<int>(objects.size()) - 1;
   }
@@ -219,26 +218,16 @@ int RayCaster::addCylinder(double radius_m, double height_m, const Eigen::Isomet
 int RayCaster::addTriangleMesh(const std::vector<Eigen::Vector3d>& vertices_O,
                                const std::vector<Eigen::Vector3i>& triangles,
                                const Eigen::Isometry3d& X_WO, int tag) {
-  if (vertices_O.empty() || triangles.empty()) {
-    throw std::invalid_argument("RayCaster: a mesh without triangles");
-  }
-  const int n = static_cast<int>(vertices_O.size());
-  for (const Eigen::Vector3i& t : triangles) {
-    if ((t.array() < 0).any() || (t.array() >= n).any()) {
-      throw std::invalid_argument("RayCaster: a triangle index outside the mesh's vertices");
-    }
-  }
-  Impl::MeshData& m = impl_->meshes.emplace_back();
-  m.vertices.reserve(3 * vertices_O.size());
-  for (const Eigen::Vector3d& v : vertices_O)
-    m.vertices.insert(m.vertices.end(), {v.x(), v.y(), v.z()});
-  m.indices.reserve(3 * triangles.size());
-  for (const Eigen::Vector3i& t : triangles)
-    m.indices.insert(m.indices.end(), {t.x(), t.y(), t.z()});
-  m.mesh = std::make_unique<btTriangleIndexVertexArray>(
-      static_cast<int>(triangles.size()), m.indices.data(), 3 * static_cast<int>(sizeof(int)), n,
-      m.vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
-  return impl_->add(std::make_unique<btBvhTriangleMeshShape>(m.mesh.get(), true), toBt(X_WO), tag);
+  return addTriangleMesh(
+      std::make_shared<const BulletMesh>(vertices_O, triangles, "RayCaster: a mesh"), X_WO, tag);
+}
+
+int RayCaster::addTriangleMesh(std::shared_ptr<const BulletMesh> mesh,
+                               const Eigen::Isometry3d& X_WO, int tag) {
+  if (!mesh) throw std::invalid_argument("RayCaster: a null mesh");
+  btCollisionShape* shape = mesh->shape();
+  impl_->meshes.push_back(std::move(mesh));
+  return impl_->add(shape, toBt(X_WO), tag);
 }
 
 void RayCaster::setWireModel(double divergence_rad, double min_return_fraction) {

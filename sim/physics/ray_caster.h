@@ -5,6 +5,8 @@
 #include <memory>
 #include <vector>
 
+#include "sim/physics/bullet_mesh.h"
+
 namespace uavsim::sim {
 
 // What one ray hit: the range along it to the first surface and the tag of the shape hit.
@@ -37,6 +39,9 @@ class RayCaster {
   int addCylinder(double radius_m, double height_m, const Eigen::Isometry3d& X_WO, int tag);
   int addTriangleMesh(const std::vector<Eigen::Vector3d>& vertices_O,
                       const std::vector<Eigen::Vector3i>& triangles, const Eigen::Isometry3d& X_WO,
+                      int tag);
+  // The same with a mesh already built for Bullet, shared with its other users.
+  int addTriangleMesh(std::shared_ptr<const BulletMesh> mesh, const Eigen::Isometry3d& X_WO,
                       int tag);
   // A straight piece of conductor, a capsule from a_W to b_W: hit by a beam whose axis enters it
   // or whose footprint it crosses, when its diameter is at least min_return_fraction of the

@@ -42,8 +42,9 @@ double WindField::height_m(const Eigen::Vector3d& p_W) const {
 }
 
 Eigen::Vector3d WindField::steady_W(double t_s, const Eigen::Vector3d& p_W) const {
+  // Still air has no profile: skipping the power is exact, as 0 times any shear is 0.
   const double shear =
-      params_.shear_exponent == 0.0
+      params_.shear_exponent == 0.0 || params_.mean_mps.isZero(0.0)
           ? 1.0
           : std::pow(height_m(p_W) / params_.reference_height_m, params_.shear_exponent);
   Eigen::Vector3d v_W = params_.mean_mps * shear;
