@@ -2,9 +2,11 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -91,6 +93,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   // With no contact the solver has nothing to solve and only applies each body's external
   // impulses; see solveConstraints below.
   bool free_flight_shortcut = true;
+  // Collision detection is skipped while the vehicle is far from every object; see
+  // performDiscreteCollisionDetection below.
+  bool far_skip = true;
+  // To be called when a body is placed rather than moved, or an object added or moved.
+  void forgetFarBudget() { far_budget_m_ = -1.0; }
 
  protected:
   // Free flight: no manifold holds a point between two bodies that respond to contact.
@@ -139,6 +146,16 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     }
   }
 
+  // Far from everything: no pair in the broad phase, the vehicle alone moving, and every static
+  // object's box farther (Chebyshev distance) from the vehicle's centre than its radius and a skin
+  // wider than what Bullet adds to its box (the contact threshold, 2 cm; the tree's fattening,
+  // 5 cm; one step's sweep, below the radius without CCD). Bullet would then pair nothing, and its
+  // narrow phase would have nothing to do. A distance measured once lasts until the vehicle has
+  // moved (Chebyshev) that far less the radius and skin, so a step costs one subtraction.
+  void performDiscreteCollisionDetection() override {
+    if (!farFromEverything()) btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+  }
+
   // The base predicts each pose only to compare the squared motion, exactly |v dt|^2, with the
   // CCD threshold; it builds predictive contacts only past it.
   void createPredictiveContacts(btScalar dt) override {
@@ -159,6 +176,49 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   }
 
  private:
+  static constexpr double kFarSkin_m = 0.5;
+
+  static double chebyshevNorm(const btVector3& v) {
+    return std::max({std::abs(v.x()), std::abs(v.y()), std::abs(v.z())});
+  }
+
+  bool farFromEverything() {
+    if (!far_skip || moving_object_ || m_nonStaticRigidBodies.size() != 1 ||
+        getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() > 0) {
+      far_budget_m_ = -1.0;
+      return false;
+    }
+    const btRigidBody* body = m_nonStaticRigidBodies[0];
+    const btVector3& c_W = body->getWorldTransform().getOrigin();
+    const btVector3 sweep = body->getLinearVelocity() * getDispatchInfo().m_timeStep;
+    const double threshold2 = body->getCcdSquareMotionThreshold();
+    if (body->isStaticOrKinematicObject() || (threshold2 != 0.0 && threshold2 < sweep.length2())) {
+      far_budget_m_ = -1.0;
+      return false;
+    }
+    far_budget_m_ -= chebyshevNorm(c_W - far_c_W_);
+    far_c_W_ = c_W;
+    const double sweep_m = chebyshevNorm(sweep);
+    if (far_budget_m_ > sweep_m) return true;
+    double nearest_m = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < m_collisionObjects.size(); ++i) {
+      const btCollisionObject* o = m_collisionObjects[i];
+      if (o == body) continue;
+      if (!o->isStaticObject() || o->isKinematicObject()) {
+        moving_object_ = true;  // moving obstacles: their boxes change every step
+        return false;
+      }
+      const btBroadphaseProxy* proxy = o->getBroadphaseHandle();
+      const btVector3 below = proxy->m_aabbMin - c_W;
+      const btVector3 above = c_W - proxy->m_aabbMax;
+      nearest_m = std::min(nearest_m, std::max({below.x(), below.y(), below.z(), above.x(),
+                                                above.y(), above.z(), 0.0}));
+    }
+    const auto* sphere = static_cast<const btSphereShape*>(body->getCollisionShape());
+    far_budget_m_ = nearest_m - sphere->getRadius() - kFarSkin_m;
+    return far_budget_m_ > sweep_m;
+  }
+
   bool anyRespondingContact() {
     btDispatcher* dispatcher = getDispatcher();
     for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
@@ -172,6 +232,9 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   }
 
   bool free_flight_ = false;
+  double far_budget_m_ = -1.0;  // distance the vehicle may still move with nothing near
+  bool moving_object_ = false;
+  btVector3 far_c_W_{0.0, 0.0, 0.0};
 };
 
 }  // namespace
@@ -231,6 +294,7 @@ struct PhysicsWorld::Impl {
     entry.body = std::make_unique<btRigidBody>(ci);
     entry.body->setUserIndex(id);
     world.addRigidBody(entry.body.get());
+    world.forgetFarBudget();
     return id;
   }
 
@@ -502,6 +566,7 @@ void PhysicsWorld::setPose(int id, const Eigen::Isometry3d& X_WO) {
   body.setWorldTransform(toBt(X_WO));
   body.setInterpolationWorldTransform(toBt(X_WO));
   impl_->world.updateSingleAabb(&body);
+  impl_->world.forgetFarBudget();
 }
 
 void PhysicsWorld::setRotorThrustFactors(const Eigen::Vector4d& factors) {
@@ -513,6 +578,7 @@ void PhysicsWorld::setRotorThrustFactors(const Eigen::Vector4d& factors) {
 
 void PhysicsWorld::setFreeFlightShortcut(bool enabled) {
   impl_->world.free_flight_shortcut = enabled;
+  impl_->world.far_skip = enabled;
 }
 
 int PhysicsWorld::numStaticObjects() const { return static_cast<int>(impl_->statics.size()); }

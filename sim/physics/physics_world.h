@@ -119,8 +119,10 @@ class PhysicsWorld {
 
   // In free flight (no contact with a solid object) Bullet's islands and solver only add the
   // external impulses to the velocities; the world then does that directly, with the
-  // solver's own expressions, which gives the same numbers for a third of the cost. Off
-  // runs Bullet's full pipeline every step (for comparison in tests).
+  // solver's own expressions, which gives the same numbers for a third of the cost. And while
+  // no object's box is within the vehicle's radius and half a metre, collision detection, which
+  // would find nothing, is skipped. Off runs Bullet's full pipeline every step (for comparison
+  // in tests).
   void setFreeFlightShortcut(bool enabled);
 
   int numStaticObjects() const;

@@ -499,3 +499,46 @@ TEST(PhysicsWorldTest, FreeFlightShortcutGivesBulletsNumbersBitForBit) {
 
 }  // namespace
 }  // namespace uavsim::sim
+
+namespace uavsim::sim {
+namespace {
+
+// Away from everything collision detection is skipped; coming back near an object (a pole
+// passed at arm's length, then the ground) it runs again, and every step matches Bullet's full
+// pipeline bit for bit, contacts included.
+TEST(PhysicsWorldTest, SkippingCollisionDetectionFarFromObjectsChangesNoNumber) {
+  const VehicleParams params = vehiclePreset("f450");
+  RigidState s0 = at({0, 0, 6.0});
+  s0.v_W = {3.0, 0.2, 1.0};
+  s0.omega_B = {0.1, -0.1, 0.4};
+  PhysicsWorld fast(params, 0.0, s0, kDt), full(params, 0.0, s0, kDt);
+  full.setFreeFlightShortcut(false);
+  for (PhysicsWorld* w : {&fast, &full}) {
+    w->addStaticCylinder("pole", "tower", 0.2, 30.0,
+                         Eigen::Isometry3d(Eigen::Translation3d(6, 0.9, 15)));
+    w->setSolid(w->addStaticBox("shed", "building", {2, 2, 2},
+                                Eigen::Isometry3d(Eigen::Translation3d(14, 1.5, 1))),
+                false);
+  }
+  const Eigen::Vector4d w_radps(700, 690, 700, 690);  // below hover: it sinks to the ground
+  int touched = 0;
+  for (int n = 0; n < 6000; ++n) {
+    fast.step(w_radps, {0.5, 0.0, 0.0});
+    full.step(w_radps, {0.5, 0.0, 0.0});
+    const RigidState a = fast.state(), b = full.state();
+    ASSERT_EQ(a.p_W, b.p_W) << n;
+    ASSERT_EQ(a.v_W, b.v_W) << n;
+    ASSERT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs()) << n;
+    ASSERT_EQ(a.omega_B, b.omega_B) << n;
+    ASSERT_EQ(fast.contacts().size(), full.contacts().size()) << n;
+    for (std::size_t i = 0; i < fast.contacts().size(); ++i) {
+      ASSERT_EQ(fast.contacts()[i].object, full.contacts()[i].object) << n;
+      ASSERT_EQ(fast.contacts()[i].p_W, full.contacts()[i].p_W) << n;
+    }
+    touched += !fast.contacts().empty();
+  }
+  EXPECT_GT(touched, 0);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
