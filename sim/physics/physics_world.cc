@@ -98,6 +98,8 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   bool far_skip = true;
   // To be called when a body is placed rather than moved, or an object added or moved.
   void forgetFarBudget() { far_budget_m_ = -1.0; }
+  // To be called when an object becomes kinematic (moved by the caller).
+  void noteKinematicObject() { kinematic_objects_ = true; }
 
  protected:
   // Free flight: no manifold holds a point between two bodies that respond to contact.
@@ -146,6 +148,12 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     }
   }
 
+  // The base visits every object for the kinematic ones, of which a world without moving
+  // obstacles has none.
+  void saveKinematicState(btScalar dt) override {
+    if (kinematic_objects_) btDiscreteDynamicsWorld::saveKinematicState(dt);
+  }
+
   // Far from everything: no pair in the broad phase, the vehicle alone moving, and every static
   // object's box farther (Chebyshev distance) from the vehicle's centre than its radius and a skin
   // wider than what Bullet adds to its box (the contact threshold, 2 cm; the tree's fattening,
@@ -183,7 +191,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   }
 
   bool farFromEverything() {
-    if (!far_skip || moving_object_ || m_nonStaticRigidBodies.size() != 1 ||
+    if (!far_skip || kinematic_objects_ || m_nonStaticRigidBodies.size() != 1 ||
         getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() > 0) {
       far_budget_m_ = -1.0;
       return false;
@@ -205,7 +213,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
       const btCollisionObject* o = m_collisionObjects[i];
       if (o == body) continue;
       if (!o->isStaticObject() || o->isKinematicObject()) {
-        moving_object_ = true;  // moving obstacles: their boxes change every step
+        kinematic_objects_ = true;  // moving obstacles: their boxes change every step
         return false;
       }
       const btBroadphaseProxy* proxy = o->getBroadphaseHandle();
@@ -233,7 +241,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
 
   bool free_flight_ = false;
   double far_budget_m_ = -1.0;  // distance the vehicle may still move with nothing near
-  bool moving_object_ = false;
+  bool kinematic_objects_ = false;
   btVector3 far_c_W_{0.0, 0.0, 0.0};
 };
 
@@ -562,6 +570,7 @@ void PhysicsWorld::setPose(int id, const Eigen::Isometry3d& X_WO) {
   if (!body.isKinematicObject()) {
     body.setCollisionFlags(body.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
     body.setActivationState(DISABLE_DEACTIVATION);
+    impl_->world.noteKinematicObject();
   }
   body.setWorldTransform(toBt(X_WO));
   body.setInterpolationWorldTransform(toBt(X_WO));
