@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -94,7 +95,8 @@ DistanceField::DistanceField(const OccupancyGrid& grid) : geometry_(grid.geometr
   const int nx = geometry_.size().x(), ny = geometry_.size().y(), nz = geometry_.size().z();
   const int64_t plane = int64_t{nx} * ny;
   const auto& occ = grid.data();
-  has_obstacles_ = std::find(occ.begin(), occ.end(), uint8_t{1}) != occ.end();
+  // memchr: the byte scan of libc, several times std::find's (a megabyte per million cells).
+  has_obstacles_ = std::memchr(occ.data(), 1, occ.size()) != nullptr;
   // Without obstacles every distance is +infinity: nothing is stored (see squaredDistance_cells).
   if (!has_obstacles_) return;
 
