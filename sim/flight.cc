@@ -240,8 +240,7 @@ void Flight::Impl::controlStep() {
     r.failure_detail = "the controller was given a non-finite state or reference";
     return;
   }
-  metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W,
-                         wrapAngle(rollPitchYaw(d.x.q_WB).z() - d.ref.yaw_rad));
+  metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W, wrapAngle(yawOf(d.x.q_WB) - d.ref.yaw_rad));
 }
 
 bool Flight::Impl::step() {

@@ -47,8 +47,12 @@ Battery::Battery(const BatteryParams& p) : params_(p) {
 double Battery::voltage_V(double current_A) const {
   const double Q = params_.capacity_Ah;
   const double q = drawn_Ah_;
-  return E0_V_ - params_.internal_resistance_ohm * current_A - K_V_per_Ah_ * Q * q / (Q - q) +
-         A_V_ * std::exp(-B_per_Ah_ * q);
+  if (q != charge_Ah_) {
+    charge_Ah_ = q;
+    polarisation_V_ = K_V_per_Ah_ * Q * q / (Q - q);
+    exponential_V_ = A_V_ * std::exp(-B_per_Ah_ * q);
+  }
+  return E0_V_ - params_.internal_resistance_ohm * current_A - polarisation_V_ + exponential_V_;
 }
 
 void Battery::record(double current_A, double dt_s) {

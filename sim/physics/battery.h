@@ -66,6 +66,10 @@ class Battery {
   double min_V_ = 0.0;
   double last_A_ = 0.0;
   bool cut_off_ = false;
+  // The charge terms of voltage_V at drawn_Ah_ == charge_Ah_ (a step asks twice at one charge).
+  mutable double charge_Ah_ = -1.0;
+  mutable double polarisation_V_ = 0.0;
+  mutable double exponential_V_ = 0.0;
 };
 
 }  // namespace uavsim::sim

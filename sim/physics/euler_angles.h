@@ -15,6 +15,12 @@ inline Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q_WB) {
           std::atan2(R(1, 0), R(0, 0))};
 }
 
+// The yaw of rollPitchYaw alone (the same arithmetic, without the other two angles' trigonometry).
+inline double yawOf(const Eigen::Quaterniond& q_WB) {
+  const Eigen::Matrix3d R = q_WB.toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
 // An angle wrapped to [-pi, pi].
 inline double wrapAngle(double a_rad) { return std::remainder(a_rad, 2.0 * std::numbers::pi); }
 
