@@ -96,7 +96,8 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   // Collision detection is skipped while the vehicle is far from every object; see
   // performDiscreteCollisionDetection below.
   bool far_skip = true;
-  // To be called when a body is placed rather than moved, or an object added or moved.
+  // To be called when an object is added or moved (the vehicle's own moves, a placement by
+  // setState included, are subtracted as they come).
   void forgetFarBudget() { far_budget_m_ = -1.0; }
   // To be called when an object becomes kinematic (moved by the caller).
   void noteKinematicObject() { kinematic_objects_ = true; }

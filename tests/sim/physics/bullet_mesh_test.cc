@@ -36,16 +36,24 @@ RigidState at(const Eigen::Vector3d& p_W) {
   return s;
 }
 
+// A contact outliving its world (Contact::object refers to the world's names).
+struct CubeContact {
+  std::string object;
+  Eigen::Vector3d p_W, n_W;
+  double depth_m;
+};
+
 // The vehicle sphere 5 cm into the cube's +x face, the cube centred at c_W.
-std::optional<Contact> contactWithCubeAt(const std::shared_ptr<const BulletMesh>& mesh,
-                                         const Eigen::Vector3d& c_W) {
+std::optional<CubeContact> contactWithCubeAt(const std::shared_ptr<const BulletMesh>& mesh,
+                                             const Eigen::Vector3d& c_W) {
   const VehicleParams params = vehiclePreset("f450");
   const double r = params.collision_radius_m;
   PhysicsWorld world(params, std::nullopt, at(c_W + Eigen::Vector3d(1.0 + r - 0.05, 0, 0)), kDt);
   world.addStaticTriangleMesh("cube", "building", mesh, translation(c_W));
   world.step(Eigen::Vector4d::Zero(), Eigen::Vector3d::Zero());
   if (world.contacts().empty()) return std::nullopt;
-  return world.contacts().front();
+  const Contact& c = world.contacts().front();
+  return CubeContact{std::string(c.object), c.p_W, c.n_W, c.depth_m};
 }
 
 TEST(BulletMesh, OneMeshServesSeveralWorldsAndACasterEachAtItsOwnPose) {
@@ -53,7 +61,7 @@ TEST(BulletMesh, OneMeshServesSeveralWorldsAndACasterEachAtItsOwnPose) {
   EXPECT_EQ(mesh->triangleCount(), 12);
   for (const Eigen::Vector3d& c_W : {Eigen::Vector3d(0, 0, 10), Eigen::Vector3d(30, -4, 7)}) {
     SCOPED_TRACE(c_W.transpose());
-    const std::optional<Contact> c = contactWithCubeAt(mesh, c_W);
+    const std::optional<CubeContact> c = contactWithCubeAt(mesh, c_W);
     ASSERT_TRUE(c.has_value());
     EXPECT_EQ(c->object, "cube");
     EXPECT_NEAR(c->p_W.x(), c_W.x() + 1.0, 1e-3);  // on the +x face
