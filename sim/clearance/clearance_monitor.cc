@@ -14,7 +14,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>

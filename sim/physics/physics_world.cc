@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <stdexcept>
@@ -101,6 +102,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   void forgetFarBudget() { far_budget_m_ = -1.0; }
   // To be called when an object becomes kinematic (moved by the caller).
   void noteKinematicObject() { kinematic_objects_ = true; }
+  std::int64_t far_skips = 0;  // steps whose collision detection was skipped
 
  protected:
   // Free flight: no manifold holds a point between two bodies that respond to contact.
@@ -162,7 +164,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   // narrow phase would have nothing to do. A distance measured once lasts until the vehicle has
   // moved (Chebyshev) that far less the radius and skin, so a step costs one subtraction.
   void performDiscreteCollisionDetection() override {
-    if (!farFromEverything()) btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+    if (farFromEverything()) {
+      ++far_skips;
+    } else {
+      btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+    }
   }
 
   // The base predicts each pose only to compare the squared motion, exactly |v dt|^2, with the
@@ -201,7 +207,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     const btVector3& c_W = body->getWorldTransform().getOrigin();
     const btVector3 sweep = body->getLinearVelocity() * getDispatchInfo().m_timeStep;
     const double threshold2 = body->getCcdSquareMotionThreshold();
-    if (body->isStaticOrKinematicObject() || (threshold2 != 0.0 && threshold2 < sweep.length2())) {
+    if (threshold2 != 0.0 && threshold2 < sweep.length2()) {
       far_budget_m_ = -1.0;
       return false;
     }
@@ -213,10 +219,8 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     for (int i = 0; i < m_collisionObjects.size(); ++i) {
       const btCollisionObject* o = m_collisionObjects[i];
       if (o == body) continue;
-      if (!o->isStaticObject() || o->isKinematicObject()) {
-        kinematic_objects_ = true;  // moving obstacles: their boxes change every step
-        return false;
-      }
+      // The vehicle is the only dynamic body, and setPose notes every kinematic one.
+      assert(o->isStaticObject() && !o->isKinematicObject());
       const btBroadphaseProxy* proxy = o->getBroadphaseHandle();
       const btVector3 below = proxy->m_aabbMin - c_W;
       const btVector3 above = c_W - proxy->m_aabbMax;
@@ -585,6 +589,8 @@ void PhysicsWorld::setRotorThrustFactors(const Eigen::Vector4d& factors) {
   }
   impl_->thrust_factor = factors;
 }
+
+std::int64_t PhysicsWorld::collisionDetectionSkips() const { return impl_->world.far_skips; }
 
 void PhysicsWorld::setFreeFlightShortcut(bool enabled) {
   impl_->world.free_flight_shortcut = enabled;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -124,6 +125,8 @@ class PhysicsWorld {
   // would find nothing, is skipped. Off runs Bullet's full pipeline every step (for comparison
   // in tests).
   void setFreeFlightShortcut(bool enabled);
+  // Steps so far whose collision detection was skipped, far from everything.
+  std::int64_t collisionDetectionSkips() const;
 
   int numStaticObjects() const;
   const StaticObjectInfo& staticObject(int id) const;  // asserts 0 <= id < numStaticObjects()

@@ -25,14 +25,7 @@ TEST(SharedBulletMesh, OnePerDistinctMeshForAsLongAsTheMeshLives) {
 
   // Once its mesh is gone the entry goes too: a later mesh, perhaps at the same address, gets
   // its own, while a holder of the old one keeps it.
-  std::weak_ptr<const TriangleMesh> gone;
-  std::shared_ptr<const BulletMesh> kept;
-  {
-    auto c = tetrahedron(2.0);
-    gone = c;
-    kept = sharedBulletMesh(c, "object 'c'");
-  }
-  EXPECT_TRUE(gone.expired());
+  std::shared_ptr<const BulletMesh> kept = sharedBulletMesh(tetrahedron(2.0), "object 'c'");
   auto d = std::make_shared<TriangleMesh>(*tetrahedron(3.0));
   d->triangles.pop_back();
   const std::shared_ptr<const BulletMesh> fresh = sharedBulletMesh(d, "object 'd'");

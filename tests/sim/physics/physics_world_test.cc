@@ -466,6 +466,27 @@ TEST(PhysicsWorldTest, NonSolidObjectIsReportedButNotPushedAgainst) {
 namespace uavsim::sim {
 namespace {
 
+// Steps both worlds alike and asserts that every state and contact agrees exactly; counts the
+// steps with a contact.
+void expectSameFlight(PhysicsWorld& fast, PhysicsWorld& full, const Eigen::Vector4d& w_radps,
+                      const Eigen::Vector3d& wind_W, int steps, int& touched) {
+  for (int n = 0; n < steps; ++n) {
+    fast.step(w_radps, wind_W);
+    full.step(w_radps, wind_W);
+    const RigidState a = fast.state(), b = full.state();
+    ASSERT_EQ(a.p_W, b.p_W) << n;
+    ASSERT_EQ(a.v_W, b.v_W) << n;
+    ASSERT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs()) << n;
+    ASSERT_EQ(a.omega_B, b.omega_B) << n;
+    ASSERT_EQ(fast.contacts().size(), full.contacts().size()) << n;
+    for (std::size_t i = 0; i < fast.contacts().size(); ++i) {
+      ASSERT_EQ(fast.contacts()[i].object, full.contacts()[i].object) << n;
+      ASSERT_EQ(fast.contacts()[i].p_W, full.contacts()[i].p_W) << n;
+    }
+    touched += !fast.contacts().empty();
+  }
+}
+
 TEST(PhysicsWorldTest, FreeFlightShortcutGivesBulletsNumbersBitForBit) {
   const VehicleParams params = vehiclePreset("f450");
   RigidState s0 = at({0, 0, 1.0});
@@ -481,27 +502,11 @@ TEST(PhysicsWorldTest, FreeFlightShortcutGivesBulletsNumbersBitForBit) {
   }
   // Unequal rotors and wind: forces, torques and the gyroscopic term all act; the body
   // falls onto the ground (solid: the full pipeline takes over there) and flies on.
-  const Eigen::Vector4d w_radps(720, 690, 705, 680);
   int touched = 0;
-  for (int n = 0; n < 1500; ++n) {
-    fast.step(w_radps, {1.0, 0.5, 0.0});
-    full.step(w_radps, {1.0, 0.5, 0.0});
-    const RigidState a = fast.state(), b = full.state();
-    ASSERT_EQ(a.p_W, b.p_W) << n;
-    ASSERT_EQ(a.v_W, b.v_W) << n;
-    ASSERT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs()) << n;
-    ASSERT_EQ(a.omega_B, b.omega_B) << n;
-    ASSERT_EQ(fast.contacts().size(), full.contacts().size()) << n;
-    touched += !fast.contacts().empty();
-  }
+  ASSERT_NO_FATAL_FAILURE(
+      expectSameFlight(fast, full, {720, 690, 705, 680}, {1.0, 0.5, 0.0}, 1500, touched));
   EXPECT_GT(touched, 0);  // the comparison covered contact steps too
 }
-
-}  // namespace
-}  // namespace uavsim::sim
-
-namespace uavsim::sim {
-namespace {
 
 // Away from everything collision detection is skipped; coming back near an object (a pole
 // passed at arm's length, then the ground) it runs again, and every step matches Bullet's full
@@ -520,24 +525,16 @@ TEST(PhysicsWorldTest, SkippingCollisionDetectionFarFromObjectsChangesNoNumber) 
                                 Eigen::Isometry3d(Eigen::Translation3d(14, 1.5, 1))),
                 false);
   }
-  const Eigen::Vector4d w_radps(700, 690, 700, 690);  // below hover: it sinks to the ground
+  // Below hover: it sinks to the ground.
   int touched = 0;
-  for (int n = 0; n < 6000; ++n) {
-    fast.step(w_radps, {0.5, 0.0, 0.0});
-    full.step(w_radps, {0.5, 0.0, 0.0});
-    const RigidState a = fast.state(), b = full.state();
-    ASSERT_EQ(a.p_W, b.p_W) << n;
-    ASSERT_EQ(a.v_W, b.v_W) << n;
-    ASSERT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs()) << n;
-    ASSERT_EQ(a.omega_B, b.omega_B) << n;
-    ASSERT_EQ(fast.contacts().size(), full.contacts().size()) << n;
-    for (std::size_t i = 0; i < fast.contacts().size(); ++i) {
-      ASSERT_EQ(fast.contacts()[i].object, full.contacts()[i].object) << n;
-      ASSERT_EQ(fast.contacts()[i].p_W, full.contacts()[i].p_W) << n;
-    }
-    touched += !fast.contacts().empty();
-  }
+  constexpr int kSteps = 6000;
+  ASSERT_NO_FATAL_FAILURE(
+      expectSameFlight(fast, full, {700, 690, 700, 690}, {0.5, 0.0, 0.0}, kSteps, touched));
   EXPECT_GT(touched, 0);
+  // Both regimes were flown: skipped steps far from the objects, Bullet's near them.
+  EXPECT_GT(fast.collisionDetectionSkips(), kSteps / 10);
+  EXPECT_LT(fast.collisionDetectionSkips(), kSteps - touched);
+  EXPECT_EQ(full.collisionDetectionSkips(), 0);
 }
 
 }  // namespace
