@@ -72,7 +72,7 @@ void checkBenchFile(const std::string& path, const std::string& flag, bool map) 
   double x = 0, y = 0, z = 0;
   if (in >> word >> x >> y >> z && word == "voxel") {
     const double cells = x * y * z;
-    if (cells > static_cast<double>(sim::InputLimits::kMaxGridCells)) {
+    if (cells > static_cast<double>(sim::InputLimits::kMaxDenseGridCells)) {
       throw sim::LoadError(path, 1, 1,
                            flag + ": the map's grid of " + sim::formatCount(cells) + " cells (" +
                                sim::formatBytes(cells * sim::InputLimits::kGridBytesPerCell) +

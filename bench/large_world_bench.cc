@@ -54,6 +54,11 @@ void BM_PlanLargeWorld(benchmark::State& state) {
   getrusage(RUSAGE_SELF, &usage);
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
-BENCHMARK(BM_PlanLargeWorld)->ArgName("res_dm")->Arg(50)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanLargeWorld)
+    ->ArgName("res_dm")
+    ->Arg(50)
+    ->Arg(20)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

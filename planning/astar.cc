@@ -91,15 +91,19 @@ T* zeroed(size_t n) {
 AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
     : geometry_(grid.geometry()),
       options_(options),
-      blocked_(grid.data()),
+      snapshot_(grid),
+      blocked_(snapshot_.data().data()),
       active_moves_(activeMoves(options.connectivity)),
-      nodes_(zeroed<Node>(static_cast<size_t>(grid.cellCount()))),
-      heap_pos_(zeroed<uint32_t>(static_cast<size_t>(grid.cellCount()))) {
+      layout_(nodeLayout(grid.size(), options.node_order)),
+      nodes_(zeroed<Node>(static_cast<size_t>(layout_.count))),
+      heap_pos_(zeroed<uint32_t>(static_cast<size_t>(layout_.count))) {
   const Eigen::Vector3i n = geometry_.size();
   const int64_t plane = int64_t{n.x()} * n.y();
   for (int d = 0; d < kMoves; ++d) {
     const Eigen::Vector3i& o = moves()[d].offset;
     step_offset_[d] = o.x() + int64_t{n.x()} * o.y() + plane * o.z();
+    const auto& sh = layout_.shift;
+    brick_step_[d] = o.x() + (o.y() << sh[0]) + (o.z() << (sh[0] + sh[1]));
   }
   switch (options.heuristic) {
     case Heuristic::kZero:
@@ -119,6 +123,35 @@ AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
       }
       break;
   }
+}
+
+AStar::Layout AStar::nodeLayout(const Eigen::Vector3i& size, NodeOrder order) {
+  Layout flat;
+  flat.bricks_x = size.x();
+  flat.bricks_xy = int64_t{size.x()} * size.y();
+  flat.count = flat.bricks_xy * size.z();
+  // Rows of nodes shorter than a page keep a row's neighbours on shared pages.
+  if (order == NodeOrder::kFlat) return flat;
+  if (order == NodeOrder::kAutomatic &&
+      (flat.count <= kBrickedMinCells || int64_t{size.x()} * int64_t{sizeof(Node)} <= 4096)) {
+    return flat;
+  }
+  Layout layout;
+  layout.bricked = true;
+  int64_t bricks[3];
+  int64_t count = 1;
+  for (int a = 0; a < 3; ++a) {
+    int shift = 0;
+    while (shift < 3 && (1 << shift) < size[a]) ++shift;
+    layout.shift[a] = shift;
+    bricks[a] = (size[a] + (1 << shift) - 1) >> shift;
+    count *= bricks[a] << shift;
+  }
+  if (count > std::numeric_limits<int32_t>::max()) return flat;
+  layout.bricks_x = bricks[0];
+  layout.bricks_xy = bricks[0] * bricks[1];
+  layout.count = count;
+  return layout;
 }
 
 uint32_t AStar::legalMoves(const Eigen::Vector3i& cell, int64_t index) const {
@@ -194,11 +227,11 @@ void AStar::siftUp(size_t hole, const Entry& entry) {
     const size_t parent = (hole - 1) / kArity;
     if (!(k < key(heap_[parent]))) break;
     heap_[hole] = heap_[parent];
-    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole + 1);
+    heap_pos_[heap_[hole].node] = static_cast<uint32_t>(hole + 1);
     hole = parent;
   }
   heap_[hole] = entry;
-  heap_pos_[entry.index] = static_cast<uint32_t>(hole + 1);
+  heap_pos_[entry.node] = static_cast<uint32_t>(hole + 1);
 }
 
 void AStar::push(const Entry& entry) {
@@ -208,7 +241,7 @@ void AStar::push(const Entry& entry) {
 
 AStar::Entry AStar::pop() {
   const Entry top = heap_.front();
-  heap_pos_[top.index] = kNotInHeap;
+  heap_pos_[top.node] = kNotInHeap;
   const Entry last = heap_.back();
   heap_.pop_back();
   const size_t size = heap_.size();
@@ -230,11 +263,11 @@ AStar::Entry AStar::pop() {
     }
     if (!(best_key < k)) break;
     heap_[hole] = heap_[best];
-    heap_pos_[heap_[hole].index] = static_cast<uint32_t>(hole + 1);
+    heap_pos_[heap_[hole].node] = static_cast<uint32_t>(hole + 1);
     hole = best;
   }
   heap_[hole] = last;
-  heap_pos_[last.index] = static_cast<uint32_t>(hole + 1);
+  heap_pos_[last.node] = static_cast<uint32_t>(hole + 1);
   return top;
 }
 
@@ -252,6 +285,83 @@ AStarResult AStar::planWorld(const Eigen::Vector3d& start_W, const Eigen::Vector
     return result;
   }
   return plan(*start, *goal);
+}
+
+// The search itself, with the node layout fixed at compile time (the flat layout's inner loop
+// stays as lean as before bricks existed). Returns whether the goal was reached.
+template <bool kBricked>
+bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t goal_index,
+                   int64_t* nodes_expanded) {
+  const uint32_t gen = generation_;
+  const Eigen::Vector3i goal = goal_;
+  const Eigen::Vector3i size = geometry_.size();
+  const int32_t plane = size.x() * size.y();  // < 2^31: the grid has fewer cells
+  const auto& table = moves();
+
+  const auto h = [&](const Eigen::Vector3i& c) -> int64_t {
+    if (!linear_heuristic_) return heuristic(c);
+    int a = std::abs(c.x() - goal.x()), b = std::abs(c.y() - goal.y()),
+        e = std::abs(c.z() - goal.z());
+    if (a < b) std::swap(a, b);
+    if (b < e) std::swap(b, e);
+    if (a < b) std::swap(a, b);
+    return heuristic_weight_[0] * a + heuristic_weight_[1] * b + heuristic_weight_[2] * e;
+  };
+
+  Node& s = nodes_[node(start)];
+  s.g = 0;
+  s.stamp = gen;
+  push({h(start), 0, start_index, node(start)});
+  bool reached = false;
+  while (!heap_.empty()) {
+    const Entry top = pop();
+    if (top.index == goal_index) {
+      reached = true;
+      break;
+    }
+    ++*nodes_expanded;
+    const int k = top.index / plane;
+    const int rest = top.index - k * plane;
+    const int j = rest / size.x();
+    const Eigen::Vector3i cell(rest - j * size.x(), j, k);
+    // All 26 neighbours of a cell off its brick's faces share its brick: a fixed node step.
+    const auto& sh = layout_.shift;
+    const auto off_faces = [](int c, int shift) {
+      const unsigned m = (1u << shift) - 1;
+      return (static_cast<unsigned>(c) & m) - 1u < m - 1u;
+    };
+    const bool in_brick = kBricked && off_faces(cell.x(), sh[0]) && off_faces(cell.y(), sh[1]) &&
+                          off_faces(cell.z(), sh[2]);
+    uint32_t bits = nodes_[top.node].bits;
+    if (!(bits & kKnownBit)) {
+      bits = (bits & kParentMask) | kKnownBit | legalMoves(cell, top.index);
+      nodes_[top.node].bits = bits;
+    }
+    uint32_t legal = bits & kLegalMask;
+    while (legal != 0) {
+      const int d = std::countr_zero(legal);
+      legal &= legal - 1;
+      const int32_t vi = static_cast<int32_t>(top.index + step_offset_[d]);
+      const Eigen::Vector3i vc = cell + table[d].offset;
+      const int32_t vn = !kBricked ? vi : in_brick ? top.node + brick_step_[d] : node(vc);
+      Node& v = nodes_[vn];
+      const int64_t g = top.g + kStepCost[table[d].order];
+      const bool seen = v.stamp == gen;
+      if (seen && v.g <= g) continue;
+      v.stamp = gen;
+      v.g = g;
+      v.bits = (v.bits & ~kParentMask) | (uint32_t(d) << kParentShift);
+      const Entry entry{g + h(vc), g, vi, vn};
+      // An open node moves up in place; a new (or, never with these consistent heuristics
+      // but kept for safety, a closed) node is pushed.
+      if (seen && heap_pos_[vn] != kNotInHeap) {
+        siftUp(heap_pos_[vn] - 1, entry);
+      } else {
+        push(entry);
+      }
+    }
+  }
+  return reached;
 }
 
 AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal) {
@@ -272,82 +382,26 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
 
   if (++generation_ == 0) {
     // After 2^32 queries the stamps could alias: forget them all, once.
-    for (size_t i = 0; i < blocked_.size(); ++i) nodes_[i].stamp = 0;
+    for (int64_t i = 0; i < layout_.count; ++i) nodes_[i].stamp = 0;
     generation_ = 1;
   }
   goal_ = goal;
   // A previous query may have stopped with nodes still open.
-  for (const Entry& e : heap_) heap_pos_[e.index] = kNotInHeap;
+  for (const Entry& e : heap_) heap_pos_[e.node] = kNotInHeap;
   heap_.clear();
-  const uint32_t gen = generation_;
-  const Eigen::Vector3i size = geometry_.size();
-  const int32_t plane = size.x() * size.y();  // < 2^31: the grid has fewer cells
-  const auto& table = moves();
-
-  const auto h = [&](const Eigen::Vector3i& c) -> int64_t {
-    if (!linear_heuristic_) return heuristic(c);
-    int a = std::abs(c.x() - goal.x()), b = std::abs(c.y() - goal.y()),
-        e = std::abs(c.z() - goal.z());
-    if (a < b) std::swap(a, b);
-    if (b < e) std::swap(b, e);
-    if (a < b) std::swap(a, b);
-    return heuristic_weight_[0] * a + heuristic_weight_[1] * b + heuristic_weight_[2] * e;
-  };
-
-  Node& s = nodes_[start_index];
-  s.g = 0;
-  s.stamp = gen;
-  push({h(start), 0, start_index});
-  bool reached = false;
-  while (!heap_.empty()) {
-    const Entry top = pop();
-    if (top.index == goal_index) {
-      reached = true;
-      break;
-    }
-    ++result.nodes_expanded;
-    const int k = top.index / plane;
-    const int rest = top.index - k * plane;
-    const int j = rest / size.x();
-    const Eigen::Vector3i cell(rest - j * size.x(), j, k);
-    uint32_t bits = nodes_[top.index].bits;
-    if (!(bits & kKnownBit)) {
-      bits = (bits & kParentMask) | kKnownBit | legalMoves(cell, top.index);
-      nodes_[top.index].bits = bits;
-    }
-    uint32_t legal = bits & kLegalMask;
-    while (legal != 0) {
-      const int d = std::countr_zero(legal);
-      legal &= legal - 1;
-      const int32_t vi = static_cast<int32_t>(top.index + step_offset_[d]);
-      Node& v = nodes_[vi];
-      const int64_t g = top.g + kStepCost[table[d].order];
-      const bool seen = v.stamp == gen;
-      if (seen && v.g <= g) continue;
-      v.stamp = gen;
-      v.g = g;
-      v.bits = (v.bits & ~kParentMask) | (uint32_t(d) << kParentShift);
-      const Entry entry{g + h(cell + table[d].offset), g, vi};
-      // An open node moves up in place; a new (or, never with these consistent heuristics
-      // but kept for safety, a closed) node is pushed.
-      if (seen && heap_pos_[vi] != kNotInHeap) {
-        siftUp(heap_pos_[vi] - 1, entry);
-      } else {
-        push(entry);
-      }
-    }
-  }
+  const bool reached = layout_.bricked
+                           ? search<true>(start, start_index, goal_index, &result.nodes_expanded)
+                           : search<false>(start, start_index, goal_index, &result.nodes_expanded);
   if (!reached) return finish(PlannerStatus::kNoPath);
 
   // Walk the parent moves back from the goal.
+  const auto& table = moves();
   std::array<int64_t, 4> order_count{};
   Eigen::Vector3i cell = goal;
-  int64_t index = goal_index;
   result.path.push_back(cell);
-  while (index != start_index) {
-    const int d = static_cast<int>(nodes_[index].bits >> kParentShift);
+  while (cell != start) {
+    const int d = static_cast<int>(nodes_[node(cell)].bits >> kParentShift);
     cell -= table[d].offset;
-    index -= step_offset_[d];
     ++order_count[table[d].order];
     result.path.push_back(cell);
   }

@@ -27,9 +27,17 @@ enum class Heuristic {
   kZero,       // Dijkstra's algorithm
 };
 
+// How the search's per-cell memory is laid out; the search and its result are the same either way.
+enum class NodeOrder {
+  kAutomatic,  // bricks for a large grid with long rows, else flat (see AStar)
+  kFlat,       // the grid's flat order: least work per step once the memory is mapped
+  kBricked,    // 8 x 8 x 8 bricks: the fewest pages touched by a search in a large grid
+};
+
 struct AStarOptions {
   Connectivity connectivity = Connectivity::k26;
   Heuristic heuristic = Heuristic::kOctile;
+  NodeOrder node_order = NodeOrder::kAutomatic;
 };
 
 struct AStarResult {
@@ -57,11 +65,11 @@ struct AStarResult {
 // computed the first time the cell is expanded and kept. The open list is a 4-ary heap of
 // (f, g, cell) with decrease-key (a position per cell), so it never holds stale entries; ties
 // prefer larger g, and the search is deterministic. The per-cell arrays are zero pages from
-// the allocator (calloc), so construction costs a copy of the grid's bytes and no more, and a
-// query touches (and the process maps) only the cells it reaches; search memory is reused
-// across queries through generation stamps and nothing is allocated once the heap has grown.
-// Memory: 1 byte per cell plus 20 per cell reached. plan() mutates that memory: use one AStar
-// per thread.
+// the allocator (calloc), so construction costs a copy of the grid's blocked pages and no more
+// (OccupancyGrid's copy), and a query touches (and the process maps) only the cells it reaches;
+// search memory is reused across queries through generation stamps and nothing is allocated once
+// the heap has grown. Memory: the grid's blocked pages plus 20 bytes per cell reached. plan()
+// mutates that memory: use one AStar per thread.
 class AStar {
  public:
   explicit AStar(const OccupancyGrid& grid, const AStarOptions& options = {});
@@ -87,20 +95,47 @@ class AStar {
   struct Entry {
     int64_t f;
     int64_t g;
-    int32_t index;
+    int32_t index;  // flat, of the grid
+    int32_t node;   // of nodes_ and heap_pos_
   };
+  // Where a cell's node lives. In a large grid (over kBrickedMinCells cells, rows of nodes longer
+  // than a page), bricks of 8 x 8 x 8 cells, each contiguous, so that a search touches the pages
+  // of the region it explores, not a page per grid row it crosses (page faults were most of a
+  // search's time over a 1 km world). Otherwise, or when bricks would need more than 2^31 slots,
+  // the flat order, which costs less per step once the pages are mapped.
+  struct Layout {
+    bool bricked = false;
+    std::array<int, 3> shift{};  // log2 of the brick's extent per axis (0 when flat)
+    int64_t bricks_x = 0, bricks_xy = 0;
+    int64_t count = 0;  // slots
+  };
+  static constexpr int64_t kBrickedMinCells = int64_t{1} << 22;
+  static Layout nodeLayout(const Eigen::Vector3i& size, NodeOrder order);
+  int32_t node(const Eigen::Vector3i& c) const {
+    const auto& s = layout_.shift;
+    const int64_t brick =
+        (c.x() >> s[0]) + layout_.bricks_x * (c.y() >> s[1]) + layout_.bricks_xy * (c.z() >> s[2]);
+    const int64_t within = (c.x() & ((1 << s[0]) - 1)) | ((c.y() & ((1 << s[1]) - 1)) << s[0]) |
+                           ((c.z() & ((1 << s[2]) - 1)) << (s[0] + s[1]));
+    return static_cast<int32_t>((brick << (s[0] + s[1] + s[2])) | within);
+  }
 
   int64_t heuristic(const Eigen::Vector3i& cell) const;
   // The legal moves of a free cell: those whose spanned box is free and inside the grid.
   uint32_t legalMoves(const Eigen::Vector3i& cell, int64_t index) const;
+  template <bool kBricked>
+  bool search(const Eigen::Vector3i& start, int32_t start_index, int32_t goal_index,
+              int64_t* nodes_expanded);
   void push(const Entry& entry);
   void siftUp(size_t hole, const Entry& entry);
   Entry pop();
 
   GridGeometry geometry_;
   AStarOptions options_;
-  std::vector<uint8_t> blocked_;                // the grid's cells at construction, 1 blocked
-  uint32_t active_moves_ = 0;                   // of the connectivity
+  OccupancyGrid snapshot_;     // the grid at construction
+  const uint8_t* blocked_;     // its cells, 1 blocked
+  uint32_t active_moves_ = 0;  // of the connectivity
+  Layout layout_;
   std::unique_ptr<Node[], FreeDeleter> nodes_;  // zero: never reached, moves not known
   std::vector<Entry> heap_;                     // 4-ary min-heap on (f, -g)
   // 1 + slot in heap_ of an open node, for decrease-key; 0 when not in the heap.
@@ -112,6 +147,7 @@ class AStar {
   bool linear_heuristic_ = true;
   std::array<int64_t, 3> heuristic_weight_{};
   std::array<int64_t, 26> step_offset_{};  // flat index offset of each move
+  std::array<int32_t, 26> brick_step_{};   // node offset of each move within one brick
 };
 
 }  // namespace uavsim::planning

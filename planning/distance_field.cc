@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -91,14 +92,18 @@ void envelopePass(T* sq, int n, int64_t stride, int64_t lines_outer, int64_t out
 
 }  // namespace
 
-DistanceField::DistanceField(const OccupancyGrid& grid) : geometry_(grid.geometry()) {
-  const int nx = geometry_.size().x(), ny = geometry_.size().y(), nz = geometry_.size().z();
-  const int64_t plane = int64_t{nx} * ny;
-  const auto& occ = grid.data();
-  // memchr: the byte scan of libc, several times std::find's (a megabyte per million cells).
-  has_obstacles_ = std::memchr(occ.data(), 1, occ.size()) != nullptr;
+DistanceField::DistanceField(const OccupancyGrid& grid, Storage storage)
+    : geometry_(grid.geometry()), has_obstacles_(grid.occupiedCount() > 0) {
   // Without obstacles every distance is +infinity: nothing is stored (see squaredDistance_cells).
   if (!has_obstacles_) return;
+  if (storage == Storage::kOnDemand ||
+      (storage == Storage::kAutomatic && grid.cellCount() > kDenseMaxCells)) {
+    nearest_ = std::make_shared<const NearestOccupied>(grid);
+    return;
+  }
+  const int nx = geometry_.size().x(), ny = geometry_.size().y(), nz = geometry_.size().z();
+  const int64_t plane = int64_t{nx} * ny;
+  const std::span<const uint8_t> occ = grid.data();
 
   const auto compute = [&](auto* sq) {
     using T = std::remove_pointer_t<decltype(sq)>;
@@ -197,6 +202,27 @@ OccupancyGrid DistanceField::inflate(double radius_m) const {
     msg << "inflation radius must be a finite number of metres >= 0, got " << radius_m;
     throw std::invalid_argument(msg.str());
   }
+  if (nearest_) {
+    const double reach_cells = std::floor(radius_m / geometry_.resolution_m()) + 1;
+    const double border = static_cast<double>(nearest_->border().size());
+    // Stamping costs border x ball; beyond a few passes over the grid the dense transform is
+    // cheaper.
+    if (border * std::pow(2 * reach_cells + 1, 3) >
+        4.0 * static_cast<double>(geometry_.cellCount())) {
+      return DistanceField(nearest_->occupancy(), Storage::kDense).inflate(radius_m);
+    }
+    // The nearest occupied cell of a free cell borders free space (NearestOccupied), so the balls
+    // around the border cover every cell the dense threshold blocks, and no other.
+    OccupancyGrid blocked(nearest_->occupancy());
+    const std::vector<Eigen::Vector3i> ball = inflationBall(radius_m, geometry_.resolution_m());
+    for (const Eigen::Vector3i& c : nearest_->border()) {
+      for (const Eigen::Vector3i& d : ball) {
+        const Eigen::Vector3i b = c + d;
+        if (geometry_.contains(b)) blocked.setOccupiedAt(geometry_.flatIndex(b));
+      }
+    }
+    return blocked;
+  }
   OccupancyGrid blocked(geometry_);
   const double r_cells = radius_m / geometry_.resolution_m();
   // Squared distances are integers: the largest blocked one is the largest integer strictly
@@ -207,6 +233,22 @@ OccupancyGrid DistanceField::inflate(double radius_m) const {
     if (sq_cells_[i] == 0 || sq_cells_[i] <= limit) blocked.setOccupiedAt(static_cast<int64_t>(i));
   }
   return blocked;
+}
+
+std::vector<Eigen::Vector3i> DistanceField::inflationBall(double radius_m, double resolution_m) {
+  const double r_cells = radius_m / resolution_m;
+  const double limit = std::ceil(r_cells * r_cells * (1 - 1e-12)) - 1;
+  const int reach = static_cast<int>(std::floor(std::sqrt(std::max(limit, 0.0))));
+  std::vector<Eigen::Vector3i> ball;
+  for (int k = -reach; k <= reach; ++k) {
+    for (int j = -reach; j <= reach; ++j) {
+      for (int i = -reach; i <= reach; ++i) {
+        const int d2 = i * i + j * j + k * k;
+        if (d2 == 0 || d2 <= limit) ball.emplace_back(i, j, k);
+      }
+    }
+  }
+  return ball;
 }
 
 }  // namespace uavsim::planning

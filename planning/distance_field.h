@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "planning/grid_geometry.h"
+#include "planning/nearest_occupied.h"
 #include "planning/occupancy_grid.h"
 
 namespace uavsim::planning {
@@ -19,26 +21,41 @@ namespace uavsim::planning {
 // 2012) on squared distances in cell units, one pass per axis, O(cells); stored as exact integer
 // squared distances (in float, exact up to 2^24, i.e. 4096 cells) so inflation compares exactly.
 //
+// A large grid (more than kDenseMaxCells cells) is not transformed at once: each value is
+// computed when asked, exactly, by NearestOccupied, and inflate() stamps the inflation ball around
+// the occupied cells that border free space. The values are the same bit for bit (tested), so
+// the set-up of a large world with a few objects costs its objects, not its volume.
+//
 // Clearance it certifies: a point at a cell centre with field distance d is at least
 // d - resolution * sqrt(3) / 2 from any geometry, because geometry that occupies a cell lies
 // within half a cell diagonal of that cell's centre.
 class DistanceField {
  public:
-  explicit DistanceField(const OccupancyGrid& grid);
+  // Every value computed at construction (O(cells) time, 4 bytes a cell), or each when asked
+  // (time and memory of the occupied cells). kAutomatic: dense up to kDenseMaxCells cells.
+  enum class Storage { kAutomatic, kDense, kOnDemand };
+  static constexpr int64_t kDenseMaxCells = int64_t{1} << 22;
+
+  explicit DistanceField(const OccupancyGrid& grid, Storage storage = Storage::kAutomatic);
 
   const GridGeometry& geometry() const { return geometry_; }
   // False when the grid had no occupied cell (every distance is +infinity).
   bool hasObstacles() const { return has_obstacles_; }
+  // True when every value was computed at construction.
+  bool dense() const { return nearest_ == nullptr; }
 
   // Squared distance in cell units (an integer) of a cell inside the grid (asserted).
   double squaredDistance_cells(const Eigen::Vector3i& cell) const {
-    return has_obstacles_ ? sq_cells_[geometry_.flatIndex(cell)] : kInfinity;
+    if (!has_obstacles_) return kInfinity;
+    if (nearest_) return onDemand(cell);
+    return sq_cells_[geometry_.flatIndex(cell)];
   }
   double distance_m(const Eigen::Vector3i& cell) const {
     return std::sqrt(squaredDistance_cells(cell)) * geometry_.resolution_m();
   }
   double distanceAt_m(int64_t flat_index) const {
     if (!has_obstacles_) return kInfinity;
+    if (nearest_) return distance_m(geometry_.cellFromFlat(flat_index));
     return std::sqrt(static_cast<double>(sq_cells_[flat_index])) * geometry_.resolution_m();
   }
 
@@ -59,7 +76,15 @@ class DistanceField {
   // that is negative or not finite.
   OccupancyGrid inflate(double radius_m) const;
 
+  // The offsets inflate(radius_m) blocks around an occupied cell (the cell itself included):
+  // squared cell distances up to the largest integer strictly below (radius / resolution)^2.
+  static std::vector<Eigen::Vector3i> inflationBall(double radius_m, double resolution_m);
+
  private:
+  // The stored value's precision (float) for a value computed on demand.
+  double onDemand(const Eigen::Vector3i& cell) const {
+    return static_cast<float>(nearest_->squaredDistance_cells(cell));
+  }
   // Corner lookup for interpolation: the lower lattice index and weight per axis.
   void lattice(const Eigen::Vector3d& p_W, Eigen::Vector3i* i0, Eigen::Vector3i* i1,
                Eigen::Vector3d* t, Eigen::Vector3i* clamped) const;
@@ -67,8 +92,9 @@ class DistanceField {
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
   GridGeometry geometry_;
-  std::vector<float> sq_cells_;  // empty without obstacles
+  std::vector<float> sq_cells_;  // dense only; empty without obstacles
   bool has_obstacles_ = false;
+  std::shared_ptr<const NearestOccupied> nearest_;  // on demand only, with obstacles
 };
 
 }  // namespace uavsim::planning

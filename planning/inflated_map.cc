@@ -19,29 +19,14 @@ InflatedMap::InflatedMap(const OccupancyGrid& occupancy, double radius_m,
   if (!(std::isfinite(radius_m) && radius_m >= 0.0)) {
     throw std::invalid_argument("InflatedMap: the radius must be finite and >= 0");
   }
-  // The ball of DistanceField::inflate: squared cell distances up to the largest integer
-  // strictly below r^2 (with its tolerance), and the cell itself.
-  const double r_cells = radius_m / occupancy.resolution_m();
-  const double limit = std::ceil(r_cells * r_cells * (1 - 1e-12)) - 1;
-  const int reach = static_cast<int>(std::floor(std::sqrt(std::max(limit, 0.0))));
-  for (int k = -reach; k <= reach; ++k) {
-    for (int j = -reach; j <= reach; ++j) {
-      for (int i = -reach; i <= reach; ++i) {
-        const int d2 = i * i + j * j + k * k;
-        if (d2 == 0 || d2 <= limit) ball_.emplace_back(i, j, k);
-      }
-    }
-  }
+  ball_ = DistanceField::inflationBall(radius_m, occupancy.resolution_m());
   rebuild();
 }
 
 void InflatedMap::rebuild() {
   ++rebuilds_;
   blocked_ = DistanceField(occupancy_).inflate(radius_m_);
-  const auto& extra = always_blocked_.data();
-  for (size_t i = 0; i < extra.size(); ++i) {
-    if (extra[i]) blocked_.setOccupiedAt(static_cast<int64_t>(i));
-  }
+  always_blocked_.forEachOccupied([&](int64_t i) { blocked_.setOccupiedAt(i); });
 }
 
 void InflatedMap::stamp(const Eigen::Vector3i& cell) {

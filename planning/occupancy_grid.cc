@@ -1,17 +1,53 @@
 #include "planning/occupancy_grid.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 
 namespace uavsim::planning {
+namespace {
+
+uint8_t* zeroedCells(int64_t count) {
+  void* p = std::calloc(static_cast<size_t>(std::max<int64_t>(count, 1)), 1);
+  if (p == nullptr) throw std::bad_alloc();
+  return static_cast<uint8_t*>(p);
+}
+
+size_t touchedWords(int64_t cells) {
+  const int64_t pages =
+      (cells + (int64_t{1} << OccupancyGrid::kPageShift) - 1) >> OccupancyGrid::kPageShift;
+  return static_cast<size_t>((pages + 63) / 64);
+}
+
+}  // namespace
+
+void OccupancyGrid::FreeDeleter::operator()(uint8_t* p) const { std::free(p); }
 
 OccupancyGrid::OccupancyGrid(const GridGeometry& geometry)
-    : geometry_(geometry), cells_(static_cast<size_t>(geometry.cellCount()), 0) {}
+    : geometry_(geometry), storage_(std::make_shared<Storage>()) {
+  storage_->cells.reset(zeroedCells(geometry.cellCount()));
+  storage_->touched.assign(touchedWords(geometry.cellCount()), 0);
+  cells_ = storage_->cells.get();
+}
 
 OccupancyGrid OccupancyGrid::fromBounds(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W,
                                         double resolution_m) {
   return OccupancyGrid(GridGeometry::fromBounds(min_W, max_W, resolution_m));
+}
+
+// The copy writes only the touched pages into zeroed storage.
+void OccupancyGrid::detach() {
+  auto copy = std::make_shared<Storage>();
+  copy->cells.reset(zeroedCells(cellCount()));
+  copy->touched = storage_->touched;
+  copy->occupied_count = storage_->occupied_count;
+  forEachTouchedPage([&](int64_t begin, int64_t end) {
+    std::memcpy(copy->cells.get() + begin, cells_ + begin, static_cast<size_t>(end - begin));
+  });
+  storage_ = std::move(copy);
+  cells_ = storage_->cells.get();
 }
 
 void OccupancyGrid::setOccupied(const Eigen::Vector3i& cell, bool occupied) {
@@ -21,13 +57,37 @@ void OccupancyGrid::setOccupied(const Eigen::Vector3i& cell, bool occupied) {
         << "] cells (valid indices are 0 .. size - 1)";
     throw std::invalid_argument(msg.str());
   }
-  cells_[geometry_.flatIndex(cell)] = occupied ? 1 : 0;
+  setOccupiedAt(geometry_.flatIndex(cell), occupied);
 }
 
-void OccupancyGrid::clear() { std::fill(cells_.begin(), cells_.end(), uint8_t{0}); }
+void OccupancyGrid::setRangeOccupied(int64_t begin, int64_t end) {
+  if (begin < 0 || end > cellCount() || begin > end) {
+    throw std::invalid_argument("OccupancyGrid::setRangeOccupied: the range is outside the grid");
+  }
+  if (begin == end) return;
+  Storage& s = writable();
+  int64_t already = 0;
+  forEachTouchedPage([&](int64_t page_begin, int64_t page_end) {
+    const int64_t b = std::max(begin, page_begin), e = std::min(end, page_end);
+    for (int64_t i = b; i < e; ++i) already += s.cells[i];
+  });
+  std::memset(s.cells.get() + begin, 1, static_cast<size_t>(end - begin));
+  s.occupied_count += (end - begin) - already;
+  for (int64_t page = begin >> kPageShift; page <= (end - 1) >> kPageShift; ++page) {
+    s.markTouched(page << kPageShift);
+  }
+}
 
-int64_t OccupancyGrid::occupiedCount() const {
-  return std::count_if(cells_.begin(), cells_.end(), [](uint8_t c) { return c != 0; });
+void OccupancyGrid::clear() {
+  if (storage_.use_count() != 1) {  // nothing to keep: fresh zeroed storage
+    *this = OccupancyGrid(geometry_);
+    return;
+  }
+  forEachTouchedPage([&](int64_t begin, int64_t end) {
+    std::memset(storage_->cells.get() + begin, 0, static_cast<size_t>(end - begin));
+  });
+  std::fill(storage_->touched.begin(), storage_->touched.end(), uint64_t{0});
+  storage_->occupied_count = 0;
 }
 
 }  // namespace uavsim::planning

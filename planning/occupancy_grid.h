@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -12,8 +15,19 @@ namespace uavsim::planning {
 // A dense 3D occupancy grid: one byte per cell (0 free, 1 occupied) in flat storage, x
 // fastest (see GridGeometry). Everything outside the grid counts as occupied for the
 // planners.
+//
+// The storage comes from the allocator zeroed (calloc: a large grid is untouched zero pages), and
+// the grid keeps its occupied count and which 4096-cell pages have ever held an occupied cell. So
+// building, clearing and listing the occupied cells of a large grid with a few objects cost what
+// the objects cover, not the grid's volume. Copies share the storage until one of them is written
+// (copy on write, then of the touched pages only): a planner's snapshot of a grid costs nothing.
+// Writing a grid shared with another thread's copy is safe; writing one grid object from two
+// threads is not.
 class OccupancyGrid {
  public:
+  // Cells per page of the record of touched pages.
+  static constexpr int kPageShift = 12;
+
   // All cells free.
   explicit OccupancyGrid(const GridGeometry& geometry);
   // The grid covering [min_W, max_W] at resolution_m (GridGeometry::fromBounds), all free.
@@ -37,17 +51,76 @@ class OccupancyGrid {
   // Throws std::invalid_argument for a cell outside the grid.
   void setOccupied(const Eigen::Vector3i& cell, bool occupied = true);
   void setOccupiedAt(int64_t flat_index, bool occupied = true) {
-    cells_[flat_index] = occupied ? 1 : 0;
+    Storage& s = writable();
+    uint8_t& c = s.cells[flat_index];
+    const uint8_t v = occupied ? 1 : 0;
+    s.occupied_count += int64_t{v} - int64_t{c};
+    c = v;
+    if (v) s.markTouched(flat_index);
   }
+  // Marks the flat index range [begin, end) occupied (whole layers, the ground band).
+  void setRangeOccupied(int64_t begin, int64_t end);
   void clear();
 
-  int64_t occupiedCount() const;
-  // Raw flat storage, one byte per cell, 0 or 1.
-  const std::vector<uint8_t>& data() const { return cells_; }
+  int64_t occupiedCount() const { return storage_->occupied_count; }
+  // Raw flat storage, one byte per cell, 0 or 1; valid until this grid is written or destroyed.
+  std::span<const uint8_t> data() const { return {cells_, static_cast<size_t>(cellCount())}; }
+
+  // Calls f(flat_index) for every occupied cell, in increasing order, reading only the pages
+  // that have held an occupied cell.
+  template <typename F>
+  void forEachOccupied(F&& f) const {
+    if (occupiedCount() == 0) return;
+    forEachTouchedPage([&](int64_t begin, int64_t end) {
+      const uint8_t* p = cells_;
+      for (int64_t i = begin; i < end;) {
+        const void* hit = std::memchr(p + i, 1, static_cast<size_t>(end - i));
+        if (hit == nullptr) break;
+        i = static_cast<const uint8_t*>(hit) - p;
+        f(i);
+        ++i;
+      }
+    });
+  }
 
  private:
+  struct FreeDeleter {
+    void operator()(uint8_t* p) const;
+  };
+  struct Storage {
+    std::unique_ptr<uint8_t[], FreeDeleter> cells;
+    std::vector<uint64_t> touched;  // a bit per page that has held an occupied cell
+    int64_t occupied_count = 0;
+
+    void markTouched(int64_t flat_index) {
+      touched[static_cast<size_t>(flat_index >> (kPageShift + 6))] |=
+          uint64_t{1} << ((flat_index >> kPageShift) & 63);
+    }
+  };
+
+  // The storage, unshared first.
+  Storage& writable() {
+    if (storage_.use_count() != 1) detach();
+    return *storage_;
+  }
+  void detach();
+  // Calls f(begin, end) for the flat range of every page that has held an occupied cell.
+  template <typename F>
+  void forEachTouchedPage(F&& f) const {
+    const int64_t n = cellCount();
+    const std::vector<uint64_t>& touched = storage_->touched;
+    for (size_t w = 0; w < touched.size(); ++w) {
+      for (uint64_t bits = touched[w]; bits != 0; bits &= bits - 1) {
+        const int64_t page = static_cast<int64_t>(w * 64) + __builtin_ctzll(bits);
+        const int64_t begin = page << kPageShift;
+        f(begin, std::min(n, begin + (int64_t{1} << kPageShift)));
+      }
+    }
+  }
+
   GridGeometry geometry_;
-  std::vector<uint8_t> cells_;
+  std::shared_ptr<Storage> storage_;
+  const uint8_t* cells_;  // storage_->cells, for reads without the indirection
 };
 
 }  // namespace uavsim::planning

@@ -40,6 +40,19 @@ void voxelizeVoxels(planning::OccupancyGrid& grid, const VoxelShape& v,
   }
 }
 
+// The layers whose cell centres are closer than inflation_m to the ground: whole layers are
+// contiguous in the flat order.
+void blockGroundBand(planning::OccupancyGrid& grid, double ground_height_m, double inflation_m) {
+  const planning::GridGeometry& g = grid.geometry();
+  const int64_t plane = int64_t{g.size().x()} * g.size().y();
+  int layers = 0;
+  while (layers < g.size().z() &&
+         g.cellCenter_W({0, 0, layers}).z() - ground_height_m < inflation_m) {
+    ++layers;
+  }
+  grid.setRangeOccupied(0, layers * plane);
+}
+
 }  // namespace
 
 planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m) {
@@ -78,13 +91,7 @@ planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m) {
 planning::OccupancyGrid groundBand(const planning::GridGeometry& g,
                                    std::optional<double> ground_height_m, double inflation_m) {
   planning::OccupancyGrid band(g);
-  if (!ground_height_m) return band;
-  for (int k = 0; k < g.size().z(); ++k) {
-    if (g.cellCenter_W({0, 0, k}).z() - *ground_height_m >= inflation_m) break;
-    for (int j = 0; j < g.size().y(); ++j) {
-      for (int i = 0; i < g.size().x(); ++i) band.setOccupied({i, j, k});
-    }
-  }
+  if (ground_height_m) blockGroundBand(band, *ground_height_m, inflation_m);
   return band;
 }
 
@@ -92,15 +99,7 @@ WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflati
   planning::OccupancyGrid occupied = voxelizeWorld(world, resolution_m);
   planning::DistanceField distance(occupied);
   planning::OccupancyGrid blocked = distance.inflate(inflation_m + 0.5 * resolution_m);
-  if (world.ground_height_m) {
-    const planning::GridGeometry& g = blocked.geometry();
-    for (int k = 0; k < g.size().z(); ++k) {
-      if (g.cellCenter_W({0, 0, k}).z() - *world.ground_height_m >= inflation_m) break;
-      for (int j = 0; j < g.size().y(); ++j) {
-        for (int i = 0; i < g.size().x(); ++i) blocked.setOccupied({i, j, k});
-      }
-    }
-  }
+  if (world.ground_height_m) blockGroundBand(blocked, *world.ground_height_m, inflation_m);
   return {std::move(occupied), std::move(distance), std::move(blocked)};
 }
 

@@ -12,11 +12,19 @@ namespace uavsim::sim {
 // a located error that gives the estimate (README, "Limits"). `--allow-large` lifts
 // them all; it is for a machine known to have the memory.
 struct InputLimits {
-  // Planner grid: bounds / planner.resolution cells; each costs about kGridBytesPerCell (measured:
-  // 493 MB peak for 1.67e7 cells, planning A* at 0.3 m over 100 x 100 x 45 m) (occupancy,
-  // inflation, distance field, A* node and heap slot).
-  static constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 25;
+  // Planner grid: bounds / planner.resolution cells. A* and the smoothing of every planner cost
+  // what the objects and the search touch (zeroed pages, the distance field on demand above 2^22
+  // cells; measured: 1e8 cells of a 1 km x 1 km x 100 m world at 1 m, peak 70 MB), up to
+  // kMaxGridCells. The ant-colony and potential-field planners, the online map (a range sensor)
+  // and re-planning keep arrays over every cell, about kGridBytesPerCell each (measured: 493 MB
+  // peak for 1.67e7 cells, A* at 0.3 m over 100 x 100 x 45 m before the field was on demand), up
+  // to kMaxDenseGridCells.
+  static constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 27;
+  static constexpr std::int64_t kMaxDenseGridCells = std::int64_t{1} << 25;
   static constexpr double kGridBytesPerCell = 30.0;
+  // The address space a grid of kMaxGridCells reserves per cell (occupancy and inflated grid 1 byte
+  // each, A*'s node 16 and heap slot 4), mapped only where its objects and the search go.
+  static constexpr double kGridReservedBytesPerCell = 22.0;
   // Capsules of one power line (1 m chords: a conductor of 10 km) and of a whole world.
   static constexpr std::int64_t kMaxCapsulesPerLine = 10000;
   static constexpr std::int64_t kMaxCapsulesPerWorld = 100000;

@@ -344,13 +344,31 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     for (int a = 0; a < 3; ++a) {
       cells *= std::max(1.0, std::ceil(extent_m[a] / sc.planner.resolution_m - 1e-9));
     }
-    if (!(cells <= static_cast<double>(InputLimits::kMaxGridCells))) {
+    // What keeps an array over every cell (InputLimits): then the grid's cost is its volume.
+    const char* dense_user = nullptr;
+    if (sc.planner.type == PlannerType::kApfAco || sc.planner.type == PlannerType::kAco ||
+        sc.planner.type == PlannerType::kApf) {
+      dense_user = "this planner";
+    } else if (sc.disturbances.sensors.range) {
+      dense_user = "the online map of a range sensor";
+    } else if (sc.replanning.enabled) {
+      dense_user = "re-planning";
+    }
+    const int64_t limit =
+        dense_user != nullptr ? InputLimits::kMaxDenseGridCells : InputLimits::kMaxGridCells;
+    if (!(cells <= static_cast<double>(limit))) {
       std::ostringstream m;
       m << sc.planner.resolution_m << " m over the world bounds " << fmt(extent_m)
-        << " m needs a grid of " << formatCount(cells) << " cells ("
-        << formatBytes(cells * InputLimits::kGridBytesPerCell)
-        << "); at most 2^25 = " << formatCount(InputLimits::kMaxGridCells)
-        << " cells: use a coarser resolution (--allow-large lifts this)";
+        << " m needs a grid of " << formatCount(cells) << " cells";
+      if (dense_user != nullptr) {
+        m << " (" << formatBytes(cells * InputLimits::kGridBytesPerCell) << ", " << dense_user
+          << " keeps every cell); at most 2^25 = " << formatCount(limit);
+      } else {
+        m << " (" << formatBytes(cells * InputLimits::kGridReservedBytesPerCell)
+          << " of address space, mapped where the objects and the search go); at most 2^27 = "
+          << formatCount(limit);
+      }
+      m << " cells: use a coarser resolution (--allow-large lifts this)";
       failAt(s.source(), child(planner, "resolution"), m.str());
     }
   }
@@ -822,7 +840,6 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.vehicle = readVehicle(s);
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
-  checkPlannerCost(s, sc);
   sc.trajectory = readTrajectory(s);
   sc.controller = readController(s);
   sc.sim = readSim(s);
@@ -837,6 +854,8 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   sc.replanning = readReplanning(s, sc.sim, sc.mission);
+  // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
+  checkPlannerCost(s, sc);
   return sc;
 }
 

@@ -100,7 +100,7 @@ expect 2 "${located}scenario.mission.start: .*inside building 'house'" -- "$uavs
 # 4. Grids too fine for memory, at the key, with the estimate.
 world plain.yaml
 scenario fine.yaml plain.yaml "  planner: {resolution: 0.1}"
-expect 2 "${located}scenario.planner.resolution: .*4.5e8 cells \(about 13.5 GB\)" -- \
+expect 2 "${located}scenario.planner.resolution: .*4.5e8 cells \(about 9.9 GB of address space" -- \
   "$uavsim" validate fine.yaml
 scenario ok.yaml plain.yaml
 expect 2 "^--set planner.resolution=0.05: error: scenario.planner.resolution: " -- \

@@ -301,5 +301,31 @@ TEST(AStarTest, ReportsCostInMetres) {
   EXPECT_GE(r.time_ms, 0.0);
 }
 
+TEST(AStarTest, BrickedNodeOrderFindsTheSamePaths) {
+  // Sizes that are not multiples of the bricks, and thin ones whose bricks are narrower.
+  const std::vector<Eigen::Vector3i> sizes = {{37, 21, 13}, {70, 3, 9}, {1, 40, 17}, {64, 64, 8}};
+  uint32_t seed = 41;
+  int found = 0;
+  for (const Eigen::Vector3i& size : sizes) {
+    const OccupancyGrid grid = randomGrid(size, 0.25, seed++);
+    for (Connectivity c : {Connectivity::k6, Connectivity::k26}) {
+      AStar flat(grid, {c, Heuristic::kOctile, NodeOrder::kFlat});
+      AStar bricked(grid, {c, Heuristic::kOctile, NodeOrder::kBricked});
+      std::mt19937 rng(seed);
+      std::uniform_int_distribution<int> x(0, size.x() - 1), y(0, size.y() - 1), z(0, size.z() - 1);
+      for (int q = 0; q < 20; ++q) {
+        const Eigen::Vector3i s(x(rng), y(rng), z(rng)), g(x(rng), y(rng), z(rng));
+        const AStarResult a = flat.plan(s, g), b = bricked.plan(s, g);
+        ASSERT_EQ(a.status, b.status);
+        EXPECT_EQ(a.path, b.path);
+        EXPECT_EQ(a.cost_m, b.cost_m);
+        EXPECT_EQ(a.nodes_expanded, b.nodes_expanded);
+        found += a.found();
+      }
+    }
+  }
+  EXPECT_GT(found, 40);
+}
+
 }  // namespace
 }  // namespace uavsim::planning

@@ -1,5 +1,6 @@
 #include "planning/distance_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -151,6 +152,85 @@ TEST(DistanceFieldTest, InflatedCellsAreThoseNearAnyOccupiedCell) {
     }
     EXPECT_EQ(inflated.occupiedAt(i), near) << geometry.cellFromFlat(i).transpose();
   }
+}
+
+// The on-demand field (a large grid's) must give the dense transform's values bit for bit: every
+// cell's squared distance, the interpolant and its gradient, and every inflation.
+void expectSameField(const OccupancyGrid& grid) {
+  const DistanceField dense(grid, DistanceField::Storage::kDense);
+  const DistanceField lazy(grid, DistanceField::Storage::kOnDemand);
+  ASSERT_TRUE(dense.dense());
+  ASSERT_EQ(lazy.dense(), !dense.hasObstacles());
+  EXPECT_EQ(lazy.hasObstacles(), dense.hasObstacles());
+  const GridGeometry& g = grid.geometry();
+  for (int64_t i = 0; i < grid.cellCount(); ++i) {
+    const Eigen::Vector3i c = g.cellFromFlat(i);
+    ASSERT_EQ(lazy.squaredDistance_cells(c), dense.squaredDistance_cells(c)) << c.transpose();
+    ASSERT_EQ(lazy.distanceAt_m(i), dense.distanceAt_m(i));
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.2, 1.2);
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector3d t(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p_W = g.origin_W() + (g.max_W() - g.origin_W()).cwiseProduct(t);
+    ASSERT_EQ(lazy.interpolate_m(p_W), dense.interpolate_m(p_W));
+    ASSERT_EQ(lazy.gradient(p_W), dense.gradient(p_W));
+  }
+  for (double r_cells : {0.0, 1.0, 1.01, 1.5, 1.8, 2.3, 3.7}) {
+    const double r_m = r_cells * g.resolution_m();
+    const OccupancyGrid a = dense.inflate(r_m), b = lazy.inflate(r_m);
+    ASSERT_EQ(a.occupiedCount(), b.occupiedCount()) << r_cells;
+    ASSERT_TRUE(std::equal(a.data().begin(), a.data().end(), b.data().begin())) << r_cells;
+  }
+}
+
+TEST(DistanceFieldTest, OnDemandEqualsDenseBitForBit) {
+  const std::vector<Eigen::Vector3i> sizes = {{9, 7, 6}, {1, 13, 5}, {17, 1, 1}, {23, 19, 11}};
+  uint32_t seed = 100;
+  for (const Eigen::Vector3i& size : sizes) {
+    for (double density : {0.0, 0.002, 0.02, 0.3, 1.0}) {
+      SCOPED_TRACE(testing::Message() << size.transpose() << " density " << density);
+      expectSameField(randomGrid(GridGeometry({1, 2, 3}, 0.4, size), density, seed++));
+    }
+  }
+}
+
+TEST(DistanceFieldTest, OnDemandEqualsDenseAroundSolidObjects) {
+  // Solid blocks: most occupied cells are inside, and only the border is indexed.
+  OccupancyGrid grid(GridGeometry({0, 0, 0}, 0.5, {40, 30, 20}));
+  for (int k = 0; k < 12; ++k) {
+    for (int j = 5; j < 17; ++j) {
+      for (int i = 3; i < 14; ++i) grid.setOccupied({i, j, k});
+    }
+  }
+  for (int k = 0; k < 20; ++k) grid.setOccupied({30, 22, k});  // a mast
+  const NearestOccupied nearest(grid);
+  // Every border cell has a free face neighbour, and the blocks' insides are not indexed.
+  EXPECT_LT(static_cast<int64_t>(nearest.border().size()), grid.occupiedCount());
+  for (const Eigen::Vector3i& c : nearest.border()) {
+    bool free_neighbour = false;
+    for (int a = 0; a < 3; ++a) {
+      for (int s : {-1, 1}) {
+        const Eigen::Vector3i n = c + s * Eigen::Vector3i::Unit(a);
+        free_neighbour |= grid.contains(n) && !grid.occupied(n);
+      }
+    }
+    EXPECT_TRUE(free_neighbour) << c.transpose();
+  }
+  expectSameField(grid);
+}
+
+TEST(DistanceFieldTest, LargeGridsAreComputedOnDemand) {
+  OccupancyGrid grid(GridGeometry({0, 0, 0}, 1.0, {1024, 1024, 5}));
+  grid.setOccupied({500, 600, 2});
+  const DistanceField field(grid);
+  EXPECT_FALSE(field.dense());
+  EXPECT_EQ(field.squaredDistance_cells({500, 600, 2}), 0.0);
+  EXPECT_EQ(field.squaredDistance_cells({0, 0, 0}), 500.0 * 500 + 600.0 * 600 + 4);
+  // An inflation of 1.5 cells blocks the cell and its 18 face and edge neighbours (the grid is 5
+  // cells deep, so all of them are inside).
+  EXPECT_EQ(field.inflate(1.5).occupiedCount(), 19);
+  EXPECT_TRUE(DistanceField(OccupancyGrid(GridGeometry({0, 0, 0}, 1.0, {8, 8, 8}))).dense());
 }
 
 }  // namespace

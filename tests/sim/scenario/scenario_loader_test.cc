@@ -381,6 +381,21 @@ TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
               HasSubstr("'ground' already names something in world 'field'"));
 }
 
+TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
+  // 100 x 100 x 50 m at 0.2 m is 6.25e7 cells: A* costs what it touches, up to 2^27 cells; the
+  // planners and stages that keep an array over every cell stop at 2^25.
+  EXPECT_NO_THROW(loadScenario(
+      dir_.write("a.yaml", minimalWith("  planner: {type: astar, resolution: 0.2}\n"))));
+  const std::string colony = errorOf(minimalWith("  planner: {type: aco, resolution: 0.2}\n"));
+  EXPECT_THAT(colony, HasSubstr("planner.resolution"));
+  EXPECT_THAT(colony, HasSubstr("this planner keeps every cell); at most 2^25"));
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.2}\n"
+                                  "  replanning: {enabled: true}\n")),
+              HasSubstr("re-planning keeps every cell"));
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.1}\n")),
+              HasSubstr("needs a grid of 5.0e8 cells (about 11 GB of address space"));
+}
+
 TEST_F(ScenarioLoaderTest, SetOverridesScalarsByDottedPath) {
   const std::string f =
       dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [1, 2, 3]}}\n"));
