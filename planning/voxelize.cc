@@ -66,6 +66,45 @@ int64_t markCells(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_W,
   return marked;
 }
 
+// markCells for orientedBoxOverlapsBox with an exactly unrotated box (centre c_W, half sizes
+// h_m). Every axis of the separating-axis test is then a grid axis (the box's own, and the
+// nonzero cross products), and the test along axis a, |c_a - cell centre_a| >= cell half size_a +
+// h_a, is computed with the same arithmetic and depends on the cell's index along a only: one
+// test per index and axis instead of fifteen per cell, and the same cells.
+int64_t markUnrotatedBox(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_W,
+                         const Eigen::Vector3d& c_W, const Eigen::Vector3d& h_m) {
+  const GridGeometry& g = grid.geometry();
+  const auto range = g.cellRange(bounds_W);
+  if (!range) return 0;
+  const auto& [lo, hi] = *range;
+  std::array<std::vector<uint8_t>, 3> meets;
+  for (int a = 0; a < 3; ++a) {
+    for (int i = lo[a]; i <= hi[a]; ++i) {
+      Eigen::Vector3i cell = lo;
+      cell[a] = i;
+      const Eigen::AlignedBox3d box = g.cellBox_W(cell);
+      const double half = 0.5 * box.sizes()[a];
+      meets[a].push_back(!(std::abs(c_W[a] - box.center()[a]) >= half + h_m[a]));
+    }
+  }
+  int64_t marked = 0;
+  Eigen::Vector3i cell;
+  for (cell.z() = lo.z(); cell.z() <= hi.z(); ++cell.z()) {
+    if (!meets[2][cell.z() - lo.z()]) continue;
+    for (cell.y() = lo.y(); cell.y() <= hi.y(); ++cell.y()) {
+      if (!meets[1][cell.y() - lo.y()]) continue;
+      for (cell.x() = lo.x(); cell.x() <= hi.x(); ++cell.x()) {
+        if (!meets[0][cell.x() - lo.x()]) continue;
+        const int64_t index = g.flatIndex(cell);
+        if (grid.occupiedAt(index)) continue;
+        grid.setOccupiedAt(index);
+        ++marked;
+      }
+    }
+  }
+  return marked;
+}
+
 // Distance from the origin to the convex hull of 2D points (0 when inside).
 double distanceToHull2d(std::vector<Eigen::Vector2d>& points) {
   std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
@@ -318,7 +357,11 @@ int64_t voxelizeBox(OccupancyGrid& grid, const Eigen::Isometry3d& X_WB,
                     const Eigen::Vector3d& size_m) {
   requireRotation(X_WB, "box pose");
   for (int i = 0; i < 3; ++i) requirePositive(size_m[i], "box size");
-  return markCells(grid, obbBounds(X_WB, 0.5 * size_m), [&](const Eigen::AlignedBox3d& cell) {
+  const Eigen::AlignedBox3d bounds_W = obbBounds(X_WB, 0.5 * size_m);
+  if (X_WB.linear().isIdentity(0.0) && X_WB.translation().allFinite()) {
+    return markUnrotatedBox(grid, bounds_W, X_WB.translation(), 0.5 * size_m);
+  }
+  return markCells(grid, bounds_W, [&](const Eigen::AlignedBox3d& cell) {
     return orientedBoxOverlapsBox(X_WB, size_m, cell);
   });
 }

@@ -81,7 +81,17 @@ def shipped_scenarios(only):
         if only and s["name"] not in only:
             continue
         with open(world) as f:
-            world_name = yaml.safe_load(f)["world"]["name"]
+            world_doc = yaml.safe_load(f)["world"]
+        world_name = world_doc["name"]
+        # The colonies keep arrays over every cell, up to 2^25 cells (README, "Limits"): a larger
+        # grid (the large site's 1e8 cells) is A*'s alone.
+        resolution = s.get("planner", {}).get("resolution", 1.0)
+        bounds = world_doc["bounds"]
+        cells = 1
+        for lo, hi in zip(bounds["min"], bounds["max"]):
+            cells *= max(1, math.ceil((hi - lo) / resolution - 1e-9))
+        if cells > 2 ** 25:
+            continue
         out.append({"path": path, "name": s["name"], "world": world_name})
     return out
 

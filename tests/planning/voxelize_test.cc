@@ -236,6 +236,39 @@ TEST(VoxelizeTest, AlignedBoxOccupiesExactlyItsCells) {
   EXPECT_FALSE(yawed.occupied({55, 30, 0}));
 }
 
+TEST(VoxelizeTest, UnrotatedBoxesMarkTheCellsOfTheFullSeparatingAxisTest) {
+  // An unrotated box takes a per-axis shortcut: it must mark exactly the cells the
+  // fifteen-axis test accepts, including faces on cell boundaries and boxes thinner than a cell.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> side(0.01, 4.0);
+  std::uniform_int_distribution<int> whole(1, 6);
+  for (int trial = 0; trial < 40; ++trial) {
+    OccupancyGrid grid = testGrid();
+    const GridGeometry& g = grid.geometry();
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d size(side(rng), side(rng), side(rng));
+    X_WB.translation() = randomPoint(rng);
+    if (trial % 2 == 0) {  // faces on the lattice
+      size = whole(rng) * g.resolution_m() * Eigen::Vector3d::Ones();
+      X_WB.translation() = g.cellBox_W(g.cellOf(X_WB.translation())).min();
+    }
+    const int64_t marked = voxelizeBox(grid, X_WB, size);
+    // The cells the general path tests: those meeting the box's bounds, by the full test.
+    const Eigen::Vector3d c = X_WB.translation(), h = 0.5 * size;
+    const auto range = g.cellRange(Eigen::AlignedBox3d(c - h, c + h));
+    int64_t expected = 0;
+    for (int64_t i = 0; i < grid.cellCount(); ++i) {
+      const Eigen::Vector3i cell = g.cellFromFlat(i);
+      const bool overlaps = range && (cell.array() >= range->first.array()).all() &&
+                            (cell.array() <= range->second.array()).all() &&
+                            orientedBoxOverlapsBox(X_WB, size, g.cellBox_W(cell));
+      ASSERT_EQ(grid.occupiedAt(i), overlaps) << trial << " " << g.cellFromFlat(i).transpose();
+      expected += overlaps;
+    }
+    EXPECT_EQ(marked, expected);
+  }
+}
+
 TEST(VoxelizeTest, CylindersMatchSampling) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> radius(0.05, 1.5), height(0.05, 4.0);
