@@ -47,6 +47,7 @@ void BM_RunPeakMemory(benchmark::State& state, const char* file) {
 #define UAVSIM_SCENARIO(name) \
   BENCHMARK_CAPTURE(BM_RunPeakMemory, name, #name ".yaml")->Iterations(1)->Unit(benchmark::kSecond)
 UAVSIM_SCENARIO(batch_forest);
+UAVSIM_SCENARIO(batch_replan);
 UAVSIM_SCENARIO(bird_crossing);
 UAVSIM_SCENARIO(corridor_birds);
 UAVSIM_SCENARIO(corridor_goto);
@@ -55,7 +56,11 @@ UAVSIM_SCENARIO(hover);
 UAVSIM_SCENARIO(inspection_astar);
 UAVSIM_SCENARIO(landing_apf_aco);
 UAVSIM_SCENARIO(landing_approach);
+UAVSIM_SCENARIO(large_site_goto);
 UAVSIM_SCENARIO(line_inspection);
+UAVSIM_SCENARIO(paper_inspection_astar_pid);
+UAVSIM_SCENARIO(paper_landing_apf_aco);
 UAVSIM_SCENARIO(planner_u_escape);
-
+UAVSIM_SCENARIO(replan_crane);
+UAVSIM_SCENARIO(replan_forest);
 }  // namespace

@@ -103,7 +103,7 @@ AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
     const Eigen::Vector3i& o = moves()[d].offset;
     step_offset_[d] = o.x() + int64_t{n.x()} * o.y() + plane * o.z();
     const auto& sh = layout_.shift;
-    brick_step_[d] = o.x() + (o.y() << sh[0]) + (o.z() << (sh[0] + sh[1]));
+    brick_step_[d] = o.x() + o.y() * (1 << sh[0]) + o.z() * (1 << (sh[0] + sh[1]));
   }
   switch (options.heuristic) {
     case Heuristic::kZero:
@@ -130,8 +130,8 @@ AStar::Layout AStar::nodeLayout(const Eigen::Vector3i& size, NodeOrder order) {
   flat.bricks_x = size.x();
   flat.bricks_xy = int64_t{size.x()} * size.y();
   flat.count = flat.bricks_xy * size.z();
-  // Rows of nodes shorter than a page keep a row's neighbours on shared pages.
   if (order == NodeOrder::kFlat) return flat;
+  // Rows of nodes no longer than a page keep a row's neighbours on shared pages.
   if (order == NodeOrder::kAutomatic &&
       (flat.count <= kBrickedMinCells || int64_t{size.x()} * int64_t{sizeof(Node)} <= 4096)) {
     return flat;

@@ -83,6 +83,7 @@ void OccupancyGrid::clear() {
     *this = OccupancyGrid(geometry_);
     return;
   }
+  std::atomic_thread_fence(std::memory_order_acquire);  // as in writable()
   forEachTouchedPage([&](int64_t begin, int64_t end) {
     std::memset(storage_->cells.get() + begin, 0, static_cast<size_t>(end - begin));
   });

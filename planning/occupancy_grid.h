@@ -1,5 +1,8 @@
 #pragma once
 
+#include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -98,9 +101,14 @@ class OccupancyGrid {
     }
   };
 
-  // The storage, unshared first.
+  // The storage, unshared first. The fence orders this write after everything a copy that was
+  // just released (in another thread) read from it.
   Storage& writable() {
-    if (storage_.use_count() != 1) detach();
+    if (storage_.use_count() != 1) {
+      detach();
+    } else {
+      std::atomic_thread_fence(std::memory_order_acquire);
+    }
     return *storage_;
   }
   void detach();
@@ -111,7 +119,7 @@ class OccupancyGrid {
     const std::vector<uint64_t>& touched = storage_->touched;
     for (size_t w = 0; w < touched.size(); ++w) {
       for (uint64_t bits = touched[w]; bits != 0; bits &= bits - 1) {
-        const int64_t page = static_cast<int64_t>(w * 64) + __builtin_ctzll(bits);
+        const int64_t page = static_cast<int64_t>(w * 64) + std::countr_zero(bits);
         const int64_t begin = page << kPageShift;
         f(begin, std::min(n, begin + (int64_t{1} << kPageShift)));
       }
