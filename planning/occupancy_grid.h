@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,6 +37,19 @@ class OccupancyGrid {
   // The grid covering [min_W, max_W] at resolution_m (GridGeometry::fromBounds), all free.
   static OccupancyGrid fromBounds(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W,
                                   double resolution_m);
+  OccupancyGrid(const OccupancyGrid&) = default;
+  OccupancyGrid& operator=(const OccupancyGrid&) = default;
+  // A moved-from grid holds no storage: only assignment and destruction are left to it.
+  OccupancyGrid(OccupancyGrid&& other) noexcept
+      : geometry_(other.geometry_),
+        storage_(std::move(other.storage_)),
+        cells_(std::exchange(other.cells_, nullptr)) {}
+  OccupancyGrid& operator=(OccupancyGrid&& other) noexcept {
+    geometry_ = other.geometry_;
+    storage_ = std::move(other.storage_);
+    cells_ = std::exchange(other.cells_, nullptr);
+    return *this;
+  }
 
   const GridGeometry& geometry() const { return geometry_; }
   const Eigen::Vector3i& size() const { return geometry_.size(); }

@@ -100,6 +100,12 @@ TEST(OccupancyGridTest, CopiesAreIndependent) {
   EXPECT_EQ(bruteCount(c), 0);
   c = b;
   EXPECT_EQ(listed(c), bruteList(b));
+  // A moved-from grid takes a new value.
+  OccupancyGrid d = std::move(c);
+  EXPECT_EQ(listed(d), bruteList(b));
+  c = a;
+  EXPECT_EQ(c.occupiedCount(), 2);
+  EXPECT_TRUE(c.occupied({49, 39, 29}));
 }
 
 }  // namespace
