@@ -94,9 +94,7 @@ AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
       snapshot_(grid),
       blocked_(snapshot_.data().data()),
       active_moves_(activeMoves(options.connectivity)),
-      layout_(nodeLayout(grid.size(), options.node_order)),
-      nodes_(zeroed<Node>(static_cast<size_t>(layout_.count))),
-      heap_pos_(zeroed<uint32_t>(static_cast<size_t>(layout_.count))) {
+      layout_(nodeLayout(grid.size(), options.node_order)) {
   const Eigen::Vector3i n = geometry_.size();
   const int64_t plane = int64_t{n.x()} * n.y();
   for (int d = 0; d < kMoves; ++d) {
@@ -379,6 +377,15 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
   const int32_t goal_index = static_cast<int32_t>(geometry_.flatIndex(goal));
   if (blocked_[start_index]) return finish(PlannerStatus::kStartBlocked);
   if (blocked_[goal_index]) return finish(PlannerStatus::kGoalBlocked);
+  if (start == goal) {  // what a search would return, without its memory (a hover's plan)
+    result.path.push_back(start);
+    result.cost_m = 0.0;
+    return finish(PlannerStatus::kFound);
+  }
+  if (!nodes_) {  // the first search allocates the per-cell memory
+    nodes_.reset(zeroed<Node>(static_cast<size_t>(layout_.count)));
+    heap_pos_.reset(zeroed<uint32_t>(static_cast<size_t>(layout_.count)));
+  }
 
   if (++generation_ == 0) {
     // After 2^32 queries the stamps could alias: forget them all, once.

@@ -65,8 +65,9 @@ struct AStarResult {
 // computed the first time the cell is expanded and kept. The open list is a 4-ary heap of
 // (f, g, cell) with decrease-key (a position per cell), so it never holds stale entries; ties
 // prefer larger g, and the search is deterministic. The per-cell arrays are zero pages from
-// the allocator (calloc), so construction costs a copy of the grid's blocked pages and no more
-// (OccupancyGrid's copy), and a query touches (and the process maps) only the cells it reaches;
+// the allocator (calloc), allocated by the first query that searches (not by one from a cell to
+// itself); construction costs a copy of the grid (OccupancyGrid's, shared until written) and no
+// more, and a query touches (and the process maps) only the cells it reaches;
 // search memory is reused across queries through generation stamps and nothing is allocated once
 // the heap has grown. Memory: the grid's blocked pages plus 20 bytes per cell reached. plan()
 // mutates that memory: use one AStar per thread.
@@ -136,7 +137,8 @@ class AStar {
   const uint8_t* blocked_;     // its cells, 1 blocked
   uint32_t active_moves_ = 0;  // of the connectivity
   Layout layout_;
-  std::unique_ptr<Node[], FreeDeleter> nodes_;  // zero: never reached, moves not known
+  std::unique_ptr<Node[], FreeDeleter> nodes_;  // zero: never reached, moves not known; none
+                                                // before the first search
   std::vector<Entry> heap_;                     // 4-ary min-heap on (f, -g)
   // 1 + slot in heap_ of an open node, for decrease-key; 0 when not in the heap.
   std::unique_ptr<uint32_t[], FreeDeleter> heap_pos_;
