@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,10 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void BM_RunPeakMemory(benchmark::State& state, const char* file) {
+void BM_RunPeakMemory(benchmark::State& state, const std::string& file) {
   const std::string binary = UAVSIM_BINARY_DIR "/apps/uavsim";
   const std::string scenario = std::string(UAVSIM_SOURCE_DIR "/scenarios/") + file;
-  const fs::path out = fs::temp_directory_path() / ("uavsim_memory_bench_" + std::string(file));
+  const fs::path out = fs::temp_directory_path() / ("uavsim_memory_bench_" + file);
   double peak_MB = 0.0, cpu_s = 0.0;
   for (auto _ : state) {
     std::vector<std::string> args = {binary, "run", scenario, "--out", out.string(), "-q"};
@@ -44,23 +45,19 @@ void BM_RunPeakMemory(benchmark::State& state, const char* file) {
   state.counters["child_cpu_s"] = cpu_s;
 }
 
-#define UAVSIM_SCENARIO(name) \
-  BENCHMARK_CAPTURE(BM_RunPeakMemory, name, #name ".yaml")->Iterations(1)->Unit(benchmark::kSecond)
-UAVSIM_SCENARIO(batch_forest);
-UAVSIM_SCENARIO(batch_replan);
-UAVSIM_SCENARIO(bird_crossing);
-UAVSIM_SCENARIO(corridor_birds);
-UAVSIM_SCENARIO(corridor_goto);
-UAVSIM_SCENARIO(goto_straight);
-UAVSIM_SCENARIO(hover);
-UAVSIM_SCENARIO(inspection_astar);
-UAVSIM_SCENARIO(landing_apf_aco);
-UAVSIM_SCENARIO(landing_approach);
-UAVSIM_SCENARIO(large_site_goto);
-UAVSIM_SCENARIO(line_inspection);
-UAVSIM_SCENARIO(paper_inspection_astar_pid);
-UAVSIM_SCENARIO(paper_landing_apf_aco);
-UAVSIM_SCENARIO(planner_u_escape);
-UAVSIM_SCENARIO(replan_crane);
-UAVSIM_SCENARIO(replan_forest);
+// Every shipped scenario, in name order: the folder is the list.
+[[maybe_unused]] const bool kRegistered = [] {
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(UAVSIM_SOURCE_DIR "/scenarios")) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  for (const std::string& file : files) {
+    benchmark::RegisterBenchmark(("BM_RunPeakMemory/" + fs::path(file).stem().string()).c_str(),
+                                 [file](benchmark::State& state) { BM_RunPeakMemory(state, file); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+  }
+  return true;
+}();
 }  // namespace

@@ -306,10 +306,11 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
     return heuristic_weight_[0] * a + heuristic_weight_[1] * b + heuristic_weight_[2] * e;
   };
 
-  Node& s = nodes_[node(start)];
+  const int32_t start_node = node(start);
+  Node& s = nodes_[start_node];
   s.g = 0;
   s.stamp = gen;
-  push({h(start), 0, start_index, node(start)});
+  push({h(start), 0, start_index, start_node});
   bool reached = false;
   while (!heap_.empty()) {
     const Entry top = pop();

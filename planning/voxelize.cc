@@ -40,6 +40,28 @@ void requireRotation(const Eigen::Isometry3d& X, const char* what) {
   }
 }
 
+// Visits every free cell in [lo, hi] and marks those for which `meets(cell)` holds.
+template <typename Predicate>
+int64_t markRange(OccupancyGrid& grid, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+                  const Predicate& meets) {
+  const GridGeometry& g = grid.geometry();
+  int64_t marked = 0;
+  Eigen::Vector3i cell;
+  for (cell.z() = lo.z(); cell.z() <= hi.z(); ++cell.z()) {
+    for (cell.y() = lo.y(); cell.y() <= hi.y(); ++cell.y()) {
+      for (cell.x() = lo.x(); cell.x() <= hi.x(); ++cell.x()) {
+        const int64_t index = g.flatIndex(cell);
+        if (grid.occupiedAt(index)) continue;
+        if (meets(cell)) {
+          grid.setOccupiedAt(index);
+          ++marked;
+        }
+      }
+    }
+  }
+  return marked;
+}
+
 // Visits every free cell of the grid whose closed box meets `bounds_W` and marks those for which
 // `meets(cell_box_W)` holds.
 template <typename Predicate>
@@ -48,22 +70,8 @@ int64_t markCells(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_W,
   const GridGeometry& g = grid.geometry();
   const auto range = g.cellRange(bounds_W);
   if (!range) return 0;
-  const auto& [lo, hi] = *range;
-  int64_t marked = 0;
-  Eigen::Vector3i cell;
-  for (cell.z() = lo.z(); cell.z() <= hi.z(); ++cell.z()) {
-    for (cell.y() = lo.y(); cell.y() <= hi.y(); ++cell.y()) {
-      for (cell.x() = lo.x(); cell.x() <= hi.x(); ++cell.x()) {
-        const int64_t index = g.flatIndex(cell);
-        if (grid.occupiedAt(index)) continue;
-        if (meets(g.cellBox_W(cell))) {
-          grid.setOccupiedAt(index);
-          ++marked;
-        }
-      }
-    }
-  }
-  return marked;
+  return markRange(grid, range->first, range->second,
+                   [&](const Eigen::Vector3i& cell) { return meets(g.cellBox_W(cell)); });
 }
 
 // markCells for orientedBoxOverlapsBox with an exactly unrotated box (centre c_W, half sizes
@@ -87,22 +95,10 @@ int64_t markUnrotatedBox(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_
       meets[a].push_back(!(std::abs(c_W[a] - box.center()[a]) >= half + h_m[a]));
     }
   }
-  int64_t marked = 0;
-  Eigen::Vector3i cell;
-  for (cell.z() = lo.z(); cell.z() <= hi.z(); ++cell.z()) {
-    if (!meets[2][cell.z() - lo.z()]) continue;
-    for (cell.y() = lo.y(); cell.y() <= hi.y(); ++cell.y()) {
-      if (!meets[1][cell.y() - lo.y()]) continue;
-      for (cell.x() = lo.x(); cell.x() <= hi.x(); ++cell.x()) {
-        if (!meets[0][cell.x() - lo.x()]) continue;
-        const int64_t index = g.flatIndex(cell);
-        if (grid.occupiedAt(index)) continue;
-        grid.setOccupiedAt(index);
-        ++marked;
-      }
-    }
-  }
-  return marked;
+  return markRange(grid, lo, hi, [&](const Eigen::Vector3i& cell) {
+    return meets[0][cell.x() - lo.x()] && meets[1][cell.y() - lo.y()] &&
+           meets[2][cell.z() - lo.z()];
+  });
 }
 
 // Distance from the origin to the convex hull of 2D points (0 when inside).

@@ -91,12 +91,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
 
-  // With no contact the solver has nothing to solve and only applies each body's external
-  // impulses; see solveConstraints below.
+  // The shortcuts of free flight (PhysicsWorld::setFreeFlightShortcut): with no contact the
+  // solver has nothing to solve and only applies each body's external impulses (see
+  // solveConstraints below), and far from every object collision detection is skipped (see
+  // performDiscreteCollisionDetection below).
   bool free_flight_shortcut = true;
-  // Collision detection is skipped while the vehicle is far from every object; see
-  // performDiscreteCollisionDetection below.
-  bool far_skip = true;
   // To be called when an object is added or moved (the vehicle's own moves, a placement by
   // setState included, are subtracted as they come).
   void forgetFarBudget() { far_budget_m_ = -1.0; }
@@ -198,7 +197,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   }
 
   bool farFromEverything() {
-    if (!far_skip || kinematic_objects_ || m_nonStaticRigidBodies.size() != 1 ||
+    if (!free_flight_shortcut || kinematic_objects_ || m_nonStaticRigidBodies.size() != 1 ||
         getBroadphase()->getOverlappingPairCache()->getNumOverlappingPairs() > 0) {
       far_budget_m_ = -1.0;
       return false;
@@ -594,7 +593,6 @@ std::int64_t PhysicsWorld::collisionDetectionSkips() const { return impl_->world
 
 void PhysicsWorld::setFreeFlightShortcut(bool enabled) {
   impl_->world.free_flight_shortcut = enabled;
-  impl_->world.far_skip = enabled;
 }
 
 int PhysicsWorld::numStaticObjects() const { return static_cast<int>(impl_->statics.size()); }
