@@ -84,7 +84,9 @@ int64_t markUnrotatedBox(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_
   const GridGeometry& g = grid.geometry();
   const auto range = g.cellRange(bounds_W);
   if (!range) return 0;
-  const auto& [lo, hi] = *range;
+  // Named references, not a structured binding: clang 14's lambdas cannot capture one.
+  const Eigen::Vector3i& lo = range->first;
+  const Eigen::Vector3i& hi = range->second;
   std::array<std::vector<uint8_t>, 3> meets;
   for (int a = 0; a < 3; ++a) {
     for (int i = lo[a]; i <= hi[a]; ++i) {
