@@ -1,7 +1,5 @@
 #include "sim/control_stage.h"
 
-#include <chrono>
-
 #include "control/gravity.h"
 
 namespace uavsim::sim {
@@ -32,8 +30,7 @@ ControlStage::ControlStage(const Scenario& s)
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
                           const planning::Trajectory& track) {
   if (!mpc_) return update(d, target);
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const std::uint64_t started = step_time_.start();
   const Eigen::Vector3d dp_W = target.p_W - d.ref.p_W;
   const Eigen::Vector3d dv_W = target.v_W - d.ref.v_W;
   const Eigen::Vector3d da_W = target.a_W - d.ref.a_W;
@@ -44,7 +41,7 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
   }
   preview_[0] = target;
   const control::ControlOutput u = mpc_->update(d.estimate, preview_, dt_s_);
-  step_time_us_.add(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  step_time_.stop(started);
   if (u.input_fault) return false;
   if (mpc_->solvedLastUpdate()) qp_solve_us_.add(mpc_->lastSolve_us());
   d.thrust_cmd_N = u.rotor_thrust_N;
@@ -52,10 +49,9 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
 }
 
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const std::uint64_t started = step_time_.start();
   const control::ControlOutput u = controller_.update(d.estimate, target, dt_s_);
-  step_time_us_.add(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  step_time_.stop(started);
   if (u.input_fault) return false;
   d.thrust_cmd_N = u.rotor_thrust_N;
   return true;

@@ -13,6 +13,7 @@
 #include "sim/flight_metrics.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/scenario.h"
+#include "sim/step_timer.h"
 
 namespace uavsim::sim {
 
@@ -41,8 +42,8 @@ class ControlStage {
   // body rates (rad/s).
   bool updateRates(FlightData& d, double collective_N, const Eigen::Vector3d& omega_B_radps);
 
-  // Wall time of one controller update, microseconds.
-  const ErrorStats& stepTime_us() const { return step_time_us_; }
+  // Wall time of the controller updates.
+  const StepTimer& stepTime() const { return step_time_; }
   // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.
   bool isMpc() const { return mpc_ != nullptr; }
   const ErrorStats& qpSolveTime_us() const { return qp_solve_us_; }
@@ -54,7 +55,7 @@ class ControlStage {
   control::CascadeController controller_;
   std::unique_ptr<control::MpcController> mpc_;  // controller.preset mpc only
   std::vector<control::ReferencePoint> preview_;
-  ErrorStats step_time_us_;
+  StepTimer step_time_;
   ErrorStats qp_solve_us_;
 };
 

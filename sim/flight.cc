@@ -388,8 +388,8 @@ FlightResult Flight::result() const {
   r.tracking_rmse_m = f.metrics.tracking().rms();
   r.tracking_max_m = f.metrics.tracking().max();
   r.yaw_rmse_rad = f.metrics.yaw().rms();
-  r.control_step_us_mean = f.control.stepTime_us().mean();
-  r.control_step_us_max = f.control.stepTime_us().max();
+  r.control_step_us_mean = f.control.stepTime().mean_us();
+  r.control_step_us_max = f.control.stepTime().max_us();
   if (f.control.isMpc()) {
     r.qp = QpSummary{f.control.qpSolveTime_us().mean(), f.control.qpSolveTime_us().max(),
                      f.control.qpFallbacks()};

@@ -31,6 +31,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSlack_m = 1e-9;
 // Enough contacts to see every triangle a vehicle-sized sphere can overlap.
 constexpr std::size_t kMaxContacts = 1 << 16;
+// Queries between two settlings of the minima (20 s at 100 Hz, 100 kB), and exact values
+// kept for them (128 kB): either full settles early. All is allocated once.
+constexpr std::size_t kRegionSamples = 2048;
+constexpr std::size_t kKnownValues = 4 * kRegionSamples;
 
 using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 
@@ -295,7 +299,8 @@ struct ClearanceMonitor::State {
   struct PartBounds {
     double lo_key = -kInf;
     double hi_key = kInf;
-    int warm_triangle = -1;  // a mesh's nearest triangle last time: a tight first guess
+    int warm_triangle = -1;         // a mesh's nearest triangle last time: a tight first guess
+    int settle_warm_triangle = -1;  // the same for settle(), which visits other positions
   };
   struct EntryState {
     // The smallest hi_key of its parts. A part's hi_key never grows (each new exact
@@ -304,10 +309,36 @@ struct ClearanceMonitor::State {
     bool ignored = false;
     bool in_contact = false;
     int open_event = -1;  // index into collisions_ of the running overlap episode
+    // Minima: the ground's is kept at each query, every other entry's settled (settle())
+    // over the samples since the last settling, from the exact values the queries found
+    // (State::known) and bounds in between.
+    bool deferred = false;
+    bool may_lower = false;        // a query this region could not rule out a new minimum
+    std::int64_t min_sample = -1;  // the query number of the minimum
     // Scratch of one query.
     double best_m = kInf;
     Eigen::Vector3d p_best_W = Eigen::Vector3d::Zero();
     bool touched = false;
+  };
+  // An exact clearance of a one-part entry at a sample of the region.
+  struct Known {
+    int entry;
+    int index;  // into region
+    double clearance_m;
+  };
+  struct RegionSample {
+    Eigen::Vector3d p_W;
+    double t_s;
+    double odometer_m;
+    std::int64_t number;  // counts the queries
+  };
+  // A stretch of the region between two samples with known clearances, and the least gap
+  // any sample strictly between them can have.
+  struct Segment {
+    int a, b;
+    double clearance_a_m, clearance_b_m;
+    double lower_m;
+    bool operator<(const Segment& o) const { return lower_m > o.lower_m; }  // a min-heap
   };
   struct Candidate {
     double lower_m;
@@ -322,6 +353,16 @@ struct ClearanceMonitor::State {
   std::vector<Candidate> candidates;
   std::vector<int> touched;
   std::vector<int> was_in_contact, now_in_contact;  // entries overlapping the vehicle
+  std::vector<RegionSample> region;                 // the queries since the last settling
+  std::vector<Known> known;                         // in query order
+  // Scratch of settle(): `known` by entry, where each entry's begin, one entry's values with
+  // the region's ends, the segments, one entry's parts, and the values carried over.
+  std::vector<Known> known_by_entry;
+  std::vector<int> entry_begin;
+  std::vector<std::pair<int, double>> values;
+  std::vector<Segment> segments;
+  std::vector<Candidate> settle_parts;
+  std::vector<Known> carried;
 };
 
 namespace {
@@ -371,6 +412,27 @@ ClearanceMonitor::ClearanceMonitor(const Geometry& geometry, double vehicle_radi
   state_->narrow.sphere = fcl::Sphered(vehicle_radius_m);
   state_->bounds.resize(g.parts.size());
   state_->entries.resize(g.entries.size());
+  for (std::size_t e = 0; e < g.entries.size(); ++e) {
+    state_->entries[e].deferred = mode == Mode::kBounded && static_cast<int>(e) != g.ground_entry;
+  }
+  // The scratch at its largest (every part a candidate), so that no query allocates.
+  state_->candidates.reserve(g.parts.size());
+  state_->touched.reserve(g.entries.size());
+  state_->was_in_contact.reserve(g.entries.size());
+  state_->now_in_contact.reserve(g.entries.size());
+  if (mode == Mode::kBounded) {
+    State& s = *state_;
+    s.region.reserve(kRegionSamples);
+    s.known.reserve(kKnownValues);
+    s.known_by_entry.reserve(kKnownValues);
+    s.entry_begin.reserve(g.entries.size() + 1);
+    s.values.reserve(kKnownValues + 2);
+    s.segments.reserve(kRegionSamples);
+    int most_parts = 0;
+    for (const EntryInfo& e : g.entries) most_parts = std::max(most_parts, e.part_count);
+    s.settle_parts.reserve(static_cast<std::size_t>(most_parts));
+    s.carried.reserve(g.entries.size());
+  }
   clearances_.reserve(g.entries.size());
   for (const EntryInfo& e : g.entries) {
     clearances_.push_back({e.name, e.object_class, kInf, 0.0, Eigen::Vector3d::Zero(), e.known});
@@ -571,11 +633,17 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   }
   const Geometry::Impl& g = *geometry_->impl_;
   State& s = *state_;
+  const bool exhaustive = mode_ == Mode::kExhaustive;
+  if (!exhaustive &&
+      (s.region.size() == kRegionSamples || s.known.size() + g.entries.size() > kKnownValues)) {
+    settle();
+  }
   ++stats_.queries;
   if (s.p_last_W) s.odometer_m += (p_W - *s.p_last_W).norm();
   s.p_last_W = p_W;
   const double odo = s.odometer_m;
-  const bool exhaustive = mode_ == Mode::kExhaustive;
+  const int region_index = static_cast<int>(s.region.size());
+  if (!exhaustive) s.region.push_back({p_W, t_s, odo, stats_.queries});
 
   Sample sample;
   double nearest_m = kInf;
@@ -610,25 +678,30 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   }
   const double upper_m = std::min(nearest_m, hi_key_min + odo + kSlack_m);
 
-  // Candidates: parts whose lower bound does not rule out being the nearest, lowering
-  // their entry's minimum, or touching the vehicle. The box bound is tried only when
-  // the motion bound alone does not decide.
+  // Candidates: parts whose lower bound does not rule out being the nearest or touching
+  // the vehicle. The box bound is tried only when the motion bound alone does not decide.
+  // Whether a part could lower its entry's minimum is only noted: settle() decides.
   s.candidates.clear();
   for (std::size_t e = 0; e < g.entries.size(); ++e) {
     const EntryInfo& entry = g.entries[e];
-    if (s.entries[e].ignored) continue;
-    const double threshold_m = std::max(upper_m, clearances_[e].min_m);
+    State::EntryState& es = s.entries[e];
+    if (es.ignored) continue;
+    const double min_m = clearances_[e].min_m;
     for (int k = entry.first_part; k < entry.first_part + entry.part_count; ++k) {
       State::PartBounds& b = s.bounds[k];
       double lower_m = b.lo_key - odo - kSlack_m;
       if (!exhaustive) {
-        if (lower_m > 0.0 && lower_m >= threshold_m) continue;
+        if (lower_m > 0.0 && lower_m >= upper_m) {
+          if (!(lower_m >= min_m)) es.may_lower = true;
+          continue;
+        }
         const double box_lower_m = distanceToBox(g.bounds_W[k], p_W) - radius_m_ - kSlack_m;
         if (box_lower_m > lower_m) {
           lower_m = box_lower_m;
           b.lo_key = box_lower_m + odo;
         }
-        if (lower_m > 0.0 && lower_m >= threshold_m) continue;
+        if (!(lower_m > 0.0 && lower_m >= min_m)) es.may_lower = true;
+        if (lower_m > 0.0 && lower_m >= upper_m) continue;
       }
       s.candidates.push_back({lower_m, k});
     }
@@ -638,16 +711,14 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
 
   // Exact values in order of the lower bounds. A part that may overlap the vehicle
   // (lower bound <= 0) is always computed in full; any other only below what it has to
-  // beat: its entry's best part so far, unless it could still be the nearest or lower
-  // its entry's minimum.
+  // beat: the nearest so far and its entry's best part so far.
   for (const State::Candidate& c : s.candidates) {
     const Part& part = g.parts[c.part];
     const State::EntryState& es = s.entries[part.entry];
     double limit_m = kInf;
     if (!exhaustive && c.lower_m > 0.0) {
       const double entry_best_m = es.touched ? es.best_m : kInf;
-      const double beat_m = std::min(upper_m, nearest_m);
-      limit_m = std::min(entry_best_m, std::max(beat_m, clearances_[part.entry].min_m));
+      limit_m = std::min({entry_best_m, upper_m, nearest_m});
       if (c.lower_m >= limit_m) continue;
     }
     ++stats_.exact;
@@ -671,15 +742,20 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   if (sample.nearest >= 0) sample.clearance_m = nearest_m;
 
   // Minima and overlap episodes of the entries computed at this query; an entry not
-  // computed provably neither lowers its minimum nor overlaps the vehicle.
+  // computed provably does not overlap the vehicle. A one-part entry's value is exact
+  // and kept for settle(); a line's may rest on some of its capsules only.
   for (int e : s.touched) {
     State::EntryState& es = s.entries[e];
     es.touched = false;
     ObjectClearance& oc = clearances_[e];
-    if (es.best_m < oc.min_m) {
-      oc.min_m = es.best_m;
-      oc.time_s = t_s;
-      oc.p_W = p_W;
+    if (!es.deferred) {
+      if (es.best_m < oc.min_m) {
+        oc.min_m = es.best_m;
+        oc.time_s = t_s;
+        oc.p_W = p_W;
+      }
+    } else if (g.entries[e].part_count == 1) {
+      s.known.push_back({e, region_index, es.best_m});
     }
     if (es.best_m > 0.0) continue;
     sample.in_contact = true;
@@ -704,6 +780,142 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   return sample;
 }
 
+double ClearanceMonitor::entryClearance(int entry_index, const Eigen::Vector3d& p_W) const {
+  const Geometry::Impl& g = *geometry_->impl_;
+  State& s = *state_;
+  const EntryInfo& entry = g.entries[entry_index];
+  // Parts in order of their box bound, each computed below the entry's best so far.
+  s.settle_parts.clear();
+  for (int k = entry.first_part; k < entry.first_part + entry.part_count; ++k) {
+    s.settle_parts.push_back({distanceToBox(g.bounds_W[k], p_W) - radius_m_ - kSlack_m, k});
+  }
+  if (s.settle_parts.size() > 1) std::sort(s.settle_parts.begin(), s.settle_parts.end());
+  double best_m = kInf;
+  for (const State::Candidate& c : s.settle_parts) {
+    if (c.lower_m > 0.0 && c.lower_m >= best_m) break;
+    ++stats_.exact;
+    const std::optional<Exact> exact =
+        exactClearance(s.narrow, g.parts[c.part], p_W, best_m, c.lower_m <= 0.0, false,
+                       s.bounds[c.part].settle_warm_triangle, stats_.contact_tests);
+    if (exact) best_m = std::min(best_m, exact->clearance_m);
+  }
+  return best_m;
+}
+
+// The minimum over the region of one entry, exactly as if every query had computed it. A gap
+// changes no faster than the vehicle moves, so between two samples a and b of known gaps g_a
+// and g_b, path s_b - s_a apart, no sample's gap is below (g_a + g_b - (s_b - s_a)) / 2.
+// Stretches whose bound cannot beat the minimum so far are dropped, the others split where
+// their two bounds cross, lowest bound first (Piyavskii and Shubert's global minimisation of a
+// Lipschitz function): a pass by an object costs the samples near its closest approach.
+double ClearanceMonitor::settleEntry(int entry_index, int known_begin, int known_end) const {
+  State& s = *state_;
+  State::EntryState& es = s.entries[entry_index];
+  ObjectClearance& oc = clearances_[entry_index];
+  const int n = static_cast<int>(s.region.size());
+  std::vector<std::pair<int, double>>& values = s.values;
+  values.clear();
+  const State::Known* known = s.known_by_entry.data() + known_begin;
+  const State::Known* end = s.known_by_entry.data() + known_end;
+  if (known == end || known->index != 0) {
+    values.emplace_back(0, entryClearance(entry_index, s.region[0].p_W));
+  }
+  for (; known != end; ++known) values.emplace_back(known->index, known->clearance_m);
+  if (values.back().first != n - 1) {
+    values.emplace_back(n - 1, entryClearance(entry_index, s.region[n - 1].p_W));
+  }
+  // The first sample of the least clearance wins, as a query-by-query minimum would have it.
+  int best = -1;
+  auto consider = [&](int i, double clearance_m) {
+    const std::int64_t number = s.region[i].number;
+    if (clearance_m < oc.min_m || (clearance_m == oc.min_m && number < es.min_sample)) {
+      oc.min_m = clearance_m;
+      es.min_sample = number;
+      best = i;
+    }
+  };
+  auto push = [&](int a, double clearance_a_m, int b, double clearance_b_m) {
+    if (b - a < 2) return;
+    const double path_m = s.region[b].odometer_m - s.region[a].odometer_m;
+    const double lower_m =
+        0.5 * (std::max(clearance_a_m, 0.0) + std::max(clearance_b_m, 0.0) - path_m) - kSlack_m;
+    s.segments.push_back({a, b, clearance_a_m, clearance_b_m, lower_m});
+    std::push_heap(s.segments.begin(), s.segments.end());
+  };
+  s.segments.clear();
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    consider(values[j].first, values[j].second);
+    if (j > 0) push(values[j - 1].first, values[j - 1].second, values[j].first, values[j].second);
+  }
+  while (!s.segments.empty()) {
+    std::pop_heap(s.segments.begin(), s.segments.end());
+    const State::Segment seg = s.segments.back();
+    s.segments.pop_back();
+    // Every sample inside comes after a; a tie with the minimum then loses to it.
+    const bool beaten =
+        seg.lower_m > 0.0 && (seg.lower_m > oc.min_m ||
+                              (seg.lower_m == oc.min_m && s.region[seg.a].number >= es.min_sample));
+    if (beaten) continue;
+    // Where the two bounds cross: the odometer reading (s_a + s_b + g_a - g_b) / 2.
+    const double cross_m =
+        0.5 * (s.region[seg.a].odometer_m + s.region[seg.b].odometer_m +
+               std::max(seg.clearance_a_m, 0.0) - std::max(seg.clearance_b_m, 0.0));
+    const auto first = s.region.begin() + seg.a + 1, last = s.region.begin() + seg.b - 1;
+    const int m = static_cast<int>(
+        std::lower_bound(first, last, cross_m,
+                         [](const State::RegionSample& r, double v) { return r.odometer_m < v; }) -
+        s.region.begin());
+    const double clearance_m = entryClearance(entry_index, s.region[m].p_W);
+    consider(m, clearance_m);
+    push(seg.a, seg.clearance_a_m, m, clearance_m);
+    push(m, clearance_m, seg.b, seg.clearance_b_m);
+  }
+  if (best >= 0) {
+    oc.time_s = s.region[best].t_s;
+    oc.p_W = s.region[best].p_W;
+  }
+  return values.back().second;  // at the last sample, which opens the next region
+}
+
+void ClearanceMonitor::settle() const {
+  State& s = *state_;
+  if (s.region.empty()) return;
+  // The known values by entry, each entry's in query order: a counting sort, filled from the
+  // back, after which entry e's are [begin[e + 1], begin[e + 2]) (the last ends at the total).
+  const std::size_t entries = s.entries.size(), total = s.known.size();
+  std::vector<int>& begin = s.entry_begin;
+  begin.assign(entries + 1, 0);
+  for (const State::Known& k : s.known) ++begin[static_cast<std::size_t>(k.entry) + 1];
+  for (std::size_t e = 0; e < entries; ++e) begin[e + 1] += begin[e];
+  s.known_by_entry.resize(total);
+  for (std::size_t j = total; j-- > 0;) {
+    const State::Known& k = s.known[j];
+    s.known_by_entry[static_cast<std::size_t>(--begin[static_cast<std::size_t>(k.entry) + 1])] = k;
+  }
+  s.carried.clear();
+  for (std::size_t e = 0; e < entries; ++e) {
+    State::EntryState& es = s.entries[e];
+    if (es.deferred && !es.ignored && es.may_lower) {
+      const int last = e + 1 < entries ? begin[e + 2] : static_cast<int>(total);
+      s.carried.push_back(
+          {static_cast<int>(e), 0, settleEntry(static_cast<int>(e), begin[e + 1], last)});
+    }
+    es.may_lower = false;
+  }
+  s.known.assign(s.carried.begin(), s.carried.end());
+  s.region.erase(s.region.begin(), s.region.end() - 1);
+}
+
+const std::vector<ObjectClearance>& ClearanceMonitor::clearances() const {
+  settle();
+  return clearances_;
+}
+
+const ClearanceMonitor::Stats& ClearanceMonitor::stats() const {
+  settle();
+  return stats_;
+}
+
 void ClearanceMonitor::setIgnored(const std::string& name) {
   const auto& by_name = geometry_->impl_->entry_by_name;
   const auto it = by_name.find(name);
@@ -711,6 +923,7 @@ void ClearanceMonitor::setIgnored(const std::string& name) {
     throw std::invalid_argument("no object, line, pad or ground named '" + name +
                                 "' to ignore in clearance monitoring");
   }
+  settle();  // the minimum over the queries so far
   State::EntryState& es = state_->entries[it->second];
   es.ignored = true;
   es.in_contact = false;

@@ -22,9 +22,11 @@ namespace uavsim::sim {
 //
 // Clearance is signed: the gap between the vehicle sphere and an entry, and minus the
 // penetration depth while they overlap. Each query computes exactly only what can be
-// the nearest entry or can lower an entry's recorded minimum; everything else is ruled
-// out by bounds (an entry's last exact value less the distance flown since, its
-// bounding box), so the answers are those of an exact query against every entry.
+// the nearest entry or touch the vehicle; everything else is ruled out by bounds (an
+// entry's last exact value less the distance flown since, its bounding box). Each entry's
+// minimum over the queries is settled later, when it is read or every 2048 queries, from
+// the positions queried: exactly where it can be lower, by the same bounds elsewhere. So
+// the answers are those of an exact query against every entry at every query.
 class ClearanceMonitor {
  public:
   // The immutable part: FCL shapes and one BVH (OBBRSS) per distinct mesh of a world.
@@ -98,25 +100,35 @@ class ClearanceMonitor {
 
   // Per entry, in entry order: the smallest signed clearance so far, when, and where
   // the vehicle centre was. min_m is +infinity until the entry's first query.
-  const std::vector<ObjectClearance>& clearances() const { return clearances_; }
+  // Settles the minima first (see the class comment), so a monitor is not to be read from
+  // several threads at once.
+  const std::vector<ObjectClearance>& clearances() const;
   // One event per overlap episode of an entry: time_s and p_W (the contact point) at
   // its first query in overlap, depth_m the deepest penetration seen in the episode.
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
-  const Stats& stats() const { return stats_; }
+  const Stats& stats() const;  // settles the minima first
   double vehicleRadius_m() const { return radius_m_; }
 
  private:
   struct State;
   ClearanceMonitor(std::unique_ptr<const Geometry> owned, double vehicle_radius_m, Mode mode);
+  // The entries' minima over the queries since the last settling (the queries keep the
+  // ground's themselves): logically const, so that reading them needs no other call.
+  void settle() const;
+  // One entry's, from its exact values known in the region, [known_begin, known_end) of the
+  // settling's list by entry; returns its clearance at the region's last sample.
+  double settleEntry(int entry_index, int known_begin, int known_end) const;
+  // The exact signed clearance of one entry with the vehicle centred at p_W.
+  double entryClearance(int entry_index, const Eigen::Vector3d& p_W) const;
 
   std::unique_ptr<const Geometry> owned_geometry_;
   const Geometry* geometry_ = nullptr;
   double radius_m_ = 0.0;
   Mode mode_ = Mode::kBounded;
   std::unique_ptr<State> state_;
-  std::vector<ObjectClearance> clearances_;
+  mutable std::vector<ObjectClearance> clearances_;
   std::vector<CollisionEvent> collisions_;
-  Stats stats_;
+  mutable Stats stats_;
 };
 
 }  // namespace uavsim::sim

@@ -536,15 +536,40 @@ World mixedWorld() {
   return w;
 }
 
+// A wandering flight through mixedWorld: each step turns at random, takes a random speed and
+// moves on; the walls of the world's 30 m cube reflect it.
+struct RandomWalk {
+  RandomWalk(unsigned seed, double turn_sigma, double min_speed_mps, double max_speed_mps,
+             const Eigen::Vector3d& p0, const Eigen::Vector3d& v0)
+      : rng(seed), turn(0.0, turn_sigma), speed(min_speed_mps, max_speed_mps), p(p0), v(v0) {}
+
+  std::mt19937 rng;
+  std::normal_distribution<double> turn;
+  std::uniform_real_distribution<double> speed;
+  Eigen::Vector3d p, v;
+
+  void step(double dt) {
+    v += Eigen::Vector3d(turn(rng), turn(rng), turn(rng));
+    v = v.normalized() * speed(rng);
+    p += v * dt;
+  }
+  void bounce() {
+    for (int a = 0; a < 3; ++a) {
+      if (p(a) < 0.0 || p(a) > 30.0) {
+        p(a) = std::clamp(p(a), 0.0, 30.0);
+        v(a) = -v(a);
+      }
+    }
+  }
+};
+
 TEST(ClearanceMonitor, BoundsNeverChangeTheAnswer) {
   const World w = mixedWorld();
   const ClearanceMonitor::Geometry geometry(w);
   ClearanceMonitor bounded(geometry, kRadius);
   ClearanceMonitor exhaustive(geometry, kRadius, ClearanceMonitor::Mode::kExhaustive);
-  std::mt19937 rng(42);
-  std::normal_distribution<double> turn(0.0, 0.3);
-  std::uniform_real_distribution<double> speed(0.5, 12.0);
-  Eigen::Vector3d p(1, 1, 3), v(1, 0.7, 0.2);
+  RandomWalk walk(42, 0.3, 0.5, 12.0, {1, 1, 3}, {1, 0.7, 0.2});
+  const Eigen::Vector3d& p = walk.p;
   // Into the box, onto the crown mesh's surface, across the line, onto the pad, to
   // the ground and into open air.
   const std::vector<Eigen::Vector3d> jumps = {
@@ -555,16 +580,9 @@ TEST(ClearanceMonitor, BoundsNeverChangeTheAnswer) {
   for (int i = 0; i < 6000; ++i) {
     // A wandering flight at up to 12 m/s with sudden jumps now and then (a reset, a
     // teleport) that the bounds must also survive.
-    v += Eigen::Vector3d(turn(rng), turn(rng), turn(rng));
-    v = v.normalized() * speed(rng);
-    p += v * dt;
-    if (i % 500 == 499) p = jumps[(i / 500) % jumps.size()];
-    for (int a = 0; a < 3; ++a) {
-      if (p(a) < 0.0 || p(a) > 30.0) {
-        p(a) = std::clamp(p(a), 0.0, 30.0);
-        v(a) = -v(a);
-      }
-    }
+    walk.step(dt);
+    if (i % 500 == 499) walk.p = jumps[(i / 500) % jumps.size()];
+    walk.bounce();
     const double t = i * dt;
     const ClearanceMonitor::Sample sb = bounded.query(p, t);
     const ClearanceMonitor::Sample se = exhaustive.query(p, t);
@@ -594,6 +612,71 @@ TEST(ClearanceMonitor, BoundsNeverChangeTheAnswer) {
   const int parts = 7 + 90 + 1;  // objects, capsules, pad (the ground is not counted)
   EXPECT_EQ(exhaustive.stats().exact, 6000 * parts);
   EXPECT_LT(bounded.stats().exact, exhaustive.stats().exact / 10);
+}
+
+// The minima are settled in stretches of 2048 queries, or when read, from bounds between
+// the positions queried; reading them after every query settles each query on its own. Both
+// must give the same minimum, time and position bit for bit, also where a hover repeats the
+// same position (the first query of a tie wins), across an entry ignored half-way and over
+// stretches cut short by reading; and settling in stretches must compute far less.
+TEST(ClearanceMonitor, MinimaSettledInStretchesEqualEveryQuerysMinimum) {
+  const ClearanceMonitor::Geometry geometry(mixedWorld());
+  ClearanceMonitor stretches(geometry, kRadius), each(geometry, kRadius);
+  ClearanceMonitor exhaustive(geometry, kRadius, ClearanceMonitor::Mode::kExhaustive);
+  RandomWalk walk(7, 0.2, 0.2, 6.0, {2, 2, 6}, {1, 0.6, 0.1});
+  const Eigen::Vector3d& p = walk.p;
+  const double dt = 0.01;
+  for (int i = 0; i < 9000; ++i) {
+    const bool hover = (i / 700) % 3 == 1;  // now and then a hover, exactly in place
+    if (!hover) walk.step(dt);
+    walk.bounce();
+    const double t = i * dt;
+    stretches.query(p, t);
+    each.query(p, t);
+    exhaustive.query(p, t);
+    each.clearances();
+    if (i == 4321) {
+      for (ClearanceMonitor* m : {&stretches, &each, &exhaustive}) m->setIgnored("pad");
+    }
+    if (i % 2500 == 1234) stretches.clearances();  // a stretch cut short
+  }
+  ASSERT_EQ(stretches.clearances().size(), exhaustive.clearances().size());
+  for (std::size_t e = 0; e < stretches.clearances().size(); ++e) {
+    const ObjectClearance& a = stretches.clearances()[e];
+    const ObjectClearance& b = each.clearances()[e];
+    const ObjectClearance& x = exhaustive.clearances()[e];
+    EXPECT_EQ(a.min_m, b.min_m) << a.name;
+    EXPECT_EQ(a.time_s, b.time_s) << a.name;
+    EXPECT_EQ(a.p_W, b.p_W) << a.name;
+    // FCL's own mesh distance differs in the last digits only.
+    EXPECT_NEAR(a.min_m, x.min_m, 1e-12) << a.name;
+    EXPECT_EQ(a.time_s, x.time_s) << a.name;
+  }
+  EXPECT_LT(stretches.stats().exact, each.stats().exact / 2);
+}
+
+// Down onto a ball, a hover longer than a settling stretch, away and back to the same point:
+// the minimum is the analytic gap, first reached when the hover began.
+TEST(ClearanceMonitor, AMinimumHeldInAHoverIsDatedAtItsFirstQuery) {
+  ClearanceMonitor monitor(worldOf({object("ball", SphereShape{1.5}, pose({20, 8, 6}))}), kRadius);
+  const double dt = 0.01;
+  int i = 0;
+  auto fly = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, int queries) {
+    for (int k = 0; k < queries; ++k, ++i) {
+      monitor.query(from + (to - from) * (static_cast<double>(k) / queries), i * dt);
+    }
+  };
+  const Eigen::Vector3d above(20, 8, 12), hover(20, 8, 8.5);
+  fly(above, hover, 400);
+  const int first_hover = i;
+  fly(hover, hover, 3000);
+  fly(hover, above, 400);
+  fly(above, hover, 400);
+  fly(hover, hover, 100);
+  const ObjectClearance& ball = monitor.clearances()[0];
+  EXPECT_NEAR(ball.min_m, 2.5 - 1.5 - kRadius, 1e-12);
+  EXPECT_EQ(ball.time_s, first_hover * dt);
+  EXPECT_EQ(ball.p_W, hover);
 }
 
 // The monitor's own BVH descent against FCL's sphere-mesh distance on real, untidy
