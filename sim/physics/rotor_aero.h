@@ -17,8 +17,21 @@ struct RotorAeroWrench {
 // the air at v_air_hub_B (body axes; the air velocity seen by the hub is its negative):
 //   force_B  = (-k_d w v_x, -k_d w v_y, -k_z w v_z + k_h (v_x^2 + v_y^2))
 //   moment_B = -k_flap w (e_z x v) = k_flap w (v_y, -v_x, 0)
-RotorAeroWrench rotorAeroWrench(const RotorAeroParams& aero, double w_radps,
-                                const Eigen::Vector3d& v_air_hub_B);
+// Inline: it runs for each rotor at every physics step, and returned through memory from
+// another file its six numbers cost more than computing them.
+inline RotorAeroWrench rotorAeroWrench(const RotorAeroParams& aero, double w_radps,
+                                       const Eigen::Vector3d& v_air_hub_B) {
+  const Eigen::Vector3d& v = v_air_hub_B;
+  const double v_perp2 = v.x() * v.x() + v.y() * v.y();
+  RotorAeroWrench out;
+  out.force_B.x() = -aero.rotor_drag_kg_per_rad * w_radps * v.x();
+  out.force_B.y() = -aero.rotor_drag_kg_per_rad * w_radps * v.y();
+  out.force_B.z() = -aero.induced_inflow_kg_per_rad * w_radps * v.z() +
+                    aero.translational_lift_kg_per_m * v_perp2;
+  out.moment_B.x() = aero.flapping_kgm_per_rad * w_radps * v.y();
+  out.moment_B.y() = -aero.flapping_kgm_per_rad * w_radps * v.x();
+  return out;
+}
 
 // The hub's velocity through the air: the body's, R_BW (v_W - wind_W), plus omega_B x r_B.
 inline Eigen::Vector3d hubAirVelocity_B(const Eigen::Vector3d& v_air_B,
