@@ -32,7 +32,7 @@ constexpr double kSlack_m = 1e-9;
 // Enough contacts to see every triangle a vehicle-sized sphere can overlap.
 constexpr std::size_t kMaxContacts = 1 << 16;
 // Queries between two settlings of the minima (20 s at 100 Hz, 100 kB), and exact values
-// kept for them (128 kB): either full settles early. All is allocated once.
+// kept for them (128 kB, and one an entry): either full settles early. All is allocated once.
 constexpr std::size_t kRegionSamples = 2048;
 constexpr std::size_t kKnownValues = 4 * kRegionSamples;
 
@@ -423,10 +423,11 @@ ClearanceMonitor::ClearanceMonitor(const Geometry& geometry, double vehicle_radi
   if (mode == Mode::kBounded) {
     State& s = *state_;
     s.region.reserve(kRegionSamples);
-    s.known.reserve(kKnownValues);
-    s.known_by_entry.reserve(kKnownValues);
+    // After a settling `known` holds at most one value an entry, and a query adds at most one.
+    s.known.reserve(kKnownValues + g.entries.size());
+    s.known_by_entry.reserve(kKnownValues + g.entries.size());
     s.entry_begin.reserve(g.entries.size() + 1);
-    s.values.reserve(kKnownValues + 2);
+    s.values.reserve(kRegionSamples + 2);
     s.segments.reserve(kRegionSamples);
     int most_parts = 0;
     for (const EntryInfo& e : g.entries) most_parts = std::max(most_parts, e.part_count);
@@ -634,8 +635,8 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   const Geometry::Impl& g = *geometry_->impl_;
   State& s = *state_;
   const bool exhaustive = mode_ == Mode::kExhaustive;
-  if (!exhaustive &&
-      (s.region.size() == kRegionSamples || s.known.size() + g.entries.size() > kKnownValues)) {
+  if (!exhaustive && (s.region.size() == kRegionSamples ||
+                      s.known.size() + g.entries.size() > s.known.capacity())) {
     settle();
   }
   ++stats_.queries;
