@@ -16,14 +16,18 @@ bool invariantTsc() {
   return false;
 }
 
+bool useTsc() {
+  static const bool invariant = invariantTsc();
+  return invariant;
+}
+
 }  // namespace
 
-const bool StepTimer::kInvariantTsc = invariantTsc();
-
-StepTimer::StepTimer() : wall_start_(std::chrono::steady_clock::now()), ticks_start_(ticks()) {}
+StepTimer::StepTimer()
+    : tsc_(useTsc()), wall_start_(std::chrono::steady_clock::now()), ticks_start_(ticks()) {}
 
 double StepTimer::usPerTick() const {
-  if (!kInvariantTsc) return 1e-3;  // ticks are steady_clock's nanoseconds
+  if (!tsc_) return 1e-3;  // ticks are steady_clock's nanoseconds
   const double wall_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - wall_start_)
           .count();

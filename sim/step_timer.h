@@ -31,9 +31,9 @@ class StepTimer {
   double max_us() const;
 
  private:
-  static std::uint64_t ticks() {
+  std::uint64_t ticks() const {
 #if defined(__x86_64__) || defined(__i386__)
-    if (kInvariantTsc) return __rdtsc();
+    if (tsc_) return __rdtsc();
 #endif
     return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                           std::chrono::steady_clock::now().time_since_epoch())
@@ -41,7 +41,7 @@ class StepTimer {
   }
   double usPerTick() const;
 
-  static const bool kInvariantTsc;
+  bool tsc_;  // whether ticks are the time-stamp counter's (else steady_clock's nanoseconds)
   std::chrono::steady_clock::time_point wall_start_;
   std::uint64_t ticks_start_ = 0;
   std::uint64_t sum_ = 0;
