@@ -202,12 +202,7 @@ OccupancyGrid DistanceField::inflate(double radius_m) const {
     throw std::invalid_argument(msg.str());
   }
   if (nearest_) {
-    const double reach_cells = std::floor(radius_m / geometry_.resolution_m()) + 1;
-    const double border = static_cast<double>(nearest_->border().size());
-    // Stamping costs border x ball; beyond a few passes over the grid the dense transform is
-    // cheaper.
-    if (border * std::pow(2 * reach_cells + 1, 3) >
-        4.0 * static_cast<double>(geometry_.cellCount())) {
+    if (!stampingIsCheaper(static_cast<int64_t>(nearest_->border().size()), radius_m, geometry_)) {
       return DistanceField(nearest_->occupancy(), Storage::kDense).inflate(radius_m);
     }
     // The nearest occupied cell of a free cell borders free space (NearestOccupied), so the balls
@@ -232,6 +227,14 @@ OccupancyGrid DistanceField::inflate(double radius_m) const {
     if (sq_cells_[i] == 0 || sq_cells_[i] <= limit) blocked.setOccupiedAt(static_cast<int64_t>(i));
   }
   return blocked;
+}
+
+bool DistanceField::stampingIsCheaper(int64_t cells, double radius_m,
+                                      const GridGeometry& geometry) {
+  // The ball's bounding cube, a bound on its cells.
+  const double reach_cells = std::floor(radius_m / geometry.resolution_m()) + 1;
+  return static_cast<double>(cells) * std::pow(2 * reach_cells + 1, 3) <=
+         4.0 * static_cast<double>(geometry.cellCount());
 }
 
 std::vector<Eigen::Vector3i> DistanceField::inflationBall(double radius_m, double resolution_m) {

@@ -38,6 +38,11 @@ class DistanceField {
 
   explicit DistanceField(const OccupancyGrid& grid, Storage storage = Storage::kAutomatic);
 
+  // Whether stamping the inflation ball of radius_m around `cells` cells of the grid costs less
+  // than four passes over it: then an on-demand field inflates by stamping around its border
+  // (at most its occupied cells) instead of transforming the grid.
+  static bool stampingIsCheaper(int64_t cells, double radius_m, const GridGeometry& geometry);
+
   const GridGeometry& geometry() const { return geometry_; }
   // False when the grid had no occupied cell (every distance is +infinity).
   bool hasObstacles() const { return has_obstacles_; }

@@ -97,8 +97,16 @@ planning::OccupancyGrid groundBand(const planning::GridGeometry& g,
 
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m) {
   planning::OccupancyGrid occupied = voxelizeWorld(world, resolution_m);
-  planning::DistanceField distance(occupied);
-  planning::OccupancyGrid blocked = distance.inflate(inflation_m + 0.5 * resolution_m);
+  // The field serves the inflation and the smoother's queries along the path. When stamping the
+  // inflation ball around every occupied cell is cheap, the field is answered on demand (the
+  // same values bit for bit) and the grid is never transformed whole.
+  const double inflate_m = inflation_m + 0.5 * resolution_m;
+  const bool on_demand = planning::DistanceField::stampingIsCheaper(occupied.occupiedCount(),
+                                                                    inflate_m, occupied.geometry());
+  planning::DistanceField distance(occupied, on_demand
+                                                 ? planning::DistanceField::Storage::kOnDemand
+                                                 : planning::DistanceField::Storage::kAutomatic);
+  planning::OccupancyGrid blocked = distance.inflate(inflate_m);
   if (world.ground_height_m) blockGroundBand(blocked, *world.ground_height_m, inflation_m);
   return {std::move(occupied), std::move(distance), std::move(blocked)};
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "planning/astar.h"
 #include "sim/scenario/scenario.h"
 
@@ -59,6 +61,35 @@ TEST(WorldGrid, BoxesAndGroundInflateAsDocumented) {
   // Ground: centres below 1.2 m are blocked (z = 0.5), above are not (z = 1.5).
   EXPECT_TRUE(g.blocked.occupied({2, 2, 0}));
   EXPECT_FALSE(g.blocked.occupied({2, 2, 1}));
+}
+
+// A few objects: stamping the inflation around them is cheap, so the field is answered on
+// demand, with every value and every blocked cell those of the dense transform. A world half
+// full: the grid is transformed.
+TEST(WorldGrid, TheFieldOfAFewObjectsIsAnsweredOnDemandWithTheDenseValues) {
+  World w = emptyWorld();
+  w.objects.push_back({"block", ObjectClass::kBuilding, BoxShape{{4, 4, 4}},
+                       Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))});
+  const WorldGrid sparse = buildWorldGrid(w, 1.0, 1.2);
+  EXPECT_FALSE(sparse.distance.dense());
+  const planning::DistanceField dense(sparse.occupied, planning::DistanceField::Storage::kDense);
+  ASSERT_TRUE(dense.dense());
+  const Eigen::Vector3i n = sparse.occupied.size();
+  for (int z = 0; z < n.z(); ++z) {
+    for (int y = 0; y < n.y(); ++y) {
+      for (int x = 0; x < n.x(); ++x) {
+        ASSERT_EQ(sparse.distance.squaredDistance_cells({x, y, z}),
+                  dense.squaredDistance_cells({x, y, z}));
+      }
+    }
+  }
+  const planning::OccupancyGrid blocked = dense.inflate(1.2 + 0.5);
+  ASSERT_TRUE(
+      std::equal(blocked.data().begin(), blocked.data().end(), sparse.blocked.data().begin()));
+
+  w.objects.push_back({"slab", ObjectClass::kBuilding, BoxShape{{20, 20, 10}},
+                       Eigen::Isometry3d(Eigen::Translation3d(10, 10, 5))});
+  EXPECT_TRUE(buildWorldGrid(w, 1.0, 1.2).distance.dense());
 }
 
 TEST(WorldGrid, MatchingVoxelObjectsMapCellForCell) {
