@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <utility>
 
 namespace uavsim::planning {
@@ -73,19 +72,6 @@ uint32_t activeMoves(Connectivity connectivity) {
   return mask;
 }
 
-}  // namespace
-
-void AStar::FreeDeleter::operator()(void* p) const { std::free(p); }
-
-namespace {
-// Zeroed memory for n elements: large blocks come as untouched zero pages, so only the pages a
-// search writes cost time and memory.
-template <typename T>
-T* zeroed(size_t n) {
-  void* p = std::calloc(std::max<size_t>(n, 1), sizeof(T));
-  if (p == nullptr) throw std::bad_alloc();
-  return static_cast<T*>(p);
-}
 }  // namespace
 
 AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
@@ -384,8 +370,8 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
     return finish(PlannerStatus::kFound);
   }
   if (!nodes_) {  // the first search allocates the per-cell memory
-    nodes_.reset(zeroed<Node>(static_cast<size_t>(layout_.count)));
-    heap_pos_.reset(zeroed<uint32_t>(static_cast<size_t>(layout_.count)));
+    nodes_ = zeroedArray<Node>(static_cast<size_t>(layout_.count));
+    heap_pos_ = zeroedArray<uint32_t>(static_cast<size_t>(layout_.count));
   }
 
   if (++generation_ == 0) {

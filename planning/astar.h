@@ -11,6 +11,7 @@
 #include "planning/grid_geometry.h"
 #include "planning/occupancy_grid.h"
 #include "planning/planner_status.h"
+#include "planning/zeroed_array.h"
 
 namespace uavsim::planning {
 
@@ -90,9 +91,6 @@ class AStar {
     uint32_t bits;   // bits 0-25: legal moves, 26: they are known (both fixed once known);
                      // 27-31: parent move
   };
-  struct FreeDeleter {
-    void operator()(void* p) const;
-  };
   struct Entry {
     int64_t f;
     int64_t g;
@@ -137,11 +135,11 @@ class AStar {
   const uint8_t* blocked_;     // its cells, 1 blocked
   uint32_t active_moves_ = 0;  // of the connectivity
   Layout layout_;
-  std::unique_ptr<Node[], FreeDeleter> nodes_;  // zero: never reached, moves not known; none
-                                                // before the first search
-  std::vector<Entry> heap_;                     // 4-ary min-heap on (f, -g)
+  // Zero: never reached, moves not known. None before the first search.
+  ZeroedArray<Node> nodes_;
+  std::vector<Entry> heap_;  // 4-ary min-heap on (f, -g)
   // 1 + slot in heap_ of an open node, for decrease-key; 0 when not in the heap.
-  std::unique_ptr<uint32_t[], FreeDeleter> heap_pos_;
+  ZeroedArray<uint32_t> heap_pos_;
   uint32_t generation_ = 0;
   Eigen::Vector3i goal_{0, 0, 0};
   // For the heuristics that are linear in the sorted |offset| (octile 26, Manhattan, zero):

@@ -1,19 +1,11 @@
 #include "planning/occupancy_grid.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <new>
 #include <sstream>
 #include <stdexcept>
 
 namespace uavsim::planning {
 namespace {
-
-uint8_t* zeroedCells(int64_t count) {
-  void* p = std::calloc(static_cast<size_t>(std::max<int64_t>(count, 1)), 1);
-  if (p == nullptr) throw std::bad_alloc();
-  return static_cast<uint8_t*>(p);
-}
 
 size_t touchedWords(int64_t cells) {
   const int64_t pages =
@@ -23,11 +15,9 @@ size_t touchedWords(int64_t cells) {
 
 }  // namespace
 
-void OccupancyGrid::FreeDeleter::operator()(uint8_t* p) const { std::free(p); }
-
 OccupancyGrid::OccupancyGrid(const GridGeometry& geometry)
     : geometry_(geometry), storage_(std::make_shared<Storage>()) {
-  storage_->cells.reset(zeroedCells(geometry.cellCount()));
+  storage_->cells = zeroedArray<uint8_t>(static_cast<size_t>(geometry.cellCount()));
   storage_->touched.assign(touchedWords(geometry.cellCount()), 0);
   cells_ = storage_->cells.get();
 }
@@ -40,7 +30,7 @@ OccupancyGrid OccupancyGrid::fromBounds(const Eigen::Vector3d& min_W, const Eige
 // The copy writes only the touched pages into zeroed storage.
 void OccupancyGrid::detach() {
   auto copy = std::make_shared<Storage>();
-  copy->cells.reset(zeroedCells(cellCount()));
+  copy->cells = zeroedArray<uint8_t>(static_cast<size_t>(cellCount()));
   copy->touched = storage_->touched;
   copy->occupied_count = storage_->occupied_count;
   forEachTouchedPage([&](int64_t begin, int64_t end) {

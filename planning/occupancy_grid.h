@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "planning/grid_geometry.h"
+#include "planning/zeroed_array.h"
 
 namespace uavsim::planning {
 
@@ -101,11 +102,8 @@ class OccupancyGrid {
   }
 
  private:
-  struct FreeDeleter {
-    void operator()(uint8_t* p) const;
-  };
   struct Storage {
-    std::unique_ptr<uint8_t[], FreeDeleter> cells;
+    ZeroedArray<uint8_t> cells;
     std::vector<uint64_t> touched;  // a bit per page that has held an occupied cell
     int64_t occupied_count = 0;
 

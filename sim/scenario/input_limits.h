@@ -14,11 +14,11 @@ namespace uavsim::sim {
 struct InputLimits {
   // Planner grid: bounds / planner.resolution cells. A* and the smoothing of every planner cost
   // what the objects and the search touch (zeroed pages, the distance field on demand above 2^22
-  // cells; measured: 1e8 cells of a 1 km x 1 km x 100 m world at 1 m, peak 70 MB), up to
-  // kMaxGridCells. The ant-colony and potential-field planners, the online map (a range sensor)
-  // and re-planning keep arrays over every cell, about kGridBytesPerCell each (measured: 493 MB
-  // peak for 1.67e7 cells, A* at 0.3 m over 100 x 100 x 45 m before the field was on demand), up
-  // to kMaxDenseGridCells.
+  // cells or when the objects are few; measured: 1e8 cells of a 1 km x 1 km x 100 m world at 1 m,
+  // peak 70 MB), up to kMaxGridCells. The ant-colony and potential-field planners, the online map
+  // (a range sensor) and re-planning keep arrays over every cell, about kGridBytesPerCell each
+  // (measured: 493 MB peak for 1.67e7 cells, A* at 0.3 m over 100 x 100 x 45 m before the field was
+  // on demand), up to kMaxDenseGridCells.
   static constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 27;
   static constexpr std::int64_t kMaxDenseGridCells = std::int64_t{1} << 25;
   static constexpr double kGridBytesPerCell = 30.0;
