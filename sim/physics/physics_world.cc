@@ -103,6 +103,11 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   void noteKinematicObject() { kinematic_objects_ = true; }
   std::int64_t far_skips = 0;  // steps whose collision detection was skipped
 
+  // One step of exactly dt, as stepSimulation(dt, 0) takes it.
+  void stepOnce(btScalar dt) {
+    if (!stepAlone(dt)) stepSimulation(dt, 0);
+  }
+
  protected:
   // Free flight: no manifold holds a point between two bodies that respond to contact.
   // Then the islands and the solver, a third of a step, only add the external impulses to
@@ -229,6 +234,55 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     const auto* sphere = static_cast<const btSphereShape*>(body->getCollisionShape());
     far_budget_m_ = nearest_m - sphere->getRadius() - kFarSkin_m;
     return far_budget_m_ > sweep_m;
+  }
+
+  // The vehicle alone in free flight, far from everything: of stepSimulation(dt, 0) and the
+  // overrides above, only gravity, the impulses, the integration and clearing the forces do
+  // anything, and they are called here in the same order on the same values. Skipped: the
+  // predicted pose (overwritten by the integration before collision detection, which is
+  // skipped, could read it), the predictive contacts (no CCD this step, none to release), the
+  // islands (no manifold), the actions, callbacks and motion states (none), the deactivation
+  // timer (disabled) and the profiler's zones. Returns false, having changed nothing but the far
+  // budget, where the full step is needed.
+  bool stepAlone(btScalar dt) {
+    if (!free_flight_shortcut || kinematic_objects_ || btFuzzyZero(dt) ||
+        getDebugDrawer() != nullptr || m_internalPreTickCallback != nullptr ||
+        m_internalTickCallback != nullptr || m_actions.size() != 0 || m_constraints.size() != 0 ||
+        m_nonStaticRigidBodies.size() != 1 || m_predictiveManifolds.size() != 0 ||
+        getDispatcher()->getNumManifolds() != 0) {
+      return false;
+    }
+    btRigidBody* body = m_nonStaticRigidBodies[0];
+    if (body->getMotionState() != nullptr || body->isStaticOrKinematicObject() ||
+        body->getActivationState() != DISABLE_DEACTIVATION) {
+      return false;
+    }
+    btDispatcherInfo& dispatch = getDispatchInfo();
+    dispatch.m_timeStep = dt;
+    dispatch.m_stepCount = 0;
+    dispatch.m_debugDraw = nullptr;
+    if (!farFromEverything()) return false;  // the full step asks again, with the same answer
+    ++far_skips;
+    m_localTime = m_latencyMotionStateInterpolation ? 0.0 : dt;
+    m_fixedTimeStep = 0.0;
+    body->applyGravity();
+    body->setHitFraction(1.0);
+    free_flight_ = true;
+    getSolverInfo().m_timeStep = dt;
+    solveConstraints(getSolverInfo());
+    btTransform predicted;
+    btTransformUtil::integrateTransform(body->getWorldTransform(), body->getLinearVelocity(),
+                                        body->getAngularVelocity(), dt, predicted);
+    const btScalar square_motion =
+        (predicted.getOrigin() - body->getWorldTransform().getOrigin()).length2();
+    const btScalar threshold2 = body->getCcdSquareMotionThreshold();
+    if (dispatch.m_useContinuous && threshold2 != 0.0 && threshold2 < square_motion) {
+      btDiscreteDynamicsWorld::integrateTransforms(dt);  // Bullet's, with its motion clamping
+    } else {
+      body->proceedToTransform(predicted);
+    }
+    body->clearForces();
+    return true;
   }
 
   bool anyRespondingContact() {
@@ -649,9 +703,9 @@ void PhysicsWorld::step(const Eigen::Vector4d& rotor_speed_radps,
 
   body.applyCentralForce(toBt(R_WB * f_B));
   body.applyTorque(toBt(R_WB * tau_B));
-  // maxSubSteps = 0: one step of exactly dt, no interpolation (gravity is added inside, and the
-  // applied forces are cleared after).
-  w.world.stepSimulation(w.dt_s, 0);
+  // One step of exactly dt, no interpolation (gravity is added inside, and the applied forces
+  // are cleared after).
+  w.world.stepOnce(w.dt_s);
   ++w.steps;
   w.collectContacts();
 }
