@@ -1,7 +1,9 @@
 #include "control/cascade_controller.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +40,7 @@ bool allFinite(const VehicleState& s, const ReferencePoint& r) {
 
 CascadeController::CascadeController(const CascadeGains& gains, const VehicleConfig& vehicle)
     : gains_(validated(gains)),
+      tilt_limit_(gains_.max_tilt_rad),
       vehicle_(validated(vehicle)),
       mixer_(vehicle_.arm_length_m, vehicle_.km_over_kf_m, vehicle_.min_rotor_thrust_N,
              vehicle_.max_rotor_thrust_N),
@@ -94,12 +97,15 @@ void CascadeController::attitudeAndRate(const VehicleState& estimate, double yaw
   const Eigen::Matrix3d R_WB = q_WB.toRotationMatrix();
   // Thrust vector, its limits, and the attitude that points the rotors along it.
   const Eigen::Vector3d F_W = m * (out.a_W_des + Eigen::Vector3d(0.0, 0.0, g));
-  const LimitedThrust limited =
-      limitThrust(F_W, gains_.max_tilt_rad, kMinVerticalThrustFraction * m * g,
-                  4.0 * vehicle_.max_rotor_thrust_N);
+  const LimitedThrust limited = limitThrust(F_W, tilt_limit_, kMinVerticalThrustFraction * m * g,
+                                            4.0 * vehicle_.max_rotor_thrust_N);
   out.thrust_W_N = limited.thrust_W_N;
   out.tilt_limited = limited.limited;
-  const Eigen::Matrix3d R_WD = attitudeFromThrust(out.thrust_W_N, yaw_rad);
+  // Bit for bit, so that -0 and +0 keep the signs of their sines.
+  if (std::bit_cast<std::uint64_t>(yaw_rad) != std::bit_cast<std::uint64_t>(heading_.yaw_rad)) {
+    heading_ = Heading(yaw_rad);
+  }
+  const Eigen::Matrix3d R_WD = attitudeFromThrust(out.thrust_W_N, heading_);
   out.q_WB_des = Eigen::Quaterniond(R_WD);
   // Only the part along the present body axis helps; the rest would push sideways.
   out.collective_N = std::max(0.0, out.thrust_W_N.dot(R_WB.col(2)));

@@ -8,6 +8,7 @@
 #include "control/mixer.h"
 #include "control/pid.h"
 #include "control/reference_point.h"
+#include "control/thrust_attitude.h"
 #include "control/vehicle_config.h"
 #include "control/vehicle_state.h"
 
@@ -77,6 +78,8 @@ class CascadeController {
   void rateLoop(const VehicleState& estimate, double dt_s, ControlOutput& out);
 
   CascadeGains gains_;
+  TiltLimit tilt_limit_;
+  Heading heading_{0.0};  // the last yaw asked for
   VehicleConfig vehicle_;
   Mixer mixer_;
   std::array<Pid, 3> position_pid_;

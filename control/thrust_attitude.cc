@@ -7,12 +7,21 @@
 
 namespace uavsim::control {
 
-LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, double max_tilt_rad,
-                          double min_vertical_N, double max_norm_N) {
+TiltLimit::TiltLimit(double max_tilt_rad) : max_tilt_rad_(max_tilt_rad) {
   if (!(max_tilt_rad > 0.0 && max_tilt_rad < std::numbers::pi / 2.0)) {
     throw std::invalid_argument("max_tilt_rad is " + std::to_string(max_tilt_rad) +
                                 "; it must lie strictly between 0 and pi/2");
   }
+  tan_ = std::tan(max_tilt_rad);
+}
+
+LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, double max_tilt_rad,
+                          double min_vertical_N, double max_norm_N) {
+  return limitThrust(thrust_W_N, TiltLimit(max_tilt_rad), min_vertical_N, max_norm_N);
+}
+
+LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, const TiltLimit& tilt,
+                          double min_vertical_N, double max_norm_N) {
   if (!(min_vertical_N > 0.0 && min_vertical_N <= max_norm_N && std::isfinite(max_norm_N))) {
     throw std::invalid_argument("thrust limits min_vertical_N = " + std::to_string(min_vertical_N) +
                                 ", max_norm_N = " + std::to_string(max_norm_N) +
@@ -25,7 +34,7 @@ LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, double max_tilt_rad
     out.limited = true;
   }
   double horizontal_N = F.head<2>().norm();
-  const double max_horizontal_N = F.z() * std::tan(max_tilt_rad);
+  const double max_horizontal_N = F.z() * tilt.tan();
   if (horizontal_N > max_horizontal_N) {
     F.head<2>() *= max_horizontal_N / horizontal_N;
     horizontal_N = max_horizontal_N;
@@ -43,14 +52,20 @@ LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, double max_tilt_rad
   return out;
 }
 
+Heading::Heading(double yaw) : yaw_rad(yaw), sin(std::sin(yaw)), cos(std::cos(yaw)) {}
+
 Eigen::Matrix3d attitudeFromThrust(const Eigen::Vector3d& thrust_W, double yaw_rad) {
+  return attitudeFromThrust(thrust_W, Heading(yaw_rad));
+}
+
+Eigen::Matrix3d attitudeFromThrust(const Eigen::Vector3d& thrust_W, const Heading& heading) {
   if (!(thrust_W.z() > 0.0)) {
     throw std::invalid_argument(
         "attitudeFromThrust needs a thrust vector with a positive z component (got z = " +
         std::to_string(thrust_W.z()) + "); limit the tilt first (limitThrust)");
   }
   const Eigen::Vector3d z_B = thrust_W.normalized();
-  const Eigen::Vector3d y_C(-std::sin(yaw_rad), std::cos(yaw_rad), 0.0);
+  const Eigen::Vector3d y_C(-heading.sin, heading.cos, 0.0);
   const Eigen::Vector3d x_B = y_C.cross(z_B).normalized();
   const Eigen::Vector3d y_B = z_B.cross(x_B);
   Eigen::Matrix3d R_WB;

@@ -23,6 +23,23 @@ struct LimitedThrust {
 LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, double max_tilt_rad,
                           double min_vertical_N, double max_norm_N);
 
+// A tilt limit with its tangent, checked and computed once for a caller that limits at every
+// step. Throws std::invalid_argument unless 0 < max_tilt_rad < pi/2.
+class TiltLimit {
+ public:
+  explicit TiltLimit(double max_tilt_rad);
+  double max_tilt_rad() const { return max_tilt_rad_; }
+  double tan() const { return tan_; }
+
+ private:
+  double max_tilt_rad_;
+  double tan_;
+};
+
+// limitThrust with the limit's tangent at hand: the same result.
+LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, const TiltLimit& tilt,
+                          double min_vertical_N, double max_norm_N);
+
 // The attitude R_WB whose body z axis points along thrust_W (which must have a
 // positive z component: throws std::invalid_argument otherwise) and whose z-y-x
 // (yaw-pitch-roll) yaw angle is yaw_rad. Built as in Mellinger and Kumar (2011):
@@ -30,6 +47,18 @@ LimitedThrust limitThrust(const Eigen::Vector3d& thrust_W_N, double max_tilt_rad
 //   x_B = y_C x z_B / |y_C x z_B|,  y_B = z_B x x_B.
 // x_B is orthogonal to y_C, so its heading is exactly yaw_rad; |y_C x z_B| >= z_B.z > 0.
 Eigen::Matrix3d attitudeFromThrust(const Eigen::Vector3d& thrust_W, double yaw_rad);
+
+// A yaw angle with its sine and cosine, for a caller whose yaw often holds from one step to the
+// next (a hover, a straight leg).
+struct Heading {
+  explicit Heading(double yaw_rad);
+  double yaw_rad;
+  double sin;
+  double cos;
+};
+
+// attitudeFromThrust with the yaw's sine and cosine at hand: the same result.
+Eigen::Matrix3d attitudeFromThrust(const Eigen::Vector3d& thrust_W, const Heading& heading);
 
 // The rotation vector (unit axis times angle, angle in [0, pi]) that takes the body
 // frame B to the desired frame D, expressed in B: log(R_WB^T R_WD). It is exact at

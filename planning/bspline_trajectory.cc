@@ -320,7 +320,10 @@ double BsplineTrajectory::uAt(const Segment& seg, double s) const {
     const double f = lo.s + arcLength(curve_, lo.u, u) - s;
     const double df = curve_.evaluate(u, 1).norm();
     if (df <= 0) break;
-    u = std::clamp(u - f / df, lo.u, hi.u);
+    const double next = std::clamp(u - f / df, lo.u, hi.u);
+    // A fixed point: the remaining iterations would repeat this one exactly.
+    if (next == u) break;
+    u = next;
   }
   return u;
 }

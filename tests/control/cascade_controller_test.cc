@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <new>
@@ -102,6 +104,29 @@ TEST(CascadeControllerTest, AtRestOnTheReferenceCommandsAQuarterOfWeightPerRotor
       EXPECT_TRUE(out.moment_B_Nm.isZero(1e-9));
       EXPECT_FALSE(out.saturated);
       EXPECT_FALSE(out.input_fault);
+    }
+  }
+}
+
+// The controller keeps the last yaw's sine and cosine: held, changed, and through -0 and +0, its
+// desired attitude is the one built from the yaw itself, bit for bit.
+TEST(CascadeControllerTest, DesiredAttitudeFollowsEveryYawAskedFor) {
+  const VehicleConfig vehicle;
+  CascadeController controller(cascadePreset(), vehicle);
+  const Eigen::Vector3d p(1, 2, 8);
+  // Off the reference, and exactly on it (level, at rest: a vertical thrust, where the sign of a
+  // zero yaw's sine reaches the attitude).
+  const VehicleState off = hoverAt(p + Eigen::Vector3d(0.5, -0.3, 0.2), 0.2);
+  const VehicleState on = hoverAt(p);
+  int k = 0;
+  for (double yaw : {0.3, 0.3, 0.3, -0.0, -0.0, 0.0, 0.0, -0.0, 1.2, 1.2, -2.9, 0.3}) {
+    ReferencePoint ref = holdAt(p, yaw);
+    const ControlOutput out = controller.update(++k % 3 == 0 ? off : on, ref, kDt);
+    const Eigen::Quaterniond expected(attitudeFromThrust(out.thrust_W_N, yaw));
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(out.q_WB_des.coeffs()[i]),
+                std::bit_cast<std::uint64_t>(expected.coeffs()[i]))
+          << "yaw " << yaw << " coefficient " << i;
     }
   }
 }

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 
@@ -130,6 +132,35 @@ TEST(ThrustAttitudeTest, LimitThrustKeepsVerticalFirst) {
   EXPECT_TRUE(out.thrust_W_N.isApprox(Eigen::Vector3d(0, 0, 60)));
   EXPECT_THROW(limitThrust({0, 0, 1}, 1.6, 1.0, 60.0), std::invalid_argument);
   EXPECT_THROW(limitThrust({0, 0, 1}, 0.6, 0.0, 60.0), std::invalid_argument);
+}
+
+// The forms with the sine, cosine or tangent at hand give the same bits, signed zeros included.
+TEST(ThrustAttitudeTest, PrecomputedHeadingAndTiltGiveTheSameBits) {
+  const Eigen::Vector3d F(3.0, -2.0, 20.0);
+  for (double yaw : {0.0, -0.0, 0.7, -2.5, kPi}) {
+    const Heading heading(yaw);
+    EXPECT_EQ(std::signbit(heading.sin), std::signbit(yaw));
+    const Eigen::Matrix3d a = attitudeFromThrust(F, yaw), b = attitudeFromThrust(F, heading);
+    for (int i = 0; i < 9; ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.data()[i]),
+                std::bit_cast<std::uint64_t>(b.data()[i]))
+          << "yaw " << yaw << " entry " << i;
+    }
+  }
+  for (double tilt : {0.1, 0.6, 1.5}) {
+    const TiltLimit limit(tilt);
+    EXPECT_EQ(limit.max_tilt_rad(), tilt);
+    EXPECT_EQ(limit.tan(), std::tan(tilt));
+    for (const Eigen::Vector3d& f :
+         {Eigen::Vector3d(30, 40, 20), Eigen::Vector3d(1, 0, -5), Eigen::Vector3d(34, 0, 50)}) {
+      const LimitedThrust a = limitThrust(f, tilt, 2.0, 60.0), b = limitThrust(f, limit, 2.0, 60.0);
+      EXPECT_EQ(a.limited, b.limited);
+      EXPECT_EQ(a.thrust_W_N, b.thrust_W_N) << "tilt " << tilt;
+    }
+  }
+  EXPECT_THROW(TiltLimit(0.0), std::invalid_argument);
+  EXPECT_THROW(TiltLimit(kPi / 2), std::invalid_argument);
+  EXPECT_THROW(TiltLimit(std::nan("")), std::invalid_argument);
 }
 
 }  // namespace
