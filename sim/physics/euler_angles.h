@@ -21,7 +21,11 @@ inline double yawOf(const Eigen::Quaterniond& q_WB) {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
-// An angle wrapped to [-pi, pi].
-inline double wrapAngle(double a_rad) { return std::remainder(a_rad, 2.0 * std::numbers::pi); }
+// An angle wrapped to [-pi, pi]. Within it the remainder is the angle itself (the quotient rounds
+// to 0, ties to even), so it is returned as it is: the same bits, without the division.
+inline double wrapAngle(double a_rad) {
+  if (std::abs(a_rad) <= std::numbers::pi) return a_rad;
+  return std::remainder(a_rad, 2.0 * std::numbers::pi);
+}
 
 }  // namespace uavsim::sim
