@@ -242,8 +242,8 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   // predicted pose (overwritten by the integration before collision detection, which is
   // skipped, could read it), the predictive contacts (no CCD this step, none to release), the
   // islands (no manifold), the actions, callbacks and motion states (none), the deactivation
-  // timer (disabled) and the profiler's zones. Returns false, having changed nothing but the far
-  // budget, where the full step is needed.
+  // timer (disabled) and the profiler's zones. Returns false where the full step is needed,
+  // having changed only the far budget and the dispatch fields that step sets to the same values.
   bool stepAlone(btScalar dt) {
     if (!free_flight_shortcut || kinematic_objects_ || btFuzzyZero(dt) ||
         getDebugDrawer() != nullptr || m_internalPreTickCallback != nullptr ||
