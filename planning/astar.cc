@@ -72,7 +72,53 @@ uint32_t activeMoves(Connectivity connectivity) {
   return mask;
 }
 
+// Whether this thread's spare may be used: a search memory released while the thread's storage
+// is being destroyed is freed instead. Trivially destructible, so readable at any time.
+enum class SpareState : uint8_t { kUnused, kAlive, kGone };
+thread_local SpareState spare_state = SpareState::kUnused;
+
 }  // namespace
+
+struct AStar::Spare {
+  ZeroedArray<Node> nodes;
+  ZeroedArray<uint32_t> heap_pos;
+  std::vector<Entry> heap;  // empty, with its capacity
+  int64_t count = 0;
+  uint32_t generation = 0;  // the last one its nodes were stamped with
+  ~Spare() { spare_state = SpareState::kGone; }
+};
+
+AStar::Spare* AStar::spare() {
+  if (spare_state == SpareState::kGone) return nullptr;
+  thread_local Spare s;
+  spare_state = SpareState::kAlive;
+  return &s;
+}
+
+AStar::~AStar() {
+  if (!nodes_ || layout_.bricked || layout_.count > kBrickedMinCells) return;
+  Spare* s = spare();
+  if (s == nullptr || (s->nodes && s->count > layout_.count)) return;  // keep the larger
+  s->nodes = std::move(nodes_);
+  s->heap_pos = std::move(heap_pos_);
+  s->heap = std::move(heap_);
+  s->count = layout_.count;
+  s->generation = generation_;
+}
+
+void AStar::takeMemory() {
+  Spare* s = spare();
+  if (s != nullptr && s->nodes && s->count >= layout_.count) {
+    nodes_ = std::move(s->nodes);
+    heap_pos_ = std::move(s->heap_pos);
+    heap_ = std::move(s->heap);
+    generation_ = s->generation;
+    epoch_ = generation_ + 1;  // 0 after 2^32 generations: plan() then forgets every stamp
+    return;
+  }
+  nodes_ = zeroedArray<Node>(static_cast<size_t>(layout_.count));
+  heap_pos_ = zeroedArray<uint32_t>(static_cast<size_t>(layout_.count));
+}
 
 AStar::AStar(const OccupancyGrid& grid, const AStarOptions& options)
     : geometry_(grid.geometry()),
@@ -294,6 +340,7 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
 
   const int32_t start_node = node(start);
   Node& s = nodes_[start_node];
+  if (s.stamp < epoch_) s.bits = 0;  // left by an earlier AStar's search
   s.g = 0;
   s.stamp = gen;
   push({h(start), 0, start_index, start_node});
@@ -333,6 +380,7 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
       const int64_t g = top.g + kStepCost[table[d].order];
       const bool seen = v.stamp == gen;
       if (seen && v.g <= g) continue;
+      if (v.stamp < epoch_) v.bits = 0;  // left by an earlier AStar's search
       v.stamp = gen;
       v.g = g;
       v.bits = (v.bits & ~kParentMask) | (uint32_t(d) << kParentShift);
@@ -369,23 +417,21 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
     result.cost_m = 0.0;
     return finish(PlannerStatus::kFound);
   }
-  if (!nodes_) {  // the first search allocates the per-cell memory
-    nodes_ = zeroedArray<Node>(static_cast<size_t>(layout_.count));
-    heap_pos_ = zeroedArray<uint32_t>(static_cast<size_t>(layout_.count));
-  }
+  if (!nodes_) takeMemory();  // the first search takes the per-cell memory
 
   if (++generation_ == 0) {
-    // After 2^32 queries the stamps could alias: forget them all, once.
-    for (int64_t i = 0; i < layout_.count; ++i) nodes_[i].stamp = 0;
+    // After 2^32 generations the stamps could alias: forget every node, once.
+    std::fill_n(nodes_.get(), layout_.count, Node{});
     generation_ = 1;
+    epoch_ = 1;
   }
   goal_ = goal;
-  // A previous query may have stopped with nodes still open.
-  for (const Entry& e : heap_) heap_pos_[e.node] = kNotInHeap;
-  heap_.clear();
   const bool reached = layout_.bricked
                            ? search<true>(start, start_index, goal_index, &result.nodes_expanded)
                            : search<false>(start, start_index, goal_index, &result.nodes_expanded);
+  // The search may have stopped with nodes still open.
+  for (const Entry& e : heap_) heap_pos_[e.node] = kNotInHeap;
+  heap_.clear();
   if (!reached) return finish(PlannerStatus::kNoPath);
 
   // Walk the parent moves back from the goal.

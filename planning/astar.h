@@ -70,11 +70,16 @@ struct AStarResult {
 // itself); construction costs a copy of the grid (OccupancyGrid's, shared until written) and no
 // more, and a query touches (and the process maps) only the cells it reaches;
 // search memory is reused across queries through generation stamps and nothing is allocated once
-// the heap has grown. Memory: the grid's blocked pages plus 20 bytes per cell reached. plan()
-// mutates that memory: use one AStar per thread.
+// the heap has grown, and across AStars of one thread through a spare (below). Memory: the
+// grid's blocked pages plus 20 bytes per cell reached. plan() mutates that memory: use one AStar
+// per thread.
 class AStar {
  public:
   explicit AStar(const OccupancyGrid& grid, const AStarOptions& options = {});
+  // Hands its per-cell memory to this thread's next AStar (see below).
+  ~AStar();
+  AStar(AStar&&) noexcept = default;
+  AStar& operator=(AStar&&) noexcept = default;
 
   const GridGeometry& geometry() const { return geometry_; }
   const AStarOptions& options() const { return options_; }
@@ -119,6 +124,16 @@ class AStar {
     return static_cast<int32_t>((brick << (s[0] + s[1] + s[2])) | within);
   }
 
+  // One spare set of per-cell memory per thread, that of the last AStar destroyed with a flat
+  // layout (at most kBrickedMinCells nodes): the next AStar of a grid no larger (a batch's next
+  // flight, a script's next plan) takes it instead of the allocator's, which would clear it
+  // again. Its nodes keep what earlier searches left: their stamps are older than the taker's
+  // first generation (epoch_), and a node's bits are cleared when a search first touches it.
+  // Between searches heap_pos_ is all zero.
+  struct Spare;
+  static Spare* spare();
+  void takeMemory();
+
   int64_t heuristic(const Eigen::Vector3i& cell) const;
   // The legal moves of a free cell: those whose spanned box is free and inside the grid.
   uint32_t legalMoves(const Eigen::Vector3i& cell, int64_t index) const;
@@ -135,12 +150,14 @@ class AStar {
   const uint8_t* blocked_;     // its cells, 1 blocked
   uint32_t active_moves_ = 0;  // of the connectivity
   Layout layout_;
-  // Zero: never reached, moves not known. None before the first search.
+  // Zero, or stamped before epoch_: never reached, moves not known. None before the first
+  // search.
   ZeroedArray<Node> nodes_;
   std::vector<Entry> heap_;  // 4-ary min-heap on (f, -g)
   // 1 + slot in heap_ of an open node, for decrease-key; 0 when not in the heap.
   ZeroedArray<uint32_t> heap_pos_;
   uint32_t generation_ = 0;
+  uint32_t epoch_ = 1;  // this AStar's first generation: older stamps are another grid's
   Eigen::Vector3i goal_{0, 0, 0};
   // For the heuristics that are linear in the sorted |offset| (octile 26, Manhattan, zero):
   // h = w[0] dmax + w[1] dmid + w[2] dmin.

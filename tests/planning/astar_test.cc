@@ -4,6 +4,8 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -325,6 +327,52 @@ TEST(AStarTest, BrickedNodeOrderFindsTheSamePaths) {
     }
   }
   EXPECT_GT(found, 40);
+}
+
+// An AStar takes the per-cell memory the last one of its thread left (a batch's next flight):
+// what the earlier searches of another grid wrote there (stamps, known moves, parents) changes
+// no result. The reference runs in a thread of its own, whose AStars start from the allocator's
+// zeroed memory.
+TEST(AStarTest, MemoryLeftByAnEarlierAStarOfAnotherGridChangesNoResult) {
+  const Eigen::Vector3i size(24, 24, 8);
+  const OccupancyGrid open(GridGeometry(Eigen::Vector3d::Zero(), 1.0, size));
+  const OccupancyGrid dense = randomGrid(size, 0.3, 7);
+  const OccupancyGrid smaller = randomGrid({20, 24, 8}, 0.2, 8);
+  std::vector<std::pair<Eigen::Vector3i, Eigen::Vector3i>> queries;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> x(0, 19), y(0, size.y() - 1), z(0, size.z() - 1);
+  for (int q = 0; q < 12; ++q)
+    queries.push_back({{x(rng), y(rng), z(rng)}, {x(rng), y(rng), z(rng)}});
+  const auto planAll = [&](const OccupancyGrid& grid) {
+    AStar astar(grid);
+    std::vector<AStarResult> results;
+    for (const auto& [s, g] : queries) results.push_back(astar.plan(s, g));
+    return results;
+  };
+  std::vector<AStarResult> want_dense, want_smaller;
+  std::thread([&] {
+    want_dense = planAll(dense);
+    want_smaller = planAll(smaller);
+  }).join();
+  int found = 0;
+  for (int round = 0; round < 3; ++round) {
+    {
+      // Dijkstra over the open grid: every node stamped, and its moves known to be all legal.
+      AStar flood(open, {Connectivity::k26, Heuristic::kZero});
+      ASSERT_TRUE(flood.plan({0, 0, 0}, {23, 23, 7}).found());
+      EXPECT_GT(flood.plan({23, 0, 0}, {0, 23, 7}).nodes_expanded, size.prod() / 2);
+    }
+    for (const auto* want : {&want_dense, &want_smaller}) {
+      const std::vector<AStarResult> got = planAll(want == &want_dense ? dense : smaller);
+      for (size_t q = 0; q < queries.size(); ++q) {
+        ASSERT_EQ(got[q].status, (*want)[q].status) << "round " << round << " query " << q;
+        EXPECT_EQ(got[q].path, (*want)[q].path) << "round " << round << " query " << q;
+        EXPECT_EQ(got[q].nodes_expanded, (*want)[q].nodes_expanded);
+        found += got[q].found();
+      }
+    }
+  }
+  EXPECT_GT(found, 12);
 }
 
 }  // namespace
