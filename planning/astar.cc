@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <utility>
 
+#include "planning/thread_spare.h"
+
 namespace uavsim::planning {
 namespace {
 
@@ -72,11 +74,6 @@ uint32_t activeMoves(Connectivity connectivity) {
   return mask;
 }
 
-// Whether this thread's spare may be used: a search memory released while the thread's storage
-// is being destroyed is freed instead. Trivially destructible, so readable at any time.
-enum class SpareState : uint8_t { kUnused, kAlive, kGone };
-thread_local SpareState spare_state = SpareState::kUnused;
-
 }  // namespace
 
 struct AStar::Spare {
@@ -85,19 +82,11 @@ struct AStar::Spare {
   std::vector<Entry> heap;  // empty, with its capacity
   int64_t count = 0;
   uint32_t generation = 0;  // the last one its nodes were stamped with
-  ~Spare() { spare_state = SpareState::kGone; }
 };
-
-AStar::Spare* AStar::spare() {
-  if (spare_state == SpareState::kGone) return nullptr;
-  thread_local Spare s;
-  spare_state = SpareState::kAlive;
-  return &s;
-}
 
 AStar::~AStar() {
   if (!nodes_ || layout_.bricked || layout_.count > kBrickedMinCells) return;
-  Spare* s = spare();
+  Spare* s = ThreadSpare<Spare>::get();
   if (s == nullptr || (s->nodes && s->count > layout_.count)) return;  // keep the larger
   s->nodes = std::move(nodes_);
   s->heap_pos = std::move(heap_pos_);
@@ -107,7 +96,7 @@ AStar::~AStar() {
 }
 
 void AStar::takeMemory() {
-  Spare* s = spare();
+  Spare* s = ThreadSpare<Spare>::get();
   if (s != nullptr && s->nodes && s->count >= layout_.count) {
     nodes_ = std::move(s->nodes);
     heap_pos_ = std::move(s->heap_pos);

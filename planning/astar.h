@@ -131,7 +131,6 @@ class AStar {
   // first generation (epoch_), and a node's bits are cleared when a search first touches it.
   // Between searches heap_pos_ is all zero.
   struct Spare;
-  static Spare* spare();
   void takeMemory();
 
   int64_t heuristic(const Eigen::Vector3i& cell) const;
