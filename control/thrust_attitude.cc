@@ -87,6 +87,4 @@ Eigen::Vector3d attitudeError_B(const Eigen::Quaterniond& q_WB, const Eigen::Qua
 
 double yawOf(const Eigen::Matrix3d& R_WB) { return std::atan2(R_WB(1, 0), R_WB(0, 0)); }
 
-double wrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
-
 }  // namespace uavsim::control

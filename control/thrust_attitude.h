@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
 
 namespace uavsim::control {
 
@@ -69,7 +71,12 @@ Eigen::Vector3d attitudeError_B(const Eigen::Quaterniond& q_WB, const Eigen::Qua
 // The z-y-x yaw angle of R_WB, in [-pi, pi].
 double yawOf(const Eigen::Matrix3d& R_WB);
 
-// The angle of x wrapped to [-pi, pi].
-double wrapAngle(double angle_rad);
+// The angle wrapped to [-pi, pi]: std::remainder(angle, 2 pi). Within [-pi, pi] that is the
+// angle itself (the quotient rounds to 0, ties to even), so it is returned as it is: the same
+// bits, without the division (the flight's yaw metric wraps at every control step).
+inline double wrapAngle(double angle_rad) {
+  if (std::abs(angle_rad) <= std::numbers::pi) return angle_rad;
+  return std::remainder(angle_rad, 2.0 * std::numbers::pi);
+}
 
 }  // namespace uavsim::control

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "control/thrust_attitude.h"
 #include "sim/actuation_stage.h"
 #include "sim/battery_stage.h"
 #include "sim/clearance_stage.h"
@@ -240,7 +241,8 @@ void Flight::Impl::controlStep() {
     r.failure_detail = "the controller was given a non-finite state or reference";
     return;
   }
-  metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W, wrapAngle(yawOf(d.x.q_WB) - d.ref.yaw_rad));
+  metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W,
+                         control::wrapAngle(yawOf(d.x.q_WB) - d.ref.yaw_rad));
 }
 
 bool Flight::Impl::step() {

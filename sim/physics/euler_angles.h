@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace uavsim::sim {
 
@@ -19,13 +18,6 @@ inline Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q_WB) {
 inline double yawOf(const Eigen::Quaterniond& q_WB) {
   const Eigen::Matrix3d R = q_WB.toRotationMatrix();
   return std::atan2(R(1, 0), R(0, 0));
-}
-
-// An angle wrapped to [-pi, pi]. Within it the remainder is the angle itself (the quotient rounds
-// to 0, ties to even), so it is returned as it is: the same bits, without the division.
-inline double wrapAngle(double a_rad) {
-  if (std::abs(a_rad) <= std::numbers::pi) return a_rad;
-  return std::remainder(a_rad, 2.0 * std::numbers::pi);
 }
 
 }  // namespace uavsim::sim
