@@ -168,7 +168,10 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   // narrow phase would have nothing to do. A distance measured once lasts until the vehicle has
   // moved (Chebyshev) that far less the radius and skin, so a step costs one subtraction.
   void performDiscreteCollisionDetection() override {
-    if (farFromEverything()) {
+    // A step that stepAlone() declined as near has its answer already.
+    const bool near_known = near_known_;
+    near_known_ = false;
+    if (!near_known && farFromEverything()) {
       ++far_skips;
     } else {
       btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
@@ -261,7 +264,10 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
     dispatch.m_timeStep = dt;
     dispatch.m_stepCount = 0;
     dispatch.m_debugDraw = nullptr;
-    if (!farFromEverything()) return false;  // the full step asks again, with the same answer
+    if (!farFromEverything()) {
+      near_known_ = true;  // for the full step's collision detection, which would ask again
+      return false;
+    }
     ++far_skips;
     m_localTime = m_latencyMotionStateInterpolation ? 0.0 : dt;
     m_fixedTimeStep = 0.0;
@@ -298,6 +304,7 @@ class LeanDynamicsWorld final : public btDiscreteDynamicsWorld {
   }
 
   bool free_flight_ = false;
+  bool near_known_ = false;     // this step's farFromEverything() was false (stepAlone)
   double far_budget_m_ = -1.0;  // distance the vehicle may still move with nothing near
   bool kinematic_objects_ = false;
   btVector3 far_c_W_{0.0, 0.0, 0.0};
