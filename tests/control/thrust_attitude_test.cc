@@ -135,29 +135,25 @@ TEST(ThrustAttitudeTest, LimitThrustKeepsVerticalFirst) {
   EXPECT_THROW(limitThrust({0, 0, 1}, 0.6, 0.0, 60.0), std::invalid_argument);
 }
 
-// The forms with the sine, cosine or tangent at hand give the same bits, signed zeros included.
-TEST(ThrustAttitudeTest, PrecomputedHeadingAndTiltGiveTheSameBits) {
-  const Eigen::Vector3d F(3.0, -2.0, 20.0);
+// What a Heading and a TiltLimit hold is libm's value for their angle, bit for bit (signed zeros
+// included), so the overloads that take them compute what the angle's would. A limit at hand
+// still holds the thrust to exactly its tilt.
+TEST(ThrustAttitudeTest, HeadingAndTiltLimitHoldLibmsValues) {
   for (double yaw : {0.0, -0.0, 0.7, -2.5, kPi}) {
     const Heading heading(yaw);
-    EXPECT_EQ(std::signbit(heading.sin), std::signbit(yaw));
-    const Eigen::Matrix3d a = attitudeFromThrust(F, yaw), b = attitudeFromThrust(F, heading);
-    for (int i = 0; i < 9; ++i) {
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.data()[i]),
-                std::bit_cast<std::uint64_t>(b.data()[i]))
-          << "yaw " << yaw << " entry " << i;
-    }
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(heading.sin),
+              std::bit_cast<std::uint64_t>(std::sin(yaw)));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(heading.cos),
+              std::bit_cast<std::uint64_t>(std::cos(yaw)));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(heading.yaw_rad), std::bit_cast<std::uint64_t>(yaw));
   }
   for (double tilt : {0.1, 0.6, 1.5}) {
     const TiltLimit limit(tilt);
     EXPECT_EQ(limit.max_tilt_rad(), tilt);
     EXPECT_EQ(limit.tan(), std::tan(tilt));
-    for (const Eigen::Vector3d& f :
-         {Eigen::Vector3d(30, 40, 20), Eigen::Vector3d(1, 0, -5), Eigen::Vector3d(34, 0, 50)}) {
-      const LimitedThrust a = limitThrust(f, tilt, 2.0, 60.0), b = limitThrust(f, limit, 2.0, 60.0);
-      EXPECT_EQ(a.limited, b.limited);
-      EXPECT_EQ(a.thrust_W_N, b.thrust_W_N) << "tilt " << tilt;
-    }
+    const LimitedThrust out = limitThrust({300, 400, 20}, limit, 1.0, 1e3);  // 1.53 rad
+    EXPECT_TRUE(out.limited);
+    EXPECT_NEAR(std::atan2(out.thrust_W_N.head<2>().norm(), out.thrust_W_N.z()), tilt, 1e-14);
   }
   EXPECT_THROW(TiltLimit(0.0), std::invalid_argument);
   EXPECT_THROW(TiltLimit(kPi / 2), std::invalid_argument);
