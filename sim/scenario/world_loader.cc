@@ -191,8 +191,12 @@ class WorldReader {
         vr.fail(fv, e.what());
       }
     }
-    o.X_WO = poseFrom(r.requiredVec3("position"),
-                      r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
+    // A voxel file places its cells itself (its origin), so its object may leave out the
+    // position, as the contract's example does; every other shape needs one.
+    const bool placed_by_file = kind == "voxels";
+    o.X_WO = poseFrom(
+        placed_by_file ? r.vec3("position", Eigen::Vector3d::Zero()) : r.requiredVec3("position"),
+        r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
     o.known = r.boolean("known", o.known);
     // The world box of the shape's box: its eight corners moved by the pose.
     const Eigen::AlignedBox3d local = localBox(o.shape);
@@ -203,7 +207,7 @@ class WorldReader {
     std::ostringstream what;
     what << "the object (from [" << box_W.min().transpose() << "] to [" << box_W.max().transpose()
          << "])";
-    checkNearBounds(r, r.value("position"), box_W, what.str());
+    checkNearBounds(r, r.has("position") ? r.value("position") : r.value(kind), box_W, what.str());
     world_.objects.push_back(std::move(o));
   }
 

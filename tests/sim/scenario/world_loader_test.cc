@@ -129,6 +129,28 @@ TEST_F(WorldObjectsTest, PadsAndVoxels) {
   EXPECT_EQ(w.findPad("pad_a")->size_m, Eigen::Vector2d(1.2, 1.2));
 }
 
+// The contract's example: a voxel object without a position sits where its file's origin says.
+TEST_F(WorldObjectsTest, AVoxelObjectNeedsNoPosition) {
+  dir_.write("field.vox", "voxel 2 1 1\nresolution 0.5\norigin 10 20 0\n0 0 0\n1 0 0\n");
+  const World w = load(R"(  objects:
+    - name: field
+      class: generic
+      voxels: {file: field.vox}
+)");
+  ASSERT_EQ(w.objects.size(), 1u);
+  EXPECT_TRUE(w.objects[0].X_WO.isApprox(Eigen::Isometry3d::Identity(), 0.0));
+  const Eigen::AlignedBox3d box = std::get<VoxelShape>(w.objects[0].shape).surface->bounds();
+  EXPECT_EQ(box.min(), Eigen::Vector3d(10, 20, 0));
+  EXPECT_EQ(box.max(), Eigen::Vector3d(11, 20.5, 0.5));
+  // Every other shape still needs one.
+  EXPECT_THAT(errorOf("  objects:\n    - {name: a, box: {size: [1, 1, 1]}}\n"),
+              HasSubstr("world.objects.0: missing required key 'position'"));
+  // Outside the bounds without a position: the error points at the voxels key.
+  dir_.write("far.vox", "voxel 1 1 1\norigin 500 0 0\n0 0 0\n");
+  EXPECT_THAT(errorOf("  objects:\n    - {name: far, voxels: {file: far.vox}}\n"),
+              HasSubstr(":6:27: error: world.objects.0.voxels: the object"));
+}
+
 TEST_F(WorldObjectsTest, MalformedObjectsAreLocated) {
   EXPECT_THAT(errorOf("  objects:\n    - {name: a, box: {size: [1, 1, 1]}, sphere: {radius: 1}, "
                       "position: [1, 1, 1]}\n"),
