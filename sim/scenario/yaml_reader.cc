@@ -465,7 +465,24 @@ std::string MapReader::requiredString(std::string_view key) const {
 
 Eigen::Vector3d MapReader::vec3(std::string_view key, const Eigen::Vector3d& fallback,
                                 const Bound& bound) const {
-  return has(key) ? readVec3(source_, value(key), bound) : fallback;
+  if (!has(key)) return fallback;
+  const YamlValue v = value(key);
+  // `--set K.0=V` on a key the file leaves out builds a map of indices (applyOverrides): those
+  // elements replace the default's, as they would a written sequence's.
+  if (v.node.IsMap() && v.node.Mark().line < 0) {
+    Eigen::Vector3d out = fallback;
+    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+      const std::string part = it->first.Scalar();
+      const auto index = parseInt<std::size_t>(part);
+      if (!index || *index >= 3) {
+        fail(v, "has 3 elements; '" + part + "' is not an index into it");
+      }
+      out[static_cast<Eigen::Index>(*index)] =
+          readNumber(source_, {it->second, v.path + "." + part}, bound);
+    }
+    return out;
+  }
+  return readVec3(source_, v, bound);
 }
 
 Eigen::Vector3d MapReader::requiredVec3(std::string_view key, const Bound& bound) const {

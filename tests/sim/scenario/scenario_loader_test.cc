@@ -411,6 +411,26 @@ TEST_F(ScenarioLoaderTest, SetOverridesScalarsByDottedPath) {
   EXPECT_DOUBLE_EQ(s.trajectory.max_speed_mps, 5.5);
 }
 
+// The contract's own example, on a file without the block: the element replaces the default's.
+TEST_F(ScenarioLoaderTest, SetReachesAnElementOfASequenceTheFileLeavesOut) {
+  const std::string f = dir_.write("s.yaml", kMinimal);
+  const Scenario s = loadScenario(f, {{"disturbances.wind.mean.0", "4"},
+                                      {"disturbances.wind.mean.2", "-1"},
+                                      {"vehicle.inertia.1", "0.03"}});
+  EXPECT_EQ(s.disturbances.wind.mean_mps, Eigen::Vector3d(4, 0, -1));
+  const Scenario defaults = loadScenario(f);
+  EXPECT_EQ(s.vehicle.inertia_diag_kgm2,
+            Eigen::Vector3d(defaults.vehicle.inertia_diag_kgm2.x(), 0.03,
+                            defaults.vehicle.inertia_diag_kgm2.z()));
+  // Validated like a written element, and named by the --set that wrote it.
+  EXPECT_THAT(errorOf(kMinimal, {{"vehicle.inertia.1", "-2"}}),
+              AllOf(StartsWith("--set vehicle.inertia.1=-2: error: scenario.vehicle.inertia.1: "
+                               "expected a positive number")));
+  EXPECT_THAT(errorOf(kMinimal, {{"disturbances.wind.mean.3", "1"}}),
+              AllOf(StartsWith("--set disturbances.wind.mean.3=1: error: "),
+                    HasSubstr("has 3 elements; '3' is not an index into it")));
+}
+
 TEST_F(ScenarioLoaderTest, ADocumentBuildsRunsWithoutReadingAnyFileAgain) {
   const std::string f =
       dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [1, 2, 3]}}\n"));
