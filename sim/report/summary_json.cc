@@ -21,23 +21,27 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   j["seed"] = r.seed;
   j["success"] = r.success;
   j["failure"] = r.failure == Failure::kNone ? json(nullptr) : json(failureName(r.failure));
+  // Without a path nothing was flown: the flight's and the tracking's metrics do not apply (null,
+  // as the contract asks), and a batch's statistics leave such runs out instead of averaging 0s.
+  const bool flown = r.failure != Failure::kNoPath;
+  const auto ifFlown = [flown](double v) { return flown ? json(v) : json(nullptr); };
   j["planning"] = {{"planner", r.planning.planner},
                    {"time_ms", r.planning.time_ms},
                    {"nodes_expanded", orNull(r.planning.nodes_expanded)},
-                   {"path_length_m", r.planning.path_length_m},
+                   {"path_length_m", ifFlown(r.planning.path_length_m)},
                    {"iterations", orNull(r.planning.iterations)}};
-  j["flight"] = {{"sim_time_s", r.sim_time_s},
-                 {"wall_time_s", r.wall_time_s},
-                 {"real_time_factor", r.real_time_factor},
-                 {"energy_wh", r.energy_wh},
-                 {"max_jerk_mps3", r.max_jerk_mps3},
-                 {"mean_jerk_mps3", r.mean_jerk_mps3}};
-  j["tracking"] = {{"mean_m", r.tracking_mean_m},
-                   {"rmse_m", r.tracking_rmse_m},
-                   {"max_m", r.tracking_max_m},
+  j["flight"] = {{"sim_time_s", ifFlown(r.sim_time_s)},
+                 {"wall_time_s", ifFlown(r.wall_time_s)},
+                 {"real_time_factor", ifFlown(r.real_time_factor)},
+                 {"energy_wh", ifFlown(r.energy_wh)},
+                 {"max_jerk_mps3", ifFlown(r.max_jerk_mps3)},
+                 {"mean_jerk_mps3", ifFlown(r.mean_jerk_mps3)}};
+  j["tracking"] = {{"mean_m", ifFlown(r.tracking_mean_m)},
+                   {"rmse_m", ifFlown(r.tracking_rmse_m)},
+                   {"max_m", ifFlown(r.tracking_max_m)},
                    {"final_horizontal_rmse_m", orNull(r.final_horizontal_rmse_m)},
                    {"final_vertical_rmse_m", orNull(r.final_vertical_rmse_m)},
-                   {"yaw_rmse_rad", r.yaw_rmse_rad},
+                   {"yaw_rmse_rad", ifFlown(r.yaw_rmse_rad)},
                    // beyond the contract: how far the controller's estimate was from the truth
                    {"estimate_rmse_m", orNull(r.estimate_rmse_m)}};
   json per_object = json::array();
@@ -129,8 +133,8 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   } else {
     j["replanning"] = nullptr;
   }
-  j["control"] = {{"step_time_us_mean", r.control_step_us_mean},
-                  {"step_time_us_max", r.control_step_us_max}};
+  j["control"] = {{"step_time_us_mean", ifFlown(r.control_step_us_mean)},
+                  {"step_time_us_max", ifFlown(r.control_step_us_max)}};
   if (r.qp) {
     j["control"]["qp_solve_us_mean"] = r.qp->solve_us_mean;
     j["control"]["qp_solve_us_max"] = r.qp->solve_us_max;

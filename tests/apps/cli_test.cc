@@ -234,6 +234,26 @@ TEST_F(CliTest, PlanWritesPlanJsonAndANoPathIsStillExitZero) {
   EXPECT_EQ(plan["grid"]["size"], nlohmann::json({40, 20, 20}));
   EXPECT_TRUE(plan["path"].empty());
 
+  // The flight it cannot fly: exit 0, failure no_path, every key present, and what needs a flight
+  // null (the contract's "null where not applicable"), not zeros a batch would average.
+  o = run("run p.yaml --out f --no-scene");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto summary = nlohmann::json::parse(slurp(dir_.path() / "f" / "summary.json"));
+  EXPECT_EQ(summary["failure"], "no_path");
+  EXPECT_EQ(summary["success"], false);
+  EXPECT_GT(summary["planning"]["nodes_expanded"].get<int>(), 0);
+  EXPECT_TRUE(summary["planning"]["path_length_m"].is_null());
+  for (const char* key : {"sim_time_s", "wall_time_s", "real_time_factor", "energy_wh",
+                          "max_jerk_mps3", "mean_jerk_mps3"}) {
+    ASSERT_TRUE(summary["flight"].contains(key)) << key;
+    EXPECT_TRUE(summary["flight"][key].is_null()) << key;
+  }
+  for (const char* key : {"mean_m", "rmse_m", "max_m", "yaw_rmse_rad"}) {
+    ASSERT_TRUE(summary["tracking"].contains(key)) << key;
+    EXPECT_TRUE(summary["tracking"][key].is_null()) << key;
+  }
+  EXPECT_TRUE(summary["control"]["step_time_us_mean"].is_null());
+
   // A lower wall with room above it: found, from the start cell to the goal cell.
   dir_.write("walled.yaml", R"(world:
   name: walled
