@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/mission_geometry.h"
+#include "sim/scenario/load_error.h"
 #include "sim/sensors/random_streams.h"
 
 namespace uavsim::sim {
@@ -162,6 +163,39 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
 MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets)
     : document_(path, sets), base_(document_.base()), geometry_(base_.world) {
   resolveMissionGeometry(base_, geometry_);
+  checkVariations();
+}
+
+void MonteCarloSource::checkVariations() const {
+  for (const Variation& v : base_.monte_carlo.variations) {
+    // What the variation draws most: its middle, its mean, each of its choices.
+    std::vector<std::string> values;
+    switch (v.kind) {
+      case Variation::Kind::kUniform:
+        values.push_back(exactText(v.a + 0.5 * (v.b - v.a)));
+        break;
+      case Variation::Kind::kNormal:
+        values.push_back(
+            exactText(v.truncate ? std::clamp(v.a, v.truncate->first, v.truncate->second) : v.a));
+        break;
+      case Variation::Kind::kChoice:
+        values = v.choices;
+        break;
+    }
+    for (const std::string& value : values) {
+      try {
+        Scenario s = document_.instantiate({{v.path, value}});
+        if (s.world.file == base_.world.file) {
+          resolveMissionGeometry(s, geometry_);
+        } else {
+          resolveMissionGeometry(s);
+        }
+      } catch (const LoadError& e) {
+        v.where.fail("the scenario refuses the value " + value + " this variation draws, so " +
+                     "its runs would fail: " + e.what());
+      }
+    }
+  }
 }
 
 MonteCarloRun MonteCarloSource::run(std::int64_t index) const {

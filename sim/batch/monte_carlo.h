@@ -79,6 +79,10 @@ class MonteCarloSource {
   MonteCarloRun run(std::int64_t index) const;
 
  private:
+  // A variation whose values the scenario refuses would fail every run as an error: refused
+  // before the first run instead, as a load error at the variation (exit 2).
+  void checkVariations() const;
+
   ScenarioDocument document_;
   Scenario base_;
   ClearanceMonitor::Geometry geometry_;

@@ -188,6 +188,7 @@ struct Variation {
   double b = 0.0;                                     // uniform: hi; normal: sigma
   std::optional<std::pair<double, double>> truncate;  // normal only
   std::vector<std::string> choices;                   // choice
+  KeyLocation where;                                  // of its entry in monte_carlo.variations
 };
 
 // Obstacles placed at random in every run of a batch (monte_carlo.obstacles): `count`

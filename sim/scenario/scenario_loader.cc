@@ -775,6 +775,7 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
     const MapReader vr(v.node, v.path, s.source(),
                        {"path", "uniform", "normal", "truncate", "choice"});
     Variation var;
+    var.where = locate(s.source(), v);
     var.path = vr.requiredString("path");
     const int kinds = vr.has("uniform") + vr.has("normal") + vr.has("choice");
     if (kinds != 1) {

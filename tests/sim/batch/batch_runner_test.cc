@@ -232,9 +232,9 @@ TEST_F(BatchRunnerTest, MergeRefusesShardsOfDifferentBatchesMissingOrUnfinishedS
 }
 
 TEST_F(BatchRunnerTest, ARunThatThrowsIsARecordedFailureAndTheBatchGoesOn) {
-  // About half the sampled max_time values are negative, which the scenario refuses.
+  // Some sampled max_time values are negative, which the scenario refuses (the middle is not).
   file_ = dir_.write("s.yaml", scenario("    runs: 8\n    seed: 4\n    variations: [{path: "
-                                        "sim.max_time, uniform: [-8, 8]}]\n"));
+                                        "sim.max_time, uniform: [-6, 10]}]\n"));
   const BatchOutcome outcome = batch("out", 2);
   EXPECT_EQ(outcome.progress.done, 8);
   const auto summary = nlohmann::json::parse(slurp(dir_.path() / "out" / "summary.json"));

@@ -10,8 +10,9 @@ namespace {
 
 TEST(RunsCsvRow, ALineReadsBackAsTheVeryRowWritten) {
   MonteCarloParams mc;
-  mc.variations.push_back({"vehicle.mass", Variation::Kind::kUniform, 2.0, 3.0, {}, {}});
-  mc.variations.push_back({"planner.type", Variation::Kind::kChoice, 0, 0, {}, {"astar", "apf"}});
+  mc.variations.push_back({"vehicle.mass", Variation::Kind::kUniform, 2.0, 3.0, {}, {}, {}});
+  mc.variations.push_back(
+      {"planner.type", Variation::Kind::kChoice, 0, 0, {}, {"astar", "apf"}, {}});
   const RunsCsvLayout layout = runsCsvLayout(mc);
   FlightResult result;
   result.success = false;

@@ -16,7 +16,9 @@
 namespace uavsim::sim {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 
 // Vigna's splitmix64.c seeded with 0 yields 0xe220a8397b1dcdaf, 0x6e789e6aa1b965f4,
 // 0x06c45d188009454f: run i of base seed 0 is output i + 1.
@@ -161,15 +163,36 @@ TEST_F(MonteCarloRunTest, SampledValuesLandInTheScenarioAndTheRunSeedInSim) {
 }
 
 TEST_F(MonteCarloRunTest, SampledValuesAreValidatedLikeFileValues) {
-  // max_time must be positive: the sampled value is refused with the key it came from.
+  // max_time must be positive: the sampled value is refused with the key it came from, before
+  // any run, at the variation that draws it.
   const Scenario base = load("    variations: [{path: sim.max_time, uniform: [-5, -1]}]\n");
   try {
     runOf(0);
     FAIL() << "a negative max_time was accepted";
   } catch (const LoadError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("--set sim.max_time="));
-    EXPECT_THAT(e.what(), HasSubstr("max_time"));
+    EXPECT_THAT(e.what(), StartsWith(file_ + ":8:18: error: scenario.monte_carlo.variations.0: "
+                                             "the scenario refuses the value -3 "));
+    EXPECT_THAT(e.what(), HasSubstr("--set sim.max_time=-3: error: scenario.sim.max_time"));
   }
+  // A key the scenario does not have, and a choice it does not know: the same.
+  const auto sourceError = [&](const std::string& variations) -> std::string {
+    load(variations);
+    try {
+      MonteCarloSource(file_, {});
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_THAT(sourceError("    variations: [{path: vehicle.wings, uniform: [0, 1]}]\n"),
+              HasSubstr("unknown key 'wings'"));
+  EXPECT_THAT(sourceError("    variations: [{path: planner.type, choice: [astar, warp]}]\n"),
+              AllOf(HasSubstr("refuses the value warp"), HasSubstr("got 'warp'")));
+  // Every choice the scenario takes, a normal's mean inside its truncation: accepted.
+  EXPECT_EQ(sourceError("    variations: [{path: planner.type, choice: [astar, straight]},\n"
+                        "                 {path: vehicle.mass, normal: [9, 1], truncate: [2, "
+                        "3]}]\n"),
+            "");
 }
 
 double horizontalDistanceToCylinder(const WorldObject& o, const Eigen::Vector3d& p_W,
