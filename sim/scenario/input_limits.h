@@ -38,6 +38,14 @@ struct InputLimits {
   static constexpr std::int64_t kMaxAntWalks = 1000000;
   // Beams of one range sensor scan (horizontal x vertical): each is cast at every scan.
   static constexpr std::int64_t kMaxRangeBeamsPerScan = 1000000;
+  // Physics steps of one flight (max_time x physics_hz): about 0.4 us each in free flight, so
+  // some minutes; and the rows it keeps (max_time x log_hz, plus one per step with detail_log),
+  // about kLogBytesPerRow each (measured: 2.8 GB peak for 5e6 rows at 100 Hz).
+  static constexpr std::int64_t kMaxPhysicsSteps = std::int64_t{1} << 30;
+  static constexpr std::int64_t kMaxLogRows = std::int64_t{1} << 20;
+  static constexpr double kLogBytesPerRow = 550.0;
+  // Seconds a sampling planner may be given.
+  static constexpr double kMaxSamplingTime_s = 3600.0;
   // Runs of a batch.
   static constexpr std::int64_t kMaxRuns = 10000000;
   // Names in files (objects, lines, pads, scenarios): bytes of UTF-8.

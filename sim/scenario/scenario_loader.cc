@@ -312,7 +312,11 @@ PlannerParams readPlanner(const MapReader& s) {
   const MapReader o = r.map("ompl", {"time_limit", "iterations", "range", "goal_bias", "objective",
                                      "clearance_weight", "motion_resolution"});
   SamplingOptions& so = p.ompl;
-  so.time_limit_s = o.number("time_limit", so.time_limit_s, Bound::positive());
+  // A sampling planner stops at its time limit or its iterations, whichever comes first, and
+  // iterations may be 0 (none): the time limit is what bounds a plan.
+  so.time_limit_s =
+      o.number("time_limit", so.time_limit_s,
+               {0.0, InputLimits::kMaxSamplingTime_s, true, false, "a time in (0, 3600] s"});
   so.iterations = o.integer("iterations", so.iterations, 0, 1000000000);
   so.range_m = o.number("range", so.range_m, Bound::nonNegative());
   so.goal_bias =
@@ -675,6 +679,32 @@ SimParams readSim(const MapReader& s) {
   p.seed = r.unsignedInteger("seed", p.seed);
   p.detail_log = r.boolean("detail_log", p.detail_log);
   p.save_map = r.boolean("save_map", p.save_map);
+  // A flight keeps every logged row (the report and the outputs are written from them), and a
+  // detail log a row per physics step: both are estimated here, before a step is flown.
+  if (!largeInputsAllowed()) {
+    const double steps = std::ceil(p.max_time_s * p.physics_hz);
+    const double rows = std::ceil(p.max_time_s * p.log_hz) + (p.detail_log ? steps : 0.0);
+    const auto at = [&](const char* key) {
+      return r.has(key) ? r.value(key) : r.value("max_time");
+    };
+    if (steps > static_cast<double>(InputLimits::kMaxPhysicsSteps)) {
+      r.fail(at("max_time"),
+             "max_time x physics_hz is " + formatCount(steps) +
+                 " physics steps, above the limit of " +
+                 formatCount(static_cast<double>(InputLimits::kMaxPhysicsSteps)) +
+                 "; shorten max_time or lower physics_hz (--allow-large lifts this)");
+    }
+    if (rows > static_cast<double>(InputLimits::kMaxLogRows)) {
+      r.fail(at(p.detail_log ? "detail_log" : "log_hz"),
+             "max_time x " +
+                 std::string(p.detail_log ? "(log_hz + physics_hz, detail_log)" : "log_hz") +
+                 " is " + formatCount(rows) + " logged rows, " +
+                 formatBytes(rows * InputLimits::kLogBytesPerRow) +
+                 " kept in memory, above the limit of " +
+                 formatCount(static_cast<double>(InputLimits::kMaxLogRows)) +
+                 " rows; shorten max_time or lower log_hz (--allow-large lifts this)");
+    }
+  }
   return p;
 }
 

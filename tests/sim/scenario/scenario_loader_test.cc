@@ -396,6 +396,26 @@ TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
               HasSubstr("needs a grid of 5.0e8 cells (about 11 GB of address space"));
 }
 
+// What a flight keeps and steps grows with max_time: estimated before it is flown.
+TEST_F(ScenarioLoaderTest, FlightLengthIsBoundedByTheRowsItKeepsAndTheStepsItTakes) {
+  // 2.9 h at 100 Hz is 1.04e6 rows, within 2^20; 3 h is not.
+  EXPECT_NO_THROW(loadScenario(dir_.write("a.yaml", minimalWith("  sim: {max_time: 10400}\n"))));
+  EXPECT_THAT(errorOf(minimalWith("  sim: {max_time: 10800}\n")),
+              AllOf(HasSubstr("scenario.sim.max_time: max_time x log_hz is 1.1e6 logged rows"),
+                    HasSubstr("above the limit of 1.0e6 rows")));
+  EXPECT_THAT(errorOf(minimalWith("  sim: {max_time: 20, physics_hz: 1000000, log_hz: 1000000}\n")),
+              HasSubstr("scenario.sim.log_hz: max_time x log_hz is 2.0e7 logged rows"));
+  // A detail log keeps a row per physics step.
+  EXPECT_THAT(errorOf(minimalWith("  sim: {max_time: 1100, detail_log: true}\n")),
+              HasSubstr("scenario.sim.detail_log: max_time x (log_hz + physics_hz, detail_log)"));
+  // The log thinned to 1 Hz still leaves the steps: 1e10 at 1 kHz.
+  EXPECT_THAT(errorOf(minimalWith("  sim: {max_time: 1e7, log_hz: 1}\n")),
+              HasSubstr("max_time x physics_hz is 1.0e10 physics steps, above the limit of 1.1e9"));
+  // A sampling planner's time limit bounds its plan (its iterations may be unbounded).
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: rrt_star, ompl: {time_limit: 1e12}}\n")),
+              HasSubstr("scenario.planner.ompl.time_limit: expected a time in (0, 3600] s"));
+}
+
 TEST_F(ScenarioLoaderTest, SetOverridesScalarsByDottedPath) {
   const std::string f =
       dir_.write("s.yaml", minimalWith("  disturbances: {wind: {mean: [1, 2, 3]}}\n"));
