@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "sim/clearance/obstacle_motion.h"
@@ -418,6 +420,21 @@ std::vector<NodeData> worldNodes(SceneBuilder& b, const World& w) {
   // voxel surface.
   std::map<std::string, unsigned> shared_files;
   std::map<const TriangleMesh*, unsigned> shared_surfaces;
+  // Primitives too: one unit box, sphere and cylinder per class, sized by each object's node.
+  // assimp's glTF exporter costs more than linearly in meshes (5.6 s for 1000 boxes), not in
+  // nodes.
+  std::map<std::string, unsigned> shared_primitives;
+  const auto unitPrimitive = [&](const std::string& kind, const std::string& cls,
+                                 unsigned material) {
+    auto [it, fresh] = shared_primitives.try_emplace(kind + "\n" + cls, 0);
+    if (fresh) {
+      const std::string name = cls + " " + kind;
+      it->second = b.addMesh(kind == "box"      ? box(name, material, Eigen::Vector3d::Ones())
+                             : kind == "sphere" ? sphere(name, material, 1.0)
+                                                : cylinder(name, material, 1.0, 1.0));
+    }
+    return it->second;
+  };
   for (const WorldObject& o : w.objects) {
     const std::string cls = groupName(o.object_class);
     const unsigned material = materialIndex(cls);
@@ -445,11 +462,14 @@ std::vector<NodeData> worldNodes(SceneBuilder& b, const World& w) {
         [&](const auto& s) {
           using S = std::decay_t<decltype(s)>;
           if constexpr (std::is_same_v<S, BoxShape>) {
-            n.meshes.push_back(b.addMesh(box(o.name, material, s.size_m)));
+            n.meshes.push_back(unitPrimitive("box", cls, material));
+            n.X_PN = o.X_WO * Eigen::Scaling(s.size_m);
           } else if constexpr (std::is_same_v<S, SphereShape>) {
-            n.meshes.push_back(b.addMesh(sphere(o.name, material, s.radius_m)));
+            n.meshes.push_back(unitPrimitive("sphere", cls, material));
+            n.X_PN = o.X_WO * Eigen::Scaling(s.radius_m, s.radius_m, s.radius_m);
           } else if constexpr (std::is_same_v<S, CylinderShape>) {
-            n.meshes.push_back(b.addMesh(cylinder(o.name, material, s.radius_m, s.height_m)));
+            n.meshes.push_back(unitPrimitive("cylinder", cls, material));
+            n.X_PN = o.X_WO * Eigen::Scaling(s.radius_m, s.radius_m, s.height_m);
           } else if constexpr (std::is_same_v<S, MeshShape>) {
             addMeshFile(s);
           } else {
@@ -599,21 +619,48 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
   if (!sc.disturbances.dynamic_obstacles.empty() && !rows.empty()) {
     NodeData group;
     group.name = "moving obstacles";
-    for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) {
+    // One unit sphere and one unit box, sized by each obstacle's node (its scale stays while
+    // the animation moves and turns it).
+    std::optional<unsigned> unit_sphere, unit_box;
+    // Each animated obstacle adds its keys to the exporter's one buffer, which assimp grows to
+    // the exact size and copies whole at every addition: the export's time grows with the square
+    // of their number. So the scene animates the kSceneMaxMovingObstacles that came closest to
+    // the vehicle (the report's tables keep every one).
+    std::vector<const DynamicObstacle*> shown;
+    for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) shown.push_back(&o);
+    if (shown.size() > kSceneMaxMovingObstacles) {
+      std::map<std::string, double> closest_m;
+      for (const ObjectClearance& c : r.clearance_per_object) closest_m[c.name] = c.min_m;
+      const auto closest = [&](const DynamicObstacle* o) {
+        const auto it = closest_m.find(o->name);
+        return it == closest_m.end() ? std::numeric_limits<double>::infinity() : it->second;
+      };
+      std::stable_sort(shown.begin(), shown.end(),
+                       [&](const auto* a, const auto* b) { return closest(a) < closest(b); });
+      shown.resize(kSceneMaxMovingObstacles);
+    }
+    for (const DynamicObstacle* shown_obstacle : shown) {
+      const DynamicObstacle& o = *shown_obstacle;
       const ObstacleMotion motion(o, sc.sim.max_time_s,
                                   streamSeed(sc.sim.seed, "obstacle:" + o.name));
       const bool bird = o.shape == DynamicObstacleShape::kSphere;
-      NodeData n =
-          bird ? b.node("obstacle " + o.name, sphere(o.name, materialIndex("bird"), o.radius_m))
-               : b.node("obstacle " + o.name,
-                        box(o.name, materialIndex("ground vehicle"), o.size_m));
+      std::optional<unsigned>& unit = bird ? unit_sphere : unit_box;
+      if (!unit) {
+        unit = bird ? b.addMesh(sphere("bird", materialIndex("bird"), 1.0))
+                    : b.addMesh(box("ground vehicle", materialIndex("ground vehicle"),
+                                    Eigen::Vector3d::Ones()));
+      }
+      NodeData n;
+      n.name = "obstacle " + o.name;
+      n.meshes.push_back(*unit);
+      const Eigen::Vector3d scale_m = bird ? Eigen::Vector3d::Constant(o.radius_m) : o.size_m;
       for (std::size_t i : rows) {
         const double t = r.log[i].t_s;
         n.keys.push_back(
             {t, motion.p_W(t),
              Eigen::Quaterniond(Eigen::AngleAxisd(motion.yaw_rad(t), Eigen::Vector3d::UnitZ()))});
       }
-      n.X_PN.translation() = n.keys.front().p_W;
+      n.X_PN = Eigen::Translation3d(n.keys.front().p_W) * Eigen::Scaling(scale_m);
       group.children.push_back(std::move(n));
     }
     root.children.push_back(std::move(group));
@@ -658,28 +705,42 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
     addPolyline(m, flown, colours);
     root.children.push_back(pathGroup("flown path", std::move(m)));
   }
+  // Markers: one unit octahedron per kind, placed and sized by each marker's node (a mesh per
+  // marker made the export grow faster than the world's objects).
+  const auto marker = [&](const std::string& kind) {
+    MeshData m;
+    m.name = kind + " marker", m.material = materialIndex(kind);
+    addOctahedron(m, Eigen::Vector3d::Zero(), 1.0);
+    return b.addMesh(std::move(m));
+  };
+  const auto placed = [](const Eigen::Vector3d& p_W, double size_m) {
+    return Eigen::Affine3d(Eigen::Translation3d(p_W) * Eigen::Scaling(size_m));
+  };
   {
     NodeData g;
     g.name = "minimum clearance";
     const ObjectClearance* smallest = r.minClearance();
+    std::optional<unsigned> mesh;
     for (const ObjectClearance& c : r.clearance_per_object) {
       if (!c.p_W.allFinite()) continue;
-      MeshData m;
-      m.name = c.name, m.material = materialIndex("minimum clearance");
-      addOctahedron(m, c.p_W, &c == smallest ? 0.5 : 0.25);
-      g.children.push_back(b.node(
-          (&c == smallest ? "minimum clearance to " : "minimum to ") + c.name, std::move(m)));
+      if (!mesh) mesh = marker("minimum clearance");
+      NodeData n;
+      n.name = (&c == smallest ? "minimum clearance to " : "minimum to ") + c.name;
+      n.X_PN = placed(c.p_W, &c == smallest ? 0.5 : 0.25);
+      n.meshes.push_back(*mesh);
+      g.children.push_back(std::move(n));
     }
     if (!g.children.empty()) root.children.push_back(std::move(g));
   }
   if (!r.collisions.empty()) {
     NodeData g;
     g.name = "collisions";
+    const unsigned mesh = marker("collision");
     for (const CollisionEvent& c : r.collisions) {
-      MeshData m;
-      m.name = c.object, m.material = materialIndex("collision");
-      addOctahedron(m, c.p_W, 0.4);
-      g.children.push_back(b.node("collision with " + c.object, std::move(m)));
+      NodeData n;
+      n.name = "collision with " + c.object, n.X_PN = placed(c.p_W, 0.4);
+      n.meshes.push_back(mesh);
+      g.children.push_back(std::move(n));
     }
     root.children.push_back(std::move(g));
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct SceneDecimation {
 // world file; the vehicle is "vehicle" in "vehicle", a moving obstacle is "obstacle <name>"
 // in "moving obstacles". Unknown objects are not marked yet: the world has no `known` key.
 inline constexpr const char* kSceneRootNode = "uavsim";
+// Moving obstacles animated in a run's scene: those that came closest to the vehicle.
+inline constexpr std::size_t kSceneMaxMovingObstacles = 100;
 
 // scene.glb: glTF 2.0 (binary) of the world (meshes with their class as material, power
 // lines as tubes along their conductors, pads, the ground, a line box of the world's

@@ -126,8 +126,8 @@ TEST(SceneGlb, ReadsBackWithItsGroupsMeshesAndTheWorldsBounds) {
   EXPECT_NE(child(child(root, "moving obstacles"), "obstacle crow"), nullptr);
   EXPECT_EQ(child(root, "minimum clearance")->mNumChildren, 2u);
   // Meshes: vehicle, crow, 3 objects, line tube and axis, pad, ground, bounds, 3 paths,
-  // 2 minima, 1 collision.
-  EXPECT_EQ(s->mNumMeshes, 16u);
+  // the minima's marker (shared by both), the collision's.
+  EXPECT_EQ(s->mNumMeshes, 15u);
   unsigned lines = 0;
   for (unsigned i = 0; i < s->mNumMeshes; ++i)
     lines += s->mMeshes[i]->mPrimitiveTypes == aiPrimitiveType_LINE;
@@ -145,6 +145,59 @@ TEST(SceneGlb, ReadsBackWithItsGroupsMeshesAndTheWorldsBounds) {
   extend(s, root, aiMatrix4x4(), turned);
   EXPECT_NEAR(turned.max().y(), 40, 1e-4);
   EXPECT_NEAR(turned.min().z(), -60, 1e-4);
+}
+
+// Many objects, minima and moving obstacles: meshes shared (assimp's export grows faster than
+// its meshes), every object still its own node at its own size, and the closest moving
+// obstacles animated.
+TEST(SceneGlb, ManyObjectsShareTheirMeshesAndKeepTheirNodes) {
+  Scenario sc = scenario();
+  FlightResult r = flight();
+  for (int i = 0; i < 300; ++i) {
+    WorldObject o;
+    o.name = "crate_" + std::to_string(i);
+    o.object_class = ObjectClass::kBuilding;
+    o.shape = BoxShape{{1.0 + 0.01 * i, 2, 3}};
+    o.X_WO.translation() = Eigen::Vector3d(i % 60, 10 + i / 60, 1.5);
+    sc.world.objects.push_back(o);
+    r.clearance_per_object.push_back(
+        {o.name, "building", 5.0 + i, 1.0, Eigen::Vector3d(i % 60, 5, 10), true});
+  }
+  for (int i = 0; i < 150; ++i) {
+    DynamicObstacle bird;
+    bird.name = "bird_" + std::to_string(i);
+    bird.waypoints_W = {{0, 30, 10.0 + 0.1 * i}, {80, 30, 10.0 + 0.1 * i}};
+    bird.speed_mps = 4;
+    bird.radius_m = 0.2 + 0.001 * i;
+    sc.disturbances.dynamic_obstacles.push_back(bird);
+    // The later birds came closer: those are the ones animated.
+    r.clearance_per_object.push_back(
+        {bird.name, "bird", 200.0 - i, 1.0, Eigen::Vector3d(0, 30, 10), true});
+  }
+  Assimp::Importer importer;
+  const aiScene* s = read(importer, flightSceneGlb(r, sc));
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->mNumMeshes, 15u);  // as above: the crates share the depot's unit box
+  const aiNode* root = child(s->mRootNode, kSceneRootNode);
+  if (root == nullptr) root = s->mRootNode;
+  const aiNode* buildings = child(root, "building");
+  ASSERT_NE(buildings, nullptr);
+  EXPECT_EQ(buildings->mNumChildren, 301u);
+  // crate_299 keeps its size, 3.99 x 2 x 3 m, through its node's scale.
+  Eigen::AlignedBox3d box;
+  extend(s, child(buildings, "crate_299"), aiMatrix4x4(), box);
+  EXPECT_NEAR(box.sizes().x(), 3.99, 1e-5);
+  EXPECT_NEAR(box.sizes().y(), 2.0, 1e-5);
+  EXPECT_NEAR(box.sizes().z(), 3.0, 1e-5);
+  EXPECT_EQ(child(root, "minimum clearance")->mNumChildren, 452u);  // each crate and bird
+  ASSERT_EQ(s->mNumAnimations, 1u);
+  std::set<std::string> animated;
+  for (unsigned c = 0; c < s->mAnimations[0]->mNumChannels; ++c) {
+    animated.insert(s->mAnimations[0]->mChannels[c]->mNodeName.C_Str());
+  }
+  EXPECT_EQ(animated.size(), 1 + kSceneMaxMovingObstacles);
+  EXPECT_TRUE(animated.count("obstacle bird_149"));
+  EXPECT_FALSE(animated.count("obstacle bird_0"));
 }
 
 TEST(SceneGlb, AnimatesTheVehicleAndObstaclesOverTheFlightsSimTime) {
