@@ -1,5 +1,6 @@
 #include "sim/sampling/sampling_planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -38,6 +39,9 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
+
+// OMPL's goal region: the states within this of goal_W.
+constexpr double kGoalTolerance_m = 1e-9;
 
 double millisecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -249,6 +253,27 @@ class SamplingPlanner final : public planning::Planner {
       result.status = planning::PlannerStatus::kGoalBlocked;
       return result;
     }
+    // The start already in the goal region: the trivial path, without OMPL (whose RRT* and
+    // Informed RRT* end such a search with no solution). As A* returns the one cell for
+    // start == goal, which the mission planner flies as [start, goal].
+    if ((problem.goal_W() - problem.start_W()).norm() <= kGoalTolerance_m &&
+        checker.isMotionValid(problem.start_W(), problem.goal_W())) {
+      const auto t0 = Clock::now();
+      result.status = planning::PlannerStatus::kFound;
+      result.path_W = {problem.start_W(), problem.goal_W()};
+      result.length_m = polylineLength(result.path_W);
+      result.cost_m = result.length_m;
+      if (options_.objective == SamplingObjective::kLengthClearance) {  // its integrand at start
+        const double c_m = std::max(0.0, checker.clearance_m(problem.start_W()));
+        result.cost_m *= 1.0 + options_.clearance_weight / (1.0 + c_m);
+      }
+      result.nodes_expanded = 0;
+      result.iterations = 0;
+      result.time_ms = millisecondsSince(t0);
+      result.first_solution_ms = result.time_ms;
+      result.cost_progress.push_back({result.time_ms, 0, result.cost_m});
+      return result;
+    }
     std::lock_guard<std::mutex> lock(omplMutex());
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const std::uint64_t seed = problem.seed();
@@ -273,7 +298,7 @@ class SamplingPlanner final : public planning::Planner {
       start[i] = problem.start_W()[i];
       goal[i] = problem.goal_W()[i];
     }
-    pdef->setStartAndGoalStates(start, goal, 1e-9);
+    pdef->setStartAndGoalStates(start, goal, kGoalTolerance_m);
     ob::OptimizationObjectivePtr objective;
     if (options_.objective == SamplingObjective::kLengthClearance) {
       objective =

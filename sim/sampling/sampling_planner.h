@@ -25,7 +25,9 @@ namespace uavsim::sim {
 // PlannerResult: path_W is OMPL's solution path (not shortcut), length_m its length, cost_m
 // the objective's cost; nodes_expanded the states in the planner's graph; iterations the
 // search iterations run; cost_progress each improvement of the best cost (RRT*, Informed RRT*,
-// BIT*), first_solution_ms when the first path was found (those and RRT-Connect).
+// BIT*), first_solution_ms when the first path was found (those and RRT-Connect). A start
+// within 1e-9 m of the goal (and valid) is the trivial path [start_W, goal_W], found without
+// running OMPL (nodes_expanded and iterations 0), as A* finds its one cell.
 // Throws std::invalid_argument for a type that is not a sampling planner.
 std::unique_ptr<planning::Planner> makeSamplingPlanner(planning::PlannerType type,
                                                        const SamplingOptions& options,

@@ -130,6 +130,86 @@ TEST(SamplingPlanner, BlockedEndsAreStatusesNotPaths) {
   EXPECT_THROW(planning::makePlanner(PlannerType::kRrtStar), std::invalid_argument);
 }
 
+TEST(SamplingPlanner, AStartAtTheGoalIsTheTrivialPathWithoutASearch) {
+  const UTrap u;
+  const ClearanceMonitor::Geometry geometry(u.world);
+  for (const SamplingObjective objective :
+       {SamplingObjective::kLength, SamplingObjective::kLengthClearance}) {
+    SamplingOptions options;
+    options.objective = objective;
+    for (const PlannerType type : kSamplingTypes) {
+      SCOPED_TRACE(std::to_string(static_cast<int>(type)));
+      const auto planner =
+          makeSamplingPlanner(type, options, geometry, u.world.bounds, UTrap::kInflation_m);
+      // RRT* and Informed RRT* used to search their whole budget and report no path.
+      const planning::PlannerResult r =
+          planner->solve(planning::PlanningProblem::withoutGrid(u.start_W, u.start_W, 3));
+      ASSERT_TRUE(r.found());
+      EXPECT_EQ(r.path_W, (std::vector<Eigen::Vector3d>{u.start_W, u.start_W}));
+      EXPECT_EQ(r.length_m, 0.0);
+      EXPECT_EQ(r.cost_m, 0.0);
+      EXPECT_EQ(r.nodes_expanded, 0);
+      EXPECT_EQ(r.iterations, 0);
+      ASSERT_TRUE(r.first_solution_ms.has_value());
+      ASSERT_EQ(r.cost_progress.size(), 1u);
+      EXPECT_EQ(r.cost_progress[0].cost_m, 0.0);
+      // A blocked start stays a status.
+      const Eigen::Vector3d in_wall_W(10.5, 5, 1);
+      EXPECT_EQ(planner->solve(planning::PlanningProblem::withoutGrid(in_wall_W, in_wall_W)).status,
+                planning::PlannerStatus::kStartBlocked);
+    }
+  }
+}
+
+// Six walls sealing the goal in, in a world 1e6 m wide: each random query moves the checker's
+// monitor far, and its odometer soon passes the 1e7 m where its bounds used to round past their
+// slack, pass motions through the walls and give every planner but PRM* a path into the box.
+TEST(SamplingPlanner, NoPlannerFindsAPathIntoASealedBoxOfAWideWorld) {
+  World world;
+  world.name = "sealed_box";
+  world.bounds = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(1e6)};
+  const auto wall = [](const std::string& name, const Eigen::Vector3d& centre,
+                       const Eigen::Vector3d& size) {
+    return WorldObject{name, ObjectClass::kBuilding, BoxShape{size},
+                       Eigen::Isometry3d(Eigen::Translation3d(centre))};
+  };
+  world.objects = {
+      wall("wx0", {14.5, 20, 20}, {1, 12, 12}), wall("wx1", {25.5, 20, 20}, {1, 12, 12}),
+      wall("wy0", {20, 14.5, 20}, {12, 1, 12}), wall("wy1", {20, 25.5, 20}, {12, 1, 12}),
+      wall("wz0", {20, 20, 14.5}, {12, 12, 1}), wall("wz1", {20, 20, 25.5}, {12, 12, 1})};
+  const ClearanceMonitor::Geometry geometry(world);
+  const double inflation_m = 0.86;
+  SamplingOptions options;
+  options.iterations = 1000;
+  options.time_limit_s = 60.0;
+  for (const PlannerType type : kSamplingTypes) {
+    SCOPED_TRACE(std::to_string(static_cast<int>(type)));
+    const auto planner = makeSamplingPlanner(type, options, geometry, world.bounds, inflation_m);
+    const planning::PlannerResult r =
+        planner->solve(planning::PlanningProblem::withoutGrid({5, 5, 5}, {20, 20, 20}, 1));
+    EXPECT_EQ(planning::toString(r.status), "no_path") << r.path_W.size() << " points";
+    EXPECT_TRUE(r.path_W.empty());
+  }
+}
+
+TEST(ExactMotionChecker, AnswersDoNotDependOnHowFarItWasQueriedBefore) {
+  const UTrap u;
+  const ClearanceMonitor::Geometry geometry(u.world);
+  const ExactMotionChecker checker(geometry, UTrap::kInflation_m, u.world.bounds, 0.05);
+  ClearanceMonitor exact(geometry, UTrap::kInflation_m, ClearanceMonitor::Mode::kExhaustive);
+  for (int k = 0; k < 40; ++k) {
+    // Far jumps, as a planner's random samples make in a wide world, grow the odometer.
+    checker.clearance_m({k % 2 == 0 ? 5e10 : -5e10, 5, 1});
+    checker.clearance_m({k % 2 == 0 ? 5e10 : -5e10, 5, 1});
+    // A point queried twice (a state check, then a motion's first step from it).
+    const Eigen::Vector3d p_W(7.0 + 0.05 * k, 5.0 + 0.01 * k, 1);
+    const double exact_m = *exact.query(p_W, 0.0).clearance_m;
+    EXPECT_NEAR(checker.clearance_m(p_W), exact_m, 1e-9) << k;
+    EXPECT_NEAR(checker.clearance_m(p_W), exact_m, 1e-9) << k;
+    EXPECT_FALSE(checker.isMotionValid(p_W, u.goal_W)) << k;  // through the east wall
+  }
+}
+
 TEST(ExactMotionChecker, StepsByTheClearanceAndNeverThroughAWall) {
   const UTrap u;
   const ClearanceMonitor::Geometry geometry(u.world);

@@ -100,6 +100,24 @@ TEST(SamplingScenario, AStartInCollisionIsTheGridPlannersLoadError) {
   }
 }
 
+// A goal at the start: the mission planner gets every sampling planner's trivial path and flies
+// it as A*'s, [start, goal] of length 0.
+TEST(SamplingScenario, AGoalAtTheStartIsPlannedAsAStarPlansIt) {
+  const testing::TempDir dir;
+  dir.write("world.yaml", kWorld);
+  const std::string path = dir.write("s.yaml", scenario("[25, 10, 3]"));  // the goal
+  const MissionPlan astar = planMission(loadMission(path, {{"planner.type", "astar"}}));
+  ASSERT_TRUE(astar.found());
+  for (const char* type : kSamplingNames) {
+    SCOPED_TRACE(type);
+    const MissionPlan plan = planMission(loadMission(path, {{"planner.type", type}}));
+    ASSERT_TRUE(plan.found()) << planning::toString(plan.status);
+    EXPECT_EQ(plan.path_W, astar.path_W);
+    EXPECT_EQ(plan.path_length_m, astar.path_length_m);
+    EXPECT_EQ(plan.iterations, 0);
+  }
+}
+
 TEST(SamplingScenario, TheSmoothedPathIsFlown) {
   const testing::TempDir dir;
   dir.write("world.yaml", kWorld);
