@@ -3,4 +3,4 @@
 uavsim_room(uavsim_scenario)
 target_link_libraries(uavsim_scenario
   PUBLIC uavsim_physics uavsim_sensors uavsim_planning uavsim_control Eigen3::Eigen
-  PRIVATE yaml-cpp assimp::assimp)
+  PRIVATE yaml-cpp assimp::assimp nlohmann_json::nlohmann_json)

@@ -1,6 +1,9 @@
 #include "sim/scenario/mesh_loader.h"
 
 #include "sim/scenario/input_limits.h"
+#include "sim/scenario/mesh_nesting.h"
+
+#include <pthread.h>
 
 #include <algorithm>
 #include <array>
@@ -10,10 +13,12 @@
 #include <cerrno>
 #include <climits>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <mutex>
 #include <sstream>
@@ -357,6 +362,38 @@ void checkReadable(const std::string& path) {
   }
 }
 
+// The thread assimp runs on: its recursion depth is then the same whatever thread calls
+// (a worker's stack may be smaller than main's), with room far beyond the nesting limit
+// for the formats whose nesting is not checked. Reserved, not committed, until used.
+constexpr std::size_t kImportStackBytes = std::size_t{256} << 20;
+
+void runOnImportStack(const std::function<void()>& work) {
+  struct Call {
+    const std::function<void()>* work;
+    std::exception_ptr error;
+  } call{&work, nullptr};
+  pthread_attr_t attr;
+  if (pthread_attr_init(&attr) != 0) return work();
+  pthread_t thread;
+  const bool started = pthread_attr_setstacksize(&attr, kImportStackBytes) == 0 &&
+                       pthread_create(
+                           &thread, &attr,
+                           [](void* p) -> void* {
+                             Call& c = *static_cast<Call*>(p);
+                             try {
+                               (*c.work)();
+                             } catch (...) {
+                               c.error = std::current_exception();
+                             }
+                             return nullptr;
+                           },
+                           &call) == 0;
+  pthread_attr_destroy(&attr);
+  if (!started) return work();  // no address space for it: the caller's stack will do
+  pthread_join(thread, nullptr);
+  if (call.error) std::rethrow_exception(call.error);
+}
+
 struct MeshCache {
   std::mutex mutex;
   std::unordered_map<std::string, std::shared_future<std::shared_ptr<const TriangleMesh>>> meshes;
@@ -373,9 +410,9 @@ MeshCache& meshCache() {
 MeshLoadError::MeshLoadError(const std::string& file, const std::string& problem)
     : std::runtime_error("mesh file '" + file + "' " + problem), file_(file) {}
 
-TriangleMesh readMeshFile(const std::string& path) {
-  checkReadable(path);
+namespace {
 
+TriangleMesh importMesh(const std::string& path) {
   // Generous: assimp's importers read a file whole or in blocks of 4 KiB and more (under
   // ten calls for each file in tests/sim/mesh_loader_test.cc); a hang ends in well under
   // a second.
@@ -438,6 +475,19 @@ TriangleMesh readMeshFile(const std::string& path) {
     }
   }
   return std::move(builder).finish();
+}
+
+}  // namespace
+
+TriangleMesh readMeshFile(const std::string& path) {
+  checkReadable(path);
+  TriangleMesh mesh;
+  // The scan too: the memory it frees then serves the import (a thread has its own heap arena).
+  runOnImportStack([&] {
+    checkMeshNesting(path);
+    mesh = importMesh(path);
+  });
+  return mesh;
 }
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {

@@ -22,6 +22,18 @@ class MeshLoadError : public std::runtime_error {
   std::string file_;
 };
 
+// The deepest nesting readMeshFile accepts, checked before assimp reads the file: its
+// importers recurse once per level, and a file nested tens of thousands of levels deep
+// overflowed the stack. It bounds, whatever the file's name:
+//  - XML elements (any file, as an XML importer reads it), and Collada's node hierarchy:
+//    nested <node> elements plus the nodes each <instance_node> brings in;
+//  - JSON arrays and objects (a file that starts like JSON, a glb's JSON chunk), and the
+//    glTF node hierarchy through `children`.
+// Real meshes nest a few dozen levels. A node that is its own descendant is refused too.
+// Zipped (zae, 3mf) and other formats are not scanned; assimp runs on a thread with a
+// large stack for them.
+inline constexpr std::size_t kMaxMeshNestingDepth = 1000;
+
 // Reads every mesh of the file's scene with each node's transform applied, triangulated,
 // identical vertices joined and degenerate triangles, lines and points dropped. The
 // result is in metres with z up:
@@ -30,7 +42,8 @@ class MeshLoadError : public std::runtime_error {
 //    (x, y, z) -> (x, -z, y);
 //  - every other format (OBJ, STL, PLY, ...) carries no unit or axis and is taken as it
 //    is: metres, z up.
-// Throws MeshLoadError. Reads the file every time; see loadMesh for the cached version.
+// Throws MeshLoadError, also for nesting beyond kMaxMeshNestingDepth. Reads the file every
+// time; see loadMesh for the cached version.
 TriangleMesh readMeshFile(const std::string& path);
 
 // readMeshFile through a process-wide cache keyed by the canonical path: each distinct

@@ -12,6 +12,23 @@
 namespace uavsim::sim {
 namespace {
 
+// Cell corners are origin + R * index in double: with R too small beside the coordinates
+// the grid reaches, neighbouring corners round together and the cells lose their shape or
+// vanish (R = 1e-15 at 30 m left no triangle). R must be at least this fraction of the
+// largest |coordinate| (or of 1 m): rounding then moves a corner by at most 0.11% of a cell.
+constexpr double kMinRelativeResolution = 1e-13;
+
+// The largest |coordinate| of the grid's corners, at least 1 m; infinite when R * size
+// overflows (R is then far above any bound).
+double gridMagnitude_m(const VoxelShape& v) {
+  double reach = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double far = v.origin_m[a] + v.resolution_m * v.size_cells[a];
+    reach = std::max({reach, std::abs(v.origin_m[a]), std::abs(far)});
+  }
+  return reach;
+}
+
 std::int64_t key(const Eigen::Vector3i& c, const Eigen::Vector3i& size) {
   return (static_cast<std::int64_t>(c.z()) * size.y() + c.y()) * size.x() + c.x();
 }
@@ -70,6 +87,7 @@ VoxelShape readVoxelFile(const std::string& path) {
   v.file = path;
   std::string line;
   int line_no = 0;
+  int resolution_line = 0, origin_line = 0;
   bool have_header = false;
   bool in_cells = false;
   std::unordered_set<std::int64_t> occupied;
@@ -105,6 +123,7 @@ VoxelShape readVoxelFile(const std::string& path) {
         fail("expected 'resolution R' with R > 0 (metres per cell)");
       }
       noTrailing();
+      resolution_line = line_no;
       continue;
     }
     if (first == "origin" && !in_cells) {
@@ -113,6 +132,7 @@ VoxelShape readVoxelFile(const std::string& path) {
         fail("expected 'origin X Y Z' (metres)");
       }
       noTrailing();
+      origin_line = line_no;
       continue;
     }
     in_cells = true;
@@ -140,6 +160,17 @@ VoxelShape readVoxelFile(const std::string& path) {
   if (!have_header) {
     line_no = std::max(line_no, 1);
     fail("empty voxel file: expected the header 'voxel W H D'");
+  }
+  const double magnitude_m = gridMagnitude_m(v);
+  if (std::isfinite(magnitude_m) && v.resolution_m < kMinRelativeResolution * magnitude_m) {
+    // At the resolution line, or at the origin's when the default resolution is too small.
+    line_no = resolution_line > 0 ? resolution_line : origin_line;
+    std::ostringstream m;
+    m << "resolution " << v.resolution_m << " m is too small for a grid whose coordinates reach "
+      << magnitude_m << " m: its cell corners would round together or out of shape in double "
+      << "precision; expected a resolution of at least " << kMinRelativeResolution * magnitude_m
+      << " m (" << kMinRelativeResolution << " x max(1 m, the largest |coordinate| of the grid))";
+    fail(m.str());
   }
   if (v.cells.empty()) {
     line_no = std::max(line_no, 1);

@@ -1,6 +1,7 @@
 #include "sim/scenario/mesh_loader.h"
 
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -603,6 +604,160 @@ TEST(MeshLoadErrors, FaceIndexOutOfRange) {
   g.replace(g.find(R"("count": 3, "type": "VEC3")"),
             std::string(R"("count": 3, "type": "VEC3")").size(), R"("count": 300, "type": "VEC3")");
   expectLoadError(dir.write("bad_count.gltf", g), "");
+}
+
+// ---------------------------------------------------------------------------------
+// Nesting: assimp recurses once per level, so a deep file is refused before it reads it
+// (kMaxMeshNestingDepth), never a stack overflow.
+
+// gltf() with its one node at the bottom of a chain of `levels` nodes.
+std::string gltfChain(int levels) {
+  std::string chain;
+  for (int i = 1; i < levels; ++i) chain += R"({"children": [)" + std::to_string(i) + "]}, ";
+  std::string file = gltf("[0, 0, 0]");
+  const std::string node = R"({"mesh": 0, "translation": [0, 0, 0]})";
+  file.replace(file.find(node), 0, chain);
+  return file;
+}
+
+// A binary glTF 2.0 holding `json` as its only chunk.
+std::string glb(std::string json) {
+  json.append((4 - json.size() % 4) % 4, ' ');
+  const auto u32 = [](std::uint32_t v) {
+    std::string b(4, '\0');
+    for (int k = 0; k < 4; ++k) b[k] = static_cast<char>((v >> (8 * k)) & 0xff);
+    return b;
+  };
+  return "glTF" + u32(2) + u32(static_cast<std::uint32_t>(20 + json.size())) +
+         u32(static_cast<std::uint32_t>(json.size())) + "JSON" + json;
+}
+
+// A Z_UP Collada file in metres with the triangle of collada() as geometry "g".
+std::string colladaWith(const std::string& library_nodes, const std::string& scene_nodes) {
+  std::string file = collada("Z_UP", "1");
+  const std::string scene_start = "<library_visual_scenes>";
+  const std::size_t from = file.find(R"(<visual_scene id="s">)") + 21;
+  const std::size_t to = file.find("</visual_scene>");
+  file.replace(from, to - from, scene_nodes);
+  file.insert(file.find(scene_start), "<library_nodes>" + library_nodes + "</library_nodes>\n");
+  return file;
+}
+
+// `levels` nested <node> elements around the geometry, each with markup lookalikes that
+// are not elements (comments, CDATA, processing instructions, quoted attribute values)
+// and an empty <node/> sibling.
+std::string colladaNestedNodes(int levels, const std::string& lookalikes) {
+  std::string open, close;
+  for (int i = 0; i < levels; ++i) {
+    open += "<node id=\"n" + std::to_string(i) + "\" name='say \"a>b\" /> " + lookalikes + "'>" +
+            lookalikes + "<node id=\"e" + std::to_string(i) + "\"/>";
+    close += "</node>";
+  }
+  return colladaWith("", open + R"(<instance_geometry url="#g"/>)" + close);
+}
+
+TEST(MeshNesting, DeepGltfNodeChainsAreRefused) {
+  TempDir dir;
+  const int limit = static_cast<int>(kMaxMeshNestingDepth);
+  EXPECT_EQ(readMeshFile(dir.write("limit.gltf", gltfChain(limit))).triangles.size(), 1u);
+  expectLoadError(dir.write("over.gltf", gltfChain(limit + 1)),
+                  "nests its glTF nodes (through `children`) 1001 levels deep; at most 1000");
+  // 30,000 levels overflowed the stack inside assimp, as text and as glb.
+  expectLoadError(dir.write("deep.gltf", gltfChain(30000)), "30000 levels deep");
+  expectLoadError(dir.write("deep.glb", glb(gltfChain(30000))), "30000 levels deep");
+  // A node among its own children.
+  std::string cycle = gltfChain(3);
+  cycle.replace(cycle.find(R"({"children": [2]})"), 17, R"({"children": [2, 0]})");
+  expectLoadError(dir.write("cycle.gltf", cycle), "has a cycle in its node hierarchy");
+}
+
+TEST(MeshNesting, DeepJsonIsRefusedWhateverTheName) {
+  TempDir dir;
+  std::string deep = gltf("[0, 0, 0]");
+  deep.insert(deep.rfind('}'),
+              R"(, "extras": )" + std::string(1000000, '[') + std::string(1000000, ']'));
+  // rapidjson recursed into every level and overflowed the stack (assimp reads
+  // extension-less and unknown files as glTF too).
+  for (const char* name : {"deep.gltf", "deep.txt", "deep"}) {
+    expectLoadError(dir.write(name, deep), "nests its JSON arrays and objects more than 1000");
+  }
+}
+
+TEST(MeshNesting, DeepXmlIsRefusedWhateverTheName) {
+  TempDir dir;
+  // 50,000 nested Collada nodes overflowed the stack; so do other XML formats.
+  const std::string deep = colladaNestedNodes(50000, "");
+  for (const char* name : {"deep.dae", "deep.xml", "deep.bin"}) {
+    expectLoadError(dir.write(name, deep), "nests its XML elements more than 1000 levels deep");
+  }
+}
+
+TEST(MeshNesting, XmlDepthCountsElementsNotTheirLookalikes) {
+  TempDir dir;
+  // Openings that are not elements: the file is 990 + 4 levels deep and loads.
+  const std::string opens = "<!-- <node><node> --><![CDATA[<node><node>]]><?pi <node><node> ?>";
+  EXPECT_EQ(readMeshFile(dir.write("opens.dae", colladaNestedNodes(990, opens))).triangles.size(),
+            1u);
+  // Closings that are not elements: 1001 levels are still counted as such.
+  const std::string closes =
+      "<!-- </node></node> --><![CDATA[</node></node>]]><?pi </node></node> ?>";
+  expectLoadError(dir.write("closes.dae", colladaNestedNodes(1001, closes)),
+                  "nests its XML elements more than 1000 levels deep");
+}
+
+TEST(MeshNesting, ColladaInstanceNodesCountAsLevels) {
+  TempDir dir;
+  // assimp builds each <instance_node> recursively: a chain of them nests like elements.
+  const auto chain = [](int length) {
+    std::string library;
+    for (int i = 0; i < length; ++i) {
+      library += "<node id=\"c" + std::to_string(i) + "\"><instance_node url=\"#c" +
+                 std::to_string(i + 1) + "\"/></node>";
+    }
+    library +=
+        "<node id=\"c" + std::to_string(length) + R"("><instance_geometry url="#g"/></node>)";
+    return colladaWith(library, R"(<node id="top"><instance_node url="#c0"/></node>)");
+  };
+  EXPECT_EQ(readMeshFile(dir.write("short.dae", chain(3))).triangles.size(), 1u);
+  expectLoadError(dir.write("long.dae", chain(5000)), "5002 levels deep");
+  // A node that instances its ancestor (here by an escaped id) recursed forever.
+  const std::string cycle =
+      colladaWith(R"(<node id="a&amp;"><instance_geometry url="#g"/><node id="b">)"
+                  R"(<instance_node url="#a&#38;"/></node></node>)",
+                  R"(<node id="top"><instance_node url="#a&amp;"/></node>)");
+  expectLoadError(dir.write("cycle.dae", cycle), "has a cycle in its node hierarchy");
+}
+
+// The import has a stack of its own: a caller with a small stack (a worker thread) reads
+// the deepest file accepted as well as the main thread does.
+TEST(MeshNesting, ImportDoesNotDependOnTheCallersStack) {
+  TempDir dir;
+  struct Call {
+    std::string path;
+    std::size_t triangles = 0;
+    std::string error;
+  } call{dir.write("limit.gltf", gltfChain(static_cast<int>(kMaxMeshNestingDepth))), 0, ""};
+  pthread_attr_t attr;
+  ASSERT_EQ(pthread_attr_init(&attr), 0);
+  ASSERT_EQ(pthread_attr_setstacksize(&attr, 256 << 10), 0);
+  pthread_t thread;
+  ASSERT_EQ(pthread_create(
+                &thread, &attr,
+                [](void* p) -> void* {
+                  Call& c = *static_cast<Call*>(p);
+                  try {
+                    c.triangles = readMeshFile(c.path).triangles.size();
+                  } catch (const std::exception& e) {
+                    c.error = e.what();
+                  }
+                  return nullptr;
+                },
+                &call),
+            0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attr);
+  EXPECT_EQ(call.error, "");
+  EXPECT_EQ(call.triangles, 1u);
 }
 
 // ---------------------------------------------------------------------------------

@@ -197,6 +197,16 @@ TEST_F(WorldObjectsTest, MalformedVoxelFilesAreLocatedInTheVoxelFile) {
   EXPECT_THAT(withVox(""), StartsWith((dir_.path() / "w.yaml").string() + ":6:32: error:"));
 }
 
+// Cells too small for their coordinates (their corners round together) are bad input at
+// the resolution line, not an internal error once the clearance monitor finds no triangle.
+TEST_F(WorldObjectsTest, AVoxelResolutionTooFineForItsOriginIsLocatedInTheVoxelFile) {
+  dir_.write("f.vox", "voxel 4 4 4\nresolution 1e-15\norigin 30 30 0\n0 0 0\n1 1 1\n");
+  const std::string error =
+      errorOf("  objects:\n    - {name: f, voxels: {file: f.vox}, position: [0, 0, 0]}\n");
+  EXPECT_THAT(error, StartsWith((dir_.path() / "w.yaml").string() + ":6:32: error:"));
+  EXPECT_THAT(error, HasSubstr("f.vox:2: error: resolution 1e-15 m is too small"));
+}
+
 TEST_F(WorldObjectsTest, MalformedPowerLines) {
   EXPECT_THAT(errorOf("  power_lines:\n    - {name: l, from: [0, 0, 5], to: [50, 0, 5], sag: 6}\n"),
               HasSubstr("the conductor sags below the ground"));
