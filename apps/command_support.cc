@@ -33,6 +33,20 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag
     throw sim::LoadError(flag + " " + dir.string(), 0, 0,
                          "names an existing file that is not a folder; name a folder");
   }
+  if (std::filesystem::exists(status)) return;
+  // A folder that cannot be made (no permission, a name too long, a symlink loop, a file on the
+  // way) is refused before anything is flown: it is made, then taken away again.
+  std::filesystem::path first_missing = dir;
+  while (first_missing.has_parent_path() && first_missing.parent_path() != first_missing &&
+         !std::filesystem::exists(first_missing.parent_path(), ec)) {
+    first_missing = first_missing.parent_path();
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw sim::LoadError(flag + " " + dir.string(), 0, 0,
+                         "cannot create this folder: " + ec.message());
+  }
+  std::filesystem::remove_all(first_missing, ec);
 }
 
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name) {

@@ -34,12 +34,23 @@ void writeFilesAtomically(const std::filesystem::path& dir,
       throw std::runtime_error("cannot write '" + tmp.string() + "'");
     }
   }
+  // A destination that is a folder would stop the renames half way: checked for all first.
+  for (const auto& [name, contents] : name_contents) {
+    if (fs::is_directory(fs::symlink_status(dir / name, ec))) {
+      cleanUp();
+      throw std::runtime_error("cannot write '" + (dir / name).string() +
+                               "': a folder of that name is in the way");
+    }
+  }
   for (std::size_t i = 0; i < name_contents.size(); ++i) {
     fs::rename(temporaries[i], dir / name_contents[i].first, ec);
     if (ec) {
+      const std::string why = ec.message();  // before the clean-up reuses ec
+      // Nothing half written: the outputs already moved in go too.
+      for (std::size_t j = 0; j < i; ++j) fs::remove(dir / name_contents[j].first, ec);
       cleanUp();
       throw std::runtime_error("cannot rename into '" + (dir / name_contents[i].first).string() +
-                               "': " + ec.message());
+                               "': " + why);
     }
   }
 }

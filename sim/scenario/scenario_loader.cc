@@ -863,8 +863,14 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   if (known && known->file == world_path) {
     sc.world = *known;
   } else {
-    if (!std::filesystem::is_regular_file(world_path)) {
-      failAt(source, world_value, "world file '" + world_path + "' not found");
+    std::error_code ec;  // a symlink loop or an unreadable folder is a path error too
+    const std::filesystem::file_status status = std::filesystem::status(world_path, ec);
+    if (!std::filesystem::exists(status)) {
+      failAt(source, world_value,
+             "world file '" + world_path + "' not found" + (ec ? " (" + ec.message() + ")" : ""));
+    }
+    if (!std::filesystem::is_regular_file(status)) {
+      failAt(source, world_value, "world file '" + world_path + "' is not a regular file");
     }
     sc.world = loadWorld(world_path);  // its errors name the world file
   }

@@ -137,7 +137,9 @@ std::string resolveRelative(const std::string& file, const std::string& relative
 
 std::string readYamlText(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw LoadError(path, 0, 0, "file not found");
+  if (!std::filesystem::exists(path, ec)) {
+    throw LoadError(path, 0, 0, "file not found" + (ec ? " (" + ec.message() + ")" : ""));
+  }
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw LoadError(path, 0, 0, "not a regular file");
   }

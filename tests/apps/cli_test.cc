@@ -161,6 +161,34 @@ TEST_F(CliTest, MissingFileAndUsageErrorsExitTwo) {
   EXPECT_EQ(run("--help").exit_code, 0);
 }
 
+// Paths that cannot work are bad input, found before anything is flown, and leave nothing.
+TEST_F(CliTest, PathsThatCannotWorkExitTwoBeforeFlyingAndLeaveNothing) {
+  scenario("s.yaml");
+  dir_.write("a_file", "x");
+  Outcome o = run("run s.yaml --out a_file/below/out");
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("--out a_file/below/out: error: cannot create this folder"));
+  EXPECT_THAT(o.err, Not(HasSubstr("simulated")));  // refused before the flight
+  // A folder that can be made is not left behind by the check when the run is refused.
+  o = run("run s.yaml --out new/deeper --seed x");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "new"));
+  // A world behind a symlink loop: a located load error, not an internal one.
+  std::filesystem::create_symlink("loop.yaml", dir_.path() / "loop.yaml");
+  dir_.write("l.yaml",
+             "scenario: {name: l, world: loop.yaml, mission: {type: goto, start: [1, 1, 1], "
+             "goal: [2, 2, 2]}}\n");
+  o = run("validate l.yaml");
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("l.yaml:1:28: error: scenario.world: world file"));
+  // An output name taken by a folder: refused, and no output of the set is left.
+  std::filesystem::create_directories(dir_.path() / "taken" / "trajectory.csv");
+  o = run("run s.yaml --out taken --no-scene");
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_THAT(o.err, HasSubstr("a folder of that name is in the way"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "taken" / "summary.json"));
+}
+
 TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
   scenario("good.yaml");
   scenario("bad.yaml", "  trajectory: {max_accel: 0}\n");
