@@ -150,10 +150,10 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
       }
     }
     if (!placed) {
-      throw std::runtime_error(
-          "monte_carlo.obstacles: could not place obstacle " + std::to_string(i + 1) + " of " +
-          std::to_string(p.count) + " in " + std::to_string(kMaxPlacementAttempts) +
-          " attempts; lower count, min_spacing or keep_clear, or enlarge the region");
+      // Bad input, located at its key (exit 2 for `run --batch-run`; an error run in a batch).
+      p.where.fail("could not place obstacle " + std::to_string(i + 1) + " of " +
+                   std::to_string(p.count) + " in " + std::to_string(kMaxPlacementAttempts) +
+                   " attempts; lower count, min_spacing or keep_clear, or enlarge the region");
     }
     objects.push_back(std::move(o));
   }

@@ -206,6 +206,7 @@ struct RandomObstacles {
   double min_spacing_m = 0.0;
   double keep_clear_m = 0.0;
   bool known = true;  // see WorldObject::known
+  KeyLocation where;  // of monte_carlo.obstacles
 };
 
 struct MonteCarloParams {

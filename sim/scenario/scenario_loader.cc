@@ -32,9 +32,11 @@ YAML::Node topSection(const YAML::Node& root, const YamlSource& source,
                       const std::string& section) {
   if (!root.IsMap() || !root[section].IsDefined()) {
     const YAML::Mark mark = root.Mark();
-    throw LoadError(source.file, mark.line >= 0 ? mark.line + 1 : 0,
-                    mark.line >= 0 ? mark.column + 1 : 0,
-                    "expected a map with the top-level key '" + section + ":'");
+    // An empty file has no node to point at: its start, then.
+    throw LoadError(source.file, mark.line >= 0 ? mark.line + 1 : 1,
+                    mark.line >= 0 ? mark.column + 1 : 1,
+                    std::string(root.IsDefined() && !root.IsNull() ? "" : "the file is empty; ") +
+                        "expected a map with the top-level key '" + section + ":'");
   }
   bool seen = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
@@ -745,6 +747,7 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
       mc.map("obstacles", {"count", "class", "box", "sphere", "cylinder", "mesh", "scale", "region",
                            "yaw_deg", "min_spacing", "keep_clear", "known"});
   RandomObstacles o;
+  o.where = locate(mc.source(), mc.value("obstacles"));
   o.count = static_cast<int>(r.integer("count", 0, 0, 100000));
   o.object_class = r.choice<ObjectClass>("class", ObjectClass::kGeneric,
                                          {{"tower", ObjectClass::kTower},

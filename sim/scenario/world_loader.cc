@@ -307,8 +307,10 @@ World loadWorld(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
   if (!root.IsMap() || !root["world"].IsDefined()) {
     const YAML::Mark mark = root.Mark();
-    throw LoadError(path, mark.line >= 0 ? mark.line + 1 : 0, mark.line >= 0 ? mark.column + 1 : 0,
-                    "expected a map with the top-level key 'world:'");
+    // An empty file has no node to point at: its start, then.
+    throw LoadError(path, mark.line >= 0 ? mark.line + 1 : 1, mark.line >= 0 ? mark.column + 1 : 1,
+                    std::string(root.IsDefined() && !root.IsNull() ? "" : "the file is empty; ") +
+                        "expected a map with the top-level key 'world:'");
   }
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (it->first.Scalar() != "world") {

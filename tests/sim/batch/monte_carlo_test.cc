@@ -238,7 +238,10 @@ TEST_F(MonteCarloRunTest, ObstaclesThatCannotFitAreAnErrorSayingWhatToRelax) {
   try {
     runOf(0);
     FAIL() << "50 obstacles 3 m apart fit in a 2 m square";
-  } catch (const std::runtime_error& e) {
+  } catch (const LoadError& e) {
+    // Bad input, located at the key (exit 2 for `run --batch-run`).
+    EXPECT_THAT(e.what(), StartsWith(file_ + ":8:16: error: "));
+    EXPECT_THAT(e.what(), HasSubstr("scenario.monte_carlo.obstacles: could not place obstacle"));
     EXPECT_THAT(e.what(), HasSubstr("min_spacing"));
   }
 }

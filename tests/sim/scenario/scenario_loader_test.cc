@@ -246,7 +246,11 @@ TEST_F(ScenarioLoaderTest, MalformedYamlIsLocated) {
 }
 
 TEST_F(ScenarioLoaderTest, EmptyFileAndWrongTopLevel) {
-  EXPECT_THAT(errorOf(""), HasSubstr("expected a map with the top-level key 'scenario:'"));
+  // FILE:LINE:COL even with no node to point at: the file's start.
+  EXPECT_EQ(errorOf(""), file("scenario.yaml") +
+                             ":1:1: error: the file is empty; expected a map with the top-level "
+                             "key 'scenario:'");
+  EXPECT_THAT(errorOf("# nothing but a comment\n"), HasSubstr(":1:1: error: the file is empty"));
   EXPECT_THAT(errorOf("- 1\n- 2\n"), HasSubstr("top-level key 'scenario:'"));
   EXPECT_THAT(errorOf(std::string(kMinimal) + "extra: 1\n"), HasSubstr("unknown top-level key"));
 }
