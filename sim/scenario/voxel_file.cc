@@ -119,6 +119,10 @@ VoxelShape readVoxelFile(const std::string& path) {
       continue;
     }
     if (first == "resolution" && !in_cells) {
+      if (resolution_line > 0) {
+        fail("a second 'resolution' line (the first is line " + std::to_string(resolution_line) +
+             ")");
+      }
       if (!(words >> v.resolution_m) || !std::isfinite(v.resolution_m) || v.resolution_m <= 0) {
         fail("expected 'resolution R' with R > 0 (metres per cell)");
       }
@@ -127,6 +131,9 @@ VoxelShape readVoxelFile(const std::string& path) {
       continue;
     }
     if (first == "origin" && !in_cells) {
+      if (origin_line > 0) {
+        fail("a second 'origin' line (the first is line " + std::to_string(origin_line) + ")");
+      }
       if (!(words >> v.origin_m.x() >> v.origin_m.y() >> v.origin_m.z()) ||
           !v.origin_m.allFinite()) {
         fail("expected 'origin X Y Z' (metres)");

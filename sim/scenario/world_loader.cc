@@ -246,6 +246,11 @@ class WorldReader {
     for (int k = 0; k < l.conductors; ++k) {
       const Eigen::Vector3d offset = (k - 0.5 * (l.conductors - 1)) * l.spacing_m * across;
       const Catenary cat(l.from_W + offset, l.to_W + offset, l.sag_m);
+      if (k > 0 || l.conductors > 1) {  // the spacing moves the ends too
+        const YamlValue spread = r.has("spacing") ? r.value("spacing") : r.value("conductors");
+        checkNearBounds(r, spread, l.from_W + offset, "the conductor's end at 'from'");
+        checkNearBounds(r, spread, l.to_W + offset, "the conductor's end at 'to'");
+      }
       checkNearBounds(r, r.value("sag"),
                       Eigen::Vector3d(l.from_W.x(), l.from_W.y(), cat.lowestZ_m()),
                       "the lowest point of the conductor");

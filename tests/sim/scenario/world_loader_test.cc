@@ -190,6 +190,11 @@ TEST_F(WorldObjectsTest, MalformedVoxelFilesAreLocatedInTheVoxelFile) {
                                                                  "'resolution R'"));
   EXPECT_THAT(withVox("voxel 2 2 2\n0 0 x\n"), HasSubstr("f.vox:2: error: expected an occupied"));
   EXPECT_THAT(withVox("voxel 2 2 2\n0 0 0.5\n"), HasSubstr("f.vox:2: error: unexpected '.5'"));
+  // A header line given twice: which one was meant is not known.
+  EXPECT_THAT(withVox("voxel 2 2 2\nresolution 1\nresolution 2\n"),
+              HasSubstr("f.vox:3: error: a second 'resolution' line (the first is line 2)"));
+  EXPECT_THAT(withVox("voxel 2 2 2\norigin 0 0 0\nresolution 1\norigin 1 1 1\n"),
+              HasSubstr("f.vox:4: error: a second 'origin' line (the first is line 2)"));
   EXPECT_THAT(
       errorOf("  objects:\n    - {name: f, voxels: {file: none.vox}, position: [0, 0, 0]}\n"),
       HasSubstr("none.vox: error: cannot be read"));
@@ -215,6 +220,10 @@ TEST_F(WorldObjectsTest, MalformedPowerLines) {
               HasSubstr("parallel conductors need a spacing larger than their diameter"));
   EXPECT_THAT(errorOf("  power_lines:\n    - {name: l, from: [0, 0, 5], to: [0, 0, 15], sag: 1}\n"),
               HasSubstr("a vertical span cannot sag"));
+  // The spacing moves the outer conductors' ends: 1e6 m apart is far outside the bounds.
+  EXPECT_THAT(errorOf("  power_lines:\n    - {name: l, from: [10, 50, 20], to: [90, 50, 20], "
+                      "conductors: 3, spacing: 1e6}\n"),
+              HasSubstr("world.power_lines.0.spacing: the conductor's end at 'from'"));
   EXPECT_THAT(
       errorOf("  power_lines:\n    - {name: l, from: [0, 0, 5], to: [10, 0, 5], sag: -1}\n"),
       HasSubstr("world.power_lines.0.sag: expected a number >= 0"));
