@@ -71,6 +71,7 @@ OmplStatus omplStatus(planning::PlannerStatus s) {
       return OmplStatus::kInvalidGoal;
     case planning::PlannerStatus::kNoPath:
     case planning::PlannerStatus::kLocalMinimum:
+    case planning::PlannerStatus::kSearchLimit:
       break;
   }
   return OmplStatus::kTimeout;  // no solution within the search

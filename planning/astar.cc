@@ -340,6 +340,10 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
       reached = true;
       break;
     }
+    if (options_.max_expansions > 0 && *nodes_expanded >= options_.max_expansions) {
+      search_limited_ = true;
+      break;
+    }
     ++*nodes_expanded;
     const int k = top.index / plane;
     const int rest = top.index - k * plane;
@@ -415,13 +419,15 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
     epoch_ = 1;
   }
   goal_ = goal;
+  search_limited_ = false;
   const bool reached = layout_.bricked
                            ? search<true>(start, start_index, goal_index, &result.nodes_expanded)
                            : search<false>(start, start_index, goal_index, &result.nodes_expanded);
   // The search may have stopped with nodes still open.
   for (const Entry& e : heap_) heap_pos_[e.node] = kNotInHeap;
   heap_.clear();
-  if (!reached) return finish(PlannerStatus::kNoPath);
+  if (!reached)
+    return finish(search_limited_ ? PlannerStatus::kSearchLimit : PlannerStatus::kNoPath);
 
   // Walk the parent moves back from the goal.
   const auto& table = moves();

@@ -39,6 +39,9 @@ struct AStarOptions {
   Connectivity connectivity = Connectivity::k26;
   Heuristic heuristic = Heuristic::kOctile;
   NodeOrder node_order = NodeOrder::kAutomatic;
+  // Expansions after which a search stops with kSearchLimit (0: none). A goal sealed off in a
+  // large grid would otherwise be searched for through every cell it can reach.
+  int64_t max_expansions = 0;
 };
 
 struct AStarResult {
@@ -158,6 +161,7 @@ class AStar {
   uint32_t generation_ = 0;
   uint32_t epoch_ = 1;  // this AStar's first generation: older stamps are another grid's
   Eigen::Vector3i goal_{0, 0, 0};
+  bool search_limited_ = false;  // the last search stopped at options_.max_expansions
   // For the heuristics that are linear in the sorted |offset| (octile 26, Manhattan, zero):
   // h = w[0] dmax + w[1] dmid + w[2] dmin.
   bool linear_heuristic_ = true;

@@ -14,6 +14,7 @@ enum class PlannerStatus {
   kStartOutside,  // the start is not in the grid
   kGoalOutside,   // the goal is not in the grid
   kLocalMinimum,  // a descent (the apf planner) stopped where no neighbour improves the field
+  kSearchLimit,   // the search reached its expansion budget (AStarOptions) without the goal
 };
 
 // Stable snake_case names for files and logs: "found", "no_path", "start_blocked", ...
@@ -33,6 +34,8 @@ constexpr std::string_view toString(PlannerStatus status) {
       return "goal_outside";
     case PlannerStatus::kLocalMinimum:
       return "local_minimum";
+    case PlannerStatus::kSearchLimit:
+      return "search_limit";
   }
   return "unknown";
 }

@@ -416,7 +416,13 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
     r.seed = s.sim.seed;
     r.planning = std::move(summary);
     r.failure = Failure::kNoPath;
-    r.failure_detail = "the planner found no path (" + std::string(toString(plan.status)) + ")";
+    r.failure_detail =
+        plan.status == planning::PlannerStatus::kSearchLimit
+            ? "the planner stopped at its budget of " +
+                  std::to_string(s.planner.astar.max_expansions) +
+                  " expansions without reaching the goal (search_limit): the goal may be sealed "
+                  "off; a coarser planner.resolution or --allow-large"
+            : "the planner found no path (" + std::string(toString(plan.status)) + ")";
     return r;
   }
   const planning::Trajectory& reference = plan.trajectory();

@@ -25,6 +25,9 @@ struct InputLimits {
   // The address space a grid of kMaxGridCells reserves per cell (occupancy and inflated grid 1 byte
   // each, A*'s node 16 and heap slot 4), mapped only where its objects and the search go.
   static constexpr double kGridReservedBytesPerCell = 22.0;
+  // Expansions of one A* search (each maps about 20 bytes of nodes and a heap slot): about 10 s
+  // and half a GB; the 1 km goto at 1 m expands 2.7e5.
+  static constexpr std::int64_t kMaxAStarExpansions = std::int64_t{1} << 24;
   // Capsules of one power line (1 m chords: a conductor of 10 km) and of a whole world.
   static constexpr std::int64_t kMaxCapsulesPerLine = 10000;
   static constexpr std::int64_t kMaxCapsulesPerWorld = 100000;

@@ -288,6 +288,9 @@ PlannerParams readPlanner(const MapReader& s) {
     a.fail(a.value("connectivity"), "expected 6, 18 or 26");
   }
   p.astar.connectivity = static_cast<planning::Connectivity>(connectivity);
+  // The search's cost is bounded like the grid's: a goal sealed off would be searched for
+  // through every reachable cell (minutes and gigabytes at 2^27 cells).
+  p.astar.max_expansions = largeInputsAllowed() ? 0 : InputLimits::kMaxAStarExpansions;
   p.astar.heuristic = a.choice<planning::Heuristic>(
       "heuristic", p.astar.heuristic,
       {{"octile", planning::Heuristic::kOctile}, {"euclidean", planning::Heuristic::kEuclidean}});

@@ -220,6 +220,39 @@ TEST(AStarTest, StartEqualToGoal) {
   EXPECT_EQ(r.nodes_expanded, 0);
 }
 
+// A goal sealed off: without a budget every reachable cell is expanded (the whole grid less
+// the shell and its inside); with one the search stops there and says so.
+TEST(AStarTest, AnExpansionBudgetStopsTheSearchForASealedGoal) {
+  OccupancyGrid grid = emptyGrid({20, 20, 20});
+  const Eigen::Vector3i goal(15, 15, 15);
+  for (int x = 14; x <= 16; ++x) {
+    for (int y = 14; y <= 16; ++y) {
+      for (int z = 14; z <= 16; ++z) {
+        if (Eigen::Vector3i(x, y, z) != goal) grid.setOccupied({x, y, z});
+      }
+    }
+  }
+  const Eigen::Vector3i start(1, 1, 1);
+  const AStarResult unlimited = AStar(grid).plan(start, goal);
+  EXPECT_EQ(unlimited.status, PlannerStatus::kNoPath);
+  EXPECT_EQ(unlimited.nodes_expanded, 20 * 20 * 20 - 27);
+  AStarOptions options;
+  options.max_expansions = 500;
+  const AStarResult limited = AStar(grid, options).plan(start, goal);
+  EXPECT_EQ(limited.status, PlannerStatus::kSearchLimit);
+  EXPECT_EQ(toString(limited.status), "search_limit");
+  EXPECT_EQ(limited.nodes_expanded, 500);
+  EXPECT_TRUE(limited.path.empty());
+  // A reachable goal within the budget: the same path as without one.
+  const Eigen::Vector3i open_goal(18, 2, 9);
+  const AStarResult free_run = AStar(grid).plan(start, open_goal);
+  ASSERT_TRUE(free_run.found());
+  options.max_expansions = free_run.nodes_expanded;
+  const AStarResult budgeted = AStar(grid, options).plan(start, open_goal);
+  EXPECT_EQ(budgeted.status, PlannerStatus::kFound);
+  EXPECT_EQ(budgeted.path, free_run.path);
+}
+
 TEST(AStarTest, OneCellGrid) {
   OccupancyGrid grid = emptyGrid({1, 1, 1});
   const Eigen::Vector3i origin(0, 0, 0);
