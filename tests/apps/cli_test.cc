@@ -158,6 +158,10 @@ TEST_F(CliTest, MissingFileAndUsageErrorsExitTwo) {
   EXPECT_EQ(run("fly s.yaml").exit_code, 2);
   EXPECT_EQ(run("run").exit_code, 2);
   EXPECT_EQ(run("run s.yaml --seed notanumber").exit_code, 2);
+  // Ranges in integers (CLI11's positive-number check printed DBL_MAX in full).
+  o = run("batch s.yaml --runs 0");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--runs: Value 0 not in range 1 to 9223372036854775807"));
   EXPECT_EQ(run("--help").exit_code, 0);
 }
 
