@@ -36,9 +36,12 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag
   if (std::filesystem::exists(status)) return;
   // A folder that cannot be made (no permission, a name too long, a symlink loop, a file on the
   // way) is refused before anything is flown: it is made, then taken away again.
+  // Climbs only through parents known to be missing (no error reading them), so that only
+  // folders this check made are taken away.
   std::filesystem::path first_missing = dir;
-  while (first_missing.has_parent_path() && first_missing.parent_path() != first_missing &&
-         !std::filesystem::exists(first_missing.parent_path(), ec)) {
+  while (first_missing.has_parent_path() && first_missing.parent_path() != first_missing) {
+    const bool missing = !std::filesystem::exists(first_missing.parent_path(), ec) && !ec;
+    if (!missing) break;
     first_missing = first_missing.parent_path();
   }
   std::filesystem::create_directories(dir, ec);
