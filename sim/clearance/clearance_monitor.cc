@@ -29,6 +29,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // (they are subtracted from numbers that grow with the flight) never prunes a part
 // whose exact value would have mattered.
 constexpr double kSlack_m = 1e-9;
+// ... plus this fraction of the odometer: the keys are distances less or plus the odometer, so
+// their rounding grows with it (past about 1e7 m it exceeded kSlack_m alone, and a planner's far
+// random queries got there: every part was pruned and a clearance came back empty).
+constexpr double kSlackPerOdometer = 1e-14;
+double slack_m(double odometer_m) { return kSlack_m + kSlackPerOdometer * odometer_m; }
 // Enough contacts to see every triangle a vehicle-sized sphere can overlap.
 constexpr std::size_t kMaxContacts = 1 << 16;
 // Queries between two settlings of the minima (20 s at 100 Hz, 100 kB), and exact values
@@ -643,6 +648,7 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   if (s.p_last_W) s.odometer_m += (p_W - *s.p_last_W).norm();
   s.p_last_W = p_W;
   const double odo = s.odometer_m;
+  const double slack = slack_m(odo);
   const int region_index = static_cast<int>(s.region.size());
   if (!exhaustive) s.region.push_back({p_W, t_s, odo, stats_.queries});
 
@@ -677,7 +683,7 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
   for (const State::EntryState& es : s.entries) {
     if (!es.ignored) hi_key_min = std::min(hi_key_min, es.hi_key);
   }
-  const double upper_m = std::min(nearest_m, hi_key_min + odo + kSlack_m);
+  const double upper_m = std::min(nearest_m, hi_key_min + odo + slack);
 
   // Candidates: parts whose lower bound does not rule out being the nearest or touching
   // the vehicle. The box bound is tried only when the motion bound alone does not decide.
@@ -690,13 +696,13 @@ ClearanceMonitor::Sample ClearanceMonitor::query(const Eigen::Vector3d& p_W, dou
     const double min_m = clearances_[e].min_m;
     for (int k = entry.first_part; k < entry.first_part + entry.part_count; ++k) {
       State::PartBounds& b = s.bounds[k];
-      double lower_m = b.lo_key - odo - kSlack_m;
+      double lower_m = b.lo_key - odo - slack;
       if (!exhaustive) {
         if (lower_m > 0.0 && lower_m >= upper_m) {
           if (!(lower_m >= min_m)) es.may_lower = true;
           continue;
         }
-        const double box_lower_m = distanceToBox(g.bounds_W[k], p_W) - radius_m_ - kSlack_m;
+        const double box_lower_m = distanceToBox(g.bounds_W[k], p_W) - radius_m_ - slack;
         if (box_lower_m > lower_m) {
           lower_m = box_lower_m;
           b.lo_key = box_lower_m + odo;
@@ -839,7 +845,8 @@ double ClearanceMonitor::settleEntry(int entry_index, int known_begin, int known
     if (b - a < 2) return;
     const double path_m = s.region[b].odometer_m - s.region[a].odometer_m;
     const double lower_m =
-        0.5 * (std::max(clearance_a_m, 0.0) + std::max(clearance_b_m, 0.0) - path_m) - kSlack_m;
+        0.5 * (std::max(clearance_a_m, 0.0) + std::max(clearance_b_m, 0.0) - path_m) -
+        slack_m(s.region[b].odometer_m);
     s.segments.push_back({a, b, clearance_a_m, clearance_b_m, lower_m});
     std::push_heap(s.segments.begin(), s.segments.end());
   };

@@ -9,8 +9,7 @@ namespace uavsim::sim {
 ExactMotionChecker::ExactMotionChecker(const ClearanceMonitor::Geometry& geometry,
                                        double inflation_m, const Bounds& bounds,
                                        double resolution_m)
-    : geometry_(geometry),
-      inflation_m_(inflation_m),
+    : inflation_m_(inflation_m),
       bounds_(bounds),
       resolution_m_(resolution_m),
       monitor_(geometry, inflation_m) {
@@ -19,26 +18,9 @@ ExactMotionChecker::ExactMotionChecker(const ClearanceMonitor::Geometry& geometr
   }
 }
 
-void ExactMotionChecker::restartMonitor() const {
-  earlier_queries_ += monitor_.stats().queries;
-  monitor_ = ClearanceMonitor(geometry_, inflation_m_);
-  odometer_m_ = 0.0;
-  p_last_W_.reset();
-}
-
 double ExactMotionChecker::clearance_m(const Eigen::Vector3d& p_W) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (p_last_W_) odometer_m_ += (p_W - *p_last_W_).norm();
-  if (odometer_m_ > kRestartOdometer_m) restartMonitor();  // see the class comment
-  p_last_W_ = p_W;
-  ClearanceMonitor::Sample sample = monitor_.query(p_W, 0.0);
-  if (!sample.clearance_m && geometry_.entryCount() > 0) {
-    // Every entry pruned by bounds: a monitor fault, not an empty world; never read it as
-    // +infinity (that would pass the whole motion). A fresh monitor computes every entry.
-    restartMonitor();
-    p_last_W_ = p_W;
-    sample = monitor_.query(p_W, 0.0);
-  }
+  const ClearanceMonitor::Sample sample = monitor_.query(p_W, 0.0);
   return sample.clearance_m ? *sample.clearance_m : std::numeric_limits<double>::infinity();
 }
 
@@ -71,7 +53,7 @@ bool ExactMotionChecker::isMotionValid(const Eigen::Vector3d& a_W, const Eigen::
 
 std::int64_t ExactMotionChecker::clearanceQueries() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return earlier_queries_ + monitor_.stats().queries;
+  return monitor_.stats().queries;
 }
 
 std::vector<Eigen::Vector3d> shortcutPath(const ExactMotionChecker& checker,

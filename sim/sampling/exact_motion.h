@@ -3,7 +3,6 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <mutex>
-#include <optional>
 #include <vector>
 
 #include "sim/clearance/clearance_monitor.h"
@@ -19,13 +18,6 @@ namespace uavsim::sim {
 // point within c of it can be blocked, so the check steps on by c and never steps over an
 // obstacle. Where c is below resolution_m it steps by resolution_m: only there can a thinner
 // sliver of an obstacle than that be missed. Thread-safe (one query at a time).
-//
-// The monitor's bounds are kept against its odometer (the distance between successive queries,
-// summed), which a planner's random queries grow by the world's size each time: past some 1e7 m
-// its rounding exceeds the monitor's 1e-9 m slack, the nearest part's exact value is pruned and
-// a clearance comes back far too large, or empty (read as +infinity: a motion through a wall
-// passed). So the checker starts a fresh monitor each kRestartOdometer_m of that distance, and
-// on an empty answer in a world with entries.
 class ExactMotionChecker {
  public:
   // Keeps a reference to `geometry`, which must outlive the checker. Throws
@@ -46,21 +38,12 @@ class ExactMotionChecker {
   const Bounds& bounds() const { return bounds_; }
   std::int64_t clearanceQueries() const;
 
-  // Where the monitor's keys round to below 2e-11 m, far inside its slack.
-  static constexpr double kRestartOdometer_m = 1e5;
-
  private:
-  const ClearanceMonitor::Geometry& geometry_;
   double inflation_m_;
   Bounds bounds_;
   double resolution_m_;
   mutable std::mutex mutex_;
   mutable ClearanceMonitor monitor_;  // the exact distances; its minima and events are unused
-  // The monitor's odometer, mirrored, and the queries of the monitors it replaced.
-  mutable double odometer_m_ = 0.0;
-  mutable std::optional<Eigen::Vector3d> p_last_W_;
-  mutable std::int64_t earlier_queries_ = 0;
-  void restartMonitor() const;  // with mutex_ held
 };
 
 // A path's shortcut by line of sight against the exact geometry: from each kept point, on to
