@@ -310,20 +310,7 @@ class WorldReader {
 World loadWorld(const std::string& path) {
   const YamlSource source{path, {}};
   const YAML::Node root = loadYamlFile(path);
-  if (!root.IsMap() || !root["world"].IsDefined()) {
-    const YAML::Mark mark = root.Mark();
-    // An empty file has no node to point at: its start, then.
-    throw LoadError(path, mark.line >= 0 ? mark.line + 1 : 1, mark.line >= 0 ? mark.column + 1 : 1,
-                    std::string(root.IsDefined() && !root.IsNull() ? "" : "the file is empty; ") +
-                        "expected a map with the top-level key 'world:'");
-  }
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (it->first.Scalar() != "world") {
-      failAt(source, {it->first, it->first.Scalar()},
-             "unknown top-level key; a world file holds only 'world:'");
-    }
-  }
-  const MapReader r(root["world"], "world", source,
+  const MapReader r(topSection(root, source, "world"), "world", source,
                     {"name", "bounds", "ground", "objects", "power_lines", "landing_pads"});
   World w;
   w.file = path;

@@ -268,6 +268,28 @@ void applyOverrides(YAML::Node root, const std::string& section, const YamlSourc
   }
 }
 
+YAML::Node topSection(const YAML::Node& root, const YamlSource& source,
+                      const std::string& section) {
+  if (!root.IsMap() || !root[section].IsDefined()) {
+    const YAML::Mark mark = root.Mark();
+    // An empty file has no node to point at: its start, then.
+    throw LoadError(source.file, mark.line >= 0 ? mark.line + 1 : 1,
+                    mark.line >= 0 ? mark.column + 1 : 1,
+                    std::string(root.IsDefined() && !root.IsNull() ? "" : "the file is empty; ") +
+                        "expected a map with the top-level key '" + section + ":'");
+  }
+  bool seen = false;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.Scalar() != section) {
+      failAt(source, {it->first, it->first.Scalar()},
+             "unknown top-level key; a " + section + " file holds only '" + section + ":'");
+    }
+    if (seen) failAt(source, {it->first, section}, "duplicate top-level key '" + section + "'");
+    seen = true;
+  }
+  return root[section];
+}
+
 Bound Bound::closed(double lo, double hi) {
   return {lo, hi, false, false, "a number in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]"};
 }

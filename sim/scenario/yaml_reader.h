@@ -32,6 +32,10 @@ YAML::Node loadYamlFile(const std::string& path);
 std::string readYamlText(const std::string& path);
 YAML::Node parseYaml(const std::string& path, const std::string& text);
 
+// The document's one top-level key, `section` (a scenario file's `scenario:`, a world file's
+// `world:`); throws LoadError for an empty file, another top-level key or a repeated one.
+YAML::Node topSection(const YAML::Node& root, const YamlSource& source, const std::string& section);
+
 // Writes each override into the tree below `root[section]`, creating maps on the way
 // (a key that the schema does not know is then reported by the strict reader). Values
 // stay plain scalars, so they are converted and validated exactly like file values.

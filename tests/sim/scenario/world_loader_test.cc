@@ -322,5 +322,16 @@ TEST_F(WorldLoaderTest, Errors) {
               HasSubstr("world.ground.height: expected a finite number, got 'x'"));
 }
 
+// The top level as a scenario's: one `world:`, located even in an empty file.
+TEST_F(WorldLoaderTest, TheTopLevelHoldsOneWorldKey) {
+  EXPECT_THAT(errorOf(""), HasSubstr("w.yaml:1:1: error: the file is empty; expected a map with "
+                                     "the top-level key 'world:'"));
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}}\nextra: 1\n"),
+              HasSubstr(":2:1: error: extra: unknown top-level key; a world file holds only"));
+  EXPECT_THAT(errorOf("world: {name: a, bounds: {min: [0,0,0], max: [1,1,1]}}\n"
+                      "world: {name: b, bounds: {min: [0,0,0], max: [1,1,1]}}\n"),
+              HasSubstr(":2:1: error: world: duplicate top-level key 'world'"));
+}
+
 }  // namespace
 }  // namespace uavsim::sim
