@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -263,12 +264,28 @@ class SceneBuilder {
     if (!m.empty()) n.meshes.push_back(addMesh(std::move(m)));
     return n;
   }
+  // The mesh every node asking for `key` shows, made by `make` the first time: assimp's glTF
+  // export grows faster than linearly in meshes (over 5 s for 1000 boxes of their own), not in
+  // nodes, so a unit primitive is shared and each node places and sizes it.
+  unsigned sharedMesh(const std::string& key, const std::function<MeshData()>& make) {
+    auto [it, fresh] = shared_.try_emplace(key, 0);
+    if (fresh) it->second = addMesh(make());
+    return it->second;
+  }
+  // A node showing the shared mesh `mesh`.
+  static NodeData instance(const std::string& name, unsigned mesh, const Eigen::Affine3d& X_PN) {
+    NodeData n;
+    n.name = name, n.X_PN = X_PN;
+    n.meshes.push_back(mesh);
+    return n;
+  }
   std::vector<MeshData>& meshes() { return meshes_; }
 
   std::string exportGlb(NodeData root, double duration_s);
 
  private:
   std::vector<MeshData> meshes_;
+  std::map<std::string, unsigned> shared_;
 };
 
 aiMatrix4x4 toAi(const Eigen::Affine3d& X) {
@@ -418,22 +435,16 @@ std::vector<NodeData> worldNodes(SceneBuilder& b, const World& w) {
   };
   // One glTF mesh per mesh file, unscaled, each object scaling it in its node; one per
   // voxel surface.
-  std::map<std::string, unsigned> shared_files;
   std::map<const TriangleMesh*, unsigned> shared_surfaces;
   // Primitives too: one unit box, sphere and cylinder per class, sized by each object's node.
-  // assimp's glTF exporter costs more than linearly in meshes (5.6 s for 1000 boxes), not in
-  // nodes.
-  std::map<std::string, unsigned> shared_primitives;
   const auto unitPrimitive = [&](const std::string& kind, const std::string& cls,
                                  unsigned material) {
-    auto [it, fresh] = shared_primitives.try_emplace(kind + "\n" + cls, 0);
-    if (fresh) {
-      const std::string name = cls + " " + kind;
-      it->second = b.addMesh(kind == "box"      ? box(name, material, Eigen::Vector3d::Ones())
-                             : kind == "sphere" ? sphere(name, material, 1.0)
-                                                : cylinder(name, material, 1.0, 1.0));
-    }
-    return it->second;
+    const std::string name = cls + " " + kind;
+    return b.sharedMesh(name, [&] {
+      return kind == "box"      ? box(name, material, Eigen::Vector3d::Ones())
+             : kind == "sphere" ? sphere(name, material, 1.0)
+                                : cylinder(name, material, 1.0, 1.0);
+    });
   };
   for (const WorldObject& o : w.objects) {
     const std::string cls = groupName(o.object_class);
@@ -449,13 +460,11 @@ std::vector<NodeData> worldNodes(SceneBuilder& b, const World& w) {
     const auto addMeshFile = [&](const MeshShape& s) {
       if (!s.mesh || s.mesh->triangles.empty()) return;
       if ((s.scale.array() <= 0).any()) return addSurface(s.mesh);
-      auto [it, fresh] = shared_files.try_emplace(s.file + "\n" + cls, 0);
-      if (fresh) {
+      n.meshes.push_back(b.sharedMesh("file\n" + s.file + "\n" + cls, [&] {
         TriangleMesh unscaled = *s.mesh;
         for (Eigen::Vector3d& v : unscaled.vertices_m) v = v.cwiseQuotient(s.scale);
-        it->second = b.addMesh(triangleMesh(cls + " mesh", material, unscaled));
-      }
-      n.meshes.push_back(it->second);
+        return triangleMesh(cls + " mesh", material, unscaled);
+      }));
       n.X_PN = o.X_WO * Eigen::Scaling(s.scale);
     };
     std::visit(
@@ -619,9 +628,6 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
   if (!sc.disturbances.dynamic_obstacles.empty() && !rows.empty()) {
     NodeData group;
     group.name = "moving obstacles";
-    // One unit sphere and one unit box, sized by each obstacle's node (its scale stays while
-    // the animation moves and turns it).
-    std::optional<unsigned> unit_sphere, unit_box;
     // Each animated obstacle adds its keys to the exporter's one buffer, which assimp grows to
     // the exact size and copies whole at every addition: the export's time grows with the square
     // of their number. So the scene animates the kSceneMaxMovingObstacles that came closest to
@@ -644,16 +650,16 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
       const ObstacleMotion motion(o, sc.sim.max_time_s,
                                   streamSeed(sc.sim.seed, "obstacle:" + o.name));
       const bool bird = o.shape == DynamicObstacleShape::kSphere;
-      std::optional<unsigned>& unit = bird ? unit_sphere : unit_box;
-      if (!unit) {
-        unit = bird ? b.addMesh(sphere("bird", materialIndex("bird"), 1.0))
-                    : b.addMesh(box("ground vehicle", materialIndex("ground vehicle"),
-                                    Eigen::Vector3d::Ones()));
-      }
-      NodeData n;
-      n.name = "obstacle " + o.name;
-      n.meshes.push_back(*unit);
+      // A unit sphere or box, sized by the node (its scale stays while the animation moves and
+      // turns it).
+      const unsigned unit =
+          bird ? b.sharedMesh("bird", [] { return sphere("bird", materialIndex("bird"), 1.0); })
+               : b.sharedMesh("ground vehicle", [] {
+                   return box("ground vehicle", materialIndex("ground vehicle"),
+                              Eigen::Vector3d::Ones());
+                 });
       const Eigen::Vector3d scale_m = bird ? Eigen::Vector3d::Constant(o.radius_m) : o.size_m;
+      NodeData n = SceneBuilder::instance("obstacle " + o.name, unit, Eigen::Affine3d::Identity());
       for (std::size_t i : rows) {
         const double t = r.log[i].t_s;
         n.keys.push_back(
@@ -705,42 +711,35 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
     addPolyline(m, flown, colours);
     root.children.push_back(pathGroup("flown path", std::move(m)));
   }
-  // Markers: one unit octahedron per kind, placed and sized by each marker's node (a mesh per
-  // marker made the export grow faster than the world's objects).
-  const auto marker = [&](const std::string& kind) {
-    MeshData m;
-    m.name = kind + " marker", m.material = materialIndex(kind);
-    addOctahedron(m, Eigen::Vector3d::Zero(), 1.0);
-    return b.addMesh(std::move(m));
-  };
-  const auto placed = [](const Eigen::Vector3d& p_W, double size_m) {
-    return Eigen::Affine3d(Eigen::Translation3d(p_W) * Eigen::Scaling(size_m));
+  // Markers: one unit octahedron per kind, placed and sized by each marker's node.
+  const auto marker = [&](const std::string& kind, const std::string& name,
+                          const Eigen::Vector3d& p_W, double size_m) {
+    const unsigned mesh = b.sharedMesh(kind + " marker", [&] {
+      MeshData m;
+      m.name = kind + " marker", m.material = materialIndex(kind);
+      addOctahedron(m, Eigen::Vector3d::Zero(), 1.0);
+      return m;
+    });
+    return SceneBuilder::instance(
+        name, mesh, Eigen::Affine3d(Eigen::Translation3d(p_W) * Eigen::Scaling(size_m)));
   };
   {
     NodeData g;
     g.name = "minimum clearance";
     const ObjectClearance* smallest = r.minClearance();
-    std::optional<unsigned> mesh;
     for (const ObjectClearance& c : r.clearance_per_object) {
       if (!c.p_W.allFinite()) continue;
-      if (!mesh) mesh = marker("minimum clearance");
-      NodeData n;
-      n.name = (&c == smallest ? "minimum clearance to " : "minimum to ") + c.name;
-      n.X_PN = placed(c.p_W, &c == smallest ? 0.5 : 0.25);
-      n.meshes.push_back(*mesh);
-      g.children.push_back(std::move(n));
+      g.children.push_back(marker(
+          "minimum clearance", (&c == smallest ? "minimum clearance to " : "minimum to ") + c.name,
+          c.p_W, &c == smallest ? 0.5 : 0.25));
     }
     if (!g.children.empty()) root.children.push_back(std::move(g));
   }
   if (!r.collisions.empty()) {
     NodeData g;
     g.name = "collisions";
-    const unsigned mesh = marker("collision");
     for (const CollisionEvent& c : r.collisions) {
-      NodeData n;
-      n.name = "collision with " + c.object, n.X_PN = placed(c.p_W, 0.4);
-      n.meshes.push_back(mesh);
-      g.children.push_back(std::move(n));
+      g.children.push_back(marker("collision", "collision with " + c.object, c.p_W, 0.4));
     }
     root.children.push_back(std::move(g));
   }
