@@ -166,6 +166,14 @@ MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Ov
   checkVariations();
 }
 
+void MonteCarloSource::resolveGeometry(Scenario& s) const {
+  if (s.world.file == base_.world.file) {
+    resolveMissionGeometry(s, geometry_);
+  } else {
+    resolveMissionGeometry(s);  // a variation chose another world
+  }
+}
+
 void MonteCarloSource::checkVariations() const {
   for (const Variation& v : base_.monte_carlo.variations) {
     // What the variation draws most: its middle, its mean, each of its choices.
@@ -185,11 +193,7 @@ void MonteCarloSource::checkVariations() const {
     for (const std::string& value : values) {
       try {
         Scenario s = document_.instantiate({{v.path, value}});
-        if (s.world.file == base_.world.file) {
-          resolveMissionGeometry(s, geometry_);
-        } else {
-          resolveMissionGeometry(s);
-        }
+        resolveGeometry(s);
       } catch (const LoadError& e) {
         v.where.fail("the scenario refuses the value " + value + " this variation draws, so " +
                      "its runs would fail: " + e.what());
@@ -210,11 +214,7 @@ MonteCarloRun MonteCarloSource::run(std::int64_t index) const {
     std::vector<Override> overrides = run.sampled;
     overrides.push_back({"sim.seed", std::to_string(run.seed)});
     run.scenario = document_.instantiate(overrides);
-    if (run.scenario.world.file == base_.world.file) {
-      resolveMissionGeometry(run.scenario, geometry_);
-    } else {
-      resolveMissionGeometry(run.scenario);  // a variation chose another world
-    }
+    resolveGeometry(run.scenario);
   }
   if (base_.monte_carlo.obstacles) {
     for (WorldObject& o : generateObstacles(*base_.monte_carlo.obstacles, run.scenario, run.seed)) {

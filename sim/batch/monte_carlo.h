@@ -82,6 +82,9 @@ class MonteCarloSource {
   // A variation whose values the scenario refuses would fail every run as an error: refused
   // before the first run instead, as a load error at the variation (exit 2).
   void checkVariations() const;
+  // The mission's geometry against the run's world (the base's clearance geometry when it is
+  // the base's world).
+  void resolveGeometry(Scenario& s) const;
 
   ScenarioDocument document_;
   Scenario base_;
