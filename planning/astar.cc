@@ -333,6 +333,9 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
   s.g = 0;
   s.stamp = gen;
   push({h(start), 0, start_index, start_node});
+  // One comparison an expansion, with or without a budget.
+  const int64_t budget =
+      options_.max_expansions > 0 ? options_.max_expansions : std::numeric_limits<int64_t>::max();
   bool reached = false;
   while (!heap_.empty()) {
     const Entry top = pop();
@@ -340,7 +343,7 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
       reached = true;
       break;
     }
-    if (options_.max_expansions > 0 && *nodes_expanded >= options_.max_expansions) {
+    if (*nodes_expanded >= budget) {
       search_limited_ = true;
       break;
     }
