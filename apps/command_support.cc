@@ -35,9 +35,8 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag
   }
   if (std::filesystem::exists(status)) return;
   // A folder that cannot be made (no permission, a name too long, a symlink loop, a file on the
-  // way) is refused before anything is flown: it is made, then taken away again.
-  // Climbs only through parents known to be missing (no error reading them), so that only
-  // folders this check made are taken away.
+  // way) is refused before anything is flown: it is made, then taken away again, from its first
+  // parent known to be missing (read without error), so that only folders made here go.
   std::filesystem::path first_missing = dir;
   while (first_missing.has_parent_path() && first_missing.parent_path() != first_missing) {
     const bool missing = !std::filesystem::exists(first_missing.parent_path(), ec) && !ec;

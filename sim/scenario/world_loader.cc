@@ -246,7 +246,7 @@ class WorldReader {
     for (int k = 0; k < l.conductors; ++k) {
       const Eigen::Vector3d offset = (k - 0.5 * (l.conductors - 1)) * l.spacing_m * across;
       const Catenary cat(l.from_W + offset, l.to_W + offset, l.sag_m);
-      if (k > 0 || l.conductors > 1) {  // the spacing moves the ends too
+      if (l.conductors > 1) {  // the spacing moves the ends too
         const YamlValue spread = r.has("spacing") ? r.value("spacing") : r.value("conductors");
         checkNearBounds(r, spread, l.from_W + offset, "the conductor's end at 'from'");
         checkNearBounds(r, spread, l.to_W + offset, "the conductor's end at 'to'");
