@@ -262,11 +262,7 @@ class SamplingPlanner final : public planning::Planner {
       result.status = planning::PlannerStatus::kFound;
       result.path_W = {problem.start_W(), problem.goal_W()};
       result.length_m = polylineLength(result.path_W);
-      result.cost_m = result.length_m;
-      if (options_.objective == SamplingObjective::kLengthClearance) {  // its integrand at start
-        const double c_m = std::max(0.0, checker.clearance_m(problem.start_W()));
-        result.cost_m *= 1.0 + options_.clearance_weight / (1.0 + c_m);
-      }
+      result.cost_m = result.length_m;  // at most 1e-9 m: its cost is taken as its length
       result.nodes_expanded = 0;
       result.iterations = 0;
       result.time_ms = millisecondsSince(t0);
