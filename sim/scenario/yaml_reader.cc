@@ -157,6 +157,21 @@ namespace {
 // tests/fuzz). Before the parser sees the text: such a line is refused, and so is a second
 // document ("---" at the start of a line after the first document began).
 void refuseWhatHangsTheParser(const std::string& path, const std::string& text) {
+  // YAML allows no C0 control character but tab, line feed and carriage return; yaml-cpp loops
+  // for ever on some (NULs before a ',', found by tests/fuzz).
+  int control_line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++control_line;
+      line_start = i + 1;
+    } else if (c < 0x20 && c != '\t' && c != '\r') {
+      throw LoadError(path, control_line, static_cast<int>(i - line_start) + 1,
+                      "invalid YAML: control character " + std::to_string(c) +
+                          " (YAML allows only tab, line feed and carriage return)");
+    }
+  }
   bool began = false;  // whether the first document's content has begun
   int depth = 0;       // open flow collections, outside quotes and comments
   char quote = 0;      // the quote a scalar spanning lines is in
