@@ -1,9 +1,12 @@
 #include "sim/scenario/mesh_loader.h"
 
+#include "sim/scenario/child_process.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/mesh_nesting.h"
 
 #include <pthread.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -21,6 +24,7 @@
 #include <functional>
 #include <future>
 #include <mutex>
+#include <new>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -408,7 +412,7 @@ MeshCache& meshCache() {
 }  // namespace
 
 MeshLoadError::MeshLoadError(const std::string& file, const std::string& problem)
-    : std::runtime_error("mesh file '" + file + "' " + problem), file_(file) {}
+    : std::runtime_error("mesh file '" + file + "' " + problem), file_(file), problem_(problem) {}
 
 namespace {
 
@@ -479,8 +483,10 @@ TriangleMesh importMesh(const std::string& path) {
 
 }  // namespace
 
-TriangleMesh readMeshFile(const std::string& path) {
-  checkReadable(path);
+namespace {
+
+// A file checkReadable has passed, read here.
+TriangleMesh readHere(const std::string& path) {
   TriangleMesh mesh;
   // The scan too: the memory it frees then serves the import (a thread has its own heap arena).
   runOnImportStack([&] {
@@ -488,6 +494,163 @@ TriangleMesh readMeshFile(const std::string& path) {
     mesh = importMesh(path);
   });
   return mesh;
+}
+
+// A mesh as the child hands it back: 'M', the vertex and triangle counts (8 bytes each), the
+// vertices (3 doubles each), the triangles (3 ints each); or 'E' and a MeshLoadError's problem.
+constexpr char kMeshTag = 'M';
+constexpr char kErrorTag = 'E';
+
+std::string encodeMesh(const TriangleMesh& mesh) {
+  const std::uint64_t counts[2] = {mesh.vertices_m.size(), mesh.triangles.size()};
+  const std::size_t vertex_bytes = mesh.vertices_m.size() * sizeof(Eigen::Vector3d);
+  const std::size_t triangle_bytes = mesh.triangles.size() * sizeof(Eigen::Vector3i);
+  std::string out(1 + sizeof counts + vertex_bytes + triangle_bytes, kMeshTag);
+  std::memcpy(out.data() + 1, counts, sizeof counts);
+  if (vertex_bytes > 0) {
+    std::memcpy(out.data() + 1 + sizeof counts, mesh.vertices_m.data(), vertex_bytes);
+  }
+  if (triangle_bytes > 0) {
+    std::memcpy(out.data() + 1 + sizeof counts + vertex_bytes, mesh.triangles.data(),
+                triangle_bytes);
+  }
+  return out;
+}
+
+TriangleMesh decodeMesh(const std::string& path, const std::string& bytes) {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) &&
+                sizeof(Eigen::Vector3i) == 3 * sizeof(int));
+  std::uint64_t counts[2] = {0, 0};
+  const bool sized = bytes.size() >= 1 + sizeof counts;
+  if (sized) std::memcpy(counts, bytes.data() + 1, sizeof counts);
+  const std::size_t body = sized ? bytes.size() - 1 - sizeof counts : 0;
+  if (!sized || counts[0] > body / sizeof(Eigen::Vector3d) ||
+      counts[1] > body / sizeof(Eigen::Vector3i) ||
+      counts[0] * sizeof(Eigen::Vector3d) + counts[1] * sizeof(Eigen::Vector3i) != body) {
+    throw MeshLoadError(path, "cannot be read: its import process sent back a malformed mesh");
+  }
+  TriangleMesh mesh;
+  mesh.vertices_m.resize(counts[0]);
+  mesh.triangles.resize(counts[1]);
+  const char* p = bytes.data() + 1 + sizeof counts;
+  if (counts[0] > 0) {
+    std::memcpy(static_cast<void*>(mesh.vertices_m.data()), p, counts[0] * sizeof(Eigen::Vector3d));
+  }
+  p += counts[0] * sizeof(Eigen::Vector3d);
+  if (counts[1] > 0) {
+    std::memcpy(static_cast<void*>(mesh.triangles.data()), p, counts[1] * sizeof(Eigen::Vector3i));
+  }
+  return mesh;
+}
+
+// Whether assimp reads the file with one of the importers the contract names, whose nesting
+// checkMeshNesting bounds: assimp 5.2 picks the importer by the extension when a single one
+// claims it (dae, obj, stl, ply; gltf and glb go to glTF 1 or 2 by content), and by content
+// only when none does.
+bool readByANamedImporter(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  static const std::array<std::string_view, 6> kNamed = {".dae", ".obj",  ".stl",
+                                                         ".ply", ".gltf", ".glb"};
+  return std::find(kNamed.begin(), kNamed.end(), ext) != kNamed.end();
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// The memory an import in the child may add to what the child starts with (the caller's), so
+// that a file claiming billions of elements fails there instead of exhausting the machine.
+double importMemoryBudgetBytes(std::uintmax_t file_bytes) {
+  return std::max(4.0 * (1 << 30), 16.0 * static_cast<double>(file_bytes));
+}
+
+bool budget_exhausted = false;  // in the child: an allocation failed at the budget
+
+// In the child: caps the data segment at its size now plus the budget (RLIMIT_DATA counts
+// private writable mappings, which is what malloc and thread stacks take).
+void capChildMemory(double budget_bytes) {
+  if (!meshImportMemoryIsBounded()) return;
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages[6] = {};
+  for (std::uint64_t& v : pages) statm >> v;
+  if (!statm) return;
+  const double now = static_cast<double>(pages[5]) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+  const rlimit limit{static_cast<rlim_t>(now + budget_bytes),
+                     static_cast<rlim_t>(now + budget_bytes)};
+  if (::setrlimit(RLIMIT_DATA, &limit) != 0) return;
+  std::set_new_handler([] {
+    budget_exhausted = true;
+    std::set_new_handler(nullptr);
+    throw std::bad_alloc();
+  });
+}
+
+}  // namespace
+
+bool meshImportMemoryIsBounded() { return !kSanitized; }
+
+TriangleMesh readMeshFileInProcess(const std::string& path) {
+  checkReadable(path);
+  return readHere(path);
+}
+
+TriangleMesh readMeshFile(const std::string& path) {
+  checkReadable(path);  // the common mistakes, without a process
+  // A child process costs a fork and a cold heap (about 9 ms a file on the 2-core machine):
+  // spent only on the formats nothing here checks.
+  if (readByANamedImporter(path)) return readHere(path);
+  std::error_code ec;
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  const auto timeout =
+      kMeshImportTimeout + std::chrono::seconds(ec ? 0 : static_cast<long long>(bytes / 1000000));
+  std::string answer;
+  try {
+    answer = runInChildProcess(
+        [&]() -> std::string {
+          const double budget = importMemoryBudgetBytes(ec ? 0 : bytes);
+          capChildMemory(budget);
+          try {
+            return encodeMesh(readHere(path));
+          } catch (const MeshLoadError& e) {
+            if (!budget_exhausted) return kErrorTag + e.problem();
+          } catch (const std::bad_alloc&) {
+          }
+          return std::string(1, kErrorTag) +
+                 "cannot be read as a mesh: its import ran out of memory (it may use " +
+                 formatBytes(budget) + " for a file this size; a malformed file?)";
+        },
+        timeout);
+  } catch (const ChildProcessError& e) {
+    switch (e.kind()) {
+      case ChildProcessError::Kind::kSystem:
+        return readHere(path);  // no isolation to be had: read it here
+      case ChildProcessError::Kind::kThrew:
+        throw MeshLoadError(path, std::string("cannot be read by assimp: ") + e.what());
+      case ChildProcessError::Kind::kTimeout:
+        throw MeshLoadError(path, std::string("cannot be read as a mesh: assimp's import ") +
+                                      e.what() + " (a malformed file?)");
+      case ChildProcessError::Kind::kDied:
+        break;
+    }
+    throw MeshLoadError(path, std::string("cannot be read as a mesh: assimp's import ") + e.what() +
+                                  " (the file is malformed, or nested deeper than its importer "
+                                  "can follow)");
+  }
+  if (!answer.empty() && answer[0] == kErrorTag) throw MeshLoadError(path, answer.substr(1));
+  if (answer.empty() || answer[0] != kMeshTag) {
+    throw MeshLoadError(path, "cannot be read: its import process sent back no mesh");
+  }
+  return decodeMesh(path, answer);
 }
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -17,9 +18,12 @@ class MeshLoadError : public std::runtime_error {
   MeshLoadError(const std::string& file, const std::string& problem);
 
   const std::string& file() const { return file_; }
+  // What is wrong with it: what() without the file's name.
+  const std::string& problem() const { return problem_; }
 
  private:
   std::string file_;
+  std::string problem_;
 };
 
 // The deepest nesting readMeshFile accepts, checked before assimp reads the file: its
@@ -30,8 +34,8 @@ class MeshLoadError : public std::runtime_error {
 //  - JSON arrays and objects (a file that starts like JSON, a glb's JSON chunk), and the
 //    glTF node hierarchy through `children`.
 // Real meshes nest a few dozen levels. A node that is its own descendant is refused too.
-// Zipped (zae, 3mf) and other formats are not scanned; assimp runs on a thread with a
-// large stack for them.
+// Zipped (zae, 3mf) and other formats are not scanned; readMeshFile reads them in a child
+// process.
 inline constexpr std::size_t kMaxMeshNestingDepth = 1000;
 
 // Reads every mesh of the file's scene with each node's transform applied, triangulated,
@@ -44,7 +48,26 @@ inline constexpr std::size_t kMaxMeshNestingDepth = 1000;
 //    is: metres, z up.
 // Throws MeshLoadError, also for nesting beyond kMaxMeshNestingDepth. Reads the file every
 // time; see loadMesh for the cached version.
+//
+// A file whose extension is not one of the contract's formats (dae, obj, stl, ply, gltf, glb)
+// goes to one of assimp's other importers, which nothing here scans or fuzzes: assimp reads
+// it in a child process (runInChildProcess), which hands back the triangles. A crash there
+// (a stack overflow, a bug in the importer) is then a MeshLoadError saying so, not the end
+// of the caller; an import that runs longer than kMeshImportTimeout (plus a second per MB) is
+// stopped, and its memory is bounded (meshImportMemoryIsBounded). The contract's formats are
+// read in the caller's process (a child costs a fork and a cold heap, about 9 ms a file).
 TriangleMesh readMeshFile(const std::string& path);
+
+// readMeshFile in the caller's process: what the fuzzing harness calls, so that a crash is its
+// own, and readMeshFile's fall-back when no child process can be made.
+TriangleMesh readMeshFileInProcess(const std::string& path);
+
+inline constexpr std::chrono::seconds kMeshImportTimeout{60};
+
+// Whether readMeshFile's child may add at most max(4 GiB, 16 x the file's size) to its memory
+// (a file that claims billions of elements fails there). Not under a sanitizer, which reserves
+// terabytes of address space: the limit would stop it, not assimp.
+bool meshImportMemoryIsBounded();
 
 // readMeshFile through a process-wide cache keyed by the canonical path: each distinct
 // file is read once per process however many callers or threads ask for it, and every

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const char* kNames[] = {"mesh.obj", "mesh.stl", "mesh.ply"};
   const std::string path = uavsim::fuzz::writeInput(kNames[data[0] % 3], data + 1, size - 1);
   try {
-    (void)uavsim::sim::readMeshFile(path);
+    (void)uavsim::sim::readMeshFileInProcess(path);  // a crash must be this process's
   } catch (const uavsim::sim::MeshLoadError&) {
   } catch (const std::exception& e) {
     uavsim::fuzz::unexpected(e.what());

@@ -189,5 +189,15 @@ sleep 0.5
 expect 2 "another uavsim batch is writing this folder" -- "$uavsim" batch b.yaml --out batch_dir -q
 wait
 
+# 10. Mesh formats the contract does not name: assimp's other importers, in a child process.
+python3 -c "n = 2000000; open('deep.x', 'w').write('xof 0303txt 0032\\n' + 'Frame{' * n + '}' * n)"
+world deepx.yaml "  objects:" "    - {name: m, mesh: deep.x, position: [50, 50, 0]}"
+expect 2 "${located}world.objects.0.mesh: .*assimp's import was killed by signal 11" -- \
+  "$uavsim" validate deepx.yaml
+printf 'OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >huge.off
+world hugeoff.yaml "  objects:" "    - {name: m, mesh: huge.off, position: [50, 50, 0]}"
+expect 2 "${located}world.objects.0.mesh: .*its import ran out of memory" -- \
+  "$uavsim" validate hugeoff.yaml
+
 echo "$cases cases, $failures failed"
 ((failures == 0))

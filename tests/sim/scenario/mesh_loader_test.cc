@@ -761,6 +761,58 @@ TEST(MeshNesting, ImportDoesNotDependOnTheCallersStack) {
 }
 
 // ---------------------------------------------------------------------------------
+// Formats the contract does not name: assimp reads them in a child process.
+
+// A triangle in OFF, a format outside the contract's list, with coordinates no float holds
+// exactly.
+TEST(MeshChildProcess, AFormatOutsideTheNamedOnesComesBackExactlyAsReadInProcess) {
+  TempDir dir;
+  const std::string path =
+      dir.write("tri.off", "OFF\n3 1 0\n0.1 0.2 0.3\n10.7 0.2 0.3\n0.1 5.9 1.3\n3 0 1 2\n");
+  const TriangleMesh child = readMeshFile(path);
+  const TriangleMesh here = readMeshFileInProcess(path);
+  ASSERT_EQ(child.vertices_m.size(), here.vertices_m.size());
+  for (std::size_t i = 0; i < here.vertices_m.size(); ++i) {
+    EXPECT_EQ(child.vertices_m[i], here.vertices_m[i]) << i;  // bit for bit
+  }
+  EXPECT_EQ(child.triangles, here.triangles);
+  // assimp keeps coordinates as float.
+  const auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+  expectTriangles(
+      child,
+      {Corners{Eigen::Vector3d(f(0.1), f(0.2), f(0.3)), Eigen::Vector3d(f(10.7), f(0.2), f(0.3)),
+               Eigen::Vector3d(f(0.1), f(5.9), f(1.3))}},
+      0.0);
+}
+
+// DirectX .x frames nested two million deep: assimp's X importer recurses per frame and
+// overflows even the import thread's stack. Before the child process this ended the caller
+// (signal 11); no nesting scan covers .x.
+TEST(MeshChildProcess, AnImporterThatCrashesIsALoadErrorAndTheCallerGoesOn) {
+  TempDir dir;
+  constexpr std::size_t kLevels = 2000000;
+  std::string x = "xof 0303txt 0032\n";
+  x.reserve(x.size() + 7 * kLevels);
+  for (std::size_t i = 0; i < kLevels; ++i) x += "Frame{";
+  x.append(kLevels, '}');
+  expectLoadError(dir.write("deep.x", x), "cannot be read as a mesh: assimp's import ");
+  // The same nesting under a name the contract lists goes to that format's importer.
+  expectLoadError(dir.write("deep.obj", x), "contains no meshes");
+  EXPECT_EQ(
+      readMeshFile(dir.write("after.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")).triangles.size(),
+      1u);
+}
+
+// An OFF header claiming a billion vertices and faces: the importer allocates for them.
+TEST(MeshChildProcess, AnImportIsBoundedInMemory) {
+  if (!meshImportMemoryIsBounded()) GTEST_SKIP() << "no memory bound under a sanitizer";
+  TempDir dir;
+  expectLoadError(
+      dir.write("huge.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+      "its import ran out of memory (it may use about 4.29 GB for a file");
+}
+
+// ---------------------------------------------------------------------------------
 // The project's own meshes (meshes/, docs/meshes.md): the design's numbers.
 
 struct ProjectMesh {
