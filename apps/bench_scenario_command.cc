@@ -159,14 +159,12 @@ int benchScenarioCommand(const BenchScenarioOptions& o) {
     bool any_progress = false;
     for (int k = 0; k < o.runs; ++k) {
       std::vector<sim::Override> sets = base_sets;
-      const std::vector<std::string> extra = {
-          "planner.type=" + name,
-          "sim.seed=" + std::to_string(base.sim.seed + static_cast<std::uint64_t>(k))};
-      for (const sim::Override& x : parseSets(extra)) sets.push_back(x);
+      sets.push_back({"planner.type", name, "--planners " + name});
+      sets.push_back({"sim.seed", std::to_string(base.sim.seed + static_cast<std::uint64_t>(k)),
+                      "run " + std::to_string(k + 1) + "'s seed"});
       if (o.time_limit_s) {
-        for (const sim::Override& x :
-             parseSets({"planner.ompl.time_limit=" + real(*o.time_limit_s)}))
-          sets.push_back(x);
+        sets.push_back({"planner.ompl.time_limit", real(*o.time_limit_s),
+                        "--time-limit " + real(*o.time_limit_s)});
       }
       const sim::Scenario sc = sim::loadMission(o.scenario_path, sets);
       if (k == 0) {

@@ -9,6 +9,9 @@ namespace uavsim::sim {
 struct Override {
   std::string key;
   std::string value;
+  // How the user wrote it, when not as `--set KEY=VALUE` (an option the command turns into
+  // one, such as `--time-limit 5`): errors name this instead.
+  std::string origin = {};
 };
 
 // Parses `KEY=VALUE`; throws LoadError when there is no '=' or the key is empty.

@@ -324,7 +324,8 @@ KeyLocation locate(const YamlSource& source, const YamlValue& at) {
   for (const Override& o : source.overrides) {
     const std::string full = fullOverridePath(section, o.key);
     if (full == at.path || full.rfind(at.path + ".", 0) == 0 || at.path.rfind(full + ".", 0) == 0) {
-      return {"--set " + o.key + "=" + o.value, 0, 0, at.path, " (applied to " + source.file + ")"};
+      return {o.origin.empty() ? "--set " + o.key + "=" + o.value : o.origin, 0, 0, at.path,
+              " (applied to " + source.file + ")"};
     }
   }
   return {source.file, 0, 0, at.path, ""};

@@ -323,4 +323,25 @@ TEST_F(CliTest, BenchPlannerSolvesMovingAiProblemsOptimally) {
   EXPECT_EQ(run("bench-planner --map '" + map + "'").exit_code, 2);
 }
 
+// Options that bench-planner turns into scenario values are named as the user wrote them
+// when the value is refused, not as a --set nobody wrote.
+TEST_F(CliTest, BenchPlannerErrorsNameTheOptionThatWasWritten) {
+  const std::string scenario = UAVSIM_SOURCE_DIR "/scenarios/corridor_goto.yaml";
+  const Outcome limit = run("bench-planner --scenario '" + scenario +
+                            "' --planners rrt_connect --runs 1 --time-limit 5000 --out t --quiet");
+  EXPECT_EQ(limit.exit_code, 2);
+  EXPECT_EQ(limit.err.rfind("--time-limit 5000: error: scenario.planner.ompl.time_limit: "
+                            "expected a time in (0, 3600] s",
+                            0),
+            0u)
+      << limit.err;
+  const Outcome planner = run("bench-planner --scenario '" + scenario +
+                              "' --planners astar,warp_drive --runs 1 --out p --quiet");
+  EXPECT_EQ(planner.exit_code, 2);
+  EXPECT_EQ(planner.err.rfind("--planners warp_drive: error: scenario.planner.type: ", 0), 0u)
+      << planner.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "t"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "p"));  // nothing half-written
+}
+
 }  // namespace
