@@ -99,7 +99,8 @@ std::string runInChildProcess(const std::function<std::string()>& work,
     pollfd p{fds[0], POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1 << 30)));
     if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;  // the deadline is checked above
+    if (ready < 0) break;      // cannot wait on the pipe: judge the child by how it ended
+    if (ready == 0) continue;  // the deadline is checked above
     const ssize_t n = ::read(fds[0], block, sizeof block);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;  // the child closed its end: it has ended
