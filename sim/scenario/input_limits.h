@@ -34,6 +34,8 @@ struct InputLimits {
   // Triangles of one mesh file, or of the surface of one voxel file.
   static constexpr std::int64_t kMaxTrianglesPerMesh = 500000;
   static constexpr double kMaxMeshFileBytes = 256e6;
+  // Bytes of one scenario or world YAML file.
+  static constexpr std::int64_t kMaxYamlFileBytes = 8000000;
   // Occupied cells of one voxel file, and its grid (cell keys are 64-bit).
   static constexpr std::int64_t kMaxVoxelsPerFile = 200000;
   static constexpr std::int64_t kMaxVoxelGridCells = std::int64_t{1} << 40;
@@ -41,6 +43,12 @@ struct InputLimits {
   static constexpr std::int64_t kMaxAntWalks = 1000000;
   // Beams of one range sensor scan (horizontal x vertical): each is cast at every scan.
   static constexpr std::int64_t kMaxRangeBeamsPerScan = 1000000;
+  // Beams of one flight (per scan x rate_hz x max_time): about 1.7 us each (a 1e6-beam scan
+  // took 1.7 s), so some 30 minutes.
+  static constexpr std::int64_t kMaxRangeBeamsPerFlight = std::int64_t{1} << 30;
+  // Moving obstacles x physics steps of one flight: 5000 birds flew 10.7 s in 9.8 s (about
+  // 0.18 us an obstacle step), so some 13 minutes.
+  static constexpr std::int64_t kMaxObstacleSteps = std::int64_t{1} << 32;
   // Physics steps of one flight (max_time x physics_hz): about 0.4 us each in free flight, so
   // some minutes; and the rows it keeps (max_time x log_hz, plus one per step with detail_log),
   // about kLogBytesPerRow each (measured: 2.8 GB peak for 5e6 rows at 100 Hz).
@@ -49,6 +57,8 @@ struct InputLimits {
   static constexpr double kLogBytesPerRow = 550.0;
   // Seconds a sampling planner may be given.
   static constexpr double kMaxSamplingTime_s = 3600.0;
+  // The least planner.ompl.range and motion_resolution, as a fraction of the world's diagonal.
+  static constexpr double kMinSamplingStepFraction = 1e-4;
   // Runs of a batch.
   static constexpr std::int64_t kMaxRuns = 10000000;
   // Names in files (objects, lines, pads, scenarios): bytes of UTF-8.

@@ -335,10 +335,8 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     if (sc.planner.type == PlannerType::kApfAco || sc.planner.type == PlannerType::kAco ||
         sc.planner.type == PlannerType::kApf) {
       dense_user = "this planner";
-    } else if (sc.disturbances.sensors.range) {
+    } else if (sc.disturbances.sensors.range) {  // re-planning needs one too
       dense_user = "the online map of a range sensor";
-    } else if (sc.replanning.enabled) {
-      dense_user = "re-planning";
     }
     const int64_t limit =
         dense_user != nullptr ? InputLimits::kMaxDenseGridCells : InputLimits::kMaxGridCells;
@@ -357,6 +355,25 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
       m << " cells: use a coarser resolution (--allow-large lifts this)";
       failAt(s.source(), child(planner, "resolution"), m.str());
     }
+  }
+  if (planning::isSamplingPlanner(sc.planner.type)) {
+    // RRT-Connect's connect loop and the motion check step by these between two looks at the
+    // time limit: a step far below the world's size never returns (range 1e-9 m ran past its
+    // 1 s limit until killed).
+    const double diagonal_m = (sc.world.bounds.max_W - sc.world.bounds.min_W).norm();
+    const double least_m = InputLimits::kMinSamplingStepFraction * diagonal_m;
+    const YamlValue o = child(planner, "ompl");
+    const auto check = [&](const char* key, double step_m, bool zero_is_default) {
+      if ((zero_is_default && step_m == 0.0) || step_m >= least_m) return;
+      std::ostringstream m;
+      m << "a step of " << step_m << " m over the world's diagonal of " << diagonal_m
+        << " m takes up to " << formatCount(diagonal_m / step_m)
+        << " steps between two checks of the time limit; at least 1e-4 of the diagonal, " << least_m
+        << " m" << (zero_is_default ? " (0: OMPL's default)" : "") << " (--allow-large lifts this)";
+      failAt(s.source(), child(o, key), m.str());
+    };
+    check("range", sc.planner.ompl.range_m, true);
+    check("motion_resolution", sc.planner.ompl.motion_resolution_m, false);
   }
   const bool colony =
       sc.planner.type == PlannerType::kApfAco || sc.planner.type == PlannerType::kAco;
@@ -702,6 +719,43 @@ SuccessCriteria readSuccess(const MapReader& s) {
   return c;
 }
 
+// The node at the end of `keys` below `at`, or the deepest one of them written.
+YamlValue deepest(YamlValue at, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) {
+    if (!at.node.IsMap() || !at.node[key].IsDefined()) break;
+    at = {at.node[key], at.path + "." + key};
+  }
+  return at;
+}
+
+// What a flight costs beyond its steps, known before a step is flown: the range sensor's beams
+// (each cast into the world and the online map) and the moving obstacles (each moved and
+// checked every step).
+void checkFlightCost(const MapReader& s, const Scenario& sc) {
+  if (largeInputsAllowed()) return;
+  const SimParams& sim = sc.sim;
+  if (const auto& range = sc.disturbances.sensors.range) {
+    const double beams = static_cast<double>(range->beamCount()) * range->rate_hz * sim.max_time_s;
+    if (beams > static_cast<double>(InputLimits::kMaxRangeBeamsPerFlight)) {
+      failAt(s.source(), deepest(s.value("disturbances"), {"sensors", "range", "rate_hz"}),
+             "beams per scan x rate_hz x sim.max_time is " + formatCount(beams) +
+                 " beams cast in one flight (about 1.7 us each), above the limit of " +
+                 formatCount(static_cast<double>(InputLimits::kMaxRangeBeamsPerFlight)) +
+                 "; use fewer beams, a lower rate or a shorter flight (--allow-large lifts this)");
+    }
+  }
+  const double obstacle_steps = static_cast<double>(sc.disturbances.dynamic_obstacles.size()) *
+                                std::ceil(sim.max_time_s * sim.physics_hz);
+  if (obstacle_steps > static_cast<double>(InputLimits::kMaxObstacleSteps)) {
+    failAt(s.source(), deepest(s.value("disturbances"), {"dynamic_obstacles"}),
+           std::to_string(sc.disturbances.dynamic_obstacles.size()) +
+               " moving obstacles x sim.max_time x physics_hz is " + formatCount(obstacle_steps) +
+               " obstacle steps, above the limit of " +
+               formatCount(static_cast<double>(InputLimits::kMaxObstacleSteps)) +
+               "; use fewer obstacles or a shorter flight (--allow-large lifts this)");
+  }
+}
+
 ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const Mission& mission) {
   const MapReader r = s.map("replanning", {"enabled", "rate_hz", "horizon_s",
                                            "planning_allowance_s", "blocked_timeout_s"});
@@ -790,6 +844,20 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
     Variation var;
     var.where = locate(s.source(), v);
     var.path = vr.requiredString("path");
+    // The key below the scenario, as a --set names it (a leading "scenario." is optional).
+    const auto keyOf = [](const std::string& path) {
+      return path.rfind("scenario.", 0) == 0 ? path.substr(9) : path;
+    };
+    if (keyOf(var.path) == "sim.seed") {
+      vr.fail(vr.value("path"),
+              "each run's seed comes from monte_carlo.seed and the run's index, which would "
+              "overwrite a variation of sim.seed: set monte_carlo.seed instead");
+    }
+    for (const Variation& earlier : mc.variations) {
+      if (keyOf(earlier.path) == keyOf(var.path)) {
+        vr.fail(vr.value("path"), "'" + var.path + "' is varied twice; vary it once");
+      }
+    }
     const int kinds = vr.has("uniform") + vr.has("normal") + vr.has("choice");
     if (kinds != 1) {
       vr.fail(v,
@@ -874,6 +942,14 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   sc.replanning = readReplanning(s, sc.sim, sc.mission);
+  if (sc.replanning.enabled && !sc.disturbances.sensors.range) {
+    const MapReader r = s.map("replanning", {"enabled", "rate_hz", "horizon_s",
+                                             "planning_allowance_s", "blocked_timeout_s"});
+    r.fail(r.value("enabled"),
+           "re-planning watches the map a range sensor builds, which without one never changes: "
+           "add disturbances.sensors.range, or set enabled: false");
+  }
+  checkFlightCost(s, sc);
   // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
   checkPlannerCost(s, sc);
   return sc;

@@ -143,6 +143,15 @@ std::string readYamlText(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw LoadError(path, 0, 0, "not a regular file");
   }
+  // yaml-cpp keeps about 180 bytes a byte of text (3.9 GB for a 22 MB list of waypoints).
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && !largeInputsAllowed() && bytes > InputLimits::kMaxYamlFileBytes) {
+    throw LoadError(
+        path, 0, 0,
+        "the file is " + formatBytes(static_cast<double>(bytes)) + "; a YAML file may hold " +
+            formatBytes(static_cast<double>(InputLimits::kMaxYamlFileBytes)) +
+            " (yaml-cpp needs some 180 times that in memory; --allow-large lifts this)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path, 0, 0, "cannot be read");
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

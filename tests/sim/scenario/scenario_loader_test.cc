@@ -300,8 +300,9 @@ TEST_F(ScenarioLoaderTest, NestedSectionsAreValidatedToo) {
               HasSubstr("scenario.disturbances.wind.gusts.0.duration: expected a positive number"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {position: {kp: [1, 1]}}\n")),
               HasSubstr("scenario.controller.position.kp: expected a sequence of 3 numbers"));
-  EXPECT_THAT(errorOf(minimalWith("  monte_carlo: {runs: 10, variations: [{path: sim.seed}]}\n")),
-              HasSubstr("expected exactly one of 'uniform: [lo, hi]'"));
+  EXPECT_THAT(
+      errorOf(minimalWith("  monte_carlo: {runs: 10, variations: [{path: vehicle.mass}]}\n")),
+      HasSubstr("expected exactly one of 'uniform: [lo, hi]'"));
   EXPECT_THAT(errorOf(minimalWith("  planner: {apf_aco: {rho: 1.5}}\n")),
               HasSubstr("scenario.planner.apf_aco.rho: expected a number in (0, 1], got 1.5"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {dynamic_obstacles: [{name: b, sphere: "
@@ -394,8 +395,9 @@ TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
   EXPECT_THAT(colony, HasSubstr("planner.resolution"));
   EXPECT_THAT(colony, HasSubstr("this planner keeps every cell); at most 2^25"));
   EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.2}\n"
+                                  "  disturbances: {sensors: {range: {type: lidar}}}\n"
                                   "  replanning: {enabled: true}\n")),
-              HasSubstr("re-planning keeps every cell"));
+              HasSubstr("the online map of a range sensor keeps every cell"));
   EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.1}\n")),
               HasSubstr("needs a grid of 5.0e8 cells (about 11 GB of address space"));
 }
@@ -539,22 +541,100 @@ TEST_F(ScenarioLoaderTest, VehicleAeroAndBatteryKeys) {
 namespace uavsim::sim {
 namespace {
 
+// Steps far below the world's size: RRT-Connect's connect loop and the motion check would run
+// between two looks at the time limit for ever (range 1e-9 m was still planning, against a 1 s
+// limit, when killed after 150 s).
+TEST_F(ScenarioLoaderTest, SamplingStepsAreBoundedByTheWorldsSize) {
+  // The diagonal of 100 x 100 x 50 m is 150 m: the least step is 1e-4 of it, 0.015 m.
+  const auto with = [](const std::string& type, const std::string& ompl) {
+    return minimalWith("  planner: {type: " + type + ", ompl: {" + ompl + "}}\n");
+  };
+  EXPECT_NO_THROW(loadScenario(
+      dir_.write("a.yaml", with("rrt_connect", "range: 0.0151, motion_resolution: 0.0151"))));
+  EXPECT_NO_THROW(loadScenario(dir_.write("b.yaml", with("rrt_star", "range: 0"))));  // OMPL's
+  EXPECT_THAT(errorOf(with("rrt_connect", "range: 0.0149")),
+              HasSubstr("scenario.planner.ompl.range: a step of 0.0149 m over the world's "
+                        "diagonal of 150 m takes up to 10067 steps"));
+  EXPECT_THAT(errorOf(with("bit_star", "motion_resolution: 1e-9")),
+              HasSubstr("scenario.planner.ompl.motion_resolution: a step of 1e-09 m"));
+  // A* does not read them.
+  EXPECT_NO_THROW(loadScenario(dir_.write("c.yaml", with("astar", "range: 1e-9"))));
+}
+
+// What a flight costs beyond its steps is estimated at load: a range sensor's beams and the
+// moving obstacles' steps (1e6 beams at 1000 Hz for 90 s was some 42 hours).
+TEST_F(ScenarioLoaderTest, BeamsAndMovingObstaclesOfAFlightAreBounded) {
+  const auto lidar = [](int max_time_s) {
+    return minimalWith("  sim: {max_time: " + std::to_string(max_time_s) +
+                       "}\n  disturbances: {sensors: {range: {type: lidar, horizontal_beams: "
+                       "1000, vertical_beams: 1000, rate_hz: 10}}}\n");
+  };
+  EXPECT_NO_THROW(loadScenario(dir_.write("a.yaml", lidar(100))));  // 1e9 beams, under 2^30
+  EXPECT_THAT(errorOf(lidar(120)),
+              HasSubstr("scenario.disturbances.sensors.range.rate_hz: beams per scan x rate_hz x "
+                        "sim.max_time is 1.2e9 beams cast in one flight"));
+  // 2^32 obstacle steps: 1e7 physics steps (1e4 s at 1000 Hz) take at most 429 obstacles.
+  const auto birds = [](int count) {
+    std::string yaml =
+        "  sim: {max_time: 10000, log_hz: 50}\n  disturbances:\n"
+        "    dynamic_obstacles:\n";
+    for (int i = 0; i < count; ++i) {
+      yaml += "      - {name: b" + std::to_string(i) +
+              ", sphere: {radius: 0.5}, waypoints: [[50, 50, 20], [60, 50, 20]]}\n";
+    }
+    return minimalWith(yaml);
+  };
+  EXPECT_NO_THROW(loadScenario(dir_.write("b.yaml", birds(429))));
+  EXPECT_THAT(errorOf(birds(430)),
+              HasSubstr("scenario.disturbances.dynamic_obstacles: 430 moving obstacles x "
+                        "sim.max_time x physics_hz is 4.3e9 obstacle steps"));
+}
+
+// yaml-cpp keeps some 180 bytes a byte of text: a 22 MB file ran out of memory (exit 1).
+TEST_F(ScenarioLoaderTest, AYamlFileIsBoundedInSize) {
+  std::string yaml = kMinimal;
+  yaml += "# " + std::string(8000000 - yaml.size(), 'x') + "\n";
+  EXPECT_THAT(errorOf(yaml), HasSubstr("scenario.yaml: error: the file is about 8 MB; a YAML file "
+                                       "may hold about 8 MB"));
+  yaml.resize(8000000 - 1);
+  yaml.back() = '\n';
+  EXPECT_NO_THROW(loadScenario(dir_.write("fits.yaml", yaml)));
+}
+
+// A variation a batch would silently overwrite (the per-run seed) or give twice is refused.
+TEST_F(ScenarioLoaderTest, AVariationOfTheSeedOrOfOneKeyTwiceIsRefused) {
+  EXPECT_THAT(
+      errorOf(minimalWith("  monte_carlo: {runs: 4, variations: [{path: sim.seed, choice: [1, "
+                          "2]}]}\n")),
+      HasSubstr("monte_carlo.variations.0.path: each run's seed comes from monte_carlo.seed"));
+  EXPECT_THAT(errorOf(minimalWith("  monte_carlo: {runs: 4, variations: [{path: vehicle.mass, "
+                                  "uniform: [2, 3]}, {path: scenario.vehicle.mass, uniform: "
+                                  "[2, 4]}]}\n")),
+              HasSubstr("monte_carlo.variations.1.path: 'scenario.vehicle.mass' is varied twice"));
+}
+
 TEST_F(ScenarioLoaderTest, ReplanningIsOffByDefaultAndReadsItsKeys) {
   const Scenario d = loadScenario(dir_.write("d.yaml", kMinimal));
   EXPECT_FALSE(d.replanning.enabled);
   EXPECT_EQ(d.replanning.rate_hz, 5.0);
   EXPECT_EQ(d.replanning.horizon_s, 4.0);
-  const Scenario s = loadScenario(
-      dir_.write("s.yaml", minimalWith("  replanning: {enabled: true, rate_hz: 10, horizon_s: 3, "
-                                       "planning_allowance_s: 0.1, blocked_timeout_s: 2}\n")));
+  const std::string lidar = "  disturbances: {sensors: {range: {type: lidar}}}\n";
+  const Scenario s = loadScenario(dir_.write(
+      "s.yaml", minimalWith(lidar + "  replanning: {enabled: true, rate_hz: 10, horizon_s: 3, "
+                                    "planning_allowance_s: 0.1, blocked_timeout_s: 2}\n")));
   EXPECT_TRUE(s.replanning.enabled);
   EXPECT_EQ(s.replanning.rate_hz, 10.0);
   EXPECT_EQ(s.replanning.horizon_s, 3.0);
   EXPECT_EQ(s.replanning.planning_allowance_s, 0.1);
   EXPECT_EQ(s.replanning.blocked_timeout_s, 2.0);
   // --set reaches a block the file does not have.
-  EXPECT_TRUE(loadScenario(dir_.write("o.yaml", kMinimal), {{"replanning.enabled", "true"}})
-                  .replanning.enabled);
+  EXPECT_TRUE(
+      loadScenario(dir_.write("o.yaml", minimalWith(lidar)), {{"replanning.enabled", "true"}})
+          .replanning.enabled);
+  // Without a range sensor the map it watches never changes: refused, not a silent no-op.
+  EXPECT_THAT(errorOf(minimalWith("  replanning: {enabled: true}\n")),
+              HasSubstr("scenario.replanning.enabled: re-planning watches the map a range sensor "
+                        "builds"));
 }
 
 TEST_F(ScenarioLoaderTest, ReplanningErrorsNameTheKey) {
