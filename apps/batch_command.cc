@@ -125,7 +125,7 @@ int batchCommand(const BatchCommandOptions& o) {
   // The default folder needs the scenario's name; loading twice costs a millisecond.
   b.out_dir = o.out_dir.empty() ? outputDir("", sim::loadMission(o.scenario_path, b.sets).name)
                                 : std::filesystem::path(o.out_dir);
-  checkOutputFolder(b.out_dir, "--out");
+  checkOutputFolder(b.out_dir, "--out", kBatchOutputFiles);
   b.stop = &g_stop_signal;
   installStopHandlers();
   ProgressDisplay display(::isatty(STDERR_FILENO) == 1);

@@ -25,7 +25,8 @@ std::uint64_t parseUnsigned(const std::string& flag, const std::string& text) {
   return value;
 }
 
-void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag) {
+void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag,
+                       const std::vector<std::string>& files) {
   if (dir.empty()) throw sim::LoadError(flag, 0, 0, "expected a folder, got an empty string");
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(dir, ec);
@@ -33,7 +34,17 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag
     throw sim::LoadError(flag + " " + dir.string(), 0, 0,
                          "names an existing file that is not a folder; name a folder");
   }
-  if (std::filesystem::exists(status)) return;
+  if (std::filesystem::exists(status)) {
+    // A file's place taken by a folder would only be found after the work, when renaming.
+    for (const std::string& name : files) {
+      if (std::filesystem::is_directory(std::filesystem::symlink_status(dir / name, ec))) {
+        throw sim::LoadError(flag + " " + dir.string(), 0, 0,
+                             "holds a folder named '" + name + "' where this command writes " +
+                                 "its file " + name + ": move it away or give another " + flag);
+      }
+    }
+    return;
+  }
   // A folder that cannot be made (no permission, a name too long, a symlink loop, a file on the
   // way) is refused before anything is flown: it is made, then taken away again, from its first
   // parent known to be missing (read without error), so that only folders made here go.

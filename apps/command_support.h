@@ -17,8 +17,14 @@ std::vector<sim::Override> parseSets(const std::vector<std::string>& sets);
 std::uint64_t parseUnsigned(const std::string& flag, const std::string& text);
 
 // A folder a command will write into: refused (sim::LoadError) when it names something
-// that is not a folder, before anything is computed.
-void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag);
+// that is not a folder, cannot be made, or holds a folder where the command writes one of
+// `files`, before anything is computed.
+void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag,
+                       const std::vector<std::string>& files);
+
+// What a batch (and a merge) writes into its folder; .lock is the batch's lock.
+inline const std::vector<std::string> kBatchOutputFiles = {"manifest.json", "runs.csv",
+                                                           "summary.json", "report.html", ".lock"};
 
 // `--out`, or out/<scenario name>/ with the name made a safe folder name.
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name);

@@ -10,7 +10,7 @@ namespace uavsim::apps {
 int mergeCommand(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
                  bool quiet) {
   std::vector<std::filesystem::path> dirs(shard_dirs.begin(), shard_dirs.end());
-  checkOutputFolder(out_dir, "--out");
+  checkOutputFolder(out_dir, "--out", kBatchOutputFiles);
   sim::mergeBatches(dirs, out_dir);
   if (!quiet) std::cerr << "uavsim: merged " << dirs.size() << " shards\n";
   const std::filesystem::path out(out_dir);

@@ -13,7 +13,7 @@ namespace uavsim::apps {
 
 int planCommand(const PlanOptions& o) {
   const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets));
-  checkOutputFolder(outputDir(o.out_dir, scenario.name), "--out");
+  checkOutputFolder(outputDir(o.out_dir, scenario.name), "--out", {"plan.json"});
   const sim::MissionPlan plan = sim::planMission(scenario);
   const nlohmann::ordered_json j = sim::planJson(plan, scenario.sim.seed);
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);

@@ -51,10 +51,25 @@ int runCommand(const RunOptions& o) {
     }
     scenario.sim.save_map = true;
   }
-  // The folder is checked before the flight, so that a wrong --out costs nothing.
+  // What the run writes into the folder, named now: the folder is checked before the flight,
+  // so that a wrong --out costs nothing. sim.save_map: map.bt beside the other outputs;
+  // --save-map PATH: there instead.
+  std::vector<std::string> names = {"summary.json", "trajectory.csv", "clearance.csv"};
+  if (!o.no_scene) names.push_back("scene.glb");
+  names.push_back("report.html");
+  if (scenario.sim.detail_log) names.push_back("detail.csv");
+  if (scenario.sim.save_map && o.save_map.empty()) names.push_back("map.bt");
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
-  checkOutputFolder(dir, "--out");
+  checkOutputFolder(dir, "--out", names);
   sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");
+  const std::filesystem::path map_path(o.save_map);
+  if (!o.save_map.empty()) {
+    if (!map_path.has_filename() || std::filesystem::is_directory(map_path)) {
+      throw sim::LoadError("--save-map " + o.save_map, 0, 0, "names a folder; name a file");
+    }
+    checkOutputFolder(map_path.has_parent_path() ? map_path.parent_path() : ".", "--save-map",
+                      {map_path.filename().string()});
+  }
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 
   const sim::FlightResult result = sim::fly(scenario);
@@ -65,22 +80,21 @@ int runCommand(const RunOptions& o) {
                          : " --seed " + std::to_string(scenario.sim.seed);
 
   const std::string scene = o.no_scene ? std::string() : sim::flightSceneGlb(result, scenario);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"summary.json", sim::summaryJson(result).dump(2) + "\n"},
-      {"trajectory.csv", sim::trajectoryCsv(result)},
-      {"clearance.csv", sim::clearanceCsv(result)}};
-  if (!o.no_scene) files.emplace_back("scene.glb", scene);
-  files.emplace_back("report.html", sim::reportHtml(result, scenario, command, scene));
-  if (scenario.sim.detail_log) files.emplace_back("detail.csv", sim::detailCsv(result));
-  // sim.save_map: map.bt beside the other outputs; --save-map PATH: there instead.
-  if (scenario.sim.save_map && o.save_map.empty()) files.emplace_back("map.bt", result.map_bt);
+  const auto contents = [&](const std::string& name) -> std::string {
+    if (name == "summary.json") return sim::summaryJson(result).dump(2) + "\n";
+    if (name == "trajectory.csv") return sim::trajectoryCsv(result);
+    if (name == "clearance.csv") return sim::clearanceCsv(result);
+    if (name == "scene.glb") return scene;
+    if (name == "report.html") return sim::reportHtml(result, scenario, command, scene);
+    if (name == "detail.csv") return sim::detailCsv(result);
+    return result.map_bt;  // map.bt
+  };
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const std::string& name : names) files.emplace_back(name, contents(name));
   sim::writeFilesAtomically(dir, files);
   if (!o.save_map.empty()) {
-    const std::filesystem::path map_path(o.save_map);
-    if (map_path.has_parent_path()) std::filesystem::create_directories(map_path.parent_path());
-    std::ofstream out(map_path, std::ios::binary);
-    out << result.map_bt;
-    if (!out) throw std::runtime_error("cannot write --save-map " + o.save_map);
+    sim::writeFilesAtomically(map_path.has_parent_path() ? map_path.parent_path() : ".",
+                              {{map_path.filename().string(), result.map_bt}});
     std::cout << "wrote " << o.save_map << "\n";
   }
   std::cout << (result.success ? "success"

@@ -23,6 +23,7 @@ enum class Failure {
   kBattery,      // the battery's voltage under load fell to its cut-off
   kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
   kBlocked,      // re-planning found no path for replanning.blocked_timeout_s
+  // (the last: runs.csv's reader takes every reason up to it)
 };
 
 // How far beyond the world's bounds the vehicle's centre may go before the flight fails.

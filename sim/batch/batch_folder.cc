@@ -42,7 +42,7 @@ const char* folderKindName(FolderKind kind) {
     case FolderKind::kShard:
       return "a shard of a batch (manifest.json with shard_count > 1)";
     case FolderKind::kOther:
-      return "a runs.csv without a readable manifest.json";
+      return "a manifest.json that cannot be read, or a runs.csv without one";
   }
   return "";
 }

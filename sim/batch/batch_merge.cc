@@ -64,6 +64,11 @@ void mergeBatches(const std::vector<std::filesystem::path>& dirs,
   BatchManifest merged = first;
   merged.shard_index = 0;
   merged.shard_count = 1;
+  // Over a batch folder only of this very batch (a merge done again), never of another.
+  if (folderKind(out_dir) == FolderKind::kBatch) {
+    requireSameBatch(BatchManifest::read(out_dir / "manifest.json"), merged,
+                     "--out " + out_dir.string(), true);
+  }
   std::vector<RunsCsvRow> rows;
   for (BatchFolder& s : shards) {
     for (RunsCsvRow& r : s.rows) rows.push_back(std::move(r));

@@ -1,5 +1,6 @@
 #include "sim/batch/batch_runs_csv.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -65,7 +66,20 @@ bool readCell(const std::string& cell, std::optional<double>& value) {
   }
   char* end = nullptr;
   value = std::strtod(cell.c_str(), &end);  // no throw: a subnormal reads as itself
-  return end == cell.c_str() + cell.size();
+  // A run writes a number or nothing: "nan" or "inf" is not its row (the statistics and a
+  // batch's summary would take it as a value).
+  return end == cell.c_str() + cell.size() && std::isfinite(*value);
+}
+
+// The failure column of a row a run wrote: empty, a contract reason, or "error".
+bool knownFailure(const std::string& failure) {
+  if (failure.empty() || failure == "error") return true;
+  // Every reason after kNone, up to the last one the enum declares.
+  for (int f = static_cast<int>(Failure::kNone) + 1; f <= static_cast<int>(Failure::kBlocked);
+       ++f) {
+    if (failure == failureName(static_cast<Failure>(f))) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -218,6 +232,7 @@ std::optional<RunsCsvRow> parseRunsCsvRow(const RunsCsvLayout& layout, const std
   if (cells[2] != "true" && cells[2] != "false") return std::nullopt;
   row.success = cells[2] == "true";
   row.failure = cells[3];
+  if (!knownFailure(row.failure)) return std::nullopt;
   std::size_t c = 4;
   row.metrics.resize(layout.metrics.size());
   for (std::optional<double>& m : row.metrics) {

@@ -185,12 +185,23 @@ TEST_F(CliTest, PathsThatCannotWorkExitTwoBeforeFlyingAndLeaveNothing) {
   o = run("validate l.yaml");
   EXPECT_EQ(o.exit_code, 2) << o.err;
   EXPECT_THAT(o.err, HasSubstr("l.yaml:1:28: error: scenario.world: world file"));
-  // An output name taken by a folder: refused, and no output of the set is left.
+  // An output name taken by a folder: refused before the flight with exit 2, and no output of
+  // the set is left; the same for a batch (its lock too) and for --save-map naming a folder.
   std::filesystem::create_directories(dir_.path() / "taken" / "trajectory.csv");
   o = run("run s.yaml --out taken --no-scene");
-  EXPECT_NE(o.exit_code, 0);
-  EXPECT_THAT(o.err, HasSubstr("a folder of that name is in the way"));
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("--out taken: error: holds a folder named 'trajectory.csv' where "
+                               "this command writes its file trajectory.csv"));
+  EXPECT_THAT(o.err, Not(HasSubstr("flying")));
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "taken" / "summary.json"));
+  for (const char* name : {".lock", "summary.json"}) {
+    const std::filesystem::path folder = dir_.path() / ("b_" + std::string(name));
+    std::filesystem::create_directories(folder / name);
+    o = run("batch s.yaml --runs 2 --out " + folder.filename().string());
+    EXPECT_EQ(o.exit_code, 2) << o.err;
+    EXPECT_THAT(o.err, HasSubstr("holds a folder named '" + std::string(name) + "'"));
+    EXPECT_FALSE(std::filesystem::exists(folder / "runs.csv"));
+  }
 }
 
 TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
@@ -321,6 +332,17 @@ TEST_F(CliTest, BenchPlannerSolvesMovingAiProblemsOptimally) {
   for (const char* key : {"mean", "p50", "p95", "max"}) EXPECT_TRUE(bench["time_ms"].contains(key));
   EXPECT_EQ(run("bench-planner --map nowhere.3dmap --scen x.3dscen").exit_code, 2);
   EXPECT_EQ(run("bench-planner --map '" + map + "'").exit_code, 2);
+}
+
+// Counts that multiply a command's work are bounded before it starts (a billion bootstrap
+// resamples ran out of memory; a billion benchmark runs never ended).
+TEST_F(CliTest, CountsThatMultiplyTheWorkAreBounded) {
+  const Outcome bootstrap = run("compare a b --bootstrap 1000001");
+  EXPECT_EQ(bootstrap.exit_code, 2);
+  EXPECT_THAT(bootstrap.err, HasSubstr("--bootstrap: Value 1000001 not in range 1 to 1000000"));
+  const Outcome runs = run("bench-planner --scenario s.yaml --planners astar --runs 100001");
+  EXPECT_EQ(runs.exit_code, 2);
+  EXPECT_THAT(runs.err, HasSubstr("--runs: Value 100001 not in range 1 to 100000"));
 }
 
 // Options that bench-planner turns into scenario values are named as the user wrote them

@@ -231,6 +231,26 @@ TEST_F(BatchRunnerTest, MergeRefusesShardsOfDifferentBatchesMissingOrUnfinishedS
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "merged"));
 }
 
+// A merge writes a whole batch: over its own earlier merge, never over another finished batch
+// (it replaced one silently).
+TEST_F(BatchRunnerTest, MergeDoesNotOverwriteAnotherBatch) {
+  batch("a0", 1, 0, 2);
+  batch("a1", 1, 1, 2);
+  batch("other", 1, 0, 1, {{"monte_carlo.seed", "5"}});
+  const std::string before = csv("other");
+  try {
+    mergeBatches({dir_.path() / "a0", dir_.path() / "a1"}, dir_.path() / "other");
+    ADD_FAILURE() << "merged over another batch";
+  } catch (const LoadError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("holds another batch"));
+  }
+  EXPECT_EQ(csv("other"), before);
+  mergeBatches({dir_.path() / "a0", dir_.path() / "a1"}, dir_.path() / "merged");
+  const std::string merged = csv("merged");
+  mergeBatches({dir_.path() / "a0", dir_.path() / "a1"}, dir_.path() / "merged");  // again
+  EXPECT_EQ(csv("merged"), merged);
+}
+
 TEST_F(BatchRunnerTest, ARunThatThrowsIsARecordedFailureAndTheBatchGoesOn) {
   // Some sampled max_time values are negative, which the scenario refuses (the middle is not).
   file_ = dir_.write("s.yaml", scenario("    runs: 8\n    seed: 4\n    variations: [{path: "

@@ -60,6 +60,21 @@ TEST(RunsCsvRow, LinesCutShortOrGarbledAreNotRows) {
   std::string bad = runsCsvLine(flown);
   bad.replace(bad.find(",0,"), 3, ",x0,");
   EXPECT_FALSE(parseRunsCsvRow(layout, bad));
+  // What no run writes: a number that is not finite (a resumed batch's statistics took "nan"
+  // as a value), a failure the contract does not name.
+  const std::string good = runsCsvLine(flown);
+  ASSERT_TRUE(parseRunsCsvRow(layout, good));
+  for (const char* word : {"nan", "inf", "-inf", "1e999"}) {
+    std::string odd = good;
+    odd.replace(odd.find(",0,"), 3, std::string(",") + word + ",");
+    EXPECT_FALSE(parseRunsCsvRow(layout, odd)) << word;
+  }
+  std::string gremlins = line;
+  gremlins.replace(gremlins.find(",error,"), 7, ",gremlins,");
+  EXPECT_FALSE(parseRunsCsvRow(layout, gremlins));
+  FlightResult blocked;
+  blocked.failure = Failure::kBlocked;  // the last reason the enum declares
+  ASSERT_TRUE(parseRunsCsvRow(layout, runsCsvLine(runsCsvRow(layout, 3, 7, blocked, {}))));
 }
 
 }  // namespace
