@@ -32,6 +32,7 @@
 #include "sim/report/summary_json.h"
 #include "sim/report/trajectory_csv.h"
 #include "sim/report/version.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 
 namespace py = pybind11;
@@ -63,6 +64,11 @@ class PyScenario {
  public:
   PyScenario(std::string path, std::vector<sim::Override> sets)
       : path_(std::move(path)), sets_(std::move(sets)) {
+    // The file system would stop at it and read another file than the one named.
+    if (path_.find('\0') != std::string::npos) {
+      throw sim::LoadError(path_.substr(0, path_.find('\0')) + "\\0...", 0, 0,
+                           "a path cannot hold a NUL character");
+    }
     reload();
   }
 
@@ -215,7 +221,15 @@ class PyBatch {
       : source_(std::make_shared<sim::MonteCarloSource>(s.path(), s.sets())),
         command_(s.command()),
         runs_(runs) {
-    if (runs < 1) throw sim::LoadError("batch", 0, 0, "runs must be at least 1");
+    if (runs < 1 || runs > sim::InputLimits::kMaxRuns) {
+      throw sim::LoadError("batch", 0, 0,
+                           "runs must be 1 to " + std::to_string(sim::InputLimits::kMaxRuns) +
+                               " (as monte_carlo.runs), got " + std::to_string(runs));
+    }
+    if (jobs < 0) {
+      throw sim::LoadError("batch", 0, 0,
+                           "jobs must be 0 (one per core) or more, got " + std::to_string(jobs));
+    }
     const int threads =
         std::max(1, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()));
     for (int t = 0; t < threads; ++t) workers_.emplace_back([this] { work(); });

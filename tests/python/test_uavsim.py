@@ -57,6 +57,18 @@ def test_a_scenario_reads_and_changes_like_the_file():
         s.set("sim.sed", 3)
     with pytest.raises(uavsim.LoadError, match="file not found"):
         uavsim.load_scenario(str(ROOT / "scenarios/no_such.yaml"))
+    # The file system would stop at a NUL and read the file named before it.
+    with pytest.raises(uavsim.LoadError, match="a path cannot hold a NUL character"):
+        uavsim.load_scenario(GOTO + "\x00junk")
+
+
+def test_batch_takes_the_command_lines_limits():
+    s = uavsim.load_scenario(FOREST)
+    for runs in (0, 10_000_001, 2**63 - 1):
+        with pytest.raises(uavsim.LoadError, match="runs must be 1 to 10000000"):
+            uavsim.batch(s, runs=runs)
+    with pytest.raises(uavsim.LoadError, match="jobs must be 0"):
+        uavsim.batch(s, runs=2, jobs=-1)
 
 
 def test_run_gives_the_command_lines_numbers(tmp_path):
