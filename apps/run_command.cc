@@ -112,6 +112,12 @@ int validateCommand(const std::vector<std::string>& files, const std::vector<std
   for (const std::string& file : files) {
     try {
       if (sim::isWorldFile(file)) {
+        // A scenario's keys would not be read here: refused rather than ignored.
+        if (!overrides.empty()) {
+          throw sim::LoadError("--set " + sets.front(), 0, 0,
+                               "applies to scenario files, and " + file +
+                                   " is a world file: validate a scenario that uses it");
+        }
         sim::loadWorld(file);
       } else {
         sim::loadMission(file, overrides);

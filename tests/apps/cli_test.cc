@@ -216,6 +216,10 @@ TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
   EXPECT_THAT(o.err, HasSubstr("bad.yaml:7:27: error: scenario.trajectory.max_accel"));
   EXPECT_EQ(run("validate good.yaml --set planner.type=dijkstra").exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "out"));
+  // A --set is not silently ignored on a world file (it said "ok").
+  o = run("validate world.yaml --set world.bounds.min.0=abc");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--set world.bounds.min.0=abc: error: applies to scenario files"));
 }
 
 TEST_F(CliTest, AnInspectLineMissionFliesAlongTheLine) {
