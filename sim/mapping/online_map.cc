@@ -118,7 +118,12 @@ void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
     visit_[static_cast<std::size_t>(flat)] = scan_;
     update(k, flat, true);
   }
+  // A ray with an end beyond the octree's keys is skipped, as computeRayKeys would, but checked
+  // here first: computeRayKeys writes a warning to stderr for each (282,240 lines in one run).
+  octomap::OcTreeKey origin_key, end_key;
+  const bool origin_in_keys = tree.coordToKeyChecked(origin, origin_key);
   for (std::size_t r = 0; r < end_W.size(); ++r) {
+    if (!origin_in_keys || !tree.coordToKeyChecked(ends[r], end_key)) continue;
     if (!tree.computeRayKeys(origin, ends[r], impl_->ray)) continue;
     for (const octomap::OcTreeKey& k : impl_->ray) {
       const std::int64_t flat = flatOf(k);
