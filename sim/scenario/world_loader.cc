@@ -274,8 +274,10 @@ class WorldReader {
       if (world_.ground_height_m) {
         for (const Eigen::Vector3d& p : pts) {
           if (p.z() - l.radius_m < *world_.ground_height_m) {
+            // The lowest point, not the first point found below the ground.
             r.fail(r.value("sag"), "the conductor sags below the ground (lowest point z = " +
-                                       std::to_string(p.z()) + " m)");
+                                       std::to_string(cat.lowestZ_m()) + " m, ground at z = " +
+                                       std::to_string(*world_.ground_height_m) + " m)");
           }
         }
       }

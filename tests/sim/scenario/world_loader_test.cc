@@ -214,7 +214,7 @@ TEST_F(WorldObjectsTest, AVoxelResolutionTooFineForItsOriginIsLocatedInTheVoxelF
 
 TEST_F(WorldObjectsTest, MalformedPowerLines) {
   EXPECT_THAT(errorOf("  power_lines:\n    - {name: l, from: [0, 0, 5], to: [50, 0, 5], sag: 6}\n"),
-              HasSubstr("the conductor sags below the ground"));
+              HasSubstr("the conductor sags below the ground (lowest point z = -1.000000 m"));
   EXPECT_THAT(errorOf("  power_lines:\n    - {name: l, from: [0, 0, 5], to: [50, 0, 5], "
                       "conductors: 3}\n"),
               HasSubstr("parallel conductors need a spacing larger than their diameter"));
