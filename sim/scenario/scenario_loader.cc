@@ -666,6 +666,11 @@ SimParams readSim(const MapReader& s) {
   p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
   p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
   if (p.physics_hz % p.control_hz != 0) {
+    if (!r.has("control_hz")) {  // the default's fault: located at the value that was written
+      r.fail(r.value("physics_hz"), "is not a multiple of the default control_hz (" +
+                                        std::to_string(p.control_hz) +
+                                        "): give control_hz, a divisor of physics_hz");
+    }
     r.fail(r.value("control_hz"), "must divide physics_hz (" + std::to_string(p.physics_hz) +
                                       ") so that control runs every n-th physics step");
   }

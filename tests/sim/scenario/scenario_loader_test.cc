@@ -258,6 +258,10 @@ TEST_F(ScenarioLoaderTest, EmptyFileAndWrongTopLevel) {
 TEST_F(ScenarioLoaderTest, ControlRateMustDividePhysicsRate) {
   EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: 1000, control_hz: 300}\n")),
               HasSubstr("scenario.sim.control_hz: must divide physics_hz (1000)"));
+  // With the default control_hz, located at what was written (it had no line).
+  EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: 1}\n")),
+              HasSubstr("scenario.yaml:8:21: error: scenario.sim.physics_hz: is not a multiple of "
+                        "the default control_hz (500)"));
 }
 
 TEST_F(ScenarioLoaderTest, VehicleThatCannotHoverIsRejected) {
