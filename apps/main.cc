@@ -38,8 +38,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
   run_cmd->add_flag("--no-scene", run.no_scene, "Write no scene.glb and no 3D view in report.html");
-  run_cmd->add_option("--save-map", run.save_map,
-                      "Write the final online map (OctoMap .bt) to PATH (needs a range sensor)");
+  run_cmd
+      ->add_option("--save-map", run.save_map,
+                   "Write the final online map (OctoMap .bt) to PATH (needs a range sensor)")
+      ->check(CLI::Validator(
+          [](std::string& path) {
+            return path.empty() ? std::string("expected a file path, got an empty string") : "";
+          },
+          "PATH"));
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
       ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));

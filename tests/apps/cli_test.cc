@@ -186,7 +186,7 @@ TEST_F(CliTest, PathsThatCannotWorkExitTwoBeforeFlyingAndLeaveNothing) {
   EXPECT_EQ(o.exit_code, 2) << o.err;
   EXPECT_THAT(o.err, HasSubstr("l.yaml:1:28: error: scenario.world: world file"));
   // An output name taken by a folder: refused before the flight with exit 2, and no output of
-  // the set is left; the same for a batch (its lock too) and for --save-map naming a folder.
+  // the set is left; the same for a batch (its lock too).
   std::filesystem::create_directories(dir_.path() / "taken" / "trajectory.csv");
   o = run("run s.yaml --out taken --no-scene");
   EXPECT_EQ(o.exit_code, 2) << o.err;
@@ -202,6 +202,26 @@ TEST_F(CliTest, PathsThatCannotWorkExitTwoBeforeFlyingAndLeaveNothing) {
     EXPECT_THAT(o.err, HasSubstr("holds a folder named '" + std::string(name) + "'"));
     EXPECT_FALSE(std::filesystem::exists(folder / "runs.csv"));
   }
+}
+
+// --save-map writes the online map, atomically, where it is told; a path that cannot take it
+// is refused before the flight (it was exit 1 after writing every other output).
+TEST_F(CliTest, SaveMapWritesTheOctomapAndRefusesAPathThatCannotTakeIt) {
+  scenario("l.yaml",
+           "  disturbances: {sensors: {range: {type: lidar, horizontal_beams: 16, "
+           "vertical_beams: 4}}}\n");
+  Outcome o = run("run l.yaml --out r --no-scene --save-map maps/m.bt");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_EQ(slurp(dir_.path() / "maps" / "m.bt").rfind("# Octomap OcTree binary file", 0), 0u);
+  std::filesystem::create_directories(dir_.path() / "afolder");
+  o = run("run l.yaml --out r2 --save-map afolder");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--save-map afolder: error: names a folder"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "r2"));
+  o = run("run l.yaml --out r3 --save-map ''");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--save-map: expected a file path"));
+  EXPECT_FALSE(std::filesystem::exists(dir_.path() / "r3"));
 }
 
 TEST_F(CliTest, ValidateChecksScenariosAndWorlds) {
