@@ -761,13 +761,19 @@ void checkFlightCost(const MapReader& s, const Scenario& sc) {
   }
 }
 
-ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const Mission& mission) {
+ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const Mission& mission,
+                                bool range_sensor) {
   const MapReader r = s.map("replanning", {"enabled", "rate_hz", "horizon_s",
                                            "planning_allowance_s", "blocked_timeout_s"});
   ReplanningParams p;
   p.enabled = r.boolean("enabled", p.enabled);
   if (p.enabled && mission.type == MissionType::kLand) {
     r.fail(r.value("enabled"), "re-planning flies goto and inspect_line missions, not land");
+  }
+  if (p.enabled && !range_sensor) {
+    r.fail(r.value("enabled"),
+           "re-planning watches the map a range sensor builds, which without one never changes: "
+           "add disturbances.sensors.range, or set enabled: false");
   }
   // At most one check per control step: the check runs on the control steps.
   p.rate_hz = r.number(
@@ -946,14 +952,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   }
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
-  sc.replanning = readReplanning(s, sc.sim, sc.mission);
-  if (sc.replanning.enabled && !sc.disturbances.sensors.range) {
-    const MapReader r = s.map("replanning", {"enabled", "rate_hz", "horizon_s",
-                                             "planning_allowance_s", "blocked_timeout_s"});
-    r.fail(r.value("enabled"),
-           "re-planning watches the map a range sensor builds, which without one never changes: "
-           "add disturbances.sensors.range, or set enabled: false");
-  }
+  sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
   checkFlightCost(s, sc);
   // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
   checkPlannerCost(s, sc);
