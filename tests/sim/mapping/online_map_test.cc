@@ -57,6 +57,18 @@ TEST(OnlineMap, SpaceOutsideTheGridIsNotMapped) {
   EXPECT_EQ(map.sensedOccupiedCount(), 0);
 }
 
+// A ray whose end lies beyond the octree's keys (a sensor mounted 1e6 m away) is skipped, and
+// silently: OctoMap's ray casting wrote a warning to stderr for each (282,240 lines in one run).
+TEST(OnlineMap, RaysBeyondTheOctreesKeysAreSkippedWithoutAWord) {
+  OnlineMap map(emptyGrid());
+  const Eigen::Vector3d near(9.2, 1.1, 1.1);
+  ::testing::internal::CaptureStderr();
+  map.insertScan({1.1, 1.1, 1.1}, {Eigen::Vector3d(1e6, 1.1, 1.1), near}, {0, 1});
+  map.insertScan({-1e6, 1.1, 1.1}, {near}, {0});  // the origin beyond them
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_TRUE(map.occupancy().occupied(map.occupancy().geometry().cellOf(near)));
+}
+
 TEST(OnlineMap, TheSavedMapReadsBackWithOctoMapsOwnReader) {
   planning::OccupancyGrid prior = emptyGrid();
   prior.setOccupied({2, 3, 4});
