@@ -80,9 +80,8 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("a", compare.a_dir, "Batch output folder A")->required();
   compare_cmd->add_option("b", compare.b_dir, "Batch output folder B")->required();
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
-  // Each resample is kept for its percentiles: 1e9 ran out of memory.
   compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
-      ->check(CLI::Range(1, 1000000));
+      ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBootstrapResamples));
   compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)");
   compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
 
@@ -117,7 +116,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--planners", bench_planners,
                         "With --scenario: comma-separated planner types (astar,rrt_star,...)");
   bench_cmd->add_option("--runs", bench_scenario.runs, "With --scenario: runs per planner")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBenchRuns));
   bench_cmd->add_option("--time-limit", bench_time_limit,
                         "With --scenario: planner.ompl.time_limit, seconds");
   bench_cmd->add_option("--set", bench_scenario.sets,

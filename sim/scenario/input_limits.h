@@ -61,6 +61,10 @@ struct InputLimits {
   static constexpr double kMinSamplingStepFraction = 1e-4;
   // Runs of a batch.
   static constexpr std::int64_t kMaxRuns = 10000000;
+  // compare --bootstrap (each resample is kept for its percentiles: 1e9 ran out of memory) and
+  // bench-planner --runs (each a plan of up to its time limit).
+  static constexpr int kMaxBootstrapResamples = 1000000;
+  static constexpr int kMaxBenchRuns = 100000;
   // Names in files (objects, lines, pads, scenarios): bytes of UTF-8.
   static constexpr std::size_t kMaxNameBytes = 128;
   // Geometry may reach this far beyond the world's bounds: the larger of the constant
