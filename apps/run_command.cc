@@ -3,9 +3,7 @@
 #include "apps/command_support.h"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <stdexcept>
 
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"

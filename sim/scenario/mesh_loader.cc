@@ -44,6 +44,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The file's extension with its dot, in lower case (assimp compares extensions so).
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
 // Which frame convention the importer hands us, by the importer assimp actually used
 // (its name is in the scene metadata), so a file is judged by its content, not its name.
 enum class SourceFrame { kMetresZUp, kMetresYUp };
@@ -60,8 +67,7 @@ SourceFrame sourceFrame(const aiScene& scene, const std::string& path) {
     return SourceFrame::kMetresZUp;
   }
   // Importers that leave no name: fall back on the extension.
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(path);
   if (ext == ".dae" || ext == ".zae" || ext == ".gltf" || ext == ".glb") {
     return SourceFrame::kMetresYUp;
   }
@@ -353,8 +359,7 @@ void checkReadable(const std::string& path) {
     throw MeshLoadError(path, "is empty (0 bytes); a mesh file holds triangles");
   }
   // assimp reads a file as PLY when it is named so or begins with the PLY magic.
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(path);
   char magic[3] = {};
   in.read(magic, 3);
   const std::string_view start(magic, static_cast<std::size_t>(in.gcount()));
@@ -548,8 +553,7 @@ TriangleMesh decodeMesh(const std::string& path, const std::string& bytes) {
 // claims it (dae, obj, stl, ply; gltf and glb go to glTF 1 or 2 by content), and by content
 // only when none does.
 bool readByANamedImporter(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(path);
   static const std::array<std::string_view, 6> kNamed = {".dae", ".obj",  ".stl",
                                                          ".ply", ".gltf", ".glb"};
   return std::find(kNamed.begin(), kNamed.end(), ext) != kNamed.end();

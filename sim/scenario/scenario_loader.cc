@@ -368,8 +368,9 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
       std::ostringstream m;
       m << "a step of " << step_m << " m over the world's diagonal of " << diagonal_m
         << " m takes up to " << formatCount(diagonal_m / step_m)
-        << " steps between two checks of the time limit; at least 1e-4 of the diagonal, " << least_m
-        << " m" << (zero_is_default ? " (0: OMPL's default)" : "") << " (--allow-large lifts this)";
+        << " steps between two checks of the time limit; at least "
+        << InputLimits::kMinSamplingStepFraction << " of the diagonal, " << least_m << " m"
+        << (zero_is_default ? " (0: OMPL's default)" : "") << " (--allow-large lifts this)";
       failAt(s.source(), child(o, key), m.str());
     };
     check("range", sc.planner.ompl.range_m, true);

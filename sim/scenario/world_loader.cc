@@ -1,4 +1,5 @@
 // Strict loading of world files (SCENARIO_FORMAT.md, "World file").
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -271,15 +272,13 @@ class WorldReader {
       std::vector<Eigen::Vector3d> pts = cat.polyline(kMaxCapsuleLength_m);
       for (std::size_t i = 1; i < pts.size(); ++i)
         l.capsules.push_back({pts[i - 1], pts[i], l.radius_m});
-      if (world_.ground_height_m) {
-        for (const Eigen::Vector3d& p : pts) {
-          if (p.z() - l.radius_m < *world_.ground_height_m) {
-            // The lowest point, not the first point found below the ground.
-            r.fail(r.value("sag"), "the conductor sags below the ground (lowest point z = " +
-                                       std::to_string(cat.lowestZ_m()) + " m, ground at z = " +
-                                       std::to_string(*world_.ground_height_m) + " m)");
-          }
-        }
+      if (world_.ground_height_m &&
+          std::any_of(pts.begin(), pts.end(), [&](const Eigen::Vector3d& p) {
+            return p.z() - l.radius_m < *world_.ground_height_m;
+          })) {
+        r.fail(r.value("sag"), "the conductor sags below the ground (lowest point z = " +
+                                   std::to_string(cat.lowestZ_m()) + " m, ground at z = " +
+                                   std::to_string(*world_.ground_height_m) + " m)");
       }
       l.conductor_points_W.push_back(std::move(pts));
     }

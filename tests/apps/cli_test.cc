@@ -361,12 +361,15 @@ TEST_F(CliTest, BenchPlannerSolvesMovingAiProblemsOptimally) {
 // Counts that multiply a command's work are bounded before it starts (a billion bootstrap
 // resamples ran out of memory; a billion benchmark runs never ended).
 TEST_F(CliTest, CountsThatMultiplyTheWorkAreBounded) {
-  const Outcome bootstrap = run("compare a b --bootstrap 1000001");
-  EXPECT_EQ(bootstrap.exit_code, 2);
-  EXPECT_THAT(bootstrap.err, HasSubstr("--bootstrap: Value 1000001 not in range 1 to 1000000"));
-  const Outcome runs = run("bench-planner --scenario s.yaml --planners astar --runs 100001");
-  EXPECT_EQ(runs.exit_code, 2);
-  EXPECT_THAT(runs.err, HasSubstr("--runs: Value 100001 not in range 1 to 100000"));
+  const std::pair<const char*, const char*> cases[] = {
+      {"compare a b --bootstrap 1000001", "--bootstrap: Value 1000001 not in range 1 to 1000000"},
+      {"bench-planner --scenario s.yaml --planners astar --runs 100001",
+       "--runs: Value 100001 not in range 1 to 100000"}};
+  for (const auto& [args, message] : cases) {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.exit_code, 2) << args;
+    EXPECT_THAT(o.err, HasSubstr(message));
+  }
 }
 
 // Options that bench-planner turns into scenario values are named as the user wrote them
