@@ -14,6 +14,7 @@
 #include "apps/bench_scenario_command.h"
 #include "apps/command_support.h"
 #include "apps/compare_command.h"
+#include "apps/import_osm_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
@@ -124,6 +125,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
 
+  uavsim::apps::ImportOsmOptions import_osm;
+  CLI::App* import_osm_cmd = uavsim::apps::addImportOsmCommand(app, import_osm);
+
   // The first word that is not an option names the command.
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
@@ -142,7 +146,7 @@ int main(int argc, char** argv) {
     break;
   }
   bool allow_large = false;
-  for (CLI::App* c : {run_cmd, batch_cmd, validate_cmd, plan_cmd, bench_cmd}) {
+  for (CLI::App* c : {run_cmd, batch_cmd, validate_cmd, plan_cmd, bench_cmd, import_osm_cmd}) {
     c->add_flag("--allow-large", allow_large,
                 "Lift the input limits (grid cells, triangles, voxels, ...; README, \"Limits\")");
   }
@@ -219,6 +223,12 @@ int main(int argc, char** argv) {
         return 2;
       }
       return uavsim::apps::benchPlannerCommand(bench);
+    }
+    if (import_osm_cmd->parsed()) {
+      import_osm.quiet = import_osm.quiet || quiet;
+      import_osm.command_line = "uavsim";
+      for (int i = 1; i < argc; ++i) import_osm.command_line += std::string(" ") + argv[i];
+      return uavsim::apps::importOsmCommand(import_osm);
     }
     if (validate_cmd->parsed()) {
       return uavsim::apps::validateCommand(validate_files, validate_sets, validate_quiet || quiet);

@@ -6,7 +6,8 @@ itself) < report < batch. planning/ and control/ include nothing of sim/ (nor of
 simulator). Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the
 mesh importer) and sim/report/ (the glTF exporter of scene.glb), Bullet only in sim/physics/, FCL
 only in sim/clearance/, OMPL only in sim/sampling/, OctoMap only in sim/mapping/, COIN-OR Clp only
-in control/ (the MPC's QP). Prints every violation; exits 1 if there is one.
+in control/ (the MPC's QP), libosmium, PROJ, GDAL and GEOS only in sim/geo/ (import-osm).
+Prints every violation; exits 1 if there is one.
 Usage: tools/check_rooms.py [ROOT]
 """
 import pathlib
@@ -14,11 +15,12 @@ import re
 import sys
 
 ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "mapping", "flight", "report",
-         "batch"]
+         "batch", "geo"]
 PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
            "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",), "fcl/": ("clearance",),
            "ompl/": ("sampling",), "octomap/": ("mapping",), "Clp": ("control",),
-           "Coin": ("control",)}
+           "Coin": ("control",), "osmium/": ("geo",), "proj.h": ("geo",), "geodesic.h": ("geo",),
+           "gdal": ("geo",), "ogr_": ("geo",), "cpl_": ("geo",), "geos_c.h": ("geo",)}
 INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')
 
 

@@ -82,6 +82,7 @@ struct Capsule {
 // (perpendicular to the span). Represented as capsules no longer than 1 m.
 struct PowerLine {
   std::string name;
+  std::string circuit;  // the line this span belongs to (empty: none); its spans share it
   Eigen::Vector3d from_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d to_W = Eigen::Vector3d::Zero();
   double sag_m = 0.0;
@@ -100,10 +101,23 @@ struct LandingPad {
   static constexpr double kThickness_m = 0.1;
 };
 
+// Where a world lies on Earth (world `geo`, from `uavsim import-osm`): the WGS 84 point of the
+// world's origin, the height of z = 0, the projection of the world frame (a PROJ string), and
+// where the data came from with its attribution, which reports carry.
+struct GeoReference {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double alt_m = 0.0;
+  std::string crs;
+  std::string source;
+  std::string attribution;
+};
+
 // A world as declared in a world file.
 struct World {
   std::string name;
   std::string file;  // the file it was loaded from, for messages and reports
+  std::optional<GeoReference> geo;
   Bounds bounds;
   std::optional<double> ground_height_m;  // a collidable plane; none when absent
   std::vector<WorldObject> objects;

@@ -221,10 +221,11 @@ class WorldReader {
 
   void readLine(const YamlValue& v) {
     const MapReader r(v.node, v.path, source_,
-                      {"name", "from", "to", "sag", "radius", "conductors", "spacing"});
+                      {"name", "circuit", "from", "to", "sag", "radius", "conductors", "spacing"});
     PowerLine l;
     l.name = r.requiredString("name");
     claimName(r, l.name);
+    if (r.has("circuit")) l.circuit = r.requiredString("circuit");
     l.from_W = r.requiredVec3("from");
     checkNearBounds(r, r.value("from"), l.from_W, "the attachment point");
     l.to_W = r.requiredVec3("to");
@@ -312,10 +313,24 @@ World loadWorld(const std::string& path) {
   const YamlSource source{path, {}};
   const YAML::Node root = loadYamlFile(path);
   const MapReader r(topSection(root, source, "world"), "world", source,
-                    {"name", "bounds", "ground", "objects", "power_lines", "landing_pads"});
+                    {"name", "geo", "bounds", "ground", "objects", "power_lines", "landing_pads"});
   World w;
   w.file = path;
   w.name = r.requiredString("name");
+  if (r.has("geo")) {
+    const MapReader g = r.map("geo", {"origin", "crs", "source", "attribution"});
+    const MapReader o = g.map("origin", {"lat", "lon", "alt_m"});
+    g.required("origin");
+    GeoReference geo;
+    geo.lat_deg = o.requiredNumber("lat", {-90.0, 90.0, false, false, "a latitude in [-90, 90] degrees"});
+    geo.lon_deg =
+        o.requiredNumber("lon", {-180.0, 180.0, false, false, "a longitude in [-180, 180] degrees"});
+    geo.alt_m = o.number("alt_m", 0.0);
+    geo.crs = g.string("crs", "");
+    geo.source = g.string("source", "");
+    geo.attribution = g.string("attribution", "");
+    w.geo = geo;
+  }
   const MapReader b = r.map("bounds", {"min", "max"});
   r.required("bounds");
   w.bounds.min_W = b.requiredVec3("min");

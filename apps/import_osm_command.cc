@@ -1,0 +1,176 @@
+#include "apps/import_osm_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command_support.h"
+#include "sim/geo/osm_world.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
+
+namespace uavsim::apps {
+namespace fs = std::filesystem;
+
+CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& o) {
+  CLI::App* c = app.add_subcommand(
+      "import-osm", "Make a world from an OpenStreetMap extract (docs/osm.md)");
+  c->add_option("file", o.osm_path, "OpenStreetMap file (.osm.pbf, .osm, .osm.bz2)")->required();
+  c->add_option("--out", o.out_path, "World file to write (its meshes go to a folder beside it)")
+      ->required();
+  c->add_option("--bbox", o.bbox, "Take what lies in S,W,N,E (degrees)");
+  c->add_option("--along", o.along, "Take a corridor along this power line (way id)")
+      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+  c->add_option("--buffer", o.buffer_m, "With --along: the corridor's half-width, metres (100)")
+      ->check(CLI::Range(1.0, 100000.0));
+  c->add_option("--from-tower", o.from_tower, "With --along: the first tower (0-based node index)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  c->add_option("--to-tower", o.to_tower, "With --along: the last tower (0-based node index)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  c->add_option("--dem", o.dem_path, "Terrain: a raster GDAL reads (GeoTIFF, SRTM .hgt, ...)");
+  c->add_option("--seed", o.seed, "Seed of the forests' trees (default 1)");
+  c->add_flag("--no-forest-trees", o.no_forest_trees,
+              "Leave forest areas empty (natural=tree nodes are still taken)");
+  c->add_flag("--quiet,-q", o.quiet, "No progress messages on stderr");
+  return c;
+}
+
+namespace {
+
+std::array<double, 4> parseBbox(const std::string& text) {
+  std::array<double, 4> b{};
+  std::stringstream in(text);
+  std::string part;
+  int k = 0;
+  const auto bad = [&](const std::string& why) {
+    throw sim::LoadError("--bbox", 0, 0,
+                         "expected S,W,N,E in degrees (south < north in [-90, 90], west < east "
+                         "in [-180, 180]), got '" + text + "': " + why);
+  };
+  while (std::getline(in, part, ',')) {
+    if (k == 4) bad("more than four numbers");
+    std::size_t used = 0;
+    try {
+      b[k] = std::stod(part, &used);
+    } catch (const std::exception&) {
+      bad("'" + part + "' is not a number");
+    }
+    if (used != part.size() || !std::isfinite(b[k])) bad("'" + part + "' is not a number");
+    ++k;
+  }
+  if (k != 4) bad("fewer than four numbers");
+  if (!(b[0] >= -90 && b[2] <= 90 && b[0] < b[2])) bad("south must be below north, in [-90, 90]");
+  if (!(b[1] >= -180 && b[3] <= 180 && b[1] < b[3])) {
+    bad("west must be below east, in [-180, 180] (a box across the antimeridian is not taken)");
+  }
+  return b;
+}
+
+// Writes the world file and its mesh folder beside it: first into a staging folder, then the
+// world is loaded from there (as `validate` would), and only then moved into place.
+void writeWorld(const fs::path& out, const std::string& mesh_folder,
+                const sim::geo::ImportedWorld& world) {
+  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path stage = dir / ("." + out.filename().string() + ".import." + std::to_string(::getpid()));
+  fs::remove_all(stage, ec);
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() {
+      std::error_code e;
+      fs::remove_all(p, e);
+    }
+  } cleanup{stage};
+  if (!fs::create_directories(stage / mesh_folder, ec)) {
+    throw std::runtime_error("cannot create '" + (stage / mesh_folder).string() + "': " + ec.message());
+  }
+  const auto write = [](const fs::path& p, const std::string& text) {
+    std::ofstream f(p, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write '" + p.string() + "'");
+  };
+  write(stage / out.filename(), world.yaml);
+  for (const auto& [name, text] : world.mesh_files) write(stage / mesh_folder / name, text);
+  try {
+    (void)sim::loadWorld((stage / out.filename()).string());
+  } catch (const sim::LoadError& e) {
+    throw std::runtime_error(std::string("the imported world does not load: ") + e.what());
+  }
+  // Into place: the old mesh folder out of the way first, so none of its files stay behind.
+  const fs::path meshes = dir / mesh_folder;
+  const fs::path old = dir / ("." + mesh_folder + ".old." + std::to_string(::getpid()));
+  if (fs::exists(meshes, ec)) fs::rename(meshes, old, ec);
+  fs::rename(stage / mesh_folder, meshes, ec);
+  if (ec) throw std::runtime_error("cannot move the meshes into '" + meshes.string() + "': " + ec.message());
+  fs::rename(stage / out.filename(), out, ec);
+  if (ec) throw std::runtime_error("cannot write '" + out.string() + "': " + ec.message());
+  fs::remove_all(old, ec);
+}
+
+}  // namespace
+
+int importOsmCommand(const ImportOsmOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::geo::ImportOptions options;
+  if (o.bbox.empty() == (o.along < 0)) {
+    throw sim::LoadError("import-osm", 0, 0, "give exactly one of --bbox S,W,N,E and --along WAY_ID");
+  }
+  if (!o.bbox.empty()) {
+    if (o.from_tower >= 0 || o.to_tower >= 0) {
+      throw sim::LoadError("--from-tower", 0, 0, "--from-tower and --to-tower go with --along");
+    }
+    options.selection.bbox = parseBbox(o.bbox);
+  } else {
+    options.selection.along_way = o.along;
+    options.selection.buffer_m = o.buffer_m;
+    if (o.from_tower >= 0) options.selection.from_tower = o.from_tower;
+    if (o.to_tower >= 0) options.selection.to_tower = o.to_tower;
+  }
+  const fs::path out(o.out_path);
+  if (out.extension() != ".yaml" && out.extension() != ".yml") {
+    throw sim::LoadError("--out", 0, 0, "expected a world file name ending in .yaml, got '" + o.out_path + "'");
+  }
+  std::error_code ec;
+  if (fs::is_directory(out, ec)) {
+    throw sim::LoadError("--out", 0, 0, "'" + o.out_path + "' is a folder; expected a world file");
+  }
+  options.world_name = out.stem().string();
+  for (char& c : options.world_name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
+  }
+  options.mesh_folder = options.world_name;
+  options.seed = parseUnsigned("--seed", o.seed);
+  options.command_line = o.command_line;
+  options.forest_trees = !o.no_forest_trees;
+
+  const sim::geo::OsmExtract extract = sim::geo::readOsm(o.osm_path);
+  std::unique_ptr<sim::geo::Dem> dem;
+  if (!o.dem_path.empty()) dem = std::make_unique<sim::geo::Dem>(o.dem_path);
+  const sim::geo::ImportedWorld world =
+      sim::geo::importOsmWorld(o.osm_path, extract, options, dem.get());
+  writeWorld(out, options.mesh_folder, world);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.quiet) {
+    std::cerr << "import-osm: " << world.towers << " towers, " << world.spans << " spans of "
+              << world.power_lines << " lines, " << world.buildings << " buildings, "
+              << world.trees << " trees and " << world.forest_trees << " forest trees, "
+              << world.aerialway_spans << " aerialway spans (" << world.mesh_files.size()
+              << " meshes) in " << seconds << " s\n";
+    if (!extract.incomplete_relations.empty()) {
+      std::cerr << "import-osm: " << extract.incomplete_relations.size()
+                << " multipolygon relations left out: the file lacks some of their members\n";
+    }
+  }
+  std::cout << "wrote " << out.string() << " and " << (out.parent_path() / options.mesh_folder).string()
+            << "/\n";
+  return 0;
+}
+
+}  // namespace uavsim::apps

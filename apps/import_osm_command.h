@@ -1,0 +1,31 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace uavsim::apps {
+
+struct ImportOsmOptions {
+  std::string osm_path;
+  std::string out_path;  // the world file; its meshes go to a folder of its stem beside it
+  std::string bbox;      // "S,W,N,E"
+  long long along = -1;  // a power line's way id
+  double buffer_m = 100.0;
+  int from_tower = -1, to_tower = -1;
+  std::string dem_path;
+  std::string seed = "1";
+  bool no_forest_trees = false;
+  bool quiet = false;
+  std::string command_line;  // for the world's header comment
+};
+
+// Adds `import-osm` and its options to `app`.
+CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& options);
+
+// `uavsim import-osm`: a world from an OpenStreetMap extract (docs/osm.md). The world file and
+// its mesh folder appear whole, and only after the world loads as `validate` loads it; on bad
+// input nothing is written. Throws sim::LoadError.
+int importOsmCommand(const ImportOsmOptions& options);
+
+}  // namespace uavsim::apps
