@@ -40,6 +40,13 @@ uavsim_test_suite(sim_tests sim sim uavsim_sim)
 uavsim_test_suite(sim_flight_alloc_tests sim/flight_alloc sim uavsim_sim)
 uavsim_test_suite(sim_report_tests sim/report sim uavsim_report assimp::assimp)
 uavsim_test_suite(sim_batch_tests sim/batch sim uavsim_batch)
+# import-osm (sim/geo): the tests read the shared extract with osmium-tool and write a GeoTIFF.
+find_package(PROJ 9 CONFIG REQUIRED)
+find_package(GDAL 3.6 CONFIG REQUIRED)
+uavsim_test_suite(sim_geo_tests sim/geo sim uavsim_geo PROJ::proj GDAL::GDAL)
+if(TARGET sim_geo_tests)
+  add_dependencies(sim_geo_tests uavsim)  # the hostile-input test runs the program
+endif()
 uavsim_test_suite(app_tests apps apps uavsim_batch)
 if(TARGET app_tests)
   add_dependencies(app_tests uavsim)

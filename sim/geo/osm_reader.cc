@@ -200,6 +200,21 @@ class ExtractHandler : public osmium::handler::Handler {
   std::string last_;
 };
 
+// The last element a reader got through before the file broke off ("way 12"), or empty.
+std::string lastElementRead(const osmium::io::File& file) {
+  std::string last;
+  try {
+    osmium::io::Reader reader{file, osmium::io::read_meta::no};
+    while (osmium::memory::Buffer buffer = reader.read()) {
+      for (const osmium::OSMObject& o : buffer.select<osmium::OSMObject>()) {
+        last = refOf(o.type(), o.id());
+      }
+    }
+  } catch (const std::exception&) {
+  }
+  return last;
+}
+
 }  // namespace
 
 OsmExtract readOsm(const std::string& path) {
@@ -243,8 +258,9 @@ OsmExtract readOsm(const std::string& path) {
   } catch (const LoadError&) {
     throw;
   } catch (const std::exception& e) {
-    std::string where = handler.last().empty() ? "before its first element"
-                                               : "after " + handler.last();
+    std::string last = handler.last();
+    if (last.empty()) last = lastElementRead(osmium::io::File(path));
+    const std::string where = last.empty() ? "before its first element" : "after " + last;
     throw LoadError(path, 0, 0,
                     std::string("cannot be read as OpenStreetMap data (") + e.what() +
                         "); it breaks off " + where);

@@ -232,9 +232,11 @@ TriangleMesh terrainMesh(const std::vector<double>& z, int nx, int ny, double x0
     m.triangles.emplace_back(a0, b0, b);
     m.triangles.emplace_back(a0, b, a);
   }
-  // The bottom: a fan from its first point, facing down.
-  for (int k = 1; k + 1 < n; ++k) {
-    m.triangles.emplace_back(first_bottom, first_bottom + k + 1, first_bottom + k);
+  // The bottom: a fan from its centre (no triangle degenerate), facing down.
+  m.vertices_m.emplace_back(x0 + 0.5 * (nx - 1) * step, y0 + 0.5 * (ny - 1) * step, bottom_m);
+  const int centre = static_cast<int>(m.vertices_m.size()) - 1;
+  for (int k = 0; k < n; ++k) {
+    m.triangles.emplace_back(centre, first_bottom + (k + 1) % n, first_bottom + k);
   }
   return m;
 }
@@ -404,8 +406,11 @@ void Importer::resolveSelection() {
   LatLon origin;
   if (s.bbox) {
     const auto& b = *s.bbox;
-    checkNode(0, {b[0], b[1]}, "the bbox corner:");
-    checkNode(0, {b[2], b[3]}, "the bbox corner:");
+    if (!(std::abs(b[0]) <= kMaxAbsLatitude_deg && std::abs(b[2]) <= kMaxAbsLatitude_deg)) {
+      fail("--bbox reaches within " + num(90.0 - kMaxAbsLatitude_deg) + " degrees of a pole: the " +
+           "local frame takes latitudes in [-" + num(kMaxAbsLatitude_deg) + ", " +
+           num(kMaxAbsLatitude_deg) + "] (docs/osm.md, \"Limits\")");
+    }
     origin = {0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])};
   } else {
     for (const OsmWay& w : x_.power_lines) {
@@ -709,7 +714,8 @@ void Importer::takeTrees() {
     Eigen::AlignedBox2d box;
   };
   std::vector<Forest> forests;
-  for (const OsmArea& a : o_.forest_trees ? x_.forests : std::vector<OsmArea>{}) {
+  const std::vector<OsmArea> none;
+  for (const OsmArea& a : o_.forest_trees ? x_.forests : none) {
     Forest f{&a, {}, {}};
     for (const OsmPolygon& p : a.polygons) {
       Footprint fp;
