@@ -160,6 +160,7 @@ struct Flight::Impl {
         metrics(1.0 / s.sim.log_hz, landing.landing()),
         max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
     r.scenario = s.name;
+    r.geo = s.world.geo;
     r.seed = s.sim.seed;
     r.planning = std::move(plan);
     d.thrust_cmd_N = actuation.motors().thrust_N();
@@ -413,6 +414,7 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
   if (!plan.found()) {
     FlightResult r;
     r.scenario = s.name;
+    r.geo = s.world.geo;
     r.seed = s.sim.seed;
     r.planning = std::move(summary);
     r.failure = Failure::kNoPath;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_events.h"
+#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 
@@ -153,6 +154,7 @@ struct PlanningSummary {
 // Everything one flight produced: the numbers of summary.json and the logged rows.
 struct FlightResult {
   std::string scenario;
+  std::optional<GeoReference> geo;  // the world's `geo` (an imported world), for its attribution
   std::uint64_t seed = 0;
   bool success = false;
   Failure failure = Failure::kNone;

@@ -456,7 +456,12 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
     << "</td></tr><tr><th>outcome</th><td class='" << (r.success ? "ok" : "fail") << "'>"
     << escapeXml(outcome) << "</td></tr><tr><th>reproduce</th><td><code>" << escapeXml(command)
     << "</code></td></tr><tr><th>uavsim</th><td>" << escapeXml(version()) << " ("
-    << escapeXml(gitCommit()) << ")</td></tr></table>";
+    << escapeXml(gitCommit()) << ")</td></tr>";
+  if (sc.world.geo) {
+    h << "<tr><th>map data</th><td>" << escapeXml(sc.world.geo->attribution) << "; "
+      << escapeXml(sc.world.geo->source) << "</td></tr>";
+  }
+  h << "</table>";
 
   h << "<h2>Summary</h2><table class='summary'>";
   const auto row = [&](const std::string& key, const std::string& escaped_value) {

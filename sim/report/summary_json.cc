@@ -140,6 +140,15 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
     j["control"]["qp_solve_us_max"] = r.qp->solve_us_max;
     j["control"]["qp_fallbacks"] = r.qp->fallbacks;
   }
+  // Beyond the contract: where an imported world lies on Earth and whose data it is.
+  if (r.geo) {
+    j["geo"] = {{"origin", {{"lat", r.geo->lat_deg}, {"lon", r.geo->lon_deg}, {"alt_m", r.geo->alt_m}}},
+                {"crs", r.geo->crs},
+                {"source", r.geo->source},
+                {"attribution", r.geo->attribution}};
+  } else {
+    j["geo"] = nullptr;
+  }
   // Beyond the contract: the build that made the result and the layout of this file.
   j["uavsim"] = {{"version", version()},
                  {"git_commit", gitCommit()},
