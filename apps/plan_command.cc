@@ -15,13 +15,30 @@ int planCommand(const PlanOptions& o) {
   const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets));
   checkOutputFolder(outputDir(o.out_dir, scenario.name), "--out", {"plan.json"});
   const sim::MissionPlan plan = sim::planMission(scenario);
-  const nlohmann::ordered_json j = sim::planJson(plan, scenario.sim.seed);
+  nlohmann::ordered_json j = sim::planJson(plan, scenario.sim.seed);
+  sim::addSorties(j, scenario, plan);
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   sim::writeFilesAtomically(dir, {{"plan.json", j.dump(2) + "\n"}});
   std::cout << (plan.found() ? "found"
                              : "no path (" + std::string(planning::toString(plan.status)) + ")");
   if (plan.found()) std::cout << ": " << plan.path_length_m << " m";
-  std::cout << "\nwrote " << (dir / "plan.json").string() << "\n";
+  const sim::SortiePlan& sorties = scenario.mission.sorties;
+  if (!scenario.mission.stretch.empty()) {
+    std::cout << " (sortie " << scenario.mission.sortie << " of " << sorties.sorties.size() << ")";
+  }
+  std::cout << "\n";
+  for (std::size_t k = 0; k < sorties.sorties.size() && !scenario.mission.stretch.empty(); ++k) {
+    const sim::Sortie& s = sorties.sorties[k];
+    std::cout << "sortie " << k + 1 << ": take-off point " << s.takeoff + 1 << " ["
+              << s.takeoff_W.x() << ", " << s.takeoff_W.y() << ", " << s.takeoff_W.z()
+              << "], spans " << s.first_span + 1 << " to " << s.last_span + 1 << " ("
+              << scenario.mission.stretch[static_cast<std::size_t>(s.first_span)].from_tower
+              << " to " << scenario.mission.stretch[static_cast<std::size_t>(s.last_span)].to_tower
+              << "), " << s.length_m() << " m, " << s.time_s << " s, " << s.energy_Wh << " Wh";
+    if (s.reserve_pct) std::cout << ", reserve " << *s.reserve_pct << " %";
+    std::cout << "\n";
+  }
+  std::cout << "wrote " << (dir / "plan.json").string() << "\n";
   return 0;
 }
 

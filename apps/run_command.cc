@@ -40,6 +40,13 @@ int runCommand(const RunOptions& o) {
     scenario = source.run(*o.batch_run).scenario;
   } else {
     scenario = sim::loadMission(o.scenario_path, overrides);
+    if (scenario.mission.all_sorties) {
+      throw sim::LoadError(scenario.mission.keys.circuit.file, 0, 0,
+                           "mission.sortie: all flies each of the stretch's " +
+                               std::to_string(scenario.mission.sorties.sorties.size()) +
+                               " sorties in a batch (uavsim batch); a run flies one: "
+                               "--set mission.sortie=K");
+    }
   }
   if (!o.save_map.empty()) {
     if (!scenario.disturbances.sensors.range) {

@@ -110,6 +110,8 @@ SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const Di
     corners[i].max_delta =
         0.45 * std::min((corners[i].w - prev).norm(), (next - corners[i].w).norm());
     corners[i].delta = std::min(o.corner_distance_m, corners[i].max_delta);
+    const double turn_rad = std::acos(std::clamp(corners[i].u_in.dot(corners[i].u_out), -1.0, 1.0));
+    if (turn_rad > o.max_rounded_turn_rad) corners[i].delta = 0.0;
   }
 
   const double res = field.geometry().resolution_m();

@@ -17,6 +17,10 @@ struct PathSmootherOptions {
   // polyline's smallest clearance anywhere) before a corner is tightened.
   double clearance_tolerance_cells = 0.25;
   int max_halvings = 10;  // then the corner becomes a kink: the curve follows the polyline
+  // A corner turning by more than this is a kink from the start (the vehicle stops and turns):
+  // rounded within 2 delta, a near reversal bends so tightly that the curve's speed limit, which
+  // holds along all of its curved stretch, becomes a crawl. Default: every corner is rounded.
+  double max_rounded_turn_rad = 4.0;
 };
 
 struct SmoothedPath {

@@ -161,6 +161,7 @@ struct Flight::Impl {
         max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
     r.scenario = s.name;
     r.geo = s.world.geo;
+    r.sortie = sortieSummary(s.mission);
     r.seed = s.sim.seed;
     r.planning = std::move(plan);
     d.thrust_cmd_N = actuation.motors().thrust_N();
@@ -415,6 +416,7 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
     FlightResult r;
     r.scenario = s.name;
     r.geo = s.world.geo;
+    r.sortie = sortieSummary(s.mission);
     r.seed = s.sim.seed;
     r.planning = std::move(summary);
     r.failure = Failure::kNoPath;

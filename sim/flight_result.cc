@@ -2,6 +2,24 @@
 
 namespace uavsim::sim {
 
+std::optional<SortieSummary> sortieSummary(const Mission& m) {
+  if (m.stretch.empty() || m.sorties.sorties.empty()) return std::nullopt;
+  const Sortie& s = m.sorties.sorties[static_cast<std::size_t>(m.sortie - 1)];
+  SortieSummary out;
+  out.sortie = m.sortie;
+  out.of = static_cast<int>(m.sorties.sorties.size());
+  out.takeoff_W = s.takeoff_W;
+  out.from_tower = m.stretch[static_cast<std::size_t>(s.first_span)].from_tower;
+  out.to_tower = m.stretch[static_cast<std::size_t>(s.last_span)].to_tower;
+  out.spans = s.last_span - s.first_span + 1;
+  out.length_m = s.length_m();
+  out.time_s = s.time_s;
+  out.energy_wh = s.energy_Wh;
+  out.reserve_pct = s.reserve_pct;
+  out.charge_left_pct = s.charge_left_pct;
+  return out;
+}
+
 const char* failureName(Failure failure) {
   switch (failure) {
     case Failure::kNone:

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_events.h"
+#include "sim/scenario/scenario.h"
 #include "sim/scenario/world.h"
 
 namespace uavsim::sim {
@@ -64,6 +65,22 @@ struct BatterySummary {
   double min_voltage_v = 0.0;
   double remaining_pct = 100.0;  // state of charge, of the rated capacity
 };
+
+// The sortie block of summary.json (an inspect_line stretch): which sortie of how many, from
+// where, over what, and the plan's estimate of it (docs/osm.md, "Sorties").
+struct SortieSummary {
+  int sortie = 1;  // 1-based
+  int of = 1;
+  Eigen::Vector3d takeoff_W = Eigen::Vector3d::Zero();
+  std::string from_tower, to_tower;  // the first span's first tower and the last span's last
+  int spans = 0;
+  double length_m = 0.0;
+  double time_s = 0.0;
+  double energy_wh = 0.0;
+  std::optional<double> reserve_pct, charge_left_pct;  // none without a battery
+};
+// The flown sortie of `mission`; none for a mission that is no stretch.
+std::optional<SortieSummary> sortieSummary(const Mission& mission);
 
 // One row of detail.csv (sim.detail_log): everything an exact replay of a physics step needs,
 // taken just before the step from t_s to t_s + dt.
@@ -190,6 +207,7 @@ struct FlightResult {
   std::optional<MappingSummary> mapping;  // none: no range sensor
   std::string map_bt;  // the final online map as an OctoMap .bt file (sim.save_map only)
   std::optional<ReplanningSummary> replanning;  // none: replanning off
+  std::optional<SortieSummary> sortie;          // none: no inspect_line stretch
 
   std::vector<LogRow> log;
   std::vector<DetailRow> detail;  // sim.detail_log only

@@ -151,6 +151,53 @@ std::vector<Eigen::Vector3d> inspectionTrack(const Scenario& sc,
           track_W.begin() + static_cast<std::ptrdiff_t>(last)};
 }
 
+// The flown sortie's pass (its spans' passes one after the other) cut into the pieces clear of
+// everything by safety_radius and inside the bounds, each of at least two points. The planner
+// flies round what lies between two pieces, and reaches their ends, which may lie nearer the
+// line than its grid's cells, from the nearest free cell (planOnMap).
+void stretchPieces(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
+  std::vector<Eigen::Vector3d> raw;
+  const Sortie& sortie =
+      sc.mission.sorties.sorties[static_cast<std::size_t>(sc.mission.sortie - 1)];
+  for (int k = sortie.first_span; k <= sortie.last_span; ++k) {
+    const std::vector<Eigen::Vector3d>& pass =
+        sc.mission.stretch[static_cast<std::size_t>(k)].pass_W;
+    raw.insert(raw.end(), pass.begin(), pass.end());
+  }
+  const MissionKeys& keys = sc.mission.keys;
+  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  ClearanceMonitor monitor(geometry, inflation_m);
+  const auto clear = [&](const Eigen::Vector3d& p_W) {
+    if (!sc.world.bounds.contains(p_W)) return false;
+    const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
+    return !sample.clearance_m || *sample.clearance_m > 0.0;
+  };
+  std::vector<Eigen::Vector3d>& track = sc.mission.track_W;
+  track.clear();
+  sc.mission.track_pieces.clear();
+  for (std::size_t k = 0; k < raw.size();) {
+    if (!clear(raw[k])) {
+      ++k;
+      continue;
+    }
+    std::size_t first = k, last = k;
+    while (last < raw.size() && clear(raw[last])) ++last;
+    k = last;
+    if (last - first < 2) continue;
+    sc.mission.track_pieces.emplace_back(track.size(), track.size() + (last - first));
+    track.insert(track.end(), raw.begin() + static_cast<std::ptrdiff_t>(first),
+                 raw.begin() + static_cast<std::ptrdiff_t>(last));
+  }
+  if (sc.mission.track_pieces.empty()) {
+    std::ostringstream msg;
+    msg << "no clear inspection pass beside the stretch at standoff " << sc.mission.standoff_m
+        << " m and height_offset " << sc.mission.height_offset_m
+        << " m: every point is outside the world bounds or within safety_radius + vehicle radius = "
+        << inflation_m << " m of an object";
+    keys.circuit.fail(msg.str());
+  }
+}
+
 // The landing column: from the touchdown point (the vehicle resting on the pad's centre) up
 // to approach_height, every point must be clear of everything but the pad and the ground by
 // safety_radius. Scans in steps far finer than any inflated obstacle (at least 2 x the vehicle
@@ -224,9 +271,12 @@ void resolveMissionGeometry(Scenario& sc, const ClearanceMonitor::Geometry& geom
   if (sc.mission.type == MissionType::kLand) {
     sc.mission.approach_W = landingApproach(sc, geometry);
   }
-  if (sc.mission.type == MissionType::kInspectLine) {
+  if (sc.mission.type == MissionType::kInspectLine && sc.mission.stretch.empty()) {
     sc.mission.track_W = inspectionTrack(sc, geometry);
+    sc.mission.track_pieces = {{0, sc.mission.track_W.size()}};
     sc.mission.goal_W = sc.mission.track_W.back();
+  } else if (sc.mission.type == MissionType::kInspectLine) {
+    stretchPieces(sc, geometry);
   }
 }
 

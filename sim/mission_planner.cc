@@ -1,5 +1,6 @@
 #include "sim/mission_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -40,6 +41,43 @@ std::vector<Eigen::Vector3d> sampleCurve(const planning::UniformCubicBspline& c)
   return out;
 }
 
+// A stretch's pass without the stations it does not need: Douglas and Peucker's simplification
+// (every dropped point within kPassTolerance_m of the polyline kept). The stations are a metre
+// apart along a sagging line; as corners of the path each would be rounded in a few centimetres,
+// which the reference flies slowly.
+constexpr double kPassTolerance_m = 0.1;                         // chosen, not measured
+constexpr double kMaxRoundedTurn_rad = 0.5 * 3.141592653589793;  // chosen: sharper turns stop
+std::vector<Eigen::Vector3d> simplifyPass(std::vector<Eigen::Vector3d>::const_iterator begin,
+                                          std::vector<Eigen::Vector3d>::const_iterator end) {
+  const std::vector<Eigen::Vector3d> in(begin, end);
+  std::vector<bool> keep(in.size(), false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> todo{{0, in.size() - 1}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    const Eigen::Vector3d ab = in[b] - in[a];
+    double worst_m = 0.0;
+    std::size_t worst = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double t = ab.squaredNorm() > 0
+                           ? std::clamp((in[i] - in[a]).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                           : 0.0;
+      const double d_m = (in[a] + t * ab - in[i]).norm();
+      if (d_m > worst_m) worst_m = d_m, worst = i;
+    }
+    if (worst_m <= kPassTolerance_m) continue;
+    keep[worst] = true;
+    todo.emplace_back(a, worst);
+    todo.emplace_back(worst, b);
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (keep[i]) out.push_back(in[i]);
+  }
+  return out;
+}
+
 planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double initial_yaw_rad) {
   planning::BsplineTrajectoryOptions o;
   o.limits = {s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2, s.trajectory.max_jerk_mps3};
@@ -59,7 +97,10 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
   }
   planning::UniformCubicBspline curve = planning::UniformCubicBspline::clamped(plan.path_W);
   if (clearance != nullptr) {
-    plan.smoothing = planning::smoothPath(plan.path_W, *clearance);
+    planning::PathSmootherOptions options;
+    // A stretch turns back at the ends of its pass: stopped and turned rather than crawled round.
+    if (!s.mission.stretch.empty()) options.max_rounded_turn_rad = kMaxRoundedTurn_rad;
+    plan.smoothing = planning::smoothPath(plan.path_W, *clearance, options);
     curve = plan.smoothing->curve;
   }
   plan.smoothed_W = sampleCurve(curve);
@@ -88,15 +129,34 @@ Eigen::Vector3d missionGoal(const Scenario& s) {
   return s.mission.goal_W;
 }
 
-namespace {
-
-// An inspection flies on from the planner's goal along the pass.
-void appendInspectionPass(const Scenario& s, MissionPlan& plan) {
-  if (s.mission.type != MissionType::kInspectLine || s.mission.track_W.size() < 2) return;
-  plan.path_W.insert(plan.path_W.end(), s.mission.track_W.begin() + 1, s.mission.track_W.end());
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W) {
+  return nearestFree(blocked, p_W, Eigen::Vector3d::Zero());
 }
 
-}  // namespace
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W,
+                                           const Eigen::Vector3d& toward) {
+  const planning::GridGeometry& g = blocked.geometry();
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
+  std::optional<Eigen::Vector3d> best;
+  double best_d2 = 1e300;
+  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
+    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
+      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
+        if (!g.contains(n) || blocked.occupied(n)) continue;
+        // Cells behind `toward` count as farther by the whole escape distance.
+        const Eigen::Vector3d d_W = g.cellCenter_W(n) - p_W;
+        const double behind = d_W.dot(toward) < 0.0 ? 4.0 * kEscapeCells * kEscapeCells : 0.0;
+        const double d2 = d_W.squaredNorm() + behind * g.resolution_m() * g.resolution_m();
+        if (d2 < best_d2) best_d2 = d2, best = g.cellCenter_W(n);
+      }
+    }
+  }
+  return best;
+}
 
 MissionPlan planMission(const Scenario& s) {
   const bool sampling = planning::isSamplingPlanner(s.planner.type);
@@ -140,19 +200,55 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
                : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco);
   MissionPlan plan;
   plan.planner = planner->name();
+  const std::vector<Eigen::Vector3d>& track_W = s.mission.track_W;
+  const bool pass = start.inspection_pass && s.mission.type == MissionType::kInspectLine &&
+                    start.pass_from < track_W.size();
   const Eigen::Vector3d start_W = start.p_W;
-  const Eigen::Vector3d goal_W = start.goal_W.value_or(missionGoal(s));
-  const std::uint64_t seed = streamSeed(s.sim.seed, start.stream);
+  const Eigen::Vector3d goal_W =
+      start.goal_W.value_or(pass ? track_W[start.pass_from] : missionGoal(s));
   const bool gridded = map.blocked != nullptr && (planner->needsGrid() || sampling);
   if (gridded) plan.grid = map.blocked->geometry();
   if ((planner->needsGrid() || sampling) && !gridded) {
     throw std::logic_error("planOnMap: the planner needs the map's grid");
   }
-  const planning::PlanningProblem problem =
-      gridded ? planning::PlanningProblem(*map.blocked, start.search_from_W.value_or(start_W),
-                                          goal_W, seed)
-              : planning::PlanningProblem::withoutGrid(start_W, goal_W, seed);
-  planning::PlannerResult r = planner->solve(problem);
+  // One leg from `from_W` (searched from `search_W`) to `to_W`: its result, and in path_W its
+  // shortcut path from the exact start to the exact goal.
+  const auto solveLeg = [&](const Eigen::Vector3d& from_W, const Eigen::Vector3d& search_W,
+                            const Eigen::Vector3d& to_W, std::uint64_t seed,
+                            std::vector<Eigen::Vector3d>& path_W) {
+    // A stretch's pass runs nearer its line than a grid's cells may: its points are reached
+    // from the nearest free cell.
+    const bool snap = gridded && !s.mission.stretch.empty();
+    // Reached from the nearest free cell on the leg's side, so that the path does not turn back.
+    const Eigen::Vector3d along_W = to_W - search_W;
+    const Eigen::Vector3d search_from_W =
+        snap ? nearestFree(*map.blocked, search_W, along_W).value_or(search_W) : search_W;
+    const Eigen::Vector3d search_to_W =
+        snap ? nearestFree(*map.blocked, to_W, -along_W).value_or(to_W) : to_W;
+    const planning::PlanningProblem problem =
+        gridded ? planning::PlanningProblem(*map.blocked, search_from_W, search_to_W, seed)
+                : planning::PlanningProblem::withoutGrid(from_W, to_W, seed);
+    planning::PlannerResult r = planner->solve(problem);
+    if (r.status != planning::PlannerStatus::kFound) return r;
+    if (sampling) {
+      // The same line-of-sight shortcut as the grid planners', against the exact geometry.
+      const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
+                                       s.planner.ompl.motion_resolution_m);
+      path_W = shortcutPath(checker, r.path_W);
+    } else if (gridded) {
+      const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(*map.blocked, r.path);
+      // Fly from the exact start to the exact goal through the shortcut's interior corners.
+      path_W = planning::cellCenters_W(*plan.grid, shortcut);
+      path_W.front() = from_W;
+      path_W.back() = to_W;
+      if (path_W.size() == 1) path_W.push_back(to_W);
+    } else {
+      path_W = r.path_W;
+    }
+    return r;
+  };
+  planning::PlannerResult r = solveLeg(start_W, start.search_from_W.value_or(start_W), goal_W,
+                                       streamSeed(s.sim.seed, start.stream), plan.path_W);
   plan.status = r.status;
   if (gridded) plan.grid_ms = map.prepare_ms + r.setup_ms;
   plan.time_ms = r.time_ms;
@@ -163,24 +259,47 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   plan.cost_progress = std::move(r.cost_progress);
   plan.first_solution_ms = r.first_solution_ms;
   if (!plan.found()) return plan;
-  if (sampling) {
-    // The same line-of-sight shortcut as the grid planners', against the exact geometry.
-    plan.grid_path_W = r.path_W;
-    const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
-                                     s.planner.ompl.motion_resolution_m);
-    plan.path_W = shortcutPath(checker, r.path_W);
-  } else if (gridded) {
-    plan.grid_path_W = std::move(r.path_W);
-    const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(*map.blocked, r.path);
-    // Fly from the exact start to the exact goal through the shortcut's interior corners.
-    plan.path_W = planning::cellCenters_W(*plan.grid, shortcut);
-    plan.path_W.front() = start_W;
-    plan.path_W.back() = goal_W;
-    if (plan.path_W.size() == 1) plan.path_W.push_back(goal_W);
-  } else {
-    plan.path_W = std::move(r.path_W);
+  plan.grid_path_W = sampling || gridded ? std::move(r.path_W) : std::vector<Eigen::Vector3d>{};
+  if (pass) {
+    // The pass from pass_from on: the rest of its piece, then each later piece, the planner
+    // flying round what lies between two; a sortie then flies back to where it took off.
+    int leg = 0;
+    const auto flyTo = [&](const Eigen::Vector3d& to_W) {
+      std::vector<Eigen::Vector3d> path_W;
+      const Eigen::Vector3d from_W = plan.path_W.back();
+      planning::PlannerResult lr = solveLeg(
+          from_W, from_W, to_W,
+          streamSeed(s.sim.seed, std::string(start.stream) + ":leg" + std::to_string(++leg)),
+          path_W);
+      plan.time_ms += lr.time_ms;
+      if (plan.nodes_expanded && lr.nodes_expanded) *plan.nodes_expanded += *lr.nodes_expanded;
+      if (lr.status != planning::PlannerStatus::kFound) {
+        plan.status = lr.status;
+        return false;
+      }
+      plan.grid_path_W.insert(plan.grid_path_W.end(), lr.path_W.begin(), lr.path_W.end());
+      plan.path_W.insert(plan.path_W.end(), path_W.begin() + 1, path_W.end());
+      return true;
+    };
+    bool started = false;
+    const std::vector<std::pair<std::size_t, std::size_t>> whole{{0, track_W.size()}};
+    for (const auto& [begin, end] :
+         s.mission.track_pieces.empty() ? whole : s.mission.track_pieces) {
+      if (end <= start.pass_from) continue;
+      const std::size_t first = std::max(begin, start.pass_from);
+      if (started && !flyTo(track_W[first])) return plan;
+      started = true;
+      const auto piece_begin = track_W.begin() + static_cast<std::ptrdiff_t>(first);
+      const auto piece_end = track_W.begin() + static_cast<std::ptrdiff_t>(end);
+      if (s.mission.stretch.empty()) {
+        plan.path_W.insert(plan.path_W.end(), piece_begin + 1, piece_end);
+      } else {
+        const std::vector<Eigen::Vector3d> piece = simplifyPass(piece_begin, piece_end);
+        plan.path_W.insert(plan.path_W.end(), piece.begin() + 1, piece.end());
+      }
+    }
+    if (s.mission.returns && !flyTo(s.mission.goal_W)) return plan;
   }
-  if (start.inspection_pass) appendInspectionPass(s, plan);
   buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, plan);
   return plan;
 }

@@ -80,7 +80,10 @@ struct PlanStart {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
   const char* stream = "planner";         // the randomised planners' stream (streamSeed)
-  bool inspection_pass = true;            // inspect_line: fly the pass after the planner's goal
+  // inspect_line: plan to the pass's point pass_from and fly the pass on from it (the planner
+  // flying round what lies between its pieces), then, for a sortie, back to its take-off point.
+  bool inspection_pass = true;
+  std::size_t pass_from = 0;
   std::optional<Eigen::Vector3d> goal_W;  // instead of missionGoal(scenario)
   // The grid search starts from the cell of this point instead of p_W's (re-planning from a
   // point inside the inflation: the nearest free cell); the path still starts at p_W.
@@ -94,5 +97,16 @@ MissionPlan planOnMap(const Scenario& scenario, const PlanningMap& map, const Pl
 
 // The point the planner plans to: the goal of a goto mission, the approach point of a landing.
 Eigen::Vector3d missionGoal(const Scenario& scenario);
+
+// The centre of the nearest free cell within kEscapeCells of p_W's cell, when that cell is
+// blocked (a stop inside the inflation of something sensed late, a point of an inspection pass
+// nearer the line than a cell's width); none otherwise.
+inline constexpr int kEscapeCells = 3;
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W);
+// The same, a cell behind `toward` (from p_W) counting as farther than any ahead of it.
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W,
+                                           const Eigen::Vector3d& toward);
 
 }  // namespace uavsim::sim

@@ -55,29 +55,6 @@ World sensedWorld(const World& world, const planning::OccupancyGrid& now,
   return w;
 }
 
-// The centre of the nearest free cell within kEscapeCells of p_W's cell, when that cell is
-// blocked (a stop inside the inflation of something sensed late); none otherwise.
-constexpr int kEscapeCells = 3;
-std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
-                                           const Eigen::Vector3d& p_W) {
-  const planning::GridGeometry& g = blocked.geometry();
-  const Eigen::Vector3i c = g.cellOf(p_W);
-  if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
-  std::optional<Eigen::Vector3d> best;
-  double best_d2 = 1e300;
-  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
-    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
-      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
-        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
-        if (blockedIn(blocked, n) || !g.contains(n)) continue;
-        const double d2 = (g.cellCenter_W(n) - p_W).squaredNorm();
-        if (d2 < best_d2) best_d2 = d2, best = g.cellCenter_W(n);
-      }
-    }
-  }
-  return best;
-}
-
 // The plan's reference, owned.
 std::unique_ptr<const planning::Trajectory> takeReference(MissionPlan& plan) {
   if (auto* b = std::get_if<planning::BsplineTrajectory>(&plan.reference)) {
@@ -141,6 +118,7 @@ void ReplanningStage::update(const FlightData& d) {
   }
   if (d.t_s + 1e-9 < static_cast<double>(checks_) / s_.replanning.rate_hz) return;
   ++checks_;
+  if (pass_started_ && !s_.mission.stretch.empty()) advancePass(d.x.p_W);
   // Without a map (no range sensor) nothing is ever sensed: the prior stays all there is.
   if (map_ != nullptr && (checks_ == 1 || map_->revision() != revision_)) {
     revision_ = map_->revision();
@@ -155,6 +133,47 @@ void ReplanningStage::update(const FlightData& d) {
     return;
   }
   if (const auto conflict = check(d.t_s)) replan(d, "sensed", conflict);
+}
+
+// The pass point the vehicle has got to: the nearest of the next kPassWindow points within
+// kOnPass_m of it (none on a way round between two pieces).
+void ReplanningStage::advancePass(const Eigen::Vector3d& p_W) {
+  constexpr std::size_t kPassWindow = 64;
+  constexpr double kOnPass_m = 2.0;
+  const std::vector<Eigen::Vector3d>& track = s_.mission.track_W;
+  double best_m = kOnPass_m;
+  for (std::size_t k = pass_reached_; k < std::min(track.size(), pass_reached_ + kPassWindow);
+       ++k) {
+    const double d_m = (track[k] - p_W).norm();
+    if (d_m <= best_m) best_m = d_m, pass_reached_ = k;
+  }
+}
+
+std::optional<std::size_t> ReplanningStage::resumePoint(const std::optional<Conflict>& conflict) {
+  const std::vector<Eigen::Vector3d>& track = s_.mission.track_W;
+  std::size_t from = pass_reached_ + 1;
+  if (conflict) {
+    // The pass point nearest the conflict, looking no further ahead than the horizon reaches.
+    const std::size_t window =
+        static_cast<std::size_t>(std::ceil(s_.replanning.horizon_s * s_.trajectory.max_speed_mps)) +
+        16;
+    double best_m = 1e300;
+    for (std::size_t k = pass_reached_; k < std::min(track.size(), pass_reached_ + window); ++k) {
+      const double d_m = (track[k] - conflict->p_W).norm();
+      if (d_m < best_m) best_m = d_m, from = k + 1;
+    }
+  } else if (resume_) {
+    from = *resume_;
+  }
+  const planning::OccupancyGrid& blocked = inflated_->blocked();
+  resume_.reset();
+  for (std::size_t k = from; k < track.size(); ++k) {
+    if (!blockedIn(blocked, blocked.geometry().cellOf(track[k]))) {
+      resume_ = k;
+      break;
+    }
+  }
+  return resume_;
 }
 
 void ReplanningStage::replan(const FlightData& d, const char* reason,
@@ -187,7 +206,16 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   start.yaw_rad = brake->sample(brake_s).yaw_rad;
   start.stream = "replanner";
   start.inspection_pass = !pass_started_;
-  if (pass_started_) start.goal_W = s_.mission.track_W.back();
+  if (pass_started_ && !s_.mission.stretch.empty()) {
+    // A stretch goes on past what was sensed: from the first point of the pass beyond it that
+    // the map leaves free (none: straight back to where it took off).
+    const std::optional<std::size_t> resume = resumePoint(conflict);
+    start.inspection_pass = resume.has_value();
+    start.pass_from = resume.value_or(0);
+    if (!resume) start.goal_W = s_.mission.goal_W;
+  } else if (pass_started_) {
+    start.goal_W = s_.mission.track_W.back();
+  }
   MissionPlan plan = planOnMap(s_, map, start);
   bool found = plan.found();
   // A planner that ignores obstacles (straight) must not be sent into what was sensed.

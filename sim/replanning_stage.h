@@ -64,6 +64,9 @@ class ReplanningStage {
   };
   std::optional<Conflict> check(double t_s) const;
   void replan(const FlightData& d, const char* reason, const std::optional<Conflict>& conflict);
+  // A stretch (docs/osm.md): how far along its pass the vehicle is, and where a re-plan joins it.
+  void advancePass(const Eigen::Vector3d& p_W);
+  std::optional<std::size_t> resumePoint(const std::optional<Conflict>& conflict);
 
   const Scenario& s_;
   const bool enabled_;
@@ -81,6 +84,8 @@ class ReplanningStage {
   double holding_since_s_ = 0.0;
   bool blocked_ = false;
   bool pass_started_ = false;  // inspect_line: the vehicle reached the pass
+  std::size_t pass_reached_ = 0;       // a stretch: the track point it has got to
+  std::optional<std::size_t> resume_;  // and where the last re-plan joined it again
   std::optional<Eigen::Vector3d> last_p_W_;
   ReplanningSummary summary_;
 };

@@ -207,11 +207,18 @@ MonteCarloRun MonteCarloSource::run(std::int64_t index) const {
   run.index = index;
   run.seed = runSeed(base_.monte_carlo.seed, index);
   run.sampled = sampleVariations(base_.monte_carlo, run.seed);
-  if (run.sampled.empty()) {
+  // mission.sortie: all: run i flies sortie i mod N + 1 of the base scenario's N.
+  const std::size_t sorties = base_.mission.sorties.sorties.size();
+  const bool each_sortie = base_.mission.all_sorties && sorties > 0;
+  if (run.sampled.empty() && !each_sortie) {
     run.scenario = base_;
     run.scenario.sim.seed = run.seed;
   } else {
     std::vector<Override> overrides = run.sampled;
+    if (each_sortie) {
+      overrides.push_back(
+          {"mission.sortie", std::to_string(static_cast<std::size_t>(index) % sorties + 1)});
+    }
     overrides.push_back({"sim.seed", std::to_string(run.seed)});
     run.scenario = document_.instantiate(overrides);
     resolveGeometry(run.scenario);

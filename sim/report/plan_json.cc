@@ -1,5 +1,6 @@
 #include "sim/report/plan_json.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,66 @@ nlohmann::ordered_json points(const std::vector<Eigen::Vector3d>& ps) {
   return out;
 }
 
+nlohmann::ordered_json orNull(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
 }  // namespace
+
+void addSorties(nlohmann::ordered_json& j, const Scenario& sc, const MissionPlan& plan) {
+  const Mission& m = sc.mission;
+  if (m.stretch.empty()) return;
+  const SortieModel& model = m.sorties.model;
+  j["sortie"] = m.sortie;
+  j["sortie_model"] = {{"speed_mps", model.speed_mps},
+                       {"power_w", model.power_W},
+                       {"endurance_s", orNull(model.endurance_s)},
+                       {"endurance_wh", orNull(model.endurance_Wh)},
+                       {"reserve_pct", model.reserve_pct},
+                       {"usable_wh", orNull(model.usable_Wh)}};
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < m.sorties.sorties.size(); ++k) {
+    const Sortie& s = m.sorties.sorties[k];
+    nlohmann::ordered_json towers = nlohmann::ordered_json::array();
+    nlohmann::ordered_json spans = nlohmann::ordered_json::array();
+    for (int i = s.first_span; i <= s.last_span; ++i) {
+      const StretchSpan& span = m.stretch[static_cast<std::size_t>(i)];
+      if (i == s.first_span) towers.push_back(span.from_tower);
+      towers.push_back(span.to_tower);
+      spans.push_back({{"from_tower", span.from_tower},
+                       {"to_tower", span.to_tower},
+                       {"lines", span.lines},
+                       {"pass_m", span.length_m}});
+    }
+    list.push_back({{"sortie", k + 1},
+                    {"takeoff_point",
+                     {{"index", s.takeoff},
+                      {"position", {s.takeoff_W.x(), s.takeoff_W.y(), s.takeoff_W.z()}}}},
+                    {"towers", towers},
+                    {"spans", spans},
+                    {"transit_m", s.transit_m},
+                    {"pass_m", s.pass_m},
+                    {"length_m", s.length_m()},
+                    {"time_s", s.time_s},
+                    {"energy_wh", s.energy_Wh},
+                    {"reserve_pct", orNull(s.reserve_pct)},
+                    {"charge_left_pct", orNull(s.charge_left_pct)},
+                    {"planned", nullptr}});
+    if (static_cast<int>(k) + 1 != m.sortie || !plan.found()) continue;
+    double climb_m = 0.0;
+    for (std::size_t i = 1; i < plan.path_W.size(); ++i) {
+      climb_m += std::max(0.0, plan.path_W[i].z() - plan.path_W[i - 1].z());
+    }
+    const double time_s = plan.trajectory().duration_s() + sc.success.settle_time_s;
+    const SortieEnergy e = sortieEnergy(sc.vehicle, model, time_s, climb_m);
+    list.back()["planned"] = {{"length_m", plan.path_length_m},
+                              {"time_s", time_s},
+                              {"energy_wh", e.energy_Wh},
+                              {"reserve_pct", orNull(e.reserve_pct)},
+                              {"charge_left_pct", orNull(e.charge_left_pct)}};
+  }
+  j["sorties"] = std::move(list);
+}
 
 nlohmann::ordered_json planJson(const MissionPlan& plan, std::uint64_t seed) {
   nlohmann::ordered_json j;

@@ -432,7 +432,7 @@ const char* reportCss() {
          "code{background:#f4f4f4;padding:2px 4px;word-break:break-all}"
          "svg.plot{display:block;margin:8px 0 18px;max-width:100%;height:auto}"
          "h2{margin:22px 0 6px;border-bottom:1px solid #ddd}"
-         ".below{color:#b22222}";
+         ".below{color:#b22222}.flown{font-weight:bold;background:#eef6ee}";
 }
 
 std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::string& command,
@@ -504,6 +504,33 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
   row("control step mean / max (us)",
       num(r.control_step_us_mean) + " / " + num(r.control_step_us_max));
   h << "</table>";
+  if (!sc.mission.stretch.empty()) {
+    // The stretch's sorties (docs/osm.md, "Sorties"), the flown one marked.
+    const SortieModel& model = sc.mission.sorties.model;
+    h << "<h2>Sorties</h2><p>The stretch in " << sc.mission.sorties.sorties.size() << " sorties at "
+      << num(model.speed_mps) << " m/s, " << num(model.power_W) << " W";
+    if (model.endurance_Wh) {
+      h << "; the pack gives " << num(*model.endurance_Wh) << " Wh (" << num(*model.endurance_s)
+        << " s) at that power, a sortie may use " << num(*model.usable_Wh) << " Wh (reserve "
+        << num(model.reserve_pct) << " %)";
+    }
+    h << ". This flight is sortie " << sc.mission.sortie << ".</p><table class='sorties'><tr>"
+      << "<th>sortie</th><th>take-off point (m)</th><th>towers</th><th>spans</th>"
+      << "<th>length (m)</th><th>time (s)</th><th>energy (Wh)</th><th>reserve left (%)</th></tr>";
+    for (std::size_t k = 0; k < sc.mission.sorties.sorties.size(); ++k) {
+      const Sortie& o = sc.mission.sorties.sorties[k];
+      const StretchSpan& first = sc.mission.stretch[static_cast<std::size_t>(o.first_span)];
+      const StretchSpan& last = sc.mission.stretch[static_cast<std::size_t>(o.last_span)];
+      h << "<tr" << (static_cast<int>(k) + 1 == sc.mission.sortie ? " class='flown'" : "")
+        << "><td>" << k + 1 << "</td><td class='n'>" << vec3(o.takeoff_W) << "</td><td>"
+        << escapeXml(first.from_tower) << " to " << escapeXml(last.to_tower)
+        << "</td><td class='n'>" << o.last_span - o.first_span + 1 << "</td><td class='n'>"
+        << num(o.length_m()) << "</td><td class='n'>" << num(o.time_s) << "</td><td class='n'>"
+        << num(o.energy_Wh) << "</td><td class='n'>" << (o.reserve_pct ? num(*o.reserve_pct) : "-")
+        << "</td></tr>";
+    }
+    h << "</table>";
+  }
   if (!scene_glb.empty()) h << viewerSection("3D view", scene_glb, true);
 
   h << "<h2>Top view</h2>" << topView(r, sc, footprints) << "<h2>Side view</h2>"
@@ -512,6 +539,26 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
     << thrustPlot(sc, s) << windPlot(s);
   if (sc.mission.type == MissionType::kLand) h << "<h2>Landing</h2>" << landingPlot(r);
 
+  if (r.sortie) {
+    // Each span of the sortie: the least clearance to any of its phases.
+    const Sortie& o = sc.mission.sorties.sorties[static_cast<std::size_t>(sc.mission.sortie - 1)];
+    h << "<h2>Clearance per span</h2><table class='clearance'><tr><th>span</th><th>nearest "
+      << "phase</th><th>minimum clearance (m)</th><th>time (s)</th></tr>";
+    for (int k = o.first_span; k <= o.last_span; ++k) {
+      const StretchSpan& span = sc.mission.stretch[static_cast<std::size_t>(k)];
+      const ObjectClearance* least = nullptr;
+      for (const ObjectClearance& c : r.clearance_per_object) {
+        if (std::find(span.lines.begin(), span.lines.end(), c.name) == span.lines.end()) continue;
+        if (!least || c.min_m < least->min_m) least = &c;
+      }
+      if (!least) continue;
+      h << "<tr" << (least->min_m < sc.success.min_clearance_m ? " class='below'" : "") << "><td>"
+        << escapeXml(span.from_tower) << " to " << escapeXml(span.to_tower) << "</td><td>"
+        << escapeXml(least->name) << "</td><td class='n'>" << num(least->min_m)
+        << "</td><td class='n'>" << num(least->time_s) << "</td></tr>";
+    }
+    h << "</table>";
+  }
   h << "<h2>Clearance per object</h2><table class='clearance'><tr><th>object</th><th>class</th>"
     << "<th>minimum clearance (m)</th><th>time (s)</th><th>vehicle position (m)</th></tr>";
   std::vector<const ObjectClearance*> sorted;

@@ -149,6 +149,23 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   } else {
     j["geo"] = nullptr;
   }
+  // Beyond the contract: the sortie of an inspect_line stretch, with the plan's estimate of it.
+  if (r.sortie) {
+    const SortieSummary& o = *r.sortie;
+    j["sortie"] = {{"sortie", o.sortie},
+                   {"of", o.of},
+                   {"takeoff_point", vec(o.takeoff_W)},
+                   {"from_tower", o.from_tower},
+                   {"to_tower", o.to_tower},
+                   {"spans", o.spans},
+                   {"length_m", o.length_m},
+                   {"estimated_time_s", o.time_s},
+                   {"estimated_energy_wh", o.energy_wh},
+                   {"estimated_reserve_pct", orNull(o.reserve_pct)},
+                   {"estimated_charge_left_pct", orNull(o.charge_left_pct)}};
+  } else {
+    j["sortie"] = nullptr;
+  }
   // Beyond the contract: the build that made the result and the layout of this file.
   j["uavsim"] = {{"version", version()},
                  {"git_commit", gitCommit()},

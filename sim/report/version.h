@@ -8,7 +8,8 @@ namespace uavsim {
 const char* version();
 const char* gitCommit();
 
-// The version of the summary.json layout: raised when a key changes meaning or goes away.
-inline constexpr int kSummarySchemaVersion = 1;
+// The version of the summary.json layout: raised when a key is added, changes meaning or goes
+// away. 2: `geo` and `sortie` (worlds from OpenStreetMap, inspect_line stretches).
+inline constexpr int kSummarySchemaVersion = 2;
 
 }  // namespace uavsim

@@ -17,6 +17,7 @@
 #include "sim/physics/wind_field.h"
 #include "sim/scenario/key_location.h"
 #include "sim/scenario/override.h"
+#include "sim/scenario/sortie_plan.h"
 #include "sim/scenario/world.h"
 #include "sim/sensors/gps_sensor.h"
 #include "sim/sensors/imu_sensor.h"
@@ -36,6 +37,7 @@ struct MissionKeys {
   KeyLocation start;
   KeyLocation goal;
   KeyLocation line;
+  KeyLocation circuit;  // or, without one, from_tower: where a stretch's errors go
   KeyLocation pad;
   KeyLocation approach_height;
   bool approach_height_given = false;
@@ -48,6 +50,22 @@ struct Mission {
   std::string line;                                  // inspect_line: a power line of the world
   double standoff_m = 5.0;                           // inspect_line
   double height_offset_m = 2.0;                      // inspect_line
+  // inspect_line of a stretch (instead of `line`): the spans of a circuit, between two towers
+  // when named (docs/osm.md, "Inspecting a line"), flown as sorties from the take-off points
+  // (mission.start when none are given), each within the battery's endurance less reserve_pct.
+  std::string circuit, from_tower, to_tower;
+  std::vector<Eigen::Vector3d> takeoff_points_W;
+  double reserve_pct = 20.0;
+  // The sortie flown, 1-based (mission.sortie, default 1); all_sorties (`sortie: all`): a batch
+  // run i flies sortie i mod N + 1.
+  int sortie = 1;
+  bool all_sorties = false;
+  // Computed at load: the stretch in flight order and its sorties. The flight takes off from the
+  // flown sortie's take-off point (start_W), flies its spans' passes (track_W, made by
+  // resolveMissionGeometry) and ends back there (goal_W).
+  std::vector<StretchSpan> stretch;
+  SortiePlan sorties;
+  bool returns = false;  // the flight plans back to start_W after the pass
   std::string pad;                                   // land: a landing pad of the world
   double approach_height_m = 3.0;   // land: of the approach point above the pad's top
   double descent_speed_mps = 0.25;  // land: the final descent's vertical speed
@@ -58,8 +76,11 @@ struct Mission {
   // inspect_line, computed by resolveMissionGeometry(): the inspection pass, standoff beside the
   // line's outermost conductor on the start's side and height_offset above it, about every metre
   // along the line from the end nearer the start; trimmed at both ends to where it is clear of
-  // every object by safety_radius. goal_W is its last point.
+  // every object by safety_radius. goal_W is its last point (a sortie: its take-off point).
   std::vector<Eigen::Vector3d> track_W;
+  // A stretch's pass in the pieces clear of everything by safety_radius: [begin, end) of
+  // track_W each; the planner flies around what lies between two (one piece for a single line).
+  std::vector<std::pair<std::size_t, std::size_t>> track_pieces;
   MissionKeys keys;
 };
 

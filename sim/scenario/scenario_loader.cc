@@ -11,6 +11,7 @@
 #include "control/gravity.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/input_limits.h"
+#include "sim/scenario/line_stretch.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
 #include "sim/scenario/scenario.h"
@@ -157,7 +158,7 @@ VehicleParams readVehicle(const MapReader& s) {
   return v;
 }
 
-void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3d& p_W,
+void checkInWorld(const MapReader& r, const YamlValue& at, const Eigen::Vector3d& p_W,
                   const World& world, const VehicleParams& vehicle) {
   static const char* kAxis[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
@@ -171,20 +172,25 @@ void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3
         << " is above bounds.max " << kAxis[i] << " = " << world.bounds.max_W[i] << " ("
         << world.file << ")";
     }
-    if (!m.str().empty()) r.fail(r.value(key), m.str());
+    if (!m.str().empty()) r.fail(at, m.str());
   }
   if (world.ground_height_m && p_W.z() - *world.ground_height_m < vehicle.collision_radius_m) {
     std::ostringstream m;
     m << fmt(p_W) << " is " << p_W.z() - *world.ground_height_m
       << " m above the ground; the vehicle's collision sphere (radius "
       << vehicle.collision_radius_m << " m) would touch it";
-    r.fail(r.value(key), m.str());
+    r.fail(at, m.str());
   }
+}
+void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3d& p_W,
+                  const World& world, const VehicleParams& vehicle) {
+  checkInWorld(r, r.value(key), p_W, world, vehicle);
 }
 
 MapReader missionReader(const MapReader& s) {
   return s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad",
-                           "approach_height", "descent_speed"});
+                           "approach_height", "descent_speed", "circuit", "from_tower", "to_tower",
+                           "takeoff_points", "reserve_pct", "sortie"});
 }
 
 Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
@@ -204,9 +210,10 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
     }
   };
   onlyFor("goal", MissionType::kGoto, "goto");
-  onlyFor("line", MissionType::kInspectLine, "inspect_line");
-  onlyFor("standoff", MissionType::kInspectLine, "inspect_line");
-  onlyFor("height_offset", MissionType::kInspectLine, "inspect_line");
+  for (const char* key : {"line", "standoff", "height_offset", "circuit", "from_tower", "to_tower",
+                          "takeoff_points", "reserve_pct", "sortie"}) {
+    onlyFor(key, MissionType::kInspectLine, "inspect_line");
+  }
   onlyFor("pad", MissionType::kLand, "land");
   onlyFor("approach_height", MissionType::kLand, "land");
   onlyFor("descent_speed", MissionType::kLand, "land");
@@ -215,15 +222,47 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
       m.goal_W = r.requiredVec3("goal");
       checkInWorld(r, "goal", m.goal_W, world, vehicle);
       break;
-    case MissionType::kInspectLine:
-      m.line = r.requiredString("line");
+    case MissionType::kInspectLine: {
       m.standoff_m = r.number("standoff", m.standoff_m, Bound::positive());
       m.height_offset_m = r.number("height_offset", m.height_offset_m);
-      if (!world.findLine(m.line)) {
-        r.fail(r.value("line"), "world '" + world.name + "' (" + world.file +
-                                    ") has no power line named '" + m.line + "'");
+      const bool stretch = r.has("circuit") || r.has("from_tower") || r.has("to_tower");
+      if (stretch == r.has("line")) {
+        r.fail(r.has("line") ? r.value("line") : s.value("mission"),
+               "expected either 'line' (one span) or 'circuit' and/or 'from_tower' and "
+               "'to_tower' (a stretch of spans)");
+      }
+      if (!stretch) {
+        for (const char* key : {"takeoff_points", "reserve_pct", "sortie"}) {
+          if (r.has(key)) r.fail(r.value(key), "only read with 'circuit' or 'from_tower'");
+        }
+        m.line = r.requiredString("line");
+        if (!world.findLine(m.line)) {
+          r.fail(r.value("line"), "world '" + world.name + "' (" + world.file +
+                                      ") has no power line named '" + m.line + "'");
+        }
+        break;
+      }
+      if (r.has("circuit")) m.circuit = r.requiredString("circuit");
+      if (r.has("from_tower")) m.from_tower = r.requiredString("from_tower");
+      if (r.has("to_tower")) m.to_tower = r.requiredString("to_tower");
+      for (const YamlValue& v : r.sequence("takeoff_points")) {
+        m.takeoff_points_W.push_back(readVec3(r.source(), v, Bound::any()));
+        checkInWorld(r, v, m.takeoff_points_W.back(), world, vehicle);
+      }
+      if (r.has("takeoff_points") && m.takeoff_points_W.empty()) {
+        r.fail(r.value("takeoff_points"), "expected at least one point [x, y, z]");
+      }
+      m.reserve_pct = r.number("reserve_pct", m.reserve_pct,
+                               {0.0, 100.0, false, true, "a percentage in [0, 100)"});
+      if (r.has("sortie")) {
+        if (r.value("sortie").node.IsScalar() && r.value("sortie").node.Scalar() == "all") {
+          m.all_sorties = true;
+        } else {
+          m.sortie = static_cast<int>(r.integer("sortie", 1, 1, 1000000));
+        }
       }
       break;
+    }
     case MissionType::kLand:
       m.pad = r.requiredString("pad");
       if (!world.findPad(m.pad)) {
@@ -236,8 +275,13 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
                                      {0.0, 5.0, true, false, "a speed in (0, 5] m/s"});
       break;
   }
-  m.keys = {r.where("start"),           r.where("goal"),         r.where("line"), r.where("pad"),
-            r.where("approach_height"), r.has("approach_height")};
+  m.keys.start = r.where("start");
+  m.keys.goal = r.where("goal");
+  m.keys.line = r.where("line");
+  m.keys.circuit = r.where(r.has("circuit") || !r.has("from_tower") ? "circuit" : "from_tower");
+  m.keys.pad = r.where("pad");
+  m.keys.approach_height = r.where("approach_height");
+  m.keys.approach_height_given = r.has("approach_height");
   return m;
 }
 
@@ -911,9 +955,80 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
   return mc;
 }
 
+// A stretch's sorties (docs/osm.md, "Sorties"): the stretch and its split, the flown sortie's
+// take-off point as the start and the end, and the world cropped to what the
+// sortie flies over, grown by kSortieMargin_m (chosen: room for the planner's way round what
+// stands in it).
+constexpr double kSortieMargin_m = 100.0;
+
+void resolveSorties(const MapReader& s, Scenario& sc) {
+  Mission& m = sc.mission;
+  if (m.type != MissionType::kInspectLine || !m.line.empty()) return;
+  const MapReader r = missionReader(s);
+  StretchRequest q;
+  q.circuit = m.circuit;
+  q.from_tower = m.from_tower;
+  q.to_tower = m.to_tower;
+  q.start_W = m.start_W;
+  q.standoff_m = m.standoff_m;
+  q.height_offset_m = m.height_offset_m;
+  q.circuit_key = m.keys.circuit;
+  q.from_key = r.where("from_tower");
+  q.to_key = r.where("to_tower");
+  m.stretch = lineStretch(sc.world, q);
+  const bool given = !m.takeoff_points_W.empty();
+  const std::vector<Eigen::Vector3d> takeoffs =
+      given ? m.takeoff_points_W : std::vector<Eigen::Vector3d>{m.start_W};
+  m.sorties = planSorties(m.stretch, takeoffs, sc.vehicle, sc.trajectory.max_speed_mps,
+                          sc.trajectory.max_accel_mps2, sc.success.settle_time_s, m.reserve_pct);
+  const SortiePlan& plan = m.sorties;
+  const YamlValue takeoff_key = given ? r.value("takeoff_points") : r.value("start");
+  if (plan.unreachable) {
+    const StretchSpan& span = m.stretch[static_cast<std::size_t>(*plan.unreachable)];
+    const Sortie& best = *plan.unreachable_best;
+    std::ostringstream msg;
+    msg << "span " << *plan.unreachable + 1 << " of the stretch ("
+        << (span.from_tower.empty() ? span.lines.front() : span.from_tower + " to " + span.to_tower)
+        << ") needs " << best.energy_Wh << " Wh from the nearest take-off point "
+        << fmt(best.takeoff_W) << " (" << best.transit_m << " m out and back, " << best.pass_m
+        << " m along it at " << plan.model.speed_mps << " m/s), more than the "
+        << *plan.model.usable_Wh << " Wh a sortie may use (the pack gives "
+        << *plan.model.endurance_Wh << " Wh at " << plan.model.power_W << " W, less reserve_pct "
+        << m.reserve_pct << " %): add a take-off point nearer it, or lower reserve_pct";
+    r.fail(takeoff_key, msg.str());
+  }
+  const int count = static_cast<int>(plan.sorties.size());
+  const int flown = m.all_sorties ? 1 : m.sortie;
+  if (flown > count) {
+    r.fail(r.value("sortie"), "the stretch is flown in " + std::to_string(count) +
+                                  " sorties (uavsim plan lists them); expected 1 to " +
+                                  std::to_string(count) + " or all");
+  }
+  m.sortie = flown;
+  const Sortie& sortie = plan.sorties[static_cast<std::size_t>(flown - 1)];
+  m.start_W = sortie.takeoff_W;
+  m.goal_W = sortie.takeoff_W;
+  m.returns = true;
+  if (given) {
+    m.keys.start =
+        locate(s.source(), r.sequence("takeoff_points")[static_cast<std::size_t>(sortie.takeoff)]);
+  }
+  Eigen::AlignedBox2d region(sortie.takeoff_W.head<2>(), sortie.takeoff_W.head<2>());
+  for (int k = sortie.first_span; k <= sortie.last_span; ++k) {
+    for (const Eigen::Vector3d& p_W : m.stretch[static_cast<std::size_t>(k)].pass_W) {
+      region.extend(p_W.head<2>());
+    }
+  }
+  region.min().array() -= kSortieMargin_m;
+  region.max().array() += kSortieMargin_m;
+  sc.world = cropWorld(sc.world, region);
+}
+
 // The scenario of `root` (overrides applied) read from `source`; `known`, when given, is a
 // world already loaded, used instead of loading its file again when the scenario names it.
-Scenario readScenario(const YAML::Node& root, const YamlSource& source, const World* known) {
+// `loaded`, when given, receives the world as loaded (before a sortie crops it).
+Scenario readScenario(const YAML::Node& root, const YamlSource& source, const World* known,
+                      World* loaded) {
   const std::string& path = source.file;
   const MapReader s(topSection(root, source, "scenario"), "scenario", source,
                     {"name", "world", "vehicle", "mission", "planner", "trajectory", "controller",
@@ -954,6 +1069,8 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
+  if (loaded != nullptr) *loaded = sc.world;
+  resolveSorties(s, sc);
   checkFlightCost(s, sc);
   // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
   checkPlannerCost(s, sc);
@@ -969,6 +1086,7 @@ struct ScenarioDocument::Impl {
   YamlSource source;
   std::string text;  // the file as read
   Scenario base;
+  World world;  // as loaded, whole (a sortie's scenario flies a part of it)
 };
 
 ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Override>& overrides)
@@ -977,7 +1095,7 @@ ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Ov
   impl_->text = readYamlText(path);
   YAML::Node root = parseYaml(path, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
-  impl_->base = readScenario(root, impl_->source, nullptr);
+  impl_->base = readScenario(root, impl_->source, nullptr, &impl_->world);
 }
 
 ScenarioDocument::~ScenarioDocument() = default;
@@ -989,7 +1107,7 @@ Scenario ScenarioDocument::instantiate(const std::vector<Override>& extra) const
   source.overrides.insert(source.overrides.end(), extra.begin(), extra.end());
   YAML::Node root = parseYaml(source.file, impl_->text);
   applyOverrides(root, "scenario", source);
-  return readScenario(root, source, &impl_->base.world);
+  return readScenario(root, source, &impl_->world, nullptr);
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {

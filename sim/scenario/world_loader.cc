@@ -51,29 +51,6 @@ class ScaledMeshes {
       scaled_;
 };
 
-// The shape's box in its own frame (a mesh's vertices, a voxel file's grid).
-Eigen::AlignedBox3d localBox(const Shape& shape) {
-  return std::visit(
-      [](const auto& s) -> Eigen::AlignedBox3d {
-        using T = std::decay_t<decltype(s)>;
-        Eigen::Vector3d half;
-        if constexpr (std::is_same_v<T, BoxShape>) {
-          half = 0.5 * s.size_m;
-        } else if constexpr (std::is_same_v<T, SphereShape>) {
-          half.setConstant(s.radius_m);
-        } else if constexpr (std::is_same_v<T, CylinderShape>) {
-          half = Eigen::Vector3d(s.radius_m, s.radius_m, 0.5 * s.height_m);
-        } else if constexpr (std::is_same_v<T, MeshShape>) {
-          return s.mesh->bounds();
-        } else {
-          return Eigen::AlignedBox3d(
-              s.origin_m, s.origin_m + s.resolution_m * s.size_cells.template cast<double>());
-        }
-        return Eigen::AlignedBox3d(-half, half);
-      },
-      shape);
-}
-
 class WorldReader {
  public:
   WorldReader(const YamlSource& source, World& world)
@@ -199,12 +176,7 @@ class WorldReader {
         placed_by_file ? r.vec3("position", Eigen::Vector3d::Zero()) : r.requiredVec3("position"),
         r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
     o.known = r.boolean("known", o.known);
-    // The world box of the shape's box: its eight corners moved by the pose.
-    const Eigen::AlignedBox3d local = localBox(o.shape);
-    Eigen::AlignedBox3d box_W;
-    for (int corner = 0; corner < 8; ++corner) {
-      box_W.extend(o.X_WO * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
-    }
+    const Eigen::AlignedBox3d box_W = objectBox_W(o);
     std::ostringstream what;
     what << "the object (from [" << box_W.min().transpose() << "] to [" << box_W.max().transpose()
          << "])";

@@ -85,7 +85,7 @@ TEST_F(CliTest, VersionAndBuildAreRecordedEverywhere) {
   const std::string commit = summary["uavsim"]["git_commit"];
   EXPECT_THAT(v.out, HasSubstr(version));
   EXPECT_THAT(v.out, HasSubstr(commit));
-  EXPECT_EQ(summary["uavsim"]["schema_version"], 1);
+  EXPECT_EQ(summary["uavsim"]["schema_version"], 2);
   EXPECT_THAT(slurp(dir_.path() / "result" / "report.html"), HasSubstr(commit));
   ASSERT_EQ(run("batch s.yaml --runs 2 --jobs 1 --out batch --quiet").exit_code, 0);
   const auto manifest = nlohmann::json::parse(slurp(dir_.path() / "batch" / "manifest.json"));

@@ -1,0 +1,139 @@
+// A stretch split into sorties by the battery's endurance (sim/scenario/sortie_plan.h).
+#include "sim/scenario/sortie_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "sim/physics/endurance.h"
+#include "sim/physics/vehicle_params.h"
+
+namespace uavsim::sim {
+namespace {
+
+constexpr double kG = 9.80665;
+
+// n straight level spans of `length` along x at 30 m, each sampled every 10 m.
+std::vector<StretchSpan> straightStretch(int n, double length) {
+  std::vector<StretchSpan> out(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i <= static_cast<int>(length / 10.0); ++i) {
+      out[static_cast<std::size_t>(k)].pass_W.emplace_back(k * length + 10.0 * i, 0.0, 30.0);
+    }
+    out[static_cast<std::size_t>(k)].length_m = length;
+  }
+  return out;
+}
+
+TEST(SortiePlanTest, TheEstimateIsTheModelsPowerOverTheLengthFlown) {
+  const VehicleParams v = vehiclePreset("f450");
+  const std::vector<StretchSpan> stretch = straightStretch(3, 200.0);
+  const SortieModel m = sortieModel(v, 4.0, 20.0);
+  EXPECT_DOUBLE_EQ(m.power_W, levelFlight(v, 4.0).electrical_power_W);
+  ASSERT_TRUE(m.endurance_Wh && m.usable_Wh);
+  EXPECT_DOUBLE_EQ(*m.usable_Wh, 0.8 * *m.endurance_Wh);
+  const Eigen::Vector3d takeoff(250.0, -40.0, 2.0);
+  const Sortie s = estimateSortie(stretch, 1, 2, 0, takeoff, v, m, 2.0, 1.0);
+  // Out to x = 200 and back from x = 600, straight; 400 m along.
+  const double out_m = (Eigen::Vector3d(200, 0, 30) - takeoff).norm();
+  const double back_m = (Eigen::Vector3d(600, 0, 30) - takeoff).norm();
+  EXPECT_NEAR(s.transit_m, out_m + back_m, 1e-9);
+  EXPECT_NEAR(s.pass_m, 400.0, 1e-9);
+  const double time_s = (out_m + back_m + 400.0) / 4.0 + 3 * 4.0 / 2.0 + std::numbers::pi + 1.0;
+  EXPECT_NEAR(s.time_s, time_s, 1e-9);
+  // The climb of 28 m to the pass, through the motors and ESC.
+  const double energy_Wh = (m.power_W * time_s + 2.5 * kG * 28.0 / (0.8 * 0.95)) / 3600.0;
+  EXPECT_NEAR(s.energy_Wh, energy_Wh, 1e-9);
+  EXPECT_NEAR(*s.reserve_pct, 100.0 * (1.0 - energy_Wh / *m.endurance_Wh), 1e-9);
+  // The split's sorties carry the pack's charge left: drawn at the model's power that long.
+  const SortiePlan plan = planSorties(stretch, {takeoff}, v, 4.0, 2.0, 1.0, 20.0);
+  ASSERT_EQ(plan.sorties.size(), 1u);
+  const Sortie& all = plan.sorties[0];
+  EXPECT_NEAR(*all.charge_left_pct,
+              100.0 * chargeLeftAfter(*v.battery, m.power_W, 3600.0 * all.energy_Wh / m.power_W),
+              1e-9);
+  EXPECT_GT(*all.charge_left_pct, *all.reserve_pct);  // the cut-off leaves charge in the pack
+}
+
+// The fewest sorties a split into consecutive stretches can have, each fitting, by dynamic
+// programming over every split: the reference the greedy split is checked against.
+int fewestSorties(const std::vector<StretchSpan>& stretch,
+                  const std::vector<Eigen::Vector3d>& takeoffs, const VehicleParams& v,
+                  const SortieModel& m) {
+  const int n = static_cast<int>(stretch.size());
+  std::vector<int> best(static_cast<std::size_t>(n) + 1, std::numeric_limits<int>::max() / 2);
+  best[0] = 0;
+  for (int end = 1; end <= n; ++end) {
+    for (int first = 0; first < end; ++first) {
+      for (std::size_t t = 0; t < takeoffs.size(); ++t) {
+        const Sortie s = estimateSortie(stretch, first, end - 1, static_cast<int>(t), takeoffs[t],
+                                        v, m, 2.0, 1.0);
+        if (s.energy_Wh <= *m.usable_Wh) {
+          best[static_cast<std::size_t>(end)] = std::min(best[static_cast<std::size_t>(end)],
+                                                         best[static_cast<std::size_t>(first)] + 1);
+        }
+      }
+    }
+  }
+  return best[static_cast<std::size_t>(n)];
+}
+
+TEST(SortiePlanTest, SplitsALongLineIntoTheFewestSortiesThatFit) {
+  const VehicleParams v = vehiclePreset("f450");
+  const std::vector<StretchSpan> stretch = straightStretch(16, 350.0);  // 5.6 km
+  std::vector<Eigen::Vector3d> takeoffs;
+  for (double x = 200.0; x < 5600.0; x += 1000.0) takeoffs.emplace_back(x, -60.0, 2.0);
+  for (const double reserve : {10.0, 20.0, 35.0}) {
+    const SortiePlan plan = planSorties(stretch, takeoffs, v, 4.0, 2.0, 1.0, reserve);
+    ASSERT_FALSE(plan.unreachable) << reserve;
+    EXPECT_EQ(static_cast<int>(plan.sorties.size()),
+              fewestSorties(stretch, takeoffs, v, plan.model))
+        << reserve;
+    // Consecutive, the whole stretch, each within the reserve, each from its cheapest point.
+    int next = 0;
+    for (const Sortie& s : plan.sorties) {
+      EXPECT_EQ(s.first_span, next);
+      next = s.last_span + 1;
+      EXPECT_GE(*s.reserve_pct, reserve - 1e-9);
+      EXPECT_LE(s.energy_Wh, *plan.model.usable_Wh);
+      for (std::size_t t = 0; t < takeoffs.size(); ++t) {
+        EXPECT_LE(s.energy_Wh,
+                  estimateSortie(stretch, s.first_span, s.last_span, static_cast<int>(t),
+                                 takeoffs[t], v, plan.model, 2.0, 1.0)
+                      .energy_Wh);
+      }
+    }
+    EXPECT_EQ(next, 16);
+  }
+  // More reserve, no fewer sorties.
+  EXPECT_LE(planSorties(stretch, takeoffs, v, 4.0, 2.0, 1.0, 10.0).sorties.size(),
+            planSorties(stretch, takeoffs, v, 4.0, 2.0, 1.0, 35.0).sorties.size());
+}
+
+TEST(SortiePlanTest, ASpanNoTakeOffPointReachesIsNamed) {
+  const VehicleParams v = vehiclePreset("f450");
+  const std::vector<StretchSpan> stretch = straightStretch(4, 350.0);
+  const SortiePlan plan = planSorties(stretch, {{0.0, -60.0, 2.0}}, v, 4.0, 2.0, 1.0, 20.0);
+  // About 2 km a sortie at 4 m/s: the first spans from x = 0 fit, then the way out is too long.
+  ASSERT_TRUE(plan.unreachable);
+  EXPECT_GT(*plan.unreachable, 0);
+  EXPECT_EQ(plan.sorties.back().last_span + 1, *plan.unreachable);
+  EXPECT_GT(plan.unreachable_best->energy_Wh, *plan.model.usable_Wh);
+}
+
+TEST(SortiePlanTest, WithoutABatteryTheWholeStretchIsOneSortie) {
+  VehicleParams v = vehiclePreset("f450");
+  v.battery.reset();
+  const SortiePlan plan =
+      planSorties(straightStretch(30, 350.0), {{0.0, -60.0, 2.0}}, v, 4.0, 2.0, 1.0, 20.0);
+  ASSERT_EQ(plan.sorties.size(), 1u);
+  EXPECT_FALSE(plan.sorties[0].reserve_pct);
+  EXPECT_FALSE(plan.model.endurance_s);
+}
+
+}  // namespace
+}  // namespace uavsim::sim
