@@ -9,7 +9,10 @@
 #include <sstream>
 
 #include "apps/command_support.h"
+#include "sim/geo/inspection_scenario.h"
+#include "sim/geo/local_frame.h"
 #include "sim/geo/osm_world.h"
+#include "sim/mission_geometry.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/scenario.h"
 
@@ -32,6 +35,9 @@ CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& o) {
   c->add_option("--to-tower", o.to_tower, "With --along: the last tower (0-based node index)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   c->add_option("--dem", o.dem_path, "Terrain: a raster GDAL reads (GeoTIFF, SRTM .hgt, ...)");
+  c->add_option("--scenario", o.scenario_path,
+                "With --along: also write an inspection scenario of the line's stretch, flown as "
+                "sorties from a take-off point beside each tower (docs/osm.md)");
   c->add_option("--seed", o.seed, "Seed of the forests' trees (default 1)");
   c->add_flag("--no-forest-trees", o.no_forest_trees,
               "Leave forest areas empty (natural=tree nodes are still taken)");
@@ -70,22 +76,69 @@ std::array<double, 4> parseBbox(const std::string& text) {
   return b;
 }
 
-// Writes the world file and its mesh folder beside it: first into a staging folder, then the
-// world is loaded from there (as `validate` would), and only then moved into place.
+// The inspection scenario to write beside the world (--scenario).
+struct ScenarioRequest {
+  fs::path path;
+  sim::geo::InspectionScenarioOptions options;
+  const sim::geo::Dem* dem = nullptr;
+};
+
+// A margin on the longest sortie's estimated time for the scenario's sim.max_time (chosen).
+constexpr double kMaxTimeFactor = 1.5;
+
+// The scenario of `request` for the world loaded from the staging folder, checked by loading it
+// (staged beside the world, naming it by its staged path); its text names the world as it will be.
+std::string stagedScenario(const fs::path& out, const fs::path& staged_world, sim::World world,
+                           ScenarioRequest request) {
+  sim::geo::InspectionScenarioOptions& o = request.options;
+  std::unique_ptr<sim::geo::LocalFrame> frame;
+  if (request.dem != nullptr && world.geo) {
+    frame = std::make_unique<sim::geo::LocalFrame>(
+        sim::geo::LatLon{world.geo->lat_deg, world.geo->lon_deg}, world.geo->alt_m);
+    o.ground_z = [&](const Eigen::Vector2d& xy) -> std::optional<double> {
+      const std::optional<double> h = request.dem->height_m(frame->toGeodetic(xy));
+      if (!h) return std::nullopt;
+      return *h - world.geo->alt_m;
+    };
+  }
+  world.file = out.string();
+  const fs::path scenario_dir = fs::absolute(request.path).parent_path();
+  o.world_path = fs::absolute(staged_world).string();
+  sim::geo::InspectionScenario made = sim::geo::inspectionScenario(world, o);
+  const fs::path check = staged_world.parent_path() / ("check_" + request.path.filename().string());
+  { std::ofstream(check, std::ios::binary | std::ios::trunc) << made.yaml; }
+  double longest_s = 0.0;
+  try {
+    const sim::Scenario s = sim::loadMission(check.string());
+    for (const sim::Sortie& sortie : s.mission.sorties.sorties)
+      longest_s = std::max(longest_s, sortie.time_s);
+  } catch (const sim::LoadError& e) {
+    throw sim::LoadError(
+        request.path.string(), 0, 0,
+        std::string("the inspection scenario made for the world does not load: ") + e.what());
+  }
+  o.max_time_s = 60.0 * std::ceil(kMaxTimeFactor * longest_s / 60.0);
+  o.world_path = fs::absolute(out).lexically_relative(scenario_dir).generic_string();
+  return sim::geo::inspectionScenario(world, o).yaml;
+}
+
+// Writes the world file and its mesh folder beside it (and the inspection scenario): first into
+// a staging folder, then the world (and the scenario) is loaded from there (as `validate` would),
+// and only then moved into place.
 void writeWorld(const fs::path& out, const std::string& mesh_folder,
-                const sim::geo::ImportedWorld& world) {
+                const sim::geo::ImportedWorld& world, const ScenarioRequest* scenario) {
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   std::error_code ec;
   fs::create_directories(dir, ec);
   const fs::path stage = dir / ("." + out.filename().string() + ".import." + std::to_string(::getpid()));
   fs::remove_all(stage, ec);
   struct Cleanup {
-    fs::path p;
+    std::vector<fs::path> paths;
     ~Cleanup() {
       std::error_code e;
-      fs::remove_all(p, e);
+      for (const fs::path& p : paths) fs::remove_all(p, e);
     }
-  } cleanup{stage};
+  } cleanup{{stage}};
   if (!fs::create_directories(stage / mesh_folder, ec)) {
     throw std::runtime_error("cannot create '" + (stage / mesh_folder).string() + "': " + ec.message());
   }
@@ -97,10 +150,23 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
   };
   write(stage / out.filename(), world.yaml);
   for (const auto& [name, text] : world.mesh_files) write(stage / mesh_folder / name, text);
+  sim::World loaded;
   try {
-    (void)sim::loadWorld((stage / out.filename()).string());
+    loaded = sim::loadWorld((stage / out.filename()).string());
   } catch (const sim::LoadError& e) {
     throw std::runtime_error(std::string("the imported world does not load: ") + e.what());
+  }
+  fs::path scenario_stage;
+  if (scenario != nullptr) {
+    const std::string text =
+        stagedScenario(out, stage / out.filename(), std::move(loaded), *scenario);
+    const fs::path sdir =
+        scenario->path.parent_path().empty() ? fs::path(".") : scenario->path.parent_path();
+    fs::create_directories(sdir, ec);
+    scenario_stage =
+        sdir / ("." + scenario->path.filename().string() + ".import." + std::to_string(::getpid()));
+    cleanup.paths.push_back(scenario_stage);
+    write(scenario_stage, text);
   }
   // Into place: the old mesh folder out of the way first, so none of its files stay behind.
   const fs::path meshes = dir / mesh_folder;
@@ -111,6 +177,11 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
   fs::rename(stage / out.filename(), out, ec);
   if (ec) throw std::runtime_error("cannot write '" + out.string() + "': " + ec.message());
   fs::remove_all(old, ec);
+  if (scenario != nullptr) {
+    fs::rename(scenario_stage, scenario->path, ec);
+    if (ec)
+      throw std::runtime_error("cannot write '" + scenario->path.string() + "': " + ec.message());
+  }
 }
 
 }  // namespace
@@ -149,12 +220,43 @@ int importOsmCommand(const ImportOsmOptions& o) {
   options.command_line = o.command_line;
   options.forest_trees = !o.no_forest_trees;
 
+  std::optional<ScenarioRequest> scenario;
+  if (!o.scenario_path.empty()) {
+    if (o.along < 0)
+      throw sim::LoadError("--scenario", 0, 0, "--scenario goes with --along WAY_ID");
+    const fs::path sp(o.scenario_path);
+    if (sp.extension() != ".yaml" && sp.extension() != ".yml") {
+      throw sim::LoadError(
+          "--scenario", 0, 0,
+          "expected a scenario file name ending in .yaml, got '" + o.scenario_path + "'");
+    }
+    if (fs::is_directory(sp, ec)) {
+      throw sim::LoadError("--scenario", 0, 0,
+                           "'" + o.scenario_path + "' is a folder; expected a scenario file");
+    }
+    if (fs::absolute(sp).lexically_normal() == fs::absolute(out).lexically_normal()) {
+      throw sim::LoadError("--scenario", 0, 0,
+                           "the scenario and the world (--out) are the same file");
+    }
+    scenario.emplace();
+    scenario->path = sp;
+    scenario->options.name = sp.stem().string();
+    scenario->options.circuit = "line_w" + std::to_string(o.along);
+    scenario->options.header =
+        "# Generated by " + o.command_line +
+        "\n# Data (c) OpenStreetMap contributors, ODbL 1.0. The inspection of "
+        "circuit line_w" +
+        std::to_string(o.along) +
+        " as sorties from a take-off point beside each tower\n# (docs/osm.md, "
+        "\"The inspection scenario\").\n";
+  }
   const sim::geo::OsmExtract extract = sim::geo::readOsm(o.osm_path);
   std::unique_ptr<sim::geo::Dem> dem;
   if (!o.dem_path.empty()) dem = std::make_unique<sim::geo::Dem>(o.dem_path);
   const sim::geo::ImportedWorld world =
       sim::geo::importOsmWorld(o.osm_path, extract, options, dem.get());
-  writeWorld(out, options.mesh_folder, world);
+  if (scenario) scenario->dem = dem.get();
+  writeWorld(out, options.mesh_folder, world, scenario ? &*scenario : nullptr);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) {
@@ -170,6 +272,7 @@ int importOsmCommand(const ImportOsmOptions& o) {
   }
   std::cout << "wrote " << out.string() << " and " << (out.parent_path() / options.mesh_folder).string()
             << "/\n";
+  if (scenario) std::cout << "wrote " << scenario->path.string() << "\n";
   return 0;
 }
 

@@ -14,6 +14,7 @@ struct ImportOsmOptions {
   double buffer_m = 100.0;
   int from_tower = -1, to_tower = -1;
   std::string dem_path;
+  std::string scenario_path;  // with --along: an inspection scenario of the imported stretch
   std::string seed = "1";
   bool no_forest_trees = false;
   bool quiet = false;
@@ -25,7 +26,8 @@ CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& options);
 
 // `uavsim import-osm`: a world from an OpenStreetMap extract (docs/osm.md). The world file and
 // its mesh folder appear whole, and only after the world loads as `validate` loads it; on bad
-// input nothing is written. Throws sim::LoadError.
+// input nothing is written. With --scenario, the inspection scenario too, loaded (as `validate`
+// would) before either file is moved into place. Throws sim::LoadError.
 int importOsmCommand(const ImportOsmOptions& options);
 
 }  // namespace uavsim::apps
