@@ -14,6 +14,7 @@
 #include "apps/bench_scenario_command.h"
 #include "apps/command_support.h"
 #include "apps/compare_command.h"
+#include "apps/keys_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
@@ -124,6 +125,13 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
 
+  std::string keys_prefix;
+  bool keys_json = false;
+  CLI::App* keys_cmd = app.add_subcommand(
+      "keys", "List every scenario and world key: type, unit, default, limits (docs/format.md)");
+  keys_cmd->add_option("prefix", keys_prefix, "Only keys whose dotted path starts with this");
+  keys_cmd->add_flag("--json", keys_json, "The key tables as JSON");
+
   // The first word that is not an option names the command.
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
@@ -220,6 +228,7 @@ int main(int argc, char** argv) {
       }
       return uavsim::apps::benchPlannerCommand(bench);
     }
+    if (keys_cmd->parsed()) return uavsim::apps::keysCommand(keys_prefix, keys_json);
     if (validate_cmd->parsed()) {
       return uavsim::apps::validateCommand(validate_files, validate_sets, validate_quiet || quiet);
     }

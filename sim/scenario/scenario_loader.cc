@@ -28,8 +28,7 @@ std::string fmt(const Eigen::Vector3d& v) {
 }
 
 void readLoop(const MapReader& parent, std::string_view key, control::LoopGains& gains) {
-  const MapReader r =
-      parent.map(key, {"kp", "ki", "kd", "integral_limit", "output_limit", "derivative_cutoff_hz"});
+  const MapReader r = parent.map(key);
   gains.kp = r.vec3("kp", gains.kp, Bound::nonNegative());
   gains.ki = r.vec3("ki", gains.ki, Bound::nonNegative());
   gains.kd = r.vec3("kd", gains.kd, Bound::nonNegative());
@@ -41,8 +40,7 @@ void readLoop(const MapReader& parent, std::string_view key, control::LoopGains&
 
 // vehicle.aero: the model and the rotor-aerodynamic coefficients (docs/vehicle.md).
 RotorAeroParams readAero(const MapReader& vehicle, RotorAeroParams a) {
-  const MapReader r = vehicle.map(
-      "aero", {"model", "rotor_drag", "induced_inflow", "translational_lift", "flapping"});
+  const MapReader r = vehicle.map("aero");
   a.model = r.choice("model", a.model,
                      {{"full", AeroModel::kFull}, {"body_drag_only", AeroModel::kBodyDragOnly}});
   a.rotor_drag_kg_per_rad = r.number("rotor_drag", a.rotor_drag_kg_per_rad, Bound::nonNegative());
@@ -64,11 +62,7 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
     return std::nullopt;
   }
   if (!vehicle.has("battery") && !preset) return std::nullopt;
-  const MapReader r =
-      vehicle.map("battery", {"cells", "capacity_mah", "internal_resistance", "cutoff_cell_voltage",
-                              "full_cell_voltage", "exp_cell_voltage", "exp_capacity_fraction",
-                              "nominal_cell_voltage", "nominal_capacity_fraction", "rated_current",
-                              "motor_efficiency", "esc_efficiency"});
+  const MapReader r = vehicle.map("battery");
   BatteryParams b = preset.value_or(BatteryParams{});
   const Bound fraction{0.0, 1.0, true, true, "a fraction in (0, 1)"};
   const Bound efficiency{0.0, 1.0, true, false, "an efficiency in (0, 1]"};
@@ -95,10 +89,7 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
 }
 
 VehicleParams readVehicle(const MapReader& s) {
-  const MapReader r =
-      s.map("vehicle", {"preset", "mass", "arm_length", "inertia", "kf", "km", "motor_tau",
-                        "max_rotor_thrust", "min_rotor_thrust", "drag", "collision_radius",
-                        "rotor_radius", "avionics_power", "rotor_inertia", "aero", "battery"});
+  const MapReader r = s.map("vehicle");
   const std::string preset = r.string("preset", "f450");
   VehicleParams v;
   try {
@@ -182,10 +173,7 @@ void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3
   }
 }
 
-MapReader missionReader(const MapReader& s) {
-  return s.map("mission", {"type", "start", "goal", "line", "standoff", "height_offset", "pad",
-                           "approach_height", "descent_speed"});
-}
+MapReader missionReader(const MapReader& s) { return s.map("mission"); }
 
 Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
   const MapReader r = missionReader(s);
@@ -242,8 +230,7 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
 }
 
 PlannerParams readPlanner(const MapReader& s) {
-  const MapReader r =
-      s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco", "ompl"});
+  const MapReader r = s.map("planner");
   PlannerParams p;
   p.type = r.choice<PlannerType>("type", p.type,
                                  {{"astar", PlannerType::kAstar},
@@ -258,7 +245,7 @@ PlannerParams readPlanner(const MapReader& s) {
                                   {"rrt_connect", PlannerType::kRrtConnect}});
   p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
   p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
-  const MapReader a = r.map("astar", {"connectivity", "heuristic"});
+  const MapReader a = r.map("astar");
   const int connectivity =
       static_cast<int>(a.integer("connectivity", static_cast<int>(p.astar.connectivity), 6, 26));
   if (connectivity != 6 && connectivity != 18 && connectivity != 26) {
@@ -271,9 +258,7 @@ PlannerParams readPlanner(const MapReader& s) {
   p.astar.heuristic = a.choice<planning::Heuristic>(
       "heuristic", p.astar.heuristic,
       {{"octile", planning::Heuristic::kOctile}, {"euclidean", planning::Heuristic::kEuclidean}});
-  const MapReader c =
-      r.map("apf_aco", {"ants", "iterations", "stall_iterations", "alpha", "beta", "gamma", "rho",
-                        "q", "omega", "repulsion_radius", "field_heuristic"});
+  const MapReader c = r.map("apf_aco");
   planning::AntColonyOptions& aco = p.apf_aco;
   aco.ants = static_cast<int>(c.integer("ants", aco.ants, 1, 100000));
   aco.iterations = static_cast<int>(c.integer("iterations", aco.iterations, 1, 1000000));
@@ -291,8 +276,7 @@ PlannerParams readPlanner(const MapReader& s) {
       c.choice<planning::FieldHeuristic>("field_heuristic", aco.field.heuristic,
                                          {{"intent", planning::FieldHeuristic::kIntent},
                                           {"literal", planning::FieldHeuristic::kLiteral}});
-  const MapReader o = r.map("ompl", {"time_limit", "iterations", "range", "goal_bias", "objective",
-                                     "clearance_weight", "motion_resolution"});
+  const MapReader o = r.map("ompl");
   SamplingOptions& so = p.ompl;
   // A sampling planner stops at its time limit or its iterations, whichever comes first, and
   // iterations may be 0 (none): the time limit is what bounds a plan.
@@ -390,7 +374,7 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
 }
 
 TrajectoryParams readTrajectory(const MapReader& s) {
-  const MapReader r = s.map("trajectory", {"smoothing", "max_speed", "max_accel", "max_jerk"});
+  const MapReader r = s.map("trajectory");
   TrajectoryParams t;
   t.smoothing = r.choice<Smoothing>("smoothing", t.smoothing,
                                     {{"bspline", Smoothing::kBspline}, {"none", Smoothing::kNone}});
@@ -401,8 +385,7 @@ TrajectoryParams readTrajectory(const MapReader& s) {
 }
 
 ControllerParams readController(const MapReader& s) {
-  const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "avoidance",
-                                           "position", "attitude", "rate", "max_tilt_deg", "mpc"});
+  const MapReader r = s.map("controller");
   ControllerParams c;
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
                                         {{"cascade", ControllerPreset::kCascade},
@@ -411,8 +394,7 @@ ControllerParams readController(const MapReader& s) {
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
-  const MapReader a = r.map("avoidance", {"safety_radius", "horizon", "max_offset", "max_speed",
-                                          "max_accel", "vertical"});
+  const MapReader a = r.map("avoidance");
   control::ReactiveParams& av = c.avoidance;
   av.safety_radius_m = a.number("safety_radius", av.safety_radius_m, Bound::positive());
   av.horizon_s = a.number("horizon", av.horizon_s, Bound::positive());
@@ -432,8 +414,7 @@ ControllerParams readController(const MapReader& s) {
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }
-  const MapReader m = r.map("mpc", {"horizon_steps", "step", "solve_hz", "max_climb_speed",
-                                    "max_descent_speed", "max_vertical_accel"});
+  const MapReader m = r.map("mpc");
   control::MpcParams& mp = c.mpc;
   mp.horizon_steps = static_cast<int>(m.integer("horizon_steps", mp.horizon_steps, 1, 100));
   mp.step_s = m.number("step", mp.step_s, {0.0, 1.0, true, false, "a time in (0, 1] s"});
@@ -455,7 +436,7 @@ ControllerParams readController(const MapReader& s) {
 // The required `region: {min, max}` of `parent`: a box inside the world's bounds.
 Bounds readRegion(const MapReader& parent, const World& world) {
   parent.required("region");
-  const MapReader region = parent.map("region", {"min", "max"});
+  const MapReader region = parent.map("region");
   Bounds b;
   b.min_W = region.requiredVec3("min");
   b.max_W = region.requiredVec3("max");
@@ -473,10 +454,7 @@ Bounds readRegion(const MapReader& parent, const World& world) {
 
 RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_rate,
                                   int physics_hz) {
-  const MapReader r =
-      sensors.map("range", {"type", "horizontal_fov", "vertical_fov", "horizontal_beams",
-                            "vertical_beams", "min_range", "max_range", "rate_hz", "sigma",
-                            "dropout", "beam_divergence", "min_return_fraction", "mount"});
+  const MapReader r = sensors.map("range");
   (void)r.required("type");
   const RangeSensorType type = r.choice<RangeSensorType>(
       "type", RangeSensorType::kLidar,
@@ -515,7 +493,7 @@ RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_
                                    {0.0, 0.5, false, false, "an angle in [0, 0.5] rad"});
   p.min_return_fraction = r.number("min_return_fraction", p.min_return_fraction,
                                    {0.0, 1.0, true, false, "a fraction in (0, 1]"});
-  const MapReader mount = r.map("mount", {"xyz", "rpy_deg"});
+  const MapReader mount = r.map("mount");
   p.mount_xyz_m = mount.vec3("xyz", p.mount_xyz_m);
   p.mount_rpy_deg = mount.vec3("rpy_deg", p.mount_rpy_deg);
   return p;
@@ -525,17 +503,16 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   // A sensor samples on physics steps, so it cannot be faster than them.
   const Bound sensor_rate{0.0, static_cast<double>(physics_hz), true, false,
                           "a rate in (0, sim.physics_hz = " + std::to_string(physics_hz) + "] Hz"};
-  const MapReader r = s.map("disturbances", {"wind", "sensors", "dynamic_obstacles"});
+  const MapReader r = s.map("disturbances");
   Disturbances d;
-  const MapReader w =
-      r.map("wind", {"mean", "reference_height", "shear_exponent", "turbulence", "gusts"});
+  const MapReader w = r.map("wind");
   d.wind.mean_mps = w.vec3("mean", d.wind.mean_mps);
   d.wind.reference_height_m =
       w.number("reference_height", d.wind.reference_height_m, Bound::positive());
   d.wind.shear_exponent =
       w.number("shear_exponent", d.wind.shear_exponent, Bound::closed(0.0, 1.0));
   if (w.has("turbulence") && w.value("turbulence").node.IsMap()) {
-    const MapReader t = w.map("turbulence", {"sigma", "length"});
+    const MapReader t = w.map("turbulence");
     d.wind.turbulence = Turbulence::kExplicit;
     d.wind.turbulence_sigma_mps = t.requiredVec3("sigma", Bound::positive());
     d.wind.turbulence_length_m = t.requiredVec3("length", Bound::positive());
@@ -547,22 +524,21 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
                                               {"severe", Turbulence::kSevere}});
   }
   for (const YamlValue& g : w.sequence("gusts")) {
-    const MapReader gr(g.node, g.path, s.source(), {"start", "duration", "amplitude"});
+    const MapReader gr(g.node, g.path, s.source());
     Gust gust;
     gust.start_s = gr.requiredNumber("start", Bound::nonNegative());
     gust.duration_s = gr.requiredNumber("duration", Bound::positive());
     gust.amplitude_mps = gr.requiredVec3("amplitude");
     d.wind.gusts.push_back(gust);
   }
-  const MapReader sensors =
-      r.map("sensors", {"preset", "gps", "visual", "imu", "obstacles", "range"});
+  const MapReader sensors = r.map("sensors");
   d.sensors.preset = sensors.choice<SensingPreset>(
       "preset", d.sensors.preset,
       {{"gps", SensingPreset::kGps}, {"visual", SensingPreset::kVisual}});
   GpsParams& g = d.sensors.gps;
   // The gps block is read under either preset, so that one file flies with both (the
   // comparison of docs/paper_results.md); under visual the camera's fixes replace it.
-  const MapReader gps = sensors.map("gps", {"sigma", "rate_hz", "latency", "bias_walk"});
+  const MapReader gps = sensors.map("gps");
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
   g.rate_hz =
       gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
@@ -575,8 +551,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   }
   if (d.sensors.preset == SensingPreset::kVisual) {
     // A downward camera's pose pipeline (docs/sensing.md "Visual feedback").
-    const MapReader cam = sensors.map(
-        "visual", {"rate_hz", "latency", "sigma", "sigma_per_m", "dropout", "dropout_mean_frames"});
+    const MapReader cam = sensors.map("visual");
     g = visualPositionFix();
     g.rate_hz =
         cam.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
@@ -588,8 +563,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     g.dropout_mean_fixes = cam.number("dropout_mean_frames", g.dropout_mean_fixes,
                                       {1.0, 1e6, false, false, "a number of frames in [1, 1e6]"});
   }
-  const MapReader imu = sensors.map(
-      "imu", {"rate_hz", "gyro_noise", "accel_noise", "gyro_bias_walk", "accel_bias_walk"});
+  const MapReader imu = sensors.map("imu");
   ImuParams& i = d.sensors.imu;
   i.rate_hz =
       imu.number("rate_hz", std::min(i.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
@@ -597,7 +571,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   i.accel_noise_mps2 = imu.number("accel_noise", i.accel_noise_mps2, Bound::nonNegative());
   i.gyro_bias_walk = imu.number("gyro_bias_walk", i.gyro_bias_walk, Bound::nonNegative());
   i.accel_bias_walk = imu.number("accel_bias_walk", i.accel_bias_walk, Bound::nonNegative());
-  const MapReader obs = sensors.map("obstacles", {"range", "sigma", "rate_hz"});
+  const MapReader obs = sensors.map("obstacles");
   ObstacleSensorParams& os = d.sensors.obstacles;
   os.range_m = obs.number("range", os.range_m, Bound::positive());
   os.sigma_m = obs.number("sigma", os.sigma_m, Bound::nonNegative());
@@ -607,9 +581,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
 
   std::set<std::string> names;
   for (const YamlValue& o : r.sequence("dynamic_obstacles")) {
-    const MapReader orr(
-        o.node, o.path, s.source(),
-        {"name", "sphere", "box", "waypoints", "random_walk", "speed", "start", "loop"});
+    const MapReader orr(o.node, o.path, s.source());
     DynamicObstacle ob;
     ob.name = orr.requiredString("name");
     if (!names.insert(ob.name).second) {
@@ -628,10 +600,10 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     }
     if (orr.has("sphere")) {
       ob.shape = DynamicObstacleShape::kSphere;
-      ob.radius_m = orr.map("sphere", {"radius"}).requiredNumber("radius", Bound::positive());
+      ob.radius_m = orr.map("sphere").requiredNumber("radius", Bound::positive());
     } else {
       ob.shape = DynamicObstacleShape::kBox;
-      ob.size_m = orr.map("box", {"size"}).requiredVec3("size", Bound::positive());
+      ob.size_m = orr.map("box").requiredVec3("size", Bound::positive());
     }
     const std::vector<YamlValue> wps = orr.sequence("waypoints");
     if (wps.empty()) orr.fail(orr.required("waypoints"), "expected at least one waypoint");
@@ -650,7 +622,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
                      std::to_string(wps.size()));
       }
       if (orr.has("loop")) orr.fail(orr.value("loop"), "only read for waypoint paths");
-      ob.walk_region = readRegion(orr.map("random_walk", {"region"}), world);
+      ob.walk_region = readRegion(orr.map("random_walk"), world);
     }
     ob.speed_mps = orr.number("speed", ob.speed_mps, Bound::positive());
     ob.start_s = orr.number("start", ob.start_s, Bound::nonNegative());
@@ -661,8 +633,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
 }
 
 SimParams readSim(const MapReader& s) {
-  const MapReader r = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
-                                    "max_time", "seed", "detail_log", "save_map"});
+  const MapReader r = s.map("sim");
   SimParams p;
   p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
   p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
@@ -714,8 +685,7 @@ SimParams readSim(const MapReader& s) {
 }
 
 SuccessCriteria readSuccess(const MapReader& s) {
-  const MapReader r =
-      s.map("success", {"goal_tolerance", "min_clearance", "max_touchdown_speed", "settle_time"});
+  const MapReader r = s.map("success");
   SuccessCriteria c;
   c.goal_tolerance_m = r.number("goal_tolerance", c.goal_tolerance_m, Bound::positive());
   c.min_clearance_m = r.number("min_clearance", c.min_clearance_m, Bound::nonNegative());
@@ -764,8 +734,7 @@ void checkFlightCost(const MapReader& s, const Scenario& sc) {
 
 ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const Mission& mission,
                                 bool range_sensor) {
-  const MapReader r = s.map("replanning", {"enabled", "rate_hz", "horizon_s",
-                                           "planning_allowance_s", "blocked_timeout_s"});
+  const MapReader r = s.map("replanning");
   ReplanningParams p;
   p.enabled = r.boolean("enabled", p.enabled);
   if (p.enabled && mission.type == MissionType::kLand) {
@@ -789,9 +758,7 @@ ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const 
 }
 
 RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
-  const MapReader r =
-      mc.map("obstacles", {"count", "class", "box", "sphere", "cylinder", "mesh", "scale", "region",
-                           "yaw_deg", "min_spacing", "keep_clear", "known"});
+  const MapReader r = mc.map("obstacles");
   RandomObstacles o;
   o.where = locate(mc.source(), mc.value("obstacles"));
   o.count = static_cast<int>(r.integer("count", 0, 0, 100000));
@@ -809,11 +776,11 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
   }
   if (r.has("scale") && !r.has("mesh")) r.fail(r.value("scale"), "only read with 'mesh'");
   if (r.has("box")) {
-    o.shape = BoxShape{r.map("box", {"size"}).requiredVec3("size", Bound::positive())};
+    o.shape = BoxShape{r.map("box").requiredVec3("size", Bound::positive())};
   } else if (r.has("sphere")) {
-    o.shape = SphereShape{r.map("sphere", {"radius"}).requiredNumber("radius", Bound::positive())};
+    o.shape = SphereShape{r.map("sphere").requiredNumber("radius", Bound::positive())};
   } else if (r.has("cylinder")) {
-    const MapReader c = r.map("cylinder", {"radius", "height"});
+    const MapReader c = r.map("cylinder");
     o.shape = CylinderShape{c.requiredNumber("radius", Bound::positive()),
                             c.requiredNumber("height", Bound::positive())};
   } else {
@@ -846,13 +813,12 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
 }
 
 MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
-  const MapReader r = s.map("monte_carlo", {"runs", "seed", "variations", "obstacles"});
+  const MapReader r = s.map("monte_carlo");
   MonteCarloParams mc;
   mc.runs = static_cast<int>(r.integer("runs", mc.runs, 1, 10000000));
   mc.seed = r.unsignedInteger("seed", mc.seed);
   for (const YamlValue& v : r.sequence("variations")) {
-    const MapReader vr(v.node, v.path, s.source(),
-                       {"path", "uniform", "normal", "truncate", "choice"});
+    const MapReader vr(v.node, v.path, s.source());
     Variation var;
     var.where = locate(s.source(), v);
     var.path = vr.requiredString("path");
@@ -915,9 +881,7 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
 // world already loaded, used instead of loading its file again when the scenario names it.
 Scenario readScenario(const YAML::Node& root, const YamlSource& source, const World* known) {
   const std::string& path = source.file;
-  const MapReader s(topSection(root, source, "scenario"), "scenario", source,
-                    {"name", "world", "vehicle", "mission", "planner", "trajectory", "controller",
-                     "disturbances", "sim", "success", "monte_carlo", "replanning"});
+  const MapReader s(topSection(root, source, "scenario"), "scenario", source);
   Scenario sc;
   sc.file = path;
   sc.name = s.requiredString("name");
@@ -945,8 +909,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.sim = readSim(s);
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
   if (sc.sim.save_map && !sc.disturbances.sensors.range) {
-    const MapReader sim = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
-                                        "max_time", "seed", "detail_log", "save_map"});
+    const MapReader sim = s.map("sim");
     sim.fail(sim.value("save_map"),
              "the map is built from a range sensor: add disturbances.sensors.range, or set "
              "save_map: false");

@@ -114,9 +114,7 @@ class WorldReader {
   }
 
   void readObject(const YamlValue& v) {
-    const MapReader r(v.node, v.path, source_,
-                      {"name", "class", "mesh", "box", "sphere", "cylinder", "voxels", "scale",
-                       "position", "rpy_deg", "known"});
+    const MapReader r(v.node, v.path, source_);
     WorldObject o;
     o.name = r.requiredString("name");
     claimName(r, o.name);
@@ -162,22 +160,22 @@ class WorldReader {
       }
       o.shape = m;
     } else if (kind == "box") {
-      const MapReader b = r.map("box", {"size"});
+      const MapReader b = r.map("box");
       o.shape = BoxShape{b.requiredVec3("size", Bound::positive()).cwiseProduct(scale)};
     } else if (kind == "sphere") {
       if (!uniform) r.fail(r.value("scale"), "a sphere takes a uniform scale");
-      const MapReader s = r.map("sphere", {"radius"});
+      const MapReader s = r.map("sphere");
       o.shape = SphereShape{s.requiredNumber("radius", Bound::positive()) * scale.x()};
     } else if (kind == "cylinder") {
       if (scale.x() != scale.y()) {
         r.fail(r.value("scale"), "a cylinder takes the same scale along x and y");
       }
-      const MapReader c = r.map("cylinder", {"radius", "height"});
+      const MapReader c = r.map("cylinder");
       o.shape = CylinderShape{c.requiredNumber("radius", Bound::positive()) * scale.x(),
                               c.requiredNumber("height", Bound::positive()) * scale.z()};
     } else {
       if (!uniform) r.fail(r.value("scale"), "voxels take a uniform scale");
-      const MapReader vr = r.map("voxels", {"file"});
+      const MapReader vr = r.map("voxels");
       const YamlValue fv = vr.required("file");
       const std::string file = resolveRelative(source_.file, readString(source_, fv));
       try {
@@ -220,8 +218,7 @@ class WorldReader {
   }
 
   void readLine(const YamlValue& v) {
-    const MapReader r(v.node, v.path, source_,
-                      {"name", "from", "to", "sag", "radius", "conductors", "spacing"});
+    const MapReader r(v.node, v.path, source_);
     PowerLine l;
     l.name = r.requiredString("name");
     claimName(r, l.name);
@@ -286,7 +283,7 @@ class WorldReader {
   }
 
   void readPad(const YamlValue& v) {
-    const MapReader r(v.node, v.path, source_, {"name", "position", "size"});
+    const MapReader r(v.node, v.path, source_);
     LandingPad p;
     p.name = r.requiredString("name");
     claimName(r, p.name);
@@ -311,12 +308,11 @@ class WorldReader {
 World loadWorld(const std::string& path) {
   const YamlSource source{path, {}};
   const YAML::Node root = loadYamlFile(path);
-  const MapReader r(topSection(root, source, "world"), "world", source,
-                    {"name", "bounds", "ground", "objects", "power_lines", "landing_pads"});
+  const MapReader r(topSection(root, source, "world"), "world", source);
   World w;
   w.file = path;
   w.name = r.requiredString("name");
-  const MapReader b = r.map("bounds", {"min", "max"});
+  const MapReader b = r.map("bounds");
   r.required("bounds");
   w.bounds.min_W = b.requiredVec3("min");
   w.bounds.max_W = b.requiredVec3("max");
@@ -326,7 +322,7 @@ World loadWorld(const std::string& path) {
       << "] and max [" << w.bounds.max_W.transpose() << "]";
     b.fail(b.value("max"), m.str());
   }
-  if (r.has("ground")) w.ground_height_m = r.map("ground", {"height"}).number("height", 0.0);
+  if (r.has("ground")) w.ground_height_m = r.map("ground").number("height", 0.0);
   WorldReader reader(source, w);
   for (const YamlValue& o : r.sequence("objects")) reader.readObject(o);
   for (const YamlValue& l : r.sequence("power_lines")) reader.readLine(l);

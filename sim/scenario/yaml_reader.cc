@@ -8,6 +8,7 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
@@ -408,14 +409,23 @@ Eigen::Vector3d readVec3(const YamlSource& source, const YamlValue& v, const Bou
   return {xs[0], xs[1], xs[2]};
 }
 
-MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource& source,
-                     std::initializer_list<std::string_view> allowed)
+namespace {
+thread_local std::vector<KeyRead>* t_key_reads = nullptr;
+}  // namespace
+
+void recordKeyReads(std::vector<KeyRead>* log) { t_key_reads = log; }
+std::vector<KeyRead>* keyReadLog() { return t_key_reads; }
+
+MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource& source)
     // An absent or empty section reads as an empty map. (An absent key is an invalid
     // yaml-cpp node, which cannot be assigned to: choose before constructing.)
     : node_(node.IsDefined() && !node.IsNull() ? node : YAML::Node(YAML::NodeType::Map)),
       written_(node.IsDefined() ? node : YAML::Node()),
       path_(std::move(path)),
       source_(source) {
+  const KeySection* section = findKeySection(path_);
+  if (section == nullptr) throw std::logic_error("no key table for the section " + path_);
+  section_ = section->path;
   if (!node_.IsMap()) fail({node_, path_}, "expected a map of keys, got " + describe(node_));
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
@@ -423,14 +433,17 @@ MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource&
     if (!it->first.IsScalar()) fail(key, "a key must be a plain name");
     const std::string name = it->first.Scalar();
     if (!seen.insert(name).second) fail(key, "duplicate key '" + name + "'");
-    if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+    const auto& keys = section->keys;
+    if (std::any_of(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.name == name; })) {
+      continue;
+    }
     std::string list;
     std::string_view closest;
     std::size_t best = 3;  // suggest only close misspellings
-    for (std::string_view a : allowed) {
-      list += (list.empty() ? "" : ", ") + std::string(a);
-      const std::size_t d = editDistance(name, a);
-      if (d < best) best = d, closest = a;
+    for (const KeySpec& k : keys) {
+      list += (list.empty() ? "" : ", ") + std::string(k.name);
+      const std::size_t d = editDistance(name, k.name);
+      if (d < best) best = d, closest = k.name;
     }
     std::string message = "unknown key '" + name + "'";
     if (!closest.empty()) message += " (did you mean '" + std::string(closest) + "'?)";
@@ -439,18 +452,37 @@ MapReader::MapReader(const YAML::Node& node, std::string path, const YamlSource&
   }
 }
 
+KeyRead MapReader::keyRead(const char* kind, std::vector<double> fallback, const Bound& bound) {
+  KeyRead read;
+  read.kind = kind;
+  read.fallback = std::move(fallback);
+  read.bound = bound;
+  return read;
+}
+
+void MapReader::note(std::string_view key, KeyRead read) const {
+  if (t_key_reads == nullptr) return;
+  read.section = section_;
+  read.key = key;
+  read.given = node_[std::string(key)].IsDefined();
+  t_key_reads->push_back(std::move(read));
+}
+
 bool MapReader::has(std::string_view key) const {
+  if (t_key_reads != nullptr) note(key, keyRead("look"));
   const YAML::Node child = node_[std::string(key)];
   return child.IsDefined();
 }
 
 YamlValue MapReader::value(std::string_view key) const {
+  if (t_key_reads != nullptr) note(key, keyRead("look"));
   return {node_[std::string(key)], path_ + "." + std::string(key)};
 }
 
 KeyLocation MapReader::where(std::string_view key) const { return locate(source_, value(key)); }
 
 YamlValue MapReader::required(std::string_view key) const {
+  if (t_key_reads != nullptr) note(key, keyRead("required"));
   YamlValue v = value(key);
   if (!v.node.IsDefined()) {
     fail({written_.Mark().line >= 0 ? written_ : node_, path_},
@@ -464,19 +496,28 @@ void MapReader::fail(const YamlValue& at, const std::string& message) const {
 }
 
 double MapReader::number(std::string_view key, double fallback, const Bound& bound) const {
+  if (t_key_reads != nullptr) note(key, keyRead("number", {fallback}, bound));
   return has(key) ? readNumber(source_, value(key), bound) : fallback;
 }
 
 double MapReader::requiredNumber(std::string_view key, const Bound& bound) const {
+  if (t_key_reads != nullptr) note(key, keyRead("number", {}, bound));
   return readNumber(source_, required(key), bound);
 }
 
 std::int64_t MapReader::integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
                                 std::int64_t hi) const {
+  if (t_key_reads != nullptr) {
+    note(key, keyRead("integer", {static_cast<double>(fallback)},
+                      {static_cast<double>(lo), static_cast<double>(hi), false, false, ""}));
+  }
   return has(key) ? readInteger(source_, value(key), lo, hi) : fallback;
 }
 
 std::uint64_t MapReader::unsignedInteger(std::string_view key, std::uint64_t fallback) const {
+  if (t_key_reads != nullptr) {
+    note(key, keyRead("seed", {static_cast<double>(fallback)}));
+  }
   if (!has(key)) return fallback;
   const YamlValue v = value(key);
   std::optional<std::uint64_t> parsed;
@@ -486,6 +527,7 @@ std::uint64_t MapReader::unsignedInteger(std::string_view key, std::uint64_t fal
 }
 
 bool MapReader::boolean(std::string_view key, bool fallback) const {
+  if (t_key_reads != nullptr) note(key, keyRead("boolean", {fallback ? 1.0 : 0.0}));
   if (!has(key)) return fallback;
   const YamlValue v = value(key);
   if (v.node.IsScalar() && !isQuoted(v.node)) {
@@ -497,10 +539,16 @@ bool MapReader::boolean(std::string_view key, bool fallback) const {
 }
 
 std::string MapReader::string(std::string_view key, const std::string& fallback) const {
+  if (t_key_reads != nullptr) {
+    KeyRead read = keyRead("string");
+    read.fallback_text = fallback;
+    note(key, std::move(read));
+  }
   return has(key) ? readString(source_, value(key)) : fallback;
 }
 
 std::string MapReader::requiredString(std::string_view key) const {
+  if (t_key_reads != nullptr) note(key, keyRead("name"));
   const YamlValue v = required(key);
   std::string s = readString(source_, v);
   if (s.empty()) fail(v, "expected a non-empty string");
@@ -514,6 +562,9 @@ std::string MapReader::requiredString(std::string_view key) const {
 
 Eigen::Vector3d MapReader::vec3(std::string_view key, const Eigen::Vector3d& fallback,
                                 const Bound& bound) const {
+  if (t_key_reads != nullptr) {
+    note(key, keyRead("vec3", {fallback.x(), fallback.y(), fallback.z()}, bound));
+  }
   if (!has(key)) return fallback;
   const YamlValue v = value(key);
   // `--set K.0=V` on a key the file leaves out builds a map of indices (applyOverrides): those
@@ -535,13 +586,13 @@ Eigen::Vector3d MapReader::vec3(std::string_view key, const Eigen::Vector3d& fal
 }
 
 Eigen::Vector3d MapReader::requiredVec3(std::string_view key, const Bound& bound) const {
+  if (t_key_reads != nullptr) note(key, keyRead("vec3", {}, bound));
   return readVec3(source_, required(key), bound);
 }
 
-MapReader MapReader::map(std::string_view key,
-                         std::initializer_list<std::string_view> allowed) const {
+MapReader MapReader::map(std::string_view key) const {
   const YamlValue v = value(key);
-  MapReader child(v.node, v.path, source_, allowed);
+  MapReader child(v.node, v.path, source_);
   // An absent section is located where its parent was written.
   if (!v.node.IsDefined()) child.written_.reset(written_.Mark().line >= 0 ? written_ : node_);
   return child;

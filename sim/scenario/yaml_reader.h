@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/scenario/key_location.h"
+#include "sim/scenario/key_tables.h"
 #include "sim/scenario/override.h"
 
 namespace uavsim::sim {
@@ -62,13 +63,35 @@ struct YamlValue {
   std::string path;
 };
 
-// Strict, located reading of one YAML map: every key must be one of `allowed`
-// (otherwise the error names the closest allowed key), keys appear once, and each
-// value is checked for type, length, finiteness and range as it is read.
+std::string readString(const YamlSource& source, const YamlValue& v);
+
+// A key a MapReader looked at, and what it expected there: tests/sim/scenario/key_tables_test.cc
+// holds the key tables (key_tables.h) to these.
+struct KeyRead {
+  std::string section;  // the key table's path ("scenario.sim", "world.objects[]")
+  std::string key;
+  // "number", "integer", "seed", "boolean", "string", "name", "vec3", "choice"; "look" for a key
+  // only tested or taken as a node (custom shapes).
+  std::string kind;
+  bool given = false;            // written in the file (or by --set)
+  std::vector<double> fallback;  // the default of a number, integer, boolean (0 or 1) or vec3
+  std::string fallback_text;     // the default of a string or choice
+  std::vector<std::string> choices;
+  Bound bound;  // numbers, integers and vec3 elements
+};
+
+// Records every key this thread's MapReaders look at into `log` (nullptr: stop).
+void recordKeyReads(std::vector<KeyRead>* log);
+std::vector<KeyRead>* keyReadLog();
+
+// Strict, located reading of one YAML map: every key must be one of the key table's for the
+// map's path (key_tables.h; otherwise the error names the closest allowed key), keys appear
+// once, and each value is checked for type, length, finiteness and range as it is read.
 class MapReader {
  public:
-  MapReader(const YAML::Node& node, std::string path, const YamlSource& source,
-            std::initializer_list<std::string_view> allowed);
+  // `path` names the map ("scenario.sim", "world.objects.3"); std::logic_error when no key
+  // table has it.
+  MapReader(const YAML::Node& node, std::string path, const YamlSource& source);
 
   bool has(std::string_view key) const;
   // The child value; its node is undefined (!IsDefined()) when the key is absent.
@@ -94,8 +117,16 @@ class MapReader {
   template <class E>
   E choice(std::string_view key, E fallback,
            std::initializer_list<std::pair<std::string_view, E>> options) const {
+    if (keyReadLog() != nullptr) {
+      KeyRead read = keyRead("choice");
+      for (const auto& [option, e] : options) {
+        read.choices.emplace_back(option);
+        if (e == fallback) read.fallback_text = option;
+      }
+      note(key, std::move(read));
+    }
     if (!has(key)) return fallback;
-    const std::string name = string(key, "");
+    const std::string name = readString(source_, value(key));
     std::string list;
     for (const auto& [option, e] : options) {
       if (name == option) return e;
@@ -105,7 +136,7 @@ class MapReader {
   }
 
   // A nested map (absent: an empty map with the same checks).
-  MapReader map(std::string_view key, std::initializer_list<std::string_view> allowed) const;
+  MapReader map(std::string_view key) const;
   // The elements of a sequence (absent: none).
   std::vector<YamlValue> sequence(std::string_view key) const;
 
@@ -116,12 +147,18 @@ class MapReader {
   [[noreturn]] void fail(const YamlValue& at, const std::string& message) const;
 
  private:
+  // Adds `read` of `key` to this thread's log, when one records.
+  void note(std::string_view key, KeyRead read) const;
+  static KeyRead keyRead(const char* kind, std::vector<double> fallback = {},
+                         const Bound& bound = Bound::any());
+
   YAML::Node node_;
   // The node as written (null for `key:` with nothing under it), whose position errors
   // about the map name; node_ may be an empty map made in its place.
   YAML::Node written_;
   std::string path_;
   const YamlSource& source_;
+  std::string_view section_;  // the key table's path
 };
 
 // Where `at` was written (file, line and column, or the --set that wrote it).
