@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The Monte Carlo benchmark: across the 100 m open field from (10, 10, 10) to
 # (90, 90, 10) through a forest of 30 trees planted anew in every run, in a wind
 # whose mean, like the vehicle's mass, is drawn per run. `uavsim batch

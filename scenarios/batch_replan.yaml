@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Monte Carlo re-planning: across the open field from (10, 50, 8) to (90, 50, 8) through 14
 # trees the planner does not know of (`known: false`), planted anew in every run in a band
 # around the straight line, in a wind drawn per run. A 64 x 16 beam lidar maps them in flight.

@@ -1,6 +1,7 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The reactive layer's test case: a straight 40 m flight across an open field while a 0.3 m
-# bird crosses the path at 3 m/s, timed to meet the vehicle at (25, 20, 10) (the undisturbed
-# flight passes x = 25 at 7.64 s; the bird starts 5 s before). `--set
+# bird crosses the path at 3 m/s, timed to meet the vehicle at (25, 20, 10) (it starts about
+# 5 s before the undisturbed flight passes x = 25; docs/dynamic_obstacles.md has the times). `--set
 # controller.reactive=false` flies into it.
 scenario:
   name: bird_crossing

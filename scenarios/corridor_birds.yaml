@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # corridor_goto with traffic: a bird crossing the planned path at 4 m/s, timed to meet the
 # vehicle mid-span, a second bird on a random walk north-east of the line, and a truck
 # driving a loop on the service road. RTK-grade GPS fused with the IMU by the EKF; the

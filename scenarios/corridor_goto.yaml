@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Across a line corridor at conductor height: from the south-west to the north-east,
 # through the span between the towers, where the three phases sag below and the
 # earth wires run above.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The walking skeleton's mission: fly a straight reference from (10, 10, 10) to
 # (40, 30, 15) with a smooth speed profile, then hold at the goal.
 scenario:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Hold a point at 10 m for 20 s in still air (planner straight with start = goal).
 scenario:
   name: hover

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The inspection study's mission (inspection_astar_pid.txt): A* on a 1 m grid from
 # (0, 0, 10) to (100, 100, 10) across the inspection area, a line at 10 m on the way,
 # tracked by the cascaded PID under a steady wind with a gust.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The approach to the landing site: into the U of walls to 2 m above the pad, the
 # concave obstacle between start and goal, as a goto (the whole landing, mission type
 # land, is scenarios/landing_apf_aco.yaml).

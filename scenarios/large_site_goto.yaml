@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A 1 km goto across the large site at 30 m, round the buildings and masts that stand on
 # the straight line: A* at the default 1 m over a grid of 1e8 cells.
 scenario:

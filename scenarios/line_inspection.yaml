@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The inspection study's task: fly to the line corridor's three-phase line and along it,
 # 5 m beside the outer phase and 2 m above it, from tower to tower, planned by A*. The pass
 # starts and ends where it is clear of the towers by the safety radius.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The inspection study's experiment (inspection_astar_pid.txt, "simulation experiments",
 # Tables 1 to 4), as one Monte Carlo batch of 10 runs; tools/reproduce_papers.sh flies it
 # with each controller of Table 4 and writes docs/paper_results.md.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The landing study's experiment (landing_apf_aco.txt, Table 3): three landing trials among
 # static obstacles around the pad (the U of walls and the canopy of worlds/landing_site.yaml),
 # each from its own start 11 to 15 m from the pad, west of the U's opening (the study's

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The potential-field trap of the landing study: start inside the landing site's U of walls
 # (open to the west, roofed by a canopy at 4 m on its east side), goal behind its closed east
 # wall. Every greedy descent runs into that wall; a planner has to climb over the walls or

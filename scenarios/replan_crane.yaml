@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Across the line corridor as scenarios/corridor_goto.yaml flies it, with a crane under the span
 # that the first plan does not know of: its boom lies across the planned path at the path's
 # height. The lidar maps it in flight and the planner plans around it (docs/replanning.md).

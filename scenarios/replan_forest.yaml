@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Re-planning in a forest corridor: the first plan runs straight along the corridor, through
 # six trees it does not know of; a 64 x 16 beam lidar at 10 Hz maps them in flight and the
 # planner plans around each as it appears (docs/replanning.md).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A forest corridor 100 m long and 40 m wide: two known rows of trees along its sides and,
 # across its axis, trees the planner's prior map does not hold (`known: false`) that only a
 # range sensor finds in flight (scenarios/replan_forest.yaml).

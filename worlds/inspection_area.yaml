@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The inspection study's area (inspection_astar_pid.txt, "simulation experiments"):
 # 100 m x 100 m x 100 m with trees, buildings and hills, and a straight transmission
 # line at 10 m height spanning 50 m, carried by two poles. The study's mission runs

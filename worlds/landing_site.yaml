@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A landing site: a 1.2 m pad inside a U of walls open to the west (a concave
 # obstacle that traps a pure potential field), a tree, and a roof overhanging the
 # pad's east side at 4 m.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A square kilometre of open ground, 100 m deep, with a few buildings and two masts: the
 # scale of a transmission-line site, where the planner's grid is large and mostly empty.
 # At the default 1 m resolution it has 1e8 cells; planning costs what the objects and the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A line corridor: two of the project's lattice towers 50 m apart carrying a sagging
 # three-phase line (attachment points from docs/meshes.md), with trees and a building
 # along it.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The line corridor (worlds/line_corridor.yaml) with a crane working under the span that the
 # planner's prior map does not hold (`known: false`): a mast and a box boom across the way
 # scenarios/corridor_goto.yaml flies (scenarios/replan_crane.yaml).

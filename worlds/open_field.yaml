@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # An empty 100 m x 100 m x 100 m volume over flat ground: the inspection study's
 # area without obstacles, for hover, step and tracking checks.
 world:
