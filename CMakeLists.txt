@@ -64,9 +64,8 @@ find_package(CLI11 REQUIRED)
 find_package(ompl 1.5 REQUIRED)  # OMPL_INCLUDE_DIR (no imported target)
 find_package(octomap 1.9 REQUIRED)  # octomap, octomath (the online map, sim/mapping)
 find_package(nanoflann 1.4 REQUIRED)  # header-only KD-tree: a large grid's distance field
-# Debian's OMPL_LIBRARIES also names Boost's development links, which libompl-dev does not
-# install; libompl.so alone carries its own dependencies.
-find_library(OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
+# libompl.so alone, as uavsim::ompl: it carries its own dependencies.
+include(cmake/uavsimOmpl.cmake)
 find_package(Threads REQUIRED)
 
 # Shared data that tests read in place (never copied into the project).
@@ -104,6 +103,7 @@ add_subdirectory(planning)
 add_subdirectory(sim)
 add_subdirectory(apps)
 include(cmake/install.cmake)
+include(cmake/package.cmake)
 
 if(UAVSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -4,4 +4,4 @@ uavsim_room(uavsim_sampling)
 # libstdc++'s #include_next.
 target_include_directories(uavsim_sampling SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 target_link_libraries(uavsim_sampling PUBLIC uavsim_clearance uavsim_scenario uavsim_planning
-  Eigen3::Eigen PRIVATE ${OMPL_LIBRARY})
+  Eigen3::Eigen PRIVATE uavsim::ompl)

@@ -15,3 +15,6 @@ target_link_libraries(consumer PRIVATE uavsim::planning uavsim::sim)
 # The planning library alone (Eigen only): quick to build from a source tree.
 add_executable(consumer_planning consumer_planning.cc)
 target_link_libraries(consumer_planning PRIVATE uavsim::planning)
+# The controllers alone (Eigen and Clp).
+add_executable(consumer_control consumer_control.cc)
+target_link_libraries(consumer_control PRIVATE uavsim::control)

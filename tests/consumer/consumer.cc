@@ -1,12 +1,12 @@
 // A user's program: plans with A* on a grid with a wall (uavsim::planning) and flies a hover
 // (uavsim::sim). Exits 1 when either result is wrong.
+#include <uavsim/planning/astar.h>
+#include <uavsim/planning/occupancy_grid.h>
+#include <uavsim/planning/trajectory.h>
+#include <uavsim/sim/flight.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include "planning/astar.h"
-#include "planning/occupancy_grid.h"
-#include "planning/trajectory.h"
-#include "sim/flight.h"
 
 int main() {
   using namespace uavsim;

@@ -1,10 +1,10 @@
 // A user's program that needs only the planners (uavsim::planning, Eigen only): A* corner to
 // corner of an empty 3 x 3 x 3 grid costs 2 sqrt 3 (two diagonal steps).
+#include <uavsim/planning/astar.h>
+#include <uavsim/planning/occupancy_grid.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include "planning/astar.h"
-#include "planning/occupancy_grid.h"
 
 int main() {
   using namespace uavsim::planning;
