@@ -123,3 +123,45 @@ add_test(NAME hostile_inputs
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/hostile/hostile_inputs.sh
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 180)
+
+# The docs against the program (label docs, under a minute): docs/format.md and the schema
+# against the loader's key tables, the shipped files against the schema, the format page's
+# outputs against real outputs, the docs' measured numbers against fresh runs (the cheap ones;
+# tools/regenerate_docs.sh has them all), and the citation's version. Debian's python3, for its
+# PyYAML and jsonschema.
+find_program(UAVSIM_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(UAVSIM_DEBIAN_PYTHON)
+  add_test(NAME Docs.FormatReferenceMatchesTheKeyTables
+           COMMAND ${UAVSIM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/format_reference.py --check
+                   --uavsim $<TARGET_FILE:uavsim>)
+  add_test(NAME Docs.ShippedFilesValidateAgainstTheSchema
+           COMMAND ${UAVSIM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/schema_test.py
+                   ${PROJECT_SOURCE_DIR})
+  add_test(NAME Docs.FormatOutputsMatchTheProgram
+           COMMAND ${UAVSIM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/format_outputs_test.py
+                   --uavsim $<TARGET_FILE:uavsim>)
+  add_test(NAME Docs.MeasuredNumbersAreFresh
+           COMMAND ${UAVSIM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/doc_numbers.py --check
+                   --uavsim $<TARGET_FILE:uavsim> --jobs 2)
+  add_test(NAME Docs.CitationLicenceAndChangelogAgree
+           COMMAND ${UAVSIM_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/metadata_test.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+  set_tests_properties(Docs.FormatReferenceMatchesTheKeyTables
+    Docs.ShippedFilesValidateAgainstTheSchema Docs.FormatOutputsMatchTheProgram
+    Docs.MeasuredNumbersAreFresh Docs.CitationLicenceAndChangelogAgree PROPERTIES LABELS docs
+    TIMEOUT 300)
+endif()
+
+# The Debian packages (cmake/package.cmake): what they hold and the dependencies they declare
+# (cheap, label package); installed into a clean Debian 12 root and used there (minutes and a
+# download, label package-root: UAVSIM_CLEAN_ROOT_TEST=1 ctest -L package-root).
+add_test(NAME Package.DebianPackagesHoldTheirFilesAndDeclareTheirDependencies
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/deb_contents_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Package.DebianPackagesHoldTheirFilesAndDeclareTheirDependencies
+  PROPERTIES LABELS package TIMEOUT 300)
+add_test(NAME Package.InstallsAndRunsOnACleanDebian12
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/clean_root_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Package.InstallsAndRunsOnACleanDebian12 PROPERTIES
+  LABELS package-root TIMEOUT 3600 SKIP_RETURN_CODE 77)

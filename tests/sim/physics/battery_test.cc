@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "sim/physics/motor_model.h"
@@ -79,6 +80,15 @@ TEST(BatteryTest, HoverEnduranceAgainstTheEnergyInThePack) {
   while (b.drawPower(electric_W, dt)) t += dt;
   const double rated_Wh = v.battery->capacity_Ah * b.nominalVoltage_V();
   const double delivered_Wh = electric_W * t / 3600.0;
+  // docs/vehicle.md quotes these (tools/doc_numbers.py reads them).
+  Battery first(*v.battery);
+  first.drawPower(electric_W, dt);
+  std::printf(
+      "hover endurance: shaft %.1f W, from the pack %.1f W with the avionics, %.1f A at first; cut "
+      "off after %.1f s, %.2f Ah drawn (%.1f %% of the charge), %.1f Wh delivered of the rated "
+      "%.1f Wh\n",
+      shaft_W, electric_W, first.lastCurrent_A(), t, b.chargeDrawn_Ah(),
+      100.0 * b.chargeDrawn_Ah() / v.battery->capacity_Ah, delivered_Wh, rated_Wh);
   EXPECT_GT(delivered_Wh, 0.85 * rated_Wh);
   EXPECT_LT(delivered_Wh, rated_Wh);
   // About 10 minutes.
