@@ -272,7 +272,8 @@ constexpr KeySpec kSensors[] = {
     {"visual", T::kMap, "", "", "", "the camera's fixes", false, "preset=visual"},
     {"imu", T::kMap, "", "", "", "the IMU"},
     {"obstacles", T::kMap, "", "", "", "the obstacle sensor that tracks moving obstacles"},
-    {"range", T::kMap, "", "", "", "a lidar or depth camera feeding the online map (none: none)"},
+    {"range", T::kMap, "", "", "",
+     "a lidar or depth camera feeding the online map (left out: none)"},
 };
 
 constexpr KeySpec kGps[] = {
