@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "sim/scenario/input_limits.h"
+#include "sim/scenario/key_tables.h"
 #include "sim/scenario/load_error.h"
 
 namespace uavsim::sim {

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "sim/scenario/key_location.h"
-#include "sim/scenario/key_tables.h"
 #include "sim/scenario/override.h"
 
 namespace uavsim::sim {
