@@ -26,7 +26,12 @@ root=$work/root
 mounted=()
 cleanup() {
   for m in "${mounted[@]}"; do umount -l "$m" 2> /dev/null || true; done
-  rm -rf "$work"
+  # Never delete through a mount that is still there (it would reach the host's /dev).
+  if grep -q " $root/" /proc/mounts; then
+    echo "clean root: $root still has mounts; left in place" >&2
+    return
+  fi
+  rm -rf --one-file-system "$work"
 }
 trap cleanup EXIT
 step() { echo "clean root: $* (at ${SECONDS} s)"; }
