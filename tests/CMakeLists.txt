@@ -150,6 +150,8 @@ if(UAVSIM_DEBIAN_PYTHON)
     Docs.ShippedFilesValidateAgainstTheSchema Docs.FormatOutputsMatchTheProgram
     Docs.MeasuredNumbersAreFresh Docs.CitationLicenceAndChangelogAgree PROPERTIES LABELS docs
     TIMEOUT 300)
+  # About 35 s of CPU (two threads); a machine shared with other builds stretches it severalfold.
+  set_tests_properties(Docs.MeasuredNumbersAreFresh PROPERTIES TIMEOUT 1200)
 endif()
 
 # The Debian packages (cmake/package.cmake): what they hold and the dependencies they declare
