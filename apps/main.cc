@@ -14,6 +14,7 @@
 #include "apps/bench_scenario_command.h"
 #include "apps/command_support.h"
 #include "apps/compare_command.h"
+#include "apps/keys_command.h"
 #include "apps/merge_command.h"
 #include "apps/plan_command.h"
 #include "apps/run_command.h"
@@ -152,6 +153,12 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("--out", tune.out_dir, "Output folder (default out/<scenario name>/)");
   tune_cmd->add_option("--set", tune.sets, "Override a scalar: KEY=VALUE (dotted path)");
   tune_cmd->add_flag("--quiet,-q", tune.quiet, "No progress on stderr");
+  std::string keys_prefix;
+  bool keys_json = false;
+  CLI::App* keys_cmd = app.add_subcommand(
+      "keys", "List every scenario and world key: type, unit, default, limits (docs/format.md)");
+  keys_cmd->add_option("prefix", keys_prefix, "Only keys whose dotted path starts with this");
+  keys_cmd->add_flag("--json", keys_json, "The key tables as JSON");
 
   // The first word that is not an option names the command.
   for (int i = 1; i < argc; ++i) {
@@ -256,6 +263,7 @@ int main(int argc, char** argv) {
         tune.seed = uavsim::apps::parseUnsigned("--seed", tune_seed);
       return uavsim::apps::tuneCommand(tune);
     }
+    if (keys_cmd->parsed()) return uavsim::apps::keysCommand(keys_prefix, keys_json);
     if (validate_cmd->parsed()) {
       return uavsim::apps::validateCommand(validate_files, validate_sets, validate_quiet || quiet);
     }

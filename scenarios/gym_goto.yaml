@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Task uavsim/Goto-v0 of the gymnasium environments (uavsim.gym, docs/python.md): track the
 # planned reference from a random start to a random goal, 1 to 57 m apart, over open ground in
 # a light random wind. Every reset draws a run of the monte_carlo block; `uavsim batch` flies

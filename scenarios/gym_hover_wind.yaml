@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Task uavsim/HoverWind-v0 of the gymnasium environments (uavsim.gym, docs/python.md): hold
 # (50, 50, 10) for 20 s from a start up to 1 m off it, in a random mean wind of up to 5 m/s
 # with moderate turbulence and a random gust. settle_time beyond max_time: an episode never

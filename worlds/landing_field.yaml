@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A 40 m square of flat ground, 30 m high, with one 1 m landing pad in its middle: the
 # precision-landing task of the gymnasium environments (scenarios/gym_landing.yaml).
 world:
