@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The landing study's mission: from outside the landing site, into the U of walls and
 # down onto pad_a, planned by the potential-field ant colony. Mocap-grade sensing (5 mm
 # at 100 Hz, fused with the IMU by the EKF) and light wind with light turbulence.
@@ -13,6 +14,9 @@ scenario:
   # the horizontal integral needs room for 3 m/s^2 and the loops more stiffness against gusts.
   # (Before: kp [16, 16, 30], kd [8, 8, 12], ki [6, 6, 20], integral_limit [1, 1, 2],
   # attitude kp [14, 14, 4].)
+  # `tools/tune_landing.sh` derives this block's position and attitude gains anew from the
+  # preset's with uavsim tune (20 runs a candidate, 60 candidates; its time, its gains and what
+  # they do on fresh seeds: docs/tune.md).
   controller:
     preset: cascade
     estimator: ekf

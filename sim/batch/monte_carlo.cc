@@ -203,22 +203,35 @@ void MonteCarloSource::checkVariations() const {
 }
 
 MonteCarloRun MonteCarloSource::run(std::int64_t index) const {
-  MonteCarloRun run;
-  run.index = index;
-  run.seed = runSeed(base_.monte_carlo.seed, index);
-  run.sampled = sampleVariations(base_.monte_carlo, run.seed);
   // mission.sortie: all: run i flies sortie i mod N + 1 of the base scenario's N.
+  std::vector<Override> extra;
   const std::size_t sorties = base_.mission.sorties.sorties.size();
-  const bool each_sortie = base_.mission.all_sorties && sorties > 0;
-  if (run.sampled.empty() && !each_sortie) {
+  if (base_.mission.all_sorties && sorties > 0) {
+    extra.push_back({"mission.sortie", std::to_string(static_cast<std::size_t>(index) % sorties + 1)});
+  }
+  MonteCarloRun run = sampleRun(runSeed(base_.monte_carlo.seed, index), extra);
+  run.index = index;
+  return run;
+}
+
+Scenario MonteCarloSource::scenario(const std::vector<Override>& extra) const {
+  if (extra.empty()) return base_;
+  Scenario s = document_.instantiate(extra);
+  resolveGeometry(s);
+  return s;
+}
+
+MonteCarloRun MonteCarloSource::sampleRun(std::uint64_t seed,
+                                          const std::vector<Override>& extra) const {
+  MonteCarloRun run;
+  run.seed = seed;
+  run.sampled = sampleVariations(base_.monte_carlo, run.seed);
+  if (run.sampled.empty() && extra.empty()) {
     run.scenario = base_;
     run.scenario.sim.seed = run.seed;
   } else {
     std::vector<Override> overrides = run.sampled;
-    if (each_sortie) {
-      overrides.push_back(
-          {"mission.sortie", std::to_string(static_cast<std::size_t>(index) % sorties + 1)});
-    }
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
     overrides.push_back({"sim.seed", std::to_string(run.seed)});
     run.scenario = document_.instantiate(overrides);
     resolveGeometry(run.scenario);
