@@ -15,6 +15,7 @@ struct ImportOsmOptions {
   int from_tower = -1, to_tower = -1;
   std::string dem_path;
   std::string scenario_path;  // with --along: an inspection scenario of the imported stretch
+  double reserve_pct = 20.0;  // its mission.reserve_pct
   std::string seed = "1";
   bool no_forest_trees = false;
   bool quiet = false;

@@ -115,7 +115,7 @@ InspectionScenario inspectionScenario(const World& world, const InspectionScenar
     << "\n"
     << "    circuit: " << o.circuit << "\n    from_tower: " << out.from_tower
     << "\n    to_tower: " << out.to_tower << "\n    standoff: 5.0\n    height_offset: 2.0\n"
-    << "    reserve_pct: 20\n    takeoff_points:\n";
+    << "    reserve_pct: " << o.reserve_pct << "\n    takeoff_points:\n";
   for (const Eigen::Vector3d& p : out.takeoff_points_W) y << "      - " << fmt(p) << "\n";
   y << "  planner: {type: astar, resolution: 2.5, safety_radius: 1.5}\n"
     << "  trajectory: {max_speed: 3.0, max_accel: 1.5}\n"

@@ -19,6 +19,7 @@ struct InspectionScenarioOptions {
   // The ground's height at a world point (a DEM); none: the world's flat ground.
   std::function<std::optional<double>(const Eigen::Vector2d&)> ground_z;
   double max_time_s = 900.0;
+  double reserve_pct = 20.0;
 };
 
 struct InspectionScenario {

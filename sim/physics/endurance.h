@@ -4,8 +4,8 @@
 
 namespace uavsim::sim {
 
-// What a vehicle needs to fly level at a steady airspeed, from its own model (docs/vehicle.md,
-// "Endurance"): the pitch and the rotor speed (four equal rotors) at which thrust, the rotor
+// What a vehicle needs to fly level at a steady airspeed, from its own model (docs/osm.md,
+// "Sorties"): the pitch and the rotor speed (four equal rotors) at which thrust, the rotor
 // aerodynamics of vehicle.aero and the body drag balance the weight, found by Newton's method
 // on the force balance; the shaft power 4 km w^3 the motors then give, and the electrical power
 // the pack then supplies (through the motor and ESC efficiencies, plus avionics_power).

@@ -365,13 +365,7 @@ TEST(OsmImportHostile, EachBadInputNamesItsElement) {
   }
   e = errorOf([&] { readOsm(cut.string()); });
   EXPECT_NE(e.find("breaks off after"), std::string::npos) << e;
-  // Through the command: exit 2, nothing written.
-  const fs::path out = dir / "worlds" / "w.yaml";
-  const std::string cmd = std::string(UAVSIM_BINARY) + " import-osm " + tall + " --bbox 47.0,9.4,47.2,9.6 --out " +
-                          out.string() + " > " + (dir / "log").string() + " 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
-  EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(dir / "worlds" / "w"));
+  // Through the command (exit 2, nothing written): tests/apps/import_osm_cli_test.cc.
   fs::remove_all(dir);
 }
 
