@@ -64,6 +64,7 @@ find_package(CLI11 REQUIRED)
 find_package(ompl 1.5 REQUIRED)  # OMPL_INCLUDE_DIR (no imported target)
 find_package(octomap 1.9 REQUIRED)  # octomap, octomath (the online map, sim/mapping)
 find_package(nanoflann 1.4 REQUIRED)  # header-only KD-tree: a large grid's distance field
+find_package(embree 3.13 REQUIRED)  # the range sensor's ray casting (sim/physics)
 # Debian's OMPL_LIBRARIES also names Boost's development links, which libompl-dev does not
 # install; libompl.so alone carries its own dependencies.
 find_library(OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)

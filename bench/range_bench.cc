@@ -1,6 +1,7 @@
-// Cost of the range sensor and the online map (docs/sensing.md, "speed"):
-// - rays per second of the cast, Bullet's btCollisionWorld::rayTest (what MappingStage uses)
-//   against FCL (0.7 has no ray query: sphere tracing on its exact broad-phase distance, the
+// Cost of the range sensor and the online map (docs/mapping.md, "Speed"):
+// - rays per second of the cast on one core: Embree's packets (RayCaster, what MappingStage
+//   uses), against Bullet's btCollisionWorld::rayTest (BulletRayCaster, the caster before it) and
+//   FCL (0.7 has no ray query: sphere tracing on its exact broad-phase distance, the
 //   ClearanceMonitor's), on the forest (batch_forest.yaml's run 0: 30 trees) and the line
 //   corridor (towers, a three-conductor sagging line, trees, a building);
 // - map insertions per second (rays of one scan into the OctoMap, with the grid kept in sync);
@@ -16,7 +17,6 @@
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mapping/online_map.h"
 #include "sim/mission_geometry.h"
-#include "sim/physics/ray_caster.h"
 #include "sim/sensors/range_sensor.h"
 #include "sim/world_grid.h"
 #include "sim/world_range.h"
@@ -60,11 +60,28 @@ RangeSensorParams lidar64x16() {
   return p;
 }
 
+void BM_CastEmbree(benchmark::State& state) {
+  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const RangeSensor sensor(lidar64x16(), 1);
+  const RayCaster caster = worldCaster(s.scenario.world, sensor.params());
+  std::vector<RayHit> hits;
+  std::size_t k = 0;
+  std::int64_t rays = 0;
+  for (auto _ : state) {
+    caster.cast(s.origins_W[k++ % s.origins_W.size()], sensor.beams_S(), 30.0, hits);
+    benchmark::DoNotOptimize(hits.data());
+    rays += static_cast<std::int64_t>(hits.size());
+  }
+  state.SetItemsProcessed(rays);
+  state.SetLabel(state.range(0) == 0 ? "forest, rays/s" : "line corridor, rays/s");
+}
+BENCHMARK(BM_CastEmbree)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 void BM_CastBullet(benchmark::State& state) {
   const Scene& s = scene(static_cast<int>(state.range(0)));
   const RangeSensor sensor(lidar64x16(), 1);
-  RayCaster caster;
-  addWorldToCaster(s.scenario.world, sensor.params(), caster);
+  BulletRayCaster caster;
+  addWorldToBulletCaster(s.scenario.world, sensor.params(), caster);
   std::vector<RayHit> hits;
   std::size_t k = 0;
   std::int64_t rays = 0;
@@ -108,8 +125,7 @@ BENCHMARK(BM_CastFclSphereTracing)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond
 void scanAndInsert(benchmark::State& state, bool cast_too) {
   const Scene& s = scene(static_cast<int>(state.range(0)));
   const RangeSensor sensor(lidar64x16(), 1);
-  RayCaster caster;
-  addWorldToCaster(s.scenario.world, sensor.params(), caster);
+  const RayCaster caster = worldCaster(s.scenario.world, sensor.params());
   OnlineMap map(voxelizeWorld(knownPart(s.scenario.world), s.scenario.planner.resolution_m));
   struct Scan {
     Eigen::Vector3d origin_W;

@@ -152,7 +152,8 @@ struct Flight::Impl {
         clearance(s, geometry),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
-        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(s) : nullptr),
+        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(s, shared.range)
+                                             : nullptr),
         replanning(s, reference, plan.path_length_m),
         landing(s, replanning.track()),
         settle(s, landing.track(), dt_s),

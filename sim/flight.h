@@ -10,6 +10,7 @@
 #include "sim/flight_data.h"
 #include "sim/flight_result.h"
 #include "sim/scenario/scenario.h"
+#include "sim/world_range.h"
 
 namespace uavsim::sim {
 
@@ -19,6 +20,10 @@ namespace uavsim::sim {
 struct SharedFlightData {
   // The clearance geometry of the scenario's world (its FCL BVHs).
   const ClearanceMonitor::Geometry* clearance = nullptr;
+  // The range sensor's scene of the world (Embree BVHs): its lines, pads, ground and its first
+  // range->objects objects (a batch whose runs add random obstacles shares its base world's).
+  // Used when it sees conductors as the scenario's sensor does (worldCaster).
+  const WorldRangeScene* range = nullptr;
 };
 
 // One simulated flight: plan, build the reference, then step physics at physics_hz,

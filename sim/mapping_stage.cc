@@ -6,7 +6,6 @@
 
 #include "sim/sensors/random_streams.h"
 #include "sim/world_grid.h"
-#include "sim/world_range.h"
 
 namespace uavsim::sim {
 namespace {
@@ -49,18 +48,21 @@ bool nearOccupied(const planning::OccupancyGrid& g, const Eigen::Vector3i& c) {
 
 }  // namespace
 
-MappingStage::MappingStage(const Scenario& s)
+MappingStage::MappingStage(const Scenario& s, const WorldRangeScene* shared)
     : s_(s),
       sensor_(*s.disturbances.sensors.range, streamSeed(s.sim.seed, "range")),
+      caster_(worldCaster(s.world, sensor_.params(), shared)),
       truth_(voxelizeWorld(s.world, s.planner.resolution_m)),
       map_(priorGrid(s)),
       detected_(s.world.objects.size()) {
-  addWorldToCaster(s.world, sensor_.params(), caster_);
   for (const DynamicObstacle& o : s.disturbances.dynamic_obstacles) {
-    moving_ids_.push_back(
-        o.shape == DynamicObstacleShape::kSphere
-            ? caster_.addSphere(o.radius_m, Eigen::Isometry3d::Identity(), kRangeTagMoving)
-            : caster_.addBox(o.size_m, Eigen::Isometry3d::Identity(), kRangeTagMoving));
+    RangeSceneBuilder shape;
+    if (o.shape == DynamicObstacleShape::kSphere) {
+      shape.addSphere(o.radius_m, Eigen::Isometry3d::Identity(), kRangeTagMoving);
+    } else {
+      shape.addBox(o.size_m, Eigen::Isometry3d::Identity(), kRangeTagMoving);
+    }
+    moving_ids_.push_back(caster_.addMoving(shape.build(), Eigen::Isometry3d::Identity()));
   }
   const std::size_t n = sensor_.beams_S().size();
   dirs_W_.resize(n);

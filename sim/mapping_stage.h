@@ -13,6 +13,7 @@
 #include "sim/physics/ray_caster.h"
 #include "sim/scenario/scenario.h"
 #include "sim/sensors/range_sensor.h"
+#include "sim/world_range.h"
 
 namespace uavsim::sim {
 
@@ -27,8 +28,9 @@ namespace uavsim::sim {
 // moving obstacles' poses; writes its map.
 class MappingStage {
  public:
-  // The scenario must have a range sensor.
-  explicit MappingStage(const Scenario& scenario);
+  // The scenario must have a range sensor. `shared`: the range scene of the scenario's world
+  // that a batch's runs share (worldCaster), or null.
+  explicit MappingStage(const Scenario& scenario, const WorldRangeScene* shared = nullptr);
 
   // A scan, when one is due at d.t_s.
   void sense(const FlightData& d, const MovingObstacles& moving);

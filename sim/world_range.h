@@ -1,5 +1,10 @@
 #pragma once
 
+#include <cstddef>
+#include <memory>
+
+#include "sim/physics/bullet_ray_caster.h"
+#include "sim/physics/range_scene.h"
 #include "sim/physics/ray_caster.h"
 #include "sim/scenario/scenario.h"
 
@@ -12,9 +17,28 @@ constexpr int kRangeTagLine = -3;
 constexpr int kRangeTagPad = -4;
 constexpr int kRangeTagMoving = -5;
 
-// The geometry a range sensor sees in `world`: every object (known or not: the sensor sees the
-// real world), the ground, the pads, and each power line's conductors as wires seen with the
-// beam divergence of `sensor`. Meshes and voxel surfaces become Bullet triangle BVHs.
-void addWorldToCaster(const World& world, const RangeSensorParams& sensor, RayCaster& caster);
+// How `sensor`'s beams see thin conductors.
+WireModel wireModelOf(const RangeSensorParams& sensor);
+
+// The fixed geometry a range sensor sees in a world, built once to be shared (a batch's runs,
+// every thread): its ground, pads, power lines (conductors seen with the wire model) and its first
+// `objects` objects, known or not (the sensor sees the real world). Meshes and voxel surfaces are
+// instances of one EmbreeMesh per distinct mesh in the process.
+struct WorldRangeScene {
+  std::shared_ptr<const RangeScene> scene;
+  std::size_t objects = 0;
+};
+WorldRangeScene worldRangeScene(const World& world, const WireModel& wires);
+
+// The caster of a flight in `world` with `sensor`: `shared` when it is given and sees with the
+// sensor's wire model, plus a scene of the objects beyond those it holds (a batch run's random
+// obstacles); otherwise a scene of the whole world of its own. `shared` must describe the first
+// shared->objects objects of `world`, its lines, pads and ground exactly.
+RayCaster worldCaster(const World& world, const RangeSensorParams& sensor,
+                      const WorldRangeScene* shared = nullptr);
+
+// The same world in the Bullet caster, the reference the Embree caster is checked against.
+void addWorldToBulletCaster(const World& world, const RangeSensorParams& sensor,
+                            BulletRayCaster& caster);
 
 }  // namespace uavsim::sim

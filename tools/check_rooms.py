@@ -4,9 +4,9 @@
 Order, lowest first: sensors < physics < scenario < clearance < sampling < mapping < flight (sim/
 itself) < report < batch. planning/ and control/ include nothing of sim/ (nor of each other's
 simulator). Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the
-mesh importer) and sim/report/ (the glTF exporter of scene.glb), Bullet only in sim/physics/, FCL
-only in sim/clearance/, OMPL only in sim/sampling/, OctoMap only in sim/mapping/, COIN-OR Clp only
-in control/ (the MPC's QP). Prints every violation; exits 1 if there is one.
+mesh importer) and sim/report/ (the glTF exporter of scene.glb), Bullet and Embree only in
+sim/physics/, FCL only in sim/clearance/, OMPL only in sim/sampling/, OctoMap only in sim/mapping/,
+COIN-OR Clp only in control/ (the MPC's QP). Prints every violation; exits 1 if there is one.
 Usage: tools/check_rooms.py [ROOT]
 """
 import pathlib
@@ -16,7 +16,8 @@ import sys
 ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "mapping", "flight", "report",
          "batch"]
 PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
-           "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",), "fcl/": ("clearance",),
+           "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",),
+           "embree3/": ("physics",), "fcl/": ("clearance",),
            "ompl/": ("sampling",), "octomap/": ("mapping",), "Clp": ("control",),
            "Coin": ("control",)}
 INCLUDE = re.compile(r'#include\s*[<"]([^>"]+)[>"]')

@@ -88,12 +88,17 @@ class FolderLock {
   int fd_ = -1;
 };
 
-bool worldVaries(const Scenario& base) {
-  if (base.monte_carlo.obstacles && base.monte_carlo.obstacles->count > 0) return true;
+// Whether a run may fly in another world file than the base's.
+bool worldFileVaries(const Scenario& base) {
   for (const Variation& v : base.monte_carlo.variations) {
     if (v.path == "world" || v.path == "scenario.world") return true;
   }
   return false;
+}
+
+bool worldVaries(const Scenario& base) {
+  if (base.monte_carlo.obstacles && base.monte_carlo.obstacles->count > 0) return true;
+  return worldFileVaries(base);
 }
 
 // The report's 3D overlay: each path thinned to a point every 2 m, at most 1000 of them
@@ -185,6 +190,14 @@ BatchOutcome runBatch(const BatchOptions& o,
   SharedFlightData shared;
   if (o.share_world_data && !worldVaries(base) && !pending.empty()) {
     shared.clearance = &source.worldGeometry();
+  }
+  // The range sensor's scene of the base world, shared also when the runs add random obstacles
+  // to it (each run's flight adds its own).
+  WorldRangeScene range;
+  if (o.share_world_data && base.disturbances.sensors.range && !worldFileVaries(base) &&
+      !pending.empty()) {
+    range = worldRangeScene(base.world, wireModelOf(*base.disturbances.sensors.range));
+    shared.range = &range;
   }
   outcome.shared_world_data = shared.clearance != nullptr;
 

@@ -1,287 +1,193 @@
 #include "sim/physics/ray_caster.h"
 
-#include <btBulletDynamicsCommon.h>
-
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <stdexcept>
-#include <string>
+
+#include "sim/physics/embree_cast.h"
+#include "sim/physics/embree_device.h"
 
 namespace uavsim::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr unsigned kNone = RTC_INVALID_GEOMETRY_ID;
+constexpr unsigned kPacket = 16;
 
-btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-
-btTransform toBt(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  const btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
-                          R(2, 2));
-  return btTransform(basis, toBt(X.translation()));
+Eigen::Matrix<float, 3, 4> embreeTransform(const Eigen::Isometry3d& X) {
+  return X.matrix().topRows<3>().cast<float>();
 }
-
-void requirePositive(double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    throw std::invalid_argument(std::string("RayCaster: ") + what + " must be positive");
-  }
-}
-
-// The parameters (t on the ray segment [0, L], s on [0, 1] along a -> b) of the closest points
-// of the segment o + t d and the segment a + s (b - a) (Ericson, Real-Time Collision Detection,
-// 5.1.9).
-void closestParameters(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double L,
-                       const Eigen::Vector3d& a, const Eigen::Vector3d& b, double& t, double& s) {
-  const Eigen::Vector3d e = b - a;
-  const Eigen::Vector3d r = o - a;
-  const double ee = e.squaredNorm();
-  const double de = d.dot(e);
-  const double dr = d.dot(r);
-  const double er = e.dot(r);
-  if (ee < 1e-18) {
-    s = 0.0;
-    t = std::clamp(-dr, 0.0, L);
-    return;
-  }
-  const double denom = ee - de * de;  // d is unit: |d|^2 |e|^2 - (d.e)^2
-  t = denom > 1e-15 ? std::clamp((de * er - dr * ee) / denom, 0.0, L) : 0.0;
-  s = (t * de + er) / ee;
-  if (s < 0.0) {
-    s = 0.0;
-    t = std::clamp(-dr, 0.0, L);
-  } else if (s > 1.0) {
-    s = 1.0;
-    t = std::clamp(de - dr, 0.0, L);
-  }
-}
-
-struct Wire {
-  Eigen::Vector3d a_W;
-  Eigen::Vector3d b_W;
-  double radius_m;
-  int tag;
-};
 
 }  // namespace
 
-double rayCapsuleEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b, double r) {
-  const Eigen::Vector3d e = b - a;
-  const double h = e.norm();
-  const double rr = r * r;
-  {
-    const double s = h > 0.0 ? std::clamp((o - a).dot(e) / (h * h), 0.0, 1.0) : 0.0;
-    if ((o - (a + s * e)).squaredNorm() <= rr) return 0.0;
-  }
-  double best = kInf;
-  if (h > 0.0) {
-    const Eigen::Vector3d u = e / h;
-    const Eigen::Vector3d w = o - a;
-    const Eigen::Vector3d dp = d - d.dot(u) * u;
-    const Eigen::Vector3d wp = w - w.dot(u) * u;
-    const double A = dp.squaredNorm();
-    const double B = 2.0 * wp.dot(dp);
-    const double C = wp.squaredNorm() - rr;
-    const double disc = B * B - 4.0 * A * C;
-    if (A > 1e-18 && disc >= 0.0) {
-      const double t = (-B - std::sqrt(disc)) / (2.0 * A);
-      const double axial = (w + t * d).dot(u);
-      if (t >= 0.0 && axial >= 0.0 && axial <= h) best = t;
-    }
-  }
-  for (const Eigen::Vector3d* c : {&a, &b}) {
-    const Eigen::Vector3d m = o - *c;
-    const double md = m.dot(d);
-    const double disc = md * md - (m.squaredNorm() - rr);
-    if (disc < 0.0) continue;
-    const double t = -md - std::sqrt(disc);
-    if (t >= 0.0) best = std::min(best, t);
-  }
-  return best;
-}
-
 struct RayCaster::Impl {
-  btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher{&configuration};
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
-  std::vector<std::shared_ptr<const BulletMesh>> meshes;  // shared with other users
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::deque<btCollisionObject> objects;
-  std::vector<Wire> wires;
-  double divergence_rad = 0.0;
-  double min_return_fraction = 1.0;
+  struct Moving {
+    std::shared_ptr<const RangeScene> shape;
+    Eigen::Isometry3d X_WO;
+  };
 
   ~Impl() {
-    for (btCollisionObject& o : objects) world.removeCollisionObject(&o);
+    if (moving_scene != nullptr) rtcReleaseScene(moving_scene);
   }
 
-  int add(std::unique_ptr<btCollisionShape> shape, const btTransform& X, int tag, int wire = -1) {
-    btCollisionShape* raw = shape.get();
-    shapes.push_back(std::move(shape));
-    return add(raw, X, tag, wire);
-  }
-
-  int add(btCollisionShape* shape, const btTransform& X, int tag, int wire = -1) {
-    btCollisionObject& o = objects.emplace_back();
-    o.setCollisionShape(shape);
-    o.setWorldTransform(X);
-    o.setUserIndex(tag);
-    o.setUserIndex2(wire);
-    world.addCollisionObject(&o);
-    return static_cast<int>(objects.size()) - 1;
-  }
-
-  // The nearest return of wire w along the ray, or +inf.
-  double wireRange(const Wire& w, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                   double L) const {
-    // However the beam meets the wire, it must cover enough of the footprint to return.
-    const auto covers = [&](double t) {
-      return w.radius_m >= min_return_fraction * 0.5 * divergence_rad * t;
-    };
-    const double axis = rayCapsuleEntry(o, d, w.a_W, w.b_W, w.radius_m);
-    if (axis <= L) return covers(axis) ? axis : kInf;
-    if (divergence_rad <= 0.0) return kInf;
-    double t = 0.0;
-    double s = 0.0;
-    closestParameters(o, d, L, w.a_W, w.b_W, t, s);
-    const double footprint_m = 0.5 * divergence_rad * t;
-    const double miss_m = (o + t * d - (w.a_W + s * (w.b_W - w.a_W))).norm();
-    // Crosses the footprint and covers enough of it to return the pulse.
-    if (miss_m <= w.radius_m + footprint_m && covers(t)) {
-      return t;
-    }
-    return kInf;
-  }
-
-  // The closest hit of a ray; the broad phase's candidates that are wires are tested here with the
-  // beam model (and never by Bullet's narrow phase), all others by Bullet.
-  struct ScanCallback : btCollisionWorld::RayResultCallback {
-    ScanCallback(const Impl& impl, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double L)
-        : impl(impl), o(o), d(d), L(L) {}
-    const Impl& impl;
-    const Eigen::Vector3d& o;
-    const Eigen::Vector3d& d;
-    double L;
-    mutable double wire_range = kInf;
-    mutable int wire_tag = -1;
-    int hit_tag = -1;
-
-    bool needsCollision(btBroadphaseProxy* proxy) const override {
-      const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-      const int wire = object->getUserIndex2();
-      if (wire < 0) return btCollisionWorld::RayResultCallback::needsCollision(proxy);
-      const Wire& w = impl.wires[static_cast<std::size_t>(wire)];
-      const double t = impl.wireRange(w, o, d, L);
-      if (t < wire_range) {
-        wire_range = t;
-        wire_tag = w.tag;
-      }
-      return false;
-    }
-
-    btScalar addSingleResult(btCollisionWorld::LocalRayResult& r, bool) override {
-      m_closestHitFraction = r.m_hitFraction;
-      m_collisionObject = r.m_collisionObject;
-      hit_tag = r.m_collisionObject->getUserIndex();
-      return r.m_hitFraction;
-    }
-  };
+  std::vector<std::shared_ptr<const RangeScene>> scenes;
+  std::shared_ptr<RTCDeviceTy> device;
+  std::vector<Moving> moving;
+  std::vector<Eigen::Isometry3d> X_OW;  // per moving shape (its instance id)
+  RTCScene moving_scene = nullptr;      // an instance per moving shape
+  mutable bool moved = false;           // instances changed since the last commit
+  mutable std::vector<double> user_range_m;
 };
 
-RayCaster::RayCaster() : impl_(std::make_unique<Impl>()) {}
+RayCaster::RayCaster(std::vector<std::shared_ptr<const RangeScene>> scenes)
+    : impl_(std::make_unique<Impl>()) {
+  for (const auto& s : scenes) {
+    if (!s) throw std::invalid_argument("RayCaster: a null scene");
+  }
+  impl_->scenes = std::move(scenes);
+}
+
 RayCaster::~RayCaster() = default;
 RayCaster::RayCaster(RayCaster&&) noexcept = default;
 RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
-int RayCaster::addBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WO, int tag) {
-  for (int k = 0; k < 3; ++k) requirePositive(size_m[k], "a box's size");
-  return impl_->add(std::make_unique<btBoxShape>(toBt(0.5 * size_m)), toBt(X_WO), tag);
-}
-
-int RayCaster::addSphere(double radius_m, const Eigen::Isometry3d& X_WO, int tag) {
-  requirePositive(radius_m, "a sphere's radius");
-  return impl_->add(std::make_unique<btSphereShape>(radius_m), toBt(X_WO), tag);
-}
-
-int RayCaster::addCylinder(double radius_m, double height_m, const Eigen::Isometry3d& X_WO,
-                           int tag) {
-  requirePositive(radius_m, "a cylinder's radius");
-  requirePositive(height_m, "a cylinder's height");
-  return impl_->add(
-      std::make_unique<btCylinderShapeZ>(btVector3(radius_m, radius_m, 0.5 * height_m)), toBt(X_WO),
-      tag);
-}
-
-int RayCaster::addTriangleMesh(const std::vector<Eigen::Vector3d>& vertices_O,
-                               const std::vector<Eigen::Vector3i>& triangles,
-                               const Eigen::Isometry3d& X_WO, int tag) {
-  return addTriangleMesh(
-      std::make_shared<const BulletMesh>(vertices_O, triangles, "RayCaster: a mesh"), X_WO, tag);
-}
-
-int RayCaster::addTriangleMesh(std::shared_ptr<const BulletMesh> mesh,
-                               const Eigen::Isometry3d& X_WO, int tag) {
-  if (!mesh) throw std::invalid_argument("RayCaster: a null mesh");
-  btCollisionShape* shape = mesh->shape();
-  impl_->meshes.push_back(std::move(mesh));
-  return impl_->add(shape, toBt(X_WO), tag);
-}
-
-void RayCaster::setWireModel(double divergence_rad, double min_return_fraction) {
-  if (!(divergence_rad >= 0.0) || !(min_return_fraction > 0.0)) {
-    throw std::invalid_argument("RayCaster: divergence >= 0 and return fraction > 0 expected");
+int RayCaster::addMoving(std::shared_ptr<const RangeScene> shape, const Eigen::Isometry3d& X_WO) {
+  if (!shape) throw std::invalid_argument("RayCaster: a null moving shape");
+  // Embree here instances one level deep: a mesh, itself an instance, cannot move.
+  if (shape->hasMeshes()) throw std::invalid_argument("RayCaster: a moving shape with a mesh");
+  Impl& m = *impl_;
+  if (m.moving_scene == nullptr) {
+    m.device = embreeDevice();
+    m.moving_scene = rtcNewScene(m.device.get());
+    rtcSetSceneFlags(m.moving_scene, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m.moving_scene, RTC_BUILD_QUALITY_LOW);
   }
-  impl_->divergence_rad = divergence_rad;
-  impl_->min_return_fraction = min_return_fraction;
-}
-
-void RayCaster::addWire(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double radius_m,
-                        int tag) {
-  requirePositive(radius_m, "a wire's radius");
-  const int index = static_cast<int>(impl_->wires.size());
-  impl_->wires.push_back({a_W, b_W, radius_m, tag});
-  // The broad phase's box must hold every beam that can return from the wire: the footprint
-  // radius is at most radius / min_return_fraction where it still returns.
-  const double reach_m =
-      radius_m + (impl_->divergence_rad > 0.0 ? radius_m / impl_->min_return_fraction : 0.0);
-  const Eigen::Vector3d axis = b_W - a_W;
-  const double length_m = axis.norm();
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = 0.5 * (a_W + b_W);
-  if (length_m > 1e-12) {
-    X.linear() =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length_m).matrix();
-  }
-  impl_->add(std::make_unique<btCapsuleShapeZ>(reach_m, length_m), toBt(X), tag, index);
+  const unsigned id = static_cast<unsigned>(m.moving.size());
+  RTCGeometry g = rtcNewGeometry(m.device.get(), RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(g, shape->scene());
+  rtcAttachGeometryByID(m.moving_scene, g, id);
+  rtcReleaseGeometry(g);
+  m.moving.push_back({std::move(shape), X_WO});
+  m.X_OW.push_back(X_WO.inverse());
+  setPose(static_cast<int>(id), X_WO);
+  throwIfEmbreeFailed(m.device.get(), "RayCaster");
+  return static_cast<int>(id);
 }
 
 void RayCaster::setPose(int id, const Eigen::Isometry3d& X_WO) {
-  btCollisionObject& o = impl_->objects.at(static_cast<std::size_t>(id));
-  o.setWorldTransform(toBt(X_WO));
-  impl_->world.updateSingleAabb(&o);
+  Impl& m = *impl_;
+  Impl::Moving& shape = m.moving.at(static_cast<std::size_t>(id));
+  shape.X_WO = X_WO;
+  m.X_OW[static_cast<std::size_t>(id)] = X_WO.inverse();
+  RTCGeometry g = rtcGetGeometry(m.moving_scene, static_cast<unsigned>(id));
+  const Eigen::Matrix<float, 3, 4> X = embreeTransform(X_WO);
+  rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, X.data());
+  rtcCommitGeometry(g);
+  m.moved = true;
 }
 
 RayHit RayCaster::cast(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& dir_W,
                        double length_m) const {
-  const btVector3 from = toBt(origin_W);
-  const btVector3 to = toBt(origin_W + length_m * dir_W);
-  Impl::ScanCallback cb(*impl_, origin_W, dir_W, length_m);
-  impl_->world.rayTest(from, to, cb);
-  RayHit hit{kInf, -1};
-  if (cb.hasHit()) hit = {cb.m_closestHitFraction * length_m, cb.hit_tag};
-  if (cb.wire_range < hit.range_m) hit = {cb.wire_range, cb.wire_tag};
-  return hit;
+  std::vector<RayHit> hits;
+  cast(origin_W, std::vector<Eigen::Vector3d>{dir_W}, length_m, hits);
+  return hits[0];
 }
 
 void RayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector3d>& dirs_W,
                      double length_m, std::vector<RayHit>& hits) const {
-  hits.resize(dirs_W.size());
-  for (std::size_t i = 0; i < dirs_W.size(); ++i) hits[i] = cast(origin_W, dirs_W[i], length_m);
+  const Impl& m = *impl_;
+  const std::size_t n = dirs_W.size();
+  hits.resize(n);
+  m.user_range_m.resize(n);
+  if (m.moved) {
+    rtcCommitScene(m.moving_scene);
+    throwIfEmbreeFailed(m.device.get(), "RayCaster");
+    m.moved = false;
+  }
+  // The scenes in turn, each from the nearest hit the ones before it found.
+  std::vector<RTCScene> scenes;
+  for (const auto& s : m.scenes) scenes.push_back(s->scene());
+  if (m.moving_scene != nullptr) scenes.push_back(m.moving_scene);
+  const unsigned moving_index =
+      m.moving_scene != nullptr ? static_cast<unsigned>(scenes.size() - 1) : kNone;
+
+  CastContext context;
+  rtcInitIntersectContext(&context.rtc);
+  context.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.origin_W = origin_W;
+  context.dirs_W = dirs_W.data();
+  context.length_m = length_m;
+  context.user_range_m = m.user_range_m.data();
+  // Embree's ray is one float ulp longer, so that a surface at length_m itself is not lost to
+  // rounding; resolve() drops what the exact range puts beyond length_m.
+  const float tfar = std::nextafter(static_cast<float>(length_m), INFINITY);
+  const Eigen::Vector3f o = origin_W.cast<float>();
+
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[kPacket];
+  unsigned best_scene[kPacket];
+  unsigned best_geom[kPacket];
+  unsigned best_prim[kPacket];
+  unsigned best_inst[kPacket];
+  for (std::size_t base = 0; base < n; base += kPacket) {
+    const unsigned count = static_cast<unsigned>(std::min<std::size_t>(kPacket, n - base));
+    RTCRay16& ray = packet.ray;
+    for (unsigned i = 0; i < kPacket; ++i) {
+      const bool in = i < count;
+      const Eigen::Vector3d& d = dirs_W[base + (in ? i : 0)];
+      valid[i] = in ? -1 : 0;
+      ray.org_x[i] = o.x();
+      ray.org_y[i] = o.y();
+      ray.org_z[i] = o.z();
+      ray.tnear[i] = 0.0f;
+      ray.dir_x[i] = static_cast<float>(d.x());
+      ray.dir_y[i] = static_cast<float>(d.y());
+      ray.dir_z[i] = static_cast<float>(d.z());
+      ray.time[i] = 0.0f;
+      ray.tfar[i] = tfar;
+      ray.mask[i] = 0xFFFFFFFFu;
+      ray.id[i] = static_cast<unsigned>(base + (in ? i : 0));
+      ray.flags[i] = 0;
+      best_scene[i] = kNone;
+    }
+    for (unsigned s = 0; s < scenes.size(); ++s) {
+      for (unsigned i = 0; i < kPacket; ++i) {
+        packet.hit.geomID[i] = kNone;
+        packet.hit.instID[0][i] = kNone;
+      }
+      context.X_OW_of_instance = s == moving_index ? m.X_OW.data() : nullptr;
+      rtcIntersect16(valid, scenes[s], &context.rtc, &packet);
+      for (unsigned i = 0; i < count; ++i) {
+        if (packet.hit.geomID[i] == kNone) continue;
+        best_scene[i] = s;
+        best_geom[i] = packet.hit.geomID[i];
+        best_prim[i] = packet.hit.primID[i];
+        best_inst[i] = packet.hit.instID[0][i];
+      }
+    }
+    for (unsigned i = 0; i < count; ++i) {
+      const std::size_t r = base + i;
+      const unsigned s = best_scene[i];
+      if (s == kNone) {
+        hits[r] = {kInf, -1};
+      } else if (s != moving_index) {
+        hits[r] = m.scenes[s]->resolve(origin_W, dirs_W[r], length_m, best_geom[i], best_prim[i],
+                                       best_inst[i], ray.tfar[i], m.user_range_m[r]);
+      } else {
+        const Eigen::Isometry3d& X_OW = m.X_OW[best_inst[i]];
+        hits[r] = m.moving[best_inst[i]].shape->resolve(X_OW * origin_W, X_OW.linear() * dirs_W[r],
+                                                        length_m, best_geom[i], best_prim[i], kNone,
+                                                        ray.tfar[i], m.user_range_m[r]);
+      }
+    }
+  }
 }
 
-int RayCaster::shapeCount() const { return static_cast<int>(impl_->objects.size()); }
+int RayCaster::shapeCount() const {
+  int n = static_cast<int>(impl_->moving.size());
+  for (const auto& s : impl_->scenes) n += s->shapeCount();
+  return n;
+}
 
 }  // namespace uavsim::sim

@@ -5,53 +5,33 @@
 #include <memory>
 #include <vector>
 
-#include "sim/physics/bullet_mesh.h"
+#include "sim/physics/range_scene.h"
+#include "sim/physics/ray_hit.h"
 
 namespace uavsim::sim {
 
-// What one ray hit: the range along it to the first surface and the tag of the shape hit.
-struct RayHit {
-  double range_m = 0.0;  // +inf when nothing is hit within the ray's length
-  int tag = -1;          // the `tag` the shape was added with; -1 when nothing is hit
-};
-
-// Rays against the real geometry of a world (the range sensor's beams): Bullet's collision world
-// (its dynamic AABB tree over the shapes, btBvhTriangleMeshShape for meshes) answers each ray
-// with the nearest exact hit of the ray's axis, and thin conductors are seen with the beam's
-// divergence (setWireModel) rather than by the axis alone. A collision world of its own, separate
-// from PhysicsWorld's, so that casting never touches the dynamics.
+// Rays against the real geometry of a world (the range sensor's beams) with Embree: the fixed
+// geometry in RangeScenes shared with other casters (a batch's world, built once), and shapes of
+// this caster's own that move (moving obstacles: instances of their RangeScene, moved by setPose
+// and seen there by the next cast). A scan is cast in packets of 16 rays (rtcIntersect16); each
+// ray gets the nearest hit over all the scenes, its range exact in double precision
+// (RangeScene::resolve).
 //
-// Bullet types stay inside ray_caster.cc, as in PhysicsWorld.
+// One caster is used by one thread at a time (a cast after setPose rebuilds the moving shapes'
+// BVH); the scenes it shares may be cast at from any number of casters at once.
 class RayCaster {
  public:
-  RayCaster();
+  explicit RayCaster(std::vector<std::shared_ptr<const RangeScene>> scenes = {});
   ~RayCaster();
   RayCaster(RayCaster&&) noexcept;
   RayCaster& operator=(RayCaster&&) noexcept;
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
 
-  // Shapes in the pose X_WO of their frame O, as PhysicsWorld's (box and cylinder centred on O,
-  // the cylinder's axis z_O). `tag` is reported with the hits. Each returns a shape id for
-  // setPose. All throw std::invalid_argument for non-positive sizes or a mesh without triangles.
-  int addBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WO, int tag);
-  int addSphere(double radius_m, const Eigen::Isometry3d& X_WO, int tag);
-  int addCylinder(double radius_m, double height_m, const Eigen::Isometry3d& X_WO, int tag);
-  int addTriangleMesh(const std::vector<Eigen::Vector3d>& vertices_O,
-                      const std::vector<Eigen::Vector3i>& triangles, const Eigen::Isometry3d& X_WO,
-                      int tag);
-  // The same with a mesh already built for Bullet, shared with its other users.
-  int addTriangleMesh(std::shared_ptr<const BulletMesh> mesh, const Eigen::Isometry3d& X_WO,
-                      int tag);
-  // A straight piece of conductor, a capsule from a_W to b_W: hit by a beam whose axis enters it
-  // or whose footprint it crosses, when its diameter is at least min_return_fraction of the
-  // footprint's diameter (divergence_rad * range) there.
-  void addWire(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double radius_m, int tag);
-  // Set before addWire: the beam's full divergence angle and the fraction (defaults 0 and 1:
-  // the axis alone).
-  void setWireModel(double divergence_rad, double min_return_fraction);
-
-  // Moves shape `id` (a moving obstacle) to X_WO; seen there by the next cast.
+  // A moving shape: `shape` (in its own frame O; boxes, spheres, cylinders or conductors, not
+  // meshes) placed at X_WO. Returns its id for setPose. Throws std::invalid_argument for a null
+  // or meshed shape.
+  int addMoving(std::shared_ptr<const RangeScene> shape, const Eigen::Isometry3d& X_WO);
   void setPose(int id, const Eigen::Isometry3d& X_WO);
 
   // One ray from origin_W along the unit direction dir_W, up to length_m.
@@ -66,10 +46,5 @@ class RayCaster {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// The first t >= 0 at which the ray o + t d (d unit) enters the capsule from a to b of radius r,
-// or +inf (a ray starting inside enters at 0). Exact: a cylinder and two end spheres.
-double rayCapsuleEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b, double r);
 
 }  // namespace uavsim::sim

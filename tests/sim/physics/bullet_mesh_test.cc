@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/physics/bullet_ray_caster.h"
 #include "sim/physics/physics_world.h"
-#include "sim/physics/ray_caster.h"
 #include "sim/physics/vehicle_params.h"
 
 namespace uavsim::sim {
@@ -70,7 +70,7 @@ TEST(BulletMesh, OneMeshServesSeveralWorldsAndACasterEachAtItsOwnPose) {
   }
   // The worlds above are gone; the mesh still serves a caster: a ray along +x from the origin
   // meets the -x face of a cube centred at x = 10.
-  RayCaster caster;
+  BulletRayCaster caster;
   caster.addTriangleMesh(mesh, translation({10, 0, 0}), 4);
   const RayHit hit = caster.cast(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 50.0);
   EXPECT_NEAR(hit.range_m, 9.0, 1e-9);
