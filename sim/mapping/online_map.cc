@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace uavsim::sim {
@@ -18,49 +20,63 @@ octomap::point3d toOcto(const Eigen::Vector3d& p) {
 
 struct OnlineMap::Impl {
   explicit Impl(double resolution_m) : tree(resolution_m) {}
+  // OctoMap's key arithmetic and sensor model; its nodes are made only when the map is written.
   octomap::OcTree tree;
-  octomap::KeyRay ray;
   std::vector<octomap::point3d> ends;
-  // Key of grid cell (0, 0, 0).
+  // Key of grid cell (0, 0, 0), the grid's size in cells and its flat strides.
   octomap::OcTreeKey origin_key;
-  bool inner_stale = false;  // leaves changed since the inner nodes were last updated
+  int size[3] = {0, 0, 0};
+  std::int64_t stride[3] = {0, 0, 0};
+  float hit_log = 0.0f;
+  float miss_log = 0.0f;
+  float lo = 0.0f;
+  float hi = 0.0f;
+  float threshold = 0.0f;
+
+  octomap::OcTreeKey keyOf(std::int64_t flat) const {
+    const std::int64_t x = flat % size[0];
+    const std::int64_t y = (flat / size[0]) % size[1];
+    const std::int64_t z = flat / stride[2];
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(origin_key[0] + x),
+                              static_cast<octomap::key_type>(origin_key[1] + y),
+                              static_cast<octomap::key_type>(origin_key[2] + z));
+  }
 };
 
 OnlineMap::OnlineMap(const planning::OccupancyGrid& prior)
     : impl_(std::make_unique<Impl>(prior.resolution_m())),
       prior_(prior),
       grid_(prior),
+      observed_(static_cast<std::size_t>(prior.cellCount()), 0),
       sensed_(static_cast<std::size_t>(prior.cellCount()), 0),
       log_odds_(static_cast<std::size_t>(prior.cellCount()), 0.0f),
+      free_clamped_(static_cast<std::size_t>(prior.cellCount() + 63) / 64, 0),
       visit_(static_cast<std::size_t>(prior.cellCount()), 0) {
   const planning::GridGeometry& g = prior.geometry();
   const double res = g.resolution_m();
   // The shift that puts the grid's origin on a multiple of the resolution.
   const Eigen::Vector3d origin_M = (g.origin_W().array() / res).round() * res;
   offset_W_ = g.origin_W() - origin_M;
-  octomap::OcTree& tree = impl_->tree;
-  tree.coordToKeyChecked(toOcto(origin_M + Eigen::Vector3d::Constant(0.5 * res)),
-                         impl_->origin_key);
-  // Only the grid's volume is mapped (a half cell inside its faces, so that float rounding does
-  // not leak a neighbour in).
-  octomap::point3d bbx_min = toOcto(origin_M + Eigen::Vector3d::Constant(0.25 * res));
-  octomap::point3d bbx_max =
-      toOcto(origin_M + res * g.size().cast<double>() - Eigen::Vector3d::Constant(0.25 * res));
-  tree.setBBXMin(bbx_min);
-  tree.setBBXMax(bbx_max);
-  tree.useBBXLimit(true);
+  Impl& m = *impl_;
+  const octomap::OcTree& tree = m.tree;
+  tree.coordToKeyChecked(toOcto(origin_M + Eigen::Vector3d::Constant(0.5 * res)), m.origin_key);
+  for (int k = 0; k < 3; ++k) m.size[k] = g.size()[k];
+  m.stride[0] = 1;
+  m.stride[1] = m.size[0];
+  m.stride[2] = std::int64_t{m.size[0]} * m.size[1];
+  m.hit_log = tree.getProbHitLog();
+  m.miss_log = tree.getProbMissLog();
+  m.lo = tree.getClampingThresMinLog();
+  m.hi = tree.getClampingThresMaxLog();
+  m.threshold = tree.getOccupancyThresLog();
   // The prior, as certain as the sensor model allows.
   for (std::int64_t i = 0; i < prior.cellCount(); ++i) {
     if (!prior.occupiedAt(i)) continue;
-    const Eigen::Vector3i c = g.cellFromFlat(i);
-    octomap::OcTreeKey key(static_cast<octomap::key_type>(impl_->origin_key[0] + c.x()),
-                           static_cast<octomap::key_type>(impl_->origin_key[1] + c.y()),
-                           static_cast<octomap::key_type>(impl_->origin_key[2] + c.z()));
-    tree.setNodeValue(key, tree.getClampingThresMaxLog(), true);
-    sensed_[static_cast<std::size_t>(i)] = 1;
-    log_odds_[static_cast<std::size_t>(i)] = tree.getClampingThresMaxLog();
+    const std::size_t c = static_cast<std::size_t>(i);
+    observed_[c] = 1;
+    sensed_[c] = 1;
+    log_odds_[c] = m.hi;
   }
-  tree.updateInnerOccupancy();
 }
 
 OnlineMap::~OnlineMap() = default;
@@ -70,44 +86,285 @@ std::span<const std::int64_t> OnlineMap::changedSince(std::uint64_t revision) co
   return std::span<const std::int64_t>(changes_).subspan(static_cast<std::size_t>(revision));
 }
 
+void OnlineMap::update(std::int64_t flat, bool occupied) {
+  const Impl& m = *impl_;
+  const std::size_t i = static_cast<std::size_t>(flat);
+  const float was = log_odds_[i];
+  const float now = std::clamp(was + (occupied ? m.hit_log : m.miss_log), m.lo, m.hi);
+  if (now == was) return;  // clamped: OctoMap would not change the node either
+  log_odds_[i] = now;
+  observed_[i] = 1;
+  const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+  if (now <= m.lo) {
+    free_clamped_[i >> 6] |= bit;
+  } else {
+    free_clamped_[i >> 6] &= ~bit;
+  }
+  const std::uint8_t state = now > m.threshold ? 1 : 0;
+  if (state == sensed_[i]) return;
+  sensed_[i] = state;
+  const bool cell = state || prior_.occupiedAt(flat);
+  if (cell != grid_.occupiedAt(flat)) {
+    grid_.setOccupiedAt(flat, cell);
+    changes_.push_back(flat);
+  }
+}
+
+namespace {
+
+// One ray's traversal: the state computeRayKeys starts from, in the grid's cells.
+struct RayWalk {
+  double t[3];    // the ray's parameter at its next crossing of each axis (tMax)
+  double d[3];    // between two crossings (tDelta)
+  double length;  // beyond it the ray has ended
+  int step[3];    // -1, 0 or 1
+  int c[3];       // the cell, in the grid's indices (outside it too)
+  int end[3];     // the end's cell: the ray stops on entering it
+  int leave[3];   // c[i] == leave[i]: out of the grid for good
+  int enter[3];   // c[i] == enter[i]: the axis comes into the grid
+  int outside;    // axes on which c is outside the grid
+  std::int64_t flat;
+  std::int64_t flat_step[3];
+};
+
+constexpr int kNever = std::numeric_limits<int>::min();
+
+// The grid in the octree's keys, and the scan's origin.
+struct WalkFrame {
+  const octomap::OcTree& tree;
+  octomap::OcTreeKey origin_key;  // of grid cell (0, 0, 0)
+  int size[3];
+  std::int64_t stride[3];
+  octomap::point3d origin;
+  octomap::OcTreeKey key_origin;
+};
+
+// computeRayKeys's initialisation for the ray from f.origin to `end`; false when it crosses no
+// cell of the grid. Always inlined, so that it is compiled for the instructions of its caller
+// (the same IEEE operations either way).
+__attribute__((always_inline)) inline bool startWalk(const WalkFrame& f,
+                                                     const octomap::point3d& end, RayWalk& w) {
+  const octomap::OcTree& tree = f.tree;
+  const octomap::point3d& origin = f.origin;
+  octomap::OcTreeKey key_end;
+  // Rays with an end beyond the octree's keys are skipped, as computeRayKeys skips them
+  // (without its warning on stderr for each).
+  if (!tree.coordToKeyChecked(end, key_end)) return false;
+  if (f.key_origin == key_end) return false;
+  octomap::point3d direction = (end - origin);
+  const float length = static_cast<float>(direction.norm());
+  direction /= length;
+  w.length = length;
+  w.outside = 0;
+  for (unsigned i = 0; i < 3; ++i) {
+    if (direction(i) > 0.0) {
+      w.step[i] = 1;
+    } else if (direction(i) < 0.0) {
+      w.step[i] = -1;
+    } else {
+      w.step[i] = 0;
+    }
+    if (w.step[i] != 0) {
+      double border = tree.keyToCoord(f.key_origin[i]);
+      border += static_cast<float>(w.step[i] * tree.getResolution() * 0.5);
+      w.t[i] = (border - origin(i)) / direction(i);
+      w.d[i] = tree.getResolution() / std::fabs(direction(i));
+    } else {
+      w.t[i] = std::numeric_limits<double>::max();
+      w.d[i] = std::numeric_limits<double>::max();
+    }
+    const int k0 = static_cast<int>(f.origin_key[i]);
+    w.c[i] = static_cast<int>(f.key_origin[i]) - k0;
+    w.end[i] = static_cast<int>(key_end[i]) - k0;
+    const bool out = w.c[i] < 0 || w.c[i] >= f.size[i];
+    // Outside the grid on this axis and not heading in: no cell of the ray is in it.
+    if (out && (w.c[i] < 0 ? w.step[i] <= 0 : w.step[i] >= 0)) return false;
+    w.outside += out;
+    w.leave[i] = w.step[i] < 0 ? -1 : w.step[i] > 0 ? f.size[i] : kNever;
+    w.enter[i] = w.step[i] < 0 ? f.size[i] - 1 : w.step[i] > 0 ? 0 : kNever;
+    w.flat_step[i] = w.step[i] * f.stride[i];
+  }
+  w.flat = w.c[0] * f.stride[0] + w.c[1] * f.stride[1] + w.c[2] * f.stride[2];
+  return true;
+}
+
+// The cells after the first, in order, to clear(flat) those inside the grid: computeRayKeys's
+// loop with its branches.
+template <typename Clear>
+void walkScalar(RayWalk& w, const Clear& clear) {
+  double tx = w.t[0], ty = w.t[1], tz = w.t[2];
+  const double dx = w.d[0], dy = w.d[1], dz = w.d[2];
+  int cx = w.c[0], cy = w.c[1], cz = w.c[2];
+  int outside = w.outside;
+  std::int64_t flat = w.flat;
+  // One step along an axis: computeRayKeys's order of tests (the end's key, then the length),
+  // then the grid's.
+#define UAVSIM_RAY_STEP(t, d, cc, i)                                \
+  {                                                                 \
+    t += d;                                                         \
+    cc += w.step[i];                                                \
+    if (cx == w.end[0] && cy == w.end[1] && cz == w.end[2]) return; \
+    if (std::min(std::min(tx, ty), tz) > w.length) return;          \
+    if (cc == w.leave[i]) return;                                   \
+    outside -= cc == w.enter[i];                                    \
+    flat += w.flat_step[i];                                         \
+  }
+  for (;;) {
+    if (tx < ty) {
+      if (tx < tz) {
+        UAVSIM_RAY_STEP(tx, dx, cx, 0)
+      } else {
+        UAVSIM_RAY_STEP(tz, dz, cz, 2)
+      }
+    } else if (ty < tz) {
+      UAVSIM_RAY_STEP(ty, dy, cy, 1)
+    } else {
+      UAVSIM_RAY_STEP(tz, dz, cz, 2)
+    }
+    if (outside == 0) clear(flat);
+  }
+#undef UAVSIM_RAY_STEP
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define UAVSIM_RAY_LANES 1
+using v4d = double __attribute__((vector_size(32)));
+using v4l = std::int64_t __attribute__((vector_size(32)));
+
+// Four rays at once (AVX2), lane for lane the arithmetic of walkScalar, its branches as masks: the
+// rays to `ends` go through the lanes, the next taken when a lane's ray stops.
+template <typename Clear>
+__attribute__((target("avx2"))) void walkLanes(const WalkFrame& f,
+                                               const std::vector<octomap::point3d>& ends,
+                                               const Clear& clear) {
+  std::size_t r = 0;
+  v4d tx, ty, tz, dx, dy, dz, len;
+  v4l cx, cy, cz, sx, sy, sz, ex, ey, ez, lx, ly, lz, nx, ny, nz, out, flat, fx, fy, fz;
+  v4l live = {0, 0, 0, 0};
+  // Lambdas do not take the function's target: the lane's loading and the masks' selection are
+  // macros, so that they stay in its registers.
+#define UAVSIM_LOAD_LANE(l)                                                   \
+  {                                                                           \
+    RayWalk w;                                                                \
+    bool found = false;                                                       \
+    while (!found && r < ends.size()) found = startWalk(f, ends[r++], w);     \
+    if (found && w.outside == 0) clear(w.flat);                               \
+    if (!found) {                                                             \
+      live[l] = 0;                                                            \
+    } else {                                                                  \
+      live[l] = -1;                                                           \
+      tx[l] = w.t[0], ty[l] = w.t[1], tz[l] = w.t[2];                         \
+      dx[l] = w.d[0], dy[l] = w.d[1], dz[l] = w.d[2];                         \
+      len[l] = w.length;                                                      \
+      cx[l] = w.c[0], cy[l] = w.c[1], cz[l] = w.c[2];                         \
+      sx[l] = w.step[0], sy[l] = w.step[1], sz[l] = w.step[2];                \
+      ex[l] = w.end[0], ey[l] = w.end[1], ez[l] = w.end[2];                   \
+      lx[l] = w.leave[0], ly[l] = w.leave[1], lz[l] = w.leave[2];             \
+      nx[l] = w.enter[0], ny[l] = w.enter[1], nz[l] = w.enter[2];             \
+      out[l] = w.outside;                                                     \
+      flat[l] = w.flat;                                                       \
+      fx[l] = w.flat_step[0], fy[l] = w.flat_step[1], fz[l] = w.flat_step[2]; \
+    }                                                                         \
+  }
+#define UAVSIM_PICK(mask, a, b) \
+  reinterpret_cast<v4d>((reinterpret_cast<v4l>(a) & (mask)) | (reinterpret_cast<v4l>(b) & ~(mask)))
+  for (int l = 0; l < 4; ++l) UAVSIM_LOAD_LANE(l)
+  while (live[0] | live[1] | live[2] | live[3]) {
+    // computeRayKeys's choice of axis: x if tx < ty and tx < tz, else y if ty < tz, else z.
+    const v4l xy = tx < ty;
+    const v4l mx = xy & (tx < tz);
+    const v4l my = ~xy & (ty < tz);
+    const v4l mz = ~(mx | my);
+    tx += reinterpret_cast<v4d>(reinterpret_cast<v4l>(dx) & mx);
+    ty += reinterpret_cast<v4d>(reinterpret_cast<v4l>(dy) & my);
+    tz += reinterpret_cast<v4d>(reinterpret_cast<v4l>(dz) & mz);
+    cx += sx & mx;
+    cy += sy & my;
+    cz += sz & mz;
+    const v4d txy = UAVSIM_PICK(ty < tx, ty, tx);
+    const v4d tmin = UAVSIM_PICK(tz < txy, tz, txy);
+    const v4l stop = ((cx == ex) & (cy == ey) & (cz == ez)) | (tmin > len) | (mx & (cx == lx)) |
+                     (my & (cy == ly)) | (mz & (cz == lz)) | ~live;
+    out += (mx & (cx == nx)) | (my & (cy == ny)) | (mz & (cz == nz));
+    flat += (fx & mx) | (fy & my) | (fz & mz);
+    for (int l = 0; l < 4; ++l) {
+      if (stop[l]) {
+        if (live[l]) UAVSIM_LOAD_LANE(l)
+      } else if (out[l] == 0) {
+        clear(flat[l]);
+      }
+    }
+  }
+#undef UAVSIM_PICK
+#undef UAVSIM_LOAD_LANE
+}
+#endif
+
+}  // namespace
+
+// OctoMap's computeRayKeys (Amanatides & Woo's traversal in the octree's keys) from one origin to
+// many ends, its arithmetic kept operation for operation so that every ray crosses the very same
+// cells, with each cell's update made in place of collecting the keys; cells outside the grid are
+// not mapped, and once a ray has left the grid it is not followed further. Four rays go at once
+// where the processor has AVX2.
+void OnlineMap::clearRays(const octomap::point3d& origin,
+                          const std::vector<octomap::point3d>& ends) {
+  const Impl& m = *impl_;
+  const octomap::OcTree& tree = m.tree;
+  octomap::OcTreeKey key_origin;
+  // An origin beyond the octree's keys: computeRayKeys skips every ray.
+  if (!tree.coordToKeyChecked(origin, key_origin)) return;
+  const std::uint64_t* clamped = free_clamped_.data();
+  const auto clear = [&](std::int64_t flat) {
+    const std::size_t i = static_cast<std::size_t>(flat);
+    // Clamped free already: the update would change nothing (and this scan's hits, made first,
+    // leave no cell there).
+    if ((clamped[i >> 6] >> (i & 63)) & 1) return;
+    if (visit_[i] == scan_) return;
+    visit_[i] = scan_;
+    update(flat, false);
+  };
+  const WalkFrame f{tree,
+                    m.origin_key,
+                    {m.size[0], m.size[1], m.size[2]},
+                    {m.stride[0], m.stride[1], m.stride[2]},
+                    origin,
+                    key_origin};
+#ifdef UAVSIM_RAY_LANES
+  static const bool lanes = __builtin_cpu_supports("avx2");
+  if (lanes && !scalar_walk_) {
+    walkLanes(f, ends, clear);
+    return;
+  }
+#endif
+  for (const octomap::point3d& end : ends) {
+    RayWalk w;
+    if (!startWalk(f, end, w)) continue;
+    if (w.outside == 0) clear(w.flat);
+    walkScalar(w, clear);
+  }
+}
+
 void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
                            const std::vector<Eigen::Vector3d>& end_W,
                            const std::vector<std::uint8_t>& hit) {
-  octomap::OcTree& tree = impl_->tree;
-  const planning::GridGeometry& g = grid_.geometry();
-  const octomap::OcTreeKey& k0 = impl_->origin_key;
+  Impl& m = *impl_;
+  const octomap::OcTree& tree = m.tree;
   if (++scan_ == 0) {  // wrapped: forget the visits of 2^32 scans ago
     std::fill(visit_.begin(), visit_.end(), 0);
     scan_ = 1;
   }
-  const float hit_log = tree.getProbHitLog();
-  const float miss_log = tree.getProbMissLog();
-  const float lo = tree.getClampingThresMinLog();
-  const float hi = tree.getClampingThresMaxLog();
-  const float threshold = tree.getOccupancyThresLog();
   const auto flatOf = [&](const octomap::OcTreeKey& k) -> std::int64_t {
-    const Eigen::Vector3i c(k[0] - k0[0], k[1] - k0[1], k[2] - k0[2]);
-    return g.contains(c) ? g.flatIndex(c) : -1;
-  };
-  const auto update = [&](const octomap::OcTreeKey& k, std::int64_t flat, bool occupied) {
-    const std::size_t i = static_cast<std::size_t>(flat);
-    const float was = log_odds_[i];
-    const float now = std::clamp(was + (occupied ? hit_log : miss_log), lo, hi);
-    if (now == was) return;  // clamped: OctoMap would not change the node either
-    log_odds_[i] = now;
-    tree.setNodeValue(k, now, true);
-    const std::uint8_t state = now > threshold ? 1 : 0;
-    if (state == sensed_[i]) return;
-    sensed_[i] = state;
-    const bool cell = state || prior_.occupiedAt(flat);
-    if (cell != grid_.occupiedAt(flat)) {
-      grid_.setOccupiedAt(flat, cell);
-      changes_.push_back(flat);
+    int c[3];
+    for (int i = 0; i < 3; ++i) {
+      c[i] = static_cast<int>(k[i]) - static_cast<int>(m.origin_key[i]);
+      if (c[i] < 0 || c[i] >= m.size[i]) return -1;
     }
+    return c[0] * m.stride[0] + c[1] * m.stride[1] + c[2] * m.stride[2];
   };
   const octomap::point3d origin = toOcto(origin_W - offset_W_);
   // The hits first, so that a cell both hit and crossed in this scan counts as hit.
-  std::vector<octomap::point3d>& ends = impl_->ends;
+  std::vector<octomap::point3d>& ends = m.ends;
   ends.clear();
   for (std::size_t r = 0; r < end_W.size(); ++r) {
     ends.push_back(toOcto(end_W[r] - offset_W_));
@@ -116,25 +373,9 @@ void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
     const std::int64_t flat = flatOf(k);
     if (flat < 0 || visit_[static_cast<std::size_t>(flat)] == scan_) continue;
     visit_[static_cast<std::size_t>(flat)] = scan_;
-    update(k, flat, true);
+    update(flat, true);
   }
-  // A ray with an end beyond the octree's keys is skipped, as computeRayKeys would, but checked
-  // here first: computeRayKeys writes a warning to stderr for each (282,240 lines in one run).
-  octomap::OcTreeKey origin_key, end_key;
-  const bool origin_in_keys = tree.coordToKeyChecked(origin, origin_key);
-  for (std::size_t r = 0; r < end_W.size(); ++r) {
-    if (!origin_in_keys || !tree.coordToKeyChecked(ends[r], end_key)) continue;
-    if (!tree.computeRayKeys(origin, ends[r], impl_->ray)) continue;
-    for (const octomap::OcTreeKey& k : impl_->ray) {
-      const std::int64_t flat = flatOf(k);
-      if (flat < 0 || visit_[static_cast<std::size_t>(flat)] == scan_) continue;
-      visit_[static_cast<std::size_t>(flat)] = scan_;
-      update(k, flat, false);
-    }
-  }
-  // The inner nodes are brought up to date only when the tree is written: the planner reads
-  // the grid, and a whole-tree pass per scan was a quarter of a mapped flight's time.
-  impl_->inner_stale = true;
+  clearRays(origin, ends);
 }
 
 std::int64_t OnlineMap::sensedOccupiedCount() const {
@@ -143,21 +384,24 @@ std::int64_t OnlineMap::sensedOccupiedCount() const {
   return n;
 }
 
-void OnlineMap::updateInnerNodes() const {
-  if (!impl_->inner_stale) return;
-  impl_->tree.updateInnerOccupancy();
-  impl_->inner_stale = false;
-}
-
 bool OnlineMap::writeBinary(const std::string& path) const {
-  updateInnerNodes();
-  return impl_->tree.writeBinaryConst(path);
+  std::ofstream file(path, std::ios_base::out | std::ios_base::binary);
+  if (!file.is_open()) return false;
+  file << binary();
+  return file.good();
 }
 
 std::string OnlineMap::binary() const {
-  updateInnerNodes();
+  // Every observed cell a leaf with its log-odds: the tree that setting them scan by scan gives.
+  octomap::OcTree tree(impl_->tree.getResolution());
+  for (std::size_t i = 0; i < observed_.size(); ++i) {
+    if (observed_[i]) {
+      tree.setNodeValue(impl_->keyOf(static_cast<std::int64_t>(i)), log_odds_[i], true);
+    }
+  }
+  tree.updateInnerOccupancy();
   std::ostringstream out;
-  impl_->tree.writeBinaryConst(out);
+  tree.writeBinaryConst(out);
   return out.str();
 }
 

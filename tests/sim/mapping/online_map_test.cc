@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
+#include <random>
+#include <sstream>
+#include <vector>
 
 namespace uavsim::sim {
 namespace {
@@ -97,6 +101,141 @@ TEST(OnlineMap, TheSavedMapReadsBackWithOctoMapsOwnReader) {
   ASSERT_NE(free_node, nullptr);
   EXPECT_FALSE(tree.isNodeOccupied(free_node));
 }
+
+// OctoMap's own insertion of a scan, the reference: computeUpdate's semantics (every cell a ray
+// touches updated once, occupied where a hit ends, which wins over free) with its KeySets,
+// computeRayKeys and updateNode, on the octree cells inside the grid.
+class OctoMapReference {
+ public:
+  explicit OctoMapReference(const planning::OccupancyGrid& prior)
+      : tree(prior.resolution_m()), size(prior.geometry().size()) {
+    const double res = prior.resolution_m();
+    tree.coordToKeyChecked(
+        octomap::point3d(static_cast<float>(0.5 * res), static_cast<float>(0.5 * res),
+                         static_cast<float>(0.5 * res)),
+        k0);
+    for (std::int64_t i = 0; i < prior.cellCount(); ++i) {
+      if (prior.occupiedAt(i))
+        tree.setNodeValue(keyOf(prior.geometry().cellFromFlat(i)), tree.getClampingThresMaxLog(),
+                          true);
+    }
+  }
+  octomap::OcTreeKey keyOf(const Eigen::Vector3i& c) const {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(k0[0] + c.x()),
+                              static_cast<octomap::key_type>(k0[1] + c.y()),
+                              static_cast<octomap::key_type>(k0[2] + c.z()));
+  }
+  bool inGrid(const octomap::OcTreeKey& k) const {
+    for (int i = 0; i < 3; ++i) {
+      const int c = static_cast<int>(k[i]) - static_cast<int>(k0[i]);
+      if (c < 0 || c >= size[i]) return false;
+    }
+    return true;
+  }
+  void insert(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector3d>& end_W,
+              const std::vector<std::uint8_t>& hit) {
+    const auto point = [](const Eigen::Vector3d& p) {
+      return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                              static_cast<float>(p.z()));
+    };
+    octomap::KeySet occupied;
+    octomap::KeySet free;
+    octomap::OcTreeKey k;
+    for (std::size_t r = 0; r < end_W.size(); ++r) {
+      if (hit[r] && tree.coordToKeyChecked(point(end_W[r]), k) && inGrid(k)) occupied.insert(k);
+    }
+    octomap::KeyRay ray;
+    for (const Eigen::Vector3d& e : end_W) {
+      if (!tree.computeRayKeys(point(origin_W), point(e), ray)) continue;
+      for (const octomap::OcTreeKey& key : ray) {
+        if (inGrid(key) && !occupied.count(key)) free.insert(key);
+      }
+    }
+    for (const octomap::OcTreeKey& key : free) tree.updateNode(key, false, true);
+    for (const octomap::OcTreeKey& key : occupied) tree.updateNode(key, true, true);
+  }
+  octomap::OcTree tree;
+  Eigen::Vector3i size;
+  octomap::OcTreeKey k0;
+};
+
+// Recorded scans (from a fixed generator: origins along a path that leaves the grid, beams in
+// every direction, axis-parallel ones among them, hits and no-hits, ends on cell faces and
+// outside the grid) into the map and into OctoMap itself: every cell's log-odds the same, bit for
+// bit, and the saved .bt the same bytes as OctoMap's tree.
+// Both walks of the rays: four at a time (where the processor has AVX2) and one by one.
+class OnlineMapWalks : public ::testing::TestWithParam<bool> {};
+
+TEST_P(OnlineMapWalks, TheMapIsOctoMapsCellForCellOnRecordedScans) {
+  planning::OccupancyGrid prior = planning::OccupancyGrid::fromBounds({0, 0, 0}, {30, 20, 10}, 0.5);
+  for (int x = 30; x < 34; ++x) {
+    for (int z = 0; z < 12; ++z) prior.setOccupied({x, 20, z});
+  }
+  OnlineMap map(prior);
+  map.walkRaysOneByOne(GetParam());
+  OctoMapReference reference(prior);
+  std::mt19937_64 random(2027);
+  const auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(random() >> 11) * 0x1.0p-53;
+  };
+  for (int scan = 0; scan < 40; ++scan) {
+    // From x = -3 to 33 (out of the grid at both ends) and up to z = 11 (above it).
+    const Eigen::Vector3d origin(-3.0 + 0.9 * scan + 0.013, 4.0 + 0.2 * scan, 1.0 + 0.25 * scan);
+    std::vector<Eigen::Vector3d> ends;
+    std::vector<std::uint8_t> hits;
+    for (int r = 0; r < 600; ++r) {
+      Eigen::Vector3d d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      if (r % 50 == 0) d = Eigen::Vector3d::Unit(r / 50 % 3) * (r % 100 == 0 ? 1.0 : -1.0);
+      d.normalize();
+      double range = uniform(0.2, 30.0);
+      // An end on a cell face, now and then.
+      if (r % 7 == 0) range = std::max(0.5, std::round((origin + range * d).x() * 2.0) / 2.0);
+      ends.push_back(origin + range * d);
+      hits.push_back(uniform(0, 1) < 0.6 ? 1 : 0);
+    }
+    map.insertScan(origin, ends, hits);
+    reference.insert(origin, ends, hits);
+  }
+  // And the ties of the traversal: from cell centres and corners along diagonals, where two or
+  // three axes are crossed at once, to ends on cell faces and corners.
+  for (int scan = 0; scan < 12; ++scan) {
+    const Eigen::Vector3d origin =
+        Eigen::Vector3d(4.25 + 2.0 * scan, 3.75 + scan, 1.25 + 0.5 * scan) +
+        Eigen::Vector3d::Constant(scan % 2 == 0 ? 0.0 : 0.25);
+    std::vector<Eigen::Vector3d> ends;
+    std::vector<std::uint8_t> hits;
+    for (int x = -2; x <= 2; ++x) {
+      for (int y = -2; y <= 2; ++y) {
+        for (int z = -1; z <= 1; ++z) {
+          for (const double length : {3.0, 7.5, 11.0, 40.0}) {
+            ends.push_back(origin + length * Eigen::Vector3d(x, y, z) / 2.0);
+            hits.push_back((x + y + z + static_cast<int>(length)) % 3 == 0 ? 1 : 0);
+          }
+        }
+      }
+    }
+    map.insertScan(origin, ends, hits);
+    reference.insert(origin, ends, hits);
+  }
+  const planning::GridGeometry& g = prior.geometry();
+  int observed = 0;
+  int mismatches = 0;
+  for (std::int64_t i = 0; i < g.cellCount(); ++i) {
+    const octomap::OcTreeNode* node = reference.tree.search(reference.keyOf(g.cellFromFlat(i)));
+    const float expected = node != nullptr ? node->getLogOdds() : 0.0f;
+    observed += node != nullptr;
+    mismatches += expected != map.logOddsAt(i);
+    EXPECT_EQ(map.occupancy().occupiedAt(i), prior.occupiedAt(i) || expected > 0.0f);
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(observed, g.cellCount() / 4);
+  reference.tree.updateInnerOccupancy();
+  std::ostringstream bt;
+  reference.tree.writeBinaryConst(bt);
+  EXPECT_EQ(map.binary(), bt.str());
+}
+
+INSTANTIATE_TEST_SUITE_P(FourAtATimeAndOneByOne, OnlineMapWalks, ::testing::Values(false, true));
 
 }  // namespace
 }  // namespace uavsim::sim
