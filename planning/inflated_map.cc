@@ -41,24 +41,41 @@ const std::vector<Eigen::Vector3i>& InflatedMap::update(const OccupancyGrid& occ
     throw std::invalid_argument("InflatedMap::update: the grid differs in geometry");
   }
   added_.clear();
-  bool freed = false;
+  freed_.clear();
   const auto& now = occupancy.data();
   const auto& before = occupancy_.data();
   const GridGeometry& g = occupancy_.geometry();
   for (size_t i = 0; i < now.size(); ++i) {
     if (now[i] == before[i]) continue;
-    if (now[i]) {
-      added_.push_back(g.cellFromFlat(static_cast<int64_t>(i)));
-    } else {
-      freed = true;
-    }
+    (now[i] ? added_ : freed_).push_back(g.cellFromFlat(static_cast<int64_t>(i)));
   }
-  if (added_.empty() && !freed) return added_;
+  if (added_.empty() && freed_.empty()) return added_;
   occupancy_ = occupancy;
-  if (freed) {
+  // A freed cell unblocks at most the cells of its ball, and one of those stays blocked while an
+  // occupied cell lies within its own ball (the ball is symmetric): checking those costs a ball
+  // of lookups per cell of a ball per freed cell, against a distance transform of the whole grid
+  // (some 16 lookups' worth a cell), which stays for the rare update that frees more.
+  const double local = static_cast<double>(freed_.size()) * static_cast<double>(ball_.size()) *
+                       static_cast<double>(ball_.size());
+  if (local > 16.0 * static_cast<double>(g.cellCount())) {
     rebuild();
-  } else {
-    for (const Eigen::Vector3i& c : added_) stamp(c);
+    return added_;
+  }
+  for (const Eigen::Vector3i& c : added_) stamp(c);
+  for (const Eigen::Vector3i& f : freed_) {
+    for (const Eigen::Vector3i& d : ball_) {
+      const Eigen::Vector3i c = f + d;
+      if (!blocked_.contains(c) || !blocked_.occupied(c) || always_blocked_.occupied(c)) continue;
+      bool near = false;
+      for (const Eigen::Vector3i& e : ball_) {
+        const Eigen::Vector3i o = c + e;
+        if (occupancy_.contains(o) && occupancy_.occupied(o)) {
+          near = true;
+          break;
+        }
+      }
+      if (!near) blocked_.setOccupied(c, false);
+    }
   }
   return added_;
 }

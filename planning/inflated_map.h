@@ -12,7 +12,9 @@ namespace uavsim::planning {
 // The grid a planner may not enter for an occupancy that changes in flight, kept up to date
 // incrementally: the same cells as DistanceField(occupancy).inflate(radius_m) together with
 // `always_blocked` (e.g. the band above the ground), but a cell that becomes occupied only
-// stamps the ball of cells around it; only a cell that becomes free recomputes the whole grid.
+// stamps the ball of cells around it, and one that becomes free only looks again at the cells
+// of its ball; an update that frees so many cells that this would cost more than the whole grid
+// recomputes it.
 class InflatedMap {
  public:
   // Throws std::invalid_argument for grids of different geometry or a radius that is negative
@@ -39,6 +41,7 @@ class InflatedMap {
   OccupancyGrid blocked_;
   std::vector<Eigen::Vector3i> ball_;  // offsets of the cells a newly occupied cell blocks
   std::vector<Eigen::Vector3i> added_;
+  std::vector<Eigen::Vector3i> freed_;
   std::int64_t rebuilds_ = 0;
 };
 
