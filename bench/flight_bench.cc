@@ -100,6 +100,16 @@ BENCHMARK_CAPTURE(BM_ShippedScenario, corridor_goto, "corridor_goto.yaml")
 // A 64 x 16 beam lidar at 10 Hz mapping six unknown trees, and re-planning around them.
 BENCHMARK_CAPTURE(BM_ShippedScenario, replan_forest, "replan_forest.yaml")
     ->Unit(benchmark::kMillisecond);
+// The default lidar (16 x 180 beams, 100 m) in a forest of tree meshes with seven unknown objects.
+BENCHMARK_CAPTURE(BM_ShippedScenario, replan_forest_meshes, "replan_forest_meshes.yaml")
+    ->Unit(benchmark::kMillisecond);
+// The same with the VLP-16 at its real density (16 x 1800 beams).
+void BM_ReplanForestMeshesVlp16(benchmark::State& state) {
+  run(state, uavsim::sim::loadMission(
+                 std::string(UAVSIM_SOURCE_DIR "/scenarios/replan_forest_meshes.yaml"),
+                 {{"disturbances.sensors.range.preset", "vlp16"}}));
+}
+BENCHMARK(BM_ReplanForestMeshesVlp16)->Unit(benchmark::kMillisecond);
 
 // A goto among the real Collada meshes of ../shared/external/meshes (two lattice towers, oaks,
 // pines, an office block, a house) past a sagging three-phase line, clearance at 100 Hz. The

@@ -108,7 +108,7 @@ void MappingStage::scan(const FlightData& d, const MovingObstacles& moving) {
       detected_[static_cast<std::size_t>(tag)] = std::make_pair(d.t_s, r.range_m);
     }
   }
-  map_.insertScan(X_WS_est.translation(), ends_W_, is_hit_);
+  map_.insertScan(X_WS_est.translation(), ends_W_, is_hit_, p.discretize);
   const double thin_m = 0.5 * s_.planner.resolution_m;
   if (origins_W_.empty() || (origins_W_.back() - X_WS_true.translation()).norm() > thin_m) {
     origins_W_.push_back(X_WS_true.translation());

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace uavsim::sim {
 namespace {
@@ -23,6 +24,10 @@ struct OnlineMap::Impl {
   // OctoMap's key arithmetic and sensor model; its nodes are made only when the map is written.
   octomap::OcTree tree;
   std::vector<octomap::point3d> ends;
+  // Discretised scans: each distinct end cell's index, its centre and whether a hit ends there.
+  std::unordered_map<std::uint64_t, std::size_t> end_index;
+  std::vector<Eigen::Vector3d> discrete_ends;
+  std::vector<std::uint8_t> discrete_hits;
   // Key of grid cell (0, 0, 0), the grid's size in cells and its flat strides.
   octomap::OcTreeKey origin_key;
   int size[3] = {0, 0, 0};
@@ -347,7 +352,31 @@ void OnlineMap::clearRays(const octomap::point3d& origin,
 
 void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
                            const std::vector<Eigen::Vector3d>& end_W,
-                           const std::vector<std::uint8_t>& hit) {
+                           const std::vector<std::uint8_t>& hit, bool discretize) {
+  if (discretize) {
+    // OctoMap's computeDiscreteUpdate: one ray per distinct end cell, to its centre; a cell that
+    // is both a hit's end and a free ray's stays a hit's.
+    Impl& m = *impl_;
+    m.end_index.clear();
+    m.discrete_ends.clear();
+    m.discrete_hits.clear();
+    for (std::size_t r = 0; r < end_W.size(); ++r) {
+      octomap::OcTreeKey k;
+      if (!m.tree.coordToKeyChecked(toOcto(end_W[r] - offset_W_), k)) continue;
+      const std::uint64_t packed =
+          std::uint64_t{k[0]} | std::uint64_t{k[1]} << 16 | std::uint64_t{k[2]} << 32;
+      const auto [it, added] = m.end_index.try_emplace(packed, m.discrete_ends.size());
+      if (added) {
+        const octomap::point3d c = m.tree.keyToCoord(k);
+        m.discrete_ends.push_back(Eigen::Vector3d(c.x(), c.y(), c.z()) + offset_W_);
+        m.discrete_hits.push_back(hit[r]);
+      } else {
+        m.discrete_hits[it->second] |= hit[r];
+      }
+    }
+    insertScan(origin_W, m.discrete_ends, m.discrete_hits, false);
+    return;
+  }
   Impl& m = *impl_;
   const octomap::OcTree& tree = m.tree;
   if (++scan_ == 0) {  // wrapped: forget the visits of 2^32 scans ago

@@ -55,9 +55,11 @@ class OnlineMap : public planning::MapView {
 
   // One scan from origin_W: ray i ends at end_W[i]; hit[i] says whether a surface is there
   // (occupied) or the ray only tells that the space up to end_W[i] is free (a beam that saw
-  // nothing within max range). Space outside the grid's bounds is not mapped.
+  // nothing within max range). Space outside the grid's bounds is not mapped. `discretize`:
+  // OctoMap's discretised insertion (insertPointCloud's `discretize`), one ray per distinct end
+  // cell, to the cell's centre: for scans much denser than the cells they reach.
   void insertScan(const Eigen::Vector3d& origin_W, const std::vector<Eigen::Vector3d>& end_W,
-                  const std::vector<std::uint8_t>& hit);
+                  const std::vector<std::uint8_t>& hit, bool discretize = false);
 
   // Occupied cells held by sensing (the octree) inside the grid, prior cells included.
   std::int64_t sensedOccupiedCount() const;

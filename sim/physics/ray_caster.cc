@@ -36,6 +36,7 @@ struct RayCaster::Impl {
   std::vector<Moving> moving;
   std::vector<Eigen::Isometry3d> X_OW;  // per moving shape (its instance id)
   RTCScene moving_scene = nullptr;      // an instance per moving shape
+  std::vector<RTCScene> handles;        // the scenes' and the moving scene, last
   mutable bool moved = false;           // instances changed since the last commit
   mutable std::vector<double> user_range_m;
 };
@@ -46,6 +47,7 @@ RayCaster::RayCaster(std::vector<std::shared_ptr<const RangeScene>> scenes)
     if (!s) throw std::invalid_argument("RayCaster: a null scene");
   }
   impl_->scenes = std::move(scenes);
+  for (const auto& s : impl_->scenes) impl_->handles.push_back(s->scene());
 }
 
 RayCaster::~RayCaster() = default;
@@ -62,6 +64,7 @@ int RayCaster::addMoving(std::shared_ptr<const RangeScene> shape, const Eigen::I
     m.moving_scene = rtcNewScene(m.device.get());
     rtcSetSceneFlags(m.moving_scene, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(m.moving_scene, RTC_BUILD_QUALITY_LOW);
+    m.handles.push_back(m.moving_scene);
   }
   const unsigned id = static_cast<unsigned>(m.moving.size());
   RTCGeometry g = rtcNewGeometry(m.device.get(), RTC_GEOMETRY_TYPE_INSTANCE);
@@ -106,9 +109,7 @@ void RayCaster::cast(const Eigen::Vector3d& origin_W, const std::vector<Eigen::V
     m.moved = false;
   }
   // The scenes in turn, each from the nearest hit the ones before it found.
-  std::vector<RTCScene> scenes;
-  for (const auto& s : m.scenes) scenes.push_back(s->scene());
-  if (m.moving_scene != nullptr) scenes.push_back(m.moving_scene);
+  const std::vector<RTCScene>& scenes = m.handles;
   const unsigned moving_index =
       m.moving_scene != nullptr ? static_cast<unsigned>(scenes.size() - 1) : kNone;
 

@@ -473,15 +473,27 @@ Bounds readRegion(const MapReader& parent, const World& world) {
 
 RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_rate,
                                   int physics_hz) {
-  const MapReader r =
-      sensors.map("range", {"type", "horizontal_fov", "vertical_fov", "horizontal_beams",
-                            "vertical_beams", "min_range", "max_range", "rate_hz", "sigma",
-                            "dropout", "beam_divergence", "min_return_fraction", "mount"});
+  const MapReader r = sensors.map(
+      "range", {"type", "preset", "horizontal_fov", "vertical_fov", "horizontal_beams",
+                "vertical_beams", "min_range", "max_range", "rate_hz", "sigma", "dropout",
+                "beam_divergence", "min_return_fraction", "discretize", "mount"});
   (void)r.required("type");
   const RangeSensorType type = r.choice<RangeSensorType>(
       "type", RangeSensorType::kLidar,
       {{"lidar", RangeSensorType::kLidar}, {"depth", RangeSensorType::kDepth}});
   RangeSensorParams p = rangeSensorDefaults(type);
+  if (r.has("preset")) {
+    const RangeSensorPreset preset = r.choice<RangeSensorPreset>(
+        "preset", RangeSensorPreset::kVlp16,
+        {{"vlp16", RangeSensorPreset::kVlp16}, {"d435", RangeSensorPreset::kD435}});
+    if (presetType(preset) != type) {
+      const bool lidar_type = type == RangeSensorType::kLidar;
+      r.fail(r.value("preset"), "preset '" + r.string("preset", "") + "' is a " +
+                                    (lidar_type ? "depth camera" : "lidar") + ", but type is " +
+                                    (lidar_type ? "lidar" : "depth"));
+    }
+    p = rangeSensorPreset(preset);
+  }
   const bool lidar = type == RangeSensorType::kLidar;
   p.horizontal_fov_deg =
       r.number("horizontal_fov", p.horizontal_fov_deg,
@@ -515,6 +527,7 @@ RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_
                                    {0.0, 0.5, false, false, "an angle in [0, 0.5] rad"});
   p.min_return_fraction = r.number("min_return_fraction", p.min_return_fraction,
                                    {0.0, 1.0, true, false, "a fraction in (0, 1]"});
+  p.discretize = r.boolean("discretize", p.discretize);
   const MapReader mount = r.map("mount", {"xyz", "rpy_deg"});
   p.mount_xyz_m = mount.vec3("xyz", p.mount_xyz_m);
   p.mount_rpy_deg = mount.vec3("rpy_deg", p.mount_rpy_deg);

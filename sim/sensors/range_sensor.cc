@@ -52,6 +52,23 @@ RangeSensorParams rangeSensorDefaults(RangeSensorType type) {
   return p;
 }
 
+RangeSensorType presetType(RangeSensorPreset preset) {
+  return preset == RangeSensorPreset::kVlp16 ? RangeSensorType::kLidar : RangeSensorType::kDepth;
+}
+
+RangeSensorParams rangeSensorPreset(RangeSensorPreset preset) {
+  RangeSensorParams p = rangeSensorDefaults(presetType(preset));
+  p.discretize = true;
+  if (preset == RangeSensorPreset::kVlp16) {
+    p.horizontal_beams = 1800;
+  } else {
+    p.horizontal_beams = 640;
+    p.vertical_beams = 480;
+    p.beam_divergence_rad = 87.0 * kDegToRad / 640.0;
+  }
+  return p;
+}
+
 RangeSensor::RangeSensor(const RangeSensorParams& params, std::uint64_t seed)
     : params_(params), X_BS_(params.X_BS()), noise_(seed) {
   const RangeSensorParams& p = params_;

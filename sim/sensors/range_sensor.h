@@ -29,6 +29,9 @@ struct RangeSensorParams {
   // A thin object (a conductor) returns a beam when it covers at least this fraction of the
   // beam's footprint diameter at its range (docs/sensing.md, "thin wires").
   double min_return_fraction = 0.1;
+  // The online map inserts one ray per distinct end cell (OctoMap's discretised insertion)
+  // instead of one per beam; the presets' default (docs/mapping.md).
+  bool discretize = false;
   Eigen::Vector3d mount_xyz_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d mount_rpy_deg = Eigen::Vector3d::Zero();
 
@@ -48,6 +51,17 @@ struct RangeSensorParams {
 // - depth: 87 x 58 deg, 64 x 48 pixels (a D435's field binned down), 30 Hz, 0.3-10 m, sigma 2 cm;
 //   its divergence is one binned pixel's angle (87 deg / 64 = 23.7 mrad).
 RangeSensorParams rangeSensorDefaults(RangeSensorType type);
+
+// disturbances.sensors.range.preset: a sensor at its real density, for realism over speed
+// (docs/mapping.md gives the cost of each):
+// - vlp16 (a lidar): the defaults' Velodyne VLP-16 at its 0.2 deg azimuth step, 16 x 1800 =
+//   28,800 beams a scan at 10 Hz (288,000 beams a second);
+// - d435 (a depth camera): the defaults' RealSense D435 at its 640 x 480 pixels, 30 Hz, its
+//   divergence one pixel's angle (87 deg / 640 = 2.37 mrad).
+// Both insert their scans discretised (discretize): many of their beams end in the same cell.
+enum class RangeSensorPreset { kVlp16, kD435 };
+RangeSensorType presetType(RangeSensorPreset preset);
+RangeSensorParams rangeSensorPreset(RangeSensorPreset preset);
 
 // What one beam measured.
 struct RangeReturn {

@@ -237,5 +237,59 @@ TEST_P(OnlineMapWalks, TheMapIsOctoMapsCellForCellOnRecordedScans) {
 
 INSTANTIATE_TEST_SUITE_P(FourAtATimeAndOneByOne, OnlineMapWalks, ::testing::Values(false, true));
 
+// Discretised insertion against OctoMap's own insertPointCloud(..., discretize = true)
+// (computeDiscreteUpdate: one ray per distinct end cell, to its centre): dense scans of hits,
+// many beams to a cell, from inside a grid they stay in. Every cell's log-odds the same.
+TEST(OnlineMap, DiscretisedInsertionIsOctoMapsComputeDiscreteUpdate) {
+  const planning::OccupancyGrid prior =
+      planning::OccupancyGrid::fromBounds({0, 0, 0}, {30, 20, 10}, 0.5);
+  OnlineMap map(prior);
+  OctoMapReference reference(prior);
+  std::mt19937_64 random(31);
+  const auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(random() >> 11) * 0x1.0p-53;
+  };
+  std::size_t beams = 0;
+  std::size_t distinct = 0;
+  for (int scan = 0; scan < 8; ++scan) {
+    const Eigen::Vector3d origin(5.0 + 2.0 * scan + 0.013, 8.0 + 0.3 * scan, 2.0 + 0.2 * scan);
+    std::vector<Eigen::Vector3d> ends;
+    octomap::Pointcloud cloud;
+    octomap::KeySet end_cells;
+    // Beams onto three walls of the grid's interior: far more beams than the cells they end in.
+    for (int r = 0; r < 2000; ++r) {
+      const double u = uniform(10.0, 20.0);
+      const double v = uniform(2.0, 6.0);
+      const Eigen::Vector3d e = r % 3 == 0   ? Eigen::Vector3d(29.7, 1.0 + 18.0 * v / 10.0, v)
+                                : r % 3 == 1 ? Eigen::Vector3d(u, 19.6, v)
+                                             : Eigen::Vector3d(u, 0.3, v);
+      ends.push_back(e);
+      cloud.push_back(static_cast<float>(e.x()), static_cast<float>(e.y()),
+                      static_cast<float>(e.z()));
+      end_cells.insert(reference.tree.coordToKey(cloud.back()));
+    }
+    beams += ends.size();
+    distinct += end_cells.size();
+    map.insertScan(origin, ends, std::vector<std::uint8_t>(ends.size(), 1), true);
+    reference.tree.insertPointCloud(
+        cloud,
+        octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                         static_cast<float>(origin.z())),
+        -1.0, false, true);
+  }
+  EXPECT_LT(distinct, beams / 3);  // the case discretising is for
+  const planning::GridGeometry& g = prior.geometry();
+  int mismatches = 0;
+  int occupied = 0;
+  for (std::int64_t i = 0; i < g.cellCount(); ++i) {
+    const octomap::OcTreeNode* node = reference.tree.search(reference.keyOf(g.cellFromFlat(i)));
+    const float expected = node != nullptr ? node->getLogOdds() : 0.0f;
+    mismatches += expected != map.logOddsAt(i);
+    occupied += expected > 0.0f;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(occupied, 300);
+}
+
 }  // namespace
 }  // namespace uavsim::sim

@@ -145,6 +145,37 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
               HasSubstr("save_map: the map is built from a range sensor"));
 }
 
+TEST_F(ScenarioLoaderTest, RangeSensorPresetsGiveTheRealDensitiesAndKeysStillOverrideThem) {
+  const auto range = [&](const std::string& block) {
+    return *loadScenario(
+                dir_.write("scenario.yaml", minimalWith("  sim: {max_time: 60}\n"
+                                                        "  disturbances: {sensors: {range: " +
+                                                        block + "}}\n")))
+                .disturbances.sensors.range;
+  };
+  const RangeSensorParams vlp16 = range("{type: lidar, preset: vlp16}");
+  EXPECT_EQ(vlp16.horizontal_beams, 1800);  // 0.2 deg
+  EXPECT_EQ(vlp16.vertical_beams, 16);
+  EXPECT_EQ(vlp16.rate_hz, 10.0);
+  EXPECT_EQ(vlp16.max_range_m, 100.0);
+  EXPECT_TRUE(vlp16.discretize);
+  EXPECT_FALSE(range("{type: lidar}").discretize);
+  EXPECT_FALSE(range("{type: lidar, preset: vlp16, discretize: false}").discretize);
+  const RangeSensorParams d435 = range("{type: depth, preset: d435, max_range: 6}");
+  EXPECT_EQ(d435.horizontal_beams, 640);
+  EXPECT_EQ(d435.vertical_beams, 480);
+  EXPECT_EQ(d435.rate_hz, 30.0);
+  EXPECT_EQ(d435.max_range_m, 6.0);
+  EXPECT_NEAR(d435.beam_divergence_rad, 87.0 * std::numbers::pi / 180.0 / 640.0, 1e-15);
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: depth, "
+                                  "preset: vlp16}}}\n")),
+              AllOf(StartsWith(file("scenario.yaml") + ":8:"),
+                    HasSubstr("preset 'vlp16' is a lidar, but type is depth")));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "preset: hdl64}}}\n")),
+              HasSubstr("expected one of vlp16, d435, got 'hdl64'"));
+}
+
 TEST_F(ScenarioLoaderTest, QuotedNumberIsAString) {
   EXPECT_THAT(errorOf(minimalWith("  vehicle: {mass: \"2.5\"}\n")),
               HasSubstr("expected a positive number"));

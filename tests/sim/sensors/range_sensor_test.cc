@@ -86,6 +86,27 @@ TEST(RangeSensor, DepthPixelsSpanTheCameraFieldOfView) {
   EXPECT_NEAR(c.z() / c.x(), std::tan(29.0 * kDeg) * (1.0 - 1.0 / 48.0), 1e-12);
 }
 
+TEST(RangeSensor, PresetsHaveTheRealSensorsDensities) {
+  // A VLP-16: 16 rings, 0.2 deg between azimuths, 288,000 beams a second.
+  const RangeSensorParams v = rangeSensorPreset(RangeSensorPreset::kVlp16);
+  EXPECT_EQ(presetType(RangeSensorPreset::kVlp16), RangeSensorType::kLidar);
+  const RangeSensor lidar(v, 1);
+  ASSERT_EQ(lidar.beams_S().size(), 16u * 1800u);
+  EXPECT_EQ(static_cast<double>(lidar.beams_S().size()) * v.rate_hz, 288000.0);
+  const Eigen::Vector3d& a = lidar.beams_S()[0];
+  const Eigen::Vector3d& b = lidar.beams_S()[1];
+  EXPECT_NEAR(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()), 0.2 * kDeg, 1e-12);
+  // A D435 at 640 x 480, 30 Hz: each pixel's divergence its angle.
+  const RangeSensorParams d = rangeSensorPreset(RangeSensorPreset::kD435);
+  EXPECT_EQ(presetType(RangeSensorPreset::kD435), RangeSensorType::kDepth);
+  const RangeSensor depth(d, 1);
+  ASSERT_EQ(depth.beams_S().size(), 640u * 480u);
+  EXPECT_EQ(d.rate_hz, 30.0);
+  EXPECT_NEAR(d.beam_divergence_rad, 87.0 * kDeg / 640.0, 1e-15);
+  const Eigen::Vector3d& c = depth.beams_S().front();
+  EXPECT_NEAR(c.y() / c.x(), std::tan(43.5 * kDeg) * (1.0 - 1.0 / 640.0), 1e-12);
+}
+
 TEST(RangeSensor, A15mmConductorReturnsTheDefaultLidarOutTo50m) {
   const RangeSensorParams p = rangeSensorDefaults(RangeSensorType::kLidar);
   // 2 r >= 0.1 * 3 mrad * d: d <= 0.015 / 0.0003 = 50 m.
