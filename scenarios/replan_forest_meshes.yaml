@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Re-planning through a forest of real tree meshes (worlds/forest_meshes.yaml): the first plan
 # runs straight along the forest's axis through seven objects it does not know of (four mesh
 # trees, a shed, a truck, a pole). The default lidar (a VLP-16's 16 rings, thinned to 180 columns,

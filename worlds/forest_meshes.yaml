@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A forest of real tree meshes (meshes/tree.obj, 400 triangles each, instanced at five scales),
 # 120 m long and 50 m wide. Known to the planner: two rows along the sides and trees scattered
 # off the axis. Unknown (`known: false`), across the straight line the first plan takes: four
