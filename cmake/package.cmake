@@ -37,8 +37,8 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME uavsim-dev)
 # zlib1g-dev: assimp's CMake targets and clp.pc name libz.so itself, which libassimp-dev and
 # coinor-libclp-dev do not pull in (found by the clean-root test).
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "uavsim (= ${PROJECT_VERSION}), libeigen3-dev, libbullet-dev, libfcl-dev, libccd-dev, "
-  "libassimp-dev, libyaml-cpp-dev, nlohmann-json3-dev, libompl-dev, liboctomap-dev, "
+  "uavsim (= ${PROJECT_VERSION}), libeigen3-dev, libbullet-dev, libembree-dev, libfcl-dev, "
+  "libccd-dev, libassimp-dev, libyaml-cpp-dev, nlohmann-json3-dev, libompl-dev, liboctomap-dev, "
   "libboost-dev, coinor-libclp-dev, libnlopt-cxx-dev, libmuparser-dev, zlib1g-dev, pkg-config")
 set(CPACK_COMPONENT_DEV_DESCRIPTION
   "development files of uavsim's libraries\n"

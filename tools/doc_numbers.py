@@ -91,9 +91,10 @@ class Context:
         self.cpu_s += cpu
         return out.stdout, wall, cpu
 
-    def run(self, scenario, name, sets=(), seed=None, batch_run=None, trajectory=False):
+    def run(self, scenario, name, sets=(), seed=None, batch_run=None, trajectory=False,
+            extra=()):
         out = self.path(name)
-        args = ["run", scenario, "--out", out, "--quiet", "--no-scene"]
+        args = ["run", scenario, "--out", out, "--quiet", "--no-scene", *extra]
         if seed is not None:
             args += ["--seed", seed]
         if batch_run is not None:
@@ -648,6 +649,70 @@ def replan_runs(ctx):
     timing_text = (f"Their re-plans' planning times and the flights' real-time factors (timing: "
                    f"{machine(ctx)}, commit {commit()}): " + "; ".join(timing) + ".\n")
     return {"replan-runs": text, "replan-runs-timing": timing_text}
+
+
+# ---- docs/mapping.md -----------------------------------------------------------------------
+
+# (label, scenario, --set values, further arguments)
+RANGE_RUNS = [
+    ("`replan_forest`: 64 x 16 lidar, 30 m", "scenarios/replan_forest.yaml", [], []),
+    ("`replan_forest_meshes`: the default lidar (16 x 180, 100 m)",
+     "scenarios/replan_forest_meshes.yaml", [], []),
+    ("`replan_forest_meshes`, `preset: vlp16` (16 x 1800)", "scenarios/replan_forest_meshes.yaml",
+     ["disturbances.sensors.range.preset=vlp16"], []),
+    ("`replan_forest_meshes`, `preset: vlp16, discretize: false`",
+     "scenarios/replan_forest_meshes.yaml",
+     ["disturbances.sensors.range.preset=vlp16", "disturbances.sensors.range.discretize=false"],
+     []),
+    # 9.2 million beams a second over the scenario's 120 s limit is above the input bound on the
+    # beams cast in one flight: --allow-large.
+    ("`replan_forest_meshes`, `type: depth, preset: d435` (640 x 480, 10 m)",
+     "scenarios/replan_forest_meshes.yaml",
+     ["disturbances.sensors.range.type=depth", "disturbances.sensors.range.preset=d435"],
+     ["--allow-large"]),
+]
+RANGE_BENCH = {"BM_CastEmbree": "cast, Embree (what flights use)",
+               "BM_CastBullet": "cast, Bullet (the caster before)",
+               "BM_MapInsertScan": "map update",
+               "BM_Scan64x16CastAndInsert": "a scan, cast and map update"}
+
+
+@measurement(["range-costs"], cheap=False, timing=["range-costs"])
+def range_costs(ctx):
+    """docs/mapping.md "Speed": range_bench's rays per second, and flights with each sensor."""
+    out = subprocess.run(
+        ["taskset", "-c", "0", str(ctx.build / "bench" / "range_bench"),
+         "--benchmark_filter=" + "|".join(RANGE_BENCH), "--benchmark_repetitions=3",
+         "--benchmark_min_time=0.5", "--benchmark_format=json"],
+        check=True, capture_output=True, text=True).stdout
+    rates = {}
+    for b in json.loads(out)["benchmarks"]:
+        if b.get("run_type") == "iteration":
+            rates.setdefault(b["run_name"], []).append(b["items_per_second"] / 1e6)
+    lines = [f"`build/release/bench/range_bench` on one core (`taskset -c 0`), the median of 3, "
+             f"in CPU time (timing: {machine(ctx)}, commit {commit()}): a 64 x 16 beam lidar, "
+             f"30 m, from 20 points along each mission.", "",
+             "| M rays/s | forest (batch_forest run 0, 2 m cells) | line corridor "
+             "(corridor_goto, 1 m cells) |", "|---|---|---|"]
+    for key, label in RANGE_BENCH.items():
+        cells = []
+        for arg in ("0", "1"):
+            v = sorted(rates.get(f"{key}/{arg}", []))
+            cells.append(f"{v[len(v) // 2]:.1f}" if v else "-")
+        lines.append(f"| {label} | {cells[0]} | {cells[1]} |")
+    lines += ["", "`uavsim run` of the re-planning forests with each sensor, one at a time; "
+              "real-time factors of the flight loop (wall time) and of the whole run (simulated "
+              "time over the process's CPU time):", "",
+              "| scenario and sensor | beams/s | scan (us, wall) | flight | whole run, CPU | "
+              "result |", "|---|---|---|---|---|---|"]
+    for i, (label, scenario, sets, extra) in enumerate(RANGE_RUNS):
+        s = ctx.run(scenario, f"range_costs_{i}", sets=sets, extra=extra)
+        m, fl = s["mapping"], s["flight"]
+        lines.append(
+            f"| {label} | {m['rays'] / fl['sim_time_s']:,.0f} | {m['scan_time_us_mean']:,.0f} | "
+            f"{fl['real_time_factor']:.0f} | {fl['sim_time_s'] / s['_cpu_s']:.0f} | "
+            f"{outcome(s, 1)}, {s['replanning']['count']} re-plans |")
+    return {"range-costs": "\n".join(lines) + "\n"}
 
 
 @measurement(["replan-batch"], cheap=False)
