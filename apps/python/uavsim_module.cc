@@ -749,10 +749,9 @@ py::dict topView(const sim::World& world, int width_px, int height_px) {
   int* t = tag.mutable_data();
   {
     py::gil_scoped_release release;
-    sim::RayCaster caster;
     sim::RangeSensorParams axis_only;  // conductors seen by the ray's axis (drawn as lines)
     axis_only.beam_divergence_rad = 0.0;
-    sim::addWorldToCaster(world, axis_only, caster);
+    const sim::RayCaster caster = sim::worldCaster(world, axis_only);
     const sim::Bounds& b = world.bounds;
     const double top_z = b.max_W.z() + 1.0;
     const double length_m = top_z - b.min_W.z() + 2.0;

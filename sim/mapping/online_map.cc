@@ -3,11 +3,11 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
 
 namespace uavsim::sim {
 namespace {
@@ -24,8 +24,12 @@ struct OnlineMap::Impl {
   // OctoMap's key arithmetic and sensor model; its nodes are made only when the map is written.
   octomap::OcTree tree;
   std::vector<octomap::point3d> ends;
-  // Discretised scans: each distinct end cell's index, its centre and whether a hit ends there.
-  std::unordered_map<std::uint64_t, std::size_t> end_index;
+  // Discretised scans: an open-addressing table of the distinct end cells' packed keys (kEmpty:
+  // a free slot) with their index in discrete_ends, their centres, and whether a hit ends there.
+  // Kept from scan to scan, so a scan allocates nothing.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::vector<std::uint64_t> end_keys;
+  std::vector<std::uint32_t> end_slots;
   std::vector<Eigen::Vector3d> discrete_ends;
   std::vector<std::uint8_t> discrete_hits;
   // Key of grid cell (0, 0, 0), the grid's size in cells and its flat strides.
@@ -357,21 +361,30 @@ void OnlineMap::insertScan(const Eigen::Vector3d& origin_W,
     // OctoMap's computeDiscreteUpdate: one ray per distinct end cell, to its centre; a cell that
     // is both a hit's end and a free ray's stays a hit's.
     Impl& m = *impl_;
-    m.end_index.clear();
+    // At most half full: a power of two at least twice the beams.
+    std::size_t slots = 64;
+    while (slots < 2 * end_W.size()) slots *= 2;
+    m.end_keys.assign(slots, Impl::kEmpty);
+    m.end_slots.resize(slots);
     m.discrete_ends.clear();
     m.discrete_hits.clear();
+    const int shift = 64 - std::countr_zero(slots);
     for (std::size_t r = 0; r < end_W.size(); ++r) {
       octomap::OcTreeKey k;
       if (!m.tree.coordToKeyChecked(toOcto(end_W[r] - offset_W_), k)) continue;
       const std::uint64_t packed =
           std::uint64_t{k[0]} | std::uint64_t{k[1]} << 16 | std::uint64_t{k[2]} << 32;
-      const auto [it, added] = m.end_index.try_emplace(packed, m.discrete_ends.size());
-      if (added) {
+      // Fibonacci hashing, then linear probing.
+      std::size_t i = static_cast<std::size_t>((packed * 0x9E3779B97F4A7C15ull) >> shift);
+      while (m.end_keys[i] != Impl::kEmpty && m.end_keys[i] != packed) i = (i + 1) & (slots - 1);
+      if (m.end_keys[i] == Impl::kEmpty) {
+        m.end_keys[i] = packed;
+        m.end_slots[i] = static_cast<std::uint32_t>(m.discrete_ends.size());
         const octomap::point3d c = m.tree.keyToCoord(k);
         m.discrete_ends.push_back(Eigen::Vector3d(c.x(), c.y(), c.z()) + offset_W_);
         m.discrete_hits.push_back(hit[r]);
       } else {
-        m.discrete_hits[it->second] |= hit[r];
+        m.discrete_hits[m.end_slots[i]] |= hit[r];
       }
     }
     insertScan(origin_W, m.discrete_ends, m.discrete_hits, false);
