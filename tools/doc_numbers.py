@@ -664,12 +664,12 @@ RANGE_RUNS = [
      "scenarios/replan_forest_meshes.yaml",
      ["disturbances.sensors.range.preset=vlp16", "disturbances.sensors.range.discretize=false"],
      []),
-    # 9.2 million beams a second over the scenario's 120 s limit is above the input bound on the
-    # beams cast in one flight: --allow-large.
-    ("`replan_forest_meshes`, `type: depth, preset: d435` (640 x 480, 10 m)",
+    # 9.2 million beams a second: its cost from the flight's first 5 s (the whole flight takes
+    # minutes, and over the scenario's 120 s limit is above the input bound on beams cast).
+    ("`replan_forest_meshes`, `type: depth, preset: d435` (640 x 480, 10 m), the first 5 s",
      "scenarios/replan_forest_meshes.yaml",
-     ["disturbances.sensors.range.type=depth", "disturbances.sensors.range.preset=d435"],
-     ["--allow-large"]),
+     ["disturbances.sensors.range.type=depth", "disturbances.sensors.range.preset=d435",
+      "sim.max_time=5"], []),
 ]
 RANGE_BENCH = {"BM_CastEmbree": "cast, Embree (what flights use)",
                "BM_CastBullet": "cast, Bullet (the caster before)",
