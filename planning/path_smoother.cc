@@ -79,7 +79,7 @@ double polylineClearance_m(const std::vector<Eigen::Vector3d>& polyline_W,
 }
 
 SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const DistanceField& field,
-                        const PathSmootherOptions& o) {
+                        const PathSmootherOptions& o, const std::vector<std::size_t>& kinks) {
   if (polyline_W.empty()) throw std::invalid_argument("smoothPath: the polyline has no point");
   for (const Eigen::Vector3d& p : polyline_W) {
     if (!p.allFinite()) throw std::invalid_argument("smoothPath: a polyline point is not finite");
@@ -111,6 +111,9 @@ SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const Di
         0.45 * std::min((corners[i].w - prev).norm(), (next - corners[i].w).norm());
     corners[i].delta = std::min(o.corner_distance_m, corners[i].max_delta);
   }
+  for (const std::size_t i : kinks) {
+    if (i < corners.size()) corners[i].delta = 0.0;
+  }
 
   const double res = field.geometry().resolution_m();
   const double spacing = 0.25 * res;
@@ -136,9 +139,10 @@ SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const Di
       }
     }
   }
-  SmoothedPath out{curve, {}, 0, path_clearance, kInf};
+  SmoothedPath out{curve, {}, {}, 0, path_clearance, kInf};
   for (const Corner& c : corners) {
     out.corner_distance_m.push_back(c.delta);
+    out.corner_turn_rad.push_back(std::acos(std::clamp(c.u_in.dot(c.u_out), -1.0, 1.0)));
     if (c.delta == 0.0) ++out.kinks;
   }
   if (field.hasObstacles()) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +23,7 @@ struct PathSmootherOptions {
 struct SmoothedPath {
   UniformCubicBspline curve;
   std::vector<double> corner_distance_m;  // delta of each interior corner; 0 for a kink
+  std::vector<double> corner_turn_rad;    // how far the path turns at each interior corner
   int kinks = 0;
   double path_clearance_m = 0.0;   // smallest field distance along the polyline (sampled)
   double curve_clearance_m = 0.0;  // smallest field distance along the curve (sampled)
@@ -44,8 +46,12 @@ struct SmoothedPath {
 // is the polyline exactly and the vehicle stops. So the curve's sampled clearance is never below
 // the polyline's less the tolerance. Throws std::invalid_argument for an empty polyline or a
 // non-finite point or option.
+//
+// `kinks`: indices of interior corners (in the order of corner_distance_m) to make kinks from
+// the start, whatever their clearance; an index beyond the corners is ignored.
 SmoothedPath smoothPath(const std::vector<Eigen::Vector3d>& polyline_W, const DistanceField& field,
-                        const PathSmootherOptions& options = {});
+                        const PathSmootherOptions& options = {},
+                        const std::vector<std::size_t>& kinks = {});
 
 // Smallest field distance over samples at most `spacing_m` apart along the polyline.
 double polylineClearance_m(const std::vector<Eigen::Vector3d>& polyline_W,

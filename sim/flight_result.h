@@ -101,6 +101,13 @@ struct ReplanningSummary {
   double flown_m = 0.0;           // the true path's length
   double extra_distance_m = 0.0;  // flown_m less the original plan's length
   int map_revisions = 0;          // map updates seen that added occupied cells
+  // Time the reference spent stalled away from the goal: slower than kStallFraction of
+  // trajectory.max_speed, its speed changing slower than kStallFraction of max_accel, and not
+  // turning in place (a crawl, or a hold), in stretches of at least kMinStall_s (so that the
+  // instants in which a re-plan's braking ends and its new reference starts do not add up).
+  double stalled_s = 0.0;
+  static constexpr double kStallFraction = 0.05;
+  static constexpr double kMinStall_s = 1.0;
 };
 
 // When the range sensor first returned a beam from an unknown object (summary.json `mapping`).

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "planning/fastest_smoothing.h"
 #include "planning/line_of_sight.h"
 #include "planning/planner_factory.h"
 #include "sim/clearance/clearance_monitor.h"
@@ -57,15 +58,20 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
     plan.path_length_m = polylineLength(plan.path_W);
     return;
   }
-  planning::UniformCubicBspline curve = planning::UniformCubicBspline::clamped(plan.path_W);
-  if (clearance != nullptr) {
-    plan.smoothing = planning::smoothPath(plan.path_W, *clearance);
-    curve = plan.smoothing->curve;
+  if (clearance == nullptr) {
+    const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
+        planning::UniformCubicBspline::clamped(plan.path_W), referenceOptions(s, initial_yaw_rad));
+    plan.smoothed_W = sampleCurve(reference.curve());
+    plan.path_length_m = reference.length_m();
+    return;
   }
-  plan.smoothed_W = sampleCurve(curve);
-  const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
-      std::move(curve), referenceOptions(s, initial_yaw_rad));
-  plan.path_length_m = reference.length_m();
+  // Sharp corners become stops where a curve would be crawled (planning/fastest_smoothing.h).
+  planning::FastestSmoothing smoothed =
+      planning::fastestSmoothing(plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad));
+  plan.smoothed_W = sampleCurve(smoothed.reference.curve());
+  plan.path_length_m = smoothed.reference.length_m();
+  plan.reference.emplace<planning::BsplineTrajectory>(std::move(smoothed.reference));
+  plan.smoothing = std::move(smoothed.path);
 }
 
 }  // namespace
@@ -169,6 +175,9 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
     const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
                                      s.planner.ompl.motion_resolution_m);
     plan.path_W = shortcutPath(checker, r.path_W);
+    // A search from an escape point (re-planning from inside the inflation): the path still
+    // starts where the vehicle is.
+    if (start.search_from_W) plan.path_W.insert(plan.path_W.begin(), start_W);
   } else if (gridded) {
     plan.grid_path_W = std::move(r.path_W);
     const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(*map.blocked, r.path);

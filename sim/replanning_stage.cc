@@ -13,6 +13,7 @@
 #include "planning/planner_factory.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mission_planner.h"
+#include "sim/sampling/exact_motion.h"
 #include "sim/world_grid.h"
 
 namespace uavsim::sim {
@@ -78,6 +79,32 @@ std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocke
   return best;
 }
 
+// The same for the sampling planners, which check the exact geometry (a cell free on the grid
+// can still be within the inflation of a sensed cell's box): the nearest cell centre within
+// kEscapeCells of p_W that `checker` takes, when p_W itself is not valid; none otherwise.
+std::optional<Eigen::Vector3d> nearestValid(const ExactMotionChecker& checker,
+                                            const planning::GridGeometry& g,
+                                            const Eigen::Vector3d& p_W) {
+  if (checker.isValid(p_W)) return std::nullopt;
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  std::vector<std::pair<double, Eigen::Vector3d>> candidates;
+  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
+    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
+      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
+        if (g.contains(n))
+          candidates.emplace_back((g.cellCenter_W(n) - p_W).squaredNorm(), g.cellCenter_W(n));
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d2, q_W] : candidates) {
+    if (checker.isValid(q_W)) return q_W;
+  }
+  return std::nullopt;
+}
+
 // The plan's reference, owned.
 std::unique_ptr<const planning::Trajectory> takeReference(MissionPlan& plan) {
   if (auto* b = std::get_if<planning::BsplineTrajectory>(&plan.reference)) {
@@ -133,8 +160,30 @@ std::optional<ReplanningStage::Conflict> ReplanningStage::check(double t_s) cons
 
 void ReplanningStage::update(const FlightData& d) {
   if (!enabled_ || blocked_) return;
-  if (last_p_W_) summary_.flown_m += (d.x.p_W - *last_p_W_).norm();
+  if (last_p_W_) {
+    summary_.flown_m += (d.x.p_W - *last_p_W_).norm();
+    // The reference since the last control step: stalled when it crawls or holds short of the
+    // goal. Braking to rest, starting from rest and turning in place are manoeuvres: their
+    // speed or yaw changes (at the limits) through the slow band, a stall's does not.
+    const double speed = d.ref.v_W.norm();
+    const double along_mps2 =
+        speed > 0.0 ? std::abs(d.ref.a_W.dot(d.ref.v_W)) / speed : d.ref.a_W.norm();
+    const double slow = ReplanningSummary::kStallFraction;
+    const bool stalled = speed < slow * s_.trajectory.max_speed_mps &&
+                         along_mps2 < slow * s_.trajectory.max_accel_mps2 &&
+                         !(speed == 0.0 && d.ref.yaw_rate_radps != 0.0) &&
+                         (d.ref.p_W - s_.mission.goal_W).norm() > s_.success.goal_tolerance_m;
+    if (stalled) {
+      stall_stretch_s_ += d.t_s - last_update_s_;
+    } else {
+      if (stall_stretch_s_ >= ReplanningSummary::kMinStall_s) {
+        summary_.stalled_s += stall_stretch_s_;
+      }
+      stall_stretch_s_ = 0.0;
+    }
+  }
   last_p_W_ = d.x.p_W;
+  last_update_s_ = d.t_s;
   if (s_.mission.type == MissionType::kInspectLine &&
       (d.x.p_W - missionGoal(s_)).norm() <= s_.success.goal_tolerance_m) {
     pass_started_ = true;
@@ -183,7 +232,13 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   map.geometry = geometry.get();
   PlanStart start;
   start.p_W = brake->stop_W();
-  start.search_from_W = nearestFree(inflated_->blocked(), start.p_W);
+  if (sampling) {
+    const ExactMotionChecker checker(*geometry, inflationOf(s_), s_.world.bounds,
+                                     s_.planner.ompl.motion_resolution_m);
+    start.search_from_W = nearestValid(checker, occupancy.geometry(), start.p_W);
+  } else {
+    start.search_from_W = nearestFree(inflated_->blocked(), start.p_W);
+  }
   start.yaw_rad = brake->sample(brake_s).yaw_rad;
   start.stream = "replanner";
   start.inspection_pass = !pass_started_;
@@ -191,7 +246,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   MissionPlan plan = planOnMap(s_, map, start);
   bool found = plan.found();
   // A planner that ignores obstacles (straight) must not be sent into what was sensed.
-  if (found && !planning::makePlanner(s_.planner.type)->needsGrid() && !sampling) {
+  if (found && !sampling && !planning::makePlanner(s_.planner.type)->needsGrid()) {
     const planning::Trajectory& t = plan.trajectory();
     for (double s = 0.0; s <= t.duration_s() && found; s += check_step_s_) {
       const Eigen::Vector3i c = occupancy.geometry().cellOf(t.sample(s).p_W);
@@ -241,6 +296,7 @@ std::optional<ReplanningSummary> ReplanningStage::summary() const {
   }
   out.plan_time_ms_mean = out.replans.empty() ? 0.0 : sum / out.replans.size();
   out.extra_distance_m = out.flown_m - original_length_m_;
+  if (stall_stretch_s_ >= ReplanningSummary::kMinStall_s) out.stalled_s += stall_stretch_s_;
   return out;
 }
 

@@ -31,8 +31,9 @@ namespace uavsim::sim {
 // fixed allowance, so a run stays a pure function of its scenario. A plan that took longer than
 // the allowance is marked late.
 //
-// Reads FlightData's t_s and x (the true position, for the distance flown); writes nothing of
-// it: the control step samples track().
+// Reads FlightData's t_s, x (the true position, for the distance flown) and ref (the reference
+// of the last control step, for the time it stalled); writes nothing of it: the control step
+// samples track().
 class ReplanningStage {
  public:
   // `reference`: the planned reference, which must outlive the stage; `original_length_m` its
@@ -82,6 +83,8 @@ class ReplanningStage {
   bool blocked_ = false;
   bool pass_started_ = false;  // inspect_line: the vehicle reached the pass
   std::optional<Eigen::Vector3d> last_p_W_;
+  double last_update_s_ = 0.0;
+  double stall_stretch_s_ = 0.0;  // the current stretch of a stalled reference
   ReplanningSummary summary_;
 };
 

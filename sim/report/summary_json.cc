@@ -129,6 +129,7 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                        {"flown_m", rp.flown_m},
                        {"extra_distance_m", rp.extra_distance_m},
                        {"map_revisions", rp.map_revisions},
+                       {"stalled_s", rp.stalled_s},
                        {"replans", replans}};
   } else {
     j["replanning"] = nullptr;

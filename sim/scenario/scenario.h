@@ -5,6 +5,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "control/cascade_gains.h"
@@ -66,6 +68,20 @@ struct Mission {
 // The planner's own types, so that each parameter lives in one struct: the YAML keys of
 // planner.astar and planner.apf_aco fill planning's options directly.
 using PlannerType = planning::PlannerType;
+
+// planner.type's names, as the contract spells them, in the order of planning::PlannerType
+// (the loader reads them, `uavsim run --help` lists them).
+inline constexpr std::pair<std::string_view, PlannerType> kPlannerTypeNames[] = {
+    {"astar", PlannerType::kAstar},
+    {"apf_aco", PlannerType::kApfAco},
+    {"straight", PlannerType::kStraight},
+    {"apf", PlannerType::kApf},
+    {"aco", PlannerType::kAco},
+    {"rrt_star", PlannerType::kRrtStar},
+    {"informed_rrt_star", PlannerType::kInformedRrtStar},
+    {"bit_star", PlannerType::kBitStar},
+    {"prm_star", PlannerType::kPrmStar},
+    {"rrt_connect", PlannerType::kRrtConnect}};
 
 // What the sampling planners minimise (planner.ompl.objective).
 enum class SamplingObjective {

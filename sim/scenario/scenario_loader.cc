@@ -245,17 +245,7 @@ PlannerParams readPlanner(const MapReader& s) {
   const MapReader r =
       s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco", "ompl"});
   PlannerParams p;
-  p.type = r.choice<PlannerType>("type", p.type,
-                                 {{"astar", PlannerType::kAstar},
-                                  {"apf_aco", PlannerType::kApfAco},
-                                  {"straight", PlannerType::kStraight},
-                                  {"apf", PlannerType::kApf},
-                                  {"aco", PlannerType::kAco},
-                                  {"rrt_star", PlannerType::kRrtStar},
-                                  {"informed_rrt_star", PlannerType::kInformedRrtStar},
-                                  {"bit_star", PlannerType::kBitStar},
-                                  {"prm_star", PlannerType::kPrmStar},
-                                  {"rrt_connect", PlannerType::kRrtConnect}});
+  p.type = r.choice<PlannerType>("type", p.type, kPlannerTypeNames);
   p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
   p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
   const MapReader a = r.map("astar", {"connectivity", "heuristic"});

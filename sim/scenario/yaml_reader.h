@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -94,6 +95,11 @@ class MapReader {
   template <class E>
   E choice(std::string_view key, E fallback,
            std::initializer_list<std::pair<std::string_view, E>> options) const {
+    return choice(key, fallback, std::span<const std::pair<std::string_view, E>>(options));
+  }
+  template <class E>
+  E choice(std::string_view key, E fallback,
+           std::span<const std::pair<std::string_view, E>> options) const {
     if (!has(key)) return fallback;
     const std::string name = string(key, "");
     std::string list;

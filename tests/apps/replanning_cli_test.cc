@@ -49,4 +49,23 @@ TEST(ReplanningCli, WithReplanningOffTheForestScenarioCollidesWithAnUnknownTree)
   EXPECT_EQ(s["collisions"][0]["object"].get<std::string>().rfind("unknown_", 0), 0u);
 }
 
+// Run 7 of the shipped re-planning batch, which once stalled: its re-plan at 15.4 s starts
+// inside the inflation of a tree it sensed late, so the new path backs out and turns forward
+// again, a corner of about 130 degrees. Flown as a curve at the speed its tip allows, the
+// reference crawled at 2 cm/s for 30 s while the vehicle hovered (95.3 s in all); made a stop
+// and a turn in place, the corner costs seconds.
+TEST(ReplanningCli, ABatchRunThatOnceCrawledAfterAReplanFliesWithoutAStall) {
+  uavsim::testing::TempDir dir;
+  const std::string batch = std::string(UAVSIM_SOURCE_DIR) + "/scenarios/batch_replan.yaml";
+  const Outcome o = uavsim::testing::runUavsim(
+      dir.path(), "run '" + batch + "' --batch-run 7 --out r --quiet --no-scene");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto s = nlohmann::json::parse(slurp(dir.path() / "r" / "summary.json"));
+  EXPECT_EQ(s["success"], true) << s["failure"];
+  ASSERT_TRUE(s["replanning"].is_object());
+  EXPECT_LE(s["replanning"]["stalled_s"].get<double>(), 2.0);
+  // The batch's median flight is 47 s (docs/replanning.md); this run's detours cost a third more.
+  EXPECT_LT(s["flight"]["sim_time_s"].get<double>(), 70.0);
+}
+
 }  // namespace

@@ -79,8 +79,9 @@ struct Outcome {
 };
 
 // Flies `s` with the wall in its world (physics and clearance see it) along the plan made
-// without it; the map learns the wall at `sensed_at_s` (never when negative).
-Outcome flyPastWall(Scenario s, const Wall& wall, double sensed_at_s) {
+// without it; the map learns the wall at the first step at which `sense` holds.
+Outcome flyPastWall(Scenario s, const Wall& wall,
+                    const std::function<bool(const FlightData&)>& sense) {
   s.world.objects.push_back(wallObject(wall));
   const MissionPlan plan = planMission(s);  // the wall is not known to the first plan
   EXPECT_TRUE(plan.found());
@@ -95,7 +96,7 @@ Outcome flyPastWall(Scenario s, const Wall& wall, double sensed_at_s) {
   Outcome out;
   bool sensed = false;
   while (!flight.ended()) {
-    if (!sensed && sensed_at_s >= 0.0 && flight.data().t_s >= sensed_at_s) {
+    if (!sensed && sense(flight.data())) {
       map.addBox({29.5, wall.y_lo, 0.0}, {30.5, wall.y_hi, wall.z_hi});
       sensed = true;
     }
@@ -116,6 +117,13 @@ Outcome flyPastWall(Scenario s, const Wall& wall, double sensed_at_s) {
   return out;
 }
 
+// The same, the map learning the wall at `sensed_at_s` (never when negative).
+Outcome flyPastWall(Scenario s, const Wall& wall, double sensed_at_s) {
+  return flyPastWall(std::move(s), wall, [sensed_at_s](const FlightData& d) {
+    return sensed_at_s >= 0.0 && d.t_s >= sensed_at_s;
+  });
+}
+
 constexpr Wall kPartialWall{4.0, 20.0, 14.0};  // the corridor stays open at both sides
 
 TEST(Replanning, AnUnknownWallSensedInTimeIsFlownAroundWithoutCollision) {
@@ -133,6 +141,8 @@ TEST(Replanning, AnUnknownWallSensedInTimeIsFlownAroundWithoutCollision) {
   EXPECT_GT(r.replanning->extra_distance_m, 1.0);
   // The new plan starts short of the wall (at least the inflation before its face).
   EXPECT_LT(first.start_W.x(), 29.5 - 1.0);
+  // A hand-over brakes to rest and starts again from rest: no stall.
+  EXPECT_EQ(r.replanning->stalled_s, 0.0);
 }
 
 TEST(Replanning, TheReferenceIsContinuousInPositionVelocityAndAccelerationThroughTheHandOver) {
@@ -190,7 +200,53 @@ TEST(Replanning, ABlockedCorridorEndsBlockedWithTheVehicleStoppedShortOfTheWall)
   // Tried again at the check rate until the timeout.
   EXPECT_GE(static_cast<int>(r.replanning->replans.size()),
             static_cast<int>(s.replanning.blocked_timeout_s * s.replanning.rate_hz) - 1);
+  // Stalled from the braking's end (at rest, short of the goal) to the end of the flight.
+  const Replan& first = r.replanning->replans.front();
+  const double braked_s = first.handover_s + first.brake_s;
+  EXPECT_NEAR(r.replanning->stalled_s, r.log.back().t_s - braked_s, 0.1);
 }
+
+// Every planner type re-plans in flight (the OMPL planners' re-plans once threw from
+// makePlanner): each flies around the wall it learns of, except two that hold short of it
+// until the flight ends blocked: straight, whose new line would enter the sensed wall and is
+// refused, and apf, whose pure descent on the field stops in the wall's local minimum.
+class ReplanningWithEveryPlanner : public ::testing::TestWithParam<planning::PlannerType> {};
+
+TEST_P(ReplanningWithEveryPlanner, FliesAroundTheWallItLearnsOfOrHoldsShortOfIt) {
+  Scenario s = corridor();
+  s.planner.type = GetParam();
+  s.planner.ompl.iterations = 400;  // a budget, not a time limit: the flight stays repeatable
+  s.replanning.blocked_timeout_s = 2.0;
+  const Outcome o = flyPastWall(s, kPartialWall, 3.0);
+  const FlightResult& r = o.result;
+  ASSERT_TRUE(r.replanning.has_value());
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_GE(r.replanning->replans.size(), 1u);
+  if (GetParam() == planning::PlannerType::kStraight || GetParam() == planning::PlannerType::kApf) {
+    EXPECT_EQ(r.failure, Failure::kBlocked) << r.failure_detail;
+    EXPECT_EQ(r.replanning->count, 0);
+    ASSERT_FALSE(r.log.empty());
+    EXPECT_LT(r.log.back().p_W.x(), 29.5 - 1.0);
+    return;
+  }
+  EXPECT_TRUE(r.success) << failureName(r.failure) << ": " << r.failure_detail;
+  EXPECT_GE(r.replanning->count, 1);
+  // Past the wall: the goal reached beyond it, around its open ends.
+  ASSERT_FALSE(r.log.empty());
+  EXPECT_LT((r.log.back().p_W - s.mission.goal_W).norm(), s.success.goal_tolerance_m);
+}
+
+INSTANTIATE_TEST_SUITE_P(PlannerTypes, ReplanningWithEveryPlanner, ::testing::ValuesIn([] {
+                           std::vector<planning::PlannerType> types;
+                           for (const auto& [name, type] : kPlannerTypeNames) types.push_back(type);
+                           return types;
+                         }()),
+                         [](const ::testing::TestParamInfo<planning::PlannerType>& info) {
+                           for (const auto& [name, type] : kPlannerTypeNames) {
+                             if (type == info.param) return std::string(name);
+                           }
+                           return std::string("unnamed");
+                         });
 
 }  // namespace
 }  // namespace uavsim::sim

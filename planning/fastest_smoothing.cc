@@ -1,0 +1,32 @@
+#include "planning/fastest_smoothing.h"
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+
+namespace uavsim::planning {
+
+FastestSmoothing fastestSmoothing(const std::vector<Eigen::Vector3d>& polyline_W,
+                                  const DistanceField& field, const BsplineTrajectoryOptions& to,
+                                  const PathSmootherOptions& so) {
+  SmoothedPath smoothed = smoothPath(polyline_W, field, so);
+  BsplineTrajectory flown(smoothed.curve, to);
+  FastestSmoothing best{std::move(smoothed), std::move(flown)};
+  const std::vector<double> turn = best.path.corner_turn_rad;
+  std::vector<std::size_t> sharpest_first(turn.size());
+  std::iota(sharpest_first.begin(), sharpest_first.end(), std::size_t{0});
+  std::stable_sort(sharpest_first.begin(), sharpest_first.end(),
+                   [&](std::size_t a, std::size_t b) { return turn[a] > turn[b]; });
+  std::vector<std::size_t> kinks;
+  for (const std::size_t corner : sharpest_first) {
+    if (best.path.corner_distance_m[corner] == 0.0) continue;  // a kink already
+    kinks.push_back(corner);
+    SmoothedPath path = smoothPath(polyline_W, field, so, kinks);
+    BsplineTrajectory reference(path.curve, to);
+    if (!(reference.duration_s() < best.reference.duration_s())) break;
+    best = {std::move(path), std::move(reference)};
+  }
+  return best;
+}
+
+}  // namespace uavsim::planning
