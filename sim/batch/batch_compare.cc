@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
 #include "sim/batch/batch_folder.h"
@@ -48,14 +49,22 @@ LoadedBatch load(const std::filesystem::path& dir) {
             [](const RunsCsvRow& x, const RunsCsvRow& y) { return x.run < y.run; });
   std::vector<Override> sets;
   for (const std::string& s : m.sets) sets.push_back(parseOverride(s));
+  const std::filesystem::path file = locateScenarioFile(m, dir);
   try {
-    b.scenario = loadScenario(m.scenario_file, sets);
+    b.scenario = loadScenario(file.string(), sets);
   } catch (const LoadError& e) {
     throw LoadError(dir.string(), 0, 0,
-                    "its scenario file " + m.scenario_file +
-                        " (manifest.json) does not load from here, so its mission cannot be "
-                        "compared; run compare from the folder the batch ran in (" +
+                    "its scenario file " + file.string() +
+                        " (manifest.json) does not load, so its mission cannot be compared (" +
                         e.what() + ")");
+  }
+  // The pairing plants each run's random obstacles again: from the very files the batch flew.
+  if (batchContentHash(b.scenario, sets) != m.content_hash) {
+    throw LoadError(dir.string(), 0, 0,
+                    "its scenario file " + file.string() +
+                        " or its world file has changed since the batch ran (content hash " +
+                        batchContentHash(b.scenario, sets) + ", the batch's " + m.content_hash +
+                        "); compare batches against the files they flew");
   }
   return b;
 }
@@ -153,6 +162,57 @@ std::string whyNotPaired(const LoadedBatch& a, const LoadedBatch& b) {
   return "";
 }
 
+// KEY=VALUE of a --set, split at the first '='.
+std::pair<std::string, std::string> keyValue(const std::string& set) {
+  const std::size_t eq = set.find('=');
+  return eq == std::string::npos ? std::pair{set, std::string()}
+                                 : std::pair{set.substr(0, eq), set.substr(eq + 1)};
+}
+
+// What differs between the inputs of A and B, in the order a reader checks them.
+std::vector<BatchDifference> differencesOf(const LoadedBatch& a, const LoadedBatch& b) {
+  const BatchManifest &ma = a.folder.manifest, &mb = b.folder.manifest;
+  std::vector<BatchDifference> out;
+  const auto add = [&](const std::string& what, const std::string& x, const std::string& y) {
+    if (x != y) out.push_back({what, x, y});
+  };
+  add("scenario", ma.scenario, mb.scenario);
+  add("scenario file", a.scenario.file, b.scenario.file);
+  add("scenario file's contents", fileContentHash(a.scenario.file),
+      fileContentHash(b.scenario.file));
+  add("world file", a.scenario.world.file, b.scenario.world.file);
+  add("world file's contents", fileContentHash(a.scenario.world.file),
+      fileContentHash(b.scenario.world.file));
+  // --sets by key, in the order A then B gives them; the last of a key repeated wins.
+  std::vector<std::string> keys;
+  std::map<std::string, std::string> sa, sb;
+  const auto collect = [&](const std::vector<std::string>& sets,
+                           std::map<std::string, std::string>& values) {
+    for (const std::string& set : sets) {
+      const auto [key, value] = keyValue(set);
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+      values[key] = value;
+    }
+  };
+  collect(ma.sets, sa);
+  collect(mb.sets, sb);
+  constexpr const char* kNotSet = "(not set)";
+  for (const std::string& key : keys) {
+    add("--set " + key, sa.count(key) ? sa[key] : kNotSet, sb.count(key) ? sb[key] : kNotSet);
+  }
+  // Seeds and runs the files themselves set differently (a --set of them is listed above).
+  if (!sa.count("monte_carlo.seed") && !sb.count("monte_carlo.seed")) {
+    add("base seed", std::to_string(ma.seed), std::to_string(mb.seed));
+  }
+  if (!sa.count("monte_carlo.runs") && !sb.count("monte_carlo.runs")) {
+    add("runs", std::to_string(ma.runs), std::to_string(mb.runs));
+  }
+  add("shard", std::to_string(ma.shard_index) + "/" + std::to_string(ma.shard_count),
+      std::to_string(mb.shard_index) + "/" + std::to_string(mb.shard_count));
+  add("build (git commit)", ma.git_commit, mb.git_commit);
+  return out;
+}
+
 ComparedBatch compared(const LoadedBatch& b, const std::vector<MetricColumn>& metrics) {
   ComparedBatch c;
   c.folder = b.dir.string();
@@ -209,6 +269,9 @@ BatchComparison compareBatchFolders(const std::filesystem::path& dir_a,
                                      pairing, options.resamples, options.bootstrap_seed);
   c.world = a.folder.manifest.world;
   c.mission = mission_a;
+  c.label_a = options.label_a;
+  c.label_b = options.label_b;
+  c.differences = differencesOf(a, b);
   return c;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "sim/report/batch_comparison.h"
 
@@ -10,6 +11,7 @@ namespace uavsim::sim {
 struct CompareOptions {
   int resamples = 2000;  // bootstrap draws per metric
   std::uint64_t bootstrap_seed = 1;
+  std::string label_a = "A", label_b = "B";  // the names the outputs give the batches
 };
 
 // `uavsim compare A B`: reads both batch folders (manifest.json, runs.csv) and compares
@@ -17,9 +19,10 @@ struct CompareOptions {
 //
 // Same family: the two batches fly the same task, so their numbers compare: the same
 // world (manifest `world`) and the same mission (type, start, goal, line or pad, from
-// each scenario file loaded with its --sets, paths relative to the current folder as in
-// the replay commands). Anything else may differ: controller, planner, trajectory,
-// variations, seeds, run counts.
+// each scenario file loaded with its --sets; the file is found from the manifest wherever
+// compare runs: locateScenarioFile()). Anything else may differ: controller, planner,
+// trajectory, variations, seeds, run counts; the comparison lists what does (differences:
+// the --sets, the scenario and world files and their contents, seeds, runs, builds).
 //
 // Paired (run i of A against run i of B, Wilcoxon signed-rank): the same base seed and
 // runs, the same variations with the very values drawn in every run, and the same random
@@ -27,8 +30,9 @@ struct CompareOptions {
 // independent samples (Mann-Whitney U). The reason is part of the result.
 //
 // Throws LoadError (exit 2) naming the folder for a folder that is no finished batch
-// (a shard folder is fine when finished), a scenario file that cannot be loaded, and
-// two batches of different families, saying what differs.
+// (a shard folder is fine when finished), a scenario file that cannot be found or loaded or
+// whose files changed since the batch ran (the manifest's content hash), and two batches of
+// different families, saying what differs.
 BatchComparison compareBatchFolders(const std::filesystem::path& a, const std::filesystem::path& b,
                                     const CompareOptions& options);
 

@@ -24,6 +24,12 @@ std::string fileBytes(const std::string& path) {
   return s.str();
 }
 
+std::string hex64(std::uint64_t v) {
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(v));
+  return hex;
+}
+
 }  // namespace
 
 std::string BatchManifest::toJson() const {
@@ -31,6 +37,8 @@ std::string BatchManifest::toJson() const {
   j["format"] = kFormat;
   j["scenario"] = scenario;
   j["scenario_file"] = scenario_file;
+  j["scenario_path"] = scenario_path;
+  j["scenario_path_from_folder"] = scenario_path_from_folder;
   j["world"] = world;
   j["min_clearance_m"] = min_clearance_m;
   j["sets"] = sets;
@@ -55,6 +63,8 @@ BatchManifest BatchManifest::fromJson(const std::string& text, const std::string
     }
     m.scenario = j.at("scenario").get<std::string>();
     m.scenario_file = j.at("scenario_file").get<std::string>();
+    m.scenario_path = j.value("scenario_path", std::string());
+    m.scenario_path_from_folder = j.value("scenario_path_from_folder", std::string());
     m.world = j.at("world").get<std::string>();
     m.min_clearance_m = j.at("min_clearance_m").get<double>();
     m.sets = j.at("sets").get<std::vector<std::string>>();
@@ -64,6 +74,7 @@ BatchManifest BatchManifest::fromJson(const std::string& text, const std::string
     m.shard_index = j.at("shard").at(0).get<int>();
     m.shard_count = j.at("shard").at(1).get<int>();
     m.columns = j.at("columns").get<std::string>();
+    m.git_commit = j.value("git_commit", std::string());
   } catch (const nlohmann::json::exception& e) {
     throw LoadError(file, 0, 0, std::string("unreadable batch manifest: ") + e.what());
   }
@@ -85,6 +96,33 @@ std::int64_t BatchManifest::shardRuns() const {
   return runs / shard_count + (shard_index < runs % shard_count ? 1 : 0);
 }
 
+void setScenarioPaths(BatchManifest& m, const std::filesystem::path& file,
+                      const std::filesystem::path& folder) {
+  const std::filesystem::path absolute = std::filesystem::absolute(file).lexically_normal();
+  m.scenario_path = absolute.string();
+  m.scenario_path_from_folder =
+      absolute.lexically_relative(std::filesystem::absolute(folder).lexically_normal()).string();
+}
+
+std::filesystem::path locateScenarioFile(const BatchManifest& m,
+                                         const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> tried;
+  if (!m.scenario_path.empty()) tried.emplace_back(m.scenario_path);
+  if (!m.scenario_path_from_folder.empty()) tried.push_back(folder / m.scenario_path_from_folder);
+  tried.emplace_back(m.scenario_file);
+  std::string list;
+  for (const std::filesystem::path& p : tried) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(p, ec)) return p;
+    list += (list.empty() ? "" : ", ") + p.string();
+  }
+  throw LoadError(folder.string(), 0, 0,
+                  "its scenario file (manifest.json) is at none of " + list +
+                      "; compare reads it for the mission and the random obstacles");
+}
+
+std::string fileContentHash(const std::string& path) { return hex64(fnv1a64(fileBytes(path))); }
+
 std::string batchContentHash(const Scenario& base, const std::vector<Override>& sets) {
   std::string bytes = fileBytes(base.file);
   bytes += '\0';
@@ -93,9 +131,7 @@ std::string batchContentHash(const Scenario& base, const std::vector<Override>& 
     bytes += '\0';
     bytes += o.key + "=" + o.value;
   }
-  char hex[20];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
-  return hex;
+  return hex64(fnv1a64(bytes));
 }
 
 void requireSameBatch(const BatchManifest& e, const BatchManifest& w, const std::string& where,

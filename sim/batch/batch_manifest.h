@@ -17,6 +17,11 @@ struct BatchManifest {
   std::string world;              // its world\'s name (for the report)
   double min_clearance_m = 0.5;   // success.min_clearance (for the report)
   std::string scenario_file;      // as given on the command line (for replay commands)
+  // Where that file is, so that a batch can be compared from any folder: absolute, and
+  // relative to the folder holding the manifest (a checkout moved with its outputs); empty in
+  // manifests written before they were kept.
+  std::string scenario_path;
+  std::string scenario_path_from_folder;
   std::vector<std::string> sets;  // the --set arguments, KEY=VALUE, in order
   std::string content_hash;       // batchContentHash()
   std::uint64_t seed = 0;         // the base seed (monte_carlo.seed)
@@ -24,6 +29,7 @@ struct BatchManifest {
   int shard_index = 0;
   int shard_count = 1;
   std::string columns;  // the runs.csv header this build writes
+  std::string git_commit;  // of the build that last wrote the folder (read back; empty: unknown)
 
   std::string toJson() const;
   // Throws LoadError (naming `file`) for a manifest this build does not read.
@@ -35,6 +41,22 @@ struct BatchManifest {
   // How many runs the shard holds.
   std::int64_t shardRuns() const;
 };
+
+// Sets scenario_path and scenario_path_from_folder for the scenario file `file` (as given,
+// relative to the current folder) and a manifest written into `folder`.
+void setScenarioPaths(BatchManifest& manifest, const std::filesystem::path& file,
+                      const std::filesystem::path& folder);
+
+// The scenario file of the batch whose manifest.json is in `folder`, as it can be read from
+// here: its absolute path, else its path from the folder, else the path as given on the batch's
+// command line (from the current folder). Throws LoadError naming the folder and the paths
+// tried when none is a file.
+std::filesystem::path locateScenarioFile(const BatchManifest& manifest,
+                                         const std::filesystem::path& folder);
+
+// 64-bit FNV-1a (hex) of a file's bytes. Throws LoadError naming the file when it cannot be
+// read.
+std::string fileContentHash(const std::string& path);
 
 // 64-bit FNV-1a (hex) over the bytes of the scenario file, of its world file and of
 // each --set, separated by NUL bytes: equal hashes mean the same inputs. (Mesh and

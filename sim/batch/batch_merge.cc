@@ -64,6 +64,8 @@ void mergeBatches(const std::vector<std::filesystem::path>& dirs,
   BatchManifest merged = first;
   merged.shard_index = 0;
   merged.shard_count = 1;
+  // Where the scenario is, seen from the merged folder (the shards' say it from theirs).
+  if (!first.scenario_path.empty()) setScenarioPaths(merged, first.scenario_path, out_dir);
   // Over a batch folder only of this very batch (a merge done again), never of another.
   if (folderKind(out_dir) == FolderKind::kBatch) {
     requireSameBatch(BatchManifest::read(out_dir / "manifest.json"), merged,

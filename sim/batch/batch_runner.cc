@@ -131,6 +131,7 @@ BatchOutcome runBatch(const BatchOptions& o,
   BatchManifest wanted;
   wanted.scenario = base.name;
   wanted.scenario_file = o.scenario_path;
+  setScenarioPaths(wanted, o.scenario_path, o.out_dir);
   wanted.world = base.world.name;
   wanted.min_clearance_m = base.success.min_clearance_m;
   for (const Override& s : o.sets) wanted.sets.push_back(s.key + "=" + s.value);

@@ -111,6 +111,12 @@ nlohmann::ordered_json comparisonJson(const BatchComparison& c) {
   j["format"] = "uavsim-compare-1";
   j["a"] = side(c.a, c.successes_a, c.success_ci95_a);
   j["b"] = side(c.b, c.successes_b, c.success_ci95_b);
+  j["labels"] = {{"a", c.label_a}, {"b", c.label_b}};
+  nlohmann::ordered_json differences = nlohmann::ordered_json::array();
+  for (const BatchDifference& d : c.differences) {
+    differences.push_back({{"what", d.what}, {"a", d.a}, {"b", d.b}});
+  }
+  j["differences"] = std::move(differences);
   j["family"] = {{"world", c.world}, {"mission", c.mission}};
   j["paired"] = c.paired;
   j["pairing"] = c.pairing;

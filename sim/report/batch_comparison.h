@@ -40,8 +40,16 @@ struct MetricComparison {
   std::vector<double> a, b;            // the values compared (aligned when paired)
 };
 
+// One input in which the two batches differ (their manifests and files), in words.
+struct BatchDifference {
+  std::string what;  // "--set trajectory.max_speed", "scenario file", "world file's contents", ...
+  std::string a, b;  // each batch's value ("(not set)" for a --set only the other has)
+};
+
 struct BatchComparison {
   ComparedBatch a, b;  // values moved out into `metrics`
+  std::string label_a = "A", label_b = "B";  // what the reports call them (--label)
+  std::vector<BatchDifference> differences;  // empty: the same inputs
   std::string world, mission;
   bool paired = false;
   std::string pairing;  // why paired or not, in words

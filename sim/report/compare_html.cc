@@ -58,17 +58,20 @@ std::string distributions(const BatchComparison& c, std::size_t index) {
   s << "<h3>" << escapeXml(m.column.name)
     << (m.column.timing ? " <small>(timing: measures the machine)</small>" : "")
     << "</h3><div class='pair'>"
-    << barsPlot(id + "-a", "A: " + c.a.scenario + ", median " + formatNumber(*m.median_a, 4),
+    << barsPlot(id + "-a",
+                c.label_a + ": " + c.a.scenario + ", median " + formatNumber(*m.median_a, 4),
                 m.column.name, h.edges, ca, top, "#1f77b4")
-    << barsPlot(id + "-b", "B: " + c.b.scenario + ", median " + formatNumber(*m.median_b, 4),
+    << barsPlot(id + "-b",
+                c.label_b + ": " + c.b.scenario + ", median " + formatNumber(*m.median_b, 4),
                 m.column.name, h.edges, cb, top, "#ff7f0e");
   if (c.paired) {
     std::vector<double> d;
     for (std::size_t i = 0; i < m.a.size(); ++i) d.push_back(m.b[i] - m.a[i]);
     const Histogram hd = histogram(d, kBins);
     if (hd.edges.size() >= 2) {
-      s << barsPlot(id + "-d", "B - A, run by run", m.column.name + " difference", hd.edges,
-                    hd.counts, *std::max_element(hd.counts.begin(), hd.counts.end()), "#7f7f7f");
+      s << barsPlot(id + "-d", c.label_b + " - " + c.label_a + ", run by run",
+                    m.column.name + " difference", hd.edges, hd.counts,
+                    *std::max_element(hd.counts.begin(), hd.counts.end()), "#7f7f7f");
     }
   }
   s << "</div>";
@@ -83,11 +86,13 @@ std::string compareHtml(const BatchComparison& c) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
     << "<meta name='viewport' content='width=device-width'><title>uavsim compare: "
-    << escapeXml(c.a.scenario) << " vs " << escapeXml(c.b.scenario) << "</title><style>"
-    << reportCss() << ".pair{display:flex;gap:10px;flex-wrap:wrap}.sig{font-weight:bold}"
+    << escapeXml(c.label_a) << " vs " << escapeXml(c.label_b) << "</title><style>" << reportCss()
+    << ".pair{display:flex;gap:10px;flex-wrap:wrap}.sig{font-weight:bold}"
     << "h3{margin:16px 0 2px;font-size:1em}</style></head><body><h1>uavsim compare: "
-    << escapeXml(c.a.scenario) << " (A) vs " << escapeXml(c.b.scenario) << " (B)</h1>"
-    << "<table class='header'><tr><th></th><th>A</th><th>B</th></tr>"
+    << escapeXml(c.label_a) << " (" << escapeXml(c.a.scenario) << ") vs " << escapeXml(c.label_b)
+    << " (" << escapeXml(c.b.scenario) << ")</h1>"
+    << "<table class='header'><tr><th></th><th>" << escapeXml(c.label_a) << "</th><th>"
+    << escapeXml(c.label_b) << "</th></tr>"
     << "<tr><th>folder</th><td><code>" << escapeXml(c.a.folder) << "</code></td><td><code>"
     << escapeXml(c.b.folder) << "</code></td></tr><tr><th>scenario</th><td>"
     << escapeXml(c.a.scenario) << " (" << escapeXml(c.a.scenario_file) << ")</td><td>"
@@ -99,8 +104,22 @@ std::string compareHtml(const BatchComparison& c) {
     << "<td colspan='2'>" << (c.paired ? "yes: " : "no: ") << escapeXml(c.pairing)
     << "</td></tr></table>";
 
-  h << "<h2>Success rate</h2><table class='success'><tr><th>A</th><th>B</th>"
-    << "<th>B - A (95 % interval, Newcombe)</th></tr><tr><td class='n'>" << c.successes_a << " of "
+  h << "<h2>What differs</h2>";
+  if (c.differences.empty()) {
+    h << "<p>Nothing: the same files, <code>--set</code>s, base seed, runs and build.</p>";
+  } else {
+    h << "<table class='differences'><tr><th></th><th>" << escapeXml(c.label_a) << "</th><th>"
+      << escapeXml(c.label_b) << "</th></tr>";
+    for (const BatchDifference& d : c.differences) {
+      h << "<tr><th>" << escapeXml(d.what) << "</th><td><code>" << escapeXml(d.a)
+        << "</code></td><td><code>" << escapeXml(d.b) << "</code></td></tr>";
+    }
+    h << "</table>";
+  }
+
+  h << "<h2>Success rate</h2><table class='success'><tr><th>" << escapeXml(c.label_a) << "</th><th>"
+    << escapeXml(c.label_b) << "</th><th>" << escapeXml(c.label_b) << " - " << escapeXml(c.label_a)
+    << " (95 % interval, Newcombe)</th></tr><tr><td class='n'>" << c.successes_a << " of "
     << c.a.runs.size() << " = " << percent(rate_a) << " (" << percent(c.success_ci95_a.first)
     << " to " << percent(c.success_ci95_a.second) << ")</td><td class='n'>" << c.successes_b
     << " of " << c.b.runs.size() << " = " << percent(rate_b) << " ("
@@ -110,33 +129,44 @@ std::string compareHtml(const BatchComparison& c) {
     << num(100.0 * c.success_difference_ci95.second, 4) << ")</td></tr></table>";
 
   const std::string test_name = c.paired ? "Wilcoxon signed-rank" : "Mann-Whitney U";
+  const std::string la = escapeXml(c.label_a), lb = escapeXml(c.label_b);
   h << "<h2>Metrics</h2><p>Medians over the runs "
-    << (c.paired ? "where both batches have the value, run by run" : "that have the value")
-    << "; B - A with its 95 % percentile bootstrap interval (" << c.resamples
+    << (c.paired ? "where both batches have the value, run by run" : "that have the value") << "; "
+    << lb << " - " << la << " with its 95 % percentile bootstrap interval (" << c.resamples
     << " resamples); two-sided " << test_name << " test. p-values under " << kSignificance
-    << " in bold; with this many metrics some fall under it by chance.</p>"
-    << "<table class='metrics'><tr><th>metric</th><th>runs A</th><th>median A</th><th>runs B</th>"
-    << "<th>median B</th><th>B - A</th><th>95 % interval</th><th>" << (c.paired ? "V" : "U")
-    << "</th><th>p</th></tr>";
+    << " in bold; with this many metrics some fall under it by chance.</p>";
   std::string without_values;
-  for (const MetricComparison& m : c.metrics) {
-    if (m.count_a == 0 && m.count_b == 0) {
-      without_values += (without_values.empty() ? "" : ", ") + escapeXml(m.column.name);
-      continue;
+  // The flights' numbers, then apart the timing columns, which measure the machines.
+  for (const bool timing : {false, true}) {
+    if (timing) {
+      h << "<h2>Timing</h2><p>These columns measure the machines the batches ran on (wall "
+        << "time, planning time, real-time factor), not the flights: they differ between any "
+        << "two batches, and a difference here says nothing of the planner or controller.</p>";
     }
-    h << "<tr><td>" << escapeXml(m.column.name) << (m.column.timing ? " (timing)" : "")
-      << "</td><td class='n'>" << m.count_a << "</td><td class='n'>" << numOr(m.median_a)
-      << "</td><td class='n'>" << m.count_b << "</td><td class='n'>" << numOr(m.median_b)
-      << "</td><td class='n'>" << numOr(m.median_difference) << "</td><td class='n'>"
-      << (m.median_difference_ci95
-              ? num(m.median_difference_ci95->lo) + " to " + num(m.median_difference_ci95->hi)
-              : std::string("-"))
-      << "</td><td class='n'>" << (m.test ? num(m.test->statistic, 6) : std::string("-"))
-      << "</td><td class='n" << (m.test && m.test->p_value < kSignificance ? " sig" : "") << "'>"
-      << (m.test ? num(m.test->p_value, 3) + (m.test->exact ? " (exact)" : "") : std::string("-"))
-      << "</td></tr>";
+    h << "<table class='" << (timing ? "timing" : "metrics") << "'><tr><th>metric</th><th>runs "
+      << la << "</th><th>median " << la << "</th><th>runs " << lb << "</th><th>median " << lb
+      << "</th><th>" << lb << " - " << la << "</th><th>95 % interval</th><th>"
+      << (c.paired ? "V" : "U") << "</th><th>p</th></tr>";
+    for (const MetricComparison& m : c.metrics) {
+      if (m.column.timing != timing) continue;
+      if (m.count_a == 0 && m.count_b == 0) {
+        without_values += (without_values.empty() ? "" : ", ") + escapeXml(m.column.name);
+        continue;
+      }
+      h << "<tr><td>" << escapeXml(m.column.name) << "</td><td class='n'>" << m.count_a
+        << "</td><td class='n'>" << numOr(m.median_a) << "</td><td class='n'>" << m.count_b
+        << "</td><td class='n'>" << numOr(m.median_b) << "</td><td class='n'>"
+        << numOr(m.median_difference) << "</td><td class='n'>"
+        << (m.median_difference_ci95
+                ? num(m.median_difference_ci95->lo) + " to " + num(m.median_difference_ci95->hi)
+                : std::string("-"))
+        << "</td><td class='n'>" << (m.test ? num(m.test->statistic, 6) : std::string("-"))
+        << "</td><td class='n" << (m.test && m.test->p_value < kSignificance ? " sig" : "") << "'>"
+        << (m.test ? num(m.test->p_value, 3) + (m.test->exact ? " (exact)" : "") : std::string("-"))
+        << "</td></tr>";
+    }
+    h << "</table>";
   }
-  h << "</table>";
   if (!without_values.empty()) h << "<p>No values in either batch: " << without_values << ".</p>";
   h << "<h2>Distributions, A beside B</h2>";
   for (std::size_t i = 0; i < c.metrics.size(); ++i) {

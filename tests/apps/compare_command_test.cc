@@ -72,6 +72,14 @@ TEST_F(CompareCommandTest, SameSeedsAndObstaclesArePairedRunByRun) {
   EXPECT_EQ(t["test"]["exact"], true);
   EXPECT_DOUBLE_EQ(t["test"]["p_value"].get<double>(), 2.0 / 4096.0);
   EXPECT_LE(t["median_difference_ci95"][0].get<double>(), t["median_difference"].get<double>());
+  // The per-class clearance, re-planning, mapping and battery columns are compared too (the
+  // random trees are near in every run), the machine's planning times flagged as timing.
+  EXPECT_EQ(j["metrics"]["clearance.min_m_by_class.tree"]["a"]["count"], 12);
+  EXPECT_EQ(j["metrics"]["battery.consumed_mah"]["b"]["count"], 12);
+  for (const char* c : {"replanning.stalled_s", "mapping.scans"}) {
+    EXPECT_TRUE(j["metrics"].contains(c)) << c;
+  }
+  EXPECT_EQ(j["metrics"]["replanning.plan_time_ms_max"]["timing"], true);
   EXPECT_THAT(slurp(dir_.path() / "c" / "compare.html"), HasSubstr("<svg"));
   // Deterministic: the same comparison writes the same numbers.
   ASSERT_EQ(run("compare a slow --out c2 -q").exit_code, 0);
@@ -115,6 +123,95 @@ TEST_F(CompareCommandTest, RefusesOtherFamiliesAndUnfinishedBatches) {
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr("cut: error: holds an unfinished batch"));
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "out" / "compare"));
+}
+
+TEST_F(CompareCommandTest, BatchesFlownFromTwoFoldersCompareFromAThird) {
+  // Each batch flown from a folder of its own, the scenario given relative to it.
+  for (const char* folder : {"one", "two", "third"}) {
+    std::filesystem::create_directories(dir_.path() / folder);
+  }
+  ASSERT_EQ(uavsim::testing::runUavsim(dir_.path() / "one", "batch ../s.yaml --jobs 2 -q --out a")
+                .exit_code,
+            0);
+  ASSERT_EQ(uavsim::testing::runUavsim(dir_.path() / "two",
+                                       "batch ../s.yaml --jobs 2 -q --out b "
+                                       "--set trajectory.max_speed=2")
+                .exit_code,
+            0);
+  const auto manifest = nlohmann::json::parse(slurp(dir_.path() / "one" / "a" / "manifest.json"));
+  EXPECT_EQ(manifest["scenario_file"], "../s.yaml");  // as given, for the replay commands
+  EXPECT_EQ(std::filesystem::path(manifest["scenario_path"].get<std::string>()),
+            std::filesystem::absolute(dir_.path() / "s.yaml").lexically_normal());
+  EXPECT_EQ(manifest["scenario_path_from_folder"], "../../s.yaml");
+  Outcome o =
+      uavsim::testing::runUavsim(dir_.path() / "third", "compare ../one/a ../two/b --out c -q");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  nlohmann::json j = nlohmann::json::parse(slurp(dir_.path() / "third" / "c" / "compare.json"));
+  EXPECT_EQ(j["paired"], true) << j["pairing"];
+  EXPECT_EQ(j["family"]["world"], "w");
+
+  // The whole tree moved elsewhere (the absolute path gone): found from the manifest's folder.
+  uavsim::testing::TempDir moved;
+  for (const char* f : {"s.yaml", "w.yaml"}) {
+    std::filesystem::copy(dir_.path() / f, moved.path() / f);
+  }
+  std::filesystem::create_directories(moved.path() / "one");
+  std::filesystem::create_directories(moved.path() / "two");
+  std::filesystem::create_directories(moved.path() / "third");
+  std::filesystem::copy(dir_.path() / "one" / "a", moved.path() / "one" / "a");
+  std::filesystem::copy(dir_.path() / "two" / "b", moved.path() / "two" / "b");
+  std::filesystem::rename(dir_.path() / "s.yaml", dir_.path() / "s.yaml.away");
+  o = uavsim::testing::runUavsim(moved.path() / "third", "compare ../one/a ../two/b --out c -q");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+
+  // A scenario edited since the batch ran is not what it flew: refused, saying so.
+  std::ofstream(moved.path() / "s.yaml", std::ios::app) << "# edited\n";
+  o = uavsim::testing::runUavsim(moved.path() / "third", "compare ../one/a ../two/b --out d -q");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("has changed since the batch ran"));
+  // Found nowhere: the paths tried are named.
+  std::filesystem::remove(moved.path() / "s.yaml");
+  o = uavsim::testing::runUavsim(moved.path() / "third", "compare ../one/a ../two/b --out d -q");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("its scenario file (manifest.json) is at none of"));
+}
+
+TEST_F(CompareCommandTest, SaysWhatDiffersUnderTheGivenLabelsWithTimingApart) {
+  batch("a");
+  batch("slow", "--set trajectory.max_speed=2 --set controller.reactive=false");
+  const Outcome o = run("compare a slow --out c --label A=baseline --label B=slow");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("differs: --set trajectory.max_speed: baseline (not set), slow 2"));
+  EXPECT_THAT(o.out, HasSubstr("differs: --set controller.reactive: baseline (not set), slow "
+                               "false"));
+  EXPECT_THAT(o.out, HasSubstr("success: baseline "));
+  const nlohmann::json j = json("c");
+  EXPECT_EQ(j["labels"]["a"], "baseline");
+  EXPECT_EQ(j["labels"]["b"], "slow");
+  ASSERT_EQ(j["differences"].size(), 2u) << j["differences"].dump();
+  EXPECT_EQ(j["differences"][0]["what"], "--set trajectory.max_speed");
+  EXPECT_EQ(j["differences"][0]["a"], "(not set)");
+  EXPECT_EQ(j["differences"][0]["b"], "2");
+  const std::string html = slurp(dir_.path() / "c" / "compare.html");
+  EXPECT_THAT(html, HasSubstr("<h2>What differs</h2>"));
+  EXPECT_THAT(html, HasSubstr("<th>baseline</th>"));
+  // The timing columns in a table of their own, after the flights' numbers.
+  const std::size_t timing = html.find("<table class='timing'>");
+  ASSERT_NE(timing, std::string::npos);
+  EXPECT_GT(html.find("flight.wall_time_s"), timing);
+  EXPECT_LT(html.find("flight.energy_wh"), timing);
+  // Batches of the same inputs differ in nothing.
+  batch("again");
+  const Outcome same = run("compare a again --out d");
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_THAT(same.out, HasSubstr("differs: nothing"));
+  EXPECT_TRUE(json("d")["differences"].empty());
+  // A label that is not A=NAME or B=NAME.
+  for (const char* bad : {"--label C=x", "--label A=", "--label baseline"}) {
+    const Outcome refused = run(std::string("compare a slow --out e ") + bad);
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_THAT(refused.err, HasSubstr("expected A=NAME or B=NAME")) << bad;
+  }
 }
 
 }  // namespace
