@@ -23,8 +23,14 @@ enum class Failure {
   kBattery,      // the battery's voltage under load fell to its cut-off
   kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
   kBlocked,      // re-planning found no path for replanning.blocked_timeout_s
-  // (the last: runs.csv's reader takes every reason up to it)
 };
+
+// Every reason a flight can fail with, in the order above (runs.csv's reader takes these, a
+// batch's summary.json counts each).
+inline constexpr Failure kFailureReasons[] = {
+    Failure::kCollision, Failure::kTimeout,     Failure::kDiverged,
+    Failure::kClearance, Failure::kNoPath,      Failure::kLanding,
+    Failure::kBattery,   Failure::kOutOfBounds, Failure::kBlocked};
 
 // How far beyond the world's bounds the vehicle's centre may go before the flight fails.
 inline constexpr double kOutOfBoundsMargin_m = 1.0;
@@ -43,6 +49,13 @@ struct LogRow {
   Eigen::Vector4d thrust_N = Eigen::Vector4d::Zero();
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
   std::optional<double> clearance_m;  // none when the world has nothing to be near
+  // Beyond the contract's columns (appended to trajectory.csv after them):
+  Eigen::Vector4d q_WB = Eigen::Vector4d(1, 0, 0, 0);  // attitude, w, x, y, z
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();   // body rates, rad/s
+  Eigen::Vector4d rotor_speed_radps = Eigen::Vector4d::Zero();
+  Eigen::Vector3d p_est_W = Eigen::Vector3d::Zero();  // the position the controller was given
+  std::optional<double> battery_v;                    // under the last load; none: no battery
+  std::optional<double> battery_remaining_pct;        // state of charge, of the rated capacity
 };
 
 // The landing block of summary.json (land missions). The touchdown fields are none when the

@@ -41,10 +41,17 @@ void flatten(const nlohmann::ordered_json& summary,
       continue;
     }
     if (!value.is_object()) continue;  // a section that does not apply (null)
+    const auto number = [&](const std::string& name, const nlohmann::ordered_json& v) {
+      if (!v.is_number() && !v.is_null()) return;
+      out.emplace_back(name, v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+    };
     for (const auto& [child, v] : value.items()) {
-      if (!v.is_number() && !v.is_null()) continue;
-      out.emplace_back(key + "." + child,
-                       v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+      if (v.is_object()) {  // a map of numbers (clearance.min_m_by_class)
+        for (const auto& [grandchild, w] : v.items())
+          number(key + "." + child + "." + grandchild, w);
+        continue;
+      }
+      number(key + "." + child, v);
     }
   }
 }
@@ -74,10 +81,8 @@ bool readCell(const std::string& cell, std::optional<double>& value) {
 // The failure column of a row a run wrote: empty, a contract reason, or "error".
 bool knownFailure(const std::string& failure) {
   if (failure.empty() || failure == "error") return true;
-  // Every reason after kNone, up to the last one the enum declares.
-  for (int f = static_cast<int>(Failure::kNone) + 1; f <= static_cast<int>(Failure::kBlocked);
-       ++f) {
-    if (failure == failureName(static_cast<Failure>(f))) return true;
+  for (const Failure f : kFailureReasons) {
+    if (failure == failureName(f)) return true;
   }
   return false;
 }
@@ -97,8 +102,12 @@ RunsCsvLayout runsCsvLayout(const MonteCarloParams& mc) {
   // metric, a distance is).
   FlightResult typical;
   typical.clearance_per_object.push_back({"object", "generic", 1.0, 0.0, {}});
-  // And a landing block, so that every batch has the same columns, land missions or not.
+  // And the blocks that apply to some flights only (landing, battery, mapping, re-planning), so
+  // that every batch has the same columns, whatever it flies.
   typical.landing = LandingSummary{"pad", 0.0, 0.0, 0.0, Eigen::Vector2d::Zero(), true};
+  typical.battery = BatterySummary{};
+  typical.mapping = MappingSummary{};
+  typical.replanning = ReplanningSummary{};
   for (const auto& [name, value] : flattenSummaryMetrics(typical)) {
     layout.metrics.push_back(name);
   }
@@ -128,7 +137,8 @@ RunsCsvLayout runsCsvLayoutFromHeader(const std::string& header) {
 bool isTimingColumn(const std::string& column) {
   return column == "planning.time_ms" || column == "flight.wall_time_s" ||
          column == "flight.real_time_factor" || column == "control.step_time_us_mean" ||
-         column == "control.step_time_us_max";
+         column == "control.step_time_us_max" || column == "replanning.plan_time_ms_mean" ||
+         column == "replanning.plan_time_ms_max" || column == "mapping.scan_time_us_mean";
 }
 
 std::vector<std::pair<std::string, std::optional<double>>> flattenSummaryMetrics(

@@ -17,10 +17,9 @@ nlohmann::ordered_json batchSummaryJson(const BatchManifest& m, const RunsCsvLay
   j["runs"] = rows.size();
   long long successes = 0;
   json failures = json::object();
-  for (const char* reason : {"collision", "timeout", "diverged", "clearance", "no_path", "landing",
-                             "battery", "out_of_bounds", "error"}) {
-    failures[reason] = 0;
-  }
+  // Every reason a run can end with, 0 when none did, so that every batch has the same keys.
+  for (const Failure f : kFailureReasons) failures[failureName(f)] = 0;
+  failures["error"] = 0;
   json failed = json::array();
   for (const RunsCsvRow& r : rows) {
     if (r.success) {

@@ -54,9 +54,20 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
     per_object.push_back(std::move(entry));
   }
   const ObjectClearance* closest = r.minClearance();
+  // The smallest per class, every class listed (null: none in the world), so that a batch's
+  // runs.csv has the same columns whatever its world holds.
+  json by_class = json::object();
+  for (const std::string_view c : kClearanceClasses) {
+    std::optional<double> least;
+    for (const ObjectClearance& o : r.clearance_per_object) {
+      if (o.object_class == c && (!least || o.min_m < *least)) least = o.min_m;
+    }
+    by_class[std::string(c)] = orNull(least);
+  }
   j["clearance"] = {{"min_m", closest ? json(closest->min_m) : json(nullptr)},
                     {"min_object", closest ? json(closest->name) : json(nullptr)},
                     {"min_time_s", closest ? json(closest->time_s) : json(nullptr)},
+                    {"min_m_by_class", by_class},
                     {"per_object", per_object}};
   json collisions = json::array();
   for (const CollisionEvent& c : r.collisions) {

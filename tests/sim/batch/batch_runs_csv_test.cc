@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -43,6 +44,53 @@ TEST(RunsCsvRow, ALineReadsBackAsTheVeryRowWritten) {
   }
   EXPECT_EQ(back->metric(layout, "flight.energy_wh"), std::numeric_limits<double>::denorm_min());
   EXPECT_EQ(runsCsvLine(*back), line);
+}
+
+TEST(RunsCsvLayout, HasTheReplanningMappingBatteryAndPerClassClearanceColumns) {
+  const RunsCsvLayout layout = runsCsvLayout(MonteCarloParams{});
+  const auto has = [&](const std::string& c) {
+    return std::find(layout.metrics.begin(), layout.metrics.end(), c) != layout.metrics.end();
+  };
+  for (const char* c : {"replanning.count", "replanning.attempts", "replanning.stalled_s",
+                        "replanning.extra_distance_m", "mapping.scans", "mapping.held_fraction",
+                        "mapping.unknown_held_fraction", "battery.consumed_mah",
+                        "battery.min_voltage_v", "battery.remaining_pct"}) {
+    EXPECT_TRUE(has(c)) << c;
+  }
+  for (const std::string_view c : kClearanceClasses) {
+    EXPECT_TRUE(has("clearance.min_m_by_class." + std::string(c))) << c;
+  }
+  for (const char* c : {"replanning.plan_time_ms_mean", "replanning.plan_time_ms_max",
+                        "mapping.scan_time_us_mean"}) {
+    EXPECT_TRUE(has(c)) << c;
+    EXPECT_TRUE(isTimingColumn(c)) << c;  // the machine's, not the flight's
+  }
+  EXPECT_FALSE(isTimingColumn("replanning.stalled_s"));
+
+  // A run near two conductors of one line and a tower, re-planning and with a battery.
+  FlightResult r;
+  r.success = true;
+  r.clearance_per_object = {{"phase_a", "line", 3.2, 10.0, {}},
+                            {"phase_b", "line", 2.1, 12.0, {}},
+                            {"tower_1", "tower", 5.0, 11.0, {}},
+                            {"ground", "ground", 7.5, 0.0, {}}};
+  r.replanning = ReplanningSummary{};
+  r.replanning->count = 3;
+  r.replanning->stalled_s = 1.5;
+  r.battery = BatterySummary{812.5, 15.1, 14.9, 83.75};
+  const RunsCsvRow row = runsCsvRow(layout, 0, 1, r, {});
+  EXPECT_EQ(row.metric(layout, "clearance.min_m_by_class.line"), 2.1);
+  EXPECT_EQ(row.metric(layout, "clearance.min_m_by_class.tower"), 5.0);
+  EXPECT_EQ(row.metric(layout, "clearance.min_m_by_class.ground"), 7.5);
+  EXPECT_FALSE(row.metric(layout, "clearance.min_m_by_class.tree"));  // none in the world
+  EXPECT_EQ(row.metric(layout, "clearance.min_m"), 2.1);
+  EXPECT_EQ(row.metric(layout, "replanning.count"), 3.0);
+  EXPECT_EQ(row.metric(layout, "replanning.stalled_s"), 1.5);
+  EXPECT_EQ(row.metric(layout, "battery.consumed_mah"), 812.5);
+  EXPECT_FALSE(row.metric(layout, "mapping.scans"));  // no range sensor: null, an empty cell
+  const std::optional<RunsCsvRow> back = parseRunsCsvRow(layout, runsCsvLine(row));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->metric(layout, "clearance.min_m_by_class.line"), 2.1);
 }
 
 TEST(RunsCsvRow, LinesCutShortOrGarbledAreNotRows) {
