@@ -3,7 +3,9 @@
 #include <cctype>
 #include <charconv>
 
+#include "sim/report/run_outputs.h"
 #include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::apps {
 
@@ -72,6 +74,26 @@ std::filesystem::path outputDir(const std::string& out_dir, const std::string& s
   }
   if (folder.empty() || folder == "." || folder == "..") folder = "scenario";
   return std::filesystem::path("out") / folder;
+}
+
+std::string runHelpFooter() {
+  std::string h =
+      "Exit codes:\n"
+      "  0  the command did its work (a flight that failed is still a result: see success in\n"
+      "     summary.json)\n"
+      "  1  an internal failure\n"
+      "  2  bad input or usage (FILE:LINE:COL: error: KEY: what is expected); nothing written\n"
+      "Writes into --out (default out/<scenario name>/):\n";
+  for (const sim::RunOutputFile& f : sim::kRunOutputFiles) {
+    std::string name(f.name);
+    name.resize(16, ' ');
+    h += "  " + name + std::string(f.what);
+    if (!f.when.empty()) h += " (" + std::string(f.when) + ")";
+    h += "\n";
+  }
+  h += "Planners (planner.type, or --set planner.type=NAME):\n ";
+  for (const auto& [name, type] : sim::kPlannerTypeNames) h += " " + std::string(name);
+  return h + "\n";
 }
 
 }  // namespace uavsim::apps

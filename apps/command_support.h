@@ -26,6 +26,10 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag
 inline const std::vector<std::string> kBatchOutputFiles = {"manifest.json", "runs.csv",
                                                            "summary.json", "report.html", ".lock"};
 
+// What `uavsim run --help` adds after the options: the exit codes, the files a run writes
+// (sim/report/run_outputs.h) and the planner types (planner.type).
+std::string runHelpFooter();
+
 // `--out`, or out/<scenario name>/ with the name made a safe folder name.
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name);
 

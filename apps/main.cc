@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", run.scenario_path, "Scenario YAML file")->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>/)");
   std::string run_seed, batch_seed_text, compare_seed;
-  run_cmd->add_option("--seed", run_seed, "Seed of the run (overrides sim.seed)");
+  run_cmd->add_option("--seed", run_seed, "Seed of the run (overrides sim.seed), 0 to 2^64 - 1")
+      ->type_name("UINT");
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
   run_cmd->add_flag("--no-scene", run.no_scene, "Write no scene.glb and no 3D view in report.html");
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
             return path.empty() ? std::string("expected a file path, got an empty string") : "";
           },
           "PATH"));
+  run_cmd->footer(uavsim::apps::runHelpFooter());
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
       ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));
@@ -56,7 +58,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("scenario", batch.scenario_path, "Scenario YAML file")->required();
   batch_cmd->add_option("--runs", batch_runs, "Runs of the batch (overrides monte_carlo.runs)")
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
-  batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)");
+  batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)")
+      ->type_name("UINT");
   batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: one per core)")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   batch_cmd->add_option("--shard", batch.shard, "Run only shard K of M: runs i with i mod M == K");
@@ -82,7 +85,10 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
   compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBootstrapResamples));
-  compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)");
+  compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)")
+      ->type_name("UINT");
+  compare_cmd->add_option("--label", compare.labels,
+                          "A=NAME or B=NAME: what the outputs call batch A or B (repeatable)");
   compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
 
   std::vector<std::string> validate_files, validate_sets;
@@ -124,6 +130,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
 
+  std::string help_topic;
+  CLI::App* help_cmd = app.add_subcommand("help", "Print the help of uavsim, or of COMMAND");
+  help_cmd->add_option("command", help_topic, "A command (run, batch, ...)");
+
   // The first word that is not an option names the command.
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
@@ -157,6 +167,22 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  }
+
+  if (help_cmd->parsed()) {
+    // As --help prints them (App::help() would print the help command's own, now parsed).
+    if (help_topic.empty()) {
+      std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+      return 0;
+    }
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == help_topic && sub != help_cmd) {
+        std::cout << sub->help(app.get_name());
+        return 0;
+      }
+    }
+    std::cerr << "uavsim help: error: no command '" << help_topic << "' (uavsim help lists them)\n";
     return 2;
   }
 

@@ -13,6 +13,7 @@
 #include "sim/report/detail_csv.h"
 #include "sim/report/output_files.h"
 #include "sim/report/report_html.h"
+#include "sim/report/run_outputs.h"
 #include "sim/report/scene_glb.h"
 #include "sim/report/shell_quote.h"
 #include "sim/report/summary_json.h"
@@ -52,11 +53,8 @@ int runCommand(const RunOptions& o) {
   // What the run writes into the folder, named now: the folder is checked before the flight,
   // so that a wrong --out costs nothing. sim.save_map: map.bt beside the other outputs;
   // --save-map PATH: there instead.
-  std::vector<std::string> names = {"summary.json", "trajectory.csv", "clearance.csv"};
-  if (!o.no_scene) names.push_back("scene.glb");
-  names.push_back("report.html");
-  if (scenario.sim.detail_log) names.push_back("detail.csv");
-  if (scenario.sim.save_map && o.save_map.empty()) names.push_back("map.bt");
+  const std::vector<std::string> names = sim::runOutputNames(
+      o.no_scene, scenario.sim.detail_log, scenario.sim.save_map && o.save_map.empty());
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   checkOutputFolder(dir, "--out", names);
   sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");

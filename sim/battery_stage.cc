@@ -30,4 +30,12 @@ std::optional<BatterySummary> BatteryStage::summary() const {
   return b;
 }
 
+std::optional<double> BatteryStage::voltage_V() const {
+  return battery_ ? std::optional<double>(battery_->lastVoltage_V()) : std::nullopt;
+}
+
+std::optional<double> BatteryStage::remaining_pct() const {
+  return battery_ ? std::optional<double>(100.0 * battery_->remainingFraction()) : std::nullopt;
+}
+
 }  // namespace uavsim::sim

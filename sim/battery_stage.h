@@ -24,6 +24,9 @@ class BatteryStage {
   // False once the pack has reached its cut-off (the flight ends with failure "battery").
   bool draw(const MotorModel& motors, double dt_s);
   std::optional<BatterySummary> summary() const;
+  // The voltage under the last load and the state of charge (%); none without a battery.
+  std::optional<double> voltage_V() const;
+  std::optional<double> remaining_pct() const;
 
  private:
   std::optional<Battery> battery_;

@@ -157,6 +157,8 @@ struct Flight::Impl {
         landing(s, replanning.track()),
         settle(s, landing.track(), dt_s),
         log(s.sim.physics_hz, s.sim.log_hz),
+        detail_clock(s.sim.physics_hz,
+                     s.sim.detail_log_hz > 0 ? s.sim.detail_log_hz : s.sim.physics_hz),
         metrics(1.0 / s.sim.log_hz, landing.landing()),
         max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
     r.scenario = s.name;
@@ -195,6 +197,7 @@ struct Flight::Impl {
   LandingPhase landing;                   // a landing appends the final descent to the reference
   GoalSettle settle;
   FlightLog log;
+  RateClock detail_clock;  // detail.csv's rows (sim.detail_log_hz)
   FlightMetrics metrics;
   const std::int64_t max_steps;
   ExternalCommand command;
@@ -263,7 +266,7 @@ bool Flight::Impl::step() {
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
   clearance.sample(d, moving);
-  if (log.sample(d, actuation.motors().thrust_N(), r.log) && !landing.touchedDown()) {
+  if (log.sample(d, actuation.motors(), battery, r.log) && !landing.touchedDown()) {
     metrics.addLoggedVelocity(d.x.v_W);  // the touchdown's impact is not a manoeuvre
   }
   if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) {
@@ -284,7 +287,7 @@ bool Flight::Impl::step() {
 
   battery.limit(actuation);
   actuation.update(d, physics);
-  if (s.sim.detail_log) {
+  if (s.sim.detail_log && detail_clock.due(d.n)) {
     r.detail.push_back({d.t_s, d.x.p_W, d.x.v_W,
                         Eigen::Vector4d(d.x.q_WB.w(), d.x.q_WB.x(), d.x.q_WB.y(), d.x.q_WB.z()),
                         d.x.omega_B, actuation.motors().speed_radps(),

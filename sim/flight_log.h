@@ -3,20 +3,22 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sim/battery_stage.h"
 #include "sim/flight_data.h"
 #include "sim/flight_result.h"
 #include "sim/rate_clock.h"
 
 namespace uavsim::sim {
 
-// Stage "log": one trajectory.csv row at log_hz. Reads d (time, true state, the reference
-// of the last control step, wind, the last clearance) and the rotor thrusts.
+// Stage "log": one trajectory.csv row at log_hz. Reads d (time, true state, the estimate, the
+// reference of the last control step, wind, the last clearance), the rotors and the battery.
 class FlightLog {
  public:
   FlightLog(int physics_hz, int log_hz) : clock_(physics_hz, log_hz) {}
 
   // Appends a row to `rows` when step d.n is due one; returns whether it did.
-  bool sample(const FlightData& d, const Eigen::Vector4d& thrust_N, std::vector<LogRow>& rows);
+  bool sample(const FlightData& d, const MotorModel& motors, const BatteryStage& battery,
+              std::vector<LogRow>& rows);
 
  private:
   RateClock clock_;

@@ -4,32 +4,67 @@
 
 namespace uavsim::sim {
 
-const char* const kTrajectoryCsvHeader =
-    "t,x,y,z,vx,vy,vz,roll,pitch,yaw,x_ref,y_ref,z_ref,yaw_ref,thrust_1,thrust_2,thrust_3,"
-    "thrust_4,wind_x,wind_y,wind_z,clearance";
+std::array<std::optional<double>, std::size(kTrajectoryCsvColumns)> trajectoryCsvValues(
+    const LogRow& r) {
+  return {r.t_s,
+          r.p_W.x(),
+          r.p_W.y(),
+          r.p_W.z(),
+          r.v_W.x(),
+          r.v_W.y(),
+          r.v_W.z(),
+          r.rpy_rad.x(),
+          r.rpy_rad.y(),
+          r.rpy_rad.z(),
+          r.p_ref_W.x(),
+          r.p_ref_W.y(),
+          r.p_ref_W.z(),
+          r.yaw_ref_rad,
+          r.thrust_N[0],
+          r.thrust_N[1],
+          r.thrust_N[2],
+          r.thrust_N[3],
+          r.wind_W.x(),
+          r.wind_W.y(),
+          r.wind_W.z(),
+          r.clearance_m,
+          r.q_WB[0],
+          r.q_WB[1],
+          r.q_WB[2],
+          r.q_WB[3],
+          r.omega_B.x(),
+          r.omega_B.y(),
+          r.omega_B.z(),
+          r.rotor_speed_radps[0],
+          r.rotor_speed_radps[1],
+          r.rotor_speed_radps[2],
+          r.rotor_speed_radps[3],
+          r.p_est_W.x(),
+          r.p_est_W.y(),
+          r.p_est_W.z(),
+          r.battery_v,
+          r.battery_remaining_pct};
+}
 
 std::string trajectoryCsv(const FlightResult& r) {
-  std::string out = kTrajectoryCsvHeader;
+  std::string out;
+  for (const std::string_view c : kTrajectoryCsvColumns) {
+    out += out.empty() ? "" : ",";
+    out += c;
+  }
   out += '\n';
-  out.reserve(out.size() + r.log.size() * 260);
+  out.reserve(out.size() + r.log.size() * 460);
   char buffer[64];
-  const auto put = [&](double v, char sep) {
-    const int n = std::snprintf(buffer, sizeof buffer, "%.10g%c", v, sep);
-    out.append(buffer, static_cast<std::size_t>(n));
-  };
   for (const LogRow& row : r.log) {
-    put(row.t_s, ',');
-    for (int i = 0; i < 3; ++i) put(row.p_W[i], ',');
-    for (int i = 0; i < 3; ++i) put(row.v_W[i], ',');
-    for (int i = 0; i < 3; ++i) put(row.rpy_rad[i], ',');
-    for (int i = 0; i < 3; ++i) put(row.p_ref_W[i], ',');
-    put(row.yaw_ref_rad, ',');
-    for (int i = 0; i < 4; ++i) put(row.thrust_N[i], ',');
-    for (int i = 0; i < 3; ++i) put(row.wind_W[i], ',');
-    if (row.clearance_m) {
-      put(*row.clearance_m, '\n');
-    } else {
-      out += '\n';
+    const auto values = trajectoryCsvValues(row);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const char sep = i + 1 == values.size() ? '\n' : ',';
+      if (!values[i]) {
+        out += sep;
+        continue;
+      }
+      const int n = std::snprintf(buffer, sizeof buffer, "%.10g%c", *values[i], sep);
+      out.append(buffer, static_cast<std::size_t>(n));
     }
   }
   return out;

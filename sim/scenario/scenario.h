@@ -183,6 +183,7 @@ struct SimParams {
   int log_hz = 100;
   int clearance_hz = 100;
   bool detail_log = false;  // detail.csv: the state and rotor speeds at every physics step
+  int detail_log_hz = 0;    // detail.csv's rows per second (RateClock); 0: every physics step
   bool save_map = false;    // map.bt: the online map at the end (needs a range sensor)
   double max_time_s = 120.0;
   std::uint64_t seed = 1;

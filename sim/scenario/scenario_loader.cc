@@ -463,8 +463,19 @@ Bounds readRegion(const MapReader& parent, const World& world) {
 
 RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_rate,
                                   int physics_hz) {
+  // The angles' keys carry the contract's unit suffix; the names without it are refused with
+  // the new ones (they meant degrees too).
+  if (const YamlValue range = sensors.value("range"); range.node.IsMap()) {
+    for (const char* old_key : {"horizontal_fov", "vertical_fov"}) {
+      if (range.node[old_key].IsDefined()) {
+        sensors.fail({range.node[old_key], range.path + "." + old_key},
+                     std::string("renamed ") + old_key + "_deg (degrees); write " + old_key +
+                         "_deg instead of " + old_key);
+      }
+    }
+  }
   const MapReader r =
-      sensors.map("range", {"type", "horizontal_fov", "vertical_fov", "horizontal_beams",
+      sensors.map("range", {"type", "horizontal_fov_deg", "vertical_fov_deg", "horizontal_beams",
                             "vertical_beams", "min_range", "max_range", "rate_hz", "sigma",
                             "dropout", "beam_divergence", "min_return_fraction", "mount"});
   (void)r.required("type");
@@ -474,10 +485,10 @@ RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_
   RangeSensorParams p = rangeSensorDefaults(type);
   const bool lidar = type == RangeSensorType::kLidar;
   p.horizontal_fov_deg =
-      r.number("horizontal_fov", p.horizontal_fov_deg,
+      r.number("horizontal_fov_deg", p.horizontal_fov_deg,
                lidar ? Bound{0.0, 360.0, true, false, "an angle in (0, 360] deg"}
                      : Bound{0.0, 180.0, true, true, "an angle in (0, 180) deg"});
-  p.vertical_fov_deg = r.number("vertical_fov", p.vertical_fov_deg,
+  p.vertical_fov_deg = r.number("vertical_fov_deg", p.vertical_fov_deg,
                                 lidar ? Bound{0.0, 180.0, true, false, "an angle in (0, 180] deg"}
                                       : Bound{0.0, 180.0, true, true, "an angle in (0, 180) deg"});
   p.horizontal_beams = static_cast<int>(
@@ -652,7 +663,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
 
 SimParams readSim(const MapReader& s) {
   const MapReader r = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
-                                    "max_time", "seed", "detail_log", "save_map"});
+                                    "max_time", "seed", "detail_log", "detail_log_hz", "save_map"});
   SimParams p;
   p.physics_hz = static_cast<int>(r.integer("physics_hz", p.physics_hz, 1, 1000000));
   p.control_hz = static_cast<int>(r.integer("control_hz", p.control_hz, 1, p.physics_hz));
@@ -673,12 +684,22 @@ SimParams readSim(const MapReader& s) {
       r.number("max_time", p.max_time_s, {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
   p.seed = r.unsignedInteger("seed", p.seed);
   p.detail_log = r.boolean("detail_log", p.detail_log);
+  if (r.has("detail_log_hz")) {
+    if (!p.detail_log) {
+      r.fail(r.value("detail_log_hz"),
+             "decimates detail.csv, which only sim.detail_log: true writes; set it, or leave "
+             "detail_log_hz out");
+    }
+    p.detail_log_hz = static_cast<int>(r.integer("detail_log_hz", p.physics_hz, 1, p.physics_hz));
+  }
+  const double detail_hz = p.detail_log_hz > 0 ? p.detail_log_hz : p.physics_hz;
   p.save_map = r.boolean("save_map", p.save_map);
   // A flight keeps every logged row (the report and the outputs are written from them), and a
   // detail log a row per physics step: both are estimated here, before a step is flown.
   if (!largeInputsAllowed()) {
     const double steps = std::ceil(p.max_time_s * p.physics_hz);
-    const double rows = std::ceil(p.max_time_s * p.log_hz) + (p.detail_log ? steps : 0.0);
+    const double rows = std::ceil(p.max_time_s * p.log_hz) +
+                        (p.detail_log ? std::ceil(p.max_time_s * detail_hz) : 0.0);
     const auto at = [&](const char* key) {
       return r.has(key) ? r.value(key) : r.value("max_time");
     };
@@ -690,14 +711,17 @@ SimParams readSim(const MapReader& s) {
                  "; shorten max_time or lower physics_hz (--allow-large lifts this)");
     }
     if (rows > static_cast<double>(InputLimits::kMaxLogRows)) {
-      r.fail(at(p.detail_log ? "detail_log" : "log_hz"),
-             "max_time x " +
-                 std::string(p.detail_log ? "(log_hz + physics_hz, detail_log)" : "log_hz") +
-                 " is " + formatCount(rows) + " logged rows, " +
-                 formatBytes(rows * InputLimits::kLogBytesPerRow) +
-                 " kept in memory, above the limit of " +
-                 formatCount(static_cast<double>(InputLimits::kMaxLogRows)) +
-                 " rows; shorten max_time or lower log_hz (--allow-large lifts this)");
+      r.fail(
+          at(p.detail_log ? (r.has("detail_log_hz") ? "detail_log_hz" : "detail_log") : "log_hz"),
+          "max_time x " +
+              std::string(!p.detail_log            ? "log_hz"
+                          : r.has("detail_log_hz") ? "(log_hz + detail_log_hz, detail_log)"
+                                                   : "(log_hz + physics_hz, detail_log)") +
+              " is " + formatCount(rows) + " logged rows, " +
+              formatBytes(rows * InputLimits::kLogBytesPerRow) +
+              " kept in memory, above the limit of " +
+              formatCount(static_cast<double>(InputLimits::kMaxLogRows)) +
+              " rows; shorten max_time or lower log_hz (--allow-large lifts this)");
     }
   }
   return p;
@@ -935,8 +959,9 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.sim = readSim(s);
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
   if (sc.sim.save_map && !sc.disturbances.sensors.range) {
-    const MapReader sim = s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz",
-                                        "max_time", "seed", "detail_log", "save_map"});
+    const MapReader sim =
+        s.map("sim", {"physics_hz", "control_hz", "log_hz", "clearance_hz", "max_time", "seed",
+                      "detail_log", "detail_log_hz", "save_map"});
     sim.fail(sim.value("save_map"),
              "the map is built from a range sensor: add disturbances.sensors.range, or set "
              "save_map: false");

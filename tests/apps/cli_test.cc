@@ -2,13 +2,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/apps/cli_harness.h"
 #include "tests/sim/temp_files.h"
@@ -56,9 +59,10 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
   const std::string csv = slurp(dir_.path() / "result" / "trajectory.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "t,x,y,z,vx,vy,vz,roll,pitch,yaw,x_ref,y_ref,z_ref,yaw_ref,thrust_1,thrust_2,"
-            "thrust_3,thrust_4,wind_x,wind_y,wind_z,clearance");
+  // The contract's columns first and in its order; the extensions after them.
+  EXPECT_THAT(csv.substr(0, csv.find('\n')),
+              StartsWith("t,x,y,z,vx,vy,vz,roll,pitch,yaw,x_ref,y_ref,z_ref,yaw_ref,thrust_1,"
+                         "thrust_2,thrust_3,thrust_4,wind_x,wind_y,wind_z,clearance,"));
   // No temporary file is left beside the outputs.
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir_.path() / "result")) {
@@ -71,6 +75,129 @@ TEST_F(CliTest, RunWritesTheThreeOutputsAndExitsZero) {
   const std::string clearance = slurp(dir_.path() / "result" / "clearance.csv");
   EXPECT_EQ(clearance.substr(0, clearance.find('\n')), "name,class,min_m,time_s,x,y,z");
   EXPECT_EQ(clearance.rfind("ground,ground,", clearance.find('\n') + 1), clearance.find('\n') + 1);
+}
+
+// The header's columns and each row's cells, by name.
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> cells(1);
+    for (char c : l) {
+      if (c == ',') {
+        cells.emplace_back();
+      } else {
+        cells.back().push_back(c);
+      }
+    }
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST_F(CliTest, TrajectoryCsvAppendsAttitudeRatesRotorsEstimateAndBattery) {
+  scenario("s.yaml");
+  ASSERT_EQ(run("run s.yaml --out r --quiet").exit_code, 0);
+  const std::string csv = slurp(dir_.path() / "r" / "trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,x,y,z,vx,vy,vz,roll,pitch,yaw,x_ref,y_ref,z_ref,yaw_ref,thrust_1,thrust_2,"
+            "thrust_3,thrust_4,wind_x,wind_y,wind_z,clearance,qw,qx,qy,qz,wx,wy,wz,rotor_1,"
+            "rotor_2,rotor_3,rotor_4,x_est,y_est,z_est,battery_v,battery_pct");
+  const auto rows = readCsv(csv);
+  ASSERT_GT(rows.size(), 100u);
+  const auto summary = nlohmann::json::parse(slurp(dir_.path() / "r" / "summary.json"));
+  const double kf = 1.25e-5;  // the f450's thrust coefficient (vehicle.md): T = kf w^2
+  for (const auto& row : rows) {
+    const auto d = [&](const char* k) { return std::stod(row.at(k)); };
+    const double qn = std::hypot(std::hypot(d("qw"), d("qx")), std::hypot(d("qy"), d("qz")));
+    ASSERT_NEAR(qn, 1.0, 1e-8) << row.at("t");
+    // The quaternion's yaw is the yaw column's.
+    const double yaw = std::atan2(2 * (d("qw") * d("qz") + d("qx") * d("qy")),
+                                  1 - 2 * (d("qy") * d("qy") + d("qz") * d("qz")));
+    ASSERT_NEAR(std::remainder(yaw - d("yaw"), 2 * M_PI), 0.0, 1e-7) << row.at("t");
+    for (const char* k : {"1", "2", "3", "4"}) {
+      const double w = d((std::string("rotor_") + k).c_str());
+      ASSERT_NEAR(kf * w * w, d((std::string("thrust_") + k).c_str()), 1e-8) << row.at("t");
+    }
+    // The truth estimator hands the controller the true position.
+    ASSERT_EQ(row.at("x_est"), row.at("x"));
+    ASSERT_EQ(row.at("z_est"), row.at("z"));
+    // The f450's 4S pack: above its cut-off (4 x 3.3 V) and the summary's lowest voltage.
+    ASSERT_GT(d("battery_v"), 13.2);
+    ASSERT_GE(d("battery_v"), summary["battery"]["min_voltage_v"].get<double>() - 1e-6);
+    ASSERT_LE(d("battery_pct"), 100.0);
+  }
+  // Draining, to the summary's charge left at the end.
+  EXPECT_LT(std::stod(rows.back().at("battery_pct")), std::stod(rows.front().at("battery_pct")));
+  EXPECT_NEAR(std::stod(rows.back().at("battery_pct")),
+              summary["battery"]["remaining_pct"].get<double>(), 0.01);
+  // Without a battery the battery's cells are empty.
+  ASSERT_EQ(run("run s.yaml --out nb --quiet --set vehicle.battery=none").exit_code, 0);
+  const auto plain = readCsv(slurp(dir_.path() / "nb" / "trajectory.csv"));
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(plain.front().at("battery_v"), "");
+  EXPECT_EQ(plain.front().at("battery_pct"), "");
+}
+
+TEST_F(CliTest, DetailLogHzDecimatesDetailCsv) {
+  scenario("s.yaml");
+  const auto rowsOf = [&](const std::string& out) {
+    const std::string csv = slurp(dir_.path() / out / "detail.csv");
+    return std::count(csv.begin(), csv.end(), '\n') - 1;
+  };
+  ASSERT_EQ(run("run s.yaml --out every --quiet --set sim.max_time=3 --set sim.detail_log=true")
+                .exit_code,
+            0);
+  ASSERT_EQ(run("run s.yaml --out tenth --quiet --set sim.max_time=3 --set sim.detail_log=true "
+                "--set sim.detail_log_hz=100")
+                .exit_code,
+            0);
+  const auto every = rowsOf("every"), tenth = rowsOf("tenth");
+  EXPECT_GT(every, 1000);  // a row per physics step (1 kHz) of the flight
+  // One row in ten: at the steps 0, 10, 20, ... of the same flight.
+  EXPECT_EQ(tenth, (every + 9) / 10);
+  const auto a = readCsv(slurp(dir_.path() / "every" / "detail.csv"));
+  const auto b = readCsv(slurp(dir_.path() / "tenth" / "detail.csv"));
+  EXPECT_EQ(b[3], a[30]);
+  // It decimates what only detail_log writes, and within physics_hz.
+  Outcome o = run("run s.yaml --out x --quiet --set sim.detail_log_hz=100");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("detail_log_hz: decimates detail.csv, which only sim.detail_log"));
+  o = run("run s.yaml --out x --quiet --set sim.detail_log=true --set sim.detail_log_hz=5000");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("detail_log_hz"));
+}
+
+TEST_F(CliTest, HelpNamesEveryCommandAndRunsHelpItsExitCodesOutputsAndPlanners) {
+  const Outcome all = run("help");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  for (const char* c : {"run", "batch", "merge", "compare", "validate", "plan", "bench-planner"}) {
+    EXPECT_THAT(all.out, HasSubstr(c));
+  }
+  const Outcome help_run = run("help run");
+  ASSERT_EQ(help_run.exit_code, 0) << help_run.err;
+  const Outcome run_help = run("run --help");
+  ASSERT_EQ(run_help.exit_code, 0);
+  EXPECT_EQ(help_run.out, run_help.out);
+  for (const char* s :
+       {"Exit codes:", "2  bad input or usage", "summary.json", "trajectory.csv", "clearance.csv",
+        "scene.glb", "report.html", "detail.csv", "map.bt", "astar", "apf_aco", "straight",
+        "rrt_star", "bit_star", "rrt_connect", "--seed UINT"}) {
+    EXPECT_THAT(run_help.out, HasSubstr(s)) << s;
+  }
+  EXPECT_THAT(run("batch --help").out, HasSubstr("--seed UINT"));
+  const Outcome unknown = run("help frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("no command 'frobnicate'"));
 }
 
 TEST_F(CliTest, VersionAndBuildAreRecordedEverywhere) {

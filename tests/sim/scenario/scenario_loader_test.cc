@@ -139,8 +139,22 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
                                   "horizontal_beams: 2000, vertical_beams: 1000}}}\n")),
               HasSubstr("at most 1000000"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: depth, "
-                                  "horizontal_fov: 180}}}\n")),
+                                  "horizontal_fov_deg: 180}}}\n")),
               HasSubstr("an angle in (0, 180) deg"));
+  // The names without the unit suffix are refused, naming the new ones.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "horizontal_fov: 90}}}\n")),
+              AllOf(HasSubstr("disturbances.sensors.range.horizontal_fov"),
+                    HasSubstr("renamed horizontal_fov_deg")));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "vertical_fov: 20}}}\n")),
+              HasSubstr("renamed vertical_fov_deg"));
+  const Scenario fov = loadScenario(dir_.write(
+      "fov.yaml", std::string(kMinimal) + "  disturbances: {sensors: {range: {type: lidar, "
+                                          "horizontal_fov_deg: 90, vertical_fov_deg: 20}}}\n"));
+  ASSERT_TRUE(fov.disturbances.sensors.range);
+  EXPECT_EQ(fov.disturbances.sensors.range->horizontal_fov_deg, 90.0);
+  EXPECT_EQ(fov.disturbances.sensors.range->vertical_fov_deg, 20.0);
   EXPECT_THAT(errorOf(minimalWith("  sim: {save_map: true}\n")),
               HasSubstr("save_map: the map is built from a range sensor"));
 }
