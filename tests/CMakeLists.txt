@@ -79,6 +79,12 @@ add_test(NAME Slurm.ShardedBatchCancelResumeMerge
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ShardedBatchCancelResumeMerge PROPERTIES
   LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+# submit.sh with the Slurm clients but no controller that answers: no daemons, no root.
+add_test(NAME Slurm.SubmitWithoutAControllerIsRefusedLeavingNothing
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/submit_without_controller_test.sh
+                 $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.SubmitWithoutAControllerIsRefusedLeavingNothing PROPERTIES
+  LABELS slurm TIMEOUT 60 SKIP_RETURN_CODE 77)
 
 # A user's project against the installed package (find_package, pkg-config) and against the
 # source tree (add_subdirectory). It builds uavsim's libraries once more from source: slow.

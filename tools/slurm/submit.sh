@@ -108,7 +108,12 @@ OUT="$(realpath -m "$out_arg")"
 # The whole batch checked here (scenario, world, meshes, --set values) before anything queues.
 "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" >&2 ||
   fail "$SCENARIO does not load with these --set values (the message above says why)"
-mkdir -p "$OUT/slurm/logs" || fail "cannot create $OUT/slurm/logs"
+# The cluster itself before the files on it: without a controller every srun and sbatch fails.
+for c in sbatch srun squeue scontrol; do
+  command -v "$c" >/dev/null || fail "$c is not installed: submit from a machine with the Slurm client commands"
+done
+ping="$(scontrol ping 2>&1)" ||
+  fail "no Slurm controller answers (scontrol ping: $(head -n 1 <<<"$ping")); start slurmctld, or submit from a machine whose slurm.conf (SLURM_CONF) names a controller it reaches"
 
 env_file="$OUT/slurm/submit.env"
 new_env="$(declare -p UAVSIM SCENARIO SHARDS BATCH_ARGS)"
@@ -120,12 +125,23 @@ active="$(active_jobs "$OUT")"
 [[ -z "$active" ]] || fail "$OUT has jobs queued or running (squeue -j $(awk '{print $1}' <<<"$active" | sort -u | paste -sd, -)); wait for them, or scancel them, or resume with $here/resume.sh $OUT"
 
 if ((node_check)); then
-  # The nodes must see the same files: run the binary there on the scenario.
-  srun --quiet --job-name=uavsim-check --ntasks=1 --cpus-per-task=1 --immediate=300 \
-    "${slurm_opts[@]}" "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" ||
+  # The nodes must see the same files: run the binary there on the scenario. When srun cannot
+  # even start it (no allocation: partition, account, limits), that, not the files, is the cause.
+  check_err="$(mktemp)"
+  if ! srun --quiet --job-name=uavsim-check --ntasks=1 --cpus-per-task=1 --immediate=300 \
+    "${slurm_opts[@]}" "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" 2>"$check_err"; then
+    cat "$check_err" >&2
+    why="$(grep -m1 -E 'Unable to (allocate resources|contact slurm controller)|[Ii]nvalid (partition|account|qos)|Requested node configuration|violates' "$check_err" || true)"
+    rm -f "$check_err"
+    [[ -z "$why" ]] ||
+      fail "srun could not start the check on a node ($why); fix the Slurm options or the cluster, or give --no-node-check to skip this check"
     fail "on a node, $UAVSIM cannot run or cannot read $SCENARIO (srun said why above); put both on a file system every node mounts, or give --no-node-check to skip this check"
+  fi
+  rm -f "$check_err"
 fi
 
+# Only now, every check passed, is anything written into OUT.
+mkdir -p "$OUT/slurm/logs" || fail "cannot create $OUT/slurm/logs"
 printf '%s\n' "$new_env" >"$env_file"
 # What resume.sh submits with.
 printf '%s\n' "$(declare -p slurm_opts extra_opts cpus)" >"$OUT/slurm/sbatch.env"
