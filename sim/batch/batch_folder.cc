@@ -127,6 +127,10 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
   in.command = batchCommandLine(m);
   in.min_clearance_threshold_m = m.min_clearance_m;
   in.sample_paths = layout.samples;
+  in.metric_names = layout.metrics;
+  for (const std::string& m : layout.metrics) {
+    if (isTimingColumn(m)) in.timing_metrics.push_back(m);
+  }
   for (const RunsCsvRow& r : rows) {
     BatchRunMetrics b;
     b.run = static_cast<int>(r.run);
@@ -143,6 +147,7 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
     if (x && y) b.touchdown_error_m = Eigen::Vector2d(*x, *y);
     b.replay_command = replayCommand(m, r.run);
     b.samples = r.samples;
+    b.metrics = r.metrics;
     in.runs.push_back(std::move(b));
   }
   return in;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -155,6 +156,182 @@ std::string sensitivity(const BatchReportInput& in, std::size_t s) {
   return h.str() + plot.render();
 }
 
+// The values of metric `name` over the runs that have one (none when no run has the column).
+std::vector<double> metricValues(const BatchReportInput& in, const std::string& name) {
+  std::vector<double> out;
+  const auto it = std::find(in.metric_names.begin(), in.metric_names.end(), name);
+  if (it == in.metric_names.end()) return out;
+  const std::size_t m = static_cast<std::size_t>(it - in.metric_names.begin());
+  for (const BatchRunMetrics& r : in.runs) {
+    if (m < r.metrics.size() && r.metrics[m]) out.push_back(*r.metrics[m]);
+  }
+  return out;
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return percentile(v, 0.5);
+}
+
+// Every metric's percentiles over the runs, the machine's timing columns apart.
+std::string percentileTable(const BatchReportInput& in) {
+  std::ostringstream h;
+  std::string empty;
+  for (const bool timing : {false, true}) {
+    h << (timing ? "<h3>Timing (measures the machine, not the flights)</h3>" : "")
+      << "<table class='" << (timing ? "timing-percentiles" : "percentiles")
+      << "'><tr><th>metric</th><th>runs</th><th>mean</th><th>min</th><th>p50</th><th>p95</th>"
+      << "<th>max</th></tr>";
+    for (const std::string& name : in.metric_names) {
+      const bool is_timing = std::find(in.timing_metrics.begin(), in.timing_metrics.end(), name) !=
+                             in.timing_metrics.end();
+      if (is_timing != timing) continue;
+      std::vector<double> v = metricValues(in, name);
+      if (v.empty()) {
+        empty += (empty.empty() ? "" : ", ") + escapeXml(name);
+        continue;
+      }
+      const MetricStats st = metricStats(std::move(v));
+      h << "<tr><td>" << escapeXml(name) << "</td><td class='n'>" << st.count
+        << "</td><td class='n'>" << num(st.mean) << "</td><td class='n'>" << num(st.min)
+        << "</td><td class='n'>" << num(st.p50) << "</td><td class='n'>" << num(st.p95)
+        << "</td><td class='n'>" << num(st.max) << "</td></tr>";
+    }
+    h << "</table>";
+  }
+  if (!empty.empty()) h << "<p>No run has a value of: " << empty << ".</p>";
+  return h.str();
+}
+
+// One metric against another, every run a point (failures in red), drawn here for the
+// default pair; the page's script draws any pair chosen in its two lists the same way.
+constexpr const char* kScatterX = "flight.sim_time_s";
+constexpr const char* kScatterY = "tracking.rmse_m";
+
+std::string scatterSection(const BatchReportInput& in) {
+  const auto index = [&](const std::string& name) {
+    return static_cast<std::size_t>(
+        std::find(in.metric_names.begin(), in.metric_names.end(), name) - in.metric_names.begin());
+  };
+  const std::size_t mx = index(kScatterX), my = index(kScatterY);
+  if (mx == in.metric_names.size() || my == in.metric_names.size()) return "";
+  SvgPlot plot("scatter", std::string(kScatterY) + " against " + kScatterX, kScatterX, kScatterY,
+               1200, 420);
+  std::vector<double> xo, yo, xf, yf;
+  std::vector<std::string> to, tf;
+  nlohmann::json data;
+  data["names"] = in.metric_names;
+  nlohmann::json runs = nlohmann::json::array(), ok = nlohmann::json::array();
+  nlohmann::json values = nlohmann::json::array();
+  for (std::size_t m = 0; m < in.metric_names.size(); ++m)
+    values.push_back(nlohmann::json::array());
+  for (const BatchRunMetrics& r : in.runs) {
+    runs.push_back(r.run);
+    ok.push_back(r.success);
+    for (std::size_t m = 0; m < in.metric_names.size(); ++m) {
+      const bool has = m < r.metrics.size() && r.metrics[m];
+      values[m].push_back(has ? nlohmann::json(*r.metrics[m]) : nlohmann::json(nullptr));
+    }
+    if (mx < r.metrics.size() && my < r.metrics.size() && r.metrics[mx] && r.metrics[my]) {
+      (r.success ? xo : xf).push_back(*r.metrics[mx]);
+      (r.success ? yo : yf).push_back(*r.metrics[my]);
+      (r.success ? to : tf)
+          .push_back("run " + std::to_string(r.run) + ": " + formatNumber(*r.metrics[mx], 4) +
+                     ", " + formatNumber(*r.metrics[my], 4));
+    }
+  }
+  data["runs"] = runs;
+  data["ok"] = ok;
+  data["values"] = values;
+  SeriesStyle good;
+  good.fill = "#2a7d2a";
+  good.opacity = 0.6;
+  good.stroke = "none";
+  SeriesStyle bad = good;
+  bad.fill = "#b22222";
+  bad.opacity = 0.85;
+  plot.addMarkers("success", xo, yo, MarkerShape::kCircle, 6, good, to);
+  plot.addMarkers("failure", xf, yf, MarkerShape::kCircle, 7, bad, tf);
+  std::ostringstream h;
+  const auto select = [&](const char* id, std::size_t chosen) {
+    h << "<select id='" << id << "'>";
+    for (std::size_t m = 0; m < in.metric_names.size(); ++m) {
+      h << "<option value='" << m << "'" << (m == chosen ? " selected" : "") << ">"
+        << escapeXml(in.metric_names[m]) << "</option>";
+    }
+    h << "</select>";
+  };
+  h << "<p class='scatter-choice' hidden>x: ";
+  select("scatter-x", mx);
+  h << " y: ";
+  select("scatter-y", my);
+  std::string json = data.dump();
+  for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at + 2)) {
+    json.replace(at, 2, "<\\/");
+  }
+  h << "</p><div id='scatter-plot'>" << plot.render() << "</div><script>(function(){"
+    << "var d=" << json << ";"
+    << R"JS(var px=document.getElementById('scatter-x'),py=document.getElementById('scatter-y');
+document.querySelector('.scatter-choice').hidden=false;
+function esc(t){return String(t).replace(/[&<>']/g,function(c){return {'&':'&amp;','<':'&lt;','>':'&gt;',"'":'&#39;'}[c];});}
+function ticks(lo,hi){var s=Math.pow(10,Math.floor(Math.log10((hi-lo)/5)));[1,2,5,10].some(function(m){if((hi-lo)/(s*m)<=6){s*=m;return true;}return false;});var t=[];for(var v=Math.ceil(lo/s)*s;v<=hi+1e-9*s;v+=s)t.push(+v.toPrecision(12));return t;}
+function draw(){var i=+px.value,j=+py.value,xs=d.values[i],ys=d.values[j],p=[];
+for(var k=0;k<d.runs.length;k++)if(xs[k]!==null&&ys[k]!==null)p.push([xs[k],ys[k],d.ok[k],d.runs[k]]);
+var W=1200,H=420,L=70,R=20,T=30,B=50,x0=Infinity,x1=-Infinity,y0=Infinity,y1=-Infinity;
+p.forEach(function(q){x0=Math.min(x0,q[0]);x1=Math.max(x1,q[0]);y0=Math.min(y0,q[1]);y1=Math.max(y1,q[1]);});
+if(!p.length){x0=y0=0;x1=y1=1;}if(x1===x0){x0-=0.5;x1+=0.5;}if(y1===y0){y0-=0.5;y1+=0.5;}
+var mx=0.04*(x1-x0),my=0.06*(y1-y0);x0-=mx;x1+=mx;y0-=my;y1+=my;
+function sx(v){return L+(v-x0)/(x1-x0)*(W-L-R);}function sy(v){return H-B-(v-y0)/(y1-y0)*(H-T-B);}
+var s="<svg xmlns='http://www.w3.org/2000/svg' class='plot' width='"+W+"' height='"+H+"' viewBox='0 0 "+W+" "+H+"' font-family='sans-serif' font-size='12'>";
+s+="<text x='"+W/2+"' y='18' text-anchor='middle' font-weight='bold'>"+esc(d.names[j]+" against "+d.names[i])+"</text>";
+ticks(x0,x1).forEach(function(v){s+="<line x1='"+sx(v)+"' x2='"+sx(v)+"' y1='"+T+"' y2='"+(H-B)+"' stroke='#eee'/><text x='"+sx(v)+"' y='"+(H-B+16)+"' text-anchor='middle'>"+v+"</text>";});
+ticks(y0,y1).forEach(function(v){s+="<line x1='"+L+"' x2='"+(W-R)+"' y1='"+sy(v)+"' y2='"+sy(v)+"' stroke='#eee'/><text x='"+(L-6)+"' y='"+(sy(v)+4)+"' text-anchor='end'>"+v+"</text>";});
+s+="<rect x='"+L+"' y='"+T+"' width='"+(W-L-R)+"' height='"+(H-T-B)+"' fill='none' stroke='#888'/>";
+s+="<text x='"+W/2+"' y='"+(H-12)+"' text-anchor='middle'>"+esc(d.names[i])+"</text>";
+s+="<text transform='translate(16,"+H/2+") rotate(-90)' text-anchor='middle'>"+esc(d.names[j])+"</text>";
+p.forEach(function(q){s+="<circle cx='"+sx(q[0])+"' cy='"+sy(q[1])+"' r='"+(q[2]?3:3.5)+"' fill='"+(q[2]?"#2a7d2a":"#b22222")+"' fill-opacity='"+(q[2]?0.6:0.85)+"'><title>run "+q[3]+": "+q[0]+", "+q[1]+"</title></circle>";});
+document.getElementById('scatter-plot').innerHTML=s+"</svg>";}
+px.onchange=draw;py.onchange=draw;})();</script>)JS";
+  return h.str();
+}
+
+// Re-plans, stalls and the minimum clearance per object class, when the runs report them.
+std::string replanningSection(const BatchReportInput& in) {
+  const std::vector<double> count = metricValues(in, "replanning.count");
+  if (count.empty()) return "";
+  std::ostringstream h;
+  h << "<h2>Re-planning</h2><div class='pair'>"
+    << histogramPlot("hist-replans", "Re-plans per run", "re-plans that found a path", count,
+                     medianOf(count), "median " + formatNumber(medianOf(count), 3))
+    << histogramPlot("hist-stalled", "Time the reference stalled", "stalled (s)",
+                     metricValues(in, "replanning.stalled_s"), std::nullopt, "")
+    << "</div>";
+  return h.str();
+}
+
+std::string clearanceByClass(const BatchReportInput& in) {
+  std::ostringstream rows;
+  const std::string prefix = "clearance.min_m_by_class.";
+  for (const std::string& name : in.metric_names) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    std::vector<double> v = metricValues(in, name);
+    if (v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    const auto below = std::count_if(v.begin(), v.end(),
+                                     [&](double c) { return c < in.min_clearance_threshold_m; });
+    rows << "<tr><td>" << escapeXml(name.substr(prefix.size())) << "</td><td class='n'>" << v.size()
+         << "</td><td class='n'>" << num(v.front()) << "</td><td class='n'>"
+         << num(percentile(v, 0.05)) << "</td><td class='n'>" << num(percentile(v, 0.5))
+         << "</td><td class='n'>" << below << "</td></tr>";
+  }
+  if (rows.str().empty()) return "";
+  return "<h2>Minimum clearance per object class</h2><p>Per run, the smallest clearance to any "
+         "object of the class; over the runs whose world has one.</p><table class='by-class'>"
+         "<tr><th>class</th><th>runs</th><th>min (m)</th><th>p5 (m)</th><th>p50 (m)</th>"
+         "<th>runs below success.min_clearance</th></tr>" +
+         rows.str() + "</table>";
+}
+
 }  // namespace
 
 Interval wilsonInterval95(int successes, int n) {
@@ -222,15 +399,26 @@ std::string batchReportHtml(const BatchReportInput& in) {
     h << "</table>";
   }
 
-  h << "<h2>Distributions over the runs</h2><div class='pair'>"
-    << histogramPlot("hist-rmse", "Tracking RMSE", "tracking RMSE (m)", rmse, std::nullopt, "")
+  const std::vector<double> flight_time = metricValues(in, "flight.sim_time_s");
+  h << "<h2>Distributions over the runs</h2><div class='pair'>";
+  if (!flight_time.empty()) {
+    const double median = medianOf(flight_time);
+    h << histogramPlot("hist-time", "Flight time", "simulated time (s)", flight_time, median,
+                       "median " + formatNumber(median, 4) + " s");
+  }
+  h << histogramPlot("hist-rmse", "Tracking RMSE", "tracking RMSE (m)", rmse, std::nullopt, "")
     << histogramPlot("hist-max", "Maximum tracking error", "max tracking error (m)", max_error,
                      std::nullopt, "")
     << histogramPlot(
            "hist-clearance", "Minimum clearance", "minimum clearance (m)", clearance,
            in.min_clearance_threshold_m,
            "success.min_clearance " + formatNumber(in.min_clearance_threshold_m, 3) + " m")
-    << histogramPlot("hist-energy", "Energy", "energy (Wh)", energy, std::nullopt, "") << "</div>";
+    << histogramPlot("hist-energy", "Energy", "energy (Wh)", energy, std::nullopt, "") << "</div>"
+    << replanningSection(in) << clearanceByClass(in);
+  if (!in.metric_names.empty()) {
+    h << "<h2>Two metrics against each other</h2>" << scatterSection(in)
+      << "<h2>Percentiles of every metric</h2>" << percentileTable(in);
+  }
   if (!in.overlay_glb.empty()) {
     h << viewerSection("Flown paths in 3D (failures in red)", in.overlay_glb, false);
   }

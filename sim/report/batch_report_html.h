@@ -26,6 +26,8 @@ struct BatchRunMetrics {
   // The value each varied parameter drew (BatchReportInput::sample_paths), as runs.csv
   // has it: a number, or a choice's text; empty when the run threw before sampling.
   std::vector<std::string> samples;
+  // Every metric of the run (BatchReportInput::metric_names); none where null.
+  std::vector<std::optional<double>> metrics;
 };
 
 struct BatchReportInput {
@@ -35,6 +37,8 @@ struct BatchReportInput {
   std::string command;                     // the command that reproduces the batch
   double min_clearance_threshold_m = 0.5;  // success.min_clearance, marked on its histogram
   std::vector<std::string> sample_paths;   // the varied parameters (runs.csv's sample:<path>)
+  std::vector<std::string> metric_names;   // runs.csv's metric columns, in its order
+  std::vector<std::string> timing_metrics;  // those of them that measure the machine
   std::vector<BatchRunMetrics> runs;
   std::string overlay_glb;  // batchSceneGlb() of the flown paths; empty: no 3D overlay
 };
@@ -49,8 +53,11 @@ struct Interval {
 Interval wilsonInterval95(int successes, int n);
 
 // report.html of a batch, self-contained and offline: success rate with its Wilson
-// interval, failures by reason, histograms of tracking RMSE, maximum tracking error,
-// minimum clearance and energy, a scatter of touchdown errors when any run landed, the
+// interval, failures by reason, histograms of flight time, tracking RMSE, maximum tracking
+// error, minimum clearance and energy, the percentiles (p50, p95) of every metric, a scatter
+// of two metrics (chosen in the page; flight time against tracking RMSE with scripts off), the
+// re-plans and stalls per run and the minimum clearance per object class when the runs have
+// them, a scatter of touchdown errors when any run landed, the
 // sensitivity to every varied parameter (outcome against the sampled value: each run a
 // point, success up, failure down, and the success rate in bins of the value with its
 // Wilson interval; a table per choice for text values), the worst runs (failures first,

@@ -65,6 +65,10 @@ SeriesStyle area(const std::string& colour, double opacity, const std::string& s
 
 std::string num(double v, int digits = 4) { return escapeXml(formatNumber(v, digits)); }
 
+std::string vec3(const Eigen::Vector3d& v) {
+  return num(v.x()) + ", " + num(v.y()) + ", " + num(v.z());
+}
+
 // A time series decimated for a plot.
 void addTimeSeries(SvgPlot& plot, const std::string& legend, const std::vector<double>& t,
                    const std::vector<double>& v, const SeriesStyle& style) {
@@ -94,6 +98,8 @@ void addPath(SvgPlot& plot, const std::string& legend, const std::vector<Eigen::
 struct Series {
   std::vector<double> t, tracking_error, clearance, wind_speed, s_flown;
   std::array<std::vector<double>, 4> thrust;
+  std::array<std::vector<double>, 3> rpy, omega, estimate_error;  // estimate minus truth
+  std::vector<double> yaw_ref, battery_v, battery_pct;
 };
 
 Series seriesOf(const FlightResult& r) {
@@ -110,8 +116,119 @@ Series seriesOf(const FlightResult& r) {
     s.wind_speed.push_back(row.wind_W.norm());
     s.s_flown.push_back(distance);
     for (int k = 0; k < 4; ++k) s.thrust[k].push_back(row.thrust_N[k]);
+    for (int k = 0; k < 3; ++k) {
+      s.rpy[k].push_back(row.rpy_rad[k]);
+      s.omega[k].push_back(row.omega_B[k]);
+      s.estimate_error[k].push_back(row.p_est_W[k] - row.p_W[k]);
+    }
+    s.yaw_ref.push_back(row.yaw_ref_rad);
+    s.battery_v.push_back(row.battery_v.value_or(kNaN));
+    s.battery_pct.push_back(row.battery_remaining_pct.value_or(kNaN));
   }
   return s;
+}
+
+const char* const kAxisColours[3] = {"#1f77b4", "#ff7f0e", "#2ca02c"};
+
+std::string attitudePlot(const Series& s) {
+  SvgPlot plot("attitude", "Attitude (roll, pitch, yaw: z-y-x) and the reference's yaw", "time (s)",
+               "angle (rad)", kPlotWidth_px, 300);
+  const char* names[3] = {"roll", "pitch", "yaw"};
+  for (int k = 0; k < 3; ++k) addTimeSeries(plot, names[k], s.t, s.rpy[k], line(kAxisColours[k]));
+  addTimeSeries(plot, "yaw reference", s.t, s.yaw_ref, line(kReference, 1.2, "3 3"));
+  return plot.render();
+}
+
+std::string bodyRatePlot(const Series& s) {
+  SvgPlot plot("body-rates", "Body rates (body frame)", "time (s)", "rate (rad/s)", kPlotWidth_px,
+               280);
+  const char* names[3] = {"about x (roll)", "about y (pitch)", "about z (yaw)"};
+  for (int k = 0; k < 3; ++k) {
+    addTimeSeries(plot, names[k], s.t, s.omega[k], line(kAxisColours[k], 1.2));
+  }
+  return plot.render();
+}
+
+// The controller's position estimate against the truth (the EKF's error, per axis).
+std::string estimatePlot(const FlightResult& r, const Series& s) {
+  SvgPlot plot("estimate", "Position estimate minus truth (EKF)", "time (s)", "error (m)",
+               kPlotWidth_px, 280);
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    addTimeSeries(plot, names[k], s.t, s.estimate_error[k], line(kAxisColours[k], 1.2));
+  }
+  plot.addHLine(0, "", line("#999999", 1));
+  if (r.estimate_rmse_m) {
+    plot.addHLine(*r.estimate_rmse_m, "RMSE " + formatNumber(*r.estimate_rmse_m, 3) + " m",
+                  line("#555555", 1.2, "6 3"));
+  }
+  return plot.render();
+}
+
+std::string batteryPlots(const FlightResult& r, const Scenario& sc, const Series& s) {
+  SvgPlot voltage("battery-voltage", "Battery voltage under load", "time (s)", "voltage (V)",
+                  kPlotWidth_px, 260);
+  addTimeSeries(voltage, "voltage", s.t, s.battery_v, line("#9467bd", 1.5));
+  if (sc.vehicle.battery) {
+    const double cutoff = sc.vehicle.battery->cells * sc.vehicle.battery->cutoff_cell_V;
+    voltage.addHLine(cutoff, "cut-off " + formatNumber(cutoff, 4) + " V",
+                     line(kReference, 1.2, "6 3"));
+  }
+  SvgPlot charge("battery-charge", "Battery state of charge", "time (s)", "charge (%)",
+                 kPlotWidth_px, 240);
+  charge.includeY(0);
+  charge.includeY(100);
+  addTimeSeries(charge, "state of charge", s.t, s.battery_pct, line("#8c564b", 1.5));
+  std::string h = voltage.render() + charge.render();
+  if (r.battery) {
+    h += "<p>Consumed " + num(r.battery->consumed_mah) + " mAh; " + num(r.battery->remaining_pct) +
+         " % left; voltage at the end " + num(r.battery->end_voltage_v) + " V, lowest " +
+         num(r.battery->min_voltage_v) + " V.</p>";
+  }
+  return h;
+}
+
+std::string replanningSection(const ReplanningSummary& rp, const Scenario& sc) {
+  std::ostringstream h;
+  h << "<p>" << rp.count << " re-plans found a path in " << rp.replans.size()
+    << " attempts; planning took " << num(rp.plan_time_ms_mean) << " ms on average, "
+    << num(rp.plan_time_ms_max) << " ms at most (allowance "
+    << num(1e3 * sc.replanning.planning_allowance_s) << " ms); the reference stalled for "
+    << num(rp.stalled_s) << " s (slower than " << num(100 * ReplanningSummary::kStallFraction, 2)
+    << " % of max_speed, away from the "
+    << "goal).</p><table class='replans'><tr><th>check (s)</th><th>hand-over (s)</th>"
+    << "<th>braking (s)</th><th>new plan from (m)</th><th>planning (ms)</th><th>late</th>"
+    << "<th>found</th><th>reason</th></tr>";
+  for (const Replan& p : rp.replans) {
+    h << "<tr" << (p.found ? "" : " class='below'") << "><td class='n'>" << num(p.t_s)
+      << "</td><td class='n'>" << num(p.handover_s) << "</td><td class='n'>" << num(p.brake_s)
+      << "</td><td class='n'>" << vec3(p.start_W) << "</td><td class='n'>" << num(p.plan_time_ms)
+      << "</td><td>" << (p.late ? "late" : "") << "</td><td>" << (p.found ? "yes" : "no path")
+      << "</td><td>" << escapeXml(p.reason) << "</td></tr>";
+  }
+  h << "</table>";
+  return h.str();
+}
+
+std::string mappingSection(const MappingSummary& m) {
+  std::ostringstream h;
+  h << "<p>" << m.scans << " scans, " << m.rays << " rays; the map holds "
+    << (m.held_fraction ? num(100 * *m.held_fraction, 3) + " %" : std::string("-"))
+    << " of the surface in reach (" << m.surface_cells_in_reach << " cells), "
+    << (m.unknown_held_fraction ? num(100 * *m.unknown_held_fraction, 3) + " %" : std::string("-"))
+    << " of the unknown objects' (" << m.unknown_surface_cells_in_reach << " cells); "
+    << m.false_occupied_cells << " of its " << m.occupied_cells
+    << " occupied cells are free in truth (" << m.false_occupied_beyond_one_cell
+    << " farther than a cell from anything).</p>";
+  if (m.unknown_objects.empty()) return h.str() + "<p>No object unknown to the planner.</p>";
+  h << "<table class='detections'><tr><th>unknown object</th><th>first detected (s)</th>"
+    << "<th>range then (m)</th></tr>";
+  for (const DetectionSummary& d : m.unknown_objects) {
+    h << "<tr" << (d.time_s ? "" : " class='below'") << "><td>" << escapeXml(d.object)
+      << "</td><td class='n'>" << (d.time_s ? num(*d.time_s) : std::string("never"))
+      << "</td><td class='n'>" << (d.range_m ? num(*d.range_m) : std::string("-")) << "</td></tr>";
+  }
+  return h.str() + "</table>";
 }
 
 std::string topView(const FlightResult& r, const Scenario& sc,
@@ -415,10 +532,6 @@ std::string landingPlot(const FlightResult& r) {
   return plot.render();
 }
 
-std::string vec3(const Eigen::Vector3d& v) {
-  return num(v.x()) + ", " + num(v.y()) + ", " + num(v.z());
-}
-
 }  // namespace
 
 std::string htmlEscape(const std::string& text) { return escapeXml(text); }
@@ -466,7 +579,8 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
                      (r.planning.nodes_expanded
                           ? ", " + std::to_string(*r.planning.nodes_expanded) + " nodes expanded"
                           : std::string()));
-  row("path length (m)", num(r.planning.path_length_m));
+  row("path length planned / flown (m)",
+      num(r.planning.path_length_m) + " / " + (s.s_flown.empty() ? "0" : num(s.s_flown.back())));
   row("simulated time (s)",
       num(r.sim_time_s) + " (real-time factor " + num(r.real_time_factor) + ")");
   row("tracking error mean / RMSE / max (m)",
@@ -504,7 +618,14 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
   h << "<h2>Top view</h2>" << topView(r, sc, footprints) << "<h2>Side view</h2>"
     << sideView(r, sc, s, footprints) << "<h2>Tracking</h2>" << trackingPlot(r, s)
     << "<h2>Clearance</h2>" << clearancePlot(r, sc, s) << "<h2>Rotor thrusts and wind</h2>"
-    << thrustPlot(sc, s) << windPlot(s);
+    << thrustPlot(sc, s) << windPlot(s) << "<h2>Attitude and body rates</h2>" << attitudePlot(s)
+    << bodyRatePlot(s);
+  if (sc.controller.estimator == Estimator::kEkf) {
+    h << "<h2>Estimate against the truth</h2>" << estimatePlot(r, s);
+  }
+  if (r.battery) h << "<h2>Battery</h2>" << batteryPlots(r, sc, s);
+  if (r.replanning) h << "<h2>Re-planning</h2>" << replanningSection(*r.replanning, sc);
+  if (r.mapping) h << "<h2>Mapping</h2>" << mappingSection(*r.mapping);
   if (sc.mission.type == MissionType::kLand) h << "<h2>Landing</h2>" << landingPlot(r);
 
   h << "<h2>Clearance per object</h2><table class='clearance'><tr><th>object</th><th>class</th>"

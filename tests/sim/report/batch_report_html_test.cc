@@ -90,6 +90,60 @@ TEST(BatchReportHtml, ShowsTheRateItsIntervalFailuresAndWorstRuns) {
   EXPECT_NE(html.find("&lt;tree&gt;"), std::string::npos);
 }
 
+// The runs' metrics as runs.csv has them: run k flew 40 + k s with k % 4 re-plans and stalled
+// 0.5 k s; the line came within 3 + 0.1 k m (run 0: 3 m); no tower in the world.
+BatchReportInput withMetrics() {
+  BatchReportInput in = batch(false);
+  in.metric_names = {"flight.sim_time_s",
+                     "tracking.rmse_m",
+                     "replanning.count",
+                     "replanning.stalled_s",
+                     "clearance.min_m_by_class.line",
+                     "clearance.min_m_by_class.tower",
+                     "flight.wall_time_s"};
+  in.timing_metrics = {"flight.wall_time_s"};
+  in.min_clearance_threshold_m = 3.05;
+  for (BatchRunMetrics& r : in.runs) {
+    r.metrics = {40.0 + r.run, r.tracking_rmse_m, static_cast<double>(r.run % 4),
+                 0.5 * r.run,  3.0 + 0.1 * r.run, std::nullopt,
+                 0.25};
+  }
+  return in;
+}
+
+TEST(BatchReportHtml, FlightTimeReplansClearanceByClassPercentilesAndAScatter) {
+  const std::string html = batchReportHtml(withMetrics());
+  for (const char* id :
+       {"id='hist-time'", "id='hist-replans'", "id='hist-stalled'", "id='scatter'"}) {
+    EXPECT_EQ(count(html, id), 1) << id;
+  }
+  EXPECT_NE(html.find("median 49.5 s"), std::string::npos);  // of 40..59
+  // Percentiles (numpy's linear): p50 of 40..59 is 49.5, p95 is 40 + 0.95 x 19 = 58.05.
+  const std::size_t table = html.find("<table class='percentiles'>");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_NE(html.find("<tr><td>flight.sim_time_s</td><td class='n'>20</td><td class='n'>49.5</td>"
+                      "<td class='n'>40</td><td class='n'>49.5</td><td class='n'>58.05</td>"
+                      "<td class='n'>59</td></tr>",
+                      table),
+            std::string::npos);
+  // The timing column apart, after the flights' numbers; the tower's column has no value.
+  const std::size_t timing = html.find("<table class='timing-percentiles'>");
+  ASSERT_NE(timing, std::string::npos);
+  EXPECT_GT(html.find("<td>flight.wall_time_s</td>"), timing);
+  EXPECT_NE(html.find("No run has a value of: clearance.min_m_by_class.tower"), std::string::npos);
+  // Per class over the runs: min 3, p5 3 + 0.1 x 0.95 = 3.095, p50 3.95, one run below 3.05.
+  EXPECT_NE(html.find("<tr><td>line</td><td class='n'>20</td><td class='n'>3</td><td "
+                      "class='n'>3.095</td><td class='n'>3.95</td><td class='n'>1</td></tr>"),
+            std::string::npos);
+  EXPECT_EQ(count(html, "<tr><td>tower</td>"), 0);
+  // The scatter: drawn for flight time against tracking RMSE, every run a point, and the page's
+  // script with every metric's values to draw any other pair.
+  const std::size_t scatter = html.find("id='scatter'");
+  EXPECT_EQ(count(html.substr(scatter, html.find("</svg>", scatter) - scatter), "<title>run "), 20);
+  EXPECT_NE(html.find("\"names\":[\"flight.sim_time_s\""), std::string::npos);
+  EXPECT_EQ(count(html, "<option value="), 2 * 7);
+}
+
 TEST(BatchReportHtml, LandingsGetATouchdownScatter) {
   const std::string html = batchReportHtml(batch(true));
   EXPECT_EQ(count(html, "id='touchdown'"), 1);

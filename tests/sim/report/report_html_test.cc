@@ -166,6 +166,80 @@ TEST(ReportHtml, HasEveryPlotAndTheClearanceTableInOrder) {
   EXPECT_NE(html.find("<p>None.</p>"), std::string::npos);  // no collisions
 }
 
+// A straight 40 m flight along x at 2 m/s, flown exactly, with a battery, the EKF's estimate
+// 0.1 m off in y, two re-plans (the second late) and the map's first sight of two unknown
+// objects (one never seen).
+TEST(ReportHtml, ShowsAttitudeRatesEstimateBatteryReplanningAndMapping) {
+  Scenario sc = scenarioWithWorld("replan");
+  sc.controller.estimator = Estimator::kEkf;
+  sc.replanning.enabled = true;
+  sc.replanning.planning_allowance_s = 0.2;
+  FlightResult r;
+  r.scenario = "replan";
+  r.success = true;
+  r.planning.path_length_m = 41.5;
+  for (int i = 0; i <= 2000; ++i) {
+    LogRow row;
+    row.t_s = 0.01 * i;
+    row.p_W = row.p_ref_W = Eigen::Vector3d(10 + 0.02 * i, 50, 10);
+    row.p_est_W = row.p_W + Eigen::Vector3d(0, 0.1, 0);
+    row.rpy_rad = {0.01, -0.02, 0.0};
+    row.omega_B = {0.0, 0.0, 0.05};
+    row.battery_v = 16.4 - 0.001 * i;
+    row.battery_remaining_pct = 100.0 - 0.005 * i;
+    r.log.push_back(row);
+  }
+  r.estimate_rmse_m = 0.1;
+  r.battery = BatterySummary{500.0, 14.4, 14.3, 90.0};
+  ReplanningSummary rp;
+  Replan a;
+  a.t_s = 4.2, a.handover_s = 4.4, a.brake_s = 2.25, a.start_W = {20, 50, 10};
+  a.plan_time_ms = 12.5, a.found = true, a.reason = "the reference enters sensed space";
+  Replan b = a;
+  b.t_s = 9.6, b.plan_time_ms = 250.0, b.late = true, b.reason = "retry <x>";
+  rp.replans = {a, b};
+  rp.count = 2, rp.plan_time_ms_mean = 131.25, rp.plan_time_ms_max = 250.0, rp.stalled_s = 1.5;
+  r.replanning = rp;
+  MappingSummary m;
+  m.scans = 200, m.rays = 204800;
+  m.unknown_objects = {{"unknown_1", 3.5, 28.75}, {"unknown_2", std::nullopt, std::nullopt}};
+  r.mapping = m;
+  const std::string html = reportHtml(r, sc, "uavsim run replan.yaml");
+  for (const char* id : {"id='attitude'", "id='body-rates'", "id='estimate'",
+                         "id='battery-voltage'", "id='battery-charge'"}) {
+    EXPECT_EQ(count(html, id), 1) << id;
+  }
+  EXPECT_NE(html.find("<th>path length planned / flown (m)</th><td>41.5 / 40</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("RMSE 0.1 m"), std::string::npos);
+  EXPECT_NE(html.find("Consumed 500 mAh; 90 % left"), std::string::npos);
+  // Each re-plan: check, hand-over, braking, start, planning time, late or not, reason.
+  const std::size_t replans = html.find("<table class='replans'>");
+  ASSERT_NE(replans, std::string::npos);
+  EXPECT_NE(html.find("<td class='n'>4.2</td><td class='n'>4.4</td><td class='n'>2.25</td>"
+                      "<td class='n'>20, 50, 10</td><td class='n'>12.5</td><td></td><td>yes</td>",
+                      replans),
+            std::string::npos);
+  EXPECT_NE(
+      html.find("<td class='n'>250</td><td>late</td><td>yes</td><td>retry &lt;x&gt;</td>", replans),
+      std::string::npos);
+  EXPECT_NE(html.find("stalled for 1.5 s"), std::string::npos);
+  // The mapping block: when each unknown object was first seen, and at what range.
+  const std::size_t detections = html.find("<table class='detections'>");
+  ASSERT_NE(detections, std::string::npos);
+  EXPECT_NE(
+      html.find("<td>unknown_1</td><td class='n'>3.5</td><td class='n'>28.75</td>", detections),
+      std::string::npos);
+  EXPECT_NE(html.find("<td>unknown_2</td><td class='n'>never</td>", detections), std::string::npos);
+  // Without them, none of these sections.
+  const std::string plain = reportHtml(circleFlight("plain", 10), scenarioWithWorld("plain"), "");
+  for (const char* absent :
+       {"id='estimate'", "id='battery-voltage'", "class='replans'", "class='detections'"}) {
+    EXPECT_EQ(count(plain, absent), 0) << absent;
+  }
+  EXPECT_EQ(count(plain, "id='attitude'"), 1);
+}
+
 TEST(ReportHtml, ALandingGetsItsLastSeconds) {
   Scenario sc = scenarioWithWorld("land");
   sc.mission.type = MissionType::kLand;
