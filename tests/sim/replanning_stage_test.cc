@@ -200,9 +200,20 @@ TEST(Replanning, ABlockedCorridorEndsBlockedWithTheVehicleStoppedShortOfTheWall)
   // Tried again at the check rate until the timeout.
   EXPECT_GE(static_cast<int>(r.replanning->replans.size()),
             static_cast<int>(s.replanning.blocked_timeout_s * s.replanning.rate_hz) - 1);
-  // Stalled from the braking's end (at rest, short of the goal) to the end of the flight.
+}
+
+TEST(Replanning, AHoldWithoutAPathIsAStallFromTheBrakingsEnd) {
+  Scenario s = corridor();
+  s.replanning.blocked_timeout_s = 6.0;
+  const Outcome o = flyPastWall(s, {0.0, 24.0, 20.0}, 3.0);
+  const FlightResult& r = o.result;
+  ASSERT_EQ(r.failure, Failure::kBlocked) << r.failure_detail;
+  ASSERT_TRUE(r.replanning && !r.replanning->replans.empty());
+  // At rest, short of the goal, from the braking's end to the end of the flight (3.75 s);
+  // the braking itself (its speed changing at the limits) is not a stall.
   const Replan& first = r.replanning->replans.front();
   const double braked_s = first.handover_s + first.brake_s;
+  EXPECT_GT(r.log.back().t_s - braked_s, ReplanningSummary::kMinStall_s);
   EXPECT_NEAR(r.replanning->stalled_s, r.log.back().t_s - braked_s, 0.1);
 }
 
