@@ -12,7 +12,10 @@ checked with it against the build before the change. `--set K=V` (repeatable) is
 the AFTER binary only: a change that adds behaviour behind a switch is checked with the
 switch off (e.g. --set vehicle.aero.model=body_drag_only --set vehicle.battery=none). A
 summary key that only AFTER has and whose value is null (a block not applicable to the run)
-is not a difference.
+is not a difference. `--added NAME` (repeatable) names an output a change adds on purpose: a
+summary key (a dotted path, and the keys under it), a runs.csv column or a trajectory.csv
+column that only AFTER has; it is not a difference, and trajectory.csv is then compared on the
+columns both have (appended columns only: the rows must agree on BEFORE's columns, in order).
 """
 import argparse
 import csv
@@ -53,12 +56,21 @@ def strip(value, prefix=""):
     return value
 
 
+ADDED = []  # --added: outputs only AFTER has, on purpose
+
+
+def added(name):
+    return any(name == a or name.startswith(a + ".") for a in ADDED)
+
+
 def differences(a, b, prefix=""):
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b)):
             p = f"{prefix}.{k}" if prefix else k
             if k not in a and b[k] is None:
                 continue  # a newer block, not applicable to this run
+            if k not in a and (added(p) or added(k)):
+                continue  # added on purpose (--added)
             if k not in a or k not in b:
                 yield f"{p}: only in {'after' if k not in a else 'before'}"
             else:
@@ -81,6 +93,12 @@ def compare_files(name, before, after):
         return []
     lines_a = before.read_text().splitlines()
     lines_b = after.read_text().splitlines()
+    if name.endswith("trajectory.csv") and lines_a and lines_b:
+        head_a, head_b = lines_a[0].split(","), lines_b[0].split(",")
+        extra = head_b[len(head_a):]
+        if head_b[:len(head_a)] == head_a and extra and all(added(c) for c in extra):
+            # Appended columns: every row cut to BEFORE's columns must be BEFORE's row.
+            lines_b = [",".join(line.split(",")[:len(head_a)]) for line in lines_b]
     for i, (x, y) in enumerate(zip(lines_a, lines_b)):
         if x != y:
             return [f"{name} line {i + 1}:\n  before {x}\n  after  {y}"]
@@ -110,7 +128,10 @@ def main():
     parser.add_argument("--work", help="folder for the outputs (default: a temporary one)")
     parser.add_argument("--set", action="append", default=[], metavar="K=V",
                         help="passed to the AFTER binary only (repeatable)")
+    parser.add_argument("--added", action="append", default=[], metavar="NAME",
+                        help="a summary key or a CSV column only AFTER has, on purpose")
     args = parser.parse_args()
+    ADDED.extend(args.added)
     after_sets = [x for kv in args.set for x in ("--set", kv)]
     work = pathlib.Path(args.work or tempfile.mkdtemp(prefix="same_outputs_"))
     problems = []
