@@ -152,11 +152,18 @@ BsplineTrajectory::BsplineTrajectory(UniformCubicBspline curve, const BsplineTra
     nodes_[i].yaw = std::atan2(t.y(), t.x());
     defined[i] = 1;
   }
+  const double start_yaw = o.initial_yaw_rad.value_or(0.0);
+  if (o.blend_initial_yaw && o.initial_yaw_rad && !stretches.empty()) {
+    // The first stretch's headings give way to the one yaw at its start: the interpolation
+    // below runs from it to the next heading the path has.
+    for (size_t i = 0; i < span_node[stretches.front().span_end]; ++i) defined[i] = 0;
+    nodes_.front().yaw = start_yaw;
+    defined.front() = 1;
+  }
   std::vector<size_t> known;
   for (size_t i = 0; i < nodes_.size(); ++i) {
     if (defined[i]) known.push_back(i);
   }
-  const double start_yaw = o.initial_yaw_rad.value_or(0.0);
   if (known.empty()) {
     for (Node& node : nodes_) node.yaw = start_yaw;
   } else {

@@ -19,6 +19,10 @@ struct BsplineTrajectoryOptions {
   double max_yaw_jerk_radps3 = 10.0;  // of the turns in place
   // When set, the vehicle first turns in place from this yaw to the path's heading.
   std::optional<double> initial_yaw_rad;
+  // With initial_yaw_rad: instead of turning in place first, the yaw goes from it to the
+  // heading of the second stretch along the first (within max_yaw_rate, which may slow it),
+  // flying that stretch off its heading (a multirotor need not face where it goes).
+  bool blend_initial_yaw = false;
   // Curved stretches are flown at this fraction of their speed limit, which is found by
   // sampling the curve; the margin covers the samples in between.
   double curve_speed_margin = 0.97;
@@ -44,7 +48,7 @@ struct BsplineTrajectoryOptions {
 // (horizontal part of the tangent below 0.3) the heading is interpolated along s between the
 // headings around it, so a climb turns the vehicle smoothly; at a kink, and from
 // initial_yaw_rad at the start, the vehicle turns in place at rest (a SmoothSpeedProfile in
-// angle). At the end it keeps the last yaw. The yaw never steps.
+// angle), unless blend_initial_yaw. At the end it keeps the last yaw. The yaw never steps.
 class BsplineTrajectory final : public Trajectory {
  public:
   // Throws std::invalid_argument for a curve that does not start and end at rest (first and

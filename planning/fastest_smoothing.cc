@@ -6,7 +6,9 @@
 
 namespace uavsim::planning {
 
-FastestSmoothing fastestSmoothing(const std::vector<Eigen::Vector3d>& polyline_W,
+namespace {
+
+FastestSmoothing withFastestKinks(const std::vector<Eigen::Vector3d>& polyline_W,
                                   const DistanceField& field, const BsplineTrajectoryOptions& to,
                                   const PathSmootherOptions& so) {
   SmoothedPath smoothed = smoothPath(polyline_W, field, so);
@@ -27,6 +29,20 @@ FastestSmoothing fastestSmoothing(const std::vector<Eigen::Vector3d>& polyline_W
     best = {std::move(path), std::move(reference)};
   }
   return best;
+}
+
+}  // namespace
+
+FastestSmoothing fastestSmoothing(const std::vector<Eigen::Vector3d>& polyline_W,
+                                  const DistanceField& field, const BsplineTrajectoryOptions& to,
+                                  const PathSmootherOptions& so, bool may_blend_initial_yaw) {
+  FastestSmoothing best = withFastestKinks(polyline_W, field, to, so);
+  if (!may_blend_initial_yaw || !to.initial_yaw_rad) return best;
+  BsplineTrajectoryOptions other = to;
+  other.blend_initial_yaw = !to.blend_initial_yaw;
+  FastestSmoothing alternative = withFastestKinks(polyline_W, field, other, so);
+  return alternative.reference.duration_s() < best.reference.duration_s() ? std::move(alternative)
+                                                                          : std::move(best);
 }
 
 }  // namespace uavsim::planning

@@ -25,9 +25,14 @@ struct FastestSmoothing {
 // in seconds. Corners are tried sharpest first, each kept a kink when the reference gets
 // faster, until one does not. A kink lies on the polyline, so the clearance stays the
 // smoother's guarantee (smoothPath()).
+//
+// `may_blend_initial_yaw`: also with the options' blend_initial_yaw set the other way, the
+// faster of the two kept (a re-plan's path that first backs out of an inflation need not turn
+// round to do so, and back again at the kink).
 FastestSmoothing fastestSmoothing(const std::vector<Eigen::Vector3d>& polyline_W,
                                   const DistanceField& field,
                                   const BsplineTrajectoryOptions& trajectory_options,
-                                  const PathSmootherOptions& smoother_options = {});
+                                  const PathSmootherOptions& smoother_options = {},
+                                  bool may_blend_initial_yaw = false);
 
 }  // namespace uavsim::planning

@@ -50,7 +50,7 @@ planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double in
 
 // The reference of a found plan, and the length it flies.
 void buildReference(const Scenario& s, const planning::DistanceField* clearance,
-                    double initial_yaw_rad, MissionPlan& plan) {
+                    double initial_yaw_rad, bool may_blend_initial_yaw, MissionPlan& plan) {
   const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   if (s.trajectory.smoothing == Smoothing::kNone) {
@@ -66,8 +66,8 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
     return;
   }
   // Sharp corners become stops where a curve would be crawled (planning/fastest_smoothing.h).
-  planning::FastestSmoothing smoothed =
-      planning::fastestSmoothing(plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad));
+  planning::FastestSmoothing smoothed = planning::fastestSmoothing(
+      plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad), {}, may_blend_initial_yaw);
   plan.smoothed_W = sampleCurve(smoothed.reference.curve());
   plan.path_length_m = smoothed.reference.length_m();
   plan.reference.emplace<planning::BsplineTrajectory>(std::move(smoothed.reference));
@@ -190,7 +190,8 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
     plan.path_W = std::move(r.path_W);
   }
   if (start.inspection_pass) appendInspectionPass(s, plan);
-  buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, plan);
+  buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, start.may_blend_initial_yaw,
+                 plan);
   return plan;
 }
 

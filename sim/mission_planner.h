@@ -85,6 +85,10 @@ struct PlanStart {
   // The grid search starts from the cell of this point instead of p_W's (re-planning from a
   // point inside the inflation: the nearest free cell); the path still starts at p_W.
   std::optional<Eigen::Vector3d> search_from_W;
+  // A B-spline reference may, where that is faster, fly its first stretch turning from yaw_rad
+  // to the next heading instead of first turning in place (re-planning: a path that backs out
+  // flies it without turning round; planning::fastestSmoothing).
+  bool may_blend_initial_yaw = false;
 };
 
 // The planning of planMission() on a given map from a given start to missionGoal(scenario)

@@ -56,54 +56,58 @@ World sensedWorld(const World& world, const planning::OccupancyGrid& now,
   return w;
 }
 
-// The centre of the nearest free cell within kEscapeCells of p_W's cell, when that cell is
-// blocked (a stop inside the inflation of something sensed late); none otherwise.
+// The centre of the nearest cell within kEscapeCells of p_W's cell that `free` takes (a stop
+// inside the inflation of something sensed late), in the order of their distance to p_W, the
+// first of equals in the loop's order; none when no cell is.
 constexpr int kEscapeCells = 3;
-std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
-                                           const Eigen::Vector3d& p_W) {
-  const planning::GridGeometry& g = blocked.geometry();
+template <class Free>
+std::optional<Eigen::Vector3d> nearestEscape(const planning::GridGeometry& g,
+                                             const Eigen::Vector3d& p_W, const Free& free) {
   const Eigen::Vector3i c = g.cellOf(p_W);
-  if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
-  std::optional<Eigen::Vector3d> best;
-  double best_d2 = 1e300;
+  std::vector<std::pair<double, Eigen::Vector3i>> candidates;
   for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
     for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
       for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
         const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
-        if (blockedIn(blocked, n) || !g.contains(n)) continue;
-        const double d2 = (g.cellCenter_W(n) - p_W).squaredNorm();
-        if (d2 < best_d2) best_d2 = d2, best = g.cellCenter_W(n);
-      }
-    }
-  }
-  return best;
-}
-
-// The same for the sampling planners, which check the exact geometry (a cell free on the grid
-// can still be within the inflation of a sensed cell's box): the nearest cell centre within
-// kEscapeCells of p_W that `checker` takes, when p_W itself is not valid; none otherwise.
-std::optional<Eigen::Vector3d> nearestValid(const ExactMotionChecker& checker,
-                                            const planning::GridGeometry& g,
-                                            const Eigen::Vector3d& p_W) {
-  if (checker.isValid(p_W)) return std::nullopt;
-  const Eigen::Vector3i c = g.cellOf(p_W);
-  std::vector<std::pair<double, Eigen::Vector3d>> candidates;
-  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
-    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
-      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
-        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
-        if (g.contains(n))
-          candidates.emplace_back((g.cellCenter_W(n) - p_W).squaredNorm(), g.cellCenter_W(n));
+        if (g.contains(n)) candidates.emplace_back((g.cellCenter_W(n) - p_W).squaredNorm(), n);
       }
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [d2, q_W] : candidates) {
-    if (checker.isValid(q_W)) return q_W;
+  for (const auto& [d2, n] : candidates) {
+    if (free(n)) return g.cellCenter_W(n);
   }
   return std::nullopt;
 }
+
+// Where a grid search starts when p_W's cell is blocked: the nearest free cell's centre.
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W) {
+  const planning::GridGeometry& g = blocked.geometry();
+  if (!blockedIn(blocked, g.cellOf(p_W))) return std::nullopt;
+  return nearestEscape(g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.occupied(n); });
+}
+
+// The same for the sampling planners, which check the exact geometry (a cell free on the grid
+// can still be within the inflation of a sensed cell's box): when `checker` refuses p_W, the
+// nearest cell centre it takes.
+std::optional<Eigen::Vector3d> nearestValid(const ExactMotionChecker& checker,
+                                            const planning::GridGeometry& g,
+                                            const Eigen::Vector3d& p_W) {
+  if (checker.isValid(p_W)) return std::nullopt;
+  return nearestEscape(
+      g, p_W, [&](const Eigen::Vector3i& n) { return checker.isValid(g.cellCenter_W(n)); });
+}
+
+}  // namespace
+
+bool mayFlyOffHeading(const Scenario& s, bool backs_out) {
+  const auto& range = s.disturbances.sensors.range;
+  return backs_out || !range || range->horizontal_fov_deg >= 360.0;
+}
+
+namespace {
 
 // The plan's reference, owned.
 std::unique_ptr<const planning::Trajectory> takeReference(MissionPlan& plan) {
@@ -241,6 +245,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   }
   start.yaw_rad = brake->sample(brake_s).yaw_rad;
   start.stream = "replanner";
+  start.may_blend_initial_yaw = mayFlyOffHeading(s_, start.search_from_W.has_value());
   start.inspection_pass = !pass_started_;
   if (pass_started_) start.goal_W = s_.mission.track_W.back();
   MissionPlan plan = planOnMap(s_, map, start);

@@ -34,6 +34,12 @@ namespace uavsim::sim {
 // Reads FlightData's t_s, x (the true position, for the distance flown) and ref (the reference
 // of the last control step, for the time it stalled); writes nothing of it: the control step
 // samples track().
+// Whether a re-plan's reference may fly its first stretch off its heading, turning on the way
+// instead of first in place (PlanStart::may_blend_initial_yaw): where the range sensor sees all
+// round (or there is none), or where the path first backs out of an inflation into the space
+// just flown. A sensor that looks ahead (a depth camera) otherwise faces where the vehicle goes.
+bool mayFlyOffHeading(const Scenario& s, bool backs_out);
+
 class ReplanningStage {
  public:
   // `reference`: the planned reference, which must outlive the stage; `original_length_m` its

@@ -65,6 +65,39 @@ TEST(FastestSmoothing, ACornerThatWouldBeCrawledBecomesAStopAndATurnInPlace) {
   EXPECT_LT(nearest, 1e-6);
 }
 
+// The same path from a stop facing forward (yaw 0.18): turning in place to back out, the yaw
+// swings to about pi and back at the kink; flown off its heading, it never turns round.
+TEST(FastestSmoothing, ABackOutIsFlownWithoutTurningRoundWhereThatIsFaster) {
+  BsplineTrajectoryOptions o = options();
+  o.initial_yaw_rad = 0.18;
+  const FastestSmoothing turning = fastestSmoothing(kBackOut, emptyField(), o);
+  const FastestSmoothing blended = fastestSmoothing(kBackOut, emptyField(), o, {}, true);
+  const auto widestSwing = [](const Trajectory& t) {
+    double widest = 0.0, previous = t.sample(0.0).yaw_rad, steepest = 0.0;
+    for (double s = 1e-3; s < t.duration_s(); s += 1e-3) {
+      const double yaw = t.sample(s).yaw_rad;
+      widest = std::max(widest, std::abs(yaw - 0.18));
+      steepest = std::max(steepest, std::abs(yaw - previous) / 1e-3);
+      previous = yaw;
+    }
+    return std::pair{widest, steepest};
+  };
+  const auto [turned, turn_rate] = widestSwing(turning.reference);
+  const auto [swung, blend_rate] = widestSwing(blended.reference);
+  EXPECT_GT(turned, 2.5);  // facing back along the back-out
+  EXPECT_LT(swung, 0.5);   // facing forward throughout
+  EXPECT_LT(blended.reference.duration_s(), turning.reference.duration_s() - 4.0);
+  // The yaw never steps, and turns within the yaw rate limit (1 rad/s).
+  EXPECT_LE(turn_rate, 1.0 + 1e-6);
+  EXPECT_LE(blend_rate, 1.0 + 1e-6);
+  // Still the path: through the stop at the corner.
+  double nearest = 1e9;
+  for (double s = 0.0; s < blended.reference.duration_s(); s += 1e-2) {
+    nearest = std::min(nearest, (blended.reference.sample(s).p_W - kBackOut[1]).norm());
+  }
+  EXPECT_LT(nearest, 1e-6);
+}
+
 TEST(FastestSmoothing, MildCornersStayTheSmoothersCurveExactly) {
   const std::vector<Eigen::Vector3d> poly{{5, 5, 5}, {30, 5, 5}, {50, 15, 5}, {80, 20, 8}};
   const SmoothedPath curved = smoothPath(poly, emptyField());

@@ -217,6 +217,21 @@ TEST(Replanning, AHoldWithoutAPathIsAStallFromTheBrakingsEnd) {
   EXPECT_NEAR(r.replanning->stalled_s, r.log.back().t_s - braked_s, 0.1);
 }
 
+// A re-plan flies its first stretch off its heading only where that cannot blind the sensor:
+// the all-round lidar (or no range sensor) always; a depth camera only when backing out of an
+// inflation, into the space it has just flown.
+TEST(Replanning, OnlyAnAllRoundSensorOrABackOutLetsAReplanFlyOffItsHeading) {
+  Scenario s = corridor();
+  EXPECT_TRUE(mayFlyOffHeading(s, false));
+  s.disturbances.sensors.range = rangeSensorDefaults(RangeSensorType::kLidar);
+  EXPECT_TRUE(mayFlyOffHeading(s, false));
+  s.disturbances.sensors.range = rangeSensorDefaults(RangeSensorType::kDepth);
+  EXPECT_FALSE(mayFlyOffHeading(s, false));
+  EXPECT_TRUE(mayFlyOffHeading(s, true));
+  s.disturbances.sensors.range->horizontal_fov_deg = 359.0;  // a lidar with a blind sector
+  EXPECT_FALSE(mayFlyOffHeading(s, false));
+}
+
 // Every planner type re-plans in flight (the OMPL planners' re-plans once threw from
 // makePlanner): each flies around the wall it learns of, except two that hold short of it
 // until the flight ends blocked: straight, whose new line would enter the sensed wall and is
