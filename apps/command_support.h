@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -29,6 +30,9 @@ inline const std::vector<std::string> kBatchOutputFiles = {"manifest.json", "run
 // What `uavsim run --help` adds after the options: the exit codes, the files a run writes
 // (sim/report/run_outputs.h) and the planner types (planner.type).
 std::string runHelpFooter();
+// Makes SIGINT and SIGTERM stop the work between runs instead of killing it (a second one kills
+// as usual); the flag holds the signal once one came (0 before).
+const std::atomic<int>& installStopHandlers();
 
 // `--out`, or out/<scenario name>/ with the name made a safe folder name.
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name);

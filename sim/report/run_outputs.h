@@ -2,7 +2,11 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "sim/flight_result.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
 
@@ -27,8 +31,21 @@ inline constexpr RunOutputFile kRunOutputFiles[] = {
     {"map.bt", "the final online map (OctoMap)", "with sim.save_map: true"},
 };
 
-// The names of the files a run writes into its folder: scene.glb unless `no_scene`,
-// detail.csv with `detail_log`, map.bt with `map_in_folder`.
-std::vector<std::string> runOutputNames(bool no_scene, bool detail_log, bool map_in_folder);
+// The files of one run, for `uavsim run` and the Python module's Result.write alike.
+struct RunOutputOptions {
+  bool scene = true;          // scene.glb and the report's 3D view (run --no-scene: neither)
+  bool map_in_folder = true;  // sim.save_map's map.bt beside the others (--save-map PATH: not)
+};
+
+// What a run of `scenario` writes, in kRunOutputFiles' order: scene.glb with options.scene,
+// detail.csv with sim.detail_log, map.bt with sim.save_map and options.map_in_folder.
+std::vector<std::string> runOutputNames(const Scenario& scenario, const RunOutputOptions& options);
+
+// The contents of the files `names` (of runOutputNames) of a flight of `scenario`; `command`
+// is the command line the report shows.
+std::vector<std::pair<std::string, std::string>> runOutputs(const FlightResult& result,
+                                                            const Scenario& scenario,
+                                                            const std::string& command,
+                                                            const std::vector<std::string>& names);
 
 }  // namespace uavsim::sim
