@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Monte Carlo re-planning in a yard: from (8, 25, 6) to (92, 25, 6) past fixed objects of
 # several shapes the planner does not know of (worlds/replan_yard.yaml: containers lower than
 # the flight is high plus the inflation, a crane mast, lamp posts, a fence) and 6 unknown

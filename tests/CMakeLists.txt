@@ -131,6 +131,17 @@ add_test(NAME hostile_inputs
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 180)
 
+# The re-planning Monte Carlo (batch_replan and batch_replan_yard, 200 runs each: no stall above
+# 2 s, flight-time p95 within 1.5 x the median). Hours of CPU: only with
+# UAVSIM_MONTE_CARLO_TEST=1 ctest -L montecarlo (skipped otherwise).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME MonteCarlo.ReplanningNeverStallsAndHasNoSlowTail
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/montecarlo/replan_stalls_test.py
+                   --uavsim $<TARGET_FILE:uavsim> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(MonteCarlo.ReplanningNeverStallsAndHasNoSlowTail PROPERTIES
+    LABELS montecarlo TIMEOUT 14400 SKIP_RETURN_CODE 77)
+endif()
+
 # The docs against the program (label docs, under a minute): docs/format.md and the schema
 # against the loader's key tables, the shipped files against the schema, the format page's
 # outputs against real outputs, the docs' measured numbers against fresh runs (the cheap ones;

@@ -650,24 +650,42 @@ def replan_runs(ctx):
     return {"replan-runs": text, "replan-runs-timing": timing_text}
 
 
+def flight_times(b):
+    """Flight time p50 and p95 (linear between order statistics, as summary.json) and the largest
+    replanning.stalled_s of a re-planning batch's runs, with the runs stalled above 2 s."""
+    m = b["metrics"]["flight.sim_time_s"]
+    stalls = [float(r["replanning.stalled_s"]) for r in b["_runs"] if r["replanning.stalled_s"]]
+    return (f"flight time p50 {m['p50']:.1f} s, p95 {m['p95']:.1f} s ({m['p95'] / m['p50']:.2f} x "
+            f"the median), max {m['max']:.1f} s; `replanning.stalled_s` at most "
+            f"{max(stalls):.2f} s, {sum(s > 2.0 for s in stalls)} runs above 2 s")
+
+
 @measurement(["replan-batch"], cheap=False)
 def replan_batch(ctx):
-    """docs/replanning.md: batch_replan's 200 runs with re-planning on and off."""
+    """docs/replanning.md: batch_replan's 200 runs with re-planning on and off, and the yard's."""
     on = ctx.batch("scenarios/batch_replan.yaml", "replan_batch_on", runs=200)
     off = ctx.batch("scenarios/batch_replan.yaml", "replan_batch_off", runs=200,
                     sets=["replanning.enabled=false"])
+    yard = ctx.batch("scenarios/batch_replan_yard.yaml", "replan_batch_yard", runs=200)
 
     def failures(b):
         words = [f"{n} {k.replace('_', ' ')}{'s' if n > 1 else ''}" for k, n in b["failures"].items()
                  if n]
         return ", ".join(words) or "no failure"
-    lo, hi = on["success_rate_ci95"]
+
+    def rate(b):
+        lo, hi = b["success_rate_ci95"]
+        return (f"{b['successes']} of {b['runs']} succeed ({100 * b['success_rate']:.1f}%, Wilson "
+                f"95% interval {100 * lo:.1f}% to {100 * hi:.1f}%); failures: {failures(b)}")
     text = (f"- `scenarios/batch_replan.yaml` (14 unknown trees planted anew per run across the "
             f"line):\n  `uavsim batch scenarios/batch_replan.yaml --runs 200 --jobs 2`: "
-            f"{on['successes']} of {on['runs']} succeed ({100 * on['success_rate']:.1f}%, Wilson 95% "
-            f"interval {100 * lo:.1f}% to {100 * hi:.1f}%); failures: {failures(on)}.\n  With "
+            f"{rate(on)}; {flight_times(on)}.\n  With "
             f"`--set replanning.enabled=false`: {off['successes']} of {off['runs']} succeed; "
-            f"failures: {failures(off)}.\n")
+            f"failures: {failures(off)}.\n"
+            f"- `scenarios/batch_replan_yard.yaml` (a yard of unknown objects of several shapes, "
+            f"six unknown boxes planted per run, wind):\n  `uavsim batch "
+            f"scenarios/batch_replan_yard.yaml --runs 200 --jobs 2`: {rate(yard)}; "
+            f"{flight_times(yard)}.\n")
     return {"replan-batch": text}
 
 

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A storage yard 100 m long and 50 m wide: two warehouses the planner knows of along its sides
 # and, across the way between them, objects of several shapes its prior map does not hold
 # (`known: false`) that only a range sensor finds in flight: a stack of containers lower than
