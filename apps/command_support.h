@@ -27,6 +27,9 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag
 inline const std::vector<std::string> kBatchOutputFiles = {"manifest.json", "runs.csv",
                                                            "summary.json", "report.html", ".lock"};
 
+// What `uavsim run --help` adds after the options: the exit codes, the files a run writes
+// (sim/report/run_outputs.h) and the planner types (planner.type).
+std::string runHelpFooter();
 // Makes SIGINT and SIGTERM stop the work between runs instead of killing it (a second one kills
 // as usual); the flag holds the signal once one came (0 before).
 const std::atomic<int>& installStopHandlers();

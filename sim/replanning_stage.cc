@@ -13,6 +13,7 @@
 #include "planning/planner_factory.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mission_planner.h"
+#include "sim/sampling/exact_motion.h"
 #include "sim/world_grid.h"
 
 namespace uavsim::sim {
@@ -55,28 +56,58 @@ World sensedWorld(const World& world, const planning::OccupancyGrid& now,
   return w;
 }
 
-// The centre of the nearest free cell within kEscapeCells of p_W's cell, when that cell is
-// blocked (a stop inside the inflation of something sensed late); none otherwise.
+// The centre of the nearest cell within kEscapeCells of p_W's cell that `free` takes (a stop
+// inside the inflation of something sensed late), in the order of their distance to p_W, the
+// first of equals in the loop's order; none when no cell is.
 constexpr int kEscapeCells = 3;
-std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
-                                           const Eigen::Vector3d& p_W) {
-  const planning::GridGeometry& g = blocked.geometry();
+template <class Free>
+std::optional<Eigen::Vector3d> nearestEscape(const planning::GridGeometry& g,
+                                             const Eigen::Vector3d& p_W, const Free& free) {
   const Eigen::Vector3i c = g.cellOf(p_W);
-  if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
-  std::optional<Eigen::Vector3d> best;
-  double best_d2 = 1e300;
+  std::vector<std::pair<double, Eigen::Vector3i>> candidates;
   for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
     for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
       for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
         const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
-        if (blockedIn(blocked, n) || !g.contains(n)) continue;
-        const double d2 = (g.cellCenter_W(n) - p_W).squaredNorm();
-        if (d2 < best_d2) best_d2 = d2, best = g.cellCenter_W(n);
+        if (g.contains(n)) candidates.emplace_back((g.cellCenter_W(n) - p_W).squaredNorm(), n);
       }
     }
   }
-  return best;
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d2, n] : candidates) {
+    if (free(n)) return g.cellCenter_W(n);
+  }
+  return std::nullopt;
 }
+
+// Where a grid search starts when p_W's cell is blocked: the nearest free cell's centre.
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W) {
+  const planning::GridGeometry& g = blocked.geometry();
+  if (!blockedIn(blocked, g.cellOf(p_W))) return std::nullopt;
+  return nearestEscape(g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.occupied(n); });
+}
+
+// The same for the sampling planners, which check the exact geometry (a cell free on the grid
+// can still be within the inflation of a sensed cell's box): when `checker` refuses p_W, the
+// nearest cell centre it takes.
+std::optional<Eigen::Vector3d> nearestValid(const ExactMotionChecker& checker,
+                                            const planning::GridGeometry& g,
+                                            const Eigen::Vector3d& p_W) {
+  if (checker.isValid(p_W)) return std::nullopt;
+  return nearestEscape(
+      g, p_W, [&](const Eigen::Vector3i& n) { return checker.isValid(g.cellCenter_W(n)); });
+}
+
+}  // namespace
+
+bool mayFlyOffHeading(const Scenario& s, bool backs_out) {
+  const auto& range = s.disturbances.sensors.range;
+  return backs_out || !range || range->horizontal_fov_deg >= 360.0;
+}
+
+namespace {
 
 // The plan's reference, owned.
 std::unique_ptr<const planning::Trajectory> takeReference(MissionPlan& plan) {
@@ -133,8 +164,30 @@ std::optional<ReplanningStage::Conflict> ReplanningStage::check(double t_s) cons
 
 void ReplanningStage::update(const FlightData& d) {
   if (!enabled_ || blocked_) return;
-  if (last_p_W_) summary_.flown_m += (d.x.p_W - *last_p_W_).norm();
+  if (last_p_W_) {
+    summary_.flown_m += (d.x.p_W - *last_p_W_).norm();
+    // The reference since the last control step: stalled when it crawls or holds short of the
+    // goal. Braking to rest, starting from rest and turning in place are manoeuvres: their
+    // speed or yaw changes (at the limits) through the slow band, a stall's does not.
+    const double speed = d.ref.v_W.norm();
+    const double along_mps2 =
+        speed > 0.0 ? std::abs(d.ref.a_W.dot(d.ref.v_W)) / speed : d.ref.a_W.norm();
+    const double slow = ReplanningSummary::kStallFraction;
+    const bool stalled = speed < slow * s_.trajectory.max_speed_mps &&
+                         along_mps2 < slow * s_.trajectory.max_accel_mps2 &&
+                         !(speed == 0.0 && d.ref.yaw_rate_radps != 0.0) &&
+                         (d.ref.p_W - s_.mission.goal_W).norm() > s_.success.goal_tolerance_m;
+    if (stalled) {
+      stall_stretch_s_ += d.t_s - last_update_s_;
+    } else {
+      if (stall_stretch_s_ >= ReplanningSummary::kMinStall_s) {
+        summary_.stalled_s += stall_stretch_s_;
+      }
+      stall_stretch_s_ = 0.0;
+    }
+  }
   last_p_W_ = d.x.p_W;
+  last_update_s_ = d.t_s;
   if (s_.mission.type == MissionType::kInspectLine &&
       (d.x.p_W - missionGoal(s_)).norm() <= s_.success.goal_tolerance_m) {
     pass_started_ = true;
@@ -183,15 +236,22 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   map.geometry = geometry.get();
   PlanStart start;
   start.p_W = brake->stop_W();
-  start.search_from_W = nearestFree(inflated_->blocked(), start.p_W);
+  if (sampling) {
+    const ExactMotionChecker checker(*geometry, inflationOf(s_), s_.world.bounds,
+                                     s_.planner.ompl.motion_resolution_m);
+    start.search_from_W = nearestValid(checker, occupancy.geometry(), start.p_W);
+  } else {
+    start.search_from_W = nearestFree(inflated_->blocked(), start.p_W);
+  }
   start.yaw_rad = brake->sample(brake_s).yaw_rad;
   start.stream = "replanner";
+  start.may_blend_initial_yaw = mayFlyOffHeading(s_, start.search_from_W.has_value());
   start.inspection_pass = !pass_started_;
   if (pass_started_) start.goal_W = s_.mission.track_W.back();
   MissionPlan plan = planOnMap(s_, map, start);
   bool found = plan.found();
   // A planner that ignores obstacles (straight) must not be sent into what was sensed.
-  if (found && !planning::makePlanner(s_.planner.type)->needsGrid() && !sampling) {
+  if (found && !sampling && !planning::makePlanner(s_.planner.type)->needsGrid()) {
     const planning::Trajectory& t = plan.trajectory();
     for (double s = 0.0; s <= t.duration_s() && found; s += check_step_s_) {
       const Eigen::Vector3i c = occupancy.geometry().cellOf(t.sample(s).p_W);
@@ -241,6 +301,7 @@ std::optional<ReplanningSummary> ReplanningStage::summary() const {
   }
   out.plan_time_ms_mean = out.replans.empty() ? 0.0 : sum / out.replans.size();
   out.extra_distance_m = out.flown_m - original_length_m_;
+  if (stall_stretch_s_ >= ReplanningSummary::kMinStall_s) out.stalled_s += stall_stretch_s_;
   return out;
 }
 

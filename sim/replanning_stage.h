@@ -31,8 +31,15 @@ namespace uavsim::sim {
 // fixed allowance, so a run stays a pure function of its scenario. A plan that took longer than
 // the allowance is marked late.
 //
-// Reads FlightData's t_s and x (the true position, for the distance flown); writes nothing of
-// it: the control step samples track().
+// Reads FlightData's t_s, x (the true position, for the distance flown) and ref (the reference
+// of the last control step, for the time it stalled); writes nothing of it: the control step
+// samples track().
+// Whether a re-plan's reference may fly its first stretch off its heading, turning on the way
+// instead of first in place (PlanStart::may_blend_initial_yaw): where the range sensor sees all
+// round (or there is none), or where the path first backs out of an inflation into the space
+// just flown. A sensor that looks ahead (a depth camera) otherwise faces where the vehicle goes.
+bool mayFlyOffHeading(const Scenario& s, bool backs_out);
+
 class ReplanningStage {
  public:
   // `reference`: the planned reference, which must outlive the stage; `original_length_m` its
@@ -82,6 +89,8 @@ class ReplanningStage {
   bool blocked_ = false;
   bool pass_started_ = false;  // inspect_line: the vehicle reached the pass
   std::optional<Eigen::Vector3d> last_p_W_;
+  double last_update_s_ = 0.0;
+  double stall_stretch_s_ = 0.0;  // the current stretch of a stalled reference
   ReplanningSummary summary_;
 };
 

@@ -80,6 +80,12 @@ add_test(NAME Slurm.ShardedBatchCancelResumeMerge
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.ShardedBatchCancelResumeMerge PROPERTIES
   LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+# submit.sh with the Slurm clients but no controller that answers: no daemons, no root.
+add_test(NAME Slurm.SubmitWithoutAControllerIsRefusedLeavingNothing
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/submit_without_controller_test.sh
+                 $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.SubmitWithoutAControllerIsRefusedLeavingNothing PROPERTIES
+  LABELS slurm TIMEOUT 60 SKIP_RETURN_CODE 77)
 
 # A user's project against the installed package (find_package, pkg-config) and against the
 # source tree (add_subdirectory). It builds uavsim's libraries once more from source: slow.
@@ -124,6 +130,17 @@ add_test(NAME hostile_inputs
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/hostile/hostile_inputs.sh
                  $<TARGET_FILE:uavsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(hostile_inputs PROPERTIES LABELS hostile TIMEOUT 180)
+
+# The re-planning Monte Carlo (batch_replan and batch_replan_yard, 200 runs each: no stall above
+# 2 s, flight-time p95 within 1.5 x the median). Hours of CPU: only with
+# UAVSIM_MONTE_CARLO_TEST=1 ctest -L montecarlo (skipped otherwise).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME MonteCarlo.ReplanningNeverStallsAndHasNoSlowTail
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/montecarlo/replan_stalls_test.py
+                   --uavsim $<TARGET_FILE:uavsim> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(MonteCarlo.ReplanningNeverStallsAndHasNoSlowTail PROPERTIES
+    LABELS montecarlo TIMEOUT 14400 SKIP_RETURN_CODE 77)
+endif()
 
 # The docs against the program (label docs, under a minute): docs/format.md and the schema
 # against the loader's key tables, the shipped files against the schema, the format page's

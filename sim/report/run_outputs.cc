@@ -13,11 +13,14 @@
 namespace uavsim::sim {
 
 std::vector<std::string> runOutputNames(const Scenario& s, const RunOutputOptions& o) {
-  std::vector<std::string> names = {"summary.json", "trajectory.csv", "clearance.csv"};
-  if (o.scene) names.push_back("scene.glb");
-  names.push_back("report.html");
-  if (s.sim.detail_log) names.push_back("detail.csv");
-  if (s.sim.save_map && o.map_in_folder) names.push_back("map.bt");
+  std::vector<std::string> names;
+  for (const RunOutputFile& f : kRunOutputFiles) {
+    if ((f.name == "scene.glb" && !o.scene) || (f.name == "detail.csv" && !s.sim.detail_log) ||
+        (f.name == "map.bt" && !(s.sim.save_map && o.map_in_folder))) {
+      continue;
+    }
+    names.emplace_back(f.name);
+  }
   return names;
 }
 

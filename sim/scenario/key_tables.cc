@@ -311,9 +311,10 @@ constexpr KeySpec kRange[] = {
     {"preset", T::kEnum, "", "", "vlp16 | d435",
      "a real sensor's density, its type's (vlp16 a lidar of 16 x 1800 beams, d435 a depth camera "
      "of 640 x 480 pixels, both discretize: true); the other keys override it"},
-    {"horizontal_fov", T::kNumber, "deg", "lidar 360, depth 87", "lidar (0, 360], depth (0, 180)",
-     ""},
-    {"vertical_fov", T::kNumber, "deg", "lidar 30, depth 58", "lidar (0, 180], depth (0, 180)", ""},
+    {"horizontal_fov_deg", T::kNumber, "deg", "lidar 360, depth 87",
+     "lidar (0, 360], depth (0, 180)", "horizontal_fov before: refused, naming this"},
+    {"vertical_fov_deg", T::kNumber, "deg", "lidar 30, depth 58", "lidar (0, 180], depth (0, 180)",
+     "vertical_fov before: refused, naming this"},
     {"horizontal_beams", T::kInteger, "", "lidar 180, depth 64", "[1, 1000000]",
      "azimuth steps (lidar) or image columns (depth)"},
     {"vertical_beams", T::kInteger, "", "lidar 16, depth 48", "[1, 1000000]",
@@ -377,6 +378,8 @@ constexpr KeySpec kSim[] = {
      "every random stream of the run derives from it (--seed overrides it)"},
     {"detail_log", T::kBoolean, "", "false", "",
      "write detail.csv: the state, rotor speeds and wind at every physics step"},
+    {"detail_log_hz", T::kInteger, "Hz", "physics_hz", "[1, physics_hz]",
+     "detail.csv's rows: one at each step ceil(k physics_hz / detail_log_hz); needs detail_log"},
     {"save_map", T::kBoolean, "", "false", "",
      "write map.bt, the final online map (needs a range sensor)"},
 };
