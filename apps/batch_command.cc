@@ -122,10 +122,11 @@ int batchCommand(const BatchCommandOptions& o) {
   b.jobs = o.jobs;
   b.overlay = !o.no_scene;
   std::tie(b.shard_index, b.shard_count) = parseShard(o.shard);
-  // The default folder needs the scenario's name; loading twice costs a millisecond.
-  b.out_dir = o.out_dir.empty() ? outputDir("", sim::loadMission(o.scenario_path, b.sets).name)
-                                : std::filesystem::path(o.out_dir);
-  checkOutputFolder(b.out_dir, "--out", kBatchOutputFiles);
+  // The default folder needs the scenario's name, the check its files; loading twice costs a
+  // millisecond.
+  const sim::Scenario base = sim::loadMission(o.scenario_path, b.sets);
+  b.out_dir = o.out_dir.empty() ? outputDir("", base.name) : std::filesystem::path(o.out_dir);
+  checkOutputFolder(b.out_dir, "--out", kBatchOutputFiles, sim::inputFiles(base));
   b.stop = &g_stop_signal;
   installStopHandlers();
   ProgressDisplay display(::isatty(STDERR_FILENO) == 1);

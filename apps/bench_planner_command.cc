@@ -1,5 +1,7 @@
 #include "apps/bench_planner_command.h"
 
+#include "apps/command_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +16,7 @@
 
 #include "planning/astar.h"
 #include "planning/movingai.h"
+#include "sim/batch/batch_folder.h"
 #include "sim/report/output_files.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
@@ -106,6 +109,11 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     std::cerr << e.what() << "\n";
     return 2;
   }
+  const std::filesystem::path dir =
+      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.map_path).stem()
+                        : std::filesystem::path(o.out_dir);
+  checkOutputFolder(dir, "--out", {"planner_bench.json"}, {o.map_path, o.scen_path});
+  sim::requireFolderFor(dir, sim::FolderKind::kBenchmark, "--out");
   size_t count = scenario.problems.size();
   if (o.limit > 0) count = std::min(count, static_cast<size_t>(o.limit));
   for (size_t i = 0; i < count; ++i) {
@@ -173,9 +181,6 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     j["time_ms"] = {{"mean", nullptr}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}};
     j["nodes_expanded"] = {{"mean", nullptr}, {"p50", nullptr}, {"max", nullptr}};
   }
-  const std::filesystem::path dir =
-      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.map_path).stem()
-                        : std::filesystem::path(o.out_dir);
   sim::writeFilesAtomically(dir, {{"planner_bench.json", j.dump(2) + "\n"}});
   std::cout << "solved " << solved << " / " << count << ", " << mismatches << " cost mismatches";
   if (count > 0) std::cout << ", p50 " << percentile(times_ms, 0.5) << " ms";

@@ -14,6 +14,7 @@
 
 #include "apps/command_support.h"
 #include "apps/ompl_benchmark_log.h"
+#include "sim/batch/batch_folder.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mission_geometry.h"
 #include "sim/mission_planner.h"
@@ -134,6 +135,9 @@ int benchScenarioCommand(const BenchScenarioOptions& o) {
   }
   const std::vector<sim::Override> base_sets = parseSets(o.sets);
   const sim::Scenario base = sim::loadMission(o.scenario_path, base_sets);
+  const std::filesystem::path dir = outputDir(o.out_dir, base.name);
+  checkOutputFolder(dir, "--out", {"planner_bench.log"}, sim::inputFiles(base));
+  sim::requireFolderFor(dir, sim::FolderKind::kBenchmark, "--out");
   const sim::ClearanceMonitor::Geometry geometry(base.world);
   const auto t_start = Clock::now();
 
@@ -203,7 +207,6 @@ int benchScenarioCommand(const BenchScenarioOptions& o) {
     log.planners.push_back(std::move(entry));
   }
   log.total_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
-  const std::filesystem::path dir = outputDir(o.out_dir, base.name);
   sim::writeFilesAtomically(dir, {{"planner_bench.log", formatBenchmarkLog(log)}});
   std::cout << "wrote " << (dir / "planner_bench.log").string() << "\n";
   return 0;

@@ -25,43 +25,6 @@ std::uint64_t parseUnsigned(const std::string& flag, const std::string& text) {
   return value;
 }
 
-void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag,
-                       const std::vector<std::string>& files) {
-  if (dir.empty()) throw sim::LoadError(flag, 0, 0, "expected a folder, got an empty string");
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(dir, ec);
-  if (std::filesystem::exists(status) && !std::filesystem::is_directory(status)) {
-    throw sim::LoadError(flag + " " + dir.string(), 0, 0,
-                         "names an existing file that is not a folder; name a folder");
-  }
-  if (std::filesystem::exists(status)) {
-    // A file's place taken by a folder would only be found after the work, when renaming.
-    for (const std::string& name : files) {
-      if (std::filesystem::is_directory(std::filesystem::symlink_status(dir / name, ec))) {
-        throw sim::LoadError(flag + " " + dir.string(), 0, 0,
-                             "holds a folder named '" + name + "' where this command writes " +
-                                 "its file " + name + ": move it away or give another " + flag);
-      }
-    }
-    return;
-  }
-  // A folder that cannot be made (no permission, a name too long, a symlink loop, a file on the
-  // way) is refused before anything is flown: it is made, then taken away again, from its first
-  // parent known to be missing (read without error), so that only folders made here go.
-  std::filesystem::path first_missing = dir;
-  while (first_missing.has_parent_path() && first_missing.parent_path() != first_missing) {
-    const bool missing = !std::filesystem::exists(first_missing.parent_path(), ec) && !ec;
-    if (!missing) break;
-    first_missing = first_missing.parent_path();
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw sim::LoadError(flag + " " + dir.string(), 0, 0,
-                         "cannot create this folder: " + ec.message());
-  }
-  std::filesystem::remove_all(first_missing, ec);
-}
-
 std::filesystem::path outputDir(const std::string& out_dir, const std::string& scenario_name) {
   if (!out_dir.empty()) return out_dir;
   std::string folder;

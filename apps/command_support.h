@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/report/output_files.h"
 #include "sim/scenario/override.h"
 
 namespace uavsim::apps {
@@ -16,11 +17,9 @@ std::vector<sim::Override> parseSets(const std::vector<std::string>& sets);
 // -1 to 2^64 - 1). Throws sim::LoadError naming the flag.
 std::uint64_t parseUnsigned(const std::string& flag, const std::string& text);
 
-// A folder a command will write into: refused (sim::LoadError) when it names something
-// that is not a folder, cannot be made, or holds a folder where the command writes one of
-// `files`, before anything is computed.
-void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag,
-                       const std::vector<std::string>& files);
+// A folder a command will write into, checked before anything is computed
+// (sim/report/output_files.h).
+using sim::checkOutputFolder;
 
 // What a batch (and a merge) writes into its folder; .lock is the batch's lock.
 inline const std::vector<std::string> kBatchOutputFiles = {"manifest.json", "runs.csv",

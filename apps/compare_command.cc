@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "apps/command_support.h"
 #include "sim/batch/batch_compare.h"
+#include "sim/batch/batch_folder.h"
 #include "sim/report/svg_scale.h"
 
 namespace uavsim::apps {
@@ -17,8 +19,14 @@ int compareCommand(const CompareCommandOptions& o) {
   sim::CompareOptions options;
   options.resamples = o.resamples;
   options.bootstrap_seed = o.bootstrap_seed;
-  const sim::BatchComparison c = sim::compareBatchFolders(o.a_dir, o.b_dir, options);
   const std::filesystem::path out = o.out_dir.empty() ? "out/compare" : o.out_dir;
+  std::vector<std::filesystem::path> inputs;
+  for (const std::filesystem::path d : {o.a_dir, o.b_dir}) {
+    for (const char* f : {"manifest.json", "runs.csv"}) inputs.push_back(d / f);
+  }
+  checkOutputFolder(out, "--out", {"compare.json", "compare.html"}, inputs);
+  sim::requireFolderFor(out, sim::FolderKind::kComparison, "--out");
+  const sim::BatchComparison c = sim::compareBatchFolders(o.a_dir, o.b_dir, options);
   sim::writeComparison(out, c);
   if (!o.quiet) {
     std::cerr << "uavsim: compared " << c.b.runs.size() << " runs of " << o.b_dir << " against "

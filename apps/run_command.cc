@@ -50,15 +50,14 @@ int runCommand(const RunOptions& o) {
   const std::vector<std::string> names =
       sim::runOutputNames(scenario, {.scene = !o.no_scene, .map_in_folder = o.save_map.empty()});
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
-  checkOutputFolder(dir, "--out", names);
+  const std::vector<std::filesystem::path> inputs = sim::inputFiles(scenario);
+  checkOutputFolder(dir, "--out", names, inputs);
   sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");
   const std::filesystem::path map_path(o.save_map);
   if (!o.save_map.empty()) {
-    if (!map_path.has_filename() || std::filesystem::is_directory(map_path)) {
-      throw sim::LoadError("--save-map " + o.save_map, 0, 0, "names a folder; name a file");
-    }
-    checkOutputFolder(map_path.has_parent_path() ? map_path.parent_path() : ".", "--save-map",
-                      {map_path.filename().string()});
+    std::vector<std::filesystem::path> taken = {dir};
+    for (const std::string& name : names) taken.push_back(dir / name);
+    sim::checkOutputFile(map_path, "--save-map", inputs, taken);
   }
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 

@@ -27,7 +27,13 @@ FolderKind folderKind(const std::filesystem::path& dir) {
     }
   }
   if (fs::exists(dir / "runs.csv", ec)) return FolderKind::kOther;
-  if (fs::exists(dir / "trajectory.csv", ec)) return FolderKind::kRun;
+  if (fs::exists(dir / "trajectory.csv", ec) || fs::exists(dir / "plan.json", ec)) {
+    return FolderKind::kRun;
+  }
+  if (fs::exists(dir / "compare.json", ec)) return FolderKind::kComparison;
+  if (fs::exists(dir / "planner_bench.json", ec) || fs::exists(dir / "planner_bench.log", ec)) {
+    return FolderKind::kBenchmark;
+  }
   return FolderKind::kEmpty;
 }
 
@@ -36,13 +42,17 @@ const char* folderKindName(FolderKind kind) {
     case FolderKind::kEmpty:
       return "an empty folder";
     case FolderKind::kRun:
-      return "the output of one run (trajectory.csv)";
+      return "the output of one run or plan (trajectory.csv or plan.json)";
     case FolderKind::kBatch:
       return "a batch (manifest.json)";
     case FolderKind::kShard:
       return "a shard of a batch (manifest.json with shard_count > 1)";
     case FolderKind::kOther:
       return "a manifest.json that cannot be read, or a runs.csv without one";
+    case FolderKind::kComparison:
+      return "a comparison of two batches (compare.json)";
+    case FolderKind::kBenchmark:
+      return "a planner benchmark (planner_bench.json or planner_bench.log)";
   }
   return "";
 }
@@ -53,7 +63,10 @@ void requireFolderFor(const std::filesystem::path& dir, FolderKind wanted,
   if (kind == FolderKind::kEmpty || kind == wanted) return;
   // A batch writes into its own shard folder (batch --shard); only merge refuses shards.
   if (wanted == FolderKind::kShard && kind == FolderKind::kBatch) return;
-  const char* what = wanted == FolderKind::kRun ? "a run" : "a batch";
+  const char* what = wanted == FolderKind::kRun          ? "a run"
+                     : wanted == FolderKind::kComparison ? "a comparison"
+                     : wanted == FolderKind::kBenchmark  ? "a planner benchmark"
+                                                         : "a batch";
   throw LoadError(flag + " " + dir.string(), 0, 0,
                   std::string("holds ") + folderKindName(kind) + "; writing " + what +
                       " there would overwrite it: give another --out");

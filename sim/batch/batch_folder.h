@@ -22,14 +22,17 @@ struct BatchFolder {
 BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout);
 
 // What an output folder holds, told by its files: a batch or a shard of one
-// (manifest.json; a shard has shard_count > 1), a run (trajectory.csv), or nothing known.
-enum class FolderKind { kEmpty, kRun, kBatch, kShard, kOther };
+// (manifest.json; a shard has shard_count > 1), a run or a plan of its scenario (trajectory.csv,
+// plan.json: `run` and `plan` share the default out/<scenario>/), a comparison (compare.json),
+// a planner benchmark (planner_bench.json or .log), or nothing known.
+enum class FolderKind { kEmpty, kRun, kBatch, kShard, kOther, kComparison, kBenchmark };
 FolderKind folderKind(const std::filesystem::path& dir);
 const char* folderKindName(FolderKind kind);
 
-// Refuses (LoadError) to write a result of `wanted` kind (kRun or kBatch) into a folder
-// holding another kind, so one never overwrites the other: a run into a batch folder, a
-// merge into a shard. A batch folder may be written again by the same batch (resume).
+// Refuses (LoadError) to write a result of `wanted` kind (kRun, kBatch, kShard, kComparison or
+// kBenchmark) into a folder holding another kind, so one never overwrites the other: a run
+// into a batch folder, a merge into a shard, a comparison into a batch. A batch folder may be
+// written again by the same batch (resume).
 void requireFolderFor(const std::filesystem::path& dir, FolderKind wanted, const std::string& flag);
 
 // Removes the temporary files a killed writer left (".NAME.tmp.PID"), once the folder

@@ -200,7 +200,8 @@ BatchOutcome runBatch(const BatchOptions& o,
       const std::int64_t i = pending[k];
       RunsCsvRow row;
       try {
-        const MonteCarloRun run = source.run(i);
+        MonteCarloRun run = source.run(i);
+        run.scenario.sim.save_map = false;  // a batch writes no run's map.bt: none serialised
         const FlightResult result = fly(run.scenario, shared);
         row = runsCsvRow(layout, i, run.seed, result, run.sampled);
         if (o.overlay) {

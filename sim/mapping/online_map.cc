@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace uavsim::sim {
@@ -150,14 +151,22 @@ void OnlineMap::updateInnerNodes() const {
 }
 
 bool OnlineMap::writeBinary(const std::string& path) const {
-  updateInnerNodes();
-  return impl_->tree.writeBinaryConst(path);
+  std::ofstream out(path, std::ios::binary);
+  out << binary();
+  return static_cast<bool>(out.flush());
 }
 
 std::string OnlineMap::binary() const {
   updateInnerNodes();
+  // AbstractOccupancyOcTree::writeBinaryConst()'s header and data, byte for byte, without the
+  // " done." that Debian's liboctomap (built with its debug output) prints on stderr.
+  const octomap::OcTree& tree = impl_->tree;
   std::ostringstream out;
-  impl_->tree.writeBinaryConst(out);
+  out << "# Octomap OcTree binary file"  // AbstractOccupancyOcTree::binaryFileHeader (protected)
+      << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution()
+      << "\ndata\n";
+  tree.writeBinaryData(out);
   return out.str();
 }
 

@@ -199,5 +199,71 @@ world hugeoff.yaml "  objects:" "    - {name: m, mesh: huge.off, position: [50, 
 expect 2 "${located}world.objects.0.mesh: .*its import ran out of memory" -- \
   "$uavsim" validate hugeoff.yaml
 
+# 11. Output paths that would replace an input, a device, a FIFO or another output (issue 41).
+world lidarw.yaml "  objects:" "    - {name: box, box: {size: [2, 2, 4]}, position: [50, 60, 2]}"
+scenario lidar.yaml lidarw.yaml "  planner: {type: straight}" "  sim: {max_time: 5}" \
+  "  disturbances:" "    sensors:" \
+  "      range: {type: lidar, horizontal_beams: 8, vertical_beams: 2, rate_hz: 5}"
+sed -i 's/goal: \[90, 80, 10\]/goal: [12, 22, 10]/' lidar.yaml
+cp lidar.yaml lidar_before.yaml
+cp lidarw.yaml lidarw_before.yaml
+expect 2 "^--save-map lidar.yaml: error: is the input file lidar.yaml" -- \
+  "$uavsim" run lidar.yaml --save-map lidar.yaml --out map_run
+if ! cmp -s lidar.yaml lidar_before.yaml; then
+  echo "FAIL: --save-map overwrote the scenario file"
+  failures=$((failures + 1))
+  cp lidar_before.yaml lidar.yaml
+fi
+expect 2 "^--save-map lidarw.yaml: error: is the input file" -- \
+  "$uavsim" run lidar.yaml --save-map lidarw.yaml --out map_run
+cp lidarw_before.yaml lidarw.yaml
+mkfifo map.fifo
+expect 2 "^--save-map map.fifo: error: is a FIFO" -- "$uavsim" run lidar.yaml --save-map map.fifo
+ln -s /dev/null null.bt
+expect 2 "^--save-map null.bt: error: is a symbolic link to a character device" -- \
+  "$uavsim" run lidar.yaml --save-map null.bt
+expect 2 "^--save-map map_run/summary.json: error: is where this command also writes" -- \
+  "$uavsim" run lidar.yaml --save-map map_run/summary.json --out map_run
+expect 2 "^--save-map map_run: error: is where this command also writes" -- \
+  "$uavsim" run lidar.yaml --save-map map_run --out map_run
+expect 2 "^--save-map /proc: error: cannot write into this folder" -- \
+  "$uavsim" run lidar.yaml --save-map /proc/map.bt --out map_run
+expect 2 "^--out /proc/run: error: cannot create this folder" -- \
+  "$uavsim" run lidar.yaml --out /proc/run
+mkdir fifo_out && mkfifo fifo_out/summary.json
+expect 2 "^--out fifo_out: error: fifo_out/summary.json is a FIFO" -- \
+  "$uavsim" run lidar.yaml --out fifo_out
+mkdir linked_out && ln lidar.yaml linked_out/report.html
+expect 2 "^--out linked_out: error: linked_out/report.html is the input file lidar.yaml" -- \
+  "$uavsim" run lidar.yaml --out linked_out
+expect 0 "^wrote map.bt" -- "$uavsim" run lidar.yaml --save-map map.bt --out map_run -q
+# Other commands: a file or a batch folder as --out is refused before any work.
+expect 2 "^--out a_file: error: names an existing file" -- "$uavsim" compare batch_dir batch_dir --out a_file
+expect 2 "^--out batch_dir: error: holds a batch" -- "$uavsim" compare batch_dir batch_dir --out batch_dir
+expect 2 "^--out batch_dir: error: holds a batch" -- "$uavsim" plan ok.yaml --out batch_dir
+expect 2 "^--out batch_dir: error: holds a batch" -- \
+  "$uavsim" bench-planner --scenario ok.yaml --planners astar --out batch_dir
+printf 'voxel 4 4 4\n' >tiny.3dmap
+printf 'version 1\ntiny.3dmap\n0 0 0 3 3 3 5.19615 1\n' >tiny.3dscen
+expect 2 "^--out a_file: error: names an existing file" -- \
+  "$uavsim" bench-planner --map tiny.3dmap --scen tiny.3dscen --out a_file
+expect 2 "^--out map_run: error: holds the output of one run" -- \
+  "$uavsim" bench-planner --map tiny.3dmap --scen tiny.3dscen --out map_run
+
+# 12. Nothing on stderr under --quiet: OctoMap printed " done." for every map it wrote, and a
+# batch serialised the map of every run it never writes.
+sed 's/  sim: {max_time: 5}/  sim: {max_time: 5, save_map: true}\n  monte_carlo: {runs: 2}/' \
+  lidar.yaml >lidar_batch.yaml
+quiet_case() {  # quiet_case COMMAND...: exit 0 and nothing on stderr
+  cases=$((cases + 1))
+  if ! (timeout 20 "$@" >/dev/null 2>quiet.err) || [[ -s quiet.err ]]; then
+    echo "FAIL (stderr not empty or exit not 0): $*"
+    head -c 300 quiet.err
+    failures=$((failures + 1))
+  fi
+}
+quiet_case "$uavsim" run lidar_batch.yaml --out quiet_run -q
+quiet_case "$uavsim" batch lidar_batch.yaml --out quiet_batch --jobs 1 -q
+
 echo "$cases cases, $failures failed"
 ((failures == 0))

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 namespace uavsim::sim {
 namespace {
@@ -96,6 +97,24 @@ TEST(OnlineMap, TheSavedMapReadsBackWithOctoMapsOwnReader) {
   const octomap::OcTreeNode* free_node = tree.search(3.2, 1.1, 1.1);
   ASSERT_NE(free_node, nullptr);
   EXPECT_FALSE(tree.isNodeOccupied(free_node));
+}
+
+// The bytes are OctoMap's own writer's, and writing them says nothing on stderr (Debian's
+// liboctomap printed " done." for each, --quiet or not).
+TEST(OnlineMap, TheSavedMapIsOctoMapsOwnFileWrittenWithoutAWord) {
+  OnlineMap map(emptyGrid());
+  map.insertScan({1.1, 1.1, 1.1}, {Eigen::Vector3d(6.2, 1.1, 1.1)}, {1});
+  ::testing::internal::CaptureStderr();
+  const std::string bytes = map.binary();
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  octomap::OcTree tree(0.1);
+  std::istringstream in(bytes);
+  ASSERT_TRUE(tree.readBinary(in));
+  std::ostringstream again;
+  ::testing::internal::CaptureStderr();
+  ASSERT_TRUE(tree.writeBinaryConst(again));
+  ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(again.str(), bytes);
 }
 
 }  // namespace
