@@ -422,6 +422,11 @@ PlanningSummary planningSummary(const MissionPlan& plan) {
 }
 
 std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
+  if (!plan.collision_detail.empty()) {
+    return "the planner's path was not flown: " + plan.collision_detail +
+           " (checked against the exact geometry; a finer planner.resolution, or for the "
+           "sampling planners a shorter planner.ompl.motion_resolution)";
+  }
   return plan.status == planning::PlannerStatus::kSearchLimit
              ? "the planner stopped at its budget of " +
                    std::to_string(s.planner.astar.max_expansions) +

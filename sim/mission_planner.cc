@@ -1,8 +1,10 @@
 #include "sim/mission_planner.h"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -68,6 +70,36 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
   plan.path_length_m = reference.length_m();
 }
 
+// Where the vehicle's sphere on the reference first meets the exact geometry, in words, or
+// empty. The reference is sampled every 10 ms (chords of at most max_speed x 10 ms, whose
+// distance from the curve is below a micrometre at the accelerations flown), and no sample is
+// queried within the clearance found at the last one queried: none there can be blocked.
+std::string referenceContact(const planning::Trajectory& reference,
+                             const ClearanceMonitor::Geometry& geometry, double radius_m) {
+  constexpr double kStep_s = 0.01;
+  ClearanceMonitor monitor(geometry, radius_m);
+  const int samples = static_cast<int>(std::ceil(reference.duration_s() / kStep_s)) + 1;
+  Eigen::Vector3d last_W = reference.sample(0.0).p_W;
+  double free_m = -1.0;  // arc length still inside the last clearance
+  for (int k = 0; k < samples; ++k) {
+    const Eigen::Vector3d p_W = reference.sample(std::min(k * kStep_s, reference.duration_s())).p_W;
+    free_m -= (p_W - last_W).norm();
+    last_W = p_W;
+    if (free_m > 0.0) continue;
+    const ClearanceMonitor::Sample c = monitor.query(p_W, k * kStep_s);
+    if (!c.clearance_m) return "";  // nothing to meet
+    if (*c.clearance_m < 0.0) {
+      const ObjectClearance& entry = monitor.clearances()[static_cast<std::size_t>(c.nearest)];
+      std::ostringstream m;
+      m << "its path meets '" << entry.name << "' at (" << p_W.x() << ", " << p_W.y() << ", "
+        << p_W.z() << "), " << k * kStep_s << " s into the reference";
+      return m.str();
+    }
+    free_m = *c.clearance_m;
+  }
+  return "";
+}
+
 }  // namespace
 
 const planning::Trajectory& MissionPlan::trajectory() const {
@@ -125,7 +157,19 @@ MissionPlan planMission(const Scenario& s) {
   PlanStart start;
   start.p_W = s.mission.start_W;
   start.yaw_rad = 0.0;  // the flight starts at identity attitude
-  return planOnMap(s, map, start);
+  MissionPlan plan = planOnMap(s, map, start);
+  // Every planner checks a model of the world (a grid, sampled motions): what is flown is
+  // checked against the exact geometry once more (the grid's, from the same objects).
+  if (plan.found() && s.planner.type != PlannerType::kStraight) {
+    if (!geometry) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
+    plan.collision_detail =
+        referenceContact(plan.trajectory(), *geometry, s.vehicle.collision_radius_m);
+    if (!plan.collision_detail.empty()) {
+      plan.status = planning::PlannerStatus::kNoPath;
+      plan.reference = std::monostate{};
+    }
+  }
+  return plan;
 }
 
 MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart& start) {

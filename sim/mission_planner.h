@@ -53,6 +53,10 @@ struct MissionPlan {
   // segments of path_W, each flown rest to rest (smoothing: none).
   std::variant<std::monostate, planning::PolylineTrajectory, planning::BsplineTrajectory> reference;
 
+  // A path the planner found but the flight would not survive: where its reference meets the
+  // exact geometry (planMission's check), in words; the status is then kNoPath.
+  std::string collision_detail;
+
   bool found() const { return status == planning::PlannerStatus::kFound; }
   // The reference; throws std::logic_error when the plan found no path.
   const planning::Trajectory& trajectory() const;
@@ -61,7 +65,9 @@ struct MissionPlan {
 // Plans the mission of `scenario` with its planner and builds the reference. A planner that
 // finds no path returns a plan with that status (not an exception). The ant colony draws from
 // streamSeed(scenario.sim.seed, "planner"). The vehicle starts at yaw 0: a B-spline reference
-// first turns in place to the path's heading.
+// first turns in place to the path's heading. Every planner's reference but the straight
+// one's (the segment, flown as asked) is checked against the exact geometry of what the
+// planner knows: one that meets it is no path, never flown (collision_detail says where).
 MissionPlan planMission(const Scenario& scenario);
 
 // What a plan is made on: the grid a grid planner searches (occupancy inflated by the safety

@@ -312,18 +312,18 @@ PlannerParams readPlanner(const MapReader& s) {
   return p;
 }
 
+// A key's node, without a second list of its map's keys (the readers check them): the child
+// when written, else the parent, where a message about a default is located.
+YamlValue child(const YamlValue& parent, const std::string& key) {
+  const YAML::Node& n = parent.node;
+  if (n.IsMap() && n[key].IsDefined()) return {n[key], parent.path + "." + key};
+  return parent;
+}
+
 // The planner's cost, known from the world's bounds before any grid is allocated.
 void checkPlannerCost(const MapReader& s, const Scenario& sc) {
   if (largeInputsAllowed()) return;
-  // The keys' nodes, without a second list of the planner's keys (readPlanner checks them).
   const YamlValue planner = s.value("planner");
-  const auto child = [&](const YamlValue& parent, const std::string& key) -> YamlValue {
-    const YAML::Node& n = parent.node;
-    if (n.IsMap() && n[key].IsDefined()) {
-      return {n[key], parent.path + "." + key};
-    }
-    return parent;
-  };
   if (sc.planner.type != PlannerType::kStraight) {
     const Eigen::Vector3d extent_m = sc.world.bounds.max_W - sc.world.bounds.min_W;
     double cells = 1.0;
@@ -386,6 +386,58 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     failAt(s.source(), at,
            "ants x iterations = " + formatCount(walks) + " ant walks; at most " +
                formatCount(InputLimits::kMaxAntWalks) + " (--allow-large lifts this)");
+  }
+}
+
+// What the file's keys allow but would fly wrongly or silently do nothing (not lifted by
+// --allow-large: these are no costs).
+void checkConsistency(const MapReader& s, const Scenario& sc) {
+  // OMPL's motion check steps at most motion_resolution where it is near an obstacle: a longer
+  // step than the inflated sphere's radius can pass a wall between two checks (5 m went through
+  // a 1 m wall of planner_u_escape).
+  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  if (planning::isSamplingPlanner(sc.planner.type) &&
+      sc.planner.ompl.motion_resolution_m > inflation_m) {
+    std::ostringstream m;
+    m << "a step of " << sc.planner.ompl.motion_resolution_m
+      << " m is longer than the sphere the planner checks, safety_radius + the vehicle's "
+         "collision_radius = "
+      << inflation_m
+      << " m, so a motion could pass through an obstacle between two checks; at most "
+      << inflation_m << " m";
+    failAt(s.source(), child(child(s.value("planner"), "ompl"), "motion_resolution"), m.str());
+  }
+  // The camera's fixes are fused by the EKF only; with the true state they changed nothing.
+  if (sc.disturbances.sensors.preset == SensingPreset::kVisual &&
+      sc.controller.estimator != Estimator::kEkf) {
+    failAt(s.source(), child(child(s.value("disturbances"), "sensors"), "preset"),
+           "the visual preset's camera fixes are fused by the EKF: it needs "
+           "controller.estimator: ekf (with the default estimator, truth, the controller is "
+           "given the true state and the camera changes nothing)");
+  }
+  // Random obstacles are named random_1 .. random_<count>: a name of the world or a moving
+  // obstacle among them would name two things in every run.
+  if (sc.monte_carlo.obstacles && sc.monte_carlo.obstacles->count > 0) {
+    const int count = sc.monte_carlo.obstacles->count;
+    std::vector<std::pair<std::string, std::string>> names;  // name, what it names
+    for (const WorldObject& o : sc.world.objects) names.emplace_back(o.name, "a world object");
+    for (const PowerLine& l : sc.world.power_lines) names.emplace_back(l.name, "a power line");
+    for (const LandingPad& p : sc.world.landing_pads) names.emplace_back(p.name, "a landing pad");
+    for (const DynamicObstacle& d : sc.disturbances.dynamic_obstacles) {
+      names.emplace_back(d.name, "a dynamic obstacle");
+    }
+    for (const auto& [name, what] : names) {
+      const std::string digits = name.rfind("random_", 0) == 0 ? name.substr(7) : "";
+      const bool canonical = !digits.empty() && digits[0] != '0' && digits.size() <= 6 &&
+                             digits.find_first_not_of("0123456789") == std::string::npos;
+      if (canonical && std::stoi(digits) <= count) {
+        const YamlValue obstacles = child(s.value("monte_carlo"), "obstacles");
+        failAt(s.source(), child(obstacles, "count"),
+               "the random obstacles are named random_1 to random_" + std::to_string(count) +
+                   ", and '" + name + "' already names " + what + " (world " + sc.world.name +
+                   ", " + sc.world.file + "); rename it");
+      }
+    }
   }
 }
 
@@ -954,6 +1006,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
+  checkConsistency(s, sc);
   checkFlightCost(s, sc);
   // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
   checkPlannerCost(s, sc);

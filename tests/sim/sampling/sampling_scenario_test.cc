@@ -1,5 +1,6 @@
 // The sampling planners through the scenario, the mission planner and the command line: keys,
 // blocked ends, the flight, and the OMPL benchmark log against plan.json of the same runs.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "sim/flight.h"
 #include "sim/mission_geometry.h"
 #include "sim/mission_planner.h"
 #include "sim/scenario/load_error.h"
@@ -83,6 +85,33 @@ TEST(SamplingScenario, OmplKeysAreReadAndStrictlyValidated) {
   EXPECT_EQ(uavsim("plan '" + path + "' --set planner.ompl.goal_bias=2 --out '" +
                    (dir.path() / "o").string() + "'"),
             2);
+}
+
+// OMPL's motion check steps by motion_resolution near obstacles: 5 m stepped rrt_star through
+// planner_u_escape's 1 m wall_east and the flight collided (exit 0). Longer than the inflated
+// sphere is refused at load; what the loader cannot see (a step set in code) is caught by the
+// exact check of the reference, which makes the plan no_path instead of a collision.
+TEST(SamplingScenario, AMotionResolutionLongerThanTheInflationIsRefused) {
+  const std::string path = UAVSIM_SOURCE_DIR "/scenarios/planner_u_escape.yaml";
+  try {
+    loadMission(path, {{"planner.type", "rrt_star"}, {"planner.ompl.motion_resolution", "5"}});
+    FAIL() << "a 5 m motion resolution loaded";
+  } catch (const LoadError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("scenario.planner.ompl.motion_resolution: a step "
+                                               "of 5 m is longer than the sphere"));
+  }
+  Scenario s = loadMission(path, {{"planner.type", "rrt_star"}});
+  s.planner.ompl.motion_resolution_m = 5.0;
+  s.planner.ompl.iterations = 500;
+  const MissionPlan plan = planMission(s);
+  EXPECT_FALSE(plan.found());
+  EXPECT_EQ(plan.status, planning::PlannerStatus::kNoPath);
+  EXPECT_THAT(plan.collision_detail, ::testing::HasSubstr("its path meets 'wall_east' at ("));
+  EXPECT_THROW(plan.trajectory(), std::logic_error);
+  const FlightResult r = fly(s);
+  EXPECT_EQ(r.failure, Failure::kNoPath);
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_THAT(r.failure_detail, ::testing::HasSubstr("was not flown: its path meets 'wall_east'"));
 }
 
 TEST(SamplingScenario, AStartInCollisionIsTheGridPlannersLoadError) {

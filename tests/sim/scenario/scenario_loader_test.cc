@@ -683,7 +683,8 @@ TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
 }
 
 TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
-  const Scenario d = loadScenario(dir_.write("d.yaml", minimalWith(R"(  disturbances:
+  const Scenario d = loadScenario(dir_.write("d.yaml", minimalWith(R"(  controller: {estimator: ekf}
+  disturbances:
     sensors:
       preset: visual
       gps: {sigma: 0.5}
@@ -696,7 +697,8 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
   EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.sigma_per_m, camera.sigma_per_m);
   EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.dropout_probability, camera.dropout_probability);
 
-  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  disturbances:
+  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  controller: {estimator: ekf}
+  disturbances:
     sensors:
       preset: visual
       visual: {rate_hz: 30, latency: 0.05, sigma: 0.01, sigma_per_m: 0.02, dropout: 0.1,
@@ -712,11 +714,46 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
 
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {visual: {rate_hz: 30}}}\n")),
               HasSubstr("apply only with disturbances.sensors.preset: visual"));
-  EXPECT_THAT(
-      errorOf(minimalWith("  disturbances: {sensors: {preset: visual, visual: {dropout: 1}}}\n")),
-      HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
+                                  "{preset: visual, visual: {dropout: 1}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  // Without the EKF the camera's fixes reach nothing: the flight was the plain one, bit for bit.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: visual}}\n")),
+              HasSubstr("scenario.yaml:8:36: error: scenario.disturbances.sensors.preset: the "
+                        "visual preset's camera fixes are fused by the EKF: it needs "
+                        "controller.estimator: ekf"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: camera}}\n")),
               HasSubstr("expected one of gps, visual, got 'camera'"));
+}
+
+// The random obstacles are named random_1 .. random_<count>: a world object of such a name
+// passed validate and run, and every batch run then failed "error" (two physics objects of one
+// name, an internal error for run --batch-run 0).
+TEST_F(ScenarioLoaderTest, NamesOfTheRandomObstaclesAreNotTakenAlready) {
+  dir_.write("named.yaml", std::string(kWorld) +
+                               "  objects:\n    - {name: random_2, box: {size: [1, 1, 1]}, "
+                               "position: [50, 50, 0.5]}\n");
+  const auto with = [](int count, const std::string& extra = "") {
+    return std::string(R"(scenario:
+  name: s
+  world: named.yaml
+  mission: {type: goto, start: [10, 10, 10], goal: [20, 10, 10]}
+)") + extra +
+           "  monte_carlo:\n    obstacles: {count: " + std::to_string(count) +
+           ", sphere: {radius: 0.5}, region: {min: [30, 30, 5], max: [60, 60, 5]}}\n";
+  };
+  EXPECT_THAT(errorOf(with(2)),
+              HasSubstr("scenario.yaml:6:24: error: scenario.monte_carlo.obstacles.count: the "
+                        "random obstacles are named random_1 to random_2, and 'random_2' already "
+                        "names a world object (world field, "));
+  EXPECT_NO_THROW(loadScenario(dir_.write("one.yaml", with(1))));  // random_1 only
+  dir_.write("plain.yaml", kWorld);
+  const std::string moving =
+      "  disturbances:\n    dynamic_obstacles:\n      - {name: random_1, sphere: {radius: "
+      "0.2}, waypoints: [[5, 5, 5]]}\n";
+  std::string yaml = with(3, moving);
+  yaml.replace(yaml.find("named.yaml"), 10, "plain.yaml");
+  EXPECT_THAT(errorOf(yaml), HasSubstr("'random_1' already names a dynamic obstacle"));
 }
 
 }  // namespace
