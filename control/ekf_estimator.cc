@@ -14,6 +14,10 @@ namespace {
 constexpr double kMinVariance = 1e-12;
 // Longest latency a fix may have.
 constexpr double kHistory_s = 1.0;
+// Times this close are one instant (the fix's clock and the IMU's sum of steps).
+constexpr double kSameTime_s = 1e-9;
+// Kept beyond max_latency_s: a fix arrives at the first physics step after its latency.
+constexpr double kLatencyMargin_s = 0.05;
 
 using Matrix3 = Eigen::Matrix3d;
 using Vector3 = Eigen::Vector3d;
@@ -60,6 +64,11 @@ EkfEstimator::EkfEstimator(const EkfParams& params, const VehicleState& initial,
   requireNonNegative(params.initial_attitude_sigma_rad, "initial_attitude_sigma_rad");
   requireNonNegative(params.initial_gyro_bias_sigma_radps, "initial_gyro_bias_sigma_radps");
   requireNonNegative(params.initial_accel_bias_sigma_mps2, "initial_accel_bias_sigma_mps2");
+  if (!std::isfinite(params.max_latency_s) || params.max_latency_s < 0.0 ||
+      params.max_latency_s > kMaxLatency_s) {
+    throw std::invalid_argument("EKF max_latency_s is " + std::to_string(params.max_latency_s) +
+                                "; it must be in [0, " + std::to_string(kMaxLatency_s) + "]");
+  }
   if (!std::isfinite(params.gravity_mps2) || params.gravity_mps2 <= 0.0) {
     throw std::invalid_argument("EKF gravity_mps2 is " + std::to_string(params.gravity_mps2) +
                                 "; it must be finite and > 0");
@@ -79,6 +88,7 @@ EkfEstimator::EkfEstimator(const EkfParams& params, const VehicleState& initial,
         floored(sigmas[block] * sigmas[block]) * Matrix3::Identity();
   }
   recordPosition();
+  if (params_.max_latency_s > 0.0) keepStep(Vector3::Zero(), Vector3::Zero(), 0.0);
 }
 
 void EkfEstimator::predict(const Vector3& omega_meas_B, const Vector3& f_meas_B, double dt_s) {
@@ -86,6 +96,14 @@ void EkfEstimator::predict(const Vector3& omega_meas_B, const Vector3& f_meas_B,
     ++rejected_inputs_;
     return;
   }
+  propagate(omega_meas_B, f_meas_B, dt_s);
+  // Time advances either way: the buffer must stay on the clock the fixes use.
+  time_s_ += dt_s;
+  recordPosition();
+  if (params_.max_latency_s > 0.0) keepStep(omega_meas_B, f_meas_B, dt_s);
+}
+
+void EkfEstimator::propagate(const Vector3& omega_meas_B, const Vector3& f_meas_B, double dt_s) {
   // Trapezoid rule over the interval, from the sample at its start (the previous one) and
   // at its end; the first sample has no predecessor and stands for both.
   const Vector3 start_gyro_B = has_sample_ ? last_gyro_B_ : omega_meas_B;
@@ -150,14 +168,19 @@ void EkfEstimator::predict(const Vector3& omega_meas_B, const Vector3& f_meas_B,
     P_ = P_before;
     ++rejected_inputs_;
   }
-  // Time advances either way: the buffer must stay on the clock the fixes use.
-  time_s_ += dt_s;
-  recordPosition();
 }
 
 bool EkfEstimator::correctPosition(const Vector3& p_meas_W, double sigma_m, double t_measured_s) {
   if (!p_meas_W.allFinite() || !std::isfinite(sigma_m) || sigma_m < 0.0 ||
-      !std::isfinite(t_measured_s) || t_measured_s < history_.front().t_s - 1e-9) {
+      !std::isfinite(t_measured_s)) {
+    ++rejected_inputs_;
+    return false;
+  }
+  if (params_.max_latency_s > 0.0) return correctLate(p_meas_W, sigma_m, t_measured_s);
+  // Nothing kept: the usual approximation, the fix compared with the nominal position then and
+  // the present state corrected with the present covariance (right for a latency of an IMU
+  // step: the IMU's clock runs a sample ahead).
+  if (t_measured_s < history_.front().t_s - kSameTime_s) {
     ++rejected_inputs_;
     return false;
   }
@@ -175,7 +198,17 @@ bool EkfEstimator::correctPosition(const Vector3& p_meas_W, double sigma_m, doub
       p_then_W = a.p_W + s * (after->p_W - a.p_W);
     }
   }
+  Vector3 dp_W;
+  if (!update(p_meas_W, sigma_m, p_then_W, &dp_W)) {
+    ++rejected_inputs_;
+    return false;
+  }
+  for (PastPosition& past : history_) past.p_W += dp_W;
+  return true;
+}
 
+bool EkfEstimator::update(const Vector3& p_meas_W, double sigma_m, const Vector3& p_then_W,
+                          Vector3* dp_W_out) {
   const Nominal before = nominal();
   const Covariance P_before = P_;
 
@@ -183,10 +216,7 @@ bool EkfEstimator::correctPosition(const Vector3& p_meas_W, double sigma_m, doub
   const Matrix3 R = floored(sigma_m * sigma_m) * Matrix3::Identity();
   const Matrix3 S = P_.block<3, 3>(0, 0) + R;
   const Eigen::LLT<Matrix3> llt(S);
-  if (llt.info() != Eigen::Success) {
-    ++rejected_inputs_;
-    return false;
-  }
+  if (llt.info() != Eigen::Success) return false;
   const Eigen::Matrix<double, kStates, 3> K =
       llt.solve(P_.block<kStates, 3>(0, 0).transpose()).transpose();
   const Eigen::Matrix<double, kStates, 1> dx = K * (p_meas_W - p_then_W);
@@ -212,11 +242,83 @@ bool EkfEstimator::correctPosition(const Vector3& p_meas_W, double sigma_m, doub
   if (!finite()) {
     restore(before);
     P_ = P_before;
-    ++rejected_inputs_;
     return false;
   }
-  for (PastPosition& past : history_) past.p_W += dp_W;
+  *dp_W_out = dp_W;
   return true;
+}
+
+void EkfEstimator::keepStep(const Vector3& gyro_in_B, const Vector3& accel_in_B, double dt_s) {
+  steps_.push_back({time_s_,
+                    nominal(),
+                    P_,
+                    gyro_in_B,
+                    accel_in_B,
+                    dt_s,
+                    last_gyro_B_,
+                    last_accel_B_,
+                    has_sample_,
+                    {},
+                    p_W_});
+  // The newest step at or before the oldest time a fix may have is kept, for interpolating; the
+  // margin covers a fix delivered at the first physics step after its latency.
+  const double oldest_s = time_s_ - params_.max_latency_s - kLatencyMargin_s;
+  while (steps_.size() > 2 && steps_[1].t_s <= oldest_s) steps_.pop_front();
+}
+
+int EkfEstimator::fuseFixesOf(std::size_t k, std::size_t first_counted) {
+  Step& step = steps_[k];
+  int undone = 0;
+  for (std::size_t i = 0; i < step.fixes.size(); ++i) {
+    const Fix& f = step.fixes[i];
+    const Vector3 p_before_W = k > 0 ? steps_[k - 1].p_fused_W : p_W_;
+    const Vector3 p_then_W = p_before_W + f.fraction * (p_W_ - p_before_W);
+    Vector3 dp_W;
+    if (!update(f.p_meas_W, f.sigma_m, p_then_W, &dp_W) && i >= first_counted) ++undone;
+  }
+  step.p_fused_W = p_W_;
+  return undone;
+}
+
+bool EkfEstimator::correctLate(const Vector3& p_meas_W, double sigma_m, double t_measured_s) {
+  // The first kept step at or after the measurement (one of the present counts as now).
+  const auto at = std::lower_bound(steps_.begin(), steps_.end(), t_measured_s - kSameTime_s,
+                                   [](const Step& step, double t) { return step.t_s < t; });
+  const std::size_t k = at == steps_.end() ? steps_.size() - 1 : at - steps_.begin();
+  const double t_k = steps_[k].t_s;
+  double fraction = 1.0;
+  if (t_measured_s < t_k - kSameTime_s) {
+    if (k == 0) {  // older than the steps kept
+      ++rejected_inputs_;
+      return false;
+    }
+    const double t_before = steps_[k - 1].t_s;
+    fraction = (t_measured_s - t_before) / (t_k - t_before);
+  }
+  steps_[k].fixes.push_back({p_meas_W, sigma_m, fraction});
+  // From the step before the fix's: the state there, then every kept step after it again.
+  const Step& from = steps_[k];
+  restore(from.x);
+  P_ = from.P;
+  last_gyro_B_ = from.last_gyro_B;
+  last_accel_B_ = from.last_accel_B;
+  has_sample_ = from.has_sample;
+  // The fixes fused at that step before were counted then: only the new one's failure counts.
+  const int rejected_before = rejected_inputs_;
+  const int undone = fuseFixesOf(k, steps_[k].fixes.size() - 1);
+  for (std::size_t j = k + 1; j < steps_.size(); ++j) {
+    Step& step = steps_[j];
+    propagate(step.gyro_in_B, step.accel_in_B, step.dt_s);
+    step.x = nominal();
+    step.P = P_;
+    step.last_gyro_B = last_gyro_B_;
+    step.last_accel_B = last_accel_B_;
+    step.has_sample = has_sample_;
+    fuseFixesOf(j, step.fixes.size());
+  }
+  rejected_inputs_ = rejected_before + undone;
+  history_.back().p_W = p_W_;
+  return undone == 0;
 }
 
 VehicleState EkfEstimator::estimate() const {

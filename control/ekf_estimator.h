@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <deque>
+#include <vector>
 
 #include "control/gravity.h"
 #include "control/vehicle_state.h"
@@ -24,6 +25,9 @@ struct EkfParams {
   double initial_attitude_sigma_rad = 0.02;
   double initial_gyro_bias_sigma_radps = 0.01;
   double initial_accel_bias_sigma_mps2 = 0.1;
+  // The largest latency of the fixes it is given, in [0, kMaxLatency_s]: the filter keeps its
+  // steps of that long (and a little more) to fuse a late fix at the time it was taken.
+  double max_latency_s = 1.0;
 };
 
 // Error-state (multiplicative) extended Kalman filter for IMU dead reckoning corrected by
@@ -42,11 +46,16 @@ struct EkfParams {
 // step adds sigma^2 dt_s^2 to the velocity (accel) and attitude (gyro) variances, and
 // walk^2 dt_s to the bias variances.
 //
-// correctPosition() handles latency with the usual delayed-measurement approximation: the
-// fix is compared with the nominal position at t_measured_s, interpolated in a buffer of the
-// last second of nominal positions, and the correction is applied to the current state with
-// the current covariance (the error is taken to be unchanged over the latency). Each
-// correction also shifts the buffered positions, so the next fix does not count it again.
+// correctPosition() fuses a late fix where it belongs: the filter keeps its state and
+// covariance after each IMU step of the last max_latency_s, with the step's sample; a fix
+// measured at t_measured_s is fused at the first kept step at or after it (against the nominal
+// position interpolated at t_measured_s between that step and the one before), and the
+// filter steps again from there through the kept samples to the present, fusing again the
+// fixes already fused on the way. So a fix of any latency the buffer holds updates the state
+// and covariance it measured, as a fix without latency would (the usual approximation, the
+// present state corrected with the present covariance, diverged at 0.3 s latency with exact
+// fixes). With max_latency_s = 0 nothing is kept and that approximation is used, over a
+// buffer of the last second's nominal positions (right for a latency of an IMU step).
 //
 // Variances (initial, per-step process noise, measurement) are floored at 1e-12 in their
 // units, so zero sigmas never make the innovation covariance singular. P is updated in
@@ -56,6 +65,8 @@ struct EkfParams {
 class EkfEstimator {
  public:
   static constexpr int kStates = 15;
+  // The longest latency a fix may have (EkfParams::max_latency_s).
+  static constexpr double kMaxLatency_s = 1.0;
   // First index of each error-state block.
   static constexpr int kPosition = 0, kVelocity = 3, kAttitude = 6, kGyroBias = 9, kAccelBias = 12;
   using Covariance = Eigen::Matrix<double, kStates, kStates>;
@@ -70,9 +81,9 @@ class EkfEstimator {
   void predict(const Eigen::Vector3d& omega_meas_B, const Eigen::Vector3d& f_meas_B, double dt_s);
 
   // Fuses a position fix p_meas_W (per-axis standard deviation sigma_m) measured at
-  // t_measured_s <= time_s() (a newer time uses the newest buffered position). Returns
-  // false, changing nothing, for non-finite input, a negative sigma, or a fix older than
-  // the buffer (about 1 s).
+  // t_measured_s <= time_s() (a newer time counts as the present). Returns false, changing
+  // nothing, for non-finite input, a negative sigma, or a fix older than the steps kept
+  // (max_latency_s).
   bool correctPosition(const Eigen::Vector3d& p_meas_W, double sigma_m, double t_measured_s);
 
   // The nominal state; omega_B is the last gyro sample minus the estimated gyro bias.
@@ -95,10 +106,38 @@ class EkfEstimator {
     Eigen::Vector3d b_g_B, b_a_B;
   };
 
+  // The filter after a kept IMU step, before the fixes fused at it; the step's sample; those
+  // fixes (each with where its measurement time lies between the step before and this one).
+  struct Fix {
+    Eigen::Vector3d p_meas_W;
+    double sigma_m, fraction;
+  };
+  struct Step {
+    double t_s;
+    Nominal x;
+    Covariance P;
+    Eigen::Vector3d gyro_in_B, accel_in_B;  // predict()'s arguments
+    double dt_s;
+    Eigen::Vector3d last_gyro_B, last_accel_B;
+    bool has_sample;
+    std::vector<Fix> fixes;
+    Eigen::Vector3d p_fused_W;  // the nominal position once they are fused
+  };
+
   Nominal nominal() const { return {p_W_, v_W_, q_WB_, b_g_B_, b_a_B_}; }
   void restore(const Nominal& n);
   bool finite() const;
   void recordPosition();
+  // predict()'s propagation, and correctPosition()'s update against the nominal position
+  // p_then_W (its correction of the position in *dp_W); false when it was undone.
+  void propagate(const Eigen::Vector3d& omega_meas_B, const Eigen::Vector3d& f_meas_B, double dt_s);
+  bool update(const Eigen::Vector3d& p_meas_W, double sigma_m, const Eigen::Vector3d& p_then_W,
+              Eigen::Vector3d* dp_W);
+  // Fuses the fixes of steps_[k] into the present state (which is that step's); the count of
+  // those from index first_counted on that were undone.
+  int fuseFixesOf(std::size_t k, std::size_t first_counted);
+  void keepStep(const Eigen::Vector3d& gyro_in_B, const Eigen::Vector3d& accel_in_B, double dt_s);
+  bool correctLate(const Eigen::Vector3d& p_meas_W, double sigma_m, double t_measured_s);
 
   EkfParams params_;
   Eigen::Vector3d p_W_, v_W_;
@@ -111,6 +150,7 @@ class EkfEstimator {
   Eigen::Vector3d last_accel_B_;
   bool has_sample_ = false;           // whether last_gyro_B_, last_accel_B_ were measured
   std::deque<PastPosition> history_;  // oldest first, spans about 1 s
+  std::deque<Step> steps_;            // oldest first, spans max_latency_s and a margin
   int rejected_inputs_ = 0;
 };
 

@@ -17,6 +17,7 @@ control::EkfParams ekfParams(const ImuParams& imu, const GpsParams& gps) {
   p.initial_position_sigma_m = std::max(0.01, gps.sigma_m);
   p.initial_velocity_sigma_mps = 0.05;
   p.initial_gyro_bias_sigma_radps = 0.003;  // the gyros are calibrated at rest before take-off
+  p.max_latency_s = gps.latency_s;          // none: nothing kept, a fix fused as it comes
   return p;
 }
 

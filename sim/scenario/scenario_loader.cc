@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "control/cascade_gains.h"
+#include "control/ekf_estimator.h"
 #include "control/gravity.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/input_limits.h"
@@ -618,7 +619,12 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
   g.rate_hz =
       gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
-  g.latency_s = gps.number("latency", g.latency_s, Bound::nonNegative());
+  // The EKF keeps its last second of steps to fuse a late fix when it was taken.
+  static_assert(control::EkfEstimator::kMaxLatency_s == 1.0, "the bound's words");
+
+  const Bound latency{0.0, 1.0, false, false,
+                      "a latency in [0, 1] s (the EKF fuses a fix at most 1 s late)"};
+  g.latency_s = gps.number("latency", g.latency_s, latency);
   g.bias_walk_m_per_sqrt_s =
       gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
   if (d.sensors.preset == SensingPreset::kGps && sensors.has("visual")) {
@@ -632,7 +638,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     g = visualPositionFix();
     g.rate_hz =
         cam.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
-    g.latency_s = cam.number("latency", g.latency_s, Bound::nonNegative());
+    g.latency_s = cam.number("latency", g.latency_s, latency);
     g.sigma_m = cam.number("sigma", g.sigma_m, Bound::nonNegative());
     g.sigma_per_m = cam.number("sigma_per_m", g.sigma_per_m, Bound::nonNegative());
     g.dropout_probability = cam.number("dropout", g.dropout_probability,

@@ -296,6 +296,54 @@ TEST(EkfEstimator, DelayedFixesAreFusedAtTheirMeasurementTime) {
   EXPECT_GT(naive.position_rmse_m, 2.0 * delayed.position_rmse_m);
 }
 
+// Exact fixes (sigma 0, floored) at every latency the buffer holds: the usual approximation,
+// the present state corrected with the present covariance against the position then, left
+// the world at 0.3 s (corridor_goto, estimate RMSE 2.25 m) and collided at 0.5 and 0.8 s. A
+// late fix fused at its own time keeps the filter as close as one without latency.
+TEST(EkfEstimator, ExactFixesOfAnyLatencyTheBufferHoldsAreFusedAtTheirTime) {
+  FlightSetup s;
+  s.duration_s = 30.0;
+  s.settle_s = 2.0;
+  s.initial_position_error_m = {0.05, -0.05, 0.02};
+  for (double latency : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+    SCOPED_TRACE(latency);
+    s.gps_latency_s = latency;
+    const Result r = fly(s);
+    EXPECT_LT(r.max_position_error_m, 0.02);
+    EXPECT_LT(r.max_attitude_error_rad, 0.01);
+    EXPECT_LT(r.velocity_rmse_mps, 0.02);
+  }
+}
+
+// Fixes arriving out of order are each fused at their own time, the later ones fused again
+// after an earlier one: the same estimate as in order.
+TEST(EkfEstimator, LateFixesInAnyOrderGiveTheSameEstimate) {
+  EkfParams p;
+  p.accel_noise_mps2 = 0.05;
+  p.gyro_noise_radps = 0.003;
+  VehicleState initial;
+  initial.v_W = {2.0, 0.0, 0.0};
+  EkfEstimator in_order(p, initial), reversed(p, initial);
+  for (int k = 0; k < 500; ++k) {
+    in_order.predict({0, 0, 0}, {0.1, 0, kG}, 0.002);
+    reversed.predict({0, 0, 0}, {0.1, 0, kG}, 0.002);
+  }
+  const Eigen::Vector3d a(1.3, 0.1, 0.0), b(1.7, -0.1, 0.05);
+  ASSERT_TRUE(in_order.correctPosition(a, 0.05, 0.6));
+  ASSERT_TRUE(in_order.correctPosition(b, 0.05, 0.8));
+  ASSERT_TRUE(reversed.correctPosition(b, 0.05, 0.8));
+  ASSERT_TRUE(reversed.correctPosition(a, 0.05, 0.6));
+  EXPECT_LT((in_order.estimate().p_W - reversed.estimate().p_W).norm(), 1e-9);
+  EXPECT_LT((in_order.estimate().v_W - reversed.estimate().v_W).norm(), 1e-9);
+  EXPECT_LT((in_order.covariance() - reversed.covariance()).norm(), 1e-12);
+  // Older than the steps kept (max_latency_s and its margin): refused, nothing changed.
+  const Eigen::Vector3d before = in_order.estimate().p_W;
+  EXPECT_FALSE(in_order.correctPosition(a, 0.05, 1.0 - 1.2));
+  EXPECT_EQ(in_order.estimate().p_W, before);
+  p.max_latency_s = 1.5;
+  EXPECT_THROW(EkfEstimator(p, initial), std::invalid_argument);
+}
+
 TEST(EkfEstimator, PredictAdvancesTimeAndEstimatesRates) {
   EkfParams p;
   VehicleState initial;

@@ -254,6 +254,24 @@ TEST(Flight, GroundClearanceIsHeightLessTheCollisionRadius) {
   }
 }
 
+// Exact GPS fixes (sigma 0) 0.3 s late: fused at the present with the present covariance they
+// drove the EKF off (corridor_goto left the world at 5.18 s, estimate RMSE 2.25 m); fused at
+// their own time the estimate stays within centimetres, as without latency.
+TEST(Flight, TheEkfOnExactLateFixesTracksAsWithoutLatency) {
+  Scenario s = openField({10, 10, 10}, {40, 30, 15});
+  s.controller.estimator = Estimator::kEkf;
+  s.disturbances.sensors.gps.sigma_m = 0.0;
+  s.sim.max_time_s = 40.0;
+  for (double latency : {0.0, 0.3, 0.8}) {
+    SCOPED_TRACE(latency);
+    s.disturbances.sensors.gps.latency_s = latency;
+    const FlightResult r = fly(s);
+    EXPECT_TRUE(r.success) << failureName(r.failure) << ": " << r.failure_detail;
+    ASSERT_TRUE(r.estimate_rmse_m.has_value());
+    EXPECT_LT(*r.estimate_rmse_m, 0.02);
+  }
+}
+
 TEST(Flight, PaperPidPresetFliesTheSameMission) {
   Scenario s = openField({10, 10, 10}, {40, 30, 15});
   s.controller.gains = control::paperPidPreset();

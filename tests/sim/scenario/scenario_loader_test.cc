@@ -722,6 +722,13 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
               HasSubstr("scenario.yaml:8:36: error: scenario.disturbances.sensors.preset: the "
                         "visual preset's camera fixes are fused by the EKF: it needs "
                         "controller.estimator: ekf"));
+  // The EKF fuses a late fix from the steps it keeps, at most 1 s of them.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {gps: {latency: 1.5}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.gps.latency: expected a latency in [0, "
+                        "1] s (the EKF fuses a fix at most 1 s late), got 1.5"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
+                                  "{preset: visual, visual: {latency: 2}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.visual.latency: expected a latency in"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: camera}}\n")),
               HasSubstr("expected one of gps, visual, got 'camera'"));
 }
