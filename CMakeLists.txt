@@ -54,6 +54,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double precision
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)  # COIN-OR Clp: the MPC's QP (control/)
+pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)  # names in NFC (sim/scenario)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ccd REQUIRED)
 find_package(fcl 0.7 REQUIRED)

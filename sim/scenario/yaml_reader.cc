@@ -1,8 +1,12 @@
 #include "sim/scenario/yaml_reader.h"
 
+#include <utf8proc.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -48,12 +52,23 @@ std::string fullOverridePath(const std::string& section, const std::string& key)
 
 bool isQuoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
+// A scalar as a message quotes it: at most 80 bytes of it (a value may be megabytes long).
+std::string excerpt(const std::string& text) {
+  constexpr std::size_t kMaxEcho = 80;
+  if (text.size() <= kMaxEcho) return text;
+  std::size_t cut = kMaxEcho;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;  // UTF-8
+  return text.substr(0, cut) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing";
   if (node.IsNull()) return "an empty value";
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a sequence";
-  return "'" + node.Scalar() + "'";
+  // A quoted scalar is text even when it reads as a bool or a number: say so.
+  if (isQuoted(node)) return "the quoted string \"" + excerpt(node.Scalar()) + "\" (unquote it)";
+  return "'" + excerpt(node.Scalar()) + "'";
 }
 
 // Strict decimal number: no NaN/inf spellings, no trailing text.
@@ -113,10 +128,11 @@ std::size_t invalidUtf8At(const std::string& s) {
   return std::string::npos;
 }
 
+// The shortest text that reads back as v (360.0000001 is not "360").
 std::string formatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
 }  // namespace
@@ -252,7 +268,7 @@ void applyOverrides(YAML::Node root, const std::string& section, const YamlSourc
     const std::string full = fullOverridePath(section, o.key);
     const std::vector<std::string> parts = splitPath(full);
     const auto usage = [&](const std::string& why) {
-      return LoadError("--set " + o.key + "=" + o.value, 0, 0, why);
+      return LoadError("--set " + excerpt(o.key + "=" + o.value), 0, 0, why);
     };
     if (std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
       throw usage("the key has an empty component");
@@ -333,8 +349,8 @@ KeyLocation locate(const YamlSource& source, const YamlValue& at) {
   for (const Override& o : source.overrides) {
     const std::string full = fullOverridePath(section, o.key);
     if (full == at.path || full.rfind(at.path + ".", 0) == 0 || at.path.rfind(full + ".", 0) == 0) {
-      return {o.origin.empty() ? "--set " + o.key + "=" + o.value : o.origin, 0, 0, at.path,
-              " (applied to " + source.file + ")"};
+      return {o.origin.empty() ? "--set " + excerpt(o.key + "=" + o.value) : o.origin, 0, 0,
+              at.path, " (applied to " + source.file + ")"};
     }
   }
   return {source.file, 0, 0, at.path, ""};
@@ -353,7 +369,7 @@ double readNumber(const YamlSource& source, const YamlValue& v, const Bound& bou
   if (v.node.IsScalar() && !isQuoted(v.node)) value = parseDouble(v.node.Scalar());
   if (!value) failAt(source, v, "expected " + bound.words + ", got " + describe(v.node));
   if (!bound.contains(*value)) {
-    failAt(source, v, "expected " + bound.words + ", got " + formatNumber(*value));
+    failAt(source, v, "expected " + bound.words + ", got " + excerpt(v.node.Scalar()));
   }
   return *value;
 }
@@ -504,6 +520,36 @@ std::string MapReader::requiredString(std::string_view key) const {
   const YamlValue v = required(key);
   std::string s = readString(source_, v);
   if (s.empty()) fail(v, "expected a non-empty string");
+  // Required strings are names: each must read on a screen as what it is, and two spellings
+  // of one name (NFC, NFD) are one name. So no C1 control, format character (bidi overrides
+  // and isolates reorder a report's text, zero-width ones hide) or line or paragraph separator,
+  // not blank, and kept in NFC.
+  bool blank = true;
+  for (utf8proc_ssize_t at = 0; at < static_cast<utf8proc_ssize_t>(s.size());) {
+    utf8proc_int32_t cp = 0;
+    const utf8proc_ssize_t n =
+        utf8proc_iterate(reinterpret_cast<const utf8proc_uint8_t*>(s.data()) + at,
+                         static_cast<utf8proc_ssize_t>(s.size()) - at, &cp);
+    if (n <= 0) fail(v, "expected text in UTF-8");  // readString already refused it
+    const utf8proc_category_t category = utf8proc_category(cp);
+    if (category == UTF8PROC_CATEGORY_CC || category == UTF8PROC_CATEGORY_CF ||
+        category == UTF8PROC_CATEGORY_ZL || category == UTF8PROC_CATEGORY_ZP) {
+      char code[16];
+      std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(cp));
+      fail(v, "a name cannot hold " + std::string(code) + " (a " +
+                  (category == UTF8PROC_CATEGORY_CC   ? "control character"
+                   : category == UTF8PROC_CATEGORY_CF ? "format character, e.g. a bidi override"
+                                                      : "line or paragraph separator") +
+                  ", at byte " + std::to_string(at) + ")");
+    }
+    if (category != UTF8PROC_CATEGORY_ZS) blank = false;
+    at += n;
+  }
+  if (blank) fail(v, "expected a name, got only spaces");
+  if (utf8proc_uint8_t* nfc = utf8proc_NFC(reinterpret_cast<const utf8proc_uint8_t*>(s.c_str()))) {
+    s = reinterpret_cast<const char*>(nfc);
+    std::free(nfc);
+  }
   // Required strings are names: they name folders and fill report tables.
   if (s.size() > InputLimits::kMaxNameBytes) {
     fail(v, "expected a name of at most " + std::to_string(InputLimits::kMaxNameBytes) +

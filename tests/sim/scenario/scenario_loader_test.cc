@@ -130,6 +130,10 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
   EXPECT_FALSE(loadScenario(dir_.write("scenario.yaml", kMinimal)).disturbances.sensors.range);
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {sigma: 0.1}}}\n")),
               HasSubstr("type"));
+  // Issue 41 (18): a value out of its bounds is echoed as written, not rounded into them.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, horizontal_fov: "
+                                  "360.0000001}}}\n")),
+              HasSubstr("expected an angle in (0, 360] deg, got 360.0000001"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: radar}}}\n")),
               HasSubstr("expected one of lidar, depth, got 'radar'"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, min_range: 5, "

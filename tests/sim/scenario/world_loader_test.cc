@@ -73,6 +73,43 @@ TEST_F(WorldObjectsTest, ObjectsAreKnownUnlessSaidOtherwise) {
               HasSubstr("known: expected true or false, got 'maybe'"));
 }
 
+// Issue 41 (18): a quoted "false" is text, and the message says so; a long value is cut.
+TEST_F(WorldObjectsTest, MessagesSayWhatWasWritten) {
+  EXPECT_THAT(errorOf("  objects:\n    - {name: a, box: {size: [1, 1, 1]}, position: [1, 1, 1], "
+                      "known: \"false\"}\n"),
+              HasSubstr("known: expected true or false, got the quoted string \"false\" "
+                        "(unquote it)"));
+  const std::string huge(100000, '7');
+  const std::string message = errorOf(
+      "  objects:\n    - {name: a, box: {size: [1, 1, 1]}, "
+      "position: [1, 1, 1], known: " +
+      huge + "}\n");
+  EXPECT_THAT(message, HasSubstr("... (100000 bytes)"));
+  EXPECT_LT(message.size(), 400u);
+}
+
+// Issue 41 (17): names that do not read as themselves are refused; NFC and NFD are one name.
+TEST_F(WorldObjectsTest, NamesReadAsThemselves) {
+  const auto object = [](const std::string& name) {
+    return "  objects:\n    - {name: \"" + name +
+           "\", box: {size: [1, 1, 1]}, position: [1, 1, 1]}\n";
+  };
+  EXPECT_THAT(errorOf(object("a\u0085b")), HasSubstr("cannot hold U+0085 (a control character"));
+  EXPECT_THAT(errorOf(object("tower\u202Eevil")),
+              HasSubstr("cannot hold U+202E (a format character, e.g. a bidi override"));
+  EXPECT_THAT(errorOf(object("a\u2028b")), HasSubstr("U+2028 (a line or paragraph separator"));
+  EXPECT_THAT(errorOf(object("a\u2029b")), HasSubstr("U+2029"));
+  EXPECT_THAT(errorOf(object("   ")), HasSubstr("expected a name, got only spaces"));
+  EXPECT_THAT(errorOf(object("\u3000\u00A0")), HasSubstr("got only spaces"));
+  // "café" with a precomposed é (NFC) and with e + U+0301 (NFD) are one name.
+  EXPECT_THAT(errorOf("  objects:\n    - {name: \"caf\u00E9\", box: {size: [1, 1, 1]}, position: "
+                      "[1, 1, 1]}\n    - {name: \"cafe\u0301\", box: {size: [1, 1, 1]}, "
+                      "position: [5, 5, 5]}\n"),
+              HasSubstr("duplicate name 'caf\u00E9'"));
+  const World w = load(object("cafe\u0301"));
+  EXPECT_EQ(w.objects[0].name, "caf\xC3\xA9");  // kept in NFC
+}
+
 TEST_F(WorldObjectsTest, RollPitchYawAreAppliedZYX) {
   const World w = load(R"(  objects:
     - {name: b, box: {size: [1, 1, 1]}, position: [5, 5, 5], rpy_deg: [30, 20, 10]}
