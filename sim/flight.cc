@@ -435,7 +435,10 @@ std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
              : "the planner found no path (" + std::string(toString(plan.status)) + ")";
 }
 
-FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
+FlightResult fly(const Scenario& s, const SharedFlightData& shared) { return fly(s, shared, {}); }
+
+FlightResult fly(const Scenario& s, const SharedFlightData& shared,
+                 const std::function<void(double)>& poll) {
   const MissionPlan plan = planMission(s);
   PlanningSummary summary = planningSummary(plan);
   if (!plan.found()) {
@@ -448,7 +451,12 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
     return r;
   }
   const planning::Trajectory& reference = plan.trajectory();
-  return flyReference(s, reference, std::move(summary), shared);
+  if (!poll) return flyReference(s, reference, std::move(summary), shared);
+  Flight flight(s, reference, std::move(summary), shared);
+  for (std::uint64_t n = 1; flight.step(); ++n) {
+    if (n % 4096 == 0) poll(flight.time_s());
+  }
+  return flight.result();
 }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,11 @@ struct SharedFlightData {
 FlightResult fly(const Scenario& scenario);
 // The same flight, bit for bit, using what `shared` holds instead of building it.
 FlightResult fly(const Scenario& scenario, const SharedFlightData& shared);
+// The same flight, calling `poll` with the flight's time (s) every 4096 physics steps
+// (milliseconds of wall time): what it throws ends the flight and propagates (the Python module
+// checks for Ctrl-C there, the command line tells a long flight's progress).
+FlightResult fly(const Scenario& scenario, const SharedFlightData& shared,
+                 const std::function<void(double)>& poll);
 
 struct MissionPlan;
 // The planning block of a flight's result, from the plan it flies.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -20,15 +21,18 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "apps/python/episode_choice.h"
+#include "apps/python/gil_release.h"
 #include "apps/python/gym_episode.h"
 #include "apps/python/stepped_flight.h"
 #include "apps/python/thread_pool.h"
 #include "control/gravity.h"
 #include "planning/planner_factory.h"
+#include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
 #include "sim/flight.h"
 #include "sim/mission_geometry.h"
@@ -51,26 +55,53 @@
 namespace py = pybind11;
 using namespace uavsim;
 using python::EpisodeChoice;
+using python::GilRelease;
 
 namespace {
 
+// A string for the loader: NUL ends a C string (the message would stop there and the file
+// system read another path), so it is refused, named with the NUL escaped.
+std::string noNul(std::string text, const std::string& what) {
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    throw sim::LoadError(what + " " + text.substr(0, std::min<std::size_t>(nul, 200)) + "\\0...", 0,
+                         0, "cannot hold a NUL character");
+  }
+  return text;
+}
+
 // A Python value as the text of a --set value: validated exactly like a value in the file.
+// numpy's scalars count as the numbers they are (numpy.int64 as an int, numpy.bool_ as a bool).
 std::string setText(const py::handle& value) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(value)) return py::str(value);
-  if (py::isinstance<py::float_>(value)) {
+  const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, numpy_bool)) {
+    return py::bool_(py::reinterpret_borrow<py::object>(value)) ? "true" : "false";
+  }
+  if (PyIndex_Check(value.ptr())) {  // int, numpy's integers: anything with __index__
+    const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (!index) throw py::error_already_set();
+    return py::str(index);
+  }
+  if (py::isinstance<py::float_>(value) ||
+      (!py::isinstance<py::str>(value) && PyObject_HasAttrString(value.ptr(), "__float__"))) {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value.cast<double>());
+    std::snprintf(buffer, sizeof buffer, "%.17g",
+                  py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
     return buffer;
   }
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value)) return noNul(value.cast<std::string>(), "--set value");
   throw py::type_error("a --set value must be a bool, int, float or str, got " +
                        std::string(py::str(value.get_type())));
 }
 
 std::vector<sim::Override> setsOf(const py::dict& set) {
   std::vector<sim::Override> sets;
-  for (const auto& [key, value] : set) sets.push_back({py::str(key), setText(value)});
+  for (const auto& [key, value] : set) {
+    if (!py::isinstance<py::str>(key)) {
+      throw py::type_error("a --set key must be a str (a dotted path), got " +
+                           std::string(py::str(key.get_type())));
+    }
+    sets.push_back({noNul(key.cast<std::string>(), "--set key"), setText(value)});
+  }
   return sets;
 }
 
@@ -123,66 +154,91 @@ py::dict sampledDict(const sim::MonteCarloParams& mc, const std::vector<sim::Ove
 }
 
 // A scenario file with its --set values, loaded and validated; changed only through set(),
-// which validates the new value as the file's loader does (LoadError otherwise). Pickled as
-// its file and --set values (loaded again, so validated again, on unpickling).
+// which validates the new value as the file's loader does (LoadError otherwise). The file is
+// read once: set(), the batches and the environments' episodes build on the text then read
+// (an edit or a deletion of the file changes nothing). Its state (--set values, scenario) is
+// replaced whole by set(), so a flight on another thread keeps the one it started with; a copy
+// shares the state at the time. Pickled as its file and --set values (loaded again, so
+// validated again, on unpickling).
 class PyScenario {
  public:
+  struct State {
+    std::vector<sim::Override> sets;
+    sim::Scenario scenario;  // as loaded, its mission resolved: what uavsim.run flies
+    mutable std::mutex source_mutex;
+    mutable std::shared_ptr<const sim::MonteCarloSource> source;  // built at first use
+  };
+
   PyScenario(std::string path, std::vector<sim::Override> sets)
-      : path_(std::move(path)), sets_(std::move(sets)) {
-    // The file system would stop at it and read another file than the one named.
-    if (path_.find('\0') != std::string::npos) {
-      throw sim::LoadError(path_.substr(0, path_.find('\0')) + "\\0...", 0, 0,
-                           "a path cannot hold a NUL character");
-    }
-    reload();
+      : path_(noNul(std::move(path), "a path")) {
+    GilRelease release;
+    text_ = std::make_shared<const sim::ScenarioDocument>(path_, sets);
+    state_.store(load(std::move(sets)));
   }
+  PyScenario(const PyScenario& other)
+      : path_(other.path_), text_(other.text_), state_(other.state()) {}
 
   void set(const std::string& key, const py::handle& value) {
-    std::vector<sim::Override> before = sets_;
-    std::erase_if(sets_, [&](const sim::Override& o) { return o.key == key; });
-    sets_.push_back({key, setText(value)});
-    try {
-      reload();
-    } catch (...) {
-      sets_ = std::move(before);
-      throw;
-    }
+    sim::Override change{noNul(key, "--set key"), setText(value)};
+    GilRelease release;
+    // One set() at a time, so that two threads' changes both land.
+    std::lock_guard<std::mutex> lock(*set_mutex_);
+    std::vector<sim::Override> sets = state()->sets;
+    std::erase_if(sets, [&](const sim::Override& o) { return o.key == change.key; });
+    sets.push_back(std::move(change));
+    state_.store(load(std::move(sets)));  // on a LoadError the state stays
   }
 
-  const sim::Scenario& scenario() const { return scenario_; }
+  std::shared_ptr<const State> state() const { return state_.load(); }
   const std::string& path() const { return path_; }
-  const std::vector<sim::Override>& sets() const { return sets_; }
   py::dict setsDict() const {
     py::dict d;
-    for (const sim::Override& o : sets_) d[py::str(o.key)] = o.value;
+    for (const sim::Override& o : state()->sets) d[py::str(o.key)] = o.value;
     return d;
   }
   // The command that reproduces a run of it from a shell.
-  std::string command() const {
+  std::string command() const { return commandOf(*state()); }
+  std::string commandOf(const State& st) const {
     std::string c = "uavsim run " + sim::shellQuote(path_);
-    for (const sim::Override& o : sets_) c += " --set " + sim::shellQuote(o.key + "=" + o.value);
+    for (const sim::Override& o : st.sets) {
+      c += " --set " + sim::shellQuote(o.key + "=" + o.value);
+    }
     return c;
   }
-  // Its batch's runs are built from this (the file read once): the environments' episodes.
+  // Its batch's runs are built from this: the environments' episodes.
   std::shared_ptr<const sim::MonteCarloSource> source() const {
-    if (!source_) {
-      py::gil_scoped_release release;
-      source_ = std::make_shared<const sim::MonteCarloSource>(path_, sets_);
+    const std::shared_ptr<const State> st = state();
+    GilRelease release;
+    std::lock_guard<std::mutex> lock(st->source_mutex);
+    if (!st->source) st->source = std::make_shared<const sim::MonteCarloSource>(*text_, st->sets);
+    return st->source;
+  }
+  // A copy with more --set values, from the same text.
+  PyScenario withSets(const std::vector<sim::Override>& more) const {
+    PyScenario copy(*this);
+    std::vector<sim::Override> sets = state()->sets;
+    for (const sim::Override& o : more) {
+      std::erase_if(sets, [&](const sim::Override& s) { return s.key == o.key; });
+      sets.push_back(o);
     }
-    return source_;
+    GilRelease release;
+    copy.state_.store(copy.load(std::move(sets)));
+    return copy;
   }
 
  private:
-  void reload() {
-    py::gil_scoped_release release;
-    scenario_ = sim::loadMission(path_, sets_);
-    source_.reset();
+  std::shared_ptr<const State> load(std::vector<sim::Override> sets) const {
+    auto st = std::make_shared<State>();
+    st->scenario = sim::ScenarioDocument(*text_, sets).base();
+    sim::resolveMissionGeometry(st->scenario);
+    st->sets = std::move(sets);
+    return st;
   }
 
   std::string path_;
-  std::vector<sim::Override> sets_;
-  sim::Scenario scenario_;
-  mutable std::shared_ptr<const sim::MonteCarloSource> source_;
+  std::shared_ptr<const sim::ScenarioDocument> text_;  // the file as read, with the first sets
+  std::atomic<std::shared_ptr<const State>> state_;
+  std::shared_ptr<std::mutex> set_mutex_ = std::make_shared<std::mutex>();
 };
 
 py::dict vehicleDict(const sim::Scenario& s) {
@@ -328,10 +384,13 @@ class PyResult {
     return sim::runOutputNames(scenario_, {.scene = scene, .map_in_folder = true});
   }
 
-  // What `uavsim run` writes, into out_dir.
+  // What `uavsim run` writes, into out_dir, checked as `uavsim run --out` checks it: a folder
+  // of another kind (a batch), a non-regular file or an input in the way is a LoadError.
   std::vector<std::string> write(const std::filesystem::path& out_dir, bool scene) const {
     const std::vector<std::string> names = files(scene);
-    py::gil_scoped_release release;
+    GilRelease release;
+    sim::checkOutputFolder(out_dir, "out_dir", names, sim::inputFiles(scenario_));
+    sim::requireFolderFor(out_dir, sim::FolderKind::kRun, "out_dir");
     sim::writeFilesAtomically(out_dir, sim::runOutputs(result_, scenario_, command_, names));
     return names;
   }
@@ -371,14 +430,20 @@ class PyResult {
   std::string command_;
 };
 
+// Flies with the GIL released, checking for Ctrl-C every few milliseconds of the flight.
 PyResult runScenario(const PyScenario& s) {
+  const std::shared_ptr<const PyScenario::State> st = s.state();
   sim::FlightResult r;
-  {
-    py::gil_scoped_release release;
-    r = sim::fly(s.scenario());
+  try {
+    GilRelease release;
+    r = sim::fly(st->scenario, {}, [&](double) {
+      if (!release.signalsOk()) throw python::Interrupted();
+    });
+  } catch (const python::Interrupted&) {
+    throw py::error_already_set();
   }
-  return PyResult(std::move(r), s.scenario(),
-                  s.command() + " --seed " + std::to_string(s.scenario().sim.seed));
+  return PyResult(std::move(r), st->scenario,
+                  s.commandOf(*st) + " --seed " + std::to_string(st->scenario.sim.seed));
 }
 
 // The runs of a batch, flown on `jobs` threads, handed to Python as they finish (in the order
@@ -405,27 +470,49 @@ class PyBatch {
       throw sim::LoadError("batch", 0, 0,
                            "jobs must be 0 (one per core) or more, got " + std::to_string(jobs));
     }
-    const int threads =
-        std::max(1, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()));
-    for (int t = 0; t < threads; ++t) workers_.emplace_back([this] { work(); });
+    // As the command line: no more threads than runs.
+    const std::int64_t threads = std::min<std::int64_t>(
+        runs, std::max(1, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency())));
+    try {
+      for (std::int64_t t = 0; t < threads; ++t) workers_.emplace_back([this] { work(); });
+    } catch (const std::system_error& e) {
+      // The system has no more threads to give: fly on those made, or refuse with none.
+      if (workers_.empty()) {
+        throw std::runtime_error(std::string("batch: cannot start a thread: ") + e.what());
+      }
+    }
   }
   ~PyBatch() {
     stop_ = true;
-    py::gil_scoped_release release;
+    GilRelease release;
     for (std::thread& t : workers_) t.join();
   }
 
+  // The next finished run. The GIL is released before the batch's mutex is taken (and never
+  // taken back while holding it): several Python threads may iterate one batch.
   py::object next() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    {
-      py::gil_scoped_release release;
-      ready_.wait(lock, [&] { return !done_.empty() || delivered_ == runs_; });
+    Item item;
+    bool have = false;
+    try {
+      GilRelease release;
+      std::unique_lock<std::mutex> lock(mutex_);
+      while (done_.empty() && delivered_ < runs_) {
+        if (ready_.wait_for(lock, std::chrono::milliseconds(100)) == std::cv_status::timeout) {
+          lock.unlock();
+          if (!release.signalsOk()) throw python::Interrupted();  // Ctrl-C while waiting
+          lock.lock();
+        }
+      }
+      if (!done_.empty()) {
+        item = std::move(done_.front());
+        done_.pop_front();
+        ++delivered_;
+        have = true;
+      }
+    } catch (const python::Interrupted&) {
+      throw py::error_already_set();
     }
-    if (done_.empty()) throw py::stop_iteration();
-    Item item = std::move(done_.front());
-    done_.pop_front();
-    ++delivered_;
-    lock.unlock();
+    if (!have) throw py::stop_iteration();
     py::dict d;
     d["run"] = item.run;
     d["seed"] = item.seed;
@@ -450,8 +537,13 @@ class PyBatch {
       try {
         sim::MonteCarloRun run = source_->run(i);
         item.sampled = run.sampled;
-        item.result = sim::fly(run.scenario);
+        // A batch dropped (its iteration interrupted, say) stops its flights at once.
+        item.result = sim::fly(run.scenario, {}, [this](double) {
+          if (stop_) throw Stopped();
+        });
         item.scenario = std::move(run.scenario);
+      } catch (const Stopped&) {
+        return;
       } catch (const std::exception& e) {
         item.error = e.what();
       }
@@ -460,6 +552,8 @@ class PyBatch {
       ready_.notify_all();
     }
   }
+
+  struct Stopped {};
 
   std::shared_ptr<const sim::MonteCarloSource> source_;
   std::string command_;
@@ -533,6 +627,40 @@ std::uint64_t seedOf(const py::handle& seed) {
       .cast<std::uint64_t>();
 }
 
+// One caller at a time: an Env, a gymnasium environment's core or a vector environment's is
+// stepped by one thread at a time. A second thread calling it while the first is inside (its
+// work runs with the GIL released) raises RuntimeError rather than corrupt it.
+class ExclusiveUse {
+ public:
+  ExclusiveUse() = default;
+  ExclusiveUse(ExclusiveUse&&) noexcept {}  // a moved-to object is not in use
+  ExclusiveUse& operator=(ExclusiveUse&&) = delete;
+
+  class Guard {
+   public:
+    explicit Guard(std::atomic<bool>& busy) : busy_(busy) {}
+    ~Guard() { busy_.store(false); }
+    Guard(const Guard&) = delete;
+    Guard& operator=(const Guard&) = delete;
+
+   private:
+    std::atomic<bool>& busy_;
+  };
+
+  // Throws std::runtime_error (RuntimeError) when another thread is inside.
+  [[nodiscard]] Guard enter(const char* what) const {
+    if (busy_.exchange(true)) {
+      throw std::runtime_error(std::string(what) +
+                               " is in use by another thread: call one environment from one "
+                               "thread at a time (give each thread its own)");
+    }
+    return Guard(busy_);
+  }
+
+ private:
+  mutable std::atomic<bool> busy_{false};
+};
+
 // A flight stepped from Python, one control period per step(): the physics is exactly the
 // one `uavsim run` flies (the same Flight object). Actions (action=...):
 //   "reference"      None: the planned reference, the reactive layer and the cascade
@@ -556,13 +684,14 @@ class PyEnv {
   }
 
   py::tuple reset(const py::object& seed, const py::object& options) {
+    const ExclusiveUse::Guard in_use = use_.enter("Env");
     if (!seed.is_none()) seeds_.seed(seedOf(seed));
     const EpisodeChoice choice = choiceOf(options, seeds_.next());
     const std::shared_ptr<const sim::MonteCarloSource> source = base_.source();
     flight_.reset();
     sim::MonteCarloRun run;
     {
-      py::gil_scoped_release release;
+      GilRelease release;
       run = python::episodeRun(*source, choice);
       flight_ = std::make_unique<python::SteppedFlight>(std::move(run.scenario));
     }
@@ -572,13 +701,14 @@ class PyEnv {
   }
 
   py::tuple step(const py::object& action) {
+    const ExclusiveUse::Guard in_use = use_.enter("Env");
     if (!flight_) throw py::value_error("call reset() before step()");
     if (flight_->ended()) {
       throw std::logic_error("the episode has ended (terminated or truncated): call reset()");
     }
     const sim::ExternalCommand c = command(action);
     {
-      py::gil_scoped_release release;
+      GilRelease release;
       flight_->step(c);
     }
     const sim::FlightData& d = flight_->data();
@@ -593,6 +723,7 @@ class PyEnv {
 
   // The flight so far (its whole result once ended).
   PyResult result() const {
+    const ExclusiveUse::Guard in_use = use_.enter("Env");
     if (!flight_) throw py::value_error("call reset() first");
     const sim::Scenario& s = flight_->scenario();
     return PyResult(flight_->result(), s,
@@ -686,6 +817,7 @@ class PyEnv {
   std::string observation_;
   python::SeedStream seeds_;
   std::unique_ptr<python::SteppedFlight> flight_;
+  ExclusiveUse use_;
 };
 
 python::GymEpisode::Options gymOptions(const std::string& task, const std::string& action,
@@ -747,7 +879,7 @@ py::dict topView(const sim::World& world, int width_px, int height_px) {
   float* h = height.mutable_data();
   int* t = tag.mutable_data();
   {
-    py::gil_scoped_release release;
+    GilRelease release;
     sim::RayCaster caster;
     sim::RangeSensorParams axis_only;  // conductors seen by the ray's axis (drawn as lines)
     axis_only.beam_divergence_rad = 0.0;
@@ -793,6 +925,29 @@ py::dict topView(const sim::World& world, int width_px, int height_px) {
   return d;
 }
 
+// Actions as a float array of `shape` (numpy's conversion), or ValueError saying what an
+// action is and what was given (pybind11's own cast error named no argument).
+py::array_t<float, py::array::c_style | py::array::forcecast> actionArray(
+    const py::handle& action, const std::vector<py::ssize_t>& shape, const std::string& what) {
+  using Array = py::array_t<float, py::array::c_style | py::array::forcecast>;
+  Array a;
+  if (!action.is_none() && !py::isinstance<py::str>(action) && !py::isinstance<py::bytes>(action)) {
+    a = Array::ensure(action);  // a null array, the error cleared, when numpy cannot convert it
+  }
+  std::string got;
+  if (a) {
+    bool same = static_cast<std::size_t>(a.ndim()) == shape.size();
+    for (std::size_t i = 0; same && i < shape.size(); ++i) same = a.shape(i) == shape[i];
+    if (same) return a;
+    got = "an array of shape " + std::string(py::str(a.attr("shape")));
+  } else {
+    std::string r = py::repr(action);
+    if (r.size() > 200) r = r.substr(0, 200) + "...";
+    got = r + " (" + std::string(py::str(action.get_type().attr("__name__"))) + ")";
+  }
+  throw py::value_error(what + ", got " + got);
+}
+
 // The C++ side of one uavsim.gym environment: a GymEpisode on the scenario's batch
 // distribution. The Python class owns the randomness (np_random) and hands the episode seed.
 class PyGymCore {
@@ -805,10 +960,11 @@ class PyGymCore {
                  source_->base()) {}
 
   py::tuple reset(std::uint64_t episode_seed, const py::object& options) {
+    const ExclusiveUse::Guard in_use = use_.enter("This environment");
     const EpisodeChoice choice = choiceOf(options, episode_seed);
     sim::MonteCarloRun run;
     {
-      py::gil_scoped_release release;
+      GilRelease release;
       run = python::episodeRun(*source_, choice);
       episode_.reset(std::move(run.scenario));
     }
@@ -817,13 +973,11 @@ class PyGymCore {
     return py::make_tuple(observe(), i);
   }
 
-  py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& action) {
-    if (action.ndim() != 1 || action.shape(0) != 4) {
-      throw py::value_error("an action is 4 numbers in [-1, 1], got shape " +
-                            std::string(py::str(action.attr("shape"))));
-    }
+  py::tuple step(const py::object& action_in) {
+    const ExclusiveUse::Guard in_use = use_.enter("This environment");
+    const auto action = actionArray(action_in, {4}, "an action is 4 numbers in [-1, 1]");
     {
-      py::gil_scoped_release release;
+      GilRelease release;
       episode_.step(action.data());
     }
     return py::make_tuple(observe(), episode_.reward(), episode_.terminated(), episode_.truncated(),
@@ -844,15 +998,19 @@ class PyGymCore {
     return episode_.flight();
   }
   PyResult result() const {
+    const ExclusiveUse::Guard in_use = use_.enter("This environment");
     const sim::Scenario& s = flight().scenario();
     return PyResult(flight().result(), s,
                     base_.command() + " --seed " + std::to_string(s.sim.seed));
   }
+  // For what reads the episode between steps (the renderer's state and top view).
+  const ExclusiveUse& use() const { return use_; }
 
  private:
   PyScenario base_;
   std::shared_ptr<const sim::MonteCarloSource> source_;
   python::GymEpisode episode_;
+  ExclusiveUse use_;
 };
 
 // N gymnasium episodes stepped at once on a thread pool, the GIL released: the core of
@@ -885,6 +1043,7 @@ class PyVectorCore {
   py::tuple reset(
       const py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>& seeds,
       const py::list& options) {
+    const ExclusiveUse::Guard in_use = use_.enter("This vector environment");
     const std::size_t n = size();
     if (seeds.ndim() != 1 || static_cast<std::size_t>(seeds.shape(0)) != n || options.size() != n) {
       throw py::value_error("reset takes one seed and one options entry per environment");
@@ -896,7 +1055,7 @@ class PyVectorCore {
     }
     std::vector<sim::MonteCarloRun> runs(n);
     {
-      py::gil_scoped_release release;
+      GilRelease release;
       pool_->run(n, [&](std::size_t i) {
         runs[i] = python::episodeRun(*source_, choices[i]);
         episodes_[i]->reset(std::move(runs[i].scenario));
@@ -912,14 +1071,12 @@ class PyVectorCore {
   // stepped (next-step autoreset), each with its entry of seeds (N,; the others unread; None
   // when none ended). Returns (obs, rewards, terminated, truncated, infos): infos is None unless
   // an episode ended or began at this step, then a list of one dict (or None) per environment.
-  py::tuple step(const py::array_t<float, py::array::c_style | py::array::forcecast>& actions,
-                 const py::object& seeds) {
+  py::tuple step(const py::object& actions_in, const py::object& seeds) {
+    const ExclusiveUse::Guard in_use = use_.enter("This vector environment");
     const std::size_t n = size();
-    if (actions.ndim() != 2 || static_cast<std::size_t>(actions.shape(0)) != n ||
-        actions.shape(1) != 4) {
-      throw py::value_error("actions must have shape (" + std::to_string(n) + ", 4), got " +
-                            std::string(py::str(actions.attr("shape"))));
-    }
+    const auto actions =
+        actionArray(actions_in, {static_cast<py::ssize_t>(n), 4},
+                    "actions are " + std::to_string(n) + " x 4 numbers in [-1, 1] (num_envs, 4)");
     const bool resets = std::find(ended_.begin(), ended_.end(), 1) != ended_.end();
     std::vector<std::uint64_t> seed(n, 0);
     if (resets) {
@@ -943,7 +1100,7 @@ class PyVectorCore {
     std::vector<std::optional<sim::MonteCarloRun>> began(resets ? n : 0);
     std::atomic<bool> any_ended{false};
     {
-      py::gil_scoped_release release;
+      GilRelease release;
       pool_->run(n, [&](std::size_t i) {
         python::GymEpisode& e = *episodes_[i];
         if (ended_[i]) {
@@ -1004,6 +1161,10 @@ class PyVectorCore {
   std::vector<std::vector<sim::Override>> extra_;
   std::vector<char> ended_;  // per environment: its episode ended, to be reset at the next step
   std::unique_ptr<python::ThreadPool> pool_;
+  ExclusiveUse use_;
+
+ public:
+  const ExclusiveUse& use() const { return use_; }
 };
 
 py::dict layoutDict(const python::GymEpisode& e) {
@@ -1050,6 +1211,13 @@ py::dict episodeGeometry(const python::SteppedFlight& f) {
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
+  // numpy's C API, looked up once here under the import's lock: looked up at first use, two
+  // threads using it at once deadlocked (one held the GIL waiting for the other's static).
+  py::module_::import("numpy");
+  py::array_t<double> first_array(0);
+  // The threads coming back from C++ at interpreter exit never take the GIL again (GilRelease).
+  py::module_::import("atexit").attr("register")(
+      py::cpp_function([] { python::onInterpreterExit(); }));
   m.doc() =
       "uavsim's C++ core (imported by the package uavsim, which re-exports it): scenarios, "
       "flights, plans, batches, Env, and the cores of uavsim.gym";
@@ -1066,71 +1234,78 @@ PYBIND11_MODULE(_core, m) {
                          "command line's loader. Pickles as its file and --set values.")
       .def("set", &PyScenario::set, py::arg("key"), py::arg("value"),
            "Changes a scalar by its dotted path, validated like the file (LoadError otherwise; "
-           "the scenario is then unchanged)")
+           "the scenario is then unchanged). The file is not read again: its text as loaded is")
+      .def(
+          "with_set",
+          [](const PyScenario& s, const py::dict& set) { return s.withSets(setsOf(set)); },
+          py::arg("set"),
+          "A copy with more --set values {key: value} (from the text the file had when loaded)")
       .def_property_readonly(
-          "name", [](const PyScenario& s) { return s.scenario().name; }, "scenario.name")
+          "name", [](const PyScenario& s) { return s.state()->scenario.name; }, "scenario.name")
       .def_property_readonly("file", &PyScenario::path, "The scenario file, as given")
       .def_property_readonly("sets", &PyScenario::setsDict,
                              "The --set values, {key: text}, in the order given")
       .def_property_readonly(
-          "world", [](const PyScenario& s) { return s.scenario().world.name; }, "world.name")
+          "world", [](const PyScenario& s) { return s.state()->scenario.world.name; }, "world.name")
       .def_property(
-          "seed", [](const PyScenario& s) { return s.scenario().sim.seed; },
+          "seed", [](const PyScenario& s) { return s.state()->scenario.sim.seed; },
           [](PyScenario& s, const py::int_& v) { s.set("sim.seed", v); }, "sim.seed")
       .def_property(
-          "max_time_s", [](const PyScenario& s) { return s.scenario().sim.max_time_s; },
+          "max_time_s", [](const PyScenario& s) { return s.state()->scenario.sim.max_time_s; },
           [](PyScenario& s, double v) { s.set("sim.max_time", py::float_(v)); }, "sim.max_time (s)")
       .def_property(
           "max_speed_mps",
-          [](const PyScenario& s) { return s.scenario().trajectory.max_speed_mps; },
+          [](const PyScenario& s) { return s.state()->scenario.trajectory.max_speed_mps; },
           [](PyScenario& s, double v) { s.set("trajectory.max_speed", py::float_(v)); },
           "trajectory.max_speed (m/s)")
       .def_property_readonly(
           "planner",
           [](const PyScenario& s) {
-            const planning::PlannerType type = s.scenario().planner.type;
+            const planning::PlannerType type = s.state()->scenario.planner.type;
             return planning::isSamplingPlanner(type)
                        ? std::string(sim::samplingPlannerName(type))
                        : std::string(planning::makePlanner(type)->name());
           },
           "planner.type, as the file spells it")
       .def_property_readonly(
-          "mission", [](const PyScenario& s) { return missionName(s.scenario().mission.type); },
+          "mission",
+          [](const PyScenario& s) { return missionName(s.state()->scenario.mission.type); },
           "mission.type: goto, inspect_line or land")
       .def_property_readonly(
-          "start", [](const PyScenario& s) { return xyz(s.scenario().mission.start_W); },
+          "start", [](const PyScenario& s) { return xyz(s.state()->scenario.mission.start_W); },
           "mission.start (m)")
       .def_property_readonly(
-          "goal", [](const PyScenario& s) { return xyz(sim::missionGoal(s.scenario())); },
+          "goal", [](const PyScenario& s) { return xyz(sim::missionGoal(s.state()->scenario)); },
           "Where the planner plans to (m): the goal, or a landing's approach point")
       .def_property_readonly(
           "bounds",
           [](const PyScenario& s) {
-            const sim::Bounds& b = s.scenario().world.bounds;
+            const sim::Bounds b = s.state()->scenario.world.bounds;
             return py::make_tuple(xyz(b.min_W), xyz(b.max_W));
           },
           "The world's bounds, ((x, y, z) min, (x, y, z) max) in m")
       .def_property_readonly(
-          "physics_hz", [](const PyScenario& s) { return s.scenario().sim.physics_hz; },
+          "physics_hz", [](const PyScenario& s) { return s.state()->scenario.sim.physics_hz; },
           "sim.physics_hz")
       .def_property_readonly(
-          "control_hz", [](const PyScenario& s) { return s.scenario().sim.control_hz; },
+          "control_hz", [](const PyScenario& s) { return s.state()->scenario.sim.control_hz; },
           "sim.control_hz: one Env step is one control period")
       .def_property_readonly(
-          "vehicle", [](const PyScenario& s) { return vehicleDict(s.scenario()); },
+          "vehicle", [](const PyScenario& s) { return vehicleDict(s.state()->scenario); },
           "The vehicle's constants for scaling: mass_kg, gravity_mps2, hover_thrust_N, "
           "max_thrust_N (all rotors), max_rotor_thrust_N, min_rotor_thrust_N, "
           "max_rotor_speed_radps, arm_length_m, collision_radius_m, preset")
       .def_property_readonly(
-          "range_sensor", [](const PyScenario& s) { return rangeSensorDict(s.scenario()); },
+          "range_sensor", [](const PyScenario& s) { return rangeSensorDict(s.state()->scenario); },
           "disturbances.sensors.range (type, beams, ranges, rate), or None")
       .def_property_readonly(
-          "batch_runs", [](const PyScenario& s) { return s.scenario().monte_carlo.runs; },
+          "batch_runs", [](const PyScenario& s) { return s.state()->scenario.monte_carlo.runs; },
           "monte_carlo.runs")
       .def(py::pickle(
           [](const PyScenario& s) {
             py::list sets;
-            for (const sim::Override& o : s.sets()) sets.append(py::make_tuple(o.key, o.value));
+            for (const sim::Override& o : s.state()->sets)
+              sets.append(py::make_tuple(o.key, o.value));
             return py::make_tuple(s.path(), sets);
           },
           [](const py::tuple& t) {
@@ -1143,7 +1318,7 @@ PYBIND11_MODULE(_core, m) {
             return PyScenario(t[0].cast<std::string>(), std::move(sets));
           }))
       .def("__repr__", [](const PyScenario& s) {
-        return "<uavsim.Scenario " + s.scenario().name + " (" + s.command() + ")>";
+        return "<uavsim.Scenario " + s.state()->scenario.name + " (" + s.command() + ")>";
       });
 
   py::class_<PyResult>(m, "Result", "One flight's outputs, the numbers `uavsim run` writes")
@@ -1220,11 +1395,20 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("scenario", &PyGymCore::scenario)
       .def_property_readonly("episode_scenario_vehicle",
                              [](const PyGymCore& c) { return vehicleDict(c.flight().scenario()); })
-      .def("vehicle_state", [](const PyGymCore& c) { return vehicleState(c.flight()); })
-      .def("episode_geometry", [](const PyGymCore& c) { return episodeGeometry(c.flight()); })
+      .def("vehicle_state",
+           [](const PyGymCore& c) {
+             const ExclusiveUse::Guard in_use = c.use().enter("This environment");
+             return vehicleState(c.flight());
+           })
+      .def("episode_geometry",
+           [](const PyGymCore& c) {
+             const ExclusiveUse::Guard in_use = c.use().enter("This environment");
+             return episodeGeometry(c.flight());
+           })
       .def(
           "top_view",
           [](const PyGymCore& c, int width, int height) {
+            const ExclusiveUse::Guard in_use = c.use().enter("This environment");
             return topView(c.flight().scenario().world, width, height);
           },
           py::arg("width"), py::arg("height"));
@@ -1248,24 +1432,34 @@ PYBIND11_MODULE(_core, m) {
                              [](const PyVectorCore& c) { return actionDict(c.episode(0)); })
       .def(
           "vehicle_state",
-          [](const PyVectorCore& c, std::size_t i) { return vehicleState(c.episode(i).flight()); },
+          [](const PyVectorCore& c, std::size_t i) {
+            const ExclusiveUse::Guard in_use = c.use().enter("This vector environment");
+            return vehicleState(c.episode(i).flight());
+          },
           py::arg("index"))
       .def(
           "episode_geometry",
           [](const PyVectorCore& c, std::size_t i) {
+            const ExclusiveUse::Guard in_use = c.use().enter("This vector environment");
             return episodeGeometry(c.episode(i).flight());
           },
           py::arg("index"))
       .def(
           "top_view",
           [](const PyVectorCore& c, std::size_t i, int width, int height) {
+            const ExclusiveUse::Guard in_use = c.use().enter("This vector environment");
             return topView(c.episode(i).flight().scenario().world, width, height);
           },
           py::arg("index"), py::arg("width"), py::arg("height"));
 
   m.def(
       "load_scenario",
-      [](const std::string& path, const py::dict& set) { return PyScenario(path, setsOf(set)); },
+      [](const py::object& path, const py::dict& set) {
+        // str, bytes or any os.PathLike (pathlib.Path), as open() takes them.
+        const py::object fs = py::module_::import("os").attr("fsdecode")(
+            py::module_::import("os").attr("fspath")(path));
+        return PyScenario(fs.cast<std::string>(), setsOf(set));
+      },
       py::arg("path"), py::arg("set") = py::dict(),
       "Loads and validates a scenario file with --set values (LoadError with the located "
       "message otherwise)");
@@ -1273,10 +1467,11 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "plan",
       [](const PyScenario& s) {
+        const std::shared_ptr<const PyScenario::State> st = s.state();
         nlohmann::ordered_json j;
         {
-          py::gil_scoped_release release;
-          j = sim::planJson(sim::planMission(s.scenario()), s.scenario().sim.seed);
+          GilRelease release;
+          j = sim::planJson(sim::planMission(st->scenario), st->scenario.sim.seed);
         }
         return jsonToPython(j);
       },

@@ -166,6 +166,13 @@ MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Ov
   checkVariations();
 }
 
+MonteCarloSource::MonteCarloSource(const ScenarioDocument& document,
+                                   const std::vector<Override>& sets)
+    : document_(document, sets), base_(document_.base()), geometry_(base_.world) {
+  resolveMissionGeometry(base_, geometry_);
+  checkVariations();
+}
+
 void MonteCarloSource::resolveGeometry(Scenario& s) const {
   if (s.world.file == base_.world.file) {
     resolveMissionGeometry(s, geometry_);

@@ -66,6 +66,8 @@ class MonteCarloSource {
  public:
   // Throws LoadError as loadMission() does.
   MonteCarloSource(const std::string& path, const std::vector<Override>& sets);
+  // The same from the text `document` read, with `sets` instead of its --set values.
+  MonteCarloSource(const ScenarioDocument& document, const std::vector<Override>& sets);
 
   const Scenario& base() const { return base_; }
   // The clearance geometry of base().world.

@@ -258,6 +258,9 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
 class ScenarioDocument {
  public:
   ScenarioDocument(const std::string& path, const std::vector<Override>& overrides = {});
+  // The text `document` read (its world too, when the overrides keep it), with `overrides`
+  // instead of its own: no file is read again (the Python Scenario's set()).
+  ScenarioDocument(const ScenarioDocument& document, const std::vector<Override>& overrides);
   ~ScenarioDocument();
   ScenarioDocument(const ScenarioDocument&) = delete;
   ScenarioDocument& operator=(const ScenarioDocument&) = delete;

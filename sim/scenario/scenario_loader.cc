@@ -1039,6 +1039,16 @@ ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Ov
   impl_->base = readScenario(root, impl_->source, nullptr);
 }
 
+ScenarioDocument::ScenarioDocument(const ScenarioDocument& document,
+                                   const std::vector<Override>& overrides)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->source = {document.impl_->source.file, overrides};
+  impl_->text = document.impl_->text;
+  YAML::Node root = parseYaml(impl_->source.file, impl_->text);
+  applyOverrides(root, "scenario", impl_->source);
+  impl_->base = readScenario(root, impl_->source, &document.impl_->base.world);
+}
+
 ScenarioDocument::~ScenarioDocument() = default;
 
 const Scenario& ScenarioDocument::base() const { return impl_->base; }
