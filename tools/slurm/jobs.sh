@@ -14,3 +14,23 @@ active_jobs() {
       --states=PENDING,RUNNING,SUSPENDED,CONFIGURING,COMPLETING,REQUEUED 2>/dev/null || true
   done
 }
+
+# Fails (exit 2, before anything is written into OUT) unless each named Slurm command is
+# on PATH: a machine without Slurm is told so, not a node blamed.
+require_slurm() {
+  local tool
+  for tool in "$@"; do
+    command -v "$tool" >/dev/null 2>&1 ||
+      fail "no '$tool' on PATH: run this on a Slurm login node (or load Slurm's module)"
+  done
+}
+
+# A decimal integer in [0, 2^64 - 1] (a seed), as uavsim reads one.
+is_uint64() {
+  [[ "$1" =~ ^[0-9]+$ ]] || return 1
+  local digits="${1#"${1%%[!0]*}"}"
+  digits="${digits:-0}"
+  # Twenty digits: compared as text, which orders numbers of equal length.
+  # shellcheck disable=SC2071
+  ((${#digits} < 20)) || [[ ${#digits} -eq 20 && ! "$digits" > "18446744073709551615" ]]
+}

@@ -29,6 +29,7 @@ source "$OUT/slurm/submit.env" # UAVSIM, SCENARIO, SHARDS, BATCH_ARGS
 # shellcheck source=/dev/null
 source "$OUT/slurm/sbatch.env" # slurm_opts, extra_opts, cpus
 
+require_slurm sbatch squeue
 active="$(active_jobs "$OUT")"
 if grep -q ' uavsim-merge$' <<<"$active"; then
   fail "a merge job of $OUT is still queued ($(awk '/ uavsim-merge$/ {print $1}' <<<"$active")): it runs once the shards succeed; scancel it first to resume by hand"
@@ -68,8 +69,14 @@ done
 
 shards=()
 if ((${#named[@]})); then
+  declare -A given=()
   for k in "${named[@]}"; do
-    [[ "$k" =~ ^[0-9]+$ && "$k" -lt "$SHARDS" ]] || fail "shard '$k' is not one of 0..$((SHARDS - 1))"
+    if [[ ! "$k" =~ ^[0-9]{1,7}$ ]] || ((10#$k >= SHARDS)); then
+      fail "shard '$k' is not one of 0..$((SHARDS - 1))"
+    fi
+    k=$((10#$k))
+    [[ -z "${given[$k]:-}" ]] || continue # named twice (0 and 00 too): submitted once
+    given[$k]=1
     [[ -z "${busy[$k]:-}" ]] || fail "shard $k is still queued or running (job ${busy[$k]}_$k); wait for it or scancel it first"
     shards+=("$k")
   done

@@ -32,6 +32,8 @@ source "$here/jobs.sh"
 scenario_arg="$1" out_arg="$2" SHARDS="$3"
 shift 3
 [[ "$SHARDS" =~ ^[1-9][0-9]*$ ]] || fail "SHARDS must be a positive whole number, got '$SHARDS'"
+# Slurm's largest array (MaxArraySize) is 4000001 tasks; beyond 18 digits bash would overflow.
+((${#SHARDS} <= 7 && SHARDS <= 4000000)) || fail "SHARDS must be at most 4000000 (Slurm's largest array), got '$SHARDS'"
 
 cpus=1
 slurm_opts=() # partition, account, qos, time, mem: shards, merge and the node check
@@ -39,6 +41,7 @@ BATCH_ARGS=() # uavsim batch arguments, quoting kept
 SETS=()       # the --set ones, for the checks
 extra_opts=() # --sbatch words: sbatch only
 node_check=1
+runs="" # --runs, when given
 take() { # the option's value: after '=' or the next word
   if ((has_value)); then
     shift_by=1
@@ -77,8 +80,15 @@ while [[ $# -gt 0 ]]; do
       node_check=0
       shift_by=1
       ;;
-    --runs | --seed)
+    --runs)
       take "$@"
+      [[ "$value" =~ ^[1-9][0-9]{0,17}$ ]] || fail "--runs must be a positive whole number, got '$value'"
+      runs="$value"
+      BATCH_ARGS+=("$opt" "$value")
+      ;;
+    --seed)
+      take "$@"
+      is_uint64 "$value" || fail "--seed must be a whole number in [0, 2^64 - 1], got '$value'"
       BATCH_ARGS+=("$opt" "$value")
       ;;
     --set)
@@ -94,6 +104,10 @@ while [[ $# -gt 0 ]]; do
   esac
   shift "$shift_by"
 done
+# More shards than runs would queue tasks that fly nothing.
+[[ -z "$runs" ]] || ((SHARDS <= runs)) || fail "SHARDS ($SHARDS) is more than --runs ($runs)"
+require_slurm sbatch squeue
+((!node_check)) || require_slurm srun
 
 UAVSIM="${UAVSIM:-uavsim}"
 # A bare name is looked up on PATH, here at submission: the nodes get the full path.
