@@ -2,12 +2,14 @@
 // work, 2 for bad input or usage, 1 for an internal failure.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <limits>
 #include <new>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
@@ -29,6 +31,16 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("--quiet,-q", quiet, "No progress messages on stderr");
 
+  // CLI11 reads 0x10 as 16 and 010 as 8: a count on the command line is decimal digits.
+  const CLI::Validator decimal(
+      [](std::string& text) {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+          return c >= '0' && c <= '9';
+        });
+        return digits ? std::string() : "expected a decimal integer, got '" + text + "'";
+      },
+      "INT");
+
   uavsim::apps::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Fly one scenario");
   run_cmd->add_option("scenario", run.scenario_path, "Scenario YAML file")->required();
@@ -48,6 +60,7 @@ int main(int argc, char** argv) {
           "PATH"));
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
+      ->check(decimal)
       ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));
 
   uavsim::apps::BatchCommandOptions batch;
@@ -55,9 +68,11 @@ int main(int argc, char** argv) {
   CLI::App* batch_cmd = app.add_subcommand("batch", "Fly a Monte Carlo batch of a scenario");
   batch_cmd->add_option("scenario", batch.scenario_path, "Scenario YAML file")->required();
   batch_cmd->add_option("--runs", batch_runs, "Runs of the batch (overrides monte_carlo.runs)")
+      ->check(decimal)
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
   batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)");
   batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: one per core)")
+      ->check(decimal)
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   batch_cmd->add_option("--shard", batch.shard, "Run only shard K of M: runs i with i mod M == K");
   batch_cmd->add_option("--out", batch.out_dir, "Output folder (default out/<scenario name>/)");
@@ -81,6 +96,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("b", compare.b_dir, "Batch output folder B")->required();
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
   compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
+      ->check(decimal)
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBootstrapResamples));
   compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)");
   compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
@@ -110,12 +126,14 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file");
   bench_cmd->add_option("--planner", bench.planner, "Planner (astar)");
   bench_cmd->add_option("--limit", bench.limit, "Solve only the first N problems (0: all)")
+      ->check(decimal)
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   bench_cmd->add_option("--scenario", bench_scenario.scenario_path,
                         "Scenario YAML: writes an OMPL benchmark log instead");
   bench_cmd->add_option("--planners", bench_planners,
                         "With --scenario: comma-separated planner types (astar,rrt_star,...)");
   bench_cmd->add_option("--runs", bench_scenario.runs, "With --scenario: runs per planner")
+      ->check(decimal)
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBenchRuns));
   bench_cmd->add_option("--time-limit", bench_time_limit,
                         "With --scenario: planner.ompl.time_limit, seconds");
@@ -204,10 +222,40 @@ int main(int argc, char** argv) {
     }
     if (bench_cmd->parsed()) {
       bench.quiet = bench.quiet || quiet;
-      if (!bench_scenario.scenario_path.empty()) {
+      // Each mode's options belong to it alone: one given to the other mode would be ignored.
+      const bool on_scenario = !bench_scenario.scenario_path.empty();
+      for (const char* flag :
+           on_scenario
+               ? std::vector<const char*>{"--map", "--scen", "--planner", "--limit"}
+               : std::vector<const char*>{"--planners", "--runs", "--time-limit", "--set"}) {
+        if (bench_cmd->count(flag) > 0) {
+          std::cerr << "uavsim bench-planner: error: " << flag << " is read only "
+                    << (on_scenario ? "without --scenario (a Moving AI benchmark)"
+                                    : "with --scenario")
+                    << "\n";
+          return 2;
+        }
+      }
+      if (on_scenario) {
         std::stringstream names(bench_planners);
         for (std::string name; std::getline(names, name, ',');) {
-          if (!name.empty()) bench_scenario.planners.push_back(name);
+          if (name.empty()) {
+            std::cerr << "uavsim bench-planner: error: --planners '" << bench_planners
+                      << "' has an empty name (expected comma-separated planner types)\n";
+            return 2;
+          }
+          if (std::find(bench_scenario.planners.begin(), bench_scenario.planners.end(), name) !=
+              bench_scenario.planners.end()) {
+            std::cerr << "uavsim bench-planner: error: --planners names '" << name << "' twice\n";
+            return 2;
+          }
+          bench_scenario.planners.push_back(name);
+        }
+        if (bench_cmd->count("--planners") > 0 &&
+            (bench_scenario.planners.empty() || bench_planners.back() == ',')) {
+          std::cerr << "uavsim bench-planner: error: --planners '" << bench_planners
+                    << "' has an empty name (expected comma-separated planner types)\n";
+          return 2;
         }
         if (bench_cmd->count("--time-limit") > 0) bench_scenario.time_limit_s = bench_time_limit;
         bench_scenario.out_dir = bench.out_dir;
