@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
+#include <string_view>
 
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
@@ -51,6 +52,11 @@ LoadedBatch load(const std::filesystem::path& dir) {
   try {
     b.scenario = loadScenario(m.scenario_file, sets);
   } catch (const LoadError& e) {
+    // A --set value of the manifest that the scenario refuses is the manifest's fault.
+    if (std::string_view(e.what()).starts_with("--set ")) {
+      throw LoadError((dir / "manifest.json").string(), 0, 0,
+                      std::string("its sets do not apply to ") + m.scenario_file + ": " + e.what());
+    }
     throw LoadError(dir.string(), 0, 0,
                     "its scenario file " + m.scenario_file +
                         " (manifest.json) does not load from here, so its mission cannot be "
@@ -205,8 +211,9 @@ BatchComparison compareBatchFolders(const std::filesystem::path& dir_a,
       paired ? "the same base seed, runs, sampled values and random obstacles: run i of A and run "
                "i of B flew the same conditions"
              : why_not;
-  BatchComparison c = compareBatches(compared(a, metrics), compared(b, metrics), metrics, paired,
-                                     pairing, options.resamples, options.bootstrap_seed);
+  BatchComparison c =
+      compareBatches(compared(a, metrics), compared(b, metrics), metrics, paired, pairing,
+                     options.resamples, options.bootstrap_seed, options.progress);
   c.world = a.folder.manifest.world;
   c.mission = mission_a;
   return c;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 
 #include "sim/report/batch_comparison.h"
 
@@ -10,6 +11,7 @@ namespace uavsim::sim {
 struct CompareOptions {
   int resamples = 2000;  // bootstrap draws per metric
   std::uint64_t bootstrap_seed = 1;
+  std::function<void(std::size_t, std::size_t)> progress;  // as compareBatches() calls it
 };
 
 // `uavsim compare A B`: reads both batch folders (manifest.json, runs.csv) and compares

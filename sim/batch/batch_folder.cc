@@ -1,8 +1,11 @@
 #include "sim/batch/batch_folder.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -86,6 +89,15 @@ int removeStaleTemporaries(const std::filesystem::path& dir) {
   return removed;
 }
 
+std::uintmax_t runsCsvRowBytesBound(const RunsCsvLayout& layout) {
+  // What runsCsvLine() can write: numbers of 17 digits, strings the loader bounds (quoted, their
+  // quotes doubled) and a failure's detail in words.
+  constexpr std::uintmax_t kNumber = 32, kSample = 2 * 4096 + 2, kName = 2 * 128 + 2;
+  constexpr std::uintmax_t kDetail = 64 * 1024;
+  return 2 * kNumber + 64 + kNumber * layout.metrics.size() + kSample * layout.samples.size() +
+         kName + kDetail + layout.columnCount();
+}
+
 BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout) {
   namespace fs = std::filesystem;
   const fs::path manifest_file = dir / "manifest.json";
@@ -96,33 +108,76 @@ BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayou
   f.manifest = BatchManifest::read(manifest_file);
   const fs::path csv = dir / "runs.csv";
   if (!fs::exists(csv)) return f;
+  const std::string file = csv.string();
+  // Bounded before it is read: no more than the manifest's runs can fill (a cut-short row too).
+  std::error_code ec;
+  const std::uintmax_t bytes = fs::file_size(csv, ec);
+  const std::uintmax_t row_bound = runsCsvRowBytesBound(layout);
+  const std::uintmax_t bound = f.manifest.columns.size() + 1 +
+                               static_cast<std::uintmax_t>(f.manifest.shardRuns() + 1) * row_bound;
+  if (ec || bytes > bound) {
+    throw LoadError(file, 0, 0,
+                    ec ? "cannot tell its size (" + ec.message() + ")"
+                       : "is " + std::to_string(bytes) + " bytes, more than the " +
+                             std::to_string(f.manifest.shardRuns()) +
+                             " runs of manifest.json can fill (at most " + std::to_string(bound) +
+                             "): it is not this batch's runs.csv");
+  }
   std::ifstream in(csv, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  std::size_t pos = text.find('\n');
-  if (pos == std::string::npos) {
-    f.clean = text.empty();
+  if (!in) throw LoadError(file, 0, 0, "cannot be read");
+  std::string line;
+  if (!std::getline(in, line) || in.eof()) {
+    f.clean = line.empty();
     return f;  // not even a complete header: nothing finished
   }
-  if (text.substr(0, pos) != f.manifest.columns) {
-    throw LoadError(csv.string(), 1, 1,
+  if (line != f.manifest.columns) {
+    throw LoadError(file, 1, 1,
                     "the header is not the one of manifest.json; the folder was edited or "
                     "written by another build");
   }
-  std::set<std::int64_t> seen;
-  for (std::size_t start = pos + 1; start < text.size();) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) {  // the last line, cut short
+  // Every complete line is a run of this batch, once, or the file was edited: said where, never
+  // dropped (a resume would rewrite the file without it, a comparison count it as unfinished).
+  std::map<std::int64_t, int> line_of_run;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (in.eof()) {  // the last line, without its line end: cut short by a kill
       f.clean = false;
       break;
     }
-    const std::optional<RunsCsvRow> row = parseRunsCsvRow(layout, text.substr(start, end - start));
-    start = end + 1;
-    if (!row || row->run >= f.manifest.runs || !f.manifest.inShard(row->run) ||
-        row->seed != runSeed(f.manifest.seed, row->run) || !seen.insert(row->run).second) {
-      f.clean = false;
-      continue;
+    const auto bad = [&](const std::string& why) {
+      throw LoadError(file, number, 1,
+                      why +
+                          "; runs.csv was edited or damaged: restore it, or delete the line to "
+                          "fly that run again");
+    };
+    const std::optional<RunsCsvRow> row = parseRunsCsvRow(layout, line);
+    if (!row) {
+      bad("not a row of this batch: expected its " + std::to_string(layout.columnCount()) +
+          " columns, each a value of its kind");
+    }
+    if (row->run >= f.manifest.runs || !f.manifest.inShard(row->run)) {
+      bad("run " + std::to_string(row->run) + " is not a run of this batch" +
+          (f.manifest.shard_count > 1 ? " shard" : "") + " (" + std::to_string(f.manifest.runs) +
+          " runs)");
+    }
+    if (row->seed != runSeed(f.manifest.seed, row->run)) {
+      bad("run " + std::to_string(row->run) + " has seed " + std::to_string(row->seed) +
+          ", not its seed " + std::to_string(runSeed(f.manifest.seed, row->run)));
+    }
+    if (row->success != row->failure.empty()) {
+      bad(row->success ? "success is true with failure '" + row->failure + "'"
+                       : "success is false without a failure");
+    }
+    for (std::size_t m = 0; m < row->metrics.size(); ++m) {
+      // No flight gives such a number; the reports' scales would overflow on it.
+      if (row->metrics[m] && std::fabs(*row->metrics[m]) > kMaxRunsCsvMagnitude) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%.17g", *row->metrics[m]);
+        bad(layout.metrics[m] + " is " + value + ", beyond what a flight measures (|x| <= 1e100)");
+      }
+    }
+    if (const auto [at, added] = line_of_run.emplace(row->run, number); !added) {
+      bad("run " + std::to_string(row->run) + " again (first at line " +
+          std::to_string(at->second) + ")");
     }
     f.rows.push_back(*row);
   }

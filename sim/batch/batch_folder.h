@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -17,9 +18,16 @@ struct BatchFolder {
 
 // Reads `dir`: its manifest and, if present, runs.csv, whose header must be
 // manifest.columns and whose rows must be runs of the manifest's shard with their
-// seeds (anything else is dropped and `clean` is false). `layout` gives the columns.
-// Throws LoadError for a folder without a manifest or with another header.
+// seeds, each once, success exactly when failure is empty. A last line cut short (a kill) is
+// dropped and `clean` is false. `layout` gives the columns. Throws LoadError for a folder
+// without a manifest, with another header, a runs.csv larger than its runs can fill, or a
+// row that breaks these rules (FILE:LINE).
 BatchFolder readBatchFolder(const std::filesystem::path& dir, const RunsCsvLayout& layout);
+
+// The most bytes runsCsvLine() writes for one row of `layout`.
+std::uintmax_t runsCsvRowBytesBound(const RunsCsvLayout& layout);
+// The largest magnitude of a metric in runs.csv: beyond it a value is not a flight's.
+inline constexpr double kMaxRunsCsvMagnitude = 1e100;
 
 // What an output folder holds, told by its files: a batch or a shard of one
 // (manifest.json; a shard has shard_count > 1), a run or a plan of its scenario (trajectory.csv,

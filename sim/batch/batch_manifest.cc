@@ -70,12 +70,28 @@ BatchManifest BatchManifest::fromJson(const std::string& text, const std::string
   if (m.shard_count < 1 || m.shard_index < 0 || m.shard_index >= m.shard_count || m.runs < 1) {
     throw LoadError(file, 0, 0, "unreadable batch manifest: bad shard or runs");
   }
+  for (std::size_t k = 0; k < m.sets.size(); ++k) {
+    try {
+      parseOverride(m.sets[k]);
+    } catch (const LoadError& e) {
+      throw LoadError(file, 0, 0, "sets." + std::to_string(k) + ": " + e.what());
+    }
+  }
   return m;
 }
 
 BatchManifest BatchManifest::read(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw LoadError(file.string(), 0, 0, "cannot read the batch manifest");
+  // A manifest is a few kilobytes (its --set values and columns): bounded before it is read.
+  constexpr std::uintmax_t kMaxManifestBytes = 16u << 20;
+  std::error_code ec;
+  if (const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+      !ec && bytes > kMaxManifestBytes) {
+    throw LoadError(
+        file.string(), 0, 0,
+        "is " + std::to_string(bytes) + " bytes: not a batch manifest (at most 16 MiB)");
+  }
   std::stringstream s;
   s << in.rdbuf();
   return fromJson(s.str(), file.string());

@@ -49,7 +49,8 @@ nlohmann::ordered_json side(const ComparedBatch& batch, long long wins,
 
 BatchComparison compareBatches(ComparedBatch a, ComparedBatch b,
                                const std::vector<MetricColumn>& metrics, bool paired,
-                               std::string pairing, int resamples, std::uint64_t bootstrap_seed) {
+                               std::string pairing, int resamples, std::uint64_t bootstrap_seed,
+                               const std::function<void(std::size_t, std::size_t)>& progress) {
   requireShape(a, metrics.size());
   requireShape(b, metrics.size());
   if (paired && a.runs != b.runs) {
@@ -71,6 +72,7 @@ BatchComparison compareBatches(ComparedBatch a, ComparedBatch b,
   c.success_difference_ci95 = newcombeDifferenceInterval(c.successes_b, n_b, c.successes_a, n_a);
 
   for (std::size_t m = 0; m < metrics.size(); ++m) {
+    if (progress) progress(m, metrics.size());
     MetricComparison mc;
     mc.column = metrics[m];
     const auto& va = a.values[m];

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -60,9 +61,12 @@ struct BatchComparison {
 // streamSeed(bootstrap_seed, m)) and a two-sided rank test. `paired` requires the same
 // runs in both. Throws std::invalid_argument for a batch without runs, value columns
 // that are not one per metric and run, or paired batches with other runs.
+// `progress(m, n)` is called before metric m of n is bootstrapped (a large --bootstrap on large
+// batches takes minutes).
 BatchComparison compareBatches(ComparedBatch a, ComparedBatch b,
                                const std::vector<MetricColumn>& metrics, bool paired,
-                               std::string pairing, int resamples, std::uint64_t bootstrap_seed);
+                               std::string pairing, int resamples, std::uint64_t bootstrap_seed,
+                               const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 // compare.json: the comparison's numbers (docs/batch.md, "Comparing batches").
 nlohmann::ordered_json comparisonJson(const BatchComparison& comparison);
