@@ -1,5 +1,6 @@
 #include "apps/compare_command.h"
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -19,6 +20,19 @@ int compareCommand(const CompareCommandOptions& o) {
   sim::CompareOptions options;
   options.resamples = o.resamples;
   options.bootstrap_seed = o.bootstrap_seed;
+  // A large --bootstrap on large batches takes minutes: every 10 s of it says how far it is.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point next_note = start + std::chrono::seconds(10);
+  options.progress = [&](std::size_t m, std::size_t n) {
+    const Clock::time_point now = Clock::now();
+    if (o.quiet || now < next_note) return;
+    next_note = now + std::chrono::seconds(10);
+    std::cerr << "uavsim: compare: bootstrapping metric " << m + 1 << " of " << n << " ("
+              << o.resamples << " resamples), "
+              << static_cast<long long>(std::chrono::duration<double>(now - start).count())
+              << " s so far (Ctrl-C stops)\n";
+  };
   const std::filesystem::path out = o.out_dir.empty() ? "out/compare" : o.out_dir;
   std::vector<std::filesystem::path> inputs;
   for (const std::filesystem::path d : {o.a_dir, o.b_dir}) {

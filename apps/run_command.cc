@@ -2,6 +2,8 @@
 
 #include "apps/command_support.h"
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -61,7 +63,26 @@ int runCommand(const RunOptions& o) {
   }
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 
-  const sim::FlightResult result = sim::fly(scenario);
+  // A long flight (a fine MPC horizon, a fast range sensor, hours of flight time) says how far
+  // it is after 5 s of wall time and every 10 s after, so that a user can tell a slow run from
+  // a hung one.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point next_note = start + std::chrono::seconds(5);
+  const sim::FlightResult result = sim::fly(scenario, {}, [&](double t_s) {
+    if (o.quiet) return;
+    const Clock::time_point now = Clock::now();
+    if (now < next_note) return;
+    next_note = now + std::chrono::seconds(10);
+    const double wall_s = std::chrono::duration<double>(now - start).count();
+    const double left_s = t_s > 0 ? wall_s * (scenario.sim.max_time_s - t_s) / t_s : 0.0;
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "uavsim: %.1f s of at most %.1f s flown in %.0f s of wall time (at most about "
+                  "%.0f s to go; Ctrl-C stops)\n",
+                  t_s, scenario.sim.max_time_s, wall_s, left_s);
+    std::cerr << line;
+  });
 
   std::string command = "uavsim run " + sim::shellQuote(o.scenario_path);
   for (const std::string& s : o.sets) command += " --set " + sim::shellQuote(s);

@@ -265,5 +265,99 @@ quiet_case() {  # quiet_case COMMAND...: exit 0 and nothing on stderr
 quiet_case "$uavsim" run lidar_batch.yaml --out quiet_run -q
 quiet_case "$uavsim" batch lidar_batch.yaml --out quiet_batch --jobs 1 -q
 
+# 15. runs.csv and manifest.json read back (compare, resume): bounded, every row accounted for.
+edited() {  # edited NAME SED-SCRIPT: a copy of batch_dir with its runs.csv edited
+  rm -rf "$1"
+  cp -r batch_dir "$1"
+  sed -i "$2" "$1/runs.csv"
+}
+edited junk_row '2a this,is,not,a,row'
+expect 2 "junk_row/runs.csv:3:1: error: not a row of this batch" -- "$uavsim" compare batch_dir junk_row
+expect 2 "junk_row/runs.csv:3:1: error: not a row" -- "$uavsim" batch b.yaml --out junk_row -q
+edited dup_row '2p'
+expect 2 "dup_row/runs.csv:3:1: error: run [0-9]+ again \(first at line 2\)" -- \
+  "$uavsim" compare batch_dir dup_row
+edited bad_success '2s/^\([0-9]*,[0-9]*\),[a-z]*,[a-z_]*,/\1,true,collision,/'
+expect 2 "bad_success/runs.csv:2:1: error: success is true with failure 'collision'" -- \
+  "$uavsim" compare batch_dir bad_success
+# The largest doubles are finite, but no flight's: the plots' scales overflowed (exit 1).
+edited huge_value '2s/^\([0-9]*,[0-9]*,[a-z]*,[a-z_]*\),[^,]*,/\1,1.7976931348623157e+308,/'
+expect 2 "huge_value/runs.csv:2:1: error: .* is 1.7976931348623157e\+308, beyond what a flight" -- \
+  "$uavsim" compare batch_dir huge_value
+rm -rf big_csv && cp -r batch_dir big_csv && truncate -s 2200M big_csv/runs.csv
+expect 2 "big_csv/runs.csv: error: is 2306867200 bytes, more than the 2 runs of manifest.json can fill" -- \
+  "$uavsim" compare batch_dir big_csv
+rm -rf big_csv
+rm -rf bad_sets && cp -r batch_dir bad_sets
+sed -i 's/"sets": \[\]/"sets": ["no_equals_sign"]/' bad_sets/manifest.json
+expect 2 "bad_sets/manifest.json: error: sets.0: --set no_equals_sign: error: expected KEY=VALUE" -- \
+  "$uavsim" compare batch_dir bad_sets
+
+# 13. bench-planner: each mode's options, planner lists, counts in decimal (issue 41).
+expect 2 "^uavsim bench-planner: error: --map is read only without --scenario" -- \
+  "$uavsim" bench-planner --scenario ok.yaml --planners astar --map tiny.3dmap --out bp
+expect 2 "^uavsim bench-planner: error: --limit is read only without --scenario" -- \
+  "$uavsim" bench-planner --scenario ok.yaml --planners astar --limit 3 --out bp
+expect 2 "^uavsim bench-planner: error: --planners is read only with --scenario" -- \
+  "$uavsim" bench-planner --map tiny.3dmap --scen tiny.3dscen --planners astar --out bp
+expect 2 "names 'astar' twice" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,astar
+expect 2 "has an empty name" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,,rrt_star
+expect 2 "has an empty name" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,
+expect 2 "--bootstrap: expected a decimal integer, got '0x10'" -- \
+  "$uavsim" compare batch_dir batch_dir --bootstrap 0x10
+expect 2 "--runs: expected a decimal integer, got '010'" -- "$uavsim" batch ok.yaml --runs 010
+
+# 14. The Slurm scripts: refused before anything is queued or written (issue 41).
+slurm=$src/tools/slurm
+mkdir -p noslurm_bin
+for tool in bash dirname realpath cat mkdir awk sort paste; do
+  ln -sf "$(command -v "$tool")" noslurm_bin/
+done
+expect 2 "no 'sbatch' on PATH: run this on a Slurm login node" -- \
+  env PATH="$work/noslurm_bin" UAVSIM="$uavsim" bash "$slurm/submit.sh" ok.yaml slurm_out 2
+if [[ -e slurm_out ]]; then
+  echo "FAIL: submit.sh without sbatch wrote into OUT"
+  failures=$((failures + 1))
+fi
+expect 2 "--runs must be a positive whole number, got 'abc'" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 2 --runs abc
+expect 2 "--seed must be a whole number in \[0, 2\^64 - 1\], got '-5'" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 2 --seed -5
+expect 2 "got '18446744073709551616'" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 2 --seed 18446744073709551616
+expect 2 "SHARDS must be at most 4000000" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 7766279631452241919
+expect 2 "SHARDS \(5\) is more than --runs \(3\)" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 5 --runs 3
+# resume.sh OUT 0 0: shard 0 submitted once (a stand-in sbatch records what it was given).
+mkdir -p fakeslurm_bin slurm_resume/slurm
+printf '#!/bin/bash\necho "$*" >>%q/sbatch.log\necho 4242\n' "$work" >fakeslurm_bin/sbatch
+printf '#!/bin/bash\n' >fakeslurm_bin/squeue
+chmod +x fakeslurm_bin/sbatch fakeslurm_bin/squeue
+printf 'declare -- UAVSIM=%q\ndeclare -- SCENARIO=%q\ndeclare -- SHARDS="4"\ndeclare -a BATCH_ARGS=()\n' \
+  "$uavsim" "$work/ok.yaml" >slurm_resume/slurm/submit.env
+printf 'declare -a slurm_opts=()\ndeclare -a extra_opts=()\ndeclare -- cpus="1"\n' \
+  >slurm_resume/slurm/sbatch.env
+expect 0 "shards: job 4242 \(array 0,2\)" -- \
+  env PATH="$work/fakeslurm_bin:$PATH" bash "$slurm/resume.sh" slurm_resume 0 00 2 0
+if ! grep -q -- "--array=0,2 " sbatch.log; then
+  echo "FAIL: resume.sh OUT 0 00 2 0 did not submit shards 0 and 2 once each: $(cat sbatch.log)"
+  failures=$((failures + 1))
+fi
+
+# 16. Valid but slow: a long flight says how far it is (after 5 s, then every 10 s) and Ctrl-C
+# stops it (issue 41: an MPC horizon of 100 or a 1000 Hz range sensor ran for many minutes).
+scenario slow.yaml plain.yaml "  planner: {type: straight}" "  success: {settle_time: 3500}" \
+  "  sim: {max_time: 3600, physics_hz: 4000, control_hz: 1000}"
+sed -i 's/goal: \[90, 80, 10\]/goal: [10, 20, 10]/' slow.yaml
+cases=$((cases + 1))
+timeout -s INT 9 "$uavsim" run slow.yaml --out slow_run >slow.out 2>&1
+rc=$?
+if [[ $rc != 124 ]] || ! grep -Eq "^uavsim: [0-9.]+ s of at most 3600.0 s flown in [0-9]+ s of wall time" slow.out; then
+  echo "FAIL ($rc): a slow flight showed no progress in 9 s"
+  head -c 600 slow.out
+  failures=$((failures + 1))
+fi
+
 echo "$cases cases, $failures failed"
 ((failures == 0))
