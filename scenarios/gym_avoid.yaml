@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Task uavsim/Avoid-v0 of the gymnasium environments (uavsim.gym, docs/python.md): fly 80 m
 # across the open field through 25 trees planted anew every episode, which the planner does
 # not know (its straight reference runs through them) and a 32-beam horizontal lidar sees out

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Task uavsim/Landing-v0 of the gymnasium environments (uavsim.gym, docs/python.md): touch down
 # on a 1 m pad, at most 0.5 m/s, from a random point 4 to 10 m up and up to 6 m beside it, in a
 # light random wind. Under a caller's controller the landing's descent phase begins at once:

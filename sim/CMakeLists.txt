@@ -1,12 +1,12 @@
 # The simulator: adapts the outside world (YAML, meshes, Bullet, FCL) to planning and control.
 # Rooms, each its own library; a room includes only rooms listed before it:
 #   sensors < physics < scenario < clearance < sampling < mapping < flight (this folder) < report
-#   < batch.
+#   < batch < tune.
 function(uavsim_room target)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   add_library(${target} STATIC ${sources})
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/uavsim>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   uavsim_precompile(${target})
 endfunction()
 
@@ -25,3 +25,4 @@ target_link_libraries(uavsim_sim
 
 add_subdirectory(report)
 add_subdirectory(batch)
+add_subdirectory(tune)

@@ -3,21 +3,21 @@
 # (importable with PYTHONPATH=build/<dir>/python) and installed into the interpreter's
 # site-packages folder under the prefix, with the gymnasium tasks' scenarios and worlds.
 # NO_EXTRAS: no LTO (its serial link is slow and warns) and no stripping.
-pybind11_add_module(uavsim_python NO_EXTRAS uavsim_module.cc episode_choice.cc gil_release.cc gym_episode.cc
-                    stepped_flight.cc thread_pool.cc)
+pybind11_add_module(uavsim_python NO_EXTRAS uavsim_module.cc episode_choice.cc gil_release.cc
+                    gym_episode.cc stepped_flight.cc thread_pool.cc tune_binding.cc)
 set(UAVSIM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/uavsim)
 set_target_properties(uavsim_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${UAVSIM_PYTHON_PACKAGE_DIR})
-target_link_libraries(uavsim_python PRIVATE uavsim_batch uavsim_report nlohmann_json::nlohmann_json)
+target_link_libraries(uavsim_python PRIVATE uavsim_tune uavsim_batch uavsim_report
+                      nlohmann_json::nlohmann_json)
 
 set(UAVSIM_PYTHON_SOURCES __init__.py gym.py _render.py _core.pyi py.typed)
 foreach(file ${UAVSIM_PYTHON_SOURCES})
   configure_file(uavsim/${file} ${UAVSIM_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
-# The gymnasium tasks' scenarios and the worlds they use (scenarios/gym_*.yaml); the build
-# tree's package reads them from the source tree.
-set(UAVSIM_GYM_SCENARIOS gym_goto.yaml gym_hover_wind.yaml gym_landing.yaml gym_avoid.yaml)
-set(UAVSIM_GYM_WORLDS open_field.yaml landing_field.yaml)
+# The gymnasium tasks' scenarios (scenarios/gym_*.yaml) and their worlds: the build tree's
+# package reads them from the source tree, the installed one from share/uavsim
+# (cmake/install.cmake installs every scenario and world there).
 set(UAVSIM_DATA_DIR ${PROJECT_SOURCE_DIR})
 configure_file(uavsim/_data.py.in ${UAVSIM_PYTHON_PACKAGE_DIR}/_data.py @ONLY)
 
@@ -34,9 +34,10 @@ endif()
 set(UAVSIM_PYTHON_SITE_DIR "${site_dir}" CACHE STRING
     "Where the Python package is installed, relative to the prefix (from the interpreter)")
 set(UAVSIM_PYTHON_INSTALL_DIR ${UAVSIM_PYTHON_SITE_DIR})
-install(TARGETS uavsim_python LIBRARY DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR}/uavsim)
+install(TARGETS uavsim_python LIBRARY DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR}/uavsim
+        COMPONENT runtime)
 foreach(file ${UAVSIM_PYTHON_SOURCES})
-  install(FILES uavsim/${file} DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR}/uavsim)
+  install(FILES uavsim/${file} DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR}/uavsim COMPONENT runtime)
 endforeach()
 # The installed package finds its data relative to itself: share/uavsim under the prefix.
 include(GNUInstallDirs)
@@ -45,8 +46,4 @@ file(RELATIVE_PATH UAVSIM_DATA_DIR_FROM_PACKAGE
 set(UAVSIM_DATA_DIR "package:${UAVSIM_DATA_DIR_FROM_PACKAGE}")
 configure_file(uavsim/_data.py.in ${CMAKE_CURRENT_BINARY_DIR}/install/_data.py @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/_data.py
-        DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR}/uavsim)
-list(TRANSFORM UAVSIM_GYM_SCENARIOS PREPEND ${PROJECT_SOURCE_DIR}/scenarios/)
-list(TRANSFORM UAVSIM_GYM_WORLDS PREPEND ${PROJECT_SOURCE_DIR}/worlds/)
-install(FILES ${UAVSIM_GYM_SCENARIOS} DESTINATION ${CMAKE_INSTALL_DATADIR}/uavsim/scenarios)
-install(FILES ${UAVSIM_GYM_WORLDS} DESTINATION ${CMAKE_INSTALL_DATADIR}/uavsim/worlds)
+        DESTINATION ${UAVSIM_PYTHON_INSTALL_DIR}/uavsim COMPONENT runtime)
