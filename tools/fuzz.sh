@@ -16,6 +16,8 @@ seconds=${FUZZ_SECONDS:-12}
 runs=${FUZZ_RUNS:-4000}
 seed=${FUZZ_SEED:-1}
 harnesses=(scenario world mesh voxel movingai)
+# The batch folder's readers need the batch room, which only a sanitizer build has.
+[ -n "${FUZZ_BUILD_DIR:-}" ] && harnesses+=(batch_folder)
 
 if [ -z "${FUZZ_BUILD_DIR:-}" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DUAVSIM_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \

@@ -28,3 +28,12 @@ foreach(harness scenario world mesh voxel movingai)
   target_compile_definitions(${harness}_fuzz PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_options(${harness}_fuzz PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The batch folder's readers (runs.csv, manifest.json) need the batch room: the sanitizer build
+# only (tools/fuzz.sh runs it when it is there).
+if(TARGET uavsim_batch)
+  add_executable(batch_folder_fuzz batch_folder_fuzz.cc)
+  target_link_libraries(batch_folder_fuzz PRIVATE uavsim_batch)
+  target_compile_definitions(batch_folder_fuzz PRIVATE UAVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(batch_folder_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
