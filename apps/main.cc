@@ -33,13 +33,16 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("--quiet,-q", quiet, "No progress messages on stderr");
 
-  // CLI11 reads 0x10 as 16 and 010 as 8: a count on the command line is decimal digits.
+  // CLI11 reads 0x10 as 16 and 010 as 8: a count on the command line is decimal digits (010
+  // is 10).
   const CLI::Validator decimal(
       [](std::string& text) {
         const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
           return c >= '0' && c <= '9';
         });
-        return digits ? std::string() : "expected a decimal integer, got '" + text + "'";
+        if (!digits) return "expected a decimal integer, got '" + text + "'";
+        text.erase(0, std::min(text.find_first_not_of('0'), text.size() - 1));
+        return std::string();
       },
       "INT");
 

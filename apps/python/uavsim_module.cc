@@ -214,18 +214,6 @@ class PyScenario {
     if (!st->source) st->source = std::make_shared<const sim::MonteCarloSource>(*text_, st->sets);
     return st->source;
   }
-  // A copy with more --set values, from the same text.
-  PyScenario withSets(const std::vector<sim::Override>& more) const {
-    PyScenario copy(*this);
-    std::vector<sim::Override> sets = state()->sets;
-    for (const sim::Override& o : more) {
-      std::erase_if(sets, [&](const sim::Override& s) { return s.key == o.key; });
-      sets.push_back(o);
-    }
-    GilRelease release;
-    copy.state_.store(copy.load(std::move(sets)));
-    return copy;
-  }
 
  private:
   std::shared_ptr<const State> load(std::vector<sim::Override> sets) const {
@@ -1237,11 +1225,6 @@ PYBIND11_MODULE(_core, m) {
       .def("set", &PyScenario::set, py::arg("key"), py::arg("value"),
            "Changes a scalar by its dotted path, validated like the file (LoadError otherwise; "
            "the scenario is then unchanged). The file is not read again: its text as loaded is")
-      .def(
-          "with_set",
-          [](const PyScenario& s, const py::dict& set) { return s.withSets(setsOf(set)); },
-          py::arg("set"),
-          "A copy with more --set values {key: value} (from the text the file had when loaded)")
       .def_property_readonly(
           "name", [](const PyScenario& s) { return s.state()->scenario.name; }, "scenario.name")
       .def_property_readonly("file", &PyScenario::path, "The scenario file, as given")

@@ -313,7 +313,11 @@ expect 2 "has an empty name" -- "$uavsim" bench-planner --scenario ok.yaml --pla
 expect 2 "has an empty name" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,
 expect 2 "--bootstrap: expected a decimal integer, got '0x10'" -- \
   "$uavsim" compare batch_dir batch_dir --bootstrap 0x10
-expect 2 "--runs: expected a decimal integer, got '010'" -- "$uavsim" batch ok.yaml --runs 010
+expect 0 "compared" -- "$uavsim" compare batch_dir batch_dir --bootstrap 010 --out cmp_010
+if ! grep -q '"resamples": 10,' cmp_010/compare.json; then
+  echo "FAIL: --bootstrap 010 was not 10 resamples: $(grep resamples cmp_010/compare.json)"
+  failures=$((failures + 1))
+fi
 
 # 14. The Slurm scripts: refused before anything is queued or written (issue 41).
 slurm=$src/tools/slurm

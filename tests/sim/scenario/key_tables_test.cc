@@ -205,7 +205,9 @@ class KeyTablesTest : public ::testing::Test {
         {scenario("land", "{type: land, start: [10, 80, 5], pad: pad_a}"), {}},
         {scenario("inspect", "{type: inspect_line, start: [10, 50, 12], line: line_a}"), {}},
         {scenario("mpc", go, "  controller: {preset: mpc}\n"), {}},
-        {scenario("visual", go, "  disturbances: {sensors: {preset: visual}}\n"), {}},
+        {scenario("visual", go,
+                  "  controller: {estimator: ekf}\n  disturbances: {sensors: {preset: visual}}\n"),
+         {}},
         {scenario("no_battery", go, "  vehicle: {battery: none}\n"), {}},
         {scenario("range", go,
                   "  disturbances: {sensors: {range: {type: lidar}}}\n  replanning: {enabled: "
