@@ -64,8 +64,8 @@ namespace {
 // system read another path), so it is refused, named with the NUL escaped.
 std::string noNul(std::string text, const std::string& what) {
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
-    throw sim::LoadError(what + " " + text.substr(0, std::min<std::size_t>(nul, 200)) + "\\0...", 0,
-                         0, "cannot hold a NUL character");
+    throw sim::LoadError(text.substr(0, std::min<std::size_t>(nul, 200)) + "\\0...", 0, 0,
+                         what + " cannot hold a NUL character");
   }
   return text;
 }
@@ -89,7 +89,7 @@ std::string setText(const py::handle& value) {
                   py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
     return buffer;
   }
-  if (py::isinstance<py::str>(value)) return noNul(value.cast<std::string>(), "--set value");
+  if (py::isinstance<py::str>(value)) return noNul(value.cast<std::string>(), "a --set value");
   throw py::type_error("a --set value must be a bool, int, float or str, got " +
                        std::string(py::str(value.get_type())));
 }
@@ -101,7 +101,7 @@ std::vector<sim::Override> setsOf(const py::dict& set) {
       throw py::type_error("a --set key must be a str (a dotted path), got " +
                            std::string(py::str(key.get_type())));
     }
-    sets.push_back({noNul(key.cast<std::string>(), "--set key"), setText(value)});
+    sets.push_back({noNul(key.cast<std::string>(), "a --set key"), setText(value)});
   }
   return sets;
 }
@@ -180,7 +180,7 @@ class PyScenario {
       : path_(other.path_), text_(other.text_), state_(other.state()) {}
 
   void set(const std::string& key, const py::handle& value) {
-    sim::Override change{noNul(key, "--set key"), setText(value)};
+    sim::Override change{noNul(key, "a --set key"), setText(value)};
     GilRelease release;
     // One set() at a time, so that two threads' changes both land.
     std::lock_guard<std::mutex> lock(*set_mutex_);

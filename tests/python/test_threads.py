@@ -272,7 +272,7 @@ def test_result_write_checks_the_folder(tmp_path):
 
 def test_hostile_arguments_get_clear_errors():
     s = uavsim.load_scenario(HOVER)
-    with pytest.raises(uavsim.LoadError, match=r"--set key sim\\0\.\.\..*cannot hold a NUL"):
+    with pytest.raises(uavsim.LoadError, match=r"sim\\0\.\.\.: error: a --set key cannot hold a NUL"):
         s.set("sim\0.seed", 3)
     with pytest.raises(uavsim.LoadError) as e:
         s.set("sim.max_time", "9" * 10_000_000)
