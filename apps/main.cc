@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
           "PATH"));
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
-      ->check(decimal)
+      ->transform(decimal)
       ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));
 
   uavsim::apps::BatchCommandOptions batch;
@@ -73,11 +73,11 @@ int main(int argc, char** argv) {
   CLI::App* batch_cmd = app.add_subcommand("batch", "Fly a Monte Carlo batch of a scenario");
   batch_cmd->add_option("scenario", batch.scenario_path, "Scenario YAML file")->required();
   batch_cmd->add_option("--runs", batch_runs, "Runs of the batch (overrides monte_carlo.runs)")
-      ->check(decimal)
+      ->transform(decimal)
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
   batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)");
   batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: one per core)")
-      ->check(decimal)
+      ->transform(decimal)
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   batch_cmd->add_option("--shard", batch.shard, "Run only shard K of M: runs i with i mod M == K");
   batch_cmd->add_option("--out", batch.out_dir, "Output folder (default out/<scenario name>/)");
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("b", compare.b_dir, "Batch output folder B")->required();
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
   compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
-      ->check(decimal)
+      ->transform(decimal)
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBootstrapResamples));
   compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)");
   compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
@@ -131,14 +131,14 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file");
   bench_cmd->add_option("--planner", bench.planner, "Planner (astar)");
   bench_cmd->add_option("--limit", bench.limit, "Solve only the first N problems (0: all)")
-      ->check(decimal)
+      ->transform(decimal)
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   bench_cmd->add_option("--scenario", bench_scenario.scenario_path,
                         "Scenario YAML: writes an OMPL benchmark log instead");
   bench_cmd->add_option("--planners", bench_planners,
                         "With --scenario: comma-separated planner types (astar,rrt_star,...)");
   bench_cmd->add_option("--runs", bench_scenario.runs, "With --scenario: runs per planner")
-      ->check(decimal)
+      ->transform(decimal)
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBenchRuns));
   bench_cmd->add_option("--time-limit", bench_time_limit,
                         "With --scenario: planner.ompl.time_limit, seconds");
