@@ -360,7 +360,7 @@ fi
 # 16. Valid but slow: a long flight says how far it is (after 5 s, then every 10 s) and Ctrl-C
 # stops it (issue 41: an MPC horizon of 100 or a 1000 Hz range sensor ran for many minutes).
 scenario slow.yaml plain.yaml "  planner: {type: straight}" "  success: {settle_time: 3500}" \
-  "  sim: {max_time: 3600, physics_hz: 4000, control_hz: 1000}"
+  "  vehicle: {battery: none}" "  sim: {max_time: 3600, physics_hz: 20000, control_hz: 1000}"
 sed -i 's/goal: \[90, 80, 10\]/goal: [10, 20, 10]/' slow.yaml
 cases=$((cases + 1))
 timeout -s INT 9 "$uavsim" run slow.yaml --out slow_run >slow.out 2>&1
