@@ -1,10 +1,13 @@
 #include "apps/compare_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
+#include "apps/command_support.h"
 #include "sim/batch/batch_compare.h"
+#include "sim/batch/batch_folder.h"
 #include "sim/report/svg_scale.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
@@ -37,10 +40,29 @@ int compareCommand(const CompareCommandOptions& o) {
     }
     (side == "A" ? options.label_a : options.label_b) = name;
   }
+  // A large --bootstrap on large batches takes minutes: every 10 s of it says how far it is.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point next_note = start + std::chrono::seconds(10);
+  options.progress = [&](std::size_t m, std::size_t n) {
+    const Clock::time_point now = Clock::now();
+    if (o.quiet || now < next_note) return;
+    next_note = now + std::chrono::seconds(10);
+    std::cerr << "uavsim: compare: bootstrapping metric " << m + 1 << " of " << n << " ("
+              << o.resamples << " resamples), "
+              << static_cast<long long>(std::chrono::duration<double>(now - start).count())
+              << " s so far (Ctrl-C stops)\n";
+  };
+  const std::filesystem::path out = o.out_dir.empty() ? "out/compare" : o.out_dir;
+  std::vector<std::filesystem::path> inputs;
+  for (const std::filesystem::path d : {o.a_dir, o.b_dir}) {
+    for (const char* f : {"manifest.json", "runs.csv"}) inputs.push_back(d / f);
+  }
+  checkOutputFolder(out, "--out", {"compare.json", "compare.html"}, inputs);
+  sim::requireFolderFor(out, sim::FolderKind::kComparison, "--out");
   const sim::BatchComparison c = sim::compareBatchFolders(o.a_dir, o.b_dir, options);
   const std::string& la = c.label_a;
   const std::string& lb = c.label_b;
-  const std::filesystem::path out = o.out_dir.empty() ? "out/compare" : o.out_dir;
   sim::writeComparison(out, c);
   if (!o.quiet) {
     std::cerr << "uavsim: compared " << c.b.runs.size() << " runs of " << o.b_dir << " against "

@@ -2,6 +2,8 @@
 
 #include "apps/command_support.h"
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -50,19 +52,37 @@ int runCommand(const RunOptions& o) {
   const std::vector<std::string> names =
       sim::runOutputNames(scenario, {.scene = !o.no_scene, .map_in_folder = o.save_map.empty()});
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
-  checkOutputFolder(dir, "--out", names);
+  const std::vector<std::filesystem::path> inputs = sim::inputFiles(scenario);
+  checkOutputFolder(dir, "--out", names, inputs);
   sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");
   const std::filesystem::path map_path(o.save_map);
   if (!o.save_map.empty()) {
-    if (!map_path.has_filename() || std::filesystem::is_directory(map_path)) {
-      throw sim::LoadError("--save-map " + o.save_map, 0, 0, "names a folder; name a file");
-    }
-    checkOutputFolder(map_path.has_parent_path() ? map_path.parent_path() : ".", "--save-map",
-                      {map_path.filename().string()});
+    std::vector<std::filesystem::path> taken = {dir};
+    for (const std::string& name : names) taken.push_back(dir / name);
+    sim::checkOutputFile(map_path, "--save-map", inputs, taken);
   }
   if (!o.quiet) std::cerr << "uavsim: flying " << scenario.name << " (" << scenario.file << ")\n";
 
-  const sim::FlightResult result = sim::fly(scenario);
+  // A long flight (a fine MPC horizon, a fast range sensor, hours of flight time) says how far
+  // it is after 5 s of wall time and every 10 s after, so that a user can tell a slow run from
+  // a hung one.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point next_note = start + std::chrono::seconds(5);
+  const sim::FlightResult result = sim::fly(scenario, {}, [&](double t_s) {
+    if (o.quiet) return;
+    const Clock::time_point now = Clock::now();
+    if (now < next_note) return;
+    next_note = now + std::chrono::seconds(10);
+    const double wall_s = std::chrono::duration<double>(now - start).count();
+    const double left_s = t_s > 0 ? wall_s * (scenario.sim.max_time_s - t_s) / t_s : 0.0;
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "uavsim: %.1f s of at most %.1f s flown in %.0f s of wall time (at most about "
+                  "%.0f s to go; Ctrl-C stops)\n",
+                  t_s, scenario.sim.max_time_s, wall_s, left_s);
+    std::cerr << line;
+  });
 
   std::string command = "uavsim run " + sim::shellQuote(o.scenario_path);
   for (const std::string& s : o.sets) command += " --set " + sim::shellQuote(s);

@@ -425,6 +425,11 @@ PlanningSummary planningSummary(const MissionPlan& plan) {
 }
 
 std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
+  if (!plan.collision_detail.empty()) {
+    return "the planner's path was not flown: " + plan.collision_detail +
+           " (checked against the exact geometry; a finer planner.resolution, or for the "
+           "sampling planners a shorter planner.ompl.motion_resolution)";
+  }
   return plan.status == planning::PlannerStatus::kSearchLimit
              ? "the planner stopped at its budget of " +
                    std::to_string(s.planner.astar.max_expansions) +
@@ -433,7 +438,10 @@ std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
              : "the planner found no path (" + std::string(toString(plan.status)) + ")";
 }
 
-FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
+FlightResult fly(const Scenario& s, const SharedFlightData& shared) { return fly(s, shared, {}); }
+
+FlightResult fly(const Scenario& s, const SharedFlightData& shared,
+                 const std::function<void(double)>& poll) {
   const MissionPlan plan = planMission(s);
   PlanningSummary summary = planningSummary(plan);
   if (!plan.found()) {
@@ -446,7 +454,12 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
     return r;
   }
   const planning::Trajectory& reference = plan.trajectory();
-  return flyReference(s, reference, std::move(summary), shared);
+  if (!poll) return flyReference(s, reference, std::move(summary), shared);
+  Flight flight(s, reference, std::move(summary), shared);
+  for (std::uint64_t n = 1; flight.step(); ++n) {
+    if (n % 4096 == 0) poll(flight.time_s());
+  }
+  return flight.result();
 }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "sim/report/batch_comparison.h"
@@ -12,6 +13,7 @@ struct CompareOptions {
   int resamples = 2000;  // bootstrap draws per metric
   std::uint64_t bootstrap_seed = 1;
   std::string label_a = "A", label_b = "B";  // the names the outputs give the batches
+  std::function<void(std::size_t, std::size_t)> progress;  // as compareBatches() calls it
 };
 
 // `uavsim compare A B`: reads both batch folders (manifest.json, runs.csv) and compares

@@ -159,7 +159,7 @@ constexpr KeySpec kPlannerOmpl[] = {
     {"objective", T::kEnum, "", "length", "length | length_clearance",
      "what the planners minimise"},
     {"clearance_weight", T::kNumber, "m", "1", ">= 0", "of length_clearance"},
-    {"motion_resolution", T::kNumber, "m", "0.05", "> 0",
+    {"motion_resolution", T::kNumber, "m", "0.05", "(0, the inflated vehicle's radius]",
      "the smallest step of a motion check (it steps by the clearance above this)"},
 };
 
@@ -279,13 +279,14 @@ constexpr KeySpec kSensors[] = {
 constexpr KeySpec kGps[] = {
     {"sigma", T::kNumber, "m", "0", ">= 0", "noise per axis, one fix"},
     {"rate_hz", T::kNumber, "Hz", "10", "(0, sim.physics_hz]", ""},
-    {"latency", T::kNumber, "s", "0", ">= 0", "a fix is delivered this long after it is measured"},
+    {"latency", T::kNumber, "s", "0", "[0, 1]",
+     "a fix is delivered this long after it is measured (the EKF keeps 1 s to fuse it in)"},
     {"bias_walk", T::kNumber, "m/sqrt(s)", "0", ">= 0", "random walk of the bias"},
 };
 
 constexpr KeySpec kVisual[] = {
     {"rate_hz", T::kNumber, "Hz", "25", "(0, sim.physics_hz]", "frames with a pose"},
-    {"latency", T::kNumber, "s", "0.08", ">= 0", "exposure to estimate"},
+    {"latency", T::kNumber, "s", "0.08", "[0, 1]", "exposure to estimate"},
     {"sigma", T::kNumber, "m", "0.02", ">= 0", "noise at zero range, per axis"},
     {"sigma_per_m", T::kNumber, "", "0.01", ">= 0", "noise growth per metre of height"},
     {"dropout", T::kNumber, "", "0.05", "[0, 1)", "probability that a frame starts an outage"},

@@ -207,5 +207,169 @@ world hugeoff.yaml "  objects:" "    - {name: m, mesh: huge.off, position: [50, 
 expect 2 "${located}world.objects.0.mesh: .*its import ran out of memory" -- \
   "$uavsim" validate hugeoff.yaml
 
+# 11. Output paths that would replace an input, a device, a FIFO or another output (issue 41).
+world lidarw.yaml "  objects:" "    - {name: box, box: {size: [2, 2, 4]}, position: [50, 60, 2]}"
+scenario lidar.yaml lidarw.yaml "  planner: {type: straight}" "  sim: {max_time: 5}" \
+  "  disturbances:" "    sensors:" \
+  "      range: {type: lidar, horizontal_beams: 8, vertical_beams: 2, rate_hz: 5}"
+sed -i 's/goal: \[90, 80, 10\]/goal: [12, 22, 10]/' lidar.yaml
+cp lidar.yaml lidar_before.yaml
+cp lidarw.yaml lidarw_before.yaml
+expect 2 "^--save-map lidar.yaml: error: is the input file lidar.yaml" -- \
+  "$uavsim" run lidar.yaml --save-map lidar.yaml --out map_run
+if ! cmp -s lidar.yaml lidar_before.yaml; then
+  echo "FAIL: --save-map overwrote the scenario file"
+  failures=$((failures + 1))
+  cp lidar_before.yaml lidar.yaml
+fi
+expect 2 "^--save-map lidarw.yaml: error: is the input file" -- \
+  "$uavsim" run lidar.yaml --save-map lidarw.yaml --out map_run
+cp lidarw_before.yaml lidarw.yaml
+mkfifo map.fifo
+expect 2 "^--save-map map.fifo: error: is a FIFO" -- "$uavsim" run lidar.yaml --save-map map.fifo
+ln -s /dev/null null.bt
+expect 2 "^--save-map null.bt: error: is a symbolic link to a character device" -- \
+  "$uavsim" run lidar.yaml --save-map null.bt
+expect 2 "^--save-map map_run/summary.json: error: is where this command also writes" -- \
+  "$uavsim" run lidar.yaml --save-map map_run/summary.json --out map_run
+expect 2 "^--save-map map_run: error: is where this command also writes" -- \
+  "$uavsim" run lidar.yaml --save-map map_run --out map_run
+expect 2 "^--save-map /proc: error: cannot write into this folder" -- \
+  "$uavsim" run lidar.yaml --save-map /proc/map.bt --out map_run
+expect 2 "^--out /proc/run: error: cannot create this folder" -- \
+  "$uavsim" run lidar.yaml --out /proc/run
+mkdir fifo_out && mkfifo fifo_out/summary.json
+expect 2 "^--out fifo_out: error: fifo_out/summary.json is a FIFO" -- \
+  "$uavsim" run lidar.yaml --out fifo_out
+mkdir linked_out && ln lidar.yaml linked_out/report.html
+expect 2 "^--out linked_out: error: linked_out/report.html is the input file lidar.yaml" -- \
+  "$uavsim" run lidar.yaml --out linked_out
+expect 0 "^wrote map.bt" -- "$uavsim" run lidar.yaml --save-map map.bt --out map_run -q
+# Other commands: a file or a batch folder as --out is refused before any work.
+expect 2 "^--out a_file: error: names an existing file" -- "$uavsim" compare batch_dir batch_dir --out a_file
+expect 2 "^--out batch_dir: error: holds a batch" -- "$uavsim" compare batch_dir batch_dir --out batch_dir
+expect 2 "^--out batch_dir: error: holds a batch" -- "$uavsim" plan ok.yaml --out batch_dir
+expect 2 "^--out batch_dir: error: holds a batch" -- \
+  "$uavsim" bench-planner --scenario ok.yaml --planners astar --out batch_dir
+printf 'voxel 4 4 4\n' >tiny.3dmap
+printf 'version 1\ntiny.3dmap\n0 0 0 3 3 3 5.19615 1\n' >tiny.3dscen
+expect 2 "^--out a_file: error: names an existing file" -- \
+  "$uavsim" bench-planner --map tiny.3dmap --scen tiny.3dscen --out a_file
+expect 2 "^--out map_run: error: holds the output of one run" -- \
+  "$uavsim" bench-planner --map tiny.3dmap --scen tiny.3dscen --out map_run
+
+# 12. Nothing on stderr under --quiet: OctoMap printed " done." for every map it wrote, and a
+# batch serialised the map of every run it never writes.
+sed 's/  sim: {max_time: 5}/  sim: {max_time: 5, save_map: true}\n  monte_carlo: {runs: 2}/' \
+  lidar.yaml >lidar_batch.yaml
+quiet_case() {  # quiet_case COMMAND...: exit 0 and nothing on stderr
+  cases=$((cases + 1))
+  if ! (timeout 20 "$@" >/dev/null 2>quiet.err) || [[ -s quiet.err ]]; then
+    echo "FAIL (stderr not empty or exit not 0): $*"
+    head -c 300 quiet.err
+    failures=$((failures + 1))
+  fi
+}
+quiet_case "$uavsim" run lidar_batch.yaml --out quiet_run -q
+quiet_case "$uavsim" batch lidar_batch.yaml --out quiet_batch --jobs 1 -q
+
+# 15. runs.csv and manifest.json read back (compare, resume): bounded, every row accounted for.
+edited() {  # edited NAME SED-SCRIPT: a copy of batch_dir with its runs.csv edited
+  rm -rf "$1"
+  cp -r batch_dir "$1"
+  sed -i "$2" "$1/runs.csv"
+}
+edited junk_row '2a this,is,not,a,row'
+expect 2 "junk_row/runs.csv:3:1: error: not a row of this batch" -- "$uavsim" compare batch_dir junk_row
+expect 2 "junk_row/runs.csv:3:1: error: not a row" -- "$uavsim" batch b.yaml --out junk_row -q
+edited dup_row '2p'
+expect 2 "dup_row/runs.csv:3:1: error: run [0-9]+ again \(first at line 2\)" -- \
+  "$uavsim" compare batch_dir dup_row
+edited bad_success '2s/^\([0-9]*,[0-9]*\),[a-z]*,[a-z_]*,/\1,true,collision,/'
+expect 2 "bad_success/runs.csv:2:1: error: success is true with failure 'collision'" -- \
+  "$uavsim" compare batch_dir bad_success
+# The largest doubles are finite, but no flight's: the plots' scales overflowed (exit 1).
+edited huge_value '2s/^\([0-9]*,[0-9]*,[a-z]*,[a-z_]*\),[^,]*,/\1,1.7976931348623157e+308,/'
+expect 2 "huge_value/runs.csv:2:1: error: .* is 1.7976931348623157e\+308, beyond what a flight" -- \
+  "$uavsim" compare batch_dir huge_value
+rm -rf big_csv && cp -r batch_dir big_csv && truncate -s 2200M big_csv/runs.csv
+expect 2 "big_csv/runs.csv: error: is 2306867200 bytes, more than the 2 runs of manifest.json can fill" -- \
+  "$uavsim" compare batch_dir big_csv
+rm -rf big_csv
+rm -rf bad_sets && cp -r batch_dir bad_sets
+sed -i 's/"sets": \[\]/"sets": ["no_equals_sign"]/' bad_sets/manifest.json
+expect 2 "bad_sets/manifest.json: error: sets.0: --set no_equals_sign: error: expected KEY=VALUE" -- \
+  "$uavsim" compare batch_dir bad_sets
+
+# 13. bench-planner: each mode's options, planner lists, counts in decimal (issue 41).
+expect 2 "^uavsim bench-planner: error: --map is read only without --scenario" -- \
+  "$uavsim" bench-planner --scenario ok.yaml --planners astar --map tiny.3dmap --out bp
+expect 2 "^uavsim bench-planner: error: --limit is read only without --scenario" -- \
+  "$uavsim" bench-planner --scenario ok.yaml --planners astar --limit 3 --out bp
+expect 2 "^uavsim bench-planner: error: --planners is read only with --scenario" -- \
+  "$uavsim" bench-planner --map tiny.3dmap --scen tiny.3dscen --planners astar --out bp
+expect 2 "names 'astar' twice" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,astar
+expect 2 "has an empty name" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,,rrt_star
+expect 2 "has an empty name" -- "$uavsim" bench-planner --scenario ok.yaml --planners astar,
+expect 2 "--bootstrap: expected a decimal integer, got '0x10'" -- \
+  "$uavsim" compare batch_dir batch_dir --bootstrap 0x10
+expect 0 "compared" -- "$uavsim" compare batch_dir batch_dir --bootstrap 010 --out cmp_010
+if ! grep -q '"resamples": 10,' cmp_010/compare.json; then
+  echo "FAIL: --bootstrap 010 was not 10 resamples: $(grep resamples cmp_010/compare.json)"
+  failures=$((failures + 1))
+fi
+
+# 14. The Slurm scripts: refused before anything is queued or written (issue 41).
+slurm=$src/tools/slurm
+mkdir -p noslurm_bin
+for tool in bash dirname realpath cat mkdir awk sort paste; do
+  ln -sf "$(command -v "$tool")" noslurm_bin/
+done
+expect 2 "no 'sbatch' on PATH: run this on a Slurm login node" -- \
+  env PATH="$work/noslurm_bin" UAVSIM="$uavsim" bash "$slurm/submit.sh" ok.yaml slurm_out 2
+if [[ -e slurm_out ]]; then
+  echo "FAIL: submit.sh without sbatch wrote into OUT"
+  failures=$((failures + 1))
+fi
+expect 2 "--runs must be a positive whole number, got 'abc'" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 2 --runs abc
+expect 2 "--seed must be a whole number in \[0, 2\^64 - 1\], got '-5'" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 2 --seed -5
+expect 2 "got '18446744073709551616'" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 2 --seed 18446744073709551616
+expect 2 "SHARDS must be at most 4000000" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 7766279631452241919
+expect 2 "SHARDS \(5\) is more than --runs \(3\)" -- \
+  bash "$slurm/submit.sh" ok.yaml slurm_out 5 --runs 3
+# resume.sh OUT 0 0: shard 0 submitted once (a stand-in sbatch records what it was given).
+mkdir -p fakeslurm_bin slurm_resume/slurm
+printf '#!/bin/bash\necho "$*" >>%q/sbatch.log\necho 4242\n' "$work" >fakeslurm_bin/sbatch
+printf '#!/bin/bash\n' >fakeslurm_bin/squeue
+chmod +x fakeslurm_bin/sbatch fakeslurm_bin/squeue
+printf 'declare -- UAVSIM=%q\ndeclare -- SCENARIO=%q\ndeclare -- SHARDS="4"\ndeclare -a BATCH_ARGS=()\n' \
+  "$uavsim" "$work/ok.yaml" >slurm_resume/slurm/submit.env
+printf 'declare -a slurm_opts=()\ndeclare -a extra_opts=()\ndeclare -- cpus="1"\n' \
+  >slurm_resume/slurm/sbatch.env
+expect 0 "shards: job 4242 \(array 0,2\)" -- \
+  env PATH="$work/fakeslurm_bin:$PATH" bash "$slurm/resume.sh" slurm_resume 0 00 2 0
+if ! grep -q -- "--array=0,2 " sbatch.log; then
+  echo "FAIL: resume.sh OUT 0 00 2 0 did not submit shards 0 and 2 once each: $(cat sbatch.log)"
+  failures=$((failures + 1))
+fi
+
+# 16. Valid but slow: a long flight says how far it is (after 5 s, then every 10 s) and Ctrl-C
+# stops it (issue 41: an MPC horizon of 100 or a 1000 Hz range sensor ran for many minutes).
+scenario slow.yaml plain.yaml "  planner: {type: straight}" "  success: {settle_time: 3500}" \
+  "  vehicle: {battery: none}" "  sim: {max_time: 3600, physics_hz: 20000, control_hz: 1000}"
+sed -i 's/goal: \[90, 80, 10\]/goal: [10, 20, 10]/' slow.yaml
+cases=$((cases + 1))
+timeout -s INT 9 "$uavsim" run slow.yaml --out slow_run >slow.out 2>&1
+rc=$?
+if [[ $rc != 124 ]] || ! grep -Eq "^uavsim: [0-9.]+ s of at most 3600.0 s flown in [0-9]+ s of wall time" slow.out; then
+  echo "FAIL ($rc): a slow flight showed no progress in 9 s"
+  head -c 600 slow.out
+  failures=$((failures + 1))
+fi
+
 echo "$cases cases, $failures failed"
 ((failures == 0))
