@@ -10,9 +10,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include <sys/resource.h>
 #include <nlohmann/json.hpp>
 
 #include "planning/astar.h"
+#include "planning/brick_grid.h"
+#include "planning/jump_point_search.h"
 #include "planning/movingai.h"
 #include "sim/report/output_files.h"
 #include "sim/scenario/input_limits.h"
@@ -130,17 +133,28 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
               << " problems\n";
   }
 
-  planning::AStar astar(*grid, astar_options);
-  std::vector<double> times_ms, expanded;
+  const bool jps = o.search == "jps";
+  std::optional<planning::AStar> astar;
+  std::optional<planning::BrickGrid> bricks;
+  std::optional<planning::JumpPointSearch> jump;
+  if (jps) {
+    bricks.emplace(*grid);
+    jump.emplace(*bricks, astar_options);
+  } else {
+    astar.emplace(*grid, astar_options);
+  }
+  std::vector<double> times_ms, expanded, scanned;
   times_ms.reserve(count);
   expanded.reserve(count);
   int64_t solved = 0, mismatches = 0;
   double max_error = 0;
   for (size_t i = 0; i < count; ++i) {
     const planning::MovingAiProblem& p = scenario.problems[i];
-    const planning::AStarResult r = astar.plan(p.start, p.goal);
+    const planning::AStarResult r =
+        jps ? jump->plan(p.start, p.goal) : astar->plan(p.start, p.goal);
     times_ms.push_back(r.time_ms);
     expanded.push_back(static_cast<double>(r.nodes_expanded));
+    scanned.push_back(static_cast<double>(r.cells_scanned));
     if (r.found()) {
       ++solved;
       const double error = std::abs(r.cost_m - p.optimal_cost);
@@ -157,6 +171,7 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
   nlohmann::json j;
   j["map"] = map_name;
   j["planner"] = o.planner;
+  j["search"] = o.search;
   j["problems"] = count;
   j["solved"] = solved;
   j["cost_mismatches"] = mismatches;
@@ -169,10 +184,18 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     j["nodes_expanded"] = {{"mean", mean(expanded)},
                            {"p50", percentile(expanded, 0.5)},
                            {"max", percentile(expanded, 1.0)}};
+    if (jps) {
+      j["cells_scanned"] = {{"mean", mean(scanned)},
+                            {"p50", percentile(scanned, 0.5)},
+                            {"max", percentile(scanned, 1.0)}};
+    }
   } else {
     j["time_ms"] = {{"mean", nullptr}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}};
     j["nodes_expanded"] = {{"mean", nullptr}, {"p50", nullptr}, {"max", nullptr}};
   }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  j["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   const std::filesystem::path dir =
       o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.map_path).stem()
                         : std::filesystem::path(o.out_dir);

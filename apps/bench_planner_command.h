@@ -9,6 +9,8 @@ struct BenchPlannerOptions {
   std::string scen_path;  // Moving AI .3dmap.3dscen
   // astar (26-connected, octile), astar_euclidean, or dijkstra (no heuristic).
   std::string planner = "astar";
+  // The grid search: jps (jump point search, the default) or astar; the same costs.
+  std::string search = "jps";
   int limit = 0;        // the first `limit` problems of the file; 0 = all
   std::string out_dir;  // empty: out/<map file name without extension>/
   bool quiet = false;   // no progress on stderr

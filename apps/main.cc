@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--map", bench.map_path, "Moving AI .3dmap file");
   bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file");
   bench_cmd->add_option("--planner", bench.planner, "Planner (astar)");
+  bench_cmd->add_option("--search", bench.search, "The grid search: jps (default) or astar")
+      ->check(CLI::IsMember({"jps", "astar"}));
   bench_cmd->add_option("--limit", bench.limit, "Solve only the first N problems (0: all)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   bench_cmd->add_option("--scenario", bench_scenario.scenario_path,

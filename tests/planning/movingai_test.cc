@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "planning/astar.h"
+#include "planning/brick_grid.h"
+#include "planning/jump_point_search.h"
 
 namespace uavsim::planning {
 namespace {
@@ -87,15 +89,14 @@ TEST(ParseMovingAiTest, MissingFileIsARuntimeError) {
 
 // The published benchmark (Brewer and Sturtevant 2018): optimal costs for 26-connected moves
 // of 1, sqrt 2 and sqrt 3 without corner cutting. Suites named MovingAi* so CI can choose.
-void expectOptimal(const std::string& map, const std::vector<size_t>& indices,
-                   const MovingAiScenario& scenario) {
-  const OccupancyGrid grid = loadMovingAiMap(kData + map);
-  AStar astar(grid);
+template <typename Plan>
+void expectOptimalWith(const std::string& map, const std::vector<size_t>& indices,
+                       const MovingAiScenario& scenario, const Plan& plan) {
   int solved = 0;
   double worst = 0;
   for (size_t i : indices) {
     const MovingAiProblem& p = scenario.problems[i];
-    const AStarResult r = astar.plan(p.start, p.goal);
+    const AStarResult r = plan(p);
     ASSERT_EQ(r.status, PlannerStatus::kFound) << map << " line " << p.line;
     const double error = std::abs(r.cost_m - p.optimal_cost);
     EXPECT_LE(error, 1e-4) << map << " line " << p.line << ": cost " << r.cost_m << ", published "
@@ -105,6 +106,35 @@ void expectOptimal(const std::string& map, const std::vector<size_t>& indices,
   }
   EXPECT_EQ(solved, static_cast<int>(indices.size()));
   ::testing::Test::RecordProperty("max_abs_cost_error", std::to_string(worst));
+}
+
+// Both searches, A* and jump point search (or jump point search only).
+void expectOptimal(const std::string& map, const std::vector<size_t>& indices,
+                   const MovingAiScenario& scenario, bool astar_too = true) {
+  const OccupancyGrid grid = loadMovingAiMap(kData + map);
+  if (astar_too) {
+    AStar astar(grid);
+    expectOptimalWith(map, indices, scenario,
+                      [&](const MovingAiProblem& p) { return astar.plan(p.start, p.goal); });
+  }
+  const BrickGrid bricks(grid);
+  JumpPointSearch jps(bricks);
+  expectOptimalWith(map, indices, scenario,
+                    [&](const MovingAiProblem& p) { return jps.plan(p.start, p.goal); });
+}
+
+std::vector<size_t> seededSample(size_t problems, size_t count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<bool> taken(problems, false);
+  std::vector<size_t> sample;
+  while (sample.size() < count) {
+    const size_t i = rng() % problems;
+    if (!taken[i]) {
+      taken[i] = true;
+      sample.push_back(i);
+    }
+  }
+  return sample;
 }
 
 TEST(MovingAiBenchmarkTest, SimpleAllProblemsOptimal) {
@@ -119,17 +149,14 @@ TEST(MovingAiBenchmarkTest, ComplexSeededSampleOptimal) {
   const MovingAiScenario scenario = loadMovingAiScenario(kData + "Complex.3dmap.3dscen");
   ASSERT_EQ(scenario.problems.size(), 10000u);
   // 1000 distinct problems drawn with a fixed seed (the benchmark's sample too).
-  std::mt19937_64 rng(20240611);
-  std::vector<bool> taken(scenario.problems.size(), false);
-  std::vector<size_t> sample;
-  while (sample.size() < 1000) {
-    const size_t i = rng() % scenario.problems.size();
-    if (!taken[i]) {
-      taken[i] = true;
-      sample.push_back(i);
-    }
-  }
-  expectOptimal("Complex.3dmap", sample, scenario);
+  expectOptimal("Complex.3dmap", seededSample(scenario.problems.size(), 1000, 20240611), scenario);
+}
+
+// A map of 6.7e7 cells, mostly open: jump point search only (A* on it is in the benchmark).
+TEST(MovingAiBenchmarkTest, Bc1SeededSampleOptimalWithJumpPointSearch) {
+  const MovingAiScenario scenario = loadMovingAiScenario(kData + "BC1.3dmap.3dscen");
+  ASSERT_EQ(scenario.problems.size(), 10000u);
+  expectOptimal("BC1.3dmap", seededSample(scenario.problems.size(), 100, 7), scenario, false);
 }
 
 }  // namespace

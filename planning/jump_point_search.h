@@ -1,0 +1,150 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/astar.h"
+#include "planning/brick_grid.h"
+
+namespace uavsim::planning {
+
+// Jump point search (Harabor and Grastien, "Online Graph Pruning for Pathfinding on Grid Maps",
+// AAAI 2011), in 3D as Liu et al. use it for quadrotors ("Planning Dynamically Feasible
+// Trajectories for Quadrotors Using Safe Flight Corridors in 3-D Complex Environments", RA-L
+// 2017): the same graph as AStar with 26 neighbours (steps 1, sqrt 2, sqrt 3 times the
+// resolution, a diagonal step legal only when the whole box it spans is free, outside the grid
+// blocked), the same fixed-point costs and heuristics, and a path of the same cost, found with
+// far fewer open-list operations.
+//
+// Why the cost is the same (the rule the tables are built from, not a list of cases): among the
+// optimal paths to a cell take the one whose sequence of moves is greatest, comparing moves by
+// how diagonal they are and then by a fixed index. None of its consecutive pairs of moves (a, b)
+// can be replaced, inside the 3 x 3 x 3 cells around the cell between them, by one legal move
+// or by two legal moves that cost less or cost the same and start with a greater move: that
+// would give a shorter path or a greater one. So a search that follows, after a move a, only
+// the moves b for which no such replacement is legal there, still finds that path. Those b are
+// the moves inside a (every component zero or a's: its natural neighbours), plus, next to
+// obstacles, forced neighbours. A run of cells with no forced neighbour is walked without the
+// open list (a jump): straight along a face move; along an edge or corner move, with jumps along
+// the moves inside it from every cell. A jump stops, and its cell goes to the open list, at a
+// forced neighbour, at the goal, where an inner jump stopped at one of those (as in JPS), after
+// kJumpLimit cells, or where f exceeds the f of the node it started from by more than kSlack (so
+// that the open list, in f order, decides how far the search goes in open space, not the
+// jumps). A cell reached again at the same cost by another move is expanded again for that
+// move only.
+//
+// Three prunings beyond JPS, each of which removes only states that cannot be on that path:
+// a jump stops at a cell an earlier jump reached at a lower cost (everything after it is reached
+// cheaper through the earlier one), or at the same cost by the same move (the same walk); once
+// the goal is reached at cost U nothing with f >= U is walked or pushed; and each expanded node
+// first walks the most diagonal path to the goal (the sign of what is left, each step): when
+// that is free the goal is reached at the node's f, the least left, which ends the search in open
+// space after one expansion (each cell of such a walk is walked once a query).
+//
+// A found path is the cells from start to goal, each step a legal move; it may be another path
+// than AStar's of the same cost. nodes_expanded counts the cells taken off the open list
+// (jump points), cells_scanned the cells its jumps and walks stepped through.
+//
+// Memory: 8 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, reused across queries), a
+// record per cell that entered the open list, and what the grid computes where the jumps go.
+// plan() mutates that memory: one per thread.
+class JumpPointSearch {
+ public:
+  // Throws std::invalid_argument unless options.connectivity is k26 (other move sets: AStar).
+  explicit JumpPointSearch(const BrickGrid& grid, const AStarOptions& options = {});
+
+  const GridGeometry& geometry() const { return grid_.geometry(); }
+  const AStarOptions& options() const { return options_; }
+
+  // As AStar::plan: never throws for an outcome.
+  AStarResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal);
+  AStarResult planWorld(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W);
+
+  // The longest jump along a face, an edge and a corner move (cells) before its end goes to the
+  // open list, and how far above the f of the node it started from a jump may go (one cell, in
+  // the costs' fixed point): past that its cell goes to the open list, to be taken up in f order.
+  // Measured on Moving AI BC1 (its first 300 problems): lengths of 64 to 1000 and slacks of 0.25
+  // to 1 cell cost the same within 10%; 8 cells, or no slack, up to twice as much.
+  static constexpr std::array<int, 4> kJumpLimit = {0, 256, 64, 64};
+  static constexpr int64_t kSlack = int64_t{1} << 32;
+
+ private:
+  struct Node {
+    int64_t g;
+    int32_t cell;       // flat index
+    int32_t parent;     // node the jump to this one started from; -1 for the start
+    uint32_t moves;     // bits 0-25: moves it was reached by at cost g; kStartBit for the start
+    uint32_t expanded;  // of `moves`, those already expanded
+    uint32_t jumped;    // moves already jumped along from it at cost g
+    bool open;          // an entry with cost g is in the heap
+  };
+  struct Entry {
+    int64_t f;
+    int64_t g;
+    int32_t node;
+  };
+  static constexpr uint32_t kStartBit = 1u << 26;
+
+  int64_t heuristic(const Eigen::Vector3i& c) const;
+  uint32_t forced(int move, uint32_t free_neighbourhood);
+  void expand(int32_t node);
+  void probe(Eigen::Vector3i from, uint32_t free, int64_t g, int32_t parent);
+  // True when it stopped at the goal or a forced neighbour (itself or in an inner jump).
+  // `free` is from's neighbourhood (what neighbourhood() returns).
+  bool jump(Eigen::Vector3i from, uint32_t free, int move, int64_t g, int32_t parent);
+  // The cells around c that are inside and free (bit gridMoveSlot), all 27 when c is clear.
+  uint32_t neighbourhood(const Eigen::Vector3i& c) const {
+    return grid_.isClear(c) ? (1u << 27) - 1 : grid_.freeNeighbourhood(c);
+  }
+  // The cell entered the open list at cost g by `move` from the jump of `parent`, with the moves
+  // `jumped` from it already done.
+  void reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, int move, int32_t parent,
+             uint32_t jumped);
+  // The node of a cell, added when it has none yet.
+  int32_t nodeOf(const Eigen::Vector3i& cell, bool* inserted);
+  size_t slotOf(int32_t cell) const;
+  void push(const Entry& entry);
+  Entry pop();
+  void resetQuery();
+  // The least cost at which a jump reached the cell this query (int64 max: none yet).
+  // What a jump left in a cell this query, one word: the least cost it was reached at (bits
+  // 8-63), the move it was first reached by at that cost (bits 2-6), kProbed. kNone: not reached.
+  static constexpr uint64_t kProbed = 1;  // probe() went on from here and was blocked
+  static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed;
+  static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
+  uint64_t& seen(const Eigen::Vector3i& c) {
+    const int64_t brick =
+        (c.x() >> 3) + bricks_size_.x() * ((c.y() >> 3) + int64_t{bricks_size_.y()} * (c.z() >> 3));
+    uint32_t& entry = seen_table_[static_cast<size_t>(brick)];
+    if (entry == 0) newSeenBrick(entry, brick);
+    return seen_pool_[(entry - 1) * size_t{512} +
+                      static_cast<size_t>((c.x() & 7) | ((c.y() & 7) << 3) | ((c.z() & 7) << 6))];
+  }
+  uint64_t& newSeenBrick(uint32_t& entry, int64_t brick);
+
+  const BrickGrid& grid_;
+  AStarOptions options_;
+  Eigen::Vector3i goal_{0, 0, 0};
+  int32_t goal_cell_ = 0;
+  int64_t bound_ = 0;  // the goal's best cost so far (its f); nothing at or above it is pushed
+  int64_t scanned_ = 0;
+  int64_t f_stop_ = 0;  // jumps of the node being expanded end where f goes above this
+  // cell -> node, open addressing: (cell + 1) << 32 | node index, 0 empty.
+  std::vector<uint64_t> slots_;
+  int slot_shift_ = 64 - 10;
+  std::vector<Node> nodes_;
+  std::vector<Entry> heap_;
+  std::vector<uint64_t> forced_cache_;  // (move << 27 | neighbourhood) << 32 | forced moves
+  // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in seen_pool_ (0: not reached this
+  // query); the slots of the bricks reached, released after each query.
+  Eigen::Vector3i bricks_size_;
+  ZeroedArray<uint32_t> seen_table_;
+  std::vector<uint64_t> seen_pool_;
+  std::vector<int64_t> seen_bricks_;
+  std::array<int64_t, 3> heuristic_weight_{};
+};
+
+}  // namespace uavsim::planning
