@@ -59,9 +59,10 @@ bool plannerOptions(const std::string& name, planning::AStarOptions* options) {
 
 namespace {
 
-// A FIFO or a device (/dev/zero) would hang or grow without end; a header asking for
-// more cells than the limit is refused before its grid is allocated.
-void checkBenchFile(const std::string& path, const std::string& flag, bool map) {
+// A FIFO or a device (/dev/zero) would hang or grow without end; a header asking for a grid
+// whose search may need more memory than InputLimits::kMaxPlannerBytes (or more cells than 32-bit
+// indices hold) is refused before its grid is allocated.
+void checkBenchFile(const std::string& path, const std::string& flag, bool map, bool jump_point) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw sim::LoadError(
@@ -69,18 +70,28 @@ void checkBenchFile(const std::string& path, const std::string& flag, bool map) 
         flag + ": " +
             (std::filesystem::exists(path, ec) ? "not a regular file" : "file not found"));
   }
-  if (!map || sim::largeInputsAllowed()) return;
+  if (!map) return;
   std::ifstream in(path);
   std::string word;
   double x = 0, y = 0, z = 0;
-  if (in >> word >> x >> y >> z && word == "voxel") {
-    const double cells = x * y * z;
-    if (cells > static_cast<double>(sim::InputLimits::kMaxDenseGridCells)) {
-      throw sim::LoadError(path, 1, 1,
-                           flag + ": the map's grid of " + sim::formatCount(cells) + " cells (" +
-                               sim::formatBytes(cells * sim::InputLimits::kGridBytesPerCell) +
-                               ") is above the limit of 2^25 cells (--allow-large lifts this)");
-    }
+  if (!(in >> word >> x >> y >> z && word == "voxel")) return;  // the parser says what is wrong
+  const double cells = x * y * z;
+  if (cells > static_cast<double>(sim::InputLimits::kMaxLazyGridCells)) {
+    throw sim::LoadError(path, 1, 1,
+                         flag + ": the map's grid of " + sim::formatCount(cells) +
+                             " cells is above 2^31 - 1 (its cells are 32-bit indices)");
+  }
+  if (sim::largeInputsAllowed()) return;
+  const double bytes =
+      sim::searchBytes(cells, jump_point, true, sim::InputLimits::kMaxAStarExpansions);
+  if (bytes > sim::InputLimits::kMaxPlannerBytes) {
+    throw sim::LoadError(
+        path, 1, 1,
+        flag + ": the map's grid of " + sim::formatCount(cells) + " cells and " +
+            (jump_point ? "jump point search" : "A*") + " may need " + sim::formatBytes(bytes) +
+            ", above the " + sim::formatBytes(sim::InputLimits::kMaxPlannerBytes) +
+            " a planner may use" + (jump_point ? "" : " (--search jps needs less)") +
+            " (--allow-large lifts this)");
   }
 }
 
@@ -98,8 +109,12 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
               << o.limit << "\n";
     return 2;
   }
-  checkBenchFile(o.map_path, "--map", true);
-  checkBenchFile(o.scen_path, "--scen", false);
+  const bool jps = o.search == "jps";
+  checkBenchFile(o.map_path, "--map", true, jps);
+  checkBenchFile(o.scen_path, "--scen", false, jps);
+  // The budget of the scenario loader's searches: memory and time bounded before the first.
+  astar_options.max_expansions =
+      sim::largeInputsAllowed() ? 0 : sim::InputLimits::kMaxAStarExpansions;
   std::optional<planning::OccupancyGrid> grid;
   planning::MovingAiScenario scenario;
   try {
@@ -133,7 +148,6 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
               << " problems\n";
   }
 
-  const bool jps = o.search == "jps";
   std::optional<planning::AStar> astar;
   std::optional<planning::BrickGrid> bricks;
   std::optional<planning::JumpPointSearch> jump;
@@ -143,7 +157,7 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
   } else {
     astar.emplace(*grid, astar_options);
   }
-  std::vector<double> times_ms, expanded, scanned;
+  std::vector<double> times_ms, expanded, scanned, reached;
   times_ms.reserve(count);
   expanded.reserve(count);
   int64_t solved = 0, mismatches = 0;
@@ -155,6 +169,7 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     times_ms.push_back(r.time_ms);
     expanded.push_back(static_cast<double>(r.nodes_expanded));
     scanned.push_back(static_cast<double>(r.cells_scanned));
+    reached.push_back(static_cast<double>(r.cells_reached));
     if (r.found()) {
       ++solved;
       const double error = std::abs(r.cost_m - p.optimal_cost);
@@ -188,6 +203,9 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
       j["cells_scanned"] = {{"mean", mean(scanned)},
                             {"p50", percentile(scanned, 0.5)},
                             {"max", percentile(scanned, 1.0)}};
+      j["cells_reached"] = {{"mean", mean(reached)},
+                            {"p50", percentile(reached, 0.5)},
+                            {"max", percentile(reached, 1.0)}};
     }
   } else {
     j["time_ms"] = {{"mean", nullptr}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}};

@@ -1,7 +1,8 @@
 // The planner's set-up against the world's volume: a 1 km x 1 km x 100 m world over ground with
-// a few buildings and masts, and a 1 km goto planned by A* (voxelising, the distance field, the
-// inflated grid, the search, the shortcut and the smoothed reference: planMission as `uavsim run`
-// calls it). Target: under 50 ms. Argument: the grid resolution in decimetres.
+// a few buildings and masts, and a 1 km goto planned by jump point search or A* (voxelising, the
+// distance field, the inflated grid, the search, the shortcut and the smoothed reference:
+// planMission as `uavsim run` calls it). Target: under 50 ms. Arguments: the grid resolution in
+// decimetres, and the search (1 jump point search on the grid computed where it goes, 0 A*).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -12,7 +13,7 @@ namespace {
 
 using uavsim::sim::Scenario;
 
-Scenario largeWorld(double resolution_m) {
+Scenario largeWorld(double resolution_m, bool jump_point) {
   Scenario s;
   s.name = "large_world";
   s.world.bounds = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1000, 1000, 100)};
@@ -35,11 +36,13 @@ Scenario largeWorld(double resolution_m) {
   s.mission.start_W = {10, 10, 30};
   s.mission.goal_W = {810, 610, 30};  // 1000 m away
   s.planner.resolution_m = resolution_m;
+  s.planner.search =
+      jump_point ? uavsim::planning::GridSearch::kJumpPoint : uavsim::planning::GridSearch::kAStar;
   return s;
 }
 
 void BM_PlanLargeWorld(benchmark::State& state) {
-  const Scenario s = largeWorld(0.1 * static_cast<double>(state.range(0)));
+  const Scenario s = largeWorld(0.1 * static_cast<double>(state.range(0)), state.range(1) != 0);
   double nodes = 0.0, cells = 0.0;
   for (auto _ : state) {
     const uavsim::sim::MissionPlan plan = uavsim::sim::planMission(s);
@@ -50,15 +53,14 @@ void BM_PlanLargeWorld(benchmark::State& state) {
   }
   state.counters["grid_cells"] = cells;
   state.counters["nodes_expanded"] = nodes;
+  // The process's peak so far: read one case alone (--benchmark_filter) for its own.
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 BENCHMARK(BM_PlanLargeWorld)
-    ->ArgName("res_dm")
-    ->Arg(50)
-    ->Arg(20)
-    ->Arg(10)
+    ->ArgNames({"res_dm", "jps"})
+    ->ArgsProduct({{50, 20, 10}, {1, 0}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -52,8 +52,10 @@ struct AStarResult {
   double cost_m = std::numeric_limits<double>::infinity();
   // Nodes taken off the open list and expanded (the goal is not expanded).
   int64_t nodes_expanded = 0;
-  // JumpPointSearch: the cells its jumps stepped through (AStar: 0).
+  // JumpPointSearch: the cells its jumps stepped through, and those it holds a record for (whole
+  // bricks of 512 cells around the cells reached); AStar: 0.
   int64_t cells_scanned = 0;
+  int64_t cells_reached = 0;
   double time_ms = 0;
 
   bool found() const { return status == PlannerStatus::kFound; }

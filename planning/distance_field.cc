@@ -138,6 +138,11 @@ DistanceField::DistanceField(const OccupancyGrid& grid, Storage storage)
   }
 }
 
+DistanceField::DistanceField(std::shared_ptr<const LazyOccupancy> occupancy)
+    : geometry_(occupancy->geometry()), has_obstacles_(occupancy->anyOccupied()) {
+  if (has_obstacles_) lazy_ = std::move(occupancy);
+}
+
 void DistanceField::lattice(const Eigen::Vector3d& p_W, Eigen::Vector3i* i0, Eigen::Vector3i* i1,
                             Eigen::Vector3d* t, Eigen::Vector3i* clamped) const {
   const Eigen::Vector3d u =
@@ -200,6 +205,19 @@ OccupancyGrid DistanceField::inflate(double radius_m) const {
     std::ostringstream msg;
     msg << "inflation radius must be a finite number of metres >= 0, got " << radius_m;
     throw std::invalid_argument(msg.str());
+  }
+  if (lazy_) {  // every cell: the dense grid, then as on demand
+    OccupancyGrid grid(geometry_);
+    const Eigen::Vector3i& n = geometry_.size();
+    std::vector<uint8_t> layer(static_cast<size_t>(int64_t{n.x()} * n.y()));
+    for (int z = 0; z < n.z(); ++z) {
+      std::fill(layer.begin(), layer.end(), uint8_t{0});
+      lazy_->fill({0, 0, z}, {n.x() - 1, n.y() - 1, z}, layer.data());
+      for (size_t i = 0; i < layer.size(); ++i) {
+        if (layer[i]) grid.setOccupiedAt(static_cast<int64_t>(i) + int64_t{z} * n.x() * n.y());
+      }
+    }
+    return DistanceField(grid, Storage::kOnDemand).inflate(radius_m);
   }
   if (nearest_) {
     if (!stampingIsCheaper(static_cast<int64_t>(nearest_->border().size()), radius_m, geometry_)) {

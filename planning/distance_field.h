@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "planning/grid_geometry.h"
+#include "planning/lazy_occupancy.h"
 #include "planning/nearest_occupied.h"
 #include "planning/occupancy_grid.h"
 
@@ -37,6 +38,9 @@ class DistanceField {
   static constexpr int64_t kDenseMaxCells = int64_t{1} << 22;
 
   explicit DistanceField(const OccupancyGrid& grid, Storage storage = Storage::kAutomatic);
+  // The field of an occupancy computed by chunk where asked: each value computed when asked, as
+  // on demand (the same values bit for bit), and only the chunks near the queries computed.
+  explicit DistanceField(std::shared_ptr<const LazyOccupancy> occupancy);
 
   // Whether stamping the inflation ball of radius_m around `cells` cells of the grid costs less
   // than four passes over it: then an on-demand field inflates by stamping around its border
@@ -47,12 +51,13 @@ class DistanceField {
   // False when the grid had no occupied cell (every distance is +infinity).
   bool hasObstacles() const { return has_obstacles_; }
   // True when every value was computed at construction.
-  bool dense() const { return nearest_ == nullptr; }
+  bool dense() const { return nearest_ == nullptr && lazy_ == nullptr; }
 
   // Squared distance in cell units (an integer) of a cell inside the grid (asserted).
   double squaredDistance_cells(const Eigen::Vector3i& cell) const {
     if (!has_obstacles_) return kInfinity;
     if (nearest_) return onDemand(cell);
+    if (lazy_) return static_cast<float>(lazy_->squaredDistance_cells(cell));
     return sq_cells_[geometry_.flatIndex(cell)];
   }
   double distance_m(const Eigen::Vector3i& cell) const {
@@ -60,7 +65,7 @@ class DistanceField {
   }
   double distanceAt_m(int64_t flat_index) const {
     if (!has_obstacles_) return kInfinity;
-    if (nearest_) return distance_m(geometry_.cellFromFlat(flat_index));
+    if (nearest_ || lazy_) return distance_m(geometry_.cellFromFlat(flat_index));
     return std::sqrt(static_cast<double>(sq_cells_[flat_index])) * geometry_.resolution_m();
   }
 
@@ -100,6 +105,7 @@ class DistanceField {
   std::vector<float> sq_cells_;  // dense only; empty without obstacles
   bool has_obstacles_ = false;
   std::shared_ptr<const NearestOccupied> nearest_;  // on demand only, with obstacles
+  std::shared_ptr<const LazyOccupancy> lazy_;       // of a lazy occupancy, with obstacles
 };
 
 }  // namespace uavsim::planning

@@ -365,6 +365,35 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
   if (y == goal_ && g < bound_) reach(y, g, g, move, parent, 0);
 }
 
+void JumpPointSearch::evenSteps(const Eigen::Vector3i& offset,
+                                std::vector<Eigen::Vector3i>* steps) {
+  steps->clear();
+  // Axes by the size of the offset along them: a >= b >= c. The path takes a steps, b of them
+  // along the second axis too, and c of those along the third too (c corner, b - c edge and
+  // a - b face moves: the jump's), each set spread evenly by rounding.
+  std::array<int, 3> axis = {0, 1, 2};
+  std::sort(axis.begin(), axis.end(),
+            [&](int p, int q) { return std::abs(offset[p]) > std::abs(offset[q]); });
+  const int64_t a = std::abs(offset[axis[0]]), b = std::abs(offset[axis[1]]),
+                c = std::abs(offset[axis[2]]);
+  int64_t second = 0, third = 0;
+  for (int64_t i = 1; i <= a; ++i) {
+    Eigen::Vector3i step = Eigen::Vector3i::Zero();
+    step[axis[0]] = offset[axis[0]] > 0 ? 1 : -1;
+    const int64_t second_now = (2 * b * i + a) / (2 * a);
+    if (second_now > second) {
+      second = second_now;
+      step[axis[1]] = offset[axis[1]] > 0 ? 1 : -1;
+      const int64_t third_now = (2 * c * second + b) / (2 * b);
+      if (third_now > third) {
+        third = third_now;
+        step[axis[2]] = offset[axis[2]] > 0 ? 1 : -1;
+      }
+    }
+    steps->push_back(step);
+  }
+}
+
 void JumpPointSearch::expand(int32_t id) {
   const Tables& t = tables();
   Node& node = nodes_[static_cast<size_t>(id)];
@@ -384,7 +413,8 @@ void JumpPointSearch::expand(int32_t id) {
   next &= ~node.jumped;
   node.jumped |= next;
   const int64_t g = node.g;  // `node` may move while jumps add nodes
-  f_stop_ = g + heuristic(cell) + kSlack;
+  const int64_t f = g + heuristic(cell);
+  f_stop_ = f + std::max(kSlack, (f - f_start_) / kSlackDivisor);
   // The most diagonal path straight to the goal: when it is free the goal is reached at this
   // node's f, the least left, and the search ends without jumping.
   if (active != 0) probe(cell, free, g, id);
@@ -457,9 +487,19 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
   bool inserted = false;
   const int32_t start_id = nodeOf(start, &inserted);
   nodes_[static_cast<size_t>(start_id)].moves = kStartBit;
-  push({heuristic(start), 0, start_id});
+  f_start_ = heuristic(start);
+  push({f_start_, 0, start_id});
+  // The budget bounds the expansions, and with them what the search may reach and hold.
   const int64_t budget =
       options_.max_expansions > 0 ? options_.max_expansions : std::numeric_limits<int64_t>::max();
+  const size_t brick_budget =
+      static_cast<size_t>(std::max<int64_t>(1, budget / kBudgetCellsPerBrick));
+  const size_t node_budget =
+      static_cast<size_t>(std::min<int64_t>(budget / kBudgetExpansionsPerNode, int64_t{1} << 31));
+  const int64_t scan_budget =
+      budget > std::numeric_limits<int64_t>::max() / kBudgetScansPerExpansion
+          ? std::numeric_limits<int64_t>::max()
+          : budget * kBudgetScansPerExpansion;
   int32_t goal_id = -1;
   bool limited = false;
   while (!heap_.empty()) {
@@ -471,7 +511,8 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
       goal_id = top.node;
       break;
     }
-    if (result.nodes_expanded >= budget) {
+    if (result.nodes_expanded >= budget || seen_bricks_.size() > brick_budget ||
+        nodes_.size() > node_budget || scanned_ > scan_budget) {
       limited = true;
       break;
     }
@@ -479,22 +520,46 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
     expand(top.node);
   }
   result.cells_scanned = scanned_;
+  result.cells_reached = static_cast<int64_t>(seen_bricks_.size()) * 512;
   if (goal_id < 0) {
     resetQuery();
     return finish(limited ? PlannerStatus::kSearchLimit : PlannerStatus::kNoPath);
   }
-  // The jump points back to the start, and between each two the cells of the jump: it went
-  // along the most diagonal move first, so each step is the sign of what is left.
+  // The jump points back to the start, and between each two a path of the jump's cost: the
+  // moves of the jump interleaved evenly (close to the straight segment, which the shortcut after
+  // the search can then often take) when all of them are legal, else the jump's own cells (it went
+  // along the most diagonal move first, so each step is the sign of what is left).
   std::vector<int32_t> chain;
   for (int32_t id = goal_id; id >= 0; id = nodes_[static_cast<size_t>(id)].parent) {
     chain.push_back(nodes_[static_cast<size_t>(id)].cell);
   }
   std::reverse(chain.begin(), chain.end());
+  const Tables& t = tables();
   std::array<int64_t, 4> order_count{};
   Eigen::Vector3i cell = geometry.cellFromFlat(chain.front());
   result.path.push_back(cell);
+  std::vector<Eigen::Vector3i> even;
   for (size_t i = 1; i < chain.size(); ++i) {
     const Eigen::Vector3i to = geometry.cellFromFlat(chain[i]);
+    evenSteps(to - cell, &even);
+    bool legal = true;
+    Eigen::Vector3i c = cell;
+    for (const Eigen::Vector3i& step : even) {
+      const int move = moveIndex(step.x(), step.y(), step.z());
+      if ((neighbourhood(c) & t.box[move]) != t.box[move]) {
+        legal = false;
+        break;
+      }
+      c += step;
+    }
+    if (legal) {
+      for (const Eigen::Vector3i& step : even) {
+        cell += step;
+        ++order_count[step.cwiseAbs().sum()];
+        result.path.push_back(cell);
+      }
+      continue;
+    }
     while (cell != to) {
       const Eigen::Vector3i step = (to - cell).cwiseSign();
       cell += step;

@@ -59,17 +59,27 @@ class JumpPointSearch {
   const GridGeometry& geometry() const { return grid_.geometry(); }
   const AStarOptions& options() const { return options_; }
 
-  // As AStar::plan: never throws for an outcome.
+  // As AStar::plan: never throws for an outcome. With options.max_expansions = N > 0 the search
+  // also stops (kSearchLimit) once it has reached more than 8 N cells (bricks of its 8-byte
+  // records: N / 64), entered N / 4 cells into the open list, or stepped through 64 N cells, so
+  // that its memory and time are bounded before it starts.
   AStarResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal);
   AStarResult planWorld(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W);
 
   // The longest jump along a face, an edge and a corner move (cells) before its end goes to the
-  // open list, and how far above the f of the node it started from a jump may go (one cell, in
-  // the costs' fixed point): past that its cell goes to the open list, to be taken up in f order.
-  // Measured on Moving AI BC1 (its first 300 problems): lengths of 64 to 1000 and slacks of 0.25
-  // to 1 cell cost the same within 10%; 8 cells, or no slack, up to twice as much.
+  // open list, and how far above the f of the node it started from a jump may go: one cell (in
+  // the costs' fixed point), or a quarter of how far that f is above the start's, whichever is
+  // more. Past that its cell goes to the open list, to be taken up in f order. Measured on Moving
+  // AI BC1 (its first 300 problems): lengths of 64 to 1000 and slacks of 0.25 to 1 cell cost the
+  // same within 10%, lengths of 8 or no slack up to twice as much; with a goal sealed off in an
+  // open 200^3 grid a fixed slack of one cell made 6.3e6 cells nodes (430 MB, 22 s), the
+  // quarter 6e5 (131 MB, 3.6 s), and BC1 the same.
   static constexpr std::array<int, 4> kJumpLimit = {0, 256, 64, 64};
   static constexpr int64_t kSlack = int64_t{1} << 32;
+  static constexpr int64_t kSlackDivisor = 4;
+  static constexpr int64_t kBudgetCellsPerBrick = 64;  // bricks of 512 cells: 8 cells an expansion
+  static constexpr int64_t kBudgetExpansionsPerNode = 4;
+  static constexpr int64_t kBudgetScansPerExpansion = 64;
 
  private:
   struct Node {
@@ -91,6 +101,8 @@ class JumpPointSearch {
   int64_t heuristic(const Eigen::Vector3i& c) const;
   uint32_t forced(int move, uint32_t free_neighbourhood);
   void expand(int32_t node);
+  // The steps of an evenly interleaved path of the jump's moves over `offset`.
+  static void evenSteps(const Eigen::Vector3i& offset, std::vector<Eigen::Vector3i>* steps);
   void probe(Eigen::Vector3i from, uint32_t free, int64_t g, int32_t parent);
   // True when it stopped at the goal or a forced neighbour (itself or in an inner jump).
   // `free` is from's neighbourhood (what neighbourhood() returns).
@@ -131,7 +143,8 @@ class JumpPointSearch {
   int32_t goal_cell_ = 0;
   int64_t bound_ = 0;  // the goal's best cost so far (its f); nothing at or above it is pushed
   int64_t scanned_ = 0;
-  int64_t f_stop_ = 0;  // jumps of the node being expanded end where f goes above this
+  int64_t f_stop_ = 0;   // jumps of the node being expanded end where f goes above this
+  int64_t f_start_ = 0;  // the start's f: the least cost the goal could have
   // cell -> node, open addressing: (cell + 1) << 32 | node index, 0 empty.
   std::vector<uint64_t> slots_;
   int slot_shift_ = 64 - 10;

@@ -67,12 +67,10 @@ std::vector<Eigen::Vector3i> supercover(const Eigen::Vector3i& a, const Eigen::V
   return cells;
 }
 
-bool lineOfSight(const OccupancyGrid& grid, const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
-  return traverse(a, b, [&](const Eigen::Vector3i& c) { return !grid.isBlocked(c); });
-}
+namespace {
 
-std::vector<Eigen::Vector3i> shortcutPath(const OccupancyGrid& grid,
-                                          const std::vector<Eigen::Vector3i>& path) {
+template <typename Grid>
+std::vector<Eigen::Vector3i> shortcut(const Grid& grid, const std::vector<Eigen::Vector3i>& path) {
   if (path.size() <= 2) return path;
   std::vector<Eigen::Vector3i> out{path.front()};
   size_t anchor = 0;
@@ -83,6 +81,26 @@ std::vector<Eigen::Vector3i> shortcutPath(const OccupancyGrid& grid,
     anchor = i;
   }
   return out;
+}
+
+}  // namespace
+
+bool lineOfSight(const OccupancyGrid& grid, const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+  return traverse(a, b, [&](const Eigen::Vector3i& c) { return !grid.isBlocked(c); });
+}
+
+bool lineOfSight(const BrickGrid& grid, const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+  return traverse(a, b, [&](const Eigen::Vector3i& c) { return !grid.isBlocked(c); });
+}
+
+std::vector<Eigen::Vector3i> shortcutPath(const OccupancyGrid& grid,
+                                          const std::vector<Eigen::Vector3i>& path) {
+  return shortcut(grid, path);
+}
+
+std::vector<Eigen::Vector3i> shortcutPath(const BrickGrid& grid,
+                                          const std::vector<Eigen::Vector3i>& path) {
+  return shortcut(grid, path);
 }
 
 double pathLength_m(const GridGeometry& geometry, const std::vector<Eigen::Vector3i>& path) {

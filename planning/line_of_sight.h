@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "planning/brick_grid.h"
 #include "planning/grid_geometry.h"
 #include "planning/occupancy_grid.h"
 
@@ -18,6 +19,7 @@ std::vector<Eigen::Vector3i> supercover(const Eigen::Vector3i& a, const Eigen::V
 
 // True when every cell supercover(a, b) lists is inside the grid and free.
 bool lineOfSight(const OccupancyGrid& grid, const Eigen::Vector3i& a, const Eigen::Vector3i& b);
+bool lineOfSight(const BrickGrid& grid, const Eigen::Vector3i& a, const Eigen::Vector3i& b);
 
 // Any-angle shortcutting of a grid path against `grid` (pass the inflated grid the path was
 // planned on): greedily keeps, from each kept cell, the farthest following cell of the path
@@ -26,6 +28,8 @@ bool lineOfSight(const OccupancyGrid& grid, const Eigen::Vector3i& a, const Eige
 // result starts and ends with the path's ends, and by the triangle inequality is never longer.
 // A separate step so that the raw optimal path stays available.
 std::vector<Eigen::Vector3i> shortcutPath(const OccupancyGrid& grid,
+                                          const std::vector<Eigen::Vector3i>& path);
+std::vector<Eigen::Vector3i> shortcutPath(const BrickGrid& grid,
                                           const std::vector<Eigen::Vector3i>& path);
 
 // Length in metres of the polyline through the centres of `path`.

@@ -11,6 +11,14 @@ PlanningProblem::PlanningProblem(const OccupancyGrid& blocked, const Eigen::Vect
   goal_ = g.cellContaining(goal_W).value_or(Eigen::Vector3i::Constant(-1));
 }
 
+PlanningProblem::PlanningProblem(const BrickGrid& blocked, const Eigen::Vector3d& start_W,
+                                 const Eigen::Vector3d& goal_W, std::uint64_t seed)
+    : bricks_(&blocked), start_W_(start_W), goal_W_(goal_W), seed_(seed) {
+  const GridGeometry& g = blocked.geometry();
+  start_ = g.cellContaining(start_W).value_or(Eigen::Vector3i::Constant(-1));
+  goal_ = g.cellContaining(goal_W).value_or(Eigen::Vector3i::Constant(-1));
+}
+
 PlanningProblem PlanningProblem::betweenCells(const OccupancyGrid& blocked,
                                               const Eigen::Vector3i& start,
                                               const Eigen::Vector3i& goal, std::uint64_t seed) {

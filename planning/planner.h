@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "planning/brick_grid.h"
 #include "planning/occupancy_grid.h"
 #include "planning/planner_status.h"
 
@@ -24,6 +25,10 @@ class PlanningProblem {
   // must outlive the problem.
   PlanningProblem(const OccupancyGrid& blocked, const Eigen::Vector3d& start_W,
                   const Eigen::Vector3d& goal_W, std::uint64_t seed = 0);
+  // The same on a grid computed where the search goes (the jump point search's). A planner that
+  // reads every cell makes the dense grid of it.
+  PlanningProblem(const BrickGrid& blocked, const Eigen::Vector3d& start_W,
+                  const Eigen::Vector3d& goal_W, std::uint64_t seed = 0);
   // A query between two cells of `blocked` (either may lie outside it); the world ends are their
   // centres.
   static PlanningProblem betweenCells(const OccupancyGrid& blocked, const Eigen::Vector3i& start,
@@ -32,8 +37,14 @@ class PlanningProblem {
   static PlanningProblem withoutGrid(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W,
                                      std::uint64_t seed = 0);
 
-  // Null for a problem without a grid.
+  // Null for a problem without a grid; one of them for a problem with one.
   const OccupancyGrid* blocked() const { return blocked_; }
+  const BrickGrid* bricks() const { return bricks_; }
+  bool hasGrid() const { return blocked_ != nullptr || bricks_ != nullptr; }
+  // The grid's geometry; the problem must have one.
+  const GridGeometry& geometry() const {
+    return blocked_ != nullptr ? blocked_->geometry() : bricks_->geometry();
+  }
   const Eigen::Vector3d& start_W() const { return start_W_; }
   const Eigen::Vector3d& goal_W() const { return goal_W_; }
   // The ends' cells; meaningful only with a grid.
@@ -46,6 +57,7 @@ class PlanningProblem {
   PlanningProblem() = default;
 
   const OccupancyGrid* blocked_ = nullptr;
+  const BrickGrid* bricks_ = nullptr;
   Eigen::Vector3d start_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i start_ = Eigen::Vector3i::Constant(-1);

@@ -1,11 +1,13 @@
 #include "planning/planner_factory.h"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "planning/apf_descent.h"
+#include "planning/jump_point_search.h"
 #include "planning/line_of_sight.h"
 #include "planning/potential_field.h"
 
@@ -18,47 +20,68 @@ double millisecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-const OccupancyGrid& gridOf(const Planner& planner, const PlanningProblem& problem) {
-  if (problem.blocked() == nullptr) {
+void requireGrid(const Planner& planner, const PlanningProblem& problem) {
+  if (!problem.hasGrid()) {
     throw std::invalid_argument(std::string(planner.name()) +
                                 ": the planning problem has no grid, and this planner needs one");
   }
-  return *problem.blocked();
+}
+
+// The problem's dense grid, or one made of its brick grid (kept in `made`).
+const OccupancyGrid& gridOf(const Planner& planner, const PlanningProblem& problem,
+                            std::optional<OccupancyGrid>& made) {
+  requireGrid(planner, problem);
+  if (problem.blocked() != nullptr) return *problem.blocked();
+  made.emplace(problem.bricks()->toOccupancyGrid());
+  return *made;
 }
 
 // The world path of a found grid path.
-void setCells(const OccupancyGrid& grid, std::vector<Eigen::Vector3i> cells,
+void setCells(const GridGeometry& geometry, std::vector<Eigen::Vector3i> cells,
               PlannerResult& result) {
   result.path = std::move(cells);
-  result.path_W = cellCenters_W(grid.geometry(), result.path);
+  result.path_W = cellCenters_W(geometry, result.path);
 }
 
 class AStarPlanner final : public Planner {
  public:
-  explicit AStarPlanner(const AStarOptions& options) : options_(options) {}
+  AStarPlanner(const AStarOptions& options, GridSearch search)
+      : options_(options), search_(search) {}
 
   std::string_view name() const override { return "astar"; }
 
   PlannerResult solve(const PlanningProblem& problem) const override {
-    const OccupancyGrid& grid = gridOf(*this, problem);
+    requireGrid(*this, problem);
     PlannerResult result;
     const auto t0 = Clock::now();
-    AStar astar(grid, options_);
-    result.setup_ms = millisecondsSince(t0);
-    AStarResult r = astar.plan(problem.start(), problem.goal());
+    AStarResult r;
+    if (search_ == GridSearch::kJumpPoint && options_.connectivity == Connectivity::k26) {
+      std::optional<BrickGrid> made;  // a dense grid's bricks, computed where the search goes
+      const BrickGrid& bricks =
+          problem.bricks() != nullptr ? *problem.bricks() : made.emplace(*problem.blocked());
+      JumpPointSearch jps(bricks, options_);
+      result.setup_ms = millisecondsSince(t0);
+      r = jps.plan(problem.start(), problem.goal());
+    } else {
+      std::optional<OccupancyGrid> made;
+      AStar astar(gridOf(*this, problem, made), options_);
+      result.setup_ms = millisecondsSince(t0);
+      r = astar.plan(problem.start(), problem.goal());
+    }
     result.status = r.status;
     result.nodes_expanded = r.nodes_expanded;
     result.time_ms = r.time_ms;
     if (r.found()) {
       result.length_m = r.cost_m;
       result.cost_m = r.cost_m;
-      setCells(grid, std::move(r.path), result);
+      setCells(problem.geometry(), std::move(r.path), result);
     }
     return result;
   }
 
  private:
   AStarOptions options_;
+  GridSearch search_;
 };
 
 class AntColonyPlanner final : public Planner {
@@ -69,7 +92,8 @@ class AntColonyPlanner final : public Planner {
   std::string_view name() const override { return name_; }
 
   PlannerResult solve(const PlanningProblem& problem) const override {
-    const OccupancyGrid& grid = gridOf(*this, problem);
+    std::optional<OccupancyGrid> made;
+    const OccupancyGrid& grid = gridOf(*this, problem, made);
     PlannerResult result;
     const auto t0 = Clock::now();
     const AntColony colony(grid, options_);
@@ -85,7 +109,7 @@ class AntColonyPlanner final : public Planner {
     if (r.found()) {
       result.length_m = r.length_m;
       result.cost_m = r.cost;
-      setCells(grid, std::move(r.path), result);
+      setCells(grid.geometry(), std::move(r.path), result);
     }
     return result;
   }
@@ -102,7 +126,8 @@ class ApfPlanner final : public Planner {
   std::string_view name() const override { return "apf"; }
 
   PlannerResult solve(const PlanningProblem& problem) const override {
-    const OccupancyGrid& grid = gridOf(*this, problem);
+    std::optional<OccupancyGrid> made;
+    const OccupancyGrid& grid = gridOf(*this, problem, made);
     PlannerResult result;
     const auto t0 = Clock::now();
     const PotentialField field(grid, options_);
@@ -114,7 +139,7 @@ class ApfPlanner final : public Planner {
     if (r.found()) {
       result.length_m = r.length_m;
       result.cost_m = r.length_m;
-      setCells(grid, std::move(r.path), result);
+      setCells(grid.geometry(), std::move(r.path), result);
     }
     return result;
   }
@@ -143,10 +168,10 @@ class StraightPlanner final : public Planner {
 }  // namespace
 
 std::unique_ptr<Planner> makePlanner(PlannerType type, const AStarOptions& astar,
-                                     const AntColonyOptions& colony) {
+                                     const AntColonyOptions& colony, GridSearch search) {
   switch (type) {
     case PlannerType::kAstar:
-      return std::make_unique<AStarPlanner>(astar);
+      return std::make_unique<AStarPlanner>(astar, search);
     case PlannerType::kApfAco:
       return std::make_unique<AntColonyPlanner>("apf_aco", colony);
     case PlannerType::kAco: {

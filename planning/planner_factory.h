@@ -31,17 +31,22 @@ constexpr bool isSamplingPlanner(PlannerType type) {
          type == PlannerType::kRrtConnect;
 }
 
+// How the grid planner (astar) searches: jump point search, or A* expanding every cell (the same
+// costs; jump point search only with 26 neighbours: with 6 or 18 it is A*).
+enum class GridSearch { kAStar, kJumpPoint };
+
 // Every planner type, in the order above: what the planner harness runs.
 inline constexpr PlannerType kPlannerTypes[] = {PlannerType::kAstar, PlannerType::kApfAco,
                                                 PlannerType::kStraight, PlannerType::kApf,
                                                 PlannerType::kAco};
 
-// The planner of `type` behind the one interface. A* reads `astar`; the two colonies read
-// `colony` (aco with its gamma set to 0); apf reads the colony's field options (repulsion
+// The planner of `type` behind the one interface. A* reads `astar` and `search`; the two colonies
+// read `colony` (aco with its gamma set to 0); apf reads the colony's field options (repulsion
 // radius and which Phi), so one set of keys drives the colony and both of its baselines.
 // Options are checked when solve() builds the algorithm on the problem's grid. Throws
 // std::invalid_argument for a sampling planner type (isSamplingPlanner).
 std::unique_ptr<Planner> makePlanner(PlannerType type, const AStarOptions& astar = {},
-                                     const AntColonyOptions& colony = {});
+                                     const AntColonyOptions& colony = {},
+                                     GridSearch search = GridSearch::kJumpPoint);
 
 }  // namespace uavsim::planning

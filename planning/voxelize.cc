@@ -40,20 +40,40 @@ void requireRotation(const Eigen::Isometry3d& X, const char* what) {
   }
 }
 
-// Visits every free cell in [lo, hi] and marks those for which `meets(cell)` holds.
-template <typename Predicate>
-int64_t markRange(OccupancyGrid& grid, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
-                  const Predicate& meets) {
-  const GridGeometry& g = grid.geometry();
+// Where the voxelisers write: a whole grid, or a window of one (the same arithmetic for every
+// cell, only fewer cells).
+struct WholeGrid {
+  OccupancyGrid& grid;
+  const GridGeometry& geometry() const { return grid.geometry(); }
+  bool clip(Eigen::Vector3i&, Eigen::Vector3i&) const { return true; }
+  bool contains(const Eigen::Vector3i& c) const { return grid.contains(c); }
+  bool occupied(const Eigen::Vector3i& c) const {
+    return grid.occupiedAt(grid.geometry().flatIndex(c));
+  }
+  void set(const Eigen::Vector3i& c) { grid.setOccupiedAt(grid.geometry().flatIndex(c)); }
+};
+struct Window {
+  GridWindow& window;
+  const GridGeometry& geometry() const { return window.geometry(); }
+  bool clip(Eigen::Vector3i& lo, Eigen::Vector3i& hi) const { return window.clip(lo, hi); }
+  bool contains(const Eigen::Vector3i& c) const { return window.contains(c); }
+  bool occupied(const Eigen::Vector3i& c) const { return window.occupied(c); }
+  void set(const Eigen::Vector3i& c) { window.setOccupied(c); }
+};
+
+// Visits every free cell in [lo, hi] (clipped to the target) and marks those for which
+// `meets(cell)` holds.
+template <typename Target, typename Predicate>
+int64_t markRange(Target& target, Eigen::Vector3i lo, Eigen::Vector3i hi, const Predicate& meets) {
+  if (!target.clip(lo, hi)) return 0;
   int64_t marked = 0;
   Eigen::Vector3i cell;
   for (cell.z() = lo.z(); cell.z() <= hi.z(); ++cell.z()) {
     for (cell.y() = lo.y(); cell.y() <= hi.y(); ++cell.y()) {
       for (cell.x() = lo.x(); cell.x() <= hi.x(); ++cell.x()) {
-        const int64_t index = g.flatIndex(cell);
-        if (grid.occupiedAt(index)) continue;
+        if (target.occupied(cell)) continue;
         if (meets(cell)) {
-          grid.setOccupiedAt(index);
+          target.set(cell);
           ++marked;
         }
       }
@@ -64,13 +84,12 @@ int64_t markRange(OccupancyGrid& grid, const Eigen::Vector3i& lo, const Eigen::V
 
 // Visits every free cell of the grid whose closed box meets `bounds_W` and marks those for which
 // `meets(cell_box_W)` holds.
-template <typename Predicate>
-int64_t markCells(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_W,
-                  const Predicate& meets) {
-  const GridGeometry& g = grid.geometry();
+template <typename Target, typename Predicate>
+int64_t markCells(Target& target, const Eigen::AlignedBox3d& bounds_W, const Predicate& meets) {
+  const GridGeometry& g = target.geometry();
   const auto range = g.cellRange(bounds_W);
   if (!range) return 0;
-  return markRange(grid, range->first, range->second,
+  return markRange(target, range->first, range->second,
                    [&](const Eigen::Vector3i& cell) { return meets(g.cellBox_W(cell)); });
 }
 
@@ -79,14 +98,14 @@ int64_t markCells(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_W,
 // nonzero cross products), and the test along axis a, |c_a - cell centre_a| >= cell half size_a +
 // h_a, is computed with the same arithmetic and depends on the cell's index along a only: one
 // test per index and axis instead of fifteen per cell, and the same cells.
-int64_t markUnrotatedBox(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_W,
+template <typename Target>
+int64_t markUnrotatedBox(Target& target, const Eigen::AlignedBox3d& bounds_W,
                          const Eigen::Vector3d& c_W, const Eigen::Vector3d& h_m) {
-  const GridGeometry& g = grid.geometry();
+  const GridGeometry& g = target.geometry();
   const auto range = g.cellRange(bounds_W);
   if (!range) return 0;
-  // Named references, not a structured binding: clang 14's lambdas cannot capture one.
-  const Eigen::Vector3i& lo = range->first;
-  const Eigen::Vector3i& hi = range->second;
+  Eigen::Vector3i lo = range->first, hi = range->second;
+  if (!target.clip(lo, hi)) return 0;
   std::array<std::vector<uint8_t>, 3> meets;
   for (int a = 0; a < 3; ++a) {
     for (int i = lo[a]; i <= hi[a]; ++i) {
@@ -97,7 +116,7 @@ int64_t markUnrotatedBox(OccupancyGrid& grid, const Eigen::AlignedBox3d& bounds_
       meets[a].push_back(!(std::abs(c_W[a] - box.center()[a]) >= half + h_m[a]));
     }
   }
-  return markRange(grid, lo, hi, [&](const Eigen::Vector3i& cell) {
+  return markRange(target, lo, hi, [&](const Eigen::Vector3i& cell) {
     return meets[0][cell.x() - lo.x()] && meets[1][cell.y() - lo.y()] &&
            meets[2][cell.z() - lo.z()];
   });
@@ -139,12 +158,40 @@ double distanceToHull2d(std::vector<Eigen::Vector2d>& points) {
   return inside ? 0.0 : best;
 }
 
-Eigen::AlignedBox3d obbBounds(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half) {
-  const Eigen::Vector3d extent = X_WB.linear().cwiseAbs() * half;
+}  // namespace
+
+Eigen::AlignedBox3d triangleBounds_W(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                                     const Eigen::Vector3d& c_W) {
+  return {a_W.cwiseMin(b_W).cwiseMin(c_W), a_W.cwiseMax(b_W).cwiseMax(c_W)};
+}
+
+Eigen::AlignedBox3d sphereBounds_W(const Eigen::Vector3d& center_W, double radius_m) {
+  const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius_m);
+  return {center_W - r, center_W + r};
+}
+
+Eigen::AlignedBox3d capsuleBounds_W(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                                    double radius_m) {
+  const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius_m);
+  return {a_W.cwiseMin(b_W) - r, a_W.cwiseMax(b_W) + r};
+}
+
+Eigen::AlignedBox3d boxBounds_W(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& size_m) {
+  const Eigen::Vector3d extent = X_WB.linear().cwiseAbs() * (0.5 * size_m);
   return {X_WB.translation() - extent, X_WB.translation() + extent};
 }
 
-}  // namespace
+Eigen::AlignedBox3d cylinderBounds_W(const Eigen::Isometry3d& X_WC, double radius_m,
+                                     double height_m) {
+  // Exact: along world axis i the cylinder reaches h/2 |a_i| + r sqrt(1 - a_i^2).
+  const Eigen::Vector3d axis_W = X_WC.linear().col(2);
+  Eigen::Vector3d extent;
+  for (int i = 0; i < 3; ++i) {
+    extent[i] = 0.5 * height_m * std::abs(axis_W[i]) +
+                radius_m * std::sqrt(std::max(0.0, 1.0 - axis_W[i] * axis_W[i]));
+  }
+  return {X_WC.translation() - extent, X_WC.translation() + extent};
+}
 
 bool triangleMeetsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                       const Eigen::AlignedBox3d& box) {
@@ -299,20 +346,22 @@ bool cylinderOverlapsBox(const Eigen::Isometry3d& X_WC, double radius_m, double 
   return distanceToHull2d(points) < radius_m;
 }
 
-int64_t voxelizeTriangle(OccupancyGrid& grid, const Eigen::Vector3d& a_W,
-                         const Eigen::Vector3d& b_W, const Eigen::Vector3d& c_W) {
+namespace {
+
+template <typename Target>
+int64_t triangleInto(Target& grid, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                     const Eigen::Vector3d& c_W) {
   requireFinite(a_W, "triangle vertex");
   requireFinite(b_W, "triangle vertex");
   requireFinite(c_W, "triangle vertex");
-  const Eigen::AlignedBox3d bounds(a_W.cwiseMin(b_W).cwiseMin(c_W),
-                                   a_W.cwiseMax(b_W).cwiseMax(c_W));
-  return markCells(grid, bounds, [&](const Eigen::AlignedBox3d& cell) {
+  return markCells(grid, triangleBounds_W(a_W, b_W, c_W), [&](const Eigen::AlignedBox3d& cell) {
     return triangleMeetsBox(a_W, b_W, c_W, cell);
   });
 }
 
-int64_t voxelizeMesh(OccupancyGrid& grid, const std::vector<Eigen::Vector3d>& vertices_W,
-                     const std::vector<Eigen::Vector3i>& triangles) {
+template <typename Target>
+int64_t meshInto(Target& grid, const std::vector<Eigen::Vector3d>& vertices_W,
+                 const std::vector<Eigen::Vector3i>& triangles) {
   const int n = static_cast<int>(vertices_W.size());
   int64_t marked = 0;
   for (size_t t = 0; t < triangles.size(); ++t) {
@@ -323,39 +372,38 @@ int64_t voxelizeMesh(OccupancyGrid& grid, const std::vector<Eigen::Vector3d>& ve
           << "has " << n << " vertices (valid indices are 0 .. " << n - 1 << ")";
       throw std::invalid_argument(msg.str());
     }
-    marked += voxelizeTriangle(grid, vertices_W[tri[0]], vertices_W[tri[1]], vertices_W[tri[2]]);
+    marked += triangleInto(grid, vertices_W[tri[0]], vertices_W[tri[1]], vertices_W[tri[2]]);
   }
   return marked;
 }
 
-int64_t voxelizeSphere(OccupancyGrid& grid, const Eigen::Vector3d& center_W, double radius_m) {
+template <typename Target>
+int64_t sphereInto(Target& grid, const Eigen::Vector3d& center_W, double radius_m) {
   requireFinite(center_W, "sphere centre");
   requirePositive(radius_m, "sphere radius");
-  const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius_m);
   const double r2 = radius_m * radius_m;
-  return markCells(grid, {center_W - r, center_W + r}, [&](const Eigen::AlignedBox3d& cell) {
+  return markCells(grid, sphereBounds_W(center_W, radius_m), [&](const Eigen::AlignedBox3d& cell) {
     return squaredDistance(center_W, cell) < r2;
   });
 }
 
-int64_t voxelizeCapsule(OccupancyGrid& grid, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
-                        double radius_m) {
+template <typename Target>
+int64_t capsuleInto(Target& grid, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                    double radius_m) {
   requireFinite(a_W, "capsule end point");
   requireFinite(b_W, "capsule end point");
   requirePositive(radius_m, "capsule radius");
-  const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius_m);
   const double r2 = radius_m * radius_m;
-  const Eigen::AlignedBox3d bounds(a_W.cwiseMin(b_W) - r, a_W.cwiseMax(b_W) + r);
-  return markCells(grid, bounds, [&](const Eigen::AlignedBox3d& cell) {
+  return markCells(grid, capsuleBounds_W(a_W, b_W, radius_m), [&](const Eigen::AlignedBox3d& cell) {
     return squaredDistance(a_W, b_W, cell) < r2;
   });
 }
 
-int64_t voxelizeBox(OccupancyGrid& grid, const Eigen::Isometry3d& X_WB,
-                    const Eigen::Vector3d& size_m) {
+template <typename Target>
+int64_t boxInto(Target& grid, const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& size_m) {
   requireRotation(X_WB, "box pose");
   for (int i = 0; i < 3; ++i) requirePositive(size_m[i], "box size");
-  const Eigen::AlignedBox3d bounds_W = obbBounds(X_WB, 0.5 * size_m);
+  const Eigen::AlignedBox3d bounds_W = boxBounds_W(X_WB, size_m);
   if (X_WB.linear().isIdentity(0.0) && X_WB.translation().allFinite()) {
     return markUnrotatedBox(grid, bounds_W, X_WB.translation(), 0.5 * size_m);
   }
@@ -364,25 +412,20 @@ int64_t voxelizeBox(OccupancyGrid& grid, const Eigen::Isometry3d& X_WB,
   });
 }
 
-int64_t voxelizeCylinder(OccupancyGrid& grid, const Eigen::Isometry3d& X_WC, double radius_m,
-                         double height_m) {
+template <typename Target>
+int64_t cylinderInto(Target& grid, const Eigen::Isometry3d& X_WC, double radius_m,
+                     double height_m) {
   requireRotation(X_WC, "cylinder pose");
   requirePositive(radius_m, "cylinder radius");
   requirePositive(height_m, "cylinder height");
-  // Exact bounds: along world axis i the cylinder reaches h/2 |a_i| + r sqrt(1 - a_i^2).
-  const Eigen::Vector3d axis_W = X_WC.linear().col(2);
-  Eigen::Vector3d extent;
-  for (int i = 0; i < 3; ++i) {
-    extent[i] = 0.5 * height_m * std::abs(axis_W[i]) +
-                radius_m * std::sqrt(std::max(0.0, 1.0 - axis_W[i] * axis_W[i]));
-  }
-  const Eigen::AlignedBox3d bounds(X_WC.translation() - extent, X_WC.translation() + extent);
+  const Eigen::AlignedBox3d bounds = cylinderBounds_W(X_WC, radius_m, height_m);
   return markCells(grid, bounds, [&](const Eigen::AlignedBox3d& cell) {
     return cylinderOverlapsBox(X_WC, radius_m, height_m, cell);
   });
 }
 
-int64_t markVoxelCells(OccupancyGrid& grid, const GridGeometry& voxels,
+template <typename Target>
+int64_t voxelCellsInto(Target& grid, const GridGeometry& voxels,
                        const std::vector<Eigen::Vector3i>& cells) {
   for (const Eigen::Vector3i& c : cells) {
     if (!voxels.contains(c)) {
@@ -404,10 +447,9 @@ int64_t markVoxelCells(OccupancyGrid& grid, const GridGeometry& voxels,
     const Eigen::Vector3i offset = rounded.cast<int>();
     for (const Eigen::Vector3i& c : cells) {
       const Eigen::Vector3i cell = c + offset;
-      if (!g.contains(cell)) continue;
-      const int64_t index = g.flatIndex(cell);
-      if (!grid.occupiedAt(index)) {
-        grid.setOccupiedAt(index);
+      if (!g.contains(cell) || !grid.contains(cell)) continue;
+      if (!grid.occupied(cell)) {
+        grid.set(cell);
         ++marked;
       }
     }
@@ -422,6 +464,90 @@ int64_t markVoxelCells(OccupancyGrid& grid, const GridGeometry& voxels,
     });
   }
   return marked;
+}
+
+}  // namespace
+
+int64_t voxelizeTriangle(OccupancyGrid& grid, const Eigen::Vector3d& a_W,
+                         const Eigen::Vector3d& b_W, const Eigen::Vector3d& c_W) {
+  WholeGrid target{grid};
+  return triangleInto(target, a_W, b_W, c_W);
+}
+
+int64_t voxelizeMesh(OccupancyGrid& grid, const std::vector<Eigen::Vector3d>& vertices_W,
+                     const std::vector<Eigen::Vector3i>& triangles) {
+  WholeGrid target{grid};
+  return meshInto(target, vertices_W, triangles);
+}
+
+int64_t voxelizeSphere(OccupancyGrid& grid, const Eigen::Vector3d& center_W, double radius_m) {
+  WholeGrid target{grid};
+  return sphereInto(target, center_W, radius_m);
+}
+
+int64_t voxelizeCapsule(OccupancyGrid& grid, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                        double radius_m) {
+  WholeGrid target{grid};
+  return capsuleInto(target, a_W, b_W, radius_m);
+}
+
+int64_t voxelizeBox(OccupancyGrid& grid, const Eigen::Isometry3d& X_WB,
+                    const Eigen::Vector3d& size_m) {
+  WholeGrid target{grid};
+  return boxInto(target, X_WB, size_m);
+}
+
+int64_t voxelizeCylinder(OccupancyGrid& grid, const Eigen::Isometry3d& X_WC, double radius_m,
+                         double height_m) {
+  WholeGrid target{grid};
+  return cylinderInto(target, X_WC, radius_m, height_m);
+}
+
+int64_t markVoxelCells(OccupancyGrid& grid, const GridGeometry& voxels,
+                       const std::vector<Eigen::Vector3i>& cells) {
+  WholeGrid target{grid};
+  return voxelCellsInto(target, voxels, cells);
+}
+
+int64_t voxelizeTriangle(GridWindow& window, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                         const Eigen::Vector3d& c_W) {
+  Window target{window};
+  return triangleInto(target, a_W, b_W, c_W);
+}
+
+int64_t voxelizeMesh(GridWindow& window, const std::vector<Eigen::Vector3d>& vertices_W,
+                     const std::vector<Eigen::Vector3i>& triangles) {
+  Window target{window};
+  return meshInto(target, vertices_W, triangles);
+}
+
+int64_t voxelizeSphere(GridWindow& window, const Eigen::Vector3d& center_W, double radius_m) {
+  Window target{window};
+  return sphereInto(target, center_W, radius_m);
+}
+
+int64_t voxelizeCapsule(GridWindow& window, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                        double radius_m) {
+  Window target{window};
+  return capsuleInto(target, a_W, b_W, radius_m);
+}
+
+int64_t voxelizeBox(GridWindow& window, const Eigen::Isometry3d& X_WB,
+                    const Eigen::Vector3d& size_m) {
+  Window target{window};
+  return boxInto(target, X_WB, size_m);
+}
+
+int64_t voxelizeCylinder(GridWindow& window, const Eigen::Isometry3d& X_WC, double radius_m,
+                         double height_m) {
+  Window target{window};
+  return cylinderInto(target, X_WC, radius_m, height_m);
+}
+
+int64_t markVoxelCells(GridWindow& window, const GridGeometry& voxels,
+                       const std::vector<Eigen::Vector3i>& cells) {
+  Window target{window};
+  return voxelCellsInto(target, voxels, cells);
 }
 
 }  // namespace uavsim::planning

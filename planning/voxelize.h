@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "planning/grid_geometry.h"
+#include "planning/grid_window.h"
 #include "planning/occupancy_grid.h"
 
 namespace uavsim::planning {
@@ -49,6 +50,17 @@ bool orientedBoxOverlapsBox(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d
 bool cylinderOverlapsBox(const Eigen::Isometry3d& X_WC, double radius_m, double height_m,
                          const Eigen::AlignedBox3d& box);
 
+// The world boxes the voxelisers below visit the cells of (GridGeometry::cellRange): nothing
+// outside them is marked.
+Eigen::AlignedBox3d triangleBounds_W(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                                     const Eigen::Vector3d& c_W);
+Eigen::AlignedBox3d sphereBounds_W(const Eigen::Vector3d& center_W, double radius_m);
+Eigen::AlignedBox3d capsuleBounds_W(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                                    double radius_m);
+Eigen::AlignedBox3d boxBounds_W(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& size_m);
+Eigen::AlignedBox3d cylinderBounds_W(const Eigen::Isometry3d& X_WC, double radius_m,
+                                     double height_m);
+
 // Throw std::invalid_argument for non-finite input and for sizes or radii that are not > 0.
 int64_t voxelizeTriangle(OccupancyGrid& grid, const Eigen::Vector3d& a_W,
                          const Eigen::Vector3d& b_W, const Eigen::Vector3d& c_W);
@@ -69,6 +81,22 @@ int64_t voxelizeCylinder(OccupancyGrid& grid, const Eigen::Isometry3d& X_WC, dou
 // voxelised as an axis-aligned solid box. Throws std::invalid_argument for a cell outside
 // `voxels`.
 int64_t markVoxelCells(OccupancyGrid& grid, const GridGeometry& voxels,
+                       const std::vector<Eigen::Vector3i>& cells);
+
+// The same into a window of a grid: exactly the cells of the window the functions above mark in
+// the whole grid, the others untouched (only they are visited). Return what they marked there.
+int64_t voxelizeTriangle(GridWindow& window, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                         const Eigen::Vector3d& c_W);
+int64_t voxelizeMesh(GridWindow& window, const std::vector<Eigen::Vector3d>& vertices_W,
+                     const std::vector<Eigen::Vector3i>& triangles);
+int64_t voxelizeSphere(GridWindow& window, const Eigen::Vector3d& center_W, double radius_m);
+int64_t voxelizeCapsule(GridWindow& window, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                        double radius_m);
+int64_t voxelizeBox(GridWindow& window, const Eigen::Isometry3d& X_WB,
+                    const Eigen::Vector3d& size_m);
+int64_t voxelizeCylinder(GridWindow& window, const Eigen::Isometry3d& X_WC, double radius_m,
+                         double height_m);
+int64_t markVoxelCells(GridWindow& window, const GridGeometry& voxels,
                        const std::vector<Eigen::Vector3i>& cells);
 
 }  // namespace uavsim::planning

@@ -111,14 +111,26 @@ MissionPlan planMission(const Scenario& s) {
   if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
   // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
   // planner's path is smoothed against the grid's distance field like a grid planner's.
+  // Jump point search and the sampling planners read the grid where they go (the search its
+  // blocked cells, the smoother the distance field along the path): it is computed there, by
+  // chunk. A* and the planners that read every cell get the whole grid at once.
   std::optional<WorldGrid> grid;
-  if (sampling || planning::makePlanner(s.planner.type)->needsGrid()) {
+  std::optional<LazyWorldGrid> lazy;
+  const bool jump_point = s.planner.type == planning::PlannerType::kAstar &&
+                          s.planner.search == planning::GridSearch::kJumpPoint &&
+                          s.planner.astar.connectivity == planning::Connectivity::k26;
+  if (sampling || jump_point) {
+    lazy.emplace(buildLazyWorldGrid(prior, s.planner.resolution_m, inflation_m));
+  } else if (planning::makePlanner(s.planner.type)->needsGrid()) {
     grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
   }
   PlanningMap map;
   if (grid) {
     map.blocked = &grid->blocked;
     map.distance = &grid->distance;
+  } else if (lazy) {
+    map.bricks = &lazy->blocked;
+    map.distance = &lazy->distance;
   }
   map.geometry = geometry.get();
   map.prepare_ms = millisecondsSince(t_grid);
@@ -137,21 +149,26 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   const std::unique_ptr<planning::Planner> planner =
       sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
                                      inflation_m)
-               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco);
+               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco,
+                                       s.planner.search);
   MissionPlan plan;
   plan.planner = planner->name();
   const Eigen::Vector3d start_W = start.p_W;
   const Eigen::Vector3d goal_W = start.goal_W.value_or(missionGoal(s));
   const std::uint64_t seed = streamSeed(s.sim.seed, start.stream);
-  const bool gridded = map.blocked != nullptr && (planner->needsGrid() || sampling);
-  if (gridded) plan.grid = map.blocked->geometry();
+  const bool has_grid = map.blocked != nullptr || map.bricks != nullptr;
+  const bool gridded = has_grid && (planner->needsGrid() || sampling);
+  if (gridded)
+    plan.grid = map.blocked != nullptr ? map.blocked->geometry() : map.bricks->geometry();
   if ((planner->needsGrid() || sampling) && !gridded) {
     throw std::logic_error("planOnMap: the planner needs the map's grid");
   }
+  const Eigen::Vector3d search_from_W = start.search_from_W.value_or(start_W);
   const planning::PlanningProblem problem =
-      gridded ? planning::PlanningProblem(*map.blocked, start.search_from_W.value_or(start_W),
-                                          goal_W, seed)
-              : planning::PlanningProblem::withoutGrid(start_W, goal_W, seed);
+      !gridded ? planning::PlanningProblem::withoutGrid(start_W, goal_W, seed)
+      : map.blocked != nullptr
+          ? planning::PlanningProblem(*map.blocked, search_from_W, goal_W, seed)
+          : planning::PlanningProblem(*map.bricks, search_from_W, goal_W, seed);
   planning::PlannerResult r = planner->solve(problem);
   plan.status = r.status;
   if (gridded) plan.grid_ms = map.prepare_ms + r.setup_ms;
@@ -171,7 +188,9 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
     plan.path_W = shortcutPath(checker, r.path_W);
   } else if (gridded) {
     plan.grid_path_W = std::move(r.path_W);
-    const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(*map.blocked, r.path);
+    const std::vector<Eigen::Vector3i> shortcut = map.blocked != nullptr
+                                                      ? planning::shortcutPath(*map.blocked, r.path)
+                                                      : planning::shortcutPath(*map.bricks, r.path);
     // Fly from the exact start to the exact goal through the shortcut's interior corners.
     plan.path_W = planning::cellCenters_W(*plan.grid, shortcut);
     plan.path_W.front() = start_W;

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "planning/brick_grid.h"
 #include "planning/bspline_trajectory.h"
 #include "planning/distance_field.h"
 #include "planning/grid_geometry.h"
@@ -68,7 +69,10 @@ MissionPlan planMission(const Scenario& scenario);
 // radius and the vehicle's) with the distance field the smoother keeps clear of, and for the
 // sampling planners the exact geometry. Re-planning passes the online map's.
 struct PlanningMap {
+  // The grid: dense, or computed where the search goes (the jump point search's); one of them for
+  // a grid planner.
   const planning::OccupancyGrid* blocked = nullptr;
+  const planning::BrickGrid* bricks = nullptr;
   const planning::DistanceField* distance = nullptr;
   const ClearanceMonitor::Geometry* geometry = nullptr;
   double prepare_ms = 0.0;  // what building them took (MissionPlan::grid_ms)

@@ -2,7 +2,11 @@
 
 #include <optional>
 
+#include <memory>
+
+#include "planning/brick_grid.h"
 #include "planning/distance_field.h"
+#include "planning/lazy_occupancy.h"
 #include "planning/occupancy_grid.h"
 #include "sim/scenario/world.h"
 
@@ -13,6 +17,15 @@ struct WorldGrid {
   planning::OccupancyGrid occupied;  // cells any geometry intersects
   planning::DistanceField distance;  // of every cell to the nearest occupied cell
   planning::OccupancyGrid blocked;   // what a planner may not enter (inflated)
+};
+
+// The same world for the grid search, computed by chunk where it is first asked for: the
+// occupancy (the cells voxelizeWorld marks), its distance field (the same values) and the
+// inflated grid (the cells buildWorldGrid blocks), each chunk the first time a query reaches it.
+struct LazyWorldGrid {
+  std::shared_ptr<const planning::LazyOccupancy> occupied;
+  planning::DistanceField distance;
+  planning::BrickGrid blocked;
 };
 
 // Voxelises every object, power line and landing pad over the world's bounds at
@@ -29,6 +42,10 @@ planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m);
 // least inflation_m (safety radius plus vehicle radius) from geometry across a face,
 // and at least inflation_m - 0.37 resolution across a corner.
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m);
+
+// buildWorldGrid's cells, and nothing computed before a query: a large world costs what its
+// queries reach.
+LazyWorldGrid buildLazyWorldGrid(const World& world, double resolution_m, double inflation_m);
 
 // The cells of `geometry` whose centres are closer than inflation_m to the ground (none without
 // a ground): blocked whatever the occupancy.

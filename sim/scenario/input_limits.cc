@@ -21,6 +21,21 @@ double boundsMargin_m(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W
                   InputLimits::kBoundsMarginFraction * (max_W - min_W).maxCoeff());
 }
 
+double searchBytes(double cells, bool jump_point, bool dense_grid, std::int64_t max_expansions) {
+  // At most, with a budget of N expansions: jump point search reaches 8 N cells and enters N / 4
+  // into the open list (planning::JumpPointSearch::plan), A* reaches a cell and its 26 neighbours
+  // an expansion.
+  const double budget = static_cast<double>(max_expansions);
+  const double reached =
+      max_expansions > 0 ? std::min(cells, (jump_point ? 8.0 : 27.0) * budget) : cells;
+  const double nodes = max_expansions > 0 ? std::min(reached, budget / 4.0) : reached;
+  return (dense_grid ? cells * InputLimits::kDenseGridBytesPerCell : 0.0) +
+         (jump_point ? cells * InputLimits::kLazyGridBytesPerCell +
+                           reached * InputLimits::kJpsBytesPerReachedCell +
+                           nodes * InputLimits::kJpsBytesPerNode
+                     : reached * InputLimits::kAStarBytesPerReachedCell);
+}
+
 std::string formatCount(double count) {
   char text[32];
   if (count < 1e6) {

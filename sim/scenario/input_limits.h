@@ -12,19 +12,41 @@ namespace uavsim::sim {
 // a located error that gives the estimate (README, "Limits"). `--allow-large` lifts
 // them all; it is for a machine known to have the memory.
 struct InputLimits {
-  // Planner grid: bounds / planner.resolution cells. A* and the smoothing of every planner cost
-  // what the objects and the search touch (zeroed pages, the distance field on demand above 2^22
-  // cells or when the objects are few; measured: 1e8 cells of a 1 km x 1 km x 100 m world at 1 m,
-  // peak 70 MB), up to kMaxGridCells. The ant-colony and potential-field planners, the online map
-  // (a range sensor) and re-planning keep arrays over every cell, about kGridBytesPerCell each
-  // (measured: 493 MB peak for 1.67e7 cells, A* at 0.3 m over 100 x 100 x 45 m before the field was
-  // on demand), up to kMaxDenseGridCells.
+  // Planner grid: bounds / planner.resolution cells. Jump point search (planner.search: jps, the
+  // default with 26 neighbours) and the sampling planners read a grid computed by chunk where
+  // they go (sim::LazyWorldGrid): whatever its size it costs tables of about
+  // kLazyGridBytesPerCell, and the search about kJpsBytesPerReachedCell for each cell it reaches,
+  // at most 16 a budgeted expansion (planning::JumpPointSearch), so the grid is bounded only by
+  // its 32-bit indices, kMaxLazyGridCells. A* (planner.search: astar) and the smoothing of every
+  // planner cost what the objects and the search touch (zeroed pages, the distance field on demand
+  // above 2^22 cells or when the objects are few; measured: 1e8 cells of a 1 km x 1 km x 100 m
+  // world at 1 m, peak 70 MB), up to kMaxGridCells. The ant-colony and potential-field planners,
+  // the online map (a range sensor) and re-planning keep arrays over every cell, about
+  // kGridBytesPerCell each (measured: 493 MB peak for 1.67e7 cells, A* at 0.3 m over 100 x 100 x
+  // 45 m before the field was on demand), up to kMaxDenseGridCells.
   static constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 27;
   static constexpr std::int64_t kMaxDenseGridCells = std::int64_t{1} << 25;
+  static constexpr std::int64_t kMaxLazyGridCells = (std::int64_t{1} << 31) - 1;
   static constexpr double kGridBytesPerCell = 30.0;
   // The address space a grid of kMaxGridCells reserves per cell (occupancy and inflated grid 1 byte
   // each, A*'s node 16 and heap slot 4), mapped only where its objects and the search go.
   static constexpr double kGridReservedBytesPerCell = 22.0;
+  // The memory model of a search, checked against peak RSS (tests/apps/planner_memory_test.cc):
+  // a grid computed where the search goes holds tables of 4 bytes per brick of 512 cells (its
+  // bricks, the search's records) and per chunk of 4096 (occupancy, parts): kLazyGridBytesPerCell
+  // of the whole grid. Jump point search holds an 8-byte record and two bits of grid for each cell
+  // it reaches, by bricks of 512 (kJpsBytesPerReachedCell), and kJpsBytesPerNode for each cell it
+  // enters into the open list (the node, its heap entry and table slots); A* a 16-byte node and a
+  // 4-byte heap slot for each cell it reaches (kAStarBytesPerReachedCell); a dense grid (a Moving
+  // AI map) kDenseGridBytesPerCell of the whole grid, as its pages are touched.
+  static constexpr double kLazyGridBytesPerCell = 0.02;
+  static constexpr double kJpsBytesPerReachedCell = 8.25;
+  static constexpr double kJpsBytesPerNode = 100.0;
+  static constexpr double kAStarBytesPerReachedCell = 20.0;
+  static constexpr double kDenseGridBytesPerCell = 1.0;
+  // What one planning run may need at most: every map of the Moving AI benchmark under it runs by
+  // default.
+  static constexpr double kMaxPlannerBytes = 4e9;
   // Expansions of one A* search (each maps about 20 bytes of nodes and a heap slot): about 10 s
   // and half a GB; the 1 km goto at 1 m expands 2.7e5.
   static constexpr std::int64_t kMaxAStarExpansions = std::int64_t{1} << 24;
@@ -72,6 +94,11 @@ struct InputLimits {
   static constexpr double kBoundsMarginMin_m = 10.0;
   static constexpr double kBoundsMarginFraction = 0.5;
 };
+
+// The memory model above for a search over a grid of `cells` cells: jump point search on a grid
+// computed where it goes, or A*; plus the whole grid as dense bytes when `dense_grid` (a Moving AI
+// map); with a budget of max_expansions (0: none, everything reachable).
+double searchBytes(double cells, bool jump_point, bool dense_grid, std::int64_t max_expansions);
 
 // Whether --allow-large was given (set once at start-up, before any thread).
 bool largeInputsAllowed();

@@ -94,6 +94,8 @@ struct PlannerParams {
   double resolution_m = 1.0;
   double safety_radius_m = 1.0;
   planning::AStarOptions astar;
+  // planner.search: how the grid planner searches (jps by default; the same costs).
+  planning::GridSearch search = planning::GridSearch::kJumpPoint;
   // Also read by the apf and aco baselines (see planning::makePlanner). Defaults from Table 1 of
   // the landing study.
   planning::AntColonyOptions apf_aco;

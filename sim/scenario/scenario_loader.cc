@@ -242,8 +242,8 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
 }
 
 PlannerParams readPlanner(const MapReader& s) {
-  const MapReader r =
-      s.map("planner", {"type", "resolution", "safety_radius", "astar", "apf_aco", "ompl"});
+  const MapReader r = s.map(
+      "planner", {"type", "resolution", "safety_radius", "search", "astar", "apf_aco", "ompl"});
   PlannerParams p;
   p.type = r.choice<PlannerType>("type", p.type,
                                  {{"astar", PlannerType::kAstar},
@@ -258,6 +258,9 @@ PlannerParams readPlanner(const MapReader& s) {
                                   {"rrt_connect", PlannerType::kRrtConnect}});
   p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
   p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
+  p.search = r.choice<planning::GridSearch>(
+      "search", p.search,
+      {{"jps", planning::GridSearch::kJumpPoint}, {"astar", planning::GridSearch::kAStar}});
   const MapReader a = r.map("astar", {"connectivity", "heuristic"});
   const int connectivity =
       static_cast<int>(a.integer("connectivity", static_cast<int>(p.astar.connectivity), 6, 26));
@@ -314,7 +317,8 @@ PlannerParams readPlanner(const MapReader& s) {
 
 // The planner's cost, known from the world's bounds before any grid is allocated.
 void checkPlannerCost(const MapReader& s, const Scenario& sc) {
-  if (largeInputsAllowed()) return;
+  // --allow-large lifts every limit but the grid's 32-bit indices (kMaxLazyGridCells).
+  const bool allow_large = largeInputsAllowed();
   // The keys' nodes, without a second list of the planner's keys (readPlanner checks them).
   const YamlValue planner = s.value("planner");
   const auto child = [&](const YamlValue& parent, const std::string& key) -> YamlValue {
@@ -338,24 +342,35 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     } else if (sc.disturbances.sensors.range) {  // re-planning needs one too
       dense_user = "the online map of a range sensor";
     }
-    const int64_t limit =
-        dense_user != nullptr ? InputLimits::kMaxDenseGridCells : InputLimits::kMaxGridCells;
+    // Jump point search and the sampling planners: a grid computed where they go.
+    const bool lazy =
+        dense_user == nullptr && (planning::isSamplingPlanner(sc.planner.type) ||
+                                  (sc.planner.type == PlannerType::kAstar &&
+                                   sc.planner.search == planning::GridSearch::kJumpPoint &&
+                                   sc.planner.astar.connectivity == planning::Connectivity::k26));
+    const int64_t limit = allow_large || lazy     ? InputLimits::kMaxLazyGridCells
+                          : dense_user != nullptr ? InputLimits::kMaxDenseGridCells
+                                                  : InputLimits::kMaxGridCells;
     if (!(cells <= static_cast<double>(limit))) {
       std::ostringstream m;
       m << sc.planner.resolution_m << " m over the world bounds " << fmt(extent_m)
         << " m needs a grid of " << formatCount(cells) << " cells";
-      if (dense_user != nullptr) {
+      if (limit == InputLimits::kMaxLazyGridCells) {
+        m << "; at most 2^31 - 1 = " << formatCount(limit) << " (its cells are 32-bit indices)";
+      } else if (dense_user != nullptr) {
         m << " (" << formatBytes(cells * InputLimits::kGridBytesPerCell) << ", " << dense_user
           << " keeps every cell); at most 2^25 = " << formatCount(limit);
       } else {
         m << " (" << formatBytes(cells * InputLimits::kGridReservedBytesPerCell)
           << " of address space, mapped where the objects and the search go); at most 2^27 = "
-          << formatCount(limit);
+          << formatCount(limit) << " with planner.search: astar (jps: 2^31 - 1)";
       }
-      m << " cells: use a coarser resolution (--allow-large lifts this)";
+      m << " cells: use a coarser resolution"
+        << (limit == InputLimits::kMaxLazyGridCells ? "" : " (--allow-large lifts this)");
       failAt(s.source(), child(planner, "resolution"), m.str());
     }
   }
+  if (allow_large) return;
   if (planning::isSamplingPlanner(sc.planner.type)) {
     // RRT-Connect's connect loop and the motion check step by these between two looks at the
     // time limit: a step far below the world's size never returns (range 1e-9 m ran past its

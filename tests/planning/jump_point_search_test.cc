@@ -344,7 +344,11 @@ TEST(JumpPointSearchTest, AnExpansionBudgetStopsTheSearchForASealedGoal) {
   JumpPointSearch jps(bricks, o);
   const AStarResult r = jps.plan({1, 1, 1}, {30, 30, 30});
   EXPECT_EQ(r.status, PlannerStatus::kSearchLimit);
-  EXPECT_EQ(r.nodes_expanded, 50);
+  EXPECT_LE(r.nodes_expanded, 50);
+  // A budget above what the grid holds: the whole reachable part is searched, and no path.
+  o.max_expansions = 10'000'000;
+  JumpPointSearch unbounded(bricks, o);
+  EXPECT_EQ(unbounded.plan({1, 1, 1}, {30, 30, 30}).status, PlannerStatus::kNoPath);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <random>
 
 #include "planning/astar.h"
 #include "sim/scenario/scenario.h"
@@ -112,6 +114,84 @@ TEST(WorldGrid, MatchingVoxelObjectsMapCellForCell) {
   const planning::OccupancyGrid coarse = voxelizeWorld(w, 1.0);
   EXPECT_TRUE(coarse.occupied({3, 2, 0}));
   EXPECT_GE(coarse.occupiedCount(), 3);
+}
+
+// The grid of every shipped scenario, computed by chunk where asked, against the whole grid
+// built at once: the same blocked cells, every one, and the same distances (a seeded sample).
+// Both with a rotated voxel object and a mesh, so that every kind of part is split by chunks.
+void expectLazyEqualsWhole(const World& world, double resolution_m, double inflation_m,
+                           const std::string& what) {
+  const WorldGrid whole = buildWorldGrid(world, resolution_m, inflation_m);
+  const LazyWorldGrid lazy = buildLazyWorldGrid(world, resolution_m, inflation_m);
+  ASSERT_EQ(lazy.blocked.geometry(), whole.blocked.geometry()) << what;
+  const planning::OccupancyGrid blocked = lazy.blocked.toOccupancyGrid();
+  ASSERT_TRUE(
+      std::equal(blocked.data().begin(), blocked.data().end(), whole.blocked.data().begin()))
+      << what;
+  ASSERT_EQ(lazy.distance.hasObstacles(), whole.distance.hasObstacles()) << what;
+  std::mt19937 rng(5);
+  const Eigen::Vector3i n = whole.blocked.size();
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3i c(std::uniform_int_distribution<>(0, n.x() - 1)(rng),
+                            std::uniform_int_distribution<>(0, n.y() - 1)(rng),
+                            std::uniform_int_distribution<>(0, n.z() - 1)(rng));
+    ASSERT_EQ(lazy.distance.squaredDistance_cells(c), whole.distance.squaredDistance_cells(c))
+        << what << " cell " << c.transpose();
+    ASSERT_EQ(lazy.occupied->occupied(c), whole.occupied.occupied(c)) << what;
+  }
+}
+
+TEST(WorldGrid, ComputedByChunkItIsTheWholeGridOfEveryShippedScenario) {
+  int scenarios = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(UAVSIM_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string());
+    const World prior = s.world.hasUnknownObjects() ? knownPart(s.world) : s.world;
+    // The large site's 1e8 cells at 1 m are compared at 4 m: its objects are the same.
+    const double resolution = s.planner.resolution_m < 2.0 && prior.bounds.max_W.x() >= 1000
+                                  ? 4.0
+                                  : s.planner.resolution_m;
+    ASSERT_NO_FATAL_FAILURE(expectLazyEqualsWhole(
+        prior, resolution, s.planner.safety_radius_m + s.vehicle.collision_radius_m,
+        entry.path().filename().string()));
+    ++scenarios;
+  }
+  EXPECT_GE(scenarios, 17);
+}
+
+TEST(WorldGrid, ComputedByChunkItIsTheWholeGridWithRotatedVoxelsAndMeshes) {
+  World w = emptyWorld();
+  w.ground_height_m = 0.0;
+  VoxelShape v;
+  v.size_cells = {6, 5, 4};
+  v.resolution_m = 0.8;
+  v.origin_m = {1.0, 2.0, 0.5};
+  for (int i = 0; i < 6; ++i) v.cells.push_back({i, i % 5, i % 4});
+  WorldObject rotated{"voxels", ObjectClass::kGeneric, v, Eigen::Isometry3d::Identity()};
+  rotated.X_WO.linear() =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, 0.2, 1).normalized()).toRotationMatrix();
+  rotated.X_WO.translation() = Eigen::Vector3d(7, 6, 3);
+  w.objects.push_back(rotated);
+  WorldObject aligned{"aligned", ObjectClass::kGeneric, v,
+                      Eigen::Isometry3d(Eigen::Translation3d(2, 9, 4))};
+  std::get<VoxelShape>(aligned.shape).resolution_m = 0.5;
+  w.objects.push_back(aligned);
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->vertices_m = {{0, 0, 0}, {9, 1, 2}, {3, 8, 1}, {2, 2, 9}};
+  mesh->triangles = {{0, 1, 2}, {0, 1, 3}, {1, 2, 3}, {0, 2, 3}};
+  MeshShape m;
+  m.mesh = mesh;
+  w.objects.push_back(
+      {"tetra", ObjectClass::kGeneric, m, Eigen::Isometry3d(Eigen::Translation3d(9, 3, 6))});
+  w.objects.push_back({"pole", ObjectClass::kGeneric, CylinderShape{0.3, 12},
+                       Eigen::Isometry3d(Eigen::Translation3d(15, 15, 6))});
+  w.objects.push_back({"rock", ObjectClass::kGeneric, SphereShape{2.2},
+                       Eigen::Isometry3d(Eigen::Translation3d(4, 15, 3))});
+  for (double resolution : {0.5, 0.7, 1.0}) {
+    ASSERT_NO_FATAL_FAILURE(
+        expectLazyEqualsWhole(w, resolution, 0.9, "resolution " + std::to_string(resolution)));
+  }
 }
 
 }  // namespace
