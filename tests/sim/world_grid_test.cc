@@ -7,6 +7,9 @@
 #include <random>
 
 #include "planning/astar.h"
+#include "planning/jump_point_search.h"
+#include "planning/line_of_sight.h"
+#include "sim/mission_planner.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -158,6 +161,38 @@ TEST(WorldGrid, ComputedByChunkItIsTheWholeGridOfEveryShippedScenario) {
     ++scenarios;
   }
   EXPECT_GE(scenarios, 17);
+}
+
+// Jump point search on the grid computed by chunk against A* on the whole grid, from each
+// shipped scenario's start to its planner's goal: the same status and the same cost.
+TEST(WorldGrid, JumpPointSearchOnItHasAStarsCostInEveryShippedScenario) {
+  int found = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(UAVSIM_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string());
+    const World prior = s.world.hasUnknownObjects() ? knownPart(s.world) : s.world;
+    // The large sites at 3 m: A*'s whole grid of 1e8 cells at 1 m takes seconds.
+    const double resolution = s.planner.resolution_m < 2.0 && prior.bounds.max_W.x() >= 1000
+                                  ? 3.0
+                                  : s.planner.resolution_m;
+    const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+    const WorldGrid whole = buildWorldGrid(prior, resolution, inflation_m);
+    const LazyWorldGrid lazy = buildLazyWorldGrid(prior, resolution, inflation_m);
+    const planning::AStarResult a =
+        planning::AStar(whole.blocked).planWorld(s.mission.start_W, missionGoal(s));
+    const planning::AStarResult j =
+        planning::JumpPointSearch(lazy.blocked).planWorld(s.mission.start_W, missionGoal(s));
+    const std::string what = entry.path().filename().string();
+    ASSERT_EQ(j.status, a.status) << what;
+    if (!a.found()) continue;
+    EXPECT_NEAR(j.cost_m, a.cost_m, 1e-9 * a.cost_m) << what;
+    EXPECT_NEAR(planning::pathLength_m(whole.blocked.geometry(), j.path), a.cost_m,
+                1e-9 * a.cost_m)
+        << what;
+    ++found;
+  }
+  EXPECT_GE(found, 12);
 }
 
 TEST(WorldGrid, ComputedByChunkItIsTheWholeGridWithRotatedVoxelsAndMeshes) {
