@@ -146,11 +146,16 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   if (sampling && map.geometry == nullptr) {
     throw std::logic_error("planOnMap: a sampling planner needs the map's exact geometry");
   }
+  // Jump point search on the grid computed where it goes; on a dense map (re-planning's online
+  // map) A*, the same cost: JPS would first copy the map into its bricks at every re-plan, and
+  // measured slower there (replan_forest: 17.3 ms a re-plan against A*'s 11.2).
+  const planning::GridSearch search =
+      map.bricks != nullptr ? s.planner.search : planning::GridSearch::kAStar;
   const std::unique_ptr<planning::Planner> planner =
       sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
                                      inflation_m)
                : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco,
-                                       s.planner.search);
+                                       search);
   MissionPlan plan;
   plan.planner = planner->name();
   const Eigen::Vector3d start_W = start.p_W;

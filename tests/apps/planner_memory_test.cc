@@ -80,14 +80,14 @@ TEST_F(PlannerMemoryTest, TheModelBoundsThePeakRssOfSearchesThatReachEveryCell) 
 }
 
 TEST_F(PlannerMemoryTest, AMapWhoseSearchMayNeedMoreThanFourGigabytesIsRefusedBeforeItIsRead) {
-  // 1.95e9 cells: jump point search may need 3.5 GB (it runs), A* 12 GB (refused).
+  // 1.95e9 cells: jump point search may need 3.5 GB (it runs), A* 11.9 GB (refused).
   std::ofstream(dir_ / "big.3dmap") << "voxel 1250 1250 1250\n";
   std::ofstream(dir_ / "big.3dmap.3dscen") << "version 1\nbig.3dmap\n0 0 0 1 1 1 1.4142 1.0\n";
   const Outcome o = runUavsim(
       dir_, "bench-planner --map big.3dmap --scen big.3dmap.3dscen --search astar --out b");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("big.3dmap:1:1: error: --map: the map's grid of 2.0e9 cells and A* may need "
-                       "about 12 GB"),
+                       "about 11.9 GB"),
             std::string::npos)
       << o.err;
   EXPECT_LT(

@@ -144,22 +144,32 @@ void expectLazyEqualsWhole(const World& world, double resolution_m, double infla
   }
 }
 
-TEST(WorldGrid, ComputedByChunkItIsTheWholeGridOfEveryShippedScenario) {
+// Calls f(name, scenario, the planner's prior world, resolution) for every shipped scenario, at
+// its planner's resolution but the large sites' (1e8 cells at 1 m) at large_resolution_m: their
+// objects are the same. Returns how many.
+template <typename F>
+int forEachShippedScenario(double large_resolution_m, const F& f) {
   int scenarios = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(UAVSIM_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     const Scenario s = loadScenario(entry.path().string());
     const World prior = s.world.hasUnknownObjects() ? knownPart(s.world) : s.world;
-    // The large site's 1e8 cells at 1 m are compared at 4 m: its objects are the same.
     const double resolution = s.planner.resolution_m < 2.0 && prior.bounds.max_W.x() >= 1000
-                                  ? 4.0
+                                  ? large_resolution_m
                                   : s.planner.resolution_m;
-    ASSERT_NO_FATAL_FAILURE(expectLazyEqualsWhole(
-        prior, resolution, s.planner.safety_radius_m + s.vehicle.collision_radius_m,
-        entry.path().filename().string()));
+    f(entry.path().filename().string(), s, prior, resolution);
     ++scenarios;
   }
+  return scenarios;
+}
+
+TEST(WorldGrid, ComputedByChunkItIsTheWholeGridOfEveryShippedScenario) {
+  const int scenarios = forEachShippedScenario(
+      4.0, [](const std::string& name, const Scenario& s, const World& prior, double resolution) {
+        expectLazyEqualsWhole(prior, resolution,
+                              s.planner.safety_radius_m + s.vehicle.collision_radius_m, name);
+      });
   EXPECT_GE(scenarios, 17);
 }
 
@@ -167,15 +177,9 @@ TEST(WorldGrid, ComputedByChunkItIsTheWholeGridOfEveryShippedScenario) {
 // shipped scenario's start to its planner's goal: the same status and the same cost.
 TEST(WorldGrid, JumpPointSearchOnItHasAStarsCostInEveryShippedScenario) {
   int found = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(UAVSIM_SOURCE_DIR) + "/scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const Scenario s = loadScenario(entry.path().string());
-    const World prior = s.world.hasUnknownObjects() ? knownPart(s.world) : s.world;
-    // The large sites at 3 m: A*'s whole grid of 1e8 cells at 1 m takes seconds.
-    const double resolution = s.planner.resolution_m < 2.0 && prior.bounds.max_W.x() >= 1000
-                                  ? 3.0
-                                  : s.planner.resolution_m;
+  // The large sites at 3 m: A*'s whole grid of 1e8 cells at 1 m takes seconds.
+  forEachShippedScenario(3.0, [&](const std::string& name, const Scenario& s, const World& prior,
+                                  double resolution) {
     const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
     const WorldGrid whole = buildWorldGrid(prior, resolution, inflation_m);
     const LazyWorldGrid lazy = buildLazyWorldGrid(prior, resolution, inflation_m);
@@ -183,15 +187,14 @@ TEST(WorldGrid, JumpPointSearchOnItHasAStarsCostInEveryShippedScenario) {
         planning::AStar(whole.blocked).planWorld(s.mission.start_W, missionGoal(s));
     const planning::AStarResult j =
         planning::JumpPointSearch(lazy.blocked).planWorld(s.mission.start_W, missionGoal(s));
-    const std::string what = entry.path().filename().string();
-    ASSERT_EQ(j.status, a.status) << what;
-    if (!a.found()) continue;
-    EXPECT_NEAR(j.cost_m, a.cost_m, 1e-9 * a.cost_m) << what;
+    EXPECT_EQ(j.status, a.status) << name;
+    if (!a.found() || !j.found()) return;
+    EXPECT_NEAR(j.cost_m, a.cost_m, 1e-9 * a.cost_m) << name;
     EXPECT_NEAR(planning::pathLength_m(whole.blocked.geometry(), j.path), a.cost_m,
                 1e-9 * a.cost_m)
-        << what;
+        << name;
     ++found;
-  }
+  });
   EXPECT_GE(found, 12);
 }
 
