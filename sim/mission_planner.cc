@@ -154,8 +154,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   const std::unique_ptr<planning::Planner> planner =
       sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
                                      inflation_m)
-               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco,
-                                       search);
+               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco, search);
   MissionPlan plan;
   plan.planner = planner->name();
   const Eigen::Vector3d start_W = start.p_W;

@@ -190,8 +190,7 @@ TEST(WorldGrid, JumpPointSearchOnItHasAStarsCostInEveryShippedScenario) {
     EXPECT_EQ(j.status, a.status) << name;
     if (!a.found() || !j.found()) return;
     EXPECT_NEAR(j.cost_m, a.cost_m, 1e-9 * a.cost_m) << name;
-    EXPECT_NEAR(planning::pathLength_m(whole.blocked.geometry(), j.path), a.cost_m,
-                1e-9 * a.cost_m)
+    EXPECT_NEAR(planning::pathLength_m(whole.blocked.geometry(), j.path), a.cost_m, 1e-9 * a.cost_m)
         << name;
     ++found;
   });
