@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Across the walled site from its south-west to its north-east corner at 25 m, through the gap
 # of each wall and round the blocks on the way: about 1.4 km over a grid of 1.15e8 cells at the
 # default 1 m.

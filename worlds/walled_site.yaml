@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A 1.2 km x 0.8 km site, 120 m deep, cut across by two walls as tall as the site (a dam, a
 # cliff, a row of hangars), each with one 20 m gap, and a few blocks and a mast between them: a
 # large grid (1.15e8 cells at 1 m) that a path can cross only through the gaps.
