@@ -16,7 +16,7 @@ struct InputLimits {
   // default with 26 neighbours) and the sampling planners read a grid computed by chunk where
   // they go (sim::LazyWorldGrid): whatever its size it costs tables of about
   // kLazyGridBytesPerCell, and the search about kJpsBytesPerReachedCell for each cell it reaches,
-  // at most 16 a budgeted expansion (planning::JumpPointSearch), so the grid is bounded only by
+  // at most 8 a budgeted expansion (planning::JumpPointSearch), so the grid is bounded only by
   // its 32-bit indices, kMaxLazyGridCells. A* (planner.search: astar) and the smoothing of every
   // planner cost what the objects and the search touch (zeroed pages, the distance field on demand
   // above 2^22 cells or when the objects are few; measured: 1e8 cells of a 1 km x 1 km x 100 m
