@@ -392,7 +392,8 @@ TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
 
 TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
   // 100 x 100 x 50 m at 0.2 m is 6.25e7 cells: A* costs what it touches, up to 2^27 cells; the
-  // planners and stages that keep an array over every cell stop at 2^25.
+  // planners and stages that keep an array over every cell stop at 2^25, jump point search at
+  // 2^31 - 1.
   EXPECT_NO_THROW(loadScenario(
       dir_.write("a.yaml", minimalWith("  planner: {type: astar, resolution: 0.2}\n"))));
   const std::string colony = errorOf(minimalWith("  planner: {type: aco, resolution: 0.2}\n"));
@@ -402,8 +403,14 @@ TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
                                   "  disturbances: {sensors: {range: {type: lidar}}}\n"
                                   "  replanning: {enabled: true}\n")),
               HasSubstr("the online map of a range sensor keeps every cell"));
-  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.1}\n")),
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, search: astar, resolution: 0.1}\n")),
               HasSubstr("needs a grid of 5.0e8 cells (about 11 GB of address space"));
+  // Jump point search (the default) reads a grid computed where it goes: bounded by its 32-bit
+  // cell indices only.
+  EXPECT_NO_THROW(loadScenario(
+      dir_.write("b.yaml", minimalWith("  planner: {type: astar, resolution: 0.1}\n"))));
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.05}\n")),
+              HasSubstr("needs a grid of 4.0e9 cells; at most 2^31 - 1"));
 }
 
 // What a flight keeps and steps grows with max_time: estimated before it is flown.
