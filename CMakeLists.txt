@@ -65,6 +65,7 @@ find_package(CLI11 REQUIRED)
 find_package(ompl 1.5 REQUIRED)  # OMPL_INCLUDE_DIR (no imported target)
 find_package(octomap 1.9 REQUIRED)  # octomap, octomath (the online map, sim/mapping)
 find_package(nanoflann 1.4 REQUIRED)  # header-only KD-tree: a large grid's distance field
+find_package(embree 3.13 REQUIRED)  # the range sensor's ray casting (sim/physics)
 find_package(muparser 2.3 REQUIRED CONFIG)  # uavsim tune's objective expressions (sim/tune)
 # libompl.so alone, as uavsim::ompl: it carries its own dependencies.
 include(cmake/uavsimOmpl.cmake)

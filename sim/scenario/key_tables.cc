@@ -310,6 +310,9 @@ constexpr KeySpec kObstacleSensor[] = {
 
 constexpr KeySpec kRange[] = {
     {"type", T::kEnum, "", "", "lidar | depth", "the defaults below are the type's", kRequired},
+    {"preset", T::kEnum, "", "", "vlp16 | d435",
+     "a real sensor's density, its type's (vlp16 a lidar of 16 x 1800 beams, d435 a depth camera "
+     "of 640 x 480 pixels, both discretize: true); the other keys override it"},
     {"horizontal_fov", T::kNumber, "deg", "lidar 360, depth 87", "lidar (0, 360], depth (0, 180)",
      ""},
     {"vertical_fov", T::kNumber, "deg", "lidar 30, depth 58", "lidar (0, 180], depth (0, 180)", ""},
@@ -326,6 +329,8 @@ constexpr KeySpec kRange[] = {
      "full angle of a beam's cone"},
     {"min_return_fraction", T::kNumber, "", "0.1", "(0, 1]",
      "of a beam's cone an object must fill to return"},
+    {"discretize", T::kBoolean, "", "false (presets: true)", "",
+     "the map takes one ray per distinct end cell, to its centre (OctoMap's discretised insertion)"},
     {"mount", T::kMap, "", "", "", "the sensor's pose on the body"},
 };
 
