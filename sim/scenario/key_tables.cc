@@ -121,6 +121,8 @@ constexpr KeySpec kPlanner[] = {
     {"resolution", T::kNumber, "m", "1", "> 0", "the grid's cell"},
     {"safety_radius", T::kNumber, "m", "1", ">= 0",
      "obstacles are inflated by this plus the vehicle's collision radius"},
+    {"search", T::kEnum, "", "jps", "jps | astar",
+     "how type astar searches: jump point search (26 neighbours) or plain A*; the same cost"},
     {"astar", T::kMap, "", "", "", "A*'s options"},
     {"apf_aco", T::kMap, "", "", "",
      "the potential-field ant colony's options (also read by apf and aco)"},
