@@ -44,6 +44,7 @@ void validate(const CascadeGains& gains) {
   validateLoop(gains.position, "position");
   validateLoop(gains.attitude, "attitude");
   validateLoop(gains.rate, "rate");
+  gains.terms.observer.validate();
   if (!(gains.max_tilt_rad > 0.0 && gains.max_tilt_rad < std::numbers::pi / 2.0)) {
     throw std::invalid_argument("cascade gains max_tilt_rad is " +
                                 std::to_string(gains.max_tilt_rad) +
@@ -87,6 +88,9 @@ CascadeGains cascadePreset() {
 
 CascadeGains paperPidPreset() {
   CascadeGains g = cascadePreset();
+  // The study's PID: no model of the vehicle beyond its mass, the integral limit a constant.
+  g.terms = ModelTerms{false, false, false, false, {}};
+  g.position.integral_limit = {1.0, 1.0, 1.0};
   g.position.kp = {1.5, 1.5, 2.0};
   g.position.ki = {0.1, 0.1, 0.2};
   g.position.kd = {0.5, 0.5, 0.7};

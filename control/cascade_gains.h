@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "control/disturbance_observer.h"
 #include "control/pid.h"
 
 namespace uavsim::control {
@@ -30,11 +31,30 @@ struct LoopGains {
 // use measured rates (D = kd (v_ref - v), kd (omega_ff - omega)), so their
 // derivative_cutoff_hz is unused; the rate loop differentiates the gyro through the
 // filter.
+// Which terms of the controller's vehicle model the cascade uses (docs/control.md "The
+// model's terms"). cascadePreset() uses all of them; paperPidPreset() none, as the study's PID.
+struct ModelTerms {
+  // The drag model at the reference's velocity relative to the estimated air, in the thrust,
+  // the attitude and the moment (flatness with rotor drag).
+  bool drag_feedforward = true;
+  // Body rates and angular acceleration from the reference's jerk and snap; without it, only
+  // the yaw rate.
+  bool rate_feedforward = true;
+  // The external force and the air, estimated (DisturbanceObserver), replace most of the
+  // position integral: the force is subtracted from the thrust, the air feeds the drag model.
+  bool disturbance_observer = true;
+  // The position integral keeps within what the tilt and thrust leave beside the disturbance
+  // estimate, and holds while the thrust vector is limited; without it, +-integral_limit only.
+  bool budget_anti_windup = true;
+  DisturbanceObserverParams observer;
+};
+
 struct CascadeGains {
   LoopGains position;
   LoopGains attitude;
   LoopGains rate;
   double max_tilt_rad = 0.6;  // limit on the commanded tilt of the thrust vector
+  ModelTerms terms;
 };
 
 // The scalar PID gains of one axis (0, 1, 2) of a loop.

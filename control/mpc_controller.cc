@@ -6,10 +6,18 @@
 #include <string>
 
 namespace uavsim::control {
+namespace {
+
+CascadeGains withoutModelTerms(CascadeGains gains) {
+  gains.terms = ModelTerms{false, false, false, false, {}};
+  return gains;
+}
+
+}  // namespace
 
 MpcController::MpcController(const MpcParams& params, const CascadeGains& gains,
                              const VehicleConfig& vehicle)
-    : mpc_(params), inner_(gains, vehicle) {}
+    : mpc_(params), inner_(withoutModelTerms(gains), vehicle) {}
 
 Eigen::Vector3d MpcController::fallback(const VehicleState& estimate,
                                         const ReferencePoint& ref0) const {
@@ -71,8 +79,7 @@ ControlOutput MpcController::update(const VehicleState& estimate,
   }
   const Eigen::Vector3d a_W = a_hold_W_;
 
-  const ControlOutput out = inner_.updateAcceleration(estimate, a_W, preview.front().yaw_rad,
-                                                      preview.front().yaw_rate_radps, dt_s);
+  const ControlOutput out = inner_.updateAcceleration(estimate, a_W, preview.front(), dt_s);
   if (!out.input_fault) {
     const VehicleConfig& v = inner_.vehicle();
     a_cmd_prev_W_ = out.thrust_W_N / v.mass_kg - Eigen::Vector3d(0.0, 0.0, v.gravity_mps2);

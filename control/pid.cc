@@ -48,20 +48,25 @@ double Pid::update(double setpoint, double measurement, double dt_s) {
   }
   previous_measurement_ = measurement;
   has_previous_ = true;
-  return step(setpoint - measurement, -gains_.kd * filtered_rate_, dt_s);
+  return step(setpoint - measurement, -gains_.kd * filtered_rate_, dt_s, IntegralBound{});
 }
 
 double Pid::updateWithRate(double setpoint, double measurement, double setpoint_rate,
                            double measured_rate, double dt_s) {
+  return updateWithRate(setpoint, measurement, setpoint_rate, measured_rate, dt_s, IntegralBound{});
+}
+
+double Pid::updateWithRate(double setpoint, double measurement, double setpoint_rate,
+                           double measured_rate, double dt_s, const IntegralBound& bound) {
   requireTimeStep(dt_s);
   // Keep the filter's memory current so a later update() does not see a jump.
   previous_measurement_ = measurement;
   has_previous_ = true;
   filtered_rate_ = measured_rate;
-  return step(setpoint - measurement, gains_.kd * (setpoint_rate - measured_rate), dt_s);
+  return step(setpoint - measurement, gains_.kd * (setpoint_rate - measured_rate), dt_s, bound);
 }
 
-double Pid::step(double error, double derivative_term, double dt_s) {
+double Pid::step(double error, double derivative_term, double dt_s, const IntegralBound& bound) {
   p_term_ = gains_.kp * error;
   d_term_ = derivative_term;
   const double limit = gains_.output_limit;
@@ -69,9 +74,10 @@ double Pid::step(double error, double derivative_term, double dt_s) {
   const double increment = gains_.ki * error * dt_s;
   // Conditional integration: while the output is clamped, only integrate out of it.
   const bool deeper = (before >= limit && increment > 0.0) || (before <= -limit && increment < 0.0);
-  if (!deeper) {
+  if (!deeper && !bound.hold) {
     i_term_ = std::clamp(i_term_ + increment, -gains_.integral_limit, gains_.integral_limit);
   }
+  i_term_ = std::clamp(i_term_, bound.lower, bound.upper);
   const double sum = p_term_ + i_term_ + d_term_;
   saturated_ = std::abs(sum) > limit;
   return std::clamp(sum, -limit, limit);

@@ -18,6 +18,15 @@ struct PidGains {
   double derivative_cutoff_hz = 50.0;
 };
 
+// Bounds on the integral term for one update, on top of the gains' +-integral_limit (a caller
+// whose headroom changes from step to step: the cascade's tilt and thrust budget). lower <= 0 <=
+// upper; hold stops the integration (the actuator is at a limit the PID's clamp does not see).
+struct IntegralBound {
+  double lower = -1e300;
+  double upper = 1e300;
+  bool hold = false;
+};
+
 // A scalar PID with anti-windup and derivative on the measurement.
 //
 //   u = clamp(P + I + D, -output_limit, output_limit)
@@ -49,6 +58,10 @@ class Pid {
   // estimator, a body rate from the gyro) instead of differentiating.
   double updateWithRate(double setpoint, double measurement, double setpoint_rate,
                         double measured_rate, double dt_s);
+  // The same, the integral also kept within `bound` (an integral already outside it is
+  // brought back inside).
+  double updateWithRate(double setpoint, double measurement, double setpoint_rate,
+                        double measured_rate, double dt_s, const IntegralBound& bound);
 
   // Forgets the integral, the derivative filter and the previous measurement.
   void reset();
@@ -62,7 +75,7 @@ class Pid {
   bool saturated() const { return saturated_; }
 
  private:
-  double step(double error, double derivative_term, double dt_s);
+  double step(double error, double derivative_term, double dt_s, const IntegralBound& bound);
 
   PidGains gains_;
   double tau_s_;  // derivative filter time constant

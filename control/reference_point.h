@@ -12,6 +12,9 @@ struct ReferencePoint {
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();  // m/s^2
   double yaw_rad = 0.0;                           // heading, z-y-x yaw; any value (wrapped)
   double yaw_rate_radps = 0.0;                    // about z_W
+  // Jerk and snap, for the body-rate and angular-acceleration feedforward (0: none known).
+  Eigen::Vector3d j_W = Eigen::Vector3d::Zero();  // m/s^3
+  Eigen::Vector3d s_W = Eigen::Vector3d::Zero();  // m/s^4
 };
 
 }  // namespace uavsim::control

@@ -18,10 +18,25 @@ struct VehicleConfig {
   double min_rotor_thrust_N = 0.0;
   double max_rotor_thrust_N = 15.0;
 
+  // The controller's model of the aerodynamics (control/aero_model.h, docs/control.md "The
+  // drag model"): the rotor terms of sim/physics/rotor_aero.h summed over four rotors at one
+  // speed, and the body's quadratic drag. Zero switches a term off; the simulator gives the
+  // true vehicle's values unless a study of model mismatch gives others.
+  double kf_N_per_radps2 = 1.25e-5;  // rotor thrust kf w^2: the rotor speed of a thrust
+  Eigen::Vector3d body_drag_N_per_mps2{0.10, 0.10, 0.15};  // F_B = -c .* |v_air| v_air_B
+  double rotor_drag_kg_per_rad = 2.44e-4;                  // k_d, H-force per rotor
+  double induced_inflow_kg_per_rad = 4.75e-4;              // k_z
+  double translational_lift_kg_per_m = 5.47e-3;            // k_h
+  double flapping_kgm_per_rad = 7.3e-6;                    // k_flap
+  // First-order rotor speed lags: the controller's estimate of the thrust the rotors give
+  // while they follow a command (the disturbance observer's and INDI's actuator model).
+  double motor_tau_up_s = 0.03;
+  double motor_tau_down_s = 0.05;
+
   // Throws std::invalid_argument, naming the field and the fix, unless every value is
-  // finite, mass, inertia, gravity, arm and km/kf are > 0, and
-  // 0 <= min_rotor_thrust_N < max_rotor_thrust_N with 4 min < m g < 4 max (it must be
-  // able to hover).
+  // finite, mass, inertia, gravity, arm, km/kf, kf and the motor time constants are > 0, the
+  // aerodynamic coefficients >= 0, and 0 <= min_rotor_thrust_N < max_rotor_thrust_N with
+  // 4 min < m g < 4 max (it must be able to hover).
   void validate() const;
 
   double hoverThrust_N() const { return mass_kg * gravity_mps2; }

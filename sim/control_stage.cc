@@ -13,18 +13,48 @@ control::VehicleConfig controlConfig(const VehicleParams& v) {
   c.km_over_kf_m = v.kmOverKf_m();
   c.min_rotor_thrust_N = v.min_rotor_thrust_N;
   c.max_rotor_thrust_N = v.max_rotor_thrust_N;
+  c.kf_N_per_radps2 = v.kf_N_per_radps2;
+  c.body_drag_N_per_mps2 = v.drag_N_per_mps2;
+  const bool rotor_aero = v.aero.model == AeroModel::kFull;
+  c.rotor_drag_kg_per_rad = rotor_aero ? v.aero.rotor_drag_kg_per_rad : 0.0;
+  c.induced_inflow_kg_per_rad = rotor_aero ? v.aero.induced_inflow_kg_per_rad : 0.0;
+  c.translational_lift_kg_per_m = rotor_aero ? v.aero.translational_lift_kg_per_m : 0.0;
+  c.flapping_kgm_per_rad = rotor_aero ? v.aero.flapping_kgm_per_rad : 0.0;
+  c.motor_tau_up_s = v.motor_tau_up_s;
+  c.motor_tau_down_s = v.motor_tau_down_s;
   return c;
+}
+
+control::ReferencePoint referencePoint(const planning::TrajectorySample& sample) {
+  control::ReferencePoint r;
+  r.p_W = sample.p_W;
+  r.v_W = sample.v_W;
+  r.a_W = sample.a_W;
+  r.yaw_rad = sample.yaw_rad;
+  r.yaw_rate_radps = sample.yaw_rate_radps;
+  return r;
 }
 
 ControlStage::ControlStage(const Scenario& s)
     : every_(s.sim.physics_hz / s.sim.control_hz),
       dt_s_(1.0 / s.sim.physics_hz * every_),
+      rate_feedforward_(s.controller.gains.terms.rate_feedforward),
       controller_(s.controller.gains, controlConfig(s.vehicle)) {
   if (s.controller.preset == ControllerPreset::kMpc) {
     mpc_ = std::make_unique<control::MpcController>(s.controller.mpc, s.controller.gains,
                                                     controlConfig(s.vehicle));
     preview_.resize(static_cast<std::size_t>(s.controller.mpc.horizon_steps) + 1);
   }
+}
+
+void ControlStage::addDerivatives(control::ReferencePoint& ref, const planning::Trajectory& track,
+                                  double t_s) const {
+  if (!rate_feedforward_) return;
+  constexpr double h = kDerivativeStep_s;
+  const Eigen::Vector3d a_plus = track.sample(t_s + h).a_W;
+  const Eigen::Vector3d a_minus = track.sample(t_s - h).a_W;
+  ref.j_W = (a_plus - a_minus) / (2.0 * h);
+  ref.s_W = (a_plus - 2.0 * ref.a_W + a_minus) / (h * h);
 }
 
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
@@ -37,7 +67,10 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
   const double step_s = mpc_->qp().params().step_s;
   for (std::size_t k = 0; k < preview_.size(); ++k) {
     const planning::TrajectorySample r = track.sample(d.t_s + static_cast<double>(k) * step_s);
-    preview_[k] = {r.p_W + dp_W, r.v_W + dv_W, r.a_W + da_W, r.yaw_rad, r.yaw_rate_radps};
+    preview_[k] = referencePoint(r);
+    preview_[k].p_W += dp_W;
+    preview_[k].v_W += dv_W;
+    preview_[k].a_W += da_W;
   }
   preview_[0] = target;
   const control::ControlOutput u = mpc_->update(d.estimate, preview_, dt_s_);

@@ -21,6 +21,9 @@ namespace uavsim::sim {
 // model mismatch would give it values other than the true vehicle's.
 control::VehicleConfig controlConfig(const VehicleParams& vehicle);
 
+// A trajectory sample as the controller's reference point (no jerk or snap).
+control::ReferencePoint referencePoint(const planning::TrajectorySample& sample);
+
 // Stage "control": the cascaded controller (or, with controller.preset mpc, the MPC over the
 // cascade's inner loops) at control_hz, with a zero-order hold between its steps. Reads
 // d.estimate, d.ref and the target; writes d.thrust_cmd_N.
@@ -42,6 +45,14 @@ class ControlStage {
   // body rates (rad/s).
   bool updateRates(FlightData& d, double collective_N, const Eigen::Vector3d& omega_B_radps);
 
+  // Adds the jerk and snap of `track` at t_s to `ref` (its sample there), for the rate
+  // feedforward: central differences of the acceleration over +-kDerivativeStep_s, a step
+  // near the motors' lag, so that a jerk switch becomes a ramp the rotors can follow rather
+  // than a spike. Nothing when the controller feeds no rates forward.
+  void addDerivatives(control::ReferencePoint& ref, const planning::Trajectory& track,
+                      double t_s) const;
+  static constexpr double kDerivativeStep_s = 0.02;
+
   // Wall time of the controller updates.
   const StepTimer& stepTime() const { return step_time_; }
   // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.
@@ -52,6 +63,7 @@ class ControlStage {
  private:
   int every_;  // physics steps per control step
   double dt_s_;
+  bool rate_feedforward_;
   control::CascadeController controller_;
   std::unique_ptr<control::MpcController> mpc_;  // controller.preset mpc only
   std::vector<control::ReferencePoint> preview_;

@@ -216,8 +216,10 @@ void Flight::Impl::controlStep() {
     return;
   }
   d.ref = landing.track().sample(d.t_s);
-  const control::ReferencePoint global{d.ref.p_W, d.ref.v_W, d.ref.a_W, d.ref.yaw_rad,
-                                       d.ref.yaw_rate_radps};
+  control::ReferencePoint global = referencePoint(d.ref);
+  if (command.kind == ExternalCommand::Kind::kNone) {
+    control.addDerivatives(global, landing.track(), d.t_s);
+  }
   const control::ReferencePoint target = command.kind == ExternalCommand::Kind::kPosition
                                              ? command.target
                                              : reactive.adjust(global, d, control.dt_s());

@@ -132,7 +132,7 @@ TEST(CascadeControllerTest, DesiredAttitudeFollowsEveryYawAskedFor) {
 }
 
 TEST(CascadeControllerTest, FeedsForwardReferenceAccelerationAndYawRate) {
-  const VehicleConfig vehicle;
+  const VehicleConfig vehicle = QuadParams{}.controlConfig();  // no drag: the rigid body's terms
   CascadeController controller(cascadePreset(), vehicle);
   const Eigen::Vector3d p(0, 0, 5);
   ReferencePoint ref = holdAt(p);
@@ -145,8 +145,16 @@ TEST(CascadeControllerTest, FeedsForwardReferenceAccelerationAndYawRate) {
   EXPECT_NEAR(std::asin(-R_WD(2, 0)), std::atan(1.0 / 9.80665), 1e-12);
   // The body is still level, so only the vertical part of F is along its thrust axis.
   EXPECT_NEAR(out.collective_N, 2.5 * 9.80665, 1e-12);
-  // Level body: the yaw rate about z_W is a body yaw rate, fed straight through.
-  EXPECT_NEAR(out.omega_B_des.z(), 0.5, 1e-12);
+  // The thrust vector is fixed in the world, so the desired frame turns about its own tilted z
+  // axis such that its yaw grows at 0.5 rad/s: the rate of attitudeFromThrust as the yaw moves,
+  // in the (level) body's axes.
+  const double h = 1e-6;
+  const Eigen::AngleAxisd turn(R_WD.transpose() *
+                               attitudeFromThrust(out.thrust_W_N, ref.yaw_rad + 0.5 * h));
+  const Eigen::Vector3d omega_D = turn.angle() * turn.axis() / h;
+  EXPECT_NEAR((out.omega_B_ff - R_WD * omega_D).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(omega_D.head<2>().norm(), 0.0, 1e-6);
+  EXPECT_NEAR(out.omega_B_des.z(), out.omega_B_ff.z(), 1e-12);
 }
 
 TEST(CascadeControllerTest, TenMetreStepInXSettlesWithoutOvershoot) {

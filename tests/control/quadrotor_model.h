@@ -30,8 +30,26 @@ struct QuadParams {
   double tau_down_s = 0.05;
   double min_rotor_thrust_N = 0.0;
   double max_rotor_thrust_N = 15.0;
-  // Quadratic body drag, N/(m/s)^2, body axes; zero leaves the controller no help.
+  // Quadratic body drag F_B = -c .* v_air_B |v_air| (as the simulator's), N/(m/s)^2, body
+  // axes; zero leaves the controller no help.
   Eigen::Vector3d drag_N_per_mps2 = Eigen::Vector3d::Zero();
+  // Rotor aerodynamics per rotor at its hub (sim/physics/rotor_aero.h); 0 by default.
+  double rotor_drag = 0.0;
+  double induced_inflow = 0.0;
+  double translational_lift = 0.0;
+  double flapping = 0.0;
+  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();  // steady
+
+  // The f450's rotor aerodynamics (docs/vehicle.md) and body drag.
+  QuadParams withF450Aero() const {
+    QuadParams q = *this;
+    q.drag_N_per_mps2 = {0.10, 0.10, 0.15};
+    q.rotor_drag = 2.44e-4;
+    q.induced_inflow = 4.75e-4;
+    q.translational_lift = 5.47e-3;
+    q.flapping = 7.3e-6;
+    return q;
+  }
 
   VehicleConfig controlConfig() const {
     VehicleConfig c;
@@ -42,6 +60,14 @@ struct QuadParams {
     c.km_over_kf_m = km / kf;
     c.min_rotor_thrust_N = min_rotor_thrust_N;
     c.max_rotor_thrust_N = max_rotor_thrust_N;
+    c.kf_N_per_radps2 = kf;
+    c.body_drag_N_per_mps2 = drag_N_per_mps2;
+    c.rotor_drag_kg_per_rad = rotor_drag;
+    c.induced_inflow_kg_per_rad = induced_inflow;
+    c.translational_lift_kg_per_m = translational_lift;
+    c.flapping_kgm_per_rad = flapping;
+    c.motor_tau_up_s = tau_up_s;
+    c.motor_tau_down_s = tau_down_s;
     return c;
   }
 };
@@ -61,6 +87,8 @@ class QuadrotorModel {
     const QuadParams& q = params_;
     Eigen::Vector3d force_B = Eigen::Vector3d::Zero();
     Eigen::Vector3d torque_B = Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d R_WB = state_.q_WB.toRotationMatrix();
+    const Eigen::Vector3d v_B = R_WB.transpose() * (state_.v_W - q.wind_W);
     for (int k = 0; k < 4; ++k) {
       const double cmd_N = std::clamp(thrust_cmd_N[k], q.min_rotor_thrust_N, q.max_rotor_thrust_N);
       const double w_cmd = std::sqrt(cmd_N / q.kf);
@@ -75,11 +103,15 @@ class QuadrotorModel {
       const double spin = (k % 2 == 0) ? 1.0 : -1.0;  // +1 counter-clockwise from above
       force_B += f_B;
       torque_B += r_B.cross(f_B) + Eigen::Vector3d(0.0, 0.0, -spin * q.km * w * w);
+      // Each hub in its own air: H-force, inflow and lift at the hub, flapping about it.
+      const Eigen::Vector3d v = v_B + state_.omega_B.cross(r_B);
+      const Eigen::Vector3d aero_B(
+          -q.rotor_drag * w * v.x(), -q.rotor_drag * w * v.y(),
+          -q.induced_inflow * w * v.z() + q.translational_lift * (v.x() * v.x() + v.y() * v.y()));
+      force_B += aero_B;
+      torque_B += r_B.cross(aero_B) + q.flapping * w * Eigen::Vector3d(v.y(), -v.x(), 0.0);
     }
-    const Eigen::Matrix3d R_WB = state_.q_WB.toRotationMatrix();
-    const Eigen::Vector3d v_B = R_WB.transpose() * state_.v_W;
-    const Eigen::Vector3d drag_B =
-        -q.drag_N_per_mps2.cwiseProduct(v_B.cwiseAbs().cwiseProduct(v_B));
+    const Eigen::Vector3d drag_B = -q.drag_N_per_mps2.cwiseProduct(v_B) * v_B.norm();
     const Eigen::Vector3d a_W =
         (R_WB * (force_B + drag_B)) / q.mass_kg - Eigen::Vector3d(0.0, 0.0, q.gravity_mps2);
     state_.v_W += a_W * dt_s;
