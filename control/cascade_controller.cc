@@ -48,6 +48,7 @@ CascadeController::CascadeController(const CascadeGains& gains, const VehicleCon
       mixer_(vehicle_.arm_length_m, vehicle_.km_over_kf_m, vehicle_.min_rotor_thrust_N,
              vehicle_.max_rotor_thrust_N),
       position_pid_(makePids(gains_.position)),
+      descent_pid_(makePids(gains_.final_descent.value_or(gains_.position))),
       attitude_pid_(makePids(gains_.attitude)),
       rate_pid_(makePids(gains_.rate)),
       actuators_(vehicle_),
@@ -105,8 +106,9 @@ ControlOutput CascadeController::update(const VehicleState& estimate, const Refe
   observe(estimate, dt_s);
   // Position loop: acceleration from the error, damped by the velocity error.
   for (int i = 0; i < 3; ++i) {
-    out.a_W_des[i] = position_pid_[i].updateWithRate(ref.p_W[i], estimate.p_W[i], ref.v_W[i],
-                                                     estimate.v_W[i], dt_s, budget(i)) +
+    Pid& pid = final_descent_ ? descent_pid_[i] : position_pid_[i];
+    out.a_W_des[i] = pid.updateWithRate(ref.p_W[i], estimate.p_W[i], ref.v_W[i], estimate.v_W[i],
+                                        dt_s, budget(i)) +
                      ref.a_W[i];
   }
   attitudeAndRate(estimate, ref, dt_s, out);
@@ -250,10 +252,23 @@ void CascadeController::rateLoop(const VehicleState& estimate, double dt_s, Cont
   last_command_N_ = out.rotor_thrust_N;
 }
 
+void CascadeController::setFinalDescent(bool final_descent) {
+  if (final_descent == final_descent_) return;
+  for (int i = 0; i < 3; ++i) {
+    if (final_descent) {
+      descent_pid_[i].takeIntegralFrom(position_pid_[i]);
+    } else {
+      position_pid_[i].takeIntegralFrom(descent_pid_[i]);
+    }
+  }
+  final_descent_ = final_descent;
+}
+
 void CascadeController::reset() {
-  for (auto* loop : {&position_pid_, &attitude_pid_, &rate_pid_}) {
+  for (auto* loop : {&position_pid_, &descent_pid_, &attitude_pid_, &rate_pid_}) {
     for (Pid& pid : *loop) pid.reset();
   }
+  final_descent_ = false;
   observer_.reset();
   actuators_ = ActuatorModel(vehicle_);
   last_command_N_.setConstant(vehicle_.hoverThrust_N() / 4.0);

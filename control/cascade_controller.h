@@ -91,6 +91,10 @@ class CascadeController {
   // Forgets every integral and filter, as before the first update.
   void reset();
 
+  // From now on (true) the position loop flies with gains.final_descent, if the gains have it,
+  // until set false; the integral term carries over both ways.
+  void setFinalDescent(bool final_descent);
+
   const CascadeGains& gains() const { return gains_; }
   const VehicleConfig& vehicle() const { return vehicle_; }
   const Mixer& mixer() const { return mixer_; }
@@ -109,6 +113,8 @@ class CascadeController {
   VehicleConfig vehicle_;
   Mixer mixer_;
   std::array<Pid, 3> position_pid_;
+  std::array<Pid, 3> descent_pid_;  // gains.final_descent (or position)
+  bool final_descent_ = false;
   std::array<Pid, 3> attitude_pid_;
   std::array<Pid, 3> rate_pid_;
   ActuatorModel actuators_;

@@ -44,6 +44,7 @@ void validate(const CascadeGains& gains) {
   validateLoop(gains.position, "position");
   validateLoop(gains.attitude, "attitude");
   validateLoop(gains.rate, "rate");
+  if (gains.final_descent) validateLoop(*gains.final_descent, "final_descent");
   gains.terms.observer.validate();
   if (!(gains.max_tilt_rad > 0.0 && gains.max_tilt_rad < std::numbers::pi / 2.0)) {
     throw std::invalid_argument("cascade gains max_tilt_rad is " +
@@ -56,13 +57,13 @@ CascadeGains cascadePreset() {
   // docs/control.md explains every value; the tuning was done on the f450 in
   // tests/control/quadrotor_model.h (500 Hz control, 1 kHz physics, motor lag).
   CascadeGains g;
-  // Position: critically damped-ish PD (s^2 + 4.5 s + 4.5) with a small integral for
-  // wind and drag; the integral limit bounds a large step's overshoot to about
-  // integral_limit / kp = 0.22 m.
+  // Position: critically damped-ish PD (s^2 + 4.5 s + 4.5). Wind and drag are the drag
+  // model's and the disturbance observer's; the small integral trims what they cannot see (an
+  // accelerometer bias), within the tilt and thrust budget they leave (budget_anti_windup).
   g.position.kp = {4.5, 4.5, 4.5};
-  g.position.ki = {0.5, 0.5, 0.5};
+  g.position.ki = {0.1, 0.1, 0.1};
   g.position.kd = {4.5, 4.5, 4.5};
-  g.position.integral_limit = {1.0, 1.0, 1.0};
+  g.position.integral_limit = {1e9, 1e9, 1e9};
   g.position.output_limit = {6.0, 6.0, 6.0};
 
   // Attitude: proportional, bandwidth about 10 rad/s roll/pitch, 4 rad/s yaw (yaw
@@ -83,6 +84,13 @@ CascadeGains cascadePreset() {
   g.rate.derivative_cutoff_hz = 30.0;
 
   g.max_tilt_rad = 0.6;
+
+  // A landing's final descent: stiffer, stiffest along z, where thrust acts without the
+  // attitude loop in between (docs/control.md "Precision landing").
+  LoopGains descent = g.position;
+  descent.kp = {16.0, 16.0, 30.0};
+  descent.kd = {8.0, 8.0, 12.0};
+  g.final_descent = descent;
   return g;
 }
 
@@ -91,6 +99,7 @@ CascadeGains paperPidPreset() {
   // The study's PID: no model of the vehicle beyond its mass, the integral limit a constant.
   g.terms = ModelTerms{false, false, false, false, {}};
   g.position.integral_limit = {1.0, 1.0, 1.0};
+  g.final_descent.reset();
   g.position.kp = {1.5, 1.5, 2.0};
   g.position.ki = {0.1, 0.1, 0.2};
   g.position.kd = {0.5, 0.5, 0.7};

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "control/disturbance_observer.h"
@@ -55,6 +56,9 @@ struct CascadeGains {
   LoopGains rate;
   double max_tilt_rad = 0.6;  // limit on the commanded tilt of the thrust vector
   ModelTerms terms;
+  // The position loop in a landing's final descent (CascadeController::setFinalDescent), a
+  // precision-landing schedule of the preset's gains; none keeps `position` throughout.
+  std::optional<LoopGains> final_descent;
 };
 
 // The scalar PID gains of one axis (0, 1, 2) of a loop.

@@ -10,7 +10,7 @@ namespace uavsim::control {
 struct DisturbanceObserverParams {
   // The force estimate follows the force the model misses as a first-order low-pass of this
   // time constant.
-  double force_time_constant_s = 0.1;
+  double force_time_constant_s = 0.02;
   // The same for the moment, faster: the rate loop it feeds is.
   double moment_time_constant_s = 0.05;
   // The air estimate moves so that the drag model explains the horizontal force it misses,
@@ -25,10 +25,13 @@ struct DisturbanceObserverParams {
 // motion (docs/control.md "The disturbance observer"). The translational model is
 //   m v' = R_WB (T e_z + F_aero(R_WB^T (v - w), w_r(T))) - m g e_z + d,
 // with T the collective the rotors give (the caller's actuator model), F_aero the drag model
-// of aero_model.h, w the wind (horizontal) and d what the model misses. A momentum observer
-// (De Luca and Mattone 2005) gives d without differentiating the velocity:
+// of aero_model.h, w the wind (horizontal) and d what the model misses. With an accelerometer
+// (the estimate's f_B) d_hat is the first-order low-pass, time constant force_time_constant_s,
+// of m R_WB f_B - R_WB (T e_z + F_aero): the measured force less the modelled one, gravity
+// apart. Without one a momentum observer (De Luca and Mattone 2005) gives d from the velocity
+// without differentiating it:
 //   p' = F_model + d_hat,   d_hat = K (m v - p),   K = 1 / force_time_constant_s,
-// so d_hat is the first-order low-pass of m v' - F_model. The wind estimate then takes a damped
+// so d_hat is the same low-pass of m v' - F_model. The wind estimate then takes a damped
 // Gauss-Newton step against the horizontal part of d_hat through the model's air Jacobian,
 // scaled by dt / wind_time_constant_s, so that the drag model at v - w explains what it can and
 // d_hat keeps the rest (a mass error, a vertical gust, a wrong drag coefficient's remainder).

@@ -225,6 +225,7 @@ VehicleState EkfEstimator::estimate() const {
   s.v_W = v_W_;
   s.q_WB = q_WB_;
   s.omega_B = last_gyro_B_ - b_g_B_;
+  s.f_B = last_accel_B_ - b_a_B_;
   return s;
 }
 

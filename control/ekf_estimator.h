@@ -75,7 +75,8 @@ class EkfEstimator {
   // the buffer (about 1 s).
   bool correctPosition(const Eigen::Vector3d& p_meas_W, double sigma_m, double t_measured_s);
 
-  // The nominal state; omega_B is the last gyro sample minus the estimated gyro bias.
+  // The nominal state; omega_B and f_B are the last gyro and accelerometer samples minus the
+  // estimated biases.
   VehicleState estimate() const;
   const Covariance& covariance() const { return P_; }
   double time_s() const { return time_s_; }

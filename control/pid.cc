@@ -83,6 +83,10 @@ double Pid::step(double error, double derivative_term, double dt_s, const Integr
   return std::clamp(sum, -limit, limit);
 }
 
+void Pid::takeIntegralFrom(const Pid& other) {
+  i_term_ = std::clamp(other.i_term_, -gains_.integral_limit, gains_.integral_limit);
+}
+
 void Pid::reset() {
   i_term_ = 0.0;
   p_term_ = 0.0;

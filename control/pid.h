@@ -65,6 +65,9 @@ class Pid {
 
   // Forgets the integral, the derivative filter and the previous measurement.
   void reset();
+  // Takes over another PID's integral term (clamped to this one's limit): a gain schedule that
+  // switches PIDs without a bump.
+  void takeIntegralFrom(const Pid& other);
 
   const PidGains& gains() const { return gains_; }
   // The terms of the last update, before the output clamp (for logs and tests).

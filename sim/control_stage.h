@@ -53,6 +53,10 @@ class ControlStage {
                       double t_s) const;
   static constexpr double kDerivativeStep_s = 0.02;
 
+  // A landing's final descent has begun (true) or not: the position loop's schedule
+  // (CascadeController::setFinalDescent).
+  void setFinalDescent(bool final_descent) { controller_.setFinalDescent(final_descent); }
+
   // Wall time of the controller updates.
   const StepTimer& stepTime() const { return step_time_; }
   // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.

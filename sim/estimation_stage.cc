@@ -34,7 +34,8 @@ EstimationStage::EstimationStage(const Scenario& s, const RigidState& x0)
 void EstimationStage::update(FlightData& d) {
   const RigidState& x = d.x;
   if (!use_ekf_) {
-    d.estimate = {x.p_W, x.v_W, x.q_WB, x.omega_B};
+    d.estimate = {x.p_W, x.v_W, x.q_WB, x.omega_B,
+                  x.q_WB.conjugate() * (d.a_W + Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2))};
     return;
   }
   if (const std::optional<ImuSample> m = imu_.update(d.t_s, x.q_WB, x.omega_B, d.a_W)) {

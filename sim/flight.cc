@@ -224,6 +224,7 @@ void Flight::Impl::controlStep() {
                                              ? command.target
                                              : reactive.adjust(global, d, control.dt_s());
   estimation.recordError(d);
+  control.setFinalDescent(landing.phase() == LandingPhase::Phase::kDescending);
   bool accepted = true;
   switch (command.kind) {
     case ExternalCommand::Kind::kNone:

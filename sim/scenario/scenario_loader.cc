@@ -401,8 +401,10 @@ TrajectoryParams readTrajectory(const MapReader& s) {
 }
 
 ControllerParams readController(const MapReader& s) {
-  const MapReader r = s.map("controller", {"preset", "estimator", "reactive", "avoidance",
-                                           "position", "attitude", "rate", "max_tilt_deg", "mpc"});
+  const MapReader r =
+      s.map("controller", {"preset", "estimator", "reactive", "avoidance", "position", "attitude",
+                           "rate", "max_tilt_deg", "mpc", "feedforward", "disturbance_observer",
+                           "integral_budget", "final_descent"});
   ControllerParams c;
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
                                         {{"cascade", ControllerPreset::kCascade},
@@ -426,9 +428,32 @@ ControllerParams readController(const MapReader& s) {
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);
+  // A landing's final descent: the preset's schedule, or the position loop where it has none.
+  if (r.has("final_descent") || c.gains.final_descent) {
+    control::LoopGains descent = c.gains.final_descent.value_or(c.gains.position);
+    readLoop(r, "final_descent", descent);
+    c.gains.final_descent = descent;
+  }
   c.gains.max_tilt_rad = r.number("max_tilt_deg", c.gains.max_tilt_rad / kDegToRad,
                                   {0.0, 80.0, true, false, "an angle in (0, 80] degrees"}) *
                          kDegToRad;
+  // The vehicle model's terms (docs/control.md "The model's terms"), over the preset's.
+  control::ModelTerms& terms = c.gains.terms;
+  const MapReader ff = r.map("feedforward", {"drag", "rates"});
+  terms.drag_feedforward = ff.boolean("drag", terms.drag_feedforward);
+  terms.rate_feedforward = ff.boolean("rates", terms.rate_feedforward);
+  const MapReader ob =
+      r.map("disturbance_observer",
+            {"enabled", "force_time_constant", "moment_time_constant", "wind_time_constant"});
+  terms.disturbance_observer = ob.boolean("enabled", terms.disturbance_observer);
+  control::DisturbanceObserverParams& op = terms.observer;
+  op.force_time_constant_s = ob.number("force_time_constant", op.force_time_constant_s,
+                                       {0.0, 100.0, true, false, "a time in (0, 100] s"});
+  op.moment_time_constant_s = ob.number("moment_time_constant", op.moment_time_constant_s,
+                                        {0.0, 100.0, true, false, "a time in (0, 100] s"});
+  op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
+                                      {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
+  terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }

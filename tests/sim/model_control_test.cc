@@ -111,5 +111,22 @@ TEST(ModelControlTest, DisturbanceEstimateAbsorbsA30PercentDragError) {
   }
 }
 
+// The observer closes a fast loop through the controller's actuator model: it must stay stable
+// and accurate when that model, the mass and the inertia are off. (What is left after 12 s is
+// the position integral's slow tail from the wind's onset: about 1 mm.)
+TEST(ModelControlTest, ObserverToleratesAWrongActuatorMassAndInertia) {
+  const VehicleParams truth = vehiclePreset("f450");
+  for (const double factor : {0.5, 2.0}) {
+    control::VehicleConfig model = controlConfig(truth);
+    model.motor_tau_up_s *= factor;
+    model.motor_tau_down_s *= factor;
+    model.mass_kg *= factor > 1.0 ? 1.1 : 0.9;
+    model.inertia_diag_kgm2 *= factor > 1.0 ? 1.3 : 0.7;
+    control::CascadeController controller(control::cascadePreset(), model);
+    const Hold h = holdInWind(controller, truth, windOf(5.0), 12.0);
+    EXPECT_LT(h.max_late_error_m, 2e-3) << "factor " << factor;
+  }
+}
+
 }  // namespace
 }  // namespace uavsim::sim
