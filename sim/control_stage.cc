@@ -45,6 +45,15 @@ ControlStage::ControlStage(const Scenario& s)
                                                     controlConfig(s.vehicle));
     preview_.resize(static_cast<std::size_t>(s.controller.mpc.horizon_steps) + 1);
   }
+  if (s.controller.preset == ControllerPreset::kIndi) {
+    indi_ = std::make_unique<control::IndiController>(s.controller.gains, s.controller.indi,
+                                                      controlConfig(s.vehicle));
+  }
+}
+
+void ControlStage::setFinalDescent(bool final_descent) {
+  controller_.setFinalDescent(final_descent);
+  if (indi_) indi_->setFinalDescent(final_descent);
 }
 
 void ControlStage::addDerivatives(control::ReferencePoint& ref, const planning::Trajectory& track,
@@ -83,7 +92,8 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
 
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target) {
   const std::uint64_t started = step_time_.start();
-  const control::ControlOutput u = controller_.update(d.estimate, target, dt_s_);
+  const control::ControlOutput u = indi_ ? indi_->update(d.estimate, target, dt_s_)
+                                         : controller_.update(d.estimate, target, dt_s_);
   step_time_.stop(started);
   if (u.input_fault) return false;
   d.thrust_cmd_N = u.rotor_thrust_N;

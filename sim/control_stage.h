@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/cascade_controller.h"
+#include "control/indi_controller.h"
 #include "control/mpc_controller.h"
 #include "control/reference_point.h"
 #include "control/vehicle_config.h"
@@ -25,8 +26,8 @@ control::VehicleConfig controlConfig(const VehicleParams& vehicle);
 control::ReferencePoint referencePoint(const planning::TrajectorySample& sample);
 
 // Stage "control": the cascaded controller (or, with controller.preset mpc, the MPC over the
-// cascade's inner loops) at control_hz, with a zero-order hold between its steps. Reads
-// d.estimate, d.ref and the target; writes d.thrust_cmd_N.
+// cascade's inner loops; with indi, INDI) at control_hz, with a zero-order hold between its steps.
+// Reads d.estimate, d.ref and the target; writes d.thrust_cmd_N.
 class ControlStage {
  public:
   explicit ControlStage(const Scenario& scenario);
@@ -55,7 +56,7 @@ class ControlStage {
 
   // A landing's final descent has begun (true) or not: the position loop's schedule
   // (CascadeController::setFinalDescent).
-  void setFinalDescent(bool final_descent) { controller_.setFinalDescent(final_descent); }
+  void setFinalDescent(bool final_descent);
 
   // Wall time of the controller updates.
   const StepTimer& stepTime() const { return step_time_; }
@@ -69,7 +70,8 @@ class ControlStage {
   double dt_s_;
   bool rate_feedforward_;
   control::CascadeController controller_;
-  std::unique_ptr<control::MpcController> mpc_;  // controller.preset mpc only
+  std::unique_ptr<control::MpcController> mpc_;    // controller.preset mpc only
+  std::unique_ptr<control::IndiController> indi_;  // controller.preset indi only
   std::vector<control::ReferencePoint> preview_;
   StepTimer step_time_;
   ErrorStats qp_solve_us_;

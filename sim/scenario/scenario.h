@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/cascade_gains.h"
+#include "control/indi_controller.h"
 #include "control/linear_mpc.h"
 #include "control/reactive_avoidance.h"
 #include "planning/ant_colony.h"
@@ -109,8 +110,10 @@ struct TrajectoryParams {
   double max_jerk_mps3 = 5.0;
 };
 
-// kMpc: the linear MPC of control/linear_mpc.h over the cascade's attitude and rate loops.
-enum class ControllerPreset { kCascade, kPaperPid, kMpc };
+// kMpc: the linear MPC of control/linear_mpc.h over the cascade's attitude and rate loops;
+// kIndi: incremental nonlinear dynamic inversion (control/indi_controller.h) with the cascade's
+// gains.
+enum class ControllerPreset { kCascade, kPaperPid, kMpc, kIndi };
 enum class Estimator { kTruth, kEkf };
 
 struct ControllerParams {
@@ -123,6 +126,7 @@ struct ControllerParams {
   control::ReactiveParams avoidance;
   control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
   control::MpcParams mpc;       // kMpc (controller.mpc)
+  control::IndiParams indi;     // kIndi (controller.indi)
 };
 
 // disturbances.sensors.preset: kGps, the GPS and IMU as given; kVisual, a camera-based

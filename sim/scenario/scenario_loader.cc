@@ -404,12 +404,13 @@ ControllerParams readController(const MapReader& s) {
   const MapReader r =
       s.map("controller", {"preset", "estimator", "reactive", "avoidance", "position", "attitude",
                            "rate", "max_tilt_deg", "mpc", "feedforward", "disturbance_observer",
-                           "integral_budget", "final_descent"});
+                           "integral_budget", "final_descent", "indi"});
   ControllerParams c;
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
                                         {{"cascade", ControllerPreset::kCascade},
                                          {"paper_pid", ControllerPreset::kPaperPid},
-                                         {"mpc", ControllerPreset::kMpc}});
+                                         {"mpc", ControllerPreset::kMpc},
+                                         {"indi", ControllerPreset::kIndi}});
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
@@ -454,6 +455,12 @@ ControllerParams readController(const MapReader& s) {
   op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
                                       {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
   terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
+  if (r.has("indi") && c.preset != ControllerPreset::kIndi) {
+    r.fail(r.value("indi"), "controller.indi applies only with controller.preset: indi");
+  }
+  const MapReader indi = r.map("indi", {"filter_cutoff_hz"});
+  c.indi.filter_cutoff_hz = indi.number("filter_cutoff_hz", c.indi.filter_cutoff_hz,
+                                        {0.0, 1000.0, true, false, "a frequency in (0, 1000] Hz"});
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }

@@ -79,6 +79,7 @@ class QuadrotorModel {
   // Puts the vehicle at `state` with every rotor at hover speed.
   void reset(const VehicleState& state) {
     state_ = state;
+    state_.f_B = state.q_WB.conjugate() * Eigen::Vector3d(0.0, 0.0, params_.gravity_mps2);
     rotor_speed_radps_.fill(std::sqrt(params_.mass_kg * params_.gravity_mps2 / 4.0 / params_.kf));
   }
 
@@ -114,6 +115,8 @@ class QuadrotorModel {
     const Eigen::Vector3d drag_B = -q.drag_N_per_mps2.cwiseProduct(v_B) * v_B.norm();
     const Eigen::Vector3d a_W =
         (R_WB * (force_B + drag_B)) / q.mass_kg - Eigen::Vector3d(0.0, 0.0, q.gravity_mps2);
+    // What an accelerometer reads over the step, as the simulator's truth estimate gives it.
+    state_.f_B = (force_B + drag_B) / q.mass_kg;
     state_.v_W += a_W * dt_s;
     state_.p_W += state_.v_W * dt_s;
     const Eigen::Vector3d& J = q.inertia_diag_kgm2;
