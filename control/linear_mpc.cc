@@ -139,23 +139,29 @@ double LinearMpc::horizontalFace_mps2() const {
 }
 
 Eigen::VectorXd LinearMpc::gradient(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
-                                    const Eigen::Vector3d& d_W,
+                                    const Eigen::Matrix3Xd& d_W,
                                     const std::vector<ReferencePoint>& preview) const {
   const int N = params_.horizon_steps;
   if (static_cast<int>(preview.size()) != N + 1) {
     throw std::invalid_argument("LinearMpc: the preview has " + std::to_string(preview.size()) +
                                 " points; expected horizon_steps + 1 = " + std::to_string(N + 1));
   }
+  if (d_W.cols() != N) {
+    throw std::invalid_argument("LinearMpc: the disturbance has " + std::to_string(d_W.cols()) +
+                                " steps; expected horizon_steps = " + std::to_string(N));
+  }
   const double dt = params_.step_s;
   Eigen::VectorXd w = Eigen::VectorXd::Ones(N);
   w[N - 1] = params_.terminal_weight;
   Eigen::VectorXd f(3 * N);
   for (int axis = 0; axis < 3; ++axis) {
-    Eigen::VectorXd dp(N), dv(N), ar(N);
+    Eigen::VectorXd dp = Gp_ * d_W.row(axis).transpose();
+    Eigen::VectorXd dv = Gv_ * d_W.row(axis).transpose();
+    Eigen::VectorXd ar(N);
     for (int k = 1; k <= N; ++k) {
       const double kt = k * dt;
-      dp[k - 1] = p_W[axis] + kt * v_W[axis] + 0.5 * kt * kt * d_W[axis] - preview[k].p_W[axis];
-      dv[k - 1] = v_W[axis] + kt * d_W[axis] - preview[k].v_W[axis];
+      dp[k - 1] += p_W[axis] + kt * v_W[axis] - preview[k].p_W[axis];
+      dv[k - 1] += v_W[axis] - preview[k].v_W[axis];
       ar[k - 1] = preview[k - 1].a_W[axis];
     }
     f.segment(axis * N, N) =
@@ -181,13 +187,20 @@ Eigen::VectorXd LinearMpc::predictedVerticalSpeed(double v_z, double d_z,
 MpcSolution LinearMpc::solve(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
                              const Eigen::Vector3d& d_W,
                              const std::vector<ReferencePoint>& preview) {
+  return solveStepwise(p_W, v_W, d_W.replicate(1, params_.horizon_steps), preview);
+}
+
+MpcSolution LinearMpc::solveStepwise(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
+                                     const Eigen::Matrix3Xd& d_W,
+                                     const std::vector<ReferencePoint>& preview) {
   const int N = params_.horizon_steps;
   const double dt = params_.step_s;
   const Eigen::VectorXd f = gradient(p_W, v_W, d_W, preview);
   for (int j = 0; j < 3 * N; ++j) model_->setObjectiveCoefficient(j, f[j]);
   // The vertical speed rows: v_z,k = v_free,k + dt sum_{j<k} a_z,j.
+  const Eigen::VectorXd v_free_z = Gv_ * d_W.row(2).transpose();
   for (int k = 1; k <= N; ++k) {
-    const double v_free = v_W.z() + k * dt * d_W.z();
+    const double v_free = v_W.z() + v_free_z[k - 1];
     const double hi = std::max(params_.max_climb_speed_mps,
                                v_free - k * dt * params_.max_down_accel_mps2 + kSlack);
     const double lo = std::min(-params_.max_descent_speed_mps,

@@ -12,8 +12,9 @@ namespace uavsim::control {
 
 // The linear MPC of the translational dynamics (docs/control.md "Model predictive control").
 // Each axis is a double integrator driven by the commanded acceleration a_k, held for step_s,
-// plus a constant disturbance acceleration d (drag and wind, estimated by the caller):
-//   p_{k+1} = p_k + step_s v_k + step_s^2 / 2 (a_k + d),   v_{k+1} = v_k + step_s (a_k + d).
+// plus a disturbance acceleration d_k (drag and wind, predicted by the caller; constant, or one
+// per step):
+//   p_{k+1} = p_k + step_s v_k + step_s^2 / 2 (a_k + d_k),   v_{k+1} = v_k + step_s (a_k + d_k).
 // Cost over k = 1..N (N = horizon_steps), the last step weighted terminal_weight times:
 //   sum_k  qp |p_k - p_ref,k|^2 + qv |v_k - v_ref,k|^2  +  sum_{k<N} r |a_k - a_ref,k|^2.
 // Constraints: |a_x|, |a_y| and |a_x +- a_y| / sqrt(2) within max_horizontal_accel cos(pi / 8)
@@ -70,12 +71,16 @@ class LinearMpc {
   // preview[k] is the reference at t + k step_s, k = 0..N (N + 1 points; a_W of 0..N-1 used).
   MpcSolution solve(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
                     const Eigen::Vector3d& d_W, const std::vector<ReferencePoint>& preview);
+  // The same with d_k in column k of d_W (3 x N, k = 0..N-1).
+  MpcSolution solveStepwise(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
+                            const Eigen::Matrix3Xd& d_W,
+                            const std::vector<ReferencePoint>& preview);
 
   // The QP's objective 1/2 U^T H U + f^T U for U = [a_x,0..N-1, a_y,..., a_z,...] (for tests:
   // without constraints U = -H^-1 f).
   const Eigen::MatrixXd& hessian() const { return H_; }
   Eigen::VectorXd gradient(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
-                           const Eigen::Vector3d& d_W,
+                           const Eigen::Matrix3Xd& d_W,
                            const std::vector<ReferencePoint>& preview) const;
   // The predicted vertical speeds v_z,1..N of a plan (for tests of the speed bound).
   Eigen::VectorXd predictedVerticalSpeed(double v_z, double d_z, const Eigen::Matrix3Xd& a_W) const;

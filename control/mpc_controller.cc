@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/aero_model.h"
+
 namespace uavsim::control {
 namespace {
 
@@ -17,13 +19,27 @@ CascadeGains withoutModelTerms(CascadeGains gains) {
 
 MpcController::MpcController(const MpcParams& params, const CascadeGains& gains,
                              const VehicleConfig& vehicle)
-    : mpc_(params), inner_(withoutModelTerms(gains), vehicle) {}
+    : mpc_(params),
+      inner_(withoutModelTerms(gains), vehicle),
+      drag_prediction_(gains.terms.drag_feedforward),
+      rotor_speed_radps_(rotorSpeed_radps(inner_.vehicle(), inner_.vehicle().hoverThrust_N())),
+      d_steps_W_(Eigen::Matrix3Xd::Zero(3, params.horizon_steps)) {}
+
+Eigen::Vector3d MpcController::airAcceleration_W(const Eigen::Matrix3d& R_WB,
+                                                 const Eigen::Vector3d& v_W) const {
+  if (!drag_prediction_) return Eigen::Vector3d::Zero();
+  const VehicleConfig& v = inner_.vehicle();
+  return R_WB *
+         aeroWrench_B(v, R_WB.transpose() * v_W, rotor_speed_radps_, Eigen::Vector3d::Zero())
+             .force_B /
+         v.mass_kg;
+}
 
 Eigen::Vector3d MpcController::fallback(const VehicleState& estimate,
                                         const ReferencePoint& ref0) const {
   const LoopGains& pos = inner_.gains().position;
   Eigen::Vector3d a_W = ref0.a_W + pos.kp.cwiseProduct(ref0.p_W - estimate.p_W) +
-                        pos.kd.cwiseProduct(ref0.v_W - estimate.v_W) - d_W_;
+                        pos.kd.cwiseProduct(ref0.v_W - estimate.v_W) - d_steps_W_.col(0);
   const double face = mpc_.horizontalFace_mps2();
   const double horizontal = a_W.head<2>().norm();
   if (horizontal > face) a_W.head<2>() *= face / horizontal;
@@ -54,8 +70,10 @@ ControlOutput MpcController::update(const VehicleState& estimate,
     return out;
   }
   const MpcParams& p = mpc_.params();
+  const Eigen::Matrix3d R_WB = estimate.q_WB.normalized().toRotationMatrix();
   if (have_previous_) {
-    const Eigen::Vector3d innovation = (estimate.v_W - v_prev_W_) / dt_s - a_cmd_prev_W_;
+    const Eigen::Vector3d innovation =
+        (estimate.v_W - v_prev_W_) / dt_s - a_cmd_prev_W_ - airAcceleration_W(R_WB, v_prev_W_);
     const double alpha = dt_s / (p.disturbance_time_constant_s + dt_s);
     d_W_ += alpha * (innovation - d_W_);
     d_W_ = d_W_.cwiseMax(-p.max_disturbance_mps2).cwiseMin(p.max_disturbance_mps2);
@@ -67,7 +85,10 @@ ControlOutput MpcController::update(const VehicleState& estimate,
     since_solve_s_ = 0.0;
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
-    last_ = mpc_.solve(estimate.p_W, estimate.v_W, d_W_, preview);
+    for (int k = 0; k < mpc_.horizon(); ++k) {
+      d_steps_W_.col(k) = d_W_ + airAcceleration_W(R_WB, k == 0 ? estimate.v_W : preview[k].v_W);
+    }
+    last_ = mpc_.solveStepwise(estimate.p_W, estimate.v_W, d_steps_W_, preview);
     last_solve_us_ = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
     fell_back_ = !last_.optimal;
     a_hold_W_ = last_.a_W.col(0);
@@ -83,6 +104,7 @@ ControlOutput MpcController::update(const VehicleState& estimate,
   if (!out.input_fault) {
     const VehicleConfig& v = inner_.vehicle();
     a_cmd_prev_W_ = out.thrust_W_N / v.mass_kg - Eigen::Vector3d(0.0, 0.0, v.gravity_mps2);
+    rotor_speed_radps_ = rotorSpeed_radps(v, out.collective_N);
     v_prev_W_ = estimate.v_W;
     have_previous_ = true;
   }

@@ -13,8 +13,12 @@ namespace uavsim::control {
 // docs/control.md): LinearMpc's first acceleration, solved by Clp every params.solve_period_s
 // (the MPC's control step) and held in between, fed at every update to the cascade's
 // thrust-vector, attitude and rate loops in place of its position PID. The
-// disturbance d the QP predicts with is the measured minus the commanded acceleration,
-// low-passed (an offset-free MPC: without it, wind and drag leave a steady offset).
+// disturbance d_k the QP predicts with is, with gains.terms.drag_feedforward (the default), the
+// air force of the controller's drag model (aero_model.h, still air, the present attitude and
+// rotor speed) at the reference's velocity of step k, plus what that model misses: the measured
+// minus the commanded acceleration less the modelled air force, low-passed (offset-free: without
+// it, wind and drag leave a steady offset). Without drag_feedforward, d is that low-passed
+// difference alone, the same at every step.
 // A solve that Clp does not report optimal falls back to a PD law on the first reference point
 // (the cascade's position kp and kd), clipped to the QP's acceleration bounds, and starts the
 // next solve from a fresh basis.
@@ -37,6 +41,9 @@ class MpcController {
 
  private:
   Eigen::Vector3d fallback(const VehicleState& estimate, const ReferencePoint& ref0) const;
+  // The modelled air force per unit mass at velocity v_W (still air), at attitude R_WB and the
+  // rotor speed of the last collective (0 without the drag prediction).
+  Eigen::Vector3d airAcceleration_W(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& v_W) const;
 
   LinearMpc mpc_;
   CascadeController inner_;
@@ -47,7 +54,10 @@ class MpcController {
   Eigen::Vector3d a_hold_W_ = Eigen::Vector3d::Zero();
   double last_solve_us_ = 0.0;
   std::size_t fallbacks_ = 0;
-  Eigen::Vector3d d_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d d_W_ = Eigen::Vector3d::Zero();  // what the drag model misses
+  bool drag_prediction_;
+  double rotor_speed_radps_;
+  Eigen::Matrix3Xd d_steps_W_;  // d_k, k = 0..N-1
   bool have_previous_ = false;
   Eigen::Vector3d v_prev_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_cmd_prev_W_ = Eigen::Vector3d::Zero();

@@ -9,7 +9,7 @@ scenario:
   mission: {type: goto, start: [10, 50, 8], goal: [90, 50, 8]}
   planner: {type: astar, resolution: 1.0, safety_radius: 1.0}
   trajectory: {max_speed: 3.0, max_accel: 2.0}
-  controller: {reactive: false}
+  controller: {reactive: false}  # the re-planner alone, not the reactive layer, avoids the trees
   disturbances:
     wind: {mean: [0, 0, 0]}
     sensors:

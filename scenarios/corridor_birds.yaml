@@ -9,7 +9,7 @@ scenario:
   mission: {type: goto, start: [10, 20, 27], goal: [90, 80, 27]}
   planner: {type: astar, resolution: 1.0, safety_radius: 1.5}
   trajectory: {max_speed: 3.0, max_accel: 2.0}
-  controller:
+  controller:  # the EKF fuses the RTK fixes; the reactive layer is what this scenario shows
     estimator: ekf
     reactive: true
     avoidance: {safety_radius: 2.0, horizon: 2.0}

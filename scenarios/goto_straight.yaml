@@ -10,7 +10,6 @@ scenario:
     goal: [40, 30, 15]
   planner: {type: straight}
   trajectory: {max_speed: 3.0, max_accel: 2.0}
-  controller: {preset: cascade}
   disturbances:
     wind: {mean: [1.0, 0.5, 0], gusts: [{start: 8, duration: 2, amplitude: [3, 0, 0]}]}
   sim: {physics_hz: 1000, control_hz: 500, max_time: 60, seed: 1}

@@ -15,7 +15,6 @@ scenario:
     safety_radius: 1.0
     astar: {connectivity: 26, heuristic: octile}
   trajectory: {smoothing: bspline, max_speed: 3.0, max_accel: 2.0}
-  controller: {preset: cascade, estimator: truth}
   disturbances:
     wind: {mean: [2, 0, 0], gusts: [{start: 10, duration: 2, amplitude: [5, 0, 0]}]}
   sim: {physics_hz: 1000, control_hz: 500, max_time: 180, seed: 1}

@@ -7,17 +7,9 @@ scenario:
   mission: {type: land, start: [36, 20, 5], pad: pad_a, approach_height: 3.0, descent_speed: 0.25}
   planner: {type: apf_aco, resolution: 0.5, safety_radius: 0.5}
   trajectory: {max_speed: 2.0, max_accel: 1.5}
-  # A precision-landing tuning of the cascade (docs/control.md): a stiffer position loop,
-  # stiffest along z, where thrust acts without the attitude loop in between. Retuned for the
-  # rotor aerodynamics (docs/vehicle.md): the wind's force is 2 to 8 times the body drag's, so
-  # the horizontal integral needs room for 3 m/s^2 and the loops more stiffness against gusts.
-  # (Before: kp [16, 16, 30], kd [8, 8, 12], ki [6, 6, 20], integral_limit [1, 1, 2],
-  # attitude kp [14, 14, 4].)
-  controller:
-    preset: cascade
-    estimator: ekf
-    position: {kp: [36, 36, 90], kd: [12, 12, 22], ki: [20, 20, 70], integral_limit: [3, 3, 2]}
-    attitude: {kp: [24, 24, 4]}
+  # The default controller's gains (its drag model, disturbance observer and final-descent
+  # schedule need no per-scenario tuning, docs/control.md); the EKF fuses the 5 mm fixes.
+  controller: {estimator: ekf}
   disturbances:
     wind: {mean: [1.0, 0.5, 0], reference_height: 10, turbulence: light}
     sensors:

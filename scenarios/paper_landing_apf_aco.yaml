@@ -2,8 +2,8 @@
 # static obstacles around the pad (the U of walls and the canopy of worlds/landing_site.yaml),
 # each from its own start 11 to 15 m from the pad, west of the U's opening (the study's
 # trajectories are 11.8 to 14.7 m long); planned by the potential-field ant colony, smoothed
-# by the cubic B-spline, tracked by the cascaded PID (the precision-landing tuning of
-# scenarios/landing_apf_aco.yaml), on motion-capture-grade sensing fused with the IMU (the
+# by the cubic B-spline, tracked by the default cascade (with its final-descent schedule, no
+# per-scenario gains), on motion-capture-grade sensing fused with the IMU (the
 # study's practical setup: "VIO or motion capture"). The study gives no wind; chosen: light
 # air (1 m/s, light turbulence) as scenarios/landing_apf_aco.yaml.
 # tools/reproduce_papers.sh flies the 3 runs and writes docs/paper_results.md.
@@ -13,11 +13,7 @@ scenario:
   mission: {type: land, start: [9, 20, 4], pad: pad_a, approach_height: 3.0, descent_speed: 0.25}
   planner: {type: apf_aco, resolution: 0.5, safety_radius: 0.5}
   trajectory: {max_speed: 2.0, max_accel: 1.5}
-  controller:
-    preset: cascade
-    estimator: ekf
-    position: {kp: [36, 36, 90], kd: [12, 12, 22], ki: [20, 20, 70], integral_limit: [3, 3, 2]}
-    attitude: {kp: [24, 24, 4]}
+  controller: {estimator: ekf}  # the default gains; the EKF fuses the 5 mm fixes
   disturbances:
     wind: {mean: [1.0, 0.5, 0], reference_height: 10, turbulence: light}
     sensors:

@@ -6,10 +6,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <iostream>
 #include <optional>
+#include <vector>
 
 #include "control/cascade_controller.h"
 #include "control/cascade_gains.h"
+#include "control/indi_controller.h"
+#include "control/mpc_controller.h"
 #include "sim/control_stage.h"
 #include "sim/physics/motor_model.h"
 #include "sim/physics/physics_world.h"
@@ -126,6 +130,106 @@ TEST(ModelControlTest, ObserverToleratesAWrongActuatorMassAndInertia) {
     const Hold h = holdInWind(controller, truth, windOf(5.0), 12.0);
     EXPECT_LT(h.max_late_error_m, 2e-3) << "factor " << factor;
   }
+}
+
+// An aggressive reference: the lemniscate of Gerono x = A sin(w t), y = (A / 2) sin(2 w t) at
+// 20 m, A = 20 m, 10 m/s at its centre (w = 10 / (A sqrt 2)), up to 5 m/s^2, in still air, with
+// its jerk and snap. The vehicle starts on it at speed.
+control::ReferencePoint lemniscate(double t_s) {
+  constexpr double A = 20.0;
+  const double w = 10.0 / (A * std::sqrt(2.0));
+  const double s1 = std::sin(w * t_s), c1 = std::cos(w * t_s);
+  const double s2 = std::sin(2 * w * t_s), c2 = std::cos(2 * w * t_s);
+  control::ReferencePoint r;
+  r.p_W = {A * s1, 0.5 * A * s2, 20.0};
+  r.v_W = {A * w * c1, A * w * c2, 0.0};
+  r.a_W = {-A * w * w * s1, -2 * A * w * w * s2, 0.0};
+  r.j_W = {-A * std::pow(w, 3) * c1, -4 * A * std::pow(w, 3) * c2, 0.0};
+  r.s_W = {A * std::pow(w, 4) * s1, 8 * A * std::pow(w, 4) * s2, 0.0};
+  return r;
+}
+
+// RMS position error over the second and third laps of the lemniscate, the true state (and the
+// specific force of the last control step) fed back to `update`.
+template <typename Update>
+double lemniscateRms_m(Update update, const VehicleParams& truth) {
+  const double dt_s = kPhysicsDt * kPhysicsPerControl;
+  const double lap_s = 2 * M_PI * 20.0 * std::sqrt(2.0) / 10.0;
+  RigidState x0;
+  x0.p_W = lemniscate(0.0).p_W;
+  x0.v_W = lemniscate(0.0).v_W;
+  PhysicsWorld world(truth, std::nullopt, x0, kPhysicsDt);
+  MotorModel motors(truth, kPhysicsDt);
+  motors.reset(motors.hoverSpeed_radps());
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  double sum_m2 = 0.0;
+  int n = 0;
+  const int steps = static_cast<int>(std::lround(3 * lap_s / dt_s));
+  for (int i = 0; i < steps; ++i) {
+    const RigidState x = world.state();
+    const control::VehicleState s{x.p_W, x.v_W, x.q_WB, x.omega_B,
+                                  x.q_WB.conjugate() * (a_W + Eigen::Vector3d(0, 0, 9.80665))};
+    const control::ControlOutput u = update(s, lemniscate(i * dt_s), dt_s);
+    for (int j = 0; j < kPhysicsPerControl; ++j) {
+      motors.step(u.rotor_thrust_N);
+      world.step(motors.speed_radps(), motors.acceleration_radps2(), Eigen::Vector3d::Zero());
+    }
+    a_W = (world.state().v_W - x.v_W) / dt_s;
+    if (i * dt_s >= lap_s) {
+      sum_m2 += (world.state().p_W - lemniscate((i + 1) * dt_s).p_W).squaredNorm();
+      ++n;
+    }
+  }
+  return std::sqrt(sum_m2 / n);
+}
+
+// As Faessler et al. (RA-L 2018) found on their vehicle, the rotor-drag-aware feedforward
+// alone (no integral, no observer) at least halves the RMS error of the same loops at 10 m/s;
+// the default cascade and INDI beside it. Printed for docs/control.md.
+TEST(ModelControlTest, DragFeedforwardHalvesTheErrorOnAnAggressiveLemniscate) {
+  const VehicleParams truth = vehiclePreset("f450");
+  const auto cascadeRms = [&](const control::CascadeGains& g) {
+    control::CascadeController c(g, controlConfig(truth));
+    return lemniscateRms_m([&](auto&&... a) { return c.update(a...); }, truth);
+  };
+  control::CascadeGains no_drag = feedforwardOnly();
+  no_drag.terms.drag_feedforward = false;
+  const double no_drag_m = cascadeRms(no_drag);
+  const double drag_ff_m = cascadeRms(feedforwardOnly());
+  control::CascadeGains defaults = control::cascadePreset();
+  defaults.max_tilt_rad = 0.8;
+  const double default_m = cascadeRms(defaults);
+  control::IndiController indi(defaults, control::IndiParams{}, controlConfig(truth));
+  const double indi_m = lemniscateRms_m([&](auto&&... a) { return indi.update(a...); }, truth);
+  // The MPC, its prediction with and without the drag model.
+  const auto mpcRms = [&](bool drag) {
+    control::CascadeGains g = defaults;
+    g.terms.drag_feedforward = drag;
+    control::MpcParams params;  // its bound as wide as the tilt limit's, as the cascade's
+    params.max_horizontal_accel_mps2 = controlConfig(truth).gravity_mps2 * std::tan(g.max_tilt_rad);
+    control::MpcController mpc(params, g, controlConfig(truth));
+    std::vector<control::ReferencePoint> preview(mpc.qp().horizon() + 1);
+    double t_s = 0.0;
+    return lemniscateRms_m(
+        [&](const control::VehicleState& s, const control::ReferencePoint&, double dt_s) {
+          for (std::size_t k = 0; k < preview.size(); ++k) {
+            preview[k] = lemniscate(t_s + k * mpc.qp().params().step_s);
+          }
+          t_s += dt_s;
+          return mpc.update(s, preview, dt_s);
+        },
+        truth);
+  };
+  const double mpc_m = mpcRms(false);
+  const double mpc_drag_m = mpcRms(true);
+  std::cout << "lemniscate 10 m/s RMS error, m: PD + flat feedforward without drag " << no_drag_m
+            << ", with the drag model " << drag_ff_m << ", default cascade " << default_m
+            << ", indi " << indi_m << ", mpc without drag " << mpc_m << ", with " << mpc_drag_m
+            << "\n";
+  EXPECT_LT(drag_ff_m, 0.5 * no_drag_m);
+  EXPECT_LT(default_m, drag_ff_m);
+  EXPECT_LT(indi_m, no_drag_m);
+  EXPECT_LT(mpc_drag_m, mpc_m);
 }
 
 }  // namespace
