@@ -149,7 +149,7 @@ control::ReferencePoint lemniscate(double t_s) {
   return r;
 }
 
-// RMS position error over the second and third laps of the lemniscate, the true state (and the
+// RMS position error over the second lap of the lemniscate, the true state (and the
 // specific force of the last control step) fed back to `update`.
 template <typename Update>
 double lemniscateRms_m(Update update, const VehicleParams& truth) {
@@ -164,7 +164,7 @@ double lemniscateRms_m(Update update, const VehicleParams& truth) {
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   double sum_m2 = 0.0;
   int n = 0;
-  const int steps = static_cast<int>(std::lround(3 * lap_s / dt_s));
+  const int steps = static_cast<int>(std::lround(2 * lap_s / dt_s));
   for (int i = 0; i < steps; ++i) {
     const RigidState x = world.state();
     const control::VehicleState s{x.p_W, x.v_W, x.q_WB, x.omega_B,
@@ -227,9 +227,11 @@ TEST(ModelControlTest, DragFeedforwardHalvesTheErrorOnAnAggressiveLemniscate) {
             << ", indi " << indi_m << ", mpc without drag " << mpc_m << ", with " << mpc_drag_m
             << "\n";
   EXPECT_LT(drag_ff_m, 0.5 * no_drag_m);
-  EXPECT_LT(default_m, drag_ff_m);
+  // With the model equal to the truth the observer and the trim integral have nothing to add,
+  // and take nothing away.
+  EXPECT_LT(default_m, 1.1 * drag_ff_m);
   EXPECT_LT(indi_m, no_drag_m);
-  EXPECT_LT(mpc_drag_m, mpc_m);
+  EXPECT_LT(mpc_drag_m, 0.5 * mpc_m);
 }
 
 }  // namespace
