@@ -8,6 +8,7 @@
 
 #include "control/cascade_controller.h"
 #include "control/cascade_gains.h"
+#include "control/indi_controller.h"
 #include "control/mixer.h"
 #include "control/pid.h"
 
@@ -24,6 +25,7 @@ VehicleState wobble(int k) {
            Eigen::AngleAxisd(0.1 * std::cos(2 * t), Eigen::Vector3d::UnitY()) *
            Eigen::AngleAxisd(0.5 * t, Eigen::Vector3d::UnitZ());
   s.omega_B = {0.3 * std::cos(3 * t), -0.2 * std::sin(2 * t), 0.5};
+  s.f_B = s.q_WB.conjugate() * Eigen::Vector3d(0.2 * std::sin(t), 0.1, 9.81);
   return s;
 }
 
@@ -46,6 +48,26 @@ void BM_CascadeControllerUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_CascadeControllerUpdate);
+
+void BM_IndiControllerUpdate(benchmark::State& state) {
+  IndiController controller(cascadePreset(), IndiParams{}, VehicleConfig{});
+  constexpr int kStates = 1024;
+  VehicleState states[kStates];
+  for (int k = 0; k < kStates; ++k) states[k] = wobble(k);
+  ReferencePoint ref;
+  ref.p_W = {1.0, 0.5, 10.0};
+  ref.v_W = {0.5, 0.0, 0.0};
+  ref.a_W = {0.2, 0.1, 0.0};
+  ref.yaw_rad = 0.3;
+  int k = 0;
+  for (auto _ : state) {
+    const ControlOutput out = controller.update(states[k], ref, 0.002);
+    benchmark::DoNotOptimize(out.rotor_thrust_N);
+    k = (k + 1) & (kStates - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_IndiControllerUpdate);
 
 void BM_MixerMix(benchmark::State& state) {
   const Mixer mixer(0.225, 0.016, 0.0, 15.0);

@@ -368,24 +368,34 @@ def render(s):
     pid, cas, mpc, vis = (ins[n] for n in ("paper_pid", "cascade", "mpc", "visual"))
     w("## Where ours disagrees with the studies, and why")
     w("")
+    ranked = sorted([("the MPC", mpc), ("uavsim's cascade", cas), ("Table 2's gains", pid)],
+                    key=lambda c: c[1]["error_mean_m"]["mean"])
+    first, second, third = [f"{n} ({fmt(c['error_mean_m']['mean'])} m mean, "
+                            f"{fmt(c['error_max_m']['mean'])} m max)" for n, c in ranked]
     w(f"- **The ranking of PID and QP is reversed.** The study has its PID at 0.45 m and the QP "
-      f"method at 0.85 m; here the MPC tracks best ({fmt(mpc['error_mean_m']['mean'])} m mean, "
-      f"{fmt(mpc['error_max_m']['mean'])} m max), then uavsim's cascade "
-      f"({fmt(cas['error_mean_m']['mean'])} / {fmt(cas['error_max_m']['mean'])} m), then "
-      f"Table 2's gains ({fmt(pid['error_mean_m']['mean'])} / "
-      f"{fmt(pid['error_max_m']['mean'])} m). Table 2's position loop, read as acceleration per "
+      f"method at 0.85 m; here {first} tracks best, then {second}, then {third}. "
+      "Table 2's position loop, read as acceleration per "
       "metre of error (docs/control.md, `paper_pid`), is s² + 0.5 s + 1.5: ζ = 0.20 and "
-      "1.2 rad/s, a loop that lags a 3 m/s reference and rings after every gust. The MPC sees "
-      "the planned reference 1.5 s ahead and estimates the wind's push; Clp solved every step "
+      "1.2 rad/s, a loop that lags a 3 m/s reference and rings after every gust, and it has no "
+      "model of the drag. The cascade feeds the reference's drag forward and estimates the "
+      "external force (docs/control.md, \"The model's terms\"); the MPC sees "
+      "the planned reference 1.5 s ahead, predicts with the same drag model and estimates the "
+      "rest of the wind's push, in 0.15 s steps solved at 50 Hz; Clp solved every step "
       "to optimality ("
       f"{int(sum(r['qp_fallbacks'] or 0 for r in s['_data']['inspection']['mpc']))} fallbacks in "
       "all runs), so the study's \"struggled with complex constraints\" did not happen here. "
       "Both our PIDs beat the study's PID numbers (0.45 / 1.2 m).")
+    w("- **What moved when the controller got the vehicle's model** (docs/control.md, \"Accuracy "
+      "under the rotor aerodynamics\"): the cascade's mean / max error was 0.080 / 0.239 m "
+      "before, the MPC's 0.037 / 0.139 m, visual feedback's 0.107 / 0.276 m, and the landing's "
+      "average final RMSEs 0.0075 / 0.0032 m with a hand-tuned block that the landing scenarios "
+      "no longer have. Table 2's PID uses none of the model's terms; its rows do not move.")
     w(f"- **Success rates**: every controller reaches the goal in all 10 runs (the study: 90 % "
       "for QP, 95 % for visual). The planner keeps 1.36 m (safety radius plus the vehicle's "
       "radius) from every obstacle and every controller's maximum error stays below that, so "
       "no run comes near a collision.")
-    w(f"- **Visual feedback** trails the same cascade on GPS, as in the study, but by less: {fmt(vis['error_mean_m']['mean'])} m against the cascade's "
+    by = "less" if vis['error_mean_m']['mean'] / cas['error_mean_m']['mean'] < 0.60 / 0.45 else "more"
+    w(f"- **Visual feedback** trails the same cascade on GPS, as in the study, but by {by}: {fmt(vis['error_mean_m']['mean'])} m against the cascade's "
       f"{fmt(cas['error_mean_m']['mean'])} m on GPS, the same controller. The camera's 80 ms, "
       "25 Hz, 0.12 m at 10 m and 17 % lost frames are bridged by the IMU in the EKF; the "
       "jerk is what suffers most (each delayed, noisy fix pulls the estimate: "
@@ -398,7 +408,7 @@ def render(s):
       "rougher than the MPC, the reverse of the study's 1.2 against 1.5. The reference's jerk is the same for every controller "
       "(the same plan), so only the true motion's can rank controllers.")
     w("- **Computation time**: the study's 15, 25 and 50 ms per step are MATLAB/Simulink "
-      "figures; a cascade update takes microseconds in C++ (bench/control_bench: 0.23 µs of "
+      "figures; a cascade update takes microseconds in C++ (bench/control_bench: about 1 µs of "
       f"CPU), the MPC's QP {fmt(mpc['qp_us']['mean'])} µs per solve with Clp (this shared "
       "machine, under load). The ratio QP / PID, not the milliseconds, is comparable.")
     w(f"- **Energy**: the study's PID uses 15 % less than its QP method \"due to shorter paths "
@@ -414,13 +424,15 @@ def render(s):
       "study's 0.54 m because the APF-ACO planner keeps the safety radius (0.5 m) plus the "
       "vehicle's radius from every wall, and our clearance is measured from the vehicle's "
       "collision sphere (0.36 m); from the vehicle's centre it is "
-      f"{fmt(lt['min_clearance_m']['mean'] + 0.36)} m. The final RMSEs are below the study's "
-      "in every trial (motion-capture-grade sensing, a stiff precision-landing tuning).")
-    w("- **Turbulence**, which the study does not mention, dominates the error when present: "
-      "run 1 (`uavsim run scenarios/paper_inspection_astar_pid.yaml --batch-run 1 --set "
-      "disturbances.wind.turbulence=light`) gives Table 2's PID 1.09 / 2.40 m and a "
-      "departure from the world's bounds past the goal (none: 0.338 / 0.883 m), the cascade "
-      "0.338 / 0.795 m (none: 0.081 / 0.246 m). The scenario therefore flies the study's gusts "
+      f"{fmt(lt['min_clearance_m']['mean'] + 0.36)} m. The landing flies the default cascade "
+      "(its drag model, disturbance observer and final-descent schedule; docs/control.md) on "
+      "motion-capture-grade sensing, with no gains of its own.")
+    w("- **Turbulence**, which the study does not mention, dominates Table 2's PID's error when "
+      "present: run 1 (`uavsim run scenarios/paper_inspection_astar_pid.yaml --batch-run 1 --set "
+      "disturbances.wind.turbulence=light`) gives it 1.09 / 2.40 m and a "
+      "departure from the world's bounds past the goal (none: 0.338 / 0.883 m); the cascade, "
+      "whose disturbance observer takes the turbulence's force as it comes, "
+      "0.026 / 0.074 m (none: 0.025 / 0.085 m). The scenario flies the study's gusts "
       "without turbulence.")
     w("")
     w("Machine-readable copy of the numbers above (read by `--check`):")
