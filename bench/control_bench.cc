@@ -29,8 +29,9 @@ VehicleState wobble(int k) {
   return s;
 }
 
-void BM_CascadeControllerUpdate(benchmark::State& state) {
-  CascadeController controller(cascadePreset(), VehicleConfig{});
+// One update a call over 1024 moving states, a reference 0.5 m/s ahead.
+template <typename Controller>
+void updateLoop(benchmark::State& state, Controller& controller) {
   constexpr int kStates = 1024;
   VehicleState states[kStates];
   for (int k = 0; k < kStates; ++k) states[k] = wobble(k);
@@ -47,25 +48,16 @@ void BM_CascadeControllerUpdate(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_CascadeControllerUpdate(benchmark::State& state) {
+  CascadeController controller(cascadePreset(), VehicleConfig{});
+  updateLoop(state, controller);
+}
 BENCHMARK(BM_CascadeControllerUpdate);
 
 void BM_IndiControllerUpdate(benchmark::State& state) {
   IndiController controller(cascadePreset(), IndiParams{}, VehicleConfig{});
-  constexpr int kStates = 1024;
-  VehicleState states[kStates];
-  for (int k = 0; k < kStates; ++k) states[k] = wobble(k);
-  ReferencePoint ref;
-  ref.p_W = {1.0, 0.5, 10.0};
-  ref.v_W = {0.5, 0.0, 0.0};
-  ref.a_W = {0.2, 0.1, 0.0};
-  ref.yaw_rad = 0.3;
-  int k = 0;
-  for (auto _ : state) {
-    const ControlOutput out = controller.update(states[k], ref, 0.002);
-    benchmark::DoNotOptimize(out.rotor_thrust_N);
-    k = (k + 1) & (kStates - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
+  updateLoop(state, controller);
 }
 BENCHMARK(BM_IndiControllerUpdate);
 

@@ -702,9 +702,12 @@ def readme_data(ctx):
         worlds[w.name] = {"path": w, "doc": doc, "scenarios": []}
     for s in sorted((ROOT / "scenarios").glob("*.yaml")):
         doc = yaml.safe_load(s.read_text())["scenario"]
-        world = pathlib.Path(doc["world"]).name
-        worlds.setdefault(world, {"path": None, "doc": None, "scenarios": []})["scenarios"].append(
-            (s, doc))
+        path = (s.parent / doc["world"]).resolve()
+        world = path.relative_to(ROOT / "worlds").as_posix()
+        if world not in worlds:  # a world in a folder of worlds (worlds/landing_yards/)
+            worlds[world] = {"path": path, "doc": yaml.safe_load(path.read_text())["world"],
+                             "scenarios": []}
+        worlds[world]["scenarios"].append((s, doc))
     lines = ["| world | holds | scenarios that fly in it |", "|---|---|---|"]
     for name, w in worlds.items():
         doc = w["doc"] or {}
