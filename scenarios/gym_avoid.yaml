@@ -9,7 +9,7 @@ scenario:
   mission: {type: goto, start: [10, 50, 3], goal: [90, 50, 3]}
   planner: {type: straight, resolution: 2.0}
   trajectory: {max_speed: 5.0, max_accel: 2.0}
-  controller: {reactive: false}
+  controller: {reactive: false}  # the agent, not the reactive layer, avoids the trees
   disturbances:
     sensors:
       range: {type: lidar, horizontal_beams: 32, vertical_beams: 1, rate_hz: 20, max_range: 15}

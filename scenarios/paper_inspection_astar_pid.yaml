@@ -37,7 +37,7 @@ scenario:
     safety_radius: 1.0
     astar: {connectivity: 26, heuristic: octile}
   trajectory: {smoothing: bspline, max_speed: 3.0, max_accel: 2.0}
-  controller: {preset: paper_pid, estimator: ekf}
+  controller: {preset: paper_pid, estimator: ekf}  # Table 2's; tools/reproduce_papers.py flies each preset
   disturbances:
     wind:
       mean: [2, 0, 0]

@@ -8,7 +8,7 @@ scenario:
   mission: {type: goto, start: [10, 20, 27], goal: [90, 80, 27]}
   planner: {type: astar, resolution: 1.0, safety_radius: 1.5}
   trajectory: {max_speed: 3.0, max_accel: 2.0}
-  controller: {reactive: false}
+  controller: {reactive: false}  # the re-planner, not the reactive layer, goes around it
   disturbances:
     wind: {mean: [0, 1.5, 0]}
     sensors:

@@ -8,7 +8,7 @@ scenario:
   mission: {type: goto, start: [5, 20, 6], goal: [95, 20, 6]}
   planner: {type: astar, resolution: 1.0, safety_radius: 1.0}
   trajectory: {max_speed: 3.0, max_accel: 2.0}
-  controller: {reactive: false}
+  controller: {reactive: false}  # the re-planner, not the reactive layer, goes around it
   disturbances:
     sensors:
       range: {type: lidar, horizontal_beams: 64, vertical_beams: 16, rate_hz: 10,
