@@ -58,10 +58,12 @@ CascadeGains cascadePreset() {
   // tests/control/quadrotor_model.h (500 Hz control, 1 kHz physics, motor lag).
   CascadeGains g;
   // Position: critically damped-ish PD (s^2 + 4.5 s + 4.5). Wind and drag are the drag
-  // model's and the disturbance observer's; the small integral trims what they cannot see (an
-  // accelerometer bias), within the tilt and thrust budget they leave (budget_anti_windup).
+  // model's and the disturbance observer's, so no integral by default: beside a PD this stiff
+  // any ki adds a pole near -ki / kp, whose slow tail (45 s at ki 0.1) is all that a large step
+  // leaves of what the integral took up on the way. A scenario's ki keeps within the tilt and
+  // thrust budget the observer leaves (budget_anti_windup).
   g.position.kp = {4.5, 4.5, 4.5};
-  g.position.ki = {0.1, 0.1, 0.1};
+  g.position.ki = {0.0, 0.0, 0.0};
   g.position.kd = {4.5, 4.5, 4.5};
   g.position.integral_limit = {1e9, 1e9, 1e9};
   g.position.output_limit = {6.0, 6.0, 6.0};

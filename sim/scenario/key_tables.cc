@@ -224,7 +224,8 @@ constexpr KeySpec kIndi[] = {
 // (docs/control.md).
 constexpr KeySpec kPositionLoop[] = {
     {"kp", T::kVec3, "1/s^2", "[4.5, 4.5, 4.5]", ">= 0", "per axis; paper_pid: [1.5, 1.5, 2]"},
-    {"ki", T::kVec3, "1/s^3", "[0.1, 0.1, 0.1]", ">= 0", "paper_pid: [0.1, 0.1, 0.2]"},
+    {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0",
+     "none: the disturbance observer takes the steady force; paper_pid: [0.1, 0.1, 0.2]"},
     {"kd", T::kVec3, "1/s", "[4.5, 4.5, 4.5]", ">= 0", "paper_pid: [0.5, 0.5, 0.7]"},
     {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0",
      "none: the tilt and thrust budget bounds it (integral_budget); paper_pid: [1, 1, 1]"},
@@ -235,7 +236,7 @@ constexpr KeySpec kPositionLoop[] = {
 // The cascade's precision-landing schedule: the position loop's, stiffer.
 constexpr KeySpec kFinalDescentLoop[] = {
     {"kp", T::kVec3, "1/s^2", "[16, 16, 30]", ">= 0", "paper_pid: its position loop's"},
-    {"ki", T::kVec3, "1/s^3", "[0.1, 0.1, 0.1]", ">= 0", ""},
+    {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0", ""},
     {"kd", T::kVec3, "1/s", "[8, 8, 12]", ">= 0", ""},
     {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0", ""},
     {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},

@@ -116,8 +116,7 @@ TEST(ModelControlTest, DisturbanceEstimateAbsorbsA30PercentDragError) {
 }
 
 // The observer closes a fast loop through the controller's actuator model: it must stay stable
-// and accurate when that model, the mass and the inertia are off. (What is left after 12 s is
-// the position integral's slow tail from the wind's onset: about 1 mm.)
+// and accurate when that model, the mass and the inertia are off.
 TEST(ModelControlTest, ObserverToleratesAWrongActuatorMassAndInertia) {
   const VehicleParams truth = vehiclePreset("f450");
   for (const double factor : {0.5, 2.0}) {
