@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/cascade_controller.h"
+#include "control/indi_controller.h"
 #include "control/mpc_controller.h"
 #include "control/reference_point.h"
 #include "control/vehicle_config.h"
@@ -21,9 +22,12 @@ namespace uavsim::sim {
 // model mismatch would give it values other than the true vehicle's.
 control::VehicleConfig controlConfig(const VehicleParams& vehicle);
 
+// A trajectory sample as the controller's reference point (no jerk or snap).
+control::ReferencePoint referencePoint(const planning::TrajectorySample& sample);
+
 // Stage "control": the cascaded controller (or, with controller.preset mpc, the MPC over the
-// cascade's inner loops) at control_hz, with a zero-order hold between its steps. Reads
-// d.estimate, d.ref and the target; writes d.thrust_cmd_N.
+// cascade's inner loops; with indi, INDI) at control_hz, with a zero-order hold between its steps.
+// Reads d.estimate, d.ref and the target; writes d.thrust_cmd_N.
 class ControlStage {
  public:
   explicit ControlStage(const Scenario& scenario);
@@ -42,6 +46,18 @@ class ControlStage {
   // body rates (rad/s).
   bool updateRates(FlightData& d, double collective_N, const Eigen::Vector3d& omega_B_radps);
 
+  // Adds the jerk and snap of `track` at t_s to `ref` (its sample there), for the rate
+  // feedforward: central differences of the acceleration over +-kDerivativeStep_s, a step
+  // near the motors' lag, so that a jerk switch becomes a ramp the rotors can follow rather
+  // than a spike. Nothing when the controller feeds no rates forward.
+  void addDerivatives(control::ReferencePoint& ref, const planning::Trajectory& track,
+                      double t_s) const;
+  static constexpr double kDerivativeStep_s = 0.02;
+
+  // A landing's final descent has begun (true) or not: the position loop's schedule
+  // (CascadeController::setFinalDescent).
+  void setFinalDescent(bool final_descent);
+
   // Wall time of the controller updates.
   const StepTimer& stepTime() const { return step_time_; }
   // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.
@@ -52,8 +68,10 @@ class ControlStage {
  private:
   int every_;  // physics steps per control step
   double dt_s_;
+  bool rate_feedforward_;
   control::CascadeController controller_;
-  std::unique_ptr<control::MpcController> mpc_;  // controller.preset mpc only
+  std::unique_ptr<control::MpcController> mpc_;    // controller.preset mpc only
+  std::unique_ptr<control::IndiController> indi_;  // controller.preset indi only
   std::vector<control::ReferencePoint> preview_;
   StepTimer step_time_;
   ErrorStats qp_solve_us_;

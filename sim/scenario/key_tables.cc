@@ -174,9 +174,10 @@ constexpr KeySpec kTrajectory[] = {
 };
 
 constexpr KeySpec kController[] = {
-    {"preset", T::kEnum, "", "cascade", "cascade | paper_pid | mpc",
-     "cascade: the tuned cascaded PID; paper_pid: the inspection study's Table 2; mpc: a linear "
-     "MPC over the cascade's inner loops (docs/control.md)"},
+    {"preset", T::kEnum, "", "cascade", "cascade | paper_pid | mpc | indi",
+     "cascade: the cascaded PID with the vehicle's drag model and a disturbance observer; "
+     "paper_pid: the inspection study's Table 2; mpc: a linear MPC over the cascade's inner "
+     "loops; indi: incremental nonlinear dynamic inversion (docs/control.md)"},
     {"estimator", T::kEnum, "", "truth", "truth | ekf",
      "what the controller is given: the true state, or the EKF's fusion of IMU and GPS"},
     {"reactive", T::kBoolean, "", "true", "",
@@ -188,15 +189,58 @@ constexpr KeySpec kController[] = {
     {"max_tilt_deg", T::kNumber, "deg", "34.3774677078494", "(0, 80]",
      "the largest tilt the position loop commands (0.6 rad)"},
     {"mpc", T::kMap, "", "", "", "the MPC's parameters", false, "preset=mpc"},
+    {"indi", T::kMap, "", "", "", "INDI's parameters", false, "preset=indi"},
+    {"feedforward", T::kMap, "", "", "", "which model terms are fed forward"},
+    {"disturbance_observer", T::kMap, "", "", "",
+     "the estimate of the external force and the air (cascade, mpc's inner loops)"},
+    {"integral_budget", T::kBoolean, "", "true", "",
+     "the position integral keeps within the tilt and thrust the disturbance estimate leaves "
+     "(false: within position.integral_limit only); paper_pid: false"},
+    {"final_descent", T::kMap, "", "", "",
+     "the position loop's gains in a landing's final descent (over the preset's schedule)"},
+};
+
+constexpr KeySpec kFeedforward[] = {
+    {"drag", T::kBoolean, "", "true", "",
+     "the drag model at the reference's velocity relative to the estimated air, in the thrust, "
+     "attitude and moment (the MPC: in its prediction); paper_pid: false"},
+    {"rates", T::kBoolean, "", "true", "",
+     "body rates and angular acceleration from the reference's jerk and snap; paper_pid: false"},
+};
+
+constexpr KeySpec kDisturbanceObserver[] = {
+    {"enabled", T::kBoolean, "", "true", "", "paper_pid: false"},
+    {"force_time_constant", T::kNumber, "s", "0.02", "(0, 100]",
+     "of the low-pass of the force the model misses"},
+    {"moment_time_constant", T::kNumber, "s", "0.05", "(0, 100]", "the same for the moment"},
+    {"wind_time_constant", T::kNumber, "s", "1", "(0, 1000]",
+     "how fast the air estimate explains the horizontal force the model misses"},
+};
+
+constexpr KeySpec kIndi[] = {
+    {"filter_cutoff_hz", T::kNumber, "Hz", "20", "(0, 1000]",
+     "of the second-order Butterworth filters on the accelerometer, gyro and actuator model"},
 };
 
 // The cascade preset's gains; paper_pid replaces the position loop and the yaw angle loop
 // (docs/control.md).
 constexpr KeySpec kPositionLoop[] = {
     {"kp", T::kVec3, "1/s^2", "[4.5, 4.5, 4.5]", ">= 0", "per axis; paper_pid: [1.5, 1.5, 2]"},
-    {"ki", T::kVec3, "1/s^3", "[0.5, 0.5, 0.5]", ">= 0", "paper_pid: [0.1, 0.1, 0.2]"},
+    {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0",
+     "none: the disturbance observer takes the steady force; paper_pid: [0.1, 0.1, 0.2]"},
     {"kd", T::kVec3, "1/s", "[4.5, 4.5, 4.5]", ">= 0", "paper_pid: [0.5, 0.5, 0.7]"},
-    {"integral_limit", T::kVec3, "m/s^2", "[1, 1, 1]", "> 0", ""},
+    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0",
+     "none: the tilt and thrust budget bounds it (integral_budget); paper_pid: [1, 1, 1]"},
+    {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},
+    {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
+     "unused: the derivative is the measured velocity's"},
+};
+// The cascade's precision-landing schedule: the position loop's, stiffer.
+constexpr KeySpec kFinalDescentLoop[] = {
+    {"kp", T::kVec3, "1/s^2", "[16, 16, 30]", ">= 0", "paper_pid: its position loop's"},
+    {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0", ""},
+    {"kd", T::kVec3, "1/s", "[8, 8, 12]", ">= 0", ""},
+    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0", ""},
     {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},
     {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
      "unused: the derivative is the measured velocity's"},
@@ -515,6 +559,11 @@ constexpr KeySection kSections[] = {
     {"scenario.controller.attitude", "controller.attitude", kAttitudeLoop},
     {"scenario.controller.rate", "controller.rate", kRateLoop},
     {"scenario.controller.mpc", "controller.mpc", kMpc},
+    {"scenario.controller.indi", "controller.indi", kIndi},
+    {"scenario.controller.feedforward", "controller.feedforward", kFeedforward},
+    {"scenario.controller.disturbance_observer", "controller.disturbance_observer",
+     kDisturbanceObserver},
+    {"scenario.controller.final_descent", "controller.final_descent", kFinalDescentLoop},
     {"scenario.disturbances", "disturbances", kDisturbances},
     {"scenario.disturbances.wind", "disturbances.wind", kWind},
     {"scenario.disturbances.wind.turbulence", "disturbances.wind.turbulence", kTurbulence},

@@ -449,7 +449,8 @@ ControllerParams readController(const MapReader& s) {
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
                                         {{"cascade", ControllerPreset::kCascade},
                                          {"paper_pid", ControllerPreset::kPaperPid},
-                                         {"mpc", ControllerPreset::kMpc}});
+                                         {"mpc", ControllerPreset::kMpc},
+                                         {"indi", ControllerPreset::kIndi}});
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
@@ -467,9 +468,36 @@ ControllerParams readController(const MapReader& s) {
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);
+  // A landing's final descent: the preset's schedule, or the position loop where it has none.
+  if (r.has("final_descent") || c.gains.final_descent) {
+    control::LoopGains descent = c.gains.final_descent.value_or(c.gains.position);
+    readLoop(r, "final_descent", descent);
+    c.gains.final_descent = descent;
+  }
   c.gains.max_tilt_rad = r.number("max_tilt_deg", c.gains.max_tilt_rad / kDegToRad,
                                   {0.0, 80.0, true, false, "an angle in (0, 80] degrees"}) *
                          kDegToRad;
+  // The vehicle model's terms (docs/control.md "The model's terms"), over the preset's.
+  control::ModelTerms& terms = c.gains.terms;
+  const MapReader ff = r.map("feedforward");
+  terms.drag_feedforward = ff.boolean("drag", terms.drag_feedforward);
+  terms.rate_feedforward = ff.boolean("rates", terms.rate_feedforward);
+  const MapReader ob = r.map("disturbance_observer");
+  terms.disturbance_observer = ob.boolean("enabled", terms.disturbance_observer);
+  control::DisturbanceObserverParams& op = terms.observer;
+  op.force_time_constant_s = ob.number("force_time_constant", op.force_time_constant_s,
+                                       {0.0, 100.0, true, false, "a time in (0, 100] s"});
+  op.moment_time_constant_s = ob.number("moment_time_constant", op.moment_time_constant_s,
+                                        {0.0, 100.0, true, false, "a time in (0, 100] s"});
+  op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
+                                      {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
+  terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
+  if (r.has("indi") && c.preset != ControllerPreset::kIndi) {
+    r.fail(r.value("indi"), "controller.indi applies only with controller.preset: indi");
+  }
+  const MapReader indi = r.map("indi");
+  c.indi.filter_cutoff_hz = indi.number("filter_cutoff_hz", c.indi.filter_cutoff_hz,
+                                        {0.0, 1000.0, true, false, "a frequency in (0, 1000] Hz"});
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }
