@@ -1,5 +1,7 @@
 #include "apps/bench_planner_command.h"
 
+#include "apps/command_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,10 +12,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include <sys/resource.h>
 #include <nlohmann/json.hpp>
 
 #include "planning/astar.h"
+#include "planning/brick_grid.h"
+#include "planning/jump_point_search.h"
 #include "planning/movingai.h"
+#include "sim/batch/batch_folder.h"
 #include "sim/report/output_files.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
@@ -56,9 +62,10 @@ bool plannerOptions(const std::string& name, planning::AStarOptions* options) {
 
 namespace {
 
-// A FIFO or a device (/dev/zero) would hang or grow without end; a header asking for
-// more cells than the limit is refused before its grid is allocated.
-void checkBenchFile(const std::string& path, const std::string& flag, bool map) {
+// A FIFO or a device (/dev/zero) would hang or grow without end; a header asking for a grid
+// whose search may need more memory than InputLimits::kMaxPlannerBytes (or more cells than 32-bit
+// indices hold) is refused before its grid is allocated.
+void checkBenchFile(const std::string& path, const std::string& flag, bool map, bool jump_point) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw sim::LoadError(
@@ -66,18 +73,28 @@ void checkBenchFile(const std::string& path, const std::string& flag, bool map) 
         flag + ": " +
             (std::filesystem::exists(path, ec) ? "not a regular file" : "file not found"));
   }
-  if (!map || sim::largeInputsAllowed()) return;
+  if (!map) return;
   std::ifstream in(path);
   std::string word;
   double x = 0, y = 0, z = 0;
-  if (in >> word >> x >> y >> z && word == "voxel") {
-    const double cells = x * y * z;
-    if (cells > static_cast<double>(sim::InputLimits::kMaxDenseGridCells)) {
-      throw sim::LoadError(path, 1, 1,
-                           flag + ": the map's grid of " + sim::formatCount(cells) + " cells (" +
-                               sim::formatBytes(cells * sim::InputLimits::kGridBytesPerCell) +
-                               ") is above the limit of 2^25 cells (--allow-large lifts this)");
-    }
+  if (!(in >> word >> x >> y >> z && word == "voxel")) return;  // the parser says what is wrong
+  const double cells = x * y * z;
+  if (cells > static_cast<double>(sim::InputLimits::kMaxLazyGridCells)) {
+    throw sim::LoadError(path, 1, 1,
+                         flag + ": the map's grid of " + sim::formatCount(cells) +
+                             " cells is above 2^31 - 1 (its cells are 32-bit indices)");
+  }
+  if (sim::largeInputsAllowed()) return;
+  const double bytes =
+      sim::searchBytes(cells, jump_point, true, sim::InputLimits::kMaxAStarExpansions);
+  if (bytes > sim::InputLimits::kMaxPlannerBytes) {
+    throw sim::LoadError(
+        path, 1, 1,
+        flag + ": the map's grid of " + sim::formatCount(cells) + " cells and " +
+            (jump_point ? "jump point search" : "A*") + " may need " + sim::formatBytes(bytes) +
+            ", above the " + sim::formatBytes(sim::InputLimits::kMaxPlannerBytes) +
+            " a planner may use" + (jump_point ? "" : " (--search jps needs less)") +
+            " (--allow-large lifts this)");
   }
 }
 
@@ -95,8 +112,12 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
               << o.limit << "\n";
     return 2;
   }
-  checkBenchFile(o.map_path, "--map", true);
-  checkBenchFile(o.scen_path, "--scen", false);
+  const bool jps = o.search == "jps";
+  checkBenchFile(o.map_path, "--map", true, jps);
+  checkBenchFile(o.scen_path, "--scen", false, jps);
+  // The budget of the scenario loader's searches: memory and time bounded before the first.
+  astar_options.max_expansions =
+      sim::largeInputsAllowed() ? 0 : sim::InputLimits::kMaxAStarExpansions;
   std::optional<planning::OccupancyGrid> grid;
   planning::MovingAiScenario scenario;
   try {
@@ -106,6 +127,11 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     std::cerr << e.what() << "\n";
     return 2;
   }
+  const std::filesystem::path dir =
+      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.map_path).stem()
+                        : std::filesystem::path(o.out_dir);
+  checkOutputFolder(dir, "--out", {"planner_bench.json"}, {o.map_path, o.scen_path});
+  sim::requireFolderFor(dir, sim::FolderKind::kBenchmark, "--out");
   size_t count = scenario.problems.size();
   if (o.limit > 0) count = std::min(count, static_cast<size_t>(o.limit));
   for (size_t i = 0; i < count; ++i) {
@@ -130,17 +156,28 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
               << " problems\n";
   }
 
-  planning::AStar astar(*grid, astar_options);
-  std::vector<double> times_ms, expanded;
+  std::optional<planning::AStar> astar;
+  std::optional<planning::BrickGrid> bricks;
+  std::optional<planning::JumpPointSearch> jump;
+  if (jps) {
+    bricks.emplace(*grid);
+    jump.emplace(*bricks, astar_options);
+  } else {
+    astar.emplace(*grid, astar_options);
+  }
+  std::vector<double> times_ms, expanded, scanned, reached;
   times_ms.reserve(count);
   expanded.reserve(count);
   int64_t solved = 0, mismatches = 0;
   double max_error = 0;
   for (size_t i = 0; i < count; ++i) {
     const planning::MovingAiProblem& p = scenario.problems[i];
-    const planning::AStarResult r = astar.plan(p.start, p.goal);
+    const planning::AStarResult r =
+        jps ? jump->plan(p.start, p.goal) : astar->plan(p.start, p.goal);
     times_ms.push_back(r.time_ms);
     expanded.push_back(static_cast<double>(r.nodes_expanded));
+    scanned.push_back(static_cast<double>(r.cells_scanned));
+    reached.push_back(static_cast<double>(r.cells_reached));
     if (r.found()) {
       ++solved;
       const double error = std::abs(r.cost_m - p.optimal_cost);
@@ -157,6 +194,7 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
   nlohmann::json j;
   j["map"] = map_name;
   j["planner"] = o.planner;
+  j["search"] = o.search;
   j["problems"] = count;
   j["solved"] = solved;
   j["cost_mismatches"] = mismatches;
@@ -169,13 +207,21 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     j["nodes_expanded"] = {{"mean", mean(expanded)},
                            {"p50", percentile(expanded, 0.5)},
                            {"max", percentile(expanded, 1.0)}};
+    if (jps) {
+      j["cells_scanned"] = {{"mean", mean(scanned)},
+                            {"p50", percentile(scanned, 0.5)},
+                            {"max", percentile(scanned, 1.0)}};
+      j["cells_reached"] = {{"mean", mean(reached)},
+                            {"p50", percentile(reached, 0.5)},
+                            {"max", percentile(reached, 1.0)}};
+    }
   } else {
     j["time_ms"] = {{"mean", nullptr}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}};
     j["nodes_expanded"] = {{"mean", nullptr}, {"p50", nullptr}, {"max", nullptr}};
   }
-  const std::filesystem::path dir =
-      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.map_path).stem()
-                        : std::filesystem::path(o.out_dir);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  j["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   sim::writeFilesAtomically(dir, {{"planner_bench.json", j.dump(2) + "\n"}});
   std::cout << "solved " << solved << " / " << count << ", " << mismatches << " cost mismatches";
   if (count > 0) std::cout << ", p50 " << percentile(times_ms, 0.5) << " ms";

@@ -5,7 +5,9 @@
 #include <cctype>
 #include <charconv>
 
+#include "sim/report/run_outputs.h"
 #include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
 
 namespace uavsim::apps {
 
@@ -25,43 +27,6 @@ std::uint64_t parseUnsigned(const std::string& flag, const std::string& text) {
                          "expected an integer in [0, 2^64 - 1], got '" + text + "'");
   }
   return value;
-}
-
-void checkOutputFolder(const std::filesystem::path& dir, const std::string& flag,
-                       const std::vector<std::string>& files) {
-  if (dir.empty()) throw sim::LoadError(flag, 0, 0, "expected a folder, got an empty string");
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(dir, ec);
-  if (std::filesystem::exists(status) && !std::filesystem::is_directory(status)) {
-    throw sim::LoadError(flag + " " + dir.string(), 0, 0,
-                         "names an existing file that is not a folder; name a folder");
-  }
-  if (std::filesystem::exists(status)) {
-    // A file's place taken by a folder would only be found after the work, when renaming.
-    for (const std::string& name : files) {
-      if (std::filesystem::is_directory(std::filesystem::symlink_status(dir / name, ec))) {
-        throw sim::LoadError(flag + " " + dir.string(), 0, 0,
-                             "holds a folder named '" + name + "' where this command writes " +
-                                 "its file " + name + ": move it away or give another " + flag);
-      }
-    }
-    return;
-  }
-  // A folder that cannot be made (no permission, a name too long, a symlink loop, a file on the
-  // way) is refused before anything is flown: it is made, then taken away again, from its first
-  // parent known to be missing (read without error), so that only folders made here go.
-  std::filesystem::path first_missing = dir;
-  while (first_missing.has_parent_path() && first_missing.parent_path() != first_missing) {
-    const bool missing = !std::filesystem::exists(first_missing.parent_path(), ec) && !ec;
-    if (!missing) break;
-    first_missing = first_missing.parent_path();
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw sim::LoadError(flag + " " + dir.string(), 0, 0,
-                         "cannot create this folder: " + ec.message());
-  }
-  std::filesystem::remove_all(first_missing, ec);
 }
 
 namespace {
@@ -92,6 +57,26 @@ std::filesystem::path outputDir(const std::string& out_dir, const std::string& s
   }
   if (folder.empty() || folder == "." || folder == "..") folder = "scenario";
   return std::filesystem::path("out") / folder;
+}
+
+std::string runHelpFooter() {
+  std::string h =
+      "Exit codes:\n"
+      "  0  the command did its work (a flight that failed is still a result: see success in\n"
+      "     summary.json)\n"
+      "  1  an internal failure\n"
+      "  2  bad input or usage (FILE:LINE:COL: error: KEY: what is expected); nothing written\n"
+      "Writes into --out (default out/<scenario name>/):\n";
+  for (const sim::RunOutputFile& f : sim::kRunOutputFiles) {
+    std::string name(f.name);
+    name.resize(16, ' ');
+    h += "  " + name + std::string(f.what);
+    if (!f.when.empty()) h += " (" + std::string(f.when) + ")";
+    h += "\n";
+  }
+  h += "Planners (planner.type, or --set planner.type=NAME):\n ";
+  for (const auto& [name, type] : sim::kPlannerTypeNames) h += " " + std::string(name);
+  return h + "\n";
 }
 
 }  // namespace uavsim::apps

@@ -2,12 +2,14 @@
 // work, 2 for bad input or usage, 1 for an internal failure.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <limits>
 #include <new>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "apps/batch_command.h"
 #include "apps/bench_planner_command.h"
@@ -32,12 +34,26 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("--quiet,-q", quiet, "No progress messages on stderr");
 
+  // CLI11 reads 0x10 as 16 and 010 as 8: a count on the command line is decimal digits (010
+  // is 10).
+  const CLI::Validator decimal(
+      [](std::string& text) {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+          return c >= '0' && c <= '9';
+        });
+        if (!digits) return "expected a decimal integer, got '" + text + "'";
+        text.erase(0, std::min(text.find_first_not_of('0'), text.size() - 1));
+        return std::string();
+      },
+      "INT");
+
   uavsim::apps::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Fly one scenario");
   run_cmd->add_option("scenario", run.scenario_path, "Scenario YAML file")->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (default out/<scenario name>/)");
   std::string run_seed, batch_seed_text, compare_seed;
-  run_cmd->add_option("--seed", run_seed, "Seed of the run (overrides sim.seed)");
+  run_cmd->add_option("--seed", run_seed, "Seed of the run (overrides sim.seed), 0 to 2^64 - 1")
+      ->type_name("UINT");
   run_cmd->add_option("--set", run.sets, "Override a scalar: KEY=VALUE (dotted path)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress messages on stderr");
   run_cmd->add_flag("--no-scene", run.no_scene, "Write no scene.glb and no 3D view in report.html");
@@ -49,8 +65,10 @@ int main(int argc, char** argv) {
             return path.empty() ? std::string("expected a file path, got an empty string") : "";
           },
           "PATH"));
+  run_cmd->footer(uavsim::apps::runHelpFooter());
   long long batch_run = -1;
   run_cmd->add_option("--batch-run", batch_run, "Replay run K of the scenario's batch")
+      ->transform(decimal)
       ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()));
 
   uavsim::apps::BatchCommandOptions batch;
@@ -58,9 +76,12 @@ int main(int argc, char** argv) {
   CLI::App* batch_cmd = app.add_subcommand("batch", "Fly a Monte Carlo batch of a scenario");
   batch_cmd->add_option("scenario", batch.scenario_path, "Scenario YAML file")->required();
   batch_cmd->add_option("--runs", batch_runs, "Runs of the batch (overrides monte_carlo.runs)")
+      ->transform(decimal)
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
-  batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)");
+  batch_cmd->add_option("--seed", batch_seed_text, "Base seed (overrides monte_carlo.seed)")
+      ->type_name("UINT");
   batch_cmd->add_option("--jobs,-j", batch.jobs, "Threads (default: one per core)")
+      ->transform(decimal)
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   batch_cmd->add_option("--shard", batch.shard, "Run only shard K of M: runs i with i mod M == K");
   batch_cmd->add_option("--out", batch.out_dir, "Output folder (default out/<scenario name>/)");
@@ -84,8 +105,12 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("b", compare.b_dir, "Batch output folder B")->required();
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default out/compare/)");
   compare_cmd->add_option("--bootstrap", compare.resamples, "Bootstrap resamples (default 2000)")
+      ->transform(decimal)
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBootstrapResamples));
-  compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)");
+  compare_cmd->add_option("--seed", compare_seed, "Seed of the bootstrap (default 1)")
+      ->type_name("UINT");
+  compare_cmd->add_option("--label", compare.labels,
+                          "A=NAME or B=NAME: what the outputs call batch A or B (repeatable)");
   compare_cmd->add_flag("--quiet,-q", compare.quiet, "No progress on stderr");
 
   std::vector<std::string> validate_files, validate_sets;
@@ -112,13 +137,17 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--map", bench.map_path, "Moving AI .3dmap file");
   bench_cmd->add_option("--scen", bench.scen_path, "Moving AI .3dmap.3dscen file");
   bench_cmd->add_option("--planner", bench.planner, "Planner (astar)");
+  bench_cmd->add_option("--search", bench.search, "The grid search: jps (default) or astar")
+      ->check(CLI::IsMember({"jps", "astar"}));
   bench_cmd->add_option("--limit", bench.limit, "Solve only the first N problems (0: all)")
+      ->transform(decimal)
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   bench_cmd->add_option("--scenario", bench_scenario.scenario_path,
                         "Scenario YAML: writes an OMPL benchmark log instead");
   bench_cmd->add_option("--planners", bench_planners,
                         "With --scenario: comma-separated planner types (astar,rrt_star,...)");
   bench_cmd->add_option("--runs", bench_scenario.runs, "With --scenario: runs per planner")
+      ->transform(decimal)
       ->check(CLI::Range(1, uavsim::sim::InputLimits::kMaxBenchRuns));
   bench_cmd->add_option("--time-limit", bench_time_limit,
                         "With --scenario: planner.ompl.time_limit, seconds");
@@ -127,6 +156,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress messages on stderr");
 
+  std::string help_topic;
+  CLI::App* help_cmd = app.add_subcommand("help", "Print the help of uavsim, or of COMMAND");
+  help_cmd->add_option("command", help_topic, "A command (run, batch, ...)");
   uavsim::apps::ImportOsmOptions import_osm;
   CLI::App* import_osm_cmd = uavsim::apps::addImportOsmCommand(app, import_osm);
   uavsim::apps::TuneCommandOptions tune;
@@ -181,7 +213,8 @@ int main(int argc, char** argv) {
     break;
   }
   bool allow_large = false;
-  for (CLI::App* c : {run_cmd, batch_cmd, validate_cmd, plan_cmd, bench_cmd, tune_cmd, import_osm_cmd}) {
+  for (CLI::App* c :
+       {run_cmd, batch_cmd, validate_cmd, plan_cmd, bench_cmd, tune_cmd, import_osm_cmd}) {
     c->add_flag("--allow-large", allow_large,
                 "Lift the input limits (grid cells, triangles, voxels, ...; README, \"Limits\")");
   }
@@ -196,6 +229,22 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  }
+
+  if (help_cmd->parsed()) {
+    // As --help prints them (App::help() would print the help command's own, now parsed).
+    if (help_topic.empty()) {
+      std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+      return 0;
+    }
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == help_topic && sub != help_cmd) {
+        std::cout << sub->help(app.get_name());
+        return 0;
+      }
+    }
+    std::cerr << "uavsim help: error: no command '" << help_topic << "' (uavsim help lists them)\n";
     return 2;
   }
 
@@ -244,10 +293,40 @@ int main(int argc, char** argv) {
     }
     if (bench_cmd->parsed()) {
       bench.quiet = bench.quiet || quiet;
-      if (!bench_scenario.scenario_path.empty()) {
+      // Each mode's options belong to it alone: one given to the other mode would be ignored.
+      const bool on_scenario = !bench_scenario.scenario_path.empty();
+      for (const char* flag :
+           on_scenario
+               ? std::vector<const char*>{"--map", "--scen", "--planner", "--limit"}
+               : std::vector<const char*>{"--planners", "--runs", "--time-limit", "--set"}) {
+        if (bench_cmd->count(flag) > 0) {
+          std::cerr << "uavsim bench-planner: error: " << flag << " is read only "
+                    << (on_scenario ? "without --scenario (a Moving AI benchmark)"
+                                    : "with --scenario")
+                    << "\n";
+          return 2;
+        }
+      }
+      if (on_scenario) {
         std::stringstream names(bench_planners);
         for (std::string name; std::getline(names, name, ',');) {
-          if (!name.empty()) bench_scenario.planners.push_back(name);
+          if (name.empty()) {
+            std::cerr << "uavsim bench-planner: error: --planners '" << bench_planners
+                      << "' has an empty name (expected comma-separated planner types)\n";
+            return 2;
+          }
+          if (std::find(bench_scenario.planners.begin(), bench_scenario.planners.end(), name) !=
+              bench_scenario.planners.end()) {
+            std::cerr << "uavsim bench-planner: error: --planners names '" << name << "' twice\n";
+            return 2;
+          }
+          bench_scenario.planners.push_back(name);
+        }
+        if (bench_cmd->count("--planners") > 0 &&
+            (bench_scenario.planners.empty() || bench_planners.back() == ',')) {
+          std::cerr << "uavsim bench-planner: error: --planners '" << bench_planners
+                    << "' has an empty name (expected comma-separated planner types)\n";
+          return 2;
         }
         if (bench_cmd->count("--time-limit") > 0) bench_scenario.time_limit_s = bench_time_limit;
         bench_scenario.out_dir = bench.out_dir;

@@ -30,10 +30,10 @@ int tuneCommand(const TuneCommandOptions& o) {
   t.seed = o.seed;
   t.algorithm = o.algorithm;
   t.check_runs = o.check_runs;
-  t.out_dir = o.out_dir.empty() ? outputDir("", sim::loadScenario(o.scenario_path, t.sets).name)
-                                : std::filesystem::path(o.out_dir);
-  checkOutputFolder(t.out_dir, "--out",
-                    {"tune.json", "tune.html", "best.set", "best.yaml", ".lock"});
+  const sim::Scenario scenario = sim::loadScenario(o.scenario_path, t.sets);
+  t.out_dir = o.out_dir.empty() ? outputDir("", scenario.name) : std::filesystem::path(o.out_dir);
+  checkOutputFolder(t.out_dir, "--out", {"tune.json", "tune.html", "best.set", "best.yaml", ".lock"},
+                    sim::inputFiles(scenario));
   t.stop = &installStopHandlers();
 
   const sim::TuneOutcome outcome = sim::runTune(t, [&](const sim::TuneProgress& p) {

@@ -8,6 +8,7 @@
 
 #include "control/cascade_controller.h"
 #include "control/cascade_gains.h"
+#include "control/indi_controller.h"
 #include "control/mixer.h"
 #include "control/pid.h"
 
@@ -24,11 +25,13 @@ VehicleState wobble(int k) {
            Eigen::AngleAxisd(0.1 * std::cos(2 * t), Eigen::Vector3d::UnitY()) *
            Eigen::AngleAxisd(0.5 * t, Eigen::Vector3d::UnitZ());
   s.omega_B = {0.3 * std::cos(3 * t), -0.2 * std::sin(2 * t), 0.5};
+  s.f_B = s.q_WB.conjugate() * Eigen::Vector3d(0.2 * std::sin(t), 0.1, 9.81);
   return s;
 }
 
-void BM_CascadeControllerUpdate(benchmark::State& state) {
-  CascadeController controller(cascadePreset(), VehicleConfig{});
+// One update a call over 1024 moving states, a reference 0.5 m/s ahead.
+template <typename Controller>
+void updateLoop(benchmark::State& state, Controller& controller) {
   constexpr int kStates = 1024;
   VehicleState states[kStates];
   for (int k = 0; k < kStates; ++k) states[k] = wobble(k);
@@ -45,7 +48,18 @@ void BM_CascadeControllerUpdate(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_CascadeControllerUpdate(benchmark::State& state) {
+  CascadeController controller(cascadePreset(), VehicleConfig{});
+  updateLoop(state, controller);
+}
 BENCHMARK(BM_CascadeControllerUpdate);
+
+void BM_IndiControllerUpdate(benchmark::State& state) {
+  IndiController controller(cascadePreset(), IndiParams{}, VehicleConfig{});
+  updateLoop(state, controller);
+}
+BENCHMARK(BM_IndiControllerUpdate);
 
 void BM_MixerMix(benchmark::State& state) {
   const Mixer mixer(0.225, 0.016, 0.0, 15.0);

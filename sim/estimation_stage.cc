@@ -17,6 +17,7 @@ control::EkfParams ekfParams(const ImuParams& imu, const GpsParams& gps) {
   p.initial_position_sigma_m = std::max(0.01, gps.sigma_m);
   p.initial_velocity_sigma_mps = 0.05;
   p.initial_gyro_bias_sigma_radps = 0.003;  // the gyros are calibrated at rest before take-off
+  p.max_latency_s = gps.latency_s;          // none: nothing kept, a fix fused as it comes
   return p;
 }
 
@@ -34,7 +35,8 @@ EstimationStage::EstimationStage(const Scenario& s, const RigidState& x0)
 void EstimationStage::update(FlightData& d) {
   const RigidState& x = d.x;
   if (!use_ekf_) {
-    d.estimate = {x.p_W, x.v_W, x.q_WB, x.omega_B};
+    d.estimate = {x.p_W, x.v_W, x.q_WB, x.omega_B,
+                  x.q_WB.conjugate() * (d.a_W + Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2))};
     return;
   }
   if (const std::optional<ImuSample> m = imu_.update(d.t_s, x.q_WB, x.omega_B, d.a_W)) {

@@ -158,6 +158,8 @@ struct Flight::Impl {
         landing(s, replanning.track()),
         settle(s, landing.track(), dt_s),
         log(s.sim.physics_hz, s.sim.log_hz),
+        detail_clock(s.sim.physics_hz,
+                     s.sim.detail_log_hz > 0 ? s.sim.detail_log_hz : s.sim.physics_hz),
         metrics(1.0 / s.sim.log_hz, landing.landing()),
         max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
     r.scenario = s.name;
@@ -199,6 +201,7 @@ struct Flight::Impl {
   LandingPhase landing;                   // a landing appends the final descent to the reference
   GoalSettle settle;
   FlightLog log;
+  RateClock detail_clock;  // detail.csv's rows (sim.detail_log_hz)
   FlightMetrics metrics;
   const std::int64_t max_steps;
   ExternalCommand command;
@@ -220,12 +223,15 @@ void Flight::Impl::controlStep() {
     return;
   }
   d.ref = landing.track().sample(d.t_s);
-  const control::ReferencePoint global{d.ref.p_W, d.ref.v_W, d.ref.a_W, d.ref.yaw_rad,
-                                       d.ref.yaw_rate_radps};
+  control::ReferencePoint global = referencePoint(d.ref);
+  if (command.kind == ExternalCommand::Kind::kNone) {
+    control.addDerivatives(global, landing.track(), d.t_s);
+  }
   const control::ReferencePoint target = command.kind == ExternalCommand::Kind::kPosition
                                              ? command.target
                                              : reactive.adjust(global, d, control.dt_s());
   estimation.recordError(d);
+  control.setFinalDescent(landing.phase() == LandingPhase::Phase::kDescending);
   bool accepted = true;
   switch (command.kind) {
     case ExternalCommand::Kind::kNone:
@@ -267,8 +273,7 @@ bool Flight::Impl::step() {
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
   clearance.sample(d, moving);
-  if (log.sample(d, actuation.motors().thrust_N(), actuation.motors().speed_radps(), r.log) &&
-      !landing.touchedDown()) {
+  if (log.sample(d, actuation.motors(), battery, r.log) && !landing.touchedDown()) {
     metrics.addLoggedVelocity(d.x.v_W);  // the touchdown's impact is not a manoeuvre
   }
   if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) {
@@ -289,7 +294,7 @@ bool Flight::Impl::step() {
 
   battery.limit(actuation);
   actuation.update(d, physics);
-  if (s.sim.detail_log) {
+  if (s.sim.detail_log && detail_clock.due(d.n)) {
     r.detail.push_back({d.t_s, d.x.p_W, d.x.v_W,
                         Eigen::Vector4d(d.x.q_WB.w(), d.x.q_WB.x(), d.x.q_WB.y(), d.x.q_WB.z()),
                         d.x.omega_B, actuation.motors().speed_radps(),
@@ -425,6 +430,11 @@ PlanningSummary planningSummary(const MissionPlan& plan) {
 }
 
 std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
+  if (!plan.collision_detail.empty()) {
+    return "the planner's path was not flown: " + plan.collision_detail +
+           " (checked against the exact geometry; a finer planner.resolution, or for the "
+           "sampling planners a shorter planner.ompl.motion_resolution)";
+  }
   return plan.status == planning::PlannerStatus::kSearchLimit
              ? "the planner stopped at its budget of " +
                    std::to_string(s.planner.astar.max_expansions) +
@@ -433,7 +443,10 @@ std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
              : "the planner found no path (" + std::string(toString(plan.status)) + ")";
 }
 
-FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
+FlightResult fly(const Scenario& s, const SharedFlightData& shared) { return fly(s, shared, {}); }
+
+FlightResult fly(const Scenario& s, const SharedFlightData& shared,
+                 const std::function<void(double)>& poll) {
   const MissionPlan plan = planMission(s);
   PlanningSummary summary = planningSummary(plan);
   if (!plan.found()) {
@@ -448,7 +461,12 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared) {
     return r;
   }
   const planning::Trajectory& reference = plan.trajectory();
-  return flyReference(s, reference, std::move(summary), shared);
+  if (!poll) return flyReference(s, reference, std::move(summary), shared);
+  Flight flight(s, reference, std::move(summary), shared);
+  for (std::uint64_t n = 1; flight.step(); ++n) {
+    if (n % 4096 == 0) poll(flight.time_s());
+  }
+  return flight.result();
 }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,

@@ -25,8 +25,14 @@ enum class Failure {
   kBattery,      // the battery's voltage under load fell to its cut-off
   kOutOfBounds,  // the vehicle left the world's bounds (by more than kOutOfBoundsMargin_m)
   kBlocked,      // re-planning found no path for replanning.blocked_timeout_s
-  // (the last: runs.csv's reader takes every reason up to it)
 };
+
+// Every reason a flight can fail with, in the order above (runs.csv's reader takes these, a
+// batch's summary.json counts each).
+inline constexpr Failure kFailureReasons[] = {
+    Failure::kCollision, Failure::kTimeout,     Failure::kDiverged,
+    Failure::kClearance, Failure::kNoPath,      Failure::kLanding,
+    Failure::kBattery,   Failure::kOutOfBounds, Failure::kBlocked};
 
 // How far beyond the world's bounds the vehicle's centre may go before the flight fails.
 inline constexpr double kOutOfBoundsMargin_m = 1.0;
@@ -45,10 +51,13 @@ struct LogRow {
   Eigen::Vector4d thrust_N = Eigen::Vector4d::Zero();
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
   std::optional<double> clearance_m;  // none when the world has nothing to be near
-  // Beyond trajectory.csv's columns (the Python module's Result.trajectory).
-  Eigen::Vector4d q_WB = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);  // w, x, y, z
-  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();
+  // Beyond the contract's columns (appended to trajectory.csv after them):
+  Eigen::Vector4d q_WB = Eigen::Vector4d(1, 0, 0, 0);  // attitude, w, x, y, z
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();   // body rates, rad/s
   Eigen::Vector4d rotor_speed_radps = Eigen::Vector4d::Zero();
+  Eigen::Vector3d p_est_W = Eigen::Vector3d::Zero();  // the position the controller was given
+  std::optional<double> battery_v;                    // under the last load; none: no battery
+  std::optional<double> battery_remaining_pct;        // state of charge, of the rated capacity
 };
 
 // The landing block of summary.json (land missions). The touchdown fields are none when the
@@ -123,6 +132,13 @@ struct ReplanningSummary {
   double flown_m = 0.0;           // the true path's length
   double extra_distance_m = 0.0;  // flown_m less the original plan's length
   int map_revisions = 0;          // map updates seen that added occupied cells
+  // Time the reference spent stalled away from the goal: slower than kStallFraction of
+  // trajectory.max_speed, its speed changing slower than kStallFraction of max_accel, and not
+  // turning in place (a crawl, or a hold), in stretches of at least kMinStall_s (so that the
+  // instants in which a re-plan's braking ends and its new reference starts do not add up).
+  double stalled_s = 0.0;
+  static constexpr double kStallFraction = 0.05;
+  static constexpr double kMinStall_s = 1.0;
 };
 
 // When the range sensor first returned a beam from an unknown object (summary.json `mapping`).

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "planning/fastest_smoothing.h"
 #include "planning/line_of_sight.h"
 #include "planning/planner_factory.h"
 #include "sim/clearance/clearance_monitor.h"
@@ -87,7 +91,7 @@ planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double in
 
 // The reference of a found plan, and the length it flies.
 void buildReference(const Scenario& s, const planning::DistanceField* clearance,
-                    double initial_yaw_rad, MissionPlan& plan) {
+                    double initial_yaw_rad, bool may_blend_initial_yaw, MissionPlan& plan) {
   const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   if (s.trajectory.smoothing == Smoothing::kNone) {
@@ -95,18 +99,54 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
     plan.path_length_m = polylineLength(plan.path_W);
     return;
   }
-  planning::UniformCubicBspline curve = planning::UniformCubicBspline::clamped(plan.path_W);
-  if (clearance != nullptr) {
-    planning::PathSmootherOptions options;
-    // A stretch turns back at the ends of its pass: stopped and turned rather than crawled round.
-    if (!s.mission.stretch.empty()) options.max_rounded_turn_rad = kMaxRoundedTurn_rad;
-    plan.smoothing = planning::smoothPath(plan.path_W, *clearance, options);
-    curve = plan.smoothing->curve;
+  if (clearance == nullptr) {
+    const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
+        planning::UniformCubicBspline::clamped(plan.path_W), referenceOptions(s, initial_yaw_rad));
+    plan.smoothed_W = sampleCurve(reference.curve());
+    plan.path_length_m = reference.length_m();
+    return;
   }
-  plan.smoothed_W = sampleCurve(curve);
-  const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
-      std::move(curve), referenceOptions(s, initial_yaw_rad));
-  plan.path_length_m = reference.length_m();
+  // Sharp corners become stops where a curve would be crawled (planning/fastest_smoothing.h).
+  planning::PathSmootherOptions options;
+  // A stretch turns back at the ends of its pass: stopped and turned rather than crawled round.
+  if (!s.mission.stretch.empty()) options.max_rounded_turn_rad = kMaxRoundedTurn_rad;
+  planning::FastestSmoothing smoothed =
+      planning::fastestSmoothing(plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad),
+                                 options, may_blend_initial_yaw);
+  plan.smoothed_W = sampleCurve(smoothed.reference.curve());
+  plan.path_length_m = smoothed.reference.length_m();
+  plan.reference.emplace<planning::BsplineTrajectory>(std::move(smoothed.reference));
+  plan.smoothing = std::move(smoothed.path);
+}
+
+// Where the vehicle's sphere on the reference first meets the exact geometry, in words, or
+// empty. The reference is sampled every 10 ms (chords of at most max_speed x 10 ms, whose
+// distance from the curve is below a micrometre at the accelerations flown), and no sample is
+// queried within the clearance found at the last one queried: none there can be blocked.
+std::string referenceContact(const planning::Trajectory& reference,
+                             const ClearanceMonitor::Geometry& geometry, double radius_m) {
+  constexpr double kStep_s = 0.01;
+  ClearanceMonitor monitor(geometry, radius_m);
+  const int samples = static_cast<int>(std::ceil(reference.duration_s() / kStep_s)) + 1;
+  Eigen::Vector3d last_W = reference.sample(0.0).p_W;
+  double free_m = -1.0;  // arc length still inside the last clearance
+  for (int k = 0; k < samples; ++k) {
+    const Eigen::Vector3d p_W = reference.sample(std::min(k * kStep_s, reference.duration_s())).p_W;
+    free_m -= (p_W - last_W).norm();
+    last_W = p_W;
+    if (free_m > 0.0) continue;
+    const ClearanceMonitor::Sample c = monitor.query(p_W, k * kStep_s);
+    if (!c.clearance_m) return "";  // nothing to meet
+    if (*c.clearance_m < 0.0) {
+      const ObjectClearance& entry = monitor.clearances()[static_cast<std::size_t>(c.nearest)];
+      std::ostringstream m;
+      m << "its path meets '" << entry.name << "' at (" << p_W.x() << ", " << p_W.y() << ", "
+        << p_W.z() << "), " << k * kStep_s << " s into the reference";
+      return m.str();
+    }
+    free_m = *c.clearance_m;
+  }
+  return "";
 }
 
 }  // namespace
@@ -129,9 +169,29 @@ Eigen::Vector3d missionGoal(const Scenario& s) {
   return s.mission.goal_W;
 }
 
-std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
-                                           const Eigen::Vector3d& p_W) {
-  return nearestFree(blocked, p_W, Eigen::Vector3d::Zero());
+std::optional<Eigen::Vector3d> nearestEscape(
+    const planning::GridGeometry& g, const Eigen::Vector3d& p_W,
+    const std::function<bool(const Eigen::Vector3i&)>& free, const Eigen::Vector3d& toward) {
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  // Cells behind `toward` count as farther by the whole escape distance.
+  const double behind_m2 = 4.0 * kEscapeCells * kEscapeCells * g.resolution_m() * g.resolution_m();
+  std::vector<std::pair<double, Eigen::Vector3i>> candidates;
+  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
+    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
+      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
+        if (!g.contains(n)) continue;
+        const Eigen::Vector3d d_W = g.cellCenter_W(n) - p_W;
+        candidates.emplace_back(d_W.squaredNorm() + (d_W.dot(toward) < 0.0 ? behind_m2 : 0.0), n);
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d2, n] : candidates) {
+    if (free(n)) return g.cellCenter_W(n);
+  }
+  return std::nullopt;
 }
 
 std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
@@ -140,22 +200,18 @@ std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocke
   const planning::GridGeometry& g = blocked.geometry();
   const Eigen::Vector3i c = g.cellOf(p_W);
   if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
-  std::optional<Eigen::Vector3d> best;
-  double best_d2 = 1e300;
-  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
-    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
-      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
-        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
-        if (!g.contains(n) || blocked.occupied(n)) continue;
-        // Cells behind `toward` count as farther by the whole escape distance.
-        const Eigen::Vector3d d_W = g.cellCenter_W(n) - p_W;
-        const double behind = d_W.dot(toward) < 0.0 ? 4.0 * kEscapeCells * kEscapeCells : 0.0;
-        const double d2 = d_W.squaredNorm() + behind * g.resolution_m() * g.resolution_m();
-        if (d2 < best_d2) best_d2 = d2, best = g.cellCenter_W(n);
-      }
-    }
-  }
-  return best;
+  return nearestEscape(
+      g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.occupied(n); }, toward);
+}
+
+std::optional<Eigen::Vector3d> nearestFree(const planning::BrickGrid& blocked,
+                                           const Eigen::Vector3d& p_W,
+                                           const Eigen::Vector3d& toward) {
+  const planning::GridGeometry& g = blocked.geometry();
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  if (!g.contains(c) || !blocked.isBlocked(c)) return std::nullopt;
+  return nearestEscape(
+      g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.isBlocked(n); }, toward);
 }
 
 MissionPlan planMission(const Scenario& s) {
@@ -171,21 +227,45 @@ MissionPlan planMission(const Scenario& s) {
   if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
   // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
   // planner's path is smoothed against the grid's distance field like a grid planner's.
+  // Jump point search and the sampling planners read the grid where they go (the search its
+  // blocked cells, the smoother the distance field along the path): it is computed there, by
+  // chunk. A* and the planners that read every cell get the whole grid at once.
   std::optional<WorldGrid> grid;
-  if (sampling || planning::makePlanner(s.planner.type)->needsGrid()) {
+  std::optional<LazyWorldGrid> lazy;
+  const bool jump_point = s.planner.type == planning::PlannerType::kAstar &&
+                          s.planner.search == planning::GridSearch::kJumpPoint &&
+                          s.planner.astar.connectivity == planning::Connectivity::k26;
+  if (sampling || jump_point) {
+    lazy.emplace(buildLazyWorldGrid(prior, s.planner.resolution_m, inflation_m));
+  } else if (planning::makePlanner(s.planner.type)->needsGrid()) {
     grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
   }
   PlanningMap map;
   if (grid) {
     map.blocked = &grid->blocked;
     map.distance = &grid->distance;
+  } else if (lazy) {
+    map.bricks = &lazy->blocked;
+    map.distance = &lazy->distance;
   }
   map.geometry = geometry.get();
   map.prepare_ms = millisecondsSince(t_grid);
   PlanStart start;
   start.p_W = s.mission.start_W;
   start.yaw_rad = 0.0;  // the flight starts at identity attitude
-  return planOnMap(s, map, start);
+  MissionPlan plan = planOnMap(s, map, start);
+  // Every planner checks a model of the world (a grid, sampled motions): what is flown is
+  // checked against the exact geometry once more (the grid's, from the same objects).
+  if (plan.found() && s.planner.type != PlannerType::kStraight) {
+    if (!geometry) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
+    plan.collision_detail =
+        referenceContact(plan.trajectory(), *geometry, s.vehicle.collision_radius_m);
+    if (!plan.collision_detail.empty()) {
+      plan.status = planning::PlannerStatus::kNoPath;
+      plan.reference = std::monostate{};
+    }
+  }
+  return plan;
 }
 
 MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart& start) {
@@ -194,10 +274,15 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   if (sampling && map.geometry == nullptr) {
     throw std::logic_error("planOnMap: a sampling planner needs the map's exact geometry");
   }
+  // Jump point search on the grid computed where it goes; on a dense map (re-planning's online
+  // map) A*, the same cost: JPS would first copy the map into its bricks at every re-plan, and
+  // measured slower there (replan_forest: 17.3 ms a re-plan against A*'s 11.2).
+  const planning::GridSearch search =
+      map.bricks != nullptr ? s.planner.search : planning::GridSearch::kAStar;
   const std::unique_ptr<planning::Planner> planner =
       sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
                                      inflation_m)
-               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco);
+               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco, search);
   MissionPlan plan;
   plan.planner = planner->name();
   const std::vector<Eigen::Vector3d>& track_W = s.mission.track_W;
@@ -206,48 +291,62 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   const Eigen::Vector3d start_W = start.p_W;
   const Eigen::Vector3d goal_W =
       start.goal_W.value_or(pass ? track_W[start.pass_from] : missionGoal(s));
-  const bool gridded = map.blocked != nullptr && (planner->needsGrid() || sampling);
-  if (gridded) plan.grid = map.blocked->geometry();
+  const bool has_grid = map.blocked != nullptr || map.bricks != nullptr;
+  const bool gridded = has_grid && (planner->needsGrid() || sampling);
+  if (gridded)
+    plan.grid = map.blocked != nullptr ? map.blocked->geometry() : map.bricks->geometry();
   if ((planner->needsGrid() || sampling) && !gridded) {
     throw std::logic_error("planOnMap: the planner needs the map's grid");
   }
-  // One leg from `from_W` (searched from `search_W`) to `to_W`: its result, and in path_W its
-  // shortcut path from the exact start to the exact goal.
-  const auto solveLeg = [&](const Eigen::Vector3d& from_W, const Eigen::Vector3d& search_W,
-                            const Eigen::Vector3d& to_W, std::uint64_t seed,
-                            std::vector<Eigen::Vector3d>& path_W) {
-    // A stretch's pass runs nearer its line than a grid's cells may: its points are reached
-    // from the nearest free cell.
-    const bool snap = gridded && !s.mission.stretch.empty();
-    // Reached from the nearest free cell on the leg's side, so that the path does not turn back.
-    const Eigen::Vector3d along_W = to_W - search_W;
-    const Eigen::Vector3d search_from_W =
-        snap ? nearestFree(*map.blocked, search_W, along_W).value_or(search_W) : search_W;
-    const Eigen::Vector3d search_to_W =
-        snap ? nearestFree(*map.blocked, to_W, -along_W).value_or(to_W) : to_W;
-    const planning::PlanningProblem problem =
-        gridded ? planning::PlanningProblem(*map.blocked, search_from_W, search_to_W, seed)
-                : planning::PlanningProblem::withoutGrid(from_W, to_W, seed);
-    planning::PlannerResult r = planner->solve(problem);
-    if (r.status != planning::PlannerStatus::kFound) return r;
-    if (sampling) {
-      // The same line-of-sight shortcut as the grid planners', against the exact geometry.
-      const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
-                                       s.planner.ompl.motion_resolution_m);
-      path_W = shortcutPath(checker, r.path_W);
-    } else if (gridded) {
-      const std::vector<Eigen::Vector3i> shortcut = planning::shortcutPath(*map.blocked, r.path);
-      // Fly from the exact start to the exact goal through the shortcut's interior corners.
-      path_W = planning::cellCenters_W(*plan.grid, shortcut);
-      path_W.front() = from_W;
-      path_W.back() = to_W;
-      if (path_W.size() == 1) path_W.push_back(to_W);
-    } else {
-      path_W = r.path_W;
-    }
-    return r;
+  // A stretch's pass runs nearer its line than a grid's cells may: a grid search reaches its
+  // points from the nearest free cell on the leg's side, so that the path does not turn back
+  // (the sampling planners check the exact geometry, which the pass's points are clear of).
+  const bool snap = gridded && !sampling && !s.mission.stretch.empty();
+  const auto snapped = [&](const Eigen::Vector3d& p_W, const Eigen::Vector3d& toward) {
+    if (!snap) return p_W;
+    return (map.blocked != nullptr ? nearestFree(*map.blocked, p_W, toward)
+                                   : nearestFree(*map.bricks, p_W, toward))
+        .value_or(p_W);
   };
-  planning::PlannerResult r = solveLeg(start_W, start.search_from_W.value_or(start_W), goal_W,
+  // One leg from `from_W` (searched from `escape_W` when given) to `to_W`: its result, and in
+  // path_W its shortcut path from the exact start to the exact goal.
+  const auto solveLeg =
+      [&](const Eigen::Vector3d& from_W, const std::optional<Eigen::Vector3d>& escape_W,
+          const Eigen::Vector3d& to_W, std::uint64_t seed, std::vector<Eigen::Vector3d>& path_W) {
+        const Eigen::Vector3d search_W = escape_W.value_or(from_W);
+        const Eigen::Vector3d along_W = to_W - search_W;
+        const Eigen::Vector3d search_from_W = snapped(search_W, along_W);
+        const Eigen::Vector3d search_to_W = snapped(to_W, -along_W);
+        const planning::PlanningProblem problem =
+            !gridded ? planning::PlanningProblem::withoutGrid(from_W, to_W, seed)
+            : map.blocked != nullptr
+                ? planning::PlanningProblem(*map.blocked, search_from_W, search_to_W, seed)
+                : planning::PlanningProblem(*map.bricks, search_from_W, search_to_W, seed);
+        planning::PlannerResult r = planner->solve(problem);
+        if (r.status != planning::PlannerStatus::kFound) return r;
+        if (sampling) {
+          // The same line-of-sight shortcut as the grid planners', against the exact geometry.
+          const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
+                                           s.planner.ompl.motion_resolution_m);
+          path_W = shortcutPath(checker, r.path_W);
+          // A search from an escape point (re-planning from inside the inflation): the path still
+          // starts where the vehicle is.
+          if (escape_W) path_W.insert(path_W.begin(), from_W);
+        } else if (gridded) {
+          const std::vector<Eigen::Vector3i> shortcut =
+              map.blocked != nullptr ? planning::shortcutPath(*map.blocked, r.path)
+                                     : planning::shortcutPath(*map.bricks, r.path);
+          // Fly from the exact start to the exact goal through the shortcut's interior corners.
+          path_W = planning::cellCenters_W(*plan.grid, shortcut);
+          path_W.front() = from_W;
+          path_W.back() = to_W;
+          if (path_W.size() == 1) path_W.push_back(to_W);
+        } else {
+          path_W = r.path_W;
+        }
+        return r;
+      };
+  planning::PlannerResult r = solveLeg(start_W, start.search_from_W, goal_W,
                                        streamSeed(s.sim.seed, start.stream), plan.path_W);
   plan.status = r.status;
   if (gridded) plan.grid_ms = map.prepare_ms + r.setup_ms;
@@ -268,7 +367,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
       std::vector<Eigen::Vector3d> path_W;
       const Eigen::Vector3d from_W = plan.path_W.back();
       planning::PlannerResult lr = solveLeg(
-          from_W, from_W, to_W,
+          from_W, std::nullopt, to_W,
           streamSeed(s.sim.seed, std::string(start.stream) + ":leg" + std::to_string(++leg)),
           path_W);
       plan.time_ms += lr.time_ms;
@@ -277,7 +376,9 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
         plan.status = lr.status;
         return false;
       }
-      plan.grid_path_W.insert(plan.grid_path_W.end(), lr.path_W.begin(), lr.path_W.end());
+      if (sampling || gridded) {
+        plan.grid_path_W.insert(plan.grid_path_W.end(), lr.path_W.begin(), lr.path_W.end());
+      }
       plan.path_W.insert(plan.path_W.end(), path_W.begin() + 1, path_W.end());
       return true;
     };
@@ -300,7 +401,8 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
     }
     if (s.mission.returns && !flyTo(s.mission.goal_W)) return plan;
   }
-  buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, plan);
+  buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, start.may_blend_initial_yaw,
+                 plan);
   return plan;
 }
 

@@ -2,11 +2,13 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "planning/brick_grid.h"
 #include "planning/bspline_trajectory.h"
 #include "planning/distance_field.h"
 #include "planning/grid_geometry.h"
@@ -53,6 +55,10 @@ struct MissionPlan {
   // segments of path_W, each flown rest to rest (smoothing: none).
   std::variant<std::monostate, planning::PolylineTrajectory, planning::BsplineTrajectory> reference;
 
+  // A path the planner found but the flight would not survive: where its reference meets the
+  // exact geometry (planMission's check), in words; the status is then kNoPath.
+  std::string collision_detail;
+
   bool found() const { return status == planning::PlannerStatus::kFound; }
   // The reference; throws std::logic_error when the plan found no path.
   const planning::Trajectory& trajectory() const;
@@ -61,14 +67,19 @@ struct MissionPlan {
 // Plans the mission of `scenario` with its planner and builds the reference. A planner that
 // finds no path returns a plan with that status (not an exception). The ant colony draws from
 // streamSeed(scenario.sim.seed, "planner"). The vehicle starts at yaw 0: a B-spline reference
-// first turns in place to the path's heading.
+// first turns in place to the path's heading. Every planner's reference but the straight
+// one's (the segment, flown as asked) is checked against the exact geometry of what the
+// planner knows: one that meets it is no path, never flown (collision_detail says where).
 MissionPlan planMission(const Scenario& scenario);
 
 // What a plan is made on: the grid a grid planner searches (occupancy inflated by the safety
 // radius and the vehicle's) with the distance field the smoother keeps clear of, and for the
 // sampling planners the exact geometry. Re-planning passes the online map's.
 struct PlanningMap {
+  // The grid: dense, or computed where the search goes (the jump point search's); one of them for
+  // a grid planner.
   const planning::OccupancyGrid* blocked = nullptr;
+  const planning::BrickGrid* bricks = nullptr;
   const planning::DistanceField* distance = nullptr;
   const ClearanceMonitor::Geometry* geometry = nullptr;
   double prepare_ms = 0.0;  // what building them took (MissionPlan::grid_ms)
@@ -88,6 +99,10 @@ struct PlanStart {
   // The grid search starts from the cell of this point instead of p_W's (re-planning from a
   // point inside the inflation: the nearest free cell); the path still starts at p_W.
   std::optional<Eigen::Vector3d> search_from_W;
+  // A B-spline reference may, where that is faster, fly its first stretch turning from yaw_rad
+  // to the next heading instead of first turning in place (re-planning: a path that backs out
+  // flies it without turning round; planning::fastestSmoothing).
+  bool may_blend_initial_yaw = false;
 };
 
 // The planning of planMission() on a given map from a given start to missionGoal(scenario)
@@ -98,15 +113,23 @@ MissionPlan planOnMap(const Scenario& scenario, const PlanningMap& map, const Pl
 // The point the planner plans to: the goal of a goto mission, the approach point of a landing.
 Eigen::Vector3d missionGoal(const Scenario& scenario);
 
-// The centre of the nearest free cell within kEscapeCells of p_W's cell, when that cell is
-// blocked (a stop inside the inflation of something sensed late, a point of an inspection pass
-// nearer the line than a cell's width); none otherwise.
+// The centre of the nearest cell within kEscapeCells of p_W's cell that `free` takes, in the
+// order of their distance to p_W (a cell behind `toward`, from p_W, counting as farther than any
+// ahead of it), the first of equals in the loop's order; none when no cell is.
 inline constexpr int kEscapeCells = 3;
-std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
-                                           const Eigen::Vector3d& p_W);
-// The same, a cell behind `toward` (from p_W) counting as farther than any ahead of it.
+std::optional<Eigen::Vector3d> nearestEscape(
+    const planning::GridGeometry& grid, const Eigen::Vector3d& p_W,
+    const std::function<bool(const Eigen::Vector3i&)>& free,
+    const Eigen::Vector3d& toward = Eigen::Vector3d::Zero());
+
+// The centre of the nearest free cell (nearestEscape), when p_W's cell is blocked (a stop inside
+// the inflation of something sensed late, a point of an inspection pass nearer the line than a
+// cell's width); none otherwise.
 std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
                                            const Eigen::Vector3d& p_W,
-                                           const Eigen::Vector3d& toward);
+                                           const Eigen::Vector3d& toward = Eigen::Vector3d::Zero());
+std::optional<Eigen::Vector3d> nearestFree(const planning::BrickGrid& blocked,
+                                           const Eigen::Vector3d& p_W,
+                                           const Eigen::Vector3d& toward = Eigen::Vector3d::Zero());
 
 }  // namespace uavsim::sim

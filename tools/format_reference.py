@@ -33,6 +33,7 @@ TYPE_WORDS = {
     "strings": "list of text", "map": "map", "list": "list of maps",
     "number_or_vec3": "number or [x, y, z]", "number_or_pair": "number or [a, b]",
     "enum_or_map": "one of, or a map", "none_or_map": "none or a map",
+    "integer_or_all": "integer, or all",
 }
 
 
@@ -151,7 +152,7 @@ def literal(key):
         return None
     if kind == "boolean" and d in ("true", "false"):
         return d == "true"
-    if kind in ("number", "integer", "seed", "number_or_vec3", "number_or_pair"):
+    if kind in ("number", "integer", "seed", "number_or_vec3", "number_or_pair", "integer_or_all"):
         v = parse_number(d)
         if v is not None:
             return tidy(v)
@@ -213,6 +214,8 @@ def key_schema(section, key):
         s = {"oneOf": [{"enum": choices(key)}, ref]}
     elif kind == "none_or_map":
         s = {"oneOf": [{"const": "none"}, ref]}
+    elif kind == "integer_or_all":
+        s = {"oneOf": [number_schema("integer", limits), {"const": "all"}]}
     else:
         raise ValueError(f"unknown key type {kind}")
     words = key["description"] + (f" ({key['unit']})" if key["unit"] else "")

@@ -136,6 +136,7 @@ BatchOutcome runBatch(const BatchOptions& o,
   BatchManifest wanted;
   wanted.scenario = base.name;
   wanted.scenario_file = o.scenario_path;
+  setScenarioPaths(wanted, o.scenario_path, o.out_dir);
   wanted.world = base.world.name;
   wanted.min_clearance_m = base.success.min_clearance_m;
   for (const Override& s : o.sets) wanted.sets.push_back(s.key + "=" + s.value);
@@ -213,7 +214,8 @@ BatchOutcome runBatch(const BatchOptions& o,
       const std::int64_t i = pending[k];
       RunsCsvRow row;
       try {
-        const MonteCarloRun run = source.run(i);
+        MonteCarloRun run = source.run(i);
+        run.scenario.sim.save_map = false;  // a batch writes no run's map.bt: none serialised
         const FlightResult result = fly(run.scenario, shared);
         row = runsCsvRow(layout, i, run.seed, result, run.sampled);
         if (o.overlay) {

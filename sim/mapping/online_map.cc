@@ -442,8 +442,14 @@ std::string OnlineMap::binary() const {
     }
   }
   tree.updateInnerOccupancy();
+  // AbstractOccupancyOcTree::writeBinaryConst()'s header and data, byte for byte, without the
+  // " done." that Debian's liboctomap (built with its debug output) prints on stderr.
   std::ostringstream out;
-  tree.writeBinaryConst(out);
+  out << "# Octomap OcTree binary file"  // AbstractOccupancyOcTree::binaryFileHeader (protected)
+      << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution()
+      << "\ndata\n";
+  tree.writeBinaryData(out);
   return out.str();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -40,8 +41,16 @@ struct MetricComparison {
   std::vector<double> a, b;            // the values compared (aligned when paired)
 };
 
+// One input in which the two batches differ (their manifests and files), in words.
+struct BatchDifference {
+  std::string what;  // "--set trajectory.max_speed", "scenario file", "world file's contents", ...
+  std::string a, b;  // each batch's value ("(not set)" for a --set only the other has)
+};
+
 struct BatchComparison {
   ComparedBatch a, b;  // values moved out into `metrics`
+  std::string label_a = "A", label_b = "B";  // what the reports call them (--label)
+  std::vector<BatchDifference> differences;  // empty: the same inputs
   std::string world, mission;
   bool paired = false;
   std::string pairing;  // why paired or not, in words
@@ -60,9 +69,12 @@ struct BatchComparison {
 // streamSeed(bootstrap_seed, m)) and a two-sided rank test. `paired` requires the same
 // runs in both. Throws std::invalid_argument for a batch without runs, value columns
 // that are not one per metric and run, or paired batches with other runs.
+// `progress(m, n)` is called before metric m of n is bootstrapped (a large --bootstrap on large
+// batches takes minutes).
 BatchComparison compareBatches(ComparedBatch a, ComparedBatch b,
                                const std::vector<MetricColumn>& metrics, bool paired,
-                               std::string pairing, int resamples, std::uint64_t bootstrap_seed);
+                               std::string pairing, int resamples, std::uint64_t bootstrap_seed,
+                               const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 // compare.json: the comparison's numbers (docs/batch.md, "Comparing batches").
 nlohmann::ordered_json comparisonJson(const BatchComparison& comparison);

@@ -121,7 +121,7 @@ constexpr KeySpec kMission[] = {
     {"reserve_pct", T::kNumber, "%", "20", "[0, 100)",
      "a stretch: of the battery's endurance energy each sortie leaves unused", false,
      "type=inspect_line"},
-    {"sortie", T::kInteger, "", "1", "[1, 1000000]",
+    {"sortie", T::kIntegerOrAll, "", "1", "[1, 1000000]",
      "a stretch: the sortie flown (uavsim plan lists them), or `all`: a batch's run i flies "
      "sortie i mod N + 1",
      false, "type=inspect_line"},
@@ -140,6 +140,8 @@ constexpr KeySpec kPlanner[] = {
     {"resolution", T::kNumber, "m", "1", "> 0", "the grid's cell"},
     {"safety_radius", T::kNumber, "m", "1", ">= 0",
      "obstacles are inflated by this plus the vehicle's collision radius"},
+    {"search", T::kEnum, "", "jps", "jps | astar",
+     "how type astar searches: jump point search (26 neighbours) or plain A*; the same cost"},
     {"astar", T::kMap, "", "", "", "A*'s options"},
     {"apf_aco", T::kMap, "", "", "",
      "the potential-field ant colony's options (also read by apf and aco)"},
@@ -178,7 +180,7 @@ constexpr KeySpec kPlannerOmpl[] = {
     {"objective", T::kEnum, "", "length", "length | length_clearance",
      "what the planners minimise"},
     {"clearance_weight", T::kNumber, "m", "1", ">= 0", "of length_clearance"},
-    {"motion_resolution", T::kNumber, "m", "0.05", "> 0",
+    {"motion_resolution", T::kNumber, "m", "0.05", "(0, the inflated vehicle's radius]",
      "the smallest step of a motion check (it steps by the clearance above this)"},
 };
 
@@ -191,9 +193,10 @@ constexpr KeySpec kTrajectory[] = {
 };
 
 constexpr KeySpec kController[] = {
-    {"preset", T::kEnum, "", "cascade", "cascade | paper_pid | mpc",
-     "cascade: the tuned cascaded PID; paper_pid: the inspection study's Table 2; mpc: a linear "
-     "MPC over the cascade's inner loops (docs/control.md)"},
+    {"preset", T::kEnum, "", "cascade", "cascade | paper_pid | mpc | indi",
+     "cascade: the cascaded PID with the vehicle's drag model and a disturbance observer; "
+     "paper_pid: the inspection study's Table 2; mpc: a linear MPC over the cascade's inner "
+     "loops; indi: incremental nonlinear dynamic inversion (docs/control.md)"},
     {"estimator", T::kEnum, "", "truth", "truth | ekf",
      "what the controller is given: the true state, or the EKF's fusion of IMU and GPS"},
     {"reactive", T::kBoolean, "", "true", "",
@@ -205,15 +208,58 @@ constexpr KeySpec kController[] = {
     {"max_tilt_deg", T::kNumber, "deg", "34.3774677078494", "(0, 80]",
      "the largest tilt the position loop commands (0.6 rad)"},
     {"mpc", T::kMap, "", "", "", "the MPC's parameters", false, "preset=mpc"},
+    {"indi", T::kMap, "", "", "", "INDI's parameters", false, "preset=indi"},
+    {"feedforward", T::kMap, "", "", "", "which model terms are fed forward"},
+    {"disturbance_observer", T::kMap, "", "", "",
+     "the estimate of the external force and the air (cascade, mpc's inner loops)"},
+    {"integral_budget", T::kBoolean, "", "true", "",
+     "the position integral keeps within the tilt and thrust the disturbance estimate leaves "
+     "(false: within position.integral_limit only); paper_pid: false"},
+    {"final_descent", T::kMap, "", "", "",
+     "the position loop's gains in a landing's final descent (over the preset's schedule)"},
+};
+
+constexpr KeySpec kFeedforward[] = {
+    {"drag", T::kBoolean, "", "true", "",
+     "the drag model at the reference's velocity relative to the estimated air, in the thrust, "
+     "attitude and moment (the MPC: in its prediction); paper_pid: false"},
+    {"rates", T::kBoolean, "", "true", "",
+     "body rates and angular acceleration from the reference's jerk and snap; paper_pid: false"},
+};
+
+constexpr KeySpec kDisturbanceObserver[] = {
+    {"enabled", T::kBoolean, "", "true", "", "paper_pid: false"},
+    {"force_time_constant", T::kNumber, "s", "0.02", "(0, 100]",
+     "of the low-pass of the force the model misses"},
+    {"moment_time_constant", T::kNumber, "s", "0.05", "(0, 100]", "the same for the moment"},
+    {"wind_time_constant", T::kNumber, "s", "1", "(0, 1000]",
+     "how fast the air estimate explains the horizontal force the model misses"},
+};
+
+constexpr KeySpec kIndi[] = {
+    {"filter_cutoff_hz", T::kNumber, "Hz", "20", "(0, 1000]",
+     "of the second-order Butterworth filters on the accelerometer, gyro and actuator model"},
 };
 
 // The cascade preset's gains; paper_pid replaces the position loop and the yaw angle loop
 // (docs/control.md).
 constexpr KeySpec kPositionLoop[] = {
     {"kp", T::kVec3, "1/s^2", "[4.5, 4.5, 4.5]", ">= 0", "per axis; paper_pid: [1.5, 1.5, 2]"},
-    {"ki", T::kVec3, "1/s^3", "[0.5, 0.5, 0.5]", ">= 0", "paper_pid: [0.1, 0.1, 0.2]"},
+    {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0",
+     "none: the disturbance observer takes the steady force; paper_pid: [0.1, 0.1, 0.2]"},
     {"kd", T::kVec3, "1/s", "[4.5, 4.5, 4.5]", ">= 0", "paper_pid: [0.5, 0.5, 0.7]"},
-    {"integral_limit", T::kVec3, "m/s^2", "[1, 1, 1]", "> 0", ""},
+    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0",
+     "none: the tilt and thrust budget bounds it (integral_budget); paper_pid: [1, 1, 1]"},
+    {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},
+    {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
+     "unused: the derivative is the measured velocity's"},
+};
+// The cascade's precision-landing schedule: the position loop's, stiffer.
+constexpr KeySpec kFinalDescentLoop[] = {
+    {"kp", T::kVec3, "1/s^2", "[16, 16, 30]", ">= 0", "paper_pid: its position loop's"},
+    {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0", ""},
+    {"kd", T::kVec3, "1/s", "[8, 8, 12]", ">= 0", ""},
+    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0", ""},
     {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},
     {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
      "unused: the derivative is the measured velocity's"},
@@ -298,13 +344,14 @@ constexpr KeySpec kSensors[] = {
 constexpr KeySpec kGps[] = {
     {"sigma", T::kNumber, "m", "0", ">= 0", "noise per axis, one fix"},
     {"rate_hz", T::kNumber, "Hz", "10", "(0, sim.physics_hz]", ""},
-    {"latency", T::kNumber, "s", "0", ">= 0", "a fix is delivered this long after it is measured"},
+    {"latency", T::kNumber, "s", "0", "[0, 1]",
+     "a fix is delivered this long after it is measured (the EKF keeps 1 s to fuse it in)"},
     {"bias_walk", T::kNumber, "m/sqrt(s)", "0", ">= 0", "random walk of the bias"},
 };
 
 constexpr KeySpec kVisual[] = {
     {"rate_hz", T::kNumber, "Hz", "25", "(0, sim.physics_hz]", "frames with a pose"},
-    {"latency", T::kNumber, "s", "0.08", ">= 0", "exposure to estimate"},
+    {"latency", T::kNumber, "s", "0.08", "[0, 1]", "exposure to estimate"},
     {"sigma", T::kNumber, "m", "0.02", ">= 0", "noise at zero range, per axis"},
     {"sigma_per_m", T::kNumber, "", "0.01", ">= 0", "noise growth per metre of height"},
     {"dropout", T::kNumber, "", "0.05", "[0, 1)", "probability that a frame starts an outage"},
@@ -330,9 +377,10 @@ constexpr KeySpec kRange[] = {
     {"preset", T::kEnum, "", "", "vlp16 | d435",
      "a real sensor's density, its type's (vlp16 a lidar of 16 x 1800 beams, d435 a depth camera "
      "of 640 x 480 pixels, both discretize: true); the other keys override it"},
-    {"horizontal_fov", T::kNumber, "deg", "lidar 360, depth 87", "lidar (0, 360], depth (0, 180)",
-     ""},
-    {"vertical_fov", T::kNumber, "deg", "lidar 30, depth 58", "lidar (0, 180], depth (0, 180)", ""},
+    {"horizontal_fov_deg", T::kNumber, "deg", "lidar 360, depth 87",
+     "lidar (0, 360], depth (0, 180)", "horizontal_fov before: refused, naming this"},
+    {"vertical_fov_deg", T::kNumber, "deg", "lidar 30, depth 58", "lidar (0, 180], depth (0, 180)",
+     "vertical_fov before: refused, naming this"},
     {"horizontal_beams", T::kInteger, "", "lidar 180, depth 64", "[1, 1000000]",
      "azimuth steps (lidar) or image columns (depth)"},
     {"vertical_beams", T::kInteger, "", "lidar 16, depth 48", "[1, 1000000]",
@@ -396,6 +444,8 @@ constexpr KeySpec kSim[] = {
      "every random stream of the run derives from it (--seed overrides it)"},
     {"detail_log", T::kBoolean, "", "false", "",
      "write detail.csv: the state, rotor speeds and wind at every physics step"},
+    {"detail_log_hz", T::kInteger, "Hz", "physics_hz", "[1, physics_hz]",
+     "detail.csv's rows: one at each step ceil(k physics_hz / detail_log_hz); needs detail_log"},
     {"save_map", T::kBoolean, "", "false", "",
      "write map.bt, the final online map (needs a range sensor)"},
 };
@@ -545,6 +595,11 @@ constexpr KeySection kSections[] = {
     {"scenario.controller.attitude", "controller.attitude", kAttitudeLoop},
     {"scenario.controller.rate", "controller.rate", kRateLoop},
     {"scenario.controller.mpc", "controller.mpc", kMpc},
+    {"scenario.controller.indi", "controller.indi", kIndi},
+    {"scenario.controller.feedforward", "controller.feedforward", kFeedforward},
+    {"scenario.controller.disturbance_observer", "controller.disturbance_observer",
+     kDisturbanceObserver},
+    {"scenario.controller.final_descent", "controller.final_descent", kFinalDescentLoop},
     {"scenario.disturbances", "disturbances", kDisturbances},
     {"scenario.disturbances.wind", "disturbances.wind", kWind},
     {"scenario.disturbances.wind.turbulence", "disturbances.wind.turbulence", kTurbulence},
@@ -657,6 +712,8 @@ std::string_view keyTypeName(KeyType type) {
       return "enum_or_map";
     case KeyType::kNoneOrMap:
       return "none_or_map";
+    case KeyType::kIntegerOrAll:
+      return "integer_or_all";
   }
   return "";
 }

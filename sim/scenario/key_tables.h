@@ -30,6 +30,7 @@ enum class KeyType {
   kNumberOrPair,  // a number (both the same) or [a, b]
   kEnumOrMap,     // one of `limits`, or the section at `path.name`
   kNoneOrMap,     // none, or the section at `path.name`
+  kIntegerOrAll,  // an integer, or all
 };
 
 struct KeySpec {

@@ -5,9 +5,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "control/cascade_gains.h"
+#include "control/indi_controller.h"
 #include "control/linear_mpc.h"
 #include "control/reactive_avoidance.h"
 #include "planning/ant_colony.h"
@@ -88,6 +91,20 @@ struct Mission {
 // planner.astar and planner.apf_aco fill planning's options directly.
 using PlannerType = planning::PlannerType;
 
+// planner.type's names, as the contract spells them, in the order of planning::PlannerType
+// (the loader reads them, `uavsim run --help` lists them).
+inline constexpr std::pair<std::string_view, PlannerType> kPlannerTypeNames[] = {
+    {"astar", PlannerType::kAstar},
+    {"apf_aco", PlannerType::kApfAco},
+    {"straight", PlannerType::kStraight},
+    {"apf", PlannerType::kApf},
+    {"aco", PlannerType::kAco},
+    {"rrt_star", PlannerType::kRrtStar},
+    {"informed_rrt_star", PlannerType::kInformedRrtStar},
+    {"bit_star", PlannerType::kBitStar},
+    {"prm_star", PlannerType::kPrmStar},
+    {"rrt_connect", PlannerType::kRrtConnect}};
+
 // What the sampling planners minimise (planner.ompl.objective).
 enum class SamplingObjective {
   kLength,           // path length
@@ -115,6 +132,8 @@ struct PlannerParams {
   double resolution_m = 1.0;
   double safety_radius_m = 1.0;
   planning::AStarOptions astar;
+  // planner.search: how the grid planner searches (jps by default; the same costs).
+  planning::GridSearch search = planning::GridSearch::kJumpPoint;
   // Also read by the apf and aco baselines (see planning::makePlanner). Defaults from Table 1 of
   // the landing study.
   planning::AntColonyOptions apf_aco;
@@ -130,8 +149,10 @@ struct TrajectoryParams {
   double max_jerk_mps3 = 5.0;
 };
 
-// kMpc: the linear MPC of control/linear_mpc.h over the cascade's attitude and rate loops.
-enum class ControllerPreset { kCascade, kPaperPid, kMpc };
+// kMpc: the linear MPC of control/linear_mpc.h over the cascade's attitude and rate loops;
+// kIndi: incremental nonlinear dynamic inversion (control/indi_controller.h) with the cascade's
+// gains.
+enum class ControllerPreset { kCascade, kPaperPid, kMpc, kIndi };
 enum class Estimator { kTruth, kEkf };
 
 struct ControllerParams {
@@ -144,6 +165,7 @@ struct ControllerParams {
   control::ReactiveParams avoidance;
   control::CascadeGains gains;  // the preset's, with the scenario's overrides applied
   control::MpcParams mpc;       // kMpc (controller.mpc)
+  control::IndiParams indi;     // kIndi (controller.indi)
 };
 
 // disturbances.sensors.preset: kGps, the GPS and IMU as given; kVisual, a camera-based
@@ -188,6 +210,7 @@ struct SimParams {
   int log_hz = 100;
   int clearance_hz = 100;
   bool detail_log = false;  // detail.csv: the state and rotor speeds at every physics step
+  int detail_log_hz = 0;    // detail.csv's rows per second (RateClock); 0: every physics step
   bool save_map = false;    // map.bt: the online map at the end (needs a range sensor)
   double max_time_s = 120.0;
   std::uint64_t seed = 1;
@@ -279,6 +302,9 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
 class ScenarioDocument {
  public:
   ScenarioDocument(const std::string& path, const std::vector<Override>& overrides = {});
+  // The text `document` read (its world too, when the overrides keep it), with `overrides`
+  // instead of its own: no file is read again (the Python Scenario's set()).
+  ScenarioDocument(const ScenarioDocument& document, const std::vector<Override>& overrides);
   ~ScenarioDocument();
   ScenarioDocument(const ScenarioDocument&) = delete;
   ScenarioDocument& operator=(const ScenarioDocument&) = delete;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "control/cascade_gains.h"
+#include "control/ekf_estimator.h"
 #include "control/gravity.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/input_limits.h"
@@ -282,19 +283,12 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
 PlannerParams readPlanner(const MapReader& s) {
   const MapReader r = s.map("planner");
   PlannerParams p;
-  p.type = r.choice<PlannerType>("type", p.type,
-                                 {{"astar", PlannerType::kAstar},
-                                  {"apf_aco", PlannerType::kApfAco},
-                                  {"straight", PlannerType::kStraight},
-                                  {"apf", PlannerType::kApf},
-                                  {"aco", PlannerType::kAco},
-                                  {"rrt_star", PlannerType::kRrtStar},
-                                  {"informed_rrt_star", PlannerType::kInformedRrtStar},
-                                  {"bit_star", PlannerType::kBitStar},
-                                  {"prm_star", PlannerType::kPrmStar},
-                                  {"rrt_connect", PlannerType::kRrtConnect}});
+  p.type = r.choice<PlannerType>("type", p.type, kPlannerTypeNames);
   p.resolution_m = r.number("resolution", p.resolution_m, Bound::positive());
   p.safety_radius_m = r.number("safety_radius", p.safety_radius_m, Bound::nonNegative());
+  p.search = r.choice<planning::GridSearch>(
+      "search", p.search,
+      {{"jps", planning::GridSearch::kJumpPoint}, {"astar", planning::GridSearch::kAStar}});
   const MapReader a = r.map("astar");
   const int connectivity =
       static_cast<int>(a.integer("connectivity", static_cast<int>(p.astar.connectivity), 6, 26));
@@ -346,18 +340,19 @@ PlannerParams readPlanner(const MapReader& s) {
   return p;
 }
 
+// A key's node, without a second list of its map's keys (the readers check them): the child
+// when written, else the parent, where a message about a default is located.
+YamlValue child(const YamlValue& parent, const std::string& key) {
+  const YAML::Node& n = parent.node;
+  if (n.IsMap() && n[key].IsDefined()) return {n[key], parent.path + "." + key};
+  return parent;
+}
+
 // The planner's cost, known from the world's bounds before any grid is allocated.
 void checkPlannerCost(const MapReader& s, const Scenario& sc) {
-  if (largeInputsAllowed()) return;
-  // The keys' nodes, without a second list of the planner's keys (readPlanner checks them).
+  // --allow-large lifts every limit but the grid's 32-bit indices (kMaxLazyGridCells).
+  const bool allow_large = largeInputsAllowed();
   const YamlValue planner = s.value("planner");
-  const auto child = [&](const YamlValue& parent, const std::string& key) -> YamlValue {
-    const YAML::Node& n = parent.node;
-    if (n.IsMap() && n[key].IsDefined()) {
-      return {n[key], parent.path + "." + key};
-    }
-    return parent;
-  };
   if (sc.planner.type != PlannerType::kStraight) {
     const Eigen::Vector3d extent_m = sc.world.bounds.max_W - sc.world.bounds.min_W;
     double cells = 1.0;
@@ -372,24 +367,35 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     } else if (sc.disturbances.sensors.range) {  // re-planning needs one too
       dense_user = "the online map of a range sensor";
     }
-    const int64_t limit =
-        dense_user != nullptr ? InputLimits::kMaxDenseGridCells : InputLimits::kMaxGridCells;
+    // Jump point search and the sampling planners: a grid computed where they go.
+    const bool lazy =
+        dense_user == nullptr && (planning::isSamplingPlanner(sc.planner.type) ||
+                                  (sc.planner.type == PlannerType::kAstar &&
+                                   sc.planner.search == planning::GridSearch::kJumpPoint &&
+                                   sc.planner.astar.connectivity == planning::Connectivity::k26));
+    const int64_t limit = allow_large || lazy     ? InputLimits::kMaxLazyGridCells
+                          : dense_user != nullptr ? InputLimits::kMaxDenseGridCells
+                                                  : InputLimits::kMaxGridCells;
     if (!(cells <= static_cast<double>(limit))) {
       std::ostringstream m;
       m << sc.planner.resolution_m << " m over the world bounds " << fmt(extent_m)
         << " m needs a grid of " << formatCount(cells) << " cells";
-      if (dense_user != nullptr) {
+      if (limit == InputLimits::kMaxLazyGridCells) {
+        m << "; at most 2^31 - 1 = " << formatCount(limit) << " (its cells are 32-bit indices)";
+      } else if (dense_user != nullptr) {
         m << " (" << formatBytes(cells * InputLimits::kGridBytesPerCell) << ", " << dense_user
           << " keeps every cell); at most 2^25 = " << formatCount(limit);
       } else {
         m << " (" << formatBytes(cells * InputLimits::kGridReservedBytesPerCell)
           << " of address space, mapped where the objects and the search go); at most 2^27 = "
-          << formatCount(limit);
+          << formatCount(limit) << " with planner.search: astar (jps: 2^31 - 1)";
       }
-      m << " cells: use a coarser resolution (--allow-large lifts this)";
+      m << " cells: use a coarser resolution"
+        << (limit == InputLimits::kMaxLazyGridCells ? "" : " (--allow-large lifts this)");
       failAt(s.source(), child(planner, "resolution"), m.str());
     }
   }
+  if (allow_large) return;
   if (planning::isSamplingPlanner(sc.planner.type)) {
     // RRT-Connect's connect loop and the motion check step by these between two looks at the
     // time limit: a step far below the world's size never returns (range 1e-9 m ran past its
@@ -423,6 +429,58 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
   }
 }
 
+// What the file's keys allow but would fly wrongly or silently do nothing (not lifted by
+// --allow-large: these are no costs).
+void checkConsistency(const MapReader& s, const Scenario& sc) {
+  // OMPL's motion check steps at most motion_resolution where it is near an obstacle: a longer
+  // step than the inflated sphere's radius can pass a wall between two checks (5 m went through
+  // a 1 m wall of planner_u_escape).
+  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  if (planning::isSamplingPlanner(sc.planner.type) &&
+      sc.planner.ompl.motion_resolution_m > inflation_m) {
+    std::ostringstream m;
+    m << "a step of " << sc.planner.ompl.motion_resolution_m
+      << " m is longer than the sphere the planner checks, safety_radius + the vehicle's "
+         "collision_radius = "
+      << inflation_m
+      << " m, so a motion could pass through an obstacle between two checks; at most "
+      << inflation_m << " m";
+    failAt(s.source(), child(child(s.value("planner"), "ompl"), "motion_resolution"), m.str());
+  }
+  // The camera's fixes are fused by the EKF only; with the true state they changed nothing.
+  if (sc.disturbances.sensors.preset == SensingPreset::kVisual &&
+      sc.controller.estimator != Estimator::kEkf) {
+    failAt(s.source(), child(child(s.value("disturbances"), "sensors"), "preset"),
+           "the visual preset's camera fixes are fused by the EKF: it needs "
+           "controller.estimator: ekf (with the default estimator, truth, the controller is "
+           "given the true state and the camera changes nothing)");
+  }
+  // Random obstacles are named random_1 .. random_<count>: a name of the world or a moving
+  // obstacle among them would name two things in every run.
+  if (sc.monte_carlo.obstacles && sc.monte_carlo.obstacles->count > 0) {
+    const int count = sc.monte_carlo.obstacles->count;
+    std::vector<std::pair<std::string, std::string>> names;  // name, what it names
+    for (const WorldObject& o : sc.world.objects) names.emplace_back(o.name, "a world object");
+    for (const PowerLine& l : sc.world.power_lines) names.emplace_back(l.name, "a power line");
+    for (const LandingPad& p : sc.world.landing_pads) names.emplace_back(p.name, "a landing pad");
+    for (const DynamicObstacle& d : sc.disturbances.dynamic_obstacles) {
+      names.emplace_back(d.name, "a dynamic obstacle");
+    }
+    for (const auto& [name, what] : names) {
+      const std::string digits = name.rfind("random_", 0) == 0 ? name.substr(7) : "";
+      const bool canonical = !digits.empty() && digits[0] != '0' && digits.size() <= 6 &&
+                             digits.find_first_not_of("0123456789") == std::string::npos;
+      if (canonical && std::stoi(digits) <= count) {
+        const YamlValue obstacles = child(s.value("monte_carlo"), "obstacles");
+        failAt(s.source(), child(obstacles, "count"),
+               "the random obstacles are named random_1 to random_" + std::to_string(count) +
+                   ", and '" + name + "' already names " + what + " (world " + sc.world.name +
+                   ", " + sc.world.file + "); rename it");
+      }
+    }
+  }
+}
+
 TrajectoryParams readTrajectory(const MapReader& s) {
   const MapReader r = s.map("trajectory");
   TrajectoryParams t;
@@ -440,7 +498,8 @@ ControllerParams readController(const MapReader& s) {
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
                                         {{"cascade", ControllerPreset::kCascade},
                                          {"paper_pid", ControllerPreset::kPaperPid},
-                                         {"mpc", ControllerPreset::kMpc}});
+                                         {"mpc", ControllerPreset::kMpc},
+                                         {"indi", ControllerPreset::kIndi}});
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
@@ -458,9 +517,36 @@ ControllerParams readController(const MapReader& s) {
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);
+  // A landing's final descent: the preset's schedule, or the position loop where it has none.
+  if (r.has("final_descent") || c.gains.final_descent) {
+    control::LoopGains descent = c.gains.final_descent.value_or(c.gains.position);
+    readLoop(r, "final_descent", descent);
+    c.gains.final_descent = descent;
+  }
   c.gains.max_tilt_rad = r.number("max_tilt_deg", c.gains.max_tilt_rad / kDegToRad,
                                   {0.0, 80.0, true, false, "an angle in (0, 80] degrees"}) *
                          kDegToRad;
+  // The vehicle model's terms (docs/control.md "The model's terms"), over the preset's.
+  control::ModelTerms& terms = c.gains.terms;
+  const MapReader ff = r.map("feedforward");
+  terms.drag_feedforward = ff.boolean("drag", terms.drag_feedforward);
+  terms.rate_feedforward = ff.boolean("rates", terms.rate_feedforward);
+  const MapReader ob = r.map("disturbance_observer");
+  terms.disturbance_observer = ob.boolean("enabled", terms.disturbance_observer);
+  control::DisturbanceObserverParams& op = terms.observer;
+  op.force_time_constant_s = ob.number("force_time_constant", op.force_time_constant_s,
+                                       {0.0, 100.0, true, false, "a time in (0, 100] s"});
+  op.moment_time_constant_s = ob.number("moment_time_constant", op.moment_time_constant_s,
+                                        {0.0, 100.0, true, false, "a time in (0, 100] s"});
+  op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
+                                      {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
+  terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
+  if (r.has("indi") && c.preset != ControllerPreset::kIndi) {
+    r.fail(r.value("indi"), "controller.indi applies only with controller.preset: indi");
+  }
+  const MapReader indi = r.map("indi");
+  c.indi.filter_cutoff_hz = indi.number("filter_cutoff_hz", c.indi.filter_cutoff_hz,
+                                        {0.0, 1000.0, true, false, "a frequency in (0, 1000] Hz"});
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }
@@ -504,6 +590,17 @@ Bounds readRegion(const MapReader& parent, const World& world) {
 
 RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_rate,
                                   int physics_hz) {
+  // The angles' keys carry the contract's unit suffix; the names without it are refused with
+  // the new ones (they meant degrees too).
+  if (const YamlValue range = sensors.value("range"); range.node.IsMap()) {
+    for (const char* old_key : {"horizontal_fov", "vertical_fov"}) {
+      if (range.node[old_key].IsDefined()) {
+        sensors.fail({range.node[old_key], range.path + "." + old_key},
+                     std::string("renamed ") + old_key + "_deg (degrees); write " + old_key +
+                         "_deg instead of " + old_key);
+      }
+    }
+  }
   const MapReader r = sensors.map("range");
   (void)r.required("type");
   const RangeSensorType type = r.choice<RangeSensorType>(
@@ -524,10 +621,10 @@ RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_
   }
   const bool lidar = type == RangeSensorType::kLidar;
   p.horizontal_fov_deg =
-      r.number("horizontal_fov", p.horizontal_fov_deg,
+      r.number("horizontal_fov_deg", p.horizontal_fov_deg,
                lidar ? Bound{0.0, 360.0, true, false, "an angle in (0, 360] deg"}
                      : Bound{0.0, 180.0, true, true, "an angle in (0, 180) deg"});
-  p.vertical_fov_deg = r.number("vertical_fov", p.vertical_fov_deg,
+  p.vertical_fov_deg = r.number("vertical_fov_deg", p.vertical_fov_deg,
                                 lidar ? Bound{0.0, 180.0, true, false, "an angle in (0, 180] deg"}
                                       : Bound{0.0, 180.0, true, true, "an angle in (0, 180) deg"});
   p.horizontal_beams = static_cast<int>(
@@ -605,7 +702,12 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
   g.rate_hz =
       gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
-  g.latency_s = gps.number("latency", g.latency_s, Bound::nonNegative());
+  // The EKF keeps its last second of steps to fuse a late fix when it was taken.
+  static_assert(control::EkfEstimator::kMaxLatency_s == 1.0, "the bound's words");
+
+  const Bound latency{0.0, 1.0, false, false,
+                      "a latency in [0, 1] s (the EKF fuses a fix at most 1 s late)"};
+  g.latency_s = gps.number("latency", g.latency_s, latency);
   g.bias_walk_m_per_sqrt_s =
       gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
   if (d.sensors.preset == SensingPreset::kGps && sensors.has("visual")) {
@@ -618,7 +720,7 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     g = visualPositionFix();
     g.rate_hz =
         cam.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
-    g.latency_s = cam.number("latency", g.latency_s, Bound::nonNegative());
+    g.latency_s = cam.number("latency", g.latency_s, latency);
     g.sigma_m = cam.number("sigma", g.sigma_m, Bound::nonNegative());
     g.sigma_per_m = cam.number("sigma_per_m", g.sigma_per_m, Bound::nonNegative());
     g.dropout_probability = cam.number("dropout", g.dropout_probability,
@@ -717,12 +819,22 @@ SimParams readSim(const MapReader& s) {
       r.number("max_time", p.max_time_s, {0.0, 1e7, true, false, "a time in (0, 1e7] s"});
   p.seed = r.unsignedInteger("seed", p.seed);
   p.detail_log = r.boolean("detail_log", p.detail_log);
+  if (r.has("detail_log_hz")) {
+    if (!p.detail_log) {
+      r.fail(r.value("detail_log_hz"),
+             "decimates detail.csv, which only sim.detail_log: true writes; set it, or leave "
+             "detail_log_hz out");
+    }
+    p.detail_log_hz = static_cast<int>(r.integer("detail_log_hz", p.physics_hz, 1, p.physics_hz));
+  }
+  const double detail_hz = p.detail_log_hz > 0 ? p.detail_log_hz : p.physics_hz;
   p.save_map = r.boolean("save_map", p.save_map);
   // A flight keeps every logged row (the report and the outputs are written from them), and a
   // detail log a row per physics step: both are estimated here, before a step is flown.
   if (!largeInputsAllowed()) {
     const double steps = std::ceil(p.max_time_s * p.physics_hz);
-    const double rows = std::ceil(p.max_time_s * p.log_hz) + (p.detail_log ? steps : 0.0);
+    const double rows = std::ceil(p.max_time_s * p.log_hz) +
+                        (p.detail_log ? std::ceil(p.max_time_s * detail_hz) : 0.0);
     const auto at = [&](const char* key) {
       return r.has(key) ? r.value(key) : r.value("max_time");
     };
@@ -734,14 +846,17 @@ SimParams readSim(const MapReader& s) {
                  "; shorten max_time or lower physics_hz (--allow-large lifts this)");
     }
     if (rows > static_cast<double>(InputLimits::kMaxLogRows)) {
-      r.fail(at(p.detail_log ? "detail_log" : "log_hz"),
-             "max_time x " +
-                 std::string(p.detail_log ? "(log_hz + physics_hz, detail_log)" : "log_hz") +
-                 " is " + formatCount(rows) + " logged rows, " +
-                 formatBytes(rows * InputLimits::kLogBytesPerRow) +
-                 " kept in memory, above the limit of " +
-                 formatCount(static_cast<double>(InputLimits::kMaxLogRows)) +
-                 " rows; shorten max_time or lower log_hz (--allow-large lifts this)");
+      r.fail(
+          at(p.detail_log ? (r.has("detail_log_hz") ? "detail_log_hz" : "detail_log") : "log_hz"),
+          "max_time x " +
+              std::string(!p.detail_log            ? "log_hz"
+                          : r.has("detail_log_hz") ? "(log_hz + detail_log_hz, detail_log)"
+                                                   : "(log_hz + physics_hz, detail_log)") +
+              " is " + formatCount(rows) + " logged rows, " +
+              formatBytes(rows * InputLimits::kLogBytesPerRow) +
+              " kept in memory, above the limit of " +
+              formatCount(static_cast<double>(InputLimits::kMaxLogRows)) +
+              " rows; shorten max_time or lower log_hz (--allow-large lifts this)");
     }
   }
   return p;
@@ -1053,6 +1168,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
   if (loaded != nullptr) *loaded = sc.world;
   resolveSorties(s, sc);
+  checkConsistency(s, sc);
   checkFlightCost(s, sc);
   // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
   checkPlannerCost(s, sc);
@@ -1078,6 +1194,16 @@ ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Ov
   YAML::Node root = parseYaml(path, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
   impl_->base = readScenario(root, impl_->source, nullptr, &impl_->world);
+}
+
+ScenarioDocument::ScenarioDocument(const ScenarioDocument& document,
+                                   const std::vector<Override>& overrides)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->source = {document.impl_->source.file, overrides};
+  impl_->text = document.impl_->text;
+  YAML::Node root = parseYaml(impl_->source.file, impl_->text);
+  applyOverrides(root, "scenario", impl_->source);
+  impl_->base = readScenario(root, impl_->source, &document.impl_->world, &impl_->world);
 }
 
 ScenarioDocument::~ScenarioDocument() = default;

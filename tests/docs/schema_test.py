@@ -88,9 +88,18 @@ def main():
         "a world key in a scenario": changed(scenario, lambda d: d["scenario"].update(bounds={})),
         "a file of both kinds": dict(scenario, **world),
     }
+    stretch = load(ROOT / "scenarios" / "vaduz_220kv_inspection.yaml")
+    refused["sortie 0"] = changed(stretch, lambda d: d["scenario"]["mission"].update(sortie=0))
+    refused["sortie: every"] = changed(stretch, lambda d: d["scenario"]["mission"].update(
+        sortie="every"))
     for what, document in refused.items():
         if not errors(validator, document):
             failures.append(f"the schema accepts {what}")
+    # What the loader takes and the schema must too.
+    for sortie in (3, "all"):
+        document = changed(stretch, lambda d: d["scenario"]["mission"].update(sortie=sortie))
+        for e in errors(validator, document):
+            failures.append(f"sortie: {sortie} is refused: {e}")
 
     for f in failures:
         print(f)

@@ -32,6 +32,8 @@ source "$here/jobs.sh"
 scenario_arg="$1" out_arg="$2" SHARDS="$3"
 shift 3
 [[ "$SHARDS" =~ ^[1-9][0-9]*$ ]] || fail "SHARDS must be a positive whole number, got '$SHARDS'"
+# Slurm's largest array (MaxArraySize) is 4000001 tasks; beyond 18 digits bash would overflow.
+((${#SHARDS} <= 7 && SHARDS <= 4000000)) || fail "SHARDS must be at most 4000000 (Slurm's largest array), got '$SHARDS'"
 
 cpus=1
 slurm_opts=() # partition, account, qos, time, mem: shards, merge and the node check
@@ -39,6 +41,7 @@ BATCH_ARGS=() # uavsim batch arguments, quoting kept
 SETS=()       # the --set ones, for the checks
 extra_opts=() # --sbatch words: sbatch only
 node_check=1
+runs="" # --runs, when given
 take() { # the option's value: after '=' or the next word
   if ((has_value)); then
     shift_by=1
@@ -77,8 +80,15 @@ while [[ $# -gt 0 ]]; do
       node_check=0
       shift_by=1
       ;;
-    --runs | --seed)
+    --runs)
       take "$@"
+      [[ "$value" =~ ^[1-9][0-9]{0,17}$ ]] || fail "--runs must be a positive whole number, got '$value'"
+      runs="$value"
+      BATCH_ARGS+=("$opt" "$value")
+      ;;
+    --seed)
+      take "$@"
+      is_uint64 "$value" || fail "--seed must be a whole number in [0, 2^64 - 1], got '$value'"
       BATCH_ARGS+=("$opt" "$value")
       ;;
     --set)
@@ -94,6 +104,10 @@ while [[ $# -gt 0 ]]; do
   esac
   shift "$shift_by"
 done
+# More shards than runs would queue tasks that fly nothing.
+[[ -z "$runs" ]] || ((SHARDS <= runs)) || fail "SHARDS ($SHARDS) is more than --runs ($runs)"
+require_slurm sbatch squeue
+((!node_check)) || require_slurm srun
 
 UAVSIM="${UAVSIM:-uavsim}"
 # A bare name is looked up on PATH, here at submission: the nodes get the full path.
@@ -108,7 +122,12 @@ OUT="$(realpath -m "$out_arg")"
 # The whole batch checked here (scenario, world, meshes, --set values) before anything queues.
 "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" >&2 ||
   fail "$SCENARIO does not load with these --set values (the message above says why)"
-mkdir -p "$OUT/slurm/logs" || fail "cannot create $OUT/slurm/logs"
+# The cluster itself before the files on it: without a controller every srun and sbatch fails.
+for c in sbatch srun squeue scontrol; do
+  command -v "$c" >/dev/null || fail "$c is not installed: submit from a machine with the Slurm client commands"
+done
+ping="$(scontrol ping 2>&1)" ||
+  fail "no Slurm controller answers (scontrol ping: $(head -n 1 <<<"$ping")); start slurmctld, or submit from a machine whose slurm.conf (SLURM_CONF) names a controller it reaches"
 
 env_file="$OUT/slurm/submit.env"
 new_env="$(declare -p UAVSIM SCENARIO SHARDS BATCH_ARGS)"
@@ -120,12 +139,23 @@ active="$(active_jobs "$OUT")"
 [[ -z "$active" ]] || fail "$OUT has jobs queued or running (squeue -j $(awk '{print $1}' <<<"$active" | sort -u | paste -sd, -)); wait for them, or scancel them, or resume with $here/resume.sh $OUT"
 
 if ((node_check)); then
-  # The nodes must see the same files: run the binary there on the scenario.
-  srun --quiet --job-name=uavsim-check --ntasks=1 --cpus-per-task=1 --immediate=300 \
-    "${slurm_opts[@]}" "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" ||
+  # The nodes must see the same files: run the binary there on the scenario. When srun cannot
+  # even start it (no allocation: partition, account, limits), that, not the files, is the cause.
+  check_err="$(mktemp)"
+  if ! srun --quiet --job-name=uavsim-check --ntasks=1 --cpus-per-task=1 --immediate=300 \
+    "${slurm_opts[@]}" "$UAVSIM" validate --quiet "$SCENARIO" "${SETS[@]}" 2>"$check_err"; then
+    cat "$check_err" >&2
+    why="$(grep -m1 -E 'Unable to (allocate resources|contact slurm controller)|[Ii]nvalid (partition|account|qos)|Requested node configuration|violates' "$check_err" || true)"
+    rm -f "$check_err"
+    [[ -z "$why" ]] ||
+      fail "srun could not start the check on a node ($why); fix the Slurm options or the cluster, or give --no-node-check to skip this check"
     fail "on a node, $UAVSIM cannot run or cannot read $SCENARIO (srun said why above); put both on a file system every node mounts, or give --no-node-check to skip this check"
+  fi
+  rm -f "$check_err"
 fi
 
+# Only now, every check passed, is anything written into OUT.
+mkdir -p "$OUT/slurm/logs" || fail "cannot create $OUT/slurm/logs"
 printf '%s\n' "$new_env" >"$env_file"
 # What resume.sh submits with.
 printf '%s\n' "$(declare -p slurm_opts extra_opts cpus)" >"$OUT/slurm/sbatch.env"

@@ -102,6 +102,24 @@ TEST(OnlineMap, TheSavedMapReadsBackWithOctoMapsOwnReader) {
   EXPECT_FALSE(tree.isNodeOccupied(free_node));
 }
 
+// The bytes are OctoMap's own writer's, and writing them says nothing on stderr (Debian's
+// liboctomap printed " done." for each, --quiet or not).
+TEST(OnlineMap, TheSavedMapIsOctoMapsOwnFileWrittenWithoutAWord) {
+  OnlineMap map(emptyGrid());
+  map.insertScan({1.1, 1.1, 1.1}, {Eigen::Vector3d(6.2, 1.1, 1.1)}, {1});
+  ::testing::internal::CaptureStderr();
+  const std::string bytes = map.binary();
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  octomap::OcTree tree(0.1);
+  std::istringstream in(bytes);
+  ASSERT_TRUE(tree.readBinary(in));
+  std::ostringstream again;
+  ::testing::internal::CaptureStderr();
+  ASSERT_TRUE(tree.writeBinaryConst(again));
+  ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(again.str(), bytes);
+}
+
 // OctoMap's own insertion of a scan, the reference: computeUpdate's semantics (every cell a ray
 // touches updated once, occupied where a hit ends, which wins over free) with its KeySets,
 // computeRayKeys and updateNode, on the octree cells inside the grid.

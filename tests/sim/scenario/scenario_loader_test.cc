@@ -130,6 +130,10 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
   EXPECT_FALSE(loadScenario(dir_.write("scenario.yaml", kMinimal)).disturbances.sensors.range);
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {sigma: 0.1}}}\n")),
               HasSubstr("type"));
+  // Issue 41 (18): a value out of its bounds is echoed as written, not rounded into them.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, horizontal_fov: "
+                                  "360.0000001}}}\n")),
+              HasSubstr("expected an angle in (0, 360] deg, got 360.0000001"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: radar}}}\n")),
               HasSubstr("expected one of lidar, depth, got 'radar'"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, min_range: 5, "
@@ -139,8 +143,22 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
                                   "horizontal_beams: 2000, vertical_beams: 1000}}}\n")),
               HasSubstr("at most 1000000"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: depth, "
-                                  "horizontal_fov: 180}}}\n")),
+                                  "horizontal_fov_deg: 180}}}\n")),
               HasSubstr("an angle in (0, 180) deg"));
+  // The names without the unit suffix are refused, naming the new ones.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "horizontal_fov: 90}}}\n")),
+              AllOf(HasSubstr("disturbances.sensors.range.horizontal_fov"),
+                    HasSubstr("renamed horizontal_fov_deg")));
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "vertical_fov: 20}}}\n")),
+              HasSubstr("renamed vertical_fov_deg"));
+  const Scenario fov = loadScenario(dir_.write(
+      "fov.yaml", std::string(kMinimal) + "  disturbances: {sensors: {range: {type: lidar, "
+                                          "horizontal_fov_deg: 90, vertical_fov_deg: 20}}}\n"));
+  ASSERT_TRUE(fov.disturbances.sensors.range);
+  EXPECT_EQ(fov.disturbances.sensors.range->horizontal_fov_deg, 90.0);
+  EXPECT_EQ(fov.disturbances.sensors.range->vertical_fov_deg, 20.0);
   EXPECT_THAT(errorOf(minimalWith("  sim: {save_map: true}\n")),
               HasSubstr("save_map: the map is built from a range sensor"));
 }
@@ -423,7 +441,8 @@ TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
 
 TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
   // 100 x 100 x 50 m at 0.2 m is 6.25e7 cells: A* costs what it touches, up to 2^27 cells; the
-  // planners and stages that keep an array over every cell stop at 2^25.
+  // planners and stages that keep an array over every cell stop at 2^25, jump point search at
+  // 2^31 - 1.
   EXPECT_NO_THROW(loadScenario(
       dir_.write("a.yaml", minimalWith("  planner: {type: astar, resolution: 0.2}\n"))));
   const std::string colony = errorOf(minimalWith("  planner: {type: aco, resolution: 0.2}\n"));
@@ -433,8 +452,14 @@ TEST_F(ScenarioLoaderTest, PlannerGridIsBoundedByWhatKeepsEveryCell) {
                                   "  disturbances: {sensors: {range: {type: lidar}}}\n"
                                   "  replanning: {enabled: true}\n")),
               HasSubstr("the online map of a range sensor keeps every cell"));
-  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.1}\n")),
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, search: astar, resolution: 0.1}\n")),
               HasSubstr("needs a grid of 5.0e8 cells (about 11 GB of address space"));
+  // Jump point search (the default) reads a grid computed where it goes: bounded by its 32-bit
+  // cell indices only.
+  EXPECT_NO_THROW(loadScenario(
+      dir_.write("b.yaml", minimalWith("  planner: {type: astar, resolution: 0.1}\n"))));
+  EXPECT_THAT(errorOf(minimalWith("  planner: {type: astar, resolution: 0.05}\n")),
+              HasSubstr("needs a grid of 4.0e9 cells; at most 2^31 - 1"));
 }
 
 // What a flight keeps and steps grows with max_time: estimated before it is flown.
@@ -729,7 +754,8 @@ TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
 }
 
 TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
-  const Scenario d = loadScenario(dir_.write("d.yaml", minimalWith(R"(  disturbances:
+  const Scenario d = loadScenario(dir_.write("d.yaml", minimalWith(R"(  controller: {estimator: ekf}
+  disturbances:
     sensors:
       preset: visual
       gps: {sigma: 0.5}
@@ -742,7 +768,8 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
   EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.sigma_per_m, camera.sigma_per_m);
   EXPECT_DOUBLE_EQ(d.disturbances.sensors.gps.dropout_probability, camera.dropout_probability);
 
-  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  disturbances:
+  const Scenario s = loadScenario(dir_.write("s.yaml", minimalWith(R"(  controller: {estimator: ekf}
+  disturbances:
     sensors:
       preset: visual
       visual: {rate_hz: 30, latency: 0.05, sigma: 0.01, sigma_per_m: 0.02, dropout: 0.1,
@@ -758,11 +785,53 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
 
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {visual: {rate_hz: 30}}}\n")),
               HasSubstr("apply only with disturbances.sensors.preset: visual"));
-  EXPECT_THAT(
-      errorOf(minimalWith("  disturbances: {sensors: {preset: visual, visual: {dropout: 1}}}\n")),
-      HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
+                                  "{preset: visual, visual: {dropout: 1}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  // Without the EKF the camera's fixes reach nothing: the flight was the plain one, bit for bit.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: visual}}\n")),
+              HasSubstr("scenario.yaml:8:36: error: scenario.disturbances.sensors.preset: the "
+                        "visual preset's camera fixes are fused by the EKF: it needs "
+                        "controller.estimator: ekf"));
+  // The EKF fuses a late fix from the steps it keeps, at most 1 s of them.
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {gps: {latency: 1.5}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.gps.latency: expected a latency in [0, "
+                        "1] s (the EKF fuses a fix at most 1 s late), got 1.5"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
+                                  "{preset: visual, visual: {latency: 2}}}\n")),
+              HasSubstr("scenario.disturbances.sensors.visual.latency: expected a latency in"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: camera}}\n")),
               HasSubstr("expected one of gps, visual, got 'camera'"));
+}
+
+// The random obstacles are named random_1 .. random_<count>: a world object of such a name
+// passed validate and run, and every batch run then failed "error" (two physics objects of one
+// name, an internal error for run --batch-run 0).
+TEST_F(ScenarioLoaderTest, NamesOfTheRandomObstaclesAreNotTakenAlready) {
+  dir_.write("named.yaml", std::string(kWorld) +
+                               "  objects:\n    - {name: random_2, box: {size: [1, 1, 1]}, "
+                               "position: [50, 50, 0.5]}\n");
+  const auto with = [](int count, const std::string& extra = "") {
+    return std::string(R"(scenario:
+  name: s
+  world: named.yaml
+  mission: {type: goto, start: [10, 10, 10], goal: [20, 10, 10]}
+)") + extra +
+           "  monte_carlo:\n    obstacles: {count: " + std::to_string(count) +
+           ", sphere: {radius: 0.5}, region: {min: [30, 30, 5], max: [60, 60, 5]}}\n";
+  };
+  EXPECT_THAT(errorOf(with(2)),
+              HasSubstr("scenario.yaml:6:24: error: scenario.monte_carlo.obstacles.count: the "
+                        "random obstacles are named random_1 to random_2, and 'random_2' already "
+                        "names a world object (world field, "));
+  EXPECT_NO_THROW(loadScenario(dir_.write("one.yaml", with(1))));  // random_1 only
+  dir_.write("plain.yaml", kWorld);
+  const std::string moving =
+      "  disturbances:\n    dynamic_obstacles:\n      - {name: random_1, sphere: {radius: "
+      "0.2}, waypoints: [[5, 5, 5]]}\n";
+  std::string yaml = with(3, moving);
+  yaml.replace(yaml.find("named.yaml"), 10, "plain.yaml");
+  EXPECT_THAT(errorOf(yaml), HasSubstr("'random_1' already names a dynamic obstacle"));
 }
 
 }  // namespace
