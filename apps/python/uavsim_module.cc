@@ -282,48 +282,13 @@ class PyResult {
   py::object summary() const { return jsonToPython(sim::summaryJson(result_)); }
 
   py::dict trajectory() const {
-    // trajectory.csv's columns, in its order, then the state beyond them (detail.csv's names).
-    std::vector<std::string> names = columnsOf(sim::kTrajectoryCsvHeader);
-    for (const char* extra :
-         {"qw", "qx", "qy", "qz", "wx", "wy", "wz", "rotor_1", "rotor_2", "rotor_3", "rotor_4"}) {
-      names.emplace_back(extra);
-    }
+    // trajectory.csv's columns, in its order (the contract's, then the extensions); NaN where
+    // the file leaves a field empty.
+    std::vector<std::string> names(std::begin(sim::kTrajectoryCsvColumns),
+                                   std::end(sim::kTrajectoryCsvColumns));
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     return columns(names, result_.log, [&](const sim::LogRow& r, double* out) {
-      const double row[] = {r.t_s,
-                            r.p_W.x(),
-                            r.p_W.y(),
-                            r.p_W.z(),
-                            r.v_W.x(),
-                            r.v_W.y(),
-                            r.v_W.z(),
-                            r.rpy_rad.x(),
-                            r.rpy_rad.y(),
-                            r.rpy_rad.z(),
-                            r.p_ref_W.x(),
-                            r.p_ref_W.y(),
-                            r.p_ref_W.z(),
-                            r.yaw_ref_rad,
-                            r.thrust_N[0],
-                            r.thrust_N[1],
-                            r.thrust_N[2],
-                            r.thrust_N[3],
-                            r.wind_W.x(),
-                            r.wind_W.y(),
-                            r.wind_W.z(),
-                            r.clearance_m.value_or(kNaN),
-                            r.q_WB[0],
-                            r.q_WB[1],
-                            r.q_WB[2],
-                            r.q_WB[3],
-                            r.omega_B.x(),
-                            r.omega_B.y(),
-                            r.omega_B.z(),
-                            r.rotor_speed_radps[0],
-                            r.rotor_speed_radps[1],
-                            r.rotor_speed_radps[2],
-                            r.rotor_speed_radps[3]};
-      std::copy(std::begin(row), std::end(row), out);
+      for (const std::optional<double>& v : sim::trajectoryCsvValues(r)) *out++ = v.value_or(kNaN);
     });
   }
 
