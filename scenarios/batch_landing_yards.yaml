@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The landing Monte Carlo: 200 landings with the default controller, each in one of the 20
 # walled yards of worlds/landing_yards/ (tools/generate_landing_yards.py: pads at random
 # places, their tops 0 to 2 m up), with 5 mm position fixes at 100 Hz fused by the EKF, in a

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The landing Monte Carlo in calm air: as scenarios/batch_landing_yards.yaml (20 walled yards,
 # pads at random places and heights, 5 mm sensing) with no wind and no turbulence.
 scenario:

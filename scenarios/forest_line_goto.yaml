@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # Through a forest beside a power line in gusty wind: from the line's western pole to the far
 # side of the forest, 5 m up between the trunks and crowns, with the default planner,
 # trajectory and controller; a 3 m/s mean wind across the line, light turbulence and three

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # The landing study's mission: from outside the landing site, into the U of walls and
 # down onto pad_a, planned by the potential-field ant colony. Mocap-grade sensing (5 mm
 # at 100 Hz, fused with the IMU by the EKF) and light wind with light turbulence.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A landing written as a new user would: from outside the walled yard onto its pad with the
 # default planner, trajectory and controller, a motion-capture-grade position fix (5 mm at
 # 100 Hz) fused by the EKF, in a breeze with light turbulence.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A forest beside a power line: a 22 kV line on wooden poles every 40 m along the forest's
 # southern edge (three conductors at 9.5 m), and 42 trees (trunks and crowns) in the 30 m of
 # forest north of it. scenarios/forest_line_goto.yaml flies through the trees in gusts.

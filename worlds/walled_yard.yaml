@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/uavsim.schema.json
 # A walled yard: a 12 m square behind 3 m walls with a 3 m gate in the west wall, a shed in
 # its north-east corner and a 1.2 m pad south of the middle; a tree outside the gate.
 # scenarios/yard_landing.yaml lands on the pad as a new user would write it.

@@ -12,7 +12,7 @@ namespace uavsim::sim {
 struct CompareOptions {
   int resamples = 2000;  // bootstrap draws per metric
   std::uint64_t bootstrap_seed = 1;
-  std::string label_a = "A", label_b = "B";  // the names the outputs give the batches
+  std::string label_a = "A", label_b = "B";                // the names the outputs give the batches
   std::function<void(std::size_t, std::size_t)> progress;  // as compareBatches() calls it
 };
 

@@ -100,8 +100,12 @@ expect 2 "${located}scenario.mission.start: .*inside building 'house'" -- "$uavs
 # 4. Grids too fine for memory, at the key, with the estimate.
 world plain.yaml
 scenario fine.yaml plain.yaml "  planner: {resolution: 0.1}"
+# A* allocates per reached cell (2^27 cells); jump point search's bricks are built where the
+# search goes, so its grid is bounded only by its 32-bit indices.
 expect 2 "${located}scenario.planner.resolution: .*4.5e8 cells \(about 9.9 GB of address space" -- \
-  "$uavsim" validate fine.yaml
+  "$uavsim" validate fine.yaml --set planner.search=astar
+expect 2 "scenario.planner.resolution: .*5.6e10 cells; at most 2\^31 - 1" -- \
+  "$uavsim" validate fine.yaml --set planner.resolution=0.02
 scenario ok.yaml plain.yaml
 expect 2 "^--set planner.resolution=0.05: error: scenario.planner.resolution: " -- \
   "$uavsim" run ok.yaml --set planner.resolution=0.05 --out run_fine

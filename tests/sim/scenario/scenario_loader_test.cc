@@ -131,8 +131,8 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {sigma: 0.1}}}\n")),
               HasSubstr("type"));
   // Issue 41 (18): a value out of its bounds is echoed as written, not rounded into them.
-  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, horizontal_fov: "
-                                  "360.0000001}}}\n")),
+  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
+                                  "horizontal_fov_deg: 360.0000001}}}\n")),
               HasSubstr("expected an angle in (0, 360] deg, got 360.0000001"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: radar}}}\n")),
               HasSubstr("expected one of lidar, depth, got 'radar'"));

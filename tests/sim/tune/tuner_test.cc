@@ -15,7 +15,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// Station keeping in a steady wind with a PD position loop (no integral): at rest the loop's
+// Station keeping in a steady wind with a PD position loop (no integral, no drag model fed
+// forward, no disturbance observer: nothing else holds the drag): at rest the loop's
 // acceleration kp e holds the drag, so the vehicle sits e = F / (m kp) downwind. With the same
 // drag coefficient c on every body axis the drag is c W^2 along the wind whatever the tilt, and
 // the gain that keeps the vehicle exactly e* downwind is kp* = c W^2 / (m e*). Overdamped near
@@ -45,6 +46,8 @@ class TunerTest : public ::testing::Test {
         "  planner: {type: straight}\n"
         "  controller:\n"
         "    position: {kp: [1.5, 1.5, 4.5], ki: [0, 0, 0], kd: [4, 4, 4.5]}\n"
+        "    feedforward: {drag: false}\n"
+        "    disturbance_observer: {enabled: false}\n"
         "  disturbances: {wind: {mean: [4, 0, 0], reference_height: 10, shear_exponent: 0}}\n"
         "  sim: {max_time: 10, log_hz: 20, clearance_hz: 50}\n"
         "  success: {goal_tolerance: 0.01, settle_time: 20}\n");
