@@ -282,9 +282,10 @@ class PyResult {
   py::object summary() const { return jsonToPython(sim::summaryJson(result_)); }
 
   py::dict trajectory() const {
-    // trajectory.csv's columns, in its order (NaN where the file leaves a value empty).
-    const std::vector<std::string> names(std::begin(sim::kTrajectoryCsvColumns),
-                                         std::end(sim::kTrajectoryCsvColumns));
+    // trajectory.csv's columns, in its order (the contract's, then the extensions); NaN where
+    // the file leaves a field empty.
+    std::vector<std::string> names(std::begin(sim::kTrajectoryCsvColumns),
+                                   std::end(sim::kTrajectoryCsvColumns));
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     return columns(names, result_.log, [&](const sim::LogRow& r, double* out) {
       for (const std::optional<double>& v : sim::trajectoryCsvValues(r)) *out++ = v.value_or(kNaN);
