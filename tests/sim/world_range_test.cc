@@ -71,7 +71,10 @@ double exactRange(const World& world, const RangeSensorParams& sensor, int tag,
   double t = kInf;
   if (tag >= 0) {
     const WorldObject& obj = world.objects[static_cast<std::size_t>(tag)];
-    const auto [o_O, d_O] = local(obj.X_WO);
+    // Named, not a structured binding: clang 14 cannot capture those in a lambda.
+    const std::pair<Eigen::Vector3d, Eigen::Vector3d> ray_O = local(obj.X_WO);
+    const Eigen::Vector3d& o_O = ray_O.first;
+    const Eigen::Vector3d& d_O = ray_O.second;
     std::visit(
         [&](const auto& s) {
           using T = std::decay_t<decltype(s)>;

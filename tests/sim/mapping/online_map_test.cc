@@ -109,7 +109,16 @@ TEST(OnlineMap, TheSavedMapIsOctoMapsOwnFileWrittenWithoutAWord) {
   map.insertScan({1.1, 1.1, 1.1}, {Eigen::Vector3d(6.2, 1.1, 1.1)}, {1});
   ::testing::internal::CaptureStderr();
   const std::string bytes = map.binary();
-  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  const std::string said = ::testing::internal::GetCapturedStderr();
+#ifdef NDEBUG
+  EXPECT_EQ(said, "");
+#else
+  // Without NDEBUG (the sanitizer build) OctoMap's headers print their OCTOMAP_DEBUG lines: only
+  // that one is allowed.
+  EXPECT_TRUE(said.empty() || (said.rfind("Writing ", 0) == 0 &&
+                               said.find(" nodes to output stream...") + 26 == said.size()))
+      << said;
+#endif
   octomap::OcTree tree(0.1);
   std::istringstream in(bytes);
   ASSERT_TRUE(tree.readBinary(in));
