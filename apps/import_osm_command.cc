@@ -20,8 +20,8 @@ namespace uavsim::apps {
 namespace fs = std::filesystem;
 
 CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& o) {
-  CLI::App* c = app.add_subcommand(
-      "import-osm", "Make a world from an OpenStreetMap extract (docs/osm.md)");
+  CLI::App* c =
+      app.add_subcommand("import-osm", "Make a world from an OpenStreetMap extract (docs/osm.md)");
   c->add_option("file", o.osm_path, "OpenStreetMap file (.osm.pbf, .osm, .osm.bz2)")->required();
   c->add_option("--out", o.out_path, "World file to write (its meshes go to a folder beside it)")
       ->required();
@@ -58,7 +58,8 @@ std::array<double, 4> parseBbox(const std::string& text) {
   const auto bad = [&](const std::string& why) {
     throw sim::LoadError("--bbox", 0, 0,
                          "expected S,W,N,E in degrees (south < north in [-90, 90], west < east "
-                         "in [-180, 180]), got '" + text + "': " + why);
+                         "in [-180, 180]), got '" +
+                             text + "': " + why);
   };
   while (std::getline(in, part, ',')) {
     if (k == 4) bad("more than four numbers");
@@ -133,7 +134,8 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   std::error_code ec;
   fs::create_directories(dir, ec);
-  const fs::path stage = dir / ("." + out.filename().string() + ".import." + std::to_string(::getpid()));
+  const fs::path stage =
+      dir / ("." + out.filename().string() + ".import." + std::to_string(::getpid()));
   fs::remove_all(stage, ec);
   struct Cleanup {
     std::vector<fs::path> paths;
@@ -143,7 +145,8 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
     }
   } cleanup{{stage}};
   if (!fs::create_directories(stage / mesh_folder, ec)) {
-    throw std::runtime_error("cannot create '" + (stage / mesh_folder).string() + "': " + ec.message());
+    throw std::runtime_error("cannot create '" + (stage / mesh_folder).string() +
+                             "': " + ec.message());
   }
   const auto write = [](const fs::path& p, const std::string& text) {
     std::ofstream f(p, std::ios::binary | std::ios::trunc);
@@ -176,7 +179,9 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
   const fs::path old = dir / ("." + mesh_folder + ".old." + std::to_string(::getpid()));
   if (fs::exists(meshes, ec)) fs::rename(meshes, old, ec);
   fs::rename(stage / mesh_folder, meshes, ec);
-  if (ec) throw std::runtime_error("cannot move the meshes into '" + meshes.string() + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot move the meshes into '" + meshes.string() +
+                             "': " + ec.message());
   fs::rename(stage / out.filename(), out, ec);
   if (ec) throw std::runtime_error("cannot write '" + out.string() + "': " + ec.message());
   fs::remove_all(old, ec);
@@ -193,7 +198,8 @@ int importOsmCommand(const ImportOsmOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   sim::geo::ImportOptions options;
   if (o.bbox.empty() == (o.along < 0)) {
-    throw sim::LoadError("import-osm", 0, 0, "give exactly one of --bbox S,W,N,E and --along WAY_ID");
+    throw sim::LoadError("import-osm", 0, 0,
+                         "give exactly one of --bbox S,W,N,E and --along WAY_ID");
   }
   if (!o.bbox.empty()) {
     if (o.from_tower >= 0 || o.to_tower >= 0) {
@@ -208,7 +214,8 @@ int importOsmCommand(const ImportOsmOptions& o) {
   }
   const fs::path out(o.out_path);
   if (out.extension() != ".yaml" && out.extension() != ".yml") {
-    throw sim::LoadError("--out", 0, 0, "expected a world file name ending in .yaml, got '" + o.out_path + "'");
+    throw sim::LoadError("--out", 0, 0,
+                         "expected a world file name ending in .yaml, got '" + o.out_path + "'");
   }
   std::error_code ec;
   if (fs::is_directory(out, ec)) {
@@ -265,17 +272,17 @@ int importOsmCommand(const ImportOsmOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) {
     std::cerr << "import-osm: " << world.towers << " towers, " << world.spans << " spans of "
-              << world.power_lines << " lines, " << world.buildings << " buildings, "
-              << world.trees << " trees and " << world.forest_trees << " forest trees, "
-              << world.aerialway_spans << " aerialway spans (" << world.mesh_files.size()
-              << " meshes) in " << seconds << " s\n";
+              << world.power_lines << " lines, " << world.buildings << " buildings, " << world.trees
+              << " trees and " << world.forest_trees << " forest trees, " << world.aerialway_spans
+              << " aerialway spans (" << world.mesh_files.size() << " meshes) in " << seconds
+              << " s\n";
     if (!extract.incomplete_relations.empty()) {
       std::cerr << "import-osm: " << extract.incomplete_relations.size()
                 << " multipolygon relations left out: the file lacks some of their members\n";
     }
   }
-  std::cout << "wrote " << out.string() << " and " << (out.parent_path() / options.mesh_folder).string()
-            << "/\n";
+  std::cout << "wrote " << out.string() << " and "
+            << (out.parent_path() / options.mesh_folder).string() << "/\n";
   if (scenario) std::cout << "wrote " << scenario->path.string() << "\n";
   return 0;
 }

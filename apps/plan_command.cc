@@ -36,7 +36,13 @@ int planCommand(const PlanOptions& o) {
               << "], spans " << s.first_span + 1 << " to " << s.last_span + 1 << " ("
               << scenario.mission.stretch[static_cast<std::size_t>(s.first_span)].from_tower
               << " to " << scenario.mission.stretch[static_cast<std::size_t>(s.last_span)].to_tower
-              << "), " << s.length_m() << " m, " << s.time_s << " s, " << s.energy_Wh << " Wh";
+              << ")";
+    const sim::SortieEnds ends = sim::sortieEnds(scenario.mission.stretch, s);
+    if (!ends.whole_spans()) {
+      std::cout << ", joining its first span's pass at " << ends.from_m << " m and leaving its "
+                << "last's at " << ends.to_m << " m";
+    }
+    std::cout << ", " << s.length_m() << " m, " << s.time_s << " s, " << s.energy_Wh << " Wh";
     if (s.reserve_pct) std::cout << ", reserve " << *s.reserve_pct << " %";
     std::cout << "\n";
   }

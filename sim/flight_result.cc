@@ -12,6 +12,8 @@ std::optional<SortieSummary> sortieSummary(const Mission& m) {
   out.from_tower = m.stretch[static_cast<std::size_t>(s.first_span)].from_tower;
   out.to_tower = m.stretch[static_cast<std::size_t>(s.last_span)].to_tower;
   out.spans = s.last_span - s.first_span + 1;
+  const SortieEnds ends = sortieEnds(m.stretch, s);
+  if (!ends.whole_spans()) out.piece = ends;
   out.length_m = s.length_m();
   out.time_s = s.time_s;
   out.energy_wh = s.energy_Wh;

@@ -87,6 +87,8 @@ struct SortieSummary {
   Eigen::Vector3d takeoff_W = Eigen::Vector3d::Zero();
   std::string from_tower, to_tower;  // the first span's first tower and the last span's last
   int spans = 0;
+  // A piece of a span too long for one sortie: from and to how far along its pass, m.
+  std::optional<SortieEnds> piece;
   double length_m = 0.0;
   double time_s = 0.0;
   double energy_wh = 0.0;

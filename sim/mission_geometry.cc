@@ -156,14 +156,9 @@ std::vector<Eigen::Vector3d> inspectionTrack(const Scenario& sc,
 // flies round what lies between two pieces, and reaches their ends, which may lie nearer the
 // line than its grid's cells, from the nearest free cell (planOnMap).
 void stretchPieces(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
-  std::vector<Eigen::Vector3d> raw;
-  const Sortie& sortie =
-      sc.mission.sorties.sorties[static_cast<std::size_t>(sc.mission.sortie - 1)];
-  for (int k = sortie.first_span; k <= sortie.last_span; ++k) {
-    const std::vector<Eigen::Vector3d>& pass =
-        sc.mission.stretch[static_cast<std::size_t>(k)].pass_W;
-    raw.insert(raw.end(), pass.begin(), pass.end());
-  }
+  const std::vector<Eigen::Vector3d> raw =
+      sortiePass(sc.mission.stretch,
+                 sc.mission.sorties.sorties[static_cast<std::size_t>(sc.mission.sortie - 1)]);
   const MissionKeys& keys = sc.mission.keys;
   const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
   ClearanceMonitor monitor(geometry, inflation_m);

@@ -90,7 +90,7 @@ struct PlanningMap {
 struct PlanStart {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
-  const char* stream = "planner";         // the randomised planners' stream (streamSeed)
+  const char* stream = "planner";  // the randomised planners' stream (streamSeed)
   // inspect_line: plan to the pass's point pass_from and fly the pass on from it (the planner
   // flying round what lies between its pieces), then, for a sortie, back to its take-off point.
   bool inspection_pass = true;

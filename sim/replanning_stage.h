@@ -90,7 +90,7 @@ class ReplanningStage {
   bool holding_ = false;  // braked without a path
   double holding_since_s_ = 0.0;
   bool blocked_ = false;
-  bool pass_started_ = false;  // inspect_line: the vehicle reached the pass
+  bool pass_started_ = false;          // inspect_line: the vehicle reached the pass
   std::size_t pass_reached_ = 0;       // a stretch: the track point it has got to
   std::optional<std::size_t> resume_;  // and where the last re-plan joined it again
   std::optional<Eigen::Vector3d> last_p_W_;

@@ -762,20 +762,28 @@ EXTRACT = "../shared/external/osm/liechtenstein-2013-08-03.osm.pbf"
 def sortie_table(plan, command):
     """The sorties of a stretch's plan.json as markdown: the split's model, then one row each."""
     m, sorties = plan["sortie_model"], plan["sorties"]
-    spans = sum(len(s["spans"]) for s in sorties)
-    along = sum(sp["pass_m"] for s in sorties for sp in s["spans"])
+    # A span flown in pieces appears in each of its sorties: count it once.
+    distinct = {(sp["from_tower"], sp["to_tower"]): sp["pass_m"] for s in sorties for sp in s["spans"]}
+    spans, along = len(distinct), sum(distinct.values())
     reserves = [s["reserve_pct"] for s in sorties]
+    pieces = sum(1 for s in sorties if s["piece"])
     lines = [f"`{command}`: {spans} spans, {along / 1000:.1f} km of pass, in **{len(sorties)} "
              f"sorties** at {m['speed_mps']:g} m/s and {m['power_w']:.0f} W; the pack gives "
              f"{m['endurance_wh']:.1f} Wh ({m['endurance_s']:.0f} s) at that power, a sortie may use "
              f"{m['usable_wh']:.1f} Wh (reserve_pct {m['reserve_pct']:g}). Reserve left: "
              f"{min(reserves):.1f} % to {max(reserves):.1f} % (mean "
-             f"{sum(reserves) / len(reserves):.1f} %).", "",
-             "| sortie | take-off point | towers | spans | length (m) | time (s) | energy (Wh) "
-             "| reserve left (%) |", "|---|---|---|---|---|---|---|---|"]
+             f"{sum(reserves) / len(reserves):.1f} %)."
+             + (f" {pieces} sorties join or leave a span between its towers (a span too long for "
+                "one sortie, flown in pieces from both ends)." if pieces else ""), "",
+             "| sortie | take-off point | from | to | spans | length (m) | time (s) | energy (Wh) "
+             "| reserve left (%) |", "|---|---|---|---|---|---|---|---|---|"]
     for s in sorties:
-        t = s["towers"]
-        lines.append(f"| {s['sortie']} | {s['takeoff_point']['index'] + 1} | {t[0]} to {t[-1]} | "
+        piece, first, last = s["piece"], s["spans"][0], s["spans"][-1]
+        start = (first["from_tower"] if not piece or piece["from_tower"]
+                 else f"{first['from_tower']} + {piece['from_m']:.0f} m")
+        end = (last["to_tower"] if not piece or piece["to_tower"]
+               else f"{last['from_tower']} + {piece['to_m']:.0f} m")
+        lines.append(f"| {s['sortie']} | {s['takeoff_point']['index'] + 1} | {start} | {end} | "
                      f"{len(s['spans'])} | {s['length_m']:.0f} | {s['time_s']:.0f} | "
                      f"{s['energy_wh']:.1f} | {s['reserve_pct']:.1f} |")
     return "\n".join(lines) + "\n"
@@ -794,30 +802,23 @@ def osm_corridor(ctx):
 @measurement(["osm-line-sorties"], cheap=False)
 def osm_line(ctx):
     """docs/osm.md: the whole 220 kV line (way 1016) imported with its inspection as sorties."""
-    texts = []
-    for reserve in ("20", "15"):
-        world = ctx.path(f"line{reserve}/worlds/line_w1016.yaml")
-        scenario = ctx.path(f"line{reserve}/scenarios/w1016.yaml")
-        args = ["import-osm", EXTRACT, "--along", "1016", "--buffer", "100", "--no-forest-trees",
-                "--allow-large", "--reserve-pct", reserve, "--out", world, "--scenario", scenario]
-        command = ("uavsim import-osm " + EXTRACT + " --along 1016 --buffer 100 --no-forest-trees "
-                   f"--allow-large --reserve-pct {reserve} --out worlds/line_w1016.yaml --scenario "
-                   "scenarios/w1016.yaml")
-        done = subprocess.run([ctx.uavsim, *map(str, args)], capture_output=True, text=True,
-                              cwd=ROOT)
-        if done.returncode != 0:
-            why = re.search(r"error: scenario\.mission\.takeoff_points: (span \d+ .*?), more than "
-                            r"the ([\d.]+) Wh", done.stderr)
-            texts.append(f"- `{command}`: refused (exit {done.returncode}): "
-                         + (f"{why.group(1)}, more than the {float(why.group(2)):.1f} Wh a sortie may "
-                            "use." if why else done.stderr.strip().splitlines()[-1]))
-            continue
-        out = ctx.path(f"line{reserve}/plan")
-        ctx.uav("plan", scenario, "--out", out, "--allow-large", "--quiet")
-        plan = json.loads((out / "plan.json").read_text())
-        texts.append("- " + sortie_table(plan, command + "` then `uavsim plan scenarios/w1016.yaml "
-                                         "--allow-large"))
-    return {"osm-line-sorties": "\n".join(texts) + "\n"}
+    world = ctx.path("line/worlds/line_w1016.yaml")
+    scenario = ctx.path("line/scenarios/w1016.yaml")
+    args = ["import-osm", EXTRACT, "--along", "1016", "--buffer", "100", "--no-forest-trees",
+            "--allow-large", "--out", world, "--scenario", scenario]
+    command = ("uavsim import-osm " + EXTRACT + " --along 1016 --buffer 100 --no-forest-trees "
+               "--allow-large --out worlds/line_w1016.yaml --scenario scenarios/w1016.yaml")
+    done = subprocess.run([ctx.uavsim, *map(str, args)], capture_output=True, text=True, cwd=ROOT)
+    if done.returncode != 0:
+        return {"osm-line-sorties": f"`{command}`: refused (exit {done.returncode}): "
+                                    f"{done.stderr.strip().splitlines()[-1]}\n"}
+    out = ctx.path("line/plan")
+    ctx.uav("plan", scenario, "--out", out, "--allow-large", "--quiet")
+    plan = json.loads((out / "plan.json").read_text())
+    text = sortie_table(plan, command + "` then `uavsim plan scenarios/w1016.yaml --allow-large")
+    head, table = text.split("\n\n", 1)
+    return {"osm-line-sorties": f"{head}\n\n<details><summary>Every sortie of the line</summary>\n\n"
+                                f"{table}\n</details>\n"}
 
 
 # ---- README.md: the shipped data -----------------------------------------------------------

@@ -214,7 +214,8 @@ MonteCarloRun MonteCarloSource::run(std::int64_t index) const {
   std::vector<Override> extra;
   const std::size_t sorties = base_.mission.sorties.sorties.size();
   if (base_.mission.all_sorties && sorties > 0) {
-    extra.push_back({"mission.sortie", std::to_string(static_cast<std::size_t>(index) % sorties + 1)});
+    extra.push_back(
+        {"mission.sortie", std::to_string(static_cast<std::size_t>(index) % sorties + 1)});
   }
   MonteCarloRun run = sampleRun(runSeed(base_.monte_carlo.seed, index), extra);
   run.index = index;

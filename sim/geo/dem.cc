@@ -51,8 +51,7 @@ Dem::Dem(const std::string& path) : impl_(std::make_unique<Impl>()), path_(path)
     throw LoadError(path, 0, 0, "cannot read the DEM: not a regular file");
   }
   CPLErrorReset();
-  std::unique_ptr<GDALDataset> ds(
-      static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly)));
+  std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly)));
   if (!ds) throw LoadError(path, 0, 0, "GDAL cannot read it as a raster: " + gdalError());
   if (ds->GetRasterCount() < 1) throw LoadError(path, 0, 0, "the DEM has no raster band");
   Impl& d = *impl_;
@@ -61,9 +60,9 @@ Dem::Dem(const std::string& path) : impl_(std::make_unique<Impl>()), path_(path)
   const double pixels = static_cast<double>(d.width) * d.height;
   if (pixels > kMaxPixels && !largeInputsAllowed()) {
     throw LoadError(path, 0, 0,
-                    "the DEM has " + formatCount(pixels) + " pixels (" +
-                        formatBytes(pixels * 4.0) + " as floats); at most " +
-                        formatCount(kMaxPixels) + " (--allow-large lifts this)");
+                    "the DEM has " + formatCount(pixels) + " pixels (" + formatBytes(pixels * 4.0) +
+                        " as floats); at most " + formatCount(kMaxPixels) +
+                        " (--allow-large lifts this)");
   }
   if (ds->GetGeoTransform(d.gt) != CE_None) {
     throw LoadError(path, 0, 0, "the DEM has no geotransform: its pixels are not placed on Earth");

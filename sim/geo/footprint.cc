@@ -14,9 +14,7 @@ namespace {
 // from several threads.
 class Geos {
  public:
-  Geos() : h_(GEOS_init_r()) {
-    GEOSContext_setErrorMessageHandler_r(h_, &Geos::onError, &error_);
-  }
+  Geos() : h_(GEOS_init_r()) { GEOSContext_setErrorMessageHandler_r(h_, &Geos::onError, &error_); }
   ~Geos() { GEOS_finish_r(h_); }
   Geos(const Geos&) = delete;
   Geos& operator=(const Geos&) = delete;
@@ -140,8 +138,7 @@ bool footprintContains(const std::vector<Footprint>& polygons, const Eigen::Vect
   return false;
 }
 
-TriangleMesh extrudeFootprint(const std::vector<Footprint>& polygons, double base_m,
-                              double top_m) {
+TriangleMesh extrudeFootprint(const std::vector<Footprint>& polygons, double base_m, double top_m) {
   TriangleMesh mesh;
   const auto vertex = [&](const Eigen::Vector2d& p, double z) {
     mesh.vertices_m.emplace_back(p.x(), p.y(), z);

@@ -80,8 +80,8 @@ TowerDesign towerDesign(const VoltageClass& c, int cables, double height_m) {
 }
 
 int bundleCount(const std::string& wires) {
-  static const char* kNames[] = {"single", "double", "triple", "quad", "quin", "sexta", "hepta",
-                                 "octa"};
+  static const char* kNames[] = {"single", "double", "triple", "quad",
+                                 "quin",   "sexta",  "hepta",  "octa"};
   for (int k = 0; k < 8; ++k) {
     if (wires == kNames[k]) return k + 1;
   }

@@ -9,16 +9,16 @@ namespace uavsim::sim::geo {
 // its `cables` and `wires` tags (docs/osm.md "Towers and conductors"). Every number here is
 // chosen, not measured: typical of European lattice lines of each class, not of any one line.
 struct VoltageClass {
-  const char* name;                 // "220 kV", for messages and mesh names
-  double max_voltage_V;             // the class holds lines up to this voltage
-  double phase_spacing_m;           // between neighbouring phases, across and up
-  double lowest_attachment_m;       // the lowest conductor's attachment above the tower's base
-  double insulator_m;               // the insulator string: attachment below its cross-arm
-  double catenary_parameter_m;      // horizontal tension over weight per metre, c
-  double min_ground_clearance_m;    // the sag is limited so the conductor keeps this above ground
-  double conductor_radius_m;        // of one (sub)conductor
-  double body_base_half_width_m;    // the tower's lattice body, square, tapering to ...
-  double body_top_half_width_m;     // ... this at its top
+  const char* name;               // "220 kV", for messages and mesh names
+  double max_voltage_V;           // the class holds lines up to this voltage
+  double phase_spacing_m;         // between neighbouring phases, across and up
+  double lowest_attachment_m;     // the lowest conductor's attachment above the tower's base
+  double insulator_m;             // the insulator string: attachment below its cross-arm
+  double catenary_parameter_m;    // horizontal tension over weight per metre, c
+  double min_ground_clearance_m;  // the sag is limited so the conductor keeps this above ground
+  double conductor_radius_m;      // of one (sub)conductor
+  double body_base_half_width_m;  // the tower's lattice body, square, tapering to ...
+  double body_top_half_width_m;   // ... this at its top
 };
 
 // The class of a line of `voltage_V` (the tag's largest value); 0 (untagged) takes the class
@@ -36,10 +36,10 @@ struct PhaseSlot {
 // The tower of a line: its phases' attachment points, its cross-arms and its height.
 struct TowerDesign {
   const VoltageClass* vclass = nullptr;
-  std::vector<PhaseSlot> phases;  // one per cable
-  double height_m = 0.0;          // to the top of the peak
-  std::vector<double> arm_heights_m;    // the cross-arms' centres above the base
-  std::vector<double> arm_reach_m;      // each arm's half-length from the tower's axis
+  std::vector<PhaseSlot> phases;      // one per cable
+  double height_m = 0.0;              // to the top of the peak
+  std::vector<double> arm_heights_m;  // the cross-arms' centres above the base
+  std::vector<double> arm_reach_m;    // each arm's half-length from the tower's axis
 };
 
 // `cables` split over the two sides (the left one takes the odd one), each side's cables over

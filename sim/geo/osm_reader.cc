@@ -28,12 +28,11 @@
 namespace uavsim::sim::geo {
 namespace {
 
-const std::set<std::string> kLineTags = {"power",   "voltage", "cables",   "wires",
-                                         "name",    "ref",     "operator", "frequency",
-                                         "circuits", "height"};
-const std::set<std::string> kAreaTags = {"building", "height",  "building:levels", "landuse",
-                                         "natural",  "name",    "leaf_type",       "min_height",
-                                         "roof:height"};
+const std::set<std::string> kLineTags = {"power", "voltage",  "cables",    "wires",    "name",
+                                         "ref",   "operator", "frequency", "circuits", "height"};
+const std::set<std::string> kAreaTags = {"building",  "height",     "building:levels",
+                                         "landuse",   "natural",    "name",
+                                         "leaf_type", "min_height", "roof:height"};
 const std::set<std::string> kAerialwayTags = {"aerialway", "name", "height"};
 
 std::map<std::string, std::string> keep(const osmium::TagList& tags,
@@ -90,8 +89,8 @@ class ProblemLog : public osmium::area::ProblemReporter {
   void report_intersection(osmium::object_id_type way1, osmium::Location, osmium::Location,
                            osmium::object_id_type way2, osmium::Location, osmium::Location,
                            osmium::Location l) override {
-    note("its outline intersects itself at " + at(l) + " (ways " + std::to_string(way1) +
-         " and " + std::to_string(way2) + ")");
+    note("its outline intersects itself at " + at(l) + " (ways " + std::to_string(way1) + " and " +
+         std::to_string(way2) + ")");
   }
   void report_duplicate_segment(const osmium::NodeRef& a, const osmium::NodeRef& b) override {
     note("the segment from node " + std::to_string(a.ref()) + " to node " +
@@ -148,7 +147,8 @@ class ExtractHandler : public osmium::handler::Handler {
       }
     }
     if (area && (w.nodes().size() < 4 || !w.is_closed())) {
-      fail(last_ + " is tagged as an area (" + std::string(isBuilding(tags) ? "building" : "forest") +
+      fail(last_ + " is tagged as an area (" +
+           std::string(isBuilding(tags) ? "building" : "forest") +
            ") but is not a closed ring of at least 3 nodes");
     }
     if (!line && !aerial) return;
@@ -171,7 +171,8 @@ class ExtractHandler : public osmium::handler::Handler {
     for (const osmium::OuterRing& outer : a.outer_rings()) {
       OsmPolygon p;
       p.outer = ringPoints(outer);
-      for (const osmium::InnerRing& inner : a.inner_rings(outer)) p.inners.push_back(ringPoints(inner));
+      for (const osmium::InnerRing& inner : a.inner_rings(outer))
+        p.inners.push_back(ringPoints(inner));
       o.polygons.push_back(std::move(p));
     }
     if (o.polygons.empty()) {
@@ -192,7 +193,9 @@ class ExtractHandler : public osmium::handler::Handler {
   const std::string& last() const { return last_; }
 
  private:
-  [[noreturn]] void fail(const std::string& message) const { throw LoadError(path_, 0, 0, message); }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw LoadError(path_, 0, 0, message);
+  }
 
   std::string path_;
   OsmExtract& out_;

@@ -20,41 +20,63 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Chosen, not measured (docs/osm.md "Defaults").
-constexpr double kMaxAbsLatitude_deg = 85.0;   // beyond it the frame's east and north degrade
-constexpr double kMaxExtent_m = 200e3;         // transverse Mercator scale error below 5e-4
-constexpr double kStoreyHeight_m = 3.0;        // building:levels x this
+constexpr double kMaxAbsLatitude_deg = 85.0;  // beyond it the frame's east and north degrade
+constexpr double kMaxExtent_m = 200e3;        // transverse Mercator scale error below 5e-4
+constexpr double kStoreyHeight_m = 3.0;       // building:levels x this
 constexpr double kMaxBuildingHeight_m = 1000.0;
 constexpr double kMaxTowerHeight_m = 300.0;
 constexpr double kMaxTreeHeight_m = 150.0;
 constexpr double kMaxLevels = 200.0;
-constexpr double kLoneTreeHeight_m = 12.0;     // natural=tree without height
-constexpr double kForestCell_m = 10.0;         // one tree per cell of this side: 100 trees / ha
+constexpr double kLoneTreeHeight_m = 12.0;  // natural=tree without height
+constexpr double kForestCell_m = 10.0;      // one tree per cell of this side: 100 trees / ha
 constexpr double kForestTreeMin_m = 15.0, kForestTreeMax_m = 25.0;
-constexpr double kTreeMeshHeight_m = 10.0;     // tree.obj; scaled to each tree's height
-constexpr double kAerialwayHeight_m = 10.0;    // the rope above the ground at its supports
+constexpr double kTreeMeshHeight_m = 10.0;   // tree.obj; scaled to each tree's height
+constexpr double kAerialwayHeight_m = 10.0;  // the rope above the ground at its supports
 constexpr double kAerialwayCatenary_m = 800.0;
 constexpr double kAerialwayClearance_m = 3.0;
 constexpr double kAerialwayRadius_m = 0.025;
-constexpr double kHeadroom_m = 30.0;           // bounds above the highest geometry
+constexpr double kHeadroom_m = 30.0;  // bounds above the highest geometry
 constexpr double kTerrainMinStep_m = 2.0;
-constexpr double kTerrainSkirt_m = 2.0;        // the terrain solid's bottom below its lowest point
+constexpr double kTerrainSkirt_m = 2.0;  // the terrain solid's bottom below its lowest point
 constexpr std::int64_t kMaxObjects = 100000;
-constexpr double kMaxCapsuleLength_m = 1.0;    // as the world loader cuts conductors
+constexpr double kMaxCapsuleLength_m = 1.0;  // as the world loader cuts conductors
 
 // Default heights by building type (chosen).
 double defaultBuildingHeight_m(const std::string& type) {
   static const std::map<std::string, double> heights = {
-      {"house", 7.0},      {"detached", 7.0},    {"semidetached_house", 7.0},
-      {"terrace", 7.0},    {"bungalow", 4.0},    {"residential", 12.0},
-      {"apartments", 15.0}, {"commercial", 10.0}, {"retail", 8.0},
-      {"office", 15.0},    {"industrial", 10.0}, {"warehouse", 10.0},
-      {"garage", 3.0},     {"garages", 3.0},     {"carport", 3.0},
-      {"shed", 3.0},       {"hut", 3.0},         {"roof", 4.0},
-      {"barn", 8.0},       {"farm_auxiliary", 7.0}, {"stable", 6.0},
-      {"farm", 8.0},       {"church", 20.0},     {"chapel", 8.0},
-      {"school", 12.0},    {"hospital", 20.0},   {"hotel", 15.0},
-      {"public", 12.0},    {"civic", 12.0},      {"train_station", 10.0},
-      {"transformer_tower", 8.0}, {"greenhouse", 4.0}, {"service", 4.0},
+      {"house", 7.0},
+      {"detached", 7.0},
+      {"semidetached_house", 7.0},
+      {"terrace", 7.0},
+      {"bungalow", 4.0},
+      {"residential", 12.0},
+      {"apartments", 15.0},
+      {"commercial", 10.0},
+      {"retail", 8.0},
+      {"office", 15.0},
+      {"industrial", 10.0},
+      {"warehouse", 10.0},
+      {"garage", 3.0},
+      {"garages", 3.0},
+      {"carport", 3.0},
+      {"shed", 3.0},
+      {"hut", 3.0},
+      {"roof", 4.0},
+      {"barn", 8.0},
+      {"farm_auxiliary", 7.0},
+      {"stable", 6.0},
+      {"farm", 8.0},
+      {"church", 20.0},
+      {"chapel", 8.0},
+      {"school", 12.0},
+      {"hospital", 20.0},
+      {"hotel", 15.0},
+      {"public", 12.0},
+      {"civic", 12.0},
+      {"train_station", 10.0},
+      {"transformer_tower", 8.0},
+      {"greenhouse", 4.0},
+      {"service", 4.0},
   };
   const auto it = heights.find(type);
   return it != heights.end() ? it->second : 8.0;  // building=yes and anything else
@@ -109,7 +131,8 @@ int sumOfCounts(const std::string& text) {
   std::stringstream in(text);
   for (std::string part; std::getline(in, part, ';');) {
     double v = 0.0;
-    if (parseMetres(part, v) && v >= 1.0 && v == std::floor(v) && v <= 64.0) total += static_cast<int>(v);
+    if (parseMetres(part, v) && v >= 1.0 && v == std::floor(v) && v <= 64.0)
+      total += static_cast<int>(v);
   }
   return total;
 }
@@ -128,8 +151,10 @@ class SolidBuilder {
                double w1y) {
     const int base = static_cast<int>(mesh.vertices_m.size());
     const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
-    for (int k = 0; k < 4; ++k) mesh.vertices_m.emplace_back(cx + sx[k] * w0x, cy + sy[k] * w0y, z0);
-    for (int k = 0; k < 4; ++k) mesh.vertices_m.emplace_back(cx + sx[k] * w1x, cy + sy[k] * w1y, z1);
+    for (int k = 0; k < 4; ++k)
+      mesh.vertices_m.emplace_back(cx + sx[k] * w0x, cy + sy[k] * w0y, z0);
+    for (int k = 0; k < 4; ++k)
+      mesh.vertices_m.emplace_back(cx + sx[k] * w1x, cy + sy[k] * w1y, z1);
     const auto quad = [&](int a, int b, int c, int d) {
       mesh.triangles.emplace_back(base + a, base + b, base + c);
       mesh.triangles.emplace_back(base + a, base + c, base + d);
@@ -167,8 +192,8 @@ TriangleMesh towerMesh(const TowerDesign& d) {
   const double top_arm_m = *std::max_element(d.arm_heights_m.begin(), d.arm_heights_m.end());
   const double body_top_m = top_arm_m + 0.5;
   const auto halfWidth = [&](double z) {
-    return c.body_base_half_width_m +
-           (c.body_top_half_width_m - c.body_base_half_width_m) * std::clamp(z / body_top_m, 0.0, 1.0);
+    return c.body_base_half_width_m + (c.body_top_half_width_m - c.body_base_half_width_m) *
+                                          std::clamp(z / body_top_m, 0.0, 1.0);
   };
   b.frustum(0, 0, 0.0, halfWidth(0.0), halfWidth(0.0), body_top_m, halfWidth(body_top_m),
             halfWidth(body_top_m));
@@ -182,8 +207,10 @@ TriangleMesh towerMesh(const TowerDesign& d) {
     const double body = halfWidth(z + arm_half_depth);
     if (d.arm_reach_m[k] <= body) continue;
     for (const double side : {1.0, -1.0}) {
-      const Eigen::Vector3d lo(-arm_half_depth, side > 0 ? body : -d.arm_reach_m[k], z - arm_half_depth);
-      const Eigen::Vector3d hi(arm_half_depth, side > 0 ? d.arm_reach_m[k] : -body, z + arm_half_depth);
+      const Eigen::Vector3d lo(-arm_half_depth, side > 0 ? body : -d.arm_reach_m[k],
+                               z - arm_half_depth);
+      const Eigen::Vector3d hi(arm_half_depth, side > 0 ? d.arm_reach_m[k] : -body,
+                               z + arm_half_depth);
       b.box(lo, hi);
     }
   }
@@ -204,7 +231,8 @@ TriangleMesh terrainMesh(const std::vector<double>& z, int nx, int ny, double x0
                          double step, double bottom_m) {
   TriangleMesh m;
   for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) m.vertices_m.emplace_back(x0 + i * step, y0 + j * step, z[j * nx + i]);
+    for (int i = 0; i < nx; ++i)
+      m.vertices_m.emplace_back(x0 + i * step, y0 + j * step, z[j * nx + i]);
   }
   const auto top = [&](int i, int j) { return j * nx + i; };
   for (int j = 0; j + 1 < ny; ++j) {
@@ -249,7 +277,9 @@ class CellStream {
       : state_(mix(mix(mix(seed) ^ static_cast<std::uint64_t>(area_key)) ^
                    static_cast<std::uint64_t>(i)) ^
                static_cast<std::uint64_t>(j)) {}
-  double uniform() { return static_cast<double>(mix(state_ += 0x9e3779b97f4a7c15ULL) >> 11) * 0x1.0p-53; }
+  double uniform() {
+    return static_cast<double>(mix(state_ += 0x9e3779b97f4a7c15ULL) >> 11) * 0x1.0p-53;
+  }
 
  private:
   static std::uint64_t mix(std::uint64_t z) {
@@ -269,14 +299,16 @@ class Importer {
   ImportedWorld run();
 
  private:
-  [[noreturn]] void fail(const std::string& message) const { throw LoadError(path_, 0, 0, message); }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw LoadError(path_, 0, 0, message);
+  }
 
   void checkNode(std::int64_t id, LatLon p, const char* what) const {
     std::ostringstream m;
     m.precision(10);
     if (!(std::abs(p.lat_deg) <= kMaxAbsLatitude_deg)) {
-      m << what << " node " << id << " lies at latitude " << p.lat_deg
-        << ", within " << 90.0 - kMaxAbsLatitude_deg
+      m << what << " node " << id << " lies at latitude " << p.lat_deg << ", within "
+        << 90.0 - kMaxAbsLatitude_deg
         << " degrees of a pole: the local frame (a transverse Mercator at the origin) takes "
            "latitudes in [-"
         << kMaxAbsLatitude_deg << ", " << kMaxAbsLatitude_deg << "] (docs/osm.md, \"Limits\")";
@@ -306,7 +338,8 @@ class Importer {
     if (o_.selection.bbox) return inside(frame_->toGeodetic(q));
     for (std::size_t k = 0; k + 1 < along_xy_.size(); ++k) {
       const Eigen::Vector2d a = along_xy_[k], ab = along_xy_[k + 1] - a;
-      const double t = ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double t =
+          ab.squaredNorm() > 0 ? std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
       if ((a + t * ab - q).norm() <= o_.selection.buffer_m) return true;
     }
     return along_xy_.size() == 1 && (along_xy_[0] - q).norm() <= o_.selection.buffer_m;
@@ -423,8 +456,8 @@ void Importer::resolveSelection() {
     const int n = static_cast<int>(along_->points.size());
     const int from = s.from_tower.value_or(0), to = s.to_tower.value_or(n - 1);
     if (from < 0 || to >= n || from >= to) {
-      fail("--from-tower " + std::to_string(from) + " --to-tower " + std::to_string(to) +
-           ": way " + std::to_string(along_->id) + " has towers 0 to " + std::to_string(n - 1) +
+      fail("--from-tower " + std::to_string(from) + " --to-tower " + std::to_string(to) + ": way " +
+           std::to_string(along_->id) + " has towers 0 to " + std::to_string(n - 1) +
            " (0-based node indices); expected 0 <= from < to <= " + std::to_string(n - 1));
     }
     double lat_lo = 90, lat_hi = -90, lon_lo = 180, lon_hi = -180;
@@ -433,7 +466,8 @@ void Importer::resolveSelection() {
       checkNode(along_->node_ids[k], p, "tower");
       if (k > from && std::abs(p.lon_deg - along_->points[k - 1].lon_deg) > 180.0) {
         fail("way " + std::to_string(along_->id) + " crosses the antimeridian between nodes " +
-             std::to_string(along_->node_ids[k - 1]) + " and " + std::to_string(along_->node_ids[k]));
+             std::to_string(along_->node_ids[k - 1]) + " and " +
+             std::to_string(along_->node_ids[k]));
       }
       lat_lo = std::min(lat_lo, p.lat_deg);
       lat_hi = std::max(lat_hi, p.lat_deg);
@@ -450,8 +484,9 @@ void Importer::resolveSelection() {
     const auto& b = *s.bbox;
     for (int k = 0; k <= 16; ++k) {  // the bbox's edges, projected
       const double f = k / 16.0;
-      for (const LatLon p : {LatLon{b[0], b[1] + f * (b[3] - b[1])}, LatLon{b[2], b[1] + f * (b[3] - b[1])},
-                             LatLon{b[0] + f * (b[2] - b[0]), b[1]}, LatLon{b[0] + f * (b[2] - b[0]), b[3]}}) {
+      for (const LatLon p :
+           {LatLon{b[0], b[1] + f * (b[3] - b[1])}, LatLon{b[2], b[1] + f * (b[3] - b[1])},
+            LatLon{b[0] + f * (b[2] - b[0]), b[1]}, LatLon{b[0] + f * (b[2] - b[0]), b[3]}}) {
         region_xy_.extend(local(p));
       }
     }
@@ -500,7 +535,8 @@ void Importer::takeTowersAndSpans() {
     }
   }
   for (const OsmWay* w : ways) {
-    for (std::size_t k = 0; k < w->points.size(); ++k) supports.emplace(w->node_ids[k], Support{w, k});
+    for (std::size_t k = 0; k < w->points.size(); ++k)
+      supports.emplace(w->node_ids[k], Support{w, k});
   }
   std::map<std::int64_t, LatLon> taken;  // tower id -> position
   const auto takeTower = [&](std::int64_t id, LatLon p) {
@@ -533,10 +569,10 @@ void Importer::takeTowersAndSpans() {
     std::string file = mesh;
     std::replace(file.begin(), file.end(), ' ', '_');
     if (meshes_.count(file) == 0) {
-      meshes_[file] = objText(towerMesh(design), std::string("lattice tower, ") + info.vclass->name +
-                                                     ", " + std::to_string(info.cables) +
-                                                     " cables, " + num(design.height_m, 1) +
-                                                     " m (docs/osm.md)");
+      meshes_[file] =
+          objText(towerMesh(design), std::string("lattice tower, ") + info.vclass->name + ", " +
+                                         std::to_string(info.cables) + " cables, " +
+                                         num(design.height_m, 1) + " m (docs/osm.md)");
     }
     const Eigen::Vector2d xy = local(p);
     const double z = ground_m(xy, "tower node " + std::to_string(id));
@@ -570,8 +606,8 @@ void Importer::takeTowersAndSpans() {
         const auto nit = x_.towers.find(id);
         const OsmNode* node = nit != x_.towers.end() ? &nit->second : nullptr;
         // The tower's own design when it belongs to this line, else this line's at its height.
-        design[e] = towerDesign(*info.vclass, info.cables,
-                                towerHeightTag(node, *info.vclass, info.cables));
+        design[e] =
+            towerDesign(*info.vclass, info.cables, towerHeightTag(node, *info.vclass, info.cables));
       }
       const VoltageClass& c = *info.vclass;
       const double span_m = (base[1] - base[0]).head<2>().norm();
@@ -584,14 +620,15 @@ void Importer::takeTowersAndSpans() {
         // The sag of a level span with the class's catenary parameter, less where the ground
         // clearance needs it: the chord minus the ground at nine points along the span bounds
         // the parabola's 4 sag s (1 - s).
-        double sag = c.catenary_parameter_m * (std::cosh(span_m / (2.0 * c.catenary_parameter_m)) - 1.0);
+        double sag =
+            c.catenary_parameter_m * (std::cosh(span_m / (2.0 * c.catenary_parameter_m)) - 1.0);
         for (int q = 1; q <= 9; ++q) {
           const double s = q / 10.0;
           const Eigen::Vector3d chord = a + s * (b - a);
-          const double g = dem_ ? ground_m(chord.head<2>(), "the ground under span " +
-                                                                std::to_string(k) + " of way " +
-                                                                std::to_string(w->id))
-                                : 0.0;
+          const double g =
+              dem_ ? ground_m(chord.head<2>(), "the ground under span " + std::to_string(k) +
+                                                   " of way " + std::to_string(w->id))
+                   : 0.0;
           sag = std::min(sag, (chord.z() - g - c.min_ground_clearance_m) / (4.0 * s * (1.0 - s)));
         }
         sag = std::max(sag, 0.0);
@@ -599,10 +636,10 @@ void Importer::takeTowersAndSpans() {
         if (span_m > 0.0) {
           out_.capsules += Catenary(a, b, sag).segmentCount(kMaxCapsuleLength_m) * info.bundle;
         }
-        std::string line = "    - {name: line_w" + std::to_string(w->id) + "_s" + std::to_string(k) +
-                           "_p" + std::to_string(p + 1) + ", circuit: line_w" + std::to_string(w->id) +
-                           ", from: " + vec(a) + ", to: " + vec(b) + ", sag: " + num(sag, 3) +
-                           ", radius: " + num(c.conductor_radius_m) +
+        std::string line = "    - {name: line_w" + std::to_string(w->id) + "_s" +
+                           std::to_string(k) + "_p" + std::to_string(p + 1) + ", circuit: line_w" +
+                           std::to_string(w->id) + ", from: " + vec(a) + ", to: " + vec(b) +
+                           ", sag: " + num(sag, 3) + ", radius: " + num(c.conductor_radius_m) +
                            ", conductors: " + std::to_string(info.bundle);
         if (spacing > 0.0) line += ", spacing: " + num(spacing);
         lines_.push_back(line + "}");
@@ -673,9 +710,9 @@ void Importer::takeBuildings() {
       }
     }
     const std::string file = std::string("building_") + a.type + std::to_string(a.id) + ".obj";
-    meshes_[file] = objText(extrudeFootprint(polygons, 0.0, height),
-                            a.ref() + ", building=" + tagOr(a.tags, "building") + ", " +
-                                num(height, 2) + " m");
+    meshes_[file] =
+        objText(extrudeFootprint(polygons, 0.0, height),
+                a.ref() + ", building=" + tagOr(a.tags, "building") + ", " + num(height, 2) + " m");
     top_m_ = std::max(top_m_, base + height);
     objects_.push_back("    - {name: building_" + std::string(1, a.type) + std::to_string(a.id) +
                        ", class: building, mesh: " + o_.mesh_folder + "/" + file +
@@ -744,7 +781,8 @@ void Importer::takeTrees() {
     f.box = f.box.intersection(region_xy_);
     if (f.box.isEmpty()) continue;
     const std::string problem = footprintProblem(f.polygons);
-    if (!problem.empty()) fail(a.ref() + ": its outline (a forest) is not a valid polygon: " + problem);
+    if (!problem.empty())
+      fail(a.ref() + ": its outline (a forest) is not a valid polygon: " + problem);
     estimate += f.box.volume() / (kForestCell_m * kForestCell_m);
     forests.push_back(std::move(f));
   }
@@ -763,7 +801,8 @@ void Importer::takeTrees() {
     for (std::int64_t j = j0; j <= j1; ++j) {
       for (std::int64_t i = i0; i <= i1; ++i) {
         CellStream u(o_.seed, f.area->id * 2 + (f.area->type == 'r'), i, j);
-        const Eigen::Vector2d q((i + u.uniform()) * kForestCell_m, (j + u.uniform()) * kForestCell_m);
+        const Eigen::Vector2d q((i + u.uniform()) * kForestCell_m,
+                                (j + u.uniform()) * kForestCell_m);
         const double h = kForestTreeMin_m + (kForestTreeMax_m - kForestTreeMin_m) * u.uniform();
         if (!footprintContains(f.polygons, q) || !insideLocal(q)) continue;
         tree("forest_" + std::string(1, f.area->type) + std::to_string(f.area->id) + "_t" +
@@ -799,10 +838,10 @@ void Importer::takeAerialways() {
       sag = std::max(sag, 0.0);
       out_.capsules += Catenary(a, b, sag).segmentCount(kMaxCapsuleLength_m);
       top_m_ = std::max({top_m_, a.z(), b.z()});
-      lines_.push_back("    - {name: aerialway_w" + std::to_string(w.id) + "_s" + std::to_string(k) +
-                       ", circuit: aerialway_w" + std::to_string(w.id) + ", from: " + vec(a) +
-                       ", to: " + vec(b) + ", sag: " + num(sag, 3) + ", radius: " +
-                       num(kAerialwayRadius_m) + "}");
+      lines_.push_back("    - {name: aerialway_w" + std::to_string(w.id) + "_s" +
+                       std::to_string(k) + ", circuit: aerialway_w" + std::to_string(w.id) +
+                       ", from: " + vec(a) + ", to: " + vec(b) + ", sag: " + num(sag, 3) +
+                       ", radius: " + num(kAerialwayRadius_m) + "}");
       ++out_.aerialway_spans;
     }
   }
@@ -847,8 +886,8 @@ std::string Importer::yaml() const {
   y << "world:\n";
   y << "  name: " << o_.world_name << "\n";
   y << "  geo:\n";
-  y << "    origin: {lat: " << num(frame_->origin().lat_deg, 7) << ", lon: "
-    << num(frame_->origin().lon_deg, 7) << ", alt_m: " << num(alt_m_, 3) << "}\n";
+  y << "    origin: {lat: " << num(frame_->origin().lat_deg, 7)
+    << ", lon: " << num(frame_->origin().lon_deg, 7) << ", alt_m: " << num(alt_m_, 3) << "}\n";
   y << "    crs: " << quoted(frame_->crs()) << "\n";
   y << "    source: " << quoted(x_.source + (dem_ ? "; terrain: " + dem_->path() : "")) << "\n";
   y << "    attribution: " << quoted("\xC2\xA9 OpenStreetMap contributors") << "\n";
@@ -890,8 +929,9 @@ ImportedWorld Importer::run() {
     double lo = std::numeric_limits<double>::infinity();
     for (int j = 0; j <= 20; ++j) {
       for (int i = 0; i <= 20; ++i) {
-        const Eigen::Vector2d q = region_xy_.min() + Eigen::Vector2d(i / 20.0 * region_xy_.sizes().x(),
-                                                                     j / 20.0 * region_xy_.sizes().y());
+        const Eigen::Vector2d q =
+            region_xy_.min() +
+            Eigen::Vector2d(i / 20.0 * region_xy_.sizes().x(), j / 20.0 * region_xy_.sizes().y());
         lo = std::min(lo, ground_m(q, "the terrain"));
       }
     }

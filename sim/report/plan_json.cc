@@ -35,29 +35,37 @@ void addSorties(nlohmann::ordered_json& j, const Scenario& sc, const MissionPlan
     const Sortie& s = m.sorties.sorties[k];
     nlohmann::ordered_json towers = nlohmann::ordered_json::array();
     nlohmann::ordered_json spans = nlohmann::ordered_json::array();
+    const SortieEnds ends = sortieEnds(m.stretch, s);
     for (int i = s.first_span; i <= s.last_span; ++i) {
       const StretchSpan& span = m.stretch[static_cast<std::size_t>(i)];
-      if (i == s.first_span) towers.push_back(span.from_tower);
-      towers.push_back(span.to_tower);
+      // A sortie that joins or leaves a span between its towers names the towers it reaches.
+      if (i == s.first_span && ends.from_tower) towers.push_back(span.from_tower);
+      if (i < s.last_span || ends.to_tower) towers.push_back(span.to_tower);
       spans.push_back({{"from_tower", span.from_tower},
                        {"to_tower", span.to_tower},
                        {"lines", span.lines},
                        {"pass_m", span.length_m}});
     }
-    list.push_back({{"sortie", k + 1},
-                    {"takeoff_point",
-                     {{"index", s.takeoff},
-                      {"position", {s.takeoff_W.x(), s.takeoff_W.y(), s.takeoff_W.z()}}}},
-                    {"towers", towers},
-                    {"spans", spans},
-                    {"transit_m", s.transit_m},
-                    {"pass_m", s.pass_m},
-                    {"length_m", s.length_m()},
-                    {"time_s", s.time_s},
-                    {"energy_wh", s.energy_Wh},
-                    {"reserve_pct", orNull(s.reserve_pct)},
-                    {"charge_left_pct", orNull(s.charge_left_pct)},
-                    {"planned", nullptr}});
+    list.push_back(
+        {{"sortie", k + 1},
+         {"takeoff_point",
+          {{"index", s.takeoff},
+           {"position", {s.takeoff_W.x(), s.takeoff_W.y(), s.takeoff_W.z()}}}},
+         {"towers", towers},
+         {"spans", spans},
+         {"piece", ends.whole_spans() ? nlohmann::ordered_json(nullptr)
+                                      : nlohmann::ordered_json{{"from_m", ends.from_m},
+                                                               {"to_m", ends.to_m},
+                                                               {"from_tower", ends.from_tower},
+                                                               {"to_tower", ends.to_tower}}},
+         {"transit_m", s.transit_m},
+         {"pass_m", s.pass_m},
+         {"length_m", s.length_m()},
+         {"time_s", s.time_s},
+         {"energy_wh", s.energy_Wh},
+         {"reserve_pct", orNull(s.reserve_pct)},
+         {"charge_left_pct", orNull(s.charge_left_pct)},
+         {"planned", nullptr}});
     if (static_cast<int>(k) + 1 != m.sortie || !plan.found()) continue;
     double climb_m = 0.0;
     for (std::size_t i = 1; i < plan.path_W.size(); ++i) {

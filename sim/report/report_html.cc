@@ -637,8 +637,13 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
       const StretchSpan& last = sc.mission.stretch[static_cast<std::size_t>(o.last_span)];
       h << "<tr" << (static_cast<int>(k) + 1 == sc.mission.sortie ? " class='flown'" : "")
         << "><td>" << k + 1 << "</td><td class='n'>" << vec3(o.takeoff_W) << "</td><td>"
-        << escapeXml(first.from_tower) << " to " << escapeXml(last.to_tower)
-        << "</td><td class='n'>" << o.last_span - o.first_span + 1 << "</td><td class='n'>"
+        << escapeXml(first.from_tower) << " to " << escapeXml(last.to_tower);
+      const SortieEnds ends = sortieEnds(sc.mission.stretch, o);
+      if (!ends.whole_spans()) {
+        h << " (from " << num(ends.from_m) << " m along the first span to " << num(ends.to_m)
+          << " m along the last)";
+      }
+      h << "</td><td class='n'>" << o.last_span - o.first_span + 1 << "</td><td class='n'>"
         << num(o.length_m()) << "</td><td class='n'>" << num(o.time_s) << "</td><td class='n'>"
         << num(o.energy_Wh) << "</td><td class='n'>" << (o.reserve_pct ? num(*o.reserve_pct) : "-")
         << "</td></tr>";

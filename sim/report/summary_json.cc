@@ -154,10 +154,11 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   }
   // Beyond the contract: where an imported world lies on Earth and whose data it is.
   if (r.geo) {
-    j["geo"] = {{"origin", {{"lat", r.geo->lat_deg}, {"lon", r.geo->lon_deg}, {"alt_m", r.geo->alt_m}}},
-                {"crs", r.geo->crs},
-                {"source", r.geo->source},
-                {"attribution", r.geo->attribution}};
+    j["geo"] = {
+        {"origin", {{"lat", r.geo->lat_deg}, {"lon", r.geo->lon_deg}, {"alt_m", r.geo->alt_m}}},
+        {"crs", r.geo->crs},
+        {"source", r.geo->source},
+        {"attribution", r.geo->attribution}};
   } else {
     j["geo"] = nullptr;
   }
@@ -170,6 +171,9 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                    {"from_tower", o.from_tower},
                    {"to_tower", o.to_tower},
                    {"spans", o.spans},
+                   {"piece", o.piece ? nlohmann::ordered_json{{"from_m", o.piece->from_m},
+                                                              {"to_m", o.piece->to_m}}
+                                     : nlohmann::ordered_json(nullptr)},
                    {"length_m", o.length_m},
                    {"estimated_time_s", o.time_s},
                    {"estimated_energy_wh", o.energy_wh},

@@ -68,8 +68,8 @@ struct Mission {
   // resolveMissionGeometry) and ends back there (goal_W).
   std::vector<StretchSpan> stretch;
   SortiePlan sorties;
-  bool returns = false;  // the flight plans back to start_W after the pass
-  std::string pad;                                   // land: a landing pad of the world
+  bool returns = false;             // the flight plans back to start_W after the pass
+  std::string pad;                  // land: a landing pad of the world
   double approach_height_m = 3.0;   // land: of the approach point above the pad's top
   double descent_speed_mps = 0.25;  // land: the final descent's vertical speed
   // land, computed by resolveMissionGeometry(): the point above the pad's centre the planner plans

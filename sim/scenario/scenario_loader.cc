@@ -1087,14 +1087,19 @@ void resolveSorties(const MapReader& s, Scenario& sc) {
     const StretchSpan& span = m.stretch[static_cast<std::size_t>(*plan.unreachable)];
     const Sortie& best = *plan.unreachable_best;
     std::ostringstream msg;
+    const SortieEnds ends = sortieEnds(m.stretch, best);
     msg << "span " << *plan.unreachable + 1 << " of the stretch ("
         << (span.from_tower.empty() ? span.lines.front() : span.from_tower + " to " + span.to_tower)
-        << ") needs " << best.energy_Wh << " Wh from the nearest take-off point "
-        << fmt(best.takeoff_W) << " (" << best.transit_m << " m out and back, " << best.pass_m
-        << " m along it at " << plan.model.speed_mps << " m/s), more than the "
-        << *plan.model.usable_Wh << " Wh a sortie may use (the pack gives "
-        << *plan.model.endurance_Wh << " Wh at " << plan.model.power_W << " W, less reserve_pct "
-        << m.reserve_pct << " %): add a take-off point nearer it, or lower reserve_pct";
+        << ") needs ";
+    if (!ends.whole_spans()) {
+      msg << "even for its piece from " << ends.from_m << " to " << ends.to_m << " m along it ";
+    }
+    msg << best.energy_Wh << " Wh from the nearest take-off point " << fmt(best.takeoff_W) << " ("
+        << best.transit_m << " m out and back, " << best.pass_m << " m along it at "
+        << plan.model.speed_mps << " m/s), more than the " << *plan.model.usable_Wh
+        << " Wh a sortie may use (the pack gives " << *plan.model.endurance_Wh << " Wh at "
+        << plan.model.power_W << " W, less reserve_pct " << m.reserve_pct
+        << " %): add a take-off point nearer it, or lower reserve_pct";
     r.fail(takeoff_key, msg.str());
   }
   const int count = static_cast<int>(plan.sorties.size());
@@ -1114,11 +1119,7 @@ void resolveSorties(const MapReader& s, Scenario& sc) {
         locate(s.source(), r.sequence("takeoff_points")[static_cast<std::size_t>(sortie.takeoff)]);
   }
   Eigen::AlignedBox2d region(sortie.takeoff_W.head<2>(), sortie.takeoff_W.head<2>());
-  for (int k = sortie.first_span; k <= sortie.last_span; ++k) {
-    for (const Eigen::Vector3d& p_W : m.stretch[static_cast<std::size_t>(k)].pass_W) {
-      region.extend(p_W.head<2>());
-    }
-  }
+  for (const Eigen::Vector3d& p_W : sortiePass(m.stretch, sortie)) region.extend(p_W.head<2>());
   region.min().array() -= kSortieMargin_m;
   region.max().array() += kSortieMargin_m;
   sc.world = cropWorld(sc.world, region);

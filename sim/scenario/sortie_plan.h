@@ -25,8 +25,12 @@ struct Sortie {
   int takeoff = 0;  // index into the mission's take-off points
   Eigen::Vector3d takeoff_W = Eigen::Vector3d::Zero();
   int first_span = 0, last_span = 0;  // into the stretch, inclusive
-  double transit_m = 0.0;             // out and back, straight
-  double pass_m = 0.0;                // along its spans
+  // Where it joins the first span's pass and leaves the last's (indices into their pass_W,
+  // inclusive): the whole spans, 0 and the last point, unless the sortie flies a piece of a span
+  // too long for one sortie.
+  int first_point = 0, last_point = 0;
+  double transit_m = 0.0;  // out and back, straight
+  double pass_m = 0.0;     // along its spans
   double time_s = 0.0;
   double energy_Wh = 0.0;
   std::optional<double> reserve_pct;      // of the endurance's energy left at the end
@@ -37,14 +41,31 @@ struct Sortie {
 // The sortie model of `vehicle` flying at `speed_mps`.
 SortieModel sortieModel(const VehicleParams& vehicle, double speed_mps, double reserve_pct);
 
-// A sortie's estimate from take-off point `takeoff` over spans first..last: the length (straight
+// A sortie's estimate from take-off point `takeoff` over spans first..last (from pass point
+// first_point of the first to last_point of the last; -1: its last point): the length (straight
 // out to the pass, along it, straight back) at the model's speed, plus max_speed / max_accel for
 // each of three stops (take-off and landing, onto the pass, off it), a half turn of yaw at the
 // reference's 1 rad/s and settle_s at the end; energy the model's power over that time plus the
 // work of every climb (m g dz through the motor and ESC efficiencies).
 Sortie estimateSortie(const std::vector<StretchSpan>& stretch, int first, int last, int takeoff,
                       const Eigen::Vector3d& takeoff_W, const VehicleParams& vehicle,
-                      const SortieModel& model, double max_accel_mps2, double settle_s);
+                      const SortieModel& model, double max_accel_mps2, double settle_s,
+                      int first_point = 0, int last_point = -1);
+
+// The pass a sortie flies: its spans' passes one after the other, from its first point to its
+// last.
+std::vector<Eigen::Vector3d> sortiePass(const std::vector<StretchSpan>& stretch,
+                                        const Sortie& sortie);
+
+// How far along its first span's pass a sortie joins it and along its last span's pass it
+// leaves it (0 and that pass's length for whole spans), m.
+struct SortieEnds {
+  double from_m = 0.0, to_m = 0.0;
+  bool from_tower = true,
+       to_tower = true;  // it joins at the first span's start, leaves at the last's end
+  bool whole_spans() const { return from_tower && to_tower; }
+};
+SortieEnds sortieEnds(const std::vector<StretchSpan>& stretch, const Sortie& sortie);
 
 // What flying `time_s` at the model's power and climbing climb_m in all costs, and what it leaves
 // of the endurance's energy and (with `charge_left`: the pack drawn in steps) of the pack's
@@ -57,9 +78,11 @@ SortieEnergy sortieEnergy(const VehicleParams& vehicle, const SortieModel& model
                           double climb_m, bool charge_left = true);
 
 // The stretch split into sorties, in order, each from the take-off point that costs it least
-// (the nearest), each as long as it can be within the usable energy; all of it in one sortie
-// without a battery. A span no take-off point reaches within the usable energy is `unreachable`
-// (the first such, as an index), and the split stops there.
+// (the nearest), each as many whole spans as fit within the usable energy; all of it in one
+// sortie without a battery. A span no sortie can fly whole is flown in pieces, each sortie as much
+// of it as fits, out from the take-off point that costs that piece least and back (so a long span
+// is inspected from both ends). A span of which not even its first metre can be flown is
+// `unreachable` (the first such, as an index), and the split stops there.
 struct SortiePlan {
   SortieModel model;
   std::vector<Sortie> sorties;

@@ -290,9 +290,10 @@ World loadWorld(const std::string& path) {
     const MapReader o = g.map("origin");
     g.required("origin");
     GeoReference geo;
-    geo.lat_deg = o.requiredNumber("lat", {-90.0, 90.0, false, false, "a latitude in [-90, 90] degrees"});
-    geo.lon_deg =
-        o.requiredNumber("lon", {-180.0, 180.0, false, false, "a longitude in [-180, 180] degrees"});
+    geo.lat_deg =
+        o.requiredNumber("lat", {-90.0, 90.0, false, false, "a latitude in [-90, 90] degrees"});
+    geo.lon_deg = o.requiredNumber(
+        "lon", {-180.0, 180.0, false, false, "a longitude in [-180, 180] degrees"});
     geo.alt_m = o.number("alt_m", 0.0);
     geo.crs = g.string("crs", "");
     geo.source = g.string("source", "");

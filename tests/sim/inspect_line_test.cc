@@ -231,6 +231,27 @@ TEST_F(InspectStretch, SortiesFromTheNearestTakeOffPointWithinTheBattery) {
   EXPECT_EQ(sk.mission.track_W.back(),
             sk.mission.stretch[static_cast<std::size_t>(o.last_span)].pass_W.back());
   EXPECT_LE(sk.world.bounds.min_W.x(), 30.0);
+  // More reserve: a span too long for a sortie is flown in pieces, a piece's track starting and
+  // ending at its points of the pass.
+  bool pieces = false;
+  for (int reserve = 25; reserve <= 85 && !pieces; reserve += 5) {
+    const std::string mission =
+        "takeoff_points: [[-10, -15, 3], [130, -15, 3]], reserve_pct: " + std::to_string(reserve);
+    if (errorOf(mission, small) != "no error") break;
+    const SortiePlan split = load(mission, small).mission.sorties;
+    for (std::size_t k = 0; k < split.sorties.size(); ++k) {
+      const Sortie& piece = split.sorties[k];
+      if (piece.first_point == 0) continue;
+      pieces = true;
+      const Scenario sp = load(mission + ", sortie: " + std::to_string(k + 1), small);
+      const std::vector<Eigen::Vector3d>& pass =
+          sp.mission.stretch[static_cast<std::size_t>(piece.first_span)].pass_W;
+      EXPECT_EQ(sp.mission.track_W.front(), pass[static_cast<std::size_t>(piece.first_point)]);
+      EXPECT_LE(sp.mission.track_W.size(), sortiePass(sp.mission.stretch, piece).size());
+      EXPECT_EQ(split.sorties[k - 1].last_point, piece.first_point);  // no gap, no overlap
+    }
+  }
+  EXPECT_TRUE(pieces);
   // More reserve than the pack allows for a span, or a sortie that is not there: refused.
   EXPECT_THAT(errorOf("takeoff_points: [[-10, -15, 3]], reserve_pct: 90", small),
               HasSubstr("scenario.mission.takeoff_points: span 1 of the stretch (t0 to t1) needs"));

@@ -32,7 +32,8 @@ const std::string kExtract =
     std::string(UAVSIM_SHARED_DIR) + "/external/osm/liechtenstein-2013-08-03.osm.pbf";
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("uavsim_osm_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("uavsim_osm_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -46,8 +47,8 @@ World writeAndLoad(const ImportedWorld& w, const fs::path& dir, const std::strin
   return loadWorld((dir / (name + ".yaml")).string());
 }
 
-ImportedWorld importBox(const std::string& path, std::array<double, 4> bbox, const Dem* dem = nullptr,
-                        const std::string& name = "box") {
+ImportedWorld importBox(const std::string& path, std::array<double, 4> bbox,
+                        const Dem* dem = nullptr, const std::string& name = "box") {
   ImportOptions o;
   o.world_name = name;
   o.mesh_folder = name;
@@ -81,10 +82,12 @@ XmlOsm readXml(const fs::path& file) {
   const std::regex attr(R"re((\w+)="([^"]*)")re");
   const std::regex tag(R"re(<tag k="([^"]*)" v="([^"]*)"/>)re");
   const std::regex nd(R"re(<nd ref="(-?\d+)"/>)re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), element); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), element);
+       it != std::sregex_iterator(); ++it) {
     const std::string kind = (*it)[1], attrs = (*it)[2];
     std::map<std::string, std::string> a;
-    for (auto at = std::sregex_iterator(attrs.begin(), attrs.end(), attr); at != std::sregex_iterator(); ++at) {
+    for (auto at = std::sregex_iterator(attrs.begin(), attrs.end(), attr);
+         at != std::sregex_iterator(); ++at) {
       a[(*at)[1]] = (*at)[2];
     }
     std::string body;
@@ -94,7 +97,8 @@ XmlOsm readXml(const fs::path& file) {
       body = text.substr(start, end - start);
     }
     std::map<std::string, std::string> tags;
-    for (auto t = std::sregex_iterator(body.begin(), body.end(), tag); t != std::sregex_iterator(); ++t) {
+    for (auto t = std::sregex_iterator(body.begin(), body.end(), tag); t != std::sregex_iterator();
+         ++t) {
       tags[(*t)[1]] = (*t)[2];
     }
     const std::int64_t id = std::stoll(a["id"]);
@@ -102,14 +106,16 @@ XmlOsm readXml(const fs::path& file) {
       x.nodes[id] = {std::stod(a["lat"]), std::stod(a["lon"]), tags};
     } else if (kind == "way") {
       XmlOsm::Way w{{}, tags};
-      for (auto n = std::sregex_iterator(body.begin(), body.end(), nd); n != std::sregex_iterator(); ++n) {
+      for (auto n = std::sregex_iterator(body.begin(), body.end(), nd); n != std::sregex_iterator();
+           ++n) {
         w.nodes.push_back(std::stoll((*n)[1]));
       }
       x.ways[id] = w;
     } else {
       XmlOsm::Way r{{}, tags};
       const std::regex member(R"re(<member type="way" ref="(-?\d+)")re");
-      for (auto m = std::sregex_iterator(body.begin(), body.end(), member); m != std::sregex_iterator(); ++m) {
+      for (auto m = std::sregex_iterator(body.begin(), body.end(), member);
+           m != std::sregex_iterator(); ++m) {
         r.nodes.push_back(std::stoll((*m)[1]));
       }
       x.relations[id] = r;
@@ -133,10 +139,10 @@ class OsmImportAgainstTheFile : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new fs::path(tempDir("count"));
-    const std::string cmd = "osmium extract --overwrite --strategy complete_ways -b " +
-                            std::to_string(kBox[1]) + "," + std::to_string(kBox[0]) + "," +
-                            std::to_string(kBox[3]) + "," + std::to_string(kBox[2]) + " " + kExtract +
-                            " -f osm -o " + (*dir_ / "box.osm").string() + " > /dev/null 2>&1";
+    const std::string cmd =
+        "osmium extract --overwrite --strategy complete_ways -b " + std::to_string(kBox[1]) + "," +
+        std::to_string(kBox[0]) + "," + std::to_string(kBox[3]) + "," + std::to_string(kBox[2]) +
+        " " + kExtract + " -f osm -o " + (*dir_ / "box.osm").string() + " > /dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << "osmium-tool (Debian osmium-tool) is needed: " << cmd;
     xml_ = new XmlOsm(readXml(*dir_ / "box.osm"));
     imported_ = new ImportedWorld(importBox(kExtract, kBox));
@@ -167,13 +173,16 @@ TEST_F(OsmImportAgainstTheFile, TowersSpansAndBuildingsEqualAnIndependentCount) 
   int spans = 0, buildings = 0;
   for (const auto& [id, n] : xml_->nodes) {
     const auto p = n.tags.find("power");
-    if (in(n) && p != n.tags.end() && (p->second == "tower" || p->second == "pole")) towers.insert(id);
+    if (in(n) && p != n.tags.end() && (p->second == "tower" || p->second == "pole"))
+      towers.insert(id);
   }
   for (const auto& [id, w] : xml_->ways) {
     if (isLine(w)) {
       for (std::size_t k = 0; k < w.nodes.size(); ++k) {
         if (in(xml_->nodes.at(w.nodes[k]))) towers.insert(w.nodes[k]);
-        if (k + 1 < w.nodes.size() && in(xml_->nodes.at(w.nodes[k])) && in(xml_->nodes.at(w.nodes[k + 1]))) ++spans;
+        if (k + 1 < w.nodes.size() && in(xml_->nodes.at(w.nodes[k])) &&
+            in(xml_->nodes.at(w.nodes[k + 1])))
+          ++spans;
       }
     }
     const auto b = w.tags.find("building");
@@ -187,7 +196,8 @@ TEST_F(OsmImportAgainstTheFile, TowersSpansAndBuildingsEqualAnIndependentCount) 
   for (const auto& [id, r] : xml_->relations) {
     const auto b = r.tags.find("building");
     const auto t = r.tags.find("type");
-    if (b == r.tags.end() || b->second == "no" || t == r.tags.end() || t->second != "multipolygon") continue;
+    if (b == r.tags.end() || b->second == "no" || t == r.tags.end() || t->second != "multipolygon")
+      continue;
     bool all = !r.nodes.empty();
     for (const std::int64_t way : r.nodes) {
       all = all && xml_->ways.count(way) > 0;
@@ -272,7 +282,8 @@ TEST_F(OsmImportAgainstTheFile, FootprintAreasAreTheGeodesicAreas) {
     const double top = m.bounds().max().z();
     double roof = 0.0;
     for (const Eigen::Vector3i& t : m.triangles) {
-      const Eigen::Vector3d &a = m.vertices_m[t.x()], &b = m.vertices_m[t.y()], &c = m.vertices_m[t.z()];
+      const Eigen::Vector3d &a = m.vertices_m[t.x()], &b = m.vertices_m[t.y()],
+                            &c = m.vertices_m[t.z()];
       const Eigen::Vector3d n = (b - a).cross(c - a);
       if (n.z() > 0 && a.z() == top && b.z() == top && c.z() == top) roof += 0.5 * n.z();
     }
@@ -286,8 +297,9 @@ TEST_F(OsmImportAgainstTheFile, FootprintAreasAreTheGeodesicAreas) {
 // Hostile inputs: each refused with the element's id.
 std::string writeOsm(const fs::path& dir, const std::string& name, const std::string& body) {
   const fs::path p = dir / name;
-  std::ofstream(p) << "<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\" generator=\"test\">\n"
-                   << body << "</osm>\n";
+  std::ofstream(p)
+      << "<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\" generator=\"test\">\n"
+      << body << "</osm>\n";
   return p.string();
 }
 
@@ -301,8 +313,10 @@ std::string errorOf(const std::function<void()>& f) {
 }
 
 const char* kSquare =
-    "<node id=\"1\" lat=\"47.1000\" lon=\"9.5000\"/>\n<node id=\"2\" lat=\"47.1000\" lon=\"9.5002\"/>\n"
-    "<node id=\"3\" lat=\"47.1002\" lon=\"9.5002\"/>\n<node id=\"4\" lat=\"47.1002\" lon=\"9.5000\"/>\n";
+    "<node id=\"1\" lat=\"47.1000\" lon=\"9.5000\"/>\n<node id=\"2\" lat=\"47.1000\" "
+    "lon=\"9.5002\"/>\n"
+    "<node id=\"3\" lat=\"47.1002\" lon=\"9.5002\"/>\n<node id=\"4\" lat=\"47.1002\" "
+    "lon=\"9.5000\"/>\n";
 
 TEST(OsmImportHostile, EachBadInputNamesItsElement) {
   const fs::path dir = tempDir("hostile");
@@ -310,22 +324,26 @@ TEST(OsmImportHostile, EachBadInputNamesItsElement) {
   // A way whose nodes the file lacks.
   const std::string missing = writeOsm(
       dir, "missing.osm",
-      std::string(kSquare) + "<way id=\"7\"><nd ref=\"1\"/><nd ref=\"99\"/><tag k=\"power\" v=\"line\"/></way>\n");
+      std::string(kSquare) +
+          "<way id=\"7\"><nd ref=\"1\"/><nd ref=\"99\"/><tag k=\"power\" v=\"line\"/></way>\n");
   std::string e = errorOf([&] { readOsm(missing); });
   EXPECT_NE(e.find("way 7 references node 99"), std::string::npos) << e;
   // A self-intersecting footprint (a bow tie).
-  const std::string bowtie = writeOsm(
-      dir, "bowtie.osm",
-      std::string(kSquare) + "<way id=\"10\"><nd ref=\"1\"/><nd ref=\"2\"/><nd ref=\"4\"/><nd ref=\"3\"/><nd ref=\"1\"/>"
-                             "<tag k=\"building\" v=\"yes\"/></way>\n");
+  const std::string bowtie = writeOsm(dir, "bowtie.osm",
+                                      std::string(kSquare) +
+                                          "<way id=\"10\"><nd ref=\"1\"/><nd ref=\"2\"/><nd "
+                                          "ref=\"4\"/><nd ref=\"3\"/><nd ref=\"1\"/>"
+                                          "<tag k=\"building\" v=\"yes\"/></way>\n");
   e = errorOf([&] { importBox(bowtie, box); });
   EXPECT_NE(e.find("way 10"), std::string::npos) << e;
   EXPECT_NE(e.find("ntersect"), std::string::npos) << e;
   // An absurd height.
-  const std::string tall = writeOsm(
-      dir, "tall.osm",
-      std::string(kSquare) + "<way id=\"11\"><nd ref=\"1\"/><nd ref=\"2\"/><nd ref=\"3\"/><nd ref=\"4\"/><nd ref=\"1\"/>"
-                             "<tag k=\"building\" v=\"yes\"/><tag k=\"height\" v=\"1e9\"/></way>\n");
+  const std::string tall =
+      writeOsm(dir, "tall.osm",
+               std::string(kSquare) +
+                   "<way id=\"11\"><nd ref=\"1\"/><nd ref=\"2\"/><nd ref=\"3\"/><nd ref=\"4\"/><nd "
+                   "ref=\"1\"/>"
+                   "<tag k=\"building\" v=\"yes\"/><tag k=\"height\" v=\"1e9\"/></way>\n");
   e = errorOf([&] { importBox(tall, box); });
   EXPECT_NE(e.find("way 11: height=1e9"), std::string::npos) << e;
   // Towers at the antimeridian and at a pole.
@@ -375,7 +393,9 @@ TEST(OsmImportDem, TowersAndBuildingsStandOnTheTerrain) {
   const fs::path dir = tempDir("dem");
   const std::string tif = (dir / "dem.tif").string();
   const double lon0 = 9.48, lat0 = 47.17, d = 0.0005;  // 0.0005 deg pixels, 120 x 120
-  const auto height = [&](double lat, double lon) { return 450.0 + 2000.0 * (lat - lat0) + 1500.0 * (lon - lon0); };
+  const auto height = [&](double lat, double lon) {
+    return 450.0 + 2000.0 * (lat - lat0) + 1500.0 * (lon - lon0);
+  };
   {
     GDALAllRegister();
     GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
@@ -388,9 +408,12 @@ TEST(OsmImportDem, TowersAndBuildingsStandOnTheTerrain) {
     ds->SetSpatialRef(&wgs);
     std::vector<float> z(120 * 120);
     for (int j = 0; j < 120; ++j) {
-      for (int i = 0; i < 120; ++i) z[j * 120 + i] = static_cast<float>(height(lat0 - (j + 0.5) * d, lon0 + (i + 0.5) * d));
+      for (int i = 0; i < 120; ++i)
+        z[j * 120 + i] = static_cast<float>(height(lat0 - (j + 0.5) * d, lon0 + (i + 0.5) * d));
     }
-    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 120, 120, z.data(), 120, 120, GDT_Float32, 0, 0), CE_None);
+    ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 120, 120, z.data(), 120, 120,
+                                             GDT_Float32, 0, 0),
+              CE_None);
   }
   const Dem dem(tif);
   EXPECT_NEAR(*dem.height_m({47.16, 9.49}), height(47.16, 9.49), 1e-3);

@@ -121,8 +121,73 @@ TEST(SortiePlanTest, ASpanNoTakeOffPointReachesIsNamed) {
   // About 2 km a sortie at 4 m/s: the first spans from x = 0 fit, then the way out is too long.
   ASSERT_TRUE(plan.unreachable);
   EXPECT_GT(*plan.unreachable, 0);
-  EXPECT_EQ(plan.sorties.back().last_span + 1, *plan.unreachable);
-  EXPECT_GT(plan.unreachable_best->energy_Wh, *plan.model.usable_Wh);
+  // The sorties stop where it begins, or where a piece of it no longer fits.
+  const Sortie& last = plan.sorties.back();
+  const Sortie& refused = *plan.unreachable_best;
+  EXPECT_EQ(refused.first_span, *plan.unreachable);
+  if (last.last_span == *plan.unreachable) {
+    EXPECT_EQ(refused.first_point, last.last_point);
+  } else {
+    EXPECT_EQ(last.last_span + 1, *plan.unreachable);
+    EXPECT_EQ(refused.first_point, 0);
+  }
+  EXPECT_GT(refused.energy_Wh, *plan.model.usable_Wh);
+}
+
+TEST(SortiePlanTest, ASpanTooLongForOneSortieIsFlownInPiecesFromBothEnds) {
+  const VehicleParams v = vehiclePreset("f450");
+  const std::vector<StretchSpan> stretch = straightStretch(1, 1600.0);
+  const std::vector<Eigen::Vector3d> takeoffs = {{0.0, -40.0, 2.0}, {1600.0, -40.0, 2.0}};
+  const SortieModel m = sortieModel(v, 4.0, 20.0);
+  // Whole, from either end, it needs more than a sortie may use.
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_GT(
+        estimateSortie(stretch, 0, 0, t, takeoffs[static_cast<std::size_t>(t)], v, m, 2.0, 1.0)
+            .energy_Wh,
+        *m.usable_Wh);
+  }
+  const SortiePlan plan = planSorties(stretch, takeoffs, v, 4.0, 2.0, 1.0, 20.0);
+  ASSERT_FALSE(plan.unreachable);
+  ASSERT_EQ(plan.sorties.size(), 2u);
+  const Sortie& near = plan.sorties[0];
+  const Sortie& far = plan.sorties[1];
+  const int end = static_cast<int>(stretch[0].pass_W.size()) - 1;
+  // From the first tower out as far as fits, the rest from the far end: every point flown.
+  EXPECT_EQ(near.takeoff, 0);
+  EXPECT_EQ(far.takeoff, 1);
+  EXPECT_EQ(near.first_point, 0);
+  EXPECT_EQ(far.first_point, near.last_point);
+  EXPECT_EQ(far.last_point, end);
+  for (const Sortie& s : plan.sorties) EXPECT_LE(s.energy_Wh, *m.usable_Wh);
+  // The first piece is the longest that fits: a point more fits from no take-off point.
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_GT(estimateSortie(stretch, 0, 0, t, takeoffs[static_cast<std::size_t>(t)], v, m, 2.0,
+                             1.0, 0, near.last_point + 1)
+                  .energy_Wh,
+              *m.usable_Wh);
+  }
+  // Its pass and ends: the points it flies, 10 m apart.
+  const std::vector<Eigen::Vector3d> pass = sortiePass(stretch, near);
+  ASSERT_EQ(static_cast<int>(pass.size()), near.last_point + 1);
+  EXPECT_EQ(pass.back(), stretch[0].pass_W[static_cast<std::size_t>(near.last_point)]);
+  const SortieEnds ends = sortieEnds(stretch, far);
+  EXPECT_FALSE(ends.whole_spans());
+  EXPECT_NEAR(ends.from_m, 10.0 * near.last_point, 1e-9);
+  EXPECT_NEAR(ends.to_m, 1600.0, 1e-9);
+  EXPECT_NEAR(far.pass_m, 1600.0 - 10.0 * near.last_point, 1e-9);
+  EXPECT_TRUE(sortieEnds(stretch, estimateSortie(stretch, 0, 0, 0, takeoffs[0], v, m, 2.0, 1.0))
+                  .whole_spans());
+  // A short span after it: the last piece goes on over it.
+  std::vector<StretchSpan> longer = stretch;
+  StretchSpan& next = longer.emplace_back();
+  for (int i = 0; i <= 20; ++i) next.pass_W.emplace_back(1600.0 + 10.0 * i, 0.0, 30.0);
+  next.length_m = 200.0;
+  const SortiePlan on = planSorties(longer, takeoffs, v, 4.0, 2.0, 1.0, 20.0);
+  ASSERT_EQ(on.sorties.size(), 2u);
+  EXPECT_EQ(on.sorties[1].first_point, near.last_point);
+  EXPECT_EQ(on.sorties[1].last_span, 1);
+  EXPECT_EQ(on.sorties[1].last_point, 20);
+  EXPECT_NEAR(on.sorties[1].pass_m, 1800.0 - 10.0 * near.last_point, 1e-9);
 }
 
 TEST(SortiePlanTest, WithoutABatteryTheWholeStretchIsOneSortie) {
