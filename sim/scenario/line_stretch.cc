@@ -205,8 +205,9 @@ std::vector<StretchSpan> lineStretch(const World& world, const StretchRequest& q
   for (const auto& [key, tower] :
        {std::pair{&q.from_key, &q.from_tower}, {&q.to_key, &q.to_tower}}) {
     if (!towers_named) break;
+    const std::string& name = *tower;  // clang 14 cannot capture a structured binding
     const bool exists =
-        std::any_of(towers.begin(), towers.end(), [&](const auto& t) { return t.first == *tower; });
+        std::any_of(towers.begin(), towers.end(), [&](const auto& t) { return t.first == name; });
     if (!exists) {
       key->fail("world '" + world.name + "' (" + world.file +
                 ") has no tower (an object of class " + "tower) named '" + *tower + "'");
