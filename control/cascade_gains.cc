@@ -1,5 +1,6 @@
 #include "control/cascade_gains.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
@@ -31,7 +32,31 @@ void validateLoop(const LoopGains& loop, const std::string& name) {
   }
 }
 
+// The angular accelerations the rotors can add about roll/pitch and yaw at hover thrust.
+Eigen::Vector2d hoverAuthority_radps2(const VehicleConfig& v) {
+  const double hover_N = v.hoverThrust_N() / 4.0;
+  const double margin_N =
+      std::min(hover_N - v.min_rotor_thrust_N, v.max_rotor_thrust_N - hover_N);
+  const double d_m = v.arm_length_m / std::numbers::sqrt2;
+  const Eigen::Vector3d& J = v.inertia_diag_kgm2;
+  return {4.0 * d_m * margin_N / std::max(J.x(), J.y()),
+          4.0 * v.km_over_kf_m * margin_N / J.z()};
+}
+
+double designLag_s(const VehicleConfig& v) {
+  constexpr double kFastestLag_s = 0.02;  // the derivative filter at a quarter of 250 Hz
+  return std::max(0.5 * (v.motor_tau_up_s + v.motor_tau_down_s), kFastestLag_s);
+}
+
 }  // namespace
+
+GainDesign gainDesign(const VehicleConfig& vehicle) {
+  const VehicleConfig f450;
+  const Eigen::Vector2d reference = hoverAuthority_radps2(f450);
+  const Eigen::Vector2d authority = hoverAuthority_radps2(vehicle);
+  return {designLag_s(f450) / designLag_s(vehicle), authority[0] / reference[0],
+          authority[1] / reference[1]};
+}
 
 PidGains axisGains(const LoopGains& loop, int axis) {
   assert(axis >= 0 && axis < 3);
@@ -53,9 +78,16 @@ void validate(const CascadeGains& gains) {
   }
 }
 
-CascadeGains cascadePreset() {
+CascadeGains cascadePreset(const VehicleConfig& vehicle) {
   // docs/control.md explains every value; the tuning was done on the f450 in
-  // tests/control/quadrotor_model.h (500 Hz control, 1 kHz physics, motor lag).
+  // tests/control/quadrotor_model.h (500 Hz control, 1 kHz physics, motor lag), and
+  // gainDesign() carries it to `vehicle` (1 for the f450: every product below is exact).
+  const GainDesign design = gainDesign(vehicle);
+  const double s = design.time_scale;
+  const double outer = std::min(1.0, s);
+  const Eigen::Vector3d acceleration_scale{design.roll_pitch_authority,
+                                           design.roll_pitch_authority, design.yaw_authority};
+  const Eigen::Vector3d rate_scale = acceleration_scale.cwiseSqrt();
   CascadeGains g;
   // Position: critically damped-ish PD (s^2 + 4.5 s + 4.5). Wind and drag are the drag
   // model's and the disturbance observer's, so no integral by default: beside a PD this stiff
@@ -67,6 +99,8 @@ CascadeGains cascadePreset() {
   g.position.kd = {4.5, 4.5, 4.5};
   g.position.integral_limit = {1e9, 1e9, 1e9};
   g.position.output_limit = {6.0, 6.0, 6.0};
+  g.position.kp *= outer * outer;
+  g.position.kd *= outer;
 
   // Attitude: proportional, bandwidth about 10 rad/s roll/pitch, 4 rad/s yaw (yaw
   // authority is drag torque, a tenth of the roll/pitch one).
@@ -75,6 +109,8 @@ CascadeGains cascadePreset() {
   g.attitude.kd = {0.0, 0.0, 0.0};
   g.attitude.integral_limit = {0.0, 0.0, 0.0};
   g.attitude.output_limit = {5.0, 5.0, 2.0};
+  g.attitude.kp *= outer;
+  g.attitude.output_limit = g.attitude.output_limit.cwiseProduct(rate_scale);
 
   // Rate: fast against the 30-50 ms motor lag; the D term on the filtered gyro adds the
   // damping the lag takes away.
@@ -84,20 +120,25 @@ CascadeGains cascadePreset() {
   g.rate.integral_limit = {10.0, 10.0, 2.0};
   g.rate.output_limit = {200.0, 200.0, 10.0};
   g.rate.derivative_cutoff_hz = 30.0;
+  g.rate.kp *= s;
+  g.rate.ki *= s * s;
+  g.rate.derivative_cutoff_hz *= s;
+  g.rate.integral_limit = g.rate.integral_limit.cwiseProduct(acceleration_scale);
+  g.rate.output_limit = g.rate.output_limit.cwiseProduct(acceleration_scale);
 
   g.max_tilt_rad = 0.6;
 
   // A landing's final descent: stiffer, stiffest along z, where thrust acts without the
   // attitude loop in between (docs/control.md "Precision landing").
   LoopGains descent = g.position;
-  descent.kp = {16.0, 16.0, 30.0};
-  descent.kd = {8.0, 8.0, 12.0};
+  descent.kp = Eigen::Vector3d{16.0, 16.0, 30.0} * (outer * outer);
+  descent.kd = Eigen::Vector3d{8.0, 8.0, 12.0} * outer;
   g.final_descent = descent;
   return g;
 }
 
-CascadeGains paperPidPreset() {
-  CascadeGains g = cascadePreset();
+CascadeGains paperPidPreset(const VehicleConfig& vehicle) {
+  CascadeGains g = cascadePreset(vehicle);
   // The study's PID: no model of the vehicle beyond its mass, the integral limit a constant.
   g.terms = ModelTerms{false, false, false, false, {}};
   g.position.integral_limit = {1.0, 1.0, 1.0};
@@ -112,9 +153,9 @@ CascadeGains paperPidPreset() {
   return g;
 }
 
-CascadeGains gainsPreset(const std::string& name) {
-  if (name == "cascade") return cascadePreset();
-  if (name == "paper_pid") return paperPidPreset();
+CascadeGains gainsPreset(const std::string& name, const VehicleConfig& vehicle) {
+  if (name == "cascade") return cascadePreset(vehicle);
+  if (name == "paper_pid") return paperPidPreset(vehicle);
   throw std::invalid_argument("unknown controller preset '" + name +
                               "' (expected: cascade, paper_pid)");
 }

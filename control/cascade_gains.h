@@ -6,6 +6,7 @@
 
 #include "control/disturbance_observer.h"
 #include "control/pid.h"
+#include "control/vehicle_config.h"
 
 namespace uavsim::control {
 
@@ -69,15 +70,34 @@ PidGains axisGains(const LoopGains& loop, int axis);
 // 0 < max_tilt_rad < pi/2.
 void validate(const CascadeGains& gains);
 
-// Tuned for the f450 at 500 Hz (docs/control.md gives every value and why).
-CascadeGains cascadePreset();
+// What the default gains take from the vehicle (docs/control.md "Gains from the vehicle"),
+// each relative to the f450 (VehicleConfig{}), for which all three are exactly 1:
+// - time_scale: 0.04 s / max(mean motor time constant, 0.02 s), the f450's mean lag over the
+//   vehicle's (floored where the 500 Hz control step, not the motor, limits the rate loop);
+// - roll_pitch_authority, yaw_authority: the angular acceleration the rotors can add about
+//   the axis at hover thrust, 4 d dT / J (d = arm / sqrt 2) and 4 (km / kf) dT / J_zz with
+//   dT = min(T_hover - T_min, T_max - T_hover) per rotor, over the f450's.
+struct GainDesign {
+  double time_scale = 1.0;
+  double roll_pitch_authority = 1.0;
+  double yaw_authority = 1.0;
+};
+GainDesign gainDesign(const VehicleConfig& vehicle);
+
+// The f450's design (docs/control.md gives every value and why), carried to `vehicle` by
+// one rule: the rate loop runs time_scale times faster (kp x s, ki x s^2, kd as is, the
+// derivative filter x s), the attitude and position loops min(1, s) times (never faster than
+// the f450's, which the references and sensors set), the angular-acceleration limits scale
+// with the authority and the body-rate limits with its square root (the same braking angle).
+// cascadePreset(VehicleConfig{}) is the f450's, bit for bit.
+CascadeGains cascadePreset(const VehicleConfig& vehicle = VehicleConfig{});
 
 // Table 2 of "Obstacle Avoidance Path Control for UAV Drones in Transmission Line
 // Inspection" as the position loop (x, y: 1.5 / 0.1 / 0.5; z: 2.0 / 0.2 / 0.7) and the
-// yaw angle loop (0.8 / 0.05 / 0.3); everything else as cascadePreset().
-CascadeGains paperPidPreset();
+// yaw angle loop (0.8 / 0.05 / 0.3); everything else as cascadePreset(vehicle).
+CascadeGains paperPidPreset(const VehicleConfig& vehicle = VehicleConfig{});
 
-// "cascade" or "paper_pid"; throws std::invalid_argument for any other name.
-CascadeGains gainsPreset(const std::string& name);
+// "cascade" or "paper_pid" for `vehicle`; throws std::invalid_argument for any other name.
+CascadeGains gainsPreset(const std::string& name, const VehicleConfig& vehicle = VehicleConfig{});
 
 }  // namespace uavsim::control

@@ -4,27 +4,6 @@
 
 namespace uavsim::sim {
 
-control::VehicleConfig controlConfig(const VehicleParams& v) {
-  control::VehicleConfig c;
-  c.mass_kg = v.mass_kg;
-  c.inertia_diag_kgm2 = v.inertia_diag_kgm2;
-  c.gravity_mps2 = control::kStandardGravity_mps2;
-  c.arm_length_m = v.arm_length_m;
-  c.km_over_kf_m = v.kmOverKf_m();
-  c.min_rotor_thrust_N = v.min_rotor_thrust_N;
-  c.max_rotor_thrust_N = v.max_rotor_thrust_N;
-  c.kf_N_per_radps2 = v.kf_N_per_radps2;
-  c.body_drag_N_per_mps2 = v.drag_N_per_mps2;
-  const bool rotor_aero = v.aero.model == AeroModel::kFull;
-  c.rotor_drag_kg_per_rad = rotor_aero ? v.aero.rotor_drag_kg_per_rad : 0.0;
-  c.induced_inflow_kg_per_rad = rotor_aero ? v.aero.induced_inflow_kg_per_rad : 0.0;
-  c.translational_lift_kg_per_m = rotor_aero ? v.aero.translational_lift_kg_per_m : 0.0;
-  c.flapping_kgm_per_rad = rotor_aero ? v.aero.flapping_kgm_per_rad : 0.0;
-  c.motor_tau_up_s = v.motor_tau_up_s;
-  c.motor_tau_down_s = v.motor_tau_down_s;
-  return c;
-}
-
 control::ReferencePoint referencePoint(const planning::TrajectorySample& sample) {
   control::ReferencePoint r;
   r.p_W = sample.p_W;

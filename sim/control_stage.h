@@ -18,10 +18,6 @@
 
 namespace uavsim::sim {
 
-// What the controller is told of the vehicle. The controller's model is its own: a study of
-// model mismatch would give it values other than the true vehicle's.
-control::VehicleConfig controlConfig(const VehicleParams& vehicle);
-
 // A trajectory sample as the controller's reference point (no jerk or snap).
 control::ReferencePoint referencePoint(const planning::TrajectorySample& sample);
 

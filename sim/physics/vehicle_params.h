@@ -3,6 +3,9 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "control/vehicle_config.h"
 
 namespace uavsim::sim {
 
@@ -78,7 +81,12 @@ struct VehicleParams {
   double kmOverKf_m() const { return km_Nm_per_radps2 / kf_N_per_radps2; }
 };
 
-// The named presets; throws std::invalid_argument for an unknown name.
+// The named presets (docs/vehicle.md "Presets" gives every number's source); throws
+// std::invalid_argument for an unknown name.
 VehicleParams vehiclePreset(const std::string& name);
+const std::vector<std::string>& vehiclePresetNames();
+
+// What the controller is told of the vehicle (control/ does not depend on sim/).
+control::VehicleConfig controlConfig(const VehicleParams& vehicle);
 
 }  // namespace uavsim::sim

@@ -90,7 +90,10 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
   return b;
 }
 
-VehicleParams readVehicle(const MapReader& s) {
+// The vehicle, and in `design` the preset it starts from: the default gains are the preset's
+// (docs/control.md "Gains from the vehicle"), so a field written over it, or varied by a batch,
+// is flown with the preset's controller as a real airframe's deviation would be.
+VehicleParams readVehicle(const MapReader& s, VehicleParams& design) {
   const MapReader r = s.map("vehicle");
   const std::string preset = r.string("preset", "f450");
   VehicleParams v;
@@ -99,6 +102,7 @@ VehicleParams readVehicle(const MapReader& s) {
   } catch (const std::invalid_argument& e) {
     r.fail(r.value("preset"), e.what());
   }
+  design = v;
   v.mass_kg = r.number("mass", v.mass_kg, Bound::positive());
   v.arm_length_m = r.number("arm_length", v.arm_length_m, Bound::positive());
   v.inertia_diag_kgm2 = r.vec3("inertia", v.inertia_diag_kgm2, Bound::positive());
@@ -443,7 +447,7 @@ TrajectoryParams readTrajectory(const MapReader& s) {
   return t;
 }
 
-ControllerParams readController(const MapReader& s) {
+ControllerParams readController(const MapReader& s, const VehicleParams& design) {
   const MapReader r = s.map("controller");
   ControllerParams c;
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
@@ -463,8 +467,9 @@ ControllerParams readController(const MapReader& s) {
   av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
   av.vertical_dodge = a.boolean("vertical", av.vertical_dodge);
   // The MPC replaces the position loop and keeps the cascade's attitude and rate loops.
-  c.gains = c.preset == ControllerPreset::kPaperPid ? control::paperPidPreset()
-                                                    : control::cascadePreset();
+  const control::VehicleConfig designed_for = controlConfig(design);
+  c.gains = c.preset == ControllerPreset::kPaperPid ? control::paperPidPreset(designed_for)
+                                                    : control::cascadePreset(designed_for);
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);
@@ -1030,11 +1035,12 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
     }
     sc.world = loadWorld(world_path);  // its errors name the world file
   }
-  sc.vehicle = readVehicle(s);
+  VehicleParams design;
+  sc.vehicle = readVehicle(s, design);
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
   sc.trajectory = readTrajectory(s);
-  sc.controller = readController(s);
+  sc.controller = readController(s, design);
   sc.sim = readSim(s);
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
   if (sc.sim.save_map && !sc.disturbances.sensors.range) {
