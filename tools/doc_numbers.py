@@ -561,6 +561,57 @@ def battery_hover(ctx):
     return {"battery-hover": text}
 
 
+PRESETS = ("f450", "hummingbird", "crazyflie", "x500")
+# The makers' hover endurance, where they publish one (docs/vehicle.md "Presets").
+MAKER_ENDURANCE_MIN = {"hummingbird": 20.0, "crazyflie": 7.0}
+PRESET_FLIGHTS = [("tests/sim/presets/lab_goto.yaml", "lab goto"),
+                  ("tests/sim/presets/lab_hover.yaml", "lab hover"),
+                  ("tests/sim/presets/lab_landing.yaml", "lab landing"),
+                  ("scenarios/goto_straight.yaml", "goto_straight"),
+                  ("scenarios/yard_landing.yaml", "yard_landing")]
+
+
+@measurement(["vehicle-presets", "vehicle-preset-flights"])
+def vehicle_presets(ctx):
+    """docs/vehicle.md: each preset's hover closed forms and endurance (the preset test prints
+    them), and each flying the lab and two shipped scenarios with its default gains."""
+    out = gtest_output(ctx, "sim_physics_tests", "Each/VehiclePreset.HoverPower*")
+    rows = ["| preset | mass kg | hover rotor speed | thrust per rotor (of max) | shaft power | "
+            "from the pack | endurance (model) | maker's figure |",
+            "|---|---|---|---|---|---|---|---|"]
+    for name in PRESETS:
+        m = re.search(rf"preset {name} \(([\d.]+) kg\): hover ([\d.]+) rad/s \((\d+) rpm\), ([\d.e-]+) N per "
+                      rf"rotor of ([\d.e-]+), shaft ([\d.]+) W, from the pack ([\d.]+) W; "
+                      rf"endurance ([\d.]+) s", out)
+        if not m:
+            raise RuntimeError(f"the preset test printed nothing for {name}:\n" + out)
+        mass, w, rpm, t, t_max, shaft, pack, end_s = m.groups()
+        minutes = float(end_s) / 60.0
+        maker = MAKER_ENDURANCE_MIN.get(name)
+        versus = (f"{maker:.0f} min ({100 * (minutes / maker - 1):+.0f} %)" if maker else "none")
+        rows.append(f"| `{name}` | {mass} | {float(w):.1f} rad/s ({rpm} rpm) | {float(t):.3g} N "
+                    f"({100 * float(t) / float(t_max):.0f} %) | {float(shaft):.3g} W | "
+                    f"{float(pack):.3g} W | {minutes:.1f} min | {versus} |")
+    jobs = [(path, f"presets/{name}_{label.replace(' ', '_')}",
+             {"sets": [f"vehicle.preset={name}"]})
+            for name in PRESETS for path, label in PRESET_FLIGHTS]
+    summaries = ctx.runs(jobs)
+    flights = ["| preset | scenario | success | tracking RMSE / max | energy | battery used |",
+               "|---|---|---|---|---|---|"]
+    for (path, out_name, _), s in zip(jobs, summaries):
+        name = out_name.split("/")[1].split("_")[0]
+        label = dict(PRESET_FLIGHTS)[path]
+        t, b = s["tracking"], s["battery"]
+        extra = ""
+        if s.get("landing") and s["landing"].get("touchdown_speed_mps") is not None:
+            extra = f", touchdown {s['landing']['touchdown_speed_mps']:.2f} m/s"
+        flights.append(f"| `{name}` | {label} | {'yes' if s['success'] else s['failure']}{extra} | "
+                       f"{1e3 * t['rmse_m']:.1f} / {1e3 * t['max_m']:.1f} mm | "
+                       f"{s['flight']['energy_wh']:.3g} Wh | {100 - b['remaining_pct']:.1f} % |")
+    return {"vehicle-presets": "\n".join(rows) + "\n",
+            "vehicle-preset-flights": "\n".join(flights) + "\n"}
+
+
 @measurement(["peer-check"], cheap=False)
 def peer_check(ctx):
     """docs/vehicle.md: the replay through RotorPy (tests/peer; needs shared/external/rotorpy)."""
@@ -568,11 +619,17 @@ def peer_check(ctx):
     out = subprocess.run(["/usr/bin/python3", str(ROOT / "tests/peer/rotorpy_peer_test.py"),
                           ctx.uavsim, str(ROOT), str(rotorpy)], capture_output=True, text=True,
                          check=True).stdout
-    windows = re.findall(r"^\S+\s+[\d.]+-\s*[\d.]+\s+([\d.]+)\s+([\d.]+)\s+([\d.]+) m/s", out, re.M)
-    worst = re.search(r"worst: ([\d.]+) mm, ([\d.]+) deg", out)
-    speeds = [float(w[2]) for w in windows]
-    text = (f"Measured ({len(windows)} windows, airspeeds {min(speeds):.0f} to {max(speeds):.0f} "
-            f"m/s): worst {float(worst.group(1)):.2f} mm and {float(worst.group(2)):.3f} degrees.\n")
+    windows = re.findall(r"^(\S+?)_\S+\s+[\d.]+-\s*[\d.]+\s+([\d.]+)\s+([\d.]+)\s+([\d.]+) m/s",
+                         out, re.M)
+    parts = []
+    for vehicle in ("f450", "hummingbird"):
+        mine = [w for w in windows if w[0] == vehicle]
+        worst = re.search(rf"worst {vehicle}: ([\d.]+) mm, ([\d.]+) deg", out)
+        speeds = [float(w[3]) for w in mine]
+        parts.append(f"{vehicle} {len(mine)} windows, airspeeds {min(speeds):.0f} to "
+                     f"{max(speeds):.0f} m/s, worst {float(worst.group(1)):.2f} mm and "
+                     f"{float(worst.group(2)):.3f} degrees")
+    text = "Measured: " + "; ".join(parts) + ".\n"
     return {"peer-check": text}
 
 

@@ -4,11 +4,13 @@
 Usage: rotorpy_peer_test.py UAVSIM_BINARY SOURCE_DIR ROTORPY_DIR [--work DIR]
 
 Flies short closed-loop flights in wind with `uavsim run` (vehicle.aero.model full, rotor
-inertia 0: RotorPy has none) and sim.detail_log on, then replays each 0.5 s window through
+inertia 0: RotorPy has none) and sim.detail_log on, for two vehicles: the f450 (its parameters
+written out below for both simulators) and the hummingbird preset, which is RotorPy's own
+hummingbird_params.py (RotorPy is given that file's quad_params), then replays each 0.5 s window through
 RotorPy's Multirotor (ROTORPY_DIR/rotorpy/vehicles/multirotor.py, unmodified) from the logged
 state at the window's start: the logged rotor speeds are held over each physics step (command
 equal to the speed, so RotorPy's single motor lag does nothing) with the logged wind. Both
-sides are configured from the one parameter set below. Asserts per window: position within
+sides are configured from the one parameter set. Asserts per window: position within
 2 mm and attitude within 0.1 degrees. Exit 0 pass, 1 fail, 77 skip (no NumPy or SciPy).
 """
 import argparse
@@ -81,9 +83,43 @@ def vehicle_yaml():
             f"drag: {v['drag']!r}, rotor_inertia: 0, aero: {{model: full, {aero}}}}}")
 
 
+def uavsim_rotor_layout(arm_length):
+    """RotorPy's rotor_pos and rotor_directions for uavsim's rotor order and spins."""
+    d = arm_length / math.sqrt(2.0)
+    return {
+        # uavsim's rotor k: front-left, rear-left, rear-right, front-right (FLU body axes).
+        "rotor_pos": {"r1": np.array([d, d, 0.0]), "r2": np.array([-d, d, 0.0]),
+                      "r3": np.array([-d, -d, 0.0]), "r4": np.array([d, -d, 0.0])},
+        # RotorPy's yaw moment is +dir km w^2; uavsim's is -spin km w^2 (spin +1 for 0 and 2).
+        "rotor_directions": np.array([-1, 1, -1, 1]),
+    }
+
+
+def multirotor(params):
+    from rotorpy.vehicles.multirotor import Multirotor
+    m = Multirotor(params, aero=True, integrator_kwargs={"method": "RK45", "rtol": 1e-9,
+                                                          "atol": 1e-12})
+    m.g = G
+    m.weight = np.array([0.0, 0.0, -m.mass * G])
+    return m
+
+
+def hummingbird_vehicle(rotorpy_dir):
+    """RotorPy's hummingbird_params.py as it stands, in uavsim's rotor order and spins.
+
+    The file's rotors are the same four positions (arm 0.17 m on the diagonals); the real
+    Hummingbird spins its front-left rotor the other way, a mirror image that changes nothing
+    here (no flapping, no rotor inertia): each rotor's yaw torque is the one uavsim applies."""
+    sys.path.insert(0, str(rotorpy_dir))
+    from rotorpy.vehicles.hummingbird_params import d, quad_params
+    params = dict(quad_params)
+    params.update(uavsim_rotor_layout(d))
+    params["rotor_speed_max"] = 1e5  # commands equal the logged speeds
+    return multirotor(params)
+
+
 def rotorpy_vehicle(rotorpy_dir):
     sys.path.insert(0, str(rotorpy_dir))
-    from rotorpy.vehicles.multirotor import Multirotor
     v = VEHICLE
     d = v["arm_length"] / math.sqrt(2.0)
     params = {
@@ -91,22 +127,14 @@ def rotorpy_vehicle(rotorpy_dir):
         "Izz": v["inertia"][2], "Ixy": 0.0, "Ixz": 0.0, "Iyz": 0.0,
         "c_Dx": v["drag"][0], "c_Dy": v["drag"][1], "c_Dz": v["drag"][2],
         "num_rotors": 4,
-        # uavsim's rotor k: front-left, rear-left, rear-right, front-right (FLU body axes).
-        "rotor_pos": {"r1": np.array([d, d, 0.0]), "r2": np.array([-d, d, 0.0]),
-                      "r3": np.array([-d, -d, 0.0]), "r4": np.array([d, -d, 0.0])},
-        # RotorPy's yaw moment is +dir km w^2; uavsim's is -spin km w^2 (spin +1 for 0 and 2).
-        "rotor_directions": np.array([-1, 1, -1, 1]),
+        **uavsim_rotor_layout(v["arm_length"]),
         "k_eta": v["kf"], "k_m": v["km"],
         "k_d": v["rotor_drag"], "k_z": v["induced_inflow"], "k_h": v["translational_lift"],
         # RotorPy's flapping moment is -k_flap w (v x e_z); uavsim's is -k_flap w (e_z x v).
         "k_flap": -v["flapping"],
         "tau_m": 0.03, "rotor_speed_min": 0.0, "rotor_speed_max": 1e5,
     }
-    m = Multirotor(params, aero=True, integrator_kwargs={"method": "RK45", "rtol": 1e-9,
-                                                          "atol": 1e-12})
-    m.g = G
-    m.weight = np.array([0.0, 0.0, -m.mass * G])
-    return m
+    return multirotor(params)
 
 
 def read_detail(path):
@@ -149,16 +177,21 @@ def main():
     if not (rotorpy_dir / "rotorpy" / "vehicles" / "multirotor.py").is_file():
         print(f"skip: no RotorPy at {rotorpy_dir}")
         return 77
-    m = rotorpy_vehicle(rotorpy_dir)
+    # The hummingbird preset needs no override: it is RotorPy's file, rotor inertia 0 included.
+    vehicles = {"f450": (vehicle_yaml(), rotorpy_vehicle(rotorpy_dir)),
+                "hummingbird": ("{preset: hummingbird}", hummingbird_vehicle(rotorpy_dir))}
     world = pathlib.Path(args.source_dir).resolve() / "worlds" / "open_field.yaml"
     work = pathlib.Path(args.work or tempfile.mkdtemp(prefix="rotorpy_peer_"))
     work.mkdir(parents=True, exist_ok=True)
     failures = 0
     worst_p, worst_a = 0.0, 0.0
-    print(f"{'flight':<16} {'window':>12} {'|dp| mm':>9} {'angle deg':>10} {'airspeed':>9}")
-    for name, text in FLIGHTS.items():
+    per_vehicle = {v: [0.0, 0.0] for v in vehicles}
+    print(f"{'flight':<28} {'window':>12} {'|dp| mm':>9} {'angle deg':>10} {'airspeed':>9}")
+    runs = [(f"{vehicle}_{flight}", text, block, m)
+            for vehicle, (block, m) in vehicles.items() for flight, text in FLIGHTS.items()]
+    for name, text, block, m in runs:
         scenario = work / f"{name}.yaml"
-        scenario.write_text(text.format(world=world, vehicle=vehicle_yaml()))
+        scenario.write_text(text.format(world=world, vehicle=block))
         out = work / name
         cmd = [args.uavsim, "run", str(scenario), "--out", str(out), "--quiet"]
         proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -180,8 +213,12 @@ def main():
             bad = dp_m > MAX_POSITION_M or da_deg > MAX_ANGLE_DEG
             failures += bad
             worst_p, worst_a = max(worst_p, dp_m), max(worst_a, da_deg)
-            print(f"{name:<16} {log['t'][n0]:5.2f}-{log['t'][n1]:5.2f} {1e3 * dp_m:9.4f} "
+            w = per_vehicle[name.split("_")[0]]
+            w[0], w[1] = max(w[0], dp_m), max(w[1], da_deg)
+            print(f"{name:<28} {log['t'][n0]:5.2f}-{log['t'][n1]:5.2f} {1e3 * dp_m:9.4f} "
                   f"{da_deg:10.5f} {airspeed:7.2f} m/s{'  FAIL' if bad else ''}")
+    for vehicle, (p_m, a_deg) in per_vehicle.items():
+        print(f"worst {vehicle}: {1e3 * p_m:.4f} mm, {a_deg:.5f} deg")
     print(f"worst: {1e3 * worst_p:.4f} mm, {worst_a:.5f} deg "
           f"(limits {1e3 * MAX_POSITION_M} mm, {MAX_ANGLE_DEG} deg)")
     return 1 if failures else 0

@@ -67,9 +67,9 @@ TEST_P(VehiclePreset, HoverPowerAndEnduranceFromTheParameters) {
   EXPECT_GT(delivered_Wh, 0.80 * rated_Wh);
   EXPECT_LT(delivered_Wh, rated_Wh);
   // docs/vehicle.md's table (tools/doc_numbers.py reads this line).
-  std::printf("preset %s: hover %.1f rad/s (%.0f rpm), %.4g N per rotor of %.4g, shaft %.3f W, "
+  std::printf("preset %s (%.4g kg): hover %.1f rad/s (%.0f rpm), %.4g N per rotor of %.4g, shaft %.3f W, "
               "from the pack %.3f W; endurance %.1f s\n",
-              v.preset.c_str(), w_h, w_h * 30.0 / std::numbers::pi, v.mass_kg * kG / 4.0,
+              v.preset.c_str(), v.mass_kg, w_h, w_h * 30.0 / std::numbers::pi, v.mass_kg * kG / 4.0,
               v.max_rotor_thrust_N, shaft_W, electric_W, t_s);
 }
 
