@@ -67,5 +67,80 @@ TEST(CascadeGainsTest, AxisGainsPicksOneAxis) {
   EXPECT_EQ(yaw.derivative_cutoff_hz, g.rate.derivative_cutoff_hz);
 }
 
+// The design rule (docs/control.md "Gains from the vehicle") gives the f450 its tuned gains
+// exactly: every scale is 1 and every product exact.
+TEST(CascadeGainsTest, TheRuleGivesTheF450ItsTunedGainsExactly) {
+  const GainDesign d = gainDesign(VehicleConfig{});
+  EXPECT_EQ(d.time_scale, 1.0);
+  EXPECT_EQ(d.roll_pitch_authority, 1.0);
+  EXPECT_EQ(d.yaw_authority, 1.0);
+  const CascadeGains g = cascadePreset(VehicleConfig{});
+  EXPECT_EQ(g.position.kp, Eigen::Vector3d(4.5, 4.5, 4.5));
+  EXPECT_EQ(g.position.kd, Eigen::Vector3d(4.5, 4.5, 4.5));
+  EXPECT_EQ(g.position.output_limit, Eigen::Vector3d(6.0, 6.0, 6.0));
+  EXPECT_EQ(g.attitude.kp, Eigen::Vector3d(10.0, 10.0, 4.0));
+  EXPECT_EQ(g.attitude.output_limit, Eigen::Vector3d(5.0, 5.0, 2.0));
+  EXPECT_EQ(g.rate.kp, Eigen::Vector3d(60.0, 60.0, 12.0));
+  EXPECT_EQ(g.rate.ki, Eigen::Vector3d(2.0, 2.0, 1.0));
+  EXPECT_EQ(g.rate.kd, Eigen::Vector3d(0.8, 0.8, 0.0));
+  EXPECT_EQ(g.rate.integral_limit, Eigen::Vector3d(10.0, 10.0, 2.0));
+  EXPECT_EQ(g.rate.output_limit, Eigen::Vector3d(200.0, 200.0, 10.0));
+  EXPECT_EQ(g.rate.derivative_cutoff_hz, 30.0);
+  ASSERT_TRUE(g.final_descent);
+  EXPECT_EQ(g.final_descent->kp, Eigen::Vector3d(16.0, 16.0, 30.0));
+  EXPECT_EQ(g.final_descent->kd, Eigen::Vector3d(8.0, 8.0, 12.0));
+}
+
+// Motors twice as fast (mean lag 0.02 s): the rate loop's characteristic polynomial
+// tau s^2 + (1 + kd) s + kp keeps its damping at twice the frequency, so kp doubles, kd stays,
+// ki quadruples and the derivative filter doubles; the outer loops stay the f450's. Twice as
+// slow (0.08 s): everything runs at half the speed, position kp at a quarter.
+TEST(CascadeGainsTest, TheRateLoopFollowsTheMotorLagAndTheOuterLoopsNeverGetFaster) {
+  VehicleConfig fast;
+  fast.motor_tau_up_s = 0.015;
+  fast.motor_tau_down_s = 0.025;
+  const CascadeGains f = cascadePreset(fast);
+  const CascadeGains ref = cascadePreset();
+  EXPECT_DOUBLE_EQ(gainDesign(fast).time_scale, 2.0);
+  EXPECT_TRUE(f.rate.kp.isApprox(2.0 * ref.rate.kp));
+  EXPECT_TRUE(f.rate.ki.isApprox(4.0 * ref.rate.ki));
+  EXPECT_EQ(f.rate.kd, ref.rate.kd);
+  EXPECT_DOUBLE_EQ(f.rate.derivative_cutoff_hz, 60.0);
+  EXPECT_EQ(f.attitude.kp, ref.attitude.kp);
+  EXPECT_EQ(f.position.kp, ref.position.kp);
+  VehicleConfig faster = fast;  // below 0.02 s the control step, not the motor, limits it
+  faster.motor_tau_up_s = faster.motor_tau_down_s = 0.005;
+  EXPECT_DOUBLE_EQ(gainDesign(faster).time_scale, 2.0);
+  VehicleConfig slow;
+  slow.motor_tau_up_s = 0.06;
+  slow.motor_tau_down_s = 0.10;
+  const CascadeGains s = cascadePreset(slow);
+  EXPECT_TRUE(s.rate.kp.isApprox(0.5 * ref.rate.kp));
+  EXPECT_TRUE(s.attitude.kp.isApprox(0.5 * ref.attitude.kp));
+  EXPECT_TRUE(s.position.kp.isApprox(0.25 * ref.position.kp));
+  EXPECT_TRUE(s.position.kd.isApprox(0.5 * ref.position.kd));
+}
+
+// The limits follow what the rotors can add at hover: twice the inertia halves the angular
+// acceleration (the rate loop's output limit) and the body-rate limit falls by sqrt 2. Near
+// full thrust at hover the margin is T_max - T_hover: the f450 at 3.5 kg hovers at 8.58 N a
+// rotor of 15, a margin of 6.42 N against its 6.13 N at 2.5 kg.
+TEST(CascadeGainsTest, TheLimitsFollowTheAuthorityAtHover) {
+  VehicleConfig heavy_frame;
+  heavy_frame.inertia_diag_kgm2 *= 2.0;
+  const CascadeGains h = cascadePreset(heavy_frame);
+  const CascadeGains ref = cascadePreset();
+  EXPECT_TRUE(h.rate.output_limit.isApprox(0.5 * ref.rate.output_limit));
+  EXPECT_TRUE(h.rate.integral_limit.isApprox(0.5 * ref.rate.integral_limit));
+  EXPECT_TRUE(h.attitude.output_limit.isApprox(ref.attitude.output_limit / std::sqrt(2.0)));
+  EXPECT_EQ(h.rate.kp, ref.rate.kp);
+  VehicleConfig loaded;
+  loaded.mass_kg = 3.5;
+  const double hover_N = 3.5 * kStandardGravity_mps2 / 4.0;
+  const double f450_hover_N = 2.5 * kStandardGravity_mps2 / 4.0;
+  EXPECT_NEAR(gainDesign(loaded).roll_pitch_authority, (15.0 - hover_N) / f450_hover_N, 1e-12);
+  EXPECT_NEAR(gainDesign(loaded).yaw_authority, (15.0 - hover_N) / f450_hover_N, 1e-12);
+}
+
 }  // namespace
 }  // namespace uavsim::control
