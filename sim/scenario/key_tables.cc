@@ -32,8 +32,9 @@ constexpr KeySpec kScenario[] = {
 };
 
 constexpr KeySpec kVehicle[] = {
-    {"preset", T::kEnum, "", "f450", "f450 | hummingbird | crazyflie | x500",
-     "the airframe every other key starts from, and the default gains' design (docs/vehicle.md)"},
+    {"preset", T::kString, "", "f450", "f450, hummingbird, crazyflie, x500 or a FILE.yaml",
+     "the airframe every other key starts from, and the default gains' design: a named preset "
+     "or a preset file (docs/vehicle.md)"},
     {"mass", T::kNumber, "kg", "2.5", "> 0", ""},
     {"arm_length", T::kNumber, "m", "0.225", "> 0", "centre of mass to each rotor hub"},
     {"inertia", T::kVec3, "kg m^2", "[0.0152, 0.0152, 0.027]", "> 0",

@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include "control/cascade_gains.h"
@@ -90,19 +91,8 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
   return b;
 }
 
-// The vehicle, and in `design` the preset it starts from: the default gains are the preset's
-// (docs/control.md "Gains from the vehicle"), so a field written over it, or varied by a batch,
-// is flown with the preset's controller as a real airframe's deviation would be.
-VehicleParams readVehicle(const MapReader& s, VehicleParams& design) {
-  const MapReader r = s.map("vehicle");
-  const std::string preset = r.string("preset", "f450");
-  VehicleParams v;
-  try {
-    v = vehiclePreset(preset);
-  } catch (const std::invalid_argument& e) {
-    r.fail(r.value("preset"), e.what());
-  }
-  design = v;
+// The fields of a vehicle map (a scenario's `vehicle`, or a preset file's) over `v`.
+VehicleParams readVehicleFields(const MapReader& r, VehicleParams v) {
   v.mass_kg = r.number("mass", v.mass_kg, Bound::positive());
   v.arm_length_m = r.number("arm_length", v.arm_length_m, Bound::positive());
   v.inertia_diag_kgm2 = r.vec3("inertia", v.inertia_diag_kgm2, Bound::positive());
@@ -118,12 +108,12 @@ VehicleParams readVehicle(const MapReader& s, VehicleParams& design) {
   if (r.has("motor_tau")) {
     const YamlValue tau = r.value("motor_tau");
     if (tau.node.IsSequence()) {
-      const std::vector<double> t = readNumbers(s.source(), tau, 2, Bound::positive());
+      const std::vector<double> t = readNumbers(r.source(), tau, 2, Bound::positive());
       v.motor_tau_up_s = t[0];
       v.motor_tau_down_s = t[1];
     } else {
       v.motor_tau_up_s = v.motor_tau_down_s = readNumber(
-          s.source(), tau,
+          r.source(), tau,
           {0.0, 1e300, true, false, "a positive time constant (s) or [spin_up, spin_down]"});
     }
   }
@@ -150,6 +140,93 @@ VehicleParams readVehicle(const MapReader& s, VehicleParams& design) {
   v.rotor_inertia_kgm2 = r.number("rotor_inertia", v.rotor_inertia_kgm2, Bound::nonNegative());
   v.aero = readAero(r, v.aero);
   v.battery = readBattery(r, v.battery);
+  return v;
+}
+
+bool isPresetFile(const std::string& preset) {
+  const auto endsWith = [&](std::string_view end) {
+    return preset.size() > end.size() && preset.compare(preset.size() - end.size(), end.size(), end) == 0;
+  };
+  return endsWith(".yaml") || endsWith(".yml");
+}
+
+// The keys a preset file gives when it starts from no named preset: every parameter the
+// airframe has (the battery's per-cell curve and efficiencies keep their LiPo defaults).
+constexpr std::string_view kPresetFileKeys[] = {
+    "mass", "arm_length", "inertia", "kf", "km", "motor_tau", "max_rotor_thrust", "drag",
+    "collision_radius", "rotor_radius", "rotor_inertia", "avionics_power", "aero", "battery"};
+constexpr std::string_view kPresetFileAeroKeys[] = {"rotor_drag", "induced_inflow",
+                                                    "translational_lift", "flapping"};
+constexpr std::string_view kPresetFileBatteryKeys[] = {"cells", "capacity_mah",
+                                                       "internal_resistance", "rated_current"};
+
+// A user preset, `vehicle: {preset: FILE.yaml}` (docs/vehicle.md "A preset file"): the file's
+// `vehicle:` map, read with the scenario's vehicle keys, either over a named preset it names
+// or giving every parameter.
+VehicleParams readPresetFile(const MapReader& scenario_vehicle, const std::string& preset) {
+  YamlSource source{resolveRelative(scenario_vehicle.source().file, preset), {}};
+  YAML::Node root;
+  try {
+    root = loadYamlFile(source.file);
+  } catch (const LoadError& e) {
+    scenario_vehicle.fail(scenario_vehicle.value("preset"),
+                          "cannot read the vehicle preset file: " + std::string(e.what()));
+  }
+  const YAML::Node node = topSection(root, source, "vehicle");
+  const YamlValue at{node, "vehicle"};
+  if (!node.IsMap()) failAt(source, at, "expected a map of vehicle keys");
+  const MapReader r(node, "scenario.vehicle", source);
+  VehicleParams v;
+  if (r.has("preset")) {
+    const std::string base = r.string("preset", "");
+    if (isPresetFile(base)) {
+      r.fail(r.value("preset"), "a preset file starts from a named preset, not another file");
+    }
+    try {
+      v = vehiclePreset(base);
+    } catch (const std::invalid_argument& e) {
+      r.fail(r.value("preset"), e.what());
+    }
+  } else {
+    const auto require = [&](const MapReader& m, const YamlValue& where,
+                             std::span<const std::string_view> keys, const std::string& what) {
+      for (std::string_view key : keys) {
+        if (!m.has(key)) {
+          failAt(source, where,
+                 "missing '" + std::string(key) + "': a preset file without `preset:` (a named "
+                 "preset to start from) gives every " + what);
+        }
+      }
+    };
+    require(r, at, kPresetFileKeys, "vehicle parameter");
+    require(r.map("aero"), r.value("aero"), kPresetFileAeroKeys, "rotor coefficient in aero");
+    if (r.value("battery").node.IsMap()) {
+      require(r.map("battery"), r.value("battery"), kPresetFileBatteryKeys, "pack key in battery");
+    }
+  }
+  v = readVehicleFields(r, v);
+  v.preset = preset;
+  return v;
+}
+
+// The vehicle, and in `design` the preset it starts from: the default gains are the preset's
+// (docs/control.md "Gains from the vehicle"), so a field written over it, or varied by a batch,
+// is flown with the preset's controller as a real airframe's deviation would be.
+VehicleParams readVehicle(const MapReader& s, VehicleParams& design) {
+  const MapReader r = s.map("vehicle");
+  const std::string preset = r.string("preset", "f450");
+  VehicleParams v;
+  if (isPresetFile(preset)) {
+    v = readPresetFile(r, preset);
+  } else {
+    try {
+      v = vehiclePreset(preset);
+    } catch (const std::invalid_argument& e) {
+      r.fail(r.value("preset"), e.what());
+    }
+  }
+  design = v;
+  v = readVehicleFields(r, v);
   v.preset = preset;
   return v;
 }
