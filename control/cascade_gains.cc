@@ -35,12 +35,10 @@ void validateLoop(const LoopGains& loop, const std::string& name) {
 // The angular accelerations the rotors can add about roll/pitch and yaw at hover thrust.
 Eigen::Vector2d hoverAuthority_radps2(const VehicleConfig& v) {
   const double hover_N = v.hoverThrust_N() / 4.0;
-  const double margin_N =
-      std::min(hover_N - v.min_rotor_thrust_N, v.max_rotor_thrust_N - hover_N);
+  const double margin_N = std::min(hover_N - v.min_rotor_thrust_N, v.max_rotor_thrust_N - hover_N);
   const double d_m = v.arm_length_m / std::numbers::sqrt2;
   const Eigen::Vector3d& J = v.inertia_diag_kgm2;
-  return {4.0 * d_m * margin_N / std::max(J.x(), J.y()),
-          4.0 * v.km_over_kf_m * margin_N / J.z()};
+  return {4.0 * d_m * margin_N / std::max(J.x(), J.y()), 4.0 * v.km_over_kf_m * margin_N / J.z()};
 }
 
 double designLag_s(const VehicleConfig& v) {
@@ -85,8 +83,8 @@ CascadeGains cascadePreset(const VehicleConfig& vehicle) {
   const GainDesign design = gainDesign(vehicle);
   const double s = design.time_scale;
   const double outer = std::min(1.0, s);
-  const Eigen::Vector3d acceleration_scale{design.roll_pitch_authority,
-                                           design.roll_pitch_authority, design.yaw_authority};
+  const Eigen::Vector3d acceleration_scale{design.roll_pitch_authority, design.roll_pitch_authority,
+                                           design.yaw_authority};
   const Eigen::Vector3d rate_scale = acceleration_scale.cwiseSqrt();
   CascadeGains g;
   // Position: critically damped-ish PD (s^2 + 4.5 s + 4.5). Wind and drag are the drag

@@ -1,6 +1,5 @@
 #include "sim/control_stage.h"
 
-#include "control/gravity.h"
 
 namespace uavsim::sim {
 

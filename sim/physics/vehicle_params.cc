@@ -20,18 +20,18 @@ VehicleParams hummingbird() {
   v.mass_kg = 0.500;
   v.arm_length_m = 0.17;
   v.inertia_diag_kgm2 = {3.65e-3, 3.68e-3, 7.03e-3};
-  v.kf_N_per_radps2 = 5.57e-06;  // k_eta
-  v.km_Nm_per_radps2 = 1.36e-07;  // k_m
-  v.motor_tau_up_s = v.motor_tau_down_s = 0.005;  // tau_m
+  v.kf_N_per_radps2 = 5.57e-06;                       // k_eta
+  v.km_Nm_per_radps2 = 1.36e-07;                      // k_m
+  v.motor_tau_up_s = v.motor_tau_down_s = 0.005;      // tau_m
   v.max_rotor_thrust_N = 5.57e-06 * 1500.0 * 1500.0;  // rotor_speed_max 1500 rad/s
-  v.min_rotor_thrust_N = 0.0;                          // rotor_speed_min 0
-  v.drag_N_per_mps2 = {0.5e-2, 0.5e-2, 1e-2};          // c_Dx, c_Dy, c_Dz
+  v.min_rotor_thrust_N = 0.0;                         // rotor_speed_min 0
+  v.drag_N_per_mps2 = {0.5e-2, 0.5e-2, 1e-2};         // c_Dx, c_Dy, c_Dz
   v.rotor_radius_m = 0.10;
-  v.rotor_inertia_kgm2 = 0.0;  // RotorPy has none
-  v.aero.rotor_drag_kg_per_rad = 1.19e-04;        // k_d
-  v.aero.induced_inflow_kg_per_rad = 2.32e-04;    // k_z
+  v.rotor_inertia_kgm2 = 0.0;                    // RotorPy has none
+  v.aero.rotor_drag_kg_per_rad = 1.19e-04;       // k_d
+  v.aero.induced_inflow_kg_per_rad = 2.32e-04;   // k_z
   v.aero.translational_lift_kg_per_m = 3.39e-3;  // k_h
-  v.aero.flapping_kgm_per_rad = 0.0;              // k_flap
+  v.aero.flapping_kgm_per_rad = 0.0;             // k_flap
   // Not in RotorPy: arm plus rotor radius, rounded up; the avionics and the pack chosen.
   v.collision_radius_m = 0.27;
   v.avionics_power_W = 5.0;
@@ -58,7 +58,7 @@ VehicleParams crazyflie() {
   v.kf_N_per_radps2 = 3.16e-10 * kRpmPerRadps * kRpmPerRadps;
   v.km_Nm_per_radps2 = 0.005964552 * v.kf_N_per_radps2;
   v.motor_tau_up_s = v.motor_tau_down_s = 0.02;  // chosen, not measured
-  v.max_rotor_thrust_N = 0.1597;  // Foerster's PWM-to-thrust fit at full PWM (65535)
+  v.max_rotor_thrust_N = 0.1597;                 // Foerster's PWM-to-thrust fit at full PWM (65535)
   v.min_rotor_thrust_N = 0.0;
   // The f450's body drag scaled by the frontal area, (0.046 / 0.225)^2: chosen, not measured.
   const double area_ratio = (0.046 / 0.225) * (0.046 / 0.225);
@@ -92,21 +92,21 @@ VehicleParams x500() {
   VehicleParams v;
   v.preset = "x500";
   constexpr double kRotorMass_kg = 0.016076923076923075;
-  v.mass_kg = 2.0 + 4.0 * kRotorMass_kg;  // base_link plus the four rotor links
+  v.mass_kg = 2.0 + 4.0 * kRotorMass_kg;         // base_link plus the four rotor links
   v.arm_length_m = 0.174 * std::numbers::sqrt2;  // rotors at (+-0.174, +-0.174)
   // base_link's (0.021667, 0.021667, 0.04) plus the rotor links, about the centre of mass
   // (docs/vehicle.md gives the sum).
   v.inertia_diag_kgm2 = {0.02389, 0.02389, 0.04400};
-  v.kf_N_per_radps2 = 8.54858e-06;                        // motorConstant
-  v.km_Nm_per_radps2 = 0.016 * 8.54858e-06;               // momentConstant x motorConstant
-  v.motor_tau_up_s = 0.0125;                              // timeConstantUp
-  v.motor_tau_down_s = 0.025;                             // timeConstantDown
+  v.kf_N_per_radps2 = 8.54858e-06;                       // motorConstant
+  v.km_Nm_per_radps2 = 0.016 * 8.54858e-06;              // momentConstant x motorConstant
+  v.motor_tau_up_s = 0.0125;                             // timeConstantUp
+  v.motor_tau_down_s = 0.025;                            // timeConstantDown
   v.max_rotor_thrust_N = 8.54858e-06 * 1000.0 * 1000.0;  // maxRotVelocity 1000 rad/s
   v.min_rotor_thrust_N = 0.0;
   // The model has no body drag: the f450's scaled by (arm / 0.225)^2, chosen, not measured.
   const double area_ratio = (v.arm_length_m / 0.225) * (v.arm_length_m / 0.225);
   v.drag_N_per_mps2 = Eigen::Vector3d{0.10, 0.10, 0.15} * area_ratio;
-  v.rotor_radius_m = 0.2792307692307692 / 2.0;  // the rotor's collision box, as simulated
+  v.rotor_radius_m = 0.2792307692307692 / 2.0;   // the rotor's collision box, as simulated
   v.rotor_inertia_kgm2 = 2.649858234714004e-05;  // the rotor link's izz
   v.aero.rotor_drag_kg_per_rad = 8.06428e-05;    // rotorDragCoefficient
   // The model has no inflow or lift term; its rolling moment acts along the airspeed, not

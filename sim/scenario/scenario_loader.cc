@@ -145,16 +145,28 @@ VehicleParams readVehicleFields(const MapReader& r, VehicleParams v) {
 
 bool isPresetFile(const std::string& preset) {
   const auto endsWith = [&](std::string_view end) {
-    return preset.size() > end.size() && preset.compare(preset.size() - end.size(), end.size(), end) == 0;
+    return preset.size() > end.size() &&
+           preset.compare(preset.size() - end.size(), end.size(), end) == 0;
   };
   return endsWith(".yaml") || endsWith(".yml");
 }
 
 // The keys a preset file gives when it starts from no named preset: every parameter the
 // airframe has (the battery's per-cell curve and efficiencies keep their LiPo defaults).
-constexpr std::string_view kPresetFileKeys[] = {
-    "mass", "arm_length", "inertia", "kf", "km", "motor_tau", "max_rotor_thrust", "drag",
-    "collision_radius", "rotor_radius", "rotor_inertia", "avionics_power", "aero", "battery"};
+constexpr std::string_view kPresetFileKeys[] = {"mass",
+                                                "arm_length",
+                                                "inertia",
+                                                "kf",
+                                                "km",
+                                                "motor_tau",
+                                                "max_rotor_thrust",
+                                                "drag",
+                                                "collision_radius",
+                                                "rotor_radius",
+                                                "rotor_inertia",
+                                                "avionics_power",
+                                                "aero",
+                                                "battery"};
 constexpr std::string_view kPresetFileAeroKeys[] = {"rotor_drag", "induced_inflow",
                                                     "translational_lift", "flapping"};
 constexpr std::string_view kPresetFileBatteryKeys[] = {"cells", "capacity_mah",
@@ -193,8 +205,10 @@ VehicleParams readPresetFile(const MapReader& scenario_vehicle, const std::strin
       for (std::string_view key : keys) {
         if (!m.has(key)) {
           failAt(source, where,
-                 "missing '" + std::string(key) + "': a preset file without `preset:` (a named "
-                 "preset to start from) gives every " + what);
+                 "missing '" + std::string(key) +
+                     "': a preset file without `preset:` (a named "
+                     "preset to start from) gives every " +
+                     what);
         }
       }
     };

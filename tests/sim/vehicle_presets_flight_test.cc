@@ -17,8 +17,7 @@ namespace {
 
 constexpr double kG = 9.80665;
 
-Scenario lab(const std::string& file, const std::string& preset,
-             std::vector<Override> extra = {}) {
+Scenario lab(const std::string& file, const std::string& preset, std::vector<Override> extra = {}) {
   extra.insert(extra.begin(), Override{"vehicle.preset", preset});
   return loadMission(std::string(UAVSIM_SOURCE_DIR) + "/tests/sim/presets/" + file, extra);
 }

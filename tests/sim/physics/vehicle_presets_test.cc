@@ -38,7 +38,8 @@ TEST_P(VehiclePreset, HoverThrustEqualsTheWeight) {
   RigidState start;
   start.p_W = {0.0, 0.0, 20.0};
   PhysicsWorld world(v, std::nullopt, start, kDt);
-  for (int n = 0; n < 1000; ++n) world.step(Eigen::Vector4d::Constant(w_h), Eigen::Vector3d::Zero());
+  for (int n = 0; n < 1000; ++n)
+    world.step(Eigen::Vector4d::Constant(w_h), Eigen::Vector3d::Zero());
   EXPECT_LT((world.state().p_W - start.p_W).norm(), 1e-6);
   EXPECT_LT(world.state().v_W.norm(), 1e-6);
   EXPECT_LT(world.state().omega_B.norm(), 1e-9);
@@ -56,10 +57,10 @@ TEST_P(VehiclePreset, HoverPowerAndEnduranceFromTheParameters) {
   EXPECT_NEAR(motors.mechanicalPower_W(), shaft_W, 1e-9 * shaft_W);
   Battery pack(*v.battery);
   const double electric_W = pack.electricalPower_W(shaft_W) + v.avionics_power_W;
-  EXPECT_NEAR(electric_W,
-              shaft_W / (v.battery->motor_efficiency * v.battery->esc_efficiency) +
-                  v.avionics_power_W,
-              1e-9 * electric_W);
+  EXPECT_NEAR(
+      electric_W,
+      shaft_W / (v.battery->motor_efficiency * v.battery->esc_efficiency) + v.avionics_power_W,
+      1e-9 * electric_W);
   double t_s = 0.0;
   while (pack.drawPower(electric_W, 0.1)) t_s += 0.1;
   const double rated_Wh = v.battery->capacity_Ah * pack.nominalVoltage_V();
@@ -67,24 +68,25 @@ TEST_P(VehiclePreset, HoverPowerAndEnduranceFromTheParameters) {
   EXPECT_GT(delivered_Wh, 0.80 * rated_Wh);
   EXPECT_LT(delivered_Wh, rated_Wh);
   // docs/vehicle.md's table (tools/doc_numbers.py reads this line).
-  std::printf("preset %s (%.4g kg): hover %.1f rad/s (%.0f rpm), %.4g N per rotor of %.4g, shaft %.3f W, "
-              "from the pack %.3f W; endurance %.1f s\n",
-              v.preset.c_str(), v.mass_kg, w_h, w_h * 30.0 / std::numbers::pi, v.mass_kg * kG / 4.0,
-              v.max_rotor_thrust_N, shaft_W, electric_W, t_s);
+  std::printf(
+      "preset %s (%.4g kg): hover %.1f rad/s (%.0f rpm), %.4g N per rotor of %.4g, shaft %.3f W, "
+      "from the pack %.3f W; endurance %.1f s\n",
+      v.preset.c_str(), v.mass_kg, w_h, w_h * 30.0 / std::numbers::pi, v.mass_kg * kG / 4.0,
+      v.max_rotor_thrust_N, shaft_W, electric_W, t_s);
 }
 
 // The makers' hover endurance, where they publish one: Bitcraze's 7 minutes for the
 // Crazyflie 2.0 on its 240 mAh pack, AscTec's 20 minutes for the Hummingbird on 2100 mAh.
 // The model is within a quarter of it (docs/vehicle.md states the difference).
 TEST(VehiclePresets, EnduranceNearTheMakersFigure) {
-  for (const auto& [name, maker_s] : std::map<std::string, double>{{"crazyflie", 7.0 * 60.0},
-                                                                   {"hummingbird", 20.0 * 60.0}}) {
+  for (const auto& [name, maker_s] :
+       std::map<std::string, double>{{"crazyflie", 7.0 * 60.0}, {"hummingbird", 20.0 * 60.0}}) {
     const VehicleParams v = vehiclePreset(name);
     MotorModel motors(v, kDt);
     motors.reset(motors.hoverSpeed_radps());
     Battery pack(*v.battery);
-    const double electric_W = pack.electricalPower_W(motors.mechanicalPower_W()) +
-                              v.avionics_power_W;
+    const double electric_W =
+        pack.electricalPower_W(motors.mechanicalPower_W()) + v.avionics_power_W;
     double t_s = 0.0;
     while (pack.drawPower(electric_W, 0.1)) t_s += 0.1;
     EXPECT_NEAR(t_s / maker_s, 1.0, 0.25) << name << ": " << t_s << " s against " << maker_s;
@@ -115,8 +117,8 @@ TEST(VehiclePresets, HummingbirdIsRotorPysParameterFile) {
   const std::string file = text.str();
   std::map<std::string, double> p;
   const std::regex entry(R"('(\w+)':\s*([-+0-9.eE]+))");
-  for (auto it = std::sregex_iterator(file.begin(), file.end(), entry); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(file.begin(), file.end(), entry);
+       it != std::sregex_iterator(); ++it) {
     p[(*it)[1]] = std::stod((*it)[2]);
   }
   std::smatch arm;
