@@ -1,6 +1,5 @@
 #include "sim/control_stage.h"
 
-
 namespace uavsim::sim {
 
 control::ReferencePoint referencePoint(const planning::TrajectorySample& sample) {
