@@ -40,6 +40,10 @@ struct VehicleConfig {
   void validate() const;
 
   double hoverThrust_N() const { return mass_kg * gravity_mps2; }
+  // The steepest climb the rotors allow, level: 4 max_rotor_thrust / m - g.
+  double maxClimbAcceleration_mps2() const {
+    return 4.0 * max_rotor_thrust_N / mass_kg - gravity_mps2;
+  }
 };
 
 }  // namespace uavsim::control

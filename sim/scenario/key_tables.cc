@@ -281,7 +281,8 @@ constexpr KeySpec kMpc[] = {
      "how often the QP is solved (at most once per control step)"},
     {"max_climb_speed", T::kNumber, "m/s", "3", "> 0", ""},
     {"max_descent_speed", T::kNumber, "m/s", "2", "> 0", ""},
-    {"max_vertical_accel", T::kNumber, "m/s^2", "5", "> 0", ""},
+    {"max_vertical_accel", T::kNumber, "m/s^2", "5", "> 0",
+     "at most 0.8 (4 max_rotor_thrust / mass - g) of the preset by default"},
 };
 
 constexpr KeySpec kDisturbances[] = {

@@ -607,8 +607,12 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   mp.max_climb_speed_mps = m.number("max_climb_speed", mp.max_climb_speed_mps, Bound::positive());
   mp.max_descent_speed_mps =
       m.number("max_descent_speed", mp.max_descent_speed_mps, Bound::positive());
+  // The vertical bound leaves a fifth of the vehicle's climb authority to the attitude loops
+  // (docs/control.md "Gains from the vehicle"); the f450's 5 m/s^2 is well inside its 14.2.
+  const double vertical_mps2 =
+      std::min(mp.max_up_accel_mps2, 0.8 * designed_for.maxClimbAcceleration_mps2());
   mp.max_up_accel_mps2 = mp.max_down_accel_mps2 =
-      m.number("max_vertical_accel", mp.max_up_accel_mps2, Bound::positive());
+      m.number("max_vertical_accel", vertical_mps2, Bound::positive());
   // The tilt limit bounds the horizontal acceleration a level thrust of m g can give.
   mp.max_horizontal_accel_mps2 =
       std::min(mp.max_horizontal_accel_mps2,

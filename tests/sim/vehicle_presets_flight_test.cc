@@ -144,6 +144,16 @@ TEST_F(PresetFile, OverANamedPresetIsThatPresetWithTheFilesFields) {
             control::cascadePreset(controlConfig(design)).rate.output_limit);
 }
 
+// The MPC's vertical bound keeps a fifth of the climb authority, 4 T_max / m - g, for the
+// attitude: 5 m/s^2 stands for the x500 (0.8 x 6.76), not for one with 6.5 N rotors (2.23).
+TEST_F(PresetFile, TheMpcsVerticalBoundFollowsTheClimbAuthority) {
+  EXPECT_EQ(lab("lab_goto.yaml", "x500").controller.mpc.max_up_accel_mps2, 5.0);
+  const Scenario weak = load("vehicle:\n  preset: x500\n  max_rotor_thrust: 6.5\n");
+  const double climb_mps2 = 4.0 * 6.5 / weak.vehicle.mass_kg - kG;
+  EXPECT_NEAR(weak.controller.mpc.max_up_accel_mps2, 0.8 * climb_mps2, 1e-12);
+  EXPECT_NEAR(weak.controller.mpc.max_up_accel_mps2, 2.23, 0.01);
+}
+
 TEST_F(PresetFile, IsRefusedWithItsFileLineAndKey) {
   std::string missing = kQuadFile;
   missing.erase(missing.find("  km: 1.3e-7\n"), 13);
