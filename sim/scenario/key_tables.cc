@@ -32,8 +32,9 @@ constexpr KeySpec kScenario[] = {
 };
 
 constexpr KeySpec kVehicle[] = {
-    {"preset", T::kEnum, "", "f450", "f450",
-     "the airframe every other key starts from (docs/vehicle.md)"},
+    {"preset", T::kString, "", "f450", "f450, hummingbird, crazyflie, x500 or a FILE.yaml",
+     "the airframe every other key starts from, and the default gains' design: a named preset "
+     "or a preset file (docs/vehicle.md)"},
     {"mass", T::kNumber, "kg", "2.5", "> 0", ""},
     {"arm_length", T::kNumber, "m", "0.225", "> 0", "centre of mass to each rotor hub"},
     {"inertia", T::kVec3, "kg m^2", "[0.0152, 0.0152, 0.027]", "> 0",
@@ -299,7 +300,8 @@ constexpr KeySpec kMpc[] = {
      "how often the QP is solved (at most once per control step)"},
     {"max_climb_speed", T::kNumber, "m/s", "3", "> 0", ""},
     {"max_descent_speed", T::kNumber, "m/s", "2", "> 0", ""},
-    {"max_vertical_accel", T::kNumber, "m/s^2", "5", "> 0", ""},
+    {"max_vertical_accel", T::kNumber, "m/s^2", "5", "> 0",
+     "at most 0.8 (4 max_rotor_thrust / mass - g) of the preset by default"},
 };
 
 constexpr KeySpec kDisturbances[] = {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include "control/cascade_gains.h"
@@ -91,15 +92,8 @@ std::optional<BatteryParams> readBattery(const MapReader& vehicle,
   return b;
 }
 
-VehicleParams readVehicle(const MapReader& s) {
-  const MapReader r = s.map("vehicle");
-  const std::string preset = r.string("preset", "f450");
-  VehicleParams v;
-  try {
-    v = vehiclePreset(preset);
-  } catch (const std::invalid_argument& e) {
-    r.fail(r.value("preset"), e.what());
-  }
+// The fields of a vehicle map (a scenario's `vehicle`, or a preset file's) over `v`.
+VehicleParams readVehicleFields(const MapReader& r, VehicleParams v) {
   v.mass_kg = r.number("mass", v.mass_kg, Bound::positive());
   v.arm_length_m = r.number("arm_length", v.arm_length_m, Bound::positive());
   v.inertia_diag_kgm2 = r.vec3("inertia", v.inertia_diag_kgm2, Bound::positive());
@@ -115,12 +109,12 @@ VehicleParams readVehicle(const MapReader& s) {
   if (r.has("motor_tau")) {
     const YamlValue tau = r.value("motor_tau");
     if (tau.node.IsSequence()) {
-      const std::vector<double> t = readNumbers(s.source(), tau, 2, Bound::positive());
+      const std::vector<double> t = readNumbers(r.source(), tau, 2, Bound::positive());
       v.motor_tau_up_s = t[0];
       v.motor_tau_down_s = t[1];
     } else {
       v.motor_tau_up_s = v.motor_tau_down_s = readNumber(
-          s.source(), tau,
+          r.source(), tau,
           {0.0, 1e300, true, false, "a positive time constant (s) or [spin_up, spin_down]"});
     }
   }
@@ -147,6 +141,107 @@ VehicleParams readVehicle(const MapReader& s) {
   v.rotor_inertia_kgm2 = r.number("rotor_inertia", v.rotor_inertia_kgm2, Bound::nonNegative());
   v.aero = readAero(r, v.aero);
   v.battery = readBattery(r, v.battery);
+  return v;
+}
+
+bool isPresetFile(const std::string& preset) {
+  const auto endsWith = [&](std::string_view end) {
+    return preset.size() > end.size() &&
+           preset.compare(preset.size() - end.size(), end.size(), end) == 0;
+  };
+  return endsWith(".yaml") || endsWith(".yml");
+}
+
+// The keys a preset file gives when it starts from no named preset: every parameter the
+// airframe has (the battery's per-cell curve and efficiencies keep their LiPo defaults).
+constexpr std::string_view kPresetFileKeys[] = {"mass",
+                                                "arm_length",
+                                                "inertia",
+                                                "kf",
+                                                "km",
+                                                "motor_tau",
+                                                "max_rotor_thrust",
+                                                "drag",
+                                                "collision_radius",
+                                                "rotor_radius",
+                                                "rotor_inertia",
+                                                "avionics_power",
+                                                "aero",
+                                                "battery"};
+constexpr std::string_view kPresetFileAeroKeys[] = {"rotor_drag", "induced_inflow",
+                                                    "translational_lift", "flapping"};
+constexpr std::string_view kPresetFileBatteryKeys[] = {"cells", "capacity_mah",
+                                                       "internal_resistance", "rated_current"};
+
+// A user preset, `vehicle: {preset: FILE.yaml}` (docs/vehicle.md "A preset file"): the file's
+// `vehicle:` map, read with the scenario's vehicle keys, either over a named preset it names
+// or giving every parameter.
+VehicleParams readPresetFile(const MapReader& scenario_vehicle, const std::string& preset) {
+  YamlSource source{resolveRelative(scenario_vehicle.source().file, preset), {}};
+  YAML::Node root;
+  try {
+    root = loadYamlFile(source.file);
+  } catch (const LoadError& e) {
+    scenario_vehicle.fail(scenario_vehicle.value("preset"),
+                          "cannot read the vehicle preset file: " + std::string(e.what()));
+  }
+  const YAML::Node node = topSection(root, source, "vehicle");
+  const YamlValue at{node, "vehicle"};
+  if (!node.IsMap()) failAt(source, at, "expected a map of vehicle keys");
+  const MapReader r(node, "scenario.vehicle", source);
+  VehicleParams v;
+  if (r.has("preset")) {
+    const std::string base = r.string("preset", "");
+    if (isPresetFile(base)) {
+      r.fail(r.value("preset"), "a preset file starts from a named preset, not another file");
+    }
+    try {
+      v = vehiclePreset(base);
+    } catch (const std::invalid_argument& e) {
+      r.fail(r.value("preset"), e.what());
+    }
+  } else {
+    const auto require = [&](const MapReader& m, const YamlValue& where,
+                             std::span<const std::string_view> keys, const std::string& what) {
+      for (std::string_view key : keys) {
+        if (!m.has(key)) {
+          failAt(source, where,
+                 "missing '" + std::string(key) +
+                     "': a preset file without `preset:` (a named "
+                     "preset to start from) gives every " +
+                     what);
+        }
+      }
+    };
+    require(r, at, kPresetFileKeys, "vehicle parameter");
+    require(r.map("aero"), r.value("aero"), kPresetFileAeroKeys, "rotor coefficient in aero");
+    if (r.value("battery").node.IsMap()) {
+      require(r.map("battery"), r.value("battery"), kPresetFileBatteryKeys, "pack key in battery");
+    }
+  }
+  v = readVehicleFields(r, v);
+  v.preset = preset;
+  return v;
+}
+
+// The vehicle, and in `design` the preset it starts from: the default gains are the preset's
+// (docs/control.md "Gains from the vehicle"), so a field written over it, or varied by a batch,
+// is flown with the preset's controller as a real airframe's deviation would be.
+VehicleParams readVehicle(const MapReader& s, VehicleParams& design) {
+  const MapReader r = s.map("vehicle");
+  const std::string preset = r.string("preset", "f450");
+  VehicleParams v;
+  if (isPresetFile(preset)) {
+    v = readPresetFile(r, preset);
+  } else {
+    try {
+      v = vehiclePreset(preset);
+    } catch (const std::invalid_argument& e) {
+      r.fail(r.value("preset"), e.what());
+    }
+  }
+  design = v;
+  v = readVehicleFields(r, v);
   v.preset = preset;
   return v;
 }
@@ -492,7 +587,7 @@ TrajectoryParams readTrajectory(const MapReader& s) {
   return t;
 }
 
-ControllerParams readController(const MapReader& s) {
+ControllerParams readController(const MapReader& s, const VehicleParams& design) {
   const MapReader r = s.map("controller");
   ControllerParams c;
   c.preset = r.choice<ControllerPreset>("preset", c.preset,
@@ -512,8 +607,9 @@ ControllerParams readController(const MapReader& s) {
   av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
   av.vertical_dodge = a.boolean("vertical", av.vertical_dodge);
   // The MPC replaces the position loop and keeps the cascade's attitude and rate loops.
-  c.gains = c.preset == ControllerPreset::kPaperPid ? control::paperPidPreset()
-                                                    : control::cascadePreset();
+  const control::VehicleConfig designed_for = controlConfig(design);
+  c.gains = c.preset == ControllerPreset::kPaperPid ? control::paperPidPreset(designed_for)
+                                                    : control::cascadePreset(designed_for);
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);
@@ -560,8 +656,12 @@ ControllerParams readController(const MapReader& s) {
   mp.max_climb_speed_mps = m.number("max_climb_speed", mp.max_climb_speed_mps, Bound::positive());
   mp.max_descent_speed_mps =
       m.number("max_descent_speed", mp.max_descent_speed_mps, Bound::positive());
+  // The vertical bound leaves a fifth of the vehicle's climb authority to the attitude loops
+  // (docs/control.md "Gains from the vehicle"); the f450's 5 m/s^2 is well inside its 14.2.
+  const double vertical_mps2 =
+      std::min(mp.max_up_accel_mps2, 0.8 * designed_for.maxClimbAcceleration_mps2());
   mp.max_up_accel_mps2 = mp.max_down_accel_mps2 =
-      m.number("max_vertical_accel", mp.max_up_accel_mps2, Bound::positive());
+      m.number("max_vertical_accel", vertical_mps2, Bound::positive());
   // The tilt limit bounds the horizontal acceleration a level thrust of m g can give.
   mp.max_horizontal_accel_mps2 =
       std::min(mp.max_horizontal_accel_mps2,
@@ -1151,11 +1251,12 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
     }
     sc.world = loadWorld(world_path);  // its errors name the world file
   }
-  sc.vehicle = readVehicle(s);
+  VehicleParams design;
+  sc.vehicle = readVehicle(s, design);
   sc.mission = readMission(s, sc.world, sc.vehicle);
   sc.planner = readPlanner(s);
   sc.trajectory = readTrajectory(s);
-  sc.controller = readController(s);
+  sc.controller = readController(s, design);
   sc.sim = readSim(s);
   sc.disturbances = readDisturbances(s, sc.world, sc.sim.physics_hz);
   if (sc.sim.save_map && !sc.disturbances.sensors.range) {
