@@ -2,20 +2,26 @@
 """Stepping flights from Python: the cost of a step over a long episode, against uavsim.run,
 and the vector environment against one environment.
 
-Usage: PYTHONPATH=build/release/python /usr/bin/python3 bench/python_env_bench.py [SECONDS]
+Usage: PYTHONPATH=build/release/python /usr/bin/python3 bench/python_env_bench.py \
+           [SECONDS [REPEATS]]
 (uavsim.gym needs gymnasium on sys.path: ../shared/external/gymnasium is added when present).
 Prints, for a hover of SECONDS (default 400) simulated seconds, one step a control period:
 - uavsim.Env with the built-in cascade (the flight of uavsim.run, bit for bit): steps per
-  second over the first and the last 50k steps, and the whole episode's wall time against
-  uavsim.run's (run, Env, run again: the median of the two runs);
+  second over the first and the last 50k steps, and the whole episode's time against
+  uavsim.run's;
 - a uavsim.gym environment (GotoEnv on the same hover, "position" actions holding the
   position) the same way, and with action_repeat 5 and 10 (whole episode only);
 - uavsim.gym's GotoVectorEnv with 4 environments (on one thread per core, and on one thread)
   against one GotoEnv on it: environment steps per second, the same number of steps each
-  (40k), in the order one, four, four on one thread, one.
-Times are wall clock and this thread's CPU time (time.thread_time: the C++ runs on the calling
-thread, so on a loaded machine CPU time is the steadier figure). The machine's load
-(os.getloadavg) is printed with the figures.
+  (40k), in the order one, four, four on one thread, one, REPEATS times.
+Each episode is flown REPEATS times (default 3), interleaved with uavsim.run (run, episode,
+run, ..., run), and each figure is the least time over the repeats (per block for the 50k
+blocks; the highest rate for the vector environment): on a shared machine another program
+running for a while slows whichever block it overlaps (a step's cost does not depend on how
+far into the flight it is), and the least time is the one it overlapped least. Times are wall
+clock and this thread's CPU time (time.thread_time: the C++ runs on the calling thread, so on
+a loaded machine CPU time is the steadier figure; the vector environment's other threads are
+not in it). The machine's load (os.getloadavg) is printed with the figures.
 """
 import os
 import pathlib
@@ -31,24 +37,31 @@ import uavsim  # noqa: E402
 import uavsim.gym  # noqa: E402
 
 seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 400.0
+REPEATS = int(sys.argv[2]) if len(sys.argv) > 2 else 3
 BLOCK = 50_000
 hover = uavsim.load_scenario(str(ROOT / "scenarios/hover.yaml"),
                              set={"sim.max_time": seconds, "success.settle_time": 2 * seconds})
 
 
-def blocks(step, steps):
-    """Wall and thread CPU seconds of each BLOCK steps of step(), and their totals."""
+def blocks(step, action, steps):
+    """Wall and thread CPU seconds of each BLOCK steps of step(action), and their totals."""
     walls, cpus = [], []
     w0, c0 = time.perf_counter(), time.thread_time()
     start_w, start_c = w0, c0
     for k in range(1, steps + 1):
-        step()
+        step(action)
         if k % BLOCK == 0:
             w, c = time.perf_counter(), time.thread_time()
             walls.append(w - w0)
             cpus.append(c - c0)
             w0, c0 = w, c
     return walls, cpus, time.perf_counter() - start_w, time.thread_time() - start_c
+
+
+def least(measured):
+    """Per block and in total, the least of the repeats' times."""
+    return tuple([min(m[i][b] for m in measured) for b in range(len(measured[0][i]))]
+                 for i in (0, 1)) + tuple(min(m[i] for m in measured) for i in (2, 3))
 
 
 def report(name, measured, steps, run):
@@ -68,32 +81,35 @@ def run_s():
     return time.perf_counter() - w, time.thread_time() - c
 
 
-def mean(a, b):
-    return tuple((x + y) / 2 for x, y in zip(a, b))
+def interleaved(episode):
+    """REPEATS episodes between uavsim.runs: the least times of both."""
+    runs, measured = [run_s()], []
+    for _ in range(REPEATS):
+        measured.append(episode())
+        runs.append(run_s())
+    return least(measured), tuple(min(r[i] for r in runs) for i in (0, 1))
+
+
+def env_episode(env, action, steps):
+    def episode():
+        env.reset(options={"sample": False})
+        return blocks(env.step, action, steps)
+    return episode
 
 
 print(f"load before: {os.getloadavg()}")
 steps = int(round(seconds * hover.control_hz))
 
-before = run_s()
-env = uavsim.Env(hover)
-env.reset(options={"sample": False})
-measured = blocks(lambda: env.step(None), steps)
-report("uavsim.Env (reference)", measured, steps, mean(before, run_s()))
+measured, run = interleaved(env_episode(uavsim.Env(hover), None, steps))
+report("uavsim.Env (reference)", measured, steps, run)
 
-gym_env = uavsim.gym.GotoEnv(hover)
-gym_env.reset(options={"sample": False})
 hold = np.zeros(4, np.float32)  # a setpoint where the vehicle is
-before = run_s()
-measured = blocks(lambda: gym_env.step(hold), steps)
-report("uavsim.gym GotoEnv (position)", measured, steps, mean(before, run_s()))
+measured, run = interleaved(env_episode(uavsim.gym.GotoEnv(hover), hold, steps))
+report("uavsim.gym GotoEnv (position)", measured, steps, run)
 for repeat in (5, 10):
     repeated = uavsim.gym.GotoEnv(hover, action_repeat=repeat)
-    repeated.reset(options={"sample": False})
-    before = run_s()
-    measured = blocks(lambda: repeated.step(hold), steps // repeat)
+    measured, run = interleaved(env_episode(repeated, hold, steps // repeat))
     w, c = measured[2], measured[3]
-    run = mean(before, run_s())
     print(f"uavsim.gym GotoEnv, action_repeat {repeat}: {steps // repeat} steps, {w:.2f} s wall "
           f"({w / run[0]:.2f}x uavsim.run), {c:.2f} s CPU ({c / run[1]:.2f}x)")
 
@@ -104,26 +120,27 @@ alone = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
 
 
-def one_rate():
-    one.reset(seed=0)
-    t0 = time.perf_counter()
-    for _ in range(STEPS):
-        one.step(hold)
-    return STEPS / (time.perf_counter() - t0)
+def rate(env, action, calls):
+    """Environment steps per second: wall, and this thread's CPU."""
+    env.reset(seed=0)
+    step = env.step
+    w, c = time.perf_counter(), time.thread_time()
+    for _ in range(calls):
+        step(action)
+    return STEPS / (time.perf_counter() - w), STEPS / (time.thread_time() - c)
 
 
-def vector_rate(vec):
-    vec.reset(seed=0)
-    t0 = time.perf_counter()
-    for _ in range(STEPS // N):
-        vec.step(actions)
-    return STEPS / (time.perf_counter() - t0)
-
-
-rates = [one_rate(), vector_rate(four), vector_rate(alone), one_rate()]
-single = (rates[0] + rates[3]) / 2
-print(f"vector env, {N} envs on {four.threads} threads: {rates[1]:,.0f} env steps/s (the other "
-      f"threads ran {four.helped_share:.0%} of the flights' steps); on 1 thread "
-      f"{rates[2]:,.0f}; one env {single:,.0f} steps/s ({rates[0]:,.0f}, {rates[3]:,.0f}); "
-      f"speed-up {rates[1] / single:.2f}x ({rates[2] / single:.2f}x on 1 thread)")
+rates = {"one": [], "four": [], "alone": []}
+for _ in range(REPEATS):
+    rates["one"].append(rate(one, hold, STEPS))
+    rates["four"].append(rate(four, actions, STEPS // N))
+    rates["alone"].append(rate(alone, actions, STEPS // N))
+rates["one"].append(rate(one, hold, STEPS))
+best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items()}
+single, vector, one_thread = best["one"][0], best["four"][0], best["alone"][0]
+print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/s (the other "
+      f"threads ran {four.helped_share:.0%} of the flights' steps; this thread's CPU "
+      f"{best['four'][1]:,.0f} steps/s); on 1 thread {one_thread:,.0f}; one env "
+      f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
+      f"({one_thread / single:.2f}x on 1 thread)")
 print(f"load after: {os.getloadavg()}")

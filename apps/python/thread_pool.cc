@@ -1,5 +1,7 @@
 #include "apps/python/thread_pool.h"
 
+#include <stdexcept>
+
 namespace uavsim::python {
 namespace {
 
@@ -19,6 +21,8 @@ bool spinUntil(Done done) {
   return true;
 }
 
+std::uint32_t tagOf(std::uint64_t claim) { return static_cast<std::uint32_t>(claim >> 32); }
+
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
@@ -26,43 +30,44 @@ ThreadPool::ThreadPool(int threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  wake_.notify_all();
+  stop_.store(true);
+  claim_.store(static_cast<std::uint64_t>(tag_ + 1) << 32);  // a new generation, no indices
+  claim_.notify_all();
   for (std::thread& t : workers_) t.join();
 }
 
-std::size_t ThreadPool::drain(Job& job) {
+std::size_t ThreadPool::drain(std::uint32_t tag) {
   std::size_t ran = 0;
-  for (std::size_t i = job.next.fetch_add(1); i < job.n; i = job.next.fetch_add(1)) {
+  std::uint64_t claim = claim_.load(std::memory_order_acquire);
+  for (;;) {
+    const std::uint64_t next = claim & kIndexMask;
+    if (tagOf(claim) != tag || next >= ((claim >> 16) & kIndexMask)) return ran;
+    if (!claim_.compare_exchange_weak(claim, claim + 1, std::memory_order_acq_rel)) continue;
+    // The job cannot change before this index finishes: its fields are the tag's.
     try {
-      (*job.job)(i);
+      function_(context_, next);
     } catch (...) {
-      job.errors[i] = std::current_exception();
+      errors_[next] = std::current_exception();
     }
     ++ran;
-    if (job.left.fetch_sub(1) == 1) job.left.notify_all();
+    if (left_.fetch_sub(1) == 1) left_.notify_all();
+    claim = claim_.load(std::memory_order_acquire);
   }
-  return ran;
 }
 
 void ThreadPool::work() {
-  std::uint64_t seen = 0;
+  std::uint32_t seen = 0;  // the tag at construction: a thread starting late still sees the
+                           // first job, or the destructor's tag
   while (true) {
-    spinUntil([&] { return stop_.load() || generation_.load() != seen; });
-    std::shared_ptr<Job> job;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      ++sleepers_;
-      wake_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
-      --sleepers_;
-      if (stop_) return;
-      seen = generation_.load();
-      job = current_;
+    const auto changed = [&] { return stop_.load() || tagOf(claim_.load()) != seen; };
+    if (!spinUntil(changed)) {
+      sleepers_.fetch_add(1);
+      for (std::uint64_t c = claim_.load(); tagOf(c) == seen; c = claim_.load()) claim_.wait(c);
+      sleepers_.fetch_sub(1);
     }
-    helped_.fetch_add(drain(*job));
+    if (stop_.load()) return;
+    seen = tagOf(claim_.load());
+    helped_.fetch_add(drain(seen));
   }
 }
 
@@ -70,19 +75,18 @@ double ThreadPool::helpedShare() const {
   return indices_ == 0 ? 0.0 : static_cast<double>(helped_.load()) / static_cast<double>(indices_);
 }
 
-void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& job) {
-  if (n == 0) return;
-  const auto work = std::make_shared<Job>();
-  work->job = &job;
-  work->n = n;
-  work->left = n;
-  work->errors.assign(n, nullptr);
+void ThreadPool::startRaw(std::size_t n, Function function, void* context) {
+  if (n > kMaxIndices) throw std::length_error("a thread pool job has at most 65535 indices");
+  function_ = function;
+  context_ = context;
+  errors_.assign(n, nullptr);  // keeps its storage: no allocation once at size
+  left_.store(n);
   indices_ += n;
-  bool shared = !workers_.empty() && n > 1;
-  if (shared && alone_left_ > 0) {
+  shared_ = !workers_.empty() && n > 1;
+  if (shared_ && alone_left_ > 0) {
     --alone_left_;
-    shared = false;
-  } else if (shared) {
+    shared_ = false;
+  } else if (shared_) {
     if (window_calls_ == 0) window_helped_start_ = helped_.load();
     window_indices_ += n;
     if (++window_calls_ == kWindow) {
@@ -93,23 +97,32 @@ void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& job)
       window_indices_ = 0;
     }
   }
-  if (shared) {
-    bool asleep = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      current_ = work;
-      generation_.fetch_add(1);
-      asleep = sleepers_ > 0;
-    }
-    if (asleep) wake_.notify_all();  // the spinning ones see the generation change
+  n_ = n;
+  if (shared_) {
+    ++tag_;
+    claim_.store((static_cast<std::uint64_t>(tag_) << 32) | (static_cast<std::uint64_t>(n) << 16));
+    // The store published function_, context_, errors_ and left_ (sequentially consistent, as
+    // the sleepers' count: a worker counts itself asleep, then looks at claim_ once more).
+    if (sleepers_.load() > 0) claim_.notify_all();
   }
-  drain(*work);
-  if (!spinUntil([&] { return work->left.load() == 0; })) {
-    for (std::size_t left = work->left.load(); left != 0; left = work->left.load()) {
-      work->left.wait(left);
+}
+
+void ThreadPool::finish() {
+  if (shared_) {
+    drain(tag_);
+    if (!spinUntil([&] { return left_.load() == 0; })) {
+      for (std::size_t left = left_.load(); left != 0; left = left_.load()) left_.wait(left);
+    }
+  } else {
+    for (std::size_t i = 0; i < n_; ++i) {
+      try {
+        function_(context_, i);
+      } catch (...) {
+        errors_[i] = std::current_exception();
+      }
     }
   }
-  for (const std::exception_ptr& e : work->errors) {
+  for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);
   }
 }

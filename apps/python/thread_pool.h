@@ -2,13 +2,9 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
-#include <functional>
-#include <memory>
-#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -23,13 +19,14 @@ namespace uavsim::python {
 // up to kSpin before it sleeps (bounded: the machine may be shared). When the others ran
 // under kMinHelp of a window's indices (their cores busy elsewhere: their spinning only took
 // time from the caller), the caller runs the next kAloneCalls calls alone, the others asleep,
-// then tries them again.
+// then tries them again. A call allocates nothing and takes no lock while the threads spin.
 class ThreadPool {
  public:
   static constexpr std::chrono::microseconds kSpin{50};
   static constexpr std::uint64_t kWindow = 256;  // calls a share of help is measured over
   static constexpr double kMinHelp = 0.15;
   static constexpr std::uint64_t kAloneCalls = 16 * kWindow;
+  static constexpr std::size_t kMaxIndices = 0xffff;
 
   // `threads` in all, the caller's included (at least 1).
   explicit ThreadPool(int threads);
@@ -38,32 +35,49 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
-  // job(i) for every i in [0, n), each once, on any of the threads. After every index has
-  // run, rethrows the exception of the lowest index that threw. One call at a time.
-  void run(std::size_t n, const std::function<void(std::size_t)>& job);
+
+  // job(i) for every i in [0, n) (n <= kMaxIndices), each once, on any of the threads. After
+  // every index has run, rethrows the exception of the lowest index that threw. One call at
+  // a time. start() hands the job to the other threads and returns at once (the caller may
+  // do other work meanwhile: `job` must outlive finish()); finish() runs what is left on the
+  // calling thread and waits for the rest. run() is both.
+  template <typename Job>
+  void start(std::size_t n, Job& job) {
+    startRaw(
+        n, [](void* j, std::size_t i) { (*static_cast<Job*>(j))(i); },
+        const_cast<void*>(static_cast<const void*>(&job)));
+  }
+  void finish();
+  template <typename Job>
+  void run(std::size_t n, Job&& job) {
+    start(n, job);
+    finish();
+  }
   // The share of the indices run so far that the other threads ran (0 with none).
   double helpedShare() const;
 
  private:
-  // One call's work. A thread late for it finds no index left and never touches `job`.
-  struct Job {
-    const std::function<void(std::size_t)>* job = nullptr;
-    std::size_t n = 0;
-    std::atomic<std::size_t> next{0};
-    std::atomic<std::size_t> left{0};  // indices not finished; the caller waits on it
-    std::vector<std::exception_ptr> errors;
-  };
-
+  using Function = void (*)(void*, std::size_t);
+  void startRaw(std::size_t n, Function function, void* context);
   void work();
-  static std::size_t drain(Job& job);
+  // Claims and runs the indices of the job of generation `tag` while any are left.
+  std::size_t drain(std::uint32_t tag);
 
+  // claim_ packs the job's generation (bits 32..63), its index count (16..31) and the next
+  // index to run (0..15): a thread claims an index with one compare-and-swap that also checks
+  // the job is still the one it woke for, so a thread late for a job never touches the next.
+  static constexpr std::uint64_t kIndexMask = 0xffff;
+  std::atomic<std::uint64_t> claim_{0};
+  Function function_ = nullptr;  // the job's, written before claim_ publishes it
+  void* context_ = nullptr;
+  std::vector<std::exception_ptr> errors_;  // per index, of the job running
+  std::atomic<std::size_t> left_{0};        // indices not finished; the caller waits on it
+  std::atomic<int> sleepers_{0};            // workers waiting on claim_ (none: no wake-up)
+  std::atomic<bool> stop_{false};
+  std::uint32_t tag_ = 0;  // the generation of the last job handed to the other threads
+  std::size_t n_ = 0;      // the last job's indices
+  bool shared_ = false;    // the last job was handed to the other threads
   std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable wake_;              // a new job (or stop), for the workers asleep
-  std::atomic<std::uint64_t> generation_{0};  // counts jobs; written under mutex_
-  std::atomic<bool> stop_{false};             // written under mutex_
-  std::shared_ptr<Job> current_;              // guarded by mutex_
-  int sleepers_ = 0;  // workers waiting on wake_ (none: no wake-up to pay for); guarded by mutex_
   std::uint64_t indices_ = 0;             // run so far, by every thread
   std::atomic<std::uint64_t> helped_{0};  // ... of them by the workers
   std::uint64_t window_calls_ = 0;        // calls of the window being measured, with the others

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "apps/python/episode_choice.h"
+#include "apps/python/fast_call.h"
 #include "apps/python/gil_release.h"
 #include "apps/python/gym_episode.h"
 #include "apps/python/stepped_flight.h"
@@ -121,6 +122,11 @@ struct InfoKeys {
 const InfoKeys& infoKeys() {
   static const InfoKeys* keys = new InfoKeys;
   return *keys;
+}
+
+// d[key] = value for a dict just made (PyDict_SetItem: no accessor, no generic lookup).
+void setItem(const py::dict& d, const py::str& key, const py::handle& value) {
+  if (PyDict_SetItem(d.ptr(), key.ptr(), value.ptr()) != 0) throw py::error_already_set();
 }
 
 py::array_t<double> doubles(const std::vector<double>& v) {
@@ -627,14 +633,22 @@ class PyEnv {
  public:
   PyEnv(const PyScenario& s, std::string action, std::string observation)
       : base_(s), action_(std::move(action)), observation_(std::move(observation)) {
-    if (action_ != "reference" && action_ != "position" && action_ != "rates" &&
-        action_ != "rotor_thrusts") {
+    if (action_ == "reference") {
+      kind_ = sim::ExternalCommand::Kind::kNone;
+    } else if (action_ == "position") {
+      kind_ = sim::ExternalCommand::Kind::kPosition;
+    } else if (action_ == "rates") {
+      kind_ = sim::ExternalCommand::Kind::kRates;
+    } else if (action_ == "rotor_thrusts") {
+      kind_ = sim::ExternalCommand::Kind::kRotorThrusts;
+    } else {
       throw py::value_error("action must be reference, position, rates or rotor_thrusts, got '" +
                             action_ + "'");
     }
     if (observation_ != "truth" && observation_ != "estimate") {
       throw py::value_error("observation must be truth or estimate, got '" + observation_ + "'");
     }
+    truth_ = observation_ == "truth";
   }
 
   py::tuple reset(const py::object& seed, const py::object& options) {
@@ -654,7 +668,8 @@ class PyEnv {
     return py::make_tuple(observe(), i);
   }
 
-  py::tuple step(const py::object& action) {
+  // The module binds it as a plain CPython method (envStep): a step is its hot path.
+  py::tuple step(const py::handle& action) {
     const ExclusiveUse::Guard in_use = use_.enter("Env");
     if (!flight_) throw py::value_error("call reset() before step()");
     if (flight_->ended()) {
@@ -689,54 +704,64 @@ class PyEnv {
   const std::string& observation() const { return observation_; }
 
  private:
-  sim::ExternalCommand command(const py::object& action) const {
+  sim::ExternalCommand command(const py::handle& action) const {
     sim::ExternalCommand c;
-    if (action_ == "reference") {
+    if (kind_ == sim::ExternalCommand::Kind::kNone) {
       if (!action.is_none()) throw py::value_error("action 'reference' takes None");
       return c;
     }
-    static const char* const kTakes[] = {
-        "[x, y, z, yaw] (m, rad)", "[collective_N, p, q, r] (N, rad/s)", "[T1, T2, T3, T4] (N)"};
-    const int which = action_ == "position" ? 0 : action_ == "rates" ? 1 : 2;
-    const std::string takes = "action '" + action_ + "' takes 4 finite numbers " + kTakes[which];
-    if (action.is_none() || py::isinstance<py::str>(action)) {
-      throw py::value_error(takes + ", got " + std::string(py::repr(action)));
+    std::array<double, 4> a{};
+    const auto refuse = [&] {
+      static const char* const kTakes[] = {
+          "[x, y, z, yaw] (m, rad)", "[collective_N, p, q, r] (N, rad/s)", "[T1, T2, T3, T4] (N)"};
+      const int which = kind_ == sim::ExternalCommand::Kind::kPosition ? 0
+                        : kind_ == sim::ExternalCommand::Kind::kRates  ? 1
+                                                                       : 2;
+      return py::value_error("action '" + action_ + "' takes 4 finite numbers " + kTakes[which] +
+                             ", got " + std::string(py::repr(action)));
+    };
+    if (const double* exact =
+            python::exactArray<double>(action.ptr(), py::detail::npy_api::NPY_DOUBLE_, 4)) {
+      std::copy(exact, exact + 4, a.begin());
+    } else {
+      if (action.is_none() || py::isinstance<py::str>(action)) throw refuse();
+      std::vector<double> v;
+      try {
+        v = action.cast<std::vector<double>>();
+      } catch (const py::cast_error&) {
+        throw refuse();
+      }
+      if (v.size() != 4) throw refuse();
+      std::copy(v.begin(), v.end(), a.begin());
     }
-    std::vector<double> a;
-    try {
-      a = action.cast<std::vector<double>>();
-    } catch (const py::cast_error&) {
-      throw py::value_error(takes + ", got " + std::string(py::repr(action)));
+    if (!std::all_of(a.begin(), a.end(), [](double x) { return std::isfinite(x); })) {
+      throw refuse();
     }
-    if (a.size() != 4 ||
-        !std::all_of(a.begin(), a.end(), [](double x) { return std::isfinite(x); })) {
-      throw py::value_error(takes + ", got " + std::string(py::repr(action)));
-    }
-    if (action_ == "position") {
-      c.kind = sim::ExternalCommand::Kind::kPosition;
+    c.kind = kind_;
+    if (kind_ == sim::ExternalCommand::Kind::kPosition) {
       c.target.p_W = Eigen::Vector3d(a[0], a[1], a[2]);
       c.target.yaw_rad = a[3];
-    } else if (action_ == "rates") {
-      c.kind = sim::ExternalCommand::Kind::kRates;
+    } else if (kind_ == sim::ExternalCommand::Kind::kRates) {
       c.collective_N = a[0];
       c.omega_B_radps = Eigen::Vector3d(a[1], a[2], a[3]);
     } else {
-      c.kind = sim::ExternalCommand::Kind::kRotorThrusts;
       c.rotor_thrust_N = Eigen::Vector4d(a[0], a[1], a[2], a[3]);
     }
     return c;
   }
 
-  py::array_t<double> observe() const {
+  py::array observe() const {
     const sim::FlightData& d = flight_->data();
-    const bool truth = observation_ == "truth";
-    const Eigen::Vector3d p = truth ? d.x.p_W : d.estimate.p_W;
-    const Eigen::Vector3d v = truth ? d.x.v_W : d.estimate.v_W;
-    const Eigen::Quaterniond q = truth ? d.x.q_WB : d.estimate.q_WB;
-    const Eigen::Vector3d w = truth ? d.x.omega_B : d.estimate.omega_B;
-    const double o[] = {p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), q.w(),
-                        q.x(), q.y(), q.z(), w.x(), w.y(), w.z()};
-    return py::array_t<double>(13, o);
+    const Eigen::Vector3d p = truth_ ? d.x.p_W : d.estimate.p_W;
+    const Eigen::Vector3d v = truth_ ? d.x.v_W : d.estimate.v_W;
+    const Eigen::Quaterniond q = truth_ ? d.x.q_WB : d.estimate.q_WB;
+    const Eigen::Vector3d w = truth_ ? d.x.omega_B : d.estimate.omega_B;
+    double* o = nullptr;
+    py::array obs = python::newArray(py::detail::npy_api::NPY_DOUBLE_, 13, 0, &o);
+    const double values[] = {p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), q.w(),
+                             q.x(), q.y(), q.z(), w.x(), w.y(), w.z()};
+    std::copy(std::begin(values), std::end(values), o);
+    return obs;
   }
 
   // O(1) until the end: the flight ends at its first failure, so before then there is none, no
@@ -745,8 +770,8 @@ class PyEnv {
     const InfoKeys& k = infoKeys();
     const sim::FlightData& d = flight_->data();
     py::dict i;
-    i[k.t] = py::float_(flight_->time_s());
-    i[k.clearance_m] = d.clearance_m ? py::object(py::float_(*d.clearance_m)) : py::none();
+    setItem(i, k.t, py::float_(flight_->time_s()));
+    setItem(i, k.clearance_m, d.clearance_m ? py::object(py::float_(*d.clearance_m)) : py::none());
     py::list collisions;
     bool success = false;
     py::object failure = py::none();
@@ -759,16 +784,18 @@ class PyEnv {
       success = r.success;
       if (r.failure != sim::Failure::kNone) failure = py::str(sim::failureName(r.failure));
     }
-    i[k.collisions] = collisions;
-    i[k.reference] = xyz(d.ref.p_W);
-    i[k.failure] = failure;
-    i[k.success] = py::bool_(success);
+    setItem(i, k.collisions, collisions);
+    setItem(i, k.reference, xyz(d.ref.p_W));
+    setItem(i, k.failure, failure);
+    setItem(i, k.success, py::bool_(success));
     return i;
   }
 
   PyScenario base_;
   std::string action_;
   std::string observation_;
+  sim::ExternalCommand::Kind kind_ = sim::ExternalCommand::Kind::kNone;  // of action_
+  bool truth_ = true;                                                    // observation_
   python::SeedStream seeds_;
   std::unique_ptr<python::SteppedFlight> flight_;
   ExclusiveUse use_;
@@ -814,10 +841,10 @@ python::GymEpisode::Options gymOptions(const std::string& task, const std::strin
 py::dict stepInfo(const python::GymEpisode& e) {
   const InfoKeys& k = infoKeys();
   py::dict i;
-  i[k.t] = py::float_(e.flight().time_s());
-  i[k.success] = py::bool_(e.success());
+  setItem(i, k.t, py::float_(e.flight().time_s()));
+  setItem(i, k.success, py::bool_(e.success()));
   const char* f = e.failure();
-  i[k.failure] = f ? py::object(py::str(f)) : py::object(py::none());
+  setItem(i, k.failure, f ? py::object(py::str(f)) : py::object(py::none()));
   return i;
 }
 
@@ -926,20 +953,30 @@ class PyGymCore {
     return py::make_tuple(observe(), i);
   }
 
-  py::tuple step(const py::object& action_in) {
+  // The module binds it as a plain CPython method (gymStep): a step is its hot path.
+  py::tuple step(const py::handle& action_in) {
     const ExclusiveUse::Guard in_use = use_.enter("This environment");
-    const auto action = actionArray(action_in, {4}, "an action is 4 numbers in [-1, 1]");
+    // A policy's float32 array as it is; anything else through numpy's conversion.
+    const float* action =
+        python::exactArray<float>(action_in.ptr(), py::detail::npy_api::NPY_FLOAT_, 4);
+    std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> converted;
+    if (action == nullptr) {
+      converted = actionArray(action_in, {4}, "an action is 4 numbers in [-1, 1]");
+      action = converted->data();
+    }
     {
       GilRelease release;
-      episode_.step(action.data());
+      episode_.step(action);
     }
     return py::make_tuple(observe(), episode_.reward(), episode_.terminated(), episode_.truncated(),
                           stepInfo(episode_));
   }
 
-  py::array_t<float> observe() const {
-    py::array_t<float> obs(static_cast<py::ssize_t>(episode_.layout().size()));
-    episode_.observe(obs.mutable_data());
+  py::array observe() const {
+    float* o = nullptr;
+    py::array obs = python::newArray(py::detail::npy_api::NPY_FLOAT_,
+                                     static_cast<py::ssize_t>(episode_.layout().size()), 0, &o);
+    episode_.observe(o);
     return obs;
   }
 
@@ -968,13 +1005,18 @@ class PyGymCore {
 
 // N gymnasium episodes stepped at once on a thread pool, the GIL released: the core of
 // uavsim.gym's vector environments. A finished episode is reset at the next step (gymnasium's
-// next-step autoreset), with the seed the caller draws for it.
+// next-step autoreset), with a seed drawn for it by draw_seed(rngs[i]) (the environment's
+// random generators, handed to reset()). Per-environment infos become the vector's by
+// merge_infos(list, num_envs).
 class PyVectorCore {
  public:
   PyVectorCore(const PyScenario& s, int num_envs, const std::string& task,
                const std::string& action, const std::string& observation, double position_step_m,
-               int action_repeat, int threads)
-      : base_(s), source_(s.source()) {
+               int action_repeat, int threads, py::object draw_seed, py::object merge_infos)
+      : base_(s),
+        source_(s.source()),
+        draw_seed_(std::move(draw_seed)),
+        merge_infos_(std::move(merge_infos)) {
     if (num_envs < 1 || num_envs > 4096) throw py::value_error("num_envs must be 1 to 4096");
     if (threads < 0) throw py::value_error("threads must be 0 (one per core) or more");
     const python::GymEpisode::Options o =
@@ -984,22 +1026,29 @@ class PyVectorCore {
     }
     const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     pool_ = std::make_unique<python::ThreadPool>(std::min(num_envs, threads > 0 ? threads : cores));
-    extra_.resize(static_cast<std::size_t>(num_envs));
-    ended_.assign(static_cast<std::size_t>(num_envs), 0);
+    const std::size_t n = static_cast<std::size_t>(num_envs);
+    extra_.resize(n);
+    ended_.assign(n, 0);
+    seed_.assign(n, 0);
+    obs_.assign(n * static_cast<std::size_t>(width()), 0.0f);
+    reward_.assign(n, 0.0);
+    terminated_.assign(n, 0);
+    truncated_.assign(n, 0);
   }
 
   std::size_t size() const { return episodes_.size(); }
   const python::GymEpisode& episode(std::size_t i) const { return *episodes_.at(i); }
 
   // seeds: one episode seed per environment; options: None or a list of one options dict (or
-  // None) per environment.
+  // None) per environment; rngs: one generator per environment for its autoresets' seeds.
   py::tuple reset(
       const py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>& seeds,
-      const py::list& options) {
+      const py::list& options, const py::list& rngs) {
     const ExclusiveUse::Guard in_use = use_.enter("This vector environment");
     const std::size_t n = size();
-    if (seeds.ndim() != 1 || static_cast<std::size_t>(seeds.shape(0)) != n || options.size() != n) {
-      throw py::value_error("reset takes one seed and one options entry per environment");
+    if (seeds.ndim() != 1 || static_cast<std::size_t>(seeds.shape(0)) != n || options.size() != n ||
+        rngs.size() != n) {
+      throw py::value_error("reset takes one seed, options entry and generator per environment");
     }
     std::vector<EpisodeChoice> choices;
     for (std::size_t i = 0; i < n; ++i) {
@@ -1015,66 +1064,88 @@ class PyVectorCore {
         ended_[i] = 0;
       });
     }
+    rngs_ = rngs;
     py::list infos;
     for (std::size_t i = 0; i < n; ++i) infos.append(resetInfo(*source_, runs[i]));
     return py::make_tuple(observations(), infos);
   }
 
   // actions (N, 4). The environments whose episode ended at the last step are reset instead of
-  // stepped (next-step autoreset), each with its entry of seeds (N,; the others unread; None
-  // when none ended). Returns (obs, rewards, terminated, truncated, infos): infos is None unless
-  // an episode ended or began at this step, then a list of one dict (or None) per environment.
-  py::tuple step(const py::object& actions_in, const py::object& seeds) {
+  // stepped (next-step autoreset). Returns (obs, rewards, terminated, truncated, infos): infos
+  // empty unless an episode ended or began at this step, then merge_infos' of one dict (or
+  // None) per environment. The module binds it as a plain CPython method (vectorStep).
+  py::tuple step(const py::handle& actions_in) {
     const ExclusiveUse::Guard in_use = use_.enter("This vector environment");
     const std::size_t n = size();
-    const auto actions =
-        actionArray(actions_in, {static_cast<py::ssize_t>(n), 4},
-                    "actions are " + std::to_string(n) + " x 4 numbers in [-1, 1] (num_envs, 4)");
-    const bool resets = std::find(ended_.begin(), ended_.end(), 1) != ended_.end();
-    std::vector<std::uint64_t> seed(n, 0);
-    if (resets) {
-      if (seeds.is_none()) throw py::value_error("an episode ended: step() needs its seed");
-      const auto s = seeds.cast<py::array_t<std::uint64_t, py::array::forcecast>>();
-      if (s.size() != static_cast<py::ssize_t>(n)) {
-        throw py::value_error("one seed per environment");
-      }
-      std::copy(s.data(), s.data() + n, seed.begin());
+    const py::ssize_t rows = static_cast<py::ssize_t>(n);
+    const float* a =
+        python::exactArray<float>(actions_in.ptr(), py::detail::npy_api::NPY_FLOAT_, rows, 4);
+    std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> converted;
+    if (a == nullptr) {
+      converted =
+          actionArray(actions_in, {rows, 4},
+                      "actions are " + std::to_string(n) + " x 4 numbers in [-1, 1] (num_envs, 4)");
+      a = converted->data();
     }
-    py::array_t<float> obs({static_cast<py::ssize_t>(n), width()});
-    py::array_t<double> rewards(static_cast<py::ssize_t>(n));
-    py::array_t<bool> terminated(static_cast<py::ssize_t>(n));
-    py::array_t<bool> truncated(static_cast<py::ssize_t>(n));
-    const float* a = actions.data();
-    float* o = obs.mutable_data();
-    double* r = rewards.mutable_data();
-    bool* te = terminated.mutable_data();
-    bool* tr = truncated.mutable_data();
-    const std::size_t k = static_cast<std::size_t>(width());
+    const bool resets = std::find(ended_.begin(), ended_.end(), 1) != ended_.end();
     std::vector<std::optional<sim::MonteCarloRun>> began(resets ? n : 0);
+    if (resets) {
+      if (rngs_.size() != n) throw std::logic_error("call reset() before step()");
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ended_[i]) seed_[i] = draw_seed_(rngs_[i]).cast<std::uint64_t>();
+      }
+    }
+    const std::size_t k = static_cast<std::size_t>(width());
     std::atomic<bool> any_ended{false};
+    const auto job = [&](std::size_t i) {
+      python::GymEpisode& e = *episodes_[i];
+      if (ended_[i]) {
+        EpisodeChoice c;
+        c.seed = seed_[i];
+        c.extra = extra_[i];
+        began[i] = python::episodeRun(*source_, c);
+        e.reset(std::move(began[i]->scenario));
+        reward_[i] = 0.0;
+      } else {
+        e.step(a + 4 * i);
+        reward_[i] = e.reward();
+      }
+      e.observe(obs_.data() + k * i);
+      terminated_[i] = e.terminated();
+      truncated_[i] = e.truncated();
+      ended_[i] = e.ended();
+      if (ended_[i]) any_ended = true;
+    };
+    // The other threads step while this one makes the outputs (numpy needs the GIL).
+    pool_->start(n, job);
+    float* obs_out = nullptr;
+    double* reward_out = nullptr;
+    bool* terminated_out = nullptr;
+    bool* truncated_out = nullptr;
+    py::array obs, rewards, terminated, truncated;
+    try {
+      using api = py::detail::npy_api;
+      obs = python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out);
+      rewards = python::newArray(api::NPY_DOUBLE_, rows, 0, &reward_out);
+      terminated = python::newArray(api::NPY_BOOL_, rows, 0, &terminated_out);
+      truncated = python::newArray(api::NPY_BOOL_, rows, 0, &truncated_out);
+    } catch (...) {
+      try {  // the job refers to this frame: it ends first
+        GilRelease release;
+        pool_->finish();
+      } catch (...) {
+      }
+      throw;
+    }
     {
       GilRelease release;
-      pool_->run(n, [&](std::size_t i) {
-        python::GymEpisode& e = *episodes_[i];
-        if (ended_[i]) {
-          EpisodeChoice c;
-          c.seed = seed[i];
-          c.extra = extra_[i];
-          began[i] = python::episodeRun(*source_, c);
-          e.reset(std::move(began[i]->scenario));
-          r[i] = 0.0;
-        } else {
-          e.step(a + 4 * i);
-          r[i] = e.reward();
-        }
-        e.observe(o + k * i);
-        te[i] = e.terminated();
-        tr[i] = e.truncated();
-        ended_[i] = e.ended();
-        if (ended_[i]) any_ended = true;
-      });
+      pool_->finish();
     }
-    py::object infos = py::none();
+    std::copy(obs_.begin(), obs_.end(), obs_out);
+    std::copy(reward_.begin(), reward_.end(), reward_out);
+    std::copy(terminated_.begin(), terminated_.end(), terminated_out);
+    std::copy(truncated_.begin(), truncated_.end(), truncated_out);
+    py::object infos;
     if (resets || any_ended) {
       py::list list;
       for (std::size_t i = 0; i < n; ++i) {
@@ -1088,7 +1159,9 @@ class PyVectorCore {
           list.append(py::none());
         }
       }
-      infos = list;
+      infos = merge_infos_(list, n);
+    } else {
+      infos = py::dict();
     }
     return py::make_tuple(obs, rewards, terminated, truncated, infos);
   }
@@ -1110,9 +1183,18 @@ class PyVectorCore {
 
   PyScenario base_;
   std::shared_ptr<const sim::MonteCarloSource> source_;
+  py::object draw_seed_;
+  py::object merge_infos_;
+  py::list rngs_;
   std::vector<std::unique_ptr<python::GymEpisode>> episodes_;
   std::vector<std::vector<sim::Override>> extra_;
   std::vector<char> ended_;  // per environment: its episode ended, to be reset at the next step
+  std::vector<std::uint64_t> seed_;  // per environment: the seed of its autoreset
+  // A step's outputs, written by the threads (per environment), copied to numpy's arrays.
+  std::vector<float> obs_;
+  std::vector<double> reward_;
+  std::vector<char> terminated_;
+  std::vector<char> truncated_;
   std::unique_ptr<python::ThreadPool> pool_;
   ExclusiveUse use_;
 
@@ -1160,6 +1242,49 @@ py::dict episodeGeometry(const python::SteppedFlight& f) {
   g["radius_m"] = s.vehicle.collision_radius_m;
   return g;
 }
+
+// Env.step, _GymCore.step and _VectorCore.step as plain CPython methods (fast_call.h: a step's C++
+// costs about what pybind11's dispatcher would add).
+PyObject* envStep(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return python::translated([&] {
+    PyObject* action = python::oneArgument("step", "action", args, nargs, kwnames);
+    return python::selfOf<PyEnv>(self).step(action ? action : Py_None);
+  });
+}
+
+PyObject* gymStep(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return python::translated([&] {
+    PyObject* action = python::oneArgument("step", "action", args, nargs, kwnames);
+    if (action == nullptr) throw py::type_error("step() needs its action");
+    return python::selfOf<PyGymCore>(self).step(action);
+  });
+}
+
+PyObject* vectorStep(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return python::translated([&] {
+    PyObject* actions = python::oneArgument("step", "actions", args, nargs, kwnames);
+    if (actions == nullptr) throw py::type_error("step() needs its actions");
+    return python::selfOf<PyVectorCore>(self).step(actions);
+  });
+}
+
+// Through void(*)(void): CPython's documented cast of a METH_FASTCALL function.
+PyMethodDef kEnvStep = {
+    "step", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(envStep)),
+    METH_FASTCALL | METH_KEYWORDS,
+    "step($self, /, action=None)\n--\n\nOne control period; returns (observation, reward, "
+    "terminated, truncated, info). Raises ValueError for an action that is not 4 finite "
+    "numbers, RuntimeError after the end"};
+PyMethodDef kGymStep = {
+    "step", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(gymStep)),
+    METH_FASTCALL | METH_KEYWORDS,
+    "step($self, /, action)\n--\n\nOne step of the episode: (observation, reward, "
+    "terminated, truncated, info)"};
+PyMethodDef kVectorStep = {
+    "step", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(vectorStep)),
+    METH_FASTCALL | METH_KEYWORDS,
+    "step($self, /, actions)\n--\n\nOne step of every environment: (observations, rewards, "
+    "terminated, truncated, infos)"};
 
 }  // namespace
 
@@ -1313,10 +1438,6 @@ PYBIND11_MODULE(_core, m) {
            "new episode from the scenario's monte_carlo distribution; seed restarts the draws. "
            "options: batch_run=k flies run k of the batch exactly, sample=False the scenario "
            "as loaded (uavsim.run's flight), set={key: value} --set values on top")
-      .def("step", &PyEnv::step, py::arg("action") = py::none(),
-           "One control period; returns (observation, reward, terminated, truncated, info). "
-           "Raises ValueError for an action that is not 4 finite numbers, RuntimeError after "
-           "the end")
       .def("result", &PyEnv::result, "The flight so far as a Result (whole once ended)")
       .def(py::pickle(
           [](const PyEnv& e) {
@@ -1334,7 +1455,6 @@ PYBIND11_MODULE(_core, m) {
            py::arg("scenario"), py::arg("task"), py::arg("action"), py::arg("observation"),
            py::arg("position_step_m"), py::arg("action_repeat"))
       .def("reset", &PyGymCore::reset, py::arg("episode_seed"), py::arg("options"))
-      .def("step", &PyGymCore::step, py::arg("action"))
       .def("observe", &PyGymCore::observe)
       .def("result", &PyGymCore::result)
       .def_property_readonly("observation_layout",
@@ -1362,16 +1482,18 @@ PYBIND11_MODULE(_core, m) {
           },
           py::arg("width"), py::arg("height"));
 
+  python::addMethod(m.attr("Env"), &kEnvStep);
+  python::addMethod(m.attr("_GymCore"), &kGymStep);
+
   py::class_<PyVectorCore>(m, "_VectorCore",
                            "The C++ side of a uavsim.gym vector environment: N episodes "
                            "stepped on threads with the GIL released")
       .def(py::init<const PyScenario&, int, const std::string&, const std::string&,
-                    const std::string&, double, int, int>(),
+                    const std::string&, double, int, int, py::object, py::object>(),
            py::arg("scenario"), py::arg("num_envs"), py::arg("task"), py::arg("action"),
            py::arg("observation"), py::arg("position_step_m"), py::arg("action_repeat"),
-           py::arg("threads"))
-      .def("reset", &PyVectorCore::reset, py::arg("seeds"), py::arg("options"))
-      .def("step", &PyVectorCore::step, py::arg("actions"), py::arg("seeds") = py::none())
+           py::arg("threads"), py::arg("draw_seed"), py::arg("merge_infos"))
+      .def("reset", &PyVectorCore::reset, py::arg("seeds"), py::arg("options"), py::arg("rngs"))
       .def_property_readonly("threads", &PyVectorCore::threads)
       .def_property_readonly("helped_share", &PyVectorCore::helpedShare)
       .def_property_readonly("scenario", &PyVectorCore::scenario)
@@ -1400,6 +1522,8 @@ PYBIND11_MODULE(_core, m) {
             return topView(c.episode(i).flight().scenario().world, width, height);
           },
           py::arg("index"), py::arg("width"), py::arg("height"));
+
+  python::addMethod(m.attr("_VectorCore"), &kVectorStep);
 
   m.def(
       "load_scenario",

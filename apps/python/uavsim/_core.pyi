@@ -1,6 +1,6 @@
 """Type stubs of uavsim._core, the C++ part of the package uavsim (re-exported by it)."""
 from os import PathLike
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 import numpy as np
 import numpy.typing as npt
@@ -105,11 +105,12 @@ class _GymCore:
 class _VectorCore:
     def __init__(self, scenario: Scenario, num_envs: int, task: str, action: str,
                  observation: str, position_step_m: float, action_repeat: int,
-                 threads: int) -> None: ...
-    def reset(self, seeds: npt.ArrayLike, options: list[dict[str, Any] | None]
-              ) -> tuple[npt.NDArray[np.float32], list[dict[str, Any]]]: ...
-    def step(self, actions: npt.ArrayLike, seeds: npt.ArrayLike | None = None
-             ) -> tuple[Any, ...]: ...
+                 threads: int, draw_seed: Callable[[Any], int],
+                 merge_infos: Callable[[list[dict[str, Any] | None], int], dict[str, Any]]
+                 ) -> None: ...
+    def reset(self, seeds: npt.ArrayLike, options: list[dict[str, Any] | None],
+              rngs: list[Any]) -> tuple[npt.NDArray[np.float32], list[dict[str, Any]]]: ...
+    def step(self, actions: npt.ArrayLike) -> tuple[Any, ...]: ...
     @property
     def threads(self) -> int: ...
     @property

@@ -60,6 +60,23 @@ def _episode_seed(rng: np.random.Generator) -> int:
     return int(rng.integers(0, 2**64, dtype=np.uint64))
 
 
+def _merge_infos(env_infos, num_envs: int) -> dict[str, Any]:
+    """Per-environment dicts (or None) as gymnasium's vector infos: one array per key and
+    a "_key" mask of the environments that have it."""
+    infos: dict[str, Any] = {}
+    for i, info in enumerate(env_infos):
+        for key, value in (info or {}).items():
+            if key not in infos:
+                dtype = {"t": np.float64, "success": bool, "seed": np.uint64}.get(key, object)
+                infos[key] = np.zeros(num_envs, dtype=dtype)
+                if dtype is object:
+                    infos[key][:] = None
+                infos["_" + key] = np.zeros(num_envs, dtype=bool)
+            infos[key][i] = value
+            infos["_" + key][i] = True
+    return infos
+
+
 class _Spaces:
     """What the task's core says of its observation and action (shared by both kinds of env)."""
 
@@ -140,6 +157,10 @@ class FlightEnv(_Spaces, gymnasium.Env):
         self._render_size = int(render_size)
         self._view: TopView | None = None
         self._started = False
+        if render_mode is None and type(self).step is FlightEnv.step:
+            # Nothing to record: step() is the core's, without a Python frame (a step's
+            # C++ is a microsecond or two). A subclass's own step() is left as it is.
+            self.step = self._core.step
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """A new episode: a draw from the scenario's monte_carlo distribution (seed restarts
@@ -228,7 +249,8 @@ class FlightVectorEnv(_Spaces, VectorEnv):
         loaded = _scenario(scenario if scenario is not None
                            else scenario_path(self.default_scenario), set)
         self._core = _core._VectorCore(loaded, int(num_envs), self.task, action, observation,
-                                       float(position_step_m), int(action_repeat), int(threads))
+                                       float(position_step_m), int(action_repeat), int(threads),
+                                       _episode_seed, _merge_infos)
         self.num_envs = int(num_envs)
         self._set_spaces(self._core)
         self.single_observation_space = self._single_observation_space
@@ -238,9 +260,11 @@ class FlightVectorEnv(_Spaces, VectorEnv):
         self.render_mode = render_mode
         self._render_size = int(render_size)
         self._rngs: list[np.random.Generator | None] = [None] * self.num_envs
-        self._pending: np.ndarray | None = None  # environments to reset at the next step
         self._views: list[TopView | None] = [None] * self.num_envs
         self._started = False
+        if render_mode is None and type(self).step is FlightVectorEnv.step:
+            # Nothing to record: step() is the core's, without a Python frame.
+            self.step = self._core.step
 
     @property
     def threads(self) -> int:
@@ -270,52 +294,27 @@ class FlightVectorEnv(_Spaces, VectorEnv):
         self._np_random = self._rngs[0]
         per_env = self._options_per_env(options)
         episode_seeds = np.array([_episode_seed(rng) for rng in self._rngs], dtype=np.uint64)
-        obs, env_infos = self._core.reset(episode_seeds, per_env)
-        infos = self._merge(env_infos)
-        self._pending = None
+        obs, env_infos = self._core.reset(episode_seeds, per_env, self._rngs)
+        infos = _merge_infos(env_infos, self.num_envs)
         self._started = True
         self._views = [None] * self.num_envs
         return obs, infos
 
     def step(self, actions):
         """Steps every environment (those that finished at the last step are reset instead:
-        their observation is the new episode's first, reward 0). infos is empty unless an
-        episode ended (its t, success, failure) or began (its seed, batch_run, sampled) at this
-        step, each key with its "_key" mask."""
-        seeds = None
-        if self._pending is not None:
-            seeds = np.zeros(self.num_envs, dtype=np.uint64)
-            for i in self._pending:
-                seeds[i] = _episode_seed(self._rngs[i])
-                self._views[i] = None
-        obs, rewards, terminated, truncated, env_infos = self._core.step(actions, seeds)
-        self._pending = None
+        their observation is the new episode's first, reward 0, its seed drawn from the
+        environment's np_random). infos is empty unless an episode ended (its t, success,
+        failure) or began (its seed, batch_run, sampled) at this step, each key with its
+        "_key" mask."""
+        out = self._core.step(actions)
         if self.render_mode is not None:
+            began = out[4].get("_seed")
             for i, view in enumerate(self._views):
-                if view is not None:
+                if began is not None and began[i]:
+                    self._views[i] = None
+                elif view is not None:
                     view.record(self._core.vehicle_state(i))
-        if env_infos is None:
-            return obs, rewards, terminated, truncated, {}
-        ended = np.flatnonzero(terminated | truncated)
-        if len(ended):
-            self._pending = ended
-        return obs, rewards, terminated, truncated, self._merge(env_infos)
-
-    def _merge(self, env_infos) -> dict[str, Any]:
-        """Per-environment dicts (or None) as gymnasium's vector infos: one array per key and
-        a "_key" mask of the environments that have it."""
-        infos: dict[str, Any] = {}
-        for i, info in enumerate(env_infos):
-            for key, value in (info or {}).items():
-                if key not in infos:
-                    dtype = {"t": np.float64, "success": bool, "seed": np.uint64}.get(key, object)
-                    infos[key] = np.zeros(self.num_envs, dtype=dtype)
-                    if dtype is object:
-                        infos[key][:] = None
-                    infos["_" + key] = np.zeros(self.num_envs, dtype=bool)
-                infos[key][i] = value
-                infos["_" + key][i] = True
-        return infos
+        return out
 
     def render(self):
         """A tuple of one RGB frame per environment (rgb_array)."""
