@@ -1028,12 +1028,11 @@ class PyVectorCore {
     pool_ = std::make_unique<python::ThreadPool>(std::min(num_envs, threads > 0 ? threads : cores));
     const std::size_t n = static_cast<std::size_t>(num_envs);
     extra_.resize(n);
-    ended_.assign(n, 0);
-    seed_.assign(n, 0);
-    obs_.assign(n * static_cast<std::size_t>(width()), 0.0f);
-    reward_.assign(n, 0.0);
-    terminated_.assign(n, 0);
-    truncated_.assign(n, 0);
+    slots_.resize(n);
+    obs_stride_ = (static_cast<std::size_t>(width()) + kLineFloats - 1) / kLineFloats * kLineFloats;
+    obs_.assign(n * obs_stride_ + kLineFloats, 0.0f);
+    const std::size_t misaligned = reinterpret_cast<std::uintptr_t>(obs_.data()) % 64;
+    obs_base_ = obs_.data() + (misaligned == 0 ? 0 : (64 - misaligned) / sizeof(float));
   }
 
   std::size_t size() const { return episodes_.size(); }
@@ -1061,7 +1060,7 @@ class PyVectorCore {
       pool_->run(n, [&](std::size_t i) {
         runs[i] = python::episodeRun(*source_, choices[i]);
         episodes_[i]->reset(std::move(runs[i].scenario));
-        ended_[i] = 0;
+        slots_[i].ended = 0;
       });
     }
     rngs_ = rngs;
@@ -1087,34 +1086,36 @@ class PyVectorCore {
                       "actions are " + std::to_string(n) + " x 4 numbers in [-1, 1] (num_envs, 4)");
       a = converted->data();
     }
-    const bool resets = std::find(ended_.begin(), ended_.end(), 1) != ended_.end();
+    const bool resets =
+        std::any_of(slots_.begin(), slots_.end(), [](const Slot& o) { return o.ended != 0; });
     std::vector<std::optional<sim::MonteCarloRun>> began(resets ? n : 0);
     if (resets) {
       if (rngs_.size() != n) throw std::logic_error("call reset() before step()");
       for (std::size_t i = 0; i < n; ++i) {
-        if (ended_[i]) seed_[i] = draw_seed_(rngs_[i]).cast<std::uint64_t>();
+        if (slots_[i].ended) slots_[i].seed = draw_seed_(rngs_[i]).cast<std::uint64_t>();
       }
     }
     const std::size_t k = static_cast<std::size_t>(width());
     std::atomic<bool> any_ended{false};
     const auto job = [&](std::size_t i) {
       python::GymEpisode& e = *episodes_[i];
-      if (ended_[i]) {
+      Slot& out = slots_[i];
+      if (out.ended) {
         EpisodeChoice c;
-        c.seed = seed_[i];
+        c.seed = out.seed;
         c.extra = extra_[i];
         began[i] = python::episodeRun(*source_, c);
         e.reset(std::move(began[i]->scenario));
-        reward_[i] = 0.0;
+        out.reward = 0.0;
       } else {
         e.step(a + 4 * i);
-        reward_[i] = e.reward();
+        out.reward = e.reward();
       }
-      e.observe(obs_.data() + k * i);
-      terminated_[i] = e.terminated();
-      truncated_[i] = e.truncated();
-      ended_[i] = e.ended();
-      if (ended_[i]) any_ended = true;
+      e.observe(obs_base_ + obs_stride_ * i);
+      out.terminated = e.terminated();
+      out.truncated = e.truncated();
+      out.ended = e.ended();
+      if (out.ended) any_ended = true;
     };
     // The other threads step while this one makes the outputs (numpy needs the GIL).
     pool_->start(n, job);
@@ -1141,10 +1142,13 @@ class PyVectorCore {
       GilRelease release;
       pool_->finish();
     }
-    std::copy(obs_.begin(), obs_.end(), obs_out);
-    std::copy(reward_.begin(), reward_.end(), reward_out);
-    std::copy(terminated_.begin(), terminated_.end(), terminated_out);
-    std::copy(truncated_.begin(), truncated_.end(), truncated_out);
+    for (std::size_t i = 0; i < n; ++i) {
+      const float* o = obs_base_ + obs_stride_ * i;
+      std::copy(o, o + k, obs_out + k * i);
+      reward_out[i] = slots_[i].reward;
+      terminated_out[i] = slots_[i].terminated != 0;
+      truncated_out[i] = slots_[i].truncated != 0;
+    }
     py::object infos;
     if (resets || any_ended) {
       py::list list;
@@ -1153,7 +1157,7 @@ class PyVectorCore {
           py::dict d = stepInfo(*episodes_[i]);
           for (const auto& [key, value] : resetInfo(*source_, *began[i])) d[key] = value;
           list.append(d);
-        } else if (ended_[i]) {
+        } else if (slots_[i].ended) {
           list.append(stepInfo(*episodes_[i]));
         } else {
           list.append(py::none());
@@ -1188,13 +1192,20 @@ class PyVectorCore {
   py::list rngs_;
   std::vector<std::unique_ptr<python::GymEpisode>> episodes_;
   std::vector<std::vector<sim::Override>> extra_;
-  std::vector<char> ended_;  // per environment: its episode ended, to be reset at the next step
-  std::vector<std::uint64_t> seed_;  // per environment: the seed of its autoreset
-  // A step's outputs, written by the threads (per environment), copied to numpy's arrays.
-  std::vector<float> obs_;
-  std::vector<double> reward_;
-  std::vector<char> terminated_;
-  std::vector<char> truncated_;
+  // A step's outputs, written by the threads (per environment, each on cache lines of its
+  // own: two threads writing one line pass it back and forth), copied to numpy's arrays.
+  struct alignas(64) Slot {
+    double reward = 0.0;
+    std::uint64_t seed = 0;  // of its autoreset
+    char terminated = 0;
+    char truncated = 0;
+    char ended = 0;  // its episode ended, to be reset at the next step
+  };
+  static constexpr std::size_t kLineFloats = 64 / sizeof(float);
+  std::vector<Slot> slots_;
+  std::vector<float> obs_;     // the observations, from obs_base_ (64-byte aligned) on
+  float* obs_base_ = nullptr;  // environment i's at obs_base_ + obs_stride_ * i
+  std::size_t obs_stride_ = 0;
   std::unique_ptr<python::ThreadPool> pool_;
   ExclusiveUse use_;
 

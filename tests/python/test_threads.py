@@ -173,6 +173,19 @@ def test_first_numpy_use_from_two_threads():
     assert "z [10.0, 10.0]" in out
 
 
+def test_vector_cores_dropped_as_soon_as_made_end_their_threads():
+    # A pool thread that started only after its pool began to close took the closing signal
+    # for its starting point and waited for the next job for ever: the destructor's join hung.
+    rc, out = child("""
+        s = uavsim.load_scenario(HOVER)
+        for _ in range(200):
+            uavsim._core._VectorCore(s, 2, "goto", "position", "truth", 2.0, 1, 2, None, None)
+        print("dropped 200")
+    """, timeout=30)
+    assert rc == 0, out
+    assert "dropped 200" in out
+
+
 def test_a_daemon_thread_stepping_at_exit_ends_cleanly():
     rc, out = child("""
         import numpy as np
