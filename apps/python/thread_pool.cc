@@ -1,5 +1,6 @@
 #include "apps/python/thread_pool.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace uavsim::python {
@@ -25,8 +26,9 @@ std::uint32_t tagOf(std::uint64_t claim) { return static_cast<std::uint32_t>(cla
 
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) {
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
+ThreadPool::ThreadPool(int threads)
+    : chunks_(std::make_unique<Chunk[]>(static_cast<std::size_t>(std::max(threads, 1)))) {
+  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -36,26 +38,32 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-std::size_t ThreadPool::drain(std::uint32_t tag) {
+std::size_t ThreadPool::drain(std::uint32_t tag, std::size_t thread) {
   std::size_t ran = 0;
-  std::uint64_t claim = claim_.load(std::memory_order_acquire);
-  for (;;) {
-    const std::uint64_t next = claim & kIndexMask;
-    if (tagOf(claim) != tag || next >= ((claim >> 16) & kIndexMask)) return ran;
-    if (!claim_.compare_exchange_weak(claim, claim + 1, std::memory_order_acq_rel)) continue;
-    // The job cannot change before this index finishes: its fields are the tag's.
-    try {
-      function_(context_, next);
-    } catch (...) {
-      errors_[next] = std::current_exception();
+  const std::size_t chunks = workers_.size() + 1;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::atomic<std::uint64_t>& chunk = chunks_[(thread + c) % chunks].claim;
+    std::uint64_t claim = chunk.load(std::memory_order_acquire);
+    for (;;) {
+      const std::uint64_t next = claim & kIndexMask;
+      if (tagOf(claim) != tag || next >= ((claim >> 16) & kIndexMask)) break;
+      if (!chunk.compare_exchange_weak(claim, claim + 1, std::memory_order_acq_rel)) continue;
+      // The job cannot change before this index finishes: its fields are the tag's.
+      try {
+        function_(context_, next);
+      } catch (...) {
+        errors_[next] = std::current_exception();
+      }
+      ++ran;
+      claim = chunk.load(std::memory_order_acquire);
     }
-    ++ran;
-    if (left_.fetch_sub(1) == 1) left_.notify_all();
-    claim = claim_.load(std::memory_order_acquire);
   }
+  // Once, not per index: the caller waiting spins on left_, and each write took its line.
+  if (ran > 0 && left_.fetch_sub(ran) == ran) left_.notify_all();
+  return ran;
 }
 
-void ThreadPool::work() {
+void ThreadPool::work(std::size_t thread) {
   std::uint32_t seen = 0;  // the tag at construction: a thread starting late still sees the
                            // first job, or the destructor's tag
   while (true) {
@@ -67,7 +75,7 @@ void ThreadPool::work() {
     }
     if (stop_.load()) return;
     seen = tagOf(claim_.load());
-    helped_.fetch_add(drain(seen));
+    helped_.fetch_add(drain(seen, thread));
   }
 }
 
@@ -100,16 +108,22 @@ void ThreadPool::startRaw(std::size_t n, Function function, void* context) {
   n_ = n;
   if (shared_) {
     ++tag_;
-    claim_.store((static_cast<std::uint64_t>(tag_) << 32) | (static_cast<std::uint64_t>(n) << 16));
-    // The store published function_, context_, errors_ and left_ (sequentially consistent, as
-    // the sleepers' count: a worker counts itself asleep, then looks at claim_ once more).
+    const std::uint64_t tag = static_cast<std::uint64_t>(tag_) << 32;
+    const std::size_t chunks = workers_.size() + 1;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      chunks_[c].claim.store(tag | (n * (c + 1) / chunks) << 16 | n * c / chunks);
+    }
+    claim_.store(tag);
+    // The store published function_, context_, errors_, left_ and the chunks (sequentially
+    // consistent, as the sleepers' count: a worker counts itself asleep, then looks at claim_
+    // once more).
     if (sleepers_.load() > 0) claim_.notify_all();
   }
 }
 
 void ThreadPool::finish() {
   if (shared_) {
-    drain(tag_);
+    drain(tag_, 0);
     if (!spinUntil([&] { return left_.load() == 0; })) {
       for (std::size_t left = left_.load(); left != 0; left = left_.load()) left_.wait(left);
     }

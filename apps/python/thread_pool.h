@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -59,28 +60,39 @@ class ThreadPool {
  private:
   using Function = void (*)(void*, std::size_t);
   void startRaw(std::size_t n, Function function, void* context);
-  void work();
-  // Claims and runs the indices of the job of generation `tag` while any are left.
-  std::size_t drain(std::uint32_t tag);
+  void work(std::size_t thread);
+  // Claims and runs the indices of the job of generation `tag` while any are left: those of
+  // the thread's own chunk first, then the others'.
+  std::size_t drain(std::uint32_t tag, std::size_t thread);
 
-  // claim_ packs the job's generation (bits 32..63), its index count (16..31) and the next
-  // index to run (0..15): a thread claims an index with one compare-and-swap that also checks
-  // the job is still the one it woke for, so a thread late for a job never touches the next.
+  // Each thread has a chunk of a job's indices (the caller the first): the same flights
+  // every step, whose state stays in that core's cache (taken by whichever thread came first,
+  // a flight's state moved between the cores at every step). A thread out of work takes from
+  // the others' chunks. A chunk's claim packs the job's generation (bits 32..63), the chunk's
+  // end (16..31) and its next index (0..15): a thread claims an index with one
+  // compare-and-swap that also checks the job is still the one it woke for, so a thread late
+  // for a job never touches the next. claim_ holds the generation the threads wait on.
   static constexpr std::uint64_t kIndexMask = 0xffff;
-  std::atomic<std::uint64_t> claim_{0};
+  struct alignas(64) Chunk {
+    std::atomic<std::uint64_t> claim{0};
+  };
+  std::unique_ptr<Chunk[]> chunks_;
+  alignas(64) std::atomic<std::uint64_t> claim_{0};
   Function function_ = nullptr;  // the job's, written before claim_ publishes it
   void* context_ = nullptr;
-  std::vector<std::exception_ptr> errors_;  // per index, of the job running
-  std::atomic<std::size_t> left_{0};        // indices not finished; the caller waits on it
-  std::atomic<int> sleepers_{0};            // workers waiting on claim_ (none: no wake-up)
+  std::vector<std::exception_ptr> errors_;        // per index, of the job running
+  alignas(64) std::atomic<std::size_t> left_{0};  // indices not finished; the caller waits
+  std::atomic<int> sleepers_{0};                  // workers waiting on claim_ (none: no wake-up)
   std::atomic<bool> stop_{false};
-  std::uint32_t tag_ = 0;  // the generation of the last job handed to the other threads
-  std::size_t n_ = 0;      // the last job's indices
-  bool shared_ = false;    // the last job was handed to the other threads
-  std::vector<std::thread> workers_;
-  std::uint64_t indices_ = 0;             // run so far, by every thread
-  std::atomic<std::uint64_t> helped_{0};  // ... of them by the workers
-  std::uint64_t window_calls_ = 0;        // calls of the window being measured, with the others
+  std::atomic<std::uint64_t> helped_{0};  // indices the workers ran
+  // Below: the caller's alone, on lines the threads do not read (its writes each step would
+  // take them from the spinning threads).
+  alignas(64) std::vector<std::thread> workers_;
+  std::uint32_t tag_ = 0;           // the generation of the last job handed to the other threads
+  std::size_t n_ = 0;               // the last job's indices
+  bool shared_ = false;             // the last job was handed to the other threads
+  std::uint64_t indices_ = 0;       // run so far, by every thread
+  std::uint64_t window_calls_ = 0;  // calls of the window being measured, with the others
   std::uint64_t window_indices_ = 0;
   std::uint64_t window_helped_start_ = 0;
   std::uint64_t alone_left_ = 0;  // calls still to run alone

@@ -1088,7 +1088,7 @@ class PyVectorCore {
     }
     const bool resets =
         std::any_of(slots_.begin(), slots_.end(), [](const Slot& o) { return o.ended != 0; });
-    std::vector<std::optional<sim::MonteCarloRun>> began(resets ? n : 0);
+    began_.assign(resets ? n : 0, std::nullopt);
     if (resets) {
       if (rngs_.size() != n) throw std::logic_error("call reset() before step()");
       for (std::size_t i = 0; i < n; ++i) {
@@ -1096,29 +1096,16 @@ class PyVectorCore {
       }
     }
     const std::size_t k = static_cast<std::size_t>(width());
-    std::atomic<bool> any_ended{false};
-    const auto job = [&](std::size_t i) {
-      python::GymEpisode& e = *episodes_[i];
-      Slot& out = slots_[i];
-      if (out.ended) {
-        EpisodeChoice c;
-        c.seed = out.seed;
-        c.extra = extra_[i];
-        began[i] = python::episodeRun(*source_, c);
-        e.reset(std::move(began[i]->scenario));
-        out.reward = 0.0;
-      } else {
-        e.step(a + 4 * i);
-        out.reward = e.reward();
-      }
-      e.observe(obs_base_ + obs_stride_ * i);
-      out.terminated = e.terminated();
-      out.truncated = e.truncated();
-      out.ended = e.ended();
-      if (out.ended) any_ended = true;
-    };
+    job_.episodes = episodes_.data();
+    job_.slots = slots_.data();
+    job_.extra = extra_.data();
+    job_.source = source_.get();
+    job_.began = resets ? began_.data() : nullptr;
+    job_.actions = a;
+    job_.obs = obs_base_;
+    job_.obs_stride = obs_stride_;
     // The other threads step while this one makes the outputs (numpy needs the GIL).
-    pool_->start(n, job);
+    pool_->start(n, job_);
     float* obs_out = nullptr;
     double* reward_out = nullptr;
     bool* terminated_out = nullptr;
@@ -1149,13 +1136,15 @@ class PyVectorCore {
       terminated_out[i] = slots_[i].terminated != 0;
       truncated_out[i] = slots_[i].truncated != 0;
     }
+    const bool any_ended =
+        std::any_of(slots_.begin(), slots_.end(), [](const Slot& o) { return o.ended != 0; });
     py::object infos;
     if (resets || any_ended) {
       py::list list;
       for (std::size_t i = 0; i < n; ++i) {
-        if (resets && began[i]) {
+        if (resets && began_[i]) {
           py::dict d = stepInfo(*episodes_[i]);
-          for (const auto& [key, value] : resetInfo(*source_, *began[i])) d[key] = value;
+          for (const auto& [key, value] : resetInfo(*source_, *began_[i])) d[key] = value;
           list.append(d);
         } else if (slots_[i].ended) {
           list.append(stepInfo(*episodes_[i]));
@@ -1206,6 +1195,40 @@ class PyVectorCore {
   std::vector<float> obs_;     // the observations, from obs_base_ (64-byte aligned) on
   float* obs_base_ = nullptr;  // environment i's at obs_base_ + obs_stride_ * i
   std::size_t obs_stride_ = 0;
+  std::vector<std::optional<sim::MonteCarloRun>> began_;  // a step's autoresets' runs
+  // What the threads read during a step, on cache lines of its own: a job on this thread's
+  // stack shared lines with what it writes meanwhile, and each read of one cost a transfer.
+  struct alignas(64) StepJob {
+    const std::unique_ptr<python::GymEpisode>* episodes = nullptr;
+    Slot* slots = nullptr;
+    const std::vector<sim::Override>* extra = nullptr;
+    const sim::MonteCarloSource* source = nullptr;
+    std::optional<sim::MonteCarloRun>* began = nullptr;  // null: no autoreset this step
+    const float* actions = nullptr;
+    float* obs = nullptr;
+    std::size_t obs_stride = 0;
+
+    void operator()(std::size_t i) const {
+      python::GymEpisode& e = *episodes[i];
+      Slot& out = slots[i];
+      if (out.ended) {
+        EpisodeChoice c;
+        c.seed = out.seed;
+        c.extra = extra[i];
+        began[i] = python::episodeRun(*source, c);
+        e.reset(std::move(began[i]->scenario));
+        out.reward = 0.0;
+      } else {
+        e.step(actions + 4 * i);
+        out.reward = e.reward();
+      }
+      e.observe(obs + obs_stride * i);
+      out.terminated = e.terminated();
+      out.truncated = e.truncated();
+      out.ended = e.ended();
+    }
+  };
+  StepJob job_;
   std::unique_ptr<python::ThreadPool> pool_;
   ExclusiveUse use_;
 
