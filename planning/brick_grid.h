@@ -75,6 +75,20 @@ class BrickGrid {
     const Brick& b = brick(c);
     return (b.clear[c.z() & 7] >> bitIndex(c)) & 1;
   }
+  // The clear bits of the brick holding c (inside the grid), its brickIndex(c): layer z & 7, bit
+  // cellBit(c). Stays valid while the grid lives: what a walk reads for each cell of a brick.
+  const uint64_t* clearLayers(const Eigen::Vector3i& c, int64_t brick_index) const {
+    uint32_t e = table_[brick_index];
+    if (e == kUnknown) e = computeChunk(c);
+    return bricks_[e >> kPageShift][e & (kPageSize - 1)].clear.data();
+  }
+  static int cellBit(const Eigen::Vector3i& c) { return bitIndex(c); }
+  // The brick of cell c (inside the grid), in x-fastest order of 8 x 8 x 8 bricks.
+  int64_t brickIndex(const Eigen::Vector3i& c) const {
+    return (c.x() >> kBrickShift) +
+           bricks_size_.x() *
+               ((c.y() >> kBrickShift) + int64_t{bricks_size_.y()} * (c.z() >> kBrickShift));
+  }
   // Bit gridMoveSlot(dx, dy, dz) set when the cell at c + (dx, dy, dz) is inside and free (bit 13
   // is c itself).
   uint32_t freeNeighbourhood(const Eigen::Vector3i& c) const;
@@ -95,11 +109,6 @@ class BrickGrid {
   static constexpr uint32_t kUnknown = 0, kClearBrick = 1, kBlockedBrick = 2;
 
   static int bitIndex(const Eigen::Vector3i& c) { return (c.x() & 7) | ((c.y() & 7) << 3); }
-  int64_t brickIndex(const Eigen::Vector3i& c) const {
-    return (c.x() >> kBrickShift) +
-           bricks_size_.x() *
-               ((c.y() >> kBrickShift) + int64_t{bricks_size_.y()} * (c.z() >> kBrickShift));
-  }
   const Brick& brick(const Eigen::Vector3i& c) const {
     const int64_t i = brickIndex(c);
     uint32_t e = table_[i];

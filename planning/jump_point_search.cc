@@ -142,6 +142,7 @@ JumpPointSearch::JumpPointSearch(const BrickGrid& grid, const AStarOptions& opti
   tables();
   heuristic_weight_ = {kStepCost[1], kStepCost[2] - kStepCost[1], kStepCost[3] - kStepCost[2]};
   if (options.heuristic == Heuristic::kZero) heuristic_weight_ = {0, 0, 0};
+  euclidean_ = options.heuristic == Heuristic::kEuclidean;
   forced_cache_.assign(size_t{1} << kForcedCacheBits, 0);
   slots_.assign(size_t{1} << 10, 0);
   for (int a = 0; a < 3; ++a) bricks_size_[a] = (grid.size()[a] + 7) >> 3;
@@ -149,19 +150,10 @@ JumpPointSearch::JumpPointSearch(const BrickGrid& grid, const AStarOptions& opti
       static_cast<size_t>(int64_t{bricks_size_.x()} * bricks_size_.y() * bricks_size_.z()));
 }
 
-int64_t JumpPointSearch::heuristic(const Eigen::Vector3i& cell) const {
-  int a = std::abs(cell.x() - goal_.x());
-  int b = std::abs(cell.y() - goal_.y());
-  int c = std::abs(cell.z() - goal_.z());
-  if (options_.heuristic == Heuristic::kEuclidean) {
-    const double e = std::sqrt(static_cast<double>(a) * a + static_cast<double>(b) * b +
-                               static_cast<double>(c) * c);
-    return static_cast<int64_t>(e * kScale);  // floor, as AStar's
-  }
-  if (a < b) std::swap(a, b);
-  if (b < c) std::swap(b, c);
-  if (a < b) std::swap(a, b);
-  return heuristic_weight_[0] * a + heuristic_weight_[1] * b + heuristic_weight_[2] * c;
+int64_t JumpPointSearch::euclideanHeuristic(int a, int b, int c) {
+  const double e = std::sqrt(static_cast<double>(a) * a + static_cast<double>(b) * b +
+                             static_cast<double>(c) * c);
+  return static_cast<int64_t>(e * kScale);  // floor, as AStar's
 }
 
 uint32_t JumpPointSearch::forced(int move, uint32_t free) {
@@ -301,16 +293,18 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
   const int limit = kJumpLimit[static_cast<size_t>(t.order[move])];
   const uint32_t box = t.box[move];
   const uint32_t bit = 1u << move;
+  BrickCursor cursor;
   for (int n = 1;; ++n) {
     if ((free & box) != box) return false;  // the step's box is not free
-    y += step;
+    y += step;                              // inside: the box was free, the cell included
     g += step_cost;
     ++scanned_;
-    free = neighbourhood(y);
+    enter(cursor, y);
+    free = neighbourhood(cursor, y);
     // Reached before at a lower cost, or at this cost by this move: so is everything this jump
     // would reach from here.
     {
-      uint64_t& best = seen(y);
+      uint64_t& best = seen_pool_[cursor.seen_base + seenOffset(y)];
       if (g < kNotSeen) {
         const uint64_t best_g = best >> 8;
         const uint64_t g_u = static_cast<uint64_t>(g);
@@ -321,7 +315,7 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
       }
     }
     const int64_t f = g + heuristic(y);
-    if (y == goal_) {
+    if (y.x() == goal_.x() && y.y() == goal_.y() && y.z() == goal_.z()) {
       reach(y, g, f, move, parent, 0);
       return true;
     }
@@ -350,8 +344,10 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
   // Each step's cell remembers that a probe went on from it and was blocked: a later probe
   // reaching it would follow the same steps, so each cell is walked once a query.
   int move = 0;
+  BrickCursor cursor;
   while (y != goal_) {
-    uint64_t& here = seen(y);
+    enter(cursor, y);
+    uint64_t& here = seen_pool_[cursor.seen_base + seenOffset(y)];
     if (here & kProbed) break;
     here |= kProbed;
     const Eigen::Vector3i step = (goal_ - y).cwiseSign();
@@ -360,7 +356,7 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
     y += step;
     g += kStepCost[t.order[move]];
     ++scanned_;
-    free = neighbourhood(y);
+    free = neighbourhood(y);  // no record yet: the goal's brick gets none from a probe
   }
   if (y == goal_ && g < bound_) reach(y, g, g, move, parent, 0);
 }
@@ -421,13 +417,12 @@ void JumpPointSearch::expand(int32_t id) {
   for (uint32_t m = next; m != 0; m &= m - 1) jump(cell, free, std::countr_zero(m), g, id);
 }
 
-uint64_t& JumpPointSearch::newSeenBrick(uint32_t& entry, int64_t brick) {
+void JumpPointSearch::newSeenBrick(uint32_t& entry, int64_t brick) {
   const size_t slot = seen_bricks_.size();
   seen_bricks_.push_back(brick);
   if (seen_pool_.size() < (slot + 1) * 512) seen_pool_.resize((slot + 1) * 512);
   std::fill_n(seen_pool_.begin() + static_cast<std::ptrdiff_t>(slot * 512), 512, kNone);
   entry = static_cast<uint32_t>(slot + 1);
-  return seen_pool_[slot * 512];
 }
 
 void JumpPointSearch::resetQuery() {

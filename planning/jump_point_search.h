@@ -1,13 +1,16 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "planning/astar.h"
 #include "planning/brick_grid.h"
+#include "planning/huge_page_allocator.h"
 
 namespace uavsim::planning {
 
@@ -98,7 +101,18 @@ class JumpPointSearch {
   };
   static constexpr uint32_t kStartBit = 1u << 26;
 
-  int64_t heuristic(const Eigen::Vector3i& c) const;
+  // Called for every cell a jump steps through: inline, the octile sum without branches.
+  int64_t heuristic(const Eigen::Vector3i& cell) const {
+    const int a = std::abs(cell.x() - goal_.x());
+    const int b = std::abs(cell.y() - goal_.y());
+    const int c = std::abs(cell.z() - goal_.z());
+    if (euclidean_) [[unlikely]]
+      return euclideanHeuristic(a, b, c);
+    const int hi = std::max(a, std::max(b, c)), lo = std::min(a, std::min(b, c));
+    return heuristic_weight_[0] * hi + heuristic_weight_[1] * (a + b + c - hi - lo) +
+           heuristic_weight_[2] * lo;
+  }
+  static int64_t euclideanHeuristic(int a, int b, int c);
   uint32_t forced(int move, uint32_t free_neighbourhood);
   void expand(int32_t node);
   // The steps of an evenly interleaved path of the jump's moves over `offset`.
@@ -128,14 +142,38 @@ class JumpPointSearch {
   static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed;
   static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
   uint64_t& seen(const Eigen::Vector3i& c) {
-    const int64_t brick =
-        (c.x() >> 3) + bricks_size_.x() * ((c.y() >> 3) + int64_t{bricks_size_.y()} * (c.z() >> 3));
+    return seen_pool_[seenBase(grid_.brickIndex(c)) + seenOffset(c)];
+  }
+  // Where the records of a brick (BrickGrid::brickIndex: the same bricks) start in seen_pool_,
+  // the brick added when it has none yet; and a cell's place in them.
+  size_t seenBase(int64_t brick) {
     uint32_t& entry = seen_table_[static_cast<size_t>(brick)];
     if (entry == 0) newSeenBrick(entry, brick);
-    return seen_pool_[(entry - 1) * size_t{512} +
-                      static_cast<size_t>((c.x() & 7) | ((c.y() & 7) << 3) | ((c.z() & 7) << 6))];
+    return (entry - 1) * size_t{512};
   }
-  uint64_t& newSeenBrick(uint32_t& entry, int64_t brick);
+  static size_t seenOffset(const Eigen::Vector3i& c) {
+    return static_cast<size_t>((c.x() & 7) | ((c.y() & 7) << 3) | ((c.z() & 7) << 6));
+  }
+  // A walk's brick: its clear bits and records, looked up again only when a step leaves it.
+  struct BrickCursor {
+    Eigen::Vector3i brick{-1, -1, -1};
+    const uint64_t* clear = nullptr;
+    size_t seen_base = 0;
+  };
+  void enter(BrickCursor& k, const Eigen::Vector3i& c) {
+    const Eigen::Vector3i b(c.x() >> 3, c.y() >> 3, c.z() >> 3);
+    if (b.x() == k.brick.x() && b.y() == k.brick.y() && b.z() == k.brick.z()) return;
+    k.brick = b;
+    const int64_t i = grid_.brickIndex(c);
+    k.clear = grid_.clearLayers(c, i);
+    k.seen_base = seenBase(i);
+  }
+  // neighbourhood() of a cell inside the grid, in the cursor's brick.
+  uint32_t neighbourhood(const BrickCursor& k, const Eigen::Vector3i& c) const {
+    return ((k.clear[c.z() & 7] >> BrickGrid::cellBit(c)) & 1) ? (1u << 27) - 1
+                                                               : grid_.freeNeighbourhood(c);
+  }
+  void newSeenBrick(uint32_t& entry, int64_t brick);
 
   const BrickGrid& grid_;
   AStarOptions options_;
@@ -146,18 +184,19 @@ class JumpPointSearch {
   int64_t f_stop_ = 0;   // jumps of the node being expanded end where f goes above this
   int64_t f_start_ = 0;  // the start's f: the least cost the goal could have
   // cell -> node, open addressing: (cell + 1) << 32 | node index, 0 empty.
-  std::vector<uint64_t> slots_;
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> slots_;
   int slot_shift_ = 64 - 10;
-  std::vector<Node> nodes_;
-  std::vector<Entry> heap_;
+  std::vector<Node, HugePageAllocator<Node>> nodes_;
+  std::vector<Entry, HugePageAllocator<Entry>> heap_;
   std::vector<uint64_t> forced_cache_;  // (move << 27 | neighbourhood) << 32 | forced moves
   // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in seen_pool_ (0: not reached this
   // query); the slots of the bricks reached, released after each query.
   Eigen::Vector3i bricks_size_;
   ZeroedArray<uint32_t> seen_table_;
-  std::vector<uint64_t> seen_pool_;
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> seen_pool_;
   std::vector<int64_t> seen_bricks_;
   std::array<int64_t, 3> heuristic_weight_{};
+  bool euclidean_ = false;
 };
 
 }  // namespace uavsim::planning

@@ -213,6 +213,11 @@ bool LazyOccupancy::mayBeOccupied(const Eigen::Vector3i& lo_in,
 
 void LazyOccupancy::fill(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, uint8_t* out) const {
   const std::lock_guard<std::mutex> lock(mutex_);
+  fillUnlocked(lo, hi, out);
+}
+
+void LazyOccupancy::fillUnlocked(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+                                 uint8_t* out) const {
   const Eigen::Vector3i extent = hi - lo + Eigen::Vector3i::Ones();
   const Eigen::Vector3i clo = chunkOf(lo), chi = chunkOf(hi);
   for (int z = clo.z(); z <= chi.z(); ++z)
@@ -261,17 +266,9 @@ void LazyOccupancy::buildTree(Super& s) const {
   s.built = true;
   std::vector<Eigen::Vector3i> border;
   const Eigen::Vector3i& n = geometry_.size();
-  const auto isBorder = [&](const Eigen::Vector3i& c) {
-    for (int a = 0; a < 3; ++a) {
-      for (int side = -1; side <= 1; side += 2) {
-        Eigen::Vector3i m = c;
-        m[a] += side;
-        if (m[a] < 0 || m[a] >= n[a]) continue;
-        if (!occupiedUnlocked(m)) return true;
-      }
-    }
-    return false;
-  };
+  // Each chunk with a margin of one cell as bytes: the six face neighbours of a cell are then
+  // three strides away instead of a chunk lookup each.
+  std::vector<uint8_t> region;
   for (int64_t k : s.chunks) {
     const uint32_t e = chunkEntry(k);
     if (e == kEmpty) continue;
@@ -281,23 +278,26 @@ void LazyOccupancy::buildTree(Super& s) const {
         static_cast<int>(k / (int64_t{chunks_size_.x()} * chunks_size_.y())));
     const Eigen::Vector3i lo = chunk * kChunk;
     const Eigen::Vector3i hi = (lo.array() + (kChunk - 1)).min(n.array() - 1);
+    const Eigen::Vector3i rlo = (lo.array() - 1).max(0);
+    const Eigen::Vector3i rhi = (hi.array() + 1).min(n.array() - 1);
+    const Eigen::Vector3i ext = rhi - rlo + Eigen::Vector3i::Ones();
+    region.assign(static_cast<size_t>(ext.prod()), 0);
+    fillUnlocked(rlo, rhi, region.data());
+    const int64_t sy = ext.x(), sz = int64_t{ext.x()} * ext.y();
     Eigen::Vector3i c;
     for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
       for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
         for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x()) {
-          if (e == kFull) {
-            // Inside a full chunk every neighbour is occupied: only its faces can border.
-            const bool face = c.x() == lo.x() || c.x() == hi.x() || c.y() == lo.y() ||
-                              c.y() == hi.y() || c.z() == lo.z() || c.z() == hi.z();
-            if (!face) {
-              c.x() = hi.x() - 1;  // jump to the far face of this row
-              continue;
-            }
-          } else {
-            const int b = bitOf(c);
-            if (!((bits_[e - 3][static_cast<size_t>(b >> 6)] >> (b & 63)) & 1)) continue;
-          }
-          if (isBorder(c)) border.push_back(c);
+          const int64_t i = (c.x() - rlo.x()) + sy * (c.y() - rlo.y()) + sz * (c.z() - rlo.z());
+          if (!region[static_cast<size_t>(i)]) continue;
+          // A face neighbour inside the grid that is free (outside the grid does not count).
+          const bool is_border = (c.x() > 0 && !region[static_cast<size_t>(i - 1)]) ||
+                                 (c.x() + 1 < n.x() && !region[static_cast<size_t>(i + 1)]) ||
+                                 (c.y() > 0 && !region[static_cast<size_t>(i - sy)]) ||
+                                 (c.y() + 1 < n.y() && !region[static_cast<size_t>(i + sy)]) ||
+                                 (c.z() > 0 && !region[static_cast<size_t>(i - sz)]) ||
+                                 (c.z() + 1 < n.z() && !region[static_cast<size_t>(i + sz)]);
+          if (is_border) border.push_back(c);
         }
   }
   if (!border.empty()) s.tree = std::make_unique<Tree>(std::move(border));
