@@ -213,11 +213,6 @@ bool LazyOccupancy::mayBeOccupied(const Eigen::Vector3i& lo_in,
 
 void LazyOccupancy::fill(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, uint8_t* out) const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  fillUnlocked(lo, hi, out);
-}
-
-void LazyOccupancy::fillUnlocked(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
-                                 uint8_t* out) const {
   const Eigen::Vector3i extent = hi - lo + Eigen::Vector3i::Ones();
   const Eigen::Vector3i clo = chunkOf(lo), chi = chunkOf(hi);
   for (int z = clo.z(); z <= chi.z(); ++z)
@@ -282,13 +277,43 @@ void LazyOccupancy::buildTree(Super& s) const {
     const Eigen::Vector3i rhi = (hi.array() + 1).min(n.array() - 1);
     const Eigen::Vector3i ext = rhi - rlo + Eigen::Vector3i::Ones();
     region.assign(static_cast<size_t>(ext.prod()), 0);
-    fillUnlocked(rlo, rhi, region.data());
     const int64_t sy = ext.x(), sz = int64_t{ext.x()} * ext.y();
+    const auto at = [&](const Eigen::Vector3i& c) {
+      return static_cast<size_t>((c.x() - rlo.x()) + sy * (c.y() - rlo.y()) +
+                                 sz * (c.z() - rlo.z()));
+    };
     Eigen::Vector3i c;
     for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
       for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
         for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x()) {
-          const int64_t i = (c.x() - rlo.x()) + sy * (c.y() - rlo.y()) + sz * (c.z() - rlo.z());
+          const int b = bitOf(c);
+          region[at(c)] =
+              e == kFull || ((bits_[e - 3][static_cast<size_t>(b >> 6)] >> (b & 63)) & 1);
+        }
+    // The margin, a face at a time, only where a cell of the chunk's face is occupied (the others
+    // never look across it): a neighbouring chunk is computed only when a border cell needs it.
+    for (int a = 0; a < 3; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        const int face = side == 0 ? lo[a] : hi[a];
+        const int across = side == 0 ? lo[a] - 1 : hi[a] + 1;
+        if (across < 0 || across >= n[a]) continue;
+        Eigen::Vector3i flo = lo, fhi = hi;
+        flo[a] = fhi[a] = face;
+        bool any = false;
+        for (c.z() = flo.z(); c.z() <= fhi.z() && !any; ++c.z())
+          for (c.y() = flo.y(); c.y() <= fhi.y() && !any; ++c.y())
+            for (c.x() = flo.x(); c.x() <= fhi.x() && !any; ++c.x()) any = region[at(c)] != 0;
+        if (!any) continue;
+        flo[a] = fhi[a] = across;
+        for (c.z() = flo.z(); c.z() <= fhi.z(); ++c.z())
+          for (c.y() = flo.y(); c.y() <= fhi.y(); ++c.y())
+            for (c.x() = flo.x(); c.x() <= fhi.x(); ++c.x()) region[at(c)] = occupiedUnlocked(c);
+      }
+    }
+    for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
+      for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
+        for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x()) {
+          const int64_t i = static_cast<int64_t>(at(c));
           if (!region[static_cast<size_t>(i)]) continue;
           // A face neighbour inside the grid that is free (outside the grid does not count).
           const bool is_border = (c.x() > 0 && !region[static_cast<size_t>(i - 1)]) ||

@@ -90,7 +90,6 @@ class LazyOccupancy {
   uint32_t chunkEntry(int64_t chunk) const;
   bool occupiedUnlocked(const Eigen::Vector3i& c) const;
   void buildTree(Super& s) const;
-  void fillUnlocked(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, uint8_t* out) const;
 
   std::shared_ptr<const OccupancyParts> parts_;
   GridGeometry geometry_;
