@@ -261,17 +261,9 @@ void LazyOccupancy::buildTree(Super& s) const {
   s.built = true;
   std::vector<Eigen::Vector3i> border;
   const Eigen::Vector3i& n = geometry_.size();
-  const auto isBorder = [&](const Eigen::Vector3i& c) {
-    for (int a = 0; a < 3; ++a) {
-      for (int side = -1; side <= 1; side += 2) {
-        Eigen::Vector3i m = c;
-        m[a] += side;
-        if (m[a] < 0 || m[a] >= n[a]) continue;
-        if (!occupiedUnlocked(m)) return true;
-      }
-    }
-    return false;
-  };
+  // Each chunk with a margin of one cell as bytes: the six face neighbours of a cell are then
+  // three strides away instead of a chunk lookup each.
+  std::vector<uint8_t> region;
   for (int64_t k : s.chunks) {
     const uint32_t e = chunkEntry(k);
     if (e == kEmpty) continue;
@@ -281,23 +273,56 @@ void LazyOccupancy::buildTree(Super& s) const {
         static_cast<int>(k / (int64_t{chunks_size_.x()} * chunks_size_.y())));
     const Eigen::Vector3i lo = chunk * kChunk;
     const Eigen::Vector3i hi = (lo.array() + (kChunk - 1)).min(n.array() - 1);
+    const Eigen::Vector3i rlo = (lo.array() - 1).max(0);
+    const Eigen::Vector3i rhi = (hi.array() + 1).min(n.array() - 1);
+    const Eigen::Vector3i ext = rhi - rlo + Eigen::Vector3i::Ones();
+    region.assign(static_cast<size_t>(ext.prod()), 0);
+    const int64_t sy = ext.x(), sz = int64_t{ext.x()} * ext.y();
+    const auto at = [&](const Eigen::Vector3i& c) {
+      return static_cast<size_t>((c.x() - rlo.x()) + sy * (c.y() - rlo.y()) +
+                                 sz * (c.z() - rlo.z()));
+    };
     Eigen::Vector3i c;
     for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
       for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
         for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x()) {
-          if (e == kFull) {
-            // Inside a full chunk every neighbour is occupied: only its faces can border.
-            const bool face = c.x() == lo.x() || c.x() == hi.x() || c.y() == lo.y() ||
-                              c.y() == hi.y() || c.z() == lo.z() || c.z() == hi.z();
-            if (!face) {
-              c.x() = hi.x() - 1;  // jump to the far face of this row
-              continue;
-            }
-          } else {
-            const int b = bitOf(c);
-            if (!((bits_[e - 3][static_cast<size_t>(b >> 6)] >> (b & 63)) & 1)) continue;
-          }
-          if (isBorder(c)) border.push_back(c);
+          const int b = bitOf(c);
+          region[at(c)] =
+              e == kFull || ((bits_[e - 3][static_cast<size_t>(b >> 6)] >> (b & 63)) & 1);
+        }
+    // The margin, a face at a time, only where a cell of the chunk's face is occupied (the others
+    // never look across it): a neighbouring chunk is computed only when a border cell needs it.
+    for (int a = 0; a < 3; ++a) {
+      for (int side = 0; side < 2; ++side) {
+        const int face = side == 0 ? lo[a] : hi[a];
+        const int across = side == 0 ? lo[a] - 1 : hi[a] + 1;
+        if (across < 0 || across >= n[a]) continue;
+        Eigen::Vector3i flo = lo, fhi = hi;
+        flo[a] = fhi[a] = face;
+        bool any = false;
+        for (c.z() = flo.z(); c.z() <= fhi.z() && !any; ++c.z())
+          for (c.y() = flo.y(); c.y() <= fhi.y() && !any; ++c.y())
+            for (c.x() = flo.x(); c.x() <= fhi.x() && !any; ++c.x()) any = region[at(c)] != 0;
+        if (!any) continue;
+        flo[a] = fhi[a] = across;
+        for (c.z() = flo.z(); c.z() <= fhi.z(); ++c.z())
+          for (c.y() = flo.y(); c.y() <= fhi.y(); ++c.y())
+            for (c.x() = flo.x(); c.x() <= fhi.x(); ++c.x()) region[at(c)] = occupiedUnlocked(c);
+      }
+    }
+    for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
+      for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
+        for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x()) {
+          const int64_t i = static_cast<int64_t>(at(c));
+          if (!region[static_cast<size_t>(i)]) continue;
+          // A face neighbour inside the grid that is free (outside the grid does not count).
+          const bool is_border = (c.x() > 0 && !region[static_cast<size_t>(i - 1)]) ||
+                                 (c.x() + 1 < n.x() && !region[static_cast<size_t>(i + 1)]) ||
+                                 (c.y() > 0 && !region[static_cast<size_t>(i - sy)]) ||
+                                 (c.y() + 1 < n.y() && !region[static_cast<size_t>(i + sy)]) ||
+                                 (c.z() > 0 && !region[static_cast<size_t>(i - sz)]) ||
+                                 (c.z() + 1 < n.z() && !region[static_cast<size_t>(i + sz)]);
+          if (is_border) border.push_back(c);
         }
   }
   if (!border.empty()) s.tree = std::make_unique<Tree>(std::move(border));
