@@ -397,7 +397,8 @@ constexpr KeySpec kRange[] = {
     {"min_return_fraction", T::kNumber, "", "0.1", "(0, 1]",
      "of a beam's cone an object must fill to return"},
     {"discretize", T::kBoolean, "", "false (presets: true)", "",
-     "the map takes one ray per distinct end cell, to its centre (OctoMap's discretised insertion)"},
+     "the map takes one ray per distinct end cell, to its centre (OctoMap's discretised "
+     "insertion)"},
     {"mount", T::kMap, "", "", "", "the sensor's pose on the body"},
 };
 
