@@ -21,7 +21,7 @@ scenario:
       imu: {rate_hz: 500, gyro_noise: 0.003, accel_noise: 0.05}
       obstacles: {range: 15, sigma: 0.05, rate_hz: 20}
     dynamic_obstacles:
-      - {name: bird_crossing, sphere: {radius: 0.3}, speed: 4.0, start: 15.0,
+      - {name: bird_crossing, sphere: {radius: 0.3}, speed: 4.0, start: 13.3,
          waypoints: [[32.9, 70.5, 27.3], [61.1, 42.3, 27.3]]}
       - {name: bird_wandering, sphere: {radius: 0.25}, speed: 3.0,
          waypoints: [[75, 75, 32]], random_walk: {region: {min: [60, 60, 22], max: [95, 95, 40]}}}

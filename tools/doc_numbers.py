@@ -346,7 +346,7 @@ def corridor_birds_varied(ctx):
     """docs/dynamic_obstacles.md: corridor_birds with the crossing time varied, 60 runs each way."""
     varied = ctx.scenario_copy(BIRDS, "birds_varied", lambda s: s.update(monte_carlo={
         "runs": 60, "variations": [{"path": "disturbances.dynamic_obstacles.0.start",
-                                    "uniform": [13.5, 16.5]}]}))
+                                    "uniform": [11.8, 14.8]}]}))
     b = {v: ctx.batch(varied, f"birds_varied_{v}", sets=[f"controller.avoidance.vertical={v}"])
          for v in ("true", "false")}
     lines = ["| 60 runs, crossing time varied | `vertical: true` | `vertical: false` |",
