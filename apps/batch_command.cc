@@ -12,7 +12,7 @@
 
 #include "apps/command_support.h"
 #include "sim/batch/batch_runner.h"
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/scenario.h"
 

@@ -16,8 +16,8 @@
 #include "apps/ompl_benchmark_log.h"
 #include "sim/batch/batch_folder.h"
 #include "sim/clearance/clearance_monitor.h"
-#include "sim/mission_geometry.h"
-#include "sim/mission_planner.h"
+#include "sim/mission/mission_geometry.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/report/output_files.h"
 
 namespace uavsim::apps {

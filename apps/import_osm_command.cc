@@ -12,7 +12,7 @@
 #include "sim/geo/inspection_scenario.h"
 #include "sim/geo/local_frame.h"
 #include "sim/geo/osm_world.h"
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/scenario.h"
 

@@ -5,8 +5,8 @@
 
 #include "apps/command_support.h"
 #include "sim/batch/batch_folder.h"
-#include "sim/mission_geometry.h"
-#include "sim/mission_planner.h"
+#include "sim/mission/mission_geometry.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/report/output_files.h"
 #include "sim/report/plan_json.h"
 

@@ -9,8 +9,8 @@
 
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
-#include "sim/flight.h"
-#include "sim/mission_geometry.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/report/output_files.h"
 #include "sim/report/run_outputs.h"
 #include "sim/report/shell_quote.h"

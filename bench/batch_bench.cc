@@ -12,8 +12,8 @@
 #include "sim/batch/batch_runner.h"
 #include "sim/batch/monte_carlo.h"
 #include "sim/clearance/clearance_monitor.h"
-#include "sim/flight.h"
-#include "sim/mission_geometry.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_geometry.h"
 
 namespace {
 

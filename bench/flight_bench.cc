@@ -12,8 +12,8 @@
 #include <fstream>
 
 #include "control/cascade_gains.h"
-#include "sim/flight.h"
-#include "sim/mission_geometry.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/scenario/scenario.h"
 
 namespace {

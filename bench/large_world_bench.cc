@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
-#include "sim/mission_planner.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/scenario/scenario.h"
 
 namespace {

@@ -16,10 +16,10 @@
 #include "sim/batch/monte_carlo.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mapping/online_map.h"
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/sensors/range_sensor.h"
-#include "sim/world_grid.h"
-#include "sim/world_range.h"
+#include "sim/mission/world_grid.h"
+#include "sim/world/world_range.h"
 
 namespace uavsim::sim {
 namespace {

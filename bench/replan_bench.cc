@@ -11,8 +11,8 @@
 #include "planning/distance_field.h"
 #include "planning/inflated_map.h"
 #include "planning/voxelize.h"
-#include "sim/mission_planner.h"
-#include "sim/world_grid.h"
+#include "sim/mission/mission_planner.h"
+#include "sim/mission/world_grid.h"
 
 namespace uavsim::sim {
 namespace {

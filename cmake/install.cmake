@@ -5,8 +5,9 @@
 # uavsim-planning.pc, uavsim-control.pc). cmake/package.cmake makes a Debian package of each.
 include(CMakePackageConfigHelpers)
 
-set(UAVSIM_LIBRARIES uavsim_control uavsim_planning uavsim_sensors uavsim_physics
-    uavsim_scenario uavsim_clearance uavsim_sampling uavsim_mapping uavsim_sim uavsim_report
+set(UAVSIM_LIBRARIES uavsim_control uavsim_planning uavsim_base uavsim_sensors uavsim_physics
+    uavsim_scenario uavsim_clearance uavsim_sampling uavsim_mapping uavsim_world uavsim_mission
+    uavsim_flight uavsim_sim uavsim_report
     uavsim_batch uavsim_tune)
 
 # The headers as a user includes them: <uavsim/planning/astar.h>. The tree's own sources include
@@ -35,9 +36,13 @@ foreach(lib ${UAVSIM_LIBRARIES})
   string(REGEX REPLACE "^uavsim_" "" short ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
   add_library(uavsim::${short} ALIAS ${lib})
-  # <uavsim/...> for a project that adds this tree with add_subdirectory() too.
-  target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
-  add_dependencies(${lib} uavsim_headers)
+  # <uavsim/...> for a project that adds this tree with add_subdirectory() too (uavsim_sim, an
+  # interface library, has it from the flight room).
+  get_target_property(type ${lib} TYPE)
+  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+    add_dependencies(${lib} uavsim_headers)
+  endif()
 endforeach()
 
 install(TARGETS uavsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

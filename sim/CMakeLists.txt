@@ -1,7 +1,7 @@
 # The simulator: adapts the outside world (YAML, meshes, Bullet, FCL) to planning and control.
 # Rooms, each its own library; a room includes only rooms listed before it:
-#   sensors < physics < scenario < clearance < sampling < mapping < flight (this folder) < report
-#   < batch < tune < geo.
+#   base < sensors < physics < scenario < clearance < sampling < mapping < world < mission < flight
+#   < report < batch < tune < geo.
 function(uavsim_room target)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   add_library(${target} STATIC ${sources})
@@ -10,6 +10,7 @@ function(uavsim_room target)
   uavsim_precompile(${target})
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(sensors)
 add_subdirectory(physics)
 add_subdirectory(scenario)
@@ -17,11 +18,12 @@ add_subdirectory(clearance)
 add_subdirectory(sampling)
 add_subdirectory(mapping)
 
-# The flight: the loop and its stages, metrics, the result, the mission planner, the world grid.
-uavsim_room(uavsim_sim)
-target_link_libraries(uavsim_sim
-  PUBLIC uavsim_mapping uavsim_sampling uavsim_clearance uavsim_scenario uavsim_physics uavsim_sensors uavsim_planning
-         uavsim_control Eigen3::Eigen)
+add_subdirectory(world)
+add_subdirectory(mission)
+add_subdirectory(flight)
+# uavsim::sim, what an importer links for flights: the flight room and every room below it.
+add_library(uavsim_sim INTERFACE)
+target_link_libraries(uavsim_sim INTERFACE uavsim_flight)
 
 add_subdirectory(report)
 add_subdirectory(batch)

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Checks the layering of sim/'s rooms: a room includes headers of the rooms below it only.
 
-Order, lowest first: sensors < physics < scenario < clearance < sampling < mapping < flight (sim/
-itself) < report < batch < tune < geo. planning/ and control/ include nothing of sim/ (nor of each other's
+Order, lowest first: base < sensors < physics < scenario < clearance < sampling < mapping < world
+< mission < flight < report < batch < tune < geo; every source of sim/ lives in a room (none at
+sim/'s root). planning/ and control/ include nothing of sim/ (nor of each other's
 simulator). Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the
 mesh importer) and sim/report/ (the glTF exporter of scene.glb), Bullet and Embree only in
 sim/physics/, FCL only in sim/clearance/, OMPL only in sim/sampling/, OctoMap only in sim/mapping/,
@@ -14,8 +15,8 @@ import pathlib
 import re
 import sys
 
-ORDER = ["sensors", "physics", "scenario", "clearance", "sampling", "mapping", "flight", "report",
-         "batch", "tune", "geo"]
+ORDER = ["base", "sensors", "physics", "scenario", "clearance", "sampling", "mapping", "world",
+         "mission", "flight", "report", "batch", "tune", "geo"]
 PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
            "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",),
            "embree3/": ("physics",), "fcl/": ("clearance",),
@@ -32,7 +33,7 @@ def room_of(rel):
         return parts[0]
     if parts[0] != "sim":
         return None
-    return parts[1] if len(parts) > 2 else "flight"
+    return parts[1] if len(parts) > 2 else None
 
 
 def main():
@@ -44,6 +45,9 @@ def main():
             continue
         rel = path.relative_to(root)
         room = room_of(rel)
+        if room not in ORDER and room not in ("planning", "control"):
+            problems.append(f"{rel}: not in a room of sim/ ({', '.join(ORDER)})")
+            continue
         for n, line in enumerate(path.read_text().splitlines(), 1):
             m = INCLUDE.match(line.strip())
             if not m:
@@ -61,7 +65,9 @@ def main():
                 problems.append(f"{where}: {room}/ must not depend on the simulator")
                 continue
             target = room_of(pathlib.Path(inc))
-            if ORDER.index(target) > ORDER.index(room):
+            if target not in ORDER:
+                problems.append(f"{where}: not a header of a room of sim/")
+            elif ORDER.index(target) > ORDER.index(room):
                 problems.append(f"{where}: room '{target}' is above room '{room}'")
     for p in problems:
         print(p)

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "sim/scenario/load_error.h"
-#include "sim/sensors/random_streams.h"
+#include "sim/base/random_streams.h"
 
 namespace uavsim::python {
 

@@ -18,7 +18,7 @@ constexpr double kRateScale_radps = 5.0;
 constexpr double kFarScale_m = 10.0;
 constexpr double kNearScale_m = 1.0;
 constexpr double kLandingScale_m = 5.0;
-// The state the flight calls diverged (sim/flight.cc) bounds the observation.
+// The state the flight calls diverged (sim/flight/flight.cc) bounds the observation.
 constexpr double kMaxSpeed_mps = 100.0;
 constexpr double kMaxRate_radps = 200.0;
 constexpr double kYawStep_rad = std::numbers::pi / 2.0;

@@ -3,8 +3,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "sim/flight.h"
-#include "sim/mission_planner.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::python {

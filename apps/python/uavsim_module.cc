@@ -36,9 +36,9 @@
 #include "planning/planner_factory.h"
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
-#include "sim/flight.h"
-#include "sim/mission_geometry.h"
-#include "sim/mission_planner.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_geometry.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/physics/euler_angles.h"
 #include "sim/physics/ray_caster.h"
 #include "sim/report/detail_csv.h"
@@ -52,7 +52,7 @@
 #include "sim/sampling/sampling_planner.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
-#include "sim/world_range.h"
+#include "sim/world/world_range.h"
 
 namespace py = pybind11;
 using namespace uavsim;

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/flight_result.h"
+#include "sim/flight/flight_result.h"
 #include "sim/scenario/override.h"
 #include "sim/scenario/scenario.h"
 

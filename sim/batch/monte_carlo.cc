@@ -6,9 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/scenario/load_error.h"
-#include "sim/sensors/random_streams.h"
+#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/sensors/normal_stream.h"
+#include "sim/base/normal_stream.h"
 
 namespace uavsim::sim {
 namespace {

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "sim/sensors/normal_stream.h"
+#include "sim/base/normal_stream.h"
 
 namespace uavsim::sim {
 

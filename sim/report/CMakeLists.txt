@@ -15,7 +15,7 @@ add_custom_command(
   COMMENT "Embedding the 3D viewer bundle")
 target_sources(uavsim_report PRIVATE ${viewer_source})
 # assimp: the glTF 2 exporter of scene.glb.
-target_link_libraries(uavsim_report PUBLIC uavsim_sim nlohmann_json::nlohmann_json
+target_link_libraries(uavsim_report PUBLIC uavsim_flight nlohmann_json::nlohmann_json
   PRIVATE Boost::headers assimp::assimp)
 # The version and git commit of the build (written at every build, see the top-level CMakeLists).
 target_sources(uavsim_report PRIVATE ${UAVSIM_VERSION_SOURCE})

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "sim/report/monte_carlo_stats.h"
-#include "sim/sensors/random_streams.h"
+#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {

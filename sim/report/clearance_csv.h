@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "sim/flight_result.h"
+#include "sim/flight/flight_result.h"
 
 namespace uavsim::sim {
 

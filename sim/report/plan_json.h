@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "sim/mission_planner.h"
+#include "sim/mission/mission_planner.h"
 
 namespace uavsim::sim {
 

@@ -13,7 +13,7 @@
 #include "sim/report/svg_scale.h"
 #include "sim/report/version.h"
 #include "sim/report/viewer_html.h"
-#include "sim/sensors/random_streams.h"
+#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {

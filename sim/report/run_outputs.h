@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/flight_result.h"
+#include "sim/flight/flight_result.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "sim/clearance/obstacle_motion.h"
-#include "sim/sensors/random_streams.h"
+#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {

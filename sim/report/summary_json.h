@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/flight_result.h"
+#include "sim/flight/flight_result.h"
 
 namespace uavsim::sim {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/flight_result.h"
+#include "sim/flight/flight_result.h"
 
 namespace uavsim::sim {
 

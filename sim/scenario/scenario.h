@@ -35,7 +35,7 @@ namespace uavsim::sim {
 enum class MissionType { kGoto, kInspectLine, kLand };
 
 // Where the mission's keys were written, for the checks of its geometry against the world
-// (sim/mission_geometry.h), which come after loading.
+// (sim/mission/mission_geometry.h), which come after loading.
 struct MissionKeys {
   KeyLocation start;
   KeyLocation goal;
@@ -291,7 +291,7 @@ struct Scenario {
 // Loads and validates a scenario file and its world, with `overrides` (--set) applied
 // first. Throws LoadError (located message) for anything the contract does not accept.
 // The mission's geometry against the world (start and goal clear of obstacles, the landing
-// approach, the inspection pass) is left to resolveMissionGeometry() (sim/mission_geometry.h);
+// approach, the inspection pass) is left to resolveMissionGeometry() (sim/mission/mission_geometry.h);
 // loadMission() there does both.
 Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
 

@@ -1,3 +1,3 @@
-# Sensor models (IMU, GPS, obstacle sensor) and the seeded noise streams every random source draws from.
+# Sensor models: IMU, GPS, the obstacle sensor, the range sensor's beams.
 uavsim_room(uavsim_sensors)
-target_link_libraries(uavsim_sensors PUBLIC uavsim_control Eigen3::Eigen)
+target_link_libraries(uavsim_sensors PUBLIC uavsim_base uavsim_control Eigen3::Eigen)

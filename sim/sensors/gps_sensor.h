@@ -6,7 +6,7 @@
 #include <optional>
 #include <random>
 
-#include "sim/sensors/normal_stream.h"
+#include "sim/base/normal_stream.h"
 
 namespace uavsim::sim {
 

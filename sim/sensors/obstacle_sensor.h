@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "control/reactive_avoidance.h"
-#include "sim/sensors/normal_stream.h"
+#include "sim/base/normal_stream.h"
 
 namespace uavsim::sim {
 

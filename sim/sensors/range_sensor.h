@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/sensors/normal_stream.h"
+#include "sim/base/normal_stream.h"
 
 namespace uavsim::sim {
 

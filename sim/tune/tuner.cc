@@ -21,7 +21,7 @@
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/batch_manifest.h"
 #include "sim/batch/batch_runner.h"
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/report/output_files.h"
 #include "sim/report/version.h"
 #include "sim/scenario/input_limits.h"

@@ -16,7 +16,7 @@
 
 #include "../sim/temp_files.h"
 #include "png_image.h"
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/report/batch_report_html.h"
 #include "sim/report/report_html.h"
 #include "sim/report/scene_glb.h"

@@ -3,7 +3,7 @@
 #include <uavsim/planning/astar.h>
 #include <uavsim/planning/occupancy_grid.h>
 #include <uavsim/planning/trajectory.h>
-#include <uavsim/sim/flight.h>
+#include <uavsim/sim/flight/flight.h>
 
 #include <cmath>
 #include <cstdio>

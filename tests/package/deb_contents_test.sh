@@ -39,7 +39,7 @@ expect "$work/runtime.files" /usr/bin/uavsim \
   /usr/share/uavsim/scenarios/hover.yaml /usr/share/uavsim/worlds/open_field.yaml \
   /usr/share/uavsim/meshes/tree.obj /usr/share/uavsim/docs/uavsim.schema.json \
   /usr/share/doc/uavsim/LICENSE /usr/share/doc/uavsim/THIRD_PARTY.md
-expect "$work/dev.files" /usr/include/uavsim/planning/astar.h /usr/include/uavsim/sim/flight.h \
+expect "$work/dev.files" /usr/include/uavsim/planning/astar.h /usr/include/uavsim/sim/flight/flight.h \
   /usr/include/uavsim/control/cascade_controller.h /usr/lib/libuavsim_planning.a \
   /usr/lib/libuavsim_batch.a /usr/lib/cmake/uavsim/uavsimConfig.cmake \
   /usr/lib/cmake/uavsim/uavsimTargets.cmake /usr/lib/pkgconfig/uavsim-planning.pc \

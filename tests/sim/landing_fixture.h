@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "sim/mission_geometry.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/scenario/scenario.h"
 #include "tests/sim/temp_files.h"
 

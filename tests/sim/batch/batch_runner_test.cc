@@ -12,8 +12,8 @@
 #include "sim/batch/batch_merge.h"
 #include "sim/batch/batch_runs_csv.h"
 #include "sim/batch/monte_carlo.h"
-#include "sim/flight.h"
-#include "sim/mission_geometry.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/scenario/load_error.h"
 #include "tests/sim/temp_files.h"
 

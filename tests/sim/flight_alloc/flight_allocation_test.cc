@@ -9,7 +9,7 @@
 
 #include "control/cascade_gains.h"
 #include "planning/trajectory.h"
-#include "sim/flight.h"
+#include "sim/flight/flight.h"
 
 namespace {
 std::atomic<long long> g_allocations{0};

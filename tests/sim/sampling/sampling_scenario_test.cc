@@ -11,9 +11,9 @@
 #include <sstream>
 #include <string>
 
-#include "sim/flight.h"
-#include "sim/mission_geometry.h"
-#include "sim/mission_planner.h"
+#include "sim/flight/flight.h"
+#include "sim/mission/mission_geometry.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/scenario/load_error.h"
 #include "tests/sim/sampling/ompl_log_reader.h"
 #include "tests/sim/temp_files.h"

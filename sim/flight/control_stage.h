@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "control/cascade_controller.h"
+#include "control/indi_controller.h"
+#include "control/mpc_controller.h"
+#include "control/reference_point.h"
+#include "control/vehicle_config.h"
+#include "planning/trajectory.h"
+#include "sim/flight/flight_data.h"
+#include "sim/flight/flight_metrics.h"
+#include "sim/physics/vehicle_params.h"
+#include "sim/scenario/scenario.h"
+#include "sim/base/step_timer.h"
+
+namespace uavsim::sim {
+
+// A trajectory sample as the controller's reference point (no jerk or snap).
+control::ReferencePoint referencePoint(const planning::TrajectorySample& sample);
+
+// Stage "control": the cascaded controller (or, with controller.preset mpc, the MPC over the
+// cascade's inner loops; with indi, INDI) at control_hz, with a zero-order hold between its steps.
+// Reads d.estimate, d.ref and the target; writes d.thrust_cmd_N.
+class ControlStage {
+ public:
+  explicit ControlStage(const Scenario& scenario);
+
+  bool due(std::int64_t n) const { return n % every_ == 0; }
+  double dt_s() const { return dt_s_; }
+
+  // One controller update towards `target`; false when the controller refused its input (a
+  // non-finite state or reference), and d.thrust_cmd_N is then left as it was.
+  bool update(FlightData& d, const control::ReferencePoint& target);
+  // The same with the reference ahead: the MPC previews `track` over its horizon, shifted by
+  // the target's offset from d.ref (the reactive layer's dodge); the cascade ignores it.
+  bool update(FlightData& d, const control::ReferencePoint& target,
+              const planning::Trajectory& track);
+  // The same through the rate loop and mixer alone, for a caller's collective thrust (N) and
+  // body rates (rad/s).
+  bool updateRates(FlightData& d, double collective_N, const Eigen::Vector3d& omega_B_radps);
+
+  // Adds the jerk and snap of `track` at t_s to `ref` (its sample there), for the rate
+  // feedforward: central differences of the acceleration over +-kDerivativeStep_s, a step
+  // near the motors' lag, so that a jerk switch becomes a ramp the rotors can follow rather
+  // than a spike. Nothing when the controller feeds no rates forward.
+  void addDerivatives(control::ReferencePoint& ref, const planning::Trajectory& track,
+                      double t_s) const;
+  static constexpr double kDerivativeStep_s = 0.02;
+
+  // A landing's final descent has begun (true) or not: the position loop's schedule
+  // (CascadeController::setFinalDescent).
+  void setFinalDescent(bool final_descent);
+
+  // Wall time of the controller updates.
+  const StepTimer& stepTime() const { return step_time_; }
+  // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.
+  bool isMpc() const { return mpc_ != nullptr; }
+  const ErrorStats& qpSolveTime_us() const { return qp_solve_us_; }
+  std::size_t qpFallbacks() const { return mpc_ ? mpc_->fallbacks() : 0; }
+
+ private:
+  int every_;  // physics steps per control step
+  double dt_s_;
+  bool rate_feedforward_;
+  control::CascadeController controller_;
+  std::unique_ptr<control::MpcController> mpc_;    // controller.preset mpc only
+  std::unique_ptr<control::IndiController> indi_;  // controller.preset indi only
+  std::vector<control::ReferencePoint> preview_;
+  StepTimer step_time_;
+  ErrorStats qp_solve_us_;
+};
+
+}  // namespace uavsim::sim

@@ -1,0 +1,487 @@
+#include "sim/flight/flight.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "control/thrust_attitude.h"
+#include "sim/flight/actuation_stage.h"
+#include "sim/flight/battery_stage.h"
+#include "sim/flight/clearance_stage.h"
+#include "sim/flight/control_stage.h"
+#include "sim/flight/estimation_stage.h"
+#include "sim/flight/flight_data.h"
+#include "sim/flight/flight_log.h"
+#include "sim/flight/flight_metrics.h"
+#include "sim/flight/landing_phase.h"
+#include "sim/flight/mapping_stage.h"
+#include "sim/mission/mission_planner.h"
+#include "sim/flight/moving_obstacles.h"
+#include "sim/physics/euler_angles.h"
+#include "sim/physics/physics_world.h"
+#include "sim/physics/wind_field.h"
+#include "sim/flight/reactive_stage.h"
+#include "sim/flight/replanning_stage.h"
+#include "sim/base/random_streams.h"
+#include "sim/world/world_physics.h"
+
+namespace uavsim::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Beyond these the state is not a flight any more but a numerical blow-up.
+constexpr double kDivergedSpeed_mps = 100.0;
+constexpr double kDivergedRate_radps = 200.0;
+constexpr double kDivergedDistance_m = 1.0e4;
+
+std::string divergence(const RigidState& x) {
+  if (!x.p_W.allFinite() || !x.v_W.allFinite() || !x.omega_B.allFinite() ||
+      !x.q_WB.coeffs().allFinite()) {
+    return "the state is no longer finite";
+  }
+  if (x.v_W.norm() > kDivergedSpeed_mps) return "speed above 100 m/s";
+  if (x.omega_B.norm() > kDivergedRate_radps) return "body rate above 200 rad/s";
+  if (x.p_W.norm() > kDivergedDistance_m) return "more than 10 km from the origin";
+  return "";
+}
+
+// Where the vehicle is outside the world's bounds by more than the margin, or "".
+std::string outOfBounds(const Bounds& bounds, const Eigen::Vector3d& p_W) {
+  const bool inside = ((p_W.array() >= bounds.min_W.array() - kOutOfBoundsMargin_m) &&
+                       (p_W.array() <= bounds.max_W.array() + kOutOfBoundsMargin_m))
+                          .all();
+  if (inside) return "";
+  std::ostringstream m;
+  m << "left the world bounds at [" << p_W.transpose() << "]";
+  return m.str();
+}
+
+// A goto or inspect_line mission is done once the reference has ended and the vehicle has
+// stayed within goal_tolerance of the goal for settle_time.
+class GoalSettle {
+ public:
+  // Keeps a reference to `reference`, whose end may move (re-planning).
+  GoalSettle(const Scenario& s, const planning::Trajectory& reference, double dt_s)
+      : goal_W_(s.mission.goal_W),
+        tolerance_m_(s.success.goal_tolerance_m),
+        settle_time_s_(s.success.settle_time_s),
+        reference_(reference),
+        dt_s_(dt_s) {}
+
+  void update(double t_s, const Eigen::Vector3d& p_W) {
+    const bool at_goal = t_s >= reference_.duration_s() && (p_W - goal_W_).norm() <= tolerance_m_;
+    settled_s_ = at_goal ? settled_s_ + dt_s_ : 0.0;
+    settled_ = at_goal && settled_s_ + 1e-12 >= settle_time_s_;
+  }
+  bool settled() const { return settled_; }
+
+ private:
+  Eigen::Vector3d goal_W_;
+  double tolerance_m_;
+  double settle_time_s_;
+  const planning::Trajectory& reference_;
+  double dt_s_;
+  double settled_s_ = 0.0;
+  bool settled_ = false;
+};
+
+// The verdict of a flight that neither collided nor diverged.
+void judge(const Scenario& s, bool settled, FlightResult& r) {
+  const ObjectClearance* closest = r.minClearance();
+  if (closest && closest->min_m < s.success.min_clearance_m) {
+    r.failure = Failure::kClearance;
+    r.failure_detail = "came within " + std::to_string(closest->min_m) + " m of " + closest->name;
+  } else if (r.landing) {
+    const LandingSummary& l = *r.landing;
+    if (!l.touchdown_time_s) {
+      r.failure = Failure::kTimeout;
+      r.failure_detail = "did not touch down within sim.max_time";
+    } else if (!l.on_pad) {
+      r.failure = Failure::kLanding;
+      r.failure_detail = "touched down off pad '" + l.pad + "'";
+    } else if (*l.touchdown_speed_mps > s.success.max_touchdown_speed_mps) {
+      r.failure = Failure::kLanding;
+      r.failure_detail = "touched down at " + std::to_string(*l.touchdown_speed_mps) +
+                         " m/s, above success.max_touchdown_speed";
+    }
+  } else if (!settled) {
+    r.failure = Failure::kTimeout;
+    r.failure_detail = "did not settle at the goal within sim.max_time";
+  }
+}
+
+std::unique_ptr<ClearanceMonitor::Geometry> ownGeometry(const Scenario& s,
+                                                        const SharedFlightData& shared) {
+  if (shared.clearance) return nullptr;
+  return std::make_unique<ClearanceMonitor::Geometry>(s.world);
+}
+
+RigidState startState(const Scenario& s) {
+  RigidState x;  // at rest at the start, level
+  x.p_W = s.mission.start_W;
+  x.v_W.setZero();
+  x.q_WB.setIdentity();
+  x.omega_B.setZero();
+  return x;
+}
+
+}  // namespace
+
+// Every stage of one flight, in the order they are built (the physics world's objects get
+// their ids in this order: the world's, then the moving obstacles').
+struct Flight::Impl {
+  Impl(const Scenario& s, const planning::Trajectory& reference, PlanningSummary plan,
+       const SharedFlightData& shared)
+      : s(s),
+        reference(reference),
+        dt_s(1.0 / s.sim.physics_hz),
+        physics(s.vehicle, s.world.ground_height_m, startState(s), dt_s),
+        actuation(s, dt_s),
+        battery(s),
+        control(s),
+        wind(s.disturbances.wind, s.world.ground_height_m, dt_s, streamSeed(s.sim.seed, "wind")),
+        // The world's static objects enter Bullet before the moving obstacles.
+        moving((addWorldToPhysics(s.world, physics), s), physics),
+        own_geometry(ownGeometry(s, shared)),
+        geometry(shared.clearance ? *shared.clearance : *own_geometry),
+        clearance(s, geometry),
+        estimation(s, startState(s)),
+        reactive(s, geometry, !moving.empty()),
+        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(s, shared.range)
+                                             : nullptr),
+        replanning(s, reference, plan.path_length_m),
+        landing(s, replanning.track()),
+        settle(s, landing.track(), dt_s),
+        log(s.sim.physics_hz, s.sim.log_hz),
+        detail_clock(s.sim.physics_hz,
+                     s.sim.detail_log_hz > 0 ? s.sim.detail_log_hz : s.sim.physics_hz),
+        metrics(1.0 / s.sim.log_hz, landing.landing()),
+        max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
+    r.scenario = s.name;
+    r.geo = s.world.geo;
+    r.sortie = sortieSummary(s.mission);
+    r.seed = s.sim.seed;
+    r.planning = std::move(plan);
+    d.thrust_cmd_N = actuation.motors().thrust_N();
+    d.ref = landing.track().sample(0.0);
+    d.x = physics.state();
+    d.estimate = {d.x.p_W, d.x.v_W, d.x.q_WB, d.x.omega_B};  // what the estimator starts from
+    // Every row the flight can log, so the loop itself never allocates (the untouched pages of
+    // a long max_time cost no memory); capped for hostile inputs.
+    const std::int64_t rows = max_steps * s.sim.log_hz / s.sim.physics_hz + 2;
+    r.log.reserve(static_cast<std::size_t>(std::min<std::int64_t>(rows, std::int64_t{1} << 18)));
+    if (mapping) replanning.watch(mapping->map());
+  }
+
+  bool step();
+  void end(std::int64_t steps_flown);
+  void controlStep();
+
+  const Scenario& s;
+  const planning::Trajectory& reference;
+  const double dt_s;
+  PhysicsWorld physics;
+  ActuationStage actuation;
+  BatteryStage battery;
+  ControlStage control;
+  WindField wind;
+  MovingObstacles moving;
+  std::unique_ptr<ClearanceMonitor::Geometry> own_geometry;
+  const ClearanceMonitor::Geometry& geometry;
+  ClearanceStage clearance;
+  EstimationStage estimation;
+  ReactiveStage reactive;
+  std::unique_ptr<MappingStage> mapping;  // none without a range sensor
+  ReplanningStage replanning;             // rewrites the reference the landing phase tracks
+  LandingPhase landing;                   // a landing appends the final descent to the reference
+  GoalSettle settle;
+  FlightLog log;
+  RateClock detail_clock;  // detail.csv's rows (sim.detail_log_hz)
+  FlightMetrics metrics;
+  const std::int64_t max_steps;
+  ExternalCommand command;
+  FlightData d;
+  FlightResult r;
+  Clock::time_point loop_start;
+  std::int64_t steps_flown = 0;  // at the end
+  bool started = false;
+  bool ended = false;
+};
+
+// The control step: the reference at t, the reactive layer, the controller (or the caller's
+// command), the metrics. Sets r.failure when the controller refused its input.
+void Flight::Impl::controlStep() {
+  replanning.update(d);
+  if (replanning.blocked()) {
+    r.failure = Failure::kBlocked;
+    r.failure_detail = "no path for replanning.blocked_timeout_s; hovering short of the obstacle";
+    return;
+  }
+  d.ref = landing.track().sample(d.t_s);
+  control::ReferencePoint global = referencePoint(d.ref);
+  if (command.kind == ExternalCommand::Kind::kNone) {
+    control.addDerivatives(global, landing.track(), d.t_s);
+  }
+  const control::ReferencePoint target = command.kind == ExternalCommand::Kind::kPosition
+                                             ? command.target
+                                             : reactive.adjust(global, d, control.dt_s());
+  estimation.recordError(d);
+  control.setFinalDescent(landing.phase() == LandingPhase::Phase::kDescending);
+  bool accepted = true;
+  switch (command.kind) {
+    case ExternalCommand::Kind::kNone:
+    case ExternalCommand::Kind::kPosition:
+      accepted = control.update(d, target, landing.track());
+      break;
+    case ExternalCommand::Kind::kRates:
+      accepted = control.updateRates(d, command.collective_N, command.omega_B_radps);
+      break;
+    case ExternalCommand::Kind::kRotorThrusts:
+      accepted = command.rotor_thrust_N.allFinite();
+      if (accepted) d.thrust_cmd_N = command.rotor_thrust_N;
+      break;
+  }
+  if (!accepted) {
+    r.failure = Failure::kDiverged;
+    r.failure_detail = "the controller was given a non-finite state or reference";
+    return;
+  }
+  metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W,
+                         control::wrapAngle(yawOf(d.x.q_WB) - d.ref.yaw_rad));
+}
+
+bool Flight::Impl::step() {
+  if (ended) return false;
+  if (!started) {
+    started = true;
+    loop_start = Clock::now();
+  }
+  if (d.n > max_steps) {
+    end(d.n);
+    return false;
+  }
+  d.t_s = static_cast<double>(d.n) * dt_s;
+  if (!moving.empty()) moving.moveTo(d.t_s, physics);
+  estimation.update(d);
+  reactive.sense(d, moving.truths());
+  if (mapping) mapping->sense(d, moving);
+  // Wind, clearance and log sample the state at t, before this step moves it.
+  d.wind_W = wind.advance(d.t_s, d.x.p_W);
+  clearance.sample(d, moving);
+  if (log.sample(d, actuation.motors(), battery, r.log) && !landing.touchedDown()) {
+    metrics.addLoggedVelocity(d.x.v_W);  // the touchdown's impact is not a manoeuvre
+  }
+  if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) {
+    end(d.n);
+    return false;
+  }
+  landing.advance(d.t_s, clearance, s, command.kind != ExternalCommand::Kind::kNone);
+
+  if (landing.touchedDown()) {
+    d.thrust_cmd_N.setZero();  // motors off
+  } else if (control.due(d.n)) {
+    controlStep();
+    if (r.failure != Failure::kNone) {
+      end(d.n);
+      return false;
+    }
+  }
+
+  battery.limit(actuation);
+  actuation.update(d, physics);
+  if (s.sim.detail_log && detail_clock.due(d.n)) {
+    r.detail.push_back({d.t_s, d.x.p_W, d.x.v_W,
+                        Eigen::Vector4d(d.x.q_WB.w(), d.x.q_WB.x(), d.x.q_WB.y(), d.x.q_WB.z()),
+                        d.x.omega_B, actuation.motors().speed_radps(),
+                        actuation.motors().acceleration_radps2(), actuation.thrustFactors(),
+                        d.wind_W});
+  }
+  const Eigen::Vector3d v_before_W = d.x.v_W;
+  physics.step(actuation.motors().speed_radps(), actuation.motors().acceleration_radps2(),
+               d.wind_W);
+  metrics.addEnergy(actuation.motors().mechanicalPower_W() + s.vehicle.avionics_power_W, dt_s);
+  const bool supplied = battery.draw(actuation.motors(), dt_s);
+  d.x = physics.state();
+  const double t_next_s = d.t_s + dt_s;
+  d.a_W = (d.x.v_W - v_before_W) / dt_s;
+  // First: nothing below may be asked of a state that is no longer a flight.
+  if (const std::string why = divergence(d.x); !why.empty()) {
+    r.failure = Failure::kDiverged;
+    r.failure_detail = why;
+    end(d.n + 1);
+    return false;
+  }
+  if (const std::string why = outOfBounds(s.world.bounds, d.x.p_W); !why.empty()) {
+    r.failure = Failure::kOutOfBounds;
+    r.failure_detail = why;
+    end(d.n + 1);
+    return false;
+  }
+  if (!supplied) {
+    r.failure = Failure::kBattery;
+    r.failure_detail = "the battery reached its cut-off voltage";
+    end(d.n + 1);
+    return false;
+  }
+
+  if (landing.touchedDown()) {
+    // Resting on the pad, motors off: only a blow-up still counts.
+  } else if (!physics.contacts().empty() && landing.touchdown(physics, d.x, v_before_W, t_next_s)) {
+    if (const auto final_rmse = metrics.finalRmse_m()) {
+      r.final_horizontal_rmse_m = final_rmse->first;
+      r.final_vertical_rmse_m = final_rmse->second;
+    }
+  } else if (!physics.contacts().empty()) {
+    r.collisions = clearance.collisions(d.x.p_W, t_next_s, physics, moving);
+    if (!r.collisions.empty()) {
+      r.failure = Failure::kCollision;
+      r.failure_detail = "touched " + r.collisions.front().object;
+      end(d.n + 1);
+      return false;
+    }
+  }
+  if (!landing.landing()) settle.update(t_next_s, d.x.p_W);
+  ++d.n;
+  return true;
+}
+
+void Flight::Impl::end(std::int64_t steps) {
+  ended = true;
+  steps_flown = steps;
+  r.wall_time_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+}
+
+Flight::Flight(const Scenario& s, const planning::Trajectory& reference, PlanningSummary plan,
+               const SharedFlightData& shared)
+    : impl_(std::make_unique<Impl>(s, reference, std::move(plan), shared)) {}
+
+Flight::~Flight() = default;
+
+bool Flight::step() { return impl_->step(); }
+bool Flight::ended() const { return impl_->ended; }
+double Flight::time_s() const {
+  const Impl& f = *impl_;
+  return static_cast<double>(std::min(f.ended ? f.steps_flown : f.d.n, f.max_steps)) * f.dt_s;
+}
+bool Flight::controlStepNext() const {
+  return !impl_->ended && !impl_->landing.touchedDown() && impl_->control.due(impl_->d.n);
+}
+void Flight::command(const ExternalCommand& command) { impl_->command = command; }
+void Flight::replanOn(const planning::MapView& map) { impl_->replanning.watch(map); }
+const FlightData& Flight::data() const { return impl_->d; }
+const planning::Trajectory& Flight::track() const { return impl_->landing.track(); }
+const planning::MapView* Flight::map() const {
+  return impl_->mapping ? &impl_->mapping->map() : nullptr;
+}
+const std::vector<RangeReturn>* Flight::rangeScan() const {
+  return impl_->mapping ? &impl_->mapping->lastScan() : nullptr;
+}
+
+FlightResult Flight::result() const {
+  const Impl& f = *impl_;
+  FlightResult r = f.r;
+  const std::int64_t steps = f.ended ? f.steps_flown : f.d.n;
+  if (!f.ended && f.started) {
+    r.wall_time_s = std::chrono::duration<double>(Clock::now() - f.loop_start).count();
+  }
+  r.clearance_per_object = f.clearance.minima(f.moving);
+  r.landing = f.landing.summary();
+  r.battery = f.battery.summary();
+  if (f.mapping) {
+    r.mapping = f.mapping->summary();
+    if (f.s.sim.save_map) r.map_bt = f.mapping->map().binary();
+  }
+  r.replanning = f.replanning.summary();
+  r.estimate_rmse_m = f.estimation.rmse_m();
+  r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
+  r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  r.energy_wh = f.metrics.energy_J() / 3600.0;
+  r.max_jerk_mps3 = f.metrics.jerk().max_mps3();
+  r.mean_jerk_mps3 = f.metrics.jerk().mean_mps3();
+  r.tracking_mean_m = f.metrics.tracking().mean();
+  r.tracking_rmse_m = f.metrics.tracking().rms();
+  r.tracking_max_m = f.metrics.tracking().max();
+  r.yaw_rmse_rad = f.metrics.yaw().rms();
+  r.control_step_us_mean = f.control.stepTime().mean_us();
+  r.control_step_us_max = f.control.stepTime().max_us();
+  if (f.control.isMpc()) {
+    r.qp = QpSummary{f.control.qpSolveTime_us().mean(), f.control.qpSolveTime_us().max(),
+                     f.control.qpFallbacks()};
+  }
+  if (f.ended && r.failure == Failure::kNone) judge(f.s, f.settle.settled(), r);
+  r.success = f.ended && r.failure == Failure::kNone;
+  return r;
+}
+
+PlanningSummary planningSummary(const MissionPlan& plan) {
+  PlanningSummary summary;
+  summary.planner = plan.planner;
+  summary.time_ms = plan.time_ms;
+  summary.nodes_expanded = plan.nodes_expanded;
+  summary.iterations = plan.iterations;
+  summary.path_length_m = plan.path_length_m;
+  summary.path_W = plan.path_W;
+  return summary;
+}
+
+std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
+  if (!plan.collision_detail.empty()) {
+    return "the planner's path was not flown: " + plan.collision_detail +
+           " (checked against the exact geometry; a finer planner.resolution, or for the "
+           "sampling planners a shorter planner.ompl.motion_resolution)";
+  }
+  return plan.status == planning::PlannerStatus::kSearchLimit
+             ? "the planner stopped at its budget of " +
+                   std::to_string(s.planner.astar.max_expansions) +
+                   " expansions without reaching the goal (search_limit): the goal may be sealed "
+                   "off; a coarser planner.resolution or --allow-large"
+             : "the planner found no path (" + std::string(toString(plan.status)) + ")";
+}
+
+FlightResult fly(const Scenario& s, const SharedFlightData& shared) { return fly(s, shared, {}); }
+
+FlightResult fly(const Scenario& s, const SharedFlightData& shared,
+                 const std::function<void(double)>& poll) {
+  const MissionPlan plan = planMission(s);
+  PlanningSummary summary = planningSummary(plan);
+  if (!plan.found()) {
+    FlightResult r;
+    r.scenario = s.name;
+    r.geo = s.world.geo;
+    r.sortie = sortieSummary(s.mission);
+    r.seed = s.sim.seed;
+    r.planning = std::move(summary);
+    r.failure = Failure::kNoPath;
+    r.failure_detail = noPathDetail(s, plan);
+    return r;
+  }
+  const planning::Trajectory& reference = plan.trajectory();
+  if (!poll) return flyReference(s, reference, std::move(summary), shared);
+  Flight flight(s, reference, std::move(summary), shared);
+  for (std::uint64_t n = 1; flight.step(); ++n) {
+    if (n % 4096 == 0) poll(flight.time_s());
+  }
+  return flight.result();
+}
+
+FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
+                          PlanningSummary plan, const SharedFlightData& shared) {
+  Flight flight(s, reference, std::move(plan), shared);
+  while (flight.step()) {
+  }
+  return flight.result();
+}
+
+FlightResult fly(const Scenario& s) { return fly(s, SharedFlightData{}); }
+
+FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
+                          PlanningSummary plan) {
+  return flyReference(s, reference, std::move(plan), SharedFlightData{});
+}
+
+}  // namespace uavsim::sim

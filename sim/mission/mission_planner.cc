@@ -1,0 +1,409 @@
+#include "sim/mission/mission_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "planning/fastest_smoothing.h"
+#include "planning/line_of_sight.h"
+#include "planning/planner_factory.h"
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/sampling/exact_motion.h"
+#include "sim/sampling/sampling_planner.h"
+#include "sim/scenario/load_error.h"
+#include "sim/base/random_streams.h"
+#include "sim/mission/world_grid.h"
+
+namespace uavsim::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double polylineLength(const std::vector<Eigen::Vector3d>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+// Samples of the curve for plan.json: each span's ends and three points between.
+std::vector<Eigen::Vector3d> sampleCurve(const planning::UniformCubicBspline& c) {
+  std::vector<Eigen::Vector3d> out;
+  for (int k = 0; k < c.spanCount(); ++k) {
+    for (int i = 0; i < 4; ++i) out.push_back(c.evaluateSpan(k, i / 4.0));
+  }
+  out.push_back(c.evaluate(c.spanCount()));
+  return out;
+}
+
+// A stretch's pass without the stations it does not need: Douglas and Peucker's simplification
+// (every dropped point within kPassTolerance_m of the polyline kept). The stations are a metre
+// apart along a sagging line; as corners of the path each would be rounded in a few centimetres,
+// which the reference flies slowly.
+constexpr double kPassTolerance_m = 0.1;                         // chosen, not measured
+constexpr double kMaxRoundedTurn_rad = 0.5 * 3.141592653589793;  // chosen: sharper turns stop
+std::vector<Eigen::Vector3d> simplifyPass(std::vector<Eigen::Vector3d>::const_iterator begin,
+                                          std::vector<Eigen::Vector3d>::const_iterator end) {
+  const std::vector<Eigen::Vector3d> in(begin, end);
+  std::vector<bool> keep(in.size(), false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> todo{{0, in.size() - 1}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    const Eigen::Vector3d ab = in[b] - in[a];
+    double worst_m = 0.0;
+    std::size_t worst = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double t = ab.squaredNorm() > 0
+                           ? std::clamp((in[i] - in[a]).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                           : 0.0;
+      const double d_m = (in[a] + t * ab - in[i]).norm();
+      if (d_m > worst_m) worst_m = d_m, worst = i;
+    }
+    if (worst_m <= kPassTolerance_m) continue;
+    keep[worst] = true;
+    todo.emplace_back(a, worst);
+    todo.emplace_back(worst, b);
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (keep[i]) out.push_back(in[i]);
+  }
+  return out;
+}
+
+planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double initial_yaw_rad) {
+  planning::BsplineTrajectoryOptions o;
+  o.limits = {s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2, s.trajectory.max_jerk_mps3};
+  o.initial_yaw_rad = initial_yaw_rad;
+  return o;
+}
+
+// The reference of a found plan, and the length it flies.
+void buildReference(const Scenario& s, const planning::DistanceField* clearance,
+                    double initial_yaw_rad, bool may_blend_initial_yaw, MissionPlan& plan) {
+  const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
+                                     s.trajectory.max_jerk_mps3};
+  if (s.trajectory.smoothing == Smoothing::kNone) {
+    plan.reference.emplace<planning::PolylineTrajectory>(plan.path_W, limits, initial_yaw_rad);
+    plan.path_length_m = polylineLength(plan.path_W);
+    return;
+  }
+  if (clearance == nullptr) {
+    const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
+        planning::UniformCubicBspline::clamped(plan.path_W), referenceOptions(s, initial_yaw_rad));
+    plan.smoothed_W = sampleCurve(reference.curve());
+    plan.path_length_m = reference.length_m();
+    return;
+  }
+  // Sharp corners become stops where a curve would be crawled (planning/fastest_smoothing.h).
+  planning::PathSmootherOptions options;
+  // A stretch turns back at the ends of its pass: stopped and turned rather than crawled round.
+  if (!s.mission.stretch.empty()) options.max_rounded_turn_rad = kMaxRoundedTurn_rad;
+  planning::FastestSmoothing smoothed =
+      planning::fastestSmoothing(plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad),
+                                 options, may_blend_initial_yaw);
+  plan.smoothed_W = sampleCurve(smoothed.reference.curve());
+  plan.path_length_m = smoothed.reference.length_m();
+  plan.reference.emplace<planning::BsplineTrajectory>(std::move(smoothed.reference));
+  plan.smoothing = std::move(smoothed.path);
+}
+
+// Where the vehicle's sphere on the reference first meets the exact geometry, in words, or
+// empty. The reference is sampled every 10 ms (chords of at most max_speed x 10 ms, whose
+// distance from the curve is below a micrometre at the accelerations flown), and no sample is
+// queried within the clearance found at the last one queried: none there can be blocked.
+std::string referenceContact(const planning::Trajectory& reference,
+                             const ClearanceMonitor::Geometry& geometry, double radius_m) {
+  constexpr double kStep_s = 0.01;
+  ClearanceMonitor monitor(geometry, radius_m);
+  const int samples = static_cast<int>(std::ceil(reference.duration_s() / kStep_s)) + 1;
+  Eigen::Vector3d last_W = reference.sample(0.0).p_W;
+  double free_m = -1.0;  // arc length still inside the last clearance
+  for (int k = 0; k < samples; ++k) {
+    const Eigen::Vector3d p_W = reference.sample(std::min(k * kStep_s, reference.duration_s())).p_W;
+    free_m -= (p_W - last_W).norm();
+    last_W = p_W;
+    if (free_m > 0.0) continue;
+    const ClearanceMonitor::Sample c = monitor.query(p_W, k * kStep_s);
+    if (!c.clearance_m) return "";  // nothing to meet
+    if (*c.clearance_m < 0.0) {
+      const ObjectClearance& entry = monitor.clearances()[static_cast<std::size_t>(c.nearest)];
+      std::ostringstream m;
+      m << "its path meets '" << entry.name << "' at (" << p_W.x() << ", " << p_W.y() << ", "
+        << p_W.z() << "), " << k * kStep_s << " s into the reference";
+      return m.str();
+    }
+    free_m = *c.clearance_m;
+  }
+  return "";
+}
+
+}  // namespace
+
+const planning::Trajectory& MissionPlan::trajectory() const {
+  if (const auto* p = std::get_if<planning::PolylineTrajectory>(&reference)) return *p;
+  if (const auto* b = std::get_if<planning::BsplineTrajectory>(&reference)) return *b;
+  throw std::logic_error("MissionPlan::trajectory: the plan has no reference (no path found)");
+}
+
+Eigen::Vector3d missionGoal(const Scenario& s) {
+  switch (s.mission.type) {
+    case MissionType::kLand:
+      return s.mission.approach_W;
+    case MissionType::kInspectLine:
+      return s.mission.track_W.empty() ? s.mission.goal_W : s.mission.track_W.front();
+    case MissionType::kGoto:
+      break;
+  }
+  return s.mission.goal_W;
+}
+
+std::optional<Eigen::Vector3d> nearestEscape(
+    const planning::GridGeometry& g, const Eigen::Vector3d& p_W,
+    const std::function<bool(const Eigen::Vector3i&)>& free, const Eigen::Vector3d& toward) {
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  // Cells behind `toward` count as farther by the whole escape distance.
+  const double behind_m2 = 4.0 * kEscapeCells * kEscapeCells * g.resolution_m() * g.resolution_m();
+  std::vector<std::pair<double, Eigen::Vector3i>> candidates;
+  for (int k = -kEscapeCells; k <= kEscapeCells; ++k) {
+    for (int j = -kEscapeCells; j <= kEscapeCells; ++j) {
+      for (int i = -kEscapeCells; i <= kEscapeCells; ++i) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(i, j, k);
+        if (!g.contains(n)) continue;
+        const Eigen::Vector3d d_W = g.cellCenter_W(n) - p_W;
+        candidates.emplace_back(d_W.squaredNorm() + (d_W.dot(toward) < 0.0 ? behind_m2 : 0.0), n);
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d2, n] : candidates) {
+    if (free(n)) return g.cellCenter_W(n);
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector3d> nearestFree(const planning::OccupancyGrid& blocked,
+                                           const Eigen::Vector3d& p_W,
+                                           const Eigen::Vector3d& toward) {
+  const planning::GridGeometry& g = blocked.geometry();
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  if (!g.contains(c) || !blocked.occupied(c)) return std::nullopt;
+  return nearestEscape(
+      g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.occupied(n); }, toward);
+}
+
+std::optional<Eigen::Vector3d> nearestFree(const planning::BrickGrid& blocked,
+                                           const Eigen::Vector3d& p_W,
+                                           const Eigen::Vector3d& toward) {
+  const planning::GridGeometry& g = blocked.geometry();
+  const Eigen::Vector3i c = g.cellOf(p_W);
+  if (!g.contains(c) || !blocked.isBlocked(c)) return std::nullopt;
+  return nearestEscape(
+      g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.isBlocked(n); }, toward);
+}
+
+MissionPlan planMission(const Scenario& s) {
+  const bool sampling = planning::isSamplingPlanner(s.planner.type);
+  const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+  const auto t_grid = Clock::now();
+  // The planner sees the known objects only (the others it can learn of by sensing them).
+  std::optional<World> known_world;
+  if (s.world.hasUnknownObjects()) known_world = knownPart(s.world);
+  const World& prior = known_world ? *known_world : s.world;
+  // The sampling planners check the world's exact geometry, not the grid.
+  std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
+  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
+  // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
+  // planner's path is smoothed against the grid's distance field like a grid planner's.
+  // Jump point search and the sampling planners read the grid where they go (the search its
+  // blocked cells, the smoother the distance field along the path): it is computed there, by
+  // chunk. A* and the planners that read every cell get the whole grid at once.
+  std::optional<WorldGrid> grid;
+  std::optional<LazyWorldGrid> lazy;
+  const bool jump_point = s.planner.type == planning::PlannerType::kAstar &&
+                          s.planner.search == planning::GridSearch::kJumpPoint &&
+                          s.planner.astar.connectivity == planning::Connectivity::k26;
+  if (sampling || jump_point) {
+    lazy.emplace(buildLazyWorldGrid(prior, s.planner.resolution_m, inflation_m));
+  } else if (planning::makePlanner(s.planner.type)->needsGrid()) {
+    grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
+  }
+  PlanningMap map;
+  if (grid) {
+    map.blocked = &grid->blocked;
+    map.distance = &grid->distance;
+  } else if (lazy) {
+    map.bricks = &lazy->blocked;
+    map.distance = &lazy->distance;
+  }
+  map.geometry = geometry.get();
+  map.prepare_ms = millisecondsSince(t_grid);
+  PlanStart start;
+  start.p_W = s.mission.start_W;
+  start.yaw_rad = 0.0;  // the flight starts at identity attitude
+  MissionPlan plan = planOnMap(s, map, start);
+  // Every planner checks a model of the world (a grid, sampled motions): what is flown is
+  // checked against the exact geometry once more (the grid's, from the same objects).
+  if (plan.found() && s.planner.type != PlannerType::kStraight) {
+    if (!geometry) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
+    plan.collision_detail =
+        referenceContact(plan.trajectory(), *geometry, s.vehicle.collision_radius_m);
+    if (!plan.collision_detail.empty()) {
+      plan.status = planning::PlannerStatus::kNoPath;
+      plan.reference = std::monostate{};
+    }
+  }
+  return plan;
+}
+
+MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart& start) {
+  const bool sampling = planning::isSamplingPlanner(s.planner.type);
+  const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+  if (sampling && map.geometry == nullptr) {
+    throw std::logic_error("planOnMap: a sampling planner needs the map's exact geometry");
+  }
+  // Jump point search on the grid computed where it goes; on a dense map (re-planning's online
+  // map) A*, the same cost: JPS would first copy the map into its bricks at every re-plan, and
+  // measured slower there (replan_forest: 17.3 ms a re-plan against A*'s 11.2).
+  const planning::GridSearch search =
+      map.bricks != nullptr ? s.planner.search : planning::GridSearch::kAStar;
+  const std::unique_ptr<planning::Planner> planner =
+      sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
+                                     inflation_m)
+               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco, search);
+  MissionPlan plan;
+  plan.planner = planner->name();
+  const std::vector<Eigen::Vector3d>& track_W = s.mission.track_W;
+  const bool pass = start.inspection_pass && s.mission.type == MissionType::kInspectLine &&
+                    start.pass_from < track_W.size();
+  const Eigen::Vector3d start_W = start.p_W;
+  const Eigen::Vector3d goal_W =
+      start.goal_W.value_or(pass ? track_W[start.pass_from] : missionGoal(s));
+  const bool has_grid = map.blocked != nullptr || map.bricks != nullptr;
+  const bool gridded = has_grid && (planner->needsGrid() || sampling);
+  if (gridded)
+    plan.grid = map.blocked != nullptr ? map.blocked->geometry() : map.bricks->geometry();
+  if ((planner->needsGrid() || sampling) && !gridded) {
+    throw std::logic_error("planOnMap: the planner needs the map's grid");
+  }
+  // A stretch's pass runs nearer its line than a grid's cells may: a grid search reaches its
+  // points from the nearest free cell on the leg's side, so that the path does not turn back
+  // (the sampling planners check the exact geometry, which the pass's points are clear of).
+  const bool snap = gridded && !sampling && !s.mission.stretch.empty();
+  const auto snapped = [&](const Eigen::Vector3d& p_W, const Eigen::Vector3d& toward) {
+    if (!snap) return p_W;
+    return (map.blocked != nullptr ? nearestFree(*map.blocked, p_W, toward)
+                                   : nearestFree(*map.bricks, p_W, toward))
+        .value_or(p_W);
+  };
+  // One leg from `from_W` (searched from `escape_W` when given) to `to_W`: its result, and in
+  // path_W its shortcut path from the exact start to the exact goal.
+  const auto solveLeg =
+      [&](const Eigen::Vector3d& from_W, const std::optional<Eigen::Vector3d>& escape_W,
+          const Eigen::Vector3d& to_W, std::uint64_t seed, std::vector<Eigen::Vector3d>& path_W) {
+        const Eigen::Vector3d search_W = escape_W.value_or(from_W);
+        const Eigen::Vector3d along_W = to_W - search_W;
+        const Eigen::Vector3d search_from_W = snapped(search_W, along_W);
+        const Eigen::Vector3d search_to_W = snapped(to_W, -along_W);
+        const planning::PlanningProblem problem =
+            !gridded ? planning::PlanningProblem::withoutGrid(from_W, to_W, seed)
+            : map.blocked != nullptr
+                ? planning::PlanningProblem(*map.blocked, search_from_W, search_to_W, seed)
+                : planning::PlanningProblem(*map.bricks, search_from_W, search_to_W, seed);
+        planning::PlannerResult r = planner->solve(problem);
+        if (r.status != planning::PlannerStatus::kFound) return r;
+        if (sampling) {
+          // The same line-of-sight shortcut as the grid planners', against the exact geometry.
+          const ExactMotionChecker checker(*map.geometry, inflation_m, s.world.bounds,
+                                           s.planner.ompl.motion_resolution_m);
+          path_W = shortcutPath(checker, r.path_W);
+          // A search from an escape point (re-planning from inside the inflation): the path still
+          // starts where the vehicle is.
+          if (escape_W) path_W.insert(path_W.begin(), from_W);
+        } else if (gridded) {
+          const std::vector<Eigen::Vector3i> shortcut =
+              map.blocked != nullptr ? planning::shortcutPath(*map.blocked, r.path)
+                                     : planning::shortcutPath(*map.bricks, r.path);
+          // Fly from the exact start to the exact goal through the shortcut's interior corners.
+          path_W = planning::cellCenters_W(*plan.grid, shortcut);
+          path_W.front() = from_W;
+          path_W.back() = to_W;
+          if (path_W.size() == 1) path_W.push_back(to_W);
+        } else {
+          path_W = r.path_W;
+        }
+        return r;
+      };
+  planning::PlannerResult r = solveLeg(start_W, start.search_from_W, goal_W,
+                                       streamSeed(s.sim.seed, start.stream), plan.path_W);
+  plan.status = r.status;
+  if (gridded) plan.grid_ms = map.prepare_ms + r.setup_ms;
+  plan.time_ms = r.time_ms;
+  plan.nodes_expanded = r.nodes_expanded;
+  plan.iterations = sampling ? r.iterations : r.best_iteration;
+  plan.planner_seed = r.seed;
+  plan.best_cost_per_iteration = std::move(r.best_cost_per_iteration);
+  plan.cost_progress = std::move(r.cost_progress);
+  plan.first_solution_ms = r.first_solution_ms;
+  if (!plan.found()) return plan;
+  plan.grid_path_W = sampling || gridded ? std::move(r.path_W) : std::vector<Eigen::Vector3d>{};
+  if (pass) {
+    // The pass from pass_from on: the rest of its piece, then each later piece, the planner
+    // flying round what lies between two; a sortie then flies back to where it took off.
+    int leg = 0;
+    const auto flyTo = [&](const Eigen::Vector3d& to_W) {
+      std::vector<Eigen::Vector3d> path_W;
+      const Eigen::Vector3d from_W = plan.path_W.back();
+      planning::PlannerResult lr = solveLeg(
+          from_W, std::nullopt, to_W,
+          streamSeed(s.sim.seed, std::string(start.stream) + ":leg" + std::to_string(++leg)),
+          path_W);
+      plan.time_ms += lr.time_ms;
+      if (plan.nodes_expanded && lr.nodes_expanded) *plan.nodes_expanded += *lr.nodes_expanded;
+      if (lr.status != planning::PlannerStatus::kFound) {
+        plan.status = lr.status;
+        return false;
+      }
+      if (sampling || gridded) {
+        plan.grid_path_W.insert(plan.grid_path_W.end(), lr.path_W.begin(), lr.path_W.end());
+      }
+      plan.path_W.insert(plan.path_W.end(), path_W.begin() + 1, path_W.end());
+      return true;
+    };
+    bool started = false;
+    const std::vector<std::pair<std::size_t, std::size_t>> whole{{0, track_W.size()}};
+    for (const auto& [begin, end] :
+         s.mission.track_pieces.empty() ? whole : s.mission.track_pieces) {
+      if (end <= start.pass_from) continue;
+      const std::size_t first = std::max(begin, start.pass_from);
+      if (started && !flyTo(track_W[first])) return plan;
+      started = true;
+      const auto piece_begin = track_W.begin() + static_cast<std::ptrdiff_t>(first);
+      const auto piece_end = track_W.begin() + static_cast<std::ptrdiff_t>(end);
+      if (s.mission.stretch.empty()) {
+        plan.path_W.insert(plan.path_W.end(), piece_begin + 1, piece_end);
+      } else {
+        const std::vector<Eigen::Vector3d> piece = simplifyPass(piece_begin, piece_end);
+        plan.path_W.insert(plan.path_W.end(), piece.begin() + 1, piece.end());
+      }
+    }
+    if (s.mission.returns && !flyTo(s.mission.goal_W)) return plan;
+  }
+  buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, start.may_blend_initial_yaw,
+                 plan);
+  return plan;
+}
+
+}  // namespace uavsim::sim
