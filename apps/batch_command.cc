@@ -101,8 +101,9 @@ int batchCommand(const BatchCommandOptions& o) {
   b.overlay = !o.no_scene;
   std::tie(b.shard_index, b.shard_count) = parseShard(o.shard);
   // The default folder needs the scenario's name, the check its files; loading twice costs a
-  // millisecond.
-  const sim::Scenario base = sim::loadMission(o.scenario_path, b.sets);
+  // millisecond (the mission's geometry is checked once, by the batch, against the world model
+  // its runs share).
+  const sim::Scenario base = sim::loadScenario(o.scenario_path, b.sets);
   b.out_dir = o.out_dir.empty() ? outputDir("", base.name) : std::filesystem::path(o.out_dir);
   checkOutputFolder(b.out_dir, "--out", kBatchOutputFiles, sim::inputFiles(base));
   b.stop = &installStopHandlers();

@@ -13,11 +13,12 @@
 namespace uavsim::apps {
 
 int planCommand(const PlanOptions& o) {
-  const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets));
+  const sim::CompiledMission mission = sim::compileMission(o.scenario_path, parseSets(o.sets));
+  const sim::Scenario& scenario = mission.scenario;
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   checkOutputFolder(dir, "--out", {"plan.json"}, sim::inputFiles(scenario));
   sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");  // a plan goes beside its run
-  const sim::MissionPlan plan = sim::planMission(scenario);
+  const sim::MissionPlan plan = sim::planMission(scenario, *mission.world);
   nlohmann::ordered_json j = sim::planJson(plan, scenario.sim.seed);
   sim::addSorties(j, scenario, plan);
   sim::writeFilesAtomically(dir, {{"plan.json", j.dump(2) + "\n"}});

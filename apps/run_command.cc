@@ -26,6 +26,7 @@ int runCommand(const RunOptions& o) {
   }
   if (o.has_seed) overrides.push_back({"sim.seed", std::to_string(o.seed)});
   sim::Scenario scenario;
+  std::shared_ptr<const sim::WorldModel> world;  // built once: the mission, the plan, the flight
   if (o.batch_run) {
     const sim::MonteCarloSource source(o.scenario_path, overrides);
     const int runs = source.base().monte_carlo.runs;
@@ -36,7 +37,9 @@ int runCommand(const RunOptions& o) {
     }
     scenario = source.run(*o.batch_run).scenario;
   } else {
-    scenario = sim::loadMission(o.scenario_path, overrides);
+    sim::CompiledMission mission = sim::compileMission(o.scenario_path, overrides);
+    scenario = std::move(mission.scenario);
+    world = std::move(mission.world);
     if (scenario.mission.all_sorties) {
       throw sim::LoadError(scenario.mission.keys.circuit.file, 0, 0,
                            "mission.sortie: all flies each of the stretch's " +
@@ -76,7 +79,7 @@ int runCommand(const RunOptions& o) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   Clock::time_point next_note = start + std::chrono::seconds(5);
-  const sim::FlightResult result = sim::fly(scenario, {}, [&](double t_s) {
+  const sim::FlightResult result = sim::fly(scenario, world, [&](double t_s) {
     if (o.quiet) return;
     const Clock::time_point now = Clock::now();
     if (now < next_note) return;

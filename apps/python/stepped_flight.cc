@@ -12,10 +12,12 @@ const sim::MissionPlan& found(const sim::Scenario& s, const sim::MissionPlan& pl
 
 }  // namespace
 
-SteppedFlight::SteppedFlight(sim::Scenario scenario)
+SteppedFlight::SteppedFlight(sim::Scenario scenario, std::shared_ptr<const sim::WorldModel> world)
     : scenario_(std::move(scenario)),
-      plan_(sim::planMission(scenario_)),
-      flight_(scenario_, found(scenario_, plan_).trajectory(), sim::planningSummary(plan_)) {}
+      world_(world ? std::move(world) : std::make_shared<const sim::WorldModel>(scenario_.world)),
+      plan_(sim::planMission(scenario_, *world_)),
+      flight_(scenario_, found(scenario_, plan_).trajectory(), sim::planningSummary(plan_),
+              world_) {}
 
 void SteppedFlight::step(const sim::ExternalCommand& command) {
   flight_.command(command);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -20,8 +21,10 @@ class NoPathError : public std::runtime_error {
 // Python in here: the vector environment steps several on threads without the GIL.
 class SteppedFlight {
  public:
-  // Throws NoPathError when the planner finds no path, LoadError as the Flight does.
-  explicit SteppedFlight(sim::Scenario scenario);
+  // Throws NoPathError when the planner finds no path, LoadError as the Flight does. `world`:
+  // the model of scenario's world (built when null); the plan and the flight share it.
+  explicit SteppedFlight(sim::Scenario scenario,
+                         std::shared_ptr<const sim::WorldModel> world = nullptr);
   SteppedFlight(const SteppedFlight&) = delete;
   SteppedFlight& operator=(const SteppedFlight&) = delete;
 
@@ -43,6 +46,7 @@ class SteppedFlight {
 
  private:
   sim::Scenario scenario_;
+  std::shared_ptr<const sim::WorldModel> world_;
   sim::MissionPlan plan_;
   sim::Flight flight_;                              // refers to scenario_ and plan_'s reference
   mutable std::optional<sim::FlightResult> final_;  // one thread steps a flight at a time

@@ -172,6 +172,7 @@ class PyScenario {
   struct State {
     std::vector<sim::Override> sets;
     sim::Scenario scenario;  // as loaded, its mission resolved: what uavsim.run flies
+    std::shared_ptr<const sim::WorldModel> world;  // its world's model, built once
     mutable std::mutex source_mutex;
     mutable std::shared_ptr<const sim::MonteCarloSource> source;  // built at first use
   };
@@ -224,8 +225,9 @@ class PyScenario {
  private:
   std::shared_ptr<const State> load(std::vector<sim::Override> sets) const {
     auto st = std::make_shared<State>();
-    st->scenario = sim::ScenarioDocument(*text_, sets).base();
-    sim::resolveMissionGeometry(st->scenario);
+    sim::CompiledMission mission = sim::compileMission(sim::ScenarioDocument(*text_, sets).base());
+    st->scenario = std::move(mission.scenario);
+    st->world = std::move(mission.world);
     st->sets = std::move(sets);
     return st;
   }
@@ -396,7 +398,7 @@ PyResult runScenario(const PyScenario& s) {
   sim::FlightResult r;
   try {
     GilRelease release;
-    r = sim::fly(st->scenario, {}, [&](double) {
+    r = sim::fly(st->scenario, st->world, [&](double) {
       if (!release.signalsOk()) throw python::Interrupted();
     });
   } catch (const python::Interrupted&) {
@@ -498,7 +500,7 @@ class PyBatch {
         sim::MonteCarloRun run = source_->run(i);
         item.sampled = run.sampled;
         // A batch dropped (its iteration interrupted, say) stops its flights at once.
-        item.result = sim::fly(run.scenario, {}, [this](double) {
+        item.result = sim::fly(run.scenario, source_->worldModelOf(run), [this](double) {
           if (stop_) throw Stopped();
         });
         item.scenario = std::move(run.scenario);

@@ -88,19 +88,6 @@ class FolderLock {
   int fd_ = -1;
 };
 
-// Whether a run may fly in another world file than the base's.
-bool worldFileVaries(const Scenario& base) {
-  for (const Variation& v : base.monte_carlo.variations) {
-    if (v.path == "world" || v.path == "scenario.world") return true;
-  }
-  return false;
-}
-
-bool worldVaries(const Scenario& base) {
-  if (base.monte_carlo.obstacles && base.monte_carlo.obstacles->count > 0) return true;
-  return worldFileVaries(base);
-}
-
 // The report's 3D overlay: each path thinned to a point every 2 m, at most 1000 of them
 // (failures first, then by run), so 10,000 runs of a kilometre stay a few megabytes.
 constexpr double kOverlaySpacing_m = 2.0;
@@ -187,20 +174,9 @@ BatchOutcome runBatch(const BatchOptions& o,
   p.resumed = p.done = static_cast<std::int64_t>(rows.size());
   for (const RunsCsvRow& r : rows) p.failures += !r.success;
 
-  // The clearance BVHs of the scenario's world, shared when every run flies in it.
-  SharedFlightData shared;
-  if (o.share_world_data && !worldVaries(base) && !pending.empty()) {
-    shared.clearance = &source.worldGeometry();
-  }
-  // The range sensor's scene of the base world, shared also when the runs add random obstacles
-  // to it (each run's flight adds its own).
-  WorldRangeScene range;
-  if (o.share_world_data && base.disturbances.sensors.range && !worldFileVaries(base) &&
-      !pending.empty()) {
-    range = worldRangeScene(base.world, wireModelOf(*base.disturbances.sensors.range));
-    shared.range = &range;
-  }
-  outcome.shared_world_data = shared.clearance != nullptr;
+  // The model of the scenario's world (clearance BVHs, grids, range scene, each built once),
+  // shared by the runs that fly in it (MonteCarloSource::worldModelOf).
+  outcome.shared_world_data = o.share_world_data && source.runsShareWorld() && !pending.empty();
 
   DurableAppender appender(o.out_dir / "runs.csv");
   std::mutex mutex;
@@ -216,7 +192,8 @@ BatchOutcome runBatch(const BatchOptions& o,
       try {
         MonteCarloRun run = source.run(i);
         run.scenario.sim.save_map = false;  // a batch writes no run's map.bt: none serialised
-        const FlightResult result = fly(run.scenario, shared);
+        const FlightResult result =
+            fly(run.scenario, o.share_world_data ? source.worldModelOf(run) : nullptr);
         row = runsCsvRow(layout, i, run.seed, result, run.sampled);
         if (o.overlay) {
           BatchScenePath path{static_cast<int>(i), result.success, overlayPath(result)};

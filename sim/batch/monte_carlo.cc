@@ -124,7 +124,7 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
   }
   // Closer than the inflated radius the planner could not leave the start.
   const double keep_clear_m =
-      std::max(p.keep_clear_m, s.planner.safety_radius_m + s.vehicle.collision_radius_m);
+      std::max(p.keep_clear_m, planningInflation_m(s));
   std::vector<WorldObject> objects;
   for (int i = 0; i < p.count; ++i) {
     WorldObject o;
@@ -161,21 +161,50 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
 }
 
 MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets)
-    : document_(path, sets), base_(document_.base()), geometry_(base_.world) {
-  resolveMissionGeometry(base_, geometry_);
+    : document_(path, sets),
+      base_(document_.base()),
+      world_(std::make_shared<const WorldModel>(base_.world)) {
+  resolveMissionGeometry(base_, world_->clearance());
   checkVariations();
 }
 
 MonteCarloSource::MonteCarloSource(const ScenarioDocument& document,
                                    const std::vector<Override>& sets)
-    : document_(document, sets), base_(document_.base()), geometry_(base_.world) {
-  resolveMissionGeometry(base_, geometry_);
+    : document_(document, sets),
+      base_(document_.base()),
+      world_(std::make_shared<const WorldModel>(base_.world)) {
+  resolveMissionGeometry(base_, world_->clearance());
   checkVariations();
+}
+
+namespace {
+
+// Whether a run may fly in another world file than the base's.
+bool worldFileVaries(const Scenario& base) {
+  for (const Variation& v : base.monte_carlo.variations) {
+    if (v.path == "world" || v.path == "scenario.world") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool MonteCarloSource::runsShareWorld() const {
+  const bool obstacles = base_.monte_carlo.obstacles && base_.monte_carlo.obstacles->count > 0;
+  return !obstacles && !worldFileVaries(base_);
+}
+
+std::shared_ptr<const WorldModel> MonteCarloSource::worldModelOf(const MonteCarloRun& run) const {
+  if (runsShareWorld()) return world_;
+  if (!worldFileVaries(base_) && base_.disturbances.sensors.range) {
+    return std::make_shared<const WorldModel>(run.scenario.world, world_);
+  }
+  return nullptr;
 }
 
 void MonteCarloSource::resolveGeometry(Scenario& s) const {
   if (s.world.file == base_.world.file) {
-    resolveMissionGeometry(s, geometry_);
+    resolveMissionGeometry(s, world_->clearance());
   } else {
     resolveMissionGeometry(s);  // a variation chose another world
   }

@@ -1,10 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "sim/clearance/clearance_monitor.h"
+#include "sim/mission/world_model.h"
 #include "sim/scenario/override.h"
 #include "sim/scenario/scenario.h"
 
@@ -70,8 +71,15 @@ class MonteCarloSource {
   MonteCarloSource(const ScenarioDocument& document, const std::vector<Override>& sets);
 
   const Scenario& base() const { return base_; }
-  // The clearance geometry of base().world.
-  const ClearanceMonitor::Geometry& worldGeometry() const { return geometry_; }
+  // The model of base().world (its clearance geometry, grids and range scene, each built once),
+  // which resolved the mission of the base and of every run in the same world.
+  const std::shared_ptr<const WorldModel>& worldModel() const { return world_; }
+  // Whether every run flies in base().world (no random obstacles, no world file drawn).
+  bool runsShareWorld() const;
+  // The model `run` flies in: worldModel() when the runs share the world; when they add random
+  // obstacles to it, one of the run's world that shares the base's range scene; otherwise none
+  // (the flight builds its own).
+  std::shared_ptr<const WorldModel> worldModelOf(const MonteCarloRun& run) const;
 
   // Run `index`: samples the variations, builds the scenario with the sampled values and
   // sim.seed as more --set values (so each is validated like a value in the file; without
@@ -97,7 +105,7 @@ class MonteCarloSource {
 
   ScenarioDocument document_;
   Scenario base_;
-  ClearanceMonitor::Geometry geometry_;
+  std::shared_ptr<const WorldModel> world_;
 };
 
 }  // namespace uavsim::sim

@@ -1,5 +1,6 @@
 #include "sim/clearance/clearance_monitor.h"
 
+#include <atomic>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -279,7 +280,16 @@ class GeometryBuilder {
 
 struct ClearanceMonitor::Geometry::Impl : GeometryData {};
 
+namespace {
+std::atomic<std::int64_t> geometries_built{0};  // Geometry::built()
+}  // namespace
+
+std::int64_t ClearanceMonitor::Geometry::built() {
+  return geometries_built.load(std::memory_order_relaxed);
+}
+
 ClearanceMonitor::Geometry::Geometry(const World& world) {
+  geometries_built.fetch_add(1, std::memory_order_relaxed);
   auto g = std::make_unique<Impl>();
   GeometryBuilder builder(*g);
   for (const WorldObject& o : world.objects) builder.addObject(o);

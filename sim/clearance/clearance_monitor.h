@@ -46,6 +46,8 @@ class ClearanceMonitor {
     int entryCount() const;
     // Distinct BVHs built (objects sharing a TriangleMesh pointer share one).
     int bvhCount() const;
+    // How many Geometries this process has built, for the tests that count what a flight builds.
+    static std::int64_t built();
 
    private:
     friend class ClearanceMonitor;

@@ -115,12 +115,6 @@ void judge(const Scenario& s, bool settled, FlightResult& r) {
   }
 }
 
-std::unique_ptr<ClearanceMonitor::Geometry> ownGeometry(const Scenario& s,
-                                                        const SharedFlightData& shared) {
-  if (shared.clearance) return nullptr;
-  return std::make_unique<ClearanceMonitor::Geometry>(s.world);
-}
-
 RigidState startState(const Scenario& s) {
   RigidState x;  // at rest at the start, level
   x.p_W = s.mission.start_W;
@@ -136,10 +130,11 @@ RigidState startState(const Scenario& s) {
 // their ids in this order: the world's, then the moving obstacles').
 struct Flight::Impl {
   Impl(const Scenario& s, const planning::Trajectory& reference, PlanningSummary plan,
-       const SharedFlightData& shared)
-      : s(s),
+       std::shared_ptr<const WorldModel> world)
+      : model(s, std::move(world)),
+        s(s),
         reference(reference),
-        dt_s(1.0 / s.sim.physics_hz),
+        dt_s(model.dt_s),
         physics(s.vehicle, s.world.ground_height_m, startState(s), dt_s),
         actuation(s, dt_s),
         battery(s),
@@ -147,21 +142,19 @@ struct Flight::Impl {
         wind(s.disturbances.wind, s.world.ground_height_m, dt_s, streamSeed(s.sim.seed, "wind")),
         // The world's static objects enter Bullet before the moving obstacles.
         moving((addWorldToPhysics(s.world, physics), s), physics),
-        own_geometry(ownGeometry(s, shared)),
-        geometry(shared.clearance ? *shared.clearance : *own_geometry),
+        geometry(model.world->clearance()),
         clearance(s, geometry),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
-        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(s, shared.range)
-                                             : nullptr),
-        replanning(s, reference, plan.path_length_m),
+        mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(model) : nullptr),
+        replanning(model, reference, plan.path_length_m),
         landing(s, replanning.track()),
         settle(s, landing.track(), dt_s),
         log(s.sim.physics_hz, s.sim.log_hz),
         detail_clock(s.sim.physics_hz,
                      s.sim.detail_log_hz > 0 ? s.sim.detail_log_hz : s.sim.physics_hz),
         metrics(1.0 / s.sim.log_hz, landing.landing()),
-        max_steps(static_cast<std::int64_t>(std::ceil(s.sim.max_time_s / dt_s))) {
+        max_steps(model.max_steps) {
     r.scenario = s.name;
     r.geo = s.world.geo;
     r.sortie = sortieSummary(s.mission);
@@ -182,6 +175,7 @@ struct Flight::Impl {
   void end(std::int64_t steps_flown);
   void controlStep();
 
+  const FlightModel model;
   const Scenario& s;
   const planning::Trajectory& reference;
   const double dt_s;
@@ -191,7 +185,6 @@ struct Flight::Impl {
   ControlStage control;
   WindField wind;
   MovingObstacles moving;
-  std::unique_ptr<ClearanceMonitor::Geometry> own_geometry;
   const ClearanceMonitor::Geometry& geometry;
   ClearanceStage clearance;
   EstimationStage estimation;
@@ -357,8 +350,8 @@ void Flight::Impl::end(std::int64_t steps) {
 }
 
 Flight::Flight(const Scenario& s, const planning::Trajectory& reference, PlanningSummary plan,
-               const SharedFlightData& shared)
-    : impl_(std::make_unique<Impl>(s, reference, std::move(plan), shared)) {}
+               std::shared_ptr<const WorldModel> world)
+    : impl_(std::make_unique<Impl>(s, reference, std::move(plan), std::move(world))) {}
 
 Flight::~Flight() = default;
 
@@ -443,11 +436,15 @@ std::string noPathDetail(const Scenario& s, const MissionPlan& plan) {
              : "the planner found no path (" + std::string(toString(plan.status)) + ")";
 }
 
-FlightResult fly(const Scenario& s, const SharedFlightData& shared) { return fly(s, shared, {}); }
+FlightResult fly(const Scenario& s, std::shared_ptr<const WorldModel> world) {
+  return fly(s, std::move(world), {});
+}
 
-FlightResult fly(const Scenario& s, const SharedFlightData& shared,
+FlightResult fly(const Scenario& s, std::shared_ptr<const WorldModel> world,
                  const std::function<void(double)>& poll) {
-  const MissionPlan plan = planMission(s);
+  // The plan and the flight read one model of the world.
+  if (!world) world = std::make_shared<const WorldModel>(s.world);
+  const MissionPlan plan = planMission(s, *world);
   PlanningSummary summary = planningSummary(plan);
   if (!plan.found()) {
     FlightResult r;
@@ -460,9 +457,12 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared,
     r.failure_detail = noPathDetail(s, plan);
     return r;
   }
-  const planning::Trajectory& reference = plan.trajectory();
-  if (!poll) return flyReference(s, reference, std::move(summary), shared);
-  Flight flight(s, reference, std::move(summary), shared);
+  Flight flight(s, plan.trajectory(), std::move(summary), std::move(world));
+  if (!poll) {
+    while (flight.step()) {
+    }
+    return flight.result();
+  }
   for (std::uint64_t n = 1; flight.step(); ++n) {
     if (n % 4096 == 0) poll(flight.time_s());
   }
@@ -470,18 +470,18 @@ FlightResult fly(const Scenario& s, const SharedFlightData& shared,
 }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
-                          PlanningSummary plan, const SharedFlightData& shared) {
-  Flight flight(s, reference, std::move(plan), shared);
+                          PlanningSummary plan, std::shared_ptr<const WorldModel> world) {
+  Flight flight(s, reference, std::move(plan), std::move(world));
   while (flight.step()) {
   }
   return flight.result();
 }
 
-FlightResult fly(const Scenario& s) { return fly(s, SharedFlightData{}); }
+FlightResult fly(const Scenario& s) { return fly(s, nullptr); }
 
 FlightResult flyReference(const Scenario& s, const planning::Trajectory& reference,
                           PlanningSummary plan) {
-  return flyReference(s, reference, std::move(plan), SharedFlightData{});
+  return flyReference(s, reference, std::move(plan), nullptr);
 }
 
 }  // namespace uavsim::sim

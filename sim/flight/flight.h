@@ -11,24 +11,13 @@
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
 #include "sim/scenario/scenario.h"
 #include "sim/sensors/range_sensor.h"
 #include "sim/world/world_range.h"
 
 namespace uavsim::sim {
-
-// What the runs of a batch share: built once, read by many flights at once (also from
-// several threads). Each pointer is optional (null: the flight builds its own) and must
-// describe the scenario's world exactly, or the flight is wrong.
-struct SharedFlightData {
-  // The clearance geometry of the scenario's world (its FCL BVHs).
-  const ClearanceMonitor::Geometry* clearance = nullptr;
-  // The range sensor's scene of the world (Embree BVHs): its lines, pads, ground and its first
-  // range->objects objects (a batch whose runs add random obstacles shares its base world's).
-  // Used when it sees conductors as the scenario's sensor does (worldCaster).
-  const WorldRangeScene* range = nullptr;
-};
 
 // One simulated flight: plan, build the reference, then step physics at physics_hz,
 // control at control_hz, clearance at clearance_hz and the log at log_hz until the
@@ -66,12 +55,13 @@ struct SharedFlightData {
 //
 // Adding a stage is adding its object and its line here; the others do not change.
 FlightResult fly(const Scenario& scenario);
-// The same flight, bit for bit, using what `shared` holds instead of building it.
-FlightResult fly(const Scenario& scenario, const SharedFlightData& shared);
+// The same flight, bit for bit, in the given model of the scenario's world (`world`: built when
+// null; a batch's runs that fly in one world share one).
+FlightResult fly(const Scenario& scenario, std::shared_ptr<const WorldModel> world);
 // The same flight, calling `poll` with the flight's time (s) every 4096 physics steps
 // (milliseconds of wall time): what it throws ends the flight and propagates (the Python module
 // checks for Ctrl-C there, the command line tells a long flight's progress).
-FlightResult fly(const Scenario& scenario, const SharedFlightData& shared,
+FlightResult fly(const Scenario& scenario, std::shared_ptr<const WorldModel> world,
                  const std::function<void(double)>& poll);
 
 struct MissionPlan;
@@ -86,7 +76,7 @@ std::string noPathDetail(const Scenario& scenario, const MissionPlan& plan);
 FlightResult flyReference(const Scenario& scenario, const planning::Trajectory& reference,
                           PlanningSummary plan);
 FlightResult flyReference(const Scenario& scenario, const planning::Trajectory& reference,
-                          PlanningSummary plan, const SharedFlightData& shared);
+                          PlanningSummary plan, std::shared_ptr<const WorldModel> world);
 
 // What a controller of the caller's commands at the control steps, in place of the built-in
 // reference and cascade (the Python module's Env actions). It holds until replaced.
@@ -105,14 +95,14 @@ struct ExternalCommand {
 };
 
 // One flight, a physics step at a time: the loop above as an object. flyReference() is
-//   Flight flight(scenario, reference, plan, shared); while (flight.step()) {}
+//   Flight flight(scenario, reference, plan, world); while (flight.step()) {}
 //   return flight.result();
-// `scenario`, `reference` and what `shared` points to must outlive the Flight.
+// `scenario` and `reference` must outlive the Flight.
 class Flight {
  public:
   // Throws LoadError for a land mission whose pad the world lacks.
   Flight(const Scenario& scenario, const planning::Trajectory& reference, PlanningSummary plan,
-         const SharedFlightData& shared = {});
+         std::shared_ptr<const WorldModel> world = nullptr);
   ~Flight();
   Flight(const Flight&) = delete;
   Flight& operator=(const Flight&) = delete;

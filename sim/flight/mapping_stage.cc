@@ -5,15 +5,9 @@
 #include <limits>
 
 #include "sim/base/random_streams.h"
-#include "sim/mission/world_grid.h"
 
 namespace uavsim::sim {
 namespace {
-
-planning::OccupancyGrid priorGrid(const Scenario& s) {
-  if (!s.world.hasUnknownObjects()) return voxelizeWorld(s.world, s.planner.resolution_m);
-  return voxelizeWorld(knownPart(s.world), s.planner.resolution_m);
-}
 
 Eigen::Isometry3d pose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_WB) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -48,14 +42,16 @@ bool nearOccupied(const planning::OccupancyGrid& g, const Eigen::Vector3i& c) {
 
 }  // namespace
 
-MappingStage::MappingStage(const Scenario& s, const WorldRangeScene* shared)
-    : s_(s),
-      sensor_(*s.disturbances.sensors.range, streamSeed(s.sim.seed, "range")),
-      caster_(worldCaster(s.world, sensor_.params(), shared)),
-      truth_(voxelizeWorld(s.world, s.planner.resolution_m)),
-      map_(priorGrid(s)),
-      detected_(s.world.objects.size()) {
-  for (const DynamicObstacle& o : s.disturbances.dynamic_obstacles) {
+MappingStage::MappingStage(const FlightModel& model)
+    : s_(model.scenario),
+      sensor_(*s_.disturbances.sensors.range, streamSeed(s_.sim.seed, "range")),
+      caster_(worldCaster(s_.world, sensor_.params(),
+                          &model.world->rangeScene(wireModelOf(sensor_.params())))),
+      truth_(model.world->occupancy(s_.planner.resolution_m)),
+      // What the first plan knew: the world's known objects (planMission's prior).
+      map_(model.world->knownOccupancy(s_.planner.resolution_m)),
+      detected_(s_.world.objects.size()) {
+  for (const DynamicObstacle& o : s_.disturbances.dynamic_obstacles) {
     RangeSceneBuilder shape;
     if (o.shape == DynamicObstacleShape::kSphere) {
       shape.addSphere(o.radius_m, Eigen::Isometry3d::Identity(), kRangeTagMoving);

@@ -7,6 +7,7 @@
 
 #include "planning/occupancy_grid.h"
 #include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
 #include "sim/mapping/online_map.h"
 #include "sim/flight/moving_obstacles.h"
@@ -28,9 +29,10 @@ namespace uavsim::sim {
 // moving obstacles' poses; writes its map.
 class MappingStage {
  public:
-  // The scenario must have a range sensor. `shared`: the range scene of the scenario's world
-  // that a batch's runs share (worldCaster), or null.
-  explicit MappingStage(const Scenario& scenario, const WorldRangeScene* shared = nullptr);
+  // The scenario must have a range sensor. Reads the world model's range scene and its
+  // voxelisations at the planner's resolution (the whole world, the truth the map is scored
+  // against; and its known part, the map's prior).
+  explicit MappingStage(const FlightModel& model);
 
   // A scan, when one is due at d.t_s.
   void sense(const FlightData& d, const MovingObstacles& moving);
@@ -48,7 +50,7 @@ class MappingStage {
   RangeSensor sensor_;
   RayCaster caster_;
   std::vector<int> moving_ids_;    // the moving obstacles' shapes in caster_
-  planning::OccupancyGrid truth_;  // the whole world voxelised on the planning grid
+  const planning::OccupancyGrid& truth_;  // the whole world voxelised on the planning grid
   OnlineMap map_;
   std::int64_t next_scan_ = 0;
   std::int64_t scans_ = 0;

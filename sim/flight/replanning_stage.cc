@@ -21,10 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double inflationOf(const Scenario& s) {
-  return s.planner.safety_radius_m + s.vehicle.collision_radius_m;
-}
-
 bool blockedIn(const planning::OccupancyGrid& g, const Eigen::Vector3i& c) {
   return g.contains(c) && g.occupied(c);
 }
@@ -89,8 +85,12 @@ std::unique_ptr<const planning::Trajectory> takeReference(MissionPlan& plan) {
 
 }  // namespace
 
-ReplanningStage::ReplanningStage(const Scenario& s, const planning::Trajectory& reference,
+ReplanningStage::ReplanningStage(const FlightModel& model, const planning::Trajectory& reference,
                                  double original_length_m)
+    : ReplanningStage(model.scenario, reference, original_length_m, model.world.get()) {}
+
+ReplanningStage::ReplanningStage(const Scenario& s, const planning::Trajectory& reference,
+                                 double original_length_m, const WorldModel* world)
     : s_(s),
       enabled_(s.replanning.enabled),
       reference_(reference),
@@ -99,11 +99,14 @@ ReplanningStage::ReplanningStage(const Scenario& s, const planning::Trajectory& 
       check_step_s_(0.5 * s.planner.resolution_m / s.trajectory.max_speed_mps) {
   if (!enabled_) return;
   // What the first plan knew: the world's known objects (planMission's prior).
-  prior_ = std::make_unique<planning::OccupancyGrid>(
-      voxelizeWorld(knownPart(s.world), s.planner.resolution_m));
+  if (!world) {
+    own_world_ = std::make_unique<const WorldModel>(s.world);
+    world = own_world_.get();
+  }
+  prior_ = &world->knownOccupancy(s.planner.resolution_m);
   inflated_ = std::make_unique<planning::InflatedMap>(
-      *prior_, inflationOf(s) + 0.5 * s.planner.resolution_m,
-      groundBand(prior_->geometry(), s.world.ground_height_m, inflationOf(s)));
+      *prior_, planningInflation_m(s) + 0.5 * s.planner.resolution_m,
+      groundBand(prior_->geometry(), s.world.ground_height_m, planningInflation_m(s)));
   known_ = std::make_unique<planning::OccupancyGrid>(inflated_->blocked());
 }
 
@@ -246,7 +249,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   PlanStart start;
   start.p_W = brake->stop_W();
   if (sampling) {
-    const ExactMotionChecker checker(*geometry, inflationOf(s_), s_.world.bounds,
+    const ExactMotionChecker checker(*geometry, planningInflation_m(s_), s_.world.bounds,
                                      s_.planner.ompl.motion_resolution_m);
     start.search_from_W = nearestValid(checker, occupancy.geometry(), start.p_W);
   } else {

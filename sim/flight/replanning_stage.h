@@ -10,6 +10,7 @@
 #include "planning/switched_trajectory.h"
 #include "planning/trajectory.h"
 #include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
 #include "sim/scenario/scenario.h"
 
@@ -43,9 +44,12 @@ bool mayFlyOffHeading(const Scenario& s, bool backs_out);
 class ReplanningStage {
  public:
   // `reference`: the planned reference, which must outlive the stage; `original_length_m` its
-  // length (the plan's).
-  ReplanningStage(const Scenario& scenario, const planning::Trajectory& reference,
+  // length (the plan's). Reads the world model's voxelisation of the known world (the prior).
+  ReplanningStage(const FlightModel& model, const planning::Trajectory& reference,
                   double original_length_m);
+  // The same with the scenario's world model, or one of its own when `world` is null.
+  ReplanningStage(const Scenario& scenario, const planning::Trajectory& reference,
+                  double original_length_m, const WorldModel* world = nullptr);
   ~ReplanningStage();
   ReplanningStage(const ReplanningStage&) = delete;
   ReplanningStage& operator=(const ReplanningStage&) = delete;
@@ -83,7 +87,8 @@ class ReplanningStage {
   const planning::MapView* map_ = nullptr;
   std::unique_ptr<planning::InflatedMap> inflated_;
   std::unique_ptr<planning::OccupancyGrid> known_;  // blocked when the current plan was made
-  std::unique_ptr<planning::OccupancyGrid> prior_;  // the world's known objects
+  std::unique_ptr<const WorldModel> own_world_;  // when not given one
+  const planning::OccupancyGrid* prior_ = nullptr;  // the world's known objects
   std::uint64_t revision_ = 0;
   std::int64_t checks_ = 0;
   double check_step_s_;

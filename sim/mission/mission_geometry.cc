@@ -25,7 +25,7 @@ void checkClearOfObstacles(const Scenario& sc, const ClearanceMonitor::Geometry&
   if (sc.world.objects.empty() && sc.world.power_lines.empty() && sc.world.landing_pads.empty()) {
     return;
   }
-  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  const double inflation_m = planningInflation_m(sc);
   ClearanceMonitor monitor(geometry, inflation_m);
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
   const MissionKeys& keys = sc.mission.keys;
@@ -102,7 +102,7 @@ std::vector<Eigen::Vector3d> inspectionTrack(const Scenario& sc,
     std::reverse(track_W.begin(), track_W.end());
   }
 
-  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  const double inflation_m = planningInflation_m(sc);
   ClearanceMonitor monitor(geometry, inflation_m);
   const auto blocker = [&](const Eigen::Vector3d& p_W) -> const ObjectClearance* {
     const ClearanceMonitor::Sample sample = monitor.query(p_W, 0.0);
@@ -160,7 +160,7 @@ void stretchPieces(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
       sortiePass(sc.mission.stretch,
                  sc.mission.sorties.sorties[static_cast<std::size_t>(sc.mission.sortie - 1)]);
   const MissionKeys& keys = sc.mission.keys;
-  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  const double inflation_m = planningInflation_m(sc);
   ClearanceMonitor monitor(geometry, inflation_m);
   const auto clear = [&](const Eigen::Vector3d& p_W) {
     if (!sc.world.bounds.contains(p_W)) return false;
@@ -215,7 +215,7 @@ Eigen::Vector3d landingApproach(const Scenario& sc, const ClearanceMonitor::Geom
         .fail("the approach point " + fmt(wanted_W) + " above pad '" + pad.name +
               "' is outside the world bounds");
   }
-  const double inflation_m = sc.planner.safety_radius_m + radius_m;
+  const double inflation_m = planningInflation_m(sc);
   ClearanceMonitor monitor(geometry, inflation_m);
   monitor.setIgnored(pad.name);
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
@@ -284,6 +284,17 @@ Scenario loadMission(const std::string& path, const std::vector<Override>& overr
   Scenario sc = loadScenario(path, overrides);
   resolveMissionGeometry(sc);
   return sc;
+}
+
+CompiledMission compileMission(const std::string& path, const std::vector<Override>& overrides) {
+  return compileMission(loadScenario(path, overrides));
+}
+
+CompiledMission compileMission(Scenario scenario) {
+  CompiledMission m{std::move(scenario), nullptr};
+  m.world = std::make_shared<const WorldModel>(m.scenario.world);
+  resolveMissionGeometry(m.scenario, m.world->clearance());
+  return m;
 }
 
 }  // namespace uavsim::sim

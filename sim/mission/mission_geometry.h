@@ -1,6 +1,11 @@
 #pragma once
 
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/mission/world_model.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -16,5 +21,17 @@ void resolveMissionGeometry(Scenario& scenario);
 
 // loadScenario() and resolveMissionGeometry(): a scenario ready to fly.
 Scenario loadMission(const std::string& path, const std::vector<Override>& overrides = {});
+
+// A scenario ready to fly with the model of its world, whose clearance geometry resolved the
+// mission: what one process builds of a world once (planning, the flight and its stages read
+// the same model).
+struct CompiledMission {
+  Scenario scenario;
+  std::shared_ptr<const WorldModel> world;
+};
+CompiledMission compileMission(const std::string& path,
+                               const std::vector<Override>& overrides = {});
+// The same for a scenario already loaded.
+CompiledMission compileMission(Scenario scenario);
 
 }  // namespace uavsim::sim

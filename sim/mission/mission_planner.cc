@@ -214,31 +214,29 @@ std::optional<Eigen::Vector3d> nearestFree(const planning::BrickGrid& blocked,
       g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.isBlocked(n); }, toward);
 }
 
-MissionPlan planMission(const Scenario& s) {
+MissionPlan planMission(const Scenario& s) { return planMission(s, WorldModel(s.world)); }
+
+MissionPlan planMission(const Scenario& s, const WorldModel& world) {
   const bool sampling = planning::isSamplingPlanner(s.planner.type);
-  const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+  const double inflation_m = planningInflation_m(s);
   const auto t_grid = Clock::now();
-  // The planner sees the known objects only (the others it can learn of by sensing them).
-  std::optional<World> known_world;
-  if (s.world.hasUnknownObjects()) known_world = knownPart(s.world);
-  const World& prior = known_world ? *known_world : s.world;
-  // The sampling planners check the world's exact geometry, not the grid.
-  std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
-  if (sampling) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
-  // The grid is built once, for the planner; one that ignores obstacles needs none. A sampling
+  // The planner sees the known objects only (the others it can learn of by sensing them). The
+  // sampling planners check the world's exact geometry, not the grid.
+  const ClearanceMonitor::Geometry* geometry = sampling ? &world.knownClearance() : nullptr;
+  // The grid is the world model's, built once; one that ignores obstacles needs none. A sampling
   // planner's path is smoothed against the grid's distance field like a grid planner's.
   // Jump point search and the sampling planners read the grid where they go (the search its
   // blocked cells, the smoother the distance field along the path): it is computed there, by
   // chunk. A* and the planners that read every cell get the whole grid at once.
-  std::optional<WorldGrid> grid;
+  const WorldGrid* grid = nullptr;
   std::optional<LazyWorldGrid> lazy;
   const bool jump_point = s.planner.type == planning::PlannerType::kAstar &&
                           s.planner.search == planning::GridSearch::kJumpPoint &&
                           s.planner.astar.connectivity == planning::Connectivity::k26;
   if (sampling || jump_point) {
-    lazy.emplace(buildLazyWorldGrid(prior, s.planner.resolution_m, inflation_m));
+    lazy.emplace(world.knownLazyGrid(s.planner.resolution_m, inflation_m));
   } else if (planning::makePlanner(s.planner.type)->needsGrid()) {
-    grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
+    grid = &world.knownGrid(s.planner.resolution_m, inflation_m);
   }
   PlanningMap map;
   if (grid) {
@@ -248,7 +246,7 @@ MissionPlan planMission(const Scenario& s) {
     map.bricks = &lazy->blocked;
     map.distance = &lazy->distance;
   }
-  map.geometry = geometry.get();
+  map.geometry = geometry;
   map.prepare_ms = millisecondsSince(t_grid);
   PlanStart start;
   start.p_W = s.mission.start_W;
@@ -257,9 +255,8 @@ MissionPlan planMission(const Scenario& s) {
   // Every planner checks a model of the world (a grid, sampled motions): what is flown is
   // checked against the exact geometry once more (the grid's, from the same objects).
   if (plan.found() && s.planner.type != PlannerType::kStraight) {
-    if (!geometry) geometry = std::make_unique<const ClearanceMonitor::Geometry>(prior);
     plan.collision_detail =
-        referenceContact(plan.trajectory(), *geometry, s.vehicle.collision_radius_m);
+        referenceContact(plan.trajectory(), world.knownClearance(), s.vehicle.collision_radius_m);
     if (!plan.collision_detail.empty()) {
       plan.status = planning::PlannerStatus::kNoPath;
       plan.reference = std::monostate{};
@@ -270,7 +267,7 @@ MissionPlan planMission(const Scenario& s) {
 
 MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart& start) {
   const bool sampling = planning::isSamplingPlanner(s.planner.type);
-  const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+  const double inflation_m = planningInflation_m(s);
   if (sampling && map.geometry == nullptr) {
     throw std::logic_error("planOnMap: a sampling planner needs the map's exact geometry");
   }

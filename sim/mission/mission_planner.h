@@ -18,6 +18,7 @@
 #include "planning/planner_status.h"
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/mission/world_model.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -71,6 +72,9 @@ struct MissionPlan {
 // one's (the segment, flown as asked) is checked against the exact geometry of what the
 // planner knows: one that meets it is no path, never flown (collision_detail says where).
 MissionPlan planMission(const Scenario& scenario);
+// The same on the world's model (its grids and geometry built once, kept for the next plan and
+// the flight): `world` must be the model of scenario.world.
+MissionPlan planMission(const Scenario& scenario, const WorldModel& world);
 
 // What a plan is made on: the grid a grid planner searches (occupancy inflated by the safety
 // radius and the vehicle's) with the distance field the smoother keeps clear of, and for the

@@ -1,5 +1,6 @@
 #include "sim/mission/world_grid.h"
 
+#include <atomic>
 #include <cmath>
 
 #include <unordered_map>
@@ -250,7 +251,13 @@ class WorldParts final : public planning::OccupancyParts {
 
 }  // namespace
 
+namespace {
+// voxelizeWorld's calls in this process (worldVoxelizations).
+std::atomic<std::int64_t> voxelizations{0};
+}  // namespace
+
 planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m) {
+  voxelizations.fetch_add(1, std::memory_order_relaxed);
   planning::OccupancyGrid grid =
       planning::OccupancyGrid::fromBounds(world.bounds.min_W, world.bounds.max_W, resolution_m);
   for (const WorldObject& o : world.objects) {
@@ -290,33 +297,48 @@ planning::OccupancyGrid groundBand(const planning::GridGeometry& g,
   return band;
 }
 
-LazyWorldGrid buildLazyWorldGrid(const World& world, double resolution_m, double inflation_m) {
+std::shared_ptr<const planning::LazyOccupancy> lazyWorldOccupancy(const World& world,
+                                                                  double resolution_m) {
   const planning::GridGeometry g =
       planning::GridGeometry::fromBounds(world.bounds.min_W, world.bounds.max_W, resolution_m);
-  auto occupancy =
-      std::make_shared<const planning::LazyOccupancy>(std::make_shared<const WorldParts>(world, g));
-  const int layers =
-      world.ground_height_m ? groundBandLayers(g, *world.ground_height_m, inflation_m) : 0;
+  return std::make_shared<const planning::LazyOccupancy>(std::make_shared<const WorldParts>(world, g));
+}
+
+LazyWorldGrid lazyWorldGrid(std::shared_ptr<const planning::LazyOccupancy> occupancy,
+                            std::optional<double> ground_height_m, double inflation_m) {
+  const planning::GridGeometry& g = occupancy->geometry();
+  const double resolution_m = g.resolution_m();
+  const int layers = ground_height_m ? groundBandLayers(g, *ground_height_m, inflation_m) : 0;
   planning::DistanceField distance(occupancy);
   planning::BrickGrid blocked(g, std::make_shared<const planning::InflatedSource>(
                                      occupancy, inflation_m + 0.5 * resolution_m, layers));
-  return {occupancy, std::move(distance), std::move(blocked)};
+  return {std::move(occupancy), std::move(distance), std::move(blocked)};
 }
 
-WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m) {
-  planning::OccupancyGrid occupied = voxelizeWorld(world, resolution_m);
+LazyWorldGrid buildLazyWorldGrid(const World& world, double resolution_m, double inflation_m) {
+  return lazyWorldGrid(lazyWorldOccupancy(world, resolution_m), world.ground_height_m, inflation_m);
+}
+
+WorldGrid buildWorldGrid(planning::OccupancyGrid occupied, std::optional<double> ground_height_m,
+                         double inflation_m) {
   // The field serves the inflation and the smoother's queries along the path. When stamping the
   // inflation ball around every occupied cell is cheap, the field is answered on demand (the
   // same values bit for bit) and the grid is never transformed whole.
-  const double inflate_m = inflation_m + 0.5 * resolution_m;
+  const double inflate_m = inflation_m + 0.5 * occupied.geometry().resolution_m();
   const bool on_demand = planning::DistanceField::stampingIsCheaper(occupied.occupiedCount(),
                                                                     inflate_m, occupied.geometry());
   planning::DistanceField distance(occupied, on_demand
                                                  ? planning::DistanceField::Storage::kOnDemand
                                                  : planning::DistanceField::Storage::kAutomatic);
   planning::OccupancyGrid blocked = distance.inflate(inflate_m);
-  if (world.ground_height_m) blockGroundBand(blocked, *world.ground_height_m, inflation_m);
+  if (ground_height_m) blockGroundBand(blocked, *ground_height_m, inflation_m);
   return {std::move(occupied), std::move(distance), std::move(blocked)};
 }
+
+WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m) {
+  return buildWorldGrid(voxelizeWorld(world, resolution_m), world.ground_height_m, inflation_m);
+}
+
+std::int64_t worldVoxelizations() { return voxelizations.load(std::memory_order_relaxed); }
 
 }  // namespace uavsim::sim

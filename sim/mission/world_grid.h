@@ -1,8 +1,8 @@
 #pragma once
 
-#include <optional>
-
+#include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "planning/brick_grid.h"
 #include "planning/distance_field.h"
@@ -43,9 +43,24 @@ planning::OccupancyGrid voxelizeWorld(const World& world, double resolution_m);
 // and at least inflation_m - 0.37 resolution across a corner.
 WorldGrid buildWorldGrid(const World& world, double resolution_m, double inflation_m);
 
+// The same from the world's occupancy at its resolution (a voxelisation made once and kept:
+// WorldModel) and its ground.
+WorldGrid buildWorldGrid(planning::OccupancyGrid occupied, std::optional<double> ground_height_m,
+                         double inflation_m);
+
 // buildWorldGrid's cells, and nothing computed before a query: a large world costs what its
 // queries reach.
 LazyWorldGrid buildLazyWorldGrid(const World& world, double resolution_m, double inflation_m);
+// Its parts: the occupancy, computed by chunk (it may be shared by several threads and grids),
+// and a grid on it with the world's ground.
+std::shared_ptr<const planning::LazyOccupancy> lazyWorldOccupancy(const World& world,
+                                                                  double resolution_m);
+LazyWorldGrid lazyWorldGrid(std::shared_ptr<const planning::LazyOccupancy> occupancy,
+                            std::optional<double> ground_height_m, double inflation_m);
+
+// How many times this process has voxelised a world (voxelizeWorld), for the tests that count
+// what a flight builds.
+std::int64_t worldVoxelizations();
 
 // The cells of `geometry` whose centres are closer than inflation_m to the ground (none without
 // a ground): blocked whatever the occupancy.

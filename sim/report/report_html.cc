@@ -382,7 +382,7 @@ std::pair<double, double> nearestOnPolyline(const std::vector<Eigen::Vector3d>& 
 
 std::string sideView(const FlightResult& r, const Scenario& sc, const Series& s,
                      const std::vector<ObjectFootprint>& footprints) {
-  const double corridor_m = sc.vehicle.collision_radius_m + sc.planner.safety_radius_m;
+  const double corridor_m = planningInflation_m(sc);
   SvgPlot plot("side-view",
                "Side view: altitude along the flown path, with what lies within " +
                    formatNumber(corridor_m, 3) + " m of it (x-y)",

@@ -288,6 +288,12 @@ struct Scenario {
   ReplanningParams replanning;
 };
 
+// How far the planners keep the vehicle's centre from geometry: planner.safety_radius plus the
+// vehicle's collision radius (every grid's inflation, every exact check's margin).
+inline double planningInflation_m(const Scenario& s) {
+  return s.planner.safety_radius_m + s.vehicle.collision_radius_m;
+}
+
 // Loads and validates a scenario file and its world, with `overrides` (--set) applied
 // first. Throws LoadError (located message) for anything the contract does not accept.
 // The mission's geometry against the world (start and goal clear of obstacles, the landing

@@ -530,7 +530,7 @@ void checkConsistency(const MapReader& s, const Scenario& sc) {
   // OMPL's motion check steps at most motion_resolution where it is near an obstacle: a longer
   // step than the inflated sphere's radius can pass a wall between two checks (5 m went through
   // a 1 m wall of planner_u_escape).
-  const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
+  const double inflation_m = planningInflation_m(sc);
   if (planning::isSamplingPlanner(sc.planner.type) &&
       sc.planner.ompl.motion_resolution_m > inflation_m) {
     std::ostringstream m;

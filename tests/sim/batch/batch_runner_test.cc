@@ -14,6 +14,7 @@
 #include "sim/batch/monte_carlo.h"
 #include "sim/flight/flight.h"
 #include "sim/mission/mission_geometry.h"
+#include "sim/mission/world_grid.h"
 #include "sim/scenario/load_error.h"
 #include "tests/sim/temp_files.h"
 
@@ -293,6 +294,23 @@ TEST_F(BatchRunnerTest, SharedClearanceGeometryGivesTheSameFlights) {
   EXPECT_FALSE(runBatch(o).shared_world_data);
   EXPECT_EQ(withoutTiming(csv("shared")), withoutTiming(csv("own")));
   EXPECT_THAT(csv("shared"), HasSubstr(",post,"));
+}
+
+TEST_F(BatchRunnerTest, TheRunsShareOneClearanceGeometryAndOneGridOfTheirWorld) {
+  // A* on the whole grid: what a run plans on is the world model's voxelisation. Whatever the
+  // number of runs, the batch builds its world's clearance geometry and grid once.
+  for (const int runs : {2, 6}) {
+    const std::int64_t geometries = ClearanceMonitor::Geometry::built();
+    const std::int64_t voxelizations = worldVoxelizations();
+    const BatchOutcome outcome = batch("count" + std::to_string(runs), 2, 0, 1,
+                                       {{"planner.type", "astar"},
+                                        {"planner.search", "astar"},
+                                        {"monte_carlo.runs", std::to_string(runs)}});
+    EXPECT_TRUE(outcome.shared_world_data);
+    EXPECT_EQ(outcome.progress.done, runs);
+    EXPECT_EQ(ClearanceMonitor::Geometry::built() - geometries, 1) << runs << " runs";
+    EXPECT_EQ(worldVoxelizations() - voxelizations, 1) << runs << " runs";
+  }
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ std::set<std::tuple<int, int, int>> occupiedCells(const planning::OccupancyGrid&
 
 TEST(MappingStage, ASweepMapsTheFaceItSeesAndNothingFartherThanACellFromTheWorld) {
   const Scenario s = boxBesidePath();
-  MappingStage stage(s);
+  const FlightModel model(s);
+  MappingStage stage(model);
   EXPECT_EQ(stage.map().occupancy().occupiedCount(), 0);  // the box is not in the prior
   sweep(s, stage, Eigen::Vector3d::Zero());
   const planning::OccupancyGrid& map = stage.map().occupancy();
@@ -87,8 +88,9 @@ TEST(MappingStage, ASweepMapsTheFaceItSeesAndNothingFartherThanACellFromTheWorld
 
 TEST(MappingStage, AnEstimateOffsetShiftsTheMapByThatOffset) {
   const Scenario s = boxBesidePath();
-  MappingStage exact(s);
-  MappingStage shifted(s);
+  const FlightModel model(s);
+  MappingStage exact(model);
+  MappingStage shifted(model);
   sweep(s, exact, Eigen::Vector3d::Zero());
   sweep(s, shifted, Eigen::Vector3d(1.0, 0.0, 0.0));  // two cells along x
   const auto a = occupiedCells(exact.map().occupancy());
