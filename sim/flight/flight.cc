@@ -167,13 +167,21 @@ struct Flight::Impl {
     // Every row the flight can log, so the loop itself never allocates (the untouched pages of
     // a long max_time cost no memory); capped for hostile inputs.
     const std::int64_t rows = max_steps * s.sim.log_hz / s.sim.physics_hz + 2;
-    r.log.reserve(static_cast<std::size_t>(std::min<std::int64_t>(rows, std::int64_t{1} << 18)));
+    const auto reserved = static_cast<std::size_t>(std::min<std::int64_t>(rows, std::int64_t{1} << 18));
+    r.log.reserve(reserved);
+    r.obstacle_paths.resize(s.disturbances.dynamic_obstacles.size());
+    for (ObstaclePath& path : r.obstacle_paths) {
+      path.p_W.reserve(reserved);
+      path.yaw_rad.reserve(reserved);
+    }
     if (mapping) replanning.watch(mapping->map());
   }
 
   bool step();
   void end(std::int64_t steps_flown);
   void controlStep();
+  // Every failure ends the flight here, after d.n steps: returns false (step()'s "ended").
+  bool fail(Failure failure, std::string detail);
 
   const FlightModel model;
   const Scenario& s;
@@ -211,8 +219,7 @@ struct Flight::Impl {
 void Flight::Impl::controlStep() {
   replanning.update(d);
   if (replanning.blocked()) {
-    r.failure = Failure::kBlocked;
-    r.failure_detail = "no path for replanning.blocked_timeout_s; hovering short of the obstacle";
+    fail(Failure::kBlocked, "no path for replanning.blocked_timeout_s; hovering short of the obstacle");
     return;
   }
   d.ref = landing.track().sample(d.t_s);
@@ -240,8 +247,7 @@ void Flight::Impl::controlStep() {
       break;
   }
   if (!accepted) {
-    r.failure = Failure::kDiverged;
-    r.failure_detail = "the controller was given a non-finite state or reference";
+    fail(Failure::kDiverged, "the controller was given a non-finite state or reference");
     return;
   }
   metrics.addControlStep(d.t_s, d.x.p_W - d.ref.p_W,
@@ -266,8 +272,9 @@ bool Flight::Impl::step() {
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
   clearance.sample(d, moving);
-  if (log.sample(d, actuation.motors(), battery, r.log) && !landing.touchedDown()) {
-    metrics.addLoggedVelocity(d.x.v_W);  // the touchdown's impact is not a manoeuvre
+  if (log.sample(d, actuation.motors(), battery, r.log)) {
+    moving.record(r.obstacle_paths);
+    if (!landing.touchedDown()) metrics.addLoggedVelocity(d.x.v_W);  // not the touchdown's impact
   }
   if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) {
     end(d.n);
@@ -279,10 +286,7 @@ bool Flight::Impl::step() {
     d.thrust_cmd_N.setZero();  // motors off
   } else if (control.due(d.n)) {
     controlStep();
-    if (r.failure != Failure::kNone) {
-      end(d.n);
-      return false;
-    }
+    if (ended) return false;
   }
 
   battery.limit(actuation);
@@ -303,24 +307,12 @@ bool Flight::Impl::step() {
   const double t_next_s = d.t_s + dt_s;
   d.a_W = (d.x.v_W - v_before_W) / dt_s;
   // First: nothing below may be asked of a state that is no longer a flight.
-  if (const std::string why = divergence(d.x); !why.empty()) {
-    r.failure = Failure::kDiverged;
-    r.failure_detail = why;
-    end(d.n + 1);
-    return false;
-  }
+  ++d.n;  // the step is flown: a failure below ends the flight after it
+  if (const std::string why = divergence(d.x); !why.empty()) return fail(Failure::kDiverged, why);
   if (const std::string why = outOfBounds(s.world.bounds, d.x.p_W); !why.empty()) {
-    r.failure = Failure::kOutOfBounds;
-    r.failure_detail = why;
-    end(d.n + 1);
-    return false;
+    return fail(Failure::kOutOfBounds, why);
   }
-  if (!supplied) {
-    r.failure = Failure::kBattery;
-    r.failure_detail = "the battery reached its cut-off voltage";
-    end(d.n + 1);
-    return false;
-  }
+  if (!supplied) return fail(Failure::kBattery, "the battery reached its cut-off voltage");
 
   if (landing.touchedDown()) {
     // Resting on the pad, motors off: only a blow-up still counts.
@@ -332,15 +324,18 @@ bool Flight::Impl::step() {
   } else if (!physics.contacts().empty()) {
     r.collisions = clearance.collisions(d.x.p_W, t_next_s, physics, moving);
     if (!r.collisions.empty()) {
-      r.failure = Failure::kCollision;
-      r.failure_detail = "touched " + r.collisions.front().object;
-      end(d.n + 1);
-      return false;
+      return fail(Failure::kCollision, "touched " + r.collisions.front().object);
     }
   }
   if (!landing.landing()) settle.update(t_next_s, d.x.p_W);
-  ++d.n;
   return true;
+}
+
+bool Flight::Impl::fail(Failure failure, std::string detail) {
+  r.failure = failure;
+  r.failure_detail = std::move(detail);
+  end(d.n);
+  return false;
 }
 
 void Flight::Impl::end(std::int64_t steps) {

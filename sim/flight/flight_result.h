@@ -60,6 +60,12 @@ struct LogRow {
   std::optional<double> battery_remaining_pct;        // state of charge, of the rated capacity
 };
 
+// A moving obstacle's poses at the log rows' times: its centre and its heading (about z).
+struct ObstaclePath {
+  std::vector<Eigen::Vector3d> p_W;
+  std::vector<double> yaw_rad;
+};
+
 // The landing block of summary.json (land missions). The touchdown fields are none when the
 // vehicle never touched down.
 struct LandingSummary {
@@ -233,6 +239,9 @@ struct FlightResult {
 
   std::vector<LogRow> log;
   std::vector<DetailRow> detail;  // sim.detail_log only
+  // Where each moving obstacle (disturbances.dynamic_obstacles, in order) was at each log row's
+  // time, as flown: what the report draws.
+  std::vector<ObstaclePath> obstacle_paths;
 
   // The smallest clearance over all objects; none when there is no object.
   const ObjectClearance* minClearance() const;

@@ -20,6 +20,7 @@ MovingObstacles::MovingObstacles(const Scenario& s, PhysicsWorld& physics)
     physics.setSolid(id, false);  // a collision ends the run; only its depth matters
     body_ids_.push_back(id);
     poses_W_.push_back(Eigen::Isometry3d::Identity());
+    yaws_rad_.push_back(0.0);
     truths_.push_back({p0_W, clearance_.boundingRadius_m(static_cast<int>(i))});
   }
 }
@@ -28,10 +29,18 @@ void MovingObstacles::moveTo(double t_s, PhysicsWorld& physics) {
   for (std::size_t i = 0; i < motions_.size(); ++i) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = motions_[i].p_W(t_s);
-    X.linear() = Eigen::AngleAxisd(motions_[i].yaw_rad(t_s), Eigen::Vector3d::UnitZ()).matrix();
+    yaws_rad_[i] = motions_[i].yaw_rad(t_s);
+    X.linear() = Eigen::AngleAxisd(yaws_rad_[i], Eigen::Vector3d::UnitZ()).matrix();
     poses_W_[i] = X;
     truths_[i].p_W = X.translation();
     physics.setPose(body_ids_[i], X);
+  }
+}
+
+void MovingObstacles::record(std::vector<ObstaclePath>& paths) const {
+  for (std::size_t i = 0; i < poses_W_.size(); ++i) {
+    paths[i].p_W.push_back(poses_W_[i].translation());
+    paths[i].yaw_rad.push_back(yaws_rad_[i]);
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "sim/clearance/dynamic_clearance.h"
 #include "sim/clearance/obstacle_motion.h"
+#include "sim/flight/flight_result.h"
 #include "sim/physics/physics_world.h"
 #include "sim/scenario/scenario.h"
 #include "sim/sensors/obstacle_sensor.h"
@@ -23,6 +24,9 @@ class MovingObstacles {
   // Every obstacle to its pose at t, in Bullet too.
   void moveTo(double t_s, PhysicsWorld& physics);
 
+  // Appends each obstacle's pose (its last moveTo) to its path; `paths` has one per obstacle.
+  void record(std::vector<ObstaclePath>& paths) const;
+
   bool isBody(int physics_id) const;
   const std::vector<Eigen::Isometry3d>& poses_W() const { return poses_W_; }
   const std::vector<TrackedTruth>& truths() const { return truths_; }  // for the sensor
@@ -33,6 +37,7 @@ class MovingObstacles {
   std::vector<ObstacleMotion> motions_;
   std::vector<int> body_ids_;  // in the PhysicsWorld
   std::vector<Eigen::Isometry3d> poses_W_;
+  std::vector<double> yaws_rad_;  // the poses' headings
   std::vector<TrackedTruth> truths_;
   DynamicClearance clearance_;
 };

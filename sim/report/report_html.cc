@@ -6,14 +6,12 @@
 #include <limits>
 #include <sstream>
 
-#include "sim/clearance/obstacle_motion.h"
 #include "sim/report/svg_decimate.h"
 #include "sim/report/svg_footprint.h"
 #include "sim/report/svg_plot.h"
 #include "sim/report/svg_scale.h"
 #include "sim/report/version.h"
 #include "sim/report/viewer_html.h"
-#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {
@@ -298,13 +296,13 @@ std::string topView(const FlightResult& r, const Scenario& sc,
     }
     return out;
   };
-  // Moving obstacles: where they went during the flight (their motion is a pure function of
-  // time, so it is replayed here), and where each was at the end.
-  for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) {
-    const ObstacleMotion motion(o, sc.sim.max_time_s,
-                                streamSeed(sc.sim.seed, "obstacle:" + o.name));
-    std::vector<Eigen::Vector3d> path;
-    for (const LogRow& row : r.log) path.push_back(motion.p_W(row.t_s));
+  // Moving obstacles: where they went during the flight (as flown, at the log's rows), and
+  // where each was at the end.
+  const auto& obstacles = sc.disturbances.dynamic_obstacles;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const DynamicObstacle& o = obstacles[k];
+    const std::vector<Eigen::Vector3d> path =
+        k < r.obstacle_paths.size() ? r.obstacle_paths[k].p_W : std::vector<Eigen::Vector3d>{};
     const bool bird = o.shape == DynamicObstacleShape::kSphere;
     const std::string colour = bird ? "#8c564b" : "#7f7f7f";
     addPath(plot, bird ? "bird" : "ground vehicle", xy(path), tolerance_m,

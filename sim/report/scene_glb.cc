@@ -12,8 +12,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "sim/clearance/obstacle_motion.h"
-#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {
@@ -647,8 +645,9 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
     }
     for (const DynamicObstacle* shown_obstacle : shown) {
       const DynamicObstacle& o = *shown_obstacle;
-      const ObstacleMotion motion(o, sc.sim.max_time_s,
-                                  streamSeed(sc.sim.seed, "obstacle:" + o.name));
+      const auto k = static_cast<std::size_t>(shown_obstacle - sc.disturbances.dynamic_obstacles.data());
+      if (k >= r.obstacle_paths.size()) continue;  // not flown
+      const ObstaclePath& path = r.obstacle_paths[k];  // as flown, at the log's rows
       const bool bird = o.shape == DynamicObstacleShape::kSphere;
       // A unit sphere or box, sized by the node (its scale stays while the animation moves and
       // turns it).
@@ -661,10 +660,9 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
       const Eigen::Vector3d scale_m = bird ? Eigen::Vector3d::Constant(o.radius_m) : o.size_m;
       NodeData n = SceneBuilder::instance("obstacle " + o.name, unit, Eigen::Affine3d::Identity());
       for (std::size_t i : rows) {
-        const double t = r.log[i].t_s;
         n.keys.push_back(
-            {t, motion.p_W(t),
-             Eigen::Quaterniond(Eigen::AngleAxisd(motion.yaw_rad(t), Eigen::Vector3d::UnitZ()))});
+            {r.log[i].t_s, path.p_W[i],
+             Eigen::Quaterniond(Eigen::AngleAxisd(path.yaw_rad[i], Eigen::Vector3d::UnitZ()))});
       }
       n.X_PN = Eigen::Translation3d(n.keys.front().p_W) * Eigen::Scaling(scale_m);
       group.children.push_back(std::move(n));

@@ -9,6 +9,9 @@
 #include <set>
 #include <string>
 
+#include "sim/base/random_streams.h"
+#include "sim/clearance/obstacle_motion.h"
+
 namespace uavsim::sim {
 namespace {
 
@@ -75,6 +78,21 @@ FlightResult flight() {
   return r;
 }
 
+// The result as a flight writes it: each moving obstacle's poses at the log rows, where its
+// motion put it.
+FlightResult flown(FlightResult r, const Scenario& sc) {
+  r.obstacle_paths.clear();
+  for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) {
+    const ObstacleMotion motion(o, sc.sim.max_time_s, streamSeed(sc.sim.seed, "obstacle:" + o.name));
+    ObstaclePath& path = r.obstacle_paths.emplace_back();
+    for (const LogRow& row : r.log) {
+      path.p_W.push_back(motion.p_W(row.t_s));
+      path.yaw_rad.push_back(motion.yaw_rad(row.t_s));
+    }
+  }
+  return r;
+}
+
 const aiScene* read(Assimp::Importer& importer, const std::string& glb) {
   const aiScene* s = importer.ReadFileFromMemory(glb.data(), glb.size(), 0, "glb");
   EXPECT_NE(s, nullptr) << importer.GetErrorString();
@@ -105,7 +123,7 @@ void extend(const aiScene* s, const aiNode* n, const aiMatrix4x4& X_parent,
 TEST(SceneGlb, ReadsBackWithItsGroupsMeshesAndTheWorldsBounds) {
   const Scenario sc = scenario();
   const FlightResult r = flight();
-  const std::string glb = flightSceneGlb(r, sc);
+  const std::string glb = flightSceneGlb(flown(r, sc), sc);
   ASSERT_GT(glb.size(), 12u);
   EXPECT_EQ(glb.substr(0, 4), "glTF");
   Assimp::Importer importer;
@@ -175,7 +193,7 @@ TEST(SceneGlb, ManyObjectsShareTheirMeshesAndKeepTheirNodes) {
         {bird.name, "bird", 200.0 - i, 1.0, Eigen::Vector3d(0, 30, 10), true});
   }
   Assimp::Importer importer;
-  const aiScene* s = read(importer, flightSceneGlb(r, sc));
+  const aiScene* s = read(importer, flightSceneGlb(flown(r, sc), sc));
   ASSERT_NE(s, nullptr);
   EXPECT_EQ(s->mNumMeshes, 15u);  // as above: the crates share the depot's unit box
   const aiNode* root = child(s->mRootNode, kSceneRootNode);
@@ -204,7 +222,7 @@ TEST(SceneGlb, AnimatesTheVehicleAndObstaclesOverTheFlightsSimTime) {
   const Scenario sc = scenario();
   const FlightResult r = flight();
   Assimp::Importer importer;
-  const aiScene* s = read(importer, flightSceneGlb(r, sc));
+  const aiScene* s = read(importer, flightSceneGlb(flown(r, sc), sc));
   ASSERT_NE(s, nullptr);
   ASSERT_EQ(s->mNumAnimations, 1u);
   const aiAnimation* a = s->mAnimations[0];
@@ -235,7 +253,7 @@ TEST(SceneGlb, TheFlownPathKeepsItsColourChangesAndThinsTheRest) {
   const Scenario sc = scenario();
   const FlightResult r = flight();
   Assimp::Importer importer;
-  const aiScene* s = read(importer, flightSceneGlb(r, sc));
+  const aiScene* s = read(importer, flightSceneGlb(flown(r, sc), sc));
   ASSERT_NE(s, nullptr);
   const aiMesh* flown = nullptr;
   for (unsigned i = 0; i < s->mNumMeshes; ++i) {
