@@ -65,27 +65,58 @@ TEST(EstimationStage, TheEkfWithPerfectSensorsFollowsTheTruth) {
   EXPECT_LT(*stage.rmse_m(), 5e-3);
 }
 
-TEST(EstimationStage, WithGpsNoiseTheEkfsErrorIsBelowAFixsAndOfItsOrder) {
-  // At rest with a noise-free IMU: the filter averages the fixes, so its position error is
-  // well below one fix's sigma, yet not zero (the fixes are all it has of the position).
+TEST(EstimationStage, TheEkfsFixesCorrectAStartThatWasOff) {
+  // The filter is told the vehicle starts at (0, 0, 5); it is 0.3 m away. With exact fixes
+  // at 10 Hz the estimate comes to the truth; the IMU alone would keep the offset.
   Scenario s = emptyScenario();
   s.controller.estimator = Estimator::kEkf;
-  s.disturbances.sensors.gps.sigma_m = 0.5;
-  s.disturbances.sensors.gps.rate_hz = 10.0;
-  s.disturbances.sensors.imu.accel_noise_mps2 = 0.05;
-  s.disturbances.sensors.imu.gyro_noise_radps = 0.002;
   FlightData d;
-  d.x.p_W = Eigen::Vector3d(0, 0, 5);
-  EstimationStage stage(s, d.x);
-  for (int n = 0; n <= 20000; ++n) {  // 20 s: 200 fixes
+  RigidState told;
+  told.p_W = Eigen::Vector3d(0, 0, 5);
+  d.x.p_W = Eigen::Vector3d(0.3, 0, 5);
+  EstimationStage stage(s, told);
+  for (int n = 0; n <= 3000; ++n) {
     d.n = n;
     d.t_s = n * 1e-3;
     stage.update(d);
-    if (n % 2 == 0) stage.recordError(d);
   }
-  ASSERT_TRUE(stage.rmse_m());
-  EXPECT_GT(*stage.rmse_m(), 0.02);
-  EXPECT_LT(*stage.rmse_m(), 0.5);
+  EXPECT_LT((d.estimate.p_W - d.x.p_W).norm(), 0.01);
+}
+
+// The EKF's position RMSE at rest over 20 s (200 fixes at 10 Hz) with an exact IMU and GPS
+// fixes of sigma_m.
+double restingRmse_m(double sigma_m) {
+  Scenario s = emptyScenario();
+  s.controller.estimator = Estimator::kEkf;
+  s.disturbances.sensors.gps.sigma_m = sigma_m;
+  s.disturbances.sensors.gps.rate_hz = 10.0;
+  FlightData d;
+  d.x.p_W = Eigen::Vector3d(0, 0, 5);
+  EstimationStage stage(s, d.x);
+  double sum_sq = 0.0;
+  int count = 0;
+  for (int n = 0; n <= 20000; ++n) {
+    d.n = n;
+    d.t_s = n * 1e-3;
+    stage.update(d);
+    if (n % 2 != 0) continue;
+    stage.recordError(d);
+    sum_sq += (d.estimate.p_W - d.x.p_W).squaredNorm();
+    ++count;
+  }
+  EXPECT_NEAR(*stage.rmse_m(), std::sqrt(sum_sq / count), 1e-12);
+  return *stage.rmse_m();
+}
+
+TEST(EstimationStage, WithGpsNoiseTheEkfsErrorIsBelowAFixsAndScalesWithIt) {
+  // The filter averages the fixes: its error is below one fix's sigma, not zero (the fixes'
+  // noise is all the error there is), and, the filter being linear with its prior scaled by
+  // the same sigma, nearly proportional to sigma.
+  const double e_small = restingRmse_m(0.25), e = restingRmse_m(0.5), e_large = restingRmse_m(1.0);
+  EXPECT_GT(e, 0.5 / 25.0);
+  EXPECT_LT(e, 0.5);
+  EXPECT_NEAR(e / e_small, 2.0, 0.3);
+  EXPECT_NEAR(e_large / e, 2.0, 0.3);
 }
 
 }  // namespace

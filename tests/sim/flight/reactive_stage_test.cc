@@ -23,14 +23,15 @@ struct Encounter {
   double final_offset_m = 0.0;
 };
 
-Encounter fly(const Scenario& s, double miss_m, bool has_dynamic_obstacles = true) {
+Encounter fly(const Scenario& s, double miss_m, bool has_dynamic_obstacles = true,
+              const Eigen::Vector3d& estimate_error_W = Eigen::Vector3d::Zero()) {
   const ClearanceMonitor::Geometry geometry(s.world);
   ReactiveStage stage(s, geometry, has_dynamic_obstacles);
   const Eigen::Vector3d hold_W(0, 0, 5);
   control::ReferencePoint global;
   global.p_W = hold_W;
   FlightData d;
-  d.x.p_W = hold_W;
+  d.x.p_W = hold_W - estimate_error_W;
   d.estimate.p_W = hold_W;
   Encounter e;
   const double dt_s = 1e-3;
@@ -41,7 +42,7 @@ Encounter fly(const Scenario& s, double miss_m, bool has_dynamic_obstacles = tru
     stage.sense(d, {{bird_W, kBirdRadius_m}});
     if (n % 2 != 0) continue;
     const control::ReferencePoint target = stage.adjust(global, d, 2 * dt_s);
-    d.x.p_W = target.p_W;
+    d.x.p_W = target.p_W - estimate_error_W;
     d.x.v_W = target.v_W;
     d.estimate.p_W = target.p_W;
     d.estimate.v_W = target.v_W;
@@ -64,12 +65,22 @@ Scenario withNoiseFreeSensor() {
 TEST(ReactiveStage, ABirdOnACollisionCourseMovesTheTargetAsideBeyondTheSafetyRadius) {
   const Scenario s = withNoiseFreeSensor();
   const double safety_m = s.controller.avoidance.safety_radius_m;
+  // The layer puts the predicted closest approach at the safety radius plus its margin, no
+  // farther; head on, the offset's speed and acceleration limits leave it a little short.
+  const double aim_m = safety_m * (1.0 + control::ReactiveAvoidance::kMarginFraction);
   for (const double miss_m : {0.0, 0.5, 1.5}) {  // head on, and closer than the safety radius
     const Encounter e = fly(s, miss_m);
     EXPECT_GE(e.min_surface_m, safety_m) << miss_m;
+    EXPECT_LE(e.min_surface_m, aim_m + 0.01) << miss_m;
+    if (miss_m > 0.0) {
+      EXPECT_NEAR(e.min_surface_m, aim_m, 0.01) << miss_m;
+    }
     EXPECT_GT(e.max_offset_m, 1.0) << miss_m;
     EXPECT_EQ(e.final_offset_m, 0.0) << miss_m;  // back on the global path once it has passed
   }
+  // The tracks are relative to the estimate: with an estimate 1 m off the truth the true
+  // closest approach (a 1.5 m miss) still lands where it is aimed.
+  EXPECT_NEAR(fly(s, 0.5, true, Eigen::Vector3d(1, 0, 0)).min_surface_m, aim_m, 0.01);
   // Without the layer, the same bird passes through the vehicle.
   Scenario off = withNoiseFreeSensor();
   off.controller.reactive = false;
