@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "stage_fixture.h"
 
 namespace uavsim::sim {

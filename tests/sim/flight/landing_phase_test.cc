@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "sim/scenario/load_error.h"
 #include "sim/world/world_physics.h"
 #include "stage_fixture.h"
