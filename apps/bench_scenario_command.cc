@@ -73,6 +73,7 @@ OmplStatus omplStatus(planning::PlannerStatus s) {
     case planning::PlannerStatus::kNoPath:
     case planning::PlannerStatus::kLocalMinimum:
     case planning::PlannerStatus::kSearchLimit:
+    case planning::PlannerStatus::kStopped:
       break;
   }
   return OmplStatus::kTimeout;  // no solution within the search

@@ -109,7 +109,7 @@ AntColony::AntColony(const OccupancyGrid& grid, const AntColonyOptions& o)
 }
 
 AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
-                                uint64_t seed) const {
+                                uint64_t seed, const PlannerTermination& stop) const {
   const auto t0 = Clock::now();
   AntColonyResult result;
   const auto finish = [&](PlannerStatus status) {
@@ -339,7 +339,13 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
   };
 
   Tour tour;
+  const bool may_stop = stop.canStop();
+  bool stopped = false;
   for (int it = 1; it <= o.iterations; ++it) {
+    if (may_stop && stop.stopped()) {
+      stopped = true;
+      break;
+    }
     arrived.clear();
     for (int k = 0; k < o.ants; ++k) {
       if (!walk(tour)) continue;
@@ -379,7 +385,7 @@ AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vecto
                                                        : std::numeric_limits<double>::infinity());
     if (have_best && it - result.best_iteration >= o.stall_iterations) break;
   }
-  if (!have_best) return finish(PlannerStatus::kNoPath);
+  if (!have_best) return finish(stopped ? PlannerStatus::kStopped : PlannerStatus::kNoPath);
   result.path = best.coords;
   result.length_m = best.length_m;
   result.clearance_m = best.clearance_m;

@@ -8,6 +8,7 @@
 
 #include "planning/occupancy_grid.h"
 #include "planning/planner_status.h"
+#include "planning/planner_termination.h"
 #include "planning/potential_field.h"
 
 namespace uavsim::planning {
@@ -77,9 +78,10 @@ class AntColony {
   const AntColonyOptions& options() const { return options_; }
 
   // Outside and blocked ends are statuses (start checked before goal), as for AStar; an empty
-  // colony result (no ant arrived) is kNoPath.
-  AntColonyResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
-                       uint64_t seed) const;
+  // colony result (no ant arrived) is kNoPath. `stop` is looked at before each iteration: one it
+  // ends returns the best path found so far, or kStopped before any ant arrived.
+  AntColonyResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal, uint64_t seed,
+                       const PlannerTermination& stop = PlannerTermination()) const;
 
  private:
   const OccupancyGrid& grid_;

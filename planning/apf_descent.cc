@@ -9,7 +9,7 @@
 namespace uavsim::planning {
 
 ApfResult planApfDescent(const PotentialField& field, const Eigen::Vector3i& start,
-                         const Eigen::Vector3i& goal) {
+                         const Eigen::Vector3i& goal, const PlannerTermination& stop) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   ApfResult result;
@@ -36,7 +36,12 @@ ApfResult planApfDescent(const PotentialField& field, const Eigen::Vector3i& sta
   Eigen::Vector3i a = start;
   result.path.push_back(a);
   visited.insert(grid.geometry().flatIndex(a));
+  const bool may_stop = stop.canStop();
   while (a != goal) {
+    if (may_stop && result.path.size() % PlannerTermination::kCheckEvery == 1 && stop.stopped()) {
+      result.path.clear();
+      return finish(PlannerStatus::kStopped);
+    }
     struct Option {
       Eigen::Vector3i cell;
       int md;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "planning/planner_status.h"
+#include "planning/planner_termination.h"
 #include "planning/potential_field.h"
 
 namespace uavsim::planning {
@@ -28,8 +29,10 @@ struct ApfResult {
 // that is a legal move; else to the legal, unvisited, not prohibited neighbour with the largest
 // Phi_ab (the first in gridMoves() order on ties), provided that beats a's own value Phi_a
 // (computed with the same best-step term). When no neighbour beats it the descent is stuck:
-// status kLocalMinimum. Cells are never revisited, so it ends in at most one step per cell.
+// status kLocalMinimum. Cells are never revisited, so it ends in at most one step per cell;
+// `stop` is looked at every PlannerTermination::kCheckEvery steps (kStopped).
 ApfResult planApfDescent(const PotentialField& field, const Eigen::Vector3i& start,
-                         const Eigen::Vector3i& goal);
+                         const Eigen::Vector3i& goal,
+                         const PlannerTermination& stop = PlannerTermination());
 
 }  // namespace uavsim::planning

@@ -333,9 +333,12 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
   s.g = 0;
   s.stamp = gen;
   push({h(start), 0, start_index, start_node});
-  // One comparison an expansion, with or without a budget.
+  // One comparison an expansion, with or without a budget or a termination condition: `limit` is
+  // the budget, or with a condition that may stop the next expansion at which to look at it.
   const int64_t budget =
       options_.max_expansions > 0 ? options_.max_expansions : std::numeric_limits<int64_t>::max();
+  const bool may_stop = stop_ != nullptr && stop_->canStop();
+  int64_t limit = may_stop ? std::min<int64_t>(budget, 0) : budget;
   bool reached = false;
   while (!heap_.empty()) {
     const Entry top = pop();
@@ -343,9 +346,16 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
       reached = true;
       break;
     }
-    if (*nodes_expanded >= budget) {
-      search_limited_ = true;
-      break;
+    if (*nodes_expanded >= limit) {
+      if (*nodes_expanded >= budget) {
+        search_limited_ = true;
+        break;
+      }
+      if (stop_->stopped()) {
+        search_stopped_ = true;
+        break;
+      }
+      limit = std::min(budget, limit + PlannerTermination::kCheckEvery);
     }
     ++*nodes_expanded;
     const int k = top.index / plane;
@@ -393,7 +403,8 @@ bool AStar::search(const Eigen::Vector3i& start, int32_t start_index, int32_t go
   return reached;
 }
 
-AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal) {
+AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
+                        const PlannerTermination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   AStarResult result;
   const auto finish = [&](PlannerStatus status) -> AStarResult {
@@ -423,14 +434,20 @@ AStarResult AStar::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goa
   }
   goal_ = goal;
   search_limited_ = false;
+  search_stopped_ = false;
+  stop_ = &stop;
   const bool reached = layout_.bricked
                            ? search<true>(start, start_index, goal_index, &result.nodes_expanded)
                            : search<false>(start, start_index, goal_index, &result.nodes_expanded);
   // The search may have stopped with nodes still open.
   for (const Entry& e : heap_) heap_pos_[e.node] = kNotInHeap;
   heap_.clear();
-  if (!reached)
-    return finish(search_limited_ ? PlannerStatus::kSearchLimit : PlannerStatus::kNoPath);
+  stop_ = nullptr;
+  if (!reached) {
+    return finish(search_limited_   ? PlannerStatus::kSearchLimit
+                  : search_stopped_ ? PlannerStatus::kStopped
+                                    : PlannerStatus::kNoPath);
+  }
 
   // Walk the parent moves back from the goal.
   const auto& table = moves();

@@ -11,6 +11,7 @@
 #include "planning/grid_geometry.h"
 #include "planning/occupancy_grid.h"
 #include "planning/planner_status.h"
+#include "planning/planner_termination.h"
 #include "planning/zeroed_array.h"
 
 namespace uavsim::planning {
@@ -91,8 +92,10 @@ class AStar {
   const GridGeometry& geometry() const { return geometry_; }
   const AStarOptions& options() const { return options_; }
 
-  // Never throws for an outcome: outside, blocked and unreachable queries return a status.
-  AStarResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal);
+  // Never throws for an outcome: outside, blocked and unreachable queries return a status, and
+  // so does a search `stop` ended (kStopped; PlannerTermination::kCheckEvery expansions apart).
+  AStarResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
+                   const PlannerTermination& stop = PlannerTermination());
   // The same between the cells containing two points (GridGeometry::cellContaining).
   AStarResult planWorld(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W);
 
@@ -166,6 +169,8 @@ class AStar {
   uint32_t epoch_ = 1;  // this AStar's first generation: older stamps are another grid's
   Eigen::Vector3i goal_{0, 0, 0};
   bool search_limited_ = false;  // the last search stopped at options_.max_expansions
+  bool search_stopped_ = false;  // the last search stopped by its termination condition
+  const PlannerTermination* stop_ = nullptr;  // the running plan()'s
   // For the heuristics that are linear in the sorted |offset| (octile 26, Manhattan, zero):
   // h = w[0] dmax + w[1] dmid + w[2] dmin.
   bool linear_heuristic_ = true;

@@ -456,7 +456,8 @@ AStarResult JumpPointSearch::planWorld(const Eigen::Vector3d& start_W,
   return plan(*start, *goal);
 }
 
-AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal) {
+AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
+                                  const PlannerTermination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   AStarResult result;
   const auto finish = [&](PlannerStatus status) -> AStarResult {
@@ -497,6 +498,9 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
           : budget * kBudgetScansPerExpansion;
   int32_t goal_id = -1;
   bool limited = false;
+  bool stopped = false;
+  // The next expansion at which to look at `stop` (never, for a condition that cannot stop).
+  int64_t next_look = stop.canStop() ? 0 : std::numeric_limits<int64_t>::max();
   while (!heap_.empty()) {
     const Entry top = pop();
     Node& node = nodes_[static_cast<size_t>(top.node)];
@@ -511,6 +515,13 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
       limited = true;
       break;
     }
+    if (result.nodes_expanded >= next_look) {
+      if (stop.stopped()) {
+        stopped = true;
+        break;
+      }
+      next_look += PlannerTermination::kCheckEvery;
+    }
     ++result.nodes_expanded;
     expand(top.node);
   }
@@ -518,7 +529,9 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
   result.cells_reached = static_cast<int64_t>(seen_bricks_.size()) * 512;
   if (goal_id < 0) {
     resetQuery();
-    return finish(limited ? PlannerStatus::kSearchLimit : PlannerStatus::kNoPath);
+    return finish(limited   ? PlannerStatus::kSearchLimit
+                  : stopped ? PlannerStatus::kStopped
+                            : PlannerStatus::kNoPath);
   }
   // The jump points back to the start, and between each two a path of the jump's cost: the
   // moves of the jump interleaved evenly (close to the straight segment, which the shortcut after

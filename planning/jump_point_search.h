@@ -66,7 +66,8 @@ class JumpPointSearch {
   // also stops (kSearchLimit) once it has reached more than 8 N cells (bricks of its 8-byte
   // records: N / 64), entered N / 4 cells into the open list, or stepped through 64 N cells, so
   // that its memory and time are bounded before it starts.
-  AStarResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal);
+  AStarResult plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,
+                   const PlannerTermination& stop = PlannerTermination());
   AStarResult planWorld(const Eigen::Vector3d& start_W, const Eigen::Vector3d& goal_W);
 
   // The longest jump along a face, an edge and a corner move (cells) before its end goes to the

@@ -11,6 +11,7 @@
 #include "planning/brick_grid.h"
 #include "planning/occupancy_grid.h"
 #include "planning/planner_status.h"
+#include "planning/planner_termination.h"
 
 namespace uavsim::planning {
 
@@ -112,14 +113,16 @@ class Planner {
  public:
   virtual ~Planner() = default;
 
-  // The contract's name: "astar", "apf_aco", "aco", "apf" or "straight".
+  // The contract's name (its row of the planner tables, planning/planner_table.h).
   virtual std::string_view name() const = 0;
-  // False for a planner that ignores obstacles: it solves problems without a grid too.
+  // False for a planner whose search does not read the grid: it solves problems without one too.
   virtual bool needsGrid() const { return true; }
-  // Never throws for an outcome: ends outside or blocked, no path and a stuck descent are
-  // statuses. Throws std::invalid_argument for options out of range, and for a problem without a
-  // grid given to a planner that needs one.
-  virtual PlannerResult solve(const PlanningProblem& problem) const = 0;
+  // Never throws for an outcome: ends outside or blocked, no path, a stuck descent and a search
+  // that `stop` ended (kStopped) are statuses. Throws std::invalid_argument for options out of
+  // range, and for a problem without a grid given to a planner that needs one. The default
+  // condition never stops: the search then runs to its own end.
+  virtual PlannerResult solve(const PlanningProblem& problem,
+                              const PlannerTermination& stop = PlannerTermination()) const = 0;
 };
 
 }  // namespace uavsim::planning

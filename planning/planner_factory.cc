@@ -43,14 +43,25 @@ void setCells(const GridGeometry& geometry, std::vector<Eigen::Vector3i> cells,
   result.path_W = cellCenters_W(geometry, result.path);
 }
 
-class AStarPlanner final : public Planner {
+// A planner whose name and needs are its row of kPlanningPlanners.
+class TablePlanner : public Planner {
+ public:
+  explicit TablePlanner(PlannerType type) : info_(*findPlanner(kPlanningPlanners, type)) {}
+
+  std::string_view name() const override { return info_.name; }
+  bool needsGrid() const override { return info_.needs_grid; }
+
+ private:
+  const PlannerInfo& info_;
+};
+
+class AStarPlanner final : public TablePlanner {
  public:
   AStarPlanner(const AStarOptions& options, GridSearch search)
-      : options_(options), search_(search) {}
+      : TablePlanner(PlannerType::kAstar), options_(options), search_(search) {}
 
-  std::string_view name() const override { return "astar"; }
-
-  PlannerResult solve(const PlanningProblem& problem) const override {
+  PlannerResult solve(const PlanningProblem& problem,
+                      const PlannerTermination& stop) const override {
     requireGrid(*this, problem);
     PlannerResult result;
     const auto t0 = Clock::now();
@@ -61,12 +72,12 @@ class AStarPlanner final : public Planner {
           problem.bricks() != nullptr ? *problem.bricks() : made.emplace(*problem.blocked());
       JumpPointSearch jps(bricks, options_);
       result.setup_ms = millisecondsSince(t0);
-      r = jps.plan(problem.start(), problem.goal());
+      r = jps.plan(problem.start(), problem.goal(), stop);
     } else {
       std::optional<OccupancyGrid> made;
       AStar astar(gridOf(*this, problem, made), options_);
       result.setup_ms = millisecondsSince(t0);
-      r = astar.plan(problem.start(), problem.goal());
+      r = astar.plan(problem.start(), problem.goal(), stop);
     }
     result.status = r.status;
     result.nodes_expanded = r.nodes_expanded;
@@ -84,14 +95,13 @@ class AStarPlanner final : public Planner {
   GridSearch search_;
 };
 
-class AntColonyPlanner final : public Planner {
+class AntColonyPlanner final : public TablePlanner {
  public:
-  AntColonyPlanner(std::string_view name, const AntColonyOptions& options)
-      : name_(name), options_(options) {}
+  AntColonyPlanner(PlannerType type, const AntColonyOptions& options)
+      : TablePlanner(type), options_(options) {}
 
-  std::string_view name() const override { return name_; }
-
-  PlannerResult solve(const PlanningProblem& problem) const override {
+  PlannerResult solve(const PlanningProblem& problem,
+                      const PlannerTermination& stop) const override {
     std::optional<OccupancyGrid> made;
     const OccupancyGrid& grid = gridOf(*this, problem, made);
     PlannerResult result;
@@ -99,7 +109,7 @@ class AntColonyPlanner final : public Planner {
     const AntColony colony(grid, options_);
     result.setup_ms = millisecondsSince(t0);
     result.seed = problem.seed();
-    AntColonyResult r = colony.plan(problem.start(), problem.goal(), problem.seed());
+    AntColonyResult r = colony.plan(problem.start(), problem.goal(), problem.seed(), stop);
     result.status = r.status;
     result.nodes_expanded = r.ant_steps;
     result.iterations = r.iterations;
@@ -115,24 +125,23 @@ class AntColonyPlanner final : public Planner {
   }
 
  private:
-  std::string_view name_;  // a literal of makePlanner()
   AntColonyOptions options_;
 };
 
-class ApfPlanner final : public Planner {
+class ApfPlanner final : public TablePlanner {
  public:
-  explicit ApfPlanner(const PotentialFieldOptions& options) : options_(options) {}
+  explicit ApfPlanner(const PotentialFieldOptions& options)
+      : TablePlanner(PlannerType::kApf), options_(options) {}
 
-  std::string_view name() const override { return "apf"; }
-
-  PlannerResult solve(const PlanningProblem& problem) const override {
+  PlannerResult solve(const PlanningProblem& problem,
+                      const PlannerTermination& stop) const override {
     std::optional<OccupancyGrid> made;
     const OccupancyGrid& grid = gridOf(*this, problem, made);
     PlannerResult result;
     const auto t0 = Clock::now();
     const PotentialField field(grid, options_);
     result.setup_ms = millisecondsSince(t0);
-    ApfResult r = planApfDescent(field, problem.start(), problem.goal());
+    ApfResult r = planApfDescent(field, problem.start(), problem.goal(), stop);
     result.status = r.status;
     result.nodes_expanded = static_cast<std::int64_t>(r.path.size());
     result.time_ms = r.time_ms;
@@ -148,12 +157,12 @@ class ApfPlanner final : public Planner {
   PotentialFieldOptions options_;
 };
 
-class StraightPlanner final : public Planner {
+class StraightPlanner final : public TablePlanner {
  public:
-  std::string_view name() const override { return "straight"; }
-  bool needsGrid() const override { return false; }
+  StraightPlanner() : TablePlanner(PlannerType::kStraight) {}
 
-  PlannerResult solve(const PlanningProblem& problem) const override {
+  PlannerResult solve(const PlanningProblem& problem,
+                      const PlannerTermination& /*stop*/) const override {
     const auto t0 = Clock::now();
     PlannerResult result;
     result.status = PlannerStatus::kFound;
@@ -173,24 +182,23 @@ std::unique_ptr<Planner> makePlanner(PlannerType type, const AStarOptions& astar
     case PlannerType::kAstar:
       return std::make_unique<AStarPlanner>(astar, search);
     case PlannerType::kApfAco:
-      return std::make_unique<AntColonyPlanner>("apf_aco", colony);
+      return std::make_unique<AntColonyPlanner>(type, colony);
     case PlannerType::kAco: {
       AntColonyOptions plain = colony;
       plain.gamma = 0.0;  // the same colony without the fields
-      return std::make_unique<AntColonyPlanner>("aco", plain);
+      return std::make_unique<AntColonyPlanner>(type, plain);
     }
     case PlannerType::kApf:
       return std::make_unique<ApfPlanner>(colony.field);
     case PlannerType::kStraight:
       return std::make_unique<StraightPlanner>();
-    case PlannerType::kRrtStar:
-    case PlannerType::kInformedRrtStar:
-    case PlannerType::kBitStar:
-    case PlannerType::kPrmStar:
-    case PlannerType::kRrtConnect:
-      throw std::invalid_argument(
-          "makePlanner: the sampling planners need the world's geometry; build them with "
-          "sim::makeSamplingPlanner");
+    default:
+      break;
+  }
+  if (findPlanner(kPlanningPlanners, type) == nullptr) {
+    throw std::invalid_argument(
+        "makePlanner: planning/ does not build this planner type (the sampling planners need the "
+        "world's geometry: sim::makeSamplingPlanner builds them)");
   }
   throw std::invalid_argument("makePlanner: unknown planner type " +
                               std::to_string(static_cast<int>(type)));

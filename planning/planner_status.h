@@ -15,6 +15,7 @@ enum class PlannerStatus {
   kGoalOutside,   // the goal is not in the grid
   kLocalMinimum,  // a descent (the apf planner) stopped where no neighbour improves the field
   kSearchLimit,   // the search reached its expansion budget (AStarOptions) without the goal
+  kStopped,       // its termination condition stopped the search (PlannerTermination) first
 };
 
 // Stable snake_case names for files and logs: "found", "no_path", "start_blocked", ...
@@ -36,6 +37,8 @@ constexpr std::string_view toString(PlannerStatus status) {
       return "local_minimum";
     case PlannerStatus::kSearchLimit:
       return "search_limit";
+    case PlannerStatus::kStopped:
+      return "stopped";
   }
   return "unknown";
 }

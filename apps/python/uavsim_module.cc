@@ -1369,10 +1369,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly(
           "planner",
           [](const PyScenario& s) {
-            const planning::PlannerType type = s.state()->scenario.planner.type;
-            return planning::isSamplingPlanner(type)
-                       ? std::string(sim::samplingPlannerName(type))
-                       : std::string(planning::makePlanner(type)->name());
+            return std::string(sim::plannerInfo(s.state()->scenario.planner.type).name);
           },
           "planner.type, as the file spells it")
       .def_property_readonly(

@@ -80,7 +80,7 @@ std::uint64_t StreamRandom::below(std::uint64_t n) {
 }
 
 Override sampleVariation(const Variation& v, std::uint64_t run_seed) {
-  StreamRandom random(streamSeed(run_seed, "variation:" + v.path));
+  StreamRandom random(streamSeed(run_seed, std::string(streams::kVariationPrefix) + v.path));
   switch (v.kind) {
     case Variation::Kind::kUniform:
       return {v.path, exactText(v.a == v.b ? v.a : random.uniform(v.a, v.b))};
@@ -108,7 +108,7 @@ std::vector<Override> sampleVariations(const MonteCarloParams& mc, std::uint64_t
 
 std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scenario& s,
                                            std::uint64_t run_seed) {
-  StreamRandom random(streamSeed(run_seed, "obstacles"));
+  StreamRandom random(streamSeed(run_seed, streams::kObstacles));
   std::vector<Eigen::Vector3d> keep_clear_W = {s.mission.start_W};
   if (s.mission.type == MissionType::kGoto) keep_clear_W.push_back(s.mission.goal_W);
   if (const LandingPad* pad = s.world.findPad(s.mission.pad);

@@ -16,21 +16,13 @@ ControlStage::ControlStage(const Scenario& s)
     : every_(s.sim.physics_hz / s.sim.control_hz),
       dt_s_(1.0 / s.sim.physics_hz * every_),
       rate_feedforward_(s.controller.gains.terms.rate_feedforward),
-      controller_(s.controller.gains, controlConfig(s.vehicle)) {
-  if (s.controller.preset == ControllerPreset::kMpc) {
-    mpc_ = std::make_unique<control::MpcController>(s.controller.mpc, s.controller.gains,
-                                                    controlConfig(s.vehicle));
-    preview_.resize(static_cast<std::size_t>(s.controller.mpc.horizon_steps) + 1);
-  }
-  if (s.controller.preset == ControllerPreset::kIndi) {
-    indi_ = std::make_unique<control::IndiController>(s.controller.gains, s.controller.indi,
-                                                      controlConfig(s.vehicle));
-  }
-}
+      controller_(control::makeController(control::controllerPreset(s.controller.preset).type,
+                                          s.controller.gains, s.controller.mpc, s.controller.indi,
+                                          controlConfig(s.vehicle))),
+      preview_(controller_->previewPoints()) {}
 
 void ControlStage::setFinalDescent(bool final_descent) {
-  controller_.setFinalDescent(final_descent);
-  if (indi_) indi_->setFinalDescent(final_descent);
+  controller_->setFinalDescent(final_descent);
 }
 
 void ControlStage::addDerivatives(control::ReferencePoint& ref, const planning::Trajectory& track,
@@ -45,12 +37,12 @@ void ControlStage::addDerivatives(control::ReferencePoint& ref, const planning::
 
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
                           const planning::Trajectory& track) {
-  if (!mpc_) return update(d, target);
+  if (preview_.size() == 1) return update(d, target);
   const std::uint64_t started = step_time_.start();
   const Eigen::Vector3d dp_W = target.p_W - d.ref.p_W;
   const Eigen::Vector3d dv_W = target.v_W - d.ref.v_W;
   const Eigen::Vector3d da_W = target.a_W - d.ref.a_W;
-  const double step_s = mpc_->qp().params().step_s;
+  const double step_s = controller_->previewStep_s();
   for (std::size_t k = 0; k < preview_.size(); ++k) {
     const planning::TrajectorySample r = track.sample(d.t_s + static_cast<double>(k) * step_s);
     preview_[k] = referencePoint(r);
@@ -59,18 +51,19 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target,
     preview_[k].a_W += da_W;
   }
   preview_[0] = target;
-  const control::ControlOutput u = mpc_->update(d.estimate, preview_, dt_s_);
+  const control::ControlOutput u = controller_->update(d.estimate, preview_, dt_s_);
   step_time_.stop(started);
   if (u.input_fault) return false;
-  if (mpc_->solvedLastUpdate()) qp_solve_us_.add(mpc_->lastSolve_us());
+  const auto solver = controller_->solverStatistics();
+  if (solver && solver->solved_last) qp_solve_us_.add(solver->last_solve_us);
   d.thrust_cmd_N = u.rotor_thrust_N;
   return true;
 }
 
 bool ControlStage::update(FlightData& d, const control::ReferencePoint& target) {
   const std::uint64_t started = step_time_.start();
-  const control::ControlOutput u = indi_ ? indi_->update(d.estimate, target, dt_s_)
-                                         : controller_.update(d.estimate, target, dt_s_);
+  preview_.front() = target;
+  const control::ControlOutput u = controller_->update(d.estimate, preview_, dt_s_);
   step_time_.stop(started);
   if (u.input_fault) return false;
   d.thrust_cmd_N = u.rotor_thrust_N;
@@ -80,7 +73,7 @@ bool ControlStage::update(FlightData& d, const control::ReferencePoint& target) 
 bool ControlStage::updateRates(FlightData& d, double collective_N,
                                const Eigen::Vector3d& omega_B_radps) {
   const control::ControlOutput u =
-      controller_.updateRates(d.estimate, collective_N, omega_B_radps, dt_s_);
+      controller_->updateRates(d.estimate, collective_N, omega_B_radps, dt_s_);
   if (u.input_fault) return false;
   d.thrust_cmd_N = u.rotor_thrust_N;
   return true;

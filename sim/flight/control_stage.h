@@ -4,9 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "control/cascade_controller.h"
-#include "control/indi_controller.h"
-#include "control/mpc_controller.h"
+#include "control/controller.h"
 #include "control/reference_point.h"
 #include "control/vehicle_config.h"
 #include "planning/trajectory.h"
@@ -21,9 +19,9 @@ namespace uavsim::sim {
 // A trajectory sample as the controller's reference point (no jerk or snap).
 control::ReferencePoint referencePoint(const planning::TrajectorySample& sample);
 
-// Stage "control": the cascaded controller (or, with controller.preset mpc, the MPC over the
-// cascade's inner loops; with indi, INDI) at control_hz, with a zero-order hold between its steps.
-// Reads d.estimate, d.ref and the target; writes d.thrust_cmd_N.
+// Stage "control": the controller of controller.preset's type (control::kControllerPresets: the
+// cascade, the MPC over the cascade's inner loops, INDI) at control_hz, with a zero-order hold
+// between its steps. Reads d.estimate, d.ref and the target; writes d.thrust_cmd_N.
 class ControlStage {
  public:
   explicit ControlStage(const Scenario& scenario);
@@ -32,10 +30,9 @@ class ControlStage {
   double dt_s() const { return dt_s_; }
 
   // One controller update towards `target`; false when the controller refused its input (a
-  // non-finite state or reference), and d.thrust_cmd_N is then left as it was.
-  bool update(FlightData& d, const control::ReferencePoint& target);
-  // The same with the reference ahead: the MPC previews `track` over its horizon, shifted by
-  // the target's offset from d.ref (the reactive layer's dodge); the cascade ignores it.
+  // non-finite state or reference), and d.thrust_cmd_N is then left as it was. A controller that
+  // previews (the MPC) reads `track` over its horizon, shifted by the target's offset from d.ref
+  // (the reactive layer's dodge); the others ignore it.
   bool update(FlightData& d, const control::ReferencePoint& target,
               const planning::Trajectory& track);
   // The same through the rate loop and mixer alone, for a caller's collective thrust (N) and
@@ -56,19 +53,24 @@ class ControlStage {
 
   // Wall time of the controller updates.
   const StepTimer& stepTime() const { return step_time_; }
-  // The MPC's QP: Clp's solve time per step (microseconds) and the solves that fell back.
-  bool isMpc() const { return mpc_ != nullptr; }
+  // An optimising controller's (the MPC's QP): Clp's solve time per step (microseconds) and the
+  // solves that fell back.
+  bool isMpc() const { return controller_->solverStatistics().has_value(); }
   const ErrorStats& qpSolveTime_us() const { return qp_solve_us_; }
-  std::size_t qpFallbacks() const { return mpc_ ? mpc_->fallbacks() : 0; }
+  std::size_t qpFallbacks() const {
+    const auto stats = controller_->solverStatistics();
+    return stats ? stats->fallbacks : 0;
+  }
 
  private:
+  // The update of a controller that reads the target alone.
+  bool update(FlightData& d, const control::ReferencePoint& target);
+
   int every_;  // physics steps per control step
   double dt_s_;
   bool rate_feedforward_;
-  control::CascadeController controller_;
-  std::unique_ptr<control::MpcController> mpc_;    // controller.preset mpc only
-  std::unique_ptr<control::IndiController> indi_;  // controller.preset indi only
-  std::vector<control::ReferencePoint> preview_;
+  std::unique_ptr<control::Controller> controller_;
+  std::vector<control::ReferencePoint> preview_;  // controller_->previewPoints() points
   StepTimer step_time_;
   ErrorStats qp_solve_us_;
 };

@@ -25,8 +25,8 @@ control::EkfParams ekfParams(const ImuParams& imu, const GpsParams& gps) {
 
 EstimationStage::EstimationStage(const Scenario& s, const RigidState& x0)
     : use_ekf_(s.controller.estimator == Estimator::kEkf),
-      imu_(s.disturbances.sensors.imu, streamSeed(s.sim.seed, "imu")),
-      gps_(s.disturbances.sensors.gps, streamSeed(s.sim.seed, "gps")),
+      imu_(s.disturbances.sensors.imu, streamSeed(s.sim.seed, streams::kImu)),
+      gps_(s.disturbances.sensors.gps, streamSeed(s.sim.seed, streams::kGps)),
       ekf_(ekfParams(s.disturbances.sensors.imu, s.disturbances.sensors.gps),
            {x0.p_W, x0.v_W, x0.q_WB, x0.omega_B}),
       // A fix with no noise at all still needs a variance for the filter.

@@ -144,7 +144,8 @@ struct Flight::Impl {
         actuation(s, dt_s),
         battery(s),
         control(s),
-        wind(s.disturbances.wind, s.world.ground_height_m, dt_s, streamSeed(s.sim.seed, "wind")),
+        wind(s.disturbances.wind, s.world.ground_height_m, dt_s,
+             streamSeed(s.sim.seed, streams::kWind)),
         // The world's static objects enter Bullet before the moving obstacles.
         moving((addWorldToPhysics(s.world, physics), s), physics),
         own_geometry(ownGeometry(s, shared)),

@@ -50,7 +50,7 @@ bool nearOccupied(const planning::OccupancyGrid& g, const Eigen::Vector3i& c) {
 
 MappingStage::MappingStage(const Scenario& s, const WorldRangeScene* shared)
     : s_(s),
-      sensor_(*s.disturbances.sensors.range, streamSeed(s.sim.seed, "range")),
+      sensor_(*s.disturbances.sensors.range, streamSeed(s.sim.seed, streams::kRange)),
       caster_(worldCaster(s.world, sensor_.params(), shared)),
       truth_(voxelizeWorld(s.world, s.planner.resolution_m)),
       map_(priorGrid(s)),

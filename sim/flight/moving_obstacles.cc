@@ -11,7 +11,8 @@ MovingObstacles::MovingObstacles(const Scenario& s, PhysicsWorld& physics)
   const auto& list = s.disturbances.dynamic_obstacles;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const DynamicObstacle& o = list[i];
-    motions_.emplace_back(o, s.sim.max_time_s, streamSeed(s.sim.seed, "obstacle:" + o.name));
+    motions_.emplace_back(o, s.sim.max_time_s,
+                          streamSeed(s.sim.seed, std::string(streams::kObstaclePrefix) + o.name));
     const Eigen::Vector3d p0_W = motions_.back().p_W(0.0);
     const int id = o.shape == DynamicObstacleShape::kSphere
                        ? physics.addStaticSphere(o.name, "bird", o.radius_m, p0_W)

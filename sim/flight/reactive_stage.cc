@@ -9,7 +9,7 @@ namespace uavsim::sim {
 ReactiveStage::ReactiveStage(const Scenario& s, const ClearanceMonitor::Geometry& geometry,
                              bool has_dynamic_obstacles)
     : enabled_(s.controller.reactive && has_dynamic_obstacles),
-      sensor_(s.disturbances.sensors.obstacles, streamSeed(s.sim.seed, "obstacle_sensor")),
+      sensor_(s.disturbances.sensors.obstacles, streamSeed(s.sim.seed, streams::kObstacleSensor)),
       probe_(geometry, s.vehicle.collision_radius_m),
       avoidance_(layerParams(s)) {}
 

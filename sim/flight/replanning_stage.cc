@@ -11,6 +11,7 @@
 #include "planning/braking_trajectory.h"
 #include "planning/distance_field.h"
 #include "planning/planner_factory.h"
+#include "sim/base/random_streams.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mission/mission_planner.h"
 #include "sim/sampling/exact_motion.h"
@@ -231,7 +232,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
 
   // Plan on the current map from where the braking stops.
   const planning::OccupancyGrid& occupancy = inflated_->occupancy();
-  const bool sampling = planning::isSamplingPlanner(s_.planner.type);
+  const bool sampling = isSamplingPlanner(s_.planner.type);
   std::optional<planning::DistanceField> distance;
   std::unique_ptr<const ClearanceMonitor::Geometry> geometry;
   if (s_.trajectory.smoothing == Smoothing::kBspline) distance.emplace(occupancy);
@@ -253,7 +254,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
     start.search_from_W = nearestFree(inflated_->blocked(), start.p_W);
   }
   start.yaw_rad = brake->sample(brake_s).yaw_rad;
-  start.stream = "replanner";
+  start.stream = streams::kReplanner;
   start.may_blend_initial_yaw = mayFlyOffHeading(s_, start.search_from_W.has_value());
   start.inspection_pass = !pass_started_;
   if (pass_started_ && !s_.mission.stretch.empty()) {
@@ -269,7 +270,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   MissionPlan plan = planOnMap(s_, map, start);
   bool found = plan.found();
   // A planner that ignores obstacles (straight) must not be sent into what was sensed.
-  if (found && !sampling && !planning::makePlanner(s_.planner.type)->needsGrid()) {
+  if (found && !sampling && !plannerInfo(s_.planner.type).needs_grid) {
     const planning::Trajectory& t = plan.trajectory();
     for (double s = 0.0; s <= t.duration_s() && found; s += check_step_s_) {
       const Eigen::Vector3i c = occupancy.geometry().cellOf(t.sample(s).p_W);

@@ -215,7 +215,7 @@ std::optional<Eigen::Vector3d> nearestFree(const planning::BrickGrid& blocked,
 }
 
 MissionPlan planMission(const Scenario& s) {
-  const bool sampling = planning::isSamplingPlanner(s.planner.type);
+  const bool sampling = isSamplingPlanner(s.planner.type);
   const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
   const auto t_grid = Clock::now();
   // The planner sees the known objects only (the others it can learn of by sensing them).
@@ -237,7 +237,7 @@ MissionPlan planMission(const Scenario& s) {
                           s.planner.astar.connectivity == planning::Connectivity::k26;
   if (sampling || jump_point) {
     lazy.emplace(buildLazyWorldGrid(prior, s.planner.resolution_m, inflation_m));
-  } else if (planning::makePlanner(s.planner.type)->needsGrid()) {
+  } else if (plannerInfo(s.planner.type).needs_grid) {
     grid.emplace(buildWorldGrid(prior, s.planner.resolution_m, inflation_m));
   }
   PlanningMap map;
@@ -269,7 +269,7 @@ MissionPlan planMission(const Scenario& s) {
 }
 
 MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart& start) {
-  const bool sampling = planning::isSamplingPlanner(s.planner.type);
+  const bool sampling = isSamplingPlanner(s.planner.type);
   const double inflation_m = s.planner.safety_radius_m + s.vehicle.collision_radius_m;
   if (sampling && map.geometry == nullptr) {
     throw std::logic_error("planOnMap: a sampling planner needs the map's exact geometry");
@@ -279,10 +279,12 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   // measured slower there (replan_forest: 17.3 ms a re-plan against A*'s 11.2).
   const planning::GridSearch search =
       map.bricks != nullptr ? s.planner.search : planning::GridSearch::kAStar;
+  // Each planner type is built by the factory its row names (sim/scenario/planner_types.h).
   const std::unique_ptr<planning::Planner> planner =
-      sampling ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
-                                     inflation_m)
-               : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco, search);
+      plannerInfo(s.planner.type).factory == planning::PlannerFactory::kSampling
+          ? makeSamplingPlanner(s.planner.type, s.planner.ompl, *map.geometry, s.world.bounds,
+                                inflation_m)
+          : planning::makePlanner(s.planner.type, s.planner.astar, s.planner.apf_aco, search);
   MissionPlan plan;
   plan.planner = planner->name();
   const std::vector<Eigen::Vector3d>& track_W = s.mission.track_W;
@@ -322,7 +324,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
             : map.blocked != nullptr
                 ? planning::PlanningProblem(*map.blocked, search_from_W, search_to_W, seed)
                 : planning::PlanningProblem(*map.bricks, search_from_W, search_to_W, seed);
-        planning::PlannerResult r = planner->solve(problem);
+        planning::PlannerResult r = planner->solve(problem, start.stop);
         if (r.status != planning::PlannerStatus::kFound) return r;
         if (sampling) {
           // The same line-of-sight shortcut as the grid planners', against the exact geometry.
@@ -368,7 +370,8 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
       const Eigen::Vector3d from_W = plan.path_W.back();
       planning::PlannerResult lr = solveLeg(
           from_W, std::nullopt, to_W,
-          streamSeed(s.sim.seed, std::string(start.stream) + ":leg" + std::to_string(++leg)),
+          streamSeed(s.sim.seed, std::string(start.stream) + std::string(streams::kLegSuffix) +
+                                     std::to_string(++leg)),
           path_W);
       plan.time_ms += lr.time_ms;
       if (plan.nodes_expanded && lr.nodes_expanded) *plan.nodes_expanded += *lr.nodes_expanded;

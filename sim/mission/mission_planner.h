@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "planning/planner.h"
 #include "planning/planner_status.h"
 #include "planning/trajectory.h"
+#include "sim/base/random_streams.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/scenario/scenario.h"
 
@@ -90,7 +92,7 @@ struct PlanningMap {
 struct PlanStart {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
-  const char* stream = "planner";  // the randomised planners' stream (streamSeed)
+  std::string_view stream = streams::kPlanner;  // the randomised planners' (streamSeed)
   // inspect_line: plan to the pass's point pass_from and fly the pass on from it (the planner
   // flying round what lies between its pieces), then, for a sortie, back to its take-off point.
   bool inspection_pass = true;
@@ -103,6 +105,8 @@ struct PlanStart {
   // to the next heading instead of first turning in place (re-planning: a path that backs out
   // flies it without turning round; planning::fastestSmoothing).
   bool may_blend_initial_yaw = false;
+  // Ends each leg's search (status kStopped; re-planning past its allowance). Never, by default.
+  planning::PlannerTermination stop;
 };
 
 // The planning of planMission() on a given map from a given start to missionGoal(scenario)

@@ -301,8 +301,9 @@ std::string topView(const FlightResult& r, const Scenario& sc,
   // Moving obstacles: where they went during the flight (their motion is a pure function of
   // time, so it is replayed here), and where each was at the end.
   for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) {
-    const ObstacleMotion motion(o, sc.sim.max_time_s,
-                                streamSeed(sc.sim.seed, "obstacle:" + o.name));
+    const ObstacleMotion motion(
+        o, sc.sim.max_time_s,
+        streamSeed(sc.sim.seed, std::string(streams::kObstaclePrefix) + o.name));
     std::vector<Eigen::Vector3d> path;
     for (const LogRow& row : r.log) path.push_back(motion.p_W(row.t_s));
     const bool bird = o.shape == DynamicObstacleShape::kSphere;

@@ -647,8 +647,9 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
     }
     for (const DynamicObstacle* shown_obstacle : shown) {
       const DynamicObstacle& o = *shown_obstacle;
-      const ObstacleMotion motion(o, sc.sim.max_time_s,
-                                  streamSeed(sc.sim.seed, "obstacle:" + o.name));
+      const ObstacleMotion motion(
+          o, sc.sim.max_time_s,
+          streamSeed(sc.sim.seed, std::string(streams::kObstaclePrefix) + o.name));
       const bool bird = o.shape == DynamicObstacleShape::kSphere;
       // A unit sphere or box, sized by the node (its scale stays while the animation moves and
       // turns it).

@@ -148,24 +148,6 @@ ob::PlannerPtr makeOmplPlanner(planning::PlannerType type, const ob::SpaceInform
   throw std::invalid_argument("makeSamplingPlanner: not a sampling planner type");
 }
 
-const char* plannerName(planning::PlannerType type) {
-  switch (type) {
-    case planning::PlannerType::kRrtStar:
-      return "rrt_star";
-    case planning::PlannerType::kInformedRrtStar:
-      return "informed_rrt_star";
-    case planning::PlannerType::kBitStar:
-      return "bit_star";
-    case planning::PlannerType::kPrmStar:
-      return "prm_star";
-    case planning::PlannerType::kRrtConnect:
-      return "rrt_connect";
-    default:
-      break;
-  }
-  throw std::invalid_argument("makeSamplingPlanner: not a sampling planner type");
-}
-
 // The cheapest start-goal path in a planner's graph (Dijkstra), by the objective's motion
 // costs: PRM*'s answer (the path its own solve() would look for in the same roadmap).
 std::vector<Eigen::Vector3d> cheapestGraphPath(const ob::PlannerData& data,
@@ -231,16 +213,17 @@ class SamplingPlanner final : public planning::Planner {
                   const ClearanceMonitor::Geometry& geometry, const Bounds& bounds,
                   double inflation_m)
       : type_(type),
-        name_(plannerName(type)),
+        info_(plannerInfo(type)),
         options_(options),
         geometry_(geometry),
         bounds_(bounds),
         inflation_m_(inflation_m) {}
 
-  std::string_view name() const override { return name_; }
-  bool needsGrid() const override { return false; }
+  std::string_view name() const override { return info_.name; }
+  bool needsGrid() const override { return info_.needs_grid; }
 
-  planning::PlannerResult solve(const planning::PlanningProblem& problem) const override {
+  planning::PlannerResult solve(const planning::PlanningProblem& problem,
+                                const planning::PlannerTermination& stop) const override {
     const ExactMotionChecker checker(geometry_, inflation_m_, bounds_,
                                      options_.motion_resolution_m);
     planning::PlannerResult result;
@@ -268,6 +251,14 @@ class SamplingPlanner final : public planning::Planner {
       result.time_ms = millisecondsSince(t0);
       result.first_solution_ms = result.time_ms;
       result.cost_progress.push_back({result.time_ms, 0, result.cost_m});
+      return result;
+    }
+    // `stop` joins the budget and the time limit in OMPL's condition: a search it ends returns the
+    // best path found before it, as one ended by the time limit does.
+    const bool may_stop = stop.canStop();
+    std::atomic<bool> stopped{may_stop && stop.stopped()};
+    if (stopped) {
+      result.status = planning::PlannerStatus::kStopped;
       return result;
     }
     std::lock_guard<std::mutex> lock(omplMutex());
@@ -313,6 +304,10 @@ class SamplingPlanner final : public planning::Planner {
     const ob::PlannerTerminationCondition ptc([&] {
       const bool spent = options_.iterations > 0 && done.load() >= options_.iterations;
       if (spent || deadline()) return true;
+      if (may_stop && stop.stopped()) {
+        stopped = true;
+        return true;
+      }
       if (std::this_thread::get_id() == owner) done.fetch_add(1);
       return false;
     });
@@ -353,7 +348,8 @@ class SamplingPlanner final : public planning::Planner {
     }
     if (result.path_W.size() < 2) {
       result.path_W.clear();
-      result.status = planning::PlannerStatus::kNoPath;
+      result.status =
+          stopped ? planning::PlannerStatus::kStopped : planning::PlannerStatus::kNoPath;
       result.cost_progress.clear();
       result.first_solution_ms.reset();
       return result;
@@ -380,7 +376,7 @@ class SamplingPlanner final : public planning::Planner {
 
  private:
   planning::PlannerType type_;
-  std::string_view name_;  // a literal of plannerName()
+  const planning::PlannerInfo& info_;  // its row of kSamplingPlanners
   SamplingOptions options_;
   const ClearanceMonitor::Geometry& geometry_;
   Bounds bounds_;
@@ -393,10 +389,10 @@ std::unique_ptr<planning::Planner> makeSamplingPlanner(planning::PlannerType typ
                                                        const SamplingOptions& options,
                                                        const ClearanceMonitor::Geometry& geometry,
                                                        const Bounds& bounds, double inflation_m) {
-  plannerName(type);  // throws for a type that is not a sampling planner
+  if (planning::findPlanner(kSamplingPlanners, type) == nullptr) {
+    throw std::invalid_argument("makeSamplingPlanner: not a sampling planner type");
+  }
   return std::make_unique<SamplingPlanner>(type, options, geometry, bounds, inflation_m);
 }
-
-const char* samplingPlannerName(planning::PlannerType type) { return plannerName(type); }
 
 }  // namespace uavsim::sim

@@ -28,13 +28,10 @@ namespace uavsim::sim {
 // BIT*), first_solution_ms when the first path was found (those and RRT-Connect). A start
 // within 1e-9 m of the goal (and valid) is the trivial path [start_W, goal_W], found without
 // running OMPL (nodes_expanded and iterations 0), as A* finds its one cell.
-// Throws std::invalid_argument for a type that is not a sampling planner.
+// Throws std::invalid_argument for a type that is not in kSamplingPlanners.
 std::unique_ptr<planning::Planner> makeSamplingPlanner(planning::PlannerType type,
                                                        const SamplingOptions& options,
                                                        const ClearanceMonitor::Geometry& geometry,
                                                        const Bounds& bounds, double inflation_m);
-// The contract's name of a sampling planner type ("rrt_star", ...), without building one.
-// Throws std::invalid_argument for a type that is not a sampling planner.
-const char* samplingPlannerName(planning::PlannerType type);
 
 }  // namespace uavsim::sim

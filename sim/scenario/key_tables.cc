@@ -6,6 +6,9 @@
 #include <array>
 #include <string>
 
+#include "control/controller_presets.h"
+#include "sim/scenario/planner_types.h"
+
 namespace uavsim::sim {
 namespace {
 
@@ -134,10 +137,7 @@ constexpr KeySpec kMission[] = {
 };
 
 constexpr KeySpec kPlanner[] = {
-    {"type", T::kEnum, "", "astar",
-     "astar | apf_aco | straight | apf | aco | rrt_star | informed_rrt_star | bit_star | "
-     "prm_star | rrt_connect",
-     "the global planner (docs/planning.md)"},
+    {"type", T::kEnum, "", "astar", kChoices<kPlanners>, "the global planner (docs/planning.md)"},
     {"resolution", T::kNumber, "m", "1", "> 0", "the grid's cell"},
     {"safety_radius", T::kNumber, "m", "1", ">= 0",
      "obstacles are inflated by this plus the vehicle's collision radius"},
@@ -194,7 +194,7 @@ constexpr KeySpec kTrajectory[] = {
 };
 
 constexpr KeySpec kController[] = {
-    {"preset", T::kEnum, "", "cascade", "cascade | paper_pid | mpc | indi",
+    {"preset", T::kEnum, "", "cascade", kChoices<control::kControllerPresets>,
      "cascade: the cascaded PID with the vehicle's drag model and a disturbance observer; "
      "paper_pid: the inspection study's Table 2; mpc: a linear MPC over the cascade's inner "
      "loops; indi: incremental nonlinear dynamic inversion (docs/control.md)"},

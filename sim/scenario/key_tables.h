@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <span>
 #include <string_view>
 
@@ -54,6 +56,28 @@ struct KeySection {
   std::span<const KeySpec> keys;
   std::string_view exactly_one_of = {};  // "box | sphere": a section that takes exactly one of them
 };
+
+// An enum key's choices, "a | b | c", from the names of a table's rows (the planner types, the
+// controller presets), built at compile time as the tables are.
+template <const auto& kTable>
+inline constexpr auto kChoiceText = [] {
+  constexpr std::size_t size = [] {
+    std::size_t n = 0;
+    for (const auto& row : kTable) n += row.name.size() + 3;
+    return n - 3;
+  }();
+  std::array<char, size> out{};
+  std::size_t at = 0;
+  for (const auto& row : kTable) {
+    if (at != 0) {
+      for (const char c : std::string_view(" | ")) out[at++] = c;
+    }
+    for (const char c : row.name) out[at++] = c;
+  }
+  return out;
+}();
+template <const auto& kTable>
+inline constexpr std::string_view kChoices(kChoiceText<kTable>.data(), kChoiceText<kTable>.size());
 
 // Every section of both file kinds, parents before children.
 std::span<const KeySection> keySections();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control/cascade_gains.h"
+#include "control/controller_presets.h"
 #include "control/indi_controller.h"
 #include "control/linear_mpc.h"
 #include "control/reactive_avoidance.h"
@@ -20,6 +21,7 @@
 #include "sim/physics/wind_field.h"
 #include "sim/scenario/key_location.h"
 #include "sim/scenario/override.h"
+#include "sim/scenario/planner_types.h"
 #include "sim/scenario/sortie_plan.h"
 #include "sim/scenario/world.h"
 #include "sim/sensors/gps_sensor.h"
@@ -91,20 +93,6 @@ struct Mission {
 // planner.astar and planner.apf_aco fill planning's options directly.
 using PlannerType = planning::PlannerType;
 
-// planner.type's names, as the contract spells them, in the order of planning::PlannerType
-// (the loader reads them, `uavsim run --help` lists them).
-inline constexpr std::pair<std::string_view, PlannerType> kPlannerTypeNames[] = {
-    {"astar", PlannerType::kAstar},
-    {"apf_aco", PlannerType::kApfAco},
-    {"straight", PlannerType::kStraight},
-    {"apf", PlannerType::kApf},
-    {"aco", PlannerType::kAco},
-    {"rrt_star", PlannerType::kRrtStar},
-    {"informed_rrt_star", PlannerType::kInformedRrtStar},
-    {"bit_star", PlannerType::kBitStar},
-    {"prm_star", PlannerType::kPrmStar},
-    {"rrt_connect", PlannerType::kRrtConnect}};
-
 // What the sampling planners minimise (planner.ompl.objective).
 enum class SamplingObjective {
   kLength,           // path length
@@ -149,10 +137,8 @@ struct TrajectoryParams {
   double max_jerk_mps3 = 5.0;
 };
 
-// kMpc: the linear MPC of control/linear_mpc.h over the cascade's attitude and rate loops;
-// kIndi: incremental nonlinear dynamic inversion (control/indi_controller.h) with the cascade's
-// gains.
-enum class ControllerPreset { kCascade, kPaperPid, kMpc, kIndi };
+// controller.preset: control's table of presets (control/controller_presets.h).
+using ControllerPreset = control::ControllerPreset;
 enum class Estimator { kTruth, kEkf };
 
 struct ControllerParams {

@@ -456,15 +456,14 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     }
     // What keeps an array over every cell (InputLimits): then the grid's cost is its volume.
     const char* dense_user = nullptr;
-    if (sc.planner.type == PlannerType::kApfAco || sc.planner.type == PlannerType::kAco ||
-        sc.planner.type == PlannerType::kApf) {
+    if (plannerInfo(sc.planner.type).reads_every_cell) {
       dense_user = "this planner";
     } else if (sc.disturbances.sensors.range) {  // re-planning needs one too
       dense_user = "the online map of a range sensor";
     }
     // Jump point search and the sampling planners: a grid computed where they go.
     const bool lazy =
-        dense_user == nullptr && (planning::isSamplingPlanner(sc.planner.type) ||
+        dense_user == nullptr && (isSamplingPlanner(sc.planner.type) ||
                                   (sc.planner.type == PlannerType::kAstar &&
                                    sc.planner.search == planning::GridSearch::kJumpPoint &&
                                    sc.planner.astar.connectivity == planning::Connectivity::k26));
@@ -491,7 +490,7 @@ void checkPlannerCost(const MapReader& s, const Scenario& sc) {
     }
   }
   if (allow_large) return;
-  if (planning::isSamplingPlanner(sc.planner.type)) {
+  if (isSamplingPlanner(sc.planner.type)) {
     // RRT-Connect's connect loop and the motion check step by these between two looks at the
     // time limit: a step far below the world's size never returns (range 1e-9 m ran past its
     // 1 s limit until killed).
@@ -531,8 +530,7 @@ void checkConsistency(const MapReader& s, const Scenario& sc) {
   // step than the inflated sphere's radius can pass a wall between two checks (5 m went through
   // a 1 m wall of planner_u_escape).
   const double inflation_m = sc.planner.safety_radius_m + sc.vehicle.collision_radius_m;
-  if (planning::isSamplingPlanner(sc.planner.type) &&
-      sc.planner.ompl.motion_resolution_m > inflation_m) {
+  if (isSamplingPlanner(sc.planner.type) && sc.planner.ompl.motion_resolution_m > inflation_m) {
     std::ostringstream m;
     m << "a step of " << sc.planner.ompl.motion_resolution_m
       << " m is longer than the sphere the planner checks, safety_radius + the vehicle's "
@@ -590,11 +588,7 @@ TrajectoryParams readTrajectory(const MapReader& s) {
 ControllerParams readController(const MapReader& s, const VehicleParams& design) {
   const MapReader r = s.map("controller");
   ControllerParams c;
-  c.preset = r.choice<ControllerPreset>("preset", c.preset,
-                                        {{"cascade", ControllerPreset::kCascade},
-                                         {"paper_pid", ControllerPreset::kPaperPid},
-                                         {"mpc", ControllerPreset::kMpc},
-                                         {"indi", ControllerPreset::kIndi}});
+  c.preset = r.choice<ControllerPreset>("preset", c.preset, control::kControllerPresetNames);
   c.estimator = r.choice<Estimator>("estimator", c.estimator,
                                     {{"truth", Estimator::kTruth}, {"ekf", Estimator::kEkf}});
   c.reactive = r.boolean("reactive", c.reactive);
@@ -608,8 +602,7 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   av.vertical_dodge = a.boolean("vertical", av.vertical_dodge);
   // The MPC replaces the position loop and keeps the cascade's attitude and rate loops.
   const control::VehicleConfig designed_for = controlConfig(design);
-  c.gains = c.preset == ControllerPreset::kPaperPid ? control::paperPidPreset(designed_for)
-                                                    : control::cascadePreset(designed_for);
+  c.gains = control::controllerPreset(c.preset).gains(designed_for);
   readLoop(r, "position", c.gains.position);
   readLoop(r, "attitude", c.gains.attitude);
   readLoop(r, "rate", c.gains.rate);

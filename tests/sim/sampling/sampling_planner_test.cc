@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
 #include <iostream>
 #include <thread>
 
@@ -16,19 +19,57 @@ namespace {
 using planning::PlannerType;
 using testing::UTrap;
 
-constexpr PlannerType kSamplingTypes[] = {PlannerType::kRrtStar, PlannerType::kInformedRrtStar,
-                                          PlannerType::kBitStar, PlannerType::kPrmStar,
-                                          PlannerType::kRrtConnect};
+constexpr auto kSamplingTypes = [] {
+  std::array<PlannerType, std::size(kSamplingPlanners)> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = kSamplingPlanners[i].type;
+  return out;
+}();
 
-planning::PlannerResult solveU(PlannerType type, std::int64_t iterations, std::uint64_t seed) {
+planning::PlannerResult solveU(
+    PlannerType type, std::int64_t iterations, std::uint64_t seed,
+    const planning::PlannerTermination& stop = planning::PlannerTermination(),
+    double time_limit_s = 60.0) {
   static const UTrap u;
   static const ClearanceMonitor::Geometry geometry(u.world);
   SamplingOptions options;
   options.iterations = iterations;
-  options.time_limit_s = 60.0;  // the budget ends every search here
+  options.time_limit_s = time_limit_s;  // by default the budget ends every search first
   const auto planner =
       makeSamplingPlanner(type, options, geometry, u.world.bounds, UTrap::kInflation_m);
-  return planner->solve(planning::PlanningProblem::withoutGrid(u.start_W, u.goal_W, seed));
+  return planner->solve(planning::PlanningProblem::withoutGrid(u.start_W, u.goal_W, seed), stop);
+}
+
+TEST(SamplingPlanner, AnExpiredConditionStopsEveryPlannerAndANeverExpiringOneChangesNothing) {
+  const auto expired = planning::PlannerTermination::at(planning::PlannerTermination::Clock::now());
+  const auto in_an_hour = planning::PlannerTermination::after(std::chrono::hours(1));
+  for (const PlannerType type : kSamplingTypes) {
+    SCOPED_TRACE(std::string(plannerInfo(type).name));
+    const planning::PlannerResult stopped = solveU(type, 300, 7, expired);
+    EXPECT_EQ(stopped.status, planning::PlannerStatus::kStopped);
+    EXPECT_TRUE(stopped.path_W.empty());
+    const planning::PlannerResult plain = solveU(type, 300, 7);
+    const planning::PlannerResult late = solveU(type, 300, 7, in_an_hour);
+    EXPECT_EQ(late.status, plain.status);
+    EXPECT_EQ(late.path_W, plain.path_W);
+    EXPECT_EQ(late.iterations, plain.iterations);
+  }
+}
+
+// A flag set by another thread ends a search that has neither an iteration budget nor a time
+// limit within the test's time: with the best path found by then, or stopped without one.
+TEST(SamplingPlanner, AFlagEndsASearchWithoutABudget) {
+  std::atomic<bool> flag{false};
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    flag = true;
+  });
+  const planning::PlannerResult r =
+      solveU(PlannerType::kRrtStar, 0, 7, planning::PlannerTermination::when(flag), 3600.0);
+  setter.join();
+  EXPECT_TRUE(r.status == planning::PlannerStatus::kFound ||
+              r.status == planning::PlannerStatus::kStopped)
+      << toString(r.status);
+  EXPECT_GT(*r.iterations, 0);
 }
 
 // Every point of the path, densely resampled, is clear of the walls by the inflation, checked
