@@ -15,6 +15,8 @@
 namespace uavsim::control {
 namespace {
 
+using test::QuadParams;
+
 constexpr double kDt = 0.002;
 
 // A state near the reference at 10 m, a little off and moving, measuring its specific force.
