@@ -44,7 +44,7 @@ bool nearOccupied(const planning::OccupancyGrid& g, const Eigen::Vector3i& c) {
 
 MappingStage::MappingStage(const FlightModel& model)
     : s_(model.scenario),
-      sensor_(*s_.disturbances.sensors.range, streamSeed(s_.sim.seed, "range")),
+      sensor_(*s_.disturbances.sensors.range, streamSeed(s_.sim.seed, streams::kRange)),
       caster_(worldCaster(s_.world, sensor_.params(),
                           &model.world->rangeScene(wireModelOf(sensor_.params())))),
       truth_(model.world->occupancy(s_.planner.resolution_m)),
