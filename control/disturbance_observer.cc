@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "control/aero_model.h"
+#include "control/require.h"
 
 namespace uavsim::control {
 namespace {
@@ -22,10 +23,7 @@ void DisturbanceObserverParams::validate() const {
   for (const auto& [value, name] : {std::pair{force_time_constant_s, "force_time_constant_s"},
                                     std::pair{moment_time_constant_s, "moment_time_constant_s"},
                                     std::pair{wind_time_constant_s, "wind_time_constant_s"}}) {
-    if (!(std::isfinite(value) && value > 0.0)) {
-      throw std::invalid_argument(std::string("disturbance observer ") + name + " is " +
-                                  std::to_string(value) + "; it must be a finite time > 0 s");
-    }
+    requirePositive(value, "disturbance observer", name);
   }
 }
 

@@ -7,6 +7,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "control/require.h"
+
 namespace uavsim::control {
 namespace {
 
@@ -39,13 +41,6 @@ Eigen::Quaterniond expQuaternion(const Vector3& theta) {
 
 double floored(double variance) { return std::max(variance, kMinVariance); }
 
-void requireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("EKF ") + name + " is " + std::to_string(value) +
-                                "; it must be finite and >= 0");
-  }
-}
-
 }  // namespace
 
 EkfEstimator::EkfEstimator(const EkfParams& params, const VehicleState& initial, double t0_s)
@@ -55,15 +50,15 @@ EkfEstimator::EkfEstimator(const EkfParams& params, const VehicleState& initial,
       q_WB_(initial.q_WB),
       time_s_(t0_s),
       last_gyro_B_(initial.omega_B) {
-  requireNonNegative(params.gyro_noise_radps, "gyro_noise_radps");
-  requireNonNegative(params.accel_noise_mps2, "accel_noise_mps2");
-  requireNonNegative(params.gyro_bias_walk, "gyro_bias_walk");
-  requireNonNegative(params.accel_bias_walk, "accel_bias_walk");
-  requireNonNegative(params.initial_position_sigma_m, "initial_position_sigma_m");
-  requireNonNegative(params.initial_velocity_sigma_mps, "initial_velocity_sigma_mps");
-  requireNonNegative(params.initial_attitude_sigma_rad, "initial_attitude_sigma_rad");
-  requireNonNegative(params.initial_gyro_bias_sigma_radps, "initial_gyro_bias_sigma_radps");
-  requireNonNegative(params.initial_accel_bias_sigma_mps2, "initial_accel_bias_sigma_mps2");
+  requireNonNegative(params.gyro_noise_radps, "EKF", "gyro_noise_radps");
+  requireNonNegative(params.accel_noise_mps2, "EKF", "accel_noise_mps2");
+  requireNonNegative(params.gyro_bias_walk, "EKF", "gyro_bias_walk");
+  requireNonNegative(params.accel_bias_walk, "EKF", "accel_bias_walk");
+  requireNonNegative(params.initial_position_sigma_m, "EKF", "initial_position_sigma_m");
+  requireNonNegative(params.initial_velocity_sigma_mps, "EKF", "initial_velocity_sigma_mps");
+  requireNonNegative(params.initial_attitude_sigma_rad, "EKF", "initial_attitude_sigma_rad");
+  requireNonNegative(params.initial_gyro_bias_sigma_radps, "EKF", "initial_gyro_bias_sigma_radps");
+  requireNonNegative(params.initial_accel_bias_sigma_mps2, "EKF", "initial_accel_bias_sigma_mps2");
   if (!std::isfinite(params.max_latency_s) || params.max_latency_s < 0.0 ||
       params.max_latency_s > kMaxLatency_s) {
     throw std::invalid_argument("EKF max_latency_s is " + std::to_string(params.max_latency_s) +

@@ -9,6 +9,7 @@
 
 #include "control/aero_model.h"
 #include "control/flat_feedforward.h"
+#include "control/require.h"
 
 namespace uavsim::control {
 namespace {
@@ -32,12 +33,7 @@ Eigen::Vector3d clampEach(const Eigen::Vector3d& v, const Eigen::Vector3d& limit
 
 }  // namespace
 
-void IndiParams::validate() const {
-  if (!(std::isfinite(filter_cutoff_hz) && filter_cutoff_hz > 0.0)) {
-    throw std::invalid_argument("INDI filter_cutoff_hz is " + std::to_string(filter_cutoff_hz) +
-                                "; it must be a finite frequency > 0 Hz");
-  }
-}
+void IndiParams::validate() const { requirePositive(filter_cutoff_hz, "INDI", "filter_cutoff_hz"); }
 
 IndiController::IndiController(const CascadeGains& gains, const IndiParams& params,
                                const VehicleConfig& vehicle)

@@ -7,48 +7,36 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/require.h"
+
 namespace uavsim::control {
 namespace {
 
 // Inside the rows' bounds by this much, so a relaxed bound is strictly reachable.
 constexpr double kSlack = 1e-6;
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("MPC parameter " + what);
-}
-
-void requireWeights(const Eigen::Vector3d& w, const std::string& name, bool positive) {
-  for (int i = 0; i < 3; ++i) {
-    require(std::isfinite(w[i]) && (positive ? w[i] > 0.0 : w[i] >= 0.0),
-            name + "[" + std::to_string(i) + "] is " + std::to_string(w[i]) + "; expected " +
-                (positive ? "> 0" : ">= 0"));
-  }
-}
-
-void requirePositive(double v, const std::string& name) {
-  require(std::isfinite(v) && v > 0.0, name + " is " + std::to_string(v) + "; expected > 0");
-}
-
 }  // namespace
 
 void MpcParams::validate() const {
-  require(horizon_steps >= 1 && horizon_steps <= 100,
-          "horizon_steps is " + std::to_string(horizon_steps) + "; expected 1 to 100");
-  requirePositive(step_s, "step_s");
-  requireWeights(position_weight, "position_weight", false);
-  requireWeights(velocity_weight, "velocity_weight", false);
-  requireWeights(accel_weight, "accel_weight", true);
-  require(std::isfinite(terminal_weight) && terminal_weight >= 0.0,
-          "terminal_weight is " + std::to_string(terminal_weight) + "; expected >= 0");
-  requirePositive(max_horizontal_accel_mps2, "max_horizontal_accel_mps2");
-  requirePositive(max_up_accel_mps2, "max_up_accel_mps2");
-  requirePositive(max_down_accel_mps2, "max_down_accel_mps2");
-  requirePositive(max_climb_speed_mps, "max_climb_speed_mps");
-  requirePositive(max_descent_speed_mps, "max_descent_speed_mps");
-  requirePositive(solve_period_s, "solve_period_s");
-  requirePositive(disturbance_time_constant_s, "disturbance_time_constant_s");
-  requirePositive(max_disturbance_mps2, "max_disturbance_mps2");
-  require(max_iterations >= 0, "max_iterations is " + std::to_string(max_iterations));
+  constexpr const char* kOwner = "MPC parameter";
+  requireInRange(horizon_steps, 1, 100, kOwner, "horizon_steps");
+  requirePositive(step_s, kOwner, "step_s");
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis = "[" + std::to_string(i) + "]";
+    requireNonNegative(position_weight[i], kOwner, "position_weight" + axis);
+    requireNonNegative(velocity_weight[i], kOwner, "velocity_weight" + axis);
+    requirePositive(accel_weight[i], kOwner, "accel_weight" + axis);
+  }
+  requireNonNegative(terminal_weight, kOwner, "terminal_weight");
+  requirePositive(max_horizontal_accel_mps2, kOwner, "max_horizontal_accel_mps2");
+  requirePositive(max_up_accel_mps2, kOwner, "max_up_accel_mps2");
+  requirePositive(max_down_accel_mps2, kOwner, "max_down_accel_mps2");
+  requirePositive(max_climb_speed_mps, kOwner, "max_climb_speed_mps");
+  requirePositive(max_descent_speed_mps, kOwner, "max_descent_speed_mps");
+  requirePositive(solve_period_s, kOwner, "solve_period_s");
+  requirePositive(disturbance_time_constant_s, kOwner, "disturbance_time_constant_s");
+  requirePositive(max_disturbance_mps2, kOwner, "max_disturbance_mps2");
+  requireNonNegative(max_iterations, kOwner, "max_iterations");
 }
 
 LinearMpc::LinearMpc(const MpcParams& params) : params_(params) {

@@ -6,31 +6,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/require.h"
+
 namespace uavsim::control {
-namespace {
-
-void requireNonNegative(double value, const char* name) {
-  if (!(std::isfinite(value) && value >= 0.0)) {
-    throw std::invalid_argument(std::string("PID ") + name + " is " + std::to_string(value) +
-                                "; it must be a finite number >= 0");
-  }
-}
-
-void requireTimeStep(double dt_s) {
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
-    throw std::invalid_argument("PID time step dt_s is " + std::to_string(dt_s) +
-                                "; pass the elapsed time since the last update, > 0 seconds");
-  }
-}
-
-}  // namespace
-
 Pid::Pid(const PidGains& gains) : gains_(gains) {
-  requireNonNegative(gains.kp, "kp");
-  requireNonNegative(gains.ki, "ki");
-  requireNonNegative(gains.kd, "kd");
-  requireNonNegative(gains.integral_limit, "integral_limit");
-  requireNonNegative(gains.output_limit, "output_limit");
+  requireNonNegative(gains.kp, "PID", "kp");
+  requireNonNegative(gains.ki, "PID", "ki");
+  requireNonNegative(gains.kd, "PID", "kd");
+  requireNonNegative(gains.integral_limit, "PID", "integral_limit");
+  requireNonNegative(gains.output_limit, "PID", "output_limit");
   if (!(gains.derivative_cutoff_hz > 0.0)) {
     throw std::invalid_argument("PID derivative_cutoff_hz is " +
                                 std::to_string(gains.derivative_cutoff_hz) +
@@ -40,7 +24,7 @@ Pid::Pid(const PidGains& gains) : gains_(gains) {
 }
 
 double Pid::update(double setpoint, double measurement, double dt_s) {
-  requireTimeStep(dt_s);
+  requirePositive(dt_s, "PID", "the time step dt_s since the last update");
   if (has_previous_) {
     const double raw_rate = (measurement - previous_measurement_) / dt_s;
     const double alpha = dt_s / (tau_s_ + dt_s);
@@ -58,7 +42,7 @@ double Pid::updateWithRate(double setpoint, double measurement, double setpoint_
 
 double Pid::updateWithRate(double setpoint, double measurement, double setpoint_rate,
                            double measured_rate, double dt_s, const IntegralBound& bound) {
-  requireTimeStep(dt_s);
+  requirePositive(dt_s, "PID", "the time step dt_s since the last update");
   // Keep the filter's memory current so a later update() does not see a jump.
   previous_measurement_ = measurement;
   has_previous_ = true;

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/require.h"
+
 namespace uavsim::control {
 namespace {
 
@@ -17,20 +19,6 @@ constexpr double kDegenerate_m = 1e-6;
 constexpr double kSideChosen_m = 0.05;  // an offset this large has taken its side
 // An offset and rate this small count as back on the global path.
 constexpr double kRestEpsilon = 1e-9;
-
-void requireNonNegative(double value, const char* name) {
-  if (!(std::isfinite(value) && value >= 0.0)) {
-    throw std::invalid_argument(std::string("ReactiveAvoidance ") + name + " is " +
-                                std::to_string(value) + "; it must be a finite number >= 0");
-  }
-}
-
-void requirePositive(double value, const char* name) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(std::string("ReactiveAvoidance ") + name + " is " +
-                                std::to_string(value) + "; it must be a finite number > 0");
-  }
-}
 
 // A dodge direction when the predicted separation has none: across the relative motion,
 // staying level if possible (climbing or diving costs more and nears the ground).
@@ -44,12 +32,12 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& w_W, bool vertical_dodge) {
 }  // namespace
 
 ReactiveAvoidance::ReactiveAvoidance(const ReactiveParams& params) : params_(params) {
-  requireNonNegative(params.safety_radius_m, "safety_radius_m");
-  requireNonNegative(params.horizon_s, "horizon_s");
-  requireNonNegative(params.max_offset_m, "max_offset_m");
-  requireNonNegative(params.vehicle_radius_m, "vehicle_radius_m");
-  requirePositive(params.max_speed_mps, "max_speed_mps");
-  requirePositive(params.max_accel_mps2, "max_accel_mps2");
+  requireNonNegative(params.safety_radius_m, "ReactiveAvoidance", "safety_radius_m");
+  requireNonNegative(params.horizon_s, "ReactiveAvoidance", "horizon_s");
+  requireNonNegative(params.max_offset_m, "ReactiveAvoidance", "max_offset_m");
+  requireNonNegative(params.vehicle_radius_m, "ReactiveAvoidance", "vehicle_radius_m");
+  requirePositive(params.max_speed_mps, "ReactiveAvoidance", "max_speed_mps");
+  requirePositive(params.max_accel_mps2, "ReactiveAvoidance", "max_accel_mps2");
 }
 
 Eigen::Vector3d ReactiveAvoidance::desiredOffset(

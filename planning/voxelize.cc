@@ -8,27 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planning/require.h"
+
 namespace uavsim::planning {
 namespace {
 
 // Below this squared length a cross-product axis is skipped (see the header).
 constexpr double kParallelAxisSq = 1e-12;
-
-void requireFinite(const Eigen::Vector3d& v, const char* what) {
-  if (!v.allFinite()) {
-    std::ostringstream msg;
-    msg << what << " must be finite, got [" << v.transpose() << "]";
-    throw std::invalid_argument(msg.str());
-  }
-}
-
-void requirePositive(double value, const char* what) {
-  if (!(std::isfinite(value) && value > 0)) {
-    std::ostringstream msg;
-    msg << what << " must be a positive number of metres, got " << value;
-    throw std::invalid_argument(msg.str());
-  }
-}
 
 void requireRotation(const Eigen::Isometry3d& X, const char* what) {
   const Eigen::Matrix3d R = X.linear();
@@ -351,9 +337,9 @@ namespace {
 template <typename Target>
 int64_t triangleInto(Target& grid, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                      const Eigen::Vector3d& c_W) {
-  requireFinite(a_W, "triangle vertex");
-  requireFinite(b_W, "triangle vertex");
-  requireFinite(c_W, "triangle vertex");
+  requireFinite(a_W, "voxelize", "triangle vertex");
+  requireFinite(b_W, "voxelize", "triangle vertex");
+  requireFinite(c_W, "voxelize", "triangle vertex");
   return markCells(grid, triangleBounds_W(a_W, b_W, c_W), [&](const Eigen::AlignedBox3d& cell) {
     return triangleMeetsBox(a_W, b_W, c_W, cell);
   });
@@ -379,8 +365,8 @@ int64_t meshInto(Target& grid, const std::vector<Eigen::Vector3d>& vertices_W,
 
 template <typename Target>
 int64_t sphereInto(Target& grid, const Eigen::Vector3d& center_W, double radius_m) {
-  requireFinite(center_W, "sphere centre");
-  requirePositive(radius_m, "sphere radius");
+  requireFinite(center_W, "voxelize", "sphere centre");
+  requirePositive(radius_m, "voxelize", "sphere radius");
   const double r2 = radius_m * radius_m;
   return markCells(grid, sphereBounds_W(center_W, radius_m), [&](const Eigen::AlignedBox3d& cell) {
     return squaredDistance(center_W, cell) < r2;
@@ -390,9 +376,9 @@ int64_t sphereInto(Target& grid, const Eigen::Vector3d& center_W, double radius_
 template <typename Target>
 int64_t capsuleInto(Target& grid, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                     double radius_m) {
-  requireFinite(a_W, "capsule end point");
-  requireFinite(b_W, "capsule end point");
-  requirePositive(radius_m, "capsule radius");
+  requireFinite(a_W, "voxelize", "capsule end point");
+  requireFinite(b_W, "voxelize", "capsule end point");
+  requirePositive(radius_m, "voxelize", "capsule radius");
   const double r2 = radius_m * radius_m;
   return markCells(grid, capsuleBounds_W(a_W, b_W, radius_m), [&](const Eigen::AlignedBox3d& cell) {
     return squaredDistance(a_W, b_W, cell) < r2;
@@ -402,7 +388,7 @@ int64_t capsuleInto(Target& grid, const Eigen::Vector3d& a_W, const Eigen::Vecto
 template <typename Target>
 int64_t boxInto(Target& grid, const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& size_m) {
   requireRotation(X_WB, "box pose");
-  for (int i = 0; i < 3; ++i) requirePositive(size_m[i], "box size");
+  for (int i = 0; i < 3; ++i) requirePositive(size_m[i], "voxelize", "box size");
   const Eigen::AlignedBox3d bounds_W = boxBounds_W(X_WB, size_m);
   if (X_WB.linear().isIdentity(0.0) && X_WB.translation().allFinite()) {
     return markUnrotatedBox(grid, bounds_W, X_WB.translation(), 0.5 * size_m);
@@ -416,8 +402,8 @@ template <typename Target>
 int64_t cylinderInto(Target& grid, const Eigen::Isometry3d& X_WC, double radius_m,
                      double height_m) {
   requireRotation(X_WC, "cylinder pose");
-  requirePositive(radius_m, "cylinder radius");
-  requirePositive(height_m, "cylinder height");
+  requirePositive(radius_m, "voxelize", "cylinder radius");
+  requirePositive(height_m, "voxelize", "cylinder height");
   const Eigen::AlignedBox3d bounds = cylinderBounds_W(X_WC, radius_m, height_m);
   return markCells(grid, bounds, [&](const Eigen::AlignedBox3d& cell) {
     return cylinderOverlapsBox(X_WC, radius_m, height_m, cell);

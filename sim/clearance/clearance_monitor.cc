@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <unordered_map>
 
+#include "sim/base/require.h"
 #include "sim/scenario/per_mesh_cache.h"
 
 namespace uavsim::sim {
@@ -64,14 +65,6 @@ struct EntryInfo {
 
 std::string describe(const std::string& what, const std::string& name) {
   return what + " '" + name + "'";
-}
-
-void requirePositive(double value, const std::string& owner, const char* field) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    std::ostringstream out;
-    out << owner << ": " << field << " must be positive and finite (got " << value << ")";
-    throw std::invalid_argument(out.str());
-  }
 }
 
 fcl::Transform3d toFcl(const Eigen::Isometry3d& X) {

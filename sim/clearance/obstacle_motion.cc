@@ -6,31 +6,26 @@
 #include <string>
 
 #include "sim/base/normal_stream.h"
+#include "sim/base/require.h"
 
 namespace uavsim::sim {
 namespace {
 
 constexpr double kMinLeg_m = 1e-9;
 
-void requireNonNegative(double value, const std::string& what) {
-  if (!(std::isfinite(value) && value >= 0.0)) {
-    throw std::invalid_argument(what + " is " + std::to_string(value) +
-                                "; it must be finite and >= 0");
-  }
-}
-
 }  // namespace
 
 ObstacleMotion::ObstacleMotion(const DynamicObstacle& obstacle, double max_time_s,
                                std::uint64_t seed)
     : speed_mps_(obstacle.speed_mps), start_s_(obstacle.start_s) {
-  const std::string what = "dynamic obstacle '" + obstacle.name + "' ";
+  const std::string owner = "dynamic obstacle '" + obstacle.name + "'";
+  const std::string what = owner + " ";
   if (obstacle.waypoints_W.empty()) {
     throw std::invalid_argument(what + "has no waypoints; give at least its starting point");
   }
-  requireNonNegative(obstacle.speed_mps, what + "speed_mps");
-  requireNonNegative(obstacle.start_s, what + "start_s");
-  requireNonNegative(max_time_s, what + "max_time_s");
+  requireNonNegative(obstacle.speed_mps, owner, "speed_mps");
+  requireNonNegative(obstacle.start_s, owner, "start_s");
+  requireNonNegative(max_time_s, owner, "max_time_s");
 
   if (obstacle.motion == DynamicObstacle::Motion::kWaypoints) {
     for (const Eigen::Vector3d& p_W : obstacle.waypoints_W) addPoint(p_W);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/base/require.h"
 #include "sim/physics/ray_shapes.h"
 
 namespace uavsim::sim {
@@ -23,12 +24,6 @@ btTransform toBt(const Eigen::Isometry3d& X) {
   const btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
                           R(2, 2));
   return btTransform(basis, toBt(X.translation()));
-}
-
-void requirePositive(double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    throw std::invalid_argument(std::string("BulletRayCaster: ") + what + " must be positive");
-  }
 }
 
 struct Wire {
@@ -119,19 +114,19 @@ BulletRayCaster::BulletRayCaster(BulletRayCaster&&) noexcept = default;
 BulletRayCaster& BulletRayCaster::operator=(BulletRayCaster&&) noexcept = default;
 
 int BulletRayCaster::addBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WO, int tag) {
-  for (int k = 0; k < 3; ++k) requirePositive(size_m[k], "a box's size");
+  for (int k = 0; k < 3; ++k) requirePositive(size_m[k], "BulletRayCaster", "a box's size");
   return impl_->add(std::make_unique<btBoxShape>(toBt(0.5 * size_m)), toBt(X_WO), tag);
 }
 
 int BulletRayCaster::addSphere(double radius_m, const Eigen::Isometry3d& X_WO, int tag) {
-  requirePositive(radius_m, "a sphere's radius");
+  requirePositive(radius_m, "BulletRayCaster", "a sphere's radius");
   return impl_->add(std::make_unique<btSphereShape>(radius_m), toBt(X_WO), tag);
 }
 
 int BulletRayCaster::addCylinder(double radius_m, double height_m, const Eigen::Isometry3d& X_WO,
                                  int tag) {
-  requirePositive(radius_m, "a cylinder's radius");
-  requirePositive(height_m, "a cylinder's height");
+  requirePositive(radius_m, "BulletRayCaster", "a cylinder's radius");
+  requirePositive(height_m, "BulletRayCaster", "a cylinder's height");
   return impl_->add(
       std::make_unique<btCylinderShapeZ>(btVector3(radius_m, radius_m, 0.5 * height_m)), toBt(X_WO),
       tag);
@@ -164,7 +159,7 @@ void BulletRayCaster::setWireModel(double divergence_rad, double min_return_frac
 
 void BulletRayCaster::addWire(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                               double radius_m, int tag) {
-  requirePositive(radius_m, "a wire's radius");
+  requirePositive(radius_m, "BulletRayCaster", "a wire's radius");
   const int index = static_cast<int>(impl_->wires.size());
   impl_->wires.push_back({a_W, b_W, radius_m, tag});
   // The broad phase's box must hold every beam that can return from the wire: the footprint

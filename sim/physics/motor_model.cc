@@ -5,31 +5,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/base/require.h"
 #include "sim/physics/rigid_state.h"
 
 namespace uavsim::sim {
-namespace {
-
-void requirePositive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("MotorModel: ") + what +
-                                " must be positive and finite (got " + std::to_string(value) + ")");
-  }
-}
-
-}  // namespace
-
 MotorModel::MotorModel(const VehicleParams& params, double dt_s)
     : kf_(params.kf_N_per_radps2), km_(params.km_Nm_per_radps2), dt_s_(dt_s) {
-  requirePositive(dt_s, "the time step dt_s");
-  requirePositive(params.kf_N_per_radps2, "vehicle kf");
-  requirePositive(params.motor_tau_up_s, "vehicle motor_tau_up_s");
-  requirePositive(params.motor_tau_down_s, "vehicle motor_tau_down_s");
-  requirePositive(params.mass_kg, "vehicle mass_kg");
-  if (!(params.km_Nm_per_radps2 >= 0.0) || !std::isfinite(params.km_Nm_per_radps2)) {
-    throw std::invalid_argument("MotorModel: vehicle km must be >= 0 and finite (got " +
-                                std::to_string(params.km_Nm_per_radps2) + ")");
-  }
+  requirePositive(dt_s, "MotorModel", "the time step dt_s");
+  requirePositive(params.kf_N_per_radps2, "MotorModel", "vehicle kf");
+  requirePositive(params.motor_tau_up_s, "MotorModel", "vehicle motor_tau_up_s");
+  requirePositive(params.motor_tau_down_s, "MotorModel", "vehicle motor_tau_down_s");
+  requirePositive(params.mass_kg, "MotorModel", "vehicle mass_kg");
+  requireNonNegative(params.km_Nm_per_radps2, "MotorModel", "vehicle km");
   if (!(params.min_rotor_thrust_N >= 0.0) ||
       !(params.max_rotor_thrust_N > params.min_rotor_thrust_N) ||
       !std::isfinite(params.max_rotor_thrust_N)) {

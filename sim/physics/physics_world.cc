@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/base/require.h"
 #include "sim/physics/bullet_mesh.h"
 #include "sim/physics/motor_model.h"
 #include "sim/physics/rotor_aero.h"
@@ -39,17 +40,6 @@ Eigen::Matrix3d toEigen(const btMatrix3x3& R) {
 
 std::string str(double x) { return std::to_string(x); }
 
-void requirePositive(double value, const std::string& what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument("PhysicsWorld: " + what + " must be positive and finite (got " +
-                                str(value) + ")");
-  }
-}
-
-void requireFinite(const Eigen::Vector3d& v, const std::string& what) {
-  if (!v.allFinite()) throw std::invalid_argument("PhysicsWorld: " + what + " must be finite");
-}
-
 void requireRigidTransform(const Eigen::Isometry3d& X, const std::string& name) {
   if (!X.matrix().allFinite() ||
       !(X.linear().transpose() * X.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-9) ||
@@ -62,9 +52,9 @@ void requireRigidTransform(const Eigen::Isometry3d& X, const std::string& name) 
 
 // Unit quaternion from a state, or a message saying why not.
 Eigen::Quaterniond checkedOrientation(const RigidState& s) {
-  requireFinite(s.p_W, "state p_W");
-  requireFinite(s.v_W, "state v_W");
-  requireFinite(s.omega_B, "state omega_B");
+  requireFinite(s.p_W, "PhysicsWorld", "state p_W");
+  requireFinite(s.v_W, "PhysicsWorld", "state v_W");
+  requireFinite(s.omega_B, "PhysicsWorld", "state omega_B");
   const double norm = s.q_WB.norm();
   if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6) {
     throw std::invalid_argument("PhysicsWorld: state q_WB must be a unit quaternion (norm " +
@@ -457,15 +447,15 @@ struct PhysicsWorld::Impl {
 
 PhysicsWorld::PhysicsWorld(const VehicleParams& params, std::optional<double> ground_height_m,
                            const RigidState& initial, double dt_s) {
-  requirePositive(dt_s, "the time step dt_s");
-  requirePositive(params.mass_kg, "vehicle mass_kg");
+  requirePositive(dt_s, "PhysicsWorld", "the time step dt_s");
+  requirePositive(params.mass_kg, "PhysicsWorld", "vehicle mass_kg");
   for (int i = 0; i < 3; ++i) {
-    requirePositive(params.inertia_diag_kgm2[i],
+    requirePositive(params.inertia_diag_kgm2[i], "PhysicsWorld",
                     "vehicle inertia_diag_kgm2[" + std::to_string(i) + "]");
   }
-  requirePositive(params.kf_N_per_radps2, "vehicle kf");
-  requirePositive(params.arm_length_m, "vehicle arm_length_m");
-  requirePositive(params.collision_radius_m, "vehicle collision_radius_m");
+  requirePositive(params.kf_N_per_radps2, "PhysicsWorld", "vehicle kf");
+  requirePositive(params.arm_length_m, "PhysicsWorld", "vehicle arm_length_m");
+  requirePositive(params.collision_radius_m, "PhysicsWorld", "vehicle collision_radius_m");
   if (!(params.km_Nm_per_radps2 >= 0.0) || !std::isfinite(params.km_Nm_per_radps2)) {
     throw std::invalid_argument("PhysicsWorld: vehicle km must be >= 0 and finite");
   }
@@ -524,7 +514,8 @@ PhysicsWorld& PhysicsWorld::operator=(PhysicsWorld&&) noexcept = default;
 int PhysicsWorld::addStaticBox(const std::string& name, const std::string& object_class,
                                const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WO) {
   impl_->requireNewName(name);
-  for (int i = 0; i < 3; ++i) requirePositive(size_m[i], "the size of box '" + name + "'");
+  for (int i = 0; i < 3; ++i)
+    requirePositive(size_m[i], "PhysicsWorld", "the size of box '" + name + "'");
   requireRigidTransform(X_WO, name);
   return impl_->addStatic({name, object_class}, std::make_unique<btBoxShape>(toBt(0.5 * size_m)),
                           toBt(X_WO));
@@ -533,8 +524,8 @@ int PhysicsWorld::addStaticBox(const std::string& name, const std::string& objec
 int PhysicsWorld::addStaticSphere(const std::string& name, const std::string& object_class,
                                   double radius_m, const Eigen::Vector3d& p_WO) {
   impl_->requireNewName(name);
-  requirePositive(radius_m, "the radius of sphere '" + name + "'");
-  requireFinite(p_WO, "the position of sphere '" + name + "'");
+  requirePositive(radius_m, "PhysicsWorld", "the radius of sphere '" + name + "'");
+  requireFinite(p_WO, "PhysicsWorld", "the position of sphere '" + name + "'");
   return impl_->addStatic({name, object_class}, std::make_unique<btSphereShape>(radius_m),
                           btTransform(btQuaternion::getIdentity(), toBt(p_WO)));
 }
@@ -543,8 +534,8 @@ int PhysicsWorld::addStaticCylinder(const std::string& name, const std::string& 
                                     double radius_m, double height_m,
                                     const Eigen::Isometry3d& X_WO) {
   impl_->requireNewName(name);
-  requirePositive(radius_m, "the radius of cylinder '" + name + "'");
-  requirePositive(height_m, "the height of cylinder '" + name + "'");
+  requirePositive(radius_m, "PhysicsWorld", "the radius of cylinder '" + name + "'");
+  requirePositive(height_m, "PhysicsWorld", "the height of cylinder '" + name + "'");
   requireRigidTransform(X_WO, name);
   return impl_->addStatic(
       {name, object_class},
@@ -556,7 +547,7 @@ int PhysicsWorld::addStaticCapsule(const std::string& name, const std::string& o
                                    double radius_m, double length_m,
                                    const Eigen::Isometry3d& X_WO) {
   impl_->requireNewName(name);
-  requirePositive(radius_m, "the radius of capsule '" + name + "'");
+  requirePositive(radius_m, "PhysicsWorld", "the radius of capsule '" + name + "'");
   if (!(length_m >= 0.0) || !std::isfinite(length_m)) {
     throw std::invalid_argument("PhysicsWorld: the length of capsule '" + name +
                                 "' must be >= 0 and finite (got " + str(length_m) + ")");
@@ -594,7 +585,7 @@ int PhysicsWorld::addStaticCapsuleChain(const std::string& name, const std::stri
                                         double radius_m, const std::vector<Eigen::Vector3d>& a_W,
                                         const std::vector<Eigen::Vector3d>& b_W) {
   impl_->requireNewName(name);
-  requirePositive(radius_m, "the radius of capsule chain '" + name + "'");
+  requirePositive(radius_m, "PhysicsWorld", "the radius of capsule chain '" + name + "'");
   if (a_W.empty() || a_W.size() != b_W.size()) {
     throw std::invalid_argument("PhysicsWorld: capsule chain '" + name +
                                 "' needs as many start as end points, at least one");
@@ -602,8 +593,8 @@ int PhysicsWorld::addStaticCapsuleChain(const std::string& name, const std::stri
   auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(a_W.size()));
   Impl::StaticEntry& entry = impl_->statics.emplace_back();
   for (std::size_t k = 0; k < a_W.size(); ++k) {
-    requireFinite(a_W[k], "the points of capsule chain '" + name + "'");
-    requireFinite(b_W[k], "the points of capsule chain '" + name + "'");
+    requireFinite(a_W[k], "PhysicsWorld", "the points of capsule chain '" + name + "'");
+    requireFinite(b_W[k], "PhysicsWorld", "the points of capsule chain '" + name + "'");
     const Eigen::Vector3d axis = b_W[k] - a_W[k];
     const double length = axis.norm();
     // Capsule axis z along the segment, centred between its ends.

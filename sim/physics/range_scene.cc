@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/base/require.h"
 #include "sim/physics/embree_cast.h"
 #include "sim/physics/embree_device.h"
 #include "sim/physics/ray_shapes.h"
@@ -23,16 +24,6 @@ constexpr unsigned kCylinders = 2;
 constexpr unsigned kWires = 3;
 constexpr unsigned kFirstMesh = 4;
 constexpr unsigned kTrianglesPerBox = 12;
-
-void requirePositive(double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    throw std::invalid_argument(std::string("RangeScene: ") + what + " must be positive");
-  }
-}
-
-void requireFinite(const Eigen::Isometry3d& X) {
-  if (!X.matrix().allFinite()) throw std::invalid_argument("RangeScene: a pose is not finite");
-}
 
 // Embree's single-precision bounds, rounded outwards so that they hold the exact shape.
 void setBounds(RTCBounds& b, const Eigen::AlignedBox3d& box) {
@@ -332,29 +323,29 @@ RangeSceneBuilder::~RangeSceneBuilder() = default;
 
 void RangeSceneBuilder::addBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WO,
                                int tag) {
-  for (int k = 0; k < 3; ++k) requirePositive(size_m[k], "a box's size");
-  requireFinite(X_WO);
+  for (int k = 0; k < 3; ++k) requirePositive(size_m[k], "RangeScene", "a box's size");
+  requireFinite(X_WO.matrix(), "RangeScene", "a pose");
   impl_->boxes.push_back({X_WO, X_WO.inverse(), 0.5 * size_m, tag});
 }
 
 void RangeSceneBuilder::addSphere(double radius_m, const Eigen::Isometry3d& X_WO, int tag) {
-  requirePositive(radius_m, "a sphere's radius");
-  requireFinite(X_WO);
+  requirePositive(radius_m, "RangeScene", "a sphere's radius");
+  requireFinite(X_WO.matrix(), "RangeScene", "a pose");
   impl_->spheres.push_back({X_WO.translation(), radius_m, tag});
 }
 
 void RangeSceneBuilder::addCylinder(double radius_m, double height_m, const Eigen::Isometry3d& X_WO,
                                     int tag) {
-  requirePositive(radius_m, "a cylinder's radius");
-  requirePositive(height_m, "a cylinder's height");
-  requireFinite(X_WO);
+  requirePositive(radius_m, "RangeScene", "a cylinder's radius");
+  requirePositive(height_m, "RangeScene", "a cylinder's height");
+  requireFinite(X_WO.matrix(), "RangeScene", "a pose");
   impl_->cylinders.push_back({X_WO, X_WO.inverse(), radius_m, 0.5 * height_m, tag});
 }
 
 void RangeSceneBuilder::addTriangleMesh(std::shared_ptr<const EmbreeMesh> mesh,
                                         const Eigen::Isometry3d& X_WO, int tag) {
   if (!mesh) throw std::invalid_argument("RangeScene: a null mesh");
-  requireFinite(X_WO);
+  requireFinite(X_WO.matrix(), "RangeScene", "a pose");
   impl_->meshes.push_back({std::move(mesh), X_WO, X_WO.inverse(), tag});
 }
 
@@ -367,7 +358,7 @@ void RangeSceneBuilder::addTriangleMesh(const std::vector<Eigen::Vector3d>& vert
 
 void RangeSceneBuilder::addWire(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                                 double radius_m, int tag) {
-  requirePositive(radius_m, "a wire's radius");
+  requirePositive(radius_m, "RangeScene", "a wire's radius");
   if (!a_W.allFinite() || !b_W.allFinite()) {
     throw std::invalid_argument("RangeScene: a wire's end is not finite");
   }

@@ -7,19 +7,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/base/require.h"
+
 namespace uavsim::sim {
 namespace {
 
 // Below this size (each sample, or the differences) without ties the exact null
 // distribution is used, as R does; it costs O(N^3) additions at most.
 constexpr int kExactBelow = 50;
-
-void requireFinite(const std::vector<double>& v, const char* what) {
-  for (double x : v) {
-    if (!std::isfinite(x))
-      throw std::invalid_argument(std::string(what) + ": a value is not finite");
-  }
-}
 
 // Midranks (1-based) of `values`, and sum(t^3 - t) over the groups of t equal values.
 std::pair<std::vector<double>, double> midranks(const std::vector<double>& values) {
@@ -69,8 +64,8 @@ double normalUpperTail(double z) {
 
 RankTestResult mannWhitneyU(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.empty() || y.empty()) throw std::invalid_argument("mannWhitneyU: a sample is empty");
-  requireFinite(x, "mannWhitneyU");
-  requireFinite(y, "mannWhitneyU");
+  for (double v : x) requireFinite(v, "mannWhitneyU", "a value of x");
+  for (double v : y) requireFinite(v, "mannWhitneyU", "a value of y");
   std::vector<double> pooled = x;
   pooled.insert(pooled.end(), y.begin(), y.end());
   const auto [ranks, ties] = midranks(pooled);
@@ -108,8 +103,8 @@ RankTestResult wilcoxonSignedRank(const std::vector<double>& x, const std::vecto
   if (x.size() != y.size() || x.empty()) {
     throw std::invalid_argument("wilcoxonSignedRank: needs two samples of the same, non-zero size");
   }
-  requireFinite(x, "wilcoxonSignedRank");
-  requireFinite(y, "wilcoxonSignedRank");
+  for (double v : x) requireFinite(v, "wilcoxonSignedRank", "a value of x");
+  for (double v : y) requireFinite(v, "wilcoxonSignedRank", "a value of y");
   std::vector<double> d, magnitude;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double di = y[i] - x[i];

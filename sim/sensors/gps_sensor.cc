@@ -5,36 +5,25 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/base/require.h"
+
 namespace uavsim::sim {
 namespace {
 
 // Step times are sums of dt: without a tolerance, t = 0.1 might miss the fix due at 0.1.
 constexpr double kTimeTolerance_s = 1e-9;
 
-void requireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("GPS ") + name + " is " + std::to_string(value) +
-                                "; it must be finite and >= 0");
-  }
-}
-
 }  // namespace
 
 GpsSensor::GpsSensor(const GpsParams& params, std::uint64_t seed)
     : params_(params), normal_(seed), dropout_rng_(seed ^ 0x9e3779b97f4a7c15ULL) {
-  if (!std::isfinite(params.rate_hz) || params.rate_hz <= 0.0) {
-    throw std::invalid_argument("GPS rate_hz is " + std::to_string(params.rate_hz) +
-                                "; it must be finite and > 0");
-  }
-  requireNonNegative(params.sigma_m, "sigma_m");
-  requireNonNegative(params.latency_s, "latency_s");
-  requireNonNegative(params.bias_walk_m_per_sqrt_s, "bias_walk_m_per_sqrt_s");
-  requireNonNegative(params.sigma_per_m, "sigma_per_m");
-  if (!(params.dropout_probability >= 0.0 && params.dropout_probability < 1.0)) {
-    throw std::invalid_argument("GPS dropout_probability is " +
-                                std::to_string(params.dropout_probability) +
-                                "; it must lie in [0, 1)");
-  }
+  requirePositive(params.rate_hz, "GPS", "rate_hz");
+  requireNonNegative(params.sigma_m, "GPS", "sigma_m");
+  requireNonNegative(params.latency_s, "GPS", "latency_s");
+  requireNonNegative(params.bias_walk_m_per_sqrt_s, "GPS", "bias_walk_m_per_sqrt_s");
+  requireNonNegative(params.sigma_per_m, "GPS", "sigma_per_m");
+  requireInRange(params.dropout_probability, 0.0, 1.0, "GPS", "dropout_probability",
+                 Ends::kOpenHigh);
   if (!(std::isfinite(params.dropout_mean_fixes) && params.dropout_mean_fixes >= 1.0)) {
     throw std::invalid_argument("GPS dropout_mean_fixes is " +
                                 std::to_string(params.dropout_mean_fixes) +

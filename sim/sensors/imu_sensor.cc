@@ -1,6 +1,7 @@
 #include "sim/sensors/imu_sensor.h"
 
 #include "control/gravity.h"
+#include "sim/base/require.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -12,24 +13,14 @@ namespace {
 // Step times are sums of dt: without a tolerance, t = 0.002 might miss the sample due then.
 constexpr double kTimeTolerance_s = 1e-9;
 
-void requireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("IMU ") + name + " is " + std::to_string(value) +
-                                "; it must be finite and >= 0");
-  }
-}
-
 }  // namespace
 
 ImuSensor::ImuSensor(const ImuParams& params, std::uint64_t seed) : params_(params), normal_(seed) {
-  if (!std::isfinite(params.rate_hz) || params.rate_hz <= 0.0) {
-    throw std::invalid_argument("IMU rate_hz is " + std::to_string(params.rate_hz) +
-                                "; it must be finite and > 0");
-  }
-  requireNonNegative(params.gyro_noise_radps, "gyro_noise_radps");
-  requireNonNegative(params.accel_noise_mps2, "accel_noise_mps2");
-  requireNonNegative(params.gyro_bias_walk, "gyro_bias_walk");
-  requireNonNegative(params.accel_bias_walk, "accel_bias_walk");
+  requirePositive(params.rate_hz, "IMU", "rate_hz");
+  requireNonNegative(params.gyro_noise_radps, "IMU", "gyro_noise_radps");
+  requireNonNegative(params.accel_noise_mps2, "IMU", "accel_noise_mps2");
+  requireNonNegative(params.gyro_bias_walk, "IMU", "gyro_bias_walk");
+  requireNonNegative(params.accel_bias_walk, "IMU", "accel_bias_walk");
 }
 
 std::optional<ImuSample> ImuSensor::update(double t_s, const Eigen::Quaterniond& q_WB,

@@ -5,29 +5,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/base/require.h"
+
 namespace uavsim::sim {
 namespace {
 
 // Step times are sums of dt: without a tolerance, t = 0.05 might miss the sample due then.
 constexpr double kTimeTolerance_s = 1e-9;
 
-void requireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("obstacle sensor ") + name + " is " +
-                                std::to_string(value) + "; it must be finite and >= 0");
-  }
-}
-
 }  // namespace
 
 ObstacleSensor::ObstacleSensor(const ObstacleSensorParams& params, std::uint64_t seed)
     : params_(params), normal_(seed) {
-  if (!std::isfinite(params.rate_hz) || params.rate_hz <= 0.0) {
-    throw std::invalid_argument("obstacle sensor rate_hz is " + std::to_string(params.rate_hz) +
-                                "; it must be finite and > 0");
-  }
-  requireNonNegative(params.range_m, "range_m");
-  requireNonNegative(params.sigma_m, "sigma_m");
+  requirePositive(params.rate_hz, "obstacle sensor", "rate_hz");
+  requireNonNegative(params.range_m, "obstacle sensor", "range_m");
+  requireNonNegative(params.sigma_m, "obstacle sensor", "sigma_m");
 }
 
 bool ObstacleSensor::update(double t_s, const Eigen::Vector3d& p_true_W,

@@ -13,6 +13,7 @@ if(UAVSIM_FUZZ)
 
   add_subdirectory(${PROJECT_SOURCE_DIR}/control ${CMAKE_BINARY_DIR}/control)
   add_subdirectory(${PROJECT_SOURCE_DIR}/planning ${CMAKE_BINARY_DIR}/planning)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/sim/base ${CMAKE_BINARY_DIR}/sim/base)
   add_subdirectory(${PROJECT_SOURCE_DIR}/sim/sensors ${CMAKE_BINARY_DIR}/sim/sensors)
   add_subdirectory(${PROJECT_SOURCE_DIR}/sim/physics ${CMAKE_BINARY_DIR}/sim/physics)
   add_subdirectory(${PROJECT_SOURCE_DIR}/sim/scenario ${CMAKE_BINARY_DIR}/sim/scenario)
