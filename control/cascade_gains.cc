@@ -6,29 +6,27 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "control/require.h"
+
 namespace uavsim::control {
 namespace {
 
-void requireNonNegative(const Eigen::Vector3d& values, const std::string& name) {
-  for (int i = 0; i < 3; ++i) {
-    if (!(std::isfinite(values[i]) && values[i] >= 0.0)) {
-      throw std::invalid_argument("cascade gains " + name + "[" + std::to_string(i) + "] is " +
-                                  std::to_string(values[i]) +
-                                  "; gains and limits must be finite numbers >= 0");
+// Gains and limits are >= 0 on every axis; 0 switches the term off (an integral limit of 0: no
+// integral, as the cascade's attitude loop has).
+void validateLoop(const LoopGains& loop, const std::string& name) {
+  for (const auto& [values, field] :
+       {std::pair{&loop.kp, ".kp"}, std::pair{&loop.ki, ".ki"}, std::pair{&loop.kd, ".kd"},
+        std::pair{&loop.integral_limit, ".integral_limit"},
+        std::pair{&loop.output_limit, ".output_limit"}}) {
+    for (int i = 0; i < 3; ++i) {
+      requireNonNegative((*values)[i], "cascade gains",
+                         name + field + "[" + std::to_string(i) + "]");
     }
   }
-}
-
-void validateLoop(const LoopGains& loop, const std::string& name) {
-  requireNonNegative(loop.kp, name + ".kp");
-  requireNonNegative(loop.ki, name + ".ki");
-  requireNonNegative(loop.kd, name + ".kd");
-  requireNonNegative(loop.integral_limit, name + ".integral_limit");
-  requireNonNegative(loop.output_limit, name + ".output_limit");
+  // Infinity: no filter.
   if (!(loop.derivative_cutoff_hz > 0.0)) {
-    throw std::invalid_argument("cascade gains " + name + ".derivative_cutoff_hz is " +
-                                std::to_string(loop.derivative_cutoff_hz) +
-                                "; it must be > 0 Hz (infinity for no filter)");
+    throw InvalidValue("cascade gains", name + ".derivative_cutoff_hz",
+                       formatValues(&loop.derivative_cutoff_hz, 1), "a number > 0 Hz");
   }
 }
 

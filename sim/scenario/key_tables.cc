@@ -249,9 +249,9 @@ constexpr KeySpec kPositionLoop[] = {
     {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0",
      "none: the disturbance observer takes the steady force; paper_pid: [0.1, 0.1, 0.2]"},
     {"kd", T::kVec3, "1/s", "[4.5, 4.5, 4.5]", ">= 0", "paper_pid: [0.5, 0.5, 0.7]"},
-    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0",
+    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", ">= 0",
      "none: the tilt and thrust budget bounds it (integral_budget); paper_pid: [1, 1, 1]"},
-    {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},
+    {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", ">= 0", ""},
     {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
      "unused: the derivative is the measured velocity's"},
 };
@@ -260,8 +260,8 @@ constexpr KeySpec kFinalDescentLoop[] = {
     {"kp", T::kVec3, "1/s^2", "[16, 16, 30]", ">= 0", "paper_pid: its position loop's"},
     {"ki", T::kVec3, "1/s^3", "[0, 0, 0]", ">= 0", ""},
     {"kd", T::kVec3, "1/s", "[8, 8, 12]", ">= 0", ""},
-    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", "> 0", ""},
-    {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", "> 0", ""},
+    {"integral_limit", T::kVec3, "m/s^2", "[1e9, 1e9, 1e9]", ">= 0", ""},
+    {"output_limit", T::kVec3, "m/s^2", "[6, 6, 6]", ">= 0", ""},
     {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
      "unused: the derivative is the measured velocity's"},
 };
@@ -269,8 +269,9 @@ constexpr KeySpec kAttitudeLoop[] = {
     {"kp", T::kVec3, "1/s", "[10, 10, 4]", ">= 0", "roll, pitch, yaw; paper_pid's yaw: 0.8"},
     {"ki", T::kVec3, "1/s^2", "[0, 0, 0]", ">= 0", "paper_pid's yaw: 0.05"},
     {"kd", T::kVec3, "", "[0, 0, 0]", ">= 0", "paper_pid's yaw: 0.3"},
-    {"integral_limit", T::kVec3, "rad/s", "[0, 0, 0]", "> 0", "paper_pid's yaw: 0.5"},
-    {"output_limit", T::kVec3, "rad/s", "[5, 5, 2]", "> 0", ""},
+    {"integral_limit", T::kVec3, "rad/s", "[0, 0, 0]", ">= 0",
+     "0: no integral; paper_pid's yaw: 0.5"},
+    {"output_limit", T::kVec3, "rad/s", "[5, 5, 2]", ">= 0", ""},
     {"derivative_cutoff_hz", T::kNumber, "Hz", "50", "> 0",
      "unused: the derivative is the measured rate's"},
 };
@@ -278,8 +279,8 @@ constexpr KeySpec kRateLoop[] = {
     {"kp", T::kVec3, "1/s", "[60, 60, 12]", ">= 0", "roll, pitch, yaw"},
     {"ki", T::kVec3, "1/s^2", "[2, 2, 1]", ">= 0", ""},
     {"kd", T::kVec3, "", "[0.8, 0.8, 0]", ">= 0", "on the filtered gyro"},
-    {"integral_limit", T::kVec3, "rad/s^2", "[10, 10, 2]", "> 0", ""},
-    {"output_limit", T::kVec3, "rad/s^2", "[200, 200, 10]", "> 0", ""},
+    {"integral_limit", T::kVec3, "rad/s^2", "[10, 10, 2]", ">= 0", ""},
+    {"output_limit", T::kVec3, "rad/s^2", "[200, 200, 10]", ">= 0", ""},
     {"derivative_cutoff_hz", T::kNumber, "Hz", "30", "> 0", "of the gyro's derivative filter"},
 };
 

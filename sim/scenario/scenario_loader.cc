@@ -12,6 +12,7 @@
 #include "control/cascade_gains.h"
 #include "control/ekf_estimator.h"
 #include "control/gravity.h"
+#include "control/require.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/line_stretch.h"
@@ -31,15 +32,43 @@ std::string fmt(const Eigen::Vector3d& v) {
   return out.str();
 }
 
+// A loop's gains and limits, checked by control::validate() (readController relocates its
+// error): >= 0, 0 switching the term off (an integral limit of 0, as the cascade preset's attitude
+// loop has, is no integral).
 void readLoop(const MapReader& parent, std::string_view key, control::LoopGains& gains) {
   const MapReader r = parent.map(key);
-  gains.kp = r.vec3("kp", gains.kp, Bound::nonNegative());
-  gains.ki = r.vec3("ki", gains.ki, Bound::nonNegative());
-  gains.kd = r.vec3("kd", gains.kd, Bound::nonNegative());
-  gains.integral_limit = r.vec3("integral_limit", gains.integral_limit, Bound::positive());
-  gains.output_limit = r.vec3("output_limit", gains.output_limit, Bound::positive());
-  gains.derivative_cutoff_hz =
-      r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz, Bound::positive());
+  const Bound gain = Bound::nonNegative().checkedByLibrary();
+  gains.kp = r.vec3("kp", gains.kp, gain);
+  gains.ki = r.vec3("ki", gains.ki, gain);
+  gains.kd = r.vec3("kd", gains.kd, gain);
+  gains.integral_limit = r.vec3("integral_limit", gains.integral_limit, gain);
+  gains.output_limit = r.vec3("output_limit", gains.output_limit, gain);
+  gains.derivative_cutoff_hz = r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz,
+                                        Bound::positive().checkedByLibrary());
+}
+
+// A value its library refuses (control::InvalidValue, sim::InvalidValue), relocated to the key
+// below `r` that set it: the library's name for it ("attitude.integral_limit[0]") is the dotted
+// key path below `r`, with an element's index at the end. A name that is no key of the file (a
+// preset's value, or a field the file spells otherwise) is reported at `r`'s map.
+template <class Error>
+[[noreturn]] void relocate(const MapReader& r, const Error& e, std::string_view name) {
+  const std::string what = "expected " + e.expected() + ", got " + e.value();
+  const std::size_t dot = name.find('.');
+  const std::string_view head = name.substr(0, std::min(dot, name.find('[')));
+  if (dot != std::string_view::npos && r.has(head) && r.value(head).node.IsMap()) {
+    relocate(r.map(head), e, name.substr(dot + 1));
+  }
+  if (dot == std::string_view::npos && r.has(head)) {
+    const YamlValue at = r.value(head);
+    const std::string_view index = name.substr(head.size());  // "[i]" or nothing
+    if (at.node.IsSequence() && index.size() > 2) {
+      const std::string i(index.substr(1, index.size() - 2));
+      r.fail({at.node[std::stoul(i)], at.path + "." + i}, what);
+    }
+    r.fail(at, what);
+  }
+  r.fail({r.node(), r.path()}, std::string(name) + ": " + what);
 }
 
 // vehicle.aero: the model and the rotor-aerodynamic coefficients (docs/vehicle.md).
@@ -637,6 +666,11 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
                                       {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
   terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
+  try {
+    control::validate(c.gains);
+  } catch (const control::InvalidValue& e) {
+    relocate(r, e, e.name());
+  }
   if (r.has("indi") && c.preset != ControllerPreset::kIndi) {
     r.fail(r.value("indi"), "controller.indi applies only with controller.preset: indi");
   }
@@ -666,6 +700,16 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   mp.max_horizontal_accel_mps2 =
       std::min(mp.max_horizontal_accel_mps2,
                control::kStandardGravity_mps2 * std::tan(c.gains.max_tilt_rad));
+  try {
+    c.indi.validate();
+  } catch (const control::InvalidValue& e) {
+    relocate(indi, e, e.name());
+  }
+  try {
+    mp.validate();
+  } catch (const control::InvalidValue& e) {
+    relocate(m, e, e.name());
+  }
   return c;
 }
 

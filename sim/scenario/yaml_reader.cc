@@ -370,7 +370,7 @@ double readNumber(const YamlSource& source, const YamlValue& v, const Bound& bou
   std::optional<double> value;
   if (v.node.IsScalar() && !isQuoted(v.node)) value = parseDouble(v.node.Scalar());
   if (!value) failAt(source, v, "expected " + bound.words + ", got " + describe(v.node));
-  if (!bound.contains(*value)) {
+  if (!bound.library_checks && !bound.contains(*value)) {
     failAt(source, v, "expected " + bound.words + ", got " + excerpt(v.node.Scalar()));
   }
   return *value;

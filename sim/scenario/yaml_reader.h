@@ -49,11 +49,19 @@ struct Bound {
   bool lo_open = false;
   bool hi_open = false;
   std::string words = "a finite number";
+  // The value's library checks the range (the loader relocates its InvalidValue to the key); the
+  // reader checks only that it is a finite number, and records the range for the key reference.
+  bool library_checks = false;
 
   static Bound any() { return {}; }
   static Bound positive() { return {0.0, 1e300, true, false, "a positive number"}; }
   static Bound nonNegative() { return {0.0, 1e300, false, false, "a number >= 0"}; }
   static Bound closed(double lo, double hi);
+  Bound checkedByLibrary() const {
+    Bound b = *this;
+    b.library_checks = true;
+    return b;
+  }
   bool contains(double value) const;
 };
 
