@@ -95,6 +95,7 @@ int batchCommand(const BatchCommandOptions& o) {
   sim::BatchOptions b;
   b.scenario_path = o.scenario_path;
   b.sets = parseSets(o.sets);
+  b.load = o.load;
   if (o.runs) b.sets.push_back({"monte_carlo.runs", std::to_string(*o.runs)});
   if (o.seed) b.sets.push_back({"monte_carlo.seed", std::to_string(*o.seed)});
   b.jobs = o.jobs;
@@ -102,7 +103,7 @@ int batchCommand(const BatchCommandOptions& o) {
   std::tie(b.shard_index, b.shard_count) = parseShard(o.shard);
   // The default folder needs the scenario's name, the check its files; loading twice costs a
   // millisecond.
-  const sim::Scenario base = sim::loadMission(o.scenario_path, b.sets);
+  const sim::Scenario base = sim::loadMission(o.scenario_path, b.sets, o.load);
   b.out_dir = o.out_dir.empty() ? outputDir("", base.name) : std::filesystem::path(o.out_dir);
   checkOutputFolder(b.out_dir, "--out", kBatchOutputFiles, sim::inputFiles(base));
   b.stop = &installStopHandlers();

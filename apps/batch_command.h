@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -16,6 +17,7 @@ struct BatchCommandOptions {
   std::vector<std::string> sets;           // KEY=VALUE
   bool quiet = false;
   bool no_scene = false;  // --no-scene: no 3D overlay in report.html
+  sim::LoadOptions load;  // --allow-large
 };
 
 // `uavsim batch`: a Monte Carlo batch into --out (runs.csv, summary.json, report.html,

@@ -65,7 +65,8 @@ namespace {
 // A FIFO or a device (/dev/zero) would hang or grow without end; a header asking for a grid
 // whose search may need more memory than InputLimits::kMaxPlannerBytes (or more cells than 32-bit
 // indices hold) is refused before its grid is allocated.
-void checkBenchFile(const std::string& path, const std::string& flag, bool map, bool jump_point) {
+void checkBenchFile(const std::string& path, const std::string& flag, bool map, bool jump_point,
+                    const sim::LoadOptions& load) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw sim::LoadError(
@@ -84,7 +85,7 @@ void checkBenchFile(const std::string& path, const std::string& flag, bool map, 
                          flag + ": the map's grid of " + sim::formatCount(cells) +
                              " cells is above 2^31 - 1 (its cells are 32-bit indices)");
   }
-  if (sim::largeInputsAllowed()) return;
+  if (load.allow_large) return;
   const double bytes =
       sim::searchBytes(cells, jump_point, true, sim::InputLimits::kMaxAStarExpansions);
   if (bytes > sim::InputLimits::kMaxPlannerBytes) {
@@ -113,11 +114,10 @@ int benchPlannerCommand(const BenchPlannerOptions& o) {
     return 2;
   }
   const bool jps = o.search == "jps";
-  checkBenchFile(o.map_path, "--map", true, jps);
-  checkBenchFile(o.scen_path, "--scen", false, jps);
+  checkBenchFile(o.map_path, "--map", true, jps, o.load);
+  checkBenchFile(o.scen_path, "--scen", false, jps, o.load);
   // The budget of the scenario loader's searches: memory and time bounded before the first.
-  astar_options.max_expansions =
-      sim::largeInputsAllowed() ? 0 : sim::InputLimits::kMaxAStarExpansions;
+  astar_options.max_expansions = o.load.allow_large ? 0 : sim::InputLimits::kMaxAStarExpansions;
   std::optional<planning::OccupancyGrid> grid;
   planning::MovingAiScenario scenario;
   try {

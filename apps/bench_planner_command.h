@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -14,6 +15,7 @@ struct BenchPlannerOptions {
   int limit = 0;        // the first `limit` problems of the file; 0 = all
   std::string out_dir;  // empty: out/<map file name without extension>/
   bool quiet = false;   // no progress on stderr
+  sim::LoadOptions load;  // --allow-large
 };
 
 // `uavsim bench-planner`: solves a Moving AI 3D benchmark (grid cells 1:1, no inflation,

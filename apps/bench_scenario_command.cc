@@ -134,7 +134,7 @@ int benchScenarioCommand(const BenchScenarioOptions& o) {
     return 2;
   }
   const std::vector<sim::Override> base_sets = parseSets(o.sets);
-  const sim::Scenario base = sim::loadMission(o.scenario_path, base_sets);
+  const sim::Scenario base = sim::loadMission(o.scenario_path, base_sets, o.load);
   const std::filesystem::path dir = outputDir(o.out_dir, base.name);
   checkOutputFolder(dir, "--out", {"planner_bench.log"}, sim::inputFiles(base));
   sim::requireFolderFor(dir, sim::FolderKind::kBenchmark, "--out");
@@ -170,7 +170,7 @@ int benchScenarioCommand(const BenchScenarioOptions& o) {
         sets.push_back({"planner.ompl.time_limit", real(*o.time_limit_s),
                         "--time-limit " + real(*o.time_limit_s)});
       }
-      const sim::Scenario sc = sim::loadMission(o.scenario_path, sets);
+      const sim::Scenario sc = sim::loadMission(o.scenario_path, sets, o.load);
       if (k == 0) {
         entry.common = {{"planner.resolution", real(sc.planner.resolution_m)},
                         {"planner.safety_radius", real(sc.planner.safety_radius_m)},

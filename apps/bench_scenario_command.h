@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -14,6 +15,7 @@ struct BenchScenarioOptions {
   std::vector<std::string> sets;       // --set KEY=VALUE, applied to every run
   std::string out_dir;                 // empty: out/<scenario name>/
   bool quiet = false;
+  sim::LoadOptions load;  // --allow-large
 };
 
 // `uavsim bench-planner --scenario S --planners P,Q --runs N [--time-limit T]`: plans the

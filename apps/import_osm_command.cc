@@ -85,6 +85,7 @@ struct ScenarioRequest {
   fs::path path;
   sim::geo::InspectionScenarioOptions options;
   const sim::geo::Dem* dem = nullptr;
+  sim::LoadOptions load;  // of the check that it loads
 };
 
 // A margin on the longest sortie's estimated time for the scenario's sim.max_time (chosen).
@@ -113,7 +114,7 @@ std::string stagedScenario(const fs::path& out, const fs::path& staged_world, si
   { std::ofstream(check, std::ios::binary | std::ios::trunc) << made.yaml; }
   double longest_s = 0.0;
   try {
-    const sim::Scenario s = sim::loadMission(check.string());
+    const sim::Scenario s = sim::loadMission(check.string(), {}, request.load);
     for (const sim::Sortie& sortie : s.mission.sorties.sorties)
       longest_s = std::max(longest_s, sortie.time_s);
   } catch (const sim::LoadError& e) {
@@ -130,7 +131,8 @@ std::string stagedScenario(const fs::path& out, const fs::path& staged_world, si
 // a staging folder, then the world (and the scenario) is loaded from there (as `validate` would),
 // and only then moved into place.
 void writeWorld(const fs::path& out, const std::string& mesh_folder,
-                const sim::geo::ImportedWorld& world, const ScenarioRequest* scenario) {
+                const sim::geo::ImportedWorld& world, const ScenarioRequest* scenario,
+                const sim::LoadOptions& load) {
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -158,7 +160,7 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
   for (const auto& [name, text] : world.mesh_files) write(stage / mesh_folder / name, text);
   sim::World loaded;
   try {
-    loaded = sim::loadWorld((stage / out.filename()).string());
+    loaded = sim::loadWorld((stage / out.filename()).string(), load);
   } catch (const sim::LoadError& e) {
     throw std::runtime_error(std::string("the imported world does not load: ") + e.what());
   }
@@ -197,6 +199,7 @@ void writeWorld(const fs::path& out, const std::string& mesh_folder,
 int importOsmCommand(const ImportOsmOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   sim::geo::ImportOptions options;
+  options.load = o.load;
   if (o.bbox.empty() == (o.along < 0)) {
     throw sim::LoadError("import-osm", 0, 0,
                          "give exactly one of --bbox S,W,N,E and --along WAY_ID");
@@ -250,6 +253,7 @@ int importOsmCommand(const ImportOsmOptions& o) {
     }
     scenario.emplace();
     scenario->path = sp;
+    scenario->load = o.load;
     scenario->options.name = sp.stem().string();
     scenario->options.circuit = "line_w" + std::to_string(o.along);
     scenario->options.reserve_pct = o.reserve_pct;
@@ -263,11 +267,11 @@ int importOsmCommand(const ImportOsmOptions& o) {
   }
   const sim::geo::OsmExtract extract = sim::geo::readOsm(o.osm_path);
   std::unique_ptr<sim::geo::Dem> dem;
-  if (!o.dem_path.empty()) dem = std::make_unique<sim::geo::Dem>(o.dem_path);
+  if (!o.dem_path.empty()) dem = std::make_unique<sim::geo::Dem>(o.dem_path, o.load);
   const sim::geo::ImportedWorld world =
       sim::geo::importOsmWorld(o.osm_path, extract, options, dem.get());
   if (scenario) scenario->dem = dem.get();
-  writeWorld(out, options.mesh_folder, world, scenario ? &*scenario : nullptr);
+  writeWorld(out, options.mesh_folder, world, scenario ? &*scenario : nullptr, o.load);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -20,6 +21,7 @@ struct ImportOsmOptions {
   bool no_forest_trees = false;
   bool quiet = false;
   std::string command_line;  // for the world's header comment
+  sim::LoadOptions load;     // --allow-large
 };
 
 // Adds `import-osm` and its options to `app`.

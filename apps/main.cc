@@ -251,7 +251,10 @@ int main(int argc, char** argv) {
   // What the command was doing when memory ran out, for the message.
   std::string doing = "starting";
   try {
-    uavsim::sim::allowLargeInputs(allow_large);
+    // Each command's loads take the allowance; nothing else in the process does.
+    const uavsim::sim::LoadOptions load{allow_large};
+    run.load = batch.load = plan.load = bench.load = bench_scenario.load = tune.load =
+        import_osm.load = load;
     // `--out ""` would write into the current folder.
     for (CLI::App* c :
          {run_cmd, batch_cmd, merge_cmd, compare_cmd, plan_cmd, bench_cmd, tune_cmd}) {
@@ -353,7 +356,8 @@ int main(int argc, char** argv) {
     }
     if (keys_cmd->parsed()) return uavsim::apps::keysCommand(keys_prefix, keys_json);
     if (validate_cmd->parsed()) {
-      return uavsim::apps::validateCommand(validate_files, validate_sets, validate_quiet || quiet);
+      return uavsim::apps::validateCommand(validate_files, validate_sets, validate_quiet || quiet,
+                                           load);
     }
   } catch (const uavsim::sim::LoadError& e) {
     std::cerr << e.what() << "\n";

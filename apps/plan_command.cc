@@ -13,7 +13,7 @@
 namespace uavsim::apps {
 
 int planCommand(const PlanOptions& o) {
-  const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets));
+  const sim::Scenario scenario = sim::loadMission(o.scenario_path, parseSets(o.sets), o.load);
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   checkOutputFolder(dir, "--out", {"plan.json"}, sim::inputFiles(scenario));
   sim::requireFolderFor(dir, sim::FolderKind::kRun, "--out");  // a plan goes beside its run

@@ -2,6 +2,7 @@
 
 #include <string>
 #include <vector>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -10,6 +11,7 @@ struct PlanOptions {
   std::string out_dir;            // empty: out/<scenario name>/
   std::vector<std::string> sets;  // KEY=VALUE
   bool quiet = false;
+  sim::LoadOptions load;  // --allow-large
 };
 
 // `uavsim plan`: plans the scenario's mission, no flight; writes plan.json. A planner

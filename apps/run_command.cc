@@ -27,7 +27,7 @@ int runCommand(const RunOptions& o) {
   if (o.has_seed) overrides.push_back({"sim.seed", std::to_string(o.seed)});
   sim::Scenario scenario;
   if (o.batch_run) {
-    const sim::MonteCarloSource source(o.scenario_path, overrides);
+    const sim::MonteCarloSource source(o.scenario_path, overrides, o.load);
     const int runs = source.base().monte_carlo.runs;
     if (*o.batch_run < 0 || *o.batch_run >= runs) {
       throw sim::LoadError("--batch-run " + std::to_string(*o.batch_run), 0, 0,
@@ -36,7 +36,7 @@ int runCommand(const RunOptions& o) {
     }
     scenario = source.run(*o.batch_run).scenario;
   } else {
-    scenario = sim::loadMission(o.scenario_path, overrides);
+    scenario = sim::loadMission(o.scenario_path, overrides, o.load);
     if (scenario.mission.all_sorties) {
       throw sim::LoadError(scenario.mission.keys.circuit.file, 0, 0,
                            "mission.sortie: all flies each of the stretch's " +
@@ -113,21 +113,21 @@ int runCommand(const RunOptions& o) {
 }
 
 int validateCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets,
-                    bool quiet) {
+                    bool quiet, const sim::LoadOptions& load) {
   const std::vector<sim::Override> overrides = parseSets(sets);
   int exit_code = 0;
   for (const std::string& file : files) {
     try {
-      if (sim::isWorldFile(file)) {
+      if (sim::isWorldFile(file, load)) {
         // A scenario's keys would not be read here: refused rather than ignored.
         if (!overrides.empty()) {
           throw sim::LoadError("--set " + sets.front(), 0, 0,
                                "applies to scenario files, and " + file +
                                    " is a world file: validate a scenario that uses it");
         }
-        sim::loadWorld(file);
+        sim::loadWorld(file, load);
       } else {
-        sim::loadMission(file, overrides);
+        sim::loadMission(file, overrides, load);
       }
       if (!quiet) std::cout << file << ": ok\n";
     } catch (const sim::LoadError& e) {

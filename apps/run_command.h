@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -19,6 +20,7 @@ struct RunOptions {
   std::optional<long long> batch_run;
   // --save-map PATH: write the final online map (OctoMap .bt) there; needs a range sensor.
   std::string save_map;
+  sim::LoadOptions load;  // --allow-large
 };
 
 // `uavsim run`: one flight, writing summary.json, trajectory.csv, clearance.csv, scene.glb
@@ -29,6 +31,6 @@ int runCommand(const RunOptions& options);
 // `uavsim validate`: loads each scenario or world file. Returns 0 when all are valid,
 // 2 otherwise (each error printed on stderr).
 int validateCommand(const std::vector<std::string>& files, const std::vector<std::string>& sets,
-                    bool quiet);
+                    bool quiet, const sim::LoadOptions& load = {});
 
 }  // namespace uavsim::apps

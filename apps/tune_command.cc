@@ -21,6 +21,7 @@ int tuneCommand(const TuneCommandOptions& o) {
   sim::TuneOptions t;
   t.scenario_path = o.scenario_path;
   t.sets = parseSets(o.sets);
+  t.load = o.load;
   t.params = o.params;
   t.objective = o.objective;
   t.constraints = o.constraints;
@@ -30,7 +31,7 @@ int tuneCommand(const TuneCommandOptions& o) {
   t.seed = o.seed;
   t.algorithm = o.algorithm;
   t.check_runs = o.check_runs;
-  const sim::Scenario scenario = sim::loadScenario(o.scenario_path, t.sets);
+  const sim::Scenario scenario = sim::loadScenario(o.scenario_path, t.sets, o.load);
   t.out_dir = o.out_dir.empty() ? outputDir("", scenario.name) : std::filesystem::path(o.out_dir);
   checkOutputFolder(t.out_dir, "--out", {"tune.json", "tune.html", "best.set", "best.yaml", ".lock"},
                     sim::inputFiles(scenario));

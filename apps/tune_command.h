@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::apps {
 
@@ -21,6 +22,7 @@ struct TuneCommandOptions {
   std::string out_dir;            // empty: out/<scenario name>/
   std::vector<std::string> sets;  // KEY=VALUE
   bool quiet = false;
+  sim::LoadOptions load;  // --allow-large
 };
 
 // `uavsim tune` (docs/tune.md): a line per candidate on stderr unless quiet; the best

@@ -129,7 +129,7 @@ BatchOutcome runBatch(const BatchOptions& o,
     throw LoadError("--shard", 0, 0, "expected K/M with 0 <= K < M, e.g. --shard 0/4");
   }
   if (o.jobs < 0) throw LoadError("--jobs", 0, 0, "expected a number of threads >= 1");
-  const MonteCarloSource source(o.scenario_path, o.sets);
+  const MonteCarloSource source(o.scenario_path, o.sets, o.load);
   const Scenario& base = source.base();
   const RunsCsvLayout layout = runsCsvLayout(base.monte_carlo);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/override.h"
 
 namespace uavsim::sim {
@@ -26,6 +27,7 @@ struct BatchOptions {
   // When it becomes non-zero (a signal number, set by a handler), no new run starts: the
   // runs in flight finish and write their rows, and runBatch returns with `stopped_by`.
   const std::atomic<int>* stop = nullptr;
+  LoadOptions load;  // of the scenario's load (--allow-large)
 };
 
 // Where a batch is, for a progress display.

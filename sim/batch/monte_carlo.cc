@@ -160,8 +160,9 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
   return objects;
 }
 
-MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets)
-    : document_(path, sets), base_(document_.base()), geometry_(base_.world) {
+MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets,
+                                   const LoadOptions& options)
+    : document_(path, sets, options), base_(document_.base()), geometry_(base_.world) {
   resolveMissionGeometry(base_, geometry_);
   checkVariations();
 }

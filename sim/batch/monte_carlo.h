@@ -65,7 +65,8 @@ struct MonteCarloRun {
 class MonteCarloSource {
  public:
   // Throws LoadError as loadMission() does.
-  MonteCarloSource(const std::string& path, const std::vector<Override>& sets);
+  MonteCarloSource(const std::string& path, const std::vector<Override>& sets,
+                   const LoadOptions& options = {});
   // The same from the text `document` read, with `sets` instead of its --set values.
   MonteCarloSource(const ScenarioDocument& document, const std::vector<Override>& sets);
 

@@ -39,7 +39,8 @@ std::string gdalError() {
 
 }  // namespace
 
-Dem::Dem(const std::string& path) : impl_(std::make_unique<Impl>()), path_(path) {
+Dem::Dem(const std::string& path, const LoadOptions& options)
+    : impl_(std::make_unique<Impl>()), path_(path) {
   static std::once_flag registered;
   std::call_once(registered, [] { GDALAllRegister(); });
   CPLPushErrorHandler(CPLQuietErrorHandler);
@@ -58,7 +59,7 @@ Dem::Dem(const std::string& path) : impl_(std::make_unique<Impl>()), path_(path)
   d.width = ds->GetRasterXSize();
   d.height = ds->GetRasterYSize();
   const double pixels = static_cast<double>(d.width) * d.height;
-  if (pixels > kMaxPixels && !largeInputsAllowed()) {
+  if (pixels > kMaxPixels && !options.allow_large) {
     throw LoadError(path, 0, 0,
                     "the DEM has " + formatCount(pixels) + " pixels (" + formatBytes(pixels * 4.0) +
                         " as floats); at most " + formatCount(kMaxPixels) +

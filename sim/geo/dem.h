@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/geo/local_frame.h"
+#include "sim/scenario/input_limits.h"
 
 namespace uavsim::sim::geo {
 
@@ -16,7 +17,7 @@ class Dem {
   // Reads the whole band. Throws LoadError for a file GDAL cannot open, a raster without a
   // coordinate reference system or geotransform, or one of more than kMaxPixels pixels (unless
   // --allow-large).
-  explicit Dem(const std::string& path);
+  explicit Dem(const std::string& path, const LoadOptions& options = {});
   ~Dem();
   Dem(const Dem&) = delete;
   Dem& operator=(const Dem&) = delete;

@@ -500,7 +500,7 @@ void Importer::resolveSelection() {
     }
   }
   const double extent = region_xy_.sizes().maxCoeff();
-  if (!(extent <= kMaxExtent_m) && !largeInputsAllowed()) {
+  if (!(extent <= kMaxExtent_m) && !o_.load.allow_large) {
     fail("the selection is " + num(extent / 1000.0, 1) + " km across; the local frame keeps " +
          "distances exact to 5e-4 within " + num(kMaxExtent_m / 1000.0, 0) +
          " km (docs/osm.md, \"Limits\"; --allow-large lifts this)");
@@ -786,7 +786,7 @@ void Importer::takeTrees() {
     estimate += f.box.volume() / (kForestCell_m * kForestCell_m);
     forests.push_back(std::move(f));
   }
-  if (estimate > static_cast<double>(kMaxObjects) && !largeInputsAllowed()) {
+  if (estimate > static_cast<double>(kMaxObjects) && !o_.load.allow_large) {
     fail("the forests of the selection would take up to " + formatCount(estimate) +
          " trees (one per " + num(kForestCell_m) + " m square); at most " +
          formatCount(static_cast<double>(kMaxObjects)) +
@@ -906,7 +906,7 @@ std::string Importer::yaml() const {
 }
 
 void Importer::checkLimits() const {
-  if (largeInputsAllowed()) return;
+  if (o_.load.allow_large) return;
   if (out_.capsules > static_cast<double>(InputLimits::kMaxCapsulesPerWorld)) {
     fail("the selection's conductors would need " + formatCount(out_.capsules) + " capsules of " +
          num(kMaxCapsuleLength_m) + " m (" + std::to_string(out_.spans) + " spans, " +
@@ -947,7 +947,7 @@ ImportedWorld Importer::run() {
   checkLimits();
   buildTerrain();
   out_.yaml = yaml();
-  if (!largeInputsAllowed() &&
+  if (!o_.load.allow_large &&
       static_cast<double>(out_.yaml.size()) > static_cast<double>(InputLimits::kMaxYamlFileBytes)) {
     fail("the world file would be " + formatBytes(static_cast<double>(out_.yaml.size())) +
          "; the loader reads at most " +

@@ -31,6 +31,7 @@ struct ImportOptions {
   std::uint64_t seed = 1;    // of the forests' trees
   bool forest_trees = true;  // fill forest areas with trees (--no-forest-trees: only natural=tree)
   std::string command_line;  // written into the world's header comment
+  LoadOptions load;          // the loader's limits the world must keep (--allow-large lifts them)
 };
 
 // A world file and its meshes, ready to write: `yaml` goes to the world file, each mesh to

@@ -280,8 +280,9 @@ void resolveMissionGeometry(Scenario& sc) {
   resolveMissionGeometry(sc, geometry);
 }
 
-Scenario loadMission(const std::string& path, const std::vector<Override>& overrides) {
-  Scenario sc = loadScenario(path, overrides);
+Scenario loadMission(const std::string& path, const std::vector<Override>& overrides,
+                     const LoadOptions& options) {
+  Scenario sc = loadScenario(path, overrides, options);
   resolveMissionGeometry(sc);
   return sc;
 }

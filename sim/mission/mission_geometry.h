@@ -15,6 +15,7 @@ void resolveMissionGeometry(Scenario& scenario, const ClearanceMonitor::Geometry
 void resolveMissionGeometry(Scenario& scenario);
 
 // loadScenario() and resolveMissionGeometry(): a scenario ready to fly.
-Scenario loadMission(const std::string& path, const std::vector<Override>& overrides = {});
+Scenario loadMission(const std::string& path, const std::vector<Override>& overrides = {},
+                     const LoadOptions& options = {});
 
 }  // namespace uavsim::sim

@@ -1,21 +1,10 @@
 #include "sim/scenario/input_limits.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <string>
 
 namespace uavsim::sim {
-namespace {
-
-std::atomic<bool> g_allow_large{false};
-
-}  // namespace
-
-bool largeInputsAllowed() { return g_allow_large.load(std::memory_order_relaxed); }
-
-void allowLargeInputs(bool allowed) { g_allow_large.store(allowed, std::memory_order_relaxed); }
-
 double boundsMargin_m(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W) {
   return std::max(InputLimits::kBoundsMarginMin_m,
                   InputLimits::kBoundsMarginFraction * (max_W - min_W).maxCoeff());

@@ -103,9 +103,11 @@ struct InputLimits {
 // map); with a budget of max_expansions (0: none, everything reachable).
 double searchBytes(double cells, bool jump_point, bool dense_grid, std::int64_t max_expansions);
 
-// Whether --allow-large was given (set once at start-up, before any thread).
-bool largeInputsAllowed();
-void allowLargeInputs(bool allowed);
+// What one load may take: allow_large (--allow-large) lifts the limits above. Each load is given
+// its own, so that loads in one process with different allowances do not interfere.
+struct LoadOptions {
+  bool allow_large = false;
+};
 
 // The margin beyond the bounds [min_W, max_W] that geometry may reach.
 double boundsMargin_m(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W);

@@ -108,7 +108,8 @@ constexpr double kSliverRatio = 1e-10;
 // only triangles that span a non-zero area.
 class MeshBuilder {
  public:
-  explicit MeshBuilder(const std::string& path) : path_(path) {}
+  MeshBuilder(const std::string& path, const LoadOptions& options)
+      : path_(path), options_(options) {}
 
   void addInstance(const aiMesh& mesh, const Eigen::Affine3d& X) {
     if (mesh.mVertices == nullptr || mesh.mFaces == nullptr) return;
@@ -117,7 +118,7 @@ class MeshBuilder {
     const bool mirrored = X.linear().determinant() < 0.0;
     // Counted before anything is built: a node tree can instance one mesh many times.
     faces_ += mesh.mNumFaces;
-    if (!largeInputsAllowed() && faces_ > InputLimits::kMaxTrianglesPerMesh) {
+    if (!options_.allow_large && faces_ > InputLimits::kMaxTrianglesPerMesh) {
       throw MeshLoadError(path_, "has " + formatCount(static_cast<double>(faces_)) +
                                      " or more faces (with its instances); at most " +
                                      formatCount(InputLimits::kMaxTrianglesPerMesh) +
@@ -184,6 +185,7 @@ class MeshBuilder {
   }
 
   const std::string& path_;
+  const LoadOptions options_;
   TriangleMesh mesh_;
   std::unordered_map<std::array<double, 3>, int, VertexKeyHash> index_;
 };
@@ -333,7 +335,7 @@ void checkPlyHeader(const std::string& path, std::ifstream& in, std::uintmax_t f
 
 // The checks assimp would answer with a vague message or not at all (a directory reads
 // as an empty OBJ scene).
-void checkReadable(const std::string& path) {
+void checkReadable(const std::string& path, const LoadOptions& options) {
   if (path.empty()) throw MeshLoadError(path, "is not a path; name a mesh file");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -346,7 +348,7 @@ void checkReadable(const std::string& path) {
   if (!fs::is_regular_file(status)) throw MeshLoadError(path, "is not a regular file");
   std::error_code size_ec;
   const std::uintmax_t bytes = fs::file_size(path, size_ec);
-  if (!largeInputsAllowed() && !size_ec && bytes > InputLimits::kMaxMeshFileBytes) {
+  if (!options.allow_large && !size_ec && bytes > InputLimits::kMaxMeshFileBytes) {
     throw MeshLoadError(path, "is " + formatBytes(static_cast<double>(bytes)) + "; at most " +
                                   formatBytes(InputLimits::kMaxMeshFileBytes) +
                                   " per mesh file (--allow-large lifts this)");
@@ -421,7 +423,7 @@ MeshLoadError::MeshLoadError(const std::string& file, const std::string& problem
 
 namespace {
 
-TriangleMesh importMesh(const std::string& path) {
+TriangleMesh importMesh(const std::string& path, const LoadOptions& options) {
   // Generous: assimp's importers read a file whole or in blocks of 4 KiB and more (under
   // ten calls for each file in tests/sim/mesh_loader_test.cc); a hang ends in well under
   // a second.
@@ -464,7 +466,7 @@ TriangleMesh importMesh(const std::string& path) {
 
   // Walk the node tree (no recursion: a file decides how deep it is), composing each
   // node's transform in double onto its parent's.
-  MeshBuilder builder(path);
+  MeshBuilder builder(path, options);
   std::vector<std::pair<const aiNode*, Eigen::Affine3d>> stack;
   stack.emplace_back(scene->mRootNode, X_root * toEigen(scene->mRootNode->mTransformation));
   while (!stack.empty()) {
@@ -491,12 +493,12 @@ TriangleMesh importMesh(const std::string& path) {
 namespace {
 
 // A file checkReadable has passed, read here.
-TriangleMesh readHere(const std::string& path) {
+TriangleMesh readHere(const std::string& path, const LoadOptions& options) {
   TriangleMesh mesh;
   // The scan too: the memory it frees then serves the import (a thread has its own heap arena).
   runOnImportStack([&] {
     checkMeshNesting(path);
-    mesh = importMesh(path);
+    mesh = importMesh(path, options);
   });
   return mesh;
 }
@@ -603,16 +605,16 @@ void capChildMemory(double budget_bytes) {
 
 bool meshImportMemoryIsBounded() { return !kSanitized; }
 
-TriangleMesh readMeshFileInProcess(const std::string& path) {
-  checkReadable(path);
-  return readHere(path);
+TriangleMesh readMeshFileInProcess(const std::string& path, const LoadOptions& options) {
+  checkReadable(path, options);
+  return readHere(path, options);
 }
 
-TriangleMesh readMeshFile(const std::string& path) {
-  checkReadable(path);  // the common mistakes, without a process
+TriangleMesh readMeshFile(const std::string& path, const LoadOptions& options) {
+  checkReadable(path, options);  // the common mistakes, without a process
   // A child process costs a fork and a cold heap (about 9 ms a file on the 2-core machine):
   // spent only on the formats nothing here checks.
-  if (readByANamedImporter(path)) return readHere(path);
+  if (readByANamedImporter(path)) return readHere(path, options);
   std::error_code ec;
   const std::uintmax_t bytes = fs::file_size(path, ec);
   const auto timeout =
@@ -624,7 +626,7 @@ TriangleMesh readMeshFile(const std::string& path) {
           const double budget = importMemoryBudgetBytes(ec ? 0 : bytes);
           capChildMemory(budget);
           try {
-            return encodeMesh(readHere(path));
+            return encodeMesh(readHere(path, options));
           } catch (const MeshLoadError& e) {
             if (!budget_exhausted) return kErrorTag + e.problem();
           } catch (const std::bad_alloc&) {
@@ -637,7 +639,7 @@ TriangleMesh readMeshFile(const std::string& path) {
   } catch (const ChildProcessError& e) {
     switch (e.kind()) {
       case ChildProcessError::Kind::kSystem:
-        return readHere(path);  // no isolation to be had: read it here
+        return readHere(path, options);  // no isolation to be had: read it here
       case ChildProcessError::Kind::kThrew:
         throw MeshLoadError(path, std::string("cannot be read by assimp: ") + e.what());
       case ChildProcessError::Kind::kTimeout:
@@ -657,37 +659,39 @@ TriangleMesh readMeshFile(const std::string& path) {
   return decodeMesh(path, answer);
 }
 
-std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const LoadOptions& options) {
   // A hit costs one path resolution and no file access.
   std::error_code ec;
   const fs::path canonical = fs::canonical(path, ec);
   if (ec) {
-    checkReadable(path);  // throws the precise reason when there is one
+    checkReadable(path, options);  // throws the precise reason when there is one
     throw MeshLoadError(path, "cannot be resolved: " + ec.message());
   }
 
+  // A mesh read with the limits lifted is not one a load within them may take.
+  const std::string key = canonical.string() + (options.allow_large ? "\n(allow_large)" : "");
   MeshCache& cache = meshCache();
   std::promise<std::shared_ptr<const TriangleMesh>> promise;
   {
     std::unique_lock lock(cache.mutex);
-    const auto it = cache.meshes.find(canonical.string());
+    const auto it = cache.meshes.find(key);
     if (it != cache.meshes.end()) {
       const auto pending = it->second;
       lock.unlock();
       return pending.get();  // waits while another thread reads it; rethrows its error
     }
-    cache.meshes.emplace(canonical.string(), promise.get_future().share());
+    cache.meshes.emplace(key, promise.get_future().share());
   }
   try {
     cache.reads.fetch_add(1);
-    auto mesh = std::make_shared<const TriangleMesh>(readMeshFile(path));
+    auto mesh = std::make_shared<const TriangleMesh>(readMeshFile(path, options));
     promise.set_value(mesh);
     return mesh;
   } catch (...) {
     promise.set_exception(std::current_exception());
     // Forget the failure: a later call (after the file is fixed) reads it again.
     std::lock_guard lock(cache.mutex);
-    cache.meshes.erase(canonical.string());
+    cache.meshes.erase(key);
     throw;
   }
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/triangle_mesh.h"
 
 namespace uavsim::sim {
@@ -56,11 +57,11 @@ inline constexpr std::size_t kMaxMeshNestingDepth = 1000;
 // of the caller; an import that runs longer than kMeshImportTimeout (plus a second per MB) is
 // stopped, and its memory is bounded (meshImportMemoryIsBounded). The contract's formats are
 // read in the caller's process (a child costs a fork and a cold heap, about 9 ms a file).
-TriangleMesh readMeshFile(const std::string& path);
+TriangleMesh readMeshFile(const std::string& path, const LoadOptions& options = {});
 
 // readMeshFile in the caller's process: what the fuzzing harness calls, so that a crash is its
 // own, and readMeshFile's fall-back when no child process can be made.
-TriangleMesh readMeshFileInProcess(const std::string& path);
+TriangleMesh readMeshFileInProcess(const std::string& path, const LoadOptions& options = {});
 
 inline constexpr std::chrono::seconds kMeshImportTimeout{60};
 
@@ -73,7 +74,9 @@ bool meshImportMemoryIsBounded();
 // file is read once per process however many callers or threads ask for it, and every
 // caller gets the same immutable mesh. Safe to call from several threads. A failed read
 // is not cached (each caller gets the error).
-std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path);
+// A mesh read with options.allow_large is cached apart from one read within the limits.
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path,
+                                             const LoadOptions& options = {});
 
 // How many times the cache has read a file so far, for tests of the once-per-file rule.
 std::size_t meshFileReadCount();

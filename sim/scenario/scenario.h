@@ -18,6 +18,7 @@
 #include "planning/planner_factory.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/physics/wind_field.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/key_location.h"
 #include "sim/scenario/override.h"
 #include "sim/scenario/sortie_plan.h"
@@ -291,9 +292,11 @@ struct Scenario {
 // Loads and validates a scenario file and its world, with `overrides` (--set) applied
 // first. Throws LoadError (located message) for anything the contract does not accept.
 // The mission's geometry against the world (start and goal clear of obstacles, the landing
-// approach, the inspection pass) is left to resolveMissionGeometry() (sim/mission/mission_geometry.h);
-// loadMission() there does both.
-Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+// approach, the inspection pass) is left to resolveMissionGeometry()
+// (sim/mission/mission_geometry.h); loadMission() there does both. `options`: what the load may
+// take (--allow-large); the document's runs keep them.
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {},
+                      const LoadOptions& options = {});
 
 // A scenario file read once, with its --set values applied: the runs of a batch are built
 // from it with their sampled values (validated like values in the file) without reading any
@@ -301,7 +304,8 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
 // loadScenario() does.
 class ScenarioDocument {
  public:
-  ScenarioDocument(const std::string& path, const std::vector<Override>& overrides = {});
+  ScenarioDocument(const std::string& path, const std::vector<Override>& overrides = {},
+                   const LoadOptions& options = {});
   // The text `document` read (its world too, when the overrides keep it), with `overrides`
   // instead of its own: no file is read again (the Python Scenario's set()).
   ScenarioDocument(const ScenarioDocument& document, const std::vector<Override>& overrides);
@@ -329,9 +333,9 @@ class ScenarioDocument {
 
 // Whether `path` holds a world (a top-level `world:` and no `scenario:`) or a scenario.
 // Throws LoadError for a file that cannot be read or parsed.
-bool isWorldFile(const std::string& path);
+bool isWorldFile(const std::string& path, const LoadOptions& options = {});
 
 // Loads and validates a world file. Throws LoadError.
-World loadWorld(const std::string& path);
+World loadWorld(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace uavsim::sim

@@ -206,10 +206,12 @@ constexpr std::string_view kPresetFileBatteryKeys[] = {"cells", "capacity_mah",
 // `vehicle:` map, read with the scenario's vehicle keys, either over a named preset it names
 // or giving every parameter.
 VehicleParams readPresetFile(const MapReader& scenario_vehicle, const std::string& preset) {
-  YamlSource source{resolveRelative(scenario_vehicle.source().file, preset), {}};
+  YamlSource source{resolveRelative(scenario_vehicle.source().file, preset),
+                    {},
+                    scenario_vehicle.source().options};
   YAML::Node root;
   try {
-    root = loadYamlFile(source.file);
+    root = loadYamlFile(source.file, source.options);
   } catch (const LoadError& e) {
     scenario_vehicle.fail(scenario_vehicle.value("preset"),
                           "cannot read the vehicle preset file: " + std::string(e.what()));
@@ -422,7 +424,7 @@ PlannerParams readPlanner(const MapReader& s) {
   p.astar.connectivity = static_cast<planning::Connectivity>(connectivity);
   // The search's cost is bounded like the grid's: a goal sealed off would be searched for
   // through every reachable cell (minutes and gigabytes at 2^27 cells).
-  p.astar.max_expansions = largeInputsAllowed() ? 0 : InputLimits::kMaxAStarExpansions;
+  p.astar.max_expansions = s.source().options.allow_large ? 0 : InputLimits::kMaxAStarExpansions;
   p.astar.heuristic = a.choice<planning::Heuristic>(
       "heuristic", p.astar.heuristic,
       {{"octile", planning::Heuristic::kOctile}, {"euclidean", planning::Heuristic::kEuclidean}});
@@ -475,7 +477,7 @@ YamlValue child(const YamlValue& parent, const std::string& key) {
 // The planner's cost, known from the world's bounds before any grid is allocated.
 void checkPlannerCost(const MapReader& s, const Scenario& sc) {
   // --allow-large lifts every limit but the grid's 32-bit indices (kMaxLazyGridCells).
-  const bool allow_large = largeInputsAllowed();
+  const bool allow_large = s.source().options.allow_large;
   const YamlValue planner = s.value("planner");
   if (sc.planner.type != PlannerType::kStraight) {
     const Eigen::Vector3d extent_m = sc.world.bounds.max_W - sc.world.bounds.min_W;
@@ -975,7 +977,7 @@ SimParams readSim(const MapReader& s) {
   p.save_map = r.boolean("save_map", p.save_map);
   // A flight keeps every logged row (the report and the outputs are written from them), and a
   // detail log a row per physics step: both are estimated here, before a step is flown.
-  if (!largeInputsAllowed()) {
+  if (!r.source().options.allow_large) {
     const double steps = std::ceil(p.max_time_s * p.physics_hz);
     const double rows = std::ceil(p.max_time_s * p.log_hz) +
                         (p.detail_log ? std::ceil(p.max_time_s * detail_hz) : 0.0);
@@ -1030,7 +1032,7 @@ YamlValue deepest(YamlValue at, std::initializer_list<const char*> keys) {
 // (each cast into the world and the online map) and the moving obstacles (each moved and
 // checked every step).
 void checkFlightCost(const MapReader& s, const Scenario& sc) {
-  if (largeInputsAllowed()) return;
+  if (s.source().options.allow_large) return;
   const SimParams& sim = sc.sim;
   if (const auto& range = sc.disturbances.sensors.range) {
     const double beams = static_cast<double>(range->beamCount()) * range->rate_hz * sim.max_time_s;
@@ -1111,7 +1113,7 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
     m.file = resolveRelative(mc.source().file, readString(mc.source(), mv));
     m.scale = r.vec3("scale", m.scale, Bound::positive());
     try {
-      m.mesh = loadMesh(m.file);
+      m.mesh = loadMesh(m.file, mc.source().options);
     } catch (const MeshLoadError& e) {
       r.fail(mv, e.what());
     }
@@ -1293,7 +1295,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
     if (!std::filesystem::is_regular_file(status)) {
       failAt(source, world_value, "world file '" + world_path + "' is not a regular file");
     }
-    sc.world = loadWorld(world_path);  // its errors name the world file
+    sc.world = loadWorld(world_path, source.options);  // its errors name the world file
   }
   VehicleParams design;
   sc.vehicle = readVehicle(s, design);
@@ -1333,10 +1335,11 @@ struct ScenarioDocument::Impl {
   World world;  // as loaded, whole (a sortie's scenario flies a part of it)
 };
 
-ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Override>& overrides)
+ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Override>& overrides,
+                                   const LoadOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  impl_->source = {path, overrides};
-  impl_->text = readYamlText(path);
+  impl_->source = {path, overrides, options};
+  impl_->text = readYamlText(path, options);
   YAML::Node root = parseYaml(path, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
   impl_->base = readScenario(root, impl_->source, nullptr, &impl_->world);
@@ -1345,7 +1348,7 @@ ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Ov
 ScenarioDocument::ScenarioDocument(const ScenarioDocument& document,
                                    const std::vector<Override>& overrides)
     : impl_(std::make_unique<Impl>()) {
-  impl_->source = {document.impl_->source.file, overrides};
+  impl_->source = {document.impl_->source.file, overrides, document.impl_->source.options};
   impl_->text = document.impl_->text;
   YAML::Node root = parseYaml(impl_->source.file, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
@@ -1433,12 +1436,13 @@ std::string ScenarioDocument::fragment(const std::vector<Override>& values) cons
   return std::string(emitter.c_str()) + "\n";
 }
 
-Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
-  return ScenarioDocument(path, overrides).base();
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides,
+                      const LoadOptions& options) {
+  return ScenarioDocument(path, overrides, options).base();
 }
 
-bool isWorldFile(const std::string& path) {
-  const YAML::Node root = loadYamlFile(path);
+bool isWorldFile(const std::string& path, const LoadOptions& options) {
+  const YAML::Node root = loadYamlFile(path, options);
   return root.IsMap() && root["world"].IsDefined() && !root["scenario"].IsDefined();
 }
 

@@ -73,7 +73,7 @@ std::shared_ptr<const TriangleMesh> surfaceOf(const VoxelShape& v,
 
 }  // namespace
 
-VoxelShape readVoxelFile(const std::string& path) {
+VoxelShape readVoxelFile(const std::string& path, const LoadOptions& options) {
   // A FIFO or a device would block or never end.
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -158,7 +158,7 @@ VoxelShape readVoxelFile(const std::string& path) {
     }
     const Eigen::Vector3i c(static_cast<int>(i), static_cast<int>(j), static_cast<int>(k));
     if (occupied.insert(key(c, v.size_cells)).second) v.cells.push_back(c);
-    if (!largeInputsAllowed() &&
+    if (!options.allow_large &&
         static_cast<std::int64_t>(v.cells.size()) > InputLimits::kMaxVoxelsPerFile) {
       fail("more than " + formatCount(InputLimits::kMaxVoxelsPerFile) +
            " occupied cells; at most that many per voxel file (--allow-large lifts this)");
@@ -195,7 +195,7 @@ VoxelShape readVoxelFile(const std::string& path) {
       }
     }
   }
-  if (!largeInputsAllowed() && 2 * faces > InputLimits::kMaxTrianglesPerMesh) {
+  if (!options.allow_large && 2 * faces > InputLimits::kMaxTrianglesPerMesh) {
     fail("the surface of the occupied cells is " + formatCount(2.0 * faces) +
          " triangles; at most " + formatCount(InputLimits::kMaxTrianglesPerMesh) +
          " per mesh (--allow-large lifts this)");

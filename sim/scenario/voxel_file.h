@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/world.h"
 
 namespace uavsim::sim {
@@ -19,6 +20,6 @@ class VoxelFileError : public std::runtime_error {
 // at least 1e-13 x max(1 m, the largest |coordinate| of the grid's corners): finer cells
 // lose their shape to rounding in double precision.
 // Also builds the boundary surface of the occupied cells. Throws VoxelFileError.
-VoxelShape readVoxelFile(const std::string& path);
+VoxelShape readVoxelFile(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace uavsim::sim

@@ -34,8 +34,9 @@ Eigen::Isometry3d poseFrom(const Eigen::Vector3d& p_W, const Eigen::Vector3d& rp
 // Meshes scaled per object, shared by objects with the same file and scale.
 class ScaledMeshes {
  public:
-  std::shared_ptr<const TriangleMesh> get(const std::string& path, const Eigen::Vector3d& scale) {
-    std::shared_ptr<const TriangleMesh> raw = loadMesh(path);
+  std::shared_ptr<const TriangleMesh> get(const std::string& path, const Eigen::Vector3d& scale,
+                                          const LoadOptions& options) {
+    std::shared_ptr<const TriangleMesh> raw = loadMesh(path, options);
     if (scale == Eigen::Vector3d::Ones()) return raw;
     auto& slot = scaled_[{path, {scale.x(), scale.y(), scale.z()}}];
     if (!slot) {
@@ -62,7 +63,7 @@ class WorldReader {
   // is 1e7 capsules): refuse what reaches beyond the bounds by more than the margin.
   void checkNearBounds(const MapReader& r, const YamlValue& at, const Eigen::AlignedBox3d& box_W,
                        const std::string& what) const {
-    if (largeInputsAllowed()) return;
+    if (source_.options.allow_large) return;
     const Eigen::Vector3d lo = world_.bounds.min_W.array() - margin_m_;
     const Eigen::Vector3d hi = world_.bounds.max_W.array() + margin_m_;
     const bool inside = box_W.min().allFinite() && box_W.max().allFinite() &&
@@ -131,7 +132,7 @@ class WorldReader {
       m.file = resolveRelative(source_.file, readString(source_, mv));
       m.scale = scale;
       try {
-        m.mesh = meshes_.get(m.file, scale);
+        m.mesh = meshes_.get(m.file, scale, source_.options);
       } catch (const MeshLoadError& e) {
         r.fail(mv, e.what());
       }
@@ -156,7 +157,7 @@ class WorldReader {
       const YamlValue fv = vr.required("file");
       const std::string file = resolveRelative(source_.file, readString(source_, fv));
       try {
-        VoxelShape vox = readVoxelFile(file);
+        VoxelShape vox = readVoxelFile(file, source_.options);
         if (scale.x() != 1.0) {
           vox.resolution_m *= scale.x();
           vox.origin_m *= scale.x();
@@ -227,8 +228,8 @@ class WorldReader {
                       "the lowest point of the conductor");
       const double segments = cat.segmentCount(kMaxCapsuleLength_m);
       capsules_ += segments;
-      if (!largeInputsAllowed() && !(segments <= InputLimits::kMaxCapsulesPerLine &&
-                                     capsules_ <= InputLimits::kMaxCapsulesPerWorld)) {
+      if (!source_.options.allow_large && !(segments <= InputLimits::kMaxCapsulesPerLine &&
+                                            capsules_ <= InputLimits::kMaxCapsulesPerWorld)) {
         const bool line = !(segments <= InputLimits::kMaxCapsulesPerLine);
         r.fail(r.value(l.sag_m > 0.0 ? "sag" : "to"),
                "the conductor needs " + formatCount(segments) + " capsules of " +
@@ -278,9 +279,9 @@ class WorldReader {
 
 }  // namespace
 
-World loadWorld(const std::string& path) {
-  const YamlSource source{path, {}};
-  const YAML::Node root = loadYamlFile(path);
+World loadWorld(const std::string& path, const LoadOptions& options) {
+  const YamlSource source{path, {}, options};
+  const YAML::Node root = loadYamlFile(path, options);
   const MapReader r(topSection(root, source, "world"), "world", source);
   World w;
   w.file = path;

@@ -153,7 +153,7 @@ std::string resolveRelative(const std::string& file, const std::string& relative
   return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
-std::string readYamlText(const std::string& path) {
+std::string readYamlText(const std::string& path, const LoadOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw LoadError(path, 0, 0, "file not found" + (ec ? " (" + ec.message() + ")" : ""));
@@ -163,7 +163,7 @@ std::string readYamlText(const std::string& path) {
   }
   // yaml-cpp keeps about 180 bytes a byte of text (3.9 GB for a 22 MB list of waypoints).
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (!ec && !largeInputsAllowed() && bytes > InputLimits::kMaxYamlFileBytes) {
+  if (!ec && !options.allow_large && bytes > InputLimits::kMaxYamlFileBytes) {
     throw LoadError(
         path, 0, 0,
         "the file is " + formatBytes(static_cast<double>(bytes)) + "; a YAML file may hold " +
@@ -262,7 +262,9 @@ YAML::Node parseYaml(const std::string& path, const std::string& text) {
   }
 }
 
-YAML::Node loadYamlFile(const std::string& path) { return parseYaml(path, readYamlText(path)); }
+YAML::Node loadYamlFile(const std::string& path, const LoadOptions& options) {
+  return parseYaml(path, readYamlText(path, options));
+}
 
 void applyOverrides(YAML::Node root, const std::string& section, const YamlSource& source) {
   if (source.overrides.empty() || !root.IsMap() || !root[section].IsMap()) return;

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/key_location.h"
 #include "sim/scenario/override.h"
 
@@ -22,15 +23,16 @@ namespace uavsim::sim {
 struct YamlSource {
   std::string file;
   std::vector<Override> overrides;
+  LoadOptions options;  // of the load, for the files it reads too
 };
 
 // A path written in `file`, resolved against that file's folder (absolute paths stay).
 std::string resolveRelative(const std::string& file, const std::string& relative);
 
 // Loads a YAML file; throws LoadError for a missing, unreadable or malformed file.
-YAML::Node loadYamlFile(const std::string& path);
+YAML::Node loadYamlFile(const std::string& path, const LoadOptions& options = {});
 // The same in two steps: the file's text, then the text parsed (errors name `path`).
-std::string readYamlText(const std::string& path);
+std::string readYamlText(const std::string& path, const LoadOptions& options = {});
 YAML::Node parseYaml(const std::string& path, const std::string& text);
 
 // The document's one top-level key, `section` (a scenario file's `scenario:`, a world file's

@@ -216,12 +216,12 @@ void Tuner::validate() {
   base_sets_.push_back(
       {"monte_carlo.runs", std::to_string(o_.runs), "--runs " + std::to_string(o_.runs)});
   {
-    const ScenarioDocument first(o_.scenario_path, base_sets_);
+    const ScenarioDocument first(o_.scenario_path, base_sets_, o_.load);
     seed_ = o_.seed ? *o_.seed : first.base().monte_carlo.seed;
   }
   base_sets_.push_back(
       {"monte_carlo.seed", std::to_string(seed_), "--seed " + std::to_string(seed_)});
-  document_ = std::make_unique<ScenarioDocument>(o_.scenario_path, base_sets_);
+  document_ = std::make_unique<ScenarioDocument>(o_.scenario_path, base_sets_, o_.load);
   const Scenario& base = document_->base();
   scenario_name_ = base.name;
   for (const TuneParameter& p : params_) {
@@ -335,6 +335,7 @@ KeptBatch Tuner::flyOrRead(const fs::path& folder, const std::vector<Override>& 
     BatchOptions b;
     b.scenario_path = o_.scenario_path;
     b.sets = sets;
+    b.load = o_.load;
     b.jobs = o_.jobs;
     b.out_dir = dir;
     b.overlay = false;  // candidates are numbers; their report needs no 3D view

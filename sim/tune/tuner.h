@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/override.h"
 
 namespace uavsim::sim {
@@ -28,6 +29,7 @@ struct TuneOptions {
   std::filesystem::path out_dir;
   // As BatchOptions::stop: no new run, no new candidate once it is non-zero.
   const std::atomic<int>* stop = nullptr;
+  LoadOptions load;  // of the scenario's loads (--allow-large)
 };
 
 // One candidate as it finished, for a progress display.
