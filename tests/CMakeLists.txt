@@ -26,7 +26,7 @@ endfunction()
 uavsim_test_suite(control_tests control control uavsim_control)
 uavsim_test_suite(planning_tests planning planning uavsim_planning)
 # sim/ mirrored: one suite per room, all labelled sim.
-uavsim_test_suite(sim_base_tests sim/base sim uavsim_base)
+uavsim_test_suite(sim_base_tests sim/base sim uavsim_base Eigen3::Eigen)
 uavsim_test_suite(sim_sensors_tests sim/sensors sim uavsim_sensors)
 uavsim_test_suite(sim_physics_tests sim/physics sim uavsim_physics)
 uavsim_test_suite(sim_scenario_tests sim/scenario sim uavsim_scenario)
