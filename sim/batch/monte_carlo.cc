@@ -160,8 +160,9 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
   return objects;
 }
 
-MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets)
-    : document_(path, sets),
+MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Override>& sets,
+                                   const LoadOptions& options)
+    : document_(path, sets, options),
       base_(document_.base()),
       world_(std::make_shared<const WorldModel>(base_.world)) {
   resolveMissionGeometry(base_, world_->clearance());

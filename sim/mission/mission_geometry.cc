@@ -280,14 +280,16 @@ void resolveMissionGeometry(Scenario& sc) {
   resolveMissionGeometry(sc, geometry);
 }
 
-Scenario loadMission(const std::string& path, const std::vector<Override>& overrides) {
-  Scenario sc = loadScenario(path, overrides);
+Scenario loadMission(const std::string& path, const std::vector<Override>& overrides,
+                     const LoadOptions& options) {
+  Scenario sc = loadScenario(path, overrides, options);
   resolveMissionGeometry(sc);
   return sc;
 }
 
-CompiledMission compileMission(const std::string& path, const std::vector<Override>& overrides) {
-  return compileMission(loadScenario(path, overrides));
+CompiledMission compileMission(const std::string& path, const std::vector<Override>& overrides,
+                               const LoadOptions& options) {
+  return compileMission(loadScenario(path, overrides, options));
 }
 
 CompiledMission compileMission(Scenario scenario) {

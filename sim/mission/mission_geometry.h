@@ -20,7 +20,8 @@ void resolveMissionGeometry(Scenario& scenario, const ClearanceMonitor::Geometry
 void resolveMissionGeometry(Scenario& scenario);
 
 // loadScenario() and resolveMissionGeometry(): a scenario ready to fly.
-Scenario loadMission(const std::string& path, const std::vector<Override>& overrides = {});
+Scenario loadMission(const std::string& path, const std::vector<Override>& overrides = {},
+                     const LoadOptions& options = {});
 
 // A scenario ready to fly with the model of its world, whose clearance geometry resolved the
 // mission: what one process builds of a world once (planning, the flight and its stages read
@@ -30,7 +31,8 @@ struct CompiledMission {
   std::shared_ptr<const WorldModel> world;
 };
 CompiledMission compileMission(const std::string& path,
-                               const std::vector<Override>& overrides = {});
+                               const std::vector<Override>& overrides = {},
+                               const LoadOptions& options = {});
 // The same for a scenario already loaded.
 CompiledMission compileMission(Scenario scenario);
 

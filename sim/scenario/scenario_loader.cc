@@ -12,6 +12,7 @@
 #include "control/cascade_gains.h"
 #include "control/ekf_estimator.h"
 #include "control/gravity.h"
+#include "control/require.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/line_stretch.h"
@@ -31,15 +32,43 @@ std::string fmt(const Eigen::Vector3d& v) {
   return out.str();
 }
 
+// A loop's gains and limits, checked by control::validate() (readController relocates its
+// error): >= 0, 0 switching the term off (an integral limit of 0, as the cascade preset's attitude
+// loop has, is no integral).
 void readLoop(const MapReader& parent, std::string_view key, control::LoopGains& gains) {
   const MapReader r = parent.map(key);
-  gains.kp = r.vec3("kp", gains.kp, Bound::nonNegative());
-  gains.ki = r.vec3("ki", gains.ki, Bound::nonNegative());
-  gains.kd = r.vec3("kd", gains.kd, Bound::nonNegative());
-  gains.integral_limit = r.vec3("integral_limit", gains.integral_limit, Bound::positive());
-  gains.output_limit = r.vec3("output_limit", gains.output_limit, Bound::positive());
-  gains.derivative_cutoff_hz =
-      r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz, Bound::positive());
+  const Bound gain = Bound::nonNegative().checkedByLibrary();
+  gains.kp = r.vec3("kp", gains.kp, gain);
+  gains.ki = r.vec3("ki", gains.ki, gain);
+  gains.kd = r.vec3("kd", gains.kd, gain);
+  gains.integral_limit = r.vec3("integral_limit", gains.integral_limit, gain);
+  gains.output_limit = r.vec3("output_limit", gains.output_limit, gain);
+  gains.derivative_cutoff_hz = r.number("derivative_cutoff_hz", gains.derivative_cutoff_hz,
+                                        Bound::positive().checkedByLibrary());
+}
+
+// A value its library refuses (control::InvalidValue, sim::InvalidValue), relocated to the key
+// below `r` that set it: the library's name for it ("attitude.integral_limit[0]") is the dotted
+// key path below `r`, with an element's index at the end. A name that is no key of the file (a
+// preset's value, or a field the file spells otherwise) is reported at `r`'s map.
+template <class Error>
+[[noreturn]] void relocate(const MapReader& r, const Error& e, std::string_view name) {
+  const std::string what = "expected " + e.expected() + ", got " + e.value();
+  const std::size_t dot = name.find('.');
+  const std::string_view head = name.substr(0, std::min(dot, name.find('[')));
+  if (dot != std::string_view::npos && r.has(head) && r.value(head).node.IsMap()) {
+    relocate(r.map(head), e, name.substr(dot + 1));
+  }
+  if (dot == std::string_view::npos && r.has(head)) {
+    const YamlValue at = r.value(head);
+    const std::string_view index = name.substr(head.size());  // "[i]" or nothing
+    if (at.node.IsSequence() && index.size() > 2) {
+      const std::string i(index.substr(1, index.size() - 2));
+      r.fail({at.node[std::stoul(i)], at.path + "." + i}, what);
+    }
+    r.fail(at, what);
+  }
+  r.fail({r.node(), r.path()}, std::string(name) + ": " + what);
 }
 
 // vehicle.aero: the model and the rotor-aerodynamic coefficients (docs/vehicle.md).
@@ -177,10 +206,12 @@ constexpr std::string_view kPresetFileBatteryKeys[] = {"cells", "capacity_mah",
 // `vehicle:` map, read with the scenario's vehicle keys, either over a named preset it names
 // or giving every parameter.
 VehicleParams readPresetFile(const MapReader& scenario_vehicle, const std::string& preset) {
-  YamlSource source{resolveRelative(scenario_vehicle.source().file, preset), {}};
+  YamlSource source{resolveRelative(scenario_vehicle.source().file, preset),
+                    {},
+                    scenario_vehicle.source().options};
   YAML::Node root;
   try {
-    root = loadYamlFile(source.file);
+    root = loadYamlFile(source.file, source.options);
   } catch (const LoadError& e) {
     scenario_vehicle.fail(scenario_vehicle.value("preset"),
                           "cannot read the vehicle preset file: " + std::string(e.what()));
@@ -393,7 +424,7 @@ PlannerParams readPlanner(const MapReader& s) {
   p.astar.connectivity = static_cast<planning::Connectivity>(connectivity);
   // The search's cost is bounded like the grid's: a goal sealed off would be searched for
   // through every reachable cell (minutes and gigabytes at 2^27 cells).
-  p.astar.max_expansions = largeInputsAllowed() ? 0 : InputLimits::kMaxAStarExpansions;
+  p.astar.max_expansions = s.source().options.allow_large ? 0 : InputLimits::kMaxAStarExpansions;
   p.astar.heuristic = a.choice<planning::Heuristic>(
       "heuristic", p.astar.heuristic,
       {{"octile", planning::Heuristic::kOctile}, {"euclidean", planning::Heuristic::kEuclidean}});
@@ -446,7 +477,7 @@ YamlValue child(const YamlValue& parent, const std::string& key) {
 // The planner's cost, known from the world's bounds before any grid is allocated.
 void checkPlannerCost(const MapReader& s, const Scenario& sc) {
   // --allow-large lifts every limit but the grid's 32-bit indices (kMaxLazyGridCells).
-  const bool allow_large = largeInputsAllowed();
+  const bool allow_large = s.source().options.allow_large;
   const YamlValue planner = s.value("planner");
   if (sc.planner.type != PlannerType::kStraight) {
     const Eigen::Vector3d extent_m = sc.world.bounds.max_W - sc.world.bounds.min_W;
@@ -630,6 +661,11 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
                                       {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
   terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
+  try {
+    control::validate(c.gains);
+  } catch (const control::InvalidValue& e) {
+    relocate(r, e, e.name());
+  }
   if (r.has("indi") && c.preset != ControllerPreset::kIndi) {
     r.fail(r.value("indi"), "controller.indi applies only with controller.preset: indi");
   }
@@ -659,6 +695,16 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   mp.max_horizontal_accel_mps2 =
       std::min(mp.max_horizontal_accel_mps2,
                control::kStandardGravity_mps2 * std::tan(c.gains.max_tilt_rad));
+  try {
+    c.indi.validate();
+  } catch (const control::InvalidValue& e) {
+    relocate(indi, e, e.name());
+  }
+  try {
+    mp.validate();
+  } catch (const control::InvalidValue& e) {
+    relocate(m, e, e.name());
+  }
   return c;
 }
 
@@ -924,7 +970,7 @@ SimParams readSim(const MapReader& s) {
   p.save_map = r.boolean("save_map", p.save_map);
   // A flight keeps every logged row (the report and the outputs are written from them), and a
   // detail log a row per physics step: both are estimated here, before a step is flown.
-  if (!largeInputsAllowed()) {
+  if (!r.source().options.allow_large) {
     const double steps = std::ceil(p.max_time_s * p.physics_hz);
     const double rows = std::ceil(p.max_time_s * p.log_hz) +
                         (p.detail_log ? std::ceil(p.max_time_s * detail_hz) : 0.0);
@@ -979,7 +1025,7 @@ YamlValue deepest(YamlValue at, std::initializer_list<const char*> keys) {
 // (each cast into the world and the online map) and the moving obstacles (each moved and
 // checked every step).
 void checkFlightCost(const MapReader& s, const Scenario& sc) {
-  if (largeInputsAllowed()) return;
+  if (s.source().options.allow_large) return;
   const SimParams& sim = sc.sim;
   if (const auto& range = sc.disturbances.sensors.range) {
     const double beams = static_cast<double>(range->beamCount()) * range->rate_hz * sim.max_time_s;
@@ -1060,7 +1106,7 @@ RandomObstacles readRandomObstacles(const MapReader& mc, const World& world) {
     m.file = resolveRelative(mc.source().file, readString(mc.source(), mv));
     m.scale = r.vec3("scale", m.scale, Bound::positive());
     try {
-      m.mesh = loadMesh(m.file);
+      m.mesh = loadMesh(m.file, mc.source().options);
     } catch (const MeshLoadError& e) {
       r.fail(mv, e.what());
     }
@@ -1242,7 +1288,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
     if (!std::filesystem::is_regular_file(status)) {
       failAt(source, world_value, "world file '" + world_path + "' is not a regular file");
     }
-    sc.world = loadWorld(world_path);  // its errors name the world file
+    sc.world = loadWorld(world_path, source.options);  // its errors name the world file
   }
   VehicleParams design;
   sc.vehicle = readVehicle(s, design);
@@ -1282,10 +1328,11 @@ struct ScenarioDocument::Impl {
   World world;  // as loaded, whole (a sortie's scenario flies a part of it)
 };
 
-ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Override>& overrides)
+ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Override>& overrides,
+                                   const LoadOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  impl_->source = {path, overrides};
-  impl_->text = readYamlText(path);
+  impl_->source = {path, overrides, options};
+  impl_->text = readYamlText(path, options);
   YAML::Node root = parseYaml(path, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
   impl_->base = readScenario(root, impl_->source, nullptr, &impl_->world);
@@ -1294,7 +1341,7 @@ ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Ov
 ScenarioDocument::ScenarioDocument(const ScenarioDocument& document,
                                    const std::vector<Override>& overrides)
     : impl_(std::make_unique<Impl>()) {
-  impl_->source = {document.impl_->source.file, overrides};
+  impl_->source = {document.impl_->source.file, overrides, document.impl_->source.options};
   impl_->text = document.impl_->text;
   YAML::Node root = parseYaml(impl_->source.file, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
@@ -1382,12 +1429,13 @@ std::string ScenarioDocument::fragment(const std::vector<Override>& values) cons
   return std::string(emitter.c_str()) + "\n";
 }
 
-Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
-  return ScenarioDocument(path, overrides).base();
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides,
+                      const LoadOptions& options) {
+  return ScenarioDocument(path, overrides, options).base();
 }
 
-bool isWorldFile(const std::string& path) {
-  const YAML::Node root = loadYamlFile(path);
+bool isWorldFile(const std::string& path, const LoadOptions& options) {
+  const YAML::Node root = loadYamlFile(path, options);
   return root.IsMap() && root["world"].IsDefined() && !root["scenario"].IsDefined();
 }
 

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/key_location.h"
 #include "sim/scenario/override.h"
 
@@ -22,15 +23,16 @@ namespace uavsim::sim {
 struct YamlSource {
   std::string file;
   std::vector<Override> overrides;
+  LoadOptions options;  // of the load, for the files it reads too
 };
 
 // A path written in `file`, resolved against that file's folder (absolute paths stay).
 std::string resolveRelative(const std::string& file, const std::string& relative);
 
 // Loads a YAML file; throws LoadError for a missing, unreadable or malformed file.
-YAML::Node loadYamlFile(const std::string& path);
+YAML::Node loadYamlFile(const std::string& path, const LoadOptions& options = {});
 // The same in two steps: the file's text, then the text parsed (errors name `path`).
-std::string readYamlText(const std::string& path);
+std::string readYamlText(const std::string& path, const LoadOptions& options = {});
 YAML::Node parseYaml(const std::string& path, const std::string& text);
 
 // The document's one top-level key, `section` (a scenario file's `scenario:`, a world file's
@@ -49,11 +51,19 @@ struct Bound {
   bool lo_open = false;
   bool hi_open = false;
   std::string words = "a finite number";
+  // The value's library checks the range (the loader relocates its InvalidValue to the key); the
+  // reader checks only that it is a finite number, and records the range for the key reference.
+  bool library_checks = false;
 
   static Bound any() { return {}; }
   static Bound positive() { return {0.0, 1e300, true, false, "a positive number"}; }
   static Bound nonNegative() { return {0.0, 1e300, false, false, "a number >= 0"}; }
   static Bound closed(double lo, double hi);
+  Bound checkedByLibrary() const {
+    Bound b = *this;
+    b.library_checks = true;
+    return b;
+  }
   bool contains(double value) const;
 };
 
