@@ -144,7 +144,6 @@ JumpPointSearch::JumpPointSearch(const BrickGrid& grid, const AStarOptions& opti
   if (options.heuristic == Heuristic::kZero) heuristic_weight_ = {0, 0, 0};
   euclidean_ = options.heuristic == Heuristic::kEuclidean;
   forced_cache_.assign(size_t{1} << kForcedCacheBits, 0);
-  slots_.assign(size_t{1} << 10, 0);
   for (int a = 0; a < 3; ++a) bricks_size_[a] = (grid.size()[a] + 7) >> 3;
   seen_table_ = zeroedArray<uint32_t>(
       static_cast<size_t>(int64_t{bricks_size_.x()} * bricks_size_.y() * bricks_size_.z()));
@@ -177,34 +176,29 @@ uint32_t JumpPointSearch::forced(int move, uint32_t free) {
   return result;
 }
 
-size_t JumpPointSearch::slotOf(int32_t cell) const {
-  return static_cast<size_t>((static_cast<uint64_t>(cell) * 0x9E3779B97F4A7C15ull) >> slot_shift_);
+int32_t JumpPointSearch::newNode(int32_t cell, uint64_t seen) {
+  const int32_t id = static_cast<int32_t>(nodes_.size());
+  nodes_.push_back(Node{0, seen, cell, -1, 0, 0, 0, false});
+  return id;
 }
 
 int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, bool* inserted) {
-  const int32_t key = static_cast<int32_t>(grid_.geometry().flatIndex(cell));
-  const uint64_t tag = static_cast<uint64_t>(static_cast<uint32_t>(key) + 1) << 32;
-  const size_t mask = slots_.size() - 1;
-  size_t i = slotOf(key);
-  for (; slots_[i] != 0; i = (i + 1) & mask) {
-    if ((slots_[i] & ~uint64_t{0xFFFFFFFF}) == tag) {
-      *inserted = false;
-      return static_cast<int32_t>(slots_[i] & 0xFFFFFFFF);
+  *inserted = false;
+  if (cell == goal_) {  // a probe reaches the goal without a record there
+    if (goal_node_ < 0) {
+      goal_node_ = newNode(goal_cell_, kNone);
+      *inserted = true;
     }
+    return goal_node_;
   }
+  const int32_t flat = static_cast<int32_t>(grid_.geometry().flatIndex(cell));
+  if (flat == nodes_[0].cell) return 0;  // the start, whose word stays a cost
+  // Any other cell enters the open list from a jump, which left its word.
+  uint64_t& word = seen(cell);
+  if (word & kNodeTag) return static_cast<int32_t>(word >> 8);
   *inserted = true;
-  const int32_t id = static_cast<int32_t>(nodes_.size());
-  nodes_.push_back(Node{0, key, -1, 0, 0, 0, false});
-  slots_[i] = tag | static_cast<uint32_t>(id);
-  if (nodes_.size() * 2 > slots_.size()) {  // at most half full
-    slots_.assign(slots_.size() * 2, 0);
-    --slot_shift_;
-    for (size_t n = 0; n < nodes_.size(); ++n) {
-      size_t j = slotOf(nodes_[n].cell);
-      while (slots_[j] != 0) j = (j + 1) & (slots_.size() - 1);
-      slots_[j] = (static_cast<uint64_t>(static_cast<uint32_t>(nodes_[n].cell) + 1) << 32) | n;
-    }
-  }
+  const int32_t id = newNode(flat, word & ~kProbed);
+  word = (static_cast<uint64_t>(id) << 8) | kNodeTag | (word & kProbed);
   return id;
 }
 
@@ -303,16 +297,14 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
     free = neighbourhood(cursor, y);
     // Reached before at a lower cost, or at this cost by this move: so is everything this jump
     // would reach from here.
-    {
-      uint64_t& best = seen_pool_[cursor.seen_base + seenOffset(y)];
-      if (g < kNotSeen) {
-        const uint64_t best_g = best >> 8;
-        const uint64_t g_u = static_cast<uint64_t>(g);
-        if (g_u > best_g || (g_u == best_g && ((best >> 2) & 31) == static_cast<uint64_t>(move))) {
-          return false;
-        }
-        if (g_u < best_g) best = (g_u << 8) | (static_cast<uint64_t>(move) << 2) | (best & kProbed);
+    if (g < kNotSeen) {
+      uint64_t& best = this->best(cursor.seen[seenOffset(y)]);
+      const uint64_t best_g = best >> 8;
+      const uint64_t g_u = static_cast<uint64_t>(g);
+      if (g_u > best_g || (g_u == best_g && ((best >> 2) & 31) == static_cast<uint64_t>(move))) {
+        return false;
       }
+      if (g_u < best_g) best = (g_u << 8) | (static_cast<uint64_t>(move) << 2) | (best & kProbed);
     }
     const int64_t f = g + heuristic(y);
     if (y.x() == goal_.x() && y.y() == goal_.y() && y.z() == goal_.z()) {
@@ -347,7 +339,7 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
   BrickCursor cursor;
   while (y != goal_) {
     enter(cursor, y);
-    uint64_t& here = seen_pool_[cursor.seen_base + seenOffset(y)];
+    uint64_t& here = cursor.seen[seenOffset(y)];
     if (here & kProbed) break;
     here |= kProbed;
     const Eigen::Vector3i step = (goal_ - y).cwiseSign();
@@ -419,28 +411,22 @@ void JumpPointSearch::expand(int32_t id) {
 
 void JumpPointSearch::newSeenBrick(uint32_t& entry, int64_t brick) {
   const size_t slot = seen_bricks_.size();
+  if (slot == seen_capacity_) {  // the next page, twice the last
+    const size_t bricks = kSeenPageBricks << seen_pages_.size();
+    const size_t records = bricks * 512;
+    seen_pages_.emplace_back(HugePageAllocator<uint64_t>().allocate(records), PageDeleter{records});
+    seen_capacity_ += bricks;
+  }
   seen_bricks_.push_back(brick);
-  if (seen_pool_.size() < (slot + 1) * 512) seen_pool_.resize((slot + 1) * 512);
-  std::fill_n(seen_pool_.begin() + static_cast<std::ptrdiff_t>(slot * 512), 512, kNone);
+  std::fill_n(seenRecords(slot), 512, kNone);
   entry = static_cast<uint32_t>(slot + 1);
 }
 
 void JumpPointSearch::resetQuery() {
   for (int64_t b : seen_bricks_) seen_table_[static_cast<size_t>(b)] = 0;
   seen_bricks_.clear();
-  if (slots_.size() > (size_t{1} << 12)) {  // back to a small table: fewer misses next query
-    slots_.assign(size_t{1} << 10, 0);
-    slot_shift_ = 64 - 10;
-  } else {
-    for (const Node& n : nodes_) {
-      size_t i = slotOf(n.cell);
-      while (slots_[i] != 0) {
-        slots_[i] = 0;
-        i = (i + 1) & (slots_.size() - 1);
-      }
-    }
-  }
   nodes_.clear();
+  goal_node_ = -1;
   heap_.clear();
 }
 
@@ -479,8 +465,7 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
   goal_cell_ = static_cast<int32_t>(geometry.flatIndex(goal));
   bound_ = std::numeric_limits<int64_t>::max();
   scanned_ = 0;
-  bool inserted = false;
-  const int32_t start_id = nodeOf(start, &inserted);
+  const int32_t start_id = newNode(static_cast<int32_t>(geometry.flatIndex(start)), kNone);
   nodes_[static_cast<size_t>(start_id)].moves = kStartBit;
   f_start_ = heuristic(start);
   push({f_start_, 0, start_id});

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -51,8 +53,9 @@ namespace uavsim::planning {
 // than AStar's of the same cost. nodes_expanded counts the cells taken off the open list
 // (jump points), cells_scanned the cells its jumps and walks stepped through.
 //
-// Memory: 8 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, reused across queries), a
-// record per cell that entered the open list, and what the grid computes where the jumps go.
+// Memory: 8 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, in pages reused across
+// queries), a record per cell that entered the open list (found from the cell's 8 bytes, no
+// hash), and what the grid computes where the jumps go.
 // plan() mutates that memory: one per thread.
 class JumpPointSearch {
  public:
@@ -87,6 +90,7 @@ class JumpPointSearch {
  private:
   struct Node {
     int64_t g;
+    uint64_t seen;      // the cell's record (see seen()), kept here while the cell has a node
     int32_t cell;       // flat index
     int32_t parent;     // node the jump to this one started from; -1 for the start
     uint32_t moves;     // bits 0-25: moves it was reached by at cost g; kStartBit for the start
@@ -131,25 +135,39 @@ class JumpPointSearch {
              uint32_t jumped);
   // The node of a cell, added when it has none yet.
   int32_t nodeOf(const Eigen::Vector3i& cell, bool* inserted);
-  size_t slotOf(int32_t cell) const;
+  int32_t newNode(int32_t cell, uint64_t seen);
   void push(const Entry& entry);
   Entry pop();
   void resetQuery();
-  // The least cost at which a jump reached the cell this query (int64 max: none yet).
   // What a jump left in a cell this query, one word: the least cost it was reached at (bits
   // 8-63), the move it was first reached by at that cost (bits 2-6), kProbed. kNone: not reached.
+  // Once the cell has a node (but the start's and the goal's), the word is its node's index (bits
+  // 8-39) with kNodeTag and kProbed, and that word, kProbed aside, is in the node's `seen`.
   static constexpr uint64_t kProbed = 1;  // probe() went on from here and was blocked
-  static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed;
+  static constexpr uint64_t kNodeTag = uint64_t{1} << 7;
+  static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed & ~kNodeTag;
   static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
-  uint64_t& seen(const Eigen::Vector3i& c) {
-    return seen_pool_[seenBase(grid_.brickIndex(c)) + seenOffset(c)];
+  uint64_t& seen(const Eigen::Vector3i& c) { return seenBase(grid_.brickIndex(c))[seenOffset(c)]; }
+  // The least cost and move of a cell's word: the word itself or its node's.
+  uint64_t& best(uint64_t& word) {
+    return (word & kNodeTag) ? nodes_[static_cast<size_t>(word >> 8)].seen : word;
   }
-  // Where the records of a brick (BrickGrid::brickIndex: the same bricks) start in seen_pool_,
-  // the brick added when it has none yet; and a cell's place in them.
-  size_t seenBase(int64_t brick) {
+  // The records of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
+  // none yet; and a cell's place in them.
+  uint64_t* seenBase(int64_t brick) {
     uint32_t& entry = seen_table_[static_cast<size_t>(brick)];
     if (entry == 0) newSeenBrick(entry, brick);
-    return (entry - 1) * size_t{512};
+    return seenRecords(entry - 1);
+  }
+  // Page p of the records holds kSeenPageBricks << p bricks: a slot's page is its bit width,
+  // and pages never move, so nothing is copied as a query reaches more.
+  static constexpr int kSeenPageShift = 6;
+  static constexpr size_t kSeenPageBricks = size_t{1} << kSeenPageShift;
+  uint64_t* seenRecords(size_t slot) const {
+    const size_t q = (slot >> kSeenPageShift) + 1;
+    const int page = std::bit_width(q) - 1;
+    const size_t first = ((size_t{1} << page) - 1) << kSeenPageShift;
+    return seen_pages_[static_cast<size_t>(page)].get() + (slot - first) * 512;
   }
   static size_t seenOffset(const Eigen::Vector3i& c) {
     return static_cast<size_t>((c.x() & 7) | ((c.y() & 7) << 3) | ((c.z() & 7) << 6));
@@ -158,7 +176,7 @@ class JumpPointSearch {
   struct BrickCursor {
     Eigen::Vector3i brick{-1, -1, -1};
     const uint64_t* clear = nullptr;
-    size_t seen_base = 0;
+    uint64_t* seen = nullptr;
   };
   void enter(BrickCursor& k, const Eigen::Vector3i& c) {
     const Eigen::Vector3i b(c.x() >> 3, c.y() >> 3, c.z() >> 3);
@@ -166,7 +184,7 @@ class JumpPointSearch {
     k.brick = b;
     const int64_t i = grid_.brickIndex(c);
     k.clear = grid_.clearLayers(c, i);
-    k.seen_base = seenBase(i);
+    k.seen = seenBase(i);
   }
   // neighbourhood() of a cell inside the grid, in the cursor's brick.
   uint32_t neighbourhood(const BrickCursor& k, const Eigen::Vector3i& c) const {
@@ -181,19 +199,22 @@ class JumpPointSearch {
   int32_t goal_cell_ = 0;
   int64_t bound_ = 0;  // the goal's best cost so far (its f); nothing at or above it is pushed
   int64_t scanned_ = 0;
-  int64_t f_stop_ = 0;   // jumps of the node being expanded end where f goes above this
-  int64_t f_start_ = 0;  // the start's f: the least cost the goal could have
-  // cell -> node, open addressing: (cell + 1) << 32 | node index, 0 empty.
-  std::vector<uint64_t, HugePageAllocator<uint64_t>> slots_;
-  int slot_shift_ = 64 - 10;
+  int64_t f_stop_ = 0;      // jumps of the node being expanded end where f goes above this
+  int64_t f_start_ = 0;     // the start's f: the least cost the goal could have
+  int32_t goal_node_ = -1;  // the start is node 0
   std::vector<Node, HugePageAllocator<Node>> nodes_;
   std::vector<Entry, HugePageAllocator<Entry>> heap_;
   std::vector<uint64_t> forced_cache_;  // (move << 27 | neighbourhood) << 32 | forced moves
-  // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in seen_pool_ (0: not reached this
+  // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in the pages (0: not reached this
   // query); the slots of the bricks reached, released after each query.
   Eigen::Vector3i bricks_size_;
   ZeroedArray<uint32_t> seen_table_;
-  std::vector<uint64_t, HugePageAllocator<uint64_t>> seen_pool_;
+  struct PageDeleter {
+    size_t records = 0;
+    void operator()(uint64_t* p) const { HugePageAllocator<uint64_t>().deallocate(p, records); }
+  };
+  std::vector<std::unique_ptr<uint64_t[], PageDeleter>> seen_pages_;
+  size_t seen_capacity_ = 0;  // bricks the pages hold
   std::vector<int64_t> seen_bricks_;
   std::array<int64_t, 3> heuristic_weight_{};
   bool euclidean_ = false;
