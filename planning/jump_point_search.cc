@@ -298,13 +298,21 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
     // Reached before at a lower cost, or at this cost by this move: so is everything this jump
     // would reach from here.
     if (g < kNotSeen) {
-      uint64_t& best = this->best(cursor.seen[seenOffset(y)]);
-      const uint64_t best_g = best >> 8;
+      const size_t o = seenOffset(y);
       const uint64_t g_u = static_cast<uint64_t>(g);
-      if (g_u > best_g || (g_u == best_g && ((best >> 2) & 31) == static_cast<uint64_t>(move))) {
-        return false;
+      if (!hasWord(cursor.seen, o)) {  // reached first: written, not read
+        cursor.seen.bits[o >> 6] |= uint64_t{1} << (o & 63);
+        cursor.seen.words[o] = (g_u << 8) | (static_cast<uint64_t>(move) << 2);
+      } else {
+        uint64_t& best = this->best(cursor.seen.words[o]);
+        const uint64_t best_g = best >> 8;
+        if (g_u > best_g || (g_u == best_g && ((best >> 2) & 31) == static_cast<uint64_t>(move))) {
+          return false;
+        }
+        if (g_u < best_g) {
+          best = (g_u << 8) | (static_cast<uint64_t>(move) << 2) | (best & kProbed);
+        }
       }
-      if (g_u < best_g) best = (g_u << 8) | (static_cast<uint64_t>(move) << 2) | (best & kProbed);
     }
     const int64_t f = g + heuristic(y);
     if (y.x() == goal_.x() && y.y() == goal_.y() && y.z() == goal_.z()) {
@@ -339,7 +347,7 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
   BrickCursor cursor;
   while (y != goal_) {
     enter(cursor, y);
-    uint64_t& here = cursor.seen[seenOffset(y)];
+    uint64_t& here = wordOrNone(cursor.seen, seenOffset(y));
     if (here & kProbed) break;
     here |= kProbed;
     const Eigen::Vector3i step = (goal_ - y).cwiseSign();
@@ -412,13 +420,15 @@ void JumpPointSearch::expand(int32_t id) {
 void JumpPointSearch::newSeenBrick(uint32_t& entry, int64_t brick) {
   const size_t slot = seen_bricks_.size();
   if (slot == seen_capacity_) {  // the next page, twice the last
-    const size_t bricks = kSeenPageBricks << seen_pages_.size();
-    const size_t records = bricks * 512;
-    seen_pages_.emplace_back(HugePageAllocator<uint64_t>().allocate(records), PageDeleter{records});
+    const size_t bricks = kSeenPageBricks << seen_words_.size();
+    for (const auto& [pages, words] :
+         {std::pair{&seen_words_, bricks * 512}, std::pair{&seen_bits_, bricks * kSeenBits}}) {
+      pages->emplace_back(HugePageAllocator<uint64_t>().allocate(words), PageDeleter{words});
+    }
     seen_capacity_ += bricks;
   }
   seen_bricks_.push_back(brick);
-  std::fill_n(seenRecords(slot), 512, kNone);
+  std::fill_n(seenRecords(slot).bits, kSeenBits, 0);
   entry = static_cast<uint32_t>(slot + 1);
 }
 

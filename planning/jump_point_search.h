@@ -147,14 +147,34 @@ class JumpPointSearch {
   static constexpr uint64_t kNodeTag = uint64_t{1} << 7;
   static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed & ~kNodeTag;
   static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
-  uint64_t& seen(const Eigen::Vector3i& c) { return seenBase(grid_.brickIndex(c))[seenOffset(c)]; }
+  // A brick's records: 512 words, one a cell (seenOffset), and 8 words of bits (bit o: cell o has
+  // a word this query, layer z & 7 as BrickGrid's). A word is written once its bit is set, so a
+  // jump into a cell no jump reached reads one line of bits a brick, not a word a cell, and a new
+  // brick clears 64 bytes.
+  struct SeenBrick {
+    uint64_t* words;
+    uint64_t* bits;
+  };
+  static constexpr size_t kSeenBits = 8;
+  static bool hasWord(const SeenBrick& b, size_t o) { return (b.bits[o >> 6] >> (o & 63)) & 1; }
+  // The word of cell o, kNone when it had none.
+  static uint64_t& wordOrNone(const SeenBrick& b, size_t o) {
+    if (!hasWord(b, o)) {
+      b.bits[o >> 6] |= uint64_t{1} << (o & 63);
+      b.words[o] = kNone;
+    }
+    return b.words[o];
+  }
+  uint64_t& seen(const Eigen::Vector3i& c) {
+    return wordOrNone(seenBase(grid_.brickIndex(c)), seenOffset(c));
+  }
   // The least cost and move of a cell's word: the word itself or its node's.
   uint64_t& best(uint64_t& word) {
     return (word & kNodeTag) ? nodes_[static_cast<size_t>(word >> 8)].seen : word;
   }
-  // The records of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
-  // none yet; and a cell's place in them.
-  uint64_t* seenBase(int64_t brick) {
+  // The block of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
+  // none yet; and a cell's place in it.
+  SeenBrick seenBase(int64_t brick) {
     uint32_t& entry = seen_table_[static_cast<size_t>(brick)];
     if (entry == 0) newSeenBrick(entry, brick);
     return seenRecords(entry - 1);
@@ -163,11 +183,12 @@ class JumpPointSearch {
   // and pages never move, so nothing is copied as a query reaches more.
   static constexpr int kSeenPageShift = 6;
   static constexpr size_t kSeenPageBricks = size_t{1} << kSeenPageShift;
-  uint64_t* seenRecords(size_t slot) const {
+  SeenBrick seenRecords(size_t slot) const {
     const size_t q = (slot >> kSeenPageShift) + 1;
     const int page = std::bit_width(q) - 1;
-    const size_t first = ((size_t{1} << page) - 1) << kSeenPageShift;
-    return seen_pages_[static_cast<size_t>(page)].get() + (slot - first) * 512;
+    const size_t i = slot - (((size_t{1} << page) - 1) << kSeenPageShift);
+    const size_t p = static_cast<size_t>(page);
+    return {seen_words_[p].get() + i * 512, seen_bits_[p].get() + i * kSeenBits};
   }
   static size_t seenOffset(const Eigen::Vector3i& c) {
     return static_cast<size_t>((c.x() & 7) | ((c.y() & 7) << 3) | ((c.z() & 7) << 6));
@@ -176,7 +197,7 @@ class JumpPointSearch {
   struct BrickCursor {
     Eigen::Vector3i brick{-1, -1, -1};
     const uint64_t* clear = nullptr;
-    uint64_t* seen = nullptr;
+    SeenBrick seen{nullptr, nullptr};
   };
   void enter(BrickCursor& k, const Eigen::Vector3i& c) {
     const Eigen::Vector3i b(c.x() >> 3, c.y() >> 3, c.z() >> 3);
@@ -210,10 +231,11 @@ class JumpPointSearch {
   Eigen::Vector3i bricks_size_;
   ZeroedArray<uint32_t> seen_table_;
   struct PageDeleter {
-    size_t records = 0;
-    void operator()(uint64_t* p) const { HugePageAllocator<uint64_t>().deallocate(p, records); }
+    size_t words = 0;
+    void operator()(uint64_t* p) const { HugePageAllocator<uint64_t>().deallocate(p, words); }
   };
-  std::vector<std::unique_ptr<uint64_t[], PageDeleter>> seen_pages_;
+  using Page = std::unique_ptr<uint64_t[], PageDeleter>;
+  std::vector<Page> seen_words_, seen_bits_;
   size_t seen_capacity_ = 0;  // bricks the pages hold
   std::vector<int64_t> seen_bricks_;
   std::array<int64_t, 3> heuristic_weight_{};
