@@ -178,11 +178,13 @@ uint32_t JumpPointSearch::forced(int move, uint32_t free) {
 
 int32_t JumpPointSearch::newNode(int32_t cell, uint64_t seen) {
   const int32_t id = static_cast<int32_t>(nodes_.size());
-  nodes_.push_back(Node{0, seen, cell, -1, 0, 0, 0, false});
+  nodes_.push_back(Node{0, cell, -1, 0, 0, 0, false});
+  node_seen_.push_back(seen);
   return id;
 }
 
-int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, bool* inserted) {
+int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, const SeenBrick& records,
+                                bool* inserted) {
   *inserted = false;
   if (cell == goal_) {  // a probe reaches the goal without a record there
     if (goal_node_ < 0) {
@@ -191,13 +193,12 @@ int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, bool* inserted) {
     }
     return goal_node_;
   }
-  const int32_t flat = static_cast<int32_t>(grid_.geometry().flatIndex(cell));
-  if (flat == nodes_[0].cell) return 0;  // the start, whose word stays a cost
-  // Any other cell enters the open list from a jump, which left its word.
-  uint64_t& word = seen(cell);
+  if (cell == start_) return 0;  // its word stays a cost
+  uint64_t& word = wordOrNone(records, seenOffset(cell));
   if (word & kNodeTag) return static_cast<int32_t>(word >> 8);
   *inserted = true;
-  const int32_t id = newNode(flat, word & ~kProbed);
+  const int32_t id =
+      newNode(static_cast<int32_t>(grid_.geometry().flatIndex(cell)), word & ~kProbed);
   word = (static_cast<uint64_t>(id) << 8) | kNodeTag | (word & kProbed);
   return id;
 }
@@ -254,9 +255,9 @@ JumpPointSearch::Entry JumpPointSearch::pop() {
 }
 
 void JumpPointSearch::reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, int move,
-                            int32_t parent, uint32_t jumped) {
+                            int32_t parent, uint32_t jumped, const SeenBrick& records) {
   bool inserted = false;
-  const int32_t id = nodeOf(cell, &inserted);
+  const int32_t id = nodeOf(cell, records, &inserted);
   Node& v = nodes_[static_cast<size_t>(id)];
   const uint32_t bit = 1u << move;
   if (inserted || g < v.g) {  // an entry with a larger g left in the heap is skipped
@@ -316,16 +317,16 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
     }
     const int64_t f = g + heuristic(y);
     if (y.x() == goal_.x() && y.y() == goal_.y() && y.z() == goal_.z()) {
-      reach(y, g, f, move, parent, 0);
+      reach(y, g, f, move, parent, 0, cursor.seen);
       return true;
     }
     if (f >= bound_) return false;  // nothing from here on can beat the goal's cost
     if (free != kAllFree && forced(move, free) != 0) {
-      reach(y, g, f, move, parent, 0);
+      reach(y, g, f, move, parent, 0, cursor.seen);
       return true;
     }
     if (n >= limit || f > f_stop_) {
-      reach(y, g, f, move, parent, 0);
+      reach(y, g, f, move, parent, 0, cursor.seen);
       return false;
     }
     bool found = false;
@@ -333,7 +334,7 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
     if (found) {
       // As in JPS, a jump whose inner jumps found a jump point stops there: its cell goes to the
       // open list, with those inner jumps done.
-      reach(y, g, f, move, parent, t.natural[move] & ~bit);
+      reach(y, g, f, move, parent, t.natural[move] & ~bit, cursor.seen);
       return true;
     }
   }
@@ -356,9 +357,13 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
     y += step;
     g += kStepCost[t.order[move]];
     ++scanned_;
-    free = neighbourhood(y);  // no record yet: the goal's brick gets none from a probe
+    // No record yet (the goal's brick gets none from a probe): the cursor's bits while in its
+    // brick.
+    const bool same_brick = (y.x() >> 3) == cursor.brick.x() && (y.y() >> 3) == cursor.brick.y() &&
+                            (y.z() >> 3) == cursor.brick.z();
+    free = same_brick ? neighbourhood(cursor, y) : neighbourhood(y);
   }
-  if (y == goal_ && g < bound_) reach(y, g, g, move, parent, 0);
+  if (y == goal_ && g < bound_) reach(y, g, g, move, parent, 0, SeenBrick{nullptr, nullptr});
 }
 
 void JumpPointSearch::evenSteps(const Eigen::Vector3i& offset,
@@ -436,6 +441,7 @@ void JumpPointSearch::resetQuery() {
   for (int64_t b : seen_bricks_) seen_table_[static_cast<size_t>(b)] = 0;
   seen_bricks_.clear();
   nodes_.clear();
+  node_seen_.clear();
   goal_node_ = -1;
   heap_.clear();
 }
@@ -472,6 +478,7 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
     return finish(PlannerStatus::kFound);
   }
   goal_ = goal;
+  start_ = start;
   goal_cell_ = static_cast<int32_t>(geometry.flatIndex(goal));
   bound_ = std::numeric_limits<int64_t>::max();
   scanned_ = 0;

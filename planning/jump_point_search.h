@@ -88,9 +88,13 @@ class JumpPointSearch {
   static constexpr int64_t kBudgetScansPerExpansion = 64;
 
  private:
+  // A brick's records (see seen()).
+  struct SeenBrick {
+    uint64_t* words;
+    uint64_t* bits;
+  };
   struct Node {
     int64_t g;
-    uint64_t seen;      // the cell's record (see seen()), kept here while the cell has a node
     int32_t cell;       // flat index
     int32_t parent;     // node the jump to this one started from; -1 for the start
     uint32_t moves;     // bits 0-25: moves it was reached by at cost g; kStartBit for the start
@@ -130,11 +134,11 @@ class JumpPointSearch {
     return grid_.isClear(c) ? (1u << 27) - 1 : grid_.freeNeighbourhood(c);
   }
   // The cell entered the open list at cost g by `move` from the jump of `parent`, with the moves
-  // `jumped` from it already done.
+  // `jumped` from it already done. `records`: the cell's brick's (unused for the goal).
   void reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, int move, int32_t parent,
-             uint32_t jumped);
+             uint32_t jumped, const SeenBrick& records);
   // The node of a cell, added when it has none yet.
-  int32_t nodeOf(const Eigen::Vector3i& cell, bool* inserted);
+  int32_t nodeOf(const Eigen::Vector3i& cell, const SeenBrick& records, bool* inserted);
   int32_t newNode(int32_t cell, uint64_t seen);
   void push(const Entry& entry);
   Entry pop();
@@ -142,7 +146,8 @@ class JumpPointSearch {
   // What a jump left in a cell this query, one word: the least cost it was reached at (bits
   // 8-63), the move it was first reached by at that cost (bits 2-6), kProbed. kNone: not reached.
   // Once the cell has a node (but the start's and the goal's), the word is its node's index (bits
-  // 8-39) with kNodeTag and kProbed, and that word, kProbed aside, is in the node's `seen`.
+  // 8-39) with kNodeTag and kProbed, and that word, kProbed aside, is in node_seen_ (dense: a
+  // jump across nodes reads 8 bytes a node, not a node).
   static constexpr uint64_t kProbed = 1;  // probe() went on from here and was blocked
   static constexpr uint64_t kNodeTag = uint64_t{1} << 7;
   static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed & ~kNodeTag;
@@ -151,10 +156,6 @@ class JumpPointSearch {
   // a word this query, layer z & 7 as BrickGrid's). A word is written once its bit is set, so a
   // jump into a cell no jump reached reads one line of bits a brick, not a word a cell, and a new
   // brick clears 64 bytes.
-  struct SeenBrick {
-    uint64_t* words;
-    uint64_t* bits;
-  };
   static constexpr size_t kSeenBits = 8;
   static bool hasWord(const SeenBrick& b, size_t o) { return (b.bits[o >> 6] >> (o & 63)) & 1; }
   // The word of cell o, kNone when it had none.
@@ -170,7 +171,7 @@ class JumpPointSearch {
   }
   // The least cost and move of a cell's word: the word itself or its node's.
   uint64_t& best(uint64_t& word) {
-    return (word & kNodeTag) ? nodes_[static_cast<size_t>(word >> 8)].seen : word;
+    return (word & kNodeTag) ? node_seen_[static_cast<size_t>(word >> 8)] : word;
   }
   // The block of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
   // none yet; and a cell's place in it.
@@ -216,6 +217,7 @@ class JumpPointSearch {
 
   const BrickGrid& grid_;
   AStarOptions options_;
+  Eigen::Vector3i start_{0, 0, 0};
   Eigen::Vector3i goal_{0, 0, 0};
   int32_t goal_cell_ = 0;
   int64_t bound_ = 0;  // the goal's best cost so far (its f); nothing at or above it is pushed
@@ -224,6 +226,7 @@ class JumpPointSearch {
   int64_t f_start_ = 0;     // the start's f: the least cost the goal could have
   int32_t goal_node_ = -1;  // the start is node 0
   std::vector<Node, HugePageAllocator<Node>> nodes_;
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> node_seen_;
   std::vector<Entry, HugePageAllocator<Entry>> heap_;
   std::vector<uint64_t> forced_cache_;  // (move << 27 | neighbourhood) << 32 | forced moves
   // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in the pages (0: not reached this
