@@ -170,25 +170,6 @@ uint32_t BrickGrid::computeChunk(const Eigen::Vector3i& c) const {
   return wanted;
 }
 
-uint32_t BrickGrid::freeRow(int x, int y, int z) const {
-  const Eigen::Vector3i& n = geometry_.size();
-  if (y < 0 || y >= n.y() || z < 0 || z >= n.z()) return 0;
-  const int row = (y & 7) << 3;
-  const int i = x & 7;
-  const uint64_t here = ~brick({x, y, z}).blocked[z & 7] >> row;
-  if (i >= 1 && i <= 6) return static_cast<uint32_t>((here >> (i - 1)) & 7);
-  if (i == 0) {
-    uint32_t bits = static_cast<uint32_t>(here & 3) << 1;
-    if (x > 0)
-      bits |= static_cast<uint32_t>((~brick({x - 1, y, z}).blocked[z & 7] >> (row + 7)) & 1);
-    return bits;
-  }
-  uint32_t bits = static_cast<uint32_t>((here >> 6) & 3);
-  if (x + 1 < n.x())
-    bits |= static_cast<uint32_t>((~brick({x + 1, y, z}).blocked[z & 7] >> row) & 1) << 2;
-  return bits;
-}
-
 uint32_t BrickGrid::freeNeighbourhood(const Eigen::Vector3i& c) const {
   uint32_t mask = 0;
   const int iy = c.y() & 7, iz = c.z() & 7;
@@ -206,9 +187,39 @@ uint32_t BrickGrid::freeNeighbourhood(const Eigen::Vector3i& c) const {
       return mask;
     }
   }
+  // At a brick's face: each row from the bricks holding it, each brick looked up once (rows of
+  // the same layer of bricks share them).
+  const Eigen::Vector3i& n = geometry_.size();
+  const int x = c.x(), ix = x & 7;
   for (int dz = -1; dz <= 1; ++dz) {
+    const int z = c.z() + dz;
+    if (z < 0 || z >= n.z()) continue;
+    const Brick* middle = nullptr;
+    const Brick* left = nullptr;
+    const Brick* right = nullptr;
+    int brick_y = -1;
     for (int dy = -1; dy <= 1; ++dy) {
-      mask |= freeRow(c.x(), c.y() + dy, c.z() + dz) << (3 * (dy + 1) + 9 * (dz + 1));
+      const int y = c.y() + dy;
+      if (y < 0 || y >= n.y()) continue;
+      if ((y >> 3) != brick_y) {
+        brick_y = y >> 3;
+        middle = &brick({x, y, z});
+        left = ix == 0 && x > 0 ? &brick({x - 1, y, z}) : nullptr;
+        right = ix == 7 && x + 1 < n.x() ? &brick({x + 1, y, z}) : nullptr;
+      }
+      const int row = (y & 7) << 3;
+      const uint64_t here = ~middle->blocked[z & 7] >> row;
+      uint32_t bits;
+      if (ix >= 1 && ix <= 6) {
+        bits = static_cast<uint32_t>((here >> (ix - 1)) & 7);
+      } else if (ix == 0) {
+        bits = static_cast<uint32_t>(here & 3) << 1;
+        if (left) bits |= static_cast<uint32_t>((~left->blocked[z & 7] >> (row + 7)) & 1);
+      } else {
+        bits = static_cast<uint32_t>((here >> 6) & 3);
+        if (right) bits |= static_cast<uint32_t>((~right->blocked[z & 7] >> row) & 1) << 2;
+      }
+      mask |= bits << (3 * (dy + 1) + 9 * (dz + 1));
     }
   }
   return mask;

@@ -115,8 +115,6 @@ class BrickGrid {
     if (e == kUnknown) e = computeChunk(c);
     return bricks_[e >> kPageShift][e & (kPageSize - 1)];
   }
-  // Bits 0-2: whether (x - 1, y, z), (x, y, z), (x + 1, y, z) are inside and free.
-  uint32_t freeRow(int x, int y, int z) const;
   // Computes the chunk holding cell c; returns c's brick entry.
   uint32_t computeChunk(const Eigen::Vector3i& c) const;
 
