@@ -197,9 +197,8 @@ int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, const SeenBrick& re
   uint64_t& word = wordOrNone(records, seenOffset(cell));
   if (word & kNodeTag) return static_cast<int32_t>(word >> 8);
   *inserted = true;
-  const int32_t id =
-      newNode(static_cast<int32_t>(grid_.geometry().flatIndex(cell)), word & ~kProbed);
-  word = (static_cast<uint64_t>(id) << 8) | kNodeTag | (word & kProbed);
+  const int32_t id = newNode(static_cast<int32_t>(grid_.geometry().flatIndex(cell)), word);
+  word = (static_cast<uint64_t>(id) << 8) | kNodeTag;
   return id;
 }
 
@@ -311,7 +310,7 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
           return false;
         }
         if (g_u < best_g) {
-          best = (g_u << 8) | (static_cast<uint64_t>(move) << 2) | (best & kProbed);
+          best = (g_u << 8) | (static_cast<uint64_t>(move) << 2);
         }
       }
     }
@@ -348,9 +347,7 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
   BrickCursor cursor;
   while (y != goal_) {
     enter(cursor, y);
-    uint64_t& here = wordOrNone(cursor.seen, seenOffset(y));
-    if (here & kProbed) break;
-    here |= kProbed;
+    if (!markProbed(cursor.seen, seenOffset(y))) break;
     const Eigen::Vector3i step = (goal_ - y).cwiseSign();
     move = moveIndex(step.x(), step.y(), step.z());
     if ((free & t.box[move]) != t.box[move]) break;

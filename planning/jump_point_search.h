@@ -53,7 +53,7 @@ namespace uavsim::planning {
 // than AStar's of the same cost. nodes_expanded counts the cells taken off the open list
 // (jump points), cells_scanned the cells its jumps and walks stepped through.
 //
-// Memory: 8 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, in pages reused across
+// Memory: 8.25 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, in pages reused across
 // queries), a record per cell that entered the open list (found from the cell's 8 bytes, no
 // hash), and what the grid computes where the jumps go.
 // plan() mutates that memory: one per thread.
@@ -88,7 +88,7 @@ class JumpPointSearch {
   static constexpr int64_t kBudgetScansPerExpansion = 64;
 
  private:
-  // A brick's records (see seen()).
+  // A brick's records (the words and bits below).
   struct SeenBrick {
     uint64_t* words;
     uint64_t* bits;
@@ -144,20 +144,28 @@ class JumpPointSearch {
   Entry pop();
   void resetQuery();
   // What a jump left in a cell this query, one word: the least cost it was reached at (bits
-  // 8-63), the move it was first reached by at that cost (bits 2-6), kProbed. kNone: not reached.
-  // Once the cell has a node (but the start's and the goal's), the word is its node's index (bits
-  // 8-39) with kNodeTag and kProbed, and that word, kProbed aside, is in node_seen_ (dense: a
-  // jump across nodes reads 8 bytes a node, not a node).
-  static constexpr uint64_t kProbed = 1;  // probe() went on from here and was blocked
+  // 8-63), the move it was first reached by at that cost (bits 2-6). kNone: not reached. Once the
+  // cell has a node (but the start's and the goal's), the word is its node's index (bits 8-39)
+  // with kNodeTag, and what it was is in node_seen_ (dense: a jump across nodes reads 8 bytes a
+  // node, not a node).
   static constexpr uint64_t kNodeTag = uint64_t{1} << 7;
-  static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed & ~kNodeTag;
+  static constexpr uint64_t kNone = ~uint64_t{0} & ~kNodeTag;
   static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
-  // A brick's records: 512 words, one a cell (seenOffset), and 8 words of bits (bit o: cell o has
-  // a word this query, layer z & 7 as BrickGrid's). A word is written once its bit is set, so a
-  // jump into a cell no jump reached reads one line of bits a brick, not a word a cell, and a new
-  // brick clears 64 bytes.
-  static constexpr size_t kSeenBits = 8;
+  // A brick's records: 512 words, one a cell (seenOffset), and 16 words of bits, layer z & 7 as
+  // BrickGrid's: bits[z & 7] bit (x & 7) + 8 (y & 7) when the cell has a word this query,
+  // bits[8 + (z & 7)] when probe() went on from it and was blocked. A word is written once its bit
+  // is set, so a jump into a cell no jump reached, and a probe, read two lines of bits a brick,
+  // not a word a cell, and a new brick clears 128 bytes.
+  static constexpr size_t kSeenBits = 16;
   static bool hasWord(const SeenBrick& b, size_t o) { return (b.bits[o >> 6] >> (o & 63)) & 1; }
+  // Marks cell o probed; false when it was already.
+  static bool markProbed(const SeenBrick& b, size_t o) {
+    uint64_t& layer = b.bits[8 + (o >> 6)];
+    const uint64_t bit = uint64_t{1} << (o & 63);
+    if (layer & bit) return false;
+    layer |= bit;
+    return true;
+  }
   // The word of cell o, kNone when it had none.
   static uint64_t& wordOrNone(const SeenBrick& b, size_t o) {
     if (!hasWord(b, o)) {
@@ -165,9 +173,6 @@ class JumpPointSearch {
       b.words[o] = kNone;
     }
     return b.words[o];
-  }
-  uint64_t& seen(const Eigen::Vector3i& c) {
-    return wordOrNone(seenBase(grid_.brickIndex(c)), seenOffset(c));
   }
   // The least cost and move of a cell's word: the word itself or its node's.
   uint64_t& best(uint64_t& word) {
@@ -229,7 +234,7 @@ class JumpPointSearch {
   std::vector<uint64_t, HugePageAllocator<uint64_t>> node_seen_;
   std::vector<Entry, HugePageAllocator<Entry>> heap_;
   std::vector<uint64_t> forced_cache_;  // (move << 27 | neighbourhood) << 32 | forced moves
-  // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in the pages (0: not reached this
+  // Per 8 x 8 x 8 brick of the grid, 1 + its slot in the pages (0: not reached this
   // query); the slots of the bricks reached, released after each query.
   Eigen::Vector3i bricks_size_;
   ZeroedArray<uint32_t> seen_table_;
