@@ -146,8 +146,8 @@ class JumpPointSearch {
   // What a jump left in a cell this query, one word: the least cost it was reached at (bits
   // 8-63), the move it was first reached by at that cost (bits 2-6). kNone: not reached. Once the
   // cell has a node (but the start's and the goal's), the word is its node's index (bits 8-39)
-  // with kNodeTag, and what it was is in node_seen_ (dense: a jump across nodes reads 8 bytes a
-  // node, not a node).
+  // with kNodeTag, and what it was is in node_seen_ (8 bytes a node, apart from the nodes: a jump
+  // that crosses a node reads only those).
   static constexpr uint64_t kNodeTag = uint64_t{1} << 7;
   static constexpr uint64_t kNone = ~uint64_t{0} & ~kNodeTag;
   static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
@@ -178,8 +178,8 @@ class JumpPointSearch {
   uint64_t& best(uint64_t& word) {
     return (word & kNodeTag) ? node_seen_[static_cast<size_t>(word >> 8)] : word;
   }
-  // The block of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
-  // none yet; and a cell's place in it.
+  // The records of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
+  // none yet; and a cell's place in them.
   SeenBrick seenBase(int64_t brick) {
     uint32_t& entry = seen_table_[static_cast<size_t>(brick)];
     if (entry == 0) newSeenBrick(entry, brick);
