@@ -34,14 +34,15 @@ struct InputLimits {
   // The memory model of a search, checked against peak RSS (tests/apps/planner_memory_test.cc):
   // a grid computed where the search goes holds tables of 4 bytes per brick of 512 cells (its
   // bricks, the search's records) and per chunk of 4096 (occupancy, parts): kLazyGridBytesPerCell
-  // of the whole grid. Jump point search holds an 8-byte record and two bits of grid for each cell
-  // it reaches, by bricks of 512 (kJpsBytesPerReachedCell), and kJpsBytesPerNode for each cell it
-  // enters into the open list (the node, its heap entry and table slots); A* a 16-byte node, a
+  // of the whole grid. Jump point search holds an 8-byte record, two bits of its own and two bits
+  // of grid for each cell it reaches, by bricks of 512 (kJpsBytesPerReachedCell), and
+  // kJpsBytesPerNode for each cell it enters into the open list (the node, its copy of the record
+  // and its heap entries); A* a 16-byte node, a
   // 4-byte heap slot and its share of the heap for each cell it reaches (kAStarBytesPerReachedCell:
   // 21.0 bytes a cell measured with all of a 128^3 map reached); a dense grid (a Moving AI map)
   // kDenseGridBytesPerCell of the whole grid, as its pages are touched.
   static constexpr double kLazyGridBytesPerCell = 0.02;
-  static constexpr double kJpsBytesPerReachedCell = 8.25;
+  static constexpr double kJpsBytesPerReachedCell = 8.5;
   static constexpr double kJpsBytesPerNode = 100.0;
   static constexpr double kAStarBytesPerReachedCell = 22.0;
   static constexpr double kDenseGridBytesPerCell = 1.0;
