@@ -144,7 +144,6 @@ JumpPointSearch::JumpPointSearch(const BrickGrid& grid, const AStarOptions& opti
   if (options.heuristic == Heuristic::kZero) heuristic_weight_ = {0, 0, 0};
   euclidean_ = options.heuristic == Heuristic::kEuclidean;
   forced_cache_.assign(size_t{1} << kForcedCacheBits, 0);
-  slots_.assign(size_t{1} << 10, 0);
   for (int a = 0; a < 3; ++a) bricks_size_[a] = (grid.size()[a] + 7) >> 3;
   seen_table_ = zeroedArray<uint32_t>(
       static_cast<size_t>(int64_t{bricks_size_.x()} * bricks_size_.y() * bricks_size_.z()));
@@ -177,34 +176,29 @@ uint32_t JumpPointSearch::forced(int move, uint32_t free) {
   return result;
 }
 
-size_t JumpPointSearch::slotOf(int32_t cell) const {
-  return static_cast<size_t>((static_cast<uint64_t>(cell) * 0x9E3779B97F4A7C15ull) >> slot_shift_);
+int32_t JumpPointSearch::newNode(int32_t cell, uint64_t seen) {
+  const int32_t id = static_cast<int32_t>(nodes_.size());
+  nodes_.push_back(Node{0, cell, -1, 0, 0, 0, false});
+  node_seen_.push_back(seen);
+  return id;
 }
 
-int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, bool* inserted) {
-  const int32_t key = static_cast<int32_t>(grid_.geometry().flatIndex(cell));
-  const uint64_t tag = static_cast<uint64_t>(static_cast<uint32_t>(key) + 1) << 32;
-  const size_t mask = slots_.size() - 1;
-  size_t i = slotOf(key);
-  for (; slots_[i] != 0; i = (i + 1) & mask) {
-    if ((slots_[i] & ~uint64_t{0xFFFFFFFF}) == tag) {
-      *inserted = false;
-      return static_cast<int32_t>(slots_[i] & 0xFFFFFFFF);
+int32_t JumpPointSearch::nodeOf(const Eigen::Vector3i& cell, const SeenBrick& records,
+                                bool* inserted) {
+  *inserted = false;
+  if (cell == goal_) {  // a probe reaches the goal without a record there
+    if (goal_node_ < 0) {
+      goal_node_ = newNode(goal_cell_, kNone);
+      *inserted = true;
     }
+    return goal_node_;
   }
+  if (cell == start_) return 0;  // its word stays a cost
+  uint64_t& word = wordOrNone(records, seenOffset(cell));
+  if (word & kNodeTag) return static_cast<int32_t>(word >> 8);
   *inserted = true;
-  const int32_t id = static_cast<int32_t>(nodes_.size());
-  nodes_.push_back(Node{0, key, -1, 0, 0, 0, false});
-  slots_[i] = tag | static_cast<uint32_t>(id);
-  if (nodes_.size() * 2 > slots_.size()) {  // at most half full
-    slots_.assign(slots_.size() * 2, 0);
-    --slot_shift_;
-    for (size_t n = 0; n < nodes_.size(); ++n) {
-      size_t j = slotOf(nodes_[n].cell);
-      while (slots_[j] != 0) j = (j + 1) & (slots_.size() - 1);
-      slots_[j] = (static_cast<uint64_t>(static_cast<uint32_t>(nodes_[n].cell) + 1) << 32) | n;
-    }
-  }
+  const int32_t id = newNode(static_cast<int32_t>(grid_.geometry().flatIndex(cell)), word);
+  word = (static_cast<uint64_t>(id) << 8) | kNodeTag;
   return id;
 }
 
@@ -260,9 +254,9 @@ JumpPointSearch::Entry JumpPointSearch::pop() {
 }
 
 void JumpPointSearch::reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, int move,
-                            int32_t parent, uint32_t jumped) {
+                            int32_t parent, uint32_t jumped, const SeenBrick& records) {
   bool inserted = false;
-  const int32_t id = nodeOf(cell, &inserted);
+  const int32_t id = nodeOf(cell, records, &inserted);
   Node& v = nodes_[static_cast<size_t>(id)];
   const uint32_t bit = 1u << move;
   if (inserted || g < v.g) {  // an entry with a larger g left in the heap is skipped
@@ -303,29 +297,35 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
     free = neighbourhood(cursor, y);
     // Reached before at a lower cost, or at this cost by this move: so is everything this jump
     // would reach from here.
-    {
-      uint64_t& best = seen_pool_[cursor.seen_base + seenOffset(y)];
-      if (g < kNotSeen) {
+    if (g < kNotSeen) {
+      const size_t o = seenOffset(y);
+      const uint64_t g_u = static_cast<uint64_t>(g);
+      if (!hasWord(cursor.seen, o)) {  // reached first: written, not read
+        cursor.seen.bits[o >> 6] |= uint64_t{1} << (o & 63);
+        cursor.seen.words[o] = (g_u << 8) | (static_cast<uint64_t>(move) << 2);
+      } else {
+        uint64_t& best = this->best(cursor.seen.words[o]);
         const uint64_t best_g = best >> 8;
-        const uint64_t g_u = static_cast<uint64_t>(g);
         if (g_u > best_g || (g_u == best_g && ((best >> 2) & 31) == static_cast<uint64_t>(move))) {
           return false;
         }
-        if (g_u < best_g) best = (g_u << 8) | (static_cast<uint64_t>(move) << 2) | (best & kProbed);
+        if (g_u < best_g) {
+          best = (g_u << 8) | (static_cast<uint64_t>(move) << 2);
+        }
       }
     }
     const int64_t f = g + heuristic(y);
     if (y.x() == goal_.x() && y.y() == goal_.y() && y.z() == goal_.z()) {
-      reach(y, g, f, move, parent, 0);
+      reach(y, g, f, move, parent, 0, cursor.seen);
       return true;
     }
     if (f >= bound_) return false;  // nothing from here on can beat the goal's cost
     if (free != kAllFree && forced(move, free) != 0) {
-      reach(y, g, f, move, parent, 0);
+      reach(y, g, f, move, parent, 0, cursor.seen);
       return true;
     }
     if (n >= limit || f > f_stop_) {
-      reach(y, g, f, move, parent, 0);
+      reach(y, g, f, move, parent, 0, cursor.seen);
       return false;
     }
     bool found = false;
@@ -333,7 +333,7 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
     if (found) {
       // As in JPS, a jump whose inner jumps found a jump point stops there: its cell goes to the
       // open list, with those inner jumps done.
-      reach(y, g, f, move, parent, t.natural[move] & ~bit);
+      reach(y, g, f, move, parent, t.natural[move] & ~bit, cursor.seen);
       return true;
     }
   }
@@ -347,18 +347,20 @@ void JumpPointSearch::probe(Eigen::Vector3i y, uint32_t free, int64_t g, int32_t
   BrickCursor cursor;
   while (y != goal_) {
     enter(cursor, y);
-    uint64_t& here = seen_pool_[cursor.seen_base + seenOffset(y)];
-    if (here & kProbed) break;
-    here |= kProbed;
+    if (!markProbed(cursor.seen, seenOffset(y))) break;
     const Eigen::Vector3i step = (goal_ - y).cwiseSign();
     move = moveIndex(step.x(), step.y(), step.z());
     if ((free & t.box[move]) != t.box[move]) break;
     y += step;
     g += kStepCost[t.order[move]];
     ++scanned_;
-    free = neighbourhood(y);  // no record yet: the goal's brick gets none from a probe
+    // No record yet (the goal's brick gets none from a probe): the cursor's bits while in its
+    // brick.
+    const bool same_brick = (y.x() >> 3) == cursor.brick.x() && (y.y() >> 3) == cursor.brick.y() &&
+                            (y.z() >> 3) == cursor.brick.z();
+    free = same_brick ? neighbourhood(cursor, y) : neighbourhood(y);
   }
-  if (y == goal_ && g < bound_) reach(y, g, g, move, parent, 0);
+  if (y == goal_ && g < bound_) reach(y, g, g, move, parent, 0, SeenBrick{nullptr, nullptr});
 }
 
 void JumpPointSearch::evenSteps(const Eigen::Vector3i& offset,
@@ -419,28 +421,25 @@ void JumpPointSearch::expand(int32_t id) {
 
 void JumpPointSearch::newSeenBrick(uint32_t& entry, int64_t brick) {
   const size_t slot = seen_bricks_.size();
+  if (slot == seen_capacity_) {  // the next page, twice the last
+    const size_t bricks = kSeenPageBricks << seen_words_.size();
+    for (const auto& [pages, words] :
+         {std::pair{&seen_words_, bricks * 512}, std::pair{&seen_bits_, bricks * kSeenBits}}) {
+      pages->emplace_back(HugePageAllocator<uint64_t>().allocate(words), PageDeleter{words});
+    }
+    seen_capacity_ += bricks;
+  }
   seen_bricks_.push_back(brick);
-  if (seen_pool_.size() < (slot + 1) * 512) seen_pool_.resize((slot + 1) * 512);
-  std::fill_n(seen_pool_.begin() + static_cast<std::ptrdiff_t>(slot * 512), 512, kNone);
+  std::fill_n(seenRecords(slot).bits, kSeenBits, 0);
   entry = static_cast<uint32_t>(slot + 1);
 }
 
 void JumpPointSearch::resetQuery() {
   for (int64_t b : seen_bricks_) seen_table_[static_cast<size_t>(b)] = 0;
   seen_bricks_.clear();
-  if (slots_.size() > (size_t{1} << 12)) {  // back to a small table: fewer misses next query
-    slots_.assign(size_t{1} << 10, 0);
-    slot_shift_ = 64 - 10;
-  } else {
-    for (const Node& n : nodes_) {
-      size_t i = slotOf(n.cell);
-      while (slots_[i] != 0) {
-        slots_[i] = 0;
-        i = (i + 1) & (slots_.size() - 1);
-      }
-    }
-  }
   nodes_.clear();
+  node_seen_.clear();
+  goal_node_ = -1;
   heap_.clear();
 }
 
@@ -477,11 +476,11 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
     return finish(PlannerStatus::kFound);
   }
   goal_ = goal;
+  start_ = start;
   goal_cell_ = static_cast<int32_t>(geometry.flatIndex(goal));
   bound_ = std::numeric_limits<int64_t>::max();
   scanned_ = 0;
-  bool inserted = false;
-  const int32_t start_id = nodeOf(start, &inserted);
+  const int32_t start_id = newNode(static_cast<int32_t>(geometry.flatIndex(start)), kNone);
   nodes_[static_cast<size_t>(start_id)].moves = kStartBit;
   f_start_ = heuristic(start);
   push({f_start_, 0, start_id});

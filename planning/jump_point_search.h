@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -51,8 +53,9 @@ namespace uavsim::planning {
 // than AStar's of the same cost. nodes_expanded counts the cells taken off the open list
 // (jump points), cells_scanned the cells its jumps and walks stepped through.
 //
-// Memory: 8 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, reused across queries), a
-// record per cell that entered the open list, and what the grid computes where the jumps go.
+// Memory: 8.25 bytes a cell its jumps reached (by 8 x 8 x 8 bricks, in pages reused across
+// queries), a record per cell that entered the open list (found from the cell's 8 bytes, no
+// hash), and what the grid computes where the jumps go.
 // plan() mutates that memory: one per thread.
 class JumpPointSearch {
  public:
@@ -86,6 +89,11 @@ class JumpPointSearch {
   static constexpr int64_t kBudgetScansPerExpansion = 64;
 
  private:
+  // A brick's records (the words and bits below).
+  struct SeenBrick {
+    uint64_t* words;
+    uint64_t* bits;
+  };
   struct Node {
     int64_t g;
     int32_t cell;       // flat index
@@ -127,30 +135,67 @@ class JumpPointSearch {
     return grid_.isClear(c) ? (1u << 27) - 1 : grid_.freeNeighbourhood(c);
   }
   // The cell entered the open list at cost g by `move` from the jump of `parent`, with the moves
-  // `jumped` from it already done.
+  // `jumped` from it already done. `records`: the cell's brick's (unused for the goal).
   void reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, int move, int32_t parent,
-             uint32_t jumped);
+             uint32_t jumped, const SeenBrick& records);
   // The node of a cell, added when it has none yet.
-  int32_t nodeOf(const Eigen::Vector3i& cell, bool* inserted);
-  size_t slotOf(int32_t cell) const;
+  int32_t nodeOf(const Eigen::Vector3i& cell, const SeenBrick& records, bool* inserted);
+  int32_t newNode(int32_t cell, uint64_t seen);
   void push(const Entry& entry);
   Entry pop();
   void resetQuery();
-  // The least cost at which a jump reached the cell this query (int64 max: none yet).
   // What a jump left in a cell this query, one word: the least cost it was reached at (bits
-  // 8-63), the move it was first reached by at that cost (bits 2-6), kProbed. kNone: not reached.
-  static constexpr uint64_t kProbed = 1;  // probe() went on from here and was blocked
-  static constexpr uint64_t kNone = ~uint64_t{0} & ~kProbed;
+  // 8-63), the move it was first reached by at that cost (bits 2-6). kNone: not reached. Once the
+  // cell has a node (but the start's and the goal's), the word is its node's index (bits 8-39)
+  // with kNodeTag, and what it was is in node_seen_ (8 bytes a node, apart from the nodes: a jump
+  // that crosses a node reads only those).
+  static constexpr uint64_t kNodeTag = uint64_t{1} << 7;
+  static constexpr uint64_t kNone = ~uint64_t{0} & ~kNodeTag;
   static constexpr int64_t kNotSeen = (int64_t{1} << 56) - 1;  // costs from here on are not kept
-  uint64_t& seen(const Eigen::Vector3i& c) {
-    return seen_pool_[seenBase(grid_.brickIndex(c)) + seenOffset(c)];
+  // A brick's records: 512 words, one a cell (seenOffset), and 16 words of bits, layer z & 7 as
+  // BrickGrid's: bits[z & 7] bit (x & 7) + 8 (y & 7) when the cell has a word this query,
+  // bits[8 + (z & 7)] when probe() went on from it and was blocked. A word is written once its bit
+  // is set, so a jump into a cell no jump reached, and a probe, read two lines of bits a brick,
+  // not a word a cell, and a new brick clears 128 bytes.
+  static constexpr size_t kSeenBits = 16;
+  static bool hasWord(const SeenBrick& b, size_t o) { return (b.bits[o >> 6] >> (o & 63)) & 1; }
+  // Marks cell o probed; false when it was already.
+  static bool markProbed(const SeenBrick& b, size_t o) {
+    uint64_t& layer = b.bits[8 + (o >> 6)];
+    const uint64_t bit = uint64_t{1} << (o & 63);
+    if (layer & bit) return false;
+    layer |= bit;
+    return true;
   }
-  // Where the records of a brick (BrickGrid::brickIndex: the same bricks) start in seen_pool_,
-  // the brick added when it has none yet; and a cell's place in them.
-  size_t seenBase(int64_t brick) {
+  // The word of cell o, kNone when it had none.
+  static uint64_t& wordOrNone(const SeenBrick& b, size_t o) {
+    if (!hasWord(b, o)) {
+      b.bits[o >> 6] |= uint64_t{1} << (o & 63);
+      b.words[o] = kNone;
+    }
+    return b.words[o];
+  }
+  // The least cost and move of a cell's word: the word itself or its node's.
+  uint64_t& best(uint64_t& word) {
+    return (word & kNodeTag) ? node_seen_[static_cast<size_t>(word >> 8)] : word;
+  }
+  // The records of a brick (BrickGrid::brickIndex: the same bricks), the brick added when it has
+  // none yet; and a cell's place in them.
+  SeenBrick seenBase(int64_t brick) {
     uint32_t& entry = seen_table_[static_cast<size_t>(brick)];
     if (entry == 0) newSeenBrick(entry, brick);
-    return (entry - 1) * size_t{512};
+    return seenRecords(entry - 1);
+  }
+  // Page p of the records holds kSeenPageBricks << p bricks: a slot's page is its bit width,
+  // and pages never move, so nothing is copied as a query reaches more.
+  static constexpr int kSeenPageShift = 6;
+  static constexpr size_t kSeenPageBricks = size_t{1} << kSeenPageShift;
+  SeenBrick seenRecords(size_t slot) const {
+    const size_t q = (slot >> kSeenPageShift) + 1;
+    const int page = std::bit_width(q) - 1;
+    const size_t i = slot - (((size_t{1} << page) - 1) << kSeenPageShift);
+    const size_t p = static_cast<size_t>(page);
+    return {seen_words_[p].get() + i * 512, seen_bits_[p].get() + i * kSeenBits};
   }
   static size_t seenOffset(const Eigen::Vector3i& c) {
     return static_cast<size_t>((c.x() & 7) | ((c.y() & 7) << 3) | ((c.z() & 7) << 6));
@@ -159,7 +204,7 @@ class JumpPointSearch {
   struct BrickCursor {
     Eigen::Vector3i brick{-1, -1, -1};
     const uint64_t* clear = nullptr;
-    size_t seen_base = 0;
+    SeenBrick seen{nullptr, nullptr};
   };
   void enter(BrickCursor& k, const Eigen::Vector3i& c) {
     const Eigen::Vector3i b(c.x() >> 3, c.y() >> 3, c.z() >> 3);
@@ -167,7 +212,7 @@ class JumpPointSearch {
     k.brick = b;
     const int64_t i = grid_.brickIndex(c);
     k.clear = grid_.clearLayers(c, i);
-    k.seen_base = seenBase(i);
+    k.seen = seenBase(i);
   }
   // neighbourhood() of a cell inside the grid, in the cursor's brick.
   uint32_t neighbourhood(const BrickCursor& k, const Eigen::Vector3i& c) const {
@@ -178,23 +223,29 @@ class JumpPointSearch {
 
   const BrickGrid& grid_;
   AStarOptions options_;
+  Eigen::Vector3i start_{0, 0, 0};
   Eigen::Vector3i goal_{0, 0, 0};
   int32_t goal_cell_ = 0;
   int64_t bound_ = 0;  // the goal's best cost so far (its f); nothing at or above it is pushed
   int64_t scanned_ = 0;
-  int64_t f_stop_ = 0;   // jumps of the node being expanded end where f goes above this
-  int64_t f_start_ = 0;  // the start's f: the least cost the goal could have
-  // cell -> node, open addressing: (cell + 1) << 32 | node index, 0 empty.
-  std::vector<uint64_t, HugePageAllocator<uint64_t>> slots_;
-  int slot_shift_ = 64 - 10;
+  int64_t f_stop_ = 0;      // jumps of the node being expanded end where f goes above this
+  int64_t f_start_ = 0;     // the start's f: the least cost the goal could have
+  int32_t goal_node_ = -1;  // the start is node 0
   std::vector<Node, HugePageAllocator<Node>> nodes_;
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> node_seen_;
   std::vector<Entry, HugePageAllocator<Entry>> heap_;
   std::vector<uint64_t> forced_cache_;  // (move << 27 | neighbourhood) << 32 | forced moves
-  // seen(): per 8 x 8 x 8 brick of the grid, 1 + its slot in seen_pool_ (0: not reached this
+  // Per 8 x 8 x 8 brick of the grid, 1 + its slot in the pages (0: not reached this
   // query); the slots of the bricks reached, released after each query.
   Eigen::Vector3i bricks_size_;
   ZeroedArray<uint32_t> seen_table_;
-  std::vector<uint64_t, HugePageAllocator<uint64_t>> seen_pool_;
+  struct PageDeleter {
+    size_t words = 0;
+    void operator()(uint64_t* p) const { HugePageAllocator<uint64_t>().deallocate(p, words); }
+  };
+  using Page = std::unique_ptr<uint64_t[], PageDeleter>;
+  std::vector<Page> seen_words_, seen_bits_;
+  size_t seen_capacity_ = 0;  // bricks the pages hold
   std::vector<int64_t> seen_bricks_;
   std::array<int64_t, 3> heuristic_weight_{};
   bool euclidean_ = false;
