@@ -1110,7 +1110,7 @@ class PyVectorCore {
     double* reward_out = nullptr;
     bool* terminated_out = nullptr;
     bool* truncated_out = nullptr;
-    py::array obs, rewards, terminated, truncated;
+    py::object obs, rewards, terminated, truncated;  // not py::array: that makes an empty one
     try {
       using api = py::detail::npy_api;
       obs = python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out);
