@@ -59,7 +59,10 @@ std::size_t ThreadPool::drain(std::uint32_t tag, std::size_t thread) {
     }
   }
   // Once, not per index: the caller waiting spins on left_, and each write took its line.
-  if (ran > 0 && left_.fetch_sub(ran) == ran) left_.notify_all();
+  if (ran > 0) {
+    if (thread != 0) helped_.fetch_add(ran, std::memory_order_relaxed);
+    if (left_.fetch_sub(ran) == ran) left_.notify_all();
+  }
   return ran;
 }
 
@@ -75,7 +78,7 @@ void ThreadPool::work(std::size_t thread) {
     }
     if (stop_.load()) return;
     seen = tagOf(claim_.load());
-    helped_.fetch_add(drain(seen, thread));
+    drain(seen, thread);
   }
 }
 

@@ -76,15 +76,18 @@ class ThreadPool {
   struct alignas(64) Chunk {
     std::atomic<std::uint64_t> claim{0};
   };
+  // What a spinning thread reads on one line (stop_ too), written only when a job starts.
   std::unique_ptr<Chunk[]> chunks_;
   alignas(64) std::atomic<std::uint64_t> claim_{0};
+  std::atomic<bool> stop_{false};
   Function function_ = nullptr;  // the job's, written before claim_ publishes it
   void* context_ = nullptr;
   std::vector<std::exception_ptr> errors_;        // per index, of the job running
   alignas(64) std::atomic<std::size_t> left_{0};  // indices not finished; the caller waits
   std::atomic<int> sleepers_{0};                  // workers waiting on claim_ (none: no wake-up)
-  std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> helped_{0};  // indices the workers ran
+  // Apart from left_: a worker adding to it as the caller's wait ends would take that line
+  // from the caller once more.
+  alignas(64) std::atomic<std::uint64_t> helped_{0};  // indices the workers ran
   // Below: the caller's alone, on lines the threads do not read (its writes each step would
   // take them from the spinning threads).
   alignas(64) std::vector<std::thread> workers_;

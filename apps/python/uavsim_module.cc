@@ -1104,19 +1104,25 @@ class PyVectorCore {
     job_.actions = a;
     job_.obs = obs_base_;
     job_.obs_stride = obs_stride_;
-    // The other threads step while this one makes the outputs (numpy needs the GIL).
+    // The other threads step while this one makes the outputs and their tuple (numpy needs
+    // the GIL): with the flights shared evenly, all this thread does is on the step's path.
     pool_->start(n, job_);
     float* obs_out = nullptr;
     double* reward_out = nullptr;
     bool* terminated_out = nullptr;
     bool* truncated_out = nullptr;
-    py::object obs, rewards, terminated, truncated;  // not py::array: that makes an empty one
+    py::tuple out;
     try {
       using api = py::detail::npy_api;
-      obs = python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out);
-      rewards = python::newArray(api::NPY_DOUBLE_, rows, 0, &reward_out);
-      terminated = python::newArray(api::NPY_BOOL_, rows, 0, &terminated_out);
-      truncated = python::newArray(api::NPY_BOOL_, rows, 0, &truncated_out);
+      out = py::reinterpret_steal<py::tuple>(PyTuple_New(5));  // infos set once known
+      if (!out) throw py::error_already_set();
+      const auto put = [&](Py_ssize_t i, py::array a) {
+        PyTuple_SET_ITEM(out.ptr(), i, a.release().ptr());
+      };
+      put(0, python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out));
+      put(1, python::newArray(api::NPY_DOUBLE_, rows, 0, &reward_out));
+      put(2, python::newArray(api::NPY_BOOL_, rows, 0, &terminated_out));
+      put(3, python::newArray(api::NPY_BOOL_, rows, 0, &truncated_out));
     } catch (...) {
       try {  // the job refers to this frame: it ends first
         GilRelease release;
@@ -1129,15 +1135,16 @@ class PyVectorCore {
       GilRelease release;
       pool_->finish();
     }
+    bool any_ended = false;
     for (std::size_t i = 0; i < n; ++i) {
       const float* o = obs_base_ + obs_stride_ * i;
       std::copy(o, o + k, obs_out + k * i);
-      reward_out[i] = slots_[i].reward;
-      terminated_out[i] = slots_[i].terminated != 0;
-      truncated_out[i] = slots_[i].truncated != 0;
+      const Slot& slot = slots_[i];
+      reward_out[i] = slot.reward;
+      terminated_out[i] = slot.terminated != 0;
+      truncated_out[i] = slot.truncated != 0;
+      any_ended = any_ended || slot.ended != 0;
     }
-    const bool any_ended =
-        std::any_of(slots_.begin(), slots_.end(), [](const Slot& o) { return o.ended != 0; });
     py::object infos;
     if (resets || any_ended) {
       py::list list;
@@ -1154,9 +1161,11 @@ class PyVectorCore {
       }
       infos = merge_infos_(list, n);
     } else {
-      infos = py::dict();
+      infos = py::reinterpret_steal<py::object>(PyDict_New());
+      if (!infos) throw py::error_already_set();
     }
-    return py::make_tuple(obs, rewards, terminated, truncated, infos);
+    PyTuple_SET_ITEM(out.ptr(), 4, infos.release().ptr());
+    return out;
   }
 
   py::array_t<float> observations() const {
