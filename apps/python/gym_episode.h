@@ -55,7 +55,9 @@ ObservationLayout observationLayout(GymTask task, const sim::Scenario& scenario)
 //                         d: 1, 1, 5 m)
 //   avoid: the step's progress towards the goal (m) - dt * max(0, 1 - clearance / 1 m)
 // plus, at the end of the flight, +10 on success and -10 on a failure other than timeout.
-class GymEpisode {
+// On cache lines of its own (alignas): the vector environment's threads each write theirs at
+// every step.
+class alignas(64) GymEpisode {
  public:
   struct Options {
     GymTask task = GymTask::kGoto;

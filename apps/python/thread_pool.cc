@@ -41,7 +41,8 @@ ThreadPool::~ThreadPool() {
 std::size_t ThreadPool::drain(std::uint32_t tag, std::size_t thread) {
   std::size_t ran = 0;
   const std::size_t chunks = workers_.size() + 1;
-  for (std::size_t c = 0; c < chunks; ++c) {
+  const std::size_t visited = owners_only_ ? 1 : chunks;
+  for (std::size_t c = 0; c < visited; ++c) {
     std::atomic<std::uint64_t>& chunk = chunks_[(thread + c) % chunks].claim;
     std::uint64_t claim = chunk.load(std::memory_order_acquire);
     for (;;) {
@@ -86,15 +87,18 @@ double ThreadPool::helpedShare() const {
   return indices_ == 0 ? 0.0 : static_cast<double>(helped_.load()) / static_cast<double>(indices_);
 }
 
-void ThreadPool::startRaw(std::size_t n, Function function, void* context) {
+void ThreadPool::startRaw(std::size_t n, Function function, void* context, Placement placement) {
   if (n > kMaxIndices) throw std::length_error("a thread pool job has at most 65535 indices");
   function_ = function;
   context_ = context;
+  owners_only_ = placement == Placement::kOwners;
   errors_.assign(n, nullptr);  // keeps its storage: no allocation once at size
-  left_.store(n);
+  left_.store(n, std::memory_order_relaxed);  // published with the chunks
   indices_ += n;
   shared_ = !workers_.empty() && n > 1;
-  if (shared_ && alone_left_ > 0) {
+  if (shared_ && owners_only_) {
+    // not a step: not counted in the windows
+  } else if (shared_ && alone_left_ > 0) {
     --alone_left_;
     shared_ = false;
   } else if (shared_) {
@@ -113,19 +117,25 @@ void ThreadPool::startRaw(std::size_t n, Function function, void* context) {
     ++tag_;
     const std::uint64_t tag = static_cast<std::uint64_t>(tag_) << 32;
     const std::size_t chunks = workers_.size() + 1;
+    // Release stores, not sequentially consistent ones: each of those waited for its line to
+    // come back from a spinning thread before the caller went on. A chunk's store publishes
+    // function_, context_, errors_ and left_ to the thread that claims from it.
     for (std::size_t c = 0; c < chunks; ++c) {
-      chunks_[c].claim.store(tag | (n * (c + 1) / chunks) << 16 | n * c / chunks);
+      chunks_[c].claim.store(tag | (n * (c + 1) / chunks) << 16 | n * c / chunks,
+                             std::memory_order_release);
     }
-    claim_.store(tag);
-    // The store published function_, context_, errors_, left_ and the chunks (sequentially
-    // consistent, as the sleepers' count: a worker counts itself asleep, then looks at claim_
-    // once more).
-    if (sleepers_.load() > 0) claim_.notify_all();
+    claim_.store(tag, std::memory_order_release);
   }
 }
 
 void ThreadPool::finish() {
   if (shared_) {
+    // The sleepers are woken here, after what the caller did meanwhile: the fence orders the
+    // store of claim_ before the load of their count, as a worker counts itself asleep and
+    // then looks at claim_ once more (one of the two sees the other); a sleeping thread takes
+    // far longer to wake than the caller's work between start() and finish().
+    std::atomic_thread_fence(std::memory_order_seq_cst);
+    if (sleepers_.load() > 0) claim_.notify_all();
     drain(tag_, 0);
     if (!spinUntil([&] { return left_.load() == 0; })) {
       for (std::size_t left = left_.load(); left != 0; left = left_.load()) left_.wait(left);

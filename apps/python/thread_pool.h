@@ -39,19 +39,24 @@ class ThreadPool {
 
   // job(i) for every i in [0, n) (n <= kMaxIndices), each once, on any of the threads. After
   // every index has run, rethrows the exception of the lowest index that threw. One call at
-  // a time. start() hands the job to the other threads and returns at once (the caller may
-  // do other work meanwhile: `job` must outlive finish()); finish() runs what is left on the
-  // calling thread and waits for the rest. run() is both.
+  // a time. start() hands the job to the spinning threads and returns at once (the caller may
+  // do other work meanwhile: `job` must outlive finish()); finish() wakes the sleeping ones,
+  // runs what is left on the calling thread and waits for the rest. run() is both.
+  // kOwners: every index on the thread whose chunk holds it, the sleeping threads woken and
+  // waited for: what a job allocates then lies in that thread's heap, away from the cache
+  // lines of the others' flights (for the resets that build the flights a step then runs on
+  // the same threads).
+  enum class Placement { kAny, kOwners };
   template <typename Job>
-  void start(std::size_t n, Job& job) {
+  void start(std::size_t n, Job& job, Placement placement = Placement::kAny) {
     startRaw(
         n, [](void* j, std::size_t i) { (*static_cast<Job*>(j))(i); },
-        const_cast<void*>(static_cast<const void*>(&job)));
+        const_cast<void*>(static_cast<const void*>(&job)), placement);
   }
   void finish();
   template <typename Job>
-  void run(std::size_t n, Job&& job) {
-    start(n, job);
+  void run(std::size_t n, Job&& job, Placement placement = Placement::kAny) {
+    start(n, job, placement);
     finish();
   }
   // The share of the indices run so far that the other threads ran (0 with none).
@@ -59,7 +64,7 @@ class ThreadPool {
 
  private:
   using Function = void (*)(void*, std::size_t);
-  void startRaw(std::size_t n, Function function, void* context);
+  void startRaw(std::size_t n, Function function, void* context, Placement placement);
   void work(std::size_t thread);
   // Claims and runs the indices of the job of generation `tag` while any are left: those of
   // the thread's own chunk first, then the others'.
@@ -82,6 +87,7 @@ class ThreadPool {
   std::atomic<bool> stop_{false};
   Function function_ = nullptr;  // the job's, written before claim_ publishes it
   void* context_ = nullptr;
+  bool owners_only_ = false;  // Placement::kOwners: a thread runs its own chunk only
   std::vector<std::exception_ptr> errors_;        // per index, of the job running
   alignas(64) std::atomic<std::size_t> left_{0};  // indices not finished; the caller waits
   std::atomic<int> sleepers_{0};                  // workers waiting on claim_ (none: no wake-up)

@@ -1057,11 +1057,15 @@ class PyVectorCore {
     std::vector<sim::MonteCarloRun> runs(n);
     {
       GilRelease release;
-      pool_->run(n, [&](std::size_t i) {
-        runs[i] = python::episodeRun(*source_, choices[i]);
-        episodes_[i]->reset(std::move(runs[i].scenario));
-        slots_[i].ended = 0;
-      });
+      // Each flight built on the thread that steps it (its chunk's).
+      pool_->run(
+          n,
+          [&](std::size_t i) {
+            runs[i] = python::episodeRun(*source_, choices[i]);
+            episodes_[i]->reset(std::move(runs[i].scenario));
+            slots_[i].ended = 0;
+          },
+          python::ThreadPool::Placement::kOwners);
     }
     rngs_ = rngs;
     py::list infos;
