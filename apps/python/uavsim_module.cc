@@ -1007,16 +1007,19 @@ class PyGymCore {
 // uavsim.gym's vector environments. A finished episode is reset at the next step (gymnasium's
 // next-step autoreset), with a seed drawn for it by draw_seed(rngs[i]) (the environment's
 // random generators, handed to reset()). Per-environment infos become the vector's by
-// merge_infos(list, num_envs).
+// merge_infos(list, num_envs). copy false: reset and step return one observation array,
+// written in place at every step (gymnasium's SyncVectorEnv(copy=False)); true: a new one each.
 class PyVectorCore {
  public:
   PyVectorCore(const PyScenario& s, int num_envs, const std::string& task,
                const std::string& action, const std::string& observation, double position_step_m,
-               int action_repeat, int threads, py::object draw_seed, py::object merge_infos)
+               int action_repeat, int threads, py::object draw_seed, py::object merge_infos,
+               bool copy)
       : base_(s),
         source_(s.source()),
         draw_seed_(std::move(draw_seed)),
-        merge_infos_(std::move(merge_infos)) {
+        merge_infos_(std::move(merge_infos)),
+        copy_(copy) {
     if (num_envs < 1 || num_envs > 4096) throw py::value_error("num_envs must be 1 to 4096");
     if (threads < 0) throw py::value_error("threads must be 0 (one per core) or more");
     const python::GymEpisode::Options o =
@@ -1033,6 +1036,11 @@ class PyVectorCore {
     obs_.assign(n * obs_stride_ + kLineFloats, 0.0f);
     const std::size_t misaligned = reinterpret_cast<std::uintptr_t>(obs_.data()) % 64;
     obs_base_ = obs_.data() + (misaligned == 0 ? 0 : (64 - misaligned) / sizeof(float));
+    if (!copy_) {
+      shared_obs_ = python::newArray(py::detail::npy_api::NPY_FLOAT_, static_cast<py::ssize_t>(n),
+                                     width(), &shared_obs_data_);
+      std::fill_n(shared_obs_data_, n * static_cast<std::size_t>(width()), 0.0f);
+    }
   }
 
   std::size_t size() const { return episodes_.size(); }
@@ -1070,7 +1078,11 @@ class PyVectorCore {
     rngs_ = rngs;
     py::list infos;
     for (std::size_t i = 0; i < n; ++i) infos.append(resetInfo(*source_, runs[i]));
-    return py::make_tuple(observations(), infos);
+    if (copy_) return py::make_tuple(observations(), infos);
+    for (std::size_t i = 0; i < n; ++i) {
+      episodes_[i]->observe(shared_obs_data_ + static_cast<std::size_t>(width()) * i);
+    }
+    return py::make_tuple(shared_obs_, infos);
   }
 
   // actions (N, 4). The environments whose episode ended at the last step are reset instead of
@@ -1106,8 +1118,9 @@ class PyVectorCore {
     job_.source = source_.get();
     job_.began = resets ? began_.data() : nullptr;
     job_.actions = a;
-    job_.obs = obs_base_;
-    job_.obs_stride = obs_stride_;
+    // copy false: straight into the one array (its rows not on lines of their own)
+    job_.obs = copy_ ? obs_base_ : shared_obs_data_;
+    job_.obs_stride = copy_ ? obs_stride_ : k;
     // The other threads step while this one makes the outputs and their tuple (numpy needs
     // the GIL): with the flights shared evenly, all this thread does is on the step's path.
     pool_->start(n, job_);
@@ -1120,10 +1133,14 @@ class PyVectorCore {
       using api = py::detail::npy_api;
       out = py::reinterpret_steal<py::tuple>(PyTuple_New(5));  // infos set once known
       if (!out) throw py::error_already_set();
-      const auto put = [&](Py_ssize_t i, py::array a) {
+      const auto put = [&](Py_ssize_t i, py::object a) {
         PyTuple_SET_ITEM(out.ptr(), i, a.release().ptr());
       };
-      put(0, python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out));
+      if (copy_) {
+        put(0, python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out));
+      } else {
+        put(0, shared_obs_);
+      }
       put(1, python::newArray(api::NPY_DOUBLE_, rows, 0, &reward_out));
       put(2, python::newArray(api::NPY_BOOL_, rows, 0, &terminated_out));
       put(3, python::newArray(api::NPY_BOOL_, rows, 0, &truncated_out));
@@ -1141,8 +1158,10 @@ class PyVectorCore {
     }
     bool any_ended = false;
     for (std::size_t i = 0; i < n; ++i) {
-      const float* o = obs_base_ + obs_stride_ * i;
-      std::copy(o, o + k, obs_out + k * i);
+      if (copy_) {
+        const float* o = obs_base_ + obs_stride_ * i;
+        std::copy(o, o + k, obs_out + k * i);
+      }
       const Slot& slot = slots_[i];
       reward_out[i] = slot.reward;
       terminated_out[i] = slot.terminated != 0;
@@ -1191,6 +1210,9 @@ class PyVectorCore {
   std::shared_ptr<const sim::MonteCarloSource> source_;
   py::object draw_seed_;
   py::object merge_infos_;
+  bool copy_ = true;
+  py::object shared_obs_;  // copy false: the one observation array, and its data
+  float* shared_obs_data_ = nullptr;
   py::list rngs_;
   std::vector<std::unique_ptr<python::GymEpisode>> episodes_;
   std::vector<std::vector<sim::Override>> extra_;
@@ -1536,10 +1558,10 @@ PYBIND11_MODULE(_core, m) {
                            "The C++ side of a uavsim.gym vector environment: N episodes "
                            "stepped on threads with the GIL released")
       .def(py::init<const PyScenario&, int, const std::string&, const std::string&,
-                    const std::string&, double, int, int, py::object, py::object>(),
+                    const std::string&, double, int, int, py::object, py::object, bool>(),
            py::arg("scenario"), py::arg("num_envs"), py::arg("task"), py::arg("action"),
            py::arg("observation"), py::arg("position_step_m"), py::arg("action_repeat"),
-           py::arg("threads"), py::arg("draw_seed"), py::arg("merge_infos"))
+           py::arg("threads"), py::arg("draw_seed"), py::arg("merge_infos"), py::arg("copy") = true)
       .def("reset", &PyVectorCore::reset, py::arg("seeds"), py::arg("options"), py::arg("rngs"))
       .def_property_readonly("threads", &PyVectorCore::threads)
       .def_property_readonly("helped_share", &PyVectorCore::helpedShare)

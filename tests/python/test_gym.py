@@ -144,6 +144,30 @@ def test_vector_env_is_the_single_env_bit_for_bit_across_autoresets():
             assert reward == vec_rewards[k][i]
 
 
+def test_vector_env_without_copy_writes_one_observation_array_in_place():
+    # As gymnasium's SyncVectorEnv(copy=False): one array, each step's values in it (the
+    # copying environment's, bit for bit, across an autoreset); rewards and flags new arrays.
+    kwargs = dict(set={"sim.max_time": 0.05}, action="rates")
+    copying = uavsim.gym.HoverWindVectorEnv(num_envs=3, **kwargs)
+    shared = uavsim.gym.HoverWindVectorEnv(num_envs=3, copy=False, **kwargs)
+    actions = np.random.default_rng(2).uniform(-0.3, 0.3, (40, 3, 4)).astype(np.float32)
+    obs, _ = copying.reset(seed=4)
+    buffer, _ = shared.reset(seed=4)
+    np.testing.assert_array_equal(buffer, obs)
+    previous, autoresets = None, 0
+    for a in actions:
+        obs, rewards, terminated, truncated, infos = copying.step(a)
+        autoresets += int(infos.get("_seed", np.zeros(3, bool)).sum())
+        out = shared.step(a)
+        assert out[0] is buffer and obs is not previous
+        np.testing.assert_array_equal(buffer, obs)
+        for got, expected in zip(out[1:4], (rewards, terminated, truncated)):
+            np.testing.assert_array_equal(got, expected)
+        previous = obs
+    assert autoresets == 3
+    assert pickle.loads(pickle.dumps(shared)).copy is False
+
+
 def test_rotor_thrusts_of_a_quarter_weight_each_hold_the_vehicle():
     env = uavsim.gym.GotoEnv(HOVER, action="rotor_thrusts")
     env.reset(options={"sample": False})

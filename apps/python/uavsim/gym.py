@@ -221,7 +221,9 @@ class FlightEnv(_Spaces, gymnasium.Env):
 class FlightVectorEnv(_Spaces, VectorEnv):
     """num_envs flights of a task stepped at once on C++ threads, the GIL released.
 
-    The arguments are FlightEnv's, with threads (0: one per core). Sub-environment i of
+    The arguments are FlightEnv's, with threads (0: one per core) and copy (as gymnasium's
+    SyncVectorEnv's: True, a new observation array each reset and step; False, one array
+    written in place, which a later step overwrites). Sub-environment i of
     reset(seed=s) draws its episodes as FlightEnv(...).reset(seed=s + i) would, bit for bit. A
     finished episode is reset at the next step (gymnasium's next-step autoreset). Between
     steps the threads wait spinning for up to 50 microseconds, then sleep; where they hardly
@@ -237,20 +239,21 @@ class FlightVectorEnv(_Spaces, VectorEnv):
                  action: str = "position", observation: str = "truth",
                  render_mode: str | None = None, set: dict | None = None,
                  position_step_m: float = 2.0, action_repeat: int = 1, threads: int = 0,
-                 render_size: int = 256):
+                 render_size: int = 256, copy: bool = True):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of "
                              f"{self.metadata['render_modes']}, got {render_mode!r}")
         self._args = dict(num_envs=num_envs, scenario=scenario, task=task, action=action,
                           observation=observation, render_mode=render_mode, set=set,
                           position_step_m=position_step_m, action_repeat=action_repeat,
-                          threads=threads, render_size=render_size)
+                          threads=threads, render_size=render_size, copy=copy)
         self.task = task or self.task
         loaded = _scenario(scenario if scenario is not None
                            else scenario_path(self.default_scenario), set)
         self._core = _core._VectorCore(loaded, int(num_envs), self.task, action, observation,
                                        float(position_step_m), int(action_repeat), int(threads),
-                                       _episode_seed, _merge_infos)
+                                       _episode_seed, _merge_infos, bool(copy))
+        self.copy = bool(copy)
         self.num_envs = int(num_envs)
         self._set_spaces(self._core)
         self.single_observation_space = self._single_observation_space
