@@ -11,9 +11,10 @@ Prints, for a hover of SECONDS (default 400) simulated seconds, one step a contr
   uavsim.run's;
 - a uavsim.gym environment (GotoEnv on the same hover, "position" actions holding the
   position) the same way, and with action_repeat 5 and 10 (whole episode only);
-- uavsim.gym's GotoVectorEnv with 4 environments (on one thread per core, and on one thread)
-  against one GotoEnv on it: environment steps per second, the same number of steps each
-  (40k), in the order one, four, four on one thread, one, REPEATS times.
+- uavsim.gym's GotoVectorEnv with 4 environments (on one thread per core, the same with
+  copy=False, and on one thread) against one GotoEnv on it: environment steps per second, the
+  same number of steps each (40k), in the order one, four, four without copy, four on one
+  thread, ..., one, REPEATS times.
 Each episode is flown REPEATS times (default 3), interleaved with uavsim.run (run, episode,
 run, ..., run), and each figure is the least time over the repeats (per block for the 50k
 blocks; the highest rate for the vector environment): on a shared machine another program
@@ -116,6 +117,7 @@ for repeat in (5, 10):
 N, STEPS = 4, 40_000
 one = uavsim.gym.GotoEnv(hover)
 four = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover)
+shared = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, copy=False)
 alone = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
 
@@ -130,10 +132,11 @@ def rate(env, action, calls):
     return STEPS / (time.perf_counter() - w), STEPS / (time.thread_time() - c)
 
 
-rates = {"one": [], "four": [], "alone": []}
+rates = {"one": [], "four": [], "shared": [], "alone": []}
 for _ in range(REPEATS):
     rates["one"].append(rate(one, hold, STEPS))
     rates["four"].append(rate(four, actions, STEPS // N))
+    rates["shared"].append(rate(shared, actions, STEPS // N))
     rates["alone"].append(rate(alone, actions, STEPS // N))
 rates["one"].append(rate(one, hold, STEPS))
 best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items()}
@@ -142,5 +145,6 @@ print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/
       f"threads ran {four.helped_share:.0%} of the flights' steps; this thread's CPU "
       f"{best['four'][1]:,.0f} steps/s); on 1 thread {one_thread:,.0f}; one env "
       f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
-      f"({one_thread / single:.2f}x on 1 thread)")
+      f"({one_thread / single:.2f}x on 1 thread); with copy=False {best['shared'][0]:,.0f} "
+      f"({best['shared'][0] / single:.2f}x)")
 print(f"load after: {os.getloadavg()}")
