@@ -14,7 +14,10 @@ Prints, for a hover of SECONDS (default 400) simulated seconds, one step a contr
 - uavsim.gym's GotoVectorEnv with 4 environments (on one thread per core, the same with
   copy=False, and on one thread) against one GotoEnv on it: environment steps per second, the
   same number of steps each (40k), in the order one, four, four without copy, four on one
-  thread, ..., one, REPEATS times.
+  thread, one environment of the vector class on one thread, ..., one, REPEATS times; and,
+  from this thread's CPU time (steady on a loaded machine, where the other threads' share is
+  not), a flight's step and what a step adds to it in one env and in the vector env (its
+  calling thread's own part: the call, the output arrays, the copy-out, the GIL).
 Each episode is flown REPEATS times (default 3), interleaved with uavsim.run (run, episode,
 run, ..., run), and each figure is the least time over the repeats (per block for the 50k
 blocks; the highest rate for the vector environment): on a shared machine another program
@@ -119,6 +122,7 @@ one = uavsim.gym.GotoEnv(hover)
 four = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover)
 shared = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, copy=False)
 alone = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, threads=1)
+single_vector = uavsim.gym.GotoVectorEnv(num_envs=1, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
 
 
@@ -132,12 +136,13 @@ def rate(env, action, calls):
     return STEPS / (time.perf_counter() - w), STEPS / (time.thread_time() - c)
 
 
-rates = {"one": [], "four": [], "shared": [], "alone": []}
+rates = {"one": [], "four": [], "shared": [], "alone": [], "single_vector": []}
 for _ in range(REPEATS):
     rates["one"].append(rate(one, hold, STEPS))
     rates["four"].append(rate(four, actions, STEPS // N))
     rates["shared"].append(rate(shared, actions, STEPS // N))
     rates["alone"].append(rate(alone, actions, STEPS // N))
+    rates["single_vector"].append(rate(single_vector, actions[:1], STEPS))
 rates["one"].append(rate(one, hold, STEPS))
 best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items()}
 single, vector, one_thread = best["one"][0], best["four"][0], best["alone"][0]
@@ -147,4 +152,10 @@ print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/
       f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
       f"({one_thread / single:.2f}x on 1 thread); with copy=False {best['shared'][0]:,.0f} "
       f"({best['shared'][0] / single:.2f}x)")
+# CPU seconds a call: N flights' steps plus the vector step's own part (on one thread), one
+# flight's plus that part, one flight's plus the single env's part.
+flight_us = (N / best["alone"][1] - 1 / best["single_vector"][1]) / (N - 1) * 1e6
+print(f"CPU time: a flight's step {flight_us:.3f} us; a step's own part in the vector env "
+      f"{1e6 / best['single_vector'][1] - flight_us:.3f} us, in one env "
+      f"{1e6 / best['one'][1] - flight_us:.3f} us")
 print(f"load after: {os.getloadavg()}")
