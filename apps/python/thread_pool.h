@@ -13,12 +13,12 @@ namespace uavsim::python {
 
 // A fixed set of threads that run one job over the indices 0..n-1 per call and return when
 // all are done: the vector environment's step, a control period of every flight at once.
-// The calling thread takes indices too, so a call never waits for a thread that has not
-// started: on a machine whose cores are busy with other programs it does the work alone
-// rather than stall. A step's work is microseconds and the next call follows within
-// microseconds, less than waking a sleeping thread takes: so a thread out of work spins for
-// up to kSpin before it sleeps (bounded: the machine may be shared). When the others ran
-// under kMinHelp of a window's indices (their cores busy elsewhere: their spinning only took
+// The calling thread takes indices too, so a call (but one placed on the owners) never waits
+// for a thread that has not started: on a machine whose cores are busy with other programs it
+// does the work alone rather than stall. A step's work is microseconds and the next call
+// follows within microseconds, less than waking a sleeping thread takes: so a thread out of
+// work spins for up to kSpin before it sleeps (bounded: the machine may be shared). When the others
+// ran under kMinHelp of a window's indices (their cores busy elsewhere: their spinning only took
 // time from the caller), the caller runs the next kAloneCalls calls alone, the others asleep,
 // then tries them again. A call allocates nothing and takes no lock while the threads spin.
 class ThreadPool {
@@ -87,8 +87,8 @@ class ThreadPool {
   std::atomic<bool> stop_{false};
   Function function_ = nullptr;  // the job's, written before claim_ publishes it
   void* context_ = nullptr;
-  bool owners_only_ = false;  // Placement::kOwners: a thread runs its own chunk only
-  std::vector<std::exception_ptr> errors_;        // per index, of the job running
+  bool owners_only_ = false;                // Placement::kOwners: a thread runs its own chunk only
+  std::vector<std::exception_ptr> errors_;  // per index, of the job running
   alignas(64) std::atomic<std::size_t> left_{0};  // indices not finished; the caller waits
   std::atomic<int> sleepers_{0};                  // workers waiting on claim_ (none: no wake-up)
   // Apart from left_: a worker adding to it as the caller's wait ends would take that line
