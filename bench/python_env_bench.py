@@ -120,7 +120,10 @@ for repeat in (5, 10):
 N, STEPS = 4, 40_000
 one = uavsim.gym.GotoEnv(hover)
 four = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover)
-shared = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, copy=False)
+try:
+    shared = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, copy=False)
+except TypeError:  # a build from before copy=False, measured for comparison
+    shared = None
 alone = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, threads=1)
 single_vector = uavsim.gym.GotoVectorEnv(num_envs=1, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
@@ -140,18 +143,20 @@ rates = {"one": [], "four": [], "shared": [], "alone": [], "single_vector": []}
 for _ in range(REPEATS):
     rates["one"].append(rate(one, hold, STEPS))
     rates["four"].append(rate(four, actions, STEPS // N))
-    rates["shared"].append(rate(shared, actions, STEPS // N))
+    if shared is not None:
+        rates["shared"].append(rate(shared, actions, STEPS // N))
     rates["alone"].append(rate(alone, actions, STEPS // N))
     rates["single_vector"].append(rate(single_vector, actions[:1], STEPS))
 rates["one"].append(rate(one, hold, STEPS))
-best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items()}
+best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items() if v}
+without_copy = (f"{best['shared'][0]:,.0f} ({best['shared'][0] / best['one'][0]:.2f}x)"
+                if shared is not None else "not in this build")
 single, vector, one_thread = best["one"][0], best["four"][0], best["alone"][0]
 print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/s (the other "
       f"threads ran {four.helped_share:.0%} of the flights' steps; this thread's CPU "
       f"{best['four'][1]:,.0f} steps/s); on 1 thread {one_thread:,.0f}; one env "
       f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
-      f"({one_thread / single:.2f}x on 1 thread); with copy=False {best['shared'][0]:,.0f} "
-      f"({best['shared'][0] / single:.2f}x)")
+      f"({one_thread / single:.2f}x on 1 thread); with copy=False {without_copy}")
 # CPU seconds a call: N flights' steps plus the vector step's own part (on one thread), one
 # flight's plus that part, one flight's plus the single env's part.
 flight_us = (N / best["alone"][1] - 1 / best["single_vector"][1]) / (N - 1) * 1e6
