@@ -11,9 +11,13 @@ Prints, for a hover of SECONDS (default 400) simulated seconds, one step a contr
   uavsim.run's;
 - a uavsim.gym environment (GotoEnv on the same hover, "position" actions holding the
   position) the same way, and with action_repeat 5 and 10 (whole episode only);
-- uavsim.gym's GotoVectorEnv with 4 environments (on one thread per core, and on one thread)
-  against one GotoEnv on it: environment steps per second, the same number of steps each
-  (40k), in the order one, four, four on one thread, one, REPEATS times.
+- uavsim.gym's GotoVectorEnv with 4 environments (on one thread per core, the same with
+  copy=False, and on one thread) against one GotoEnv on it: environment steps per second, the
+  same number of steps each (40k), in the order one, four, four without copy, four on one
+  thread, one environment of the vector class on one thread, ..., one, REPEATS times; and,
+  from this thread's CPU time (steady on a loaded machine, where the other threads' share is
+  not), a flight's step and what a step adds to it in one env and in the vector env (its
+  calling thread's own part: the call, the output arrays, the copy-out, the GIL).
 Each episode is flown REPEATS times (default 3), interleaved with uavsim.run (run, episode,
 run, ..., run), and each figure is the least time over the repeats (per block for the 50k
 blocks; the highest rate for the vector environment): on a shared machine another program
@@ -116,7 +120,12 @@ for repeat in (5, 10):
 N, STEPS = 4, 40_000
 one = uavsim.gym.GotoEnv(hover)
 four = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover)
+try:
+    shared = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, copy=False)
+except TypeError:  # a build from before copy=False, measured for comparison
+    shared = None
 alone = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, threads=1)
+single_vector = uavsim.gym.GotoVectorEnv(num_envs=1, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
 
 
@@ -130,17 +139,28 @@ def rate(env, action, calls):
     return STEPS / (time.perf_counter() - w), STEPS / (time.thread_time() - c)
 
 
-rates = {"one": [], "four": [], "alone": []}
+rates = {"one": [], "four": [], "shared": [], "alone": [], "single_vector": []}
 for _ in range(REPEATS):
     rates["one"].append(rate(one, hold, STEPS))
     rates["four"].append(rate(four, actions, STEPS // N))
+    if shared is not None:
+        rates["shared"].append(rate(shared, actions, STEPS // N))
     rates["alone"].append(rate(alone, actions, STEPS // N))
+    rates["single_vector"].append(rate(single_vector, actions[:1], STEPS))
 rates["one"].append(rate(one, hold, STEPS))
-best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items()}
+best = {k: (max(r[0] for r in v), max(r[1] for r in v)) for k, v in rates.items() if v}
+without_copy = (f"{best['shared'][0]:,.0f} ({best['shared'][0] / best['one'][0]:.2f}x)"
+                if shared is not None else "not in this build")
 single, vector, one_thread = best["one"][0], best["four"][0], best["alone"][0]
 print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/s (the other "
       f"threads ran {four.helped_share:.0%} of the flights' steps; this thread's CPU "
       f"{best['four'][1]:,.0f} steps/s); on 1 thread {one_thread:,.0f}; one env "
       f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
-      f"({one_thread / single:.2f}x on 1 thread)")
+      f"({one_thread / single:.2f}x on 1 thread); with copy=False {without_copy}")
+# CPU seconds a call: N flights' steps plus the vector step's own part (on one thread), one
+# flight's plus that part, one flight's plus the single env's part.
+flight_us = (N / best["alone"][1] - 1 / best["single_vector"][1]) / (N - 1) * 1e6
+print(f"CPU time: a flight's step {flight_us:.3f} us; a step's own part in the vector env "
+      f"{1e6 / best['single_vector'][1] - flight_us:.3f} us, in one env "
+      f"{1e6 / best['one'][1] - flight_us:.3f} us")
 print(f"load after: {os.getloadavg()}")
