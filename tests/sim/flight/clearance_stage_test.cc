@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "stage_fixture.h"
+#include "tests/sim/flight/stage_fixture.h"
 
 namespace uavsim::sim {
 namespace {

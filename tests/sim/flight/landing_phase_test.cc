@@ -7,7 +7,7 @@
 
 #include "sim/scenario/load_error.h"
 #include "sim/world/world_physics.h"
-#include "stage_fixture.h"
+#include "tests/sim/flight/stage_fixture.h"
 
 namespace uavsim::sim {
 namespace {

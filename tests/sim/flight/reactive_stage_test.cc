@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "stage_fixture.h"
+#include "tests/sim/flight/stage_fixture.h"
 
 namespace uavsim::sim {
 namespace {
