@@ -13,7 +13,8 @@
 namespace uavsim::apps {
 
 int planCommand(const PlanOptions& o) {
-  const sim::CompiledMission mission = sim::compileMission(o.scenario_path, parseSets(o.sets), o.load);
+  const sim::CompiledMission mission =
+      sim::compileMission(o.scenario_path, parseSets(o.sets), o.load);
   const sim::Scenario& scenario = mission.scenario;
   const std::filesystem::path dir = outputDir(o.out_dir, scenario.name);
   checkOutputFolder(dir, "--out", {"plan.json"}, sim::inputFiles(scenario));

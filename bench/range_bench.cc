@@ -17,8 +17,8 @@
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mapping/online_map.h"
 #include "sim/mission/mission_geometry.h"
-#include "sim/sensors/range_sensor.h"
 #include "sim/mission/world_grid.h"
+#include "sim/sensors/range_sensor.h"
 #include "sim/world/world_range.h"
 
 namespace uavsim::sim {

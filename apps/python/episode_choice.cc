@@ -3,8 +3,8 @@
 #include <random>
 #include <string>
 
-#include "sim/scenario/load_error.h"
 #include "sim/base/random_streams.h"
+#include "sim/scenario/load_error.h"
 
 namespace uavsim::python {
 

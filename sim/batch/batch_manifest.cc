@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sim/base/random_streams.h"
 #include "sim/report/shell_quote.h"
 #include "sim/scenario/load_error.h"
-#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {

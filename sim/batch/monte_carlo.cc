@@ -6,9 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/base/random_streams.h"
 #include "sim/mission/mission_geometry.h"
 #include "sim/scenario/load_error.h"
-#include "sim/base/random_streams.h"
 
 namespace uavsim::sim {
 namespace {
@@ -123,8 +123,7 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
     }
   }
   // Closer than the inflated radius the planner could not leave the start.
-  const double keep_clear_m =
-      std::max(p.keep_clear_m, planningInflation_m(s));
+  const double keep_clear_m = std::max(p.keep_clear_m, planningInflation_m(s));
   std::vector<WorldObject> objects;
   for (int i = 0; i < p.count; ++i) {
     WorldObject o;

@@ -7,8 +7,8 @@
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/flight/flight_data.h"
 #include "sim/flight/moving_obstacles.h"
-#include "sim/physics/physics_world.h"
 #include "sim/flight/rate_clock.h"
+#include "sim/physics/physics_world.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {

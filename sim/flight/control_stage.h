@@ -8,11 +8,11 @@
 #include "control/reference_point.h"
 #include "control/vehicle_config.h"
 #include "planning/trajectory.h"
+#include "sim/base/step_timer.h"
 #include "sim/flight/flight_data.h"
 #include "sim/flight/flight_metrics.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/scenario.h"
-#include "sim/base/step_timer.h"
 
 namespace uavsim::sim {
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "control/thrust_attitude.h"
+#include "sim/base/random_streams.h"
 #include "sim/flight/actuation_stage.h"
 #include "sim/flight/battery_stage.h"
 #include "sim/flight/clearance_stage.h"
@@ -19,14 +20,13 @@
 #include "sim/flight/flight_metrics.h"
 #include "sim/flight/landing_phase.h"
 #include "sim/flight/mapping_stage.h"
-#include "sim/mission/mission_planner.h"
 #include "sim/flight/moving_obstacles.h"
+#include "sim/flight/reactive_stage.h"
+#include "sim/flight/replanning_stage.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/physics/euler_angles.h"
 #include "sim/physics/physics_world.h"
 #include "sim/physics/wind_field.h"
-#include "sim/flight/reactive_stage.h"
-#include "sim/flight/replanning_stage.h"
-#include "sim/base/random_streams.h"
 #include "sim/world/world_physics.h"
 
 namespace uavsim::sim {
@@ -168,7 +168,8 @@ struct Flight::Impl {
     // Every row the flight can log, so the loop itself never allocates (the untouched pages of
     // a long max_time cost no memory); capped for hostile inputs.
     const std::int64_t rows = max_steps * s.sim.log_hz / s.sim.physics_hz + 2;
-    const auto reserved = static_cast<std::size_t>(std::min<std::int64_t>(rows, std::int64_t{1} << 18));
+    const auto reserved =
+        static_cast<std::size_t>(std::min<std::int64_t>(rows, std::int64_t{1} << 18));
     r.log.reserve(reserved);
     r.obstacle_paths.resize(s.disturbances.dynamic_obstacles.size());
     for (ObstaclePath& path : r.obstacle_paths) {
@@ -220,7 +221,8 @@ struct Flight::Impl {
 void Flight::Impl::controlStep() {
   replanning.update(d);
   if (replanning.blocked()) {
-    fail(Failure::kBlocked, "no path for replanning.blocked_timeout_s; hovering short of the obstacle");
+    fail(Failure::kBlocked,
+         "no path for replanning.blocked_timeout_s; hovering short of the obstacle");
     return;
   }
   d.ref = landing.track().sample(d.t_s);

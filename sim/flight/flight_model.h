@@ -19,9 +19,9 @@ struct FlightModel {
 
   const Scenario& scenario;
   std::shared_ptr<const WorldModel> world;
-  double dt_s;              // 1 / sim.physics_hz
-  std::int64_t max_steps;   // ceil(sim.max_time / dt_s)
-  double inflation_m;       // planningInflation_m(scenario)
+  double dt_s;             // 1 / sim.physics_hz
+  std::int64_t max_steps;  // ceil(sim.max_time / dt_s)
+  double inflation_m;      // planningInflation_m(scenario)
 };
 
 }  // namespace uavsim::sim

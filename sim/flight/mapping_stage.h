@@ -9,8 +9,8 @@
 #include "sim/flight/flight_data.h"
 #include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
-#include "sim/mapping/online_map.h"
 #include "sim/flight/moving_obstacles.h"
+#include "sim/mapping/online_map.h"
 #include "sim/physics/ray_caster.h"
 #include "sim/scenario/scenario.h"
 #include "sim/sensors/range_sensor.h"
@@ -49,7 +49,7 @@ class MappingStage {
   const Scenario& s_;
   RangeSensor sensor_;
   RayCaster caster_;
-  std::vector<int> moving_ids_;    // the moving obstacles' shapes in caster_
+  std::vector<int> moving_ids_;           // the moving obstacles' shapes in caster_
   const planning::OccupancyGrid& truth_;  // the whole world voxelised on the planning grid
   OnlineMap map_;
   std::int64_t next_scan_ = 0;

@@ -14,8 +14,8 @@
 #include "sim/base/random_streams.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mission/mission_planner.h"
-#include "sim/sampling/exact_motion.h"
 #include "sim/mission/world_grid.h"
+#include "sim/sampling/exact_motion.h"
 
 namespace uavsim::sim {
 namespace {

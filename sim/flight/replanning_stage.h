@@ -87,7 +87,7 @@ class ReplanningStage {
   const planning::MapView* map_ = nullptr;
   std::unique_ptr<planning::InflatedMap> inflated_;
   std::unique_ptr<planning::OccupancyGrid> known_;  // blocked when the current plan was made
-  std::unique_ptr<const WorldModel> own_world_;  // when not given one
+  std::unique_ptr<const WorldModel> own_world_;     // when not given one
   const planning::OccupancyGrid* prior_ = nullptr;  // the world's known objects
   std::uint64_t revision_ = 0;
   std::int64_t checks_ = 0;

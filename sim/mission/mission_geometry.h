@@ -30,8 +30,7 @@ struct CompiledMission {
   Scenario scenario;
   std::shared_ptr<const WorldModel> world;
 };
-CompiledMission compileMission(const std::string& path,
-                               const std::vector<Override>& overrides = {},
+CompiledMission compileMission(const std::string& path, const std::vector<Override>& overrides = {},
                                const LoadOptions& options = {});
 // The same for a scenario already loaded.
 CompiledMission compileMission(Scenario scenario);

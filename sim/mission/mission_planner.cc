@@ -13,12 +13,12 @@
 #include "planning/fastest_smoothing.h"
 #include "planning/line_of_sight.h"
 #include "planning/planner_factory.h"
+#include "sim/base/random_streams.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/mission/world_grid.h"
 #include "sim/sampling/exact_motion.h"
 #include "sim/sampling/sampling_planner.h"
 #include "sim/scenario/load_error.h"
-#include "sim/base/random_streams.h"
-#include "sim/mission/world_grid.h"
 
 namespace uavsim::sim {
 namespace {

@@ -301,7 +301,8 @@ std::shared_ptr<const planning::LazyOccupancy> lazyWorldOccupancy(const World& w
                                                                   double resolution_m) {
   const planning::GridGeometry g =
       planning::GridGeometry::fromBounds(world.bounds.min_W, world.bounds.max_W, resolution_m);
-  return std::make_shared<const planning::LazyOccupancy>(std::make_shared<const WorldParts>(world, g));
+  return std::make_shared<const planning::LazyOccupancy>(
+      std::make_shared<const WorldParts>(world, g));
 }
 
 LazyWorldGrid lazyWorldGrid(std::shared_ptr<const planning::LazyOccupancy> occupancy,

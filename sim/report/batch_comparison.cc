@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "sim/report/monte_carlo_stats.h"
 #include "sim/base/random_streams.h"
+#include "sim/report/monte_carlo_stats.h"
 
 namespace uavsim::sim {
 namespace {

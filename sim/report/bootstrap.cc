@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "sim/report/monte_carlo_stats.h"
 #include "sim/base/random_streams.h"
+#include "sim/report/monte_carlo_stats.h"
 
 namespace uavsim::sim {
 namespace {

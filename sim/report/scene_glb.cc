@@ -12,7 +12,6 @@
 #include <optional>
 #include <stdexcept>
 
-
 namespace uavsim::sim {
 namespace {
 
@@ -645,8 +644,9 @@ std::string flightSceneGlb(const FlightResult& r, const Scenario& sc, const Scen
     }
     for (const DynamicObstacle* shown_obstacle : shown) {
       const DynamicObstacle& o = *shown_obstacle;
-      const auto k = static_cast<std::size_t>(shown_obstacle - sc.disturbances.dynamic_obstacles.data());
-      if (k >= r.obstacle_paths.size()) continue;  // not flown
+      const auto k =
+          static_cast<std::size_t>(shown_obstacle - sc.disturbances.dynamic_obstacles.data());
+      if (k >= r.obstacle_paths.size()) continue;      // not flown
       const ObstaclePath& path = r.obstacle_paths[k];  // as flown, at the log's rows
       const bool bird = o.shape == DynamicObstacleShape::kSphere;
       // A unit sphere or box, sized by the node (its scale stays while the animation moves and

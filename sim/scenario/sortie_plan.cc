@@ -50,8 +50,8 @@ Sortie estimateSortie(const std::vector<StretchSpan>& stretch, int first, int la
   s.transit_m = leg(takeoff_W, pass.front()) + leg(pass.back(), takeoff_W);
   for (std::size_t i = 1; i < pass.size(); ++i) s.pass_m += leg(pass[i - 1], pass[i]);
   // Stops: at take-off and landing, and where the path turns onto the pass and off it (the
-  // sharp turns of a sortie stop the vehicle: sim/mission/mission_planner.cc), each v / a more than at
-  // cruise; and at most a half turn of yaw in place before it sets off.
+  // sharp turns of a sortie stop the vehicle: sim/mission/mission_planner.cc), each v / a more than
+  // at cruise; and at most a half turn of yaw in place before it sets off.
   constexpr int kStops = 3;
   s.time_s = s.length_m() / model.speed_mps + kStops * model.speed_mps / max_accel_mps2 +
              kYawTurn_rad / planning::BsplineTrajectoryOptions().max_yaw_rate_radps + settle_s;

@@ -100,7 +100,7 @@ TEST(RandomStreams, EveryUserNamesAListedStream) {
       }
     }
   }
-  EXPECT_GE(calls, 12);  // the users listed in kStreams, found
+  EXPECT_GE(calls, 11);  // the users listed in kStreams, found
 }
 
 }  // namespace

@@ -8,9 +8,9 @@
 #include <map>
 #include <set>
 
+#include "sim/base/random_streams.h"
 #include "sim/mission/mission_geometry.h"
 #include "sim/scenario/load_error.h"
-#include "sim/base/random_streams.h"
 #include "tests/sim/temp_files.h"
 
 namespace uavsim::sim {

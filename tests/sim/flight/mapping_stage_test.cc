@@ -7,8 +7,8 @@
 
 #include "control/cascade_gains.h"
 #include "sim/flight/flight.h"
-#include "sim/physics/physics_world.h"
 #include "sim/mission/world_grid.h"
+#include "sim/physics/physics_world.h"
 
 namespace uavsim::sim {
 namespace {

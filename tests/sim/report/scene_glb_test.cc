@@ -83,7 +83,9 @@ FlightResult flight() {
 FlightResult flown(FlightResult r, const Scenario& sc) {
   r.obstacle_paths.clear();
   for (const DynamicObstacle& o : sc.disturbances.dynamic_obstacles) {
-    const ObstacleMotion motion(o, sc.sim.max_time_s, streamSeed(sc.sim.seed, std::string(streams::kObstaclePrefix) + o.name));
+    const ObstacleMotion motion(
+        o, sc.sim.max_time_s,
+        streamSeed(sc.sim.seed, std::string(streams::kObstaclePrefix) + o.name));
     ObstaclePath& path = r.obstacle_paths.emplace_back();
     for (const LogRow& row : r.log) {
       path.p_W.push_back(motion.p_W(row.t_s));

@@ -351,15 +351,16 @@ TEST_F(ScenarioLoaderTest, LandOnAPadTheWorldDoesNotHave) {
 // The loop's gains are checked once, by control::validate(), whose refusal the loader relocates to
 // the element of the key that set it (file, line and column), with --set values likewise.
 TEST_F(ScenarioLoaderTest, LoopGainsAreTheControllersToCheckAndTheLoaderLocatesItsRefusal) {
-  const Scenario s = loadScenario(dir_.write(
-      "s.yaml", minimalWith("  controller: {attitude: {integral_limit: [0, 0, 0]}, "
-                            "rate: {output_limit: [0, 0, 10]}}\n")));
+  const Scenario s = loadScenario(
+      dir_.write("s.yaml", minimalWith("  controller: {attitude: {integral_limit: [0, 0, 0]}, "
+                                       "rate: {output_limit: [0, 0, 10]}}\n")));
   EXPECT_EQ(s.controller.gains.attitude.integral_limit, Eigen::Vector3d::Zero());
   EXPECT_EQ(s.controller.gains.rate.output_limit, Eigen::Vector3d(0, 0, 10));
   const std::string path = file("scenario.yaml");
-  EXPECT_THAT(errorOf(minimalWith("  controller:\n    attitude:\n      integral_limit: [0, -1, 0]\n")),
-              StartsWith(path + ":10:27: error: scenario.controller.attitude.integral_limit.1: "
-                                "expected a finite number >= 0, got -1"));
+  EXPECT_THAT(
+      errorOf(minimalWith("  controller:\n    attitude:\n      integral_limit: [0, -1, 0]\n")),
+      StartsWith(path + ":10:27: error: scenario.controller.attitude.integral_limit.1: "
+                        "expected a finite number >= 0, got -1"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {final_descent: {kd: [1, 2, -0.5]}}\n")),
               HasSubstr("scenario.controller.final_descent.kd.2: expected a finite number >= 0, "
                         "got -0.5"));
