@@ -309,8 +309,8 @@ bool Flight::Impl::step() {
   d.x = physics.state();
   const double t_next_s = d.t_s + dt_s;
   d.a_W = (d.x.v_W - v_before_W) / dt_s;
-  // First: nothing below may be asked of a state that is no longer a flight.
   ++d.n;  // the step is flown: a failure below ends the flight after it
+  // First: nothing below may be asked of a state that is no longer a flight.
   if (const std::string why = divergence(d.x); !why.empty()) return fail(Failure::kDiverged, why);
   if (const std::string why = outOfBounds(s.world.bounds, d.x.p_W); !why.empty()) {
     return fail(Failure::kOutOfBounds, why);

@@ -22,12 +22,13 @@ HOVER = str(ROOT / "scenarios/hover.yaml")
 FOREST = str(ROOT / "scenarios/batch_forest.yaml")
 
 
-def child(code, timeout=60):
+def child(code, timeout=60, env=None):
     """Runs code in a fresh interpreter: its exit code and output (a hang fails the test)."""
     prelude = f"import sys, threading\nimport uavsim\nHOVER = {HOVER!r}\nFOREST = {FOREST!r}\n"
     try:
         p = subprocess.run([sys.executable, "-c", prelude + textwrap.dedent(code)],
-                           capture_output=True, text=True, timeout=timeout)
+                           capture_output=True, text=True, timeout=timeout,
+                           env=None if env is None else {**os.environ, **env})
     except subprocess.TimeoutExpired:
         pytest.fail(f"hung past {timeout} s")
     return p.returncode, p.stdout + p.stderr
@@ -45,7 +46,11 @@ def test_batch_with_more_jobs_than_runs_flies_them():
         # More runs than threads can be made: the batch flies on the threads it has.
         items = list(uavsim.batch(s, runs=700, jobs=600))
         print("runs", len(items), sorted(i["run"] for i in items) == list(range(700)))
-    """)
+    """, env={"MALLOC_ARENA_MAX": "2"})
+    # glibc reserves 64 MiB of address space for each malloc arena it adds when threads contend
+    # (up to 8 a core): under the limit, how many it had added could decide whether a flight's
+    # allocation failed (std::bad_alloc, about one run in eight under load). Two arenas leave the
+    # limit to the threads' stacks, which is what this test is about.
     assert rc == 0, out  # was -6: std::terminate, joinable threads left by a failed start
     assert "runs 1 0" in out and "runs 700 True" in out
 
