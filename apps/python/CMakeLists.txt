@@ -3,7 +3,7 @@
 # (importable with PYTHONPATH=build/<dir>/python) and installed into the interpreter's
 # site-packages folder under the prefix, with the gymnasium tasks' scenarios and worlds.
 # NO_EXTRAS: no LTO (its serial link is slow and warns) and no stripping.
-pybind11_add_module(uavsim_python NO_EXTRAS uavsim_module.cc episode_choice.cc gil_release.cc
+pybind11_add_module(uavsim_python NO_EXTRAS uavsim_module.cc array_ring.cc episode_choice.cc gil_release.cc
                     gym_episode.cc stepped_flight.cc thread_pool.cc tune_binding.cc)
 set(UAVSIM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/uavsim)
 set_target_properties(uavsim_python PROPERTIES OUTPUT_NAME _core

@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "apps/python/array_ring.h"
 #include "apps/python/episode_choice.h"
 #include "apps/python/fast_call.h"
 #include "apps/python/gil_release.h"
@@ -1021,7 +1022,10 @@ class PyVectorCore {
         source_(s.source()),
         draw_seed_(std::move(draw_seed)),
         merge_infos_(std::move(merge_infos)),
-        copy_(copy) {
+        copy_(copy),
+        reward_ring_(py::detail::npy_api::NPY_DOUBLE_, num_envs, 0),
+        terminated_ring_(py::detail::npy_api::NPY_BOOL_, num_envs, 0),
+        truncated_ring_(py::detail::npy_api::NPY_BOOL_, num_envs, 0) {
     if (num_envs < 1 || num_envs > 4096) throw py::value_error("num_envs must be 1 to 4096");
     if (threads < 0) throw py::value_error("threads must be 0 (one per core) or more");
     const python::GymEpisode::Options o =
@@ -1038,6 +1042,7 @@ class PyVectorCore {
     obs_.assign(n * obs_stride_ + kLineFloats, 0.0f);
     const std::size_t misaligned = reinterpret_cast<std::uintptr_t>(obs_.data()) % 64;
     obs_base_ = obs_.data() + (misaligned == 0 ? 0 : (64 - misaligned) / sizeof(float));
+    obs_ring_.emplace(py::detail::npy_api::NPY_FLOAT_, static_cast<py::ssize_t>(n), width());
     if (!copy_) {
       shared_obs_ = python::newArray(py::detail::npy_api::NPY_FLOAT_, static_cast<py::ssize_t>(n),
                                      width(), &shared_obs_data_);
@@ -1132,20 +1137,15 @@ class PyVectorCore {
     bool* truncated_out = nullptr;
     py::tuple out;
     try {
-      using api = py::detail::npy_api;
       out = py::reinterpret_steal<py::tuple>(PyTuple_New(5));  // infos set once known
       if (!out) throw py::error_already_set();
       const auto put = [&](Py_ssize_t i, py::object a) {
         PyTuple_SET_ITEM(out.ptr(), i, a.release().ptr());
       };
-      if (copy_) {
-        put(0, python::newArray(api::NPY_FLOAT_, rows, static_cast<py::ssize_t>(k), &obs_out));
-      } else {
-        put(0, shared_obs_);
-      }
-      put(1, python::newArray(api::NPY_DOUBLE_, rows, 0, &reward_out));
-      put(2, python::newArray(api::NPY_BOOL_, rows, 0, &terminated_out));
-      put(3, python::newArray(api::NPY_BOOL_, rows, 0, &truncated_out));
+      put(0, copy_ ? obs_ring_->next(&obs_out) : shared_obs_);
+      put(1, reward_ring_.next(&reward_out));
+      put(2, terminated_ring_.next(&terminated_out));
+      put(3, truncated_ring_.next(&truncated_out));
     } catch (...) {
       try {  // the job refers to this frame: it ends first
         GilRelease release;
@@ -1203,6 +1203,11 @@ class PyVectorCore {
 
   int threads() const { return pool_->threads(); }
   double helpedShare() const { return pool_->helpedShare(); }
+  // The output arrays the steps made (the rest were handed out again).
+  std::size_t arraysMade() const {
+    return obs_ring_->made() + reward_ring_.made() + terminated_ring_.made() +
+           truncated_ring_.made();
+  }
   const PyScenario& scenario() const { return base_; }
 
  private:
@@ -1215,6 +1220,11 @@ class PyVectorCore {
   bool copy_ = true;
   py::object shared_obs_;  // copy false: the one observation array, and its data
   float* shared_obs_data_ = nullptr;
+  // A step's new arrays (copy true: a new observation array each step, as gymnasium's).
+  std::optional<python::ArrayRing> obs_ring_;
+  python::ArrayRing reward_ring_;
+  python::ArrayRing terminated_ring_;
+  python::ArrayRing truncated_ring_;
   py::list rngs_;
   std::vector<std::unique_ptr<python::GymEpisode>> episodes_;
   std::vector<std::vector<sim::Override>> extra_;
@@ -1564,6 +1574,7 @@ PYBIND11_MODULE(_core, m) {
       .def("reset", &PyVectorCore::reset, py::arg("seeds"), py::arg("options"), py::arg("rngs"))
       .def_property_readonly("threads", &PyVectorCore::threads)
       .def_property_readonly("helped_share", &PyVectorCore::helpedShare)
+      .def_property_readonly("arrays_made", &PyVectorCore::arraysMade)
       .def_property_readonly("scenario", &PyVectorCore::scenario)
       .def_property_readonly("observation_layout",
                              [](const PyVectorCore& c) { return layoutDict(c.episode(0)); })

@@ -168,6 +168,42 @@ def test_vector_env_without_copy_writes_one_observation_array_in_place():
     assert pickle.loads(pickle.dumps(shared)).copy is False
 
 
+def test_vector_env_outputs_are_new_arrays_to_the_caller_and_reused_once_let_go():
+    # copy=True: what a caller keeps never changes and is never returned again; what it let go
+    # of is written again (no allocation a step), unless it was changed in place first.
+    env = uavsim.gym.HoverWindVectorEnv(num_envs=2, action="rates")
+    env.reset(seed=3)
+    actions = np.random.default_rng(5).uniform(-0.2, 0.2, (30, 2, 4)).astype(np.float32)
+    kept = []
+    for a in actions[:10]:
+        out = env.step(a)
+        kept.append((out, [x.copy() for x in out[:4]]))
+    assert len({id(x) for out, _ in kept for x in out[:4]}) == 40
+    for out, copies in kept:
+        for got, expected in zip(out[:4], copies):
+            np.testing.assert_array_equal(got, expected)
+
+    made = env._core.arrays_made
+    assert made == 40
+    del kept, out
+    for a in actions[10:20]:
+        env.step(a)  # let go of at once: the same arrays again
+    assert env._core.arrays_made == made
+    obs = env.step(actions[20])[0]
+    obs.shape = (-1,)  # changed in place, then let go
+    del obs
+    frozen = env.step(actions[21])[0]
+    frozen.flags.writeable = False
+    del frozen
+    made = env._core.arrays_made
+    for a in actions[22:]:
+        obs, rewards, terminated, truncated, _ = env.step(a)
+        assert obs.shape == (2, env.single_observation_space.shape[0])
+        assert obs.flags.writeable and rewards.flags.writeable
+        assert rewards.shape == terminated.shape == truncated.shape == (2,)
+    assert env._core.arrays_made > made  # the changed arrays were not handed out again
+
+
 def test_rotor_thrusts_of_a_quarter_weight_each_hold_the_vehicle():
     env = uavsim.gym.GotoEnv(HOVER, action="rotor_thrusts")
     env.reset(options={"sample": False})
