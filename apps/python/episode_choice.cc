@@ -46,6 +46,15 @@ sim::MonteCarloRun episodeRun(const sim::MonteCarloSource& source, const Episode
   return {};
 }
 
+std::shared_ptr<const sim::WorldModel> episodeWorld(const sim::MonteCarloSource& source,
+                                                    const EpisodeChoice& choice,
+                                                    const sim::MonteCarloRun& run) {
+  for (const sim::Override& o : choice.extra) {
+    if (o.key == "world" || o.key.rfind("world.", 0) == 0) return nullptr;
+  }
+  return source.worldModelOf(run);
+}
+
 void SeedStream::seed(std::uint64_t seed) {
   state_ = seed;
   seeded_ = true;

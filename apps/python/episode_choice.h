@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sim/batch/monte_carlo.h"
@@ -25,6 +26,13 @@ struct EpisodeChoice {
 // The run of `choice` (index -1 unless a batch run). Throws LoadError for a run outside the
 // batch's runs or a refused value, std::runtime_error as the obstacle sampler does.
 sim::MonteCarloRun episodeRun(const sim::MonteCarloSource& source, const EpisodeChoice& choice);
+
+// The world model `run` (episodeRun's of `choice`) flies in: the source's, shared by every
+// episode, when the run's world is the batch's (MonteCarloSource::worldModelOf) and no extra
+// value rewrote it; else none (the flight builds its own).
+std::shared_ptr<const sim::WorldModel> episodeWorld(const sim::MonteCarloSource& source,
+                                                    const EpisodeChoice& choice,
+                                                    const sim::MonteCarloRun& run);
 
 // A stream of 64-bit episode seeds (splitmix64): restarted by seed(), from the system's random
 // device until then, so that environments not seeded differ.

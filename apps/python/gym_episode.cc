@@ -158,7 +158,7 @@ GymEpisode::GymEpisode(const Options& options, const sim::Scenario& base)
       beams_(options.task == GymTask::kAvoid ? beamsOf(base) : 0),
       scale_(actionScale(options.action, base, options.position_step_m)) {}
 
-void GymEpisode::reset(sim::Scenario scenario) {
+void GymEpisode::reset(sim::Scenario scenario, std::shared_ptr<const sim::WorldModel> world) {
   requireMission(options_.task, scenario);
   if (options_.task == GymTask::kAvoid && beamsOf(scenario) != beams_) {
     throw std::invalid_argument("this episode's range sensor has " +
@@ -170,7 +170,7 @@ void GymEpisode::reset(sim::Scenario scenario) {
   ground_m_ = scenario.world.ground_height_m.value_or(scenario.world.bounds.min_W.z());
   scale_ = actionScale(options_.action, scenario, options_.position_step_m);
   flight_.reset();  // the old flight refers to its own scenario: gone before the new is built
-  flight_ = std::make_unique<SteppedFlight>(std::move(scenario));
+  flight_ = std::make_unique<SteppedFlight>(std::move(scenario), std::move(world));
   last_action_.setZero();
   reward_ = 0.0;
 }

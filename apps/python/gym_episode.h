@@ -72,7 +72,7 @@ class alignas(64) GymEpisode {
   // A new episode on `scenario`: planned and built at t = 0 (throws NoPathError, LoadError,
   // std::invalid_argument when its mission does not suit the task or its range sensor has
   // another beam count than the layout's).
-  void reset(sim::Scenario scenario);
+  void reset(sim::Scenario scenario, std::shared_ptr<const sim::WorldModel> world = nullptr);
   // action_repeat control periods of action a (4 values); throws std::invalid_argument for a
   // non-finite one and std::logic_error before reset() or after the end.
   void step(const float* a);

@@ -37,6 +37,7 @@
 #include "planning/planner_factory.h"
 #include "sim/batch/batch_folder.h"
 #include "sim/batch/monte_carlo.h"
+#include "sim/clearance/clearance_monitor.h"
 #include "sim/flight/flight.h"
 #include "sim/mission/mission_geometry.h"
 #include "sim/mission/mission_planner.h"
@@ -664,7 +665,8 @@ class PyEnv {
     {
       GilRelease release;
       run = python::episodeRun(*source, choice);
-      flight_ = std::make_unique<python::SteppedFlight>(std::move(run.scenario));
+      flight_ = std::make_unique<python::SteppedFlight>(std::move(run.scenario),
+                                                        python::episodeWorld(*source, choice, run));
     }
     py::dict i = info();
     for (const auto& [key, value] : resetInfo(*source, run)) i[key] = value;
@@ -949,7 +951,7 @@ class PyGymCore {
     {
       GilRelease release;
       run = python::episodeRun(*source_, choice);
-      episode_.reset(std::move(run.scenario));
+      episode_.reset(std::move(run.scenario), python::episodeWorld(*source_, choice, run));
     }
     py::dict i = stepInfo(episode_);
     for (const auto& [key, value] : resetInfo(*source_, run)) i[key] = value;
@@ -1077,7 +1079,8 @@ class PyVectorCore {
           n,
           [&](std::size_t i) {
             runs[i] = python::episodeRun(*source_, choices[i]);
-            episodes_[i]->reset(std::move(runs[i].scenario));
+            episodes_[i]->reset(std::move(runs[i].scenario),
+                                python::episodeWorld(*source_, choices[i], runs[i]));
             slots_[i].ended = 0;
           },
           python::ThreadPool::Placement::kOwners);
@@ -1263,7 +1266,7 @@ class PyVectorCore {
         c.seed = out.seed;
         c.extra = extra[i];
         began[i] = python::episodeRun(*source, c);
-        e.reset(std::move(began[i]->scenario));
+        e.reset(std::move(began[i]->scenario), python::episodeWorld(*source, c, *began[i]));
         out.reward = 0.0;
       } else {
         e.step(actions + 4 * i);
@@ -1616,6 +1619,8 @@ PYBIND11_MODULE(_core, m) {
       "Loads and validates a scenario file with --set values (LoadError with the located "
       "message otherwise)");
   m.def("run", &runScenario, py::arg("scenario"), "Flies the scenario as `uavsim run` does");
+  m.def("_clearance_geometries_built", &sim::ClearanceMonitor::Geometry::built,
+        "The worlds' clearance geometries (FCL BVHs) built in this process so far");
   m.def(
       "plan",
       [](const PyScenario& s) {

@@ -276,6 +276,34 @@ def test_avoid_observes_the_lidars_ranges(tmp_path):
     np.testing.assert_allclose(obs[goal] * 10.0, [20, 10, 0], atol=1e-3)
 
 
+def test_episodes_in_the_scenarios_world_share_its_geometry(tmp_path):
+    # The world's clearance geometry is built once for the scenario, not once per episode;
+    # an episode whose options rewrite the world builds its own.
+    (tmp_path / "world.yaml").write_text(
+        "world:\n  name: pole\n  bounds: {min: [0, 0, 0], max: [40, 40, 20]}\n"
+        "  ground: {height: 0}\n  objects:\n"
+        "    - {name: pole, class: generic, cylinder: {radius: 0.5, height: 20},"
+        " position: [18, 20, 10]}\n")
+    (tmp_path / "scenario.yaml").write_text(
+        "scenario:\n  name: pole\n  world: world.yaml\n"
+        "  mission: {type: goto, start: [10, 20, 5], goal: [30, 30, 5]}\n"
+        "  planner: {type: straight}\n  sim: {max_time: 0.02}\n")
+    built = uavsim._core._clearance_geometries_built
+    env = uavsim.gym.GotoEnv(str(tmp_path / "scenario.yaml"))
+    vector = uavsim.gym.GotoVectorEnv(num_envs=2, scenario=str(tmp_path / "scenario.yaml"))
+    env.reset(seed=0)
+    vector.reset(seed=0)
+    before = built()
+    for seed in range(4):
+        env.reset(seed=seed)
+        vector.reset(seed=seed)
+        for _ in range(15):  # through the autoresets
+            vector.step(np.zeros((2, 4), np.float32))
+    assert built() == before
+    env.reset(options={"set": {"world": str(tmp_path / "world.yaml")}})
+    assert built() == before + 1
+
+
 def test_rendered_frames_show_the_world_and_the_vehicle():
     env = gymnasium.make("uavsim/Landing-v0", render_mode="rgb_array")
     env.reset(options={"sample": False, "set": {"mission.start.0": 15}})
