@@ -49,6 +49,14 @@ namespace uavsim::planning {
 // that is free the goal is reached at the node's f, the least left, which ends the search in open
 // space after one expansion (each cell of such a walk is walked once a query).
 //
+// The first of them is why a straight jump reads each cell's word instead of only the clear
+// bits (as Harabor and Grastien's block-based jumps, ICAPS 2014, read 64 cells a word): on
+// Moving AI BC1's first 1000 problems, straight jumps that stepped over clear cells without
+// their words expanded 2.0 times the nodes, stepped through 8 times the cells and took 2.3 times
+// the CPU. Half the cells a jump steps through have a word already, and reading it is where the
+// jumps stall; writing the words of a run of clear cells no jump reached yet a brick at a time
+// (40% of the cells) gave the same searches and no gain.
+//
 // A found path is the cells from start to goal, each step a legal move; it may be another path
 // than AStar's of the same cost. nodes_expanded counts the cells taken off the open list
 // (jump points), cells_scanned the cells its jumps and walks stepped through.
