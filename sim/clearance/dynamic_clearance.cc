@@ -26,11 +26,10 @@ DynamicClearance::DynamicClearance(const std::vector<DynamicObstacle>& obstacles
     const bool sphere = o.shape == DynamicObstacleShape::kSphere;
     if (sphere) {
       shapes_->obstacles.emplace_back(fcl::Sphered(o.radius_m));
-      shapes_->bounding_radius_m.push_back(o.radius_m);
     } else {
       shapes_->obstacles.emplace_back(fcl::Boxd(o.size_m));
-      shapes_->bounding_radius_m.push_back(0.5 * o.size_m.norm());
     }
+    shapes_->bounding_radius_m.push_back(boundingRadiusOf_m(o));
     ObjectClearance c;
     c.name = o.name;
     c.object_class = sphere ? "bird" : "ground_vehicle";
@@ -45,6 +44,10 @@ DynamicClearance::DynamicClearance(DynamicClearance&&) noexcept = default;
 DynamicClearance& DynamicClearance::operator=(DynamicClearance&&) noexcept = default;
 
 double DynamicClearance::boundingRadius_m(int i) const { return shapes_->bounding_radius_m[i]; }
+
+double DynamicClearance::boundingRadiusOf_m(const DynamicObstacle& o) {
+  return o.shape == DynamicObstacleShape::kSphere ? o.radius_m : 0.5 * o.size_m.norm();
+}
 
 std::optional<double> DynamicClearance::query(const Eigen::Vector3d& p_W,
                                               const std::vector<Eigen::Isometry3d>& X_WO,

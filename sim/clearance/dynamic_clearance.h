@@ -31,6 +31,8 @@ class DynamicClearance {
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
   // The centre-to-surface bound of obstacle i: its bounding sphere's radius.
   double boundingRadius_m(int i) const;
+  // The same of an obstacle.
+  static double boundingRadiusOf_m(const DynamicObstacle& obstacle);
 
  private:
   struct Shapes;

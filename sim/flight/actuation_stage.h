@@ -1,33 +1,33 @@
 #pragma once
 
 #include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/physics/ground_effect.h"
 #include "sim/physics/motor_model.h"
-#include "sim/physics/physics_world.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
 
 // Stage "actuate": the motors follow the held thrust command (spin-up and spin-down lags,
-// saturation) and the ground effect scales each rotor's thrust at the current pose. Reads
-// d.thrust_cmd_N and d.x; sets the rotor thrust factors in `physics`, whose step then takes
-// the rotor speeds.
+// saturation, the top speed the supply allows) and the ground effect scales each rotor's thrust
+// at the current pose. Reads d.thrust_cmd_N, d.x and d.supply_factor; writes d.rotor_*, which
+// the physics step then flies.
 class ActuationStage {
  public:
+  // The flight starts at rest, its rotors at hover speed.
   ActuationStage(const Scenario& scenario, double dt_s);
 
-  void update(const FlightData& d, PhysicsWorld& physics);
-
-  // The top rotor speed the supply allows from now on (BatteryStage).
-  void setMaxRotorSpeed_radps(double speed_radps) { motors_.setMaxSpeed_radps(speed_radps); }
+  // The rotors before the first step (at hover speed, no acceleration).
+  void start(FlightData& d) const;
+  void update(const FlightModel& model, FlightData& d);
 
   const MotorModel& motors() const { return motors_; }
-  const Eigen::Vector4d& thrustFactors() const { return thrust_factors_; }
 
  private:
+  void publish(FlightData& d) const;
+
   MotorModel motors_;
   GroundEffect ground_effect_;
-  Eigen::Vector4d thrust_factors_ = Eigen::Vector4d::Ones();
 };
 
 }  // namespace uavsim::sim

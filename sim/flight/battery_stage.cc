@@ -8,16 +8,25 @@ BatteryStage::BatteryStage(const Scenario& s) : avionics_power_W_(s.vehicle.avio
   if (s.vehicle.battery) battery_.emplace(*s.vehicle.battery);
 }
 
-void BatteryStage::limit(ActuationStage& actuation) const {
+void BatteryStage::start(FlightData& d) const {
+  d.supply_factor = 1.0;
   if (!battery_) return;
-  const double factor = std::min(1.0, battery_->lastVoltage_V() / battery_->nominalVoltage_V());
-  actuation.setMaxRotorSpeed_radps(factor * actuation.motors().ratedMaxSpeed_radps());
+  d.battery_V = battery_->lastVoltage_V();
+  d.battery_remaining_pct = 100.0 * battery_->remainingFraction();
 }
 
-bool BatteryStage::draw(const MotorModel& motors, double dt_s) {
+void BatteryStage::limit(const FlightModel& /*model*/, FlightData& d) const {
+  if (!battery_) return;
+  d.supply_factor = std::min(1.0, battery_->lastVoltage_V() / battery_->nominalVoltage_V());
+}
+
+bool BatteryStage::draw(const FlightModel& model, FlightData& d) {
   if (!battery_) return true;
-  return battery_->drawPower(
-      battery_->electricalPower_W(motors.mechanicalPower_W()) + avionics_power_W_, dt_s);
+  const bool supplied = battery_->drawPower(
+      battery_->electricalPower_W(d.rotor_power_W) + avionics_power_W_, model.dt_s);
+  d.battery_V = battery_->lastVoltage_V();
+  d.battery_remaining_pct = 100.0 * battery_->remainingFraction();
+  return supplied;
 }
 
 std::optional<BatterySummary> BatteryStage::summary() const {
@@ -28,14 +37,6 @@ std::optional<BatterySummary> BatteryStage::summary() const {
   b.min_voltage_v = battery_->minVoltage_V();
   b.remaining_pct = 100.0 * battery_->remainingFraction();
   return b;
-}
-
-std::optional<double> BatteryStage::voltage_V() const {
-  return battery_ ? std::optional<double>(battery_->lastVoltage_V()) : std::nullopt;
-}
-
-std::optional<double> BatteryStage::remaining_pct() const {
-  return battery_ ? std::optional<double>(100.0 * battery_->remainingFraction()) : std::nullopt;
 }
 
 }  // namespace uavsim::sim

@@ -2,7 +2,8 @@
 
 #include <optional>
 
-#include "sim/flight/actuation_stage.h"
+#include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/scenario.h"
@@ -13,20 +14,20 @@ namespace uavsim::sim {
 // unlimited supply and this stage does nothing). Before the motors step it lowers their top
 // speed with the voltage under the last load (a motor's speed at full throttle is
 // proportional to its supply voltage; max_rotor_thrust holds at the nominal voltage and
-// above); after the physics step it draws the motors' shaft power through the motor and ESC
-// efficiencies plus the avionics power over the step.
+// above): writes d.supply_factor. After the physics step it draws the motors' shaft power
+// (d.rotor_power_W) through the motor and ESC efficiencies plus the avionics power over the
+// step: writes d.battery_V and d.battery_remaining_pct.
 class BatteryStage {
  public:
   explicit BatteryStage(const Scenario& scenario);
 
   bool enabled() const { return battery_.has_value(); }
-  void limit(ActuationStage& actuation) const;
+  // The pack before the first step (full).
+  void start(FlightData& d) const;
+  void limit(const FlightModel& model, FlightData& d) const;
   // False once the pack has reached its cut-off (the flight ends with failure "battery").
-  bool draw(const MotorModel& motors, double dt_s);
+  bool draw(const FlightModel& model, FlightData& d);
   std::optional<BatterySummary> summary() const;
-  // The voltage under the last load and the state of charge (%); none without a battery.
-  std::optional<double> voltage_V() const;
-  std::optional<double> remaining_pct() const;
 
  private:
   std::optional<Battery> battery_;

@@ -15,44 +15,65 @@ std::optional<double> smaller(std::optional<double> a, std::optional<double> b) 
 
 }  // namespace
 
-ClearanceStage::ClearanceStage(const Scenario& s, const ClearanceMonitor::Geometry& geometry)
+ClearanceStage::ClearanceStage(const Scenario& s, const ClearanceMonitor::Geometry& geometry,
+                               const PhysicsWorld& bodies)
     : monitor_(geometry, s.vehicle.collision_radius_m),
-      clock_(s.sim.physics_hz, s.sim.clearance_hz) {}
-
-void ClearanceStage::sample(FlightData& d, MovingObstacles& moving) {
-  if (!clock_.due(d.n)) return;
-  d.clearance_m = monitor_.query(d.x.p_W, d.t_s).clearance_m;
-  if (!moving.empty()) {
-    d.clearance_m =
-        smaller(d.clearance_m, moving.clearance().query(d.x.p_W, moving.poses_W(), d.t_s));
+      moving_(s.disturbances.dynamic_obstacles, s.vehicle.collision_radius_m),
+      clock_(s.sim.physics_hz, s.sim.clearance_hz),
+      has_ground_(s.world.ground_height_m.has_value()) {
+  const int n = bodies.numStaticObjects();
+  solid_.resize(static_cast<std::size_t>(n));
+  is_obstacle_.assign(static_cast<std::size_t>(n), 0);
+  for (int id = 0; id < n; ++id) {
+    const StaticObjectInfo& info = bodies.staticObject(id);
+    solid_[static_cast<std::size_t>(id)] = info.solid ? 1 : 0;
+    for (const DynamicObstacle& o : s.disturbances.dynamic_obstacles) {
+      if (o.name == info.name) is_obstacle_[static_cast<std::size_t>(id)] = 1;  // names are unique
+    }
   }
 }
 
-std::vector<CollisionEvent> ClearanceStage::collisions(const Eigen::Vector3d& p_W, double t_s,
-                                                       PhysicsWorld& physics,
-                                                       MovingObstacles& moving) {
-  monitor_.query(p_W, t_s);
-  const Contact& c = physics.contacts().front();
-  if (!moving.empty() && moving.isBody(c.object_id)) {
-    moving.moveTo(t_s, physics);
-    moving.clearance().query(p_W, moving.poses_W(), t_s);
+void ClearanceStage::ignore(const FlightData& d) {
+  if (ignoring_ || d.descent_pad == nullptr) return;
+  // From here the pad and the ground are the goal, not hazards (the contract).
+  ignoring_ = true;
+  monitor_.setIgnored(d.descent_pad->name);
+  if (has_ground_) monitor_.setIgnored("ground");
+}
+
+void ClearanceStage::sample(const FlightModel& /*model*/, FlightData& d) {
+  ignore(d);
+  if (!clock_.due(d.n)) return;
+  d.clearance_m = monitor_.query(d.x.p_W, d.t_s).clearance_m;
+  if (!d.obstacle_poses_W.empty()) {
+    d.clearance_m = smaller(d.clearance_m, moving_.query(d.x.p_W, d.obstacle_poses_W, d.t_s));
   }
+}
+
+std::vector<CollisionEvent> ClearanceStage::collisions(const FlightModel& /*model*/,
+                                                       const FlightData& d, double t_s) {
+  ignore(d);
+  const Eigen::Vector3d& p_W = d.x.p_W;
+  monitor_.query(p_W, t_s);
+  const Contact& c = d.contacts.front();
+  const auto id = static_cast<std::size_t>(c.object_id);
+  if (is_obstacle_[id]) moving_.query(p_W, d.obstacle_poses_W, t_s);
   std::vector<CollisionEvent> found;
-  if (!monitor_.collisions().empty() || !moving.clearance().collisions().empty()) {
+  if (!monitor_.collisions().empty() || !moving_.collisions().empty()) {
     found = monitor_.collisions();
-    for (const CollisionEvent& e : moving.clearance().collisions()) found.push_back(e);
-  } else if (physics.staticObject(c.object_id).solid) {
+    for (const CollisionEvent& e : moving_.collisions()) found.push_back(e);
+  } else if (solid_[id]) {
     found.push_back({std::string(c.object), t_s, c.p_W, std::max(0.0, c.depth_m)});
   }
   return found;
 }
 
-std::vector<ObjectClearance> ClearanceStage::minima(const MovingObstacles& moving) const {
+std::vector<ObjectClearance> ClearanceStage::minima() const {
   std::vector<ObjectClearance> all;
   for (const ObjectClearance& c : monitor_.clearances()) {
     if (std::isfinite(c.min_m)) all.push_back(c);
   }
-  for (const ObjectClearance& c : moving.clearance().clearances()) {
+  for (const ObjectClearance& c : moving_.clearances()) {
     if (std::isfinite(c.min_m)) all.push_back(c);
   }
   return all;

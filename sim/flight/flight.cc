@@ -144,7 +144,7 @@ struct Flight::Impl {
         // The world's static objects enter Bullet before the moving obstacles.
         moving((addWorldToPhysics(s.world, physics), s), physics),
         geometry(model.world->clearance()),
-        clearance(s, geometry),
+        clearance(s, geometry, physics),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
         mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(model) : nullptr),
@@ -161,10 +161,14 @@ struct Flight::Impl {
     r.sortie = sortieSummary(s.mission);
     r.seed = s.sim.seed;
     r.planning = std::move(plan);
-    d.thrust_cmd_N = actuation.motors().thrust_N();
+    actuation.start(d);
+    battery.start(d);
+    moving.start(d);
+    d.thrust_cmd_N = d.rotor_thrust_N;
     d.ref = landing.track().sample(0.0);
     d.x = physics.state();
     d.estimate = {d.x.p_W, d.x.v_W, d.x.q_WB, d.x.omega_B};  // what the estimator starts from
+    d.contacts.reserve(static_cast<std::size_t>(physics.numStaticObjects()));  // one per object
     // Every row the flight can log, so the loop itself never allocates (the untouched pages of
     // a long max_time cost no memory); capped for hostile inputs.
     const std::int64_t rows = max_steps * s.sim.log_hz / s.sim.physics_hz + 2;
@@ -268,22 +272,25 @@ bool Flight::Impl::step() {
     return false;
   }
   d.t_s = static_cast<double>(d.n) * dt_s;
-  if (!moving.empty()) moving.moveTo(d.t_s, physics);
+  if (!moving.empty()) {
+    moving.update(model, d);
+    moving.pose(d, physics);
+  }
   estimation.update(d);
-  reactive.sense(d, moving.truths());
-  if (mapping) mapping->sense(d, moving);
+  reactive.sense(model, d);
+  if (mapping) mapping->sense(model, d);
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
-  clearance.sample(d, moving);
-  if (log.sample(d, actuation.motors(), battery, r.log)) {
-    moving.record(r.obstacle_paths);
+  clearance.sample(model, d);
+  if (log.sample(model, d, r.log)) {
+    recordObstacles(d, r.obstacle_paths);
     if (!landing.touchedDown()) metrics.addLoggedVelocity(d.x.v_W);  // not the touchdown's impact
   }
   if (settle.settled() || d.n == max_steps || landing.finished(d.t_s)) {
     end(d.n);
     return false;
   }
-  landing.advance(d.t_s, clearance, s, command.kind != ExternalCommand::Kind::kNone);
+  landing.advance(model, d, command.kind != ExternalCommand::Kind::kNone);
 
   if (landing.touchedDown()) {
     d.thrust_cmd_N.setZero();  // motors off
@@ -292,21 +299,23 @@ bool Flight::Impl::step() {
     if (ended) return false;
   }
 
-  battery.limit(actuation);
-  actuation.update(d, physics);
+  battery.limit(model, d);
+  actuation.update(model, d);
   if (s.sim.detail_log && detail_clock.due(d.n)) {
     r.detail.push_back({d.t_s, d.x.p_W, d.x.v_W,
                         Eigen::Vector4d(d.x.q_WB.w(), d.x.q_WB.x(), d.x.q_WB.y(), d.x.q_WB.z()),
-                        d.x.omega_B, actuation.motors().speed_radps(),
-                        actuation.motors().acceleration_radps2(), actuation.thrustFactors(),
-                        d.wind_W});
+                        d.x.omega_B, d.rotor_speed_radps, d.rotor_accel_radps2,
+                        d.rotor_thrust_factors, d.wind_W});
   }
   const Eigen::Vector3d v_before_W = d.x.v_W;
-  physics.step(actuation.motors().speed_radps(), actuation.motors().acceleration_radps2(),
-               d.wind_W);
-  metrics.addEnergy(actuation.motors().mechanicalPower_W() + s.vehicle.avionics_power_W, dt_s);
-  const bool supplied = battery.draw(actuation.motors(), dt_s);
+  // The engine advances d (MuJoCo's mj_step on mjData): the rotors and the air in, the state and
+  // the contacts out.
+  physics.setRotorThrustFactors(d.rotor_thrust_factors);
+  physics.step(d.rotor_speed_radps, d.rotor_accel_radps2, d.wind_W);
   d.x = physics.state();
+  d.contacts = physics.contacts();  // within the capacity reserved: no allocation
+  metrics.addEnergy(d.rotor_power_W + s.vehicle.avionics_power_W, dt_s);
+  const bool supplied = battery.draw(model, d);
   const double t_next_s = d.t_s + dt_s;
   d.a_W = (d.x.v_W - v_before_W) / dt_s;
   ++d.n;  // the step is flown: a failure below ends the flight after it
@@ -319,13 +328,14 @@ bool Flight::Impl::step() {
 
   if (landing.touchedDown()) {
     // Resting on the pad, motors off: only a blow-up still counts.
-  } else if (!physics.contacts().empty() && landing.touchdown(physics, d.x, v_before_W, t_next_s)) {
+  } else if (!d.contacts.empty() && landing.touchdown(model, d, v_before_W, t_next_s)) {
     if (const auto final_rmse = metrics.finalRmse_m()) {
       r.final_horizontal_rmse_m = final_rmse->first;
       r.final_vertical_rmse_m = final_rmse->second;
     }
-  } else if (!physics.contacts().empty()) {
-    r.collisions = clearance.collisions(d.x.p_W, t_next_s, physics, moving);
+  } else if (!d.contacts.empty()) {
+    moving.moveTo(t_next_s, d);  // the obstacles where the contact is measured
+    r.collisions = clearance.collisions(model, d, t_next_s);
     if (!r.collisions.empty()) {
       return fail(Failure::kCollision, "touched " + r.collisions.front().object);
     }
@@ -380,7 +390,7 @@ FlightResult Flight::result() const {
   if (!f.ended && f.started) {
     r.wall_time_s = std::chrono::duration<double>(Clock::now() - f.loop_start).count();
   }
-  r.clearance_per_object = f.clearance.minima(f.moving);
+  r.clearance_per_object = f.clearance.minima();
   r.landing = f.landing.summary();
   r.battery = f.battery.summary();
   if (f.mapping) {

@@ -3,16 +3,20 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "control/vehicle_state.h"
 #include "planning/trajectory.h"
+#include "sim/physics/physics_world.h"
 #include "sim/physics/rigid_state.h"
+#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 
-// The mutable state of one flight that its stages hand to each other (MuJoCo's mjData to
-// the scenario's mjModel). Each stage's header says which fields it reads and writes; a
-// stage's own state (filters, sensors, accumulators) stays in the stage.
+// The mutable state of one flight, which its stages hand to each other (MuJoCo's mjData to the
+// FlightModel's mjModel): every stage reads and writes the flight through it, and the physics
+// world is the engine that advances it. Each stage's header says which fields it reads and
+// writes; a stage's private filters and accumulators, which no other stage reads, stay in it.
 struct FlightData {
   std::int64_t n = 0;                                // physics step
   double t_s = 0.0;                                  // n / physics_hz
@@ -23,6 +27,28 @@ struct FlightData {
   std::optional<double> clearance_m;  // the last clearance sample; none: nothing to be near
   planning::TrajectorySample ref;     // the reference at the last control step
   Eigen::Vector4d thrust_cmd_N = Eigen::Vector4d::Zero();  // held between control steps
+
+  // The rotors after the actuation stage's step (what the physics step flies).
+  Eigen::Vector4d rotor_speed_radps = Eigen::Vector4d::Zero();
+  Eigen::Vector4d rotor_accel_radps2 = Eigen::Vector4d::Zero();  // over the motors' last step
+  Eigen::Vector4d rotor_thrust_N = Eigen::Vector4d::Zero();
+  Eigen::Vector4d rotor_thrust_factors = Eigen::Vector4d::Ones();  // the ground effect at x
+  double rotor_power_W = 0.0;  // mechanical, against rotor drag
+  // The supply: the top rotor speed's fraction of the rated one (voltage sag, <= 1), and the
+  // pack's voltage under the last load and state of charge (%); none without a battery.
+  double supply_factor = 1.0;
+  std::optional<double> battery_V;
+  std::optional<double> battery_remaining_pct;
+
+  // The moving obstacles at t_s (or, after a step with contacts, at its end), in scenario order.
+  std::vector<Eigen::Isometry3d> obstacle_poses_W;
+  std::vector<double> obstacle_yaws_rad;  // the poses' headings
+
+  // The vehicle's contacts after the last physics step (PhysicsWorld::contacts()).
+  std::vector<Contact> contacts;
+  // From a landing's final descent on, the pad it lands on (in the scenario's world), which
+  // with the ground leaves clearance and collisions; none before.
+  const LandingPad* descent_pad = nullptr;
 };
 
 }  // namespace uavsim::sim

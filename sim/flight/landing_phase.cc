@@ -9,9 +9,9 @@ namespace {
 
 // During the final descent: the contact that is the touchdown, the pad's or the ground's
 // (then off the pad), if any. Another object's contact is left to the collision check.
-const Contact* landingContact(const PhysicsWorld& physics, const LandingPad& pad) {
+const Contact* landingContact(const std::vector<Contact>& contacts, const LandingPad& pad) {
   const Contact* found = nullptr;
-  for (const Contact& c : physics.contacts()) {
+  for (const Contact& c : contacts) {
     if (c.object == pad.name) return &c;
     if (c.object == "ground") found = &c;
   }
@@ -41,22 +41,22 @@ const planning::Trajectory& LandingPhase::track() const {
   return reference_;
 }
 
-void LandingPhase::advance(double t_s, ClearanceStage& clearance, const Scenario& s, bool at_once) {
-  if (phase_ != Phase::kApproach || (!at_once && t_s + 1e-12 < descent_start_s_)) return;
+void LandingPhase::advance(const FlightModel& /*model*/, FlightData& d, bool at_once) {
+  if (phase_ != Phase::kApproach || (!at_once && d.t_s + 1e-12 < descent_start_s_)) return;
   // From here the pad and the ground are the goal, not hazards (the contract).
   phase_ = Phase::kDescending;
-  clearance.ignore(pad_->name);
-  if (s.world.ground_height_m) clearance.ignore("ground");
+  d.descent_pad = pad_;
 }
 
 bool LandingPhase::finished(double t_s) const {
   return touchdown_s_ && t_s + 1e-12 >= *touchdown_s_ + kAfterTouchdown_s;
 }
 
-bool LandingPhase::touchdown(const PhysicsWorld& physics, const RigidState& x,
+bool LandingPhase::touchdown(const FlightModel& /*model*/, const FlightData& d,
                              const Eigen::Vector3d& v_before_W, double t_next_s) {
   if (phase_ != Phase::kDescending) return false;
-  const Contact* c = landingContact(physics, *pad_);
+  const Contact* c = landingContact(d.contacts, *pad_);
+  const RigidState& x = d.x;
   if (c == nullptr) return false;
   phase_ = Phase::kTouchedDown;
   touchdown_s_ = t_next_s;

@@ -6,9 +6,9 @@
 
 #include "planning/descent_trajectory.h"
 #include "planning/trajectory.h"
-#include "sim/flight/clearance_stage.h"
+#include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
-#include "sim/physics/physics_world.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -43,17 +43,17 @@ class LandingPhase {
   // Landing: the summary so far (the pad's name until touchdown).
   const std::optional<LandingSummary>& summary() const { return summary_; }
 
-  // Before the control step at t: the descent begins (pad and ground leave clearance), at its
-  // time in the reference or, `at_once` (a caller's controller flies), now.
-  void advance(double t_s, ClearanceStage& clearance, const Scenario& scenario,
-               bool at_once = false);
+  // Before the control step at d.t_s: the descent begins (d.descent_pad: the pad and the
+  // ground leave clearance), at its time in the reference or, `at_once` (a caller's
+  // controller flies), now.
+  void advance(const FlightModel& model, FlightData& d, bool at_once = false);
   // Whether the flight has shown long enough that the vehicle rests after touchdown.
   bool finished(double t_s) const;
-  // After the physics step ending at t_next_s, when it saw contacts: whether this is the
-  // touchdown (the pad's contact, or the ground's when off the pad); if so, records it.
-  // v_before_W: the velocity before the step, the touchdown speed.
-  bool touchdown(const PhysicsWorld& physics, const RigidState& x,
-                 const Eigen::Vector3d& v_before_W, double t_next_s);
+  // After the physics step ending at t_next_s, when it saw contacts (d.contacts; d.x the state
+  // after it): whether this is the touchdown (the pad's contact, or the ground's when off the
+  // pad); if so, records it. v_before_W: the velocity before the step, the touchdown speed.
+  bool touchdown(const FlightModel& model, const FlightData& d, const Eigen::Vector3d& v_before_W,
+                 double t_next_s);
 
  private:
   const planning::Trajectory& reference_;

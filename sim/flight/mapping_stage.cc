@@ -67,20 +67,20 @@ MappingStage::MappingStage(const FlightModel& model)
   is_hit_.reserve(n);
 }
 
-void MappingStage::sense(const FlightData& d, const MovingObstacles& moving) {
+void MappingStage::sense(const FlightModel& /*model*/, const FlightData& d) {
   const double rate_hz = sensor_.params().rate_hz;
   if (d.t_s + 1e-9 < static_cast<double>(next_scan_) / rate_hz) return;
   next_scan_ = static_cast<std::int64_t>(std::floor((d.t_s + 1e-9) * rate_hz)) + 1;
   const auto t0 = std::chrono::steady_clock::now();
-  scan(d, moving);
+  scan(d);
   scan_time_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++scans_;
 }
 
-void MappingStage::scan(const FlightData& d, const MovingObstacles& moving) {
+void MappingStage::scan(const FlightData& d) {
   const RangeSensorParams& p = sensor_.params();
   for (std::size_t i = 0; i < moving_ids_.size(); ++i) {
-    caster_.setPose(moving_ids_[i], moving.poses_W()[i]);
+    caster_.setPose(moving_ids_[i], d.obstacle_poses_W[i]);
   }
   const Eigen::Isometry3d X_WS_true = pose(d.x.p_W, d.x.q_WB) * sensor_.X_BS();
   const Eigen::Isometry3d X_WS_est = pose(d.estimate.p_W, d.estimate.q_WB) * sensor_.X_BS();

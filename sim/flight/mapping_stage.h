@@ -9,7 +9,6 @@
 #include "sim/flight/flight_data.h"
 #include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
-#include "sim/flight/moving_obstacles.h"
 #include "sim/mapping/online_map.h"
 #include "sim/physics/ray_caster.h"
 #include "sim/scenario/scenario.h"
@@ -25,8 +24,8 @@ namespace uavsim::sim {
 // their poses), measured with the sensor's noise and dropout, and the returns, expressed in the
 // sensor frame, are carried into the world with the ESTIMATED pose: estimator error smears the
 // map as it would a real one. Returns from the ground are not mapped as occupied (the ground is
-// the planners' prior; they clear the space up to it). Reads d.t_s, d.x, d.estimate and the
-// moving obstacles' poses; writes its map.
+// the planners' prior; they clear the space up to it). Reads d.t_s, d.x, d.estimate and
+// d.obstacle_poses_W; writes its map.
 class MappingStage {
  public:
   // The scenario must have a range sensor. Reads the world model's range scene and its
@@ -35,7 +34,7 @@ class MappingStage {
   explicit MappingStage(const FlightModel& model);
 
   // A scan, when one is due at d.t_s.
-  void sense(const FlightData& d, const MovingObstacles& moving);
+  void sense(const FlightModel& model, const FlightData& d);
 
   const OnlineMap& map() const { return map_; }
   // The returns of the latest scan, in beam order; empty before the first.
@@ -44,7 +43,7 @@ class MappingStage {
   MappingSummary summary() const;
 
  private:
-  void scan(const FlightData& d, const MovingObstacles& moving);
+  void scan(const FlightData& d);
 
   const Scenario& s_;
   RangeSensor sensor_;

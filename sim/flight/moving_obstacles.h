@@ -3,43 +3,43 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "sim/clearance/dynamic_clearance.h"
 #include "sim/clearance/obstacle_motion.h"
+#include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
 #include "sim/physics/physics_world.h"
 #include "sim/scenario/scenario.h"
-#include "sim/sensors/obstacle_sensor.h"
 
 namespace uavsim::sim {
 
-// Stage "move obstacles": the dynamic obstacles of a flight, their motions, their kinematic
-// (non-solid) bodies in Bullet and their exact clearance. Reads the time; writes the
-// obstacles' poses here and in the PhysicsWorld.
+// Stage "move obstacles": the dynamic obstacles of a flight and their motions. Each is a
+// kinematic (non-solid) body of the physics world, added at construction. Reads d.t_s; writes
+// d.obstacle_poses_W and d.obstacle_yaws_rad, which the physics world takes before its step
+// (pose()).
 class MovingObstacles {
  public:
   MovingObstacles(const Scenario& scenario, PhysicsWorld& physics);
 
   bool empty() const { return motions_.empty(); }
 
-  // Every obstacle to its pose at t, in Bullet too.
-  void moveTo(double t_s, PhysicsWorld& physics);
+  // The obstacles before the first step: the poses' vectors, one per obstacle.
+  void start(FlightData& d) const;
+  // Every obstacle to its pose at d.t_s.
+  void update(const FlightModel& /*model*/, FlightData& d) const { moveTo(d.t_s, d); }
+  // The same at t_s (the end of a step, where its contacts are measured).
+  void moveTo(double t_s, FlightData& d) const;
+  // The physics world's bodies of the obstacles to their poses in d.
+  void pose(const FlightData& d, PhysicsWorld& physics) const;
 
-  // Appends each obstacle's pose (its last moveTo) to its path; `paths` has one per obstacle.
-  void record(std::vector<ObstaclePath>& paths) const;
-
-  bool isBody(int physics_id) const;
-  const std::vector<Eigen::Isometry3d>& poses_W() const { return poses_W_; }
-  const std::vector<TrackedTruth>& truths() const { return truths_; }  // for the sensor
-  DynamicClearance& clearance() { return clearance_; }
-  const DynamicClearance& clearance() const { return clearance_; }
+  // The obstacles' ids in the physics world, in scenario order.
+  const std::vector<int>& bodyIds() const { return body_ids_; }
 
  private:
   std::vector<ObstacleMotion> motions_;
-  std::vector<int> body_ids_;  // in the PhysicsWorld
-  std::vector<Eigen::Isometry3d> poses_W_;
-  std::vector<double> yaws_rad_;  // the poses' headings
-  std::vector<TrackedTruth> truths_;
-  DynamicClearance clearance_;
+  std::vector<int> body_ids_;
 };
+
+// Appends each obstacle's pose in d to its path; `paths` has one per obstacle.
+void recordObstacles(const FlightData& d, std::vector<ObstaclePath>& paths);
 
 }  // namespace uavsim::sim

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "sim/base/random_streams.h"
+#include "sim/clearance/dynamic_clearance.h"
 
 namespace uavsim::sim {
 
@@ -11,7 +12,11 @@ ReactiveStage::ReactiveStage(const Scenario& s, const ClearanceMonitor::Geometry
     : enabled_(s.controller.reactive && has_dynamic_obstacles),
       sensor_(s.disturbances.sensors.obstacles, streamSeed(s.sim.seed, streams::kObstacleSensor)),
       probe_(geometry, s.vehicle.collision_radius_m),
-      avoidance_(layerParams(s)) {}
+      avoidance_(layerParams(s)) {
+  for (const DynamicObstacle& o : s.disturbances.dynamic_obstacles) {
+    truths_.push_back({Eigen::Vector3d::Zero(), DynamicClearance::boundingRadiusOf_m(o)});
+  }
+}
 
 control::ReactiveParams ReactiveStage::layerParams(const Scenario& s) {
   control::ReactiveParams p = s.controller.avoidance;
@@ -24,8 +29,12 @@ control::ReactiveParams ReactiveStage::layerParams(const Scenario& s) {
   return p;
 }
 
-void ReactiveStage::sense(const FlightData& d, const std::vector<TrackedTruth>& obstacles) {
-  if (enabled_) sensor_.update(d.t_s, d.x.p_W, d.estimate.p_W, obstacles);
+void ReactiveStage::sense(const FlightModel& /*model*/, const FlightData& d) {
+  if (!enabled_) return;
+  for (std::size_t i = 0; i < truths_.size(); ++i) {
+    truths_[i].p_W = d.obstacle_poses_W[i].translation();
+  }
+  sensor_.update(d.t_s, d.x.p_W, d.estimate.p_W, truths_);
 }
 
 control::ReferencePoint ReactiveStage::adjust(const control::ReferencePoint& global,

@@ -6,6 +6,7 @@
 #include "control/reference_point.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/flight/flight_data.h"
+#include "sim/flight/flight_model.h"
 #include "sim/scenario/scenario.h"
 #include "sim/sensors/obstacle_sensor.h"
 
@@ -25,8 +26,8 @@ class ReactiveStage {
   bool enabled() const { return enabled_; }
 
   // Every physics step: reads d.t_s, d.x.p_W, d.estimate.p_W and the obstacles' true
-  // positions; updates the tracks.
-  void sense(const FlightData& d, const std::vector<TrackedTruth>& obstacles);
+  // positions (d.obstacle_poses_W); updates the tracks.
+  void sense(const FlightModel& model, const FlightData& d);
 
   // At a control step: reads d.estimate; returns `global` moved aside, or `global` itself
   // when the stage is off.
@@ -38,6 +39,7 @@ class ReactiveStage {
 
   bool enabled_;
   ObstacleSensor sensor_;
+  std::vector<TrackedTruth> truths_;  // what the sensor sees of d.obstacle_poses_W
   ClearanceMonitor probe_;
   control::ReactiveAvoidance avoidance_;
 };
