@@ -24,20 +24,23 @@ FlightData stateAt(std::int64_t n, int physics_hz) {
   d.ref.yaw_rad = 0.25;
   d.wind_W = Eigen::Vector3d(0, 1e-3 * n, 0);
   if (n % 2 == 0) d.clearance_m = 0.5 * n;
+  d.rotor_speed_radps = Eigen::Vector4d(400, 401, 402, 403) + Eigen::Vector4d::Constant(0.1 * n);
+  d.rotor_thrust_N = Eigen::Vector4d(6, 6.1, 6.2, 6.3) + Eigen::Vector4d::Constant(1e-3 * n);
+  d.battery_V = 25.2 - 1e-4 * n;
+  if (n % 3 != 0) d.battery_remaining_pct = 100.0 - 1e-3 * n;
   return d;
 }
 
 TEST(FlightLog, RowsFallOnTheStepsOfLogHzAndHoldFlightDataOfThoseSteps) {
   const Scenario s = emptyScenario();
-  ActuationStage actuation(s, 1e-3);
-  const BatteryStage battery(s);
+  const FlightModel model(s);
   for (const auto& [physics_hz, log_hz] :
        {std::pair{1000, 100}, std::pair{1000, 300}, std::pair{400, 100}}) {
     FlightLog log(physics_hz, log_hz);
     std::vector<LogRow> rows;
     std::vector<std::int64_t> logged;
     for (std::int64_t n = 0; n < 2 * physics_hz; ++n) {  // 2 s
-      if (log.sample(stateAt(n, physics_hz), actuation.motors(), battery, rows))
+      if (log.sample(model, stateAt(n, physics_hz), rows))
         logged.push_back(n);
     }
     // log_hz rows a second, row k at the first step at or after k / log_hz.
@@ -58,10 +61,10 @@ TEST(FlightLog, RowsFallOnTheStepsOfLogHzAndHoldFlightDataOfThoseSteps) {
       EXPECT_EQ(r.p_est_W, d.estimate.p_W);
       EXPECT_EQ(r.wind_W, d.wind_W);
       EXPECT_EQ(r.clearance_m, d.clearance_m);
-      EXPECT_EQ(r.rotor_speed_radps, actuation.motors().speed_radps());
-      EXPECT_EQ(r.thrust_N, actuation.motors().thrust_N());
-      EXPECT_EQ(r.battery_v, battery.voltage_V());
-      EXPECT_EQ(r.battery_remaining_pct, battery.remaining_pct());
+      EXPECT_EQ(r.rotor_speed_radps, d.rotor_speed_radps);
+      EXPECT_EQ(r.thrust_N, d.rotor_thrust_N);
+      EXPECT_EQ(r.battery_v, d.battery_V);
+      EXPECT_EQ(r.battery_remaining_pct, d.battery_remaining_pct);
     }
   }
 }

@@ -7,6 +7,7 @@
 
 #include "sim/scenario/load_error.h"
 #include "sim/world/world_physics.h"
+#include "sim/flight/clearance_stage.h"
 #include "tests/sim/flight/stage_fixture.h"
 
 namespace uavsim::sim {
@@ -53,22 +54,26 @@ TEST(LandingPhase, TheDescentStartsAHoldAfterTheReferenceEndsAndEndsBelowTheTouc
   EXPECT_NEAR(end.p_W.x(), 2.0, 1e-9);
 
   // advance(): nothing before the descent's start; then the pad and the ground leave clearance.
+  const FlightModel model(s);
   const ClearanceMonitor::Geometry geometry(s.world);
-  ClearanceStage clearance(s, geometry);
-  PhysicsWorld physics = testing::physicsOf(s);
-  MovingObstacles moving(s, physics);
+  ClearanceStage clearance(s, geometry, testing::physicsOf(s));
   FlightData d;
   d.x.p_W = Eigen::Vector3d(2, 0, 1.5);  // 1 m above the pad
-  clearance.sample(d, moving);
+  clearance.sample(model, d);
   ASSERT_TRUE(d.clearance_m);
   EXPECT_NEAR(*d.clearance_m, 1.0 - s.vehicle.collision_radius_m, 1e-6);
-  landing.advance(start_s - 0.01, clearance, s);
+  d.t_s = start_s - 0.01;
+  landing.advance(model, d);
   EXPECT_EQ(landing.phase(), LandingPhase::Phase::kApproach);
-  landing.advance(start_s, clearance, s);
+  EXPECT_EQ(d.descent_pad, nullptr);
+  d.t_s = start_s;
+  landing.advance(model, d);
   EXPECT_EQ(landing.phase(), LandingPhase::Phase::kDescending);
+  ASSERT_NE(d.descent_pad, nullptr);
+  EXPECT_EQ(d.descent_pad->name, "pad");
   d.n = 10;
   d.clearance_m.reset();
-  clearance.sample(d, moving);
+  clearance.sample(model, d);
   EXPECT_FALSE(d.clearance_m);  // nothing else in the world
 }
 
@@ -76,9 +81,9 @@ TEST(LandingPhase, AtOnceStartsTheDescentNowAndOtherMissionsHaveNoPhase) {
   const Scenario s = landOnPad();
   const planning::PolylineTrajectory reference = approach();
   LandingPhase landing(s, reference);
-  const ClearanceMonitor::Geometry geometry(s.world);
-  ClearanceStage clearance(s, geometry);
-  landing.advance(0.0, clearance, s, true);
+  const FlightModel model(s);
+  FlightData d;
+  landing.advance(model, d, true);
   EXPECT_EQ(landing.phase(), LandingPhase::Phase::kDescending);
 
   Scenario go = landOnPad();
@@ -86,8 +91,11 @@ TEST(LandingPhase, AtOnceStartsTheDescentNowAndOtherMissionsHaveNoPhase) {
   LandingPhase none(go, reference);
   EXPECT_FALSE(none.landing());
   EXPECT_EQ(&none.track(), &reference);
-  none.advance(100.0, clearance, go, true);
+  FlightData go_d;
+  go_d.t_s = 100.0;
+  none.advance(FlightModel(go), go_d, true);
   EXPECT_EQ(none.phase(), LandingPhase::Phase::kNone);
+  EXPECT_EQ(go_d.descent_pad, nullptr);
 
   Scenario missing = landOnPad();
   missing.mission.pad = "nowhere";
@@ -105,13 +113,17 @@ Eigen::Vector3d dropUntilContact(const Scenario& s, LandingPhase& landing,
   const double dt_s = 1e-3;
   PhysicsWorld physics(s.vehicle, s.world.ground_height_m, x0, dt_s);
   addWorldToPhysics(s.world, physics);
+  const FlightModel model(s);
+  FlightData d;
   touched = false;
   for (int n = 0; n < 2000; ++n) {
     const RigidState before = physics.state();
     physics.step(Eigen::Vector4d::Zero(), Eigen::Vector3d::Zero());
     t_s += dt_s;
-    if (physics.contacts().empty()) continue;
-    touched = landing.touchdown(physics, physics.state(), before.v_W, t_s);
+    d.x = physics.state();
+    d.contacts = physics.contacts();
+    if (d.contacts.empty()) continue;
+    touched = landing.touchdown(model, d, before.v_W, t_s);
     return before.v_W;
   }
   return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -120,7 +132,8 @@ Eigen::Vector3d dropUntilContact(const Scenario& s, LandingPhase& landing,
 TEST(LandingPhase, TouchdownIsTheFirstContactInTheDescentAtTheSpeedBeforeIt) {
   const Scenario s = landOnPad();
   const planning::PolylineTrajectory reference = approach();
-  const ClearanceMonitor::Geometry geometry(s.world);
+  const FlightModel model(s);
+  FlightData descending;
   double t_s = 0.0;
   bool touched = false;
 
@@ -133,8 +146,7 @@ TEST(LandingPhase, TouchdownIsTheFirstContactInTheDescentAtTheSpeedBeforeIt) {
 
   // In the descent, on the pad 0.1 m and 0.2 m off its centre.
   LandingPhase landing(s, reference);
-  ClearanceStage clearance(s, geometry);
-  landing.advance(0.0, clearance, s, true);
+  landing.advance(model, descending, true);
   t_s = 10.0;
   const Eigen::Vector3d v = dropUntilContact(
       s, landing, Eigen::Vector3d(2.1, 0.2, 0.5 + s.vehicle.collision_radius_m + 0.02), -0.3, t_s,
@@ -154,7 +166,7 @@ TEST(LandingPhase, TouchdownIsTheFirstContactInTheDescentAtTheSpeedBeforeIt) {
 
   // Beside the pad the ground's contact is the touchdown, off the pad.
   LandingPhase beside(s, reference);
-  beside.advance(0.0, clearance, s, true);
+  beside.advance(model, descending, true);
   t_s = 0.0;
   dropUntilContact(s, beside, Eigen::Vector3d(-1, 0, s.vehicle.collision_radius_m + 0.02), -0.3,
                    t_s, touched);

@@ -37,14 +37,13 @@ Scenario boxBesidePath() {
 
 // Sweeps the path at 5 scans per metre; the estimate is the truth moved by `offset_W`.
 void sweep(const Scenario& s, MappingStage& stage, const Eigen::Vector3d& offset_W) {
-  PhysicsWorld physics(s.vehicle, std::nullopt, RigidState{}, 1e-3);
-  const MovingObstacles moving(s, physics);
+  const FlightModel model(s);
   FlightData d;
   for (int k = 0; k <= 75; ++k) {
     d.t_s = 0.1 * k;
     d.x.p_W = Eigen::Vector3d(5.0 + 0.2 * k, 0.0, 2.0);
     d.estimate.p_W = d.x.p_W + offset_W;
-    stage.sense(d, moving);
+    stage.sense(model, d);
   }
 }
 

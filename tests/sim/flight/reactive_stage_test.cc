@@ -23,14 +23,21 @@ struct Encounter {
   double final_offset_m = 0.0;
 };
 
-Encounter fly(const Scenario& s, double miss_m, bool has_dynamic_obstacles = true,
+Encounter fly(Scenario s, double miss_m, bool has_dynamic_obstacles = true,
               const Eigen::Vector3d& estimate_error_W = Eigen::Vector3d::Zero()) {
+  DynamicObstacle bird;  // its motion is the loop's below, through d
+  bird.name = "bird";
+  bird.radius_m = kBirdRadius_m;
+  bird.waypoints_W = {{0, 0, 0}, {1, 0, 0}};
+  s.disturbances.dynamic_obstacles = {bird};
+  const FlightModel model(s);
   const ClearanceMonitor::Geometry geometry(s.world);
   ReactiveStage stage(s, geometry, has_dynamic_obstacles);
   const Eigen::Vector3d hold_W(0, 0, 5);
   control::ReferencePoint global;
   global.p_W = hold_W;
   FlightData d;
+  d.obstacle_poses_W.assign(1, Eigen::Isometry3d::Identity());
   d.x.p_W = hold_W - estimate_error_W;
   d.estimate.p_W = hold_W;
   Encounter e;
@@ -39,7 +46,8 @@ Encounter fly(const Scenario& s, double miss_m, bool has_dynamic_obstacles = tru
     d.n = n;
     d.t_s = n * dt_s;
     const Eigen::Vector3d bird_W(miss_m, -12.0 + 2.0 * d.t_s, 5.0);
-    stage.sense(d, {{bird_W, kBirdRadius_m}});
+    d.obstacle_poses_W[0].translation() = bird_W;
+    stage.sense(model, d);
     if (n % 2 != 0) continue;
     const control::ReferencePoint target = stage.adjust(global, d, 2 * dt_s);
     d.x.p_W = target.p_W - estimate_error_W;
