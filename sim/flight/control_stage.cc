@@ -14,6 +14,7 @@ control::ReferencePoint referencePoint(const planning::TrajectorySample& sample)
 
 ControlStage::ControlStage(const Scenario& s)
     : every_(s.sim.physics_hz / s.sim.control_hz),
+      clock_(s.sim.physics_hz, s.sim.control_hz),
       dt_s_(1.0 / s.sim.physics_hz * every_),
       rate_feedforward_(s.controller.gains.terms.rate_feedforward),
       controller_(control::makeController(control::controllerPreset(s.controller.preset).type,

@@ -11,6 +11,7 @@
 #include "sim/base/step_timer.h"
 #include "sim/flight/flight_data.h"
 #include "sim/flight/flight_metrics.h"
+#include "sim/flight/rate_clock.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/scenario.h"
 
@@ -26,7 +27,10 @@ class ControlStage {
  public:
   explicit ControlStage(const Scenario& scenario);
 
-  bool due(std::int64_t n) const { return n % every_ == 0; }
+  // Whether step n is a control step (control_hz divides physics_hz: every physics_hz /
+  // control_hz steps); due() counts it, isDue() only asks.
+  bool due(std::int64_t n) { return clock_.due(n); }
+  bool isDue(std::int64_t n) const { return clock_.isDue(n); }
   double dt_s() const { return dt_s_; }
 
   // One controller update towards `target`; false when the controller refused its input (a
@@ -67,6 +71,7 @@ class ControlStage {
   bool update(FlightData& d, const control::ReferencePoint& target);
 
   int every_;  // physics steps per control step
+  RateClock clock_;
   double dt_s_;
   bool rate_feedforward_;
   std::unique_ptr<control::Controller> controller_;

@@ -370,7 +370,7 @@ double Flight::time_s() const {
   return static_cast<double>(std::min(f.ended ? f.steps_flown : f.d.n, f.max_steps)) * f.dt_s;
 }
 bool Flight::controlStepNext() const {
-  return !impl_->ended && !impl_->landing.touchedDown() && impl_->control.due(impl_->d.n);
+  return !impl_->ended && !impl_->landing.touchedDown() && impl_->control.isDue(impl_->d.n);
 }
 void Flight::command(const ExternalCommand& command) { impl_->command = command; }
 void Flight::replanOn(const planning::MapView& map) { impl_->replanning.watch(map); }

@@ -50,6 +50,7 @@ MappingStage::MappingStage(const FlightModel& model)
       truth_(model.world->occupancy(s_.planner.resolution_m)),
       // What the first plan knew: the world's known objects (planMission's prior).
       map_(model.world->knownOccupancy(s_.planner.resolution_m)),
+      scan_clock_(sensor_.params().rate_hz),
       detected_(s_.world.objects.size()) {
   for (const DynamicObstacle& o : s_.disturbances.dynamic_obstacles) {
     RangeSceneBuilder shape;
@@ -68,9 +69,7 @@ MappingStage::MappingStage(const FlightModel& model)
 }
 
 void MappingStage::sense(const FlightModel& /*model*/, const FlightData& d) {
-  const double rate_hz = sensor_.params().rate_hz;
-  if (d.t_s + 1e-9 < static_cast<double>(next_scan_) / rate_hz) return;
-  next_scan_ = static_cast<std::int64_t>(std::floor((d.t_s + 1e-9) * rate_hz)) + 1;
+  if (!scan_clock_.dueAt(d.t_s)) return;
   const auto t0 = std::chrono::steady_clock::now();
   scan(d);
   scan_time_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -9,6 +9,7 @@
 #include "sim/flight/flight_data.h"
 #include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
+#include "sim/flight/rate_clock.h"
 #include "sim/mapping/online_map.h"
 #include "sim/physics/ray_caster.h"
 #include "sim/scenario/scenario.h"
@@ -18,8 +19,8 @@
 namespace uavsim::sim {
 
 // Stage "map": the range sensor (disturbances.sensors.range) and the online map it feeds.
-// Scan k is taken at the first physics step with t_s >= k / rate_hz (1e-9 s tolerance; a step
-// that passes several takes one). The beams are cast from the TRUE sensor pose against the real
+// Scan k is taken at the first physics step with t_s >= k / rate_hz (RateClock's rate in Hz:
+// 1e-9 s tolerance; a step that passes several takes one). The beams are cast from the TRUE sensor pose against the real
 // world (every object, known or not, the lines, the pads, the ground, the moving obstacles at
 // their poses), measured with the sensor's noise and dropout, and the returns, expressed in the
 // sensor frame, are carried into the world with the ESTIMATED pose: estimator error smears the
@@ -51,7 +52,7 @@ class MappingStage {
   std::vector<int> moving_ids_;           // the moving obstacles' shapes in caster_
   const planning::OccupancyGrid& truth_;  // the whole world voxelised on the planning grid
   OnlineMap map_;
-  std::int64_t next_scan_ = 0;
+  RateClock scan_clock_;
   std::int64_t scans_ = 0;
   double scan_time_s_ = 0.0;
   std::vector<Eigen::Vector3d> origins_W_;  // true sensor positions of the scans, thinned

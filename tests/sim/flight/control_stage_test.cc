@@ -57,7 +57,10 @@ TEST(ControlStage, RunsAtControlHzAndATargetAboveRaisesTheCollective) {
   s.controller.gains = control::cascadePreset();
   ControlStage stage(s);
   EXPECT_DOUBLE_EQ(stage.dt_s(), 0.004);
-  for (int n = 0; n < 12; ++n) EXPECT_EQ(stage.due(n), n % 4 == 0) << n;
+  for (int n = 0; n < 12; ++n) {
+    EXPECT_EQ(stage.isDue(n), n % 4 == 0) << n;
+    EXPECT_EQ(stage.due(n), n % 4 == 0) << n;
+  }
   const double weight_N = s.vehicle.mass_kg * kG;
   FlightData d = hoverAt(Eigen::Vector3d(0, 0, 5));
   control::ReferencePoint target = referencePoint(d.ref);
