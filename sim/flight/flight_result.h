@@ -127,6 +127,8 @@ struct Replan {
   bool late = false;          // plan_time_ms exceeded the allowance
   std::string reason;         // what the reference came near ("map" changes) or "retry"
   bool found = false;         // false: no path, the vehicle brakes and hovers
+  // Stopped at the allowance (wall clock), without a path: the reference flown stays as it was.
+  bool stopped = false;
   // The reference abandoned at the hand-over, from there to its end (sampled).
   std::vector<Eigen::Vector3d> abandoned_W;
 };
@@ -135,6 +137,7 @@ struct Replan {
 struct ReplanningSummary {
   std::vector<Replan> replans;  // every attempt, found or not
   int count = 0;                // re-plans that found a path
+  int stopped = 0;              // re-plans stopped at planning_allowance_s (Replan::stopped)
   double plan_time_ms_mean = 0.0;
   double plan_time_ms_max = 0.0;
   double flown_m = 0.0;           // the true path's length

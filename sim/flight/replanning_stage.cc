@@ -97,6 +97,7 @@ ReplanningStage::ReplanningStage(const Scenario& s, const planning::Trajectory& 
       reference_(reference),
       switched_(reference),
       original_length_m_(original_length_m),
+      check_clock_(s.replanning.rate_hz),
       check_step_s_(0.5 * s.planner.resolution_m / s.trajectory.max_speed_mps) {
   if (!enabled_) return;
   // What the first plan knew: the world's known objects (planMission's prior).
@@ -163,7 +164,7 @@ void ReplanningStage::update(const FlightData& d) {
       (d.x.p_W - missionGoal(s_)).norm() <= s_.success.goal_tolerance_m) {
     pass_started_ = true;
   }
-  if (d.t_s + 1e-9 < static_cast<double>(checks_) / s_.replanning.rate_hz) return;
+  if (!check_clock_.dueAt(d.t_s)) return;
   ++checks_;
   if (pass_started_ && !s_.mission.stretch.empty()) advancePass(d.x.p_W);
   // Without a map (no range sensor) nothing is ever sensed: the prior stays all there is.
@@ -270,7 +271,13 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   } else if (pass_started_) {
     start.goal_W = s_.mission.track_W.back();
   }
+  // The loop hands a new plan over planning_allowance_s after the check: a search still running
+  // past that (wall clock) could not have been flown then, and stops.
+  start.stop = planning::PlannerTermination::at(
+      t0 + std::chrono::duration_cast<Clock::duration>(
+               std::chrono::duration<double>(s_.replanning.planning_allowance_s)));
   MissionPlan plan = planOnMap(s_, map, start);
+  const bool stopped = plan.status == planning::PlannerStatus::kStopped;
   bool found = plan.found();
   // A planner that ignores obstacles (straight) must not be sent into what was sensed.
   if (found && !sampling && !plannerInfo(s_.planner.type).needs_grid) {
@@ -286,6 +293,7 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   r.brake_s = brake_s;
   r.start_W = start.p_W;
   r.found = found;
+  r.stopped = stopped;
   std::ostringstream why;
   if (conflict) {
     why << "the reference at t = " << conflict->t_s << " s enters space sensed since the plan";
@@ -293,7 +301,8 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
     why << reason;
   }
   r.reason = why.str();
-  const bool first_failure = !found && !holding_;
+  // A stopped re-plan keeps the reference as it was: the next check tries again.
+  const bool first_failure = !found && !stopped && !holding_;
   if (found || first_failure) {
     r.abandoned_W = sampleFrom(switched_, handover_s);
     const planning::Trajectory& braking = switched_.switchAt(handover_s, std::move(brake));
@@ -307,6 +316,8 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   } else if (first_failure) {
     holding_ = true;
     holding_since_s_ = d.t_s;
+  } else if (stopped) {
+    ++summary_.stopped;
   }
   r.plan_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   r.late = r.plan_time_ms > 1e3 * s_.replanning.planning_allowance_s;

@@ -12,6 +12,7 @@
 #include "sim/flight/flight_data.h"
 #include "sim/flight/flight_model.h"
 #include "sim/flight/flight_result.h"
+#include "sim/flight/rate_clock.h"
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -90,6 +91,7 @@ class ReplanningStage {
   std::unique_ptr<const WorldModel> own_world_;     // when not given one
   const planning::OccupancyGrid* prior_ = nullptr;  // the world's known objects
   std::uint64_t revision_ = 0;
+  RateClock check_clock_;  // rate_hz, on control steps
   std::int64_t checks_ = 0;
   double check_step_s_;
   bool holding_ = false;  // braked without a path

@@ -134,6 +134,7 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                          {"reason", p.reason}});
     }
     j["replanning"] = {{"count", rp.count},
+                       {"stopped", rp.stopped},
                        {"attempts", static_cast<int>(rp.replans.size())},
                        {"plan_time_ms_mean", rp.plan_time_ms_mean},
                        {"plan_time_ms_max", rp.plan_time_ms_max},

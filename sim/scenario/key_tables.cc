@@ -503,7 +503,7 @@ constexpr KeySpec kReplanning[] = {
      "how often the path ahead is checked"},
     {"horizon_s", T::kNumber, "s", "4", "(0, 10000]", "how much of the path ahead is checked"},
     {"planning_allowance_s", T::kNumber, "s", "0.2", "[0, 60]",
-     "the hand-over comes this long after the check"},
+     "the hand-over comes this long after the check; a re-plan still searching then stops"},
     {"blocked_timeout_s", T::kNumber, "s", "5", "(0, 10000000]",
      "hovering without a path this long fails the run as `blocked`"},
 };

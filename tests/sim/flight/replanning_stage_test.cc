@@ -145,6 +145,33 @@ TEST(Replanning, AnUnknownWallSensedInTimeIsFlownAroundWithoutCollision) {
   EXPECT_EQ(r.replanning->stalled_s, 0.0);
 }
 
+TEST(Replanning, AReplanRunningPastItsAllowanceIsStoppedAndTheReferenceKept) {
+  // A nanosecond of planning: the search (thousands of expansions round the wall) is stopped at
+  // its first look at the termination condition, every time.
+  Scenario s = corridor();
+  s.replanning.planning_allowance_s = 1e-9;
+  const Outcome o = flyPastWall(s, kPartialWall, 3.0);
+  const FlightResult& r = o.result;
+  ASSERT_TRUE(r.replanning.has_value());
+  ASSERT_FALSE(r.replanning->replans.empty());
+  EXPECT_EQ(r.replanning->stopped, static_cast<int>(r.replanning->replans.size()));
+  EXPECT_EQ(r.replanning->count, 0);
+  for (const Replan& p : r.replanning->replans) {
+    EXPECT_TRUE(p.stopped);
+    EXPECT_FALSE(p.found);
+    EXPECT_TRUE(p.late);
+  }
+  // Neither braked nor hovering short of the wall (a re-plan without a path would): the
+  // reference flown is the first plan's, straight into the wall.
+  EXPECT_EQ(r.failure, Failure::kCollision) << failureName(r.failure) << ": " << r.failure_detail;
+  ASSERT_FALSE(r.collisions.empty());
+  EXPECT_EQ(r.collisions.front().object, "wall");
+  // With the default allowance the same flight re-plans round the wall, nothing stopped.
+  const Outcome fast = flyPastWall(corridor(), kPartialWall, 3.0);
+  EXPECT_EQ(fast.result.replanning->stopped, 0);
+  EXPECT_GE(fast.result.replanning->count, 1);
+}
+
 TEST(Replanning, TheReferenceIsContinuousInPositionVelocityAndAccelerationThroughTheHandOver) {
   const Scenario s = corridor();
   const Outcome o = flyPastWall(s, kPartialWall, 3.0);
