@@ -25,10 +25,11 @@ namespace uavsim::sim {
 // function of the scenario (which holds the seed).
 //
 // The loop, one iteration per physics step n (t = n / physics_hz), each line a stage of
-// its own (sim/<stage>.h says what it reads and writes of FlightData):
+// its own (sim/flight/<stage>.h says what it reads and writes of FlightData):
 //
 //   for n = 0 .. ceil(max_time * physics_hz):
-//     obstacles.moveTo(t)            moving obstacles to their poses at t (MovingObstacles)
+//     moving.update(d)               moving obstacles to their poses at t (MovingObstacles),
+//     moving.pose(physics)           and the physics world's bodies to them
 //     estimation.update(d)           sense and estimate: IMU, GPS, EKF or the truth
 //     reactive.sense(d)              the obstacle sensor's tracks, from the estimate
 //     mapping.sense(d)               a range scan into the online map, at its rate (MappingStage)
@@ -44,10 +45,10 @@ namespace uavsim::sim {
 //       target = reactive.adjust()   moved aside from predicted encounters
 //       control.update(d, target)    the cascade: position, attitude, rate, mixer
 //       metrics.addControlStep()     tracking and yaw errors (FlightMetrics)
-//     battery.limit(actuation)       top rotor speed from the voltage (BatteryStage)
+//     battery.limit(d)               top rotor speed from the voltage (BatteryStage)
 //     actuation.update(d)            motors, ground effect
-//     physics.step()                 Bullet, exactly one step of 1 / physics_hz
-//     battery.draw(motors)           the step's electrical energy from the pack
+//     physics.step()                 Bullet, exactly one step of 1 / physics_hz: d.x, d.contacts
+//     battery.draw(d)                the step's electrical energy from the pack
 //     stop if diverged               the state is not a flight any more
 //     stop if the battery cut off    failure "battery"
 //     verdict: touchdown (landing) or collision (ClearanceStage::collisions)
