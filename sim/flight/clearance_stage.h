@@ -33,8 +33,7 @@ class ClearanceStage {
   // when Bullet's contact is not (yet) one. A non-solid obstacle Bullet reports up to its
   // contact tolerance early: the overlap, and so the collision, begins a step or so later. A
   // solid one (ground, pad) stops the vehicle at its surface, so touching it is the collision.
-  std::vector<CollisionEvent> collisions(const FlightModel& model, const FlightData& d,
-                                         double t_s);
+  std::vector<CollisionEvent> collisions(const FlightModel& model, const FlightData& d, double t_s);
 
   // Every object's minimum (those ever measured), static ones first.
   std::vector<ObjectClearance> minima() const;
@@ -47,7 +46,7 @@ class ClearanceStage {
   DynamicClearance moving_;
   RateClock clock_;
   bool has_ground_;
-  bool ignoring_ = false;  // the landing zone
+  bool ignoring_ = false;                  // the landing zone
   std::vector<std::uint8_t> solid_;        // by physics id
   std::vector<std::uint8_t> is_obstacle_;  // by physics id: a moving obstacle's body
 };

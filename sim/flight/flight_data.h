@@ -33,7 +33,7 @@ struct FlightData {
   Eigen::Vector4d rotor_accel_radps2 = Eigen::Vector4d::Zero();  // over the motors' last step
   Eigen::Vector4d rotor_thrust_N = Eigen::Vector4d::Zero();
   Eigen::Vector4d rotor_thrust_factors = Eigen::Vector4d::Ones();  // the ground effect at x
-  double rotor_power_W = 0.0;  // mechanical, against rotor drag
+  double rotor_power_W = 0.0;                                      // mechanical, against rotor drag
   // The supply: the top rotor speed's fraction of the rated one (voltage sag, <= 1), and the
   // pack's voltage under the last load and state of charge (%); none without a battery.
   double supply_factor = 1.0;

@@ -20,13 +20,13 @@ namespace uavsim::sim {
 
 // Stage "map": the range sensor (disturbances.sensors.range) and the online map it feeds.
 // Scan k is taken at the first physics step with t_s >= k / rate_hz (RateClock's rate in Hz:
-// 1e-9 s tolerance; a step that passes several takes one). The beams are cast from the TRUE sensor pose against the real
-// world (every object, known or not, the lines, the pads, the ground, the moving obstacles at
-// their poses), measured with the sensor's noise and dropout, and the returns, expressed in the
-// sensor frame, are carried into the world with the ESTIMATED pose: estimator error smears the
-// map as it would a real one. Returns from the ground are not mapped as occupied (the ground is
-// the planners' prior; they clear the space up to it). Reads d.t_s, d.x, d.estimate and
-// d.obstacle_poses_W; writes its map.
+// 1e-9 s tolerance; a step that passes several takes one). The beams are cast from the TRUE sensor
+// pose against the real world (every object, known or not, the lines, the pads, the ground, the
+// moving obstacles at their poses), measured with the sensor's noise and dropout, and the returns,
+// expressed in the sensor frame, are carried into the world with the ESTIMATED pose: estimator
+// error smears the map as it would a real one. Returns from the ground are not mapped as occupied
+// (the ground is the planners' prior; they clear the space up to it). Reads d.t_s, d.x, d.estimate
+// and d.obstacle_poses_W; writes its map.
 class MappingStage {
  public:
   // The scenario must have a range sensor. Reads the world model's range scene and its

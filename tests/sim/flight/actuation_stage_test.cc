@@ -31,8 +31,7 @@ TEST(ActuationStage, StartsAtHoverSpeedAndAThrustStepReaches63PercentAfterTheTim
   for (int k = 0; k < up_steps; ++k) stage.update(model, d);
   const double w_up = std::sqrt(up_N / kf);
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(d.rotor_speed_radps[i],
-                w_hover + (w_up - w_hover) * (1.0 - std::exp(-1.0)), 1e-6);
+    EXPECT_NEAR(d.rotor_speed_radps[i], w_hover + (w_up - w_hover) * (1.0 - std::exp(-1.0)), 1e-6);
   }
   // Down from there, with tau_down = 50 ms.
   const double w_from = stage.motors().speed_radps()[0];
@@ -41,8 +40,7 @@ TEST(ActuationStage, StartsAtHoverSpeedAndAThrustStepReaches63PercentAfterTheTim
   const int down_steps = static_cast<int>(std::lround(s.vehicle.motor_tau_down_s / dt_s));
   for (int k = 0; k < down_steps; ++k) stage.update(model, d);
   const double w_down = std::sqrt(down_N / kf);
-  EXPECT_NEAR(d.rotor_speed_radps[0], w_from + (w_down - w_from) * (1.0 - std::exp(-1.0)),
-              1e-6);
+  EXPECT_NEAR(d.rotor_speed_radps[0], w_from + (w_down - w_from) * (1.0 - std::exp(-1.0)), 1e-6);
 }
 
 TEST(ActuationStage, SaturatesAtMaxRotorThrustAndAtALoweredTopSpeed) {

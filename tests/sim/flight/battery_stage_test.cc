@@ -86,8 +86,8 @@ TEST(BatteryStage, TheTopSpeedFallsWithTheVoltageBelowNominalAndCutOffEndsTheSup
   EXPECT_TRUE(below_nominal_seen);
   EXPECT_LT(steps, 100000);
   EXPECT_GE(last_supplied_V, cutoff_V);       // every step that was supplied was above the cut-off
-  EXPECT_LT(*d.battery_V, cutoff_V);  // and the one that was not, below
-  EXPECT_FALSE(battery.draw(model, d));  // cut off stays cut off
+  EXPECT_LT(*d.battery_V, cutoff_V);          // and the one that was not, below
+  EXPECT_FALSE(battery.draw(model, d));       // cut off stays cut off
   // The pack gave out before it was empty, and after about its charge over the hover current.
   const double hover_current_A = stepPower_W(s, d) / nominal_V;
   EXPECT_GT(battery.summary()->remaining_pct, 0.0);

@@ -40,8 +40,7 @@ TEST(FlightLog, RowsFallOnTheStepsOfLogHzAndHoldFlightDataOfThoseSteps) {
     std::vector<LogRow> rows;
     std::vector<std::int64_t> logged;
     for (std::int64_t n = 0; n < 2 * physics_hz; ++n) {  // 2 s
-      if (log.sample(model, stateAt(n, physics_hz), rows))
-        logged.push_back(n);
+      if (log.sample(model, stateAt(n, physics_hz), rows)) logged.push_back(n);
     }
     // log_hz rows a second, row k at the first step at or after k / log_hz.
     ASSERT_EQ(static_cast<int>(rows.size()), 2 * log_hz) << physics_hz << "/" << log_hz;

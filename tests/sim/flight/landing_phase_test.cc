@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/flight/clearance_stage.h"
 #include "sim/scenario/load_error.h"
 #include "sim/world/world_physics.h"
-#include "sim/flight/clearance_stage.h"
 #include "tests/sim/flight/stage_fixture.h"
 
 namespace uavsim::sim {
