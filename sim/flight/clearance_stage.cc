@@ -16,7 +16,8 @@ std::optional<double> smaller(std::optional<double> a, std::optional<double> b) 
 }  // namespace
 
 ClearanceStage::ClearanceStage(const Scenario& s, const ClearanceMonitor::Geometry& geometry,
-                               const PhysicsWorld& bodies)
+                               const PhysicsWorld& bodies,
+                               const std::vector<int>& obstacle_ids)
     : monitor_(geometry, s.vehicle.collision_radius_m),
       moving_(s.disturbances.dynamic_obstacles, s.vehicle.collision_radius_m),
       clock_(s.sim.physics_hz, s.sim.clearance_hz),
@@ -25,12 +26,9 @@ ClearanceStage::ClearanceStage(const Scenario& s, const ClearanceMonitor::Geomet
   solid_.resize(static_cast<std::size_t>(n));
   is_obstacle_.assign(static_cast<std::size_t>(n), 0);
   for (int id = 0; id < n; ++id) {
-    const StaticObjectInfo& info = bodies.staticObject(id);
-    solid_[static_cast<std::size_t>(id)] = info.solid ? 1 : 0;
-    for (const DynamicObstacle& o : s.disturbances.dynamic_obstacles) {
-      if (o.name == info.name) is_obstacle_[static_cast<std::size_t>(id)] = 1;  // names are unique
-    }
+    solid_[static_cast<std::size_t>(id)] = bodies.staticObject(id).solid ? 1 : 0;
   }
+  for (const int id : obstacle_ids) is_obstacle_[static_cast<std::size_t>(id)] = 1;
 }
 
 void ClearanceStage::ignore(const FlightData& d) {

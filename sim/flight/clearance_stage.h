@@ -20,10 +20,10 @@ namespace uavsim::sim {
 // which Bullet saw a contact. From d.descent_pad on, that pad and the ground leave both.
 class ClearanceStage {
  public:
-  // `bodies`: the physics world with every object of the flight in it (the moving obstacles'
-  // too), read here once for which contacts are the moving obstacles' and which are solid.
+  // `bodies`: the physics world with every object of the flight in it, read here once for
+  // which are solid; `obstacle_ids`: the moving obstacles' among them (MovingObstacles::bodyIds).
   ClearanceStage(const Scenario& scenario, const ClearanceMonitor::Geometry& geometry,
-                 const PhysicsWorld& bodies);
+                 const PhysicsWorld& bodies, const std::vector<int>& obstacle_ids);
 
   // When due: reads d.n, d.t_s, d.x.p_W and d.obstacle_poses_W; writes d.clearance_m.
   void sample(const FlightModel& model, FlightData& d);

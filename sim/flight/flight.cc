@@ -144,7 +144,7 @@ struct Flight::Impl {
         // The world's static objects enter Bullet before the moving obstacles.
         moving((addWorldToPhysics(s.world, physics), s), physics),
         geometry(model.world->clearance()),
-        clearance(s, geometry, physics),
+        clearance(s, geometry, physics, moving.bodyIds()),
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
         mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(model) : nullptr),

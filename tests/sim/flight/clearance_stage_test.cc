@@ -22,7 +22,7 @@ TEST(ClearanceStage, SamplesTheDistanceToABoxLessTheVehicleRadiusOnTheRateClocks
   s.sim.clearance_hz = 300;  // not a divisor: the samples fall on ceil(k 1000 / 300)
   const ClearanceMonitor::Geometry geometry(s.world);
   const FlightModel model(s);
-  ClearanceStage stage(s, geometry, physicsOf(s));
+  ClearanceStage stage(s, geometry, physicsOf(s), {});
   std::vector<std::int64_t> sampled;
   for (std::int64_t n = 0; n < 1000; ++n) {
     FlightData d;
@@ -59,7 +59,7 @@ TEST(ClearanceStage, TheNearerOfAStaticAndAMovingObjectAndTheDescentsPadLeaves) 
   const FlightModel model(s);
   PhysicsWorld physics = physicsOf(s);
   MovingObstacles moving(s, physics);
-  ClearanceStage stage(s, geometry, physics);
+  ClearanceStage stage(s, geometry, physics, moving.bodyIds());
   const double r = s.vehicle.collision_radius_m;
   FlightData d;
   moving.start(d);

@@ -56,7 +56,7 @@ TEST(LandingPhase, TheDescentStartsAHoldAfterTheReferenceEndsAndEndsBelowTheTouc
   // advance(): nothing before the descent's start; then the pad and the ground leave clearance.
   const FlightModel model(s);
   const ClearanceMonitor::Geometry geometry(s.world);
-  ClearanceStage clearance(s, geometry, testing::physicsOf(s));
+  ClearanceStage clearance(s, geometry, testing::physicsOf(s), {});
   FlightData d;
   d.x.p_W = Eigen::Vector3d(2, 0, 1.5);  // 1 m above the pad
   clearance.sample(model, d);
