@@ -16,8 +16,7 @@ std::optional<double> smaller(std::optional<double> a, std::optional<double> b) 
 }  // namespace
 
 ClearanceStage::ClearanceStage(const Scenario& s, const ClearanceMonitor::Geometry& geometry,
-                               const PhysicsWorld& bodies,
-                               const std::vector<int>& obstacle_ids)
+                               const PhysicsWorld& bodies, const std::vector<int>& obstacle_ids)
     : monitor_(geometry, s.vehicle.collision_radius_m),
       moving_(s.disturbances.dynamic_obstacles, s.vehicle.collision_radius_m),
       clock_(s.sim.physics_hz, s.sim.clearance_hz),
