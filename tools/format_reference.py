@@ -34,6 +34,7 @@ TYPE_WORDS = {
     "number_or_vec3": "number or [x, y, z]", "number_or_pair": "number or [a, b]",
     "enum_or_map": "one of, or a map", "none_or_map": "none or a map",
     "integer_or_all": "integer, or all",
+    "integer_or_until_reserve": "integer, or until_reserve",
 }
 
 
@@ -152,7 +153,8 @@ def literal(key):
         return None
     if kind == "boolean" and d in ("true", "false"):
         return d == "true"
-    if kind in ("number", "integer", "seed", "number_or_vec3", "number_or_pair", "integer_or_all"):
+    if kind in ("number", "integer", "seed", "number_or_vec3", "number_or_pair", "integer_or_all",
+                "integer_or_until_reserve"):
         v = parse_number(d)
         if v is not None:
             return tidy(v)
@@ -216,6 +218,8 @@ def key_schema(section, key):
         s = {"oneOf": [{"const": "none"}, ref]}
     elif kind == "integer_or_all":
         s = {"oneOf": [number_schema("integer", limits), {"const": "all"}]}
+    elif kind == "integer_or_until_reserve":
+        s = {"oneOf": [number_schema("integer", limits), {"const": "until_reserve"}]}
     else:
         raise ValueError(f"unknown key type {kind}")
     words = key["description"] + (f" ({key['unit']})" if key["unit"] else "")

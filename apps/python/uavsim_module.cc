@@ -276,6 +276,10 @@ const char* missionName(sim::MissionType t) {
       return "inspect_line";
     case sim::MissionType::kLand:
       return "land";
+    case sim::MissionType::kWaypoints:
+      return "waypoints";
+    case sim::MissionType::kPatrol:
+      return "patrol";
   }
   return "?";
 }

@@ -91,6 +91,16 @@ std::string missionText(const Mission& m) {
              formatNumber(m.height_offset_m, 6) + " m";
     case MissionType::kLand:
       return "land on " + m.pad + " from " + vec(m.start_W);
+    case MissionType::kWaypoints:
+    case MissionType::kPatrol: {
+      std::string text = std::string(m.type == MissionType::kPatrol ? "patrol" : "waypoints") +
+                         " from " + vec(m.start_W) + " through";
+      for (const Waypoint& w : m.waypoints) text += " " + vec(w.p_W);
+      if (m.type == MissionType::kPatrol) {
+        text += m.until_reserve ? ", until the reserve" : ", " + std::to_string(m.repeat) + " laps";
+      }
+      return text;
+    }
   }
   return "unknown mission";
 }

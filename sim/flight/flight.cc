@@ -23,6 +23,7 @@
 #include "sim/flight/moving_obstacles.h"
 #include "sim/flight/reactive_stage.h"
 #include "sim/flight/replanning_stage.h"
+#include "sim/flight/route_stage.h"
 #include "sim/mission/mission_planner.h"
 #include "sim/physics/euler_angles.h"
 #include "sim/physics/physics_world.h"
@@ -79,6 +80,7 @@ class GoalSettle {
     settled_ = at_goal && settled_s_ + 1e-12 >= settle_time_s_;
   }
   bool settled() const { return settled_; }
+  void setGoal(const Eigen::Vector3d& goal_W) { goal_W_ = goal_W; }
 
  private:
   Eigen::Vector3d goal_W_;
@@ -112,15 +114,23 @@ void judge(const Scenario& s, bool settled, FlightResult& r) {
   } else if (!settled) {
     r.failure = Failure::kTimeout;
     r.failure_detail = "did not settle at the goal within sim.max_time";
+  } else if (const LegResult* leg = r.route ? missedLeg(*r.route) : nullptr) {
+    r.failure = Failure::kTimeout;
+    r.failure_detail = "leg " + std::to_string(leg->index) + " came no closer than " +
+                       std::to_string(leg->closest_m.value_or(0.0)) + " m to its target, " +
+                       "tolerance " + std::to_string(leg->tolerance_m) + " m";
   }
 }
 
 RigidState startState(const Scenario& s) {
-  RigidState x;  // at rest at the start, level
+  RigidState x;  // mission.initial: at rest and level by default
+  const InitialState& initial = s.mission.initial;
   x.p_W = s.mission.start_W;
-  x.v_W.setZero();
-  x.q_WB.setIdentity();
-  x.omega_B.setZero();
+  x.v_W = initial.v_W;
+  x.q_WB = Eigen::AngleAxisd(initial.rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(initial.rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(initial.rpy_rad.x(), Eigen::Vector3d::UnitX());
+  x.omega_B = initial.omega_B;
   return x;
 }
 
@@ -150,7 +160,8 @@ struct Flight::Impl {
         mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(model) : nullptr),
         replanning(model, reference, plan.path_length_m),
         landing(s, replanning.track()),
-        settle(s, landing.track(), dt_s),
+        route(model, landing.track(), plan.legs),
+        settle(s, route.track(), dt_s),
         log(s.sim.physics_hz, s.sim.log_hz),
         detail_clock(s.sim.physics_hz,
                      s.sim.detail_log_hz > 0 ? s.sim.detail_log_hz : s.sim.physics_hz),
@@ -162,7 +173,7 @@ struct Flight::Impl {
     r.seed = s.sim.seed;
     r.planning = std::move(plan);
     d.thrust_cmd_N = actuation.motors().thrust_N();
-    d.ref = landing.track().sample(0.0);
+    d.ref = route.track().sample(0.0);
     d.x = physics.state();
     d.estimate = {d.x.p_W, d.x.v_W, d.x.q_WB, d.x.omega_B};  // what the estimator starts from
     // Every row the flight can log, so the loop itself never allocates (the untouched pages of
@@ -202,6 +213,7 @@ struct Flight::Impl {
   std::unique_ptr<MappingStage> mapping;  // none without a range sensor
   ReplanningStage replanning;             // rewrites the reference the landing phase tracks
   LandingPhase landing;                   // a landing appends the final descent to the reference
+  RouteStage route;                       // the legs flown, and a return home at the reserve
   GoalSettle settle;
   FlightLog log;
   RateClock detail_clock;  // detail.csv's rows (sim.detail_log_hz)
@@ -225,10 +237,11 @@ void Flight::Impl::controlStep() {
          "no path for replanning.blocked_timeout_s; hovering short of the obstacle");
     return;
   }
-  d.ref = landing.track().sample(d.t_s);
+  if (route.update(d, battery)) settle.setGoal(s.mission.start_W);
+  d.ref = route.track().sample(d.t_s);
   control::ReferencePoint global = referencePoint(d.ref);
   if (command.kind == ExternalCommand::Kind::kNone) {
-    control.addDerivatives(global, landing.track(), d.t_s);
+    control.addDerivatives(global, route.track(), d.t_s);
   }
   const control::ReferencePoint target = command.kind == ExternalCommand::Kind::kPosition
                                              ? command.target
@@ -239,7 +252,7 @@ void Flight::Impl::controlStep() {
   switch (command.kind) {
     case ExternalCommand::Kind::kNone:
     case ExternalCommand::Kind::kPosition:
-      accepted = control.update(d, target, landing.track());
+      accepted = control.update(d, target, route.track());
       break;
     case ExternalCommand::Kind::kRates:
       accepted = control.updateRates(d, command.collective_N, command.omega_B_radps);
@@ -331,6 +344,7 @@ bool Flight::Impl::step() {
     }
   }
   if (!landing.landing()) settle.update(t_next_s, d.x.p_W);
+  route.record(t_next_s, d.x.p_W);
   return true;
 }
 
@@ -365,7 +379,7 @@ bool Flight::controlStepNext() const {
 void Flight::command(const ExternalCommand& command) { impl_->command = command; }
 void Flight::replanOn(const planning::MapView& map) { impl_->replanning.watch(map); }
 const FlightData& Flight::data() const { return impl_->d; }
-const planning::Trajectory& Flight::track() const { return impl_->landing.track(); }
+const planning::Trajectory& Flight::track() const { return impl_->route.track(); }
 const planning::MapView* Flight::map() const {
   return impl_->mapping ? &impl_->mapping->map() : nullptr;
 }
@@ -388,6 +402,7 @@ FlightResult Flight::result() const {
     if (f.s.sim.save_map) r.map_bt = f.mapping->map().binary();
   }
   r.replanning = f.replanning.summary();
+  r.route = f.route.summary();
   r.estimate_rmse_m = f.estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
@@ -417,6 +432,7 @@ PlanningSummary planningSummary(const MissionPlan& plan) {
   summary.iterations = plan.iterations;
   summary.path_length_m = plan.path_length_m;
   summary.path_W = plan.path_W;
+  summary.legs = plan.legs;
   return summary;
 }
 

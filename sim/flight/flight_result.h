@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_events.h"
+#include "sim/mission/route_leg.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/world.h"
 
@@ -100,6 +101,29 @@ struct SortieSummary {
   double energy_wh = 0.0;
   std::optional<double> reserve_pct, charge_left_pct;  // none without a battery
 };
+// A waypoints or patrol mission's legs as flown (summary.json `route`).
+struct LegResult {
+  std::size_t index = 0;                // 0-based, in flight order
+  std::optional<std::size_t> waypoint;  // into mission.waypoints; none: home
+  int lap = 1;
+  Eigen::Vector3d target_W = Eigen::Vector3d::Zero();
+  double tolerance_m = 0.5;
+  double dwell_s = 0.0;      // asked for
+  bool started = false;      // its time on the reference came (not abandoned by a return home)
+  bool interrupted = false;  // a return home broke it off
+  bool reached = false;      // came within tolerance_m
+  std::optional<double> reached_t_s;
+  std::optional<double> closest_m;  // none: not started
+  double dwell_done_s = 0.0;        // time within tolerance_m while the leg was flown
+};
+struct RouteSummary {
+  std::vector<LegResult> legs;
+  int legs_done = 0;  // reached, in order, before any return home
+  bool returned_home = false;
+  std::optional<double> return_t_s, return_charge_pct;
+  std::optional<double> home_closest_m;  // after the return
+};
+
 // The flown sortie of `mission`; none for a mission that is no stretch.
 std::optional<SortieSummary> sortieSummary(const Mission& mission);
 
@@ -194,6 +218,7 @@ struct PlanningSummary {
   double path_length_m = 0.0;
   std::optional<int> iterations;
   std::vector<Eigen::Vector3d> path_W;  // the path the reference follows
+  std::vector<RouteLeg> legs;           // waypoints and patrol
 };
 
 // Everything one flight produced: the numbers of summary.json and the logged rows.
@@ -236,6 +261,7 @@ struct FlightResult {
   std::string map_bt;  // the final online map as an OctoMap .bt file (sim.save_map only)
   std::optional<ReplanningSummary> replanning;  // none: replanning off
   std::optional<SortieSummary> sortie;          // none: no inspect_line stretch
+  std::optional<RouteSummary> route;            // none: no waypoints or patrol mission
 
   std::vector<LogRow> log;
   std::vector<DetailRow> detail;  // sim.detail_log only

@@ -54,6 +54,9 @@ void checkClearOfObstacles(const Scenario& sc, const ClearanceMonitor::Geometry&
   };
   check(keys.start, sc.mission.start_W);
   if (sc.mission.type == MissionType::kGoto) check(keys.goal, sc.mission.goal_W);
+  for (std::size_t i = 0; i < sc.mission.waypoints.size() && i < keys.waypoints.size(); ++i) {
+    check(keys.waypoints[i], sc.mission.waypoints[i].p_W);
+  }
 }
 
 // The inspection pass beside a power line (Mission::track_W). The conductors' polylines are

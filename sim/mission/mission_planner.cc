@@ -18,6 +18,7 @@
 #include "sim/mission/world_grid.h"
 #include "sim/sampling/exact_motion.h"
 #include "sim/sampling/sampling_planner.h"
+#include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
 
 namespace uavsim::sim {
@@ -82,17 +83,19 @@ std::vector<Eigen::Vector3d> simplifyPass(std::vector<Eigen::Vector3d>::const_it
   return out;
 }
 
-planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double initial_yaw_rad) {
+planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double initial_yaw_rad,
+                                                    double max_speed_mps) {
   planning::BsplineTrajectoryOptions o;
-  o.limits = {s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2, s.trajectory.max_jerk_mps3};
+  o.limits = {max_speed_mps, s.trajectory.max_accel_mps2, s.trajectory.max_jerk_mps3};
   o.initial_yaw_rad = initial_yaw_rad;
   return o;
 }
 
 // The reference of a found plan, and the length it flies.
 void buildReference(const Scenario& s, const planning::DistanceField* clearance,
-                    double initial_yaw_rad, bool may_blend_initial_yaw, MissionPlan& plan) {
-  const planning::SpeedLimits limits{s.trajectory.max_speed_mps, s.trajectory.max_accel_mps2,
+                    double initial_yaw_rad, bool may_blend_initial_yaw, double max_speed_mps,
+                    MissionPlan& plan) {
+  const planning::SpeedLimits limits{max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   if (s.trajectory.smoothing == Smoothing::kNone) {
     plan.reference.emplace<planning::PolylineTrajectory>(plan.path_W, limits, initial_yaw_rad);
@@ -101,7 +104,8 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
   }
   if (clearance == nullptr) {
     const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
-        planning::UniformCubicBspline::clamped(plan.path_W), referenceOptions(s, initial_yaw_rad));
+        planning::UniformCubicBspline::clamped(plan.path_W),
+        referenceOptions(s, initial_yaw_rad, max_speed_mps));
     plan.smoothed_W = sampleCurve(reference.curve());
     plan.path_length_m = reference.length_m();
     return;
@@ -110,9 +114,9 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
   planning::PathSmootherOptions options;
   // A stretch turns back at the ends of its pass: stopped and turned rather than crawled round.
   if (!s.mission.stretch.empty()) options.max_rounded_turn_rad = kMaxRoundedTurn_rad;
-  planning::FastestSmoothing smoothed =
-      planning::fastestSmoothing(plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad),
-                                 options, may_blend_initial_yaw);
+  planning::FastestSmoothing smoothed = planning::fastestSmoothing(
+      plan.path_W, *clearance, referenceOptions(s, initial_yaw_rad, max_speed_mps), options,
+      may_blend_initial_yaw);
   plan.smoothed_W = sampleCurve(smoothed.reference.curve());
   plan.path_length_m = smoothed.reference.length_m();
   plan.reference.emplace<planning::BsplineTrajectory>(std::move(smoothed.reference));
@@ -154,6 +158,7 @@ std::string referenceContact(const planning::Trajectory& reference,
 const planning::Trajectory& MissionPlan::trajectory() const {
   if (const auto* p = std::get_if<planning::PolylineTrajectory>(&reference)) return *p;
   if (const auto* b = std::get_if<planning::BsplineTrajectory>(&reference)) return *b;
+  if (const auto* l = std::get_if<planning::LegSequenceTrajectory>(&reference)) return *l;
   throw std::logic_error("MissionPlan::trajectory: the plan has no reference (no path found)");
 }
 
@@ -164,6 +169,8 @@ Eigen::Vector3d missionGoal(const Scenario& s) {
     case MissionType::kInspectLine:
       return s.mission.track_W.empty() ? s.mission.goal_W : s.mission.track_W.front();
     case MissionType::kGoto:
+    case MissionType::kWaypoints:
+    case MissionType::kPatrol:
       break;
   }
   return s.mission.goal_W;
@@ -214,9 +221,147 @@ std::optional<Eigen::Vector3d> nearestFree(const planning::BrickGrid& blocked,
       g, p_W, [&](const Eigen::Vector3i& n) { return !blocked.isBlocked(n); }, toward);
 }
 
+// A waypoints or patrol mission: each leg planned on the shared map from the previous target,
+// where the vehicle rests facing the yaw it arrived or turned to, smoothed on its own and checked
+// against the exact geometry, then flown in turn (LegSequenceTrajectory). A patrol's laps fly the
+// same legs from the second lap on: each distinct leg (ends and start yaw) is planned once.
+MissionPlan planRoute(const Scenario& s, const WorldModel& world, const PlanningMap& map) {
+  const Mission& m = s.mission;
+  struct Target {
+    std::optional<std::size_t> waypoint;
+    int lap;
+  };
+  MissionPlan out;
+  out.status = planning::PlannerStatus::kFound;
+  if (map.blocked || map.bricks) {
+    out.grid = map.blocked ? map.blocked->geometry() : map.bricks->geometry();
+  }
+  out.grid_ms = map.prepare_ms;
+  struct Planned {
+    std::size_t from_key;  // previous target (waypoint index, or n: the start)
+    std::size_t to_key;
+    double yaw_rad;
+    std::shared_ptr<const planning::Trajectory> reference;
+    std::vector<Eigen::Vector3d> path_W;
+  };
+  std::vector<Planned> planned;
+  std::vector<planning::LegSequenceTrajectory::Leg> legs;
+  const std::size_t n = m.waypoints.size();
+  const std::size_t home = n;  // the key of mission.start
+  std::size_t from = home;
+  double yaw_rad = m.initial.rpy_rad.z();
+  int leg_number = 0;
+  // Plans (or reuses) the leg from `from` to `to`; false when no path.
+  const auto addLeg = [&](std::size_t to, const Target& target) {
+    const Eigen::Vector3d from_W = from == home ? m.start_W : m.waypoints[from].p_W;
+    const Eigen::Vector3d to_W = to == home ? m.start_W : m.waypoints[to].p_W;
+    const Waypoint* w = to == home ? nullptr : &m.waypoints[to];
+    auto it = std::find_if(planned.begin(), planned.end(), [&](const Planned& p) {
+      return p.from_key == from && p.to_key == to && p.yaw_rad == yaw_rad;
+    });
+    if (it == planned.end()) {
+      PlanStart start;
+      start.p_W = from_W;
+      start.yaw_rad = yaw_rad;
+      start.goal_W = to_W;
+      const std::string stream = leg_number == 0 ? std::string(streams::kPlanner)
+                                                 : std::string(streams::kPlanner) +
+                                                       std::string(streams::kLegSuffix) +
+                                                       std::to_string(leg_number);
+      start.stream = stream;
+      if (w) start.max_speed_mps = w->speed_mps;
+      MissionPlan leg = planOnMap(s, map, start);
+      ++leg_number;
+      out.planner = leg.planner;
+      out.time_ms += leg.time_ms;
+      if (leg.nodes_expanded)
+        out.nodes_expanded = out.nodes_expanded.value_or(0) + *leg.nodes_expanded;
+      if (!leg.found()) {
+        out.status = leg.status;
+        return false;
+      }
+      if (s.planner.type != PlannerType::kStraight) {
+        const std::string contact = referenceContact(leg.trajectory(), world.knownClearance(),
+                                                     s.vehicle.collision_radius_m);
+        if (!contact.empty()) {
+          out.status = planning::PlannerStatus::kNoPath;
+          out.collision_detail = "leg " + std::to_string(legs.size() + 1) + ": " + contact;
+          return false;
+        }
+      }
+      std::shared_ptr<const planning::Trajectory> reference;
+      if (auto* b = std::get_if<planning::BsplineTrajectory>(&leg.reference)) {
+        reference = std::make_shared<const planning::BsplineTrajectory>(std::move(*b));
+      } else {
+        reference = std::make_shared<const planning::PolylineTrajectory>(
+            std::move(std::get<planning::PolylineTrajectory>(leg.reference)));
+      }
+      out.grid_path_W.insert(out.grid_path_W.end(), leg.grid_path_W.begin(), leg.grid_path_W.end());
+      out.smoothed_W.insert(out.smoothed_W.end(), leg.smoothed_W.begin(), leg.smoothed_W.end());
+      planned.push_back({from, to, yaw_rad, std::move(reference), std::move(leg.path_W)});
+      it = planned.end() - 1;
+    }
+    planning::LegSequenceTrajectory::Leg leg{it->reference, w ? w->dwell_s : 0.0,
+                                             w ? w->yaw_rad : std::nullopt};
+    legs.push_back(leg);
+    RouteLeg r;
+    r.waypoint = target.waypoint;
+    r.lap = target.lap;
+    r.target_W = to_W;
+    r.tolerance_m = w ? w->tolerance_m : s.success.goal_tolerance_m;
+    r.dwell_s = w ? w->dwell_s : 0.0;
+    r.path_W = it->path_W;
+    out.path_W.insert(out.path_W.end(), r.path_W.begin() + (out.path_W.empty() ? 0 : 1),
+                      r.path_W.end());
+    out.legs.push_back(std::move(r));
+    yaw_rad = leg.hold_yaw_rad ? *leg.hold_yaw_rad
+                               : it->reference->sample(it->reference->duration_s()).yaw_rad;
+    from = to;
+    return true;
+  };
+  const auto lap = [&](int number) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!addLeg(i, {i, number})) return false;
+    }
+    return true;
+  };
+  if (!lap(1)) return out;
+  if (m.type == MissionType::kPatrol) {
+    int laps = m.repeat;
+    if (m.until_reserve) {
+      // Laps until the reference outlasts sim.max_time (the reserve ends it before), as many as
+      // kMaxRouteLegs allows.
+      if (!lap(2)) return out;
+      const planning::LegSequenceTrajectory two_laps(legs, {});
+      const double lap_s = two_laps.departure_s(2 * n - 1) - two_laps.departure_s(n - 1);
+      const double wanted = 2.0 + (lap_s > 0.0 ? std::ceil(s.sim.max_time_s / lap_s) : 0.0);
+      const auto most =
+          static_cast<double>(InputLimits::kMaxRouteLegs / static_cast<std::int64_t>(n + 1));
+      laps = static_cast<int>(std::min(wanted, most));
+      for (int k = 3; k <= laps; ++k) {
+        if (!lap(k)) return out;
+      }
+    } else {
+      for (int k = 2; k <= laps; ++k) {
+        if (!lap(k)) return out;
+      }
+    }
+    if (!addLeg(home, {std::nullopt, laps})) return out;
+  }
+  auto& reference = out.reference.emplace<planning::LegSequenceTrajectory>(
+      std::move(legs), planning::LegSequenceTrajectory::YawLimits{});
+  for (std::size_t k = 0; k < out.legs.size(); ++k) {
+    out.legs[k].arrival_s = reference.arrival_s(k);
+    out.legs[k].departure_s = reference.departure_s(k);
+  }
+  out.path_length_m = reference.length_m();
+  return out;
+}
+
 MissionPlan planMission(const Scenario& s) { return planMission(s, WorldModel(s.world)); }
 
-MissionPlan planMission(const Scenario& s, const WorldModel& world) {
+PlanningMap knownPlanningMap(const Scenario& s, const WorldModel& world,
+                             std::optional<LazyWorldGrid>& lazy) {
   const bool sampling = isSamplingPlanner(s.planner.type);
   const double inflation_m = planningInflation_m(s);
   const auto t_grid = Clock::now();
@@ -229,7 +374,6 @@ MissionPlan planMission(const Scenario& s, const WorldModel& world) {
   // blocked cells, the smoother the distance field along the path): it is computed there, by
   // chunk. A* and the planners that read every cell get the whole grid at once.
   const WorldGrid* grid = nullptr;
-  std::optional<LazyWorldGrid> lazy;
   const bool jump_point = s.planner.type == planning::PlannerType::kAstar &&
                           s.planner.search == planning::GridSearch::kJumpPoint &&
                           s.planner.astar.connectivity == planning::Connectivity::k26;
@@ -248,9 +392,18 @@ MissionPlan planMission(const Scenario& s, const WorldModel& world) {
   }
   map.geometry = geometry;
   map.prepare_ms = millisecondsSince(t_grid);
+  return map;
+}
+
+MissionPlan planMission(const Scenario& s, const WorldModel& world) {
+  std::optional<LazyWorldGrid> lazy;
+  const PlanningMap map = knownPlanningMap(s, world, lazy);
+  if (s.mission.type == MissionType::kWaypoints || s.mission.type == MissionType::kPatrol) {
+    return planRoute(s, world, map);
+  }
   PlanStart start;
   start.p_W = s.mission.start_W;
-  start.yaw_rad = 0.0;  // the flight starts at identity attitude
+  start.yaw_rad = s.mission.initial.rpy_rad.z();  // the flight's start (level by default)
   MissionPlan plan = planOnMap(s, map, start);
   // Every planner checks a model of the world (a grid, sampled motions): what is flown is
   // checked against the exact geometry once more (the grid's, from the same objects).
@@ -402,6 +555,8 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
     if (s.mission.returns && !flyTo(s.mission.goal_W)) return plan;
   }
   buildReference(s, gridded ? map.distance : nullptr, start.yaw_rad, start.may_blend_initial_yaw,
+                 std::min(s.trajectory.max_speed_mps,
+                          start.max_speed_mps.value_or(s.trajectory.max_speed_mps)),
                  plan);
   return plan;
 }

@@ -13,6 +13,7 @@
 #include "planning/bspline_trajectory.h"
 #include "planning/distance_field.h"
 #include "planning/grid_geometry.h"
+#include "planning/leg_sequence_trajectory.h"
 #include "planning/occupancy_grid.h"
 #include "planning/path_smoother.h"
 #include "planning/planner.h"
@@ -20,6 +21,7 @@
 #include "planning/trajectory.h"
 #include "sim/base/random_streams.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/mission/route_leg.h"
 #include "sim/mission/world_model.h"
 #include "sim/scenario/scenario.h"
 
@@ -56,7 +58,11 @@ struct MissionPlan {
   std::optional<planning::SmoothedPath> smoothing;  // bspline smoothing on a grid planner
   // The reference for found plans: a BsplineTrajectory (smoothing: bspline) or the straight
   // segments of path_W, each flown rest to rest (smoothing: none).
-  std::variant<std::monostate, planning::PolylineTrajectory, planning::BsplineTrajectory> reference;
+  // Waypoints and patrol: the legs, each planned and smoothed on its own, flown in turn.
+  std::variant<std::monostate, planning::PolylineTrajectory, planning::BsplineTrajectory,
+               planning::LegSequenceTrajectory>
+      reference;
+  std::vector<RouteLeg> legs;  // waypoints and patrol
 
   // A path the planner found but the flight would not survive: where its reference meets the
   // exact geometry (planMission's check), in words; the status is then kNoPath.
@@ -111,7 +117,14 @@ struct PlanStart {
   bool may_blend_initial_yaw = false;
   // Ends each leg's search (status kStopped; re-planning past its allowance). Never, by default.
   planning::PlannerTermination stop;
+  // The reference's top speed instead of trajectory.max_speed (a waypoint's speed_mps).
+  std::optional<double> max_speed_mps;
 };
+
+// The world model's map of what the planner knows, as planMission plans on it: `lazy` holds the
+// grid a jump point search or sampling planner reads where it goes (it must outlive the map).
+PlanningMap knownPlanningMap(const Scenario& scenario, const WorldModel& world,
+                             std::optional<LazyWorldGrid>& lazy);
 
 // The planning of planMission() on a given map from a given start to missionGoal(scenario)
 // (or start.goal_W).

@@ -106,6 +106,22 @@ nlohmann::ordered_json planJson(const MissionPlan& plan, std::uint64_t seed) {
   j["path"] = points(plan.grid ? plan.grid_path_W : plan.path_W);
   j["shortcut"] = points(plan.path_W);
   j["smoothed"] = points(plan.smoothed_W);
+  // Waypoints and patrol: each leg's shortcut path and its times on the reference.
+  if (!plan.legs.empty()) {
+    nlohmann::ordered_json legs = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < plan.legs.size(); ++k) {
+      const RouteLeg& l = plan.legs[k];
+      legs.push_back({{"index", k},
+                      {"waypoint", l.waypoint ? nlohmann::ordered_json(*l.waypoint)
+                                              : nlohmann::ordered_json(nullptr)},
+                      {"lap", l.lap},
+                      {"target", {l.target_W.x(), l.target_W.y(), l.target_W.z()}},
+                      {"arrival_s", l.arrival_s},
+                      {"departure_s", l.departure_s},
+                      {"path", points(l.path_W)}});
+    }
+    j["legs"] = legs;
+  }
   return j;
 }
 

@@ -162,6 +162,31 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   } else {
     j["geo"] = nullptr;
   }
+  // Beyond the contract: the legs of a waypoints or patrol mission, and any return home.
+  if (r.route) {
+    const RouteSummary& route = *r.route;
+    json legs = json::array();
+    for (const LegResult& l : route.legs) {
+      legs.push_back({{"index", l.index},
+                      {"waypoint", orNull(l.waypoint)},
+                      {"lap", l.lap},
+                      {"target", vec(l.target_W)},
+                      {"tolerance_m", l.tolerance_m},
+                      {"dwell_s", l.dwell_s},
+                      {"flown", l.started},
+                      {"interrupted", l.interrupted},
+                      {"reached", l.reached},
+                      {"reached_t_s", orNull(l.reached_t_s)},
+                      {"closest_m", orNull(l.closest_m)},
+                      {"dwell_done_s", l.dwell_done_s}});
+    }
+    j["route"] = {{"legs", legs},
+                  {"legs_done", route.legs_done},
+                  {"returned_home", route.returned_home},
+                  {"return_t_s", orNull(route.return_t_s)},
+                  {"return_charge_pct", orNull(route.return_charge_pct)},
+                  {"home_closest_m", orNull(route.home_closest_m)}};
+  }
   // Beyond the contract: the sortie of an inspect_line stretch, with the plan's estimate of it.
   if (r.sortie) {
     const SortieSummary& o = *r.sortie;

@@ -65,6 +65,11 @@ struct InputLimits {
   static constexpr std::int64_t kMaxVoxelGridCells = std::int64_t{1} << 40;
   // Ants x iterations of the ant-colony planners.
   static constexpr std::int64_t kMaxAntWalks = 1000000;
+  // mission.waypoints (each a leg's plan) and a patrol's laps; the reference holds one piece per
+  // leg flown, at most kMaxRouteLegs (an until_reserve patrol's laps stop there).
+  static constexpr std::int64_t kMaxWaypoints = 1000;
+  static constexpr std::int64_t kMaxPatrolLaps = 10000;
+  static constexpr std::int64_t kMaxRouteLegs = 100000;
   // Beams of one range sensor scan (horizontal x vertical): each is cast at every scan.
   static constexpr std::int64_t kMaxRangeBeamsPerScan = 1000000;
   // Beams of one flight (per scan x rate_hz x max_time): about 1.7 us each (a 1e6-beam scan

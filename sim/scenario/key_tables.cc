@@ -22,8 +22,8 @@ constexpr KeySpec kScenario[] = {
      "the scenario's name: it names the output folder and the reports", kRequired},
     {"world", T::kPath, "", "", "", "the world file the scenario flies in", kRequired},
     {"vehicle", T::kMap, "", "", "", "the airframe: a preset and any of its fields"},
-    {"mission", T::kMap, "", "", "", "what to fly: a goto, a line inspection or a landing",
-     kRequired},
+    {"mission", T::kMap, "", "", "",
+     "what to fly: a goto, a line inspection, a landing, waypoints or a patrol", kRequired},
     {"planner", T::kMap, "", "", "", "the global planner and its grid"},
     {"trajectory", T::kMap, "", "", "", "how the planned path becomes a timed reference"},
     {"controller", T::kMap, "", "", "", "the flight controller, its estimator and reactive layer"},
@@ -98,7 +98,7 @@ constexpr KeySpec kVehicleBattery[] = {
 };
 
 constexpr KeySpec kMission[] = {
-    {"type", T::kEnum, "", "", "goto | inspect_line | land", "", kRequired},
+    {"type", T::kEnum, "", "", "goto | inspect_line | land | waypoints | patrol", "", kRequired},
     {"start", T::kVec3, "m", "", "",
      "where the vehicle starts, at rest: inside the bounds, clear of the ground and obstacles",
      kRequired},
@@ -134,6 +134,36 @@ constexpr KeySpec kMission[] = {
      "of the approach point above the pad's top (lowered under an overhang)", false, "type=land"},
     {"descent_speed", T::kNumber, "m/s", "0.25", "(0, 5]", "of the final descent onto the pad",
      false, "type=land"},
+    {"waypoints", T::kList, "", "", "1 to 1000",
+     "waypoints and patrol (required there): the points flown in order from `start`, each leg "
+     "planned around obstacles (docs/planning.md, \"Waypoints and patrols\")"},
+    {"repeat", T::kIntegerOrUntilReserve, "", "1", "[1, 10000]",
+     "patrol: the laps of the waypoints, or until_reserve: laps until the charge falls to "
+     "`return_home_pct`; then back to `start`",
+     false, "type=patrol"},
+    {"return_home_pct", T::kNumber, "%", "none (until_reserve: 30)", "(0, 100)",
+     "with a battery: at this charge the rest of the mission is abandoned and the vehicle flies "
+     "back to `start` and hovers there"},
+    {"initial", T::kMap, "", "", "",
+     "the state the flight starts in at `start` (default at rest, level)"},
+};
+
+constexpr KeySpec kWaypoint[] = {
+    {"p", T::kVec3, "m", "", "", "inside the bounds, clear of obstacles like a goto's goal",
+     kRequired},
+    {"yaw_deg", T::kNumber, "deg", "the arrival heading", "[-360, 360]",
+     "faced while dwelling there, and the next leg starts from it"},
+    {"speed_mps", T::kNumber, "m/s", "trajectory.max_speed", "> 0",
+     "the top speed of the leg to it (at most trajectory.max_speed)"},
+    {"dwell_s", T::kNumber, "s", "0", ">= 0", "held there at rest before the next leg"},
+    {"tolerance_m", T::kNumber, "m", "success.goal_tolerance", "> 0",
+     "reached when the vehicle comes this close"},
+};
+
+constexpr KeySpec kInitialState[] = {
+    {"velocity", T::kVec3, "m/s", "[0, 0, 0]", "", "world frame"},
+    {"rpy_deg", T::kVec3, "deg", "[0, 0, 0]", "[-180, 180]", "roll, pitch, yaw (Z-Y-X)"},
+    {"rates", T::kVec3, "deg/s", "[0, 0, 0]", "", "body rates p, q, r"},
 };
 
 constexpr KeySpec kPlanner[] = {
@@ -588,6 +618,8 @@ constexpr KeySection kSections[] = {
     {"scenario.vehicle.aero", "vehicle.aero", kVehicleAero},
     {"scenario.vehicle.battery", "vehicle.battery", kVehicleBattery},
     {"scenario.mission", "mission", kMission},
+    {"scenario.mission.waypoints[]", "mission.waypoints[]", kWaypoint},
+    {"scenario.mission.initial", "mission.initial", kInitialState},
     {"scenario.planner", "planner", kPlanner},
     {"scenario.planner.astar", "planner.astar", kPlannerAstar},
     {"scenario.planner.apf_aco", "planner.apf_aco", kPlannerApfAco},
@@ -718,6 +750,8 @@ std::string_view keyTypeName(KeyType type) {
       return "none_or_map";
     case KeyType::kIntegerOrAll:
       return "integer_or_all";
+    case KeyType::kIntegerOrUntilReserve:
+      return "integer_or_until_reserve";
   }
   return "";
 }

@@ -14,25 +14,26 @@ namespace uavsim::sim {
 // defaults, limits and choices written here to what the loader really reads.
 
 enum class KeyType {
-  kNumber,        // a finite number
-  kInteger,       // an integer
-  kSeed,          // an integer in [0, 2^64 - 1]
-  kBoolean,       // true | false
-  kString,        // text
-  kName,          // non-empty text of at most 128 bytes (names fill folders and reports)
-  kPath,          // a file, relative to the folder of the file that names it
-  kEnum,          // one of `limits` ("a | b | c")
-  kVec3,          // [x, y, z]
-  kPair,          // [a, b]
-  kPoints,        // a sequence of [x, y, z]
-  kStrings,       // a sequence of text
-  kMap,           // a section of keys: the section at `path.name`
-  kList,          // a sequence of sections: the section at `path.name[]`
-  kNumberOrVec3,  // a number (the same on every axis) or [x, y, z]
-  kNumberOrPair,  // a number (both the same) or [a, b]
-  kEnumOrMap,     // one of `limits`, or the section at `path.name`
-  kNoneOrMap,     // none, or the section at `path.name`
-  kIntegerOrAll,  // an integer, or all
+  kNumber,                 // a finite number
+  kInteger,                // an integer
+  kSeed,                   // an integer in [0, 2^64 - 1]
+  kBoolean,                // true | false
+  kString,                 // text
+  kName,                   // non-empty text of at most 128 bytes (names fill folders and reports)
+  kPath,                   // a file, relative to the folder of the file that names it
+  kEnum,                   // one of `limits` ("a | b | c")
+  kVec3,                   // [x, y, z]
+  kPair,                   // [a, b]
+  kPoints,                 // a sequence of [x, y, z]
+  kStrings,                // a sequence of text
+  kMap,                    // a section of keys: the section at `path.name`
+  kList,                   // a sequence of sections: the section at `path.name[]`
+  kNumberOrVec3,           // a number (the same on every axis) or [x, y, z]
+  kNumberOrPair,           // a number (both the same) or [a, b]
+  kEnumOrMap,              // one of `limits`, or the section at `path.name`
+  kNoneOrMap,              // none, or the section at `path.name`
+  kIntegerOrAll,           // an integer, or all
+  kIntegerOrUntilReserve,  // an integer, or until_reserve
 };
 
 struct KeySpec {

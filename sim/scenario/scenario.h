@@ -35,7 +35,25 @@ namespace uavsim::sim {
 // Plain, validated description of one flight: what SCENARIO_FORMAT.md's scenario file
 // says, with units in the names and every default filled in. Built by loadScenario().
 
-enum class MissionType { kGoto, kInspectLine, kLand };
+enum class MissionType { kGoto, kInspectLine, kLand, kWaypoints, kPatrol };
+
+// One point of a waypoints or patrol mission (mission.waypoints).
+struct Waypoint {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  std::optional<double> yaw_rad;    // faced while dwelling; none: the leg's arrival heading
+  std::optional<double> speed_mps;  // the top speed of the leg to it; none: trajectory.max_speed
+  double dwell_s = 0.0;             // held there, at rest, before the next leg
+  double tolerance_m = 0.5;         // reached within it (default success.goal_tolerance)
+};
+// The charge an until_reserve patrol turns home at when return_home_pct is not given.
+inline constexpr double kDefaultReservePct = 30.0;
+
+// mission.initial: the state the flight starts in at mission.start (physics and estimator).
+struct InitialState {
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw (ZYX)
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();  // body rates
+};
 
 // Where the mission's keys were written, for the checks of its geometry against the world
 // (sim/mission/mission_geometry.h), which come after loading.
@@ -47,6 +65,7 @@ struct MissionKeys {
   KeyLocation pad;
   KeyLocation approach_height;
   bool approach_height_given = false;
+  std::vector<KeyLocation> waypoints;  // each waypoint's `p`
 };
 
 struct Mission {
@@ -87,6 +106,17 @@ struct Mission {
   // A stretch's pass in the pieces clear of everything by safety_radius: [begin, end) of
   // track_W each; the planner flies around what lies between two (one piece for a single line).
   std::vector<std::pair<std::size_t, std::size_t>> track_pieces;
+  // waypoints and patrol: the points flown in order from start_W (goal_W is the last one a
+  // waypoints mission reaches; a patrol's is start_W, where it ends).
+  std::vector<Waypoint> waypoints;
+  // patrol: the laps of the waypoints (repeat), or until_reserve: laps until the battery falls to
+  // return_home_pct; then back to start_W.
+  int repeat = 1;
+  bool until_reserve = false;
+  // Any mission with a battery: at this charge (%) the rest is abandoned and the vehicle flies
+  // back to start_W and hovers there. None: never.
+  std::optional<double> return_home_pct;
+  InitialState initial;
   MissionKeys keys;
 };
 

@@ -308,6 +308,63 @@ void checkInWorld(const MapReader& r, std::string_view key, const Eigen::Vector3
 
 MapReader missionReader(const MapReader& s) { return s.map("mission"); }
 
+// A waypoints or patrol mission's points, patrol's laps, return_home_pct and the initial state.
+// A waypoint's tolerance is left unset here (NaN) and defaults to success.goal_tolerance.
+void readRouteAndInitial(const MapReader& r, const MapReader& s, const World& world,
+                         const VehicleParams& vehicle, Mission& m) {
+  constexpr double kDeg = 3.141592653589793 / 180.0;
+  const bool routed = m.type == MissionType::kWaypoints || m.type == MissionType::kPatrol;
+  if (routed) {
+    if (!r.has("waypoints")) r.fail(s.value("mission"), "missing required key 'waypoints'");
+    const std::vector<YamlValue> points = r.sequence("waypoints");
+    if (points.empty())
+      r.fail(r.value("waypoints"), "expected at least one waypoint {p: [x, y, z]}");
+    if (points.size() > static_cast<std::size_t>(InputLimits::kMaxWaypoints)) {
+      r.fail(r.value("waypoints"), std::to_string(points.size()) + " waypoints: at most " +
+                                       std::to_string(InputLimits::kMaxWaypoints) +
+                                       " (each leg is a plan)");
+    }
+    for (const YamlValue& v : points) {
+      const MapReader w(v.node, v.path, r.source());
+      Waypoint p;
+      p.p_W = w.requiredVec3("p");
+      checkInWorld(w, "p", p.p_W, world, vehicle);
+      if (w.has("yaw_deg")) {
+        p.yaw_rad = kDeg * w.number("yaw_deg", 0.0, Bound::closed(-360.0, 360.0));
+      }
+      if (w.has("speed_mps")) p.speed_mps = w.number("speed_mps", 1.0, Bound::positive());
+      p.dwell_s = w.number("dwell_s", 0.0, Bound::nonNegative());
+      p.tolerance_m = w.number("tolerance_m", std::nan(""), Bound::positive());
+      m.keys.waypoints.push_back(w.where("p"));
+      m.waypoints.push_back(p);
+    }
+    m.goal_W = m.type == MissionType::kPatrol ? m.start_W : m.waypoints.back().p_W;
+  }
+  if (r.has("repeat")) {
+    const YamlValue v = r.value("repeat");
+    if (v.node.IsScalar() && v.node.Scalar() == "until_reserve") {
+      m.until_reserve = true;
+      if (!vehicle.battery) r.fail(v, "until_reserve needs a battery (vehicle.battery is none)");
+    } else {
+      m.repeat = static_cast<int>(r.integer("repeat", 1, 1, InputLimits::kMaxPatrolLaps));
+    }
+  }
+  if (r.has("return_home_pct")) {
+    m.return_home_pct =
+        r.number("return_home_pct", 30.0, {0.0, 100.0, true, true, "a percentage in (0, 100)"});
+    if (!vehicle.battery) {
+      r.fail(r.value("return_home_pct"), "needs a battery (vehicle.battery is none)");
+    }
+  } else if (m.until_reserve) {
+    m.return_home_pct = kDefaultReservePct;
+  }
+  const MapReader init = r.map("initial");
+  m.initial.v_W = init.vec3("velocity", m.initial.v_W);
+  m.initial.rpy_rad =
+      kDeg * init.vec3("rpy_deg", Eigen::Vector3d::Zero(), Bound::closed(-180.0, 180.0));
+  m.initial.omega_B = kDeg * init.vec3("rates", Eigen::Vector3d::Zero());
+}
+
 Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
   const MapReader r = missionReader(s);
   s.required("mission");
@@ -316,7 +373,9 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
   m.type = r.choice<MissionType>("type", MissionType::kGoto,
                                  {{"goto", MissionType::kGoto},
                                   {"inspect_line", MissionType::kInspectLine},
-                                  {"land", MissionType::kLand}});
+                                  {"land", MissionType::kLand},
+                                  {"waypoints", MissionType::kWaypoints},
+                                  {"patrol", MissionType::kPatrol}});
   m.start_W = r.requiredVec3("start");
   checkInWorld(r, "start", m.start_W, world, vehicle);
   const auto onlyFor = [&](std::string_view key, MissionType type, const char* type_name) {
@@ -332,6 +391,12 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
   onlyFor("pad", MissionType::kLand, "land");
   onlyFor("approach_height", MissionType::kLand, "land");
   onlyFor("descent_speed", MissionType::kLand, "land");
+  onlyFor("repeat", MissionType::kPatrol, "patrol");
+  const bool routed = m.type == MissionType::kWaypoints || m.type == MissionType::kPatrol;
+  if (r.has("waypoints") && !routed) {
+    r.fail(r.value("waypoints"), "only read for mission types waypoints and patrol");
+  }
+  readRouteAndInitial(r, s, world, vehicle, m);
   switch (m.type) {
     case MissionType::kGoto:
       m.goal_W = r.requiredVec3("goal");
@@ -384,6 +449,9 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
       }
       break;
     }
+    case MissionType::kWaypoints:
+    case MissionType::kPatrol:
+      break;
     case MissionType::kLand:
       m.pad = r.requiredString("pad");
       if (!world.findPad(m.pad)) {
@@ -1057,6 +1125,12 @@ ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const 
   if (p.enabled && mission.type == MissionType::kLand) {
     r.fail(r.value("enabled"), "re-planning flies goto and inspect_line missions, not land");
   }
+  if (p.enabled &&
+      (mission.type == MissionType::kWaypoints || mission.type == MissionType::kPatrol)) {
+    r.fail(r.value("enabled"),
+           "re-planning flies goto and inspect_line missions, not waypoints or patrol (each of "
+           "their legs is planned before the flight)");
+  }
   if (p.enabled && !range_sensor) {
     r.fail(r.value("enabled"),
            "re-planning watches the map a range sensor builds, which without one never changes: "
@@ -1305,6 +1379,9 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
              "save_map: false");
   }
   sc.success = readSuccess(s);
+  for (Waypoint& w : sc.mission.waypoints) {
+    if (std::isnan(w.tolerance_m)) w.tolerance_m = sc.success.goal_tolerance_m;
+  }
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
   if (loaded != nullptr) *loaded = sc.world;

@@ -1,0 +1,270 @@
+// Waypoints and patrol missions, the return home at the reserve and mission.initial: planned leg
+// by leg, flown as one reference, and judged leg by leg.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim/clearance/clearance_monitor.h"
+#include "sim/flight/flight.h"
+#include "sim/flight/route_stage.h"
+#include "sim/mission/mission_geometry.h"
+#include "sim/mission/mission_planner.h"
+#include "sim/scenario/load_error.h"
+#include "sim/scenario/scenario.h"
+#include "tests/sim/temp_files.h"
+
+namespace uavsim::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kScenarios = std::string(UAVSIM_SOURCE_DIR) + "/scenarios/";
+
+// Whether the vehicle's sphere on the straight segment from a to b meets an object.
+bool straightCollides(const CompiledMission& m, const Eigen::Vector3d& a_W,
+                      const Eigen::Vector3d& b_W) {
+  ClearanceMonitor monitor(m.world->clearance(), m.scenario.vehicle.collision_radius_m);
+  monitor.setIgnored("ground");
+  for (int k = 0; k <= 1000; ++k) {
+    const ClearanceMonitor::Sample c = monitor.query(a_W + (b_W - a_W) * (k / 1000.0), 0.0);
+    if (c.clearance_m && *c.clearance_m < 0.0) return true;
+  }
+  return false;
+}
+
+TEST(Waypoints, EveryWaypointOfTheShippedMissionIsReachedAroundTheWallsWithItsDwell) {
+  const CompiledMission m = compileMission(kScenarios + "waypoints_walled_yard.yaml");
+  const Scenario& s = m.scenario;
+  ASSERT_EQ(s.mission.type, MissionType::kWaypoints);
+  const MissionPlan plan = planMission(s, *m.world);
+  ASSERT_TRUE(plan.found());
+  ASSERT_EQ(plan.legs.size(), 3u);
+  // The second waypoint to the third: straight through the pen's walls; the plan goes round.
+  EXPECT_TRUE(straightCollides(m, s.mission.waypoints[1].p_W, s.mission.waypoints[2].p_W));
+  EXPECT_GT(plan.legs[2].path_W.size(), 2u);
+
+  const FlightResult r = fly(s, m.world);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  ASSERT_NE(r.minClearance(), nullptr);
+  EXPECT_GT(r.minClearance()->min_m, s.success.min_clearance_m);
+  ASSERT_TRUE(r.route);
+  ASSERT_EQ(r.route->legs.size(), 3u);
+  EXPECT_EQ(r.route->legs_done, 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Waypoint& w = s.mission.waypoints[k];
+    const LegResult& leg = r.route->legs[k];
+    EXPECT_TRUE(leg.reached) << k;
+    ASSERT_TRUE(leg.closest_m);
+    EXPECT_LE(*leg.closest_m, w.tolerance_m) << k;
+    // Dwell, from the log: the time within tolerance while the leg is flown is at least the
+    // dwell asked for (to a logged row's period).
+    const double from_s = k == 0 ? 0.0 : plan.legs[k - 1].departure_s;
+    const double to_s = k + 1 < 3 ? plan.legs[k].departure_s : r.sim_time_s;
+    const double row_s = 1.0 / s.sim.log_hz;
+    double within_s = 0.0;
+    for (const LogRow& row : r.log) {
+      if (row.t_s >= from_s && row.t_s < to_s && (row.p_W - w.p_W).norm() <= w.tolerance_m) {
+        within_s += row_s;
+      }
+    }
+    EXPECT_GE(within_s + row_s, w.dwell_s) << k;
+    EXPECT_GE(leg.dwell_done_s + 1e-9, w.dwell_s) << k;
+    EXPECT_NEAR(leg.dwell_done_s, within_s, 2 * row_s) << k;
+  }
+  // The first waypoint's yaw is held at the end of its dwell.
+  const double yaw_at_s = plan.legs[0].departure_s - 0.2;
+  for (const LogRow& row : r.log) {
+    if (std::abs(row.t_s - yaw_at_s) < 0.5 / s.sim.log_hz) {
+      EXPECT_NEAR(row.rpy_rad.z(), M_PI / 2, 0.02);
+    }
+  }
+  // The second leg is flown at its waypoint's speed limit.
+  double top_mps = 0.0;
+  for (const LogRow& row : r.log) {
+    if (row.t_s > plan.legs[0].departure_s && row.t_s < plan.legs[1].arrival_s) {
+      top_mps = std::max(top_mps, row.v_W.norm());
+    }
+  }
+  EXPECT_LT(top_mps, 1.5 * 1.05);
+  EXPECT_GT(top_mps, 1.5 * 0.8);
+}
+
+TEST(Patrol, ThePatrolEndedByTheReserveReturnsHome) {
+  const CompiledMission m = compileMission(kScenarios + "patrol_walled_yard.yaml");
+  const Scenario& s = m.scenario;
+  ASSERT_TRUE(s.mission.until_reserve);
+  const FlightResult r = fly(s, m.world);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  ASSERT_TRUE(r.route);
+  const RouteSummary& route = *r.route;
+  EXPECT_TRUE(route.returned_home);
+  ASSERT_TRUE(route.return_charge_pct);
+  // Turned at the first control step at or below the reserve.
+  EXPECT_LE(*route.return_charge_pct, 30.0);
+  EXPECT_GT(*route.return_charge_pct, 29.9);
+  ASSERT_TRUE(r.battery);
+  EXPECT_LT(r.battery->remaining_pct, *route.return_charge_pct);
+  // More than a lap, every leg before the interrupted one reached, none after it flown.
+  EXPECT_GE(route.legs_done, 4);
+  bool after = false;
+  for (const LegResult& leg : route.legs) {
+    if (after) EXPECT_FALSE(leg.started) << leg.index;
+    if (leg.interrupted) after = true;
+    if (leg.started && !leg.interrupted) EXPECT_TRUE(leg.reached) << leg.index;
+  }
+  EXPECT_TRUE(after);
+  ASSERT_TRUE(route.home_closest_m);
+  EXPECT_LE(*route.home_closest_m, s.success.goal_tolerance_m);
+  EXPECT_LT((r.log.back().p_W - s.mission.start_W).norm(), s.success.goal_tolerance_m);
+  ASSERT_NE(r.minClearance(), nullptr);
+  EXPECT_GT(r.minClearance()->min_m, s.success.min_clearance_m);
+}
+
+TEST(Patrol, RepeatFliesTheLapsThenHome) {
+  const CompiledMission m =
+      compileMission(kScenarios + "patrol_walled_yard.yaml",
+                     {{"mission.repeat", "2"}, {"mission.return_home_pct", "1"}});
+  const FlightResult r = fly(m.scenario, m.world);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  ASSERT_TRUE(r.route);
+  ASSERT_EQ(r.route->legs.size(), 7u);  // two laps of three, then home
+  EXPECT_FALSE(r.route->returned_home);
+  EXPECT_EQ(r.route->legs_done, 7);
+  EXPECT_FALSE(r.route->legs.back().waypoint);
+  EXPECT_EQ(r.route->legs[4].lap, 2);
+  EXPECT_EQ(r.route->legs[4].waypoint, std::optional<std::size_t>(1));
+}
+
+TEST(ReturnHome, AGotoTurnsHomeAtTheGivenCharge) {
+  // A long goto with a small pack: at 95 % the vehicle turns back to the start.
+  const CompiledMission m =
+      compileMission(kScenarios + "goto_straight.yaml",
+                     {{"mission.return_home_pct", "97"}, {"vehicle.battery.capacity_mah", "1500"}});
+  const FlightResult r = fly(m.scenario, m.world);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  ASSERT_TRUE(r.route);
+  EXPECT_TRUE(r.route->returned_home);
+  EXPECT_LT((r.log.back().p_W - m.scenario.mission.start_W).norm(),
+            m.scenario.success.goal_tolerance_m);
+}
+
+TEST(InitialState, TheFlightStartsInTheGivenStateAndTheControllerBringsItBack) {
+  const Eigen::Vector3d v0_W(1.5, -0.5, 0.3);
+  const CompiledMission m =
+      compileMission(kScenarios + "hover.yaml", {{"mission.initial.velocity.0", "1.5"},
+                                                 {"mission.initial.velocity.1", "-0.5"},
+                                                 {"mission.initial.velocity.2", "0.3"},
+                                                 {"mission.initial.rpy_deg.0", "5"},
+                                                 {"mission.initial.rpy_deg.1", "-3"},
+                                                 {"mission.initial.rpy_deg.2", "30"},
+                                                 {"mission.initial.rates.0", "20"},
+                                                 {"success.goal_tolerance", "0.05"},
+                                                 {"success.settle_time", "3"}});
+  const Scenario& s = m.scenario;
+  {
+    const MissionPlan plan = planMission(s, *m.world);
+    Flight flight(s, plan.trajectory(), planningSummary(plan), m.world);
+    EXPECT_EQ(flight.data().x.v_W, v0_W);
+    EXPECT_EQ(flight.data().estimate.v_W, v0_W);
+    EXPECT_NEAR(flight.data().x.omega_B.x(), 20.0 * M_PI / 180.0, 1e-15);
+  }
+  const FlightResult r = fly(s, m.world);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  ASSERT_FALSE(r.log.empty());
+  const LogRow& first = r.log.front();
+  EXPECT_EQ(first.t_s, 0.0);
+  EXPECT_EQ(first.v_W, v0_W);
+  EXPECT_NEAR(first.rpy_rad.x(), 5.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(first.rpy_rad.y(), -3.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(first.rpy_rad.z(), 30.0 * M_PI / 180.0, 1e-12);
+  // The vehicle coasts on: at least as far as braking at the controller's tilt limit would take
+  // it is not asserted, only that it left the start and came back, and that the speed decays.
+  double farthest_m = 0.0;
+  for (const LogRow& row : r.log)
+    farthest_m = std::max(farthest_m, (row.p_W - s.mission.start_W).norm());
+  EXPECT_GT(farthest_m, 0.1);
+  double late_speed_mps = 0.0;
+  for (const LogRow& row : r.log) {
+    if (row.t_s > 8.0) late_speed_mps = std::max(late_speed_mps, row.v_W.norm());
+  }
+  EXPECT_LT(late_speed_mps, 0.05 * v0_W.norm());
+  // The yaw is held where it started (the reference starts at the initial yaw).
+  EXPECT_NEAR(r.log.back().rpy_rad.z(), 30.0 * M_PI / 180.0, 0.01);
+}
+
+class RouteErrors : public ::testing::Test {
+ protected:
+  std::string errorOf(const std::string& mission) {
+    dir_.write(
+        "w.yaml",
+        "world:\n  name: w\n  bounds: {min: [0, 0, 0], max: [40, 40, 15]}\n"
+        "  ground: {height: 0}\n  objects:\n"
+        "    - {name: block, class: building, box: {size: [4, 4, 10]}, position: [20, 20, 5]}\n");
+    try {
+      loadMission(
+          dir_.write("s.yaml", "scenario:\n  name: r\n  world: w.yaml\n  mission:\n" + mission));
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(RouteErrors, BadWaypointsAreRefusedWithFileLineAndKey) {
+  const std::string head = "    type: waypoints\n    start: [5, 5, 2]\n";
+  EXPECT_THAT(errorOf(head + "    waypoints: []\n"), HasSubstr("at least one waypoint"));
+  EXPECT_THAT(errorOf(head), HasSubstr("missing required key 'waypoints'"));
+  EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [1, 2]}\n"), HasSubstr("s.yaml:6"));
+  EXPECT_THAT(
+      errorOf(head + "    waypoints:\n      - {p: [30, 30, 2]}\n      - {p: [50, 30, 2]}\n"),
+      HasSubstr("outside the world bounds"));
+  EXPECT_THAT(
+      errorOf(head + "    waypoints:\n      - {p: [30, 30, 2]}\n      - {p: [20, 20, 2]}\n"),
+      HasSubstr("inside building 'block'"));
+  const std::string inside =
+      errorOf(head + "    waypoints:\n      - {p: [30, 30, 2]}\n      - {p: [20, 20, 2]}\n");
+  EXPECT_THAT(inside, HasSubstr("s.yaml:8"));
+  EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [30, 30, 2], dwell_s: -1}\n"),
+              HasSubstr("dwell_s"));
+  EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [30, 30, 2], speed: 1}\n"),
+              HasSubstr("speed"));
+  EXPECT_THAT(errorOf(head + "    repeat: 2\n    waypoints:\n      - {p: [30, 30, 2]}\n"),
+              HasSubstr("only read for mission type patrol"));
+  EXPECT_THAT(errorOf("    type: goto\n    start: [5, 5, 2]\n    goal: [30, 30, 2]\n"
+                      "    waypoints:\n      - {p: [30, 30, 2]}\n"),
+              HasSubstr("only read for mission types waypoints and patrol"));
+  std::string many = head + "    waypoints:\n";
+  for (int k = 0; k < 1001; ++k) many += "      - {p: [30, 30, 2]}\n";
+  EXPECT_THAT(errorOf(many), HasSubstr("at most 1000"));
+  EXPECT_THAT(errorOf("    type: patrol\n    start: [5, 5, 2]\n    repeat: until_reserve\n"
+                      "    waypoints:\n      - {p: [30, 30, 2]}\n"),
+              HasSubstr("no error"));
+}
+
+TEST_F(RouteErrors, UntilReserveAndReturnHomeNeedABattery) {
+  dir_.write("w.yaml", "world:\n  name: w\n  bounds: {min: [0, 0, 0], max: [40, 40, 15]}\n");
+  const auto error = [&](const std::string& mission) {
+    try {
+      loadMission(dir_.write("s.yaml",
+                             "scenario:\n  name: r\n  world: w.yaml\n"
+                             "  vehicle: {battery: none}\n  mission:\n" +
+                                 mission));
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("    type: patrol\n    start: [5, 5, 2]\n    repeat: until_reserve\n"
+                    "    waypoints:\n      - {p: [30, 30, 2]}\n"),
+              HasSubstr("needs a battery"));
+  EXPECT_THAT(error("    type: goto\n    start: [5, 5, 2]\n    goal: [30, 30, 2]\n"
+                    "    return_home_pct: 20\n"),
+              HasSubstr("needs a battery"));
+}
+
+}  // namespace
+}  // namespace uavsim::sim
