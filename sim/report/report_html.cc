@@ -615,7 +615,37 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
   row("collisions", std::to_string(r.collisions.size()));
   row("control step mean / max (us)",
       num(r.control_step_us_mean) + " / " + num(r.control_step_us_max));
+  const VehicleParams& v = sc.vehicle;
+  row("vehicle", escapeXml(v.preset) + ": " + num(v.mass_kg) + " kg, arm " +
+                     num(v.arm_length_m) + " m, rotor radius " + num(v.rotor_radius_m) +
+                     " m, max rotor thrust " + num(v.max_rotor_thrust_N) + " N, battery " +
+                     (v.battery ? std::to_string(v.battery->cells) + "S " +
+                                      num(1000.0 * v.battery->capacity_Ah) + " mAh"
+                                : std::string("none")));
+  if (r.route && r.route->returned_home) {
+    row("returned home", "at " + num(*r.route->return_t_s) + " s, " +
+                             num(*r.route->return_charge_pct) + " % charge, after " +
+                             std::to_string(r.route->legs_done) + " legs");
+  }
   h << "</table>";
+  if (r.route && !r.route->legs.empty()) {
+    // Each leg flown (docs/planning.md, "Waypoints and patrols").
+    h << "<h2>Legs</h2><table class='clearance'><tr><th>leg</th><th>waypoint</th><th>lap</th>"
+      << "<th>target (m)</th><th>reached at (s)</th><th>closest (m)</th><th>tolerance (m)</th>"
+      << "<th>dwell asked / flown (s)</th></tr>";
+    for (const LegResult& l : r.route->legs) {
+      if (!l.started) continue;
+      h << "<tr" << (l.reached || l.interrupted ? "" : " class='below'") << "><td>" << l.index
+        << "</td><td>" << (l.waypoint ? std::to_string(*l.waypoint) : std::string("home"))
+        << "</td><td class='n'>" << l.lap << "</td><td class='n'>" << vec3(l.target_W)
+        << "</td><td class='n'>"
+        << (l.reached_t_s ? num(*l.reached_t_s) : std::string(l.interrupted ? "broken off" : "-"))
+        << "</td><td class='n'>" << (l.closest_m ? num(*l.closest_m) : "-")
+        << "</td><td class='n'>" << num(l.tolerance_m) << "</td><td class='n'>" << num(l.dwell_s)
+        << " / " << num(l.dwell_done_s) << "</td></tr>";
+    }
+    h << "</table>";
+  }
   if (!sc.mission.stretch.empty()) {
     // The stretch's sorties (docs/osm.md, "Sorties"), the flown one marked.
     const SortieModel& model = sc.mission.sorties.model;

@@ -186,6 +186,8 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
                   {"return_t_s", orNull(route.return_t_s)},
                   {"return_charge_pct", orNull(route.return_charge_pct)},
                   {"home_closest_m", orNull(route.home_closest_m)}};
+  } else {
+    j["route"] = nullptr;
   }
   // Beyond the contract: the sortie of an inspect_line stretch, with the plan's estimate of it.
   if (r.sortie) {

@@ -18,17 +18,17 @@ TEST(LegSequenceTrajectory, FliesTheLegsInTurnHoldingAndTurningBetweenThem) {
   auto b = std::make_shared<PolylineTrajectory>(
       std::vector<Eigen::Vector3d>{{10, 0, 1}, {10, 5, 1}}, limits, M_PI / 2);
   const LegSequenceTrajectory::YawLimits yaw{1.0, 2.0, 10.0};
-  const LegSequenceTrajectory t({{a, 2.0, M_PI / 2}, {b, 0.0, std::nullopt}}, yaw);
+  const LegSequenceTrajectory t({{a, 3.0, M_PI / 2}, {b, 0.0, std::nullopt}}, yaw);
   ASSERT_EQ(t.legCount(), 2u);
-  // A turn of pi/2 rest to rest within the yaw limits is shorter than the 2 s hold.
+  // A turn of pi/2 rest to rest within the yaw limits is shorter than the 3 s hold.
   const double turn_s = SmoothSpeedProfile(M_PI / 2, 1.0, 2.0, 10.0).duration_s();
-  ASSERT_LT(turn_s, 2.0);
+  ASSERT_LT(turn_s, 3.0);
   EXPECT_DOUBLE_EQ(t.arrival_s(0), a->duration_s());
-  EXPECT_DOUBLE_EQ(t.departure_s(0), a->duration_s() + 2.0);
-  EXPECT_DOUBLE_EQ(t.duration_s(), a->duration_s() + 2.0 + b->duration_s());
+  EXPECT_DOUBLE_EQ(t.departure_s(0), a->duration_s() + 3.0);
+  EXPECT_DOUBLE_EQ(t.duration_s(), a->duration_s() + 3.0 + b->duration_s());
   EXPECT_DOUBLE_EQ(t.length_m(), 15.0);
   // Through the hold: at rest at the first leg's end, the yaw going from 0 to pi/2.
-  for (double dt : {0.0, 0.5, 1.0, turn_s, 1.99}) {
+  for (double dt : {0.0, 0.5, 1.0, turn_s, 2.99}) {
     const TrajectorySample p = t.sample(t.arrival_s(0) + dt);
     EXPECT_NEAR((p.p_W - Eigen::Vector3d(10, 0, 1)).norm(), 0.0, 1e-12) << dt;
     EXPECT_NEAR(p.v_W.norm(), 0.0, 1e-12) << dt;

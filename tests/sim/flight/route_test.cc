@@ -111,9 +111,13 @@ TEST(Patrol, ThePatrolEndedByTheReserveReturnsHome) {
   EXPECT_GE(route.legs_done, 4);
   bool after = false;
   for (const LegResult& leg : route.legs) {
-    if (after) EXPECT_FALSE(leg.started) << leg.index;
+    if (after) {
+      EXPECT_FALSE(leg.started) << leg.index;
+    }
     if (leg.interrupted) after = true;
-    if (leg.started && !leg.interrupted) EXPECT_TRUE(leg.reached) << leg.index;
+    if (leg.started && !leg.interrupted) {
+      EXPECT_TRUE(leg.reached) << leg.index;
+    }
   }
   EXPECT_TRUE(after);
   ASSERT_TRUE(route.home_closest_m);
@@ -218,7 +222,7 @@ TEST_F(RouteErrors, BadWaypointsAreRefusedWithFileLineAndKey) {
   const std::string head = "    type: waypoints\n    start: [5, 5, 2]\n";
   EXPECT_THAT(errorOf(head + "    waypoints: []\n"), HasSubstr("at least one waypoint"));
   EXPECT_THAT(errorOf(head), HasSubstr("missing required key 'waypoints'"));
-  EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [1, 2]}\n"), HasSubstr("s.yaml:6"));
+  EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [1, 2]}\n"), HasSubstr("s.yaml:8:13: error: scenario.mission.waypoints.0.p: expected a sequence of 3"));
   EXPECT_THAT(
       errorOf(head + "    waypoints:\n      - {p: [30, 30, 2]}\n      - {p: [50, 30, 2]}\n"),
       HasSubstr("outside the world bounds"));
@@ -227,7 +231,7 @@ TEST_F(RouteErrors, BadWaypointsAreRefusedWithFileLineAndKey) {
       HasSubstr("inside building 'block'"));
   const std::string inside =
       errorOf(head + "    waypoints:\n      - {p: [30, 30, 2]}\n      - {p: [20, 20, 2]}\n");
-  EXPECT_THAT(inside, HasSubstr("s.yaml:8"));
+  EXPECT_THAT(inside, HasSubstr("s.yaml:9:13: error: scenario.mission.waypoints.1.p: "));
   EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [30, 30, 2], dwell_s: -1}\n"),
               HasSubstr("dwell_s"));
   EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [30, 30, 2], speed: 1}\n"),
