@@ -355,6 +355,10 @@ void readRouteAndInitial(const MapReader& r, const MapReader& s, const World& wo
     if (!vehicle.battery) {
       r.fail(r.value("return_home_pct"), "needs a battery (vehicle.battery is none)");
     }
+    if (m.type == MissionType::kLand) {
+      r.fail(r.value("return_home_pct"), "not read for mission type land (the landing is the "
+                                         "way down; a return home would abandon it mid-air)");
+    }
   } else if (m.until_reserve) {
     m.return_home_pct = kDefaultReservePct;
   }
@@ -1130,6 +1134,11 @@ ReplanningParams readReplanning(const MapReader& s, const SimParams& sim, const 
     r.fail(r.value("enabled"),
            "re-planning flies goto and inspect_line missions, not waypoints or patrol (each of "
            "their legs is planned before the flight)");
+  }
+  if (p.enabled && mission.return_home_pct) {
+    r.fail(r.value("enabled"),
+           "re-planning is not combined with mission.return_home_pct (the flight home is planned "
+           "once, on the known world)");
   }
   if (p.enabled && !range_sensor) {
     r.fail(r.value("enabled"),

@@ -184,8 +184,8 @@ TEST(InitialState, TheFlightStartsInTheGivenStateAndTheControllerBringsItBack) {
   EXPECT_NEAR(first.rpy_rad.x(), 5.0 * M_PI / 180.0, 1e-12);
   EXPECT_NEAR(first.rpy_rad.y(), -3.0 * M_PI / 180.0, 1e-12);
   EXPECT_NEAR(first.rpy_rad.z(), 30.0 * M_PI / 180.0, 1e-12);
-  // The vehicle coasts on: at least as far as braking at the controller's tilt limit would take
-  // it is not asserted, only that it left the start and came back, and that the speed decays.
+  // The vehicle coasts away from the start before the controller stops it, brings it back and
+  // the speed decays to nothing.
   double farthest_m = 0.0;
   for (const LogRow& row : r.log)
     farthest_m = std::max(farthest_m, (row.p_W - s.mission.start_W).norm());
@@ -247,6 +247,9 @@ TEST_F(RouteErrors, BadWaypointsAreRefusedWithFileLineAndKey) {
   EXPECT_THAT(errorOf("    type: patrol\n    start: [5, 5, 2]\n    repeat: until_reserve\n"
                       "    waypoints:\n      - {p: [30, 30, 2]}\n"),
               HasSubstr("no error"));
+  EXPECT_THAT(errorOf("    type: patrol\n    start: [5, 5, 2]\n    repeat: 0\n"
+                      "    waypoints:\n      - {p: [30, 30, 2]}\n"),
+              HasSubstr("mission.repeat"));
 }
 
 TEST_F(RouteErrors, UntilReserveAndReturnHomeNeedABattery) {
