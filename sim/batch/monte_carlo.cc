@@ -111,6 +111,7 @@ std::vector<WorldObject> generateObstacles(const RandomObstacles& p, const Scena
   StreamRandom random(streamSeed(run_seed, streams::kObstacles));
   std::vector<Eigen::Vector3d> keep_clear_W = {s.mission.start_W};
   if (s.mission.type == MissionType::kGoto) keep_clear_W.push_back(s.mission.goal_W);
+  for (const Waypoint& w : s.mission.waypoints) keep_clear_W.push_back(w.p_W);
   if (const LandingPad* pad = s.world.findPad(s.mission.pad);
       s.mission.type == MissionType::kLand && pad != nullptr) {
     // The landing column, from the vehicle resting on the pad up to the approach point.
