@@ -271,11 +271,13 @@ void ReplanningStage::replan(const FlightData& d, const char* reason,
   } else if (pass_started_) {
     start.goal_W = s_.mission.track_W.back();
   }
-  // The loop hands a new plan over planning_allowance_s after the check: a search still running
-  // past that (wall clock) could not have been flown then, and stops.
-  start.stop = planning::PlannerTermination::at(
-      t0 + std::chrono::duration_cast<Clock::duration>(
-               std::chrono::duration<double>(s_.replanning.planning_allowance_s)));
+  // The loop hands a new plan over planning_allowance_s after the check: with stop_late, a search
+  // still running past that (wall clock) could not have been flown then, and stops.
+  if (s_.replanning.stop_late) {
+    start.stop = planning::PlannerTermination::at(
+        t0 + std::chrono::duration_cast<Clock::duration>(
+                 std::chrono::duration<double>(s_.replanning.planning_allowance_s)));
+  }
   MissionPlan plan = planOnMap(s_, map, start);
   const bool stopped = plan.status == planning::PlannerStatus::kStopped;
   bool found = plan.found();

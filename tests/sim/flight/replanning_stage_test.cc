@@ -150,6 +150,7 @@ TEST(Replanning, AReplanRunningPastItsAllowanceIsStoppedAndTheReferenceKept) {
   // its first look at the termination condition, every time.
   Scenario s = corridor();
   s.replanning.planning_allowance_s = 1e-9;
+  s.replanning.stop_late = true;
   const Outcome o = flyPastWall(s, kPartialWall, 3.0);
   const FlightResult& r = o.result;
   ASSERT_TRUE(r.replanning.has_value());
@@ -170,6 +171,13 @@ TEST(Replanning, AReplanRunningPastItsAllowanceIsStoppedAndTheReferenceKept) {
   const Outcome fast = flyPastWall(corridor(), kPartialWall, 3.0);
   EXPECT_EQ(fast.result.replanning->stopped, 0);
   EXPECT_GE(fast.result.replanning->count, 1);
+  // Without stop_late (the default) even a nanosecond's allowance stops nothing: the run does
+  // not depend on the machine's speed, the late re-plans are only marked.
+  s.replanning.stop_late = false;
+  const Outcome pure = flyPastWall(s, kPartialWall, 3.0);
+  EXPECT_EQ(pure.result.replanning->stopped, 0);
+  EXPECT_GE(pure.result.replanning->count, 1);
+  for (const Replan& p : pure.result.replanning->replans) EXPECT_TRUE(p.late);
 }
 
 TEST(Replanning, TheReferenceIsContinuousInPositionVelocityAndAccelerationThroughTheHandOver) {
