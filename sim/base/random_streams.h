@@ -27,6 +27,7 @@ inline constexpr std::string_view kGps = "gps";
 inline constexpr std::string_view kRange = "range";
 inline constexpr std::string_view kObstacleSensor = "obstacle_sensor";
 inline constexpr std::string_view kObstacles = "obstacles";  // a batch's random obstacles
+inline constexpr std::string_view kInspection = "inspection";  // the targets' surface samples
 // Families: + a moving obstacle's name; + a batch variation's dotted key.
 inline constexpr std::string_view kObstaclePrefix = "obstacle:";
 inline constexpr std::string_view kVariationPrefix = "variation:";
@@ -50,6 +51,8 @@ inline constexpr StreamName kStreams[] = {
     {streams::kObstacleSensor, false, "the obstacle sensor's noise"},
     {streams::kObstaclePrefix, true, "a moving obstacle's random walk: + its name"},
     {streams::kObstacles, false, "a batch's random obstacles"},
+    {streams::kInspection, false,
+     "the inspection targets' surface samples, drawn once per world with run seed 0"},
     {streams::kVariationPrefix, true, "a batch variation's draws: + its dotted key"},
 };
 

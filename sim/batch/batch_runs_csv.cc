@@ -108,6 +108,7 @@ RunsCsvLayout runsCsvLayout(const MonteCarloParams& mc) {
   typical.battery = BatterySummary{};
   typical.mapping = MappingSummary{};
   typical.replanning = ReplanningSummary{};
+  typical.inspection = InspectionSummary{};
   for (const auto& [name, value] : flattenSummaryMetrics(typical)) {
     layout.metrics.push_back(name);
   }

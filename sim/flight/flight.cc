@@ -12,6 +12,7 @@
 #include "sim/base/random_streams.h"
 #include "sim/flight/actuation_stage.h"
 #include "sim/flight/battery_stage.h"
+#include "sim/flight/camera_stage.h"
 #include "sim/flight/clearance_stage.h"
 #include "sim/flight/control_stage.h"
 #include "sim/flight/estimation_stage.h"
@@ -148,6 +149,7 @@ struct Flight::Impl {
         estimation(s, startState(s)),
         reactive(s, geometry, !moving.empty()),
         mapping(s.disturbances.sensors.range ? std::make_unique<MappingStage>(model) : nullptr),
+        camera(s.camera ? std::make_unique<CameraStage>(model) : nullptr),
         replanning(model, reference, plan.path_length_m),
         landing(s, replanning.track()),
         settle(s, landing.track(), dt_s),
@@ -200,6 +202,7 @@ struct Flight::Impl {
   EstimationStage estimation;
   ReactiveStage reactive;
   std::unique_ptr<MappingStage> mapping;  // none without a range sensor
+  std::unique_ptr<CameraStage> camera;    // none without vehicle.payload.camera
   ReplanningStage replanning;             // rewrites the reference the landing phase tracks
   LandingPhase landing;                   // a landing appends the final descent to the reference
   GoalSettle settle;
@@ -272,6 +275,7 @@ bool Flight::Impl::step() {
   estimation.update(d);
   reactive.sense(d, moving.truths());
   if (mapping) mapping->sense(d, moving);
+  if (camera) camera->update(model, d);
   // Wind, clearance and log sample the state at t, before this step moves it.
   d.wind_W = wind.advance(d.t_s, d.x.p_W);
   clearance.sample(d, moving);
@@ -388,6 +392,10 @@ FlightResult Flight::result() const {
     if (f.s.sim.save_map) r.map_bt = f.mapping->map().binary();
   }
   r.replanning = f.replanning.summary();
+  if (f.camera) {
+    r.inspection = f.camera->summary();
+    r.coverage = f.camera->coverage();
+  }
   r.estimate_rmse_m = f.estimation.rmse_m();
   r.sim_time_s = static_cast<double>(std::min(steps, f.max_steps)) * f.dt_s;
   r.real_time_factor = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;

@@ -32,6 +32,7 @@ namespace uavsim::sim {
 //     estimation.update(d)           sense and estimate: IMU, GPS, EKF or the truth
 //     reactive.sense(d)              the obstacle sensor's tracks, from the estimate
 //     mapping.sense(d)               a range scan into the online map, at its rate (MappingStage)
+//     camera.update(model, d)        the gimbal slews; a frame scored at rate_hz (CameraStage)
 //     d.wind = wind.advance(t, p)    mean, shear, turbulence, gusts at the vehicle
 //     clearance.sample(d)            exact clearance at clearance_hz (ClearanceStage)
 //     log.sample(d)                  a trajectory.csv row at log_hz (FlightLog)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_events.h"
+#include "sim/flight/inspection_summary.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/world.h"
 
@@ -242,6 +243,8 @@ struct FlightResult {
   // Where each moving obstacle (disturbances.dynamic_obstacles, in order) was at each log row's
   // time, as flown: what the report draws.
   std::vector<ObstaclePath> obstacle_paths;
+  std::optional<InspectionSummary> inspection;  // none: no camera
+  std::vector<CoverageRow> coverage;            // coverage.csv: every target sample
 
   // The smallest clearance over all objects; none when there is no object.
   const ObjectClearance* minClearance() const;

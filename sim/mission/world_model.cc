@@ -3,6 +3,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/base/random_streams.h"
+
 namespace uavsim::sim {
 
 struct WorldModel::Caches {
@@ -13,6 +15,7 @@ struct WorldModel::Caches {
   std::map<std::pair<double, double>, std::unique_ptr<const WorldGrid>> known_grid;
   std::map<double, std::shared_ptr<const planning::LazyOccupancy>> known_lazy;
   std::vector<std::pair<WireModel, std::unique_ptr<const WorldRangeScene>>> range;
+  std::unique_ptr<const InspectionSamples> inspection;
 };
 
 WorldModel::WorldModel(World world, std::shared_ptr<const WorldModel> base)
@@ -89,6 +92,16 @@ const WorldRangeScene& WorldModel::rangeScene(const WireModel& wires) const {
   caches_->range.emplace_back(
       wires, std::make_unique<const WorldRangeScene>(worldRangeScene(world_, wires)));
   return *caches_->range.back().second;
+}
+
+const InspectionSamples& WorldModel::inspectionSamples() const {
+  if (base_) return base_->inspectionSamples();
+  const std::lock_guard<std::mutex> lock(caches_->mutex);
+  if (!caches_->inspection) {
+    caches_->inspection = std::make_unique<const InspectionSamples>(
+        sampleInspectionTargets(world_, streamSeed(0, streams::kInspection)));
+  }
+  return *caches_->inspection;
 }
 
 }  // namespace uavsim::sim

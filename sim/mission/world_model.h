@@ -9,6 +9,7 @@
 #include "planning/occupancy_grid.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/mission/world_grid.h"
+#include "sim/scenario/inspection_targets.h"
 #include "sim/scenario/world.h"
 #include "sim/world/world_range.h"
 
@@ -50,6 +51,10 @@ class WorldModel {
   // The range sensor's scene of the world seen with `wires`; a based model's is its base's (it
   // holds the base's objects only: worldCaster adds the rest).
   const WorldRangeScene& rangeScene(const WireModel& wires) const;
+  // The inspection targets' samples (sampleInspectionTargets), drawn with run seed 0 so that every
+  // run in the world scores the same points; a based model's are its base's (a batch's random
+  // obstacles are never targets).
+  const InspectionSamples& inspectionSamples() const;
 
  private:
   struct Caches;

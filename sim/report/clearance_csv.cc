@@ -3,17 +3,13 @@
 #include <cstdio>
 
 namespace uavsim::sim {
-namespace {
 
-// RFC 4180: quote a field that holds a comma, quote or line break.
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-
-}  // namespace
 
 std::string clearanceCsv(const FlightResult& r) {
   std::string out = "name,class,min_m,time_s,x,y,z\n";

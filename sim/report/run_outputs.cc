@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sim/report/clearance_csv.h"
+#include "sim/report/coverage_csv.h"
 #include "sim/report/detail_csv.h"
 #include "sim/report/report_html.h"
 #include "sim/report/scene_glb.h"
@@ -16,7 +17,8 @@ std::vector<std::string> runOutputNames(const Scenario& s, const RunOutputOption
   std::vector<std::string> names;
   for (const RunOutputFile& f : kRunOutputFiles) {
     if ((f.name == "scene.glb" && !o.scene) || (f.name == "detail.csv" && !s.sim.detail_log) ||
-        (f.name == "map.bt" && !(s.sim.save_map && o.map_in_folder))) {
+        (f.name == "map.bt" && !(s.sim.save_map && o.map_in_folder)) ||
+        (f.name == "coverage.csv" && !s.camera)) {
       continue;
     }
     names.emplace_back(f.name);
@@ -38,6 +40,7 @@ std::vector<std::pair<std::string, std::string>> runOutputs(const FlightResult& 
     if (name == "report.html") return reportHtml(result, scenario, command, scene);
     if (name == "detail.csv") return detailCsv(result);
     if (name == "map.bt") return result.map_bt;
+    if (name == "coverage.csv") return coverageCsv(result);
     throw std::invalid_argument("runOutputs: no run output '" + name + "'");
   };
   std::vector<std::pair<std::string, std::string>> files;

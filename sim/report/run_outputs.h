@@ -29,6 +29,8 @@ inline constexpr RunOutputFile kRunOutputFiles[] = {
     {"detail.csv", "the state and rotors at every physics step (or at sim.detail_log_hz)",
      "with sim.detail_log: true"},
     {"map.bt", "the final online map (OctoMap)", "with sim.save_map: true"},
+    {"coverage.csv", "each inspection sample: seen, its best GSD and when (docs/inspection.md)",
+     "with vehicle.payload.camera"},
 };
 
 // The files of one run, for `uavsim run` and the Python module's Result.write alike.

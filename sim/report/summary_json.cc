@@ -145,6 +145,26 @@ nlohmann::ordered_json summaryJson(const FlightResult& r) {
   } else {
     j["replanning"] = nullptr;
   }
+  if (r.inspection) {
+    const InspectionSummary& in = *r.inspection;
+    json targets = json::array();
+    for (const TargetCoverage& t : in.per_target) {
+      targets.push_back({{"name", t.name},
+                         {"class", t.class_name},
+                         {"samples", t.samples},
+                         {"coverage", t.coverage},
+                         {"gsd_mm_p50", orNull(t.gsd_mm_p50)},
+                         {"gsd_mm_p95", orNull(t.gsd_mm_p95)},
+                         {"frames", t.frames}});
+    }
+    j["inspection"] = {{"coverage", in.coverage},
+                       {"samples", in.samples},
+                       {"frames", in.frames},
+                       {"blurred_frames", in.blurred_frames},
+                       {"per_target", targets}};
+  } else {
+    j["inspection"] = nullptr;
+  }
   j["control"] = {{"step_time_us_mean", ifFlown(r.control_step_us_mean)},
                   {"step_time_us_max", ifFlown(r.control_step_us_max)}};
   if (r.qp) {

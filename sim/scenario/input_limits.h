@@ -83,6 +83,11 @@ struct InputLimits {
   static constexpr double kMaxSamplingTime_s = 3600.0;
   // The least planner.ompl.range and motion_resolution, as a fraction of the world's diagonal.
   static constexpr double kMinSamplingStepFraction = 1e-4;
+  // Inspection samples of a world's targets (vehicle.payload.camera; 64 bytes each, and a
+  // run's best view of each another 16), and the sample views of one flight (samples x frames),
+  // each a frustum test and, for those in view, a ray cast.
+  static constexpr std::int64_t kMaxInspectionSamples = std::int64_t{1} << 21;
+  static constexpr std::int64_t kMaxInspectionViews = std::int64_t{1} << 32;
   // Runs of a batch.
   static constexpr std::int64_t kMaxRuns = 10000000;
   // compare --bootstrap (each resample is kept for its percentiles: 1e9 ran out of memory) and

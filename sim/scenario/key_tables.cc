@@ -32,6 +32,8 @@ constexpr KeySpec kScenario[] = {
     {"success", T::kMap, "", "", "", "when a run counts as a success"},
     {"monte_carlo", T::kMap, "", "", "", "a batch: runs, base seed, variations, random obstacles"},
     {"replanning", T::kMap, "", "", "", "re-planning in flight on the online map"},
+    {"inspection", T::kMap, "", "", "",
+     "when a camera's view of a target counts as seen (docs/inspection.md); needs a camera"},
 };
 
 constexpr KeySpec kVehicle[] = {
@@ -62,6 +64,46 @@ constexpr KeySpec kVehicle[] = {
     {"aero", T::kMap, "", "", "", "rotor aerodynamics (docs/vehicle.md)"},
     {"battery", T::kNoneOrMap, "", "a 4S 5000 mAh pack", "",
      "the pack (Tremblay-Dessaint discharge); none: no battery model, no `battery` failure"},
+    {"payload", T::kMap, "", "", "", "what the vehicle carries: a camera"},
+};
+
+constexpr KeySpec kVehiclePayload[] = {
+    {"camera", T::kMap, "", "none", "",
+     "a camera whose frames score the inspection (docs/inspection.md); absent: no camera"},
+};
+
+constexpr KeySpec kCamera[] = {
+    {"resolution", T::kPair, "px", "[5472, 3648]", "integers in [1, 100000]",
+     "[width, height]: 20 MP, the 1-inch sensor of DJI's Zenmuse X4S"},
+    {"hfov_deg", T::kNumber, "deg", "73.74", "(0, 180)",
+     "horizontal field of view: the X4S's 8.8 mm lens on its 13.2 mm wide sensor"},
+    {"rate_hz", T::kNumber, "Hz", "2", "[0.001, 1000]",
+     "frames per second (to the millihertz), at most sim.physics_hz"},
+    {"exposure_s", T::kNumber, "s", "0.001", "(0, 1]", "of a frame: what motion blur spans"},
+    {"mount", T::kEnum, "", "gimbal", "gimbal | fixed",
+     "gimbal: stabilised, pointed by gimbal.point_at; fixed: turns with the body"},
+    {"rpy_deg", T::kVec3, "deg", "[0, 0, 0]", "",
+     "the camera's axes (x along the optical axis) in the body, z-y-x: a fixed mount's "
+     "orientation; the gimbal's start (pitch > 0 looks down)"},
+    {"gimbal", T::kMap, "", "", "", "the 3-axis gimbal (mount: gimbal)"},
+};
+
+constexpr KeySpec kGimbal[] = {
+    {"pitch_limits_deg", T::kPair, "deg", "[-30, 90]", "[-90, 90], lowest first",
+     "of the optical axis below the horizon (90: straight down)"},
+    {"rate_limit_dps", T::kNumber, "deg/s", "90", "> 0", "of yaw and of pitch"},
+    {"point_at", T::kEnum, "", "nearest_target", "nearest_target | along_track",
+     "nearest_target: the nearest target sample at each frame; along_track: the direction of "
+     "flight at rpy_deg's pitch"},
+};
+
+constexpr KeySpec kInspection[] = {
+    {"gsd_mm", T::kNumber, "mm", "3", "> 0",
+     "the largest ground sampling distance (a pixel's footprint on the target) that counts"},
+    {"max_incidence_deg", T::kNumber, "deg", "60", "[0, 90]",
+     "the largest angle between the view ray and the surface's normal that counts"},
+    {"max_blur_px", T::kNumber, "px", "1", "> 0",
+     "the largest motion blur (image speed x exposure) that counts"},
 };
 
 constexpr KeySpec kVehicleAero[] = {
@@ -557,6 +599,9 @@ constexpr KeySpec kObject[] = {
     {"rpy_deg", T::kVec3, "deg", "[0, 0, 0]", "", "roll, pitch, yaw, applied z-y-x"},
     {"known", T::kBoolean, "", "true", "",
      "false leaves it out of the planner's prior map (a range sensor finds it)"},
+    {"inspect", T::kBoolean, "", "by class", "",
+     "an inspection target: by default towers, lines and every power line; once any object says "
+     "true, exactly those that do (docs/inspection.md)"},
 };
 
 constexpr KeySpec kVoxels[] = {
@@ -587,6 +632,9 @@ constexpr KeySection kSections[] = {
     {"scenario.vehicle", "vehicle", kVehicle},
     {"scenario.vehicle.aero", "vehicle.aero", kVehicleAero},
     {"scenario.vehicle.battery", "vehicle.battery", kVehicleBattery},
+    {"scenario.vehicle.payload", "vehicle.payload", kVehiclePayload},
+    {"scenario.vehicle.payload.camera", "vehicle.payload.camera", kCamera},
+    {"scenario.vehicle.payload.camera.gimbal", "vehicle.payload.camera.gimbal", kGimbal},
     {"scenario.mission", "mission", kMission},
     {"scenario.planner", "planner", kPlanner},
     {"scenario.planner.astar", "planner.astar", kPlannerAstar},
@@ -636,6 +684,7 @@ constexpr KeySection kSections[] = {
     {"scenario.monte_carlo.obstacles.cylinder", "monte_carlo.obstacles.cylinder", kCylinder},
     {"scenario.monte_carlo.obstacles.region", "monte_carlo.obstacles.region", kRegion},
     {"scenario.replanning", "replanning", kReplanning},
+    {"scenario.inspection", "inspection", kInspection},
     {"world", "World file", kWorld},
     {"world.geo", "geo", kGeo},
     {"world.geo.origin", "geo.origin", kGeoOrigin},

@@ -25,6 +25,7 @@
 #include "sim/scenario/planner_types.h"
 #include "sim/scenario/sortie_plan.h"
 #include "sim/scenario/world.h"
+#include "sim/sensors/camera_model.h"
 #include "sim/sensors/gps_sensor.h"
 #include "sim/sensors/imu_sensor.h"
 #include "sim/sensors/obstacle_sensor.h"
@@ -273,6 +274,8 @@ struct Scenario {
   SuccessCriteria success;
   MonteCarloParams monte_carlo;
   ReplanningParams replanning;
+  std::optional<CameraParams> camera;  // vehicle.payload.camera; none: no camera, no inspection
+  InspectionCriteria inspection;
 };
 
 // How far the planners keep the vehicle's centre from geometry: planner.safety_radius plus the

@@ -15,6 +15,7 @@
 #include "control/require.h"
 #include "sim/physics/battery.h"
 #include "sim/scenario/input_limits.h"
+#include "sim/scenario/inspection_loader.h"
 #include "sim/scenario/line_stretch.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
@@ -1307,10 +1308,12 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.success = readSuccess(s);
   sc.monte_carlo = readMonteCarlo(s, sc.world);
   sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
+  readInspection(s, sc);
   if (loaded != nullptr) *loaded = sc.world;
   resolveSorties(s, sc);
   checkConsistency(s, sc);
   checkFlightCost(s, sc);
+  checkInspectionCost(s, sc);
   // Last: the grid's cost depends on the sensors and re-planning too. Nothing before allocates it.
   checkPlannerCost(s, sc);
   return sc;

@@ -68,6 +68,8 @@ struct WorldObject {
   // In the planner's prior map (`known: true`, the default). An unknown object is in physics,
   // clearance and collisions like any other, but the planner learns of it only by sensing it.
   bool known = true;
+  // An inspection target (`inspect`; none: by its class, tower and line; docs/inspection.md).
+  std::optional<bool> inspect = std::nullopt;
 };
 
 // A straight piece of conductor: a capsule from a_W to b_W.

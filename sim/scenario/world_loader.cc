@@ -175,6 +175,7 @@ class WorldReader {
         placed_by_file ? r.vec3("position", Eigen::Vector3d::Zero()) : r.requiredVec3("position"),
         r.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad);
     o.known = r.boolean("known", o.known);
+    if (r.has("inspect")) o.inspect = r.boolean("inspect", false);
     const Eigen::AlignedBox3d box_W = objectBox_W(o);
     std::ostringstream what;
     what << "the object (from [" << box_W.min().transpose() << "] to [" << box_W.max().transpose()

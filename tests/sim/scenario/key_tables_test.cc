@@ -210,6 +210,10 @@ class KeyTablesTest : public ::testing::Test {
                   "  controller: {estimator: ekf}\n  disturbances: {sensors: {preset: visual}}\n"),
          {}},
         {scenario("no_battery", go, "  vehicle: {battery: none}\n"), {}},
+        {scenario("camera", go,
+                  "  vehicle: {payload: {camera: {resolution: [5472, 3648], gimbal: "
+                  "{pitch_limits_deg: [-30, 90]}}}}\n  inspection: {gsd_mm: 3}\n"),
+         {}},
         {scenario("range", go,
                   "  disturbances: {sensors: {range: {type: lidar}}}\n  replanning: {enabled: "
                   "true}\n"),
