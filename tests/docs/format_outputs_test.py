@@ -89,6 +89,8 @@ def main():
             run("strike", "bird_crossing.yaml", "controller.reactive=false"),
             run("land", "landing_apf_aco.yaml"),
             run("replan", "replan_forest.yaml", "sim.save_map=true"),
+            run("camera", "line_inspection.yaml", "vehicle.payload.camera.rate_hz=2",
+                "sim.max_time=20"),
         ]
         for name in ("trajectory.csv", "clearance.csv", "detail.csv"):
             header = (tmp / "hover" / name).read_text().splitlines()[0].split(",")
