@@ -195,6 +195,7 @@ BatchReportInput reportInput(const BatchManifest& m, const RunsCsvLayout& layout
   in.command = batchCommandLine(m);
   in.min_clearance_threshold_m = m.min_clearance_m;
   in.sample_paths = layout.samples;
+  in.vehicles = m.vehicles;
   in.metric_names = layout.metrics;
   for (const std::string& m : layout.metrics) {
     if (isTimingColumn(m)) in.timing_metrics.push_back(m);

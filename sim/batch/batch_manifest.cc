@@ -30,6 +30,36 @@ std::string hex64(std::uint64_t v) {
   return hex;
 }
 
+nlohmann::ordered_json vehicleJson(const BatchVehicle& v) {
+  nlohmann::ordered_json j;
+  j["value"] = v.value;
+  j["preset"] = v.preset;
+  j["mass_kg"] = v.mass_kg;
+  j["arm_length_m"] = v.arm_length_m;
+  j["rotor_radius_m"] = v.rotor_radius_m;
+  j["max_rotor_thrust_N"] = v.max_rotor_thrust_N;
+  j["battery"] = nullptr;
+  if (v.battery_cells && v.battery_capacity_mah) {
+    j["battery"] = {{"cells", *v.battery_cells}, {"capacity_mah", *v.battery_capacity_mah}};
+  }
+  return j;
+}
+
+BatchVehicle vehicleFromJson(const nlohmann::json& j) {
+  BatchVehicle v;
+  v.value = j.at("value").get<std::string>();
+  v.preset = j.at("preset").get<std::string>();
+  v.mass_kg = j.at("mass_kg").get<double>();
+  v.arm_length_m = j.at("arm_length_m").get<double>();
+  v.rotor_radius_m = j.at("rotor_radius_m").get<double>();
+  v.max_rotor_thrust_N = j.at("max_rotor_thrust_N").get<double>();
+  if (const nlohmann::json& b = j.at("battery"); !b.is_null()) {
+    v.battery_cells = b.at("cells").get<int>();
+    v.battery_capacity_mah = b.at("capacity_mah").get<double>();
+  }
+  return v;
+}
+
 }  // namespace
 
 std::string BatchManifest::toJson() const {
@@ -47,6 +77,8 @@ std::string BatchManifest::toJson() const {
   j["runs"] = runs;
   j["shard"] = {shard_index, shard_count};
   j["columns"] = columns;
+  j["vehicle"] = nlohmann::ordered_json::array();
+  for (const BatchVehicle& v : vehicles) j["vehicle"].push_back(vehicleJson(v));
   j["uavsim_version"] = version();  // the build that last wrote the folder
   j["git_commit"] = gitCommit();
   return j.dump(2) + "\n";
@@ -75,6 +107,9 @@ BatchManifest BatchManifest::fromJson(const std::string& text, const std::string
     m.shard_count = j.at("shard").at(1).get<int>();
     m.columns = j.at("columns").get<std::string>();
     m.git_commit = j.value("git_commit", std::string());
+    if (j.contains("vehicle")) {
+      for (const nlohmann::json& v : j.at("vehicle")) m.vehicles.push_back(vehicleFromJson(v));
+    }
   } catch (const nlohmann::json::exception& e) {
     throw LoadError(file, 0, 0, std::string("unreadable batch manifest: ") + e.what());
   }

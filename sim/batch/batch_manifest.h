@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/report/batch_report_html.h"
 #include "sim/scenario/override.h"
 #include "sim/scenario/scenario.h"
 
@@ -29,6 +30,9 @@ struct BatchManifest {
   int shard_index = 0;
   int shard_count = 1;
   std::string columns;  // the runs.csv header this build writes
+  // `vehicle`: the base's vehicle, or one per value of a choice of vehicle.preset (empty in
+  // manifests written before it was kept).
+  std::vector<BatchVehicle> vehicles;
   std::string git_commit;  // of the build that last wrote the folder (read back; empty: unknown)
 
   std::string toJson() const;

@@ -107,6 +107,36 @@ std::string overlayGlb(const World& world, std::vector<BatchScenePath> paths) {
   return batchSceneGlb(world, paths);
 }
 
+BatchVehicle batchVehicle(const std::string& value, const VehicleParams& v) {
+  BatchVehicle b;
+  b.value = value;
+  b.preset = v.preset;
+  b.mass_kg = v.mass_kg;
+  b.arm_length_m = v.arm_length_m;
+  b.rotor_radius_m = v.rotor_radius_m;
+  b.max_rotor_thrust_N = v.max_rotor_thrust_N;
+  if (v.battery) {
+    b.battery_cells = v.battery->cells;
+    b.battery_capacity_mah = 1000.0 * v.battery->capacity_Ah;
+  }
+  return b;
+}
+
+// The base's vehicle, or each a choice of vehicle.preset gives (a variation of another
+// vehicle field draws per run: the base's value is listed).
+std::vector<BatchVehicle> batchVehicles(const MonteCarloSource& source) {
+  const Scenario& base = source.base();
+  for (const Variation& v : base.monte_carlo.variations) {
+    if (v.kind != Variation::Kind::kChoice || v.path != "vehicle.preset") continue;
+    std::vector<BatchVehicle> vehicles;
+    for (const std::string& value : v.choices) {
+      vehicles.push_back(batchVehicle(value, source.scenario({{v.path, value}}).vehicle));
+    }
+    return vehicles;
+  }
+  return {batchVehicle(base.vehicle.preset, base.vehicle)};
+}
+
 }  // namespace
 
 BatchOutcome runBatch(const BatchOptions& o,
@@ -133,6 +163,7 @@ BatchOutcome runBatch(const BatchOptions& o,
   wanted.shard_index = o.shard_index;
   wanted.shard_count = o.shard_count;
   wanted.columns = layout.header();
+  wanted.vehicles = batchVehicles(source);
 
   // One kind of result per folder, one batch at a time, nothing left by a killed writer.
   requireFolderFor(o.out_dir, FolderKind::kShard, "--out");

@@ -384,6 +384,24 @@ std::string batchReportHtml(const BatchReportInput& in) {
     << "<tr><th>uavsim</th><td>" << escapeXml(version()) << " (" << escapeXml(gitCommit())
     << ")</td></tr></table>";
 
+  if (!in.vehicles.empty()) {
+    // What the runs fly (one row per value of a choice of vehicle.preset).
+    h << "<h2>Vehicle" << (in.vehicles.size() > 1 ? "s" : "") << "</h2><table class='vehicle'>"
+      << "<tr><th>vehicle.preset</th><th>preset</th><th>mass (kg)</th><th>arm (m)</th>"
+      << "<th>rotor radius (m)</th><th>max rotor thrust (N)</th><th>battery</th></tr>";
+    for (const BatchVehicle& v : in.vehicles) {
+      h << "<tr><td>" << escapeXml(v.value) << "</td><td>" << escapeXml(v.preset)
+        << "</td><td class='n'>" << num(v.mass_kg) << "</td><td class='n'>" << num(v.arm_length_m)
+        << "</td><td class='n'>" << num(v.rotor_radius_m) << "</td><td class='n'>"
+        << num(v.max_rotor_thrust_N) << "</td><td>"
+        << (v.battery_cells && v.battery_capacity_mah
+                ? std::to_string(*v.battery_cells) + "S " + num(*v.battery_capacity_mah) + " mAh"
+                : std::string("none"))
+        << "</td></tr>";
+    }
+    h << "</table>";
+  }
+
   h << "<h2>Failures by reason</h2>";
   if (failures.empty()) {
     h << "<p>None.</p>";

@@ -30,6 +30,18 @@ struct BatchRunMetrics {
   std::vector<std::optional<double>> metrics;
 };
 
+// A vehicle the batch flies, as manifest.json's `vehicle` and the report give it.
+struct BatchVehicle {
+  std::string value;   // the runs' vehicle.preset: a preset's name or a preset file
+  std::string preset;  // the parameters' preset (VehicleParams::preset)
+  double mass_kg = 0.0;
+  double arm_length_m = 0.0;
+  double rotor_radius_m = 0.0;
+  double max_rotor_thrust_N = 0.0;   // per rotor
+  std::optional<int> battery_cells;  // none: vehicle.battery none
+  std::optional<double> battery_capacity_mah;
+};
+
 struct BatchReportInput {
   std::string scenario;  // its name
   std::string scenario_file;
@@ -39,6 +51,8 @@ struct BatchReportInput {
   std::vector<std::string> sample_paths;   // the varied parameters (runs.csv's sample:<path>)
   std::vector<std::string> metric_names;   // runs.csv's metric columns, in its order
   std::vector<std::string> timing_metrics;  // those of them that measure the machine
+  // The base scenario's vehicle, or one per value of a choice of vehicle.preset.
+  std::vector<BatchVehicle> vehicles;
   std::vector<BatchRunMetrics> runs;
   std::string overlay_glb;  // batchSceneGlb() of the flown paths; empty: no 3D overlay
 };
@@ -53,11 +67,11 @@ struct Interval {
 Interval wilsonInterval95(int successes, int n);
 
 // report.html of a batch, self-contained and offline: success rate with its Wilson
-// interval, failures by reason, histograms of flight time, tracking RMSE, maximum tracking
-// error, minimum clearance and energy, the percentiles (p50, p95) of every metric, a scatter
-// of two metrics (chosen in the page; flight time against tracking RMSE with scripts off), the
-// re-plans and stalls per run and the minimum clearance per object class when the runs have
-// them, a scatter of touchdown errors when any run landed, the
+// interval, the vehicle's parameters (one row per vehicle), failures by reason, histograms of
+// flight time, tracking RMSE, maximum tracking error, minimum clearance and energy, the percentiles
+// (p50, p95) of every metric, a scatter of two metrics (chosen in the page; flight time against
+// tracking RMSE with scripts off), the re-plans and stalls per run and the minimum clearance per
+// object class when the runs have them, a scatter of touchdown errors when any run landed, the
 // sensitivity to every varied parameter (outcome against the sampled value: each run a
 // point, success up, failure down, and the success rate in bins of the value with its
 // Wilson interval; a table per choice for text values), the worst runs (failures first,

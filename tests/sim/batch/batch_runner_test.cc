@@ -9,12 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sim/batch/batch_manifest.h"
 #include "sim/batch/batch_merge.h"
 #include "sim/batch/batch_runs_csv.h"
 #include "sim/batch/monte_carlo.h"
 #include "sim/flight/flight.h"
 #include "sim/mission/mission_geometry.h"
 #include "sim/mission/world_grid.h"
+#include "sim/physics/vehicle_params.h"
 #include "sim/scenario/load_error.h"
 #include "tests/sim/temp_files.h"
 
@@ -121,6 +123,49 @@ TEST_F(BatchRunnerTest, RunsCsvIsTheSameForOneTwoJobsAndMergedShards) {
   EXPECT_EQ(a["failures"], b["failures"]);
   EXPECT_EQ(a["metrics"]["tracking.rmse_m"], b["metrics"]["tracking.rmse_m"]);
   EXPECT_EQ(a["success_rate_ci95"], b["success_rate_ci95"]);
+}
+
+// manifest.json's `vehicle` and the report give the parameters each run flies: the base's
+// vehicle, or each value of a choice of vehicle.preset; the manifest reads them back.
+TEST_F(BatchRunnerTest, TheManifestAndTheReportGiveEachVehicleFlown) {
+  const auto vehicles = [&](const std::string& out) {
+    return nlohmann::json::parse(slurp(dir_.path() / out / "manifest.json")).at("vehicle");
+  };
+  const auto expectPreset = [](const nlohmann::json& j, const std::string& name) {
+    const VehicleParams v = vehiclePreset(name);
+    EXPECT_EQ(j.at("value"), name);
+    EXPECT_EQ(j.at("preset"), name);
+    EXPECT_EQ(j.at("mass_kg"), v.mass_kg);
+    EXPECT_EQ(j.at("arm_length_m"), v.arm_length_m);
+    EXPECT_EQ(j.at("rotor_radius_m"), v.rotor_radius_m);
+    EXPECT_EQ(j.at("max_rotor_thrust_N"), v.max_rotor_thrust_N);
+    ASSERT_TRUE(v.battery);
+    EXPECT_EQ(j.at("battery").at("cells"), v.battery->cells);
+    EXPECT_EQ(j.at("battery").at("capacity_mah"), 1000.0 * v.battery->capacity_Ah);
+  };
+  batch("fixed", 1, 0, 1, {{"vehicle.preset", "x500"}, {"monte_carlo.runs", "1"}});
+  ASSERT_EQ(vehicles("fixed").size(), 1u);
+  expectPreset(vehicles("fixed")[0], "x500");
+  batch("plain", 1, 0, 1, {{"vehicle.battery", "none"}, {"monte_carlo.runs", "1"}});
+  EXPECT_TRUE(vehicles("plain")[0].at("battery").is_null());
+  EXPECT_THAT(slurp(dir_.path() / "plain" / "report.html"),
+              HasSubstr("<td>f450</td><td>f450</td><td class='n'>2.5</td>"));
+
+  file_ = dir_.write("v.yaml", scenario("    runs: 2\n    seed: 3\n    variations:\n"
+                                        "      - {path: vehicle.preset, choice: [crazyflie, "
+                                        "hummingbird]}\n"));
+  batch("varied", 1);
+  const nlohmann::json varied = vehicles("varied");
+  ASSERT_EQ(varied.size(), 2u);
+  expectPreset(varied[0], "crazyflie");
+  expectPreset(varied[1], "hummingbird");
+  const BatchManifest manifest = BatchManifest::read(dir_.path() / "varied" / "manifest.json");
+  ASSERT_EQ(manifest.vehicles.size(), 2u);
+  EXPECT_EQ(manifest.vehicles[0].mass_kg, vehiclePreset("crazyflie").mass_kg);
+  const std::string report = slurp(dir_.path() / "varied" / "report.html");
+  EXPECT_THAT(report, HasSubstr("<h2>Vehicles</h2>"));
+  EXPECT_THAT(report, HasSubstr("<td>crazyflie</td><td>crazyflie</td>"));
+  EXPECT_THAT(report, HasSubstr("<td>hummingbird</td><td>hummingbird</td>"));
 }
 
 TEST_F(BatchRunnerTest, RowsAreTheFlightsOfTheirRunsAndTheSummaryTheirStatistics) {
