@@ -568,13 +568,40 @@ PRESET_FLIGHTS = [("tests/sim/presets/lab_goto.yaml", "lab goto"),
                   ("tests/sim/presets/lab_hover.yaml", "lab hover"),
                   ("tests/sim/presets/lab_landing.yaml", "lab landing"),
                   ("scenarios/goto_straight.yaml", "goto_straight"),
-                  ("scenarios/yard_landing.yaml", "yard_landing")]
+                  ("scenarios/yard_landing.yaml", "yard_landing"),
+                  ("scenarios/line_inspection.yaml", "line_inspection")]
+# Shipped inspections of minutes of flight per preset: a slow measurement of their own.
+PRESET_SORTIES = "scenarios/vaduz_220kv_inspection.yaml"
+
+
+def preset_flight_rows(ctx, jobs):
+    """The table rows of [(scenario, output name, {"sets": [...]}, label)] flown."""
+    summaries = ctx.runs([j[:3] for j in jobs])
+    rows = ["| preset | scenario | success | tracking RMSE / max | energy | battery used |",
+            "|---|---|---|---|---|---|"]
+    for (_, out_name, _, label), s in zip(jobs, summaries):
+        name = out_name.split("/")[1].split("_")[0]
+        t, b = s["tracking"], s["battery"]
+        extra = ""
+        if s.get("landing") and s["landing"].get("touchdown_speed_mps") is not None:
+            extra = f", touchdown {s['landing']['touchdown_speed_mps']:.2f} m/s"
+        if s.get("sortie"):
+            o = s["sortie"]
+            extra = (f", sortie {o['sortie']} of {o['of']} ({o['length_m']:.0f} m, estimated "
+                     f"{o['estimated_time_s']:.0f} s, flown {s['flight']['sim_time_s']:.0f} s)")
+        if s["clearance"].get("min_m") is not None and "inspection" in label:
+            extra += f", clearance {s['clearance']['min_m']:.2f} m"
+        rows.append(f"| `{name}` | {label} | {'yes' if s['success'] else s['failure']}{extra} | "
+                    f"{1e3 * t['rmse_m']:.1f} / {1e3 * t['max_m']:.1f} mm | "
+                    f"{s['flight']['energy_wh']:.3g} Wh | {100 - b['remaining_pct']:.1f} % |")
+    return "\n".join(rows) + "\n"
 
 
 @measurement(["vehicle-presets", "vehicle-preset-flights"])
 def vehicle_presets(ctx):
     """docs/vehicle.md: each preset's hover closed forms and endurance (the preset test prints
-    them), and each flying the lab and two shipped scenarios with its default gains."""
+    them), and each flying the lab and the shipped goto, landing and line inspection scenarios
+    with its default gains."""
     out = gtest_output(ctx, "sim_physics_tests", "Each/VehiclePreset.HoverPower*")
     rows = ["| preset | mass kg | hover rotor speed | thrust per rotor (of max) | shaft power | "
             "from the pack | endurance (model) | maker's figure |",
@@ -593,23 +620,24 @@ def vehicle_presets(ctx):
                     f"({100 * float(t) / float(t_max):.0f} %) | {float(shaft):.3g} W | "
                     f"{float(pack):.3g} W | {minutes:.1f} min | {versus} |")
     jobs = [(path, f"presets/{name}_{label.replace(' ', '_')}",
-             {"sets": [f"vehicle.preset={name}"]})
+             {"sets": [f"vehicle.preset={name}"]}, label)
             for name in PRESETS for path, label in PRESET_FLIGHTS]
-    summaries = ctx.runs(jobs)
-    flights = ["| preset | scenario | success | tracking RMSE / max | energy | battery used |",
-               "|---|---|---|---|---|---|"]
-    for (path, out_name, _), s in zip(jobs, summaries):
-        name = out_name.split("/")[1].split("_")[0]
-        label = dict(PRESET_FLIGHTS)[path]
-        t, b = s["tracking"], s["battery"]
-        extra = ""
-        if s.get("landing") and s["landing"].get("touchdown_speed_mps") is not None:
-            extra = f", touchdown {s['landing']['touchdown_speed_mps']:.2f} m/s"
-        flights.append(f"| `{name}` | {label} | {'yes' if s['success'] else s['failure']}{extra} | "
-                       f"{1e3 * t['rmse_m']:.1f} / {1e3 * t['max_m']:.1f} mm | "
-                       f"{s['flight']['energy_wh']:.3g} Wh | {100 - b['remaining_pct']:.1f} % |")
+    flights = preset_flight_rows(ctx, jobs)
     return {"vehicle-presets": "\n".join(rows) + "\n",
-            "vehicle-preset-flights": "\n".join(flights) + "\n"}
+            "vehicle-preset-flights": flights}
+
+
+@measurement(["vehicle-preset-sorties"], cheap=False)
+def vehicle_preset_sorties(ctx):
+    """docs/vehicle.md: each preset flying the shipped vaduz_220kv_inspection (its first sortie)
+    with its default gains, and the hummingbird with only sim.max_time raised."""
+    label = pathlib.Path(PRESET_SORTIES).stem
+    jobs = [(PRESET_SORTIES, f"presets/{name}_sortie", {"sets": [f"vehicle.preset={name}"]},
+             label) for name in PRESETS]
+    jobs.append((PRESET_SORTIES, "presets/hummingbird_sortie_900",
+                 {"sets": ["vehicle.preset=hummingbird", "sim.max_time=900"]},
+                 label + " with `sim.max_time=900`"))
+    return {"vehicle-preset-sorties": preset_flight_rows(ctx, jobs)}
 
 
 @measurement(["peer-check"], cheap=False)

@@ -3,6 +3,8 @@
 // laboratory room scaled for the 27 g Crazyflie (tests/sim/presets/).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "control/cascade_gains.h"
@@ -55,6 +57,27 @@ TEST_P(PresetFlight, LandsOnThePadAtTheDescentSpeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Each, PresetFlight, ::testing::ValuesIn(vehiclePresetNames()));
+
+// The shipped line inspection with only `vehicle.preset` changed: the pass holds the standoff,
+// hypot(standoff, height_offset) from the outer conductor's axis, to within the tracking error;
+// nothing comes nearer than the planner's safety radius; the tracking stays inside the goal
+// tolerance. (vaduz_220kv_inspection, 270 s of flight, is flown per preset in docs/vehicle.md.)
+TEST_P(PresetFlight, InspectsTheShippedLineAtItsStandoff) {
+  const Scenario s = loadMission(std::string(UAVSIM_SOURCE_DIR) + "/scenarios/line_inspection.yaml",
+                                 {Override{"vehicle.preset", GetParam()}});
+  const FlightResult r = fly(s);
+  ASSERT_TRUE(r.success) << r.failure_detail;
+  const PowerLine& line = *s.world.findLine(s.mission.line);
+  const auto on_line = std::find_if(r.clearance_per_object.begin(), r.clearance_per_object.end(),
+                                    [&](const ObjectClearance& c) { return c.name == line.name; });
+  ASSERT_NE(on_line, r.clearance_per_object.end());
+  const double centre_to_axis_m = on_line->min_m + s.vehicle.collision_radius_m + line.radius_m;
+  EXPECT_NEAR(centre_to_axis_m, std::hypot(s.mission.standoff_m, s.mission.height_offset_m),
+              r.tracking_max_m + 0.01);
+  ASSERT_NE(r.minClearance(), nullptr);
+  EXPECT_GT(r.minClearance()->min_m, s.planner.safety_radius_m);
+  EXPECT_LT(r.tracking_max_m, s.success.goal_tolerance_m);
+}
 
 // The default gains are the preset's design; a field written over the preset (as a batch's
 // variation of the mass is) is flown with them, not with a new design.
