@@ -1,6 +1,7 @@
 // Every vehicle preset flies a goto around an obstacle, a hover in a gust and a landing with
 // its default gains (designed from the preset: docs/control.md "Gains from the vehicle"), in a
-// laboratory room scaled for the 27 g Crazyflie (tests/sim/presets/).
+// laboratory room scaled for the 27 g Crazyflie (tests/sim/presets/), and the shipped line
+// inspection.
 #include <gtest/gtest.h>
 
 #include <algorithm>
