@@ -28,7 +28,8 @@ namespace uavsim::sim {
 // mission.start, where the vehicle hovers. The legs not yet flown are abandoned. Without a path
 // the vehicle stays braked, hovering where it stopped (the summary says no path was found).
 //
-// Reads FlightData's t_s, x, ref and battery_remaining_pct; writes nothing of it: the control step samples track().
+// Reads FlightData's t_s, x, ref and battery_remaining_pct; writes nothing of it: the control step
+// samples track().
 class RouteStage {
  public:
   // `track`: the reference upstream (it must outlive the stage); `legs`: the plan's.

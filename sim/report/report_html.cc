@@ -616,9 +616,9 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
   row("control step mean / max (us)",
       num(r.control_step_us_mean) + " / " + num(r.control_step_us_max));
   const VehicleParams& v = sc.vehicle;
-  row("vehicle", escapeXml(v.preset) + ": " + num(v.mass_kg) + " kg, arm " +
-                     num(v.arm_length_m) + " m, rotor radius " + num(v.rotor_radius_m) +
-                     " m, max rotor thrust " + num(v.max_rotor_thrust_N) + " N, battery " +
+  row("vehicle", escapeXml(v.preset) + ": " + num(v.mass_kg) + " kg, arm " + num(v.arm_length_m) +
+                     " m, rotor radius " + num(v.rotor_radius_m) + " m, max rotor thrust " +
+                     num(v.max_rotor_thrust_N) + " N, battery " +
                      (v.battery ? std::to_string(v.battery->cells) + "S " +
                                       num(1000.0 * v.battery->capacity_Ah) + " mAh"
                                 : std::string("none")));
@@ -640,9 +640,9 @@ std::string reportHtml(const FlightResult& r, const Scenario& sc, const std::str
         << "</td><td class='n'>" << l.lap << "</td><td class='n'>" << vec3(l.target_W)
         << "</td><td class='n'>"
         << (l.reached_t_s ? num(*l.reached_t_s) : std::string(l.interrupted ? "broken off" : "-"))
-        << "</td><td class='n'>" << (l.closest_m ? num(*l.closest_m) : "-")
-        << "</td><td class='n'>" << num(l.tolerance_m) << "</td><td class='n'>" << num(l.dwell_s)
-        << " / " << num(l.dwell_done_s) << "</td></tr>";
+        << "</td><td class='n'>" << (l.closest_m ? num(*l.closest_m) : "-") << "</td><td class='n'>"
+        << num(l.tolerance_m) << "</td><td class='n'>" << num(l.dwell_s) << " / "
+        << num(l.dwell_done_s) << "</td></tr>";
     }
     h << "</table>";
   }

@@ -357,8 +357,9 @@ void readRouteAndInitial(const MapReader& r, const MapReader& s, const World& wo
       r.fail(r.value("return_home_pct"), "needs a battery (vehicle.battery is none)");
     }
     if (m.type == MissionType::kLand) {
-      r.fail(r.value("return_home_pct"), "not read for mission type land (the landing is the "
-                                         "way down; a return home would abandon it mid-air)");
+      r.fail(r.value("return_home_pct"),
+             "not read for mission type land (the landing is the "
+             "way down; a return home would abandon it mid-air)");
     }
   } else if (m.until_reserve) {
     m.return_home_pct = kDefaultReservePct;

@@ -222,7 +222,9 @@ TEST_F(RouteErrors, BadWaypointsAreRefusedWithFileLineAndKey) {
   const std::string head = "    type: waypoints\n    start: [5, 5, 2]\n";
   EXPECT_THAT(errorOf(head + "    waypoints: []\n"), HasSubstr("at least one waypoint"));
   EXPECT_THAT(errorOf(head), HasSubstr("missing required key 'waypoints'"));
-  EXPECT_THAT(errorOf(head + "    waypoints:\n      - {p: [1, 2]}\n"), HasSubstr("s.yaml:8:13: error: scenario.mission.waypoints.0.p: expected a sequence of 3"));
+  EXPECT_THAT(
+      errorOf(head + "    waypoints:\n      - {p: [1, 2]}\n"),
+      HasSubstr("s.yaml:8:13: error: scenario.mission.waypoints.0.p: expected a sequence of 3"));
   EXPECT_THAT(
       errorOf(head + "    waypoints:\n      - {p: [30, 30, 2]}\n      - {p: [50, 30, 2]}\n"),
       HasSubstr("outside the world bounds"));
