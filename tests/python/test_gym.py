@@ -249,9 +249,10 @@ def test_a_landing_under_the_policy_is_a_touchdown_at_any_time():
     assert info["failure"] == "landing" and reward < -9.0
 
 
-def test_avoid_observes_the_lidars_ranges(tmp_path):
-    # One pole 8 m ahead (east) of the start, a noiseless 8-beam lidar: beam 4 (azimuth 0)
-    # reads the distance to its surface, the others nothing within 15 m.
+def pole_scenario(tmp_path, extra):
+    """A goto from (10, 20, 5) to (30, 30, 5) past one pole 8 m east of the start (radius 0.5 m,
+    20 m tall) in a 40 x 40 x 20 m world, straight-line planner, with `extra` (indented scenario
+    keys) appended; the scenario file's path."""
     (tmp_path / "world.yaml").write_text(
         "world:\n  name: pole\n  bounds: {min: [0, 0, 0], max: [40, 40, 20]}\n"
         "  ground: {height: 0}\n  objects:\n"
@@ -260,10 +261,17 @@ def test_avoid_observes_the_lidars_ranges(tmp_path):
     (tmp_path / "scenario.yaml").write_text(
         "scenario:\n  name: pole\n  world: world.yaml\n"
         "  mission: {type: goto, start: [10, 20, 5], goal: [30, 30, 5]}\n"
-        "  planner: {type: straight}\n  disturbances:\n    sensors:\n"
-        "      range: {type: lidar, horizontal_beams: 8, vertical_beams: 1, max_range: 15,"
-        " sigma: 0}\n")
-    env = uavsim.gym.AvoidEnv(str(tmp_path / "scenario.yaml"))
+        "  planner: {type: straight}\n" + extra)
+    return str(tmp_path / "scenario.yaml")
+
+
+def test_avoid_observes_the_lidars_ranges(tmp_path):
+    # One pole 8 m ahead (east) of the start, a noiseless 8-beam lidar: beam 4 (azimuth 0)
+    # reads the distance to its surface, the others nothing within 15 m.
+    scenario = pole_scenario(tmp_path, "  disturbances:\n    sensors:\n"
+                             "      range: {type: lidar, horizontal_beams: 8, vertical_beams: 1,"
+                             " max_range: 15, sigma: 0}\n")
+    env = uavsim.gym.AvoidEnv(scenario)
     names = env.observation_names
     obs, _ = env.reset(seed=0)
     ranges = slice(names.index("range_0_m"), names.index("range_7_m") + 1)
@@ -279,18 +287,10 @@ def test_avoid_observes_the_lidars_ranges(tmp_path):
 def test_episodes_in_the_scenarios_world_share_its_geometry(tmp_path):
     # The world's clearance geometry is built once for the scenario, not once per episode;
     # an episode whose options rewrite the world builds its own.
-    (tmp_path / "world.yaml").write_text(
-        "world:\n  name: pole\n  bounds: {min: [0, 0, 0], max: [40, 40, 20]}\n"
-        "  ground: {height: 0}\n  objects:\n"
-        "    - {name: pole, class: generic, cylinder: {radius: 0.5, height: 20},"
-        " position: [18, 20, 10]}\n")
-    (tmp_path / "scenario.yaml").write_text(
-        "scenario:\n  name: pole\n  world: world.yaml\n"
-        "  mission: {type: goto, start: [10, 20, 5], goal: [30, 30, 5]}\n"
-        "  planner: {type: straight}\n  sim: {max_time: 0.02}\n")
+    scenario = pole_scenario(tmp_path, "  sim: {max_time: 0.02}\n")
     built = uavsim._core._clearance_geometries_built
-    env = uavsim.gym.GotoEnv(str(tmp_path / "scenario.yaml"))
-    vector = uavsim.gym.GotoVectorEnv(num_envs=2, scenario=str(tmp_path / "scenario.yaml"))
+    env = uavsim.gym.GotoEnv(scenario)
+    vector = uavsim.gym.GotoVectorEnv(num_envs=2, scenario=scenario)
     env.reset(seed=0)
     vector.reset(seed=0)
     before = built()
