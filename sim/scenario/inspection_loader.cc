@@ -14,12 +14,11 @@ constexpr std::int64_t kMaxPixels = 100000;  // along one side of the image
 CameraParams readCamera(const MapReader& r) {
   CameraParams c;
   if (r.has("resolution")) {  // a pair of integers, each checked where it is written
-    const YamlValue v = r.value("resolution");
-    readNumbers(r.source(), v, 2, Bound::positive());
-    c.width_px =
-        static_cast<int>(readInteger(r.source(), {v.node[0], v.path + "[0]"}, 1, kMaxPixels));
-    c.height_px =
-        static_cast<int>(readInteger(r.source(), {v.node[1], v.path + "[1]"}, 1, kMaxPixels));
+    int* const sides[] = {&c.width_px, &c.height_px};
+    for (const auto& [i, side] : readElements(r.source(), r.value("resolution"), 2)) {
+      readNumber(r.source(), side, Bound::positive());
+      *sides[i] = static_cast<int>(readInteger(r.source(), side, 1, kMaxPixels));
+    }
   }
   c.hfov_deg = r.number("hfov_deg", c.hfov_deg, {0.0, 180.0, true, true, "a number in (0, 180)"});
   c.rate_hz = r.number("rate_hz", c.rate_hz, Bound::closed(0.001, 1000.0));
@@ -30,8 +29,9 @@ CameraParams readCamera(const MapReader& r) {
   c.rpy_deg = r.vec3("rpy_deg", c.rpy_deg);
   const MapReader g = r.map("gimbal");
   if (g.has("pitch_limits_deg")) {
-    const std::vector<double> limits =
-        readNumbers(r.source(), g.value("pitch_limits_deg"), 2, Bound::closed(-90.0, 90.0));
+    const std::vector<double> limits = readNumbers(
+        r.source(), g.value("pitch_limits_deg"),
+        {c.gimbal.pitch_limits_deg[0], c.gimbal.pitch_limits_deg[1]}, Bound::closed(-90.0, 90.0));
     if (limits[0] > limits[1]) {
       g.fail(g.value("pitch_limits_deg"), "expected [lowest, highest] pitch, lowest first");
     }

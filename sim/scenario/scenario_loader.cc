@@ -148,8 +148,9 @@ VehicleParams readVehicleFields(const MapReader& r, VehicleParams v) {
   v.km_Nm_per_radps2 = r.number("km", v.km_Nm_per_radps2, Bound::positive());
   if (r.has("motor_tau")) {
     const YamlValue tau = r.value("motor_tau");
-    if (tau.node.IsSequence()) {
-      const std::vector<double> t = readNumbers(r.source(), tau, 2, Bound::positive());
+    if (tau.node.IsSequence() || isSetIndexMap(tau)) {
+      const std::vector<double> t =
+          readNumbers(r.source(), tau, {v.motor_tau_up_s, v.motor_tau_down_s}, Bound::positive());
       v.motor_tau_up_s = t[0];
       v.motor_tau_down_s = t[1];
     } else {

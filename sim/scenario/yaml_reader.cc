@@ -418,8 +418,51 @@ std::string readString(const YamlSource& source, const YamlValue& v) {
   return s;
 }
 
+bool isSetIndexMap(const YamlValue& v) { return v.node.IsMap() && v.node.Mark().line < 0; }
+
+std::vector<std::pair<std::size_t, YamlValue>> readElements(const YamlSource& source,
+                                                            const YamlValue& v,
+                                                            std::size_t length) {
+  std::vector<std::pair<std::size_t, YamlValue>> out;
+  if (isSetIndexMap(v)) {
+    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+      const std::string part = it->first.Scalar();
+      const auto index = parseInt<std::size_t>(part);
+      if (!index || *index >= length) {
+        failAt(
+            source, v,
+            "has " + std::to_string(length) + " elements; '" + part + "' is not an index into it");
+      }
+      out.emplace_back(*index, YamlValue{it->second, v.path + "." + part});
+    }
+    return out;
+  }
+  if (!v.node.IsSequence() || v.node.size() != length) {
+    std::string got = describe(v.node);
+    if (v.node.IsSequence()) got = "a sequence of " + std::to_string(v.node.size());
+    failAt(source, v, "expected a sequence of " + std::to_string(length) + " numbers, got " + got);
+  }
+  for (std::size_t i = 0; i < length; ++i) {
+    out.emplace_back(i, YamlValue{v.node[i], v.path + "." + std::to_string(i)});
+  }
+  return out;
+}
+
+std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v,
+                                std::vector<double> fallback, const Bound& bound) {
+  for (const auto& [i, element] : readElements(source, v, fallback.size())) {
+    fallback[i] = readNumber(source, element, bound);
+  }
+  return fallback;
+}
+
 std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, std::size_t length,
                                 const Bound& bound) {
+  if (isSetIndexMap(v)) {
+    failAt(source, v,
+           "is not written in the file and has no default, so --set has no element of it to "
+           "replace: write the whole value in the file");
+  }
   if (!v.node.IsSequence() || (length > 0 && v.node.size() != length)) {
     const std::string shape = length > 0 ? "a sequence of " + std::to_string(length) + " numbers"
                                          : "a sequence of numbers";
@@ -626,23 +669,9 @@ Eigen::Vector3d MapReader::vec3(std::string_view key, const Eigen::Vector3d& fal
     note(key, keyRead("vec3", {fallback.x(), fallback.y(), fallback.z()}, bound));
   }
   if (!has(key)) return fallback;
-  const YamlValue v = value(key);
-  // `--set K.0=V` on a key the file leaves out builds a map of indices (applyOverrides): those
-  // elements replace the default's, as they would a written sequence's.
-  if (v.node.IsMap() && v.node.Mark().line < 0) {
-    Eigen::Vector3d out = fallback;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-      const std::string part = it->first.Scalar();
-      const auto index = parseInt<std::size_t>(part);
-      if (!index || *index >= 3) {
-        fail(v, "has 3 elements; '" + part + "' is not an index into it");
-      }
-      out[static_cast<Eigen::Index>(*index)] =
-          readNumber(source_, {it->second, v.path + "." + part}, bound);
-    }
-    return out;
-  }
-  return readVec3(source_, v, bound);
+  const std::vector<double> xs =
+      readNumbers(source_, value(key), {fallback.x(), fallback.y(), fallback.z()}, bound);
+  return {xs[0], xs[1], xs[2]};
 }
 
 Eigen::Vector3d MapReader::requiredVec3(std::string_view key, const Bound& bound) const {

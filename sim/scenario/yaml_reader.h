@@ -195,6 +195,15 @@ std::int64_t readInteger(const YamlSource& source, const YamlValue& v, std::int6
 std::string readString(const YamlSource& source, const YamlValue& v);
 std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, std::size_t length,
                                 const Bound& bound);
+// `--set K.i=V` on a key the file leaves out builds a map of indices (applyOverrides).
+bool isSetIndexMap(const YamlValue& v);
+// The elements of `v`, a sequence of `length`, each with its index; of such a map, only the
+// elements it gives, which replace the default's as they would a written sequence's.
+std::vector<std::pair<std::size_t, YamlValue>> readElements(const YamlSource& source,
+                                                            const YamlValue& v, std::size_t length);
+// A sequence of fallback.size() numbers, or the fallback with the elements such a map gives.
+std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v,
+                                std::vector<double> fallback, const Bound& bound);
 Eigen::Vector3d readVec3(const YamlSource& source, const YamlValue& v, const Bound& bound);
 
 }  // namespace uavsim::sim

@@ -569,6 +569,32 @@ TEST_F(ScenarioLoaderTest, SetReachesAnElementOfASequenceTheFileLeavesOut) {
                     HasSubstr("has 3 elements; '3' is not an index into it")));
 }
 
+// Pairs too (the camera's resolution and pitch limits, the motor's two time constants); and a
+// pair without a default has no element to replace, which the error says.
+TEST_F(ScenarioLoaderTest, SetReachesAnElementOfAPairTheFileLeavesOut) {
+  const std::string f = dir_.write("s.yaml", kMinimal);
+  const Scenario defaults = loadScenario(f);
+  const Scenario s = loadScenario(f, {{"vehicle.payload.camera.resolution.1", "1080"},
+                                      {"vehicle.payload.camera.gimbal.pitch_limits_deg.0", "-60"},
+                                      {"vehicle.motor_tau.1", "0.05"}});
+  ASSERT_TRUE(s.camera.has_value());
+  EXPECT_EQ(s.camera->width_px, CameraParams{}.width_px);
+  EXPECT_EQ(s.camera->height_px, 1080);
+  EXPECT_EQ(s.camera->gimbal.pitch_limits_deg,
+            Eigen::Vector2d(-60, CameraParams{}.gimbal.pitch_limits_deg[1]));
+  EXPECT_EQ(s.vehicle.motor_tau_up_s, defaults.vehicle.motor_tau_up_s);
+  EXPECT_EQ(s.vehicle.motor_tau_down_s, 0.05);
+  EXPECT_THAT(errorOf(kMinimal, {{"vehicle.payload.camera.resolution.0", "10.5"}}),
+              StartsWith("--set vehicle.payload.camera.resolution.0=10.5: error: "
+                         "scenario.vehicle.payload.camera.resolution.0: expected an integer"));
+  EXPECT_THAT(errorOf(kMinimal, {{"vehicle.payload.camera.gimbal.pitch_limits_deg.2", "1"}}),
+              HasSubstr("has 2 elements; '2' is not an index into it"));
+  std::string without_goal = kMinimal;
+  without_goal.erase(without_goal.find("    goal:"));
+  EXPECT_THAT(errorOf(without_goal, {{"mission.goal.1", "3"}}),
+              HasSubstr("has no default, so --set has no element of it to replace"));
+}
+
 TEST_F(ScenarioLoaderTest, ADocumentReadsItsScalarsAndWritesFragmentsOfItsKeys) {
   const std::string f = dir_.write(
       "s.yaml", minimalWith("  controller: {position: {kp: [4.5, 4.5, 9]}}\n"
