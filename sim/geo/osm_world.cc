@@ -501,7 +501,10 @@ void Importer::resolveSelection() {
   }
   const double extent = region_xy_.sizes().maxCoeff();
   if (!(extent <= kMaxExtent_m) && !o_.load.allow_large) {
-    fail("the selection is " + num(extent / 1000.0, 1) + " km across; the local frame keeps " +
+    // A selection a good part of the globe across has points the local projection cannot reach.
+    const std::string across =
+        std::isfinite(extent) ? num(extent / 1000.0, 1) + " km across" : "beyond the local frame";
+    fail("the selection is " + across + "; the local frame keeps " +
          "distances exact to 5e-4 within " + num(kMaxExtent_m / 1000.0, 0) +
          " km (docs/osm.md, \"Limits\"; --allow-large lifts this)");
   }

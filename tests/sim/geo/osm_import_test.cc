@@ -373,6 +373,11 @@ TEST(OsmImportHostile, EachBadInputNamesItsElement) {
   e = errorOf([&] { importOsmWorld(pole, readOsm(pole), at_pole, nullptr); });
   EXPECT_NE(e.find("tower node 9 lies at latitude 89.98"), std::string::npos) << e;
   EXPECT_NE(e.find("pole"), std::string::npos) << e;
+  // A box half the globe across, whose corners the local frame cannot reach: said so, with no
+  // "inf km".
+  const std::string square = writeOsm(dir, "square.osm", kSquare);
+  e = errorOf([&] { importBox(square, {0.0, 0.0, 80.0, 170.0}); });
+  EXPECT_NE(e.find("the selection is beyond the local frame"), std::string::npos) << e;
   // A truncated .pbf: the last element read is named.
   const fs::path cut = dir / "cut.osm.pbf";
   {
