@@ -5,6 +5,7 @@
 
 #include "apps/command_support.h"
 #include "sim/batch/batch_folder.h"
+#include "sim/flight/flight.h"
 #include "sim/mission/mission_geometry.h"
 #include "sim/mission/mission_planner.h"
 #include "sim/report/output_files.h"
@@ -31,6 +32,11 @@ int planCommand(const PlanOptions& o) {
     std::cout << " (sortie " << scenario.mission.sortie << " of " << sorties.sorties.size() << ")";
   }
   std::cout << "\n";
+  // Why, where the status alone does not say it (a path the exact geometry refused, a budget).
+  if (!plan.found() &&
+      (!plan.collision_detail.empty() || plan.status == planning::PlannerStatus::kSearchLimit)) {
+    std::cout << "  " << sim::noPathDetail(scenario, plan) << "\n";
+  }
   for (std::size_t k = 0; k < sorties.sorties.size() && !scenario.mission.stretch.empty(); ++k) {
     const sim::Sortie& s = sorties.sorties[k];
     std::cout << "sortie " << k + 1 << ": take-off point " << s.takeoff + 1 << " ["

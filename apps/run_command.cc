@@ -111,6 +111,10 @@ int runCommand(const RunOptions& o) {
                                : std::string("failure: ") + sim::failureName(result.failure))
             << " after " << result.sim_time_s << " s simulated (real-time factor "
             << static_cast<long long>(result.real_time_factor) << ")\n";
+  // Why, as the report says it: a no_path's reason is otherwise in report.html only.
+  if (!result.success && !result.failure_detail.empty()) {
+    std::cout << "  " << result.failure_detail << "\n";
+  }
   for (const auto& [name, contents] : files) std::cout << "wrote " << (dir / name).string() << "\n";
   return 0;
 }

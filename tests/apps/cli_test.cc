@@ -445,6 +445,11 @@ TEST_F(CliTest, PlanWritesPlanJsonAndANoPathIsStillExitZero) {
   const auto summary = nlohmann::json::parse(slurp(dir_.path() / "f" / "summary.json"));
   EXPECT_EQ(summary["failure"], "no_path");
   EXPECT_EQ(summary["success"], false);
+  // The reason on the line below the failure, as the report gives it.
+  EXPECT_NE(o.out.find("failure: no_path after 0 s simulated (real-time factor 0)\n"
+                       "  the planner found no path (no_path)\n"),
+            std::string::npos)
+      << o.out;
   EXPECT_GT(summary["planning"]["nodes_expanded"].get<int>(), 0);
   EXPECT_TRUE(summary["planning"]["path_length_m"].is_null());
   for (const char* key : {"sim_time_s", "wall_time_s", "real_time_factor", "energy_wh",
