@@ -21,6 +21,7 @@
 #include "sim/sampling/sampling_planner.h"
 #include "sim/scenario/input_limits.h"
 #include "sim/scenario/load_error.h"
+#include "sim/scenario/patrol_laps.h"
 
 namespace uavsim::sim {
 namespace {
@@ -514,6 +515,7 @@ MissionPlan planRoute(const Scenario& s, const WorldModel& world, const Planning
         if (!lap(k)) return out;
       }
     } else {
+      laps = patrolLapsToPlan(m, s.trajectory, s.sim.max_time_s);
       for (int k = 2; k <= laps; ++k) {
         if (!lap(k)) return out;
       }

@@ -190,8 +190,9 @@ constexpr KeySpec kMission[] = {
      "waypoints and patrol (required there): the points flown in order from `start`, each leg "
      "planned around obstacles (docs/planning.md, \"Waypoints and patrols\")"},
     {"repeat", T::kIntegerOrUntilReserve, "", "1", "[1, 10000]",
-     "patrol: the laps of the waypoints, or until_reserve: laps until the charge falls to "
-     "`return_home_pct`; then back to `start`",
+     "patrol: the laps of the waypoints (those that can begin within `sim.max_time` are "
+     "planned: docs/planning.md, \"Waypoints and patrols\"), or until_reserve: laps until the "
+     "charge falls to `return_home_pct`; then back to `start`",
      false, "type=patrol"},
     {"return_home_pct", T::kNumber, "%", "none (until_reserve: 30)", "(0, 100)",
      "with a battery: at this charge the rest of the mission is abandoned and the vehicle flies "

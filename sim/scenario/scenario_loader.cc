@@ -19,6 +19,7 @@
 #include "sim/scenario/line_stretch.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
+#include "sim/scenario/patrol_laps.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/yaml_reader.h"
 #include "sim/sensors/range_sensor.h"
@@ -1162,6 +1163,22 @@ void checkFlightCost(const MapReader& s, const Scenario& sc) {
                  " beams cast in one flight (about 1.7 us each), above the limit of " +
                  formatCount(static_cast<double>(InputLimits::kMaxRangeBeamsPerFlight)) +
                  "; use fewer beams, a lower rate or a shorter flight (--allow-large lifts this)");
+    }
+  }
+  // A patrol's legs, each planned, kept in the reference and (flown through) joined: those of the
+  // laps that can begin within the flight.
+  const Mission& m = sc.mission;
+  if (m.type == MissionType::kPatrol && !m.until_reserve) {
+    const double legs = static_cast<double>(m.waypoints.size()) *
+                            patrolLapsToPlan(m, sc.trajectory, sim.max_time_s) +
+                        1.0;
+    if (legs > static_cast<double>(InputLimits::kMaxRouteLegs)) {
+      failAt(s.source(), deepest(s.value("mission"), {"repeat"}),
+             "waypoints x the laps that can begin within sim.max_time is " + formatCount(legs) +
+                 " legs, above the limit of " +
+                 formatCount(static_cast<double>(InputLimits::kMaxRouteLegs)) +
+                 "; use fewer laps or waypoints farther apart, or a shorter flight (--allow-large "
+                 "lifts this)");
     }
   }
   const double obstacle_steps = static_cast<double>(sc.disturbances.dynamic_obstacles.size()) *

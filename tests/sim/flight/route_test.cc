@@ -13,6 +13,7 @@
 #include "sim/mission/mission_geometry.h"
 #include "sim/mission/mission_planner.h"
 #include "sim/scenario/load_error.h"
+#include "sim/scenario/patrol_laps.h"
 #include "sim/scenario/scenario.h"
 #include "tests/sim/temp_files.h"
 
@@ -271,6 +272,51 @@ TEST(Patrol, RepeatFliesTheLapsThenHome) {
   EXPECT_EQ(r.route->legs[4].waypoint, std::optional<std::size_t>(1));
 }
 
+// A lap after the first lasts at least its chords less the tolerances at top speed, plus its
+// dwells: two waypoints 30 m apart (tolerance 0.5 m) at 3 m/s and a 1 s dwell each make
+// 2 x (29 / 3 + 1) s; a 30 s flight and a top-speed stop of 3/2 + 2/5 s reach into lap
+// 2 + floor(31.9 / 21.33) = 3, and one lap more is planned.
+TEST(Patrol, TheLapsPlannedAreThoseThatCanBeginWithinTheFlight) {
+  Mission m;
+  m.type = MissionType::kPatrol;
+  m.repeat = 10000;
+  m.waypoints = {{{0, 0, 5}, std::nullopt, std::nullopt, 1.0, 0.5},
+                 {{30, 0, 5}, std::nullopt, std::nullopt, 1.0, 0.5}};
+  const TrajectoryParams t;  // 3 m/s, 2 m/s^2, 5 m/s^3
+  EXPECT_EQ(patrolLapsToPlan(m, t, 30.0), 4);
+  EXPECT_EQ(patrolLapsToPlan(m, t, 15.0), 3);  // 2 + floor(16.9 / 21.33) + 1
+  m.repeat = 2;
+  EXPECT_EQ(patrolLapsToPlan(m, t, 30.0), 2);
+  // Waypoints within each other's tolerance and no dwell: a lap can take no time; every lap.
+  m.repeat = 50;
+  m.waypoints = {{{0, 0, 5}, std::nullopt, std::nullopt, 0.0, 0.5},
+                 {{0.5, 0, 5}, std::nullopt, std::nullopt, 0.0, 0.5}};
+  EXPECT_EQ(patrolLapsToPlan(m, t, 30.0), 50);
+}
+
+// The laps past the time limit change nothing flown: the reference of 12 laps in a minute is,
+// over that minute, the one of all 12 planned in a longer flight, to the bit.
+TEST(Patrol, LapsPastTheTimeLimitAreNotPlannedAndWhatIsFlownIsTheSame) {
+  const auto plan = [](const std::string& max_time) {
+    const CompiledMission m =
+        compileMission(kScenarios + "patrol_walled_yard.yaml",
+                       {{"mission.repeat", "12"}, {"sim.max_time", max_time}});
+    return std::make_pair(m.scenario, planMission(m.scenario, *m.world));
+  };
+  const auto [whole_s, whole] = plan("3000");
+  const auto [short_s, cut] = plan("60");
+  ASSERT_TRUE(whole.found());
+  ASSERT_TRUE(cut.found());
+  const int laps = patrolLapsToPlan(short_s.mission, short_s.trajectory, 60.0);
+  EXPECT_LT(laps, 12);
+  EXPECT_EQ(whole.legs.size(), 12u * 3u + 1u);
+  EXPECT_EQ(cut.legs.size(), static_cast<std::size_t>(laps) * 3u + 1u);
+  EXPECT_GT(cut.legs[static_cast<std::size_t>(laps - 1) * 3u].arrival_s, 60.0);
+  for (double t_s = 0.0; t_s <= 60.0; t_s += 0.01) {
+    ASSERT_EQ(whole.trajectory().sample(t_s).p_W, cut.trajectory().sample(t_s).p_W) << t_s;
+  }
+}
+
 TEST(ReturnHome, AGotoTurnsHomeAtTheGivenCharge) {
   // A long goto with a small pack: at 95 % the vehicle turns back to the start.
   const CompiledMission m =
@@ -381,6 +427,13 @@ TEST_F(RouteErrors, BadWaypointsAreRefusedWithFileLineAndKey) {
   EXPECT_THAT(errorOf("    type: patrol\n    start: [5, 5, 2]\n    repeat: 0\n"
                       "    waypoints:\n      - {p: [30, 30, 2]}\n"),
               HasSubstr("mission.repeat"));
+  // Laps that take no time (every waypoint at one point) cannot be bounded by the flight's: 11
+  // waypoints x 10,000 laps is more legs than a reference holds, refused before any is planned.
+  std::string still = "    type: patrol\n    start: [5, 5, 2]\n    repeat: 10000\n    waypoints:\n";
+  for (int k = 0; k < 11; ++k) still += "      - {p: [30, 30, 2]}\n";
+  EXPECT_THAT(errorOf(still),
+              HasSubstr("s.yaml:7:13: error: scenario.mission.repeat: waypoints x "
+                        "the laps that can begin within sim.max_time is 110001 legs"));
 }
 
 TEST_F(RouteErrors, UntilReserveAndReturnHomeNeedABattery) {
