@@ -632,13 +632,23 @@ MissionPlan planMission(const Scenario& s, const WorldModel& world) {
   MissionPlan plan = planOnMap(s, map, start);
   // Every planner checks a model of the world (a grid, sampled motions): what is flown is
   // checked against the exact geometry once more (the grid's, from the same objects).
-  if (plan.found() && s.planner.type != PlannerType::kStraight) {
-    plan.collision_detail =
-        referenceContact(plan.trajectory(), world.knownClearance(), s.vehicle.collision_radius_m);
-    if (!plan.collision_detail.empty()) {
-      plan.status = planning::PlannerStatus::kNoPath;
-      plan.reference = std::monostate{};
-    }
+  const auto contact = [&](MissionPlan& p) {
+    if (!p.found() || s.planner.type == PlannerType::kStraight) return false;
+    p.collision_detail =
+        referenceContact(p.trajectory(), world.knownClearance(), s.vehicle.collision_radius_m);
+    return !p.collision_detail.empty();
+  };
+  const bool joins_pieces =
+      !s.mission.stretch.empty() || s.mission.type == MissionType::kInspectTower;
+  if (contact(plan) && joins_pieces) {
+    // The joins of a pass's pieces through the cells the grid checked, then.
+    start.keep_escape_cells = true;
+    MissionPlan through_cells = planOnMap(s, map, start);
+    if (!contact(through_cells)) return through_cells;
+  }
+  if (!plan.collision_detail.empty()) {
+    plan.status = planning::PlannerStatus::kNoPath;
+    plan.reference = std::monostate{};
   }
   return plan;
 }
@@ -718,8 +728,16 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
                                      : planning::shortcutPath(*map.bricks, r.path);
           // Fly from the exact start to the exact goal through the shortcut's interior corners.
           path_W = planning::cellCenters_W(*plan.grid, shortcut);
-          path_W.front() = from_W;
-          path_W.back() = to_W;
+          if (start.keep_escape_cells && search_from_W != search_W) {
+            path_W.insert(path_W.begin(), from_W);
+          } else {
+            path_W.front() = from_W;
+          }
+          if (start.keep_escape_cells && search_to_W != to_W) {
+            path_W.push_back(to_W);
+          } else {
+            path_W.back() = to_W;
+          }
           if (path_W.size() == 1) path_W.push_back(to_W);
         } else {
           path_W = r.path_W;

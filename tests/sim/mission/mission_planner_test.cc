@@ -9,6 +9,7 @@
 #include "planning/astar.h"
 #include "planning/planner_factory.h"
 #include "sim/base/random_streams.h"
+#include "sim/mission/mission_geometry.h"
 #include "sim/mission/world_grid.h"
 
 namespace uavsim::sim {
@@ -174,6 +175,19 @@ TEST(MissionPlanner, EndsOutsideTheGridAreStatuses) {
   s.planner.type = PlannerType::kApf;
   s.mission.start_W = {-1, 0, 3};
   EXPECT_EQ(planMission(s).status, planning::PlannerStatus::kStartOutside);
+}
+
+// The shipped tower inspection at the default 1 m cells: the pass's pieces stop short of the
+// conductors attached to the tower, and the join round each leaves a piece from a cell the grid
+// cleared nearer than the piece's own; flown straight from the piece's end it passed 0.25 m under
+// a conductor (the plan was refused), so the join keeps that cell's centre.
+TEST(MissionPlanner, ATowersPassIsJoinedRoundItsConductorsOnACoarseGrid) {
+  const CompiledMission m =
+      compileMission(std::string(UAVSIM_SOURCE_DIR) + "/scenarios/tower_inspection.yaml",
+                     {{"planner.resolution", "1.0"}});
+  const MissionPlan plan = planMission(m.scenario, *m.world);
+  EXPECT_TRUE(plan.found()) << plan.collision_detail;
+  EXPECT_TRUE(plan.collision_detail.empty()) << plan.collision_detail;
 }
 
 }  // namespace
