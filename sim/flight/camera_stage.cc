@@ -183,6 +183,44 @@ bool CameraStage::aimAtConductors(const Eigen::Vector3d& c_W) {
   return true;
 }
 
+void CameraStage::aimAtNearestUnseen(const Eigen::Vector3d& c_W) {
+  // After the frame, so that what it saw is left out. Of the samples no frame has seen, the
+  // nearest one this position could resolve (in range, its incidence and its GSD from here within
+  // the criteria, inside the gimbal's pitch limits; occlusion is left to the frames): aiming at
+  // one it cannot (a member's top seen edge-on from its own height, the tower's far side) would
+  // spend the frames on nothing. Without one, the nearest unseen (the nearest when all were seen).
+  const double cos_max_incidence = std::cos(criteria_.max_incidence_deg * kDegToRad);
+  const double sin_pitch_lo = std::sin(camera_.gimbal.pitch_limits_deg.x() * kDegToRad);
+  const double sin_pitch_hi = std::sin(camera_.gimbal.pitch_limits_deg.y() * kDegToRad);
+  const double max_gsd_m = 1e-3 * criteria_.gsd_mm, focal_px = camera_.focal_px();
+  double nearest_unseen2 = std::numeric_limits<double>::infinity();
+  double nearest_resolvable2 = nearest_unseen2;
+  for (std::size_t i = 0; i < samples_.samples.size(); ++i) {
+    if (std::isfinite(best_gsd_m_[i])) continue;
+    const SurfacePoint& point = samples_.samples[i].point;
+    const Eigen::Vector3d to = point.p_W - c_W;
+    const double range2 = to.squaredNorm();
+    if (range2 < nearest_unseen2) {
+      nearest_unseen2 = range2;
+      if (!std::isfinite(nearest_resolvable2)) aim_W_ = point.p_W;
+    }
+    if (range2 >= nearest_resolvable2 || range2 > max_range_m_ * max_range_m_ || range2 < 1e-12) {
+      continue;
+    }
+    const double range_m = std::sqrt(range2);
+    const double along = to.dot(point.dir_W) / range_m;  // face: cos incidence; wire: along axis
+    const double cos_incidence =
+        point.wire_radius_m > 0.0 ? std::sqrt(std::max(0.0, 1.0 - along * along)) : std::abs(along);
+    const double sin_pitch = -to.z() / range_m;
+    if (cos_incidence < cos_max_incidence || range_m > max_gsd_m * focal_px * cos_incidence ||
+        sin_pitch < sin_pitch_lo || sin_pitch > sin_pitch_hi) {
+      continue;
+    }
+    nearest_resolvable2 = range2;
+    aim_W_ = point.p_W;
+  }
+}
+
 void CameraStage::update(const FlightModel& /*model*/, FlightData& d) {
   if (camera_.mount == CameraMount::kGimbal) slew(d, dt_s_);
   if (clock_.due(d.n)) takeFrame(d);
@@ -271,17 +309,7 @@ void CameraStage::takeFrame(const FlightData& d) {
   }
   if (!samples_.samples.empty()) has_aim_ = true;
   if (pointing_ == GimbalPointing::kConductors) aimAtConductors(c_W);
-  if (pointing_ == GimbalPointing::kNearestUnseen) {
-    // After the frame, so that what it saw is left out (the nearest sample when all were seen).
-    double nearest_unseen2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < samples_.samples.size(); ++i) {
-      const double range2 = (samples_.samples[i].point.p_W - c_W).squaredNorm();
-      if (range2 < nearest_unseen2 && !std::isfinite(best_gsd_m_[i])) {
-        nearest_unseen2 = range2;
-        aim_W_ = samples_.samples[i].point.p_W;
-      }
-    }
-  }
+  if (pointing_ == GimbalPointing::kNearestUnseen) aimAtNearestUnseen(c_W);
   if (blurred) ++blurred_frames_;
   ++frames_;
 }

@@ -16,6 +16,7 @@
 #include "planning/planner_factory.h"
 #include "sim/base/random_streams.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/mission/tower_pattern.h"
 #include "sim/mission/world_grid.h"
 #include "sim/sampling/exact_motion.h"
 #include "sim/sampling/sampling_planner.h"
@@ -92,10 +93,54 @@ planning::BsplineTrajectoryOptions referenceOptions(const Scenario& s, double in
   return o;
 }
 
+// Index ranges [begin, end) of a plan's path_W.
+using PathRuns = std::vector<std::pair<std::size_t, std::size_t>>;
+
+// The control points of the reference through path_W whose `runs` (inspect_tower's pieces: points
+// about a metre apart along a curve of continuous curvature) are the curve's own control points,
+// each run from rest to rest, and whose legs between them are smoothed as any path is. The corner
+// smoother would round each of a run's points on its own, within 0.45 of a metre, and the
+// curvature it leaves rises and falls at every point: the reference would crawl round the whole
+// pattern (inspect_tower's turns at 0.93 m/s where 2 were asked).
+std::vector<Eigen::Vector3d> runControlPoints(const Scenario& s,
+                                              const planning::DistanceField& clearance,
+                                              const planning::BsplineTrajectoryOptions& options,
+                                              bool may_blend_initial_yaw, const MissionPlan& plan,
+                                              const PathRuns& runs) {
+  const std::vector<Eigen::Vector3d>& path_W = plan.path_W;
+  std::vector<Eigen::Vector3d> points;
+  // A clamped sequence after another: both are at rest on the same point, kept three times once.
+  const auto append = [&](const std::vector<Eigen::Vector3d>& clamped) {
+    points.insert(points.end(), clamped.begin() + (points.empty() ? 0 : 3), clamped.end());
+  };
+  const auto leg = [&](std::size_t from, std::size_t to) {  // path_W[from..to], to included
+    const std::vector<Eigen::Vector3d> polyline(path_W.begin() + static_cast<std::ptrdiff_t>(from),
+                                                path_W.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+    if (polylineLength(polyline) < 1e-9) return;
+    planning::PathSmootherOptions smoother;
+    if (!s.mission.stretch.empty()) smoother.max_rounded_turn_rad = kMaxRoundedTurn_rad;
+    planning::BsplineTrajectoryOptions leg_options = options;
+    if (from > 0) leg_options.initial_yaw_rad.reset();  // a leg after a run starts at rest
+    append(planning::fastestSmoothing(polyline, clearance, leg_options, smoother,
+                                      from == 0 && may_blend_initial_yaw)
+               .path.curve.controlPoints());
+  };
+  std::size_t at = 0;
+  for (const auto& [begin, end] : runs) {
+    leg(at, begin);
+    append(pieceControlPoints({path_W.begin() + static_cast<std::ptrdiff_t>(begin),
+                               path_W.begin() + static_cast<std::ptrdiff_t>(end)},
+                              options.limits));
+    at = end - 1;
+  }
+  leg(at, path_W.size() - 1);
+  return points;
+}
+
 // The reference of a found plan, and the length it flies.
 void buildReference(const Scenario& s, const planning::DistanceField* clearance,
                     double initial_yaw_rad, bool may_blend_initial_yaw, double max_speed_mps,
-                    MissionPlan& plan) {
+                    MissionPlan& plan, const PathRuns& runs = {}) {
   const planning::SpeedLimits limits{max_speed_mps, s.trajectory.max_accel_mps2,
                                      s.trajectory.max_jerk_mps3};
   if (s.trajectory.smoothing == Smoothing::kNone) {
@@ -106,6 +151,16 @@ void buildReference(const Scenario& s, const planning::DistanceField* clearance,
   if (clearance == nullptr) {
     const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
         planning::UniformCubicBspline::clamped(plan.path_W),
+        referenceOptions(s, initial_yaw_rad, max_speed_mps));
+    plan.smoothed_W = sampleCurve(reference.curve());
+    plan.path_length_m = reference.length_m();
+    return;
+  }
+  if (!runs.empty()) {
+    const auto& reference = plan.reference.emplace<planning::BsplineTrajectory>(
+        planning::UniformCubicBspline(
+            runControlPoints(s, *clearance, referenceOptions(s, initial_yaw_rad, max_speed_mps),
+                             may_blend_initial_yaw, plan, runs)),
         referenceOptions(s, initial_yaw_rad, max_speed_mps));
     plan.smoothed_W = sampleCurve(reference.curve());
     plan.path_length_m = reference.length_m();
@@ -737,6 +792,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   plan.first_solution_ms = r.first_solution_ms;
   if (!plan.found()) return plan;
   plan.grid_path_W = sampling || gridded ? std::move(r.path_W) : std::vector<Eigen::Vector3d>{};
+  PathRuns runs;  // inspect_tower's pieces in path_W
   if (pass) {
     // The pass from pass_from on: the rest of its piece, then each later piece, the planner
     // flying round what lies between two; a sortie then flies back to where it took off.
@@ -762,7 +818,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
       return true;
     };
     bool started = false;
-    const std::vector<std::pair<std::size_t, std::size_t>> whole{{0, track_W.size()}};
+    const PathRuns whole{{0, track_W.size()}};
     for (const auto& [begin, end] :
          s.mission.track_pieces.empty() ? whole : s.mission.track_pieces) {
       if (end <= start.pass_from) continue;
@@ -772,7 +828,9 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
       const auto piece_begin = track_W.begin() + static_cast<std::ptrdiff_t>(first);
       const auto piece_end = track_W.begin() + static_cast<std::ptrdiff_t>(end);
       if (s.mission.stretch.empty()) {
+        if (piece_end - piece_begin >= 2) runs.emplace_back(plan.path_W.size() - 1, 0);
         plan.path_W.insert(plan.path_W.end(), piece_begin + 1, piece_end);
+        if (piece_end - piece_begin >= 2) runs.back().second = plan.path_W.size();
       } else {
         const std::vector<Eigen::Vector3d> piece = simplifyPass(piece_begin, piece_end);
         plan.path_W.insert(plan.path_W.end(), piece.begin() + 1, piece.end());
@@ -784,7 +842,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
                  std::min({s.trajectory.max_speed_mps,
                            start.max_speed_mps.value_or(s.trajectory.max_speed_mps),
                            s.mission.pattern_speed_mps.value_or(s.trajectory.max_speed_mps)}),
-                 plan);
+                 plan, runs);
   return plan;
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <variant>
 
+#include "planning/bspline.h"
+#include "planning/bspline_trajectory.h"
 #include "sim/mission/pass_pieces.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/sortie_plan.h"
@@ -77,65 +79,70 @@ Eigen::AlignedBox2d sectionBox_Y(const std::vector<Eigen::Vector3d>& triangles_W
   return box;
 }
 
-// The closed curve `offset_m` outside `box` (straight sides, quarter circles at the corners),
-// counter-clockwise, as points at most step_m apart beginning nearest the azimuth `from_rad`
-// about the box's centre and ending where they began.
-std::vector<Eigen::Vector2d> roundedOrbit(const Eigen::AlignedBox2d& box, double offset_m,
-                                          double from_rad, double step_m) {
-  const Eigen::Vector2d size = box.sizes();
-  const double perimeter_m = 2.0 * (size.x() + size.y()) + 2.0 * std::numbers::pi * offset_m;
-  const int n = std::max(8, static_cast<int>(std::ceil(perimeter_m / step_m)));
-  // Arc length s from the middle of the right side (+x), counter-clockwise.
-  const auto at = [&](double s) -> Eigen::Vector2d {
-    const Eigen::Vector2d lo = box.min(), hi = box.max();
-    const double arc = 0.5 * std::numbers::pi * offset_m;
-    const double pieces[8] = {0.5 * size.y(), arc, size.x(), arc, size.y(), arc, size.x(), arc};
-    s = std::fmod(s, perimeter_m);
-    const double cy = 0.5 * (lo.y() + hi.y());
-    // Side or corner index and the distance into it.
-    int k = 0;
-    while (k < 7 && s > pieces[k]) s -= pieces[k++];
-    const auto corner = [&](const Eigen::Vector2d& c, double start_rad) {
-      const double a = start_rad + s / std::max(offset_m, 1e-9);
-      return Eigen::Vector2d(c + offset_m * Eigen::Vector2d(std::cos(a), std::sin(a)));
-    };
-    switch (k) {
-      case 0:
-        return {hi.x() + offset_m, cy + s};
-      case 1:
-        return corner({hi.x(), hi.y()}, 0.0);
-      case 2:
-        return {hi.x() - s, hi.y() + offset_m};
-      case 3:
-        return corner({lo.x(), hi.y()}, 0.5 * std::numbers::pi);
-      case 4:
-        return {lo.x() - offset_m, hi.y() - s};
-      case 5:
-        return corner({lo.x(), lo.y()}, std::numbers::pi);
-      case 6:
-        return {lo.x() + s, lo.y() - offset_m};
-      default:
-        break;
-    }
-    if (s <= pieces[7]) return corner({hi.x(), lo.y()}, 1.5 * std::numbers::pi);
-    return {hi.x() + offset_m, lo.y() + (s - pieces[7])};  // back up the right side
+// The closed curve `offset_m` outside `box` (straight sides, quarter circles at the corners): its
+// length, and its point at arc length s counter-clockwise from the middle of the right side (+x).
+double orbitLength_m(const Eigen::AlignedBox2d& box, double offset_m) {
+  return 2.0 * box.sizes().sum() + 2.0 * std::numbers::pi * offset_m;
+}
+
+Eigen::Vector2d orbitPoint(const Eigen::AlignedBox2d& box, double offset_m, double s) {
+  const Eigen::Vector2d size = box.sizes(), lo = box.min(), hi = box.max();
+  const double arc = 0.5 * std::numbers::pi * offset_m;
+  const double pieces[8] = {0.5 * size.y(), arc, size.x(), arc, size.y(), arc, size.x(), arc};
+  s = std::fmod(s, orbitLength_m(box, offset_m));
+  if (s < 0.0) s += orbitLength_m(box, offset_m);
+  const double cy = 0.5 * (lo.y() + hi.y());
+  // Side or corner index and the distance into it.
+  int k = 0;
+  while (k < 7 && s > pieces[k]) s -= pieces[k++];
+  const auto corner = [&](const Eigen::Vector2d& c, double start_rad) {
+    const double a = start_rad + s / std::max(offset_m, 1e-9);
+    return Eigen::Vector2d(c + offset_m * Eigen::Vector2d(std::cos(a), std::sin(a)));
   };
-  const Eigen::Vector2d centre = box.center();
-  int first = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d d = at(perimeter_m * i / n) - centre;
-    const double off =
-        std::abs(std::remainder(std::atan2(d.y(), d.x()) - from_rad, 2.0 * std::numbers::pi));
-    if (off < best) {
-      best = off;
-      first = i;
-    }
+  switch (k) {
+    case 0:
+      return {hi.x() + offset_m, cy + s};
+    case 1:
+      return corner({hi.x(), hi.y()}, 0.0);
+    case 2:
+      return {hi.x() - s, hi.y() + offset_m};
+    case 3:
+      return corner({lo.x(), hi.y()}, 0.5 * std::numbers::pi);
+    case 4:
+      return {lo.x() - offset_m, hi.y() - s};
+    case 5:
+      return corner({lo.x(), lo.y()}, std::numbers::pi);
+    case 6:
+      return {lo.x() + s, lo.y() - offset_m};
+    default:
+      break;
   }
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(static_cast<std::size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) out.push_back(at(perimeter_m * (first + i) / n));
-  return out;
+  if (s <= pieces[7]) return corner({hi.x(), lo.y()}, 1.5 * std::numbers::pi);
+  return {hi.x() + offset_m, lo.y() + (s - pieces[7])};  // back up the right side
+}
+
+// The arc length of the orbit's point at azimuth `from_rad` about the box's centre (the azimuth
+// rises monotonically along the convex curve, from 0 at s = 0): bisected.
+double orbitArcAt(const Eigen::AlignedBox2d& box, double offset_m, double from_rad) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double goal = from_rad - two_pi * std::floor(from_rad / two_pi);
+  const Eigen::Vector2d centre = box.center();
+  double lo = 0.0, hi = orbitLength_m(box, offset_m);
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const Eigen::Vector2d d = orbitPoint(box, offset_m, mid) - centre;
+    double az = std::atan2(d.y(), d.x());
+    if (az < 0.0) az += two_pi;
+    (az < goal ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The box from a to b at w in [0, 1], eased (3 w^2 - 2 w^3) so that the orbit's radius changes
+// with a continuous slope.
+Eigen::AlignedBox2d blend(const Eigen::AlignedBox2d& a, const Eigen::AlignedBox2d& b, double w) {
+  const double e = w * w * (3.0 - 2.0 * w);
+  return Eigen::AlignedBox2d(a.min() + e * (b.min() - a.min()), a.max() + e * (b.max() - a.max()));
 }
 
 // A tower's pattern is refused beyond these (levels x triangles is the cost of its sections).
@@ -181,36 +188,75 @@ TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
   const std::vector<Eigen::Vector3d> triangles_W = towerTriangles_W(tower);
   const Eigen::Vector3d start_Y = X_WY.inverse() * start_W;
   const double from_rad = std::atan2(start_Y.y(), start_Y.x());
-  constexpr double kStep_m = 1.0;
   // A level's section: the tower within half a spacing of it, and at least within the standoff
   // (so that nothing just above or below an orbit comes nearer than the standoff).
   const double band_m = std::max(0.5 * p.level_spacing_m, standoff_m);
   // A helix: each turn climbs from its level to the next one (the last turn is level), round
-  // the section of the heights it spans, so that no climb turns a corner the reference would
-  // crawl round.
+  // the section of the heights it spans. Where two turns meet, the orbit is round both sections
+  // (the union of their boxes), eased into each turn's own over kBlend of it, so that the curve
+  // and its curvature change gradually: the reference flies it at the pattern's speed, where a
+  // step between sections would be a corner crawled round.
   const std::vector<double>& z = p.levels_z_m;
+  std::vector<Eigen::AlignedBox2d> sections;
   for (std::size_t k = 0; k < z.size(); ++k) {
     const double z0 = z[k], z1 = k + 1 < z.size() ? z[k + 1] : z[k];
     Eigen::AlignedBox2d section = sectionBox_Y(triangles_W, X_WY, z0 - band_m, z1 + band_m);
     if (section.isEmpty()) section = Eigen::AlignedBox2d(Eigen::Vector2d::Zero());
-    const std::vector<Eigen::Vector2d> orbit = roundedOrbit(section, standoff_m, from_rad, kStep_m);
-    for (std::size_t i = 0; i < orbit.size(); ++i) {
-      if (k > 0 && i == 0) continue;  // where the previous turn ended
-      const double z_W = z0 + (z1 - z0) * static_cast<double>(i) / (orbit.size() - 1);
-      const Eigen::Vector3d p_W =
-          X_WY * Eigen::Vector3d(orbit[i].x(), orbit[i].y(), z_W - X_WY.translation().z());
-      if (!p.path_W.empty() && i == 1 && k > 0) {
-        // Onto a wider or narrower section: straight, in steps of at most kStep_m.
-        const Eigen::Vector3d from_W = p.path_W.back();
-        const int steps = static_cast<int>(std::ceil((p_W - from_W).norm() / kStep_m));
-        for (int j = 1; j < steps; ++j) p.path_W.push_back(from_W + (p_W - from_W) * j / steps);
-      }
-      p.path_W.push_back(p_W);
+    sections.push_back(section);
+  }
+  constexpr double kStep_m = 1.0;
+  constexpr double kBlend = 0.25;  // of a turn, at either end
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    const double z0 = z[k], z1 = k + 1 < z.size() ? z[k + 1] : z[k];
+    const Eigen::AlignedBox2d& own = sections[k];
+    const Eigen::AlignedBox2d from = k > 0 ? own.merged(sections[k - 1]) : own;
+    const Eigen::AlignedBox2d to = k + 1 < z.size() ? own.merged(sections[k + 1]) : own;
+    const double longest_m = orbitLength_m(from.merged(to), standoff_m);
+    const int n = std::max(8, static_cast<int>(std::ceil(longest_m / kStep_m)));
+    for (int i = k > 0 ? 1 : 0; i <= n; ++i) {  // i = 0: where the previous turn ended
+      const double w = static_cast<double>(i) / n;
+      const Eigen::AlignedBox2d box = w < kBlend         ? blend(from, own, w / kBlend)
+                                      : w > 1.0 - kBlend ? blend(own, to, (w - 1.0 + kBlend) / kBlend)
+                                                         : own;
+      const double s = orbitArcAt(box, standoff_m, from_rad) + w * orbitLength_m(box, standoff_m);
+      const Eigen::Vector2d q = orbitPoint(box, standoff_m, s);
+      const double z_W = z0 + (z1 - z0) * w;
+      p.path_W.push_back(X_WY * Eigen::Vector3d(q.x(), q.y(), z_W - X_WY.translation().z()));
     }
   }
   for (std::size_t i = 1; i < p.path_W.size(); ++i)
     p.length_m += (p.path_W[i] - p.path_W[i - 1]).norm();
   return p;
+}
+
+std::vector<Eigen::Vector3d> pieceControlPoints(const std::vector<Eigen::Vector3d>& piece_W,
+                                                const planning::SpeedLimits& limits) {
+  std::vector<Eigen::Vector3d> points = piece_W;
+  // Rest to max_speed: the jerk-limited ramp's distance, v^2 / (2 a) + v a / (2 j), and half as
+  // much again.
+  const double v = limits.max_speed_mps, a = limits.max_accel_mps2, j = limits.max_jerk_mps3;
+  const double run_up_m = 1.5 * (v * v / (2.0 * a) + v * a / (2.0 * j));
+  std::vector<double> s_m(points.size(), 0.0);
+  for (std::size_t i = 1; i < points.size(); ++i)
+    s_m[i] = s_m[i - 1] + (points[i] - points[i - 1]).norm();
+  const double length_m = points.empty() ? 0.0 : s_m.back();
+  const double chord_m = std::min(run_up_m, 0.5 * length_m);
+  // The points from the first to the first at least chord_m along, on their chord; the same at
+  // the end.
+  std::size_t k = 0;
+  while (k + 1 < points.size() && s_m[k] < chord_m) ++k;
+  for (std::size_t i = 1; i < k; ++i)
+    points[i] = points[0] + (points[k] - points[0]) * (static_cast<double>(i) / k);
+  std::size_t b = points.size() - 1;
+  while (b > k && length_m - s_m[b] < chord_m) --b;
+  const std::size_t last = points.size() - 1;
+  for (std::size_t i = b + 1; i < last; ++i)
+    points[i] = points[b] + (points[last] - points[b]) * (static_cast<double>(i - b) / (last - b));
+  if (!points.empty()) {
+    points.insert(points.begin(), 2, points.front());
+    points.insert(points.end(), 2, points.back());
+  }
+  return points;
 }
 
 void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
@@ -266,16 +312,39 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
   m.goal_W = m.start_W;
   m.returns = true;
 
-  // Time and energy, estimated as a sortie's: out, the pattern at its speed, back.
-  const double transit_m =
-      (m.track_W.front() - m.start_W).norm() + (m.track_W.back() - m.start_W).norm();
-  const double time_s =
-      transit_m / sc.trajectory.max_speed_mps + pattern.length_m / pattern.speed_mps;
+  // Time and energy, estimated as a sortie's: each clear piece as the reference flies it (the
+  // duration of its own curve, planning/bspline_trajectory.h: the speed its turns, climbs and
+  // stops allow), and the transits (out, between pieces, back) straight, each from rest to rest
+  // as they are flown (the planner's way round what lies between is longer).
+  planning::BsplineTrajectoryOptions flown;
+  flown.limits = {std::min(sc.trajectory.max_speed_mps, pattern.speed_mps),
+                  sc.trajectory.max_accel_mps2, sc.trajectory.max_jerk_mps3};
+  double pieces_s = 0.0, pieces_m = 0.0, transit_s = 0.0, transit_m = 0.0;
+  const auto transit = [&](const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) {
+    transit_m += (to_W - from_W).norm();
+    transit_s += planning::PolylineTrajectory({from_W, to_W}, flown.limits, 0.0).duration_s();
+  };
+  transit(m.start_W, m.track_W.front());
+  transit(m.track_W.back(), m.start_W);
+  for (std::size_t k = 0; k < m.track_pieces.size(); ++k) {
+    const auto [begin, end] = m.track_pieces[k];
+    const planning::BsplineTrajectory piece(
+        planning::UniformCubicBspline(pieceControlPoints(
+            {m.track_W.begin() + static_cast<std::ptrdiff_t>(begin),
+             m.track_W.begin() + static_cast<std::ptrdiff_t>(end)},
+            flown.limits)),
+        flown);
+    pieces_s += piece.duration_s();
+    pieces_m += piece.length_m();
+    if (k > 0) transit(m.track_W[begin - 1], m.track_W[begin]);
+  }
+  const double time_s = transit_s + pieces_s;
   if (time_s > sc.sim.max_time_s) {
     std::ostringstream msg;
     msg << "the pattern round tower '" << m.tower << "' (" << pattern.levels_z_m.size()
-        << " levels, " << pattern.length_m << " m at " << pattern.speed_mps << " m/s, and "
-        << transit_m << " m out and back) takes about " << time_s
+        << " levels, " << m.track_pieces.size() << " clear pieces of " << pieces_m
+        << " m flown in " << pieces_s << " s at most at " << flown.limits.max_speed_mps
+        << " m/s, and " << transit_m << " m out, between and back) takes about " << time_s
         << " s, more than sim.max_time = " << sc.sim.max_time_s
         << " s: raise sim.max_time, or the standoff (fewer, longer levels)";
     m.keys.tower.fail(msg.str());

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/world.h"
@@ -36,6 +37,16 @@ struct TowerPattern {
 TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
                               const CameraParams& camera, double max_speed_mps,
                               const Eigen::Vector3d& start_W, double min_z_m);
+
+// The control points of a curve flown from rest to rest through `piece_W` (points about a metre
+// apart along a curve of continuous curvature, as a pattern's clear pieces are): the points
+// themselves (their uniform cubic B-spline follows them within millimetres, its curvature
+// continuous), the ends three times, and the first and last stretch on the chord, long enough to
+// reach `limits.max_speed` from rest within the acceleration and jerk limits: the reference
+// (planning/bspline_trajectory.h) flies a curved stretch at one speed, which it could not reach
+// from rest on a curve. The chords lie inside the curve by at most their length^2 / (8 radius).
+std::vector<Eigen::Vector3d> pieceControlPoints(const std::vector<Eigen::Vector3d>& piece_W,
+                                                const planning::SpeedLimits& limits);
 
 // The inspect_tower mission's geometry (called by resolveMissionGeometry): the pattern for the
 // scenario's camera (the default camera without one), cut into the pieces clear of everything
