@@ -885,6 +885,28 @@ def inspection_line(ctx):
     return {"inspection-line": "\n".join(lines) + "\n"}
 
 
+TOWER_INSPECTIONS = [("scenarios/tower_inspection.yaml", "tower_a"),
+                     ("tests/sim/towers/lattice_yard_inspection.yaml", "mast")]
+
+
+@measurement(["inspection-tower"])
+def inspection_tower(ctx):
+    """docs/inspection.md: inspect_tower round the shipped lattice tower and round the test's
+    smaller, yawed one, one run each."""
+    runs = ctx.runs([(ROOT / path, f"inspection_tower_{k}", {})
+                     for k, (path, _) in enumerate(TOWER_INSPECTIONS)])
+    lines = ["One run each (`uavsim run FILE`); the tower's coverage at <= 3 mm:", "",
+             "| scenario | outcome | flown | tower coverage | GSD p50 / p95 | battery left |",
+             "|---|---|---|---|---|---|"]
+    for (path, tower), r in zip(TOWER_INSPECTIONS, runs):
+        t = target_coverage(r, tower)
+        outcome = "success" if r["success"] else f"failure: {r['failure']}"
+        lines.append(f"| `{path}` | {outcome} | {r['flight']['sim_time_s']:.1f} s | "
+                     f"{t['coverage']:.3f} | {t['gsd_mm_p50']:.2f} / {t['gsd_mm_p95']:.2f} mm | "
+                     f"{r['battery']['remaining_pct']:.1f} % |")
+    return {"inspection-tower": "\n".join(lines) + "\n"}
+
+
 @measurement(["inspection-gusts"])
 def inspection_gusts(ctx):
     """docs/inspection.md: the shipped line inspection with the default camera, a batch in calm

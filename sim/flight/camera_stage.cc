@@ -185,7 +185,7 @@ bool CameraStage::aimAtConductors(const Eigen::Vector3d& c_W) {
 
 void CameraStage::aimAtNearestUnseen(const Eigen::Vector3d& c_W) {
   // After the frame, so that what it saw is left out. Of the samples no frame has seen, the
-  // nearest one this position could resolve (in range, its incidence and its GSD from here within
+  // nearest one c_W could resolve (in range, its incidence and its GSD from here within
   // the criteria, inside the gimbal's pitch limits; occlusion is left to the frames): aiming at
   // one it cannot (a member's top seen edge-on from its own height, the tower's far side) would
   // spend the frames on nothing. Without one, the nearest unseen (the nearest when all were seen).
@@ -309,7 +309,10 @@ void CameraStage::takeFrame(const FlightData& d) {
   }
   if (!samples_.samples.empty()) has_aim_ = true;
   if (pointing_ == GimbalPointing::kConductors) aimAtConductors(c_W);
-  if (pointing_ == GimbalPointing::kNearestUnseen) aimAtNearestUnseen(c_W);
+  // From where the next frame will be taken: half a metre on, at 1 m/s and 2 Hz, is the
+  // difference between a member's top resolved and not.
+  if (pointing_ == GimbalPointing::kNearestUnseen)
+    aimAtNearestUnseen(c_W + d.x.v_W / camera_.rate_hz);
   if (blurred) ++blurred_frames_;
   ++frames_;
 }

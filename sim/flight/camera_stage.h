@@ -40,7 +40,8 @@ class CameraStage {
   // kConductors: aims at the next group of the conductors within reach of c_W; false (the aim
   // kept) when none is.
   bool aimAtConductors(const Eigen::Vector3d& c_W);
-  // kNearestUnseen: aims at the nearest sample no frame has seen that c_W could resolve.
+  // kNearestUnseen: aims at the nearest sample no frame has seen that a frame at c_W could
+  // resolve (docs/inspection.md).
   void aimAtNearestUnseen(const Eigen::Vector3d& c_W);
 
   const CameraParams camera_;

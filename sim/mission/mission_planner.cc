@@ -114,8 +114,9 @@ std::vector<Eigen::Vector3d> runControlPoints(const Scenario& s,
     points.insert(points.end(), clamped.begin() + (points.empty() ? 0 : 3), clamped.end());
   };
   const auto leg = [&](std::size_t from, std::size_t to) {  // path_W[from..to], to included
-    const std::vector<Eigen::Vector3d> polyline(path_W.begin() + static_cast<std::ptrdiff_t>(from),
-                                                path_W.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+    const std::vector<Eigen::Vector3d> polyline(
+        path_W.begin() + static_cast<std::ptrdiff_t>(from),
+        path_W.begin() + static_cast<std::ptrdiff_t>(to) + 1);
     if (polylineLength(polyline) < 1e-9) return;
     planning::PathSmootherOptions smoother;
     if (!s.mission.stretch.empty()) smoother.max_rounded_turn_rad = kMaxRoundedTurn_rad;
@@ -792,7 +793,7 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
   plan.first_solution_ms = r.first_solution_ms;
   if (!plan.found()) return plan;
   plan.grid_path_W = sampling || gridded ? std::move(r.path_W) : std::vector<Eigen::Vector3d>{};
-  PathRuns runs;  // inspect_tower's pieces in path_W
+  PathRuns runs;  // inspect_tower's clear pieces in path_W
   if (pass) {
     // The pass from pass_from on: the rest of its piece, then each later piece, the planner
     // flying round what lies between two; a sortie then flies back to where it took off.
@@ -828,9 +829,11 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
       const auto piece_begin = track_W.begin() + static_cast<std::ptrdiff_t>(first);
       const auto piece_end = track_W.begin() + static_cast<std::ptrdiff_t>(end);
       if (s.mission.stretch.empty()) {
-        if (piece_end - piece_begin >= 2) runs.emplace_back(plan.path_W.size() - 1, 0);
+        const bool run =
+            s.mission.type == MissionType::kInspectTower && piece_end - piece_begin >= 2;
+        if (run) runs.emplace_back(plan.path_W.size() - 1, 0);
         plan.path_W.insert(plan.path_W.end(), piece_begin + 1, piece_end);
-        if (piece_end - piece_begin >= 2) runs.back().second = plan.path_W.size();
+        if (run) runs.back().second = plan.path_W.size();
       } else {
         const std::vector<Eigen::Vector3d> piece = simplifyPass(piece_begin, piece_end);
         plan.path_W.insert(plan.path_W.end(), piece.begin() + 1, piece.end());

@@ -215,9 +215,10 @@ TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
     const int n = std::max(8, static_cast<int>(std::ceil(longest_m / kStep_m)));
     for (int i = k > 0 ? 1 : 0; i <= n; ++i) {  // i = 0: where the previous turn ended
       const double w = static_cast<double>(i) / n;
-      const Eigen::AlignedBox2d box = w < kBlend         ? blend(from, own, w / kBlend)
-                                      : w > 1.0 - kBlend ? blend(own, to, (w - 1.0 + kBlend) / kBlend)
-                                                         : own;
+      const Eigen::AlignedBox2d box = w < kBlend ? blend(from, own, w / kBlend)
+                                      : w > 1.0 - kBlend
+                                          ? blend(own, to, (w - 1.0 + kBlend) / kBlend)
+                                          : own;
       const double s = orbitArcAt(box, standoff_m, from_rad) + w * orbitLength_m(box, standoff_m);
       const Eigen::Vector2d q = orbitPoint(box, standoff_m, s);
       const double z_W = z0 + (z1 - z0) * w;
@@ -329,10 +330,10 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
   for (std::size_t k = 0; k < m.track_pieces.size(); ++k) {
     const auto [begin, end] = m.track_pieces[k];
     const planning::BsplineTrajectory piece(
-        planning::UniformCubicBspline(pieceControlPoints(
-            {m.track_W.begin() + static_cast<std::ptrdiff_t>(begin),
-             m.track_W.begin() + static_cast<std::ptrdiff_t>(end)},
-            flown.limits)),
+        planning::UniformCubicBspline(
+            pieceControlPoints({m.track_W.begin() + static_cast<std::ptrdiff_t>(begin),
+                                m.track_W.begin() + static_cast<std::ptrdiff_t>(end)},
+                               flown.limits)),
         flown);
     pieces_s += piece.duration_s();
     pieces_m += piece.length_m();
@@ -342,9 +343,9 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
   if (time_s > sc.sim.max_time_s) {
     std::ostringstream msg;
     msg << "the pattern round tower '" << m.tower << "' (" << pattern.levels_z_m.size()
-        << " levels, " << m.track_pieces.size() << " clear pieces of " << pieces_m
-        << " m flown in " << pieces_s << " s at most at " << flown.limits.max_speed_mps
-        << " m/s, and " << transit_m << " m out, between and back) takes about " << time_s
+        << " levels, " << m.track_pieces.size() << " clear pieces of " << pieces_m << " m flown in "
+        << pieces_s << " s at most at " << flown.limits.max_speed_mps << " m/s, and " << transit_m
+        << " m out, between and back) takes about " << time_s
         << " s, more than sim.max_time = " << sc.sim.max_time_s
         << " s: raise sim.max_time, or the standoff (fewer, longer levels)";
     m.keys.tower.fail(msg.str());

@@ -53,5 +53,26 @@ TEST(InspectTower, AWideCameraCoversItToo) {  // DJI's Zenmuse X4S: fewer, wider
       "{resolution: [5472, 3648], hfov_deg: 73.74, gimbal: {point_at: nearest_unseen}}"));
 }
 
+// The tests' own lattice (tests/sim/towers/: the project's lattice at 0.6 scale, yawed, with a
+// feed conductor) at a standoff of 4 m with the default camera: the pattern is flown to the end
+// within the time the load estimated (the corner smoother's reference crawled round its turns
+// and ran the battery flat at 640.6 s). Its coverage is 0.879 (docs/inspection.md).
+TEST(InspectTower, AYawedLatticeIsFlownToTheEndInTheTimeEstimated) {
+  const std::string file =
+      std::string(UAVSIM_SOURCE_DIR) + "/tests/sim/towers/lattice_yard_inspection.yaml";
+  const FlightResult r = fly(loadMission(file));
+  EXPECT_TRUE(r.success) << r.failure_detail;
+  EXPECT_EQ(r.failure, Failure::kNone);
+  ASSERT_TRUE(r.inspection);
+  const TargetCoverage& mast = r.inspection->per_target.front();
+  EXPECT_EQ(mast.name, "mast");
+  EXPECT_GE(mast.coverage, 0.85);
+  ASSERT_TRUE(mast.gsd_mm_p95);
+  EXPECT_LE(*mast.gsd_mm_p95, 3.0);
+  std::printf(
+      "[ figures ] yard lattice coverage %.3f, GSD p50 %.2f mm, p95 %.2f mm, %.1f s flown\n",
+      mast.coverage, mast.gsd_mm_p50.value_or(0.0), *mast.gsd_mm_p95, r.sim_time_s);
+}
+
 }  // namespace
 }  // namespace uavsim::sim

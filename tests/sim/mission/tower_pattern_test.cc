@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/mission/mission_geometry.h"
+#include "sim/mission/mission_planner.h"
 #include "sim/scenario/load_error.h"
 #include "tests/sim/temp_files.h"
 
@@ -161,6 +162,48 @@ TEST(TowerPattern, APatternLongerThanMaxTimeIsRefused) {
   yaml.replace(yaml.find("max_time: 3000"), 14, "max_time: 60");
   EXPECT_THAT(loadError(dir.write("s.yaml", yaml)),
               HasSubstr("more than sim.max_time = 60 s: raise sim.max_time, or the standoff"));
+}
+
+// The time the load checks is the time the reference takes: the pattern's pieces, flown as their
+// own curves, are flown at the pattern's speed (the corner smoother's reference crawled round
+// them), and the estimate falls short of the planned reference only by the legs' detours.
+TEST(TowerPattern, ThePatternIsFlownAtItsSpeedInTheTimeTheLoadEstimates) {
+  testing::TempDir dir;
+  dir.write("w.yaml", kWorld);
+  // The planner's default 1 m cells leave the pattern's first point no free cell to start from.
+  // At 2 m/s (at 3 m/s the run-up's 4.3 m chord meets the 6 m orbit at a corner that holds the
+  // pieces to 1.8 m/s: docs/inspection.md).
+  const std::string mission =
+      "{type: inspect_tower, start: [10, 30, 3], tower: mast, standoff: 6}\n"
+      "  planner: {type: astar, resolution: 0.5}\n  trajectory: {max_speed: 2.0}";
+  const Scenario s = loadMission(dir.write("s.yaml", scenario(mission)));
+  const MissionPlan plan = planMission(s);
+  ASSERT_TRUE(plan.found());
+  const planning::Trajectory& reference = plan.trajectory();
+  ASSERT_TRUE(s.mission.pattern_speed_mps);
+  const double speed_mps = std::min(s.trajectory.max_speed_mps, *s.mission.pattern_speed_mps);
+  // Of the time spent within 0.5 m of the standoff (on the pattern), at least 80 % at 0.95 of
+  // its speed or more: the run-ups and stops of its pieces are the rest.
+  int on_pattern = 0, at_speed = 0;
+  for (double t = 0.0; t < reference.duration_s(); t += 0.1) {
+    const planning::TrajectorySample r = reference.sample(t);
+    if (std::abs(fromMast_m(r.p_W) - 6.0) > 0.5) continue;
+    ++on_pattern;
+    if (r.v_W.norm() >= 0.95 * speed_mps) ++at_speed;
+  }
+  ASSERT_GT(on_pattern, 0);
+  EXPECT_GE(at_speed, 0.8 * on_pattern) << at_speed << " of " << on_pattern;
+  // The estimate, from the refusal at a max_time of 1 s.
+  std::string yaml = scenario(mission);
+  yaml.replace(yaml.find("max_time: 3000"), 14, "max_time: 1");
+  const std::string error = loadError(dir.write("short.yaml", yaml));
+  const std::size_t at = error.find("takes about ");
+  ASSERT_NE(at, std::string::npos) << error;
+  const double estimate_s = std::stod(error.substr(at + 12));
+  EXPECT_LE(estimate_s, reference.duration_s());
+  EXPECT_GE(estimate_s, 0.9 * reference.duration_s());
+  std::printf("[ figures ] estimated %.1f s, planned %.1f s, %d of %d samples at %.2f m/s\n",
+              estimate_s, reference.duration_s(), at_speed, on_pattern, speed_mps);
 }
 
 // A narrow enough field would give billions of levels: refused from the estimate, before any is
