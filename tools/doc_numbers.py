@@ -895,13 +895,21 @@ def inspection_tower(ctx):
     smaller, yawed one, one run each."""
     runs = ctx.runs([(ROOT / path, f"inspection_tower_{k}", {})
                      for k, (path, _) in enumerate(TOWER_INSPECTIONS)])
-    lines = ["One run each (`uavsim run FILE`); the tower's coverage at <= 3 mm:", "",
-             "| scenario | outcome | flown | tower coverage | GSD p50 / p95 | battery left |",
-             "|---|---|---|---|---|---|"]
+
+    def estimate_s(path):  # the load's estimate, from its refusal at a max_time of 1 s
+        out = subprocess.run([ctx.uavsim, "validate", str(ROOT / path), "--set",
+                              "sim.max_time=1"], capture_output=True, text=True, cwd=ROOT)
+        return float(re.search(r"takes about ([0-9.e+]+) s", out.stderr).group(1))
+
+    lines = ["One run each (`uavsim run FILE`; the load's estimate from `uavsim validate FILE --set "
+             "sim.max_time=1`); the tower's coverage at <= 3 mm:", "",
+             "| scenario | outcome | estimated | flown | tower coverage | GSD p50 / p95 | "
+             "battery left |", "|---|---|---|---|---|---|---|"]
     for (path, tower), r in zip(TOWER_INSPECTIONS, runs):
         t = target_coverage(r, tower)
         outcome = "success" if r["success"] else f"failure: {r['failure']}"
-        lines.append(f"| `{path}` | {outcome} | {r['flight']['sim_time_s']:.1f} s | "
+        lines.append(f"| `{path}` | {outcome} | {estimate_s(path):.1f} s | "
+                     f"{r['flight']['sim_time_s']:.1f} s | "
                      f"{t['coverage']:.3f} | {t['gsd_mm_p50']:.2f} / {t['gsd_mm_p95']:.2f} mm | "
                      f"{r['battery']['remaining_pct']:.1f} % |")
     return {"inspection-tower": "\n".join(lines) + "\n"}
