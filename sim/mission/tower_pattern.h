@@ -40,11 +40,12 @@ TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
 
 // The control points of a curve flown from rest to rest through `piece_W` (points about a metre
 // apart along a curve of continuous curvature, as a pattern's clear pieces are): the points
-// themselves (their uniform cubic B-spline follows them within millimetres, its curvature
-// continuous), the ends three times, and the first and last stretch on the chord, long enough to
-// reach `limits.max_speed` from rest within the acceleration and jerk limits: the reference
-// (planning/bspline_trajectory.h) flies a curved stretch at one speed, which it could not reach
-// from rest on a curve. The chords lie inside the curve by at most their length^2 / (8 radius).
+// themselves (their uniform cubic B-spline lies about L^2 / (6 R) inside an arc of radius R for
+// points L apart, 3 cm at 1 m and 5 m, and its curvature is continuous), the ends three times,
+// and the first and last stretch on the chord, long enough to reach `limits.max_speed` from rest
+// within the acceleration and jerk limits: the reference (planning/bspline_trajectory.h) flies a
+// curved stretch at one speed, which it could not reach from rest on a curve. The chords lie
+// inside the curve by at most their length^2 / (8 R).
 std::vector<Eigen::Vector3d> pieceControlPoints(const std::vector<Eigen::Vector3d>& piece_W,
                                                 const planning::SpeedLimits& limits);
 
