@@ -55,9 +55,9 @@ TEST(InspectTower, AWideCameraCoversItToo) {  // DJI's Zenmuse X4S: fewer, wider
 
 // The tests' own lattice (tests/sim/towers/: the project's lattice at 0.6 scale, yawed, with a
 // feed conductor) at a standoff of 4 m with the default camera: the pattern is flown to the end
-// within the time the load estimated (the corner smoother's reference crawled round its turns
-// and ran the battery flat at 640.6 s). Its coverage is 0.879 (docs/inspection.md).
-TEST(InspectTower, AYawedLatticeIsFlownToTheEndInTheTimeEstimated) {
+// (the corner smoother's reference crawled round its turns and ran the battery flat at 640.6 s,
+// with 0.825 seen). Its coverage is 0.879 (docs/inspection.md); 0.85 is asserted.
+TEST(InspectTower, AYawedLatticeIsFlownToTheEndAndCovered) {
   const std::string file =
       std::string(UAVSIM_SOURCE_DIR) + "/tests/sim/towers/lattice_yard_inspection.yaml";
   const FlightResult r = fly(loadMission(file));
