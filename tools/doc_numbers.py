@@ -885,6 +885,36 @@ def inspection_line(ctx):
     return {"inspection-line": "\n".join(lines) + "\n"}
 
 
+TOWER_INSPECTIONS = [("scenarios/tower_inspection.yaml", "tower_a"),
+                     ("tests/sim/towers/lattice_yard_inspection.yaml", "mast")]
+
+
+@measurement(["inspection-tower"])
+def inspection_tower(ctx):
+    """docs/inspection.md: inspect_tower round the shipped lattice tower and round the test's
+    smaller, yawed one, one run each."""
+    runs = ctx.runs([(ROOT / path, f"inspection_tower_{k}", {})
+                     for k, (path, _) in enumerate(TOWER_INSPECTIONS)])
+
+    def estimate_s(path):  # the load's estimate, from its refusal at a max_time of 1 s
+        out = subprocess.run([ctx.uavsim, "validate", str(ROOT / path), "--set",
+                              "sim.max_time=1"], capture_output=True, text=True, cwd=ROOT)
+        return float(re.search(r"takes about ([0-9.e+]+) s", out.stderr).group(1))
+
+    lines = ["One run each (`uavsim run FILE`; the load's estimate from `uavsim validate FILE --set "
+             "sim.max_time=1`); the tower's coverage at <= 3 mm:", "",
+             "| scenario | outcome | estimated | flown | tower coverage | GSD p50 / p95 | "
+             "battery left |", "|---|---|---|---|---|---|---|"]
+    for (path, tower), r in zip(TOWER_INSPECTIONS, runs):
+        t = target_coverage(r, tower)
+        outcome = "success" if r["success"] else f"failure: {r['failure']}"
+        lines.append(f"| `{path}` | {outcome} | {estimate_s(path):.1f} s | "
+                     f"{r['flight']['sim_time_s']:.1f} s | "
+                     f"{t['coverage']:.3f} | {t['gsd_mm_p50']:.2f} / {t['gsd_mm_p95']:.2f} mm | "
+                     f"{r['battery']['remaining_pct']:.1f} % |")
+    return {"inspection-tower": "\n".join(lines) + "\n"}
+
+
 @measurement(["inspection-gusts"])
 def inspection_gusts(ctx):
     """docs/inspection.md: the shipped line inspection with the default camera, a batch in calm
