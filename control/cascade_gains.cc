@@ -23,11 +23,7 @@ void validateLoop(const LoopGains& loop, const std::string& name) {
                          name + field + "[" + std::to_string(i) + "]");
     }
   }
-  // Infinity: no filter.
-  if (!(loop.derivative_cutoff_hz > 0.0)) {
-    throw InvalidValue("cascade gains", name + ".derivative_cutoff_hz",
-                       formatValues(&loop.derivative_cutoff_hz, 1), "a number > 0 Hz");
-  }
+  requireCutoff_hz(loop.derivative_cutoff_hz, "cascade gains", name + ".derivative_cutoff_hz");
 }
 
 // The angular accelerations the rotors can add about roll/pitch and yaw at hover thrust.

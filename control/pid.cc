@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
-#include <string>
 
 #include "core/require.h"
 
@@ -15,11 +13,7 @@ Pid::Pid(const PidGains& gains) : gains_(gains) {
   requireNonNegative(gains.kd, "PID", "kd");
   requireNonNegative(gains.integral_limit, "PID", "integral_limit");
   requireNonNegative(gains.output_limit, "PID", "output_limit");
-  if (!(gains.derivative_cutoff_hz > 0.0)) {
-    throw std::invalid_argument("PID derivative_cutoff_hz is " +
-                                std::to_string(gains.derivative_cutoff_hz) +
-                                "; it must be > 0 Hz (use infinity for no filter)");
-  }
+  requireCutoff_hz(gains.derivative_cutoff_hz, "PID", "derivative_cutoff_hz");
   tau_s_ = 1.0 / (2.0 * std::numbers::pi * gains.derivative_cutoff_hz);  // 0 for infinity
 }
 

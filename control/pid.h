@@ -33,8 +33,8 @@ struct IntegralBound {
 // update after construction or reset() has no previous measurement and takes d = 0.
 class Pid {
  public:
-  // Throws std::invalid_argument unless gains and limits are finite and >= 0 and
-  // the cut-off is > 0 (it may be +infinity).
+  // Throws InvalidValue (core/require.h) naming the field unless gains and limits are finite
+  // and >= 0 and the cut-off is > 0 (it may be +infinity).
   explicit Pid(const PidGains& gains);
 
   // One step of dt_s > 0 seconds, derivative from the filtered measurement.

@@ -33,8 +33,8 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& w_W, bool vertical_dodge) {
 
 void ReactiveParams::validate() const {
   requireNonNegative(safety_radius_m, "ReactiveAvoidance", "safety_radius_m");
-  requireNonNegative(horizon_s, "ReactiveAvoidance", "horizon_s");
-  requireNonNegative(max_offset_m, "ReactiveAvoidance", "max_offset_m");
+  requirePositive(horizon_s, "ReactiveAvoidance", "horizon_s");
+  requirePositive(max_offset_m, "ReactiveAvoidance", "max_offset_m");
   requireNonNegative(vehicle_radius_m, "ReactiveAvoidance", "vehicle_radius_m");
   requirePositive(max_speed_mps, "ReactiveAvoidance", "max_speed_mps");
   requirePositive(max_accel_mps2, "ReactiveAvoidance", "max_accel_mps2");

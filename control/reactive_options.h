@@ -21,8 +21,10 @@ struct ReactiveParams {
   // directions across the relative motion, the one that stays clearest of it.
   std::function<double(const Eigen::Vector3d& p_W)> static_clearance;
 
-  // Throws InvalidValue naming the field unless the radii, horizon and offset are finite and
-  // >= 0 (a safety radius of 0 dodges contact only) and the speed and acceleration > 0.
+  // Throws InvalidValue naming the field unless the radii are finite and >= 0 (a safety radius
+  // of 0 dodges contact only) and the horizon, offset, speed and acceleration > 0: a horizon of
+  // 0 sees only obstacles already past their closest approach and an offset of 0 never dodges
+  // (controller.reactive: false is the layer off).
   void validate() const;
 };
 

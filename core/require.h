@@ -83,6 +83,12 @@ inline double requireNonNegative(double value, std::string_view owner, std::stri
   return value;
 }
 
+// A filter's cut-off: > 0, +infinity being no filter at all (the plain difference).
+inline double requireCutoff_hz(double value_hz, std::string_view owner, std::string_view name) {
+  if (!(value_hz > 0.0)) require_detail::fail(value_hz, owner, name, "a number > 0 Hz");
+  return value_hz;
+}
+
 inline double requireInRange(double value, double lo, double hi, std::string_view owner,
                              std::string_view name, Ends ends = Ends::kClosed) {
   const bool open_low = ends == Ends::kOpenLow || ends == Ends::kOpen;

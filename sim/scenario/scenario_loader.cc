@@ -740,10 +740,11 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   // planner.safety_radius 0 plans against the vehicle's collision radius alone.
   av.safety_radius_m =
       a.number("safety_radius", av.safety_radius_m, Bound::nonNegative().checkedByLibrary());
-  av.horizon_s = a.number("horizon", av.horizon_s, Bound::positive());
-  av.max_offset_m = a.number("max_offset", av.max_offset_m, Bound::positive());
-  av.max_speed_mps = a.number("max_speed", av.max_speed_mps, Bound::positive());
-  av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, Bound::positive());
+  const Bound positive = Bound::positive().checkedByLibrary();
+  av.horizon_s = a.number("horizon", av.horizon_s, positive);
+  av.max_offset_m = a.number("max_offset", av.max_offset_m, positive);
+  av.max_speed_mps = a.number("max_speed", av.max_speed_mps, positive);
+  av.max_accel_mps2 = a.number("max_accel", av.max_accel_mps2, positive);
   av.vertical_dodge = a.boolean("vertical", av.vertical_dodge);
   try {
     av.validate();

@@ -6,6 +6,9 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+
+#include "core/require.h"
 
 namespace uavsim::control {
 namespace {
@@ -159,9 +162,6 @@ TEST(PidTest, RejectsInvalidGainsAndTimeSteps) {
   g = PidGains{};
   g.output_limit = std::nan("");
   EXPECT_THROW(Pid{g}, std::invalid_argument);
-  g = PidGains{};
-  g.derivative_cutoff_hz = 0.0;
-  EXPECT_THROW(Pid{g}, std::invalid_argument);
   Pid pid(PidGains{});
   EXPECT_THROW(pid.update(0.0, 0.0, 0.0), std::invalid_argument);
   EXPECT_THROW(pid.updateWithRate(0.0, 0.0, 0.0, 0.0, -0.1), std::invalid_argument);
@@ -170,6 +170,23 @@ TEST(PidTest, RejectsInvalidGainsAndTimeSteps) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("ki"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PidTest, ACutOffOfZeroOrLessIsRefusedByName) {
+  // Infinity is no filter (every test above flies it); zero, a negative cut-off and NaN are
+  // refused as the cascade's loops refuse them, so the loader can relocate either.
+  PidGains g;
+  for (const double cutoff_hz : {0.0, -5.0, std::nan("")}) {
+    g.derivative_cutoff_hz = cutoff_hz;
+    try {
+      Pid{g};
+      FAIL() << "a cut-off of " << cutoff_hz << " Hz passed";
+    } catch (const InvalidValue& e) {
+      EXPECT_EQ(e.owner(), "PID");
+      EXPECT_EQ(e.name(), "derivative_cutoff_hz");
+      EXPECT_EQ(e.expected(), "a number > 0 Hz");
+    }
   }
 }
 

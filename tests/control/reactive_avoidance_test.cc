@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace uavsim::control {
@@ -155,6 +156,25 @@ TEST(ReactiveAvoidance, ASafetyRadiusOfZeroDodgesContactOnly) {
     FAIL() << "a negative safety radius passed";
   } catch (const InvalidValue& e) {
     EXPECT_EQ(e.name(), "safety_radius_m");
+  }
+}
+
+TEST(ReactiveAvoidance, AHorizonAndAnOffsetOfZeroAreRefusedByName) {
+  // A horizon of 0 would see only obstacles already past their closest approach, an offset of 0
+  // would never dodge: both are refused as the loader's keys are, the smallest positive passes.
+  for (const auto& [field, value] : {std::pair{&ReactiveParams::horizon_s, "horizon_s"},
+                                     std::pair{&ReactiveParams::max_offset_m, "max_offset_m"}}) {
+    ReactiveParams params;
+    params.*field = std::numeric_limits<double>::denorm_min();
+    EXPECT_NO_THROW(params.validate()) << value;
+    params.*field = 0.0;
+    try {
+      ReactiveAvoidance{params};
+      FAIL() << value << " of 0 passed";
+    } catch (const InvalidValue& e) {
+      EXPECT_EQ(e.name(), value);
+      EXPECT_EQ(e.expected(), "a finite number > 0");
+    }
   }
 }
 

@@ -397,6 +397,13 @@ TEST_F(ScenarioLoaderTest, ControllerValuesTakeWhatTheirLibrariesTake) {
   EXPECT_THAT(errorOf(minimalWith("  controller:\n    avoidance:\n      safety_radius: -1\n")),
               StartsWith(path + ":10:22: error: scenario.controller.avoidance.safety_radius: "
                                 "expected a finite number >= 0, got -1"));
+  // Its horizon and largest offset: > 0, as the layer takes them (0 would never dodge).
+  EXPECT_THAT(errorOf(minimalWith("  controller:\n    avoidance:\n      horizon: 0\n")),
+              StartsWith(path + ":10:16: error: scenario.controller.avoidance.horizon: "
+                                "expected a finite number > 0, got 0"));
+  EXPECT_THAT(errorOf(minimalWith("  controller:\n    avoidance:\n      max_offset: 0\n")),
+              StartsWith(path + ":10:19: error: scenario.controller.avoidance.max_offset: "
+                                "expected a finite number > 0, got 0"));
 }
 
 TEST_F(ScenarioLoaderTest, NestedSectionsAreValidatedToo) {
@@ -464,8 +471,8 @@ TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
               HasSubstr("scenario.disturbances.sensors.imu.gyro_noise: expected a number >= 0"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {obstacles: {range: 0}}}\n")),
               HasSubstr("scenario.disturbances.sensors.obstacles.range: expected a positive"));
-  EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {horizon: 0}}\n")),
-              HasSubstr("scenario.controller.avoidance.horizon: expected a positive number"));
+  EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {horizon: -1}}\n")),
+              HasSubstr("scenario.controller.avoidance.horizon: expected a finite number > 0"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {safety: 1}}\n")),
               HasSubstr("unknown key 'safety'; expected one of: safety_radius, horizon"));
   EXPECT_THAT(errorOf(minimalWith("  vehicle: {rotor_radius: -0.1}\n")),
