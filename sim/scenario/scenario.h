@@ -25,7 +25,7 @@
 #include "sim/scenario/planner_types.h"
 #include "sim/scenario/sortie_plan.h"
 #include "sim/scenario/world.h"
-#include "sim/sensors/camera_model.h"
+#include "sim/sensors/camera_options.h"
 #include "sim/sensors/gps_options.h"
 #include "sim/sensors/imu_options.h"
 #include "sim/sensors/obstacle_sensor_options.h"
