@@ -1,6 +1,7 @@
 #include "sim/report/svg_plot.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,8 +17,9 @@ constexpr double kLeft_px = 66, kRight_px = 18, kBottom_px = 44, kTitle_px = 22,
 // Pixel coordinates to 0.1 px: finer than a screen shows, and short.
 std::string px(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return std::string(b) == "-0.0" ? "0.0" : b;
+  // printf's %.1f (to_chars' definition), at a fraction of its cost: a report draws ~10^5 points.
+  const std::string s(b, std::to_chars(b, b + sizeof b, v, std::chars_format::fixed, 1).ptr);
+  return s == "-0.0" ? "0.0" : s;
 }
 
 double legendEntryWidth(const std::string& name) { return 30 + kCharWidth_px * name.size() + 16; }

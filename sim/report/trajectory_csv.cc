@@ -1,6 +1,6 @@
 #include "sim/report/trajectory_csv.h"
 
-#include <cstdio>
+#include <charconv>
 
 namespace uavsim::sim {
 
@@ -63,8 +63,13 @@ std::string trajectoryCsv(const FlightResult& r) {
         out += sep;
         continue;
       }
-      const int n = std::snprintf(buffer, sizeof buffer, "%.10g%c", *values[i], sep);
-      out.append(buffer, static_cast<std::size_t>(n));
+      // printf's %.10g, by the standard's definition of to_chars, without printf's cost (most of
+      // writing a run's outputs).
+      char* end = std::to_chars(buffer, buffer + sizeof buffer, *values[i],
+                                std::chars_format::general, 10)
+                      .ptr;
+      *end++ = sep;
+      out.append(buffer, static_cast<std::size_t>(end - buffer));
     }
   }
   return out;
