@@ -65,9 +65,9 @@ std::string trajectoryCsv(const FlightResult& r) {
       }
       // printf's %.10g, by the standard's definition of to_chars, without printf's cost (most of
       // writing a run's outputs).
-      char* end = std::to_chars(buffer, buffer + sizeof buffer, *values[i],
-                                std::chars_format::general, 10)
-                      .ptr;
+      char* end =
+          std::to_chars(buffer, buffer + sizeof buffer, *values[i], std::chars_format::general, 10)
+              .ptr;
       *end++ = sep;
       out.append(buffer, static_cast<std::size_t>(end - buffer));
     }
