@@ -6,6 +6,9 @@
 #include <bit>
 #include <cmath>
 #include <fstream>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <sstream>
 
@@ -240,45 +243,99 @@ void walkScalar(RayWalk& w, const Clear& clear) {
 using v4d = double __attribute__((vector_size(32)));
 using v4l = std::int64_t __attribute__((vector_size(32)));
 
-// Four rays at once (AVX2), lane for lane the arithmetic of walkScalar, its branches as masks: the
-// rays to `ends` go through the lanes, the next taken when a lane's ray stops.
+// Each axis's cells left to the grid's face, in 21-bit fields of one word with a guard bit each:
+// a step on an axis subtracts one from its field, and clears its guard bit when it leaves the grid.
+constexpr int kFieldBits = 21;
+constexpr std::int64_t kGuard = std::int64_t{1} << (kFieldBits - 1);
+constexpr std::int64_t kGuards = kGuard | kGuard << kFieldBits | kGuard << (2 * kFieldBits);
+
+// Whether walkLanes can take the rays from f.origin: the origin in the grid and the grid's sides
+// within the fields.
+bool lanesFit(const WalkFrame& f) {
+  for (int i = 0; i < 3; ++i) {
+    const int c = static_cast<int>(f.key_origin[i]) - static_cast<int>(f.origin_key[i]);
+    if (c < 0 || c >= f.size[i] || f.size[i] >= kGuard) return false;
+  }
+  return true;
+}
+
+// Four rays at once (AVX2) from an origin in the grid, lane for lane the arithmetic of
+// walkScalar, its branches as masks: the rays to `ends` go through the lanes, the next taken when
+// a lane's ray stops. A walk that starts in the grid is in it until it leaves for good, so a lane
+// keeps only what its tests need: the flat index (the end's cell is entered when the index is the
+// end's, -1 for an end outside the grid) and the cells left to the faces (the fields above).
+// The next ray of `ends` from index r on that crosses the grid, started and its first cell
+// updated, as a lane takes it; false when none is left.
+struct Lane {
+  double t[3], d[3], length;
+  std::int64_t faces, flat, end_flat, flat_step[3];
+};
+
+template <typename Clear>
+__attribute__((noinline)) bool nextLane(const WalkFrame& f,
+                                        const std::vector<octomap::point3d>& ends, std::size_t& r,
+                                        const Clear& clear, Lane& lane) {
+  RayWalk w;
+  bool found = false;
+  while (!found && r < ends.size()) found = startWalk(f, ends[r++], w);
+  if (!found) return false;
+  clear(w.flat);
+  std::int64_t faces = 0;
+  bool end_in = true;
+  for (int i = 0; i < 3; ++i) {
+    lane.t[i] = w.t[i];
+    lane.d[i] = w.d[i];
+    lane.flat_step[i] = w.flat_step[i];
+    const std::int64_t left = w.step[i] > 0   ? f.size[i] - 1 - w.c[i]
+                              : w.step[i] < 0 ? w.c[i]
+                                              : kGuard - 1;
+    faces |= (kGuard + left) << (kFieldBits * i);
+    end_in &= w.end[i] >= 0 && w.end[i] < f.size[i];
+  }
+  lane.length = w.length;
+  lane.faces = faces;
+  lane.flat = w.flat;
+  lane.end_flat =
+      end_in ? w.end[0] * f.stride[0] + w.end[1] * f.stride[1] + w.end[2] * f.stride[2] : -1;
+  return true;
+}
+
 template <typename Clear>
 __attribute__((target("avx2"))) void walkLanes(const WalkFrame& f,
                                                const std::vector<octomap::point3d>& ends,
-                                               const Clear& clear) {
+                                               const std::uint64_t* clamped, const Clear& clear) {
   std::size_t r = 0;
-  v4d tx, ty, tz, dx, dy, dz, len;
-  v4l cx, cy, cz, sx, sy, sz, ex, ey, ez, lx, ly, lz, nx, ny, nz, out, flat, fx, fy, fz;
-  v4l live = {0, 0, 0, 0};
-  // Lambdas do not take the function's target: the lane's loading and the masks' selection are
-  // macros, so that they stay in its registers.
+  // (Lanes without a ray step on, their cells unused.)
+  v4d tx = {}, ty = {}, tz = {}, dx = {}, dy = {}, dz = {}, len = {};
+  v4l faces = {}, flat = {}, end_flat = {}, fx = {}, fy = {}, fz = {};
+  int alive = 0;  // bit l: lane l has a ray
+  // A lane is written with constant indices (a macro, not a loop), so that the lanes' vectors
+  // stay in registers.
 #define UAVSIM_LOAD_LANE(l)                                                   \
   {                                                                           \
-    RayWalk w;                                                                \
-    bool found = false;                                                       \
-    while (!found && r < ends.size()) found = startWalk(f, ends[r++], w);     \
-    if (found && w.outside == 0) clear(w.flat);                               \
-    if (!found) {                                                             \
-      live[l] = 0;                                                            \
+    Lane n;                                                                   \
+    if (nextLane(f, ends, r, clear, n)) {                                     \
+      alive |= 1 << l;                                                        \
+      tx[l] = n.t[0], ty[l] = n.t[1], tz[l] = n.t[2];                         \
+      dx[l] = n.d[0], dy[l] = n.d[1], dz[l] = n.d[2];                         \
+      len[l] = n.length;                                                      \
+      faces[l] = n.faces;                                                     \
+      flat[l] = n.flat;                                                       \
+      end_flat[l] = n.end_flat;                                               \
+      fx[l] = n.flat_step[0], fy[l] = n.flat_step[1], fz[l] = n.flat_step[2]; \
     } else {                                                                  \
-      live[l] = -1;                                                           \
-      tx[l] = w.t[0], ty[l] = w.t[1], tz[l] = w.t[2];                         \
-      dx[l] = w.d[0], dy[l] = w.d[1], dz[l] = w.d[2];                         \
-      len[l] = w.length;                                                      \
-      cx[l] = w.c[0], cy[l] = w.c[1], cz[l] = w.c[2];                         \
-      sx[l] = w.step[0], sy[l] = w.step[1], sz[l] = w.step[2];                \
-      ex[l] = w.end[0], ey[l] = w.end[1], ez[l] = w.end[2];                   \
-      lx[l] = w.leave[0], ly[l] = w.leave[1], lz[l] = w.leave[2];             \
-      nx[l] = w.enter[0], ny[l] = w.enter[1], nz[l] = w.enter[2];             \
-      out[l] = w.outside;                                                     \
-      flat[l] = w.flat;                                                       \
-      fx[l] = w.flat_step[0], fy[l] = w.flat_step[1], fz[l] = w.flat_step[2]; \
+      alive &= ~(1 << l);                                                     \
     }                                                                         \
   }
-#define UAVSIM_PICK(mask, a, b) \
-  reinterpret_cast<v4d>((reinterpret_cast<v4l>(a) & (mask)) | (reinterpret_cast<v4l>(b) & ~(mask)))
-  for (int l = 0; l < 4; ++l) UAVSIM_LOAD_LANE(l)
-  while (live[0] | live[1] | live[2] | live[3]) {
+  UAVSIM_LOAD_LANE(0)
+  UAVSIM_LOAD_LANE(1)
+  UAVSIM_LOAD_LANE(2)
+  UAVSIM_LOAD_LANE(3)
+  const v4l unit_x = {1, 1, 1, 1};
+  const v4l unit_y = unit_x << kFieldBits;
+  const v4l unit_z = unit_x << (2 * kFieldBits);
+  const v4l guards = {kGuards, kGuards, kGuards, kGuards};
+  while (alive != 0) {
     // computeRayKeys's choice of axis: x if tx < ty and tx < tz, else y if ty < tz, else z.
     const v4l xy = tx < ty;
     const v4l mx = xy & (tx < tz);
@@ -287,24 +344,40 @@ __attribute__((target("avx2"))) void walkLanes(const WalkFrame& f,
     tx += reinterpret_cast<v4d>(reinterpret_cast<v4l>(dx) & mx);
     ty += reinterpret_cast<v4d>(reinterpret_cast<v4l>(dy) & my);
     tz += reinterpret_cast<v4d>(reinterpret_cast<v4l>(dz) & mz);
-    cx += sx & mx;
-    cy += sy & my;
-    cz += sz & mz;
-    const v4d txy = UAVSIM_PICK(ty < tx, ty, tx);
-    const v4d tmin = UAVSIM_PICK(tz < txy, tz, txy);
-    const v4l stop = ((cx == ex) & (cy == ey) & (cz == ez)) | (tmin > len) | (mx & (cx == lx)) |
-                     (my & (cy == ly)) | (mz & (cz == lz)) | ~live;
-    out += (mx & (cx == nx)) | (my & (cy == ny)) | (mz & (cz == nz));
+    faces -= (unit_x & mx) | (unit_y & my) | (unit_z & mz);
     flat += (fx & mx) | (fy & my) | (fz & mz);
-    for (int l = 0; l < 4; ++l) {
-      if (stop[l]) {
-        if (live[l]) UAVSIM_LOAD_LANE(l)
-      } else if (out[l] == 0) {
-        clear(flat[l]);
+    const __m256d tmin =
+        _mm256_min_pd(_mm256_min_pd(reinterpret_cast<__m256d>(tx), reinterpret_cast<__m256d>(ty)),
+                      reinterpret_cast<__m256d>(tz));
+    // The end's cell, the length, the grid's face.
+    const v4l stop =
+        (flat == end_flat) | (reinterpret_cast<v4d>(tmin) > len) | ((faces & guards) != guards);
+    const int stops = _mm256_movemask_pd(reinterpret_cast<__m256d>(stop)) & alive;
+    const std::int64_t at[4] = {flat[0], flat[1], flat[2], flat[3]};
+    if (stops == 0 && alive == 15) {
+      // Most steps: four rays on, none stopping, all on cells clamped free, whose updates change
+      // nothing; read without a branch.
+      std::uint64_t all = 1;
+      for (int l = 0; l < 4; ++l) {
+        const std::uint64_t i = static_cast<std::uint64_t>(at[l]);
+        all &= clamped[i >> 6] >> (i & 63);
       }
+      if (all & 1) continue;
     }
+#define UAVSIM_LANE_STEP(l) \
+  if ((alive >> l) & 1) {   \
+    if ((stops >> l) & 1) { \
+      UAVSIM_LOAD_LANE(l)   \
+    } else {                \
+      clear(at[l]);         \
+    }                       \
   }
-#undef UAVSIM_PICK
+    UAVSIM_LANE_STEP(0)
+    UAVSIM_LANE_STEP(1)
+    UAVSIM_LANE_STEP(2)
+    UAVSIM_LANE_STEP(3)
+#undef UAVSIM_LANE_STEP
+  }
 #undef UAVSIM_LOAD_LANE
 }
 #endif
@@ -341,8 +414,8 @@ void OnlineMap::clearRays(const octomap::point3d& origin,
                     key_origin};
 #ifdef UAVSIM_RAY_LANES
   static const bool lanes = __builtin_cpu_supports("avx2");
-  if (lanes && !scalar_walk_) {
-    walkLanes(f, ends, clear);
+  if (lanes && !scalar_walk_ && lanesFit(f)) {
+    walkLanes(f, ends, clamped, clear);
     return;
   }
 #endif
