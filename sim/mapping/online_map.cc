@@ -149,6 +149,9 @@ struct WalkFrame {
   std::int64_t stride[3];
   octomap::point3d origin;
   octomap::OcTreeKey key_origin;
+  // computeRayKeys's first border of each axis, for rays of negative and of positive step (the
+  // same for every ray of a scan).
+  double border[3][2];
 };
 
 // computeRayKeys's initialisation for the ray from f.origin to `end`; false when it crosses no
@@ -177,9 +180,7 @@ __attribute__((always_inline)) inline bool startWalk(const WalkFrame& f,
       w.step[i] = 0;
     }
     if (w.step[i] != 0) {
-      double border = tree.keyToCoord(f.key_origin[i]);
-      border += static_cast<float>(w.step[i] * tree.getResolution() * 0.5);
-      w.t[i] = (border - origin(i)) / direction(i);
+      w.t[i] = (f.border[i][w.step[i] > 0] - origin(i)) / direction(i);
       w.d[i] = tree.getResolution() / std::fabs(direction(i));
     } else {
       w.t[i] = std::numeric_limits<double>::max();
@@ -272,7 +273,7 @@ struct Lane {
 };
 
 template <typename Clear>
-__attribute__((noinline)) bool nextLane(const WalkFrame& f,
+__attribute__((noinline, target("avx2"))) bool nextLane(const WalkFrame& f,
                                         const std::vector<octomap::point3d>& ends, std::size_t& r,
                                         const Clear& clear, Lane& lane) {
   RayWalk w;
@@ -406,12 +407,20 @@ void OnlineMap::clearRays(const octomap::point3d& origin,
     visit_[i] = scan_;
     update(flat, false);
   };
-  const WalkFrame f{tree,
-                    m.origin_key,
-                    {m.size[0], m.size[1], m.size[2]},
-                    {m.stride[0], m.stride[1], m.stride[2]},
-                    origin,
-                    key_origin};
+  WalkFrame f{tree,
+              m.origin_key,
+              {m.size[0], m.size[1], m.size[2]},
+              {m.stride[0], m.stride[1], m.stride[2]},
+              origin,
+              key_origin,
+              {}};
+  for (int i = 0; i < 3; ++i) {
+    for (const int step : {-1, 1}) {
+      double border = tree.keyToCoord(key_origin[i]);
+      border += static_cast<float>(step * tree.getResolution() * 0.5);
+      f.border[i][step > 0] = border;
+    }
+  }
 #ifdef UAVSIM_RAY_LANES
   static const bool lanes = __builtin_cpu_supports("avx2");
   if (lanes && !scalar_walk_ && lanesFit(f)) {
