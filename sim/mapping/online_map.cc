@@ -274,8 +274,9 @@ struct Lane {
 
 template <typename Clear>
 __attribute__((noinline, target("avx2"))) bool nextLane(const WalkFrame& f,
-                                        const std::vector<octomap::point3d>& ends, std::size_t& r,
-                                        const Clear& clear, Lane& lane) {
+                                                        const std::vector<octomap::point3d>& ends,
+                                                        std::size_t& r, const Clear& clear,
+                                                        Lane& lane) {
   RayWalk w;
   bool found = false;
   while (!found && r < ends.size()) found = startWalk(f, ends[r++], w);
