@@ -260,11 +260,6 @@ bool lanesFit(const WalkFrame& f) {
   return true;
 }
 
-// Four rays at once (AVX2) from an origin in the grid, lane for lane the arithmetic of
-// walkScalar, its branches as masks: the rays to `ends` go through the lanes, the next taken when
-// a lane's ray stops. A walk that starts in the grid is in it until it leaves for good, so a lane
-// keeps only what its tests need: the flat index (the end's cell is entered when the index is the
-// end's, -1 for an end outside the grid) and the cells left to the faces (the fields above).
 // The next ray of `ends` from index r on that crosses the grid, started and its first cell
 // updated, as a lane takes it; false when none is left.
 struct Lane {
@@ -302,6 +297,11 @@ __attribute__((noinline, target("avx2"))) bool nextLane(const WalkFrame& f,
   return true;
 }
 
+// Four rays at once (AVX2) from an origin in the grid, lane for lane the arithmetic of
+// walkScalar, its branches as masks: the rays to `ends` go through the lanes, the next taken when
+// a lane's ray stops. A walk that starts in the grid is in it until it leaves for good, so a lane
+// keeps only what its tests need: the flat index (the end's cell is entered when the index is the
+// end's, -1 for an end outside the grid) and the cells left to the faces (the fields above).
 template <typename Clear>
 __attribute__((target("avx2"))) void walkLanes(const WalkFrame& f,
                                                const std::vector<octomap::point3d>& ends,
