@@ -97,7 +97,8 @@ constexpr KeySpec kGimbal[] = {
      "mission: conductors on inspect_line, nearest_unseen on inspect_tower, else nearest_target; "
      "conductors: every conductor in reach, in turn; nearest_target: the nearest target sample at "
      "each frame; along_track: the direction of flight at rpy_deg's pitch; nearest_unseen: the "
-     "nearest sample no frame has seen yet"},
+     "nearest sample no frame has seen yet that the next frame's position could resolve (range, "
+     "incidence, GSD, pitch limits), else the nearest unseen"},
 };
 
 constexpr KeySpec kInspection[] = {
