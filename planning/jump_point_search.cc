@@ -206,7 +206,7 @@ namespace {
 // As AStar's heap: smaller f first, then larger g.
 template <typename E>
 unsigned __int128 key(const E& e) {
-  return (static_cast<unsigned __int128>(e.f) << 64) | ~static_cast<uint64_t>(e.g);
+  return (static_cast<unsigned __int128>(e.f) << 64) | e.g_tie;
 }
 constexpr size_t kArity = 4;
 }  // namespace
@@ -259,20 +259,20 @@ void JumpPointSearch::reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, i
   const int32_t id = nodeOf(cell, records, &inserted);
   Node& v = nodes_[static_cast<size_t>(id)];
   const uint32_t bit = 1u << move;
-  if (inserted || g < v.g) {  // an entry with a larger g left in the heap is skipped
-    v.g = g;
+  if (inserted || f < v.f) {  // an entry with a larger f (g) left in the heap is skipped
+    v.f = f;
     v.parent = parent;
     v.moves = bit;
     v.expanded = 0;
     v.jumped = jumped;
     v.open = true;
-    push({f, g, id});
-  } else if (g == v.g && !(v.moves & bit)) {
+    push({f, tie(g), id});
+  } else if (f == v.f && !(v.moves & bit)) {
     v.moves |= bit;
     v.jumped |= jumped;
     if (!v.open) {  // expanded already: again, for this move
       v.open = true;
-      push({f, g, id});
+      push({f, tie(g), id});
     }
   } else {
     return;
@@ -280,14 +280,15 @@ void JumpPointSearch::reach(const Eigen::Vector3i& cell, int64_t g, int64_t f, i
   if (cell == goal_) bound_ = std::min(bound_, g);
 }
 
-bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g, int32_t parent) {
+template <int kOrder>
+bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g, int32_t parent,
+                           BrickCursor cursor) {
   const Tables& t = tables();
   const Eigen::Vector3i step = t.offset[move];
-  const int64_t step_cost = kStepCost[t.order[move]];
-  const int limit = kJumpLimit[static_cast<size_t>(t.order[move])];
+  const int64_t step_cost = kStepCost[kOrder];
+  constexpr int limit = kJumpLimit[kOrder];
   const uint32_t box = t.box[move];
   const uint32_t bit = 1u << move;
-  BrickCursor cursor;
   for (int n = 1;; ++n) {
     if ((free & box) != box) return false;  // the step's box is not free
     y += step;                              // inside: the box was free, the cell included
@@ -329,7 +330,14 @@ bool JumpPointSearch::jump(Eigen::Vector3i y, uint32_t free, int move, int64_t g
       return false;
     }
     bool found = false;
-    for (int inner : t.inner[move]) found = jump(y, free, inner, g, parent) || found;
+    if constexpr (kOrder > 1) {
+      for (int inner : t.inner[move]) {
+        if ((free & t.box[inner]) != t.box[inner]) continue;  // its first step is not free
+        found = (t.order[inner] == 2 ? jump<2>(y, free, inner, g, parent, cursor)
+                                     : jump<1>(y, free, inner, g, parent, cursor)) ||
+                found;
+      }
+    }
     if (found) {
       // As in JPS, a jump whose inner jumps found a jump point stops there: its cell goes to the
       // open list, with those inner jumps done.
@@ -410,13 +418,25 @@ void JumpPointSearch::expand(int32_t id) {
   }
   next &= ~node.jumped;
   node.jumped |= next;
-  const int64_t g = node.g;  // `node` may move while jumps add nodes
-  const int64_t f = g + heuristic(cell);
+  const int64_t f = node.f;  // `node` may move while jumps add nodes
+  const int64_t g = f - heuristic(cell);
   f_stop_ = f + std::max(kSlack, (f - f_start_) / kSlackDivisor);
   // The most diagonal path straight to the goal: when it is free the goal is reached at this
   // node's f, the least left, and the search ends without jumping.
   if (active != 0) probe(cell, free, g, id);
-  for (uint32_t m = next; m != 0; m &= m - 1) jump(cell, free, std::countr_zero(m), g, id);
+  BrickCursor cursor;
+  if (next != 0) enter(cursor, cell);
+  for (uint32_t m = next; m != 0; m &= m - 1) {
+    const int move = std::countr_zero(m);
+    const int order = t.order[move];
+    if (order == 1) {
+      jump<1>(cell, free, move, g, id, cursor);
+    } else if (order == 2) {
+      jump<2>(cell, free, move, g, id, cursor);
+    } else {
+      jump<3>(cell, free, move, g, id, cursor);
+    }
+  }
 }
 
 void JumpPointSearch::newSeenBrick(uint32_t& entry, int64_t brick) {
@@ -483,7 +503,8 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
   const int32_t start_id = newNode(static_cast<int32_t>(geometry.flatIndex(start)), kNone);
   nodes_[static_cast<size_t>(start_id)].moves = kStartBit;
   f_start_ = heuristic(start);
-  push({f_start_, 0, start_id});
+  nodes_[static_cast<size_t>(start_id)].f = f_start_;
+  push({f_start_, tie(0), start_id});
   // The budget bounds the expansions, and with them what the search may reach and hold.
   const int64_t budget =
       options_.max_expansions > 0 ? options_.max_expansions : std::numeric_limits<int64_t>::max();
@@ -503,7 +524,7 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
   while (!heap_.empty()) {
     const Entry top = pop();
     Node& node = nodes_[static_cast<size_t>(top.node)];
-    if (top.g != node.g) continue;  // left behind by a better cost
+    if (top.f != node.f) continue;  // left behind by a better cost
     node.open = false;
     if (node.cell == goal_cell_) {
       goal_id = top.node;

@@ -103,7 +103,7 @@ class JumpPointSearch {
     uint64_t* bits;
   };
   struct Node {
-    int64_t g;
+    int64_t f;          // g + the cell's heuristic (in g's order for the cell; the heap's key)
     int32_t cell;       // flat index
     int32_t parent;     // node the jump to this one started from; -1 for the start
     uint32_t moves;     // bits 0-25: moves it was reached by at cost g; kStartBit for the start
@@ -111,11 +111,18 @@ class JumpPointSearch {
     uint32_t jumped;    // moves already jumped along from it at cost g
     bool open;          // an entry with cost g is in the heap
   };
+  // 16 bytes, so that a node's four children in the heap span one or two cache lines: the entry
+  // is current when f is its node's, and ties in f go to the larger g (as AStar's), here g in
+  // units of 2^-20 cell (kTieShift), which decides only the order among equal f.
   struct Entry {
     int64_t f;
-    int64_t g;
+    uint32_t g_tie;  // smaller for a larger g (tie(g))
     int32_t node;
   };
+  static constexpr int kTieShift = 12;
+  static uint32_t tie(int64_t g) {
+    return ~static_cast<uint32_t>(std::min<int64_t>(g >> kTieShift, UINT32_MAX));
+  }
   static constexpr uint32_t kStartBit = 1u << 26;
 
   // Called for every cell a jump steps through: inline, the octile sum without branches.
@@ -135,9 +142,6 @@ class JumpPointSearch {
   // The steps of an evenly interleaved path of the jump's moves over `offset`.
   static void evenSteps(const Eigen::Vector3i& offset, std::vector<Eigen::Vector3i>* steps);
   void probe(Eigen::Vector3i from, uint32_t free, int64_t g, int32_t parent);
-  // True when it stopped at the goal or a forced neighbour (itself or in an inner jump).
-  // `free` is from's neighbourhood (what neighbourhood() returns).
-  bool jump(Eigen::Vector3i from, uint32_t free, int move, int64_t g, int32_t parent);
   // The cells around c that are inside and free (bit gridMoveSlot), all 27 when c is clear.
   uint32_t neighbourhood(const Eigen::Vector3i& c) const {
     return grid_.isClear(c) ? (1u << 27) - 1 : grid_.freeNeighbourhood(c);
@@ -228,6 +232,13 @@ class JumpPointSearch {
                                                                : grid_.freeNeighbourhood(c);
   }
   void newSeenBrick(uint32_t& entry, int64_t brick);
+  // True when it stopped at the goal or a forced neighbour (itself or in an inner jump).
+  // `free` is from's neighbourhood (what neighbourhood() returns); `cursor` from's brick or none
+  // (an inner jump starts in its outer jump's brick, most steps without a lookup). kOrder: the
+  // move's nonzero components (1 face, 2 edge, 3 corner), its cost and limit fixed at compile time.
+  template <int kOrder>
+  bool jump(Eigen::Vector3i from, uint32_t free, int move, int64_t g, int32_t parent,
+            BrickCursor cursor);
 
   const BrickGrid& grid_;
   AStarOptions options_;
