@@ -144,6 +144,7 @@ JumpPointSearch::JumpPointSearch(const BrickGrid& grid, const AStarOptions& opti
   if (options.heuristic == Heuristic::kZero) heuristic_weight_ = {0, 0, 0};
   euclidean_ = options.heuristic == Heuristic::kEuclidean;
   forced_cache_.assign(size_t{1} << kForcedCacheBits, 0);
+  heap_.resize(kHeapRoot);
   for (int a = 0; a < 3; ++a) bricks_size_[a] = (grid.size()[a] + 7) >> 3;
   seen_table_ = zeroedArray<uint32_t>(
       static_cast<size_t>(int64_t{bricks_size_.x()} * bricks_size_.y() * bricks_size_.z()));
@@ -215,8 +216,8 @@ void JumpPointSearch::push(const Entry& entry) {
   heap_.push_back(entry);
   size_t hole = heap_.size() - 1;
   const auto k = key(entry);
-  while (hole > 0) {
-    const size_t parent = (hole - 1) / kArity;
+  while (hole > kHeapRoot) {
+    const size_t parent = (hole - kHeapRoot - 1) / kArity + kHeapRoot;
     if (!(k < key(heap_[parent]))) break;
     heap_[hole] = heap_[parent];
     hole = parent;
@@ -225,15 +226,15 @@ void JumpPointSearch::push(const Entry& entry) {
 }
 
 JumpPointSearch::Entry JumpPointSearch::pop() {
-  const Entry top = heap_.front();
+  const Entry top = heap_[kHeapRoot];
   const Entry last = heap_.back();
   heap_.pop_back();
   const size_t size = heap_.size();
-  if (size == 0) return top;
+  if (size == kHeapRoot) return top;
   const auto k = key(last);
-  size_t hole = 0;
+  size_t hole = kHeapRoot;
   while (true) {
-    const size_t first = kArity * hole + 1;
+    const size_t first = kArity * (hole - kHeapRoot) + kHeapRoot + 1;
     if (first >= size) break;
     size_t best = first;
     auto best_key = key(heap_[first]);
@@ -460,7 +461,7 @@ void JumpPointSearch::resetQuery() {
   nodes_.clear();
   node_seen_.clear();
   goal_node_ = -1;
-  heap_.clear();
+  heap_.resize(kHeapRoot);
 }
 
 AStarResult JumpPointSearch::planWorld(const Eigen::Vector3d& start_W,
@@ -521,7 +522,7 @@ AStarResult JumpPointSearch::plan(const Eigen::Vector3i& start, const Eigen::Vec
   bool stopped = false;
   // The next expansion at which to look at `stop` (never, for a condition that cannot stop).
   int64_t next_look = stop.canStop() ? 0 : std::numeric_limits<int64_t>::max();
-  while (!heap_.empty()) {
+  while (heap_.size() > kHeapRoot) {
     const Entry top = pop();
     Node& node = nodes_[static_cast<size_t>(top.node)];
     if (top.f != node.f) continue;  // left behind by a better cost

@@ -120,6 +120,9 @@ class JumpPointSearch {
     int32_t node;
   };
   static constexpr int kTieShift = 12;
+  // The 4-ary heap's root sits at heap_[3], so that each node's four children fill one 64-byte
+  // line of the (64-byte aligned) array.
+  static constexpr size_t kHeapRoot = 3;
   static uint32_t tie(int64_t g) {
     return ~static_cast<uint32_t>(std::min<int64_t>(g >> kTieShift, UINT32_MAX));
   }
