@@ -55,7 +55,10 @@ namespace uavsim::planning {
 // their words expanded 2.0 times the nodes, stepped through 8 times the cells and took 2.3 times
 // the CPU. Half the cells a jump steps through have a word already, and reading it is where the
 // jumps stall; writing the words of a run of clear cells no jump reached yet a brick at a time
-// (40% of the cells) gave the same searches and no gain.
+// (40% of the cells) gave the same searches and no gain. On BC1's first 1000 problems face moves
+// take 91% of the 247 M steps; of their 224 M steps 119 M reach a cell first, 56 M reach it
+// again cheaper and 32 M stop at a cheaper record, and in perf nearly half of the face jumps'
+// time waits on three loads: the brick's bits, the cell's word and a node's copy of it.
 //
 // A found path is the cells from start to goal, each step a legal move; it may be another path
 // than AStar's of the same cost. nodes_expanded counts the cells taken off the open list
