@@ -114,9 +114,9 @@ class JumpPointSearch {
     uint32_t jumped;    // moves already jumped along from it at cost g
     bool open;          // an entry with cost g is in the heap
   };
-  // 16 bytes, so that a node's four children in the heap span one or two cache lines: the entry
-  // is current when f is its node's, and ties in f go to the larger g (as AStar's), here g in
-  // units of 2^-20 cell (kTieShift), which decides only the order among equal f.
+  // 16 bytes, so that a node's four children in the heap fill one cache line (kHeapRoot): the
+  // entry is current when f is its node's, and ties in f go to the larger g (as AStar's), here g
+  // in units of 2^-20 cell (kTieShift, saturating), which decides only the order among equal f.
   struct Entry {
     int64_t f;
     uint32_t g_tie;  // smaller for a larger g (tie(g))
