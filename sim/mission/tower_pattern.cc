@@ -293,7 +293,10 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
       msg << "the pattern round tower '" << m.tower << "' would have about " << levels << " levels "
           << spacing_m << " m apart and " << points << " points (the camera's "
           << "footprint at the standoff); expected at most " << kMaxTowerLevels << " levels and "
-          << kMaxTowerPatternPoints << " points: raise the standoff or widen the camera";
+          << kMaxTowerPatternPoints << " points: "
+          << (levels > kMaxTowerLevels
+                  ? "raise the standoff or widen the camera"  // a narrow footprint
+                  : "lower the standoff (each orbit is its perimeter long)");
       m.keys.standoff.fail(msg.str());
     }
   }

@@ -217,7 +217,15 @@ TEST(TowerPattern, APatternTooLargeToBuildIsRefusedBeforeItIsBuilt) {
   EXPECT_THAT(loadError(dir.write("s.yaml", yaml)),
               MatchesRegex(".*s\\.yaml:5:[0-9]+: error: scenario\\.mission\\.standoff: the "
                            "pattern round tower 'mast' would have about .* levels .*; expected at "
-                           "most 2000 levels and 2e\\+06 points.*"));
+                           "most 2000 levels and 2e\\+06 points: raise the standoff or widen "
+                           "the camera"));
+  // Few levels, but each orbit a kilometre round: the standoff is what to lower.
+  EXPECT_THAT(
+      loadError(dir.write(
+          "far.yaml", scenario("{type: inspect_tower, start: [10, 30, 3], tower: mast, standoff: "
+                               "1e9}",
+                               "{}"))),
+      HasSubstr("points: lower the standoff (each orbit is its perimeter long)"));
 }
 
 }  // namespace tower_pattern_test
