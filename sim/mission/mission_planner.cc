@@ -688,23 +688,13 @@ MissionPlan planMission(const Scenario& s, const WorldModel& world) {
   MissionPlan plan = planOnMap(s, map, start);
   // Every planner checks a model of the world (a grid, sampled motions): what is flown is
   // checked against the exact geometry once more (the grid's, from the same objects).
-  const auto contact = [&](MissionPlan& p) {
-    if (!p.found() || s.planner.type == PlannerType::kStraight) return false;
-    p.collision_detail =
-        referenceContact(p.trajectory(), world.knownClearance(), s.vehicle.collision_radius_m);
-    return !p.collision_detail.empty();
-  };
-  const bool joins_pieces =
-      !s.mission.stretch.empty() || s.mission.type == MissionType::kInspectTower;
-  if (contact(plan) && joins_pieces) {
-    // The joins of a pass's pieces through the cells the grid checked, then.
-    start.keep_escape_cells = true;
-    MissionPlan through_cells = planOnMap(s, map, start);
-    if (!contact(through_cells)) return through_cells;
-  }
-  if (!plan.collision_detail.empty()) {
-    plan.status = planning::PlannerStatus::kNoPath;
-    plan.reference = std::monostate{};
+  if (plan.found() && s.planner.type != PlannerType::kStraight) {
+    plan.collision_detail =
+        referenceContact(plan.trajectory(), world.knownClearance(), s.vehicle.collision_radius_m);
+    if (!plan.collision_detail.empty()) {
+      plan.status = planning::PlannerStatus::kNoPath;
+      plan.reference = std::monostate{};
+    }
   }
   return plan;
 }
@@ -782,14 +772,18 @@ MissionPlan planOnMap(const Scenario& s, const PlanningMap& map, const PlanStart
           const std::vector<Eigen::Vector3i> shortcut =
               map.blocked != nullptr ? planning::shortcutPath(*map.blocked, r.path)
                                      : planning::shortcutPath(*map.bricks, r.path);
-          // Fly from the exact start to the exact goal through the shortcut's interior corners.
+          // Fly from the exact start to the exact goal; where the search began or ended at a
+          // nearer free cell than the end's own (a pass's point nearer a conductor than a cell's
+          // width), by that cell's centre: the straight line from the end to the next corner is
+          // not one the grid checked, and passed nearer the conductors attached to a tower than
+          // safety_radius (0.25 m from one on a 1 m grid, 0.71 of 1.0 m on a 0.5 m grid).
           path_W = planning::cellCenters_W(*plan.grid, shortcut);
-          if (start.keep_escape_cells && search_from_W != search_W) {
+          if (search_from_W != search_W) {
             path_W.insert(path_W.begin(), from_W);
           } else {
             path_W.front() = from_W;
           }
-          if (start.keep_escape_cells && search_to_W != to_W) {
+          if (search_to_W != to_W) {
             path_W.push_back(to_W);
           } else {
             path_W.back() = to_W;

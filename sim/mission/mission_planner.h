@@ -119,11 +119,6 @@ struct PlanStart {
   planning::PlannerTermination stop;
   // The reference's top speed instead of trajectory.max_speed (a waypoint's speed_mps).
   std::optional<double> max_speed_mps;
-  // A leg whose search starts or ends at a nearer free cell than its end's own (a pass's point
-  // nearer a conductor than a cell's width) keeps that cell's centre as a vertex, where by
-  // default the straight line from the exact end to the next vertex replaces it: the line the
-  // grid checked, for when the shorter one meets the geometry (planMission tries both).
-  bool keep_escape_cells = false;
 };
 
 // The world model's map of what the planner knows, as planMission plans on it: `lazy` holds the
