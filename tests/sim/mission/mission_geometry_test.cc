@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/scenario/load_error.h"
+#include "tests/sim/mission/mission_load_error.h"
 #include "tests/sim/temp_files.h"
 
 namespace uavsim::sim {
@@ -13,15 +14,7 @@ namespace mission_geometry_test {
 
 using ::testing::HasSubstr;
 
-// The message of the LoadError that loading `file` as a mission throws; "" when none.
-std::string loadError(const std::string& file) {
-  try {
-    loadMission(file);
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "";
-}
+using mission_load_error::loadError;
 
 TEST(MissionGeometry, LandingApproachIsCheckedAgainstTheWorld) {
   uavsim::testing::TempDir dir_;

@@ -9,6 +9,7 @@
 #include "sim/mission/mission_geometry.h"
 #include "sim/mission/mission_planner.h"
 #include "sim/scenario/load_error.h"
+#include "tests/sim/mission/mission_load_error.h"
 #include "tests/sim/temp_files.h"
 
 namespace uavsim::sim {
@@ -35,14 +36,7 @@ std::string scenario(const std::string& mission, const std::string& camera = "{}
          "}}\n  mission: " + mission + "\n  sim: {max_time: 3000}\n";
 }
 
-std::string loadError(const std::string& file) {
-  try {
-    loadMission(file);
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "";
-}
+using mission_load_error::loadError;
 
 // Horizontal distance from the box tower's section [29, 31]^2.
 double fromMast_m(const Eigen::Vector3d& p_W) {
