@@ -18,6 +18,10 @@ Prints, for a hover of SECONDS (default 400) simulated seconds, one step a contr
   from this thread's CPU time (steady on a loaded machine, where the other threads' share is
   not), a flight's step and what a step adds to it in one env and in the vector env (its
   calling thread's own part: the call, the output arrays, the copy-out, the GIL).
+- the same flights flown as a batch of 4 runs (uavsim.batch) on 2 threads against 1: the
+  threads share nothing during a flight, so this is what two threads of the machine give at that
+  moment, the ceiling of the vector environment's speed-up (on a virtual machine it moves from
+  sitting to sitting; a sitting whose ceiling is low says nothing of the vector environment).
 Each episode is flown REPEATS times (default 3), interleaved with uavsim.run (run, episode,
 run, ..., run), and each figure is the least time over the repeats (per block for the 50k
 blocks; the highest rate for the vector environment): on a shared machine another program
@@ -127,6 +131,11 @@ except TypeError:  # a build from before copy=False, measured for comparison
 alone = uavsim.gym.GotoVectorEnv(num_envs=N, scenario=hover, threads=1)
 single_vector = uavsim.gym.GotoVectorEnv(num_envs=1, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
+# The same flights as N runs of a batch, with no hand-over between the threads: what two
+# threads of this machine give at this moment, the ceiling of any vector environment's speed-up.
+batch_hover = uavsim.load_scenario(
+    str(ROOT / "scenarios/hover.yaml"),
+    set={"sim.max_time": (STEPS // N) / hover.control_hz, "success.settle_time": 2 * seconds})
 
 
 def rate(env, action, calls):
@@ -139,8 +148,20 @@ def rate(env, action, calls):
     return STEPS / (time.perf_counter() - w), STEPS / (time.thread_time() - c)
 
 
-rates = {"one": [], "four": [], "shared": [], "alone": [], "single_vector": []}
+def batch_rate(jobs):
+    """Flight steps per second of the batch on `jobs` threads (wall; CPU not comparable)."""
+    w = time.perf_counter()
+    for _ in uavsim.batch(batch_hover, runs=N, jobs=jobs):
+        pass
+    rate = STEPS / (time.perf_counter() - w)
+    return rate, rate
+
+
+rates = {"one": [], "four": [], "shared": [], "alone": [], "single_vector": [], "batch1": [],
+         "batch2": []}
 for _ in range(REPEATS):
+    rates["batch1"].append(batch_rate(1))
+    rates["batch2"].append(batch_rate(2))
     rates["one"].append(rate(one, hold, STEPS))
     rates["four"].append(rate(four, actions, STEPS // N))
     if shared is not None:
@@ -157,6 +178,11 @@ print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/
       f"{best['four'][1]:,.0f} steps/s); on 1 thread {one_thread:,.0f}; one env "
       f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
       f"({one_thread / single:.2f}x on 1 thread); with copy=False {without_copy}")
+ceiling = best["batch2"][0] / best["batch1"][0]
+print(f"two threads without a hand-over: a batch of the same flights ({N} runs of {STEPS // N} "
+      f"steps) on 2 threads {best['batch2'][0]:,.0f} flight steps/s, {ceiling:.2f}x its "
+      f"{best['batch1'][0]:,.0f} on 1; the vector env's speed-up is "
+      f"{vector / single / ceiling:.0%} of that")
 # CPU seconds a call: N flights' steps plus the vector step's own part (on one thread), one
 # flight's plus that part, one flight's plus the single env's part.
 flight_us = (N / best["alone"][1] - 1 / best["single_vector"][1]) / (N - 1) * 1e6
