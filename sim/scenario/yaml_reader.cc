@@ -392,7 +392,17 @@ double readNumber(const YamlSource& source, const YamlValue& v, const Bound& bou
 std::int64_t readInteger(const YamlSource& source, const YamlValue& v, std::int64_t lo,
                          std::int64_t hi) {
   std::optional<std::int64_t> value;
-  if (v.node.IsScalar() && !isQuoted(v.node)) value = parseInt<std::int64_t>(v.node.Scalar());
+  if (v.node.IsScalar() && !isQuoted(v.node)) {
+    value = parseInt<std::int64_t>(v.node.Scalar());
+    // YAML reads 1e6 or 400.0 as a float; a whole number in any spelling is the integer (as
+    // JSON Schema's "integer" takes 1.0). Within +-2^53 every whole double is exact.
+    if (!value) {
+      const std::optional<double> d = parseDouble(v.node.Scalar());
+      if (d && std::trunc(*d) == *d && std::abs(*d) <= 9007199254740992.0) {
+        value = static_cast<std::int64_t>(*d);
+      }
+    }
+  }
   const std::string words =
       "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!value || *value < lo || *value > hi) {

@@ -235,6 +235,22 @@ TEST_F(ScenarioLoaderTest, IntegerKeysRejectFractions) {
               HasSubstr("scenario.planner.apf_aco.ants: expected an integer"));
 }
 
+TEST_F(ScenarioLoaderTest, IntegerKeysTakeAWholeNumberInAnySpelling) {
+  const auto physicsHz = [&](const std::string& text) {
+    return loadScenario(dir_.write("s.yaml", minimalWith("  sim: {physics_hz: " + text + "}\n")))
+        .sim.physics_hz;
+  };
+  EXPECT_EQ(physicsHz("1e6"), 1000000);
+  EXPECT_EQ(physicsHz("2000.0"), 2000);
+  EXPECT_EQ(physicsHz("1.5e3"), 1500);
+  EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: 1e7}\n")),
+              HasSubstr("scenario.sim.physics_hz: expected an integer in [1, 1000000], got '1e7'"));
+  EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: 1e300}\n")),
+              HasSubstr("expected an integer in [1, 1000000], got '1e300'"));
+  EXPECT_THAT(errorOf(minimalWith("  sim: {physics_hz: 400.5}\n")),
+              HasSubstr("expected an integer in [1, 1000000], got '400.5'"));
+}
+
 TEST_F(ScenarioLoaderTest, MissingWorldFileIsLocatedAtTheWorldKey) {
   const std::string msg = errorOf(R"(scenario:
   name: x
