@@ -559,14 +559,21 @@ MissionPlan planRoute(const Scenario& s, const WorldModel& world, const Planning
     int laps = m.repeat;
     if (m.until_reserve) {
       // Laps until the reference outlasts sim.max_time (the reserve ends it before), as many as
-      // kMaxRouteLegs allows.
+      // kMaxRouteLegs allows. Counted from a lap's least time, as a fixed repeat's: laps flown
+      // through are faster than their legs planned one by one, and a count from those ended the
+      // reference before sim.max_time with the pack above its reserve.
+      const int most = static_cast<int>(InputLimits::kMaxRouteLegs / static_cast<std::int64_t>(n + 1));
+      const std::optional<int> within =
+          patrolLapsBeginningWithin(m, s.trajectory, s.sim.max_time_s, most);
       if (!lap(2)) return out;
-      const planning::LegSequenceTrajectory two_laps(legs, {});
-      const double lap_s = two_laps.departure_s(2 * n - 1) - two_laps.departure_s(n - 1);
-      const double wanted = 2.0 + (lap_s > 0.0 ? std::ceil(s.sim.max_time_s / lap_s) : 0.0);
-      const auto most =
-          static_cast<double>(InputLimits::kMaxRouteLegs / static_cast<std::int64_t>(n + 1));
-      laps = static_cast<int>(std::min(wanted, most));
+      if (within) {
+        laps = *within;
+      } else {  // every waypoint within the tolerances of the next: the planned lap's time
+        const planning::LegSequenceTrajectory two_laps(legs, {});
+        const double lap_s = two_laps.departure_s(2 * n - 1) - two_laps.departure_s(n - 1);
+        const double wanted = 2.0 + (lap_s > 0.0 ? std::ceil(s.sim.max_time_s / lap_s) : 0.0);
+        laps = static_cast<int>(std::min(wanted, static_cast<double>(most)));
+      }
       for (int k = 3; k <= laps; ++k) {
         if (!lap(k)) return out;
       }

@@ -6,9 +6,9 @@
 
 namespace uavsim::sim {
 
-int patrolLapsToPlan(const Mission& m, const TrajectoryParams& trajectory, double max_time_s) {
+std::optional<int> patrolLapsBeginningWithin(const Mission& m, const TrajectoryParams& trajectory,
+                                             double max_time_s, int most) {
   const std::vector<Waypoint>& w = m.waypoints;
-  if (w.empty()) return m.repeat;
   double lap_s = 0.0;  // a lap's least time: from the last waypoint round to it again
   for (std::size_t i = 0; i < w.size(); ++i) {
     const Waypoint& from = w[(i + w.size() - 1) % w.size()];
@@ -17,12 +17,16 @@ int patrolLapsToPlan(const Mission& m, const TrajectoryParams& trajectory, doubl
         std::max(0.0, chord_m - from.tolerance_m - w[i].tolerance_m) / trajectory.max_speed_mps +
         w[i].dwell_s;
   }
-  if (!(lap_s > 0.0)) return m.repeat;
+  if (!(lap_s > 0.0)) return std::nullopt;
   const double stop_s = trajectory.max_speed_mps / trajectory.max_accel_mps2 +
                         trajectory.max_accel_mps2 / trajectory.max_jerk_mps3;
   // Lap k >= 2 begins no sooner than (k - 2) laps after the first ends.
   const double laps = 3.0 + std::floor((max_time_s + stop_s) / lap_s);
-  return laps >= m.repeat ? m.repeat : static_cast<int>(laps);
+  return laps >= most ? most : static_cast<int>(laps);
+}
+
+int patrolLapsToPlan(const Mission& m, const TrajectoryParams& trajectory, double max_time_s) {
+  return patrolLapsBeginningWithin(m, trajectory, max_time_s, m.repeat).value_or(m.repeat);
 }
 
 }  // namespace uavsim::sim

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "sim/scenario/scenario.h"
 
 namespace uavsim::sim {
@@ -13,5 +15,11 @@ namespace uavsim::sim {
 // mission.repeat when a lap can last no time (every waypoint within the tolerances of the
 // next).
 int patrolLapsToPlan(const Mission& mission, const TrajectoryParams& trajectory, double max_time_s);
+
+// The same count for any number of laps (a patrol `until_reserve`), at most `most`; none when a
+// lap can last no time.
+std::optional<int> patrolLapsBeginningWithin(const Mission& mission,
+                                             const TrajectoryParams& trajectory, double max_time_s,
+                                             int most);
 
 }  // namespace uavsim::sim

@@ -317,6 +317,39 @@ TEST(Patrol, LapsPastTheTimeLimitAreNotPlannedAndWhatIsFlownIsTheSame) {
   }
 }
 
+// A patrol until the reserve whose waypoints are all flown through: its laps are far faster than
+// their legs planned one by one (16 waypoints 4.1 m apart round the walled pen, each leg alone a
+// stop and a start), and the reference still lasts past sim.max_time, so only the reserve or the
+// time limit ends the patrol.
+TEST(Patrol, AFlownThroughPatrolUntilTheReserveOutlastsTheFlight) {
+  uavsim::testing::TempDir dir;
+  std::string waypoints;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2.0 * M_PI * k / 16.0;
+    waypoints += "      - {p: [" + std::to_string(20.0 + 10.5 * std::cos(a)) + ", " +
+                 std::to_string(20.0 + 10.5 * std::sin(a)) + ", 10]}\n";
+  }
+  const std::string file = dir.write("patrol.yaml", R"(scenario:
+  name: patrol_through
+  world: )" + kScenarios + R"(../worlds/walled_yard.yaml
+  vehicle: {preset: f450, battery: {capacity_mah: 1500}}
+  mission:
+    type: patrol
+    start: [6, 6, 2]
+    repeat: until_reserve
+    waypoints:
+)" + waypoints + R"(  planner: {type: astar, resolution: 0.5, safety_radius: 0.6}
+  trajectory: {max_speed: 3.0, max_accel: 2.0}
+  sim: {max_time: 200, seed: 1}
+)");
+  const CompiledMission m = compileMission(file);
+  const MissionPlan plan = planMission(m.scenario, *m.world);
+  ASSERT_TRUE(plan.found());
+  // Counted from the legs planned one by one (a lap of 67 s or more against the 34 s flown),
+  // the reference ended at 197.5 s.
+  EXPECT_GT(plan.trajectory().duration_s(), 200.0);
+}
+
 TEST(ReturnHome, AGotoTurnsHomeAtTheGivenCharge) {
   // A long goto with a small pack: at 95 % the vehicle turns back to the start.
   const CompiledMission m =
