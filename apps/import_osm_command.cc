@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -26,8 +27,19 @@ CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& o) {
   c->add_option("--out", o.out_path, "World file to write (its meshes go to a folder beside it)")
       ->required();
   c->add_option("--bbox", o.bbox, "Take what lies in S,W,N,E (degrees)");
+  // Checked on the text: CLI11's conversion saturates an id past 2^63 - 1 to the largest.
+  const CLI::Validator way_id(
+      [](std::string& text) {
+        long long id = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, id);
+        if (ec == std::errc() && ptr == end && id >= 1) return std::string();
+        return "expected a way id, an integer in [1, " +
+               std::to_string(std::numeric_limits<long long>::max()) + "], got '" + text + "'";
+      },
+      "WAY_ID");
   c->add_option("--along", o.along, "Take a corridor along this power line (way id)")
-      ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+      ->check(way_id);
   c->add_option("--buffer", o.buffer_m, "With --along: the corridor's half-width, metres (100)")
       ->check(CLI::Range(1.0, 100000.0));
   c->add_option("--from-tower", o.from_tower, "With --along: the first tower (0-based node index)")

@@ -106,6 +106,9 @@ TEST_F(ImportOsmCli, HostileInputExitsTwoNamingItAndWritesNothing) {
       {"tall.osm --along 12 --out worlds/w.yaml --scenario worlds/w.yaml",
        {"--scenario", "the same file"}},
       {"tall.osm" + box + " --seed x", {"--seed", "x"}},
+      // Past 2^63 - 1 (CLI11's conversion saturated it to the largest id).
+      {"tall.osm --along 99999999999999999999 --out worlds/w.yaml",
+       {"--along", "expected a way id", "got '99999999999999999999'"}},
       // The whole extract: its conductors beyond the loader's capsules, refused with the estimate.
       {kExtract + " --bbox 46.78,9.39,47.53,9.68 --no-forest-trees --out worlds/w.yaml",
        {"capsules", "--allow-large"}},
