@@ -428,6 +428,17 @@ std::string readString(const YamlSource& source, const YamlValue& v) {
   return s;
 }
 
+namespace {
+
+// --set gives one scalar: a sequence written there whole is set element by element instead.
+std::string setElementHint(const YamlValue& v) {
+  if (!v.node.IsScalar() || v.node.Mark().line >= 0) return "";
+  return "; --set takes one number: set each element (--set " +
+         excerpt(v.path.substr(v.path.find('.') + 1)) + ".0=...)";
+}
+
+}  // namespace
+
 bool isSetIndexMap(const YamlValue& v) { return v.node.IsMap() && v.node.Mark().line < 0; }
 
 std::vector<std::pair<std::size_t, YamlValue>> readElements(const YamlSource& source,
@@ -450,7 +461,9 @@ std::vector<std::pair<std::size_t, YamlValue>> readElements(const YamlSource& so
   if (!v.node.IsSequence() || v.node.size() != length) {
     std::string got = describe(v.node);
     if (v.node.IsSequence()) got = "a sequence of " + std::to_string(v.node.size());
-    failAt(source, v, "expected a sequence of " + std::to_string(length) + " numbers, got " + got);
+    failAt(source, v,
+           "expected a sequence of " + std::to_string(length) + " numbers, got " + got +
+               setElementHint(v));
   }
   for (std::size_t i = 0; i < length; ++i) {
     out.emplace_back(i, YamlValue{v.node[i], v.path + "." + std::to_string(i)});
@@ -478,7 +491,7 @@ std::vector<double> readNumbers(const YamlSource& source, const YamlValue& v, st
                                          : "a sequence of numbers";
     std::string got = describe(v.node);
     if (v.node.IsSequence()) got = "a sequence of " + std::to_string(v.node.size());
-    failAt(source, v, "expected " + shape + ", got " + got);
+    failAt(source, v, "expected " + shape + ", got " + got + setElementHint(v));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < v.node.size(); ++i) {

@@ -616,6 +616,12 @@ TEST_F(ScenarioLoaderTest, SetReachesAnElementOfAPairTheFileLeavesOut) {
   without_goal.erase(without_goal.find("    goal:"));
   EXPECT_THAT(errorOf(without_goal, {{"mission.goal.1", "3"}}),
               HasSubstr("has no default, so --set has no element of it to replace"));
+  // A whole sequence given to --set is one scalar: the message says to set each element.
+  EXPECT_THAT(errorOf(kMinimal, {{"mission.goal", "[1, 2, 3]"}}),
+              HasSubstr("got '[1, 2, 3]'; --set takes one number: set each element (--set "
+                        "mission.goal.0=...)"));
+  EXPECT_THAT(errorOf(kMinimal, {{"vehicle.payload.camera.resolution", "[640,480]"}}),
+              HasSubstr("--set vehicle.payload.camera.resolution.0=...)"));
 }
 
 TEST_F(ScenarioLoaderTest, ADocumentReadsItsScalarsAndWritesFragmentsOfItsKeys) {
