@@ -886,13 +886,14 @@ def inspection_line(ctx):
 
 
 TOWER_INSPECTIONS = [("scenarios/tower_inspection.yaml", "tower_a"),
-                     ("tests/sim/towers/lattice_yard_inspection.yaml", "mast")]
+                     ("tests/sim/towers/lattice_yard_inspection.yaml", "mast"),
+                     ("tests/sim/towers/squat_lattice_inspection.yaml", "pylon")]
 
 
 @measurement(["inspection-tower"])
 def inspection_tower(ctx):
-    """docs/inspection.md: inspect_tower round the shipped lattice tower and round the test's
-    smaller, yawed one, one run each."""
+    """docs/inspection.md: inspect_tower round the shipped lattice tower and round the tests'
+    smaller, yawed one and squat, broad one, one run each."""
     runs = ctx.runs([(ROOT / path, f"inspection_tower_{k}", {})
                      for k, (path, _) in enumerate(TOWER_INSPECTIONS)])
 

@@ -21,6 +21,9 @@ constexpr int kMilliHz = 1000;
 // The part of the field a group of conductors may span, so that the gimbal's lag and the
 // vehicle's motion until the frame keep them in it.
 constexpr double kConductorFieldFill = 0.8;
+// nearest_unseen: the nearest resolvable samples whose line of sight is cast before a frame is
+// aimed (within a lattice most are behind a member from any one place).
+constexpr std::size_t kAimRayTries = 32;
 
 GimbalPointing resolvePointing(GimbalPointing p, const Scenario& s) {
   if (p != GimbalPointing::kMission) return p;
@@ -185,16 +188,18 @@ bool CameraStage::aimAtConductors(const Eigen::Vector3d& c_W) {
 
 void CameraStage::aimAtNearestUnseen(const Eigen::Vector3d& c_W) {
   // After the frame, so that what it saw is left out. Of the samples no frame has seen, the
-  // nearest one c_W could resolve (in range, its incidence and its GSD from here within
-  // the criteria, inside the gimbal's pitch limits; occlusion is left to the frames): aiming at
-  // one it cannot (a member's top seen edge-on from its own height, the tower's far side) would
-  // spend the frames on nothing. Without one, the nearest unseen (the nearest when all were seen).
+  // nearest one c_W could resolve (in range, its incidence and its GSD from here within the
+  // criteria, inside the gimbal's pitch limits) and has in view (a ray to it hits nothing closer,
+  // tried nearest first for the kAimRayTries nearest): aiming at one it cannot (a member's top
+  // seen edge-on from its own height, the tower's far side, a member behind another) would spend
+  // the frame on nothing. Without one in view, the nearest resolvable; without one, the nearest
+  // unseen (the nearest when all were seen).
   const double cos_max_incidence = std::cos(criteria_.max_incidence_deg * kDegToRad);
   const double sin_pitch_lo = std::sin(camera_.gimbal.pitch_limits_deg.x() * kDegToRad);
   const double sin_pitch_hi = std::sin(camera_.gimbal.pitch_limits_deg.y() * kDegToRad);
   const double max_gsd_m = 1e-3 * criteria_.gsd_mm, focal_px = camera_.focal_px();
   double nearest_unseen2 = std::numeric_limits<double>::infinity();
-  double nearest_resolvable2 = nearest_unseen2;
+  resolvable_.clear();
   for (std::size_t i = 0; i < samples_.samples.size(); ++i) {
     if (std::isfinite(best_gsd_m_[i])) continue;
     const SurfacePoint& point = samples_.samples[i].point;
@@ -202,11 +207,9 @@ void CameraStage::aimAtNearestUnseen(const Eigen::Vector3d& c_W) {
     const double range2 = to.squaredNorm();
     if (range2 < nearest_unseen2) {
       nearest_unseen2 = range2;
-      if (!std::isfinite(nearest_resolvable2)) aim_W_ = point.p_W;
+      aim_W_ = point.p_W;
     }
-    if (range2 >= nearest_resolvable2 || range2 > max_range_m_ * max_range_m_ || range2 < 1e-12) {
-      continue;
-    }
+    if (range2 > max_range_m_ * max_range_m_ || range2 < 1e-12) continue;
     const double range_m = std::sqrt(range2);
     const double along = to.dot(point.dir_W) / range_m;  // face: cos incidence; wire: along axis
     const double cos_incidence =
@@ -216,8 +219,22 @@ void CameraStage::aimAtNearestUnseen(const Eigen::Vector3d& c_W) {
         sin_pitch < sin_pitch_lo || sin_pitch > sin_pitch_hi) {
       continue;
     }
-    nearest_resolvable2 = range2;
+    resolvable_.emplace_back(range2, i);
+  }
+  if (resolvable_.empty()) return;
+  const auto tries = resolvable_.begin() +
+                     static_cast<std::ptrdiff_t>(std::min(kAimRayTries, resolvable_.size()));
+  std::partial_sort(resolvable_.begin(), tries, resolvable_.end());
+  aim_W_ = samples_.samples[resolvable_.front().second].point.p_W;
+  for (auto it = resolvable_.begin(); it != tries; ++it) {
+    const SurfacePoint& point = samples_.samples[it->second].point;
+    const double range_m = std::sqrt(it->first);
+    const double stop_m = range_m - point.wire_radius_m - kOcclusionEpsilon_m;
+    if (stop_m > 0.0 && caster_.cast(c_W, (point.p_W - c_W) / range_m, stop_m).range_m < stop_m) {
+      continue;
+    }
     aim_W_ = point.p_W;
+    return;
   }
 }
 

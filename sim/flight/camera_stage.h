@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim/flight/flight_data.h"
@@ -41,7 +42,7 @@ class CameraStage {
   // kept) when none is.
   bool aimAtConductors(const Eigen::Vector3d& c_W);
   // kNearestUnseen: aims at the nearest sample no frame has seen that a frame at c_W could
-  // resolve (docs/inspection.md).
+  // resolve and has in view (docs/inspection.md).
   void aimAtNearestUnseen(const Eigen::Vector3d& c_W);
 
   const CameraParams camera_;
@@ -64,6 +65,7 @@ class CameraStage {
   std::vector<double> best_gsd_m_;  // +inf: not seen
   std::vector<double> best_time_s_;
   std::vector<int> target_frames_;
+  std::vector<std::pair<double, std::size_t>> resolvable_;  // nearest_unseen: (range^2, sample)
   std::vector<std::int64_t> target_seen_at_;  // the last frame that saw the target
   std::int64_t frames_ = 0;
   int blurred_frames_ = 0;

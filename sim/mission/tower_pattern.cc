@@ -146,6 +146,8 @@ Eigen::AlignedBox2d blend(const Eigen::AlignedBox2d& a, const Eigen::AlignedBox2
 }
 
 // A tower's pattern is refused beyond these (levels x triangles is the cost of its sections).
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
 constexpr double kMaxTowerLevels = 2000;          // a 200 m tower at 0.1 m
 constexpr double kMaxTowerPatternPoints = 2.0e6;  // 2000 km of orbits, days of flight
 
@@ -157,12 +159,34 @@ std::string fmt(const Eigen::Vector3d& v) {
 
 }  // namespace
 
+double levelSpacing_m(const CameraParams& camera, double standoff_m) {
+  const bool aims_at_unseen = camera.mount == CameraMount::kGimbal &&
+                              (camera.gimbal.point_at == GimbalPointing::kMission ||
+                               camera.gimbal.point_at == GimbalPointing::kNearestUnseen);
+  return (aims_at_unseen ? 1.0 : 1.0 - TowerPattern::kOverlap) *
+         footprint_m(camera, standoff_m).y();
+}
+
+double defaultTowerStandoff_m(const CameraParams& camera, const InspectionCriteria& criteria,
+                              double inflation_m) {
+  const double incidence_rad = std::clamp(criteria.max_incidence_deg, 1.0, 89.0) * kDegToRad;
+  const double standoff_m =
+      1e-3 * criteria.gsd_mm * camera.focal_px() * std::sin(2.0 * incidence_rad) / 4.0;
+  return std::max(standoff_m, 2.0 * inflation_m);
+}
+
+double topViewHeight_m(double standoff_m, double max_incidence_deg) {
+  const double tan_incidence = std::tan(std::clamp(max_incidence_deg, 1.0, 89.0) * kDegToRad);
+  return standoff_m / tan_incidence;
+}
+
 TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
                               const CameraParams& camera, double max_speed_mps,
-                              const Eigen::Vector3d& start_W, double min_z_m) {
+                              const Eigen::Vector3d& start_W, double min_z_m,
+                              double max_incidence_deg) {
   TowerPattern p;
   p.footprint_m = footprint_m(camera, standoff_m);
-  p.level_spacing_m = (1.0 - TowerPattern::kOverlap) * p.footprint_m.y();
+  p.level_spacing_m = levelSpacing_m(camera, standoff_m);
   p.speed_mps =
       std::min(max_speed_mps, (1.0 - TowerPattern::kOverlap) * p.footprint_m.x() * camera.rate_hz);
   p.frame_spacing_m = p.speed_mps / camera.rate_hz;
@@ -176,9 +200,11 @@ TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
   const Eigen::AlignedBox3d box_W = objectBox_W(tower);
   const double foot_z = std::max(box_W.min().z(), min_z_m - p.level_spacing_m);
   const double top_z = box_W.max().z();
-  // Levels a spacing apart from half one above the foot to the first beyond the top, so that
-  // the top is seen from above; none below min_z.
-  const int n = static_cast<int>(std::ceil((top_z - foot_z) / p.level_spacing_m)) + 1;
+  // Levels a spacing apart from half one above the foot to the first beyond the top's view
+  // height, so that the top faces are seen from above; none below min_z. The first beyond:
+  // (n - 1/2) spacings above the foot for the least n that passes it.
+  const double view_z = top_z + topViewHeight_m(standoff_m, max_incidence_deg);
+  const int n = static_cast<int>(std::floor((view_z - foot_z) / p.level_spacing_m + 0.5)) + 1;
   for (int k = 0; k < n; ++k) {
     const double z = foot_z + (k + 0.5) * p.level_spacing_m;
     if (z >= min_z_m) p.levels_z_m.push_back(z);
@@ -200,7 +226,9 @@ TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
   std::vector<Eigen::AlignedBox2d> sections;
   for (std::size_t k = 0; k < z.size(); ++k) {
     const double z0 = z[k], z1 = k + 1 < z.size() ? z[k + 1] : z[k];
-    Eigen::AlignedBox2d section = sectionBox_Y(triangles_W, X_WY, z0 - band_m, z1 + band_m);
+    // A level more than the band above the top goes round the top's section.
+    Eigen::AlignedBox2d section =
+        sectionBox_Y(triangles_W, X_WY, std::min(z0, top_z) - band_m, z1 + band_m);
     if (section.isEmpty()) section = Eigen::AlignedBox2d(Eigen::Vector2d::Zero());
     sections.push_back(section);
   }
@@ -268,6 +296,8 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
   }
   if (tower == nullptr) m.keys.tower.fail("world has no tower named '" + m.tower + "'");
   const double inflation_m = planningInflation_m(sc);
+  const CameraParams camera = sc.camera.value_or(CameraParams{});
+  if (!m.keys.standoff_given) m.standoff_m = defaultTowerStandoff_m(camera, sc.inspection, inflation_m);
   if (m.standoff_m <= inflation_m) {
     std::ostringstream msg;
     msg << "a standoff of " << m.standoff_m << " m would fly within safety_radius + vehicle "
@@ -278,14 +308,16 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
   const double min_z_m = sc.world.ground_height_m ? *sc.world.ground_height_m + inflation_m +
                                                         0.5 * sc.planner.resolution_m
                                                   : sc.world.bounds.min_W.z();
-  const CameraParams camera = sc.camera.value_or(CameraParams{});
   {
     // The pattern's size, bounded before it is built: its levels from the tower's height, and
     // its points (about one a metre) from the perimeter of its box at the standoff, which no
     // section's orbit exceeds.
-    const double spacing_m = (1.0 - TowerPattern::kOverlap) * footprint_m(camera, m.standoff_m).y();
+    const double spacing_m = levelSpacing_m(camera, m.standoff_m);
     const Eigen::Vector3d size_m = objectBox_W(*tower).sizes();
-    const double levels = (size_m.z() + inflation_m) / spacing_m + 2.0;
+    const double levels =
+        (size_m.z() + inflation_m + topViewHeight_m(m.standoff_m, sc.inspection.max_incidence_deg)) /
+            spacing_m +
+        2.0;
     const double points =
         levels * (2.0 * (size_m.x() + size_m.y()) + 2.0 * std::numbers::pi * m.standoff_m + 2.0);
     if (!(levels <= kMaxTowerLevels && points <= kMaxTowerPatternPoints)) {
@@ -300,8 +332,9 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
       m.keys.standoff.fail(msg.str());
     }
   }
-  const TowerPattern pattern = planTowerPattern(*tower, m.standoff_m, camera,
-                                                sc.trajectory.max_speed_mps, m.start_W, min_z_m);
+  const TowerPattern pattern =
+      planTowerPattern(*tower, m.standoff_m, camera, sc.trajectory.max_speed_mps, m.start_W,
+                       min_z_m, sc.inspection.max_incidence_deg);
   m.pattern_speed_mps = pattern.speed_mps;
 
   const std::vector<Eigen::Vector3d>& raw = pattern.path_W;

@@ -17,11 +17,11 @@ namespace uavsim::sim {
 // levels and the pattern's speed derived from the camera's footprint at the standoff and an
 // overlap.
 struct TowerPattern {
-  // Of the camera's footprint on a surface facing it at the standoff, that neighbouring levels
-  // (and neighbouring frames along a level) share.
+  // Of the camera's footprint on a surface facing it at the standoff, that neighbouring frames
+  // along a level share, and neighbouring levels when the camera does not aim at what is unseen.
   static constexpr double kOverlap = 0.5;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();  // [W, H] x standoff / focal_px
-  double level_spacing_m = 0.0;                           // (1 - kOverlap) x footprint height
+  double level_spacing_m = 0.0;  // levelSpacing_m(camera, standoff)
   double frame_spacing_m = 0.0;    // the pattern's speed / rate_hz along an orbit
   double speed_mps = 0.0;          // min(max_speed, (1 - kOverlap) x footprint width x rate_hz)
   std::vector<double> levels_z_m;  // bottom to top; the last one above the tower's top
@@ -31,12 +31,32 @@ struct TowerPattern {
   double length_m = 0.0;
 };
 
+// The levels' spacing at `standoff_m`: the footprint's height where a gimbal aims each frame at
+// what no frame has seen yet (point_at nearest_unseen, the inspect_tower default): the levels'
+// frames tile a face, and a frame's aim pitches into what one level's view left (a member behind
+// another, a face turned up or down) instead of re-seeing what the level below saw. Otherwise
+// (1 - kOverlap) of it, so that a frame lost to blur or a member in the way leaves no hole.
+double levelSpacing_m(const CameraParams& camera, double standoff_m);
+
+// inspect_tower's standoff without the key: the one from which the faces of a member as far inside
+// the tower's section as the orbit is outside it (2 d horizontally) are resolved at `gsd_mm`
+// when seen at `max_incidence_deg` (a top or underside from above or below: range = 2 d / sin i,
+// GSD = range / (f cos i)): d = gsd x f x sin(2 i) / 4; at least twice `inflation_m`.
+double defaultTowerStandoff_m(const CameraParams& camera, const InspectionCriteria& criteria,
+                              double inflation_m);
+
+// How far above a tower's top its top level must be for the faces on top to be seen from the
+// orbit, `standoff_m` out, within `max_incidence_deg` of their normal: standoff / tan(incidence).
+double topViewHeight_m(double standoff_m, double max_incidence_deg);
+
 // The pattern round `tower` at `standoff_m` (> 0) for `camera` (its focal length, footprint and
 // rate), flown at most at `max_speed_mps`; orbits start at the azimuth of `start_W` about the
-// tower's axis. Levels are kept `min_height_m` above the ground (when the world has one).
+// tower's axis. Levels are kept `min_height_m` above the ground (when the world has one); the
+// last is at least topViewHeight_m() above the top.
 TowerPattern planTowerPattern(const WorldObject& tower, double standoff_m,
                               const CameraParams& camera, double max_speed_mps,
-                              const Eigen::Vector3d& start_W, double min_z_m);
+                              const Eigen::Vector3d& start_W, double min_z_m,
+                              double max_incidence_deg);
 
 // The control points of a curve flown from rest to rest through `piece_W` (points about a metre
 // apart along a curve of continuous curvature, as a pattern's clear pieces are): the points

@@ -155,9 +155,11 @@ constexpr KeySpec kMission[] = {
      "the world's power line to fly beside (one span); this or `circuit` / `from_tower` and "
      "`to_tower` (a stretch) is required",
      false, "type=inspect_line"},
-    {"standoff", T::kNumber, "m", "5", "> 0",
+    {"standoff", T::kNumber, "m", "5; inspect_tower: from the camera", "> 0",
      "inspect_line: horizontally beyond the outermost conductor on the start's side; "
-     "inspect_tower: horizontally outside the tower's section at each level",
+     "inspect_tower: horizontally outside the tower's section at each level, by default "
+     "gsd_mm x focal_px x sin(2 max_incidence_deg) / 4, at least twice safety_radius + vehicle "
+     "radius (docs/inspection.md, \"Inspecting a tower\")",
      false, "type=inspect_line|inspect_tower"},
     {"tower", T::kName, "", "", "",
      "the world's tower (an object of class tower) to fly round, from `start` and back "

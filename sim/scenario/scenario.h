@@ -64,6 +64,7 @@ struct MissionKeys {
   KeyLocation line;
   KeyLocation tower;     // inspect_tower
   KeyLocation standoff;  // inspect_line, inspect_tower
+  bool standoff_given = false;  // inspect_tower derives one from the camera without it
   KeyLocation circuit;  // or, without one, from_tower: where a stretch's errors go
   KeyLocation pad;
   KeyLocation approach_height;
@@ -76,7 +77,7 @@ struct Mission {
   Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_W = Eigen::Vector3d::Zero();  // goto
   std::string line;                                  // inspect_line: a power line of the world
-  double standoff_m = 5.0;                           // inspect_line, inspect_tower
+  double standoff_m = 5.0;  // inspect_line; inspect_tower's without the key: defaultTowerStandoff_m
   // inspect_tower: a tower of the world (an object of class tower), flown round at the standoff
   // (sim/mission/tower_pattern.h); the pattern's speed, computed with its pass, caps the flight's.
   std::string tower;

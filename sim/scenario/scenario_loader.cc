@@ -512,6 +512,7 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
   m.keys.line = r.where("line");
   m.keys.tower = r.where("tower");
   m.keys.standoff = r.has("standoff") ? r.where("standoff") : r.where("tower");
+  m.keys.standoff_given = r.has("standoff");
   m.keys.circuit = r.where(r.has("circuit") || !r.has("from_tower") ? "circuit" : "from_tower");
   m.keys.pad = r.where("pad");
   m.keys.approach_height = r.where("approach_height");

@@ -53,25 +53,33 @@ TEST(InspectTower, AWideCameraCoversItToo) {  // DJI's Zenmuse X4S: fewer, wider
       "{resolution: [5472, 3648], hfov_deg: 73.74, gimbal: {point_at: nearest_unseen}}"));
 }
 
-// The tests' own lattice (tests/sim/towers/: the project's lattice at 0.6 scale, yawed, with a
-// feed conductor) at a standoff of 4 m with the default camera: the pattern is flown to the end
-// (the corner smoother's reference crawled round its turns and ran the battery flat at 640.6 s,
-// with 0.825 seen). Its coverage is 0.879 (docs/inspection.md); 0.85 is asserted.
-TEST(InspectTower, AYawedLatticeIsFlownToTheEndAndCovered) {
-  const std::string file =
-      std::string(UAVSIM_SOURCE_DIR) + "/tests/sim/towers/lattice_yard_inspection.yaml";
-  const FlightResult r = fly(loadMission(file));
+// A lattice of the tests' own (tests/sim/towers/), flown to the end with the default camera and
+// covered at 3 mm: in view of more than the mast's few faces, the aim at the nearest unseen
+// sample it has in view (not one behind a member) and levels a footprint apart take the
+// coverage from 0.88 to 0.92 round the yard's lattice (docs/inspection.md).
+void expectLatticeCovered(const std::string& file, const std::string& tower) {
+  const FlightResult r = fly(loadMission(std::string(UAVSIM_SOURCE_DIR) + "/" + file));
   EXPECT_TRUE(r.success) << r.failure_detail;
   EXPECT_EQ(r.failure, Failure::kNone);
   ASSERT_TRUE(r.inspection);
-  const TargetCoverage& mast = r.inspection->per_target.front();
-  EXPECT_EQ(mast.name, "mast");
-  EXPECT_GE(mast.coverage, 0.85);
-  ASSERT_TRUE(mast.gsd_mm_p95);
-  EXPECT_LE(*mast.gsd_mm_p95, 3.0);
-  std::printf(
-      "[ figures ] yard lattice coverage %.3f, GSD p50 %.2f mm, p95 %.2f mm, %.1f s flown\n",
-      mast.coverage, mast.gsd_mm_p50.value_or(0.0), *mast.gsd_mm_p95, r.sim_time_s);
+  const TargetCoverage& lattice = r.inspection->per_target.front();
+  EXPECT_EQ(lattice.name, tower);
+  EXPECT_GE(lattice.coverage, 0.90);
+  ASSERT_TRUE(lattice.gsd_mm_p95);
+  EXPECT_LE(*lattice.gsd_mm_p95, 3.0);
+  std::printf("[ figures ] %s coverage %.3f, GSD p50 %.2f mm, p95 %.2f mm, %.1f s flown\n",
+              tower.c_str(), lattice.coverage, lattice.gsd_mm_p50.value_or(0.0),
+              *lattice.gsd_mm_p95, r.sim_time_s);
+}
+
+// The project's lattice at 0.6 scale, yawed 30 deg, with a feed conductor, at 4 m.
+TEST(InspectTower, AYawedLatticeIsFlownToTheEndAndCovered) {
+  expectLatticeCovered("tests/sim/towers/lattice_yard_inspection.yaml", "mast");
+}
+
+// Stretched to 1.3 times its width, 0.75 times its height, yawed 60 deg, at 4 m.
+TEST(InspectTower, ASquatBroadLatticeIsCovered) {
+  expectLatticeCovered("tests/sim/towers/squat_lattice_inspection.yaml", "pylon");
 }
 
 }  // namespace

@@ -45,29 +45,45 @@ double fromMast_m(const Eigen::Vector3d& p_W) {
   return std::hypot(dx, dy);
 }
 
-TEST(TowerPattern, LevelsAreHalfTheFootprintApartAndOrbitsKeepTheStandoff) {
+// The levels are a footprint's height apart when the gimbal aims at what is unseen (the default
+// on inspect_tower), half of it when the camera looks where it is told.
+TEST(TowerPattern, LevelsAreAFootprintApartAndOrbitsKeepTheStandoff) {
   testing::TempDir dir;
   dir.write("w.yaml", kWorld);
-  for (const double hfov_deg : {73.74, 30.0}) {
-    const std::string camera =
-        "{resolution: [5472, 3648], hfov_deg: " + std::to_string(hfov_deg) + "}";
+  struct Case {
+    double hfov_deg;
+    std::string pointing;
+    double spacing_of_height;
+  };
+  for (const Case& c : {Case{73.74, "", 1.0}, Case{30.0, "gimbal: {point_at: nearest_unseen}", 1.0},
+                        Case{30.0, "gimbal: {point_at: nearest_target}", 0.5},
+                        Case{73.74, "mount: fixed", 0.5}}) {
+    const double hfov_deg = c.hfov_deg;
+    const std::string camera = "{resolution: [5472, 3648], hfov_deg: " +
+                               std::to_string(hfov_deg) +
+                               (c.pointing.empty() ? "" : ", " + c.pointing) + "}";
+    SCOPED_TRACE(camera);
     const Scenario s = loadScenario(dir.write(
         "s.yaml",
         scenario("{type: inspect_tower, start: [10, 30, 3], tower: mast, standoff: 6}", camera)));
     const WorldObject& mast = s.world.objects.front();
-    const TowerPattern p = planTowerPattern(mast, 6.0, *s.camera, 2.0, s.mission.start_W, 0.0);
+    const TowerPattern p =
+        planTowerPattern(mast, 6.0, *s.camera, 2.0, s.mission.start_W, 0.0, 60.0);
     // The footprint's height on a facing surface at 6 m: H x 6 / f, f = (W / 2) / tan(hfov / 2).
     const double f_px = 2736.0 / std::tan(0.5 * hfov_deg * M_PI / 180.0);
     EXPECT_NEAR(p.footprint_m.y(), 3648.0 * 6.0 / f_px, 1e-9);
-    EXPECT_NEAR(p.level_spacing_m, 0.5 * 3648.0 * 6.0 / f_px, 1e-9);
+    EXPECT_NEAR(p.level_spacing_m, c.spacing_of_height * 3648.0 * 6.0 / f_px, 1e-9);
     ASSERT_GE(p.levels_z_m.size(), 2u);
     for (std::size_t k = 1; k < p.levels_z_m.size(); ++k) {
       EXPECT_NEAR(p.levels_z_m[k] - p.levels_z_m[k - 1], p.level_spacing_m, 1e-9);
     }
-    // From half a spacing above the foot to the first level above the top.
+    // From half a spacing above the foot to the first level from which the top faces, 6 m in,
+    // are within 60 deg of their normal: 6 / tan 60 deg above the top.
+    const double view_z = 20.0 + 6.0 / std::sqrt(3.0);
+    EXPECT_NEAR(topViewHeight_m(6.0, 60.0), view_z - 20.0, 1e-12);
     EXPECT_NEAR(p.levels_z_m.front(), 0.5 * p.level_spacing_m, 1e-9);
-    EXPECT_GT(p.levels_z_m.back(), 20.0);
-    EXPECT_LE(p.levels_z_m.back() - p.level_spacing_m, 20.0);
+    EXPECT_GT(p.levels_z_m.back(), view_z);
+    EXPECT_LE(p.levels_z_m.back() - p.level_spacing_m, view_z);
     // Every point of the helix is the standoff from the section.
     double nearest_m = 1e9, farthest_m = 0.0;
     for (const Eigen::Vector3d& q : p.path_W) {
@@ -87,6 +103,33 @@ TEST(TowerPattern, LevelsAreHalfTheFootprintApartAndOrbitsKeepTheStandoff) {
     EXPECT_LT(p.path_W.front().x(), 30.0 - 6.0);
     EXPECT_NEAR(p.path_W.front().y(), 30.0, 1.0);
   }
+}
+
+// Without the key the standoff is the one from which a face 2 d in from the orbit is resolved at
+// gsd_mm seen at max_incidence_deg: range 2 d / sin i, GSD range / (f cos i); at least twice the
+// planner's inflation. Given, it is what the file says.
+TEST(TowerPattern, WithoutAStandoffOneFollowsFromTheCameraAndTheCriteria) {
+  testing::TempDir dir;
+  dir.write("w.yaml", kWorld);
+  const std::string mission = "{type: inspect_tower, start: [10, 30, 3], tower: mast}";
+  // The default camera: 5184 px across 30.54 deg.
+  const double f_px = 2592.0 / std::tan(0.5 * 30.54 * M_PI / 180.0);
+  const Scenario s = loadMission(dir.write("s.yaml", scenario(mission)));
+  EXPECT_NEAR(s.mission.standoff_m, 3e-3 * f_px * std::sin(2.0 * M_PI / 3.0) / 4.0, 1e-9);
+  EXPECT_NEAR(s.mission.standoff_m, 6.166, 1e-3);
+  // At 6 mm and 45 deg: 6e-3 f / 4.
+  const Scenario coarse = loadMission(dir.write(
+      "coarse.yaml",
+      scenario(mission) + "  inspection: {gsd_mm: 6, max_incidence_deg: 45}\n"));
+  EXPECT_NEAR(coarse.mission.standoff_m, 6e-3 * f_px / 4.0, 1e-9);
+  // A VGA camera would resolve 3 mm only within 0.2 m: twice the inflation instead.
+  const Scenario vga = loadMission(
+      dir.write("vga.yaml", scenario(mission, "{resolution: [640, 480], hfov_deg: 90}")));
+  EXPECT_NEAR(vga.mission.standoff_m, 2.0 * planningInflation_m(vga), 1e-9);
+  const Scenario given = loadMission(dir.write(
+      "given.yaml",
+      scenario("{type: inspect_tower, start: [10, 30, 3], tower: mast, standoff: 6.5}")));
+  EXPECT_EQ(given.mission.standoff_m, 6.5);
 }
 
 TEST(TowerPattern, TheMissionFliesRoundTheConductorAndBackToStart) {
