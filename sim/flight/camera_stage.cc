@@ -222,8 +222,8 @@ void CameraStage::aimAtNearestUnseen(const Eigen::Vector3d& c_W) {
     resolvable_.emplace_back(range2, i);
   }
   if (resolvable_.empty()) return;
-  const auto tries = resolvable_.begin() +
-                     static_cast<std::ptrdiff_t>(std::min(kAimRayTries, resolvable_.size()));
+  const auto tries =
+      resolvable_.begin() + static_cast<std::ptrdiff_t>(std::min(kAimRayTries, resolvable_.size()));
   std::partial_sort(resolvable_.begin(), tries, resolvable_.end());
   aim_W_ = samples_.samples[resolvable_.front().second].point.p_W;
   for (auto it = resolvable_.begin(); it != tries; ++it) {

@@ -297,7 +297,8 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
   if (tower == nullptr) m.keys.tower.fail("world has no tower named '" + m.tower + "'");
   const double inflation_m = planningInflation_m(sc);
   const CameraParams camera = sc.camera.value_or(CameraParams{});
-  if (!m.keys.standoff_given) m.standoff_m = defaultTowerStandoff_m(camera, sc.inspection, inflation_m);
+  if (!m.keys.standoff_given)
+    m.standoff_m = defaultTowerStandoff_m(camera, sc.inspection, inflation_m);
   if (m.standoff_m <= inflation_m) {
     std::ostringstream msg;
     msg << "a standoff of " << m.standoff_m << " m would fly within safety_radius + vehicle "
@@ -314,10 +315,10 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
     // section's orbit exceeds.
     const double spacing_m = levelSpacing_m(camera, m.standoff_m);
     const Eigen::Vector3d size_m = objectBox_W(*tower).sizes();
-    const double levels =
-        (size_m.z() + inflation_m + topViewHeight_m(m.standoff_m, sc.inspection.max_incidence_deg)) /
-            spacing_m +
-        2.0;
+    const double levels = (size_m.z() + inflation_m +
+                           topViewHeight_m(m.standoff_m, sc.inspection.max_incidence_deg)) /
+                              spacing_m +
+                          2.0;
     const double points =
         levels * (2.0 * (size_m.x() + size_m.y()) + 2.0 * std::numbers::pi * m.standoff_m + 2.0);
     if (!(levels <= kMaxTowerLevels && points <= kMaxTowerPatternPoints)) {

@@ -21,7 +21,7 @@ struct TowerPattern {
   // along a level share, and neighbouring levels when the camera does not aim at what is unseen.
   static constexpr double kOverlap = 0.5;
   Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();  // [W, H] x standoff / focal_px
-  double level_spacing_m = 0.0;  // levelSpacing_m(camera, standoff)
+  double level_spacing_m = 0.0;                           // levelSpacing_m(camera, standoff)
   double frame_spacing_m = 0.0;    // the pattern's speed / rate_hz along an orbit
   double speed_mps = 0.0;          // min(max_speed, (1 - kOverlap) x footprint width x rate_hz)
   std::vector<double> levels_z_m;  // bottom to top; the last one above the tower's top

@@ -55,12 +55,11 @@ TEST(TowerPattern, LevelsAreAFootprintApartAndOrbitsKeepTheStandoff) {
     std::string pointing;
     double spacing_of_height;
   };
-  for (const Case& c : {Case{73.74, "", 1.0}, Case{30.0, "gimbal: {point_at: nearest_unseen}", 1.0},
-                        Case{30.0, "gimbal: {point_at: nearest_target}", 0.5},
-                        Case{73.74, "mount: fixed", 0.5}}) {
+  for (const Case& c :
+       {Case{73.74, "", 1.0}, Case{30.0, "gimbal: {point_at: nearest_unseen}", 1.0},
+        Case{30.0, "gimbal: {point_at: nearest_target}", 0.5}, Case{73.74, "mount: fixed", 0.5}}) {
     const double hfov_deg = c.hfov_deg;
-    const std::string camera = "{resolution: [5472, 3648], hfov_deg: " +
-                               std::to_string(hfov_deg) +
+    const std::string camera = "{resolution: [5472, 3648], hfov_deg: " + std::to_string(hfov_deg) +
                                (c.pointing.empty() ? "" : ", " + c.pointing) + "}";
     SCOPED_TRACE(camera);
     const Scenario s = loadScenario(dir.write(
@@ -119,16 +118,15 @@ TEST(TowerPattern, WithoutAStandoffOneFollowsFromTheCameraAndTheCriteria) {
   EXPECT_NEAR(s.mission.standoff_m, 6.166, 1e-3);
   // At 6 mm and 45 deg: 6e-3 f / 4.
   const Scenario coarse = loadMission(dir.write(
-      "coarse.yaml",
-      scenario(mission) + "  inspection: {gsd_mm: 6, max_incidence_deg: 45}\n"));
+      "coarse.yaml", scenario(mission) + "  inspection: {gsd_mm: 6, max_incidence_deg: 45}\n"));
   EXPECT_NEAR(coarse.mission.standoff_m, 6e-3 * f_px / 4.0, 1e-9);
   // A VGA camera would resolve 3 mm only within 0.2 m: twice the inflation instead.
   const Scenario vga = loadMission(
       dir.write("vga.yaml", scenario(mission, "{resolution: [640, 480], hfov_deg: 90}")));
   EXPECT_NEAR(vga.mission.standoff_m, 2.0 * planningInflation_m(vga), 1e-9);
-  const Scenario given = loadMission(dir.write(
-      "given.yaml",
-      scenario("{type: inspect_tower, start: [10, 30, 3], tower: mast, standoff: 6.5}")));
+  const Scenario given = loadMission(
+      dir.write("given.yaml",
+                scenario("{type: inspect_tower, start: [10, 30, 3], tower: mast, standoff: 6.5}")));
   EXPECT_EQ(given.mission.standoff_m, 6.5);
 }
 
