@@ -145,9 +145,9 @@ Eigen::AlignedBox2d blend(const Eigen::AlignedBox2d& a, const Eigen::AlignedBox2
   return Eigen::AlignedBox2d(a.min() + e * (b.min() - a.min()), a.max() + e * (b.max() - a.max()));
 }
 
-// A tower's pattern is refused beyond these (levels x triangles is the cost of its sections).
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
+// A tower's pattern is refused beyond these (levels x triangles is the cost of its sections).
 constexpr double kMaxTowerLevels = 2000;          // a 200 m tower at 0.1 m
 constexpr double kMaxTowerPatternPoints = 2.0e6;  // 2000 km of orbits, days of flight
 
