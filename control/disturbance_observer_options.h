@@ -12,7 +12,8 @@ struct DisturbanceObserverParams {
   // with this time constant (slower than the force's, so the two do not fight).
   double wind_time_constant_s = 1.0;
 
-  // Throws std::invalid_argument unless both are finite and > 0.
+  // Throws InvalidValue (core/require.h) naming the field unless the three are finite and > 0:
+  // any time constant is a low-pass (the force's and the moment's are at least the step).
   void validate() const;
 };
 

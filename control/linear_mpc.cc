@@ -33,7 +33,7 @@ void MpcParams::validate() const {
   requirePositive(max_down_accel_mps2, kOwner, "max_down_accel_mps2");
   requirePositive(max_climb_speed_mps, kOwner, "max_climb_speed_mps");
   requirePositive(max_descent_speed_mps, kOwner, "max_descent_speed_mps");
-  requirePositive(solve_period_s, kOwner, "solve_period_s");
+  requireAtLeast(solve_period_s, kMinSolvePeriod_s, kOwner, "solve_period_s");
   requirePositive(disturbance_time_constant_s, kOwner, "disturbance_time_constant_s");
   requirePositive(max_disturbance_mps2, kOwner, "max_disturbance_mps2");
   requireNonNegative(max_iterations, kOwner, "max_iterations");

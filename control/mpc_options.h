@@ -20,14 +20,17 @@ struct MpcParams {
   // MpcController solves the QP every solve_period_s (its control step, 50 Hz) and holds the
   // first acceleration in between, while the attitude and rate loops run at every update.
   double solve_period_s = 0.02;
+  // The least solve period: 10,000 solves a second bound a flight's QP cost.
+  static constexpr double kMinSolvePeriod_s = 1e-4;
   // MpcController's estimate of d: the measured minus the commanded acceleration, low-passed
   // with this time constant and bounded by max_disturbance_mps2 per axis.
   double disturbance_time_constant_s = 0.5;
   double max_disturbance_mps2 = 5.0;
 
-  // Throws std::invalid_argument naming the field unless horizon_steps is in [1, 100],
-  // step_s > 0, the weights finite and >= 0 (accel_weight > 0) and the bounds and the
-  // disturbance time constant > 0.
+  // Throws InvalidValue (core/require.h) naming the field unless horizon_steps is in [1, 100],
+  // step_s > 0 (any step: the model is the exact discretisation of a double integrator),
+  // solve_period_s >= kMinSolvePeriod_s, the weights finite and >= 0 (accel_weight > 0) and the
+  // bounds and the disturbance time constant > 0.
   void validate() const;
 };
 

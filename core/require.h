@@ -83,6 +83,26 @@ inline double requireNonNegative(double value, std::string_view owner, std::stri
   return value;
 }
 
+// Finite and >= lo (a count of at least one, a period of at least the least one allowed).
+inline double requireAtLeast(double value, double lo, std::string_view owner,
+                             std::string_view name) {
+  if (!(std::isfinite(value) && value >= lo)) {
+    require_detail::fail(value, owner, name, "a finite number >= " + formatValues(&lo, 1));
+  }
+  return value;
+}
+
+// Finite and > lo, another value of the owner's: `lo_words` says which ("min_range").
+inline double requireAbove(double value, double lo, std::string_view owner, std::string_view name,
+                           std::string_view lo_words) {
+  if (!(std::isfinite(value) && value > lo)) {
+    require_detail::fail(
+        value, owner, name,
+        "a finite number > " + std::string(lo_words) + " (" + formatValues(&lo, 1) + ")");
+  }
+  return value;
+}
+
 // A filter's cut-off: > 0, +infinity being no filter at all (the plain difference).
 inline double requireCutoff_hz(double value_hz, std::string_view owner, std::string_view name) {
   if (!(value_hz > 0.0)) require_detail::fail(value_hz, owner, name, "a number > 0 Hz");

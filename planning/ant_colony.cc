@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/require.h"
 #include "planning/grid_moves.h"
 
 namespace uavsim::planning {
@@ -78,10 +79,6 @@ class EdgePheromone {
   size_t count_ = 0;
 };
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("AntColony: " + what);
-}
-
 struct Candidate {
   int move;
   int64_t cell;
@@ -92,20 +89,24 @@ struct Candidate {
 
 }  // namespace
 
+void AntColonyOptions::validate() const {
+  constexpr const char* kOwner = "ant colony";
+  requireInRange(ants, 1, kMaxAnts, kOwner, "ants");
+  requireAtLeast(iterations, 1, kOwner, "iterations");
+  requireAtLeast(stall_iterations, 1, kOwner, "stall_iterations");
+  requireNonNegative(alpha, kOwner, "alpha");
+  requireNonNegative(beta, kOwner, "beta");
+  requireNonNegative(gamma, kOwner, "gamma");
+  requireInRange(rho, 0.0, 1.0, kOwner, "rho", Ends::kOpenLow);
+  requirePositive(q, kOwner, "q");
+  requireNonNegative(omega, kOwner, "omega");
+  requireNonNegative(elitist_weight, kOwner, "elitist_weight");
+  requireAtLeast(max_steps, 0, kOwner, "max_steps");  // 0 chooses it from the grid size
+}
+
 AntColony::AntColony(const OccupancyGrid& grid, const AntColonyOptions& o)
     : grid_(grid), options_(o), field_(grid, o.field) {
-  require(o.ants >= 1, "ants must be >= 1");
-  require(o.iterations >= 1, "iterations must be >= 1");
-  require(o.stall_iterations >= 1, "stall_iterations must be >= 1");
-  require(std::isfinite(o.alpha) && o.alpha >= 0, "alpha must be finite and >= 0");
-  require(std::isfinite(o.beta) && o.beta >= 0, "beta must be finite and >= 0");
-  require(std::isfinite(o.gamma) && o.gamma >= 0, "gamma must be finite and >= 0");
-  require(o.rho > 0 && o.rho <= 1, "rho must be in (0, 1]");
-  require(std::isfinite(o.q) && o.q > 0, "q must be finite and > 0");
-  require(std::isfinite(o.omega) && o.omega >= 0, "omega must be finite and >= 0");
-  require(std::isfinite(o.elitist_weight) && o.elitist_weight >= 0,
-          "elitist_weight must be finite and >= 0");
-  require(o.max_steps >= 0, "max_steps must be >= 0 (0 chooses it from the grid size)");
+  o.validate();
 }
 
 AntColonyResult AntColony::plan(const Eigen::Vector3i& start, const Eigen::Vector3i& goal,

@@ -52,7 +52,7 @@ struct AntColonyResult {
 // Keeps a reference to `grid`, which must outlive the colony.
 class AntColony {
  public:
-  // Throws std::invalid_argument for options out of range (the message names the option).
+  // Throws InvalidValue for options out of range (options.validate()).
   AntColony(const OccupancyGrid& grid, const AntColonyOptions& options = {});
 
   const PotentialField& field() const { return field_; }

@@ -7,7 +7,10 @@ namespace uavsim::planning {
 // Parameters of the potential-field ant colony (section 1.2 of the landing study). Defaults
 // from its Table 1; gamma = 0 is the plain ant colony baseline (`aco`).
 struct AntColonyOptions {
-  int ants = 30;
+  // Each iteration keeps every ant's path: the count bounds an iteration's memory and time.
+  static constexpr int kMaxAnts = 100000;
+
+  int ants = 30;              // in [1, kMaxAnts]
   int iterations = 60;        // at most this many
   int stall_iterations = 15;  // stop once the best has not improved for this many
   double alpha = 1.0;         // pheromone exponent
@@ -22,6 +25,9 @@ struct AntColonyOptions {
   // 10 (nx + ny + nz) + 1000.
   int max_steps = 0;
   PotentialFieldOptions field;  // repulsion radius and which Phi
+
+  // Throws InvalidValue (core/require.h) naming the field of the first option out of its range.
+  void validate() const;
 };
 
 }  // namespace uavsim::planning

@@ -7,6 +7,9 @@
 namespace uavsim::sim {
 namespace {
 
+// Every latency the GPS takes (GpsParams::validate()) is one the EKF fuses.
+static_assert(GpsParams::kMaxLatency_s <= control::EkfEstimator::kMaxLatency_s);
+
 control::EkfParams ekfParams(const ImuParams& imu, const GpsParams& gps) {
   control::EkfParams p;
   p.gyro_noise_radps = imu.gyro_noise_radps;

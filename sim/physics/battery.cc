@@ -5,29 +5,27 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/require.h"
+
 namespace uavsim::sim {
-namespace {
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("Battery: " + what);
-}
-
-}  // namespace
 
 Battery::Battery(const BatteryParams& p) : params_(p) {
-  require(p.cells >= 1, "cells must be at least 1");
-  require(p.capacity_Ah > 0.0 && std::isfinite(p.capacity_Ah), "capacity must be positive");
-  require(p.full_cell_V > p.exp_cell_V && p.exp_cell_V > p.nominal_cell_V &&
-              p.nominal_cell_V > p.cutoff_cell_V && p.cutoff_cell_V > 0.0,
-          "cell voltages must fall: full > exp > nominal > cutoff > 0");
-  require(p.exp_capacity_fraction > 0.0 && p.exp_capacity_fraction < p.nominal_capacity_fraction &&
-              p.nominal_capacity_fraction < 1.0,
-          "capacity fractions need 0 < exp < nominal < 1");
-  require(p.rated_current_A > 0.0, "rated current must be positive");
-  require(p.internal_resistance_ohm >= 0.0, "internal resistance must be >= 0");
-  require(p.motor_efficiency > 0.0 && p.motor_efficiency <= 1.0 && p.esc_efficiency > 0.0 &&
-              p.esc_efficiency <= 1.0,
-          "efficiencies must be in (0, 1]");
+  constexpr const char* kOwner = "battery";
+  requireAtLeast(p.cells, 1, kOwner, "cells");
+  requirePositive(p.capacity_Ah, kOwner, "capacity_Ah");
+  // The discharge curve's three points fall: full > exp > nominal > cutoff > 0.
+  requirePositive(p.cutoff_cell_V, kOwner, "cutoff_cell_V");
+  requireAbove(p.nominal_cell_V, p.cutoff_cell_V, kOwner, "nominal_cell_V", "cutoff_cell_V");
+  requireAbove(p.exp_cell_V, p.nominal_cell_V, kOwner, "exp_cell_V", "nominal_cell_V");
+  requireAbove(p.full_cell_V, p.exp_cell_V, kOwner, "full_cell_V", "exp_cell_V");
+  // 0 < exp < nominal < 1.
+  requireInRange(p.exp_capacity_fraction, 0.0, 1.0, kOwner, "exp_capacity_fraction", Ends::kOpen);
+  requireInRange(p.nominal_capacity_fraction, p.exp_capacity_fraction, 1.0, kOwner,
+                 "nominal_capacity_fraction", Ends::kOpen);
+  requirePositive(p.rated_current_A, kOwner, "rated_current_A");
+  requireNonNegative(p.internal_resistance_ohm, kOwner, "internal_resistance_ohm");
+  requireInRange(p.motor_efficiency, 0.0, 1.0, kOwner, "motor_efficiency", Ends::kOpenLow);
+  requireInRange(p.esc_efficiency, 0.0, 1.0, kOwner, "esc_efficiency", Ends::kOpenLow);
   const double n = p.cells;
   const double Q = p.capacity_Ah;
   const double Q_exp = p.exp_capacity_fraction * Q;
@@ -39,7 +37,10 @@ Battery::Battery(const BatteryParams& p) : params_(p) {
   B_per_Ah_ = 3.0 / Q_exp;
   K_V_per_Ah_ =
       (E_full - E_nom - A_V_ * (1.0 - std::exp(-B_per_Ah_ * Q_nom))) * (Q - Q_nom) / (Q * Q_nom);
-  require(K_V_per_Ah_ > 0.0, "the three points give no polarisation constant K > 0");
+  if (!(K_V_per_Ah_ > 0.0)) {
+    throw InvalidValue(kOwner, "polarisation constant K", formatValues(&K_V_per_Ah_, 1) + " V/Ah",
+                       "> 0 (the full, exp and nominal points give none)");
+  }
   E0_V_ = E_full + p.internal_resistance_ohm * i_r - A_V_;
   last_V_ = min_V_ = openCircuitVoltage_V();
 }

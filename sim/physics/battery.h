@@ -19,7 +19,7 @@ namespace uavsim::sim {
 //   i = (V0 - sqrt(V0^2 - 4 R P)) / (2 R).
 class Battery {
  public:
-  // Full. Throws std::invalid_argument for parameters out of range (the message names them).
+  // Full. Throws InvalidValue (core/require.h) naming the first parameter out of its range.
   explicit Battery(const BatteryParams& params);
 
   // The terminal voltage at the present charge for a current i (A).

@@ -316,16 +316,17 @@ constexpr KeySpec kFeedforward[] = {
 
 constexpr KeySpec kDisturbanceObserver[] = {
     {"enabled", T::kBoolean, "", "true", "", "paper_pid: false"},
-    {"force_time_constant", T::kNumber, "s", "0.02", "(0, 100]",
+    {"force_time_constant", T::kNumber, "s", "0.02", "> 0",
      "of the low-pass of the force the model misses"},
-    {"moment_time_constant", T::kNumber, "s", "0.05", "(0, 100]", "the same for the moment"},
-    {"wind_time_constant", T::kNumber, "s", "1", "(0, 1000]",
+    {"moment_time_constant", T::kNumber, "s", "0.05", "> 0", "the same for the moment"},
+    {"wind_time_constant", T::kNumber, "s", "1", "> 0",
      "how fast the air estimate explains the horizontal force the model misses"},
 };
 
 constexpr KeySpec kIndi[] = {
-    {"filter_cutoff_hz", T::kNumber, "Hz", "20", "(0, 1000]",
-     "of the second-order Butterworth filters on the accelerometer, gyro and actuator model"},
+    {"filter_cutoff_hz", T::kNumber, "Hz", "20", "> 0",
+     "of the second-order Butterworth filters on the accelerometer, gyro and actuator model "
+     "(above 0.45 of the control rate: taken as that)"},
 };
 
 // The cascade preset's gains; paper_pid replaces the position loop and the yaw angle loop
@@ -383,7 +384,7 @@ constexpr KeySpec kAvoidance[] = {
 
 constexpr KeySpec kMpc[] = {
     {"horizon_steps", T::kInteger, "", "10", "[1, 100]", ""},
-    {"step", T::kNumber, "s", "0.15", "(0, 1]", "of the prediction"},
+    {"step", T::kNumber, "s", "0.15", "> 0", "of the prediction"},
     {"solve_hz", T::kNumber, "Hz", "50", "(0, 10000]",
      "how often the QP is solved (at most once per control step)"},
     {"max_climb_speed", T::kNumber, "m/s", "3", "> 0", ""},
@@ -445,7 +446,7 @@ constexpr KeySpec kVisual[] = {
     {"sigma", T::kNumber, "m", "0.02", ">= 0", "noise at zero range, per axis"},
     {"sigma_per_m", T::kNumber, "", "0.01", ">= 0", "noise growth per metre of height"},
     {"dropout", T::kNumber, "", "0.05", "[0, 1)", "probability that a frame starts an outage"},
-    {"dropout_mean_frames", T::kNumber, "", "4", "[1, 1000000]", "mean outage, in frames"},
+    {"dropout_mean_frames", T::kNumber, "", "4", ">= 1", "mean outage, in frames"},
 };
 
 constexpr KeySpec kImu[] = {

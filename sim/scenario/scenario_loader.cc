@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "control/cascade_gains.h"
-#include "control/ekf_estimator.h"
 #include "control/gravity.h"
 #include "core/require.h"
 #include "sim/physics/battery.h"
@@ -77,7 +76,7 @@ void readLoop(const MapReader& parent, std::string_view key, control::LoopGains&
 // The key a library's field is read from: its name without the unit ("safety_radius_m" is
 // avoidance.safety_radius).
 std::string keyOfField(std::string_view name) {
-  for (const std::string_view unit : {"_mps2", "_mps", "_m", "_s"}) {
+  for (const std::string_view unit : {"_mps2", "_mps", "_rad", "_m", "_s"}) {
     if (name.ends_with(unit)) return std::string(name.substr(0, name.size() - unit.size()));
   }
   return std::string(name);
@@ -543,7 +542,7 @@ PlannerParams readPlanner(const MapReader& s) {
       {{"octile", planning::Heuristic::kOctile}, {"euclidean", planning::Heuristic::kEuclidean}});
   const MapReader c = r.map("apf_aco");
   planning::AntColonyOptions& aco = p.apf_aco;
-  aco.ants = static_cast<int>(c.integer("ants", aco.ants, 1, 100000));
+  aco.ants = c.libraryInteger("ants", aco.ants, 1, planning::AntColonyOptions::kMaxAnts);
   aco.iterations = static_cast<int>(c.integer("iterations", aco.iterations, 1, 1000000));
   aco.stall_iterations =
       static_cast<int>(c.integer("stall_iterations", aco.stall_iterations, 1, 1000000));
@@ -559,6 +558,11 @@ PlannerParams readPlanner(const MapReader& s) {
       c.choice<planning::FieldHeuristic>("field_heuristic", aco.field.heuristic,
                                          {{"intent", planning::FieldHeuristic::kIntent},
                                           {"literal", planning::FieldHeuristic::kLiteral}});
+  try {
+    aco.validate();
+  } catch (const InvalidValue& e) {
+    relocate(c, e, e.name());
+  }
   const MapReader o = r.map("ompl");
   SamplingOptions& so = p.ompl;
   // A sampling planner stops at its time limit or its iterations, whichever comes first, and
@@ -777,12 +781,17 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   const MapReader ob = r.map("disturbance_observer");
   terms.disturbance_observer = ob.boolean("enabled", terms.disturbance_observer);
   control::DisturbanceObserverParams& op = terms.observer;
-  op.force_time_constant_s = ob.number("force_time_constant", op.force_time_constant_s,
-                                       {0.0, 100.0, true, false, "a time in (0, 100] s"});
-  op.moment_time_constant_s = ob.number("moment_time_constant", op.moment_time_constant_s,
-                                        {0.0, 100.0, true, false, "a time in (0, 100] s"});
-  op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s,
-                                      {0.0, 1000.0, true, false, "a time in (0, 1000] s"});
+  const Bound time_constant = Bound::positive().checkedByLibrary();
+  op.force_time_constant_s =
+      ob.number("force_time_constant", op.force_time_constant_s, time_constant);
+  op.moment_time_constant_s =
+      ob.number("moment_time_constant", op.moment_time_constant_s, time_constant);
+  op.wind_time_constant_s = ob.number("wind_time_constant", op.wind_time_constant_s, time_constant);
+  try {
+    op.validate();
+  } catch (const InvalidValue& e) {
+    relocate(ob, e, keyOfField(e.name()));
+  }
   terms.budget_anti_windup = r.boolean("integral_budget", terms.budget_anti_windup);
   try {
     control::validate(c.gains);
@@ -800,17 +809,19 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   }
   const MapReader indi = r.map("indi");
   c.indi.filter_cutoff_hz = indi.number("filter_cutoff_hz", c.indi.filter_cutoff_hz,
-                                        {0.0, 1000.0, true, false, "a frequency in (0, 1000] Hz"});
+                                        Bound::positive().checkedByLibrary());
   if (r.has("mpc") && c.preset != ControllerPreset::kMpc) {
     r.fail(r.value("mpc"), "controller.mpc applies only with controller.preset: mpc");
   }
   const MapReader m = r.map("mpc");
   control::MpcParams& mp = c.mpc;
   mp.horizon_steps = static_cast<int>(m.integer("horizon_steps", mp.horizon_steps, 1, 100));
-  mp.step_s = m.number("step", mp.step_s, {0.0, 1.0, true, false, "a time in (0, 1] s"});
+  mp.step_s = m.number("step", mp.step_s, Bound::positive().checkedByLibrary());
   // At most once per control step: a rate above sim.control_hz solves at every step.
-  mp.solve_period_s = 1.0 / m.number("solve_hz", 1.0 / mp.solve_period_s,
-                                     {0.0, 10000.0, true, false, "a rate in (0, 10000] Hz"});
+  const Bound solve_rate{0.0, 1.0 / control::MpcParams::kMinSolvePeriod_s, true, false,
+                         "a rate in (0, 10000] Hz"};
+  mp.solve_period_s =
+      1.0 / m.number("solve_hz", 1.0 / mp.solve_period_s, solve_rate.checkedByLibrary());
   mp.max_climb_speed_mps = m.number("max_climb_speed", mp.max_climb_speed_mps, Bound::positive());
   mp.max_descent_speed_mps =
       m.number("max_descent_speed", mp.max_descent_speed_mps, Bound::positive());
@@ -832,7 +843,12 @@ ControllerParams readController(const MapReader& s, const VehicleParams& design)
   try {
     mp.validate();
   } catch (const InvalidValue& e) {
-    relocate(m, e, e.name());
+    // The MPC's period is the file's rate inverted.
+    if (e.name() == "solve_period_s" && m.has("solve_hz")) {
+      m.fail(m.value("solve_hz"), "expected " + solve_rate.words + " (solve_period_s " +
+                                      e.expected() + "), got " + m.value("solve_hz").node.Scalar());
+    }
+    relocate(m, e, keyOfField(e.name()));
   }
   return c;
 }
@@ -906,25 +922,57 @@ RangeSensorParams readRangeSensor(const MapReader& sensors, const Bound& sensor_
   }
   p.min_range_m = r.number("min_range", p.min_range_m, Bound::nonNegative());
   p.max_range_m =
-      r.number("max_range", p.max_range_m, {0.0, 1e4, true, false, "a range in (0, 10000] m"});
-  if (p.max_range_m <= p.min_range_m) {
-    r.fail(r.has("max_range") ? r.value("max_range") : r.value("min_range"),
-           "max_range (" + std::to_string(p.max_range_m) + " m) must exceed min_range (" +
-               std::to_string(p.min_range_m) + " m)");
-  }
+      r.number("max_range", p.max_range_m,
+               Bound{0.0, RangeSensorParams::kMaxRange_m, true, false, "a range in (0, 10000] m"}
+                   .checkedByLibrary());
   p.rate_hz =
       r.number("rate_hz", std::min(p.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
   p.sigma_m = r.number("sigma", p.sigma_m, Bound::nonNegative());
-  p.dropout = r.number("dropout", p.dropout, {0.0, 1.0, false, true, "a probability in [0, 1)"});
+  p.dropout = r.number("dropout", p.dropout,
+                       Bound{0.0, 1.0, false, true, "a probability in [0, 1)"}.checkedByLibrary());
   p.beam_divergence_rad = r.number("beam_divergence", p.beam_divergence_rad,
-                                   {0.0, 0.5, false, false, "an angle in [0, 0.5] rad"});
-  p.min_return_fraction = r.number("min_return_fraction", p.min_return_fraction,
-                                   {0.0, 1.0, true, false, "a fraction in (0, 1]"});
+                                   Bound{0.0, RangeSensorParams::kMaxBeamDivergence_rad, false,
+                                         false, "an angle in [0, 0.5] rad"}
+                                       .checkedByLibrary());
+  p.min_return_fraction =
+      r.number("min_return_fraction", p.min_return_fraction,
+               Bound{0.0, 1.0, true, false, "a fraction in (0, 1]"}.checkedByLibrary());
   p.discretize = r.boolean("discretize", p.discretize);
   const MapReader mount = r.map("mount");
   p.mount_xyz_m = mount.vec3("xyz", p.mount_xyz_m);
   p.mount_rpy_deg = mount.vec3("rpy_deg", p.mount_rpy_deg);
+  try {
+    p.validate();
+  } catch (const InvalidValue& e) {
+    // A min_range at or past the type's default max_range is min_range's fault.
+    if (e.name() == "max_range_m" && !r.has("max_range") && r.has("min_range")) {
+      r.fail(r.value("min_range"), "expected a number below max_range (" + e.value() +
+                                       " m, the default), got " +
+                                       r.value("min_range").node.Scalar());
+    }
+    relocate(r, e, keyOfField(e.name()));
+  }
   return p;
+}
+
+// The fixes' parameters as read from `r` (disturbances.sensors.gps or .visual), checked by
+// GpsParams::validate() and its refusal relocated to r's key.
+void validateFix(const MapReader& r, const GpsParams& g) {
+  try {
+    g.validate();
+  } catch (const InvalidValue& e) {
+    static constexpr std::pair<std::string_view, std::string_view> kKeys[] = {
+        {"sigma_m", "sigma"},
+        {"latency_s", "latency"},
+        {"bias_walk_m_per_sqrt_s", "bias_walk"},
+        {"dropout_probability", "dropout"},
+        {"dropout_mean_fixes", "dropout_mean_frames"}};
+    std::string_view key = e.name();
+    for (const auto& [field, file_key] : kKeys) {
+      if (field == key) key = file_key;
+    }
+    relocate(r, e, key);
+  }
 }
 
 Disturbances readDisturbances(const MapReader& s, const World& world, int physics_hz) {
@@ -970,14 +1018,12 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   g.sigma_m = gps.number("sigma", g.sigma_m, Bound::nonNegative());
   g.rate_hz =
       gps.number("rate_hz", std::min(g.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
-  // The EKF keeps its last second of steps to fuse a late fix when it was taken.
-  static_assert(control::EkfEstimator::kMaxLatency_s == 1.0, "the bound's words");
-
-  const Bound latency{0.0, 1.0, false, false,
-                      "a latency in [0, 1] s (the EKF fuses a fix at most 1 s late)"};
+  const Bound latency = Bound{0.0, GpsParams::kMaxLatency_s, false, false, "a latency in [0, 1] s"}
+                            .checkedByLibrary();
   g.latency_s = gps.number("latency", g.latency_s, latency);
   g.bias_walk_m_per_sqrt_s =
       gps.number("bias_walk", g.bias_walk_m_per_sqrt_s, Bound::nonNegative());
+  validateFix(gps, g);
   if (d.sensors.preset == SensingPreset::kGps && sensors.has("visual")) {
     sensors.fail(sensors.value("visual"),
                  "the camera's parameters apply only with disturbances.sensors.preset: visual");
@@ -991,10 +1037,13 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
     g.latency_s = cam.number("latency", g.latency_s, latency);
     g.sigma_m = cam.number("sigma", g.sigma_m, Bound::nonNegative());
     g.sigma_per_m = cam.number("sigma_per_m", g.sigma_per_m, Bound::nonNegative());
-    g.dropout_probability = cam.number("dropout", g.dropout_probability,
-                                       {0.0, 1.0, false, true, "a probability in [0, 1)"});
-    g.dropout_mean_fixes = cam.number("dropout_mean_frames", g.dropout_mean_fixes,
-                                      {1.0, 1e6, false, false, "a number of frames in [1, 1e6]"});
+    g.dropout_probability =
+        cam.number("dropout", g.dropout_probability,
+                   Bound{0.0, 1.0, false, true, "a probability in [0, 1)"}.checkedByLibrary());
+    g.dropout_mean_fixes =
+        cam.number("dropout_mean_frames", g.dropout_mean_fixes,
+                   Bound{1.0, 1e300, false, false, "a number of frames >= 1"}.checkedByLibrary());
+    validateFix(cam, g);
   }
   const MapReader imu = sensors.map("imu");
   ImuParams& i = d.sensors.imu;
@@ -1006,10 +1055,15 @@ Disturbances readDisturbances(const MapReader& s, const World& world, int physic
   i.accel_bias_walk = imu.number("accel_bias_walk", i.accel_bias_walk, Bound::nonNegative());
   const MapReader obs = sensors.map("obstacles");
   ObstacleSensorParams& os = d.sensors.obstacles;
-  os.range_m = obs.number("range", os.range_m, Bound::positive());
+  os.range_m = obs.number("range", os.range_m, Bound::positive().checkedByLibrary());
   os.sigma_m = obs.number("sigma", os.sigma_m, Bound::nonNegative());
   os.rate_hz =
       obs.number("rate_hz", std::min(os.rate_hz, static_cast<double>(physics_hz)), sensor_rate);
+  try {
+    os.validate();
+  } catch (const InvalidValue& e) {
+    relocate(obs, e, keyOfField(e.name()));
+  }
   if (sensors.has("range")) d.sensors.range = readRangeSensor(sensors, sensor_rate, physics_hz);
 
   std::set<std::string> names;

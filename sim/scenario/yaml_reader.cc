@@ -587,6 +587,17 @@ std::int64_t MapReader::integer(std::string_view key, std::int64_t fallback, std
   return has(key) ? readInteger(source_, value(key), lo, hi) : fallback;
 }
 
+int MapReader::libraryInteger(std::string_view key, int fallback, std::int64_t lo,
+                              std::int64_t hi) const {
+  if (t_key_reads != nullptr) {
+    Bound bound{static_cast<double>(lo), static_cast<double>(hi), false, false, ""};
+    note(key, keyRead("integer", {static_cast<double>(fallback)}, bound.checkedByLibrary()));
+  }
+  if (!has(key)) return fallback;
+  return static_cast<int>(readInteger(source_, value(key), std::numeric_limits<int>::min(),
+                                      std::numeric_limits<int>::max()));
+}
+
 std::uint64_t MapReader::unsignedInteger(std::string_view key, std::uint64_t fallback) const {
   if (t_key_reads != nullptr) {
     note(key, keyRead("seed", {static_cast<double>(fallback)}));

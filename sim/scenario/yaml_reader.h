@@ -123,6 +123,9 @@ class MapReader {
   double requiredNumber(std::string_view key, const Bound& bound = Bound::any()) const;
   std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
                        std::int64_t hi) const;
+  // An int whose library checks [lo, hi] (the loader relocates its InvalidValue to the key); the
+  // reader records the range for the key reference and checks only that the value is an int.
+  int libraryInteger(std::string_view key, int fallback, std::int64_t lo, std::int64_t hi) const;
   std::uint64_t unsignedInteger(std::string_view key, std::uint64_t fallback) const;
   bool boolean(std::string_view key, bool fallback) const;
   std::string string(std::string_view key, const std::string& fallback) const;

@@ -3,9 +3,13 @@
 namespace uavsim::sim {
 
 struct GpsParams {
+  // The EKF fuses a fix at most this late (control::EkfEstimator::kMaxLatency_s keeps as much
+  // of its past).
+  static constexpr double kMaxLatency_s = 1.0;
+
   double sigma_m = 0.0;
   double rate_hz = 10.0;
-  double latency_s = 0.0;
+  double latency_s = 0.0;  // in [0, kMaxLatency_s]
   double bias_walk_m_per_sqrt_s = 0.0;
   // Noise growing with range (a camera's depth to the ground): the fix's sigma is
   // sigma_m + sigma_per_m * max(z, 0).
@@ -15,6 +19,12 @@ struct GpsParams {
   // them delivered.
   double dropout_probability = 0.0;
   double dropout_mean_fixes = 1.0;
+
+  // Throws InvalidValue (core/require.h) naming the field unless rate_hz > 0, sigma_m,
+  // bias_walk_m_per_sqrt_s and sigma_per_m >= 0, latency_s in [0, kMaxLatency_s],
+  // dropout_probability in [0, 1) (at 1 no fix would arrive: no sensor) and dropout_mean_fixes
+  // >= 1, all finite (gps_sensor.cc).
+  void validate() const;
 };
 
 // The position fixes of a camera-based pipeline (a downward camera's pose from the ground's

@@ -15,20 +15,20 @@ constexpr double kTimeTolerance_s = 1e-9;
 
 }  // namespace
 
+void GpsParams::validate() const {
+  constexpr const char* kOwner = "GPS";
+  requirePositive(rate_hz, kOwner, "rate_hz");
+  requireNonNegative(sigma_m, kOwner, "sigma_m");
+  requireInRange(latency_s, 0.0, kMaxLatency_s, kOwner, "latency_s");
+  requireNonNegative(bias_walk_m_per_sqrt_s, kOwner, "bias_walk_m_per_sqrt_s");
+  requireNonNegative(sigma_per_m, kOwner, "sigma_per_m");
+  requireInRange(dropout_probability, 0.0, 1.0, kOwner, "dropout_probability", Ends::kOpenHigh);
+  requireAtLeast(dropout_mean_fixes, 1.0, kOwner, "dropout_mean_fixes");
+}
+
 GpsSensor::GpsSensor(const GpsParams& params, std::uint64_t seed)
     : params_(params), normal_(seed), dropout_rng_(seed ^ 0x9e3779b97f4a7c15ULL) {
-  requirePositive(params.rate_hz, "GPS", "rate_hz");
-  requireNonNegative(params.sigma_m, "GPS", "sigma_m");
-  requireNonNegative(params.latency_s, "GPS", "latency_s");
-  requireNonNegative(params.bias_walk_m_per_sqrt_s, "GPS", "bias_walk_m_per_sqrt_s");
-  requireNonNegative(params.sigma_per_m, "GPS", "sigma_per_m");
-  requireInRange(params.dropout_probability, 0.0, 1.0, "GPS", "dropout_probability",
-                 Ends::kOpenHigh);
-  if (!(std::isfinite(params.dropout_mean_fixes) && params.dropout_mean_fixes >= 1.0)) {
-    throw std::invalid_argument("GPS dropout_mean_fixes is " +
-                                std::to_string(params.dropout_mean_fixes) +
-                                "; it must be finite and >= 1");
-  }
+  params_.validate();
 }
 
 std::optional<GpsFix> GpsSensor::update(double t_s, const Eigen::Vector3d& p_true_W) {

@@ -32,9 +32,8 @@ struct GpsFix {
 // a fix's noise is the same with and without them; without dropouts nothing draws from it.
 class GpsSensor {
  public:
-  // seed: the run's "gps" stream (sim/random_streams.h). Throws std::invalid_argument
-  // unless rate_hz > 0, sigma_m, latency_s, bias_walk_m_per_sqrt_s and sigma_per_m are >= 0,
-  // dropout_probability is in [0, 1) and dropout_mean_fixes >= 1, all finite.
+  // seed: the run's "gps" stream (sim/random_streams.h). Throws InvalidValue unless
+  // params.validate() passes.
   GpsSensor(const GpsParams& params, std::uint64_t seed);
 
   // Called every physics step with the true position at t_s (t_s non-decreasing).

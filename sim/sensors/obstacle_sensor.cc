@@ -15,11 +15,15 @@ constexpr double kTimeTolerance_s = 1e-9;
 
 }  // namespace
 
+void ObstacleSensorParams::validate() const {
+  requirePositive(range_m, "obstacle sensor", "range_m");
+  requireNonNegative(sigma_m, "obstacle sensor", "sigma_m");
+  requirePositive(rate_hz, "obstacle sensor", "rate_hz");
+}
+
 ObstacleSensor::ObstacleSensor(const ObstacleSensorParams& params, std::uint64_t seed)
     : params_(params), normal_(seed) {
-  requirePositive(params.rate_hz, "obstacle sensor", "rate_hz");
-  requireNonNegative(params.range_m, "obstacle sensor", "range_m");
-  requireNonNegative(params.sigma_m, "obstacle sensor", "sigma_m");
+  params_.validate();
 }
 
 bool ObstacleSensor::update(double t_s, const Eigen::Vector3d& p_true_W,

@@ -45,8 +45,8 @@ class ObstacleSensor {
   static constexpr double kAlpha = 0.25;
   static constexpr double kBeta = kAlpha * kAlpha / (2.0 - kAlpha);
 
-  // seed: the run's "obstacle_sensor" stream (sim/random_streams.h). Throws
-  // std::invalid_argument unless rate_hz > 0 and range_m, sigma_m >= 0, all finite.
+  // seed: the run's "obstacle_sensor" stream (sim/random_streams.h). Throws InvalidValue
+  // unless params.validate() passes.
   ObstacleSensor(const ObstacleSensorParams& params, std::uint64_t seed);
 
   // Called every physics step (t_s non-decreasing) with the true and estimated vehicle

@@ -9,6 +9,10 @@ struct ObstacleSensorParams {
   double range_m = 15.0;
   double sigma_m = 0.05;
   double rate_hz = 20.0;
+
+  // Throws InvalidValue (core/require.h) naming the field unless range_m and rate_hz > 0 (a
+  // range of 0 sees nothing) and sigma_m >= 0, all finite (obstacle_sensor.cc).
+  void validate() const;
 };
 
 }  // namespace uavsim::sim

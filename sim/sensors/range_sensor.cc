@@ -7,14 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/require.h"
+
 namespace uavsim::sim {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("range sensor: " + what);
-}
 
 }  // namespace
 
@@ -33,6 +31,26 @@ double RangeSensorParams::wireDetectionRange_m(double wire_radius_m) const {
   // 2 r_wire >= f * 2 r_footprint(d) = f * divergence * d.
   if (beam_divergence_rad <= 0.0 || min_return_fraction <= 0.0) return max_range_m;
   return std::min(max_range_m, 2.0 * wire_radius_m / (min_return_fraction * beam_divergence_rad));
+}
+
+void RangeSensorParams::validate() const {
+  constexpr const char* kOwner = "range sensor";
+  requireAtLeast(horizontal_beams, 1, kOwner, "horizontal_beams");
+  requireAtLeast(vertical_beams, 1, kOwner, "vertical_beams");
+  // A pinhole image spans less than a half-space; a lidar turns full circle.
+  const bool lidar = type == RangeSensorType::kLidar;
+  const Ends camera = lidar ? Ends::kOpenLow : Ends::kOpen;
+  requireInRange(horizontal_fov_deg, 0.0, lidar ? 360.0 : 180.0, kOwner, "horizontal_fov_deg",
+                 camera);
+  requireInRange(vertical_fov_deg, 0.0, 180.0, kOwner, "vertical_fov_deg", camera);
+  requireNonNegative(min_range_m, kOwner, "min_range_m");
+  requireAbove(max_range_m, min_range_m, kOwner, "max_range_m", "min_range");
+  requireInRange(max_range_m, 0.0, kMaxRange_m, kOwner, "max_range_m", Ends::kOpenLow);
+  requirePositive(rate_hz, kOwner, "rate_hz");
+  requireNonNegative(sigma_m, kOwner, "sigma_m");
+  requireInRange(dropout, 0.0, 1.0, kOwner, "dropout", Ends::kOpenHigh);
+  requireInRange(beam_divergence_rad, 0.0, kMaxBeamDivergence_rad, kOwner, "beam_divergence_rad");
+  requireInRange(min_return_fraction, 0.0, 1.0, kOwner, "min_return_fraction", Ends::kOpenLow);
 }
 
 RangeSensorParams rangeSensorDefaults(RangeSensorType type) {
@@ -72,19 +90,7 @@ RangeSensorParams rangeSensorPreset(RangeSensorPreset preset) {
 RangeSensor::RangeSensor(const RangeSensorParams& params, std::uint64_t seed)
     : params_(params), X_BS_(params.X_BS()), noise_(seed) {
   const RangeSensorParams& p = params_;
-  require(p.horizontal_beams >= 1 && p.vertical_beams >= 1, "beam counts must be >= 1");
-  require(p.horizontal_fov_deg > 0.0 && p.horizontal_fov_deg <= 360.0,
-          "horizontal field of view must be in (0, 360] deg");
-  require(p.vertical_fov_deg > 0.0 && p.vertical_fov_deg <= 180.0,
-          "vertical field of view must be in (0, 180] deg");
-  require(p.type == RangeSensorType::kLidar || p.horizontal_fov_deg < 180.0,
-          "a depth camera's horizontal field of view must be below 180 deg");
-  require(p.type == RangeSensorType::kLidar || p.vertical_fov_deg < 180.0,
-          "a depth camera's vertical field of view must be below 180 deg");
-  require(p.min_range_m >= 0.0 && p.max_range_m > p.min_range_m, "need 0 <= min range < max range");
-  require(p.rate_hz > 0.0 && p.sigma_m >= 0.0 && p.dropout >= 0.0 && p.dropout <= 1.0 &&
-              p.beam_divergence_rad >= 0.0 && p.min_return_fraction > 0.0,
-          "rate > 0, sigma >= 0, dropout in [0, 1], divergence >= 0, return fraction > 0");
+  p.validate();
   const int nh = p.horizontal_beams;
   const int nv = p.vertical_beams;
   const double h_rad = p.horizontal_fov_deg * kDegToRad;

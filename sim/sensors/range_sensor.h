@@ -46,8 +46,8 @@ struct RangeReturn {
 // not depend on the world.
 class RangeSensor {
  public:
-  // Throws std::invalid_argument for parameters out of their ranges (the loader checks them
-  // first with located messages).
+  // Throws InvalidValue unless params.validate() passes (the loader calls it first and locates
+  // the refusal at the key).
   RangeSensor(const RangeSensorParams& params, std::uint64_t seed);
 
   const RangeSensorParams& params() const { return params_; }

@@ -11,6 +11,11 @@ enum class RangeSensorType { kLidar, kDepth };
 // frame S has x forward (the depth camera's optical axis, the lidar's azimuth 0), y left, z up;
 // it sits on the body at X_BS = (mount_xyz, mount_rpy). Defaults: rangeSensorDefaults(type).
 struct RangeSensorParams {
+  // Beyond any range sensor's reach (long-range lidars see about 2 km).
+  static constexpr double kMaxRange_m = 1e4;
+  // A beam's footprint is the small-angle cone's (footprintRadius_m): within about 2 % up to this.
+  static constexpr double kMaxBeamDivergence_rad = 0.5;
+
   RangeSensorType type = RangeSensorType::kLidar;
   double horizontal_fov_deg = 360.0;
   double vertical_fov_deg = 30.0;
@@ -38,6 +43,14 @@ struct RangeSensorParams {
   // The farthest range at which a conductor of radius wire_radius_m still returns a beam: where
   // its diameter is min_return_fraction of the footprint's, capped at max_range_m.
   double wireDetectionRange_m(double wire_radius_m) const;
+
+  // Throws InvalidValue (core/require.h) naming the first field out of its range: beams >= 1;
+  // the fields of view in (0, 360] (lidar) or (0, 180) (depth) horizontally and (0, 180] or
+  // (0, 180) vertically; min_range_m >= 0 and max_range_m in (min_range_m, kMaxRange_m];
+  // rate_hz > 0, sigma_m >= 0; dropout in [0, 1) (at 1 no beam returns: no sensor);
+  // beam_divergence_rad in [0, kMaxBeamDivergence_rad]; min_return_fraction in (0, 1] (of the
+  // footprint's diameter). range_sensor.cc.
+  void validate() const;
 };
 
 }  // namespace uavsim::sim
