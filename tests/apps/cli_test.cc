@@ -268,6 +268,24 @@ TEST_F(CliTest, BadScenarioExitsTwoWithALocatedMessageAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir_.path() / "out"));
 }
 
+// A value its library refuses (the sensors', the controllers', the planners'), located at the
+// key that set it.
+TEST_F(CliTest, ALibrarysRefusalExitsTwoLocatedAtTheKey) {
+  scenario("dropout.yaml", "  disturbances: {sensors: {range: {type: lidar, dropout: 1}}}\n");
+  scenario("step.yaml", "  controller: {preset: mpc, mpc: {step: 0}}\n");
+  dir_.write("ants.yaml",
+             "scenario:\n  name: ants\n  world: world.yaml\n  mission: {type: goto, start: [10, "
+             "10, 5], goal: [14, 12, 6]}\n  planner: {type: apf_aco, apf_aco: {ants: 100001}}\n");
+  const Outcome o = run("validate dropout.yaml step.yaml ants.yaml");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("dropout.yaml:7:58: error: scenario.disturbances.sensors.range."
+                               "dropout: expected a number in [0, 1), got 1"));
+  EXPECT_THAT(o.err, HasSubstr("step.yaml:7:41: error: scenario.controller.mpc.step: expected a "
+                               "finite number > 0, got 0"));
+  EXPECT_THAT(o.err, HasSubstr("ants.yaml:5:44: error: scenario.planner.apf_aco.ants: expected "
+                               "a number in [1, 100000], got 100001"));
+}
+
 TEST_F(CliTest, ABadCameraKeyExitsTwoWithALocatedMessageAndWritesNothing) {
   scenario("bad.yaml", "  vehicle: {payload: {camera: {gimbal: {point_at: sky}}}}\n");
   const Outcome o = run("run bad.yaml --out result");

@@ -8,9 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include "control/disturbance_observer_options.h"
 #include "control/gravity.h"
+#include "control/indi_options.h"
 #include "control/mpc_controller.h"
+#include "control/mpc_options.h"
 #include "tests/control/quadrotor_model.h"
+#include "tests/refusal_cases.h"
 
 namespace uavsim::control {
 namespace controller_test {
@@ -108,6 +112,36 @@ TEST(Controller, EveryPresetHoversOnTheWeight) {
     EXPECT_FALSE(u.input_fault);
     EXPECT_NEAR(u.rotor_thrust_N.sum(), vehicle.hoverThrust_N(), 1e-6 * vehicle.hoverThrust_N());
   }
+}
+
+// The controllers' options check their values once, in the range each value's meaning gives.
+TEST(ControllerOptions, EachValueOutOfItsRangeIsRefusedByName) {
+  using uavsim::testing::validating;
+  const auto indi = [](double hz) {
+    return validating(IndiParams{}, [=](auto& p) { p.filter_cutoff_hz = hz; });
+  };
+  const MpcParams mpc;
+  const DisturbanceObserverParams observer;
+  const uavsim::testing::RefusalCase cases[] = {
+      // A cut-off above 0.45 of the sample rate is taken as that: no upper bound.
+      {indi(0.0), "filter_cutoff_hz"},
+      {indi(-1.0), "filter_cutoff_hz"},
+      {indi(5000.0), ""},
+      // Any step is the double integrator's exact discretisation; 10,000 solves a second bound
+      // the QP's cost.
+      {validating(mpc, [](auto& p) { p.step_s = 0.0; }), "step_s"},
+      {validating(mpc, [](auto& p) { p.step_s = 2.0; }), ""},
+      {validating(mpc, [](auto& p) { p.solve_period_s = 0.5 * MpcParams::kMinSolvePeriod_s; }),
+       "solve_period_s"},
+      {validating(mpc, [](auto& p) { p.solve_period_s = MpcParams::kMinSolvePeriod_s; }), ""},
+      {validating(observer, [](auto& p) { p.force_time_constant_s = 0.0; }),
+       "force_time_constant_s"},
+      {validating(observer, [](auto& p) { p.moment_time_constant_s = -1.0; }),
+       "moment_time_constant_s"},
+      {validating(observer, [](auto& p) { p.wind_time_constant_s = 0.0; }), "wind_time_constant_s"},
+      {validating(observer, [](auto& p) { p.wind_time_constant_s = 5000.0; }), ""},
+  };
+  uavsim::testing::expectRefusals(cases);
 }
 
 }  // namespace controller_test

@@ -11,6 +11,7 @@
 #include "planning/astar.h"
 #include "planning/grid_moves.h"
 #include "tests/planning/u_obstacle.h"
+#include "tests/refusal_cases.h"
 
 namespace uavsim::planning {
 namespace ant_colony_test {
@@ -144,6 +145,15 @@ TEST(AntColony, RejectsBadOptions) {
                std::invalid_argument);
   EXPECT_THROW(AntColony(grid, with([](auto& o) { o.field.repulsion_radius_m = 0.0; })),
                std::invalid_argument);
+  // The ants of an iteration are a cost: at most kMaxAnts, refused by name.
+  using uavsim::testing::validating;
+  const uavsim::testing::RefusalCase ants[] = {
+      {validating(AntColonyOptions{}, [](auto& o) { o.ants = 0; }), "ants"},
+      {validating(AntColonyOptions{}, [](auto& o) { o.ants = AntColonyOptions::kMaxAnts + 1; }),
+       "ants"},
+      {validating(AntColonyOptions{}, [](auto& o) { o.ants = AntColonyOptions::kMaxAnts; }), ""},
+  };
+  uavsim::testing::expectRefusals(ants);
 }
 
 }  // namespace ant_colony_test

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/require.h"
 #include "sim/physics/motor_model.h"
 #include "sim/physics/vehicle_params.h"
 
@@ -101,7 +102,13 @@ TEST(BatteryTest, HoverEnduranceAgainstTheEnergyInThePack) {
 TEST(BatteryTest, RejectsParametersOutOfOrder) {
   BatteryParams p;
   p.nominal_cell_V = 4.0;  // above exp_cell_V
-  EXPECT_THROW(Battery{p}, std::invalid_argument);
+  try {
+    Battery{p};
+    ADD_FAILURE() << "a nominal voltage above the exponential zone's taken";
+  } catch (const InvalidValue& e) {
+    EXPECT_EQ(e.name(), "exp_cell_V");
+    EXPECT_EQ(e.expected(), "a finite number > nominal_cell_V (4)");
+  }
   p = BatteryParams{};
   p.motor_efficiency = 0.0;
   EXPECT_THROW(Battery{p}, std::invalid_argument);

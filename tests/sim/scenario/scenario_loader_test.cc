@@ -139,7 +139,8 @@ TEST_F(ScenarioLoaderTest, RangeSensorTakesItsTypesDefaultsAndChecksItsKeys) {
               HasSubstr("expected one of lidar, depth, got 'radar'"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, min_range: 5, "
                                   "max_range: 2}}}\n")),
-              HasSubstr("max_range (2.000000 m) must exceed min_range"));
+              HasSubstr("scenario.disturbances.sensors.range.max_range: expected a finite number > "
+                        "min_range (5), got 2"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {range: {type: lidar, "
                                   "horizontal_beams: 2000, vertical_beams: 1000}}}\n")),
               HasSubstr("at most 1000000"));
@@ -406,6 +407,76 @@ TEST_F(ScenarioLoaderTest, ControllerValuesTakeWhatTheirLibrariesTake) {
                                 "expected a finite number > 0, got 0"));
 }
 
+// The values each library checks itself: the loader relocates the refusal to the key that set
+// the value (line 8 is the first after kMinimal).
+TEST_F(ScenarioLoaderTest, ALibrarysRefusalIsLocatedAtTheKey) {
+  const std::string path = file("scenario.yaml");
+  const struct {
+    const char* yaml;
+    const char* error;  // after "PATH:"
+  } cases[] = {
+      {"  controller:\n    preset: indi\n    indi:\n      filter_cutoff_hz: 0\n",
+       "11:25: error: scenario.controller.indi.filter_cutoff_hz: expected a finite number > 0, "
+       "got 0"},
+      {"  controller:\n    preset: mpc\n    mpc:\n      step: 0\n",
+       "11:13: error: scenario.controller.mpc.step: expected a finite number > 0, got 0"},
+      {"  controller:\n    preset: mpc\n    mpc:\n      solve_hz: 20000\n",
+       "11:17: error: scenario.controller.mpc.solve_hz: expected a rate in (0, 10000] Hz "
+       "(solve_period_s a finite number >= 0.0001), got 20000"},
+      {"  controller:\n    disturbance_observer:\n      wind_time_constant: 0\n",
+       "10:27: error: scenario.controller.disturbance_observer.wind_time_constant: expected a "
+       "finite number > 0, got 0"},
+      {"  disturbances:\n    sensors:\n      obstacles:\n        range: 0\n",
+       "11:16: error: scenario.disturbances.sensors.obstacles.range: expected a finite number > "
+       "0, got 0"},
+      {"  disturbances:\n    sensors:\n      gps:\n        latency: 1.5\n",
+       "11:18: error: scenario.disturbances.sensors.gps.latency: expected a number in [0, 1], "
+       "got 1.5"},
+      {"  disturbances:\n    sensors:\n      preset: visual\n      visual:\n"
+       "        dropout_mean_frames: 0.5\n",
+       "12:30: error: scenario.disturbances.sensors.visual.dropout_mean_frames: expected a finite "
+       "number >= 1, got 0.5"},
+      {"  disturbances:\n    sensors:\n      range:\n        type: lidar\n        dropout: 1\n",
+       "12:18: error: scenario.disturbances.sensors.range.dropout: expected a number in [0, 1), "
+       "got 1"},
+      {"  disturbances:\n    sensors:\n      range:\n        type: lidar\n"
+       "        beam_divergence: 0.6\n",
+       "12:26: error: scenario.disturbances.sensors.range.beam_divergence: expected a number in "
+       "[0, 0.5], got 0.6"},
+      {"  disturbances:\n    sensors:\n      range:\n        type: depth\n"
+       "        min_return_fraction: 1.5\n",
+       "12:30: error: scenario.disturbances.sensors.range.min_return_fraction: expected a number "
+       "in (0, 1], got 1.5"},
+      {"  disturbances:\n    sensors:\n      range:\n        type: lidar\n"
+       "        max_range: 0.2\n",
+       "12:20: error: scenario.disturbances.sensors.range.max_range: expected a finite number > "
+       "min_range (0.3), got 0.2"},
+      {"  disturbances:\n    sensors:\n      range:\n        type: depth\n"
+       "        min_range: 12\n",
+       "12:20: error: scenario.disturbances.sensors.range.min_range: expected a number below "
+       "max_range (10 m, the default), got 12"},
+      {"  planner:\n    apf_aco:\n      ants: 0\n",
+       "10:13: error: scenario.planner.apf_aco.ants: expected a number in [1, 100000], got 0"},
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(errorOf(minimalWith(c.yaml)), path + ":" + c.error) << c.yaml;
+  }
+  // The ranges their meanings give, wider than the loader's own copies took: a cut-off above
+  // 0.45 of the sample rate is taken as that, any step and time constant is a model's.
+  const Scenario wide = loadScenario(dir_.write(
+      "wide.yaml",
+      minimalWith("  controller:\n    preset: mpc\n    estimator: ekf\n    mpc: {step: 2}\n"
+                  "    disturbance_observer: {force_time_constant: 500, wind_time_constant: 5000}\n"
+                  "  disturbances:\n    sensors:\n      preset: visual\n"
+                  "      visual: {dropout_mean_frames: 1e7}\n")));
+  EXPECT_EQ(wide.controller.mpc.step_s, 2.0);
+  EXPECT_EQ(wide.controller.gains.terms.observer.wind_time_constant_s, 5000.0);
+  EXPECT_EQ(wide.disturbances.sensors.gps.dropout_mean_fixes, 1e7);
+  const Scenario fast = loadScenario(dir_.write(
+      "fast.yaml", minimalWith("  controller: {preset: indi, indi: {filter_cutoff_hz: 5000}}\n")));
+  EXPECT_EQ(fast.controller.indi.filter_cutoff_hz, 5000.0);
+}
+
 TEST_F(ScenarioLoaderTest, NestedSectionsAreValidatedToo) {
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {wind: {gusts: [{start: 1, duration: 0, "
                                   "amplitude: [1, 0, 0]}]}}\n")),
@@ -469,8 +540,9 @@ TEST_F(ScenarioLoaderTest, SensingAvoidanceAndLandingKeysAreValidated) {
                         "sim.physics_hz = 1000] Hz, got 2000"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {imu: {gyro_noise: -1}}}\n")),
               HasSubstr("scenario.disturbances.sensors.imu.gyro_noise: expected a number >= 0"));
-  EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {obstacles: {range: 0}}}\n")),
-              HasSubstr("scenario.disturbances.sensors.obstacles.range: expected a positive"));
+  EXPECT_THAT(
+      errorOf(minimalWith("  disturbances: {sensors: {obstacles: {range: 0}}}\n")),
+      HasSubstr("scenario.disturbances.sensors.obstacles.range: expected a finite number > 0"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {horizon: -1}}\n")),
               HasSubstr("scenario.controller.avoidance.horizon: expected a finite number > 0"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {avoidance: {safety: 1}}\n")),
@@ -835,7 +907,7 @@ TEST_F(ScenarioLoaderTest, MpcPresetAndItsKeys) {
   EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {solve_hz: 0}}\n")),
               HasSubstr("scenario.controller.mpc.solve_hz: expected a rate in (0, 10000] Hz"));
   EXPECT_THAT(errorOf(minimalWith("  controller: {preset: mpc, mpc: {step: 0}}\n")),
-              HasSubstr("scenario.controller.mpc.step: expected a time in (0, 1] s"));
+              HasSubstr("scenario.controller.mpc.step: expected a finite number > 0, got 0"));
 }
 
 TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
@@ -870,9 +942,11 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
 
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {visual: {rate_hz: 30}}}\n")),
               HasSubstr("apply only with disturbances.sensors.preset: visual"));
-  EXPECT_THAT(errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
-                                  "{preset: visual, visual: {dropout: 1}}}\n")),
-              HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a probability"));
+  EXPECT_THAT(
+      errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
+                          "{preset: visual, visual: {dropout: 1}}}\n")),
+      HasSubstr("scenario.disturbances.sensors.visual.dropout: expected a number in [0, 1), "
+                "got 1"));
   // Without the EKF the camera's fixes reach nothing: the flight was the plain one, bit for bit.
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: visual}}\n")),
               HasSubstr("scenario.yaml:8:36: error: scenario.disturbances.sensors.preset: the "
@@ -880,11 +954,13 @@ TEST_F(ScenarioLoaderTest, VisualSensingPresetReplacesTheGpsWithTheCamera) {
                         "controller.estimator: ekf"));
   // The EKF fuses a late fix from the steps it keeps, at most 1 s of them.
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {gps: {latency: 1.5}}}\n")),
-              HasSubstr("scenario.disturbances.sensors.gps.latency: expected a latency in [0, "
-                        "1] s (the EKF fuses a fix at most 1 s late), got 1.5"));
-  EXPECT_THAT(errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
-                                  "{preset: visual, visual: {latency: 2}}}\n")),
-              HasSubstr("scenario.disturbances.sensors.visual.latency: expected a latency in"));
+              HasSubstr("scenario.disturbances.sensors.gps.latency: expected a number in [0, 1], "
+                        "got 1.5"));
+  EXPECT_THAT(
+      errorOf(minimalWith("  controller: {estimator: ekf}\n  disturbances: {sensors: "
+                          "{preset: visual, visual: {latency: 2}}}\n")),
+      HasSubstr("scenario.disturbances.sensors.visual.latency: expected a number in [0, 1], "
+                "got 2"));
   EXPECT_THAT(errorOf(minimalWith("  disturbances: {sensors: {preset: camera}}\n")),
               HasSubstr("expected one of gps, visual, got 'camera'"));
 }

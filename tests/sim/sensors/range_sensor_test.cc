@@ -3,10 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
+
+#include "core/require.h"
+#include "sim/sensors/gps_options.h"
+#include "sim/sensors/obstacle_sensor_options.h"
 
 namespace uavsim::sim {
 namespace range_sensor_test {
@@ -113,6 +119,36 @@ TEST(RangeSensor, A15mmConductorReturnsTheDefaultLidarOutTo50m) {
   EXPECT_NEAR(p.wireDetectionRange_m(0.0075), 50.0, 1e-9);
   // A thicker one is capped by the lidar's range.
   EXPECT_EQ(p.wireDetectionRange_m(0.5), p.max_range_m);
+}
+
+// Each sensor value is checked in the sensor's options, once: the range its meaning gives.
+TEST(RangeSensor, EachSensorValueOutOfItsRangeIsRefusedByName) {
+  using uavsim::testing::validating;
+  const RangeSensorParams lidar = rangeSensorDefaults(RangeSensorType::kLidar);
+  const GpsParams camera = visualPositionFix();
+  const uavsim::testing::RefusalCase cases[] = {
+      // A beam that never returns is no sensor; the footprint is a small-angle cone's.
+      {validating(lidar, [](auto& p) { p.dropout = 1.0; }), "dropout"},
+      {validating(lidar, [](auto& p) { p.dropout = 0.999; }), ""},
+      {validating(lidar, [](auto& p) { p.beam_divergence_rad = 0.51; }), "beam_divergence_rad"},
+      {validating(lidar, [](auto& p) { p.beam_divergence_rad = 0.0; }), ""},
+      {validating(lidar, [](auto& p) { p.min_return_fraction = 0.0; }), "min_return_fraction"},
+      {validating(lidar, [](auto& p) { p.min_return_fraction = 1.01; }), "min_return_fraction"},
+      {validating(lidar, [](auto& p) { p.min_return_fraction = 1.0; }), ""},
+      {validating(lidar, [](auto& p) { p.max_range_m = p.min_range_m; }), "max_range_m"},
+      {validating(lidar, [](auto& p) { p.max_range_m = 1.5e4; }), "max_range_m"},
+      {validating(lidar, [](auto& p) { p.max_range_m = RangeSensorParams::kMaxRange_m; }), ""},
+      // The EKF fuses a fix at most 1 s late; an outage lasts at least the fix that starts it.
+      {validating(camera, [](auto& p) { p.latency_s = 1.01; }), "latency_s"},
+      {validating(camera, [](auto& p) { p.latency_s = GpsParams::kMaxLatency_s; }), ""},
+      {validating(camera, [](auto& p) { p.dropout_probability = 1.0; }), "dropout_probability"},
+      {validating(camera, [](auto& p) { p.dropout_mean_fixes = 0.99; }), "dropout_mean_fixes"},
+      {validating(camera, [](auto& p) { p.dropout_mean_fixes = 1e7; }), ""},
+      // An obstacle sensor of range 0 sees nothing.
+      {validating(ObstacleSensorParams{}, [](auto& p) { p.range_m = 0.0; }), "range_m"},
+      {validating(ObstacleSensorParams{}, [](auto& p) { p.range_m = 1e-3; }), ""},
+  };
+  uavsim::testing::expectRefusals(cases);
 }
 
 TEST(RangeSensor, RejectsParametersOutOfRange) {
