@@ -3,16 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
-#include "core/require.h"
 #include "sim/sensors/gps_options.h"
 #include "sim/sensors/obstacle_sensor_options.h"
+#include "tests/refusal_cases.h"
 
 namespace uavsim::sim {
 namespace range_sensor_test {
