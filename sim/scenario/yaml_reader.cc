@@ -594,8 +594,14 @@ int MapReader::libraryInteger(std::string_view key, int fallback, std::int64_t l
     note(key, keyRead("integer", {static_cast<double>(fallback)}, bound.checkedByLibrary()));
   }
   if (!has(key)) return fallback;
-  return static_cast<int>(readInteger(source_, value(key), std::numeric_limits<int>::min(),
-                                      std::numeric_limits<int>::max()));
+  const YamlValue v = value(key);
+  std::optional<int> parsed;
+  if (v.node.IsScalar() && !isQuoted(v.node)) parsed = parseInt<int>(v.node.Scalar());
+  if (!parsed) {
+    fail(v, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                "], got " + describe(v.node));
+  }
+  return *parsed;
 }
 
 std::uint64_t MapReader::unsignedInteger(std::string_view key, std::uint64_t fallback) const {

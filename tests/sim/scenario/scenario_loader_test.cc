@@ -457,6 +457,10 @@ TEST_F(ScenarioLoaderTest, ALibrarysRefusalIsLocatedAtTheKey) {
        "max_range (10 m, the default), got 12"},
       {"  planner:\n    apf_aco:\n      ants: 0\n",
        "10:13: error: scenario.planner.apf_aco.ants: expected a number in [1, 100000], got 0"},
+      // Past an int, or no integer: the reader's refusal, in the library's range.
+      {"  planner:\n    apf_aco:\n      ants: 5000000000\n",
+       "10:13: error: scenario.planner.apf_aco.ants: expected an integer in [1, 100000], got "
+       "'5000000000'"},
   };
   for (const auto& c : cases) {
     EXPECT_EQ(errorOf(minimalWith(c.yaml)), path + ":" + c.error) << c.yaml;
