@@ -610,6 +610,23 @@ std::int64_t MapReader::integer(std::string_view key, std::int64_t fallback, std
   return has(key) ? readInteger(source_, value(key), lo, hi) : fallback;
 }
 
+int MapReader::libraryInteger(std::string_view key, int fallback, std::int64_t lo,
+                              std::int64_t hi) const {
+  if (t_key_reads != nullptr) {
+    Bound bound{static_cast<double>(lo), static_cast<double>(hi), false, false, ""};
+    note(key, keyRead("integer", {static_cast<double>(fallback)}, bound.checkedByLibrary()));
+  }
+  if (!has(key)) return fallback;
+  const YamlValue v = value(key);
+  std::optional<int> parsed;
+  if (v.node.IsScalar() && !isQuoted(v.node)) parsed = parseInt<int>(v.node.Scalar());
+  if (!parsed) {
+    fail(v, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                "], got " + describe(v.node));
+  }
+  return *parsed;
+}
+
 std::uint64_t MapReader::unsignedInteger(std::string_view key, std::uint64_t fallback) const {
   if (t_key_reads != nullptr) {
     note(key, keyRead("seed", {static_cast<double>(fallback)}));
