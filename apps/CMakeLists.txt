@@ -1,6 +1,7 @@
 file(GLOB UAVSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(uavsim ${UAVSIM_APP_SOURCES})
-target_link_libraries(uavsim PRIVATE uavsim_tune uavsim_batch uavsim_geo nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(uavsim PRIVATE uavsim_tune uavsim_batch nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+add_subdirectory(import_osm)  # the module of `uavsim import-osm`, with the geodata libraries
 
 # The Python module, when pybind11 and Python's headers are there (Debian: pybind11-dev,
 # python3-dev). Debian's interpreter, whose numpy, pandas and pytest the package list installs.

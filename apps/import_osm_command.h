@@ -31,6 +31,11 @@ CLI::App* addImportOsmCommand(CLI::App& app, ImportOsmOptions& options);
 // its mesh folder appear whole, and only after the world loads as `validate` loads it; on bad
 // input nothing is written. With --scenario, the inspection scenario too, loaded (as `validate`
 // would) before either file is moved into place. Throws sim::LoadError.
+// The work is done by the module import_osm.so (apps/import_osm/), loaded here, so that only
+// this command loads the geodata libraries; 1 with a message when the module cannot be loaded.
 int importOsmCommand(const ImportOsmOptions& options);
+
+// The module's entry, extern "C" int uavsim_import_osm(const ImportOsmOptions&).
+using ImportOsmEntry = int (*)(const ImportOsmOptions&);
 
 }  // namespace uavsim::apps

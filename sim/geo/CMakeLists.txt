@@ -10,6 +10,9 @@ find_package(BZip2 REQUIRED)
 find_package(EXPAT REQUIRED)
 uavsim_room(uavsim_geo)
 target_include_directories(uavsim_geo SYSTEM PRIVATE ${OSMIUM_INCLUDE_DIR})
-target_link_libraries(uavsim_geo
-  PUBLIC uavsim_scenario Eigen3::Eigen
-  PRIVATE PROJ::proj GDAL::GDAL GEOS::geos_c ZLIB::ZLIB BZip2::BZip2 EXPAT::EXPAT Threads::Threads)
+# What the room's objects call; the import-osm module (apps/import_osm/) links them too.
+add_library(uavsim_geodata INTERFACE)
+target_link_libraries(uavsim_geodata INTERFACE PROJ::proj GDAL::GDAL GEOS::geos_c ZLIB::ZLIB
+                      BZip2::BZip2 EXPAT::EXPAT Threads::Threads)
+target_link_libraries(uavsim_geo PUBLIC uavsim_scenario Eigen3::Eigen PRIVATE uavsim_geodata)
+set_target_properties(uavsim_geo PROPERTIES POSITION_INDEPENDENT_CODE ON)  # in that module
