@@ -42,17 +42,18 @@ int importOsmCommand(const ImportOsmOptions& options) {
   // The module sits at UAVSIM_MODULE_DIR from the program's own folder, in the build tree as
   // when installed (apps/import_osm/CMakeLists.txt).
   std::error_code ec;
-  const fs::path module =
-      fs::read_symlink("/proc/self/exe", ec).parent_path() / UAVSIM_MODULE_DIR / "import_osm.so";
+  const fs::path module = (fs::read_symlink("/proc/self/exe", ec).parent_path() /
+                           UAVSIM_MODULE_DIR / "import_osm.so")
+                              .lexically_normal();
   // RTLD_NOW: a symbol it lacks is reported here, not halfway through an import.
   void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
   const auto entry =
       handle ? reinterpret_cast<ImportOsmEntry>(::dlsym(handle, "uavsim_import_osm")) : nullptr;
   if (entry == nullptr) {
     const char* why = ::dlerror();
-    std::cerr << "uavsim import-osm: error: cannot load the import-osm module "
-              << module.lexically_normal().string() << ": " << (why ? why : "no entry")
-              << " (it is installed with uavsim; reinstall it)\n";
+    std::cerr << "uavsim import-osm: error: cannot load the import-osm module: "
+              << (why ? why : module.string() + ": no entry uavsim_import_osm")
+              << " (it is installed with the program; reinstall uavsim)\n";
     return 1;
   }
   return entry(options);

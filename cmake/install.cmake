@@ -1,5 +1,6 @@
-# Installation, in two components: `runtime` (the uavsim binary, the Python module, the shipped
-# scenarios, worlds and meshes under share/uavsim/, the licence and docs under share/doc/uavsim/)
+# Installation, in two components: `runtime` (the uavsim binary, import-osm's module in
+# lib/uavsim/, the Python module, the shipped scenarios, worlds and meshes under share/uavsim/,
+# the licence and docs under share/doc/uavsim/)
 # and `dev` (the libraries of control/, planning/ and sim/'s rooms, their headers as
 # <uavsim/...>, the exported targets uavsim:: with uavsimConfig.cmake and its version file, and
 # uavsim-planning.pc, uavsim-control.pc). cmake/package.cmake makes a Debian package of each.

@@ -18,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using uavsim::testing::Outcome;
 using uavsim::testing::slurp;
 
@@ -159,6 +160,57 @@ TEST_F(ImportOsmCli, TheCorridorsInspectionPlansAsSortiesInPlanJson) {
   EXPECT_GE(first["planned"]["length_m"].get<double>(), first["pass_m"].get<double>());
   EXPECT_EQ(plan["path"].front(), plan["path"].back());
   EXPECT_THAT(planned.out, HasSubstr("sortie 1: take-off point"));
+}
+
+// The geodata libraries (GDAL and its hundred-odd, PROJ, GEOS) come with import-osm's module:
+// `validate` starts without them, and import-osm loads them (the dynamic loader's own record of
+// the files it loads, LD_DEBUG=files, which also sees what is loaded with dlopen).
+TEST_F(ImportOsmCli, OnlyImportOsmLoadsTheGeodataLibraries) {
+  osm("tree.osm",
+      "<node id=\"20\" lat=\"47.1001\" lon=\"9.5001\"><tag k=\"natural\" v=\"tree\"/></node>\n");
+  const auto loaded = [&](const std::string& name, const std::string& args) {
+    const fs::path log = dir_.path() / ("ld_" + name);
+    const std::string cmd = "cd '" + dir_.path().string() +
+                            "' && LD_DEBUG=files LD_DEBUG_OUTPUT='" + log.string() +
+                            "' '" UAVSIM_BINARY "' " + args + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << args;
+    std::string files;  // one log per process: LD_DEBUG_OUTPUT.PID
+    for (const auto& e : fs::directory_iterator(dir_.path())) {
+      if (e.path().filename().string().rfind("ld_" + name + ".", 0) == 0) files += slurp(e.path());
+    }
+    return files;
+  };
+  const std::string validate =
+      loaded("validate", "validate " + std::string(UAVSIM_SOURCE_DIR) + "/scenarios/hover.yaml");
+  EXPECT_THAT(validate, HasSubstr("file=libyaml-cpp.so"));
+  EXPECT_THAT(validate, Not(HasSubstr("file=libgdal.so")));
+  EXPECT_THAT(validate, Not(HasSubstr("file=libproj.so")));
+  EXPECT_THAT(validate, Not(HasSubstr("file=libgeos")));
+  const std::string import =
+      loaded("import", "import-osm tree.osm --bbox 47.0,9.4,47.2,9.6 --out worlds/t.yaml -q");
+  EXPECT_THAT(import, HasSubstr("import_osm.so"));
+  EXPECT_THAT(import, HasSubstr("file=libgdal.so"));
+  EXPECT_TRUE(fs::exists(dir_.path() / "worlds" / "t.yaml"));
+}
+
+// A program without its module (copied away from it) says which file it cannot load, exits 1
+// (an installation fault, not bad input) and writes nothing.
+TEST_F(ImportOsmCli, AProgramWithoutItsModuleSaysSoAndExitsOne) {
+  osm("tree.osm",
+      "<node id=\"20\" lat=\"47.1001\" lon=\"9.5001\"><tag k=\"natural\" v=\"tree\"/></node>\n");
+  fs::create_directories(dir_.path() / "bin");
+  fs::copy_file(UAVSIM_BINARY, dir_.path() / "bin" / "uavsim");
+  const std::string cmd = "cd '" + dir_.path().string() +
+                          "' && bin/uavsim import-osm tree.osm --bbox 47.0,9.4,47.2,9.6 --out "
+                          "worlds/t.yaml > stdout.txt 2> stderr.txt";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = slurp(dir_.path() / "stderr.txt");
+  EXPECT_THAT(err, HasSubstr("cannot load the import-osm module"));
+  EXPECT_THAT(err, HasSubstr(dir_.path().string()));
+  EXPECT_THAT(err, HasSubstr("/import_osm.so"));
+  EXPECT_FALSE(fs::exists(dir_.path() / "worlds"));
 }
 
 }  // namespace

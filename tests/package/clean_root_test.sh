@@ -2,7 +2,8 @@
 # The Debian packages installed into a clean Debian 12 root (debootstrap --variant=minbase into a
 # folder, Debian's mirror, no Docker): `apt-get install ./uavsim_*.deb ./uavsim-dev_*.deb` must
 # pull in everything they need, then `uavsim --version`, a shipped scenario flown from
-# /usr/share/uavsim, `import uavsim`, and tests/consumer built against the installed package
+# /usr/share/uavsim, a world made by `uavsim import-osm` (its module from /usr/lib/uavsim),
+# `import uavsim`, and tests/consumer built against the installed package
 # (find_package and #include <uavsim/...>, and pkg-config) must work there.
 #
 # It downloads a Debian base system and the packages' dependencies (a few hundred MB) and takes
@@ -64,10 +65,17 @@ in_root apt-get update > "$work/apt.log" 2>&1
 in_root sh -c 'apt-get install -y --no-install-recommends /tmp/debs/uavsim_*.deb /tmp/debs/uavsim-dev_*.deb' \
   >> "$work/apt.log" 2>&1 || { tail -40 "$work/apt.log"; exit 1; }
 
-step "uavsim --version, a scenario, import uavsim"
+step "uavsim --version, a scenario, import-osm, import uavsim"
 in_root uavsim --version
 in_root uavsim run /usr/share/uavsim/scenarios/hover.yaml --out /tmp/hover --quiet
 grep -q '"success": true' "$root/tmp/hover/summary.json" || { cat "$root/tmp/hover/summary.json"; exit 1; }
+# import-osm loads its module (and the geodata libraries) from /usr/lib/uavsim.
+cat > "$root/tmp/tree.osm" <<'OSM'
+<?xml version='1.0' encoding='UTF-8'?>
+<osm version="0.6"><node id="1" lat="47.1" lon="9.5"><tag k="natural" v="tree"/></node></osm>
+OSM
+in_root uavsim import-osm /tmp/tree.osm --bbox 47.0,9.4,47.2,9.6 --out /tmp/tree/tree.yaml --quiet
+in_root uavsim validate /tmp/tree/tree.yaml
 in_root python3 -c 'import uavsim; s = uavsim.load_scenario("/usr/share/uavsim/scenarios/hover.yaml"); print("import uavsim:", uavsim.__version__, s.name)'
 
 step "the consumer project against the installed package"

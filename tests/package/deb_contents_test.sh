@@ -32,7 +32,7 @@ expect() {  # FILE_LIST PATTERN...
     grep -qE "^$pattern\$" "$list" || fail "$(basename "$list" .files) lacks $pattern"
   done
 }
-expect "$work/runtime.files" /usr/bin/uavsim \
+expect "$work/runtime.files" /usr/bin/uavsim /usr/lib/uavsim/import_osm.so \
   '/usr/lib/python3(\.[0-9]+)?/dist-packages/uavsim/_core\.cpython-[0-9]+-x86_64-linux-gnu\.so' \
   '/usr/lib/python3(\.[0-9]+)?/dist-packages/uavsim/(__init__|gym|_data)\.py' \
   /usr/share/uavsim/scenarios/gym_goto.yaml /usr/share/uavsim/worlds/landing_field.yaml \
@@ -58,13 +58,13 @@ if grep -rlE '/usr/lib/x86_64-linux-gnu/|/usr/local|/work/|/tmp/' "$work/dev/usr
   fail "the files above name an absolute path"
 fi
 
-# uavsim's Depends: the package of every shared library the program and the module link.
+# uavsim's Depends: the package of every shared library the program and the modules link.
 depends=$(dpkg-deb -f "${runtime[0]}" Depends)
 # The package names of Depends, one a line, versions dropped.
 depends_names=$(echo "$depends" | tr ',|' '\n\n' | sed 's/(.*//; s/ //g' | sort -u)
 dpkg-deb -x "${runtime[0]}" "$work/runtime"
 module=$(find "$work/runtime/usr/lib" -name '_core.cpython-*.so')
-for binary in "$work/runtime/usr/bin/uavsim" "$module"; do
+for binary in "$work/runtime/usr/bin/uavsim" "$module" "$work/runtime/usr/lib/uavsim/import_osm.so"; do
   # Their direct dependencies (NEEDED); the libraries' own come with those libraries' packages.
   for soname in $(readelf -d "$binary" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
     [[ $soname == ld-linux* ]] && continue  # the dynamic loader, libc6's
