@@ -3,8 +3,10 @@
 # links (GDAL and its hundred-odd libraries, PROJ, GEOS): about 60 ms at every start.
 # The module holds this command and sim/geo's objects only; what else they call (the loaders,
 # the mission room) binds at load time to the program's own code, which the program exports
-# (ENABLE_EXPORTS). A module linking the static rooms itself would carry a second copy of
-# each room's globals and code, one set used by the program and another by the module.
+# (ENABLE_EXPORTS; measured free at start). A module linking the static rooms itself would carry
+# a second copy of each room's globals and code, one set used by the program and another by the
+# module. A function the program does not link fails the load (RTLD_NOW), which the import-osm
+# tests would show.
 set_target_properties(uavsim PROPERTIES ENABLE_EXPORTS ON)
 add_library(uavsim_import_osm MODULE import_osm.cc $<TARGET_OBJECTS:uavsim_geo>)
 target_include_directories(uavsim_import_osm PRIVATE ${PROJECT_SOURCE_DIR})

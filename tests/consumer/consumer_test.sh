@@ -29,6 +29,12 @@ if grep -rlE '#include "(control|planning|sim)/' "$work/prefix/include/uavsim"; 
   exit 1
 fi
 "$work/prefix/bin/uavsim" --version
+# import-osm's module is found from the moved program (lib/uavsim/ beside bin/).
+printf '%s\n' "<?xml version='1.0' encoding='UTF-8'?>" '<osm version="0.6">' \
+  '<node id="1" lat="47.1" lon="9.5"><tag k="natural" v="tree"/></node></osm>' > "$work/tree.osm"
+"$work/prefix/bin/uavsim" import-osm "$work/tree.osm" --bbox 47.0,9.4,47.2,9.6 \
+  --out "$work/tree/tree.yaml" --quiet
+"$work/prefix/bin/uavsim" validate "$work/tree/tree.yaml"
 
 cmake -S "$source_dir/tests/consumer" -B "$work/installed" "${generator[@]}" \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
