@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <type_traits>
 
 #include "apps/command_support.h"
 #include "sim/geo/inspection_scenario.h"
@@ -270,3 +271,4 @@ int importOsm(const ImportOsmOptions& o) {
 extern "C" int uavsim_import_osm(const uavsim::apps::ImportOsmOptions& options) {
   return uavsim::apps::importOsm(options);
 }
+static_assert(std::is_same_v<decltype(&uavsim_import_osm), uavsim::apps::ImportOsmEntry>);
