@@ -35,11 +35,13 @@ set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
 
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME uavsim-dev)
 # zlib1g-dev: assimp's CMake targets and clp.pc name libz.so itself, which libassimp-dev and
-# coinor-libclp-dev do not pull in (found by the clean-root test).
+# coinor-libclp-dev do not pull in (found by the clean-root test); libutf8proc-dev: uavsimConfig
+# finds libutf8proc.pc (the clean-root test again).
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
   "uavsim (= ${PROJECT_VERSION}), libeigen3-dev, libbullet-dev, libembree-dev, libfcl-dev, "
   "libccd-dev, libassimp-dev, libyaml-cpp-dev, nlohmann-json3-dev, libompl-dev, liboctomap-dev, "
-  "libboost-dev, coinor-libclp-dev, libnlopt-cxx-dev, libmuparser-dev, zlib1g-dev, pkg-config")
+  "libboost-dev, coinor-libclp-dev, libnlopt-cxx-dev, libmuparser-dev, libutf8proc-dev, zlib1g-dev, "
+  "pkg-config")
 set(CPACK_COMPONENT_DEV_DESCRIPTION
   "development files of uavsim's libraries\n"
   "The static libraries of uavsim's planning, control and simulation rooms with their headers\n"

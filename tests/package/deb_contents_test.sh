@@ -84,7 +84,7 @@ done
 dev_depends=$(dpkg-deb -f "${dev[0]}" Depends)
 for p in "uavsim (= $version)" libeigen3-dev libompl-dev libfcl-dev libbullet-dev libembree-dev \
     coinor-libclp-dev libassimp-dev libyaml-cpp-dev liboctomap-dev nlohmann-json3-dev libboost-dev \
-    zlib1g-dev; do
+    libutf8proc-dev zlib1g-dev; do
   [[ $dev_depends == *"$p"* ]] || fail "uavsim-dev does not depend on $p ($dev_depends)"
 done
 echo "package: $(basename "${runtime[0]}") ($(du -k "${runtime[0]}" | cut -f1) kB, depends: $depends)"
