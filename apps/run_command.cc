@@ -37,11 +37,12 @@ int runCommand(const RunOptions& o) {
     }
     scenario = source.run(*o.batch_run).scenario;
   } else {
-    sim::CompiledMission mission = sim::compileMission(o.scenario_path, overrides, o.load);
+    const sim::ScenarioDocument document(o.scenario_path, overrides, o.load);
+    sim::CompiledMission mission = sim::compileMission(document.base(), document.missionKeys());
     scenario = std::move(mission.scenario);
     world = std::move(mission.world);
     if (scenario.mission.all_sorties) {
-      throw sim::LoadError(scenario.mission.keys.circuit.file, 0, 0,
+      throw sim::LoadError(document.missionKeys().circuit.file, 0, 0,
                            "mission.sortie: all flies each of the stretch's " +
                                std::to_string(scenario.mission.sorties.sorties.size()) +
                                " sorties in a batch (uavsim batch); a run flies one: "

@@ -227,7 +227,8 @@ class PyScenario {
  private:
   std::shared_ptr<const State> load(std::vector<sim::Override> sets) const {
     auto st = std::make_shared<State>();
-    sim::CompiledMission mission = sim::compileMission(sim::ScenarioDocument(*text_, sets).base());
+    const sim::ScenarioDocument document(*text_, sets);
+    sim::CompiledMission mission = sim::compileMission(document.base(), document.missionKeys());
     st->scenario = std::move(mission.scenario);
     st->world = std::move(mission.world);
     st->sets = std::move(sets);

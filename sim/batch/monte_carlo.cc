@@ -165,7 +165,7 @@ MonteCarloSource::MonteCarloSource(const std::string& path, const std::vector<Ov
     : document_(path, sets, options),
       base_(document_.base()),
       world_(std::make_shared<const WorldModel>(base_.world)) {
-  resolveMissionGeometry(base_, world_->clearance());
+  resolveMissionGeometry(base_, document_.missionKeys(), world_->clearance());
   checkVariations();
 }
 
@@ -174,7 +174,7 @@ MonteCarloSource::MonteCarloSource(const ScenarioDocument& document,
     : document_(document, sets),
       base_(document_.base()),
       world_(std::make_shared<const WorldModel>(base_.world)) {
-  resolveMissionGeometry(base_, world_->clearance());
+  resolveMissionGeometry(base_, document_.missionKeys(), world_->clearance());
   checkVariations();
 }
 
@@ -203,11 +203,11 @@ std::shared_ptr<const WorldModel> MonteCarloSource::worldModelOf(const MonteCarl
   return nullptr;
 }
 
-void MonteCarloSource::resolveGeometry(Scenario& s) const {
+void MonteCarloSource::resolveGeometry(Scenario& s, const MissionKeys& keys) const {
   if (s.world.file == base_.world.file) {
-    resolveMissionGeometry(s, world_->clearance());
+    resolveMissionGeometry(s, keys, world_->clearance());
   } else {
-    resolveMissionGeometry(s);  // a variation chose another world
+    resolveMissionGeometry(s, keys);  // a variation chose another world
   }
 }
 
@@ -229,8 +229,9 @@ void MonteCarloSource::checkVariations() const {
     }
     for (const std::string& value : values) {
       try {
-        Scenario s = document_.instantiate({{v.path, value}});
-        resolveGeometry(s);
+        MissionKeys keys;
+        Scenario s = document_.instantiate({{v.path, value}}, &keys);
+        resolveGeometry(s, keys);
       } catch (const LoadError& e) {
         v.where.fail("the scenario refuses the value " + value + " this variation draws, so " +
                      "its runs would fail: " + e.what());
@@ -254,8 +255,9 @@ MonteCarloRun MonteCarloSource::run(std::int64_t index) const {
 
 Scenario MonteCarloSource::scenario(const std::vector<Override>& extra) const {
   if (extra.empty()) return base_;
-  Scenario s = document_.instantiate(extra);
-  resolveGeometry(s);
+  MissionKeys keys;
+  Scenario s = document_.instantiate(extra, &keys);
+  resolveGeometry(s, keys);
   return s;
 }
 
@@ -271,8 +273,9 @@ MonteCarloRun MonteCarloSource::sampleRun(std::uint64_t seed,
     std::vector<Override> overrides = run.sampled;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     overrides.push_back({"sim.seed", std::to_string(run.seed)});
-    run.scenario = document_.instantiate(overrides);
-    resolveGeometry(run.scenario);
+    MissionKeys keys;
+    run.scenario = document_.instantiate(overrides, &keys);
+    resolveGeometry(run.scenario, keys);
   }
   if (base_.monte_carlo.obstacles) {
     for (WorldObject& o : generateObstacles(*base_.monte_carlo.obstacles, run.scenario, run.seed)) {

@@ -101,8 +101,8 @@ class MonteCarloSource {
   // before the first run instead, as a load error at the variation (exit 2).
   void checkVariations() const;
   // The mission's geometry against the run's world (the base's clearance geometry when it is
-  // the base's world).
-  void resolveGeometry(Scenario& s) const;
+  // the base's world); `keys`: where the document wrote s's mission keys.
+  void resolveGeometry(Scenario& s, const MissionKeys& keys) const;
 
   ScenarioDocument document_;
   Scenario base_;

@@ -23,14 +23,14 @@ std::string fmt(const Eigen::Vector3d& v) {
 // Start and goal must lie outside every obstacle inflated by the safety radius plus the
 // vehicle's radius (the ground is checked with the vehicle radius alone, by
 // checkInWorld): the planner could not leave or reach them otherwise.
-void checkClearOfObstacles(const Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
+void checkClearOfObstacles(const Scenario& sc, const MissionKeys& keys,
+                           const ClearanceMonitor::Geometry& geometry) {
   if (sc.world.objects.empty() && sc.world.power_lines.empty() && sc.world.landing_pads.empty()) {
     return;
   }
   const double inflation_m = planningInflation_m(sc);
   ClearanceMonitor monitor(geometry, inflation_m);
   if (sc.world.ground_height_m) monitor.setIgnored("ground");
-  const MissionKeys& keys = sc.mission.keys;
   const auto check = [&](const KeyLocation& key, const Eigen::Vector3d& p_W) {
     // The clearance of a point deep inside a mesh is the distance to its surface: a
     // closed mesh (or voxel solid) needs the inside test.
@@ -67,10 +67,9 @@ void checkClearOfObstacles(const Scenario& sc, const ClearanceMonitor::Geometry&
 // above it. Points closer than safety_radius to anything are dropped from both ends; one
 // blocked in between is an error (the pass would run through it), as is a pass with fewer
 // than two points.
-std::vector<Eigen::Vector3d> inspectionTrack(const Scenario& sc,
+std::vector<Eigen::Vector3d> inspectionTrack(const Scenario& sc, const MissionKeys& keys,
                                              const ClearanceMonitor::Geometry& geometry) {
   const PowerLine& line = *sc.world.findLine(sc.mission.line);
-  const MissionKeys& keys = sc.mission.keys;
   Eigen::Vector3d along_W = line.to_W - line.from_W;
   along_W.z() = 0.0;
   if (along_W.norm() < 1e-6) {
@@ -160,11 +159,11 @@ std::vector<Eigen::Vector3d> inspectionTrack(const Scenario& sc,
 // everything by safety_radius and inside the bounds, each of at least two points. The planner
 // flies round what lies between two pieces, and reaches their ends, which may lie nearer the
 // line than its grid's cells, from the nearest free cell (planOnMap).
-void stretchPieces(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
+void stretchPieces(Scenario& sc, const MissionKeys& keys,
+                   const ClearanceMonitor::Geometry& geometry) {
   const std::vector<Eigen::Vector3d> raw =
       sortiePass(sc.mission.stretch,
                  sc.mission.sorties.sorties[static_cast<std::size_t>(sc.mission.sortie - 1)]);
-  const MissionKeys& keys = sc.mission.keys;
   const double inflation_m = planningInflation_m(sc);
   if (!keepClearPieces(sc, geometry, raw)) {
     std::ostringstream msg;
@@ -180,9 +179,9 @@ void stretchPieces(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
 // to approach_height, every point must be clear of everything but the pad and the ground by
 // safety_radius. Scans in steps far finer than any inflated obstacle (at least 2 x the vehicle
 // radius thick), so none is stepped over.
-Eigen::Vector3d landingApproach(const Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
+Eigen::Vector3d landingApproach(const Scenario& sc, const MissionKeys& keys,
+                                const ClearanceMonitor::Geometry& geometry) {
   const LandingPad& pad = *sc.world.findPad(sc.mission.pad);
-  const MissionKeys& keys = sc.mission.keys;
   const double radius_m = sc.vehicle.collision_radius_m;
   const Eigen::Vector3d touchdown_W = pad.position_W + Eigen::Vector3d(0.0, 0.0, radius_m);
   const Eigen::Vector3d wanted_W =
@@ -244,43 +243,46 @@ Eigen::Vector3d landingApproach(const Scenario& sc, const ClearanceMonitor::Geom
 
 }  // namespace
 
-void resolveMissionGeometry(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
-  checkClearOfObstacles(sc, geometry);
+void resolveMissionGeometry(Scenario& sc, const MissionKeys& keys,
+                            const ClearanceMonitor::Geometry& geometry) {
+  checkClearOfObstacles(sc, keys, geometry);
   if (sc.mission.type == MissionType::kLand) {
-    sc.mission.approach_W = landingApproach(sc, geometry);
+    sc.mission.approach_W = landingApproach(sc, keys, geometry);
   }
   if (sc.mission.type == MissionType::kInspectLine && sc.mission.stretch.empty()) {
-    sc.mission.track_W = inspectionTrack(sc, geometry);
+    sc.mission.track_W = inspectionTrack(sc, keys, geometry);
     sc.mission.track_pieces = {{0, sc.mission.track_W.size()}};
     sc.mission.goal_W = sc.mission.track_W.back();
   } else if (sc.mission.type == MissionType::kInspectLine) {
-    stretchPieces(sc, geometry);
+    stretchPieces(sc, keys, geometry);
   } else if (sc.mission.type == MissionType::kInspectTower) {
-    resolveTowerPattern(sc, geometry);
+    resolveTowerPattern(sc, keys, geometry);
   }
 }
 
-void resolveMissionGeometry(Scenario& sc) {
+void resolveMissionGeometry(Scenario& sc, const MissionKeys& keys) {
   const ClearanceMonitor::Geometry geometry(sc.world);
-  resolveMissionGeometry(sc, geometry);
+  resolveMissionGeometry(sc, keys, geometry);
 }
 
 Scenario loadMission(const std::string& path, const std::vector<Override>& overrides,
                      const LoadOptions& options) {
-  Scenario sc = loadScenario(path, overrides, options);
-  resolveMissionGeometry(sc);
+  const ScenarioDocument document(path, overrides, options);
+  Scenario sc = document.base();
+  resolveMissionGeometry(sc, document.missionKeys());
   return sc;
 }
 
 CompiledMission compileMission(const std::string& path, const std::vector<Override>& overrides,
                                const LoadOptions& options) {
-  return compileMission(loadScenario(path, overrides, options));
+  const ScenarioDocument document(path, overrides, options);
+  return compileMission(document.base(), document.missionKeys());
 }
 
-CompiledMission compileMission(Scenario scenario) {
+CompiledMission compileMission(Scenario scenario, const MissionKeys& keys) {
   CompiledMission m{std::move(scenario), nullptr};
   m.world = std::make_shared<const WorldModel>(m.scenario.world);
-  resolveMissionGeometry(m.scenario, m.world->clearance());
+  resolveMissionGeometry(m.scenario, keys, m.world->clearance());
   return m;
 }
 

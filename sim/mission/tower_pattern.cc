@@ -260,20 +260,21 @@ std::vector<Eigen::Vector3d> pieceControlPoints(const std::vector<Eigen::Vector3
   return points;
 }
 
-void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometry) {
+void resolveTowerPattern(Scenario& sc, const MissionKeys& keys,
+                         const ClearanceMonitor::Geometry& geometry) {
   Mission& m = sc.mission;
   const WorldObject* tower = nullptr;
   for (const WorldObject& o : sc.world.objects) {
     if (o.name == m.tower) tower = &o;
   }
-  if (tower == nullptr) m.keys.tower.fail("world has no tower named '" + m.tower + "'");
+  if (tower == nullptr) keys.tower.fail("world has no tower named '" + m.tower + "'");
   const double inflation_m = planningInflation_m(sc);
   if (m.standoff_m <= inflation_m) {
     std::ostringstream msg;
     msg << "a standoff of " << m.standoff_m << " m would fly within safety_radius + vehicle "
         << "radius = " << inflation_m << " m of tower '" << m.tower << "'; expected more than "
         << inflation_m << " m";
-    m.keys.standoff.fail(msg.str());
+    keys.standoff.fail(msg.str());
   }
   const double min_z_m = sc.world.ground_height_m ? *sc.world.ground_height_m + inflation_m +
                                                         0.5 * sc.planner.resolution_m
@@ -297,7 +298,7 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
           << (levels > kMaxTowerLevels
                   ? "raise the standoff or widen the camera"  // a narrow footprint
                   : "lower the standoff (each orbit is its perimeter long)");
-      m.keys.standoff.fail(msg.str());
+      keys.standoff.fail(msg.str());
     }
   }
   const TowerPattern pattern = planTowerPattern(*tower, m.standoff_m, camera,
@@ -311,7 +312,7 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
         << " m: every point of its " << pattern.levels_z_m.size()
         << " levels is outside the world bounds or within safety_radius + vehicle radius = "
         << inflation_m << " m of an object (first: " << fmt(raw.front()) << ")";
-    m.keys.standoff.fail(msg.str());
+    keys.standoff.fail(msg.str());
   }
   m.goal_W = m.start_W;
   m.returns = true;
@@ -351,7 +352,7 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
         << " m out, between and back) takes about " << time_s
         << " s, more than sim.max_time = " << sc.sim.max_time_s
         << " s: raise sim.max_time, or the standoff (fewer, longer levels)";
-    m.keys.tower.fail(msg.str());
+    keys.tower.fail(msg.str());
   }
   const SortieModel model = sortieModel(sc.vehicle, pattern.speed_mps, 0.0);
   const double climb_m = std::max(0.0, pattern.levels_z_m.back() - m.start_W.z());
@@ -361,7 +362,7 @@ void resolveTowerPattern(Scenario& sc, const ClearanceMonitor::Geometry& geometr
     msg << "the pattern round tower '" << m.tower << "' takes about " << time_s << " s and "
         << energy.energy_Wh << " Wh, more than the battery holds to its cut-off: raise the "
         << "standoff (fewer, longer levels) or fly a larger battery";
-    m.keys.tower.fail(msg.str());
+    keys.tower.fail(msg.str());
   }
 }
 

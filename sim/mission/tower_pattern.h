@@ -5,6 +5,7 @@
 
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/scenario/mission_keys.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/world.h"
 #include "sim/sensors/camera_model.h"
@@ -56,6 +57,7 @@ std::vector<Eigen::Vector3d> pieceControlPoints(const std::vector<Eigen::Vector3
 // from start and back to it (goal_W = start_W). Throws LoadError at mission.standoff when the
 // standoff is within that inflation of the tower or leaves no clear piece, and at mission.tower
 // when the pattern would outlast sim.max_time or the battery.
-void resolveTowerPattern(Scenario& scenario, const ClearanceMonitor::Geometry& geometry);
+void resolveTowerPattern(Scenario& scenario, const MissionKeys& keys,
+                         const ClearanceMonitor::Geometry& geometry);
 
 }  // namespace uavsim::sim

@@ -33,6 +33,8 @@
 
 namespace uavsim::sim {
 
+struct MissionKeys;  // sim/scenario/mission_keys.h
+
 // Plain, validated description of one flight: what SCENARIO_FORMAT.md's scenario file
 // says, with units in the names and every default filled in. Built by loadScenario().
 
@@ -54,21 +56,6 @@ struct InitialState {
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw (ZYX)
   Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();  // body rates
-};
-
-// Where the mission's keys were written, for the checks of its geometry against the world
-// (sim/mission/mission_geometry.h), which come after loading.
-struct MissionKeys {
-  KeyLocation start;
-  KeyLocation goal;
-  KeyLocation line;
-  KeyLocation tower;     // inspect_tower
-  KeyLocation standoff;  // inspect_line, inspect_tower
-  KeyLocation circuit;  // or, without one, from_tower: where a stretch's errors go
-  KeyLocation pad;
-  KeyLocation approach_height;
-  bool approach_height_given = false;
-  std::vector<KeyLocation> waypoints;  // each waypoint's `p`
 };
 
 struct Mission {
@@ -124,7 +111,6 @@ struct Mission {
   // back to start_W and hovers there. None: never.
   std::optional<double> return_home_pct;
   InitialState initial;
-  MissionKeys keys;
 };
 
 // The planner's own types, so that each parameter lives in one struct: the YAML keys of
@@ -349,9 +335,12 @@ class ScenarioDocument {
 
   // The scenario as the file and its --set values say.
   const Scenario& base() const;
+  // Where base()'s mission keys were written (for resolveMissionGeometry()).
+  const MissionKeys& missionKeys() const;
   // The scenario with `extra` applied after the --set values, as if they were more of them;
-  // safe to call from several threads at once.
-  Scenario instantiate(const std::vector<Override>& extra) const;
+  // safe to call from several threads at once. `keys`, when given, receives where its mission's
+  // keys were written.
+  Scenario instantiate(const std::vector<Override>& extra, MissionKeys* keys = nullptr) const;
   // The text of the scalar at `key` (a --set path) with the --set values applied; none when
   // the document has no scalar there (a key left to its default, a map, a sequence).
   std::optional<std::string> scalar(const std::string& key) const;

@@ -19,6 +19,7 @@
 #include "sim/scenario/line_stretch.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/mesh_loader.h"
+#include "sim/scenario/mission_keys.h"
 #include "sim/scenario/patrol_laps.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/yaml_reader.h"
@@ -324,7 +325,7 @@ MapReader missionReader(const MapReader& s) { return s.map("mission"); }
 // A waypoints or patrol mission's points, patrol's laps, return_home_pct and the initial state.
 // A waypoint's tolerance is left unset here (NaN) and defaults to success.goal_tolerance.
 void readRouteAndInitial(const MapReader& r, const MapReader& s, const World& world,
-                         const VehicleParams& vehicle, Mission& m) {
+                         const VehicleParams& vehicle, Mission& m, MissionKeys& keys) {
   constexpr double kDeg = 3.141592653589793 / 180.0;
   const bool routed = m.type == MissionType::kWaypoints || m.type == MissionType::kPatrol;
   if (routed) {
@@ -348,7 +349,7 @@ void readRouteAndInitial(const MapReader& r, const MapReader& s, const World& wo
       if (w.has("speed_mps")) p.speed_mps = w.number("speed_mps", 1.0, Bound::positive());
       p.dwell_s = w.number("dwell_s", 0.0, Bound::nonNegative());
       p.tolerance_m = w.number("tolerance_m", std::nan(""), Bound::positive());
-      m.keys.waypoints.push_back(w.where("p"));
+      keys.waypoints.push_back(w.where("p"));
       m.waypoints.push_back(p);
     }
     m.goal_W = m.type == MissionType::kPatrol ? m.start_W : m.waypoints.back().p_W;
@@ -383,7 +384,8 @@ void readRouteAndInitial(const MapReader& r, const MapReader& s, const World& wo
   m.initial.omega_B = kDeg * init.vec3("rates", Eigen::Vector3d::Zero());
 }
 
-Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle) {
+Mission readMission(const MapReader& s, const World& world, const VehicleParams& vehicle,
+                    MissionKeys& keys) {
   const MapReader r = missionReader(s);
   s.required("mission");
   Mission m;
@@ -420,7 +422,7 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
   if (r.has("waypoints") && !routed) {
     r.fail(r.value("waypoints"), "only read for mission types waypoints and patrol");
   }
-  readRouteAndInitial(r, s, world, vehicle, m);
+  readRouteAndInitial(r, s, world, vehicle, m, keys);
   switch (m.type) {
     case MissionType::kGoto:
       m.goal_W = r.requiredVec3("goal");
@@ -507,15 +509,15 @@ Mission readMission(const MapReader& s, const World& world, const VehicleParams&
                                      {0.0, 5.0, true, false, "a speed in (0, 5] m/s"});
       break;
   }
-  m.keys.start = r.where("start");
-  m.keys.goal = r.where("goal");
-  m.keys.line = r.where("line");
-  m.keys.tower = r.where("tower");
-  m.keys.standoff = r.has("standoff") ? r.where("standoff") : r.where("tower");
-  m.keys.circuit = r.where(r.has("circuit") || !r.has("from_tower") ? "circuit" : "from_tower");
-  m.keys.pad = r.where("pad");
-  m.keys.approach_height = r.where("approach_height");
-  m.keys.approach_height_given = r.has("approach_height");
+  keys.start = r.where("start");
+  keys.goal = r.where("goal");
+  keys.line = r.where("line");
+  keys.tower = r.where("tower");
+  keys.standoff = r.has("standoff") ? r.where("standoff") : r.where("tower");
+  keys.circuit = r.where(r.has("circuit") || !r.has("from_tower") ? "circuit" : "from_tower");
+  keys.pad = r.where("pad");
+  keys.approach_height = r.where("approach_height");
+  keys.approach_height_given = r.has("approach_height");
   return m;
 }
 
@@ -1357,7 +1359,7 @@ MonteCarloParams readMonteCarlo(const MapReader& s, const World& world) {
 // stands in it).
 constexpr double kSortieMargin_m = 100.0;
 
-void resolveSorties(const MapReader& s, Scenario& sc) {
+void resolveSorties(const MapReader& s, Scenario& sc, MissionKeys& keys) {
   Mission& m = sc.mission;
   if (m.type != MissionType::kInspectLine || !m.line.empty()) return;
   const MapReader r = missionReader(s);
@@ -1368,7 +1370,7 @@ void resolveSorties(const MapReader& s, Scenario& sc) {
   q.start_W = m.start_W;
   q.standoff_m = m.standoff_m;
   q.height_offset_m = m.height_offset_m;
-  q.circuit_key = m.keys.circuit;
+  q.circuit_key = keys.circuit;
   q.from_key = r.where("from_tower");
   q.to_key = r.where("to_tower");
   m.stretch = lineStretch(sc.world, q);
@@ -1416,7 +1418,7 @@ void resolveSorties(const MapReader& s, Scenario& sc) {
   m.goal_W = sortie.takeoff_W;
   m.returns = true;
   if (given) {
-    m.keys.start =
+    keys.start =
         locate(s.source(), r.sequence("takeoff_points")[static_cast<std::size_t>(sortie.takeoff)]);
   }
   Eigen::AlignedBox2d region(sortie.takeoff_W.head<2>(), sortie.takeoff_W.head<2>());
@@ -1428,9 +1430,11 @@ void resolveSorties(const MapReader& s, Scenario& sc) {
 
 // The scenario of `root` (overrides applied) read from `source`; `known`, when given, is a
 // world already loaded, used instead of loading its file again when the scenario names it.
-// `loaded`, when given, receives the world as loaded (before a sortie crops it).
+// `loaded`, when given, receives the world as loaded (before a sortie crops it); `keys`, where
+// the mission's keys were written.
 Scenario readScenario(const YAML::Node& root, const YamlSource& source, const World* known,
-                      World* loaded) {
+                      World* loaded, MissionKeys& keys) {
+  keys = {};
   const std::string& path = source.file;
   const MapReader s(topSection(root, source, "scenario"), "scenario", source);
   Scenario sc;
@@ -1454,7 +1458,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   }
   VehicleParams design;
   sc.vehicle = readVehicle(s, design);
-  sc.mission = readMission(s, sc.world, sc.vehicle);
+  sc.mission = readMission(s, sc.world, sc.vehicle, keys);
   sc.planner = readPlanner(s);
   sc.trajectory = readTrajectory(s);
   sc.controller = readController(s, design);
@@ -1474,7 +1478,7 @@ Scenario readScenario(const YAML::Node& root, const YamlSource& source, const Wo
   sc.replanning = readReplanning(s, sc.sim, sc.mission, sc.disturbances.sensors.range.has_value());
   readInspection(s, sc);
   if (loaded != nullptr) *loaded = sc.world;
-  resolveSorties(s, sc);
+  resolveSorties(s, sc, keys);
   checkConsistency(s, sc);
   checkFlightCost(s, sc);
   checkInspectionCost(s, sc);
@@ -1492,6 +1496,7 @@ struct ScenarioDocument::Impl {
   YamlSource source;
   std::string text;  // the file as read
   Scenario base;
+  MissionKeys keys;  // base's
   World world;  // as loaded, whole (a sortie's scenario flies a part of it)
 };
 
@@ -1502,7 +1507,7 @@ ScenarioDocument::ScenarioDocument(const std::string& path, const std::vector<Ov
   impl_->text = readYamlText(path, options);
   YAML::Node root = parseYaml(path, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
-  impl_->base = readScenario(root, impl_->source, nullptr, &impl_->world);
+  impl_->base = readScenario(root, impl_->source, nullptr, &impl_->world, impl_->keys);
 }
 
 ScenarioDocument::ScenarioDocument(const ScenarioDocument& document,
@@ -1512,19 +1517,24 @@ ScenarioDocument::ScenarioDocument(const ScenarioDocument& document,
   impl_->text = document.impl_->text;
   YAML::Node root = parseYaml(impl_->source.file, impl_->text);
   applyOverrides(root, "scenario", impl_->source);
-  impl_->base = readScenario(root, impl_->source, &document.impl_->world, &impl_->world);
+  impl_->base =
+      readScenario(root, impl_->source, &document.impl_->world, &impl_->world, impl_->keys);
 }
 
 ScenarioDocument::~ScenarioDocument() = default;
 
 const Scenario& ScenarioDocument::base() const { return impl_->base; }
 
-Scenario ScenarioDocument::instantiate(const std::vector<Override>& extra) const {
+const MissionKeys& ScenarioDocument::missionKeys() const { return impl_->keys; }
+
+Scenario ScenarioDocument::instantiate(const std::vector<Override>& extra,
+                                       MissionKeys* keys) const {
   YamlSource source = impl_->source;
   source.overrides.insert(source.overrides.end(), extra.begin(), extra.end());
   YAML::Node root = parseYaml(source.file, impl_->text);
   applyOverrides(root, "scenario", source);
-  return readScenario(root, source, &impl_->world, nullptr);
+  MissionKeys located;
+  return readScenario(root, source, &impl_->world, nullptr, keys != nullptr ? *keys : located);
 }
 
 namespace {

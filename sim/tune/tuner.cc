@@ -265,8 +265,9 @@ void Tuner::validate() {
       std::vector<Override> sets;
       for (const std::string& key : p.keys) sets.push_back({key, exactText(value)});
       try {
-        Scenario s = document_->instantiate(sets);
-        resolveMissionGeometry(s, geometry);
+        MissionKeys keys;
+        Scenario s = document_->instantiate(sets, &keys);
+        resolveMissionGeometry(s, keys, geometry);
       } catch (const LoadError& e) {
         throw LoadError(p.text, 0, 0,
                         "the scenario refuses the value " + exactText(value) +
