@@ -10,6 +10,7 @@
 #include "sim/mission/mission_planner.h"
 #include "sim/report/output_files.h"
 #include "sim/report/plan_json.h"
+#include "sim/scenario/sortie_plan.h"
 
 namespace uavsim::apps {
 

@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/model/world.h"
 #include "sim/physics/vehicle_params.h"
 #include "sim/scenario/catenary.h"
 #include "sim/scenario/mesh_loader.h"
 #include "sim/scenario/scenario.h"
-#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 namespace {

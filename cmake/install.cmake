@@ -5,7 +5,7 @@
 # uavsim-planning.pc, uavsim-control.pc). cmake/package.cmake makes a Debian package of each.
 include(CMakePackageConfigHelpers)
 
-set(UAVSIM_LIBRARIES uavsim_control uavsim_planning uavsim_base uavsim_sensors uavsim_physics
+set(UAVSIM_LIBRARIES uavsim_control uavsim_planning uavsim_model uavsim_base uavsim_sensors uavsim_physics
     uavsim_scenario uavsim_clearance uavsim_sampling uavsim_mapping uavsim_world uavsim_mission
     uavsim_flight uavsim_sim uavsim_report
     uavsim_batch uavsim_tune)

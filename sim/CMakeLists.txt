@@ -1,6 +1,6 @@
 # The simulator: adapts the outside world (YAML, meshes, Bullet, FCL) to planning and control.
 # Rooms, each its own library; a room includes only rooms listed before it:
-#   base < sensors < physics < scenario < clearance < sampling < mapping < world < mission < flight
+#   model < base < sensors < physics < scenario < clearance < sampling < mapping < world < mission < flight
 #   < report < batch < tune < geo.
 function(uavsim_room target)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
@@ -10,6 +10,7 @@ function(uavsim_room target)
   uavsim_precompile(${target})
 endfunction()
 
+add_subdirectory(model)
 add_subdirectory(base)
 add_subdirectory(sensors)
 add_subdirectory(physics)

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Checks the layering of sim/'s rooms: a room includes headers of the rooms below it only.
 
-Order, lowest first: base < sensors < physics < scenario < clearance < sampling < mapping < world
+Order, lowest first: model < base < sensors < physics < scenario < clearance < sampling < mapping < world
 < mission < flight < report < batch < tune < geo; every source of sim/ lives in a room (none at
 sim/'s root). planning/ and control/ include nothing of sim/ (nor of each other's
 simulator). core/ (the one validation family, require.h) is the ground of all of them: it includes
-nothing of the project, and everything may include it. Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the
+nothing of the project, and everything may include it. sim/model/ (the model's plain types) is
+header-only and includes only core/, the standard library and Eigen. Also: yaml-cpp is included only in sim/scenario/, assimp only in sim/scenario/ (the
 mesh importer) and sim/report/ (the glTF exporter of scene.glb), Bullet and Embree only in
 sim/physics/, FCL only in sim/clearance/, OMPL only in sim/sampling/, OctoMap only in sim/mapping/,
 COIN-OR Clp only in control/ (the MPC's QP), NLopt and muparser only in sim/tune/, libosmium, PROJ,
@@ -18,7 +19,7 @@ import re
 import sys
 import tempfile
 
-ORDER = ["base", "sensors", "physics", "scenario", "clearance", "sampling", "mapping", "world",
+ORDER = ["model", "base", "sensors", "physics", "scenario", "clearance", "sampling", "mapping", "world",
          "mission", "flight", "report", "batch", "tune", "geo"]
 PRIVATE = {"yaml-cpp/": ("scenario",), "assimp/": ("scenario", "report"),
            "btBulletDynamicsCommon": ("physics",), "Bullet": ("physics",),
@@ -51,6 +52,8 @@ def violations(root):
         if room not in ORDER and room not in ("core", "planning", "control"):
             problems.append(f"{rel}: not in a room of sim/ ({', '.join(ORDER)})")
             continue
+        if room == "model" and path.suffix != ".h":
+            problems.append(f"{rel}: sim/model/ is header-only")
         for n, line in enumerate(path.read_text().splitlines(), 1):
             m = INCLUDE.match(line.strip())
             if not m:
@@ -65,6 +68,10 @@ def violations(root):
             if room == "core" and inc.split("/")[0] in ("core", "planning", "control", "sim", "apps"):
                 if not inc.startswith("core/"):
                     problems.append(f"{where}: core/ is the ground: it includes nothing above it")
+                continue
+            if room == "model" and inc.split("/")[0] in ("planning", "control", "apps"):
+                problems.append(f"{where}: sim/model/ includes only core/, the standard library "
+                                "and Eigen")
                 continue
             if not inc.startswith("sim/"):
                 continue
@@ -87,6 +94,9 @@ PLANTED = {
     "sim/physics/bad.h": ('#include "sim/scenario/scenario.h"', "is above room 'physics'"),
     "sim/base/bad.cc": ("#include <fcl/fcl.h>", "only sim/clearance/ may use it"),
     "sim/loose.h": ('#include "core/require.h"', "not in a room of sim/"),
+    "sim/model/bad.h": ('#include "sim/base/step_timer.h"', "is above room 'model'"),
+    "sim/model/bad_control.h": ('#include "control/pid.h"', "sim/model/ includes only core/"),
+    "sim/model/bad.cc": ('#include "sim/model/world.h"', "sim/model/ is header-only"),
 }
 # Files that break nothing: every room may include core/ and the rooms below it.
 CLEAN = {"sim/base/ok.h": '#include "core/require.h"', "control/ok.h": '#include "core/require.h"',

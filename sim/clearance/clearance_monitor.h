@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_events.h"
-#include "sim/scenario/world.h"
+#include "sim/model/world.h"
 
 namespace uavsim::sim {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_events.h"
-#include "sim/scenario/scenario.h"
+#include "sim/model/dynamic_obstacle.h"
 
 namespace uavsim::sim {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/scenario/scenario.h"
+#include "sim/model/dynamic_obstacle.h"
 
 namespace uavsim::sim {
 

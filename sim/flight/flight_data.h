@@ -7,9 +7,9 @@
 
 #include "control/vehicle_state.h"
 #include "planning/trajectory.h"
+#include "sim/model/world.h"
 #include "sim/physics/physics_world.h"
 #include "sim/physics/rigid_state.h"
-#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 

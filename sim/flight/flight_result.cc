@@ -1,5 +1,7 @@
 #include "sim/flight/flight_result.h"
 
+#include "sim/scenario/sortie_plan.h"
+
 namespace uavsim::sim {
 
 std::optional<SortieSummary> sortieSummary(const Mission& m) {

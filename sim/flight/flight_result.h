@@ -10,8 +10,8 @@
 #include "sim/clearance/clearance_events.h"
 #include "sim/flight/inspection_summary.h"
 #include "sim/mission/route_leg.h"
-#include "sim/scenario/scenario.h"
-#include "sim/scenario/world.h"
+#include "sim/model/mission.h"
+#include "sim/model/world.h"
 
 namespace uavsim::sim {
 

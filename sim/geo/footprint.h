@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/triangle_mesh.h"
+#include "sim/model/triangle_mesh.h"
 
 namespace uavsim::sim::geo {
 

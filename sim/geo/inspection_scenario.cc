@@ -7,6 +7,7 @@
 
 #include "sim/scenario/line_stretch.h"
 #include "sim/scenario/load_error.h"
+#include "sim/scenario/world.h"
 
 namespace uavsim::sim::geo {
 namespace {

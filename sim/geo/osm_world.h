@@ -8,7 +8,7 @@
 
 #include "sim/geo/dem.h"
 #include "sim/geo/osm_reader.h"
-#include "sim/scenario/triangle_mesh.h"
+#include "sim/model/triangle_mesh.h"
 
 namespace uavsim::sim::geo {
 

@@ -3,6 +3,7 @@
 #include "sim/mission/pass_pieces.h"
 #include "sim/mission/tower_pattern.h"
 #include "sim/scenario/mesh_inside.h"
+#include "sim/scenario/sortie_plan.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 
 #include "planning/trajectory.h"
 #include "sim/clearance/clearance_monitor.h"
+#include "sim/model/world.h"
 #include "sim/scenario/mission_keys.h"
 #include "sim/scenario/scenario.h"
-#include "sim/scenario/world.h"
 #include "sim/sensors/camera_model.h"
 
 namespace uavsim::sim {

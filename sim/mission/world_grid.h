@@ -8,7 +8,7 @@
 #include "planning/distance_field.h"
 #include "planning/lazy_occupancy.h"
 #include "planning/occupancy_grid.h"
-#include "sim/scenario/world.h"
+#include "sim/model/world.h"
 
 namespace uavsim::sim {
 

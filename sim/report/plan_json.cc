@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/sortie_plan.h"
+
 namespace uavsim::sim {
 namespace {
 

@@ -13,6 +13,7 @@
 #include "sim/report/svg_scale.h"
 #include "sim/report/version.h"
 #include "sim/report/viewer_html.h"
+#include "sim/scenario/sortie_plan.h"
 
 namespace uavsim::sim {
 namespace {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/scenario/world.h"
+#include "sim/model/world.h"
 
 namespace uavsim::sim {
 

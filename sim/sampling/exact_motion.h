@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sim/clearance/clearance_monitor.h"
-#include "sim/scenario/world.h"
+#include "sim/model/world.h"
 
 namespace uavsim::sim {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/world.h"
+#include "sim/model/world.h"
 #include "sim/sensors/camera_model.h"
 
 namespace uavsim::sim {

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "sim/scenario/world.h"
+
 namespace uavsim::sim {
 namespace {
 

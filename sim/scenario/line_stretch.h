@@ -4,27 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "sim/model/sorties.h"
+#include "sim/model/world.h"
 #include "sim/scenario/key_location.h"
-#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
-
-// One span of an inspect_line stretch, in flight order: the phases (power_lines entries) hung
-// between two supports, and the pass beside them.
-struct StretchSpan {
-  // The tower objects at its ends in flight order; empty where no tower stands (a support is then
-  // the lines' shared end point).
-  std::string from_tower, to_tower;
-  std::vector<std::string> lines;
-  // The pass in flight order: about every metre along the span, `standoff` horizontally beyond
-  // the outermost conductor on the inspected side (of phases equally far out, the highest) and
-  // `height_offset` above it, so it follows the
-  // sag. At a tower where the line turns, a pass on the inside of the turn is cut where it meets
-  // the next span's; on the outside the two are joined straight.
-  std::vector<Eigen::Vector3d> pass_W;
-  // Of pass_W, and of the straight piece joining it to the previous span's pass.
-  double length_m = 0.0;
-};
 
 // What names the stretch: a circuit (the spans of one power line), and optionally the towers it
 // runs between; and the keys they were written at, for errors.

@@ -2,8 +2,8 @@
 
 #include <Eigen/Core>
 
-#include "sim/scenario/triangle_mesh.h"
-#include "sim/scenario/world.h"
+#include "sim/model/triangle_mesh.h"
+#include "sim/model/world.h"
 
 namespace uavsim::sim {
 

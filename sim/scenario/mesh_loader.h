@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/model/triangle_mesh.h"
 #include "sim/scenario/input_limits.h"
-#include "sim/scenario/triangle_mesh.h"
 
 namespace uavsim::sim {
 

@@ -5,7 +5,7 @@
 #include <mutex>
 #include <unordered_map>
 
-#include "sim/scenario/triangle_mesh.h"
+#include "sim/model/triangle_mesh.h"
 
 namespace uavsim::sim {
 

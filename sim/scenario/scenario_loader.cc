@@ -22,6 +22,7 @@
 #include "sim/scenario/mission_keys.h"
 #include "sim/scenario/patrol_laps.h"
 #include "sim/scenario/scenario.h"
+#include "sim/scenario/sortie_plan.h"
 #include "sim/scenario/yaml_reader.h"
 #include "sim/sensors/range_sensor.h"
 

@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/model/world.h"
 #include "sim/scenario/input_limits.h"
-#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 

@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
+#include "sim/model/triangle_mesh.h"
 #include "sim/physics/bullet_mesh.h"
-#include "sim/scenario/triangle_mesh.h"
 
 namespace uavsim::sim {
 

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "sim/model/world.h"
 #include "sim/physics/ground_effect.h"
 #include "sim/physics/physics_world.h"
-#include "sim/scenario/world.h"
 
 namespace uavsim::sim {
 

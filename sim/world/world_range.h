@@ -3,10 +3,11 @@
 #include <cstddef>
 #include <memory>
 
+#include "sim/model/world.h"
 #include "sim/physics/bullet_ray_caster.h"
 #include "sim/physics/range_scene.h"
 #include "sim/physics/ray_caster.h"
-#include "sim/scenario/scenario.h"
+#include "sim/sensors/range_sensor_options.h"
 
 namespace uavsim::sim {
 

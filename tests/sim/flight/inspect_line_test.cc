@@ -12,6 +12,7 @@
 #include "sim/mission/mission_planner.h"
 #include "sim/scenario/load_error.h"
 #include "sim/scenario/scenario.h"
+#include "sim/scenario/sortie_plan.h"
 #include "tests/sim/temp_files.h"
 
 namespace uavsim::sim {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/world.h"
+#include "sim/model/world.h"
 
 namespace uavsim::testing {
 
