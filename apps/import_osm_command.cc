@@ -54,9 +54,9 @@ int importOsmCommand(const ImportOsmOptions& options) {
   // The module sits at UAVSIM_MODULE_DIR from the program's own folder, in the build tree as
   // when installed (apps/import_osm/CMakeLists.txt).
   std::error_code ec;
-  const fs::path module = (fs::read_symlink("/proc/self/exe", ec).parent_path() /
-                           UAVSIM_MODULE_DIR / "import_osm.so")
-                              .lexically_normal();
+  const fs::path module =
+      (fs::read_symlink("/proc/self/exe", ec).parent_path() / UAVSIM_MODULE_DIR / "import_osm.so")
+          .lexically_normal();
   // RTLD_NOW: a symbol it lacks is reported here, not halfway through an import.
   void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
   const auto entry =

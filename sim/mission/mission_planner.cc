@@ -562,7 +562,8 @@ MissionPlan planRoute(const Scenario& s, const WorldModel& world, const Planning
       // kMaxRouteLegs allows. Counted from a lap's least time, as a fixed repeat's: laps flown
       // through are faster than their legs planned one by one, and a count from those ended the
       // reference before sim.max_time with the pack above its reserve.
-      const int most = static_cast<int>(InputLimits::kMaxRouteLegs / static_cast<std::int64_t>(n + 1));
+      const int most =
+          static_cast<int>(InputLimits::kMaxRouteLegs / static_cast<std::int64_t>(n + 1));
       const std::optional<int> within =
           patrolLapsBeginningWithin(m, s.trajectory, s.sim.max_time_s, most);
       if (!lap(2)) return out;

@@ -13,10 +13,10 @@ struct MissionKeys {
   KeyLocation start;
   KeyLocation goal;
   KeyLocation line;
-  KeyLocation tower;     // inspect_tower
-  KeyLocation standoff;  // inspect_line, inspect_tower
+  KeyLocation tower;            // inspect_tower
+  KeyLocation standoff;         // inspect_line, inspect_tower
   bool standoff_given = false;  // inspect_tower derives one from the camera without it
-  KeyLocation circuit;   // or, without one, from_tower: where a stretch's errors go
+  KeyLocation circuit;          // or, without one, from_tower: where a stretch's errors go
   KeyLocation pad;
   KeyLocation approach_height;
   bool approach_height_given = false;
