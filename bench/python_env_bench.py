@@ -18,7 +18,7 @@ Prints, for a hover of SECONDS (default 400) simulated seconds, one step a contr
   from this thread's CPU time (steady on a loaded machine, where the other threads' share is
   not), a flight's step and what a step adds to it in one env and in the vector env (its
   calling thread's own part: the call, the output arrays, the copy-out, the GIL).
-- the same flights flown as a batch of 4 runs (uavsim.batch) on 2 threads against 1: the
+- the same hover flown as a batch of 4 long runs (uavsim.batch) on 2 threads against 1: the
   threads share nothing during a flight, so this is what two threads of the machine give at that
   moment, the ceiling of the vector environment's speed-up (on a virtual machine it moves from
   sitting to sitting; a sitting whose ceiling is low says nothing of the vector environment).
@@ -133,9 +133,11 @@ single_vector = uavsim.gym.GotoVectorEnv(num_envs=1, scenario=hover, threads=1)
 actions = np.zeros((N, 4), np.float32)
 # The same flights as N runs of a batch, with no hand-over between the threads: what two
 # threads of this machine give at this moment, the ceiling of any vector environment's speed-up.
+# Each run is BATCH_STEPS control periods, so that a run's set-up is small against its flight.
+BATCH_STEPS = 5 * STEPS
 batch_hover = uavsim.load_scenario(
     str(ROOT / "scenarios/hover.yaml"),
-    set={"sim.max_time": (STEPS // N) / hover.control_hz, "success.settle_time": 2 * seconds})
+    set={"sim.max_time": BATCH_STEPS / hover.control_hz, "success.settle_time": 2 * seconds})
 
 
 def rate(env, action, calls):
@@ -153,7 +155,7 @@ def batch_rate(jobs):
     w = time.perf_counter()
     for _ in uavsim.batch(batch_hover, runs=N, jobs=jobs):
         pass
-    rate = STEPS / (time.perf_counter() - w)
+    rate = N * BATCH_STEPS / (time.perf_counter() - w)
     return rate, rate
 
 
@@ -179,7 +181,7 @@ print(f"vector env, {N} envs on {four.threads} threads: {vector:,.0f} env steps/
       f"{single:,.0f} steps/s (CPU {best['one'][1]:,.0f}); speed-up {vector / single:.2f}x "
       f"({one_thread / single:.2f}x on 1 thread); with copy=False {without_copy}")
 ceiling = best["batch2"][0] / best["batch1"][0]
-print(f"two threads without a hand-over: a batch of the same flights ({N} runs of {STEPS // N} "
+print(f"two threads without a hand-over: a batch of the same flights ({N} runs of {BATCH_STEPS} "
       f"steps) on 2 threads {best['batch2'][0]:,.0f} flight steps/s, {ceiling:.2f}x its "
       f"{best['batch1'][0]:,.0f} on 1; the vector env's speed-up is "
       f"{vector / single / ceiling:.0%} of that")
